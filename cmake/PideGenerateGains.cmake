@@ -1,0 +1,1 @@
+# placeholder: pide_generate_gains() is defined by the gains_gen work
