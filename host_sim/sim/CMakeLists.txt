@@ -1,1 +1,11 @@
-# placeholder, filled by the part's own work
+# pide::sim - plant simulator, closed loop with the firmware controller, verify and sweep.
+add_library(pide_sim
+  src/input_line.cpp
+  src/kernel_factors.cpp
+  src/outlet_line.cpp
+  src/plant.cpp
+)
+add_library(pide::sim ALIAS pide_sim)
+target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(pide_sim PUBLIC cxx_std_20)
+pide_host_options(pide_sim)

@@ -1,0 +1,41 @@
+// pide/sim/outlet_line.hpp - the state-delay line: u(1, tau) for tau in [t - D2 - h, t].
+//
+// Ring of the outlet values at the plant steps t_n = n h, read with linear
+// interpolation at any time in the window (second order); times before 0 come
+// from the initial outlet history function.
+//
+//     slots:  value(t_{n-K+1}) ... value(t_n)     K = ceil(D2/h) + 2
+//             oldest_index_ = n - K + 1 (mod K)    newest written by push()
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace pide::sim {
+
+class OutletLine {
+public:
+    OutletLine(double step_s, double window_s, std::function<double(double)> history);
+
+    /// Appends u(1, t_n) for the next plant step n (the first push is n = 0).
+    void push(double value);
+    /// u(1, t): linear interpolation of the stored samples, history for t < 0.
+    double value_at(double t_s) const;
+    /// Multiplies every stored sample and the history by factor (renormalisation).
+    void scale(double factor);
+    /// Sum of squares of the stored samples that lie in [t_n - window, t_n], times h.
+    double energy_over_window() const;
+
+private:
+    double sample(std::size_t n) const;
+
+    double step_s_;
+    double window_s_;
+    std::function<double(double)> history_;
+    double history_scale_ = 1.0;
+    std::vector<double> ring_;
+    std::size_t count_ = 0;  ///< samples pushed so far (n of the newest is count_ - 1)
+};
+
+}  // namespace pide::sim
