@@ -1,9 +1,12 @@
 # pide::sim - plant simulator, closed loop with the firmware controller, verify and sweep.
 add_library(pide_sim
+  src/closed_loop.cpp
+  src/initial_state.cpp
   src/input_line.cpp
   src/kernel_factors.cpp
   src/outlet_line.cpp
   src/plant.cpp
+  src/plant_grid.cpp
 )
 add_library(pide::sim ALIAS pide_sim)
 target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,61 @@
+// bench_plant: plant steps per second, dense vs low-rank kernel, and the wall
+// time of 10 time units at N = 1000 (paper case (i) plant, open loop).
+// Prints `name = value unit`; the dense/low-rank ratio is measured in the same run.
+#include "pide/sim/plant.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace {
+
+using namespace pide::sim;
+
+PlantModel paper_plant() {
+    constexpr double pi = std::numbers::pi;
+    return {[](double x) { return std::sin(pi * x); }, [](double x, double y) { return std::exp(x + y * y); }, 1.0,
+            2.0};
+}
+
+Plant make_plant(std::size_t grid, KernelPath path) {
+    constexpr double pi = std::numbers::pi;
+    return Plant(paper_plant(), grid, [](double x) { return std::sin(2.0 * pi * x); },
+                 [](double tau) { return std::cos(1.5 * pi * (1.0 + tau / 2.0)); }, path);
+}
+
+// Steps per second over at least min_seconds of stepping (after construction).
+double steps_per_second(std::size_t grid, KernelPath path, double min_seconds) {
+    Plant plant = make_plant(grid, path);
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t steps = 0;
+    double elapsed = 0.0;
+    double sink = 0.0;
+    while (elapsed < min_seconds) {
+        for (int n = 0; n < 200; ++n) plant.step(0.0);
+        steps += 200;
+        sink += plant.outlet();
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    if (!std::isfinite(sink)) std::printf("# non-finite state\n");
+    return static_cast<double>(steps) / elapsed;
+}
+
+}  // namespace
+
+int main() {
+    for (std::size_t grid : {400u, 1000u}) {
+        const double dense = steps_per_second(grid, KernelPath::dense, 0.5);
+        const double low_rank = steps_per_second(grid, KernelPath::low_rank, 0.3);
+        std::printf("plant_steps_dense_n%zu = %.0f steps/s\n", grid, dense);
+        std::printf("plant_steps_low_rank_n%zu = %.0f steps/s\n", grid, low_rank);
+        std::printf("low_rank_speedup_n%zu = %.1f x\n", grid, low_rank / dense);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Plant plant = make_plant(1000, KernelPath::automatic);
+    while (plant.time_s() < 10.0 - 0.5 * plant.step_s()) plant.step(0.0);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("ten_time_units_n1000 = %.3f s\n", seconds);
+    std::printf("ten_time_units_n1000_rank = %zu\n", plant.kernel_rank());
+    return 0;
+}

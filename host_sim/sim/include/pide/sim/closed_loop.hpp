@@ -1,0 +1,39 @@
+// pide/sim/closed_loop.hpp - the sampled loop: plant, zero-order hold, control law.
+//
+//     t_k = k T:  samples s_j = u(y_j, t_k), y_j = j/(M-1), j = 0..M-1 (s_{M-1} = outlet)
+//                 U_k = law(s)                     held on [t_k, t_{k+1})
+//     plant:      u(0, t) = U(t - D1_true),  u(1, t - D2_true) from its delay line
+//
+// The law is any callable; run() and run_generated() pass the firmware
+// controller (already preloaded with the input and outlet histories).
+#pragma once
+
+#include "pide/sim/plant.hpp"
+#include "pide/sim/plant_model.hpp"
+#include "pide/sim/run_types.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <span>
+
+namespace pide::sim {
+
+using ControlLaw = std::function<double(std::span<const double> samples)>;
+
+struct LoopSpec {
+    PlantModel plant;          ///< with the TRUE delays
+    std::size_t plant_grid = 400;
+    double period_s = 0.01;
+    std::size_t sensor_count = 101;
+    InitialState initial;      ///< complete (no empty function)
+    double t_end_s = 12.0;
+    std::size_t field_times = 300, field_points = 101;
+};
+
+/// Runs the loop from t = 0 to t_end; finite_time_s is left 0 for the caller.
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law);
+
+/// Reads the M sensor samples from the plant (linear interpolation off the nodes).
+void read_sensors(const Plant& plant, std::span<double> samples);
+
+}  // namespace pide::sim

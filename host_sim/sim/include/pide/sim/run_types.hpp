@@ -1,0 +1,55 @@
+// pide/sim/run_types.hpp - what a closed-loop run takes and returns.
+//
+// A run samples the plant every controller period T (zero-order hold on the
+// input); trace rows are those sample instants, the field is u(x,t) on a coarse
+// uniform (time x space) grid for plotting, row-major: u[r * x.size() + q].
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace pide::sim {
+
+enum class Scenario { open, nominal, compensated };
+
+/// Empty functions take the paper's defaults (see initial_state.hpp).
+struct InitialState {
+    std::function<double(double)> u0;              ///< u(x, 0), x in [0, 1]
+    std::function<double(double)> input_history;   ///< U(tau), tau in [-D1, 0)
+    std::function<double(double)> outlet_history;  ///< u(1, tau), tau in [-D2, 0)
+};
+
+struct RunSettings {
+    double t_end_s = 12.0;
+    std::optional<double> d1_true_s;          ///< plant input delay; default: the controller's D1
+    std::optional<double> d2_true_s;          ///< plant state delay; default: the controller's D2
+    std::optional<std::size_t> plant_grid;    ///< plant nodes - 1; default: default_plant_grid()
+    std::uint64_t seed = 1;                   ///< for random initial data (verify, sweep)
+    std::size_t field_times = 300, field_points = 101;
+    InitialState initial;
+};
+
+struct TraceRow {
+    double t_s;     ///< sample instant k T
+    double u_norm;  ///< L2 norm of u(., t) over [0, 1]
+    double input;   ///< U applied on [t, t + T)
+    double outlet;  ///< u(1, t)
+};
+
+struct Field {
+    std::vector<double> t_s, x;
+    std::vector<double> u;  ///< t_s.size() x x.size(), row-major
+};
+
+struct RunResult {
+    std::vector<TraceRow> trace;
+    Field field;
+    double finite_time_s = 0.0;  ///< t_F = 1 + D1 + D2 of the controller's delays
+    double peak_norm = 0.0;      ///< max over the trace of u_norm
+    std::size_t plant_grid = 0;
+};
+
+}  // namespace pide::sim

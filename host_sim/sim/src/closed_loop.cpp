@@ -1,0 +1,93 @@
+#include "pide/sim/closed_loop.hpp"
+
+#include "pide/sim/input_line.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace pide::sim {
+
+void read_sensors(const Plant& plant, std::span<double> samples) {
+    const std::size_t count = samples.size();
+    for (std::size_t j = 0; j < count; ++j)
+        samples[j] = plant.value_at(static_cast<double>(j) / static_cast<double>(count - 1));
+}
+
+namespace {
+
+class FieldRecorder {
+public:
+    FieldRecorder(double t_end_s, std::size_t times, std::size_t points, double step_s)
+        : t_end_s_(t_end_s), times_(times), half_step_s_(0.5 * step_s) {
+        field_.x.resize(points);
+        for (std::size_t q = 0; q < points; ++q)
+            field_.x[q] = points > 1 ? static_cast<double>(q) / static_cast<double>(points - 1) : 0.0;
+    }
+
+    void offer(const Plant& plant) {
+        while (next_ < times_ && next_time() <= plant.time_s() + half_step_s_) {
+            field_.t_s.push_back(plant.time_s());
+            for (double x : field_.x) field_.u.push_back(plant.value_at(x));
+            ++next_;
+        }
+    }
+
+    Field take() { return std::move(field_); }
+
+private:
+    double next_time() const {
+        return times_ > 1 ? t_end_s_ * static_cast<double>(next_) / static_cast<double>(times_ - 1) : 0.0;
+    }
+
+    double t_end_s_;
+    std::size_t times_;
+    double half_step_s_;
+    std::size_t next_ = 0;
+    Field field_;
+};
+
+}  // namespace
+
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law) {
+    if (spec.sensor_count < 2) throw std::invalid_argument("simulate: needs at least 2 sensors");
+    if (!(spec.period_s > 0.0) || !(spec.t_end_s >= 0.0))
+        throw std::invalid_argument("simulate: period must be > 0 and t_end >= 0");
+    Plant plant(spec.plant, spec.plant_grid, spec.initial.u0, spec.initial.outlet_history);
+    InputLine input(spec.period_s, spec.initial.input_history);
+    const double h = plant.step_s();
+    if (spec.period_s < h * (1.0 - 1e-9))
+        throw std::invalid_argument("simulate: the period is shorter than the plant step; use a finer plant grid");
+
+    RunResult result;
+    result.plant_grid = spec.plant_grid;
+    FieldRecorder recorder(spec.t_end_s, spec.field_times, spec.field_points, h);
+    recorder.offer(plant);
+    std::vector<double> samples(spec.sensor_count);
+    const auto sample_count = static_cast<std::size_t>(std::floor(spec.t_end_s / spec.period_s + 1e-9)) + 1;
+    result.trace.reserve(sample_count);
+    const double d1 = spec.plant.input_delay_s;
+    for (std::size_t k = 0; k < sample_count; ++k) {
+        const double t_k = static_cast<double>(k) * spec.period_s;
+        // Step to the plant time nearest to t_k (exactly t_k when T is on the grid).
+        while (plant.time_s() < t_k - 0.5 * h) {
+            plant.step(input.value_at(plant.time_s() + h - d1));
+            recorder.offer(plant);
+        }
+        read_sensors(plant, samples);
+        const double applied = law(samples);
+        input.push(applied);
+        const double norm = plant.l2_norm();
+        result.trace.push_back({t_k, norm, applied, plant.outlet()});
+        result.peak_norm = std::max(result.peak_norm, norm);
+    }
+    while (plant.time_s() < spec.t_end_s - 0.5 * h) {
+        plant.step(input.value_at(plant.time_s() + h - d1));
+        recorder.offer(plant);
+    }
+    result.field = recorder.take();
+    return result;
+}
+
+}  // namespace pide::sim
