@@ -1,0 +1,37 @@
+// Command line of gains_gen:
+//
+//     gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]
+//
+// Exit codes: 0 success, 2 usage, configuration or output error, 3 numerical failure.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pide::gains_cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitNumerical = 3;
+
+struct Options {
+    std::string config_path;
+    std::string header_path;
+    std::optional<std::string> csv_directory;
+    std::optional<std::string> report_path;
+    bool help = false;
+};
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+const char* usage_text();
+
+/// Throws UsageError on unknown, repeated or incomplete options.
+Options parse_options(const std::vector<std::string>& arguments);
+
+}  // namespace pide::gains_cli

@@ -1,0 +1,26 @@
+// pide/gains/csv_writer.hpp - the tables and kernel surfaces as CSV text.
+//
+//     J1.csv  y,value     one row per spatial node, value = J(1, y_i)
+//     G1.csv  lag,value   one row per outlet lag, value = G(1, 1 - lag/D2)
+//     J0.csv  lag,value   one row per input lag, value = J(lag/D1, 0)
+//     K.csv   x,y,value   K(x, y) on 0 <= x <= y <= 1, step 1/kSurfaceIntervals
+//     J.csv   s,y,value   J(s, y) on [0, 1]^2, same step
+//
+// Values are shortest round-trip decimals of the solver's doubles.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pide/gains/generate.hpp"
+
+namespace pide::gains {
+
+inline constexpr std::size_t kSurfaceIntervals = 40;
+
+/// (file name, contents) for each CSV file, in the order listed above.
+std::vector<std::pair<std::string, std::string>> csv_files(const Generated& generated);
+
+}  // namespace pide::gains

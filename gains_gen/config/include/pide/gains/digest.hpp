@@ -1,0 +1,34 @@
+// pide/gains/digest.hpp - the configuration digest written into the header.
+//
+// FNV-1a 64: h = 0xcbf29ce484222325; for each byte b: h = (h xor b) * 0x100000001b3.
+//
+// The canonical form of a configuration is one "key=value" line per key, in a
+// fixed key order, with every default filled in, numbers as shortest
+// round-trip decimals, expressions without whitespace and tables replaced by
+// the FNV-1a 64 digest of their bytes (so moving a table file does not change
+// the digest, editing it does). Comments, blank lines, spacing and key order
+// of the file do not change it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "pide/gains/config.hpp"
+
+namespace pide::gains {
+
+constexpr std::uint64_t fnv1a64(std::string_view bytes) noexcept {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (const char byte : bytes) {
+        hash ^= static_cast<unsigned char>(byte);
+        hash *= 0x100000001b3ULL;
+    }
+    return hash;
+}
+
+std::string canonical_form(const Config& config);
+std::uint64_t config_digest(const Config& config);
+std::string hex_digest(std::uint64_t digest);  ///< "0x" and 16 lower-case hex digits
+
+}  // namespace pide::gains

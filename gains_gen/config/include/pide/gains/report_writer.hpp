@@ -1,0 +1,20 @@
+// pide/gains/report_writer.hpp - the JSON report of one generation:
+//
+//     {"config": "...", "config_digest": "0x...", "grid": N, "error_estimate": e,
+//      "relative_error_estimate": e / max|kernel|, "max_abs_kernel": m,
+//      "solve_seconds": t, "rank": r, "reached_tolerance": true,
+//      "reconstruction_factor": R, "table_sizes": {"j1": n1, "g1": n2, "j0": n3}}
+#pragma once
+
+#include <string>
+
+#include "pide/gains/generate.hpp"
+
+namespace pide::gains {
+
+std::string report_json(const Generated& generated);
+
+/// s as a JSON string literal (quotes, escapes of '"', '\\' and control characters).
+std::string json_string(const std::string& s);
+
+}  // namespace pide::gains

@@ -1,0 +1,333 @@
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "pide/gains/config.hpp"
+#include "pide/gains/digest.hpp"
+#include "pide/gains/expression.hpp"
+#include "pide/gains/number_format.hpp"
+#include "pide/gains/table_file.hpp"
+
+namespace pide::gains {
+
+namespace {
+
+constexpr std::size_t kDomainSamplesC = 4096;  // intervals of the finiteness check of c
+constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
+constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
+
+constexpr std::array<std::string_view, 18> kKnownKeys{
+    "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
+    "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
+    "tolerance", "max_grid"};
+
+constexpr std::array<std::string_view, 88> kCppKeywords{
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
+    "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
+    "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype",
+    "default", "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
+    "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new",
+    "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
+    "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
+    "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile"};
+
+std::string_view trim(std::string_view text) {
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+    return text;
+}
+
+struct Entry {
+    std::size_t line = 0;
+    std::string key;
+    std::string value;
+};
+
+class Parser {
+public:
+    explicit Parser(std::string_view source_name) : source_(source_name) {}
+
+    Config run(std::string_view text) {
+        read_entries(text);
+        Config config;
+        config.source_path = source_;
+        parse_plant(config);
+        config.input_delay_s = positive_number("D1");
+        config.state_delay_s = positive_number("D2");
+        config.period_s = positive_number("period");
+        config.sensor_count = integer_at_least("sensors", 3);
+        if (has("grid")) config.grid = integer_at_least("grid", 4);
+        if (has("max_grid")) config.max_grid = integer_at_least("max_grid", 4);
+        if (has("tolerance")) {
+            config.relative_tolerance = number("tolerance");
+            if (!(config.relative_tolerance > 0.0 && config.relative_tolerance < 1.0))
+                fail(at("tolerance"), "must be > 0 and < 1");
+        }
+        parse_choices(config);
+        if (has("output_filter_tau")) {
+            config.output_filter_tau_s = number("output_filter_tau");
+            if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");
+        }
+        if (has("saturation")) config.saturation = saturation();
+        validate_plant(config);
+        return config;
+    }
+
+private:
+    [[noreturn]] void fail(const Entry& entry, const std::string& what) const {
+        throw ConfigError(source_ + ":" + std::to_string(entry.line) + ": key '" + entry.key + "': value '" +
+                          entry.value + "': " + what);
+    }
+
+    void read_entries(std::string_view text) {
+        std::size_t line = 0;
+        while (!text.empty()) {
+            ++line;
+            const std::size_t end = text.find('\n');
+            std::string_view content = text.substr(0, end);
+            text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+            content = trim(content.substr(0, content.find('#')));
+            if (content.empty()) continue;
+            const std::size_t equals = content.find('=');
+            if (equals == std::string_view::npos)
+                throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
+                                  std::string(content) + "'");
+            Entry entry{line, std::string(trim(content.substr(0, equals))), std::string(trim(content.substr(equals + 1)))};
+            bool known = false;
+            for (std::string_view key : kKnownKeys) known = known || key == entry.key;
+            if (!known) {
+                std::string list;
+                for (std::string_view key : kKnownKeys) list += (list.empty() ? "" : ", ") + std::string(key);
+                fail(entry, "unknown key (known keys: " + list + ")");
+            }
+            if (const auto previous = entries_.find(entry.key); previous != entries_.end())
+                fail(entry, "duplicate key (first set on line " + std::to_string(previous->second.line) + ")");
+            entries_.emplace(entry.key, entry);
+        }
+    }
+
+    bool has(const std::string& key) const { return entries_.count(key) != 0; }
+
+    const Entry& at(const std::string& key) const {
+        const auto found = entries_.find(key);
+        if (found == entries_.end())
+            throw ConfigError(source_ + ": key '" + key + "': missing (this key is required)");
+        return found->second;
+    }
+
+    double number(const std::string& key) const {
+        const Entry& entry = at(key);
+        const auto value = parse_double(entry.value);
+        if (!value) fail(entry, "malformed number");
+        return *value;
+    }
+
+    static std::optional<double> parse_double(std::string_view text) {
+        if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+        double value = 0.0;
+        const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || last != text.data() + text.size() || !std::isfinite(value))
+            return std::nullopt;
+        return value;
+    }
+
+    double positive_number(const std::string& key) const {
+        const double value = number(key);
+        if (!(value > 0.0)) fail(at(key), "must be > 0");
+        return value;
+    }
+
+    std::size_t integer_at_least(const std::string& key, std::size_t minimum) const {
+        const Entry& entry = at(key);
+        std::size_t value = 0;
+        const std::string& text = entry.value;
+        const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || last != text.data() + text.size())
+            fail(entry, "malformed integer (a whole number is expected)");
+        if (value < minimum) fail(entry, "must be >= " + std::to_string(minimum));
+        return value;
+    }
+
+    template <typename Choice, std::size_t N>
+    Choice choice(const std::string& key, const std::array<std::pair<std::string_view, Choice>, N>& options,
+                  Choice fallback) const {
+        if (!has(key)) return fallback;
+        const Entry& entry = at(key);
+        std::string list;
+        for (const auto& [name, value] : options) {
+            if (entry.value == name) return value;
+            list += (list.empty() ? "" : ", ") + std::string(name);
+        }
+        fail(entry, "must be one of: " + list);
+    }
+
+    void parse_choices(Config& config) const {
+        using Q = pide::Quadrature;
+        config.quadrature = choice<Q, 3>(
+            "quadrature", {{{"simpson_alt", Q::simpson_alt}, {"simpson", Q::simpson}, {"trapezoid", Q::trapezoid}}},
+            Q::simpson_alt);
+        config.scalar_is_double = choice<bool, 2>("scalar", {{{"float", false}, {"double", true}}}, false);
+        config.reconstruction = choice<Reconstruction, 2>(
+            "reconstruction", {{{"auto", Reconstruction::automatic}, {"off", Reconstruction::off}}},
+            Reconstruction::automatic);
+        config.allow_discontinuous_kernels =
+            choice<bool, 2>("allow_discontinuous_kernels", {{{"true", true}, {"false", false}}}, false);
+        if (has("namespace")) {
+            config.name_space = at("namespace").value;
+            check_namespace(at("namespace"));
+        }
+    }
+
+    void check_namespace(const Entry& entry) const {
+        std::string_view rest = entry.value;
+        bool first = true;
+        for (;;) {
+            const std::size_t separator = rest.find("::");
+            const std::string_view part = rest.substr(0, separator);
+            const bool identifier =
+                !part.empty() && (std::isalpha(static_cast<unsigned char>(part.front())) || part.front() == '_') &&
+                std::all_of(part.begin(), part.end(),
+                            [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+            if (!identifier) fail(entry, "not a C++ namespace name (identifiers separated by '::')");
+            for (std::string_view keyword : kCppKeywords)
+                if (part == keyword) fail(entry, "'" + std::string(part) + "' is a C++ keyword");
+            if (part.find("__") != std::string_view::npos ||
+                (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1]))))
+                fail(entry, "'" + std::string(part) + "' is a reserved identifier");
+            if (first && (part == "std" || part == "pide"))
+                fail(entry, "namespace '" + std::string(part) + "' belongs to the library; choose another");
+            first = false;
+            if (separator == std::string_view::npos) break;
+            rest.remove_prefix(separator + 2);
+        }
+    }
+
+    std::pair<double, double> saturation() const {
+        const Entry& entry = at("saturation");
+        const std::size_t comma = entry.value.find(',');
+        if (comma == std::string::npos) fail(entry, "expected two numbers 'lo, hi'");
+        const auto lo = parse_double(trim(std::string_view(entry.value).substr(0, comma)));
+        const auto hi = parse_double(trim(std::string_view(entry.value).substr(comma + 1)));
+        if (!lo || !hi) fail(entry, "malformed number (expected 'lo, hi')");
+        if (!(*lo < *hi)) fail(entry, "needs lo < hi");
+        return {*lo, *hi};
+    }
+
+    std::filesystem::path resolve(const std::string& path) const {
+        const std::filesystem::path table(path);
+        if (table.is_absolute()) return table;
+        return std::filesystem::path(source_).parent_path() / table;
+    }
+
+    std::string table_contents(const Entry& entry, Config& config) const {
+        const std::filesystem::path path = resolve(entry.value);
+        config.table_files.push_back(path);
+        try {
+            return read_text_file(path);
+        } catch (const TableError& error) {
+            fail(entry, std::string("unreadable table file: ") + error.what());
+        }
+    }
+
+    void parse_plant(Config& config) const {
+        if (has("c") && has("c_table")) fail(at("c_table"), "conflicts with key 'c' on line " + std::to_string(at("c").line));
+        if (has("f") && has("f_table")) fail(at("f_table"), "conflicts with key 'f' on line " + std::to_string(at("f").line));
+        if (has("c_table")) {
+            const Entry& entry = at("c_table");
+            const std::string contents = table_contents(entry, config);
+            try {
+                auto spline = parse_c_table(contents, resolve(entry.value).string());
+                config.c = [spline](double x) { return spline(x); };
+            } catch (const TableError& error) {
+                fail(entry, error.what());
+            }
+            config.c_text = entry.value;
+            config.c_table_digest = fnv1a64(contents);
+        } else {
+            const Entry& entry = at("c");
+            config.c = compile(entry, Variables::x);
+            config.c_text = entry.value;
+        }
+        if (has("f_table")) {
+            const Entry& entry = at("f_table");
+            const std::string contents = table_contents(entry, config);
+            try {
+                auto spline = parse_f_table(contents, resolve(entry.value).string());
+                config.f = [spline](double x, double y) { return spline(x, y); };
+            } catch (const TableError& error) {
+                fail(entry, error.what());
+            }
+            config.f_text = entry.value;
+            config.f_table_digest = fnv1a64(contents);
+        } else {
+            const Entry& entry = at("f");
+            const Expression expression = compile(entry, Variables::x_and_y);
+            config.f = [expression](double x, double y) { return expression(x, y); };
+            config.f_text = entry.value;
+        }
+    }
+
+    Expression compile(const Entry& entry, Variables allowed) const {
+        try {
+            return Expression::compile(entry.value, allowed);
+        } catch (const ExpressionError& error) {
+            fail(entry, error.what());
+        }
+    }
+
+    void validate_plant(const Config& config) const {
+        const Entry& c_entry = has("c_table") ? at("c_table") : at("c");
+        const Entry& f_entry = has("f_table") ? at("f_table") : at("f");
+        double c_max = 0.0;
+        for (std::size_t i = 0; i <= kDomainSamplesC; ++i) {
+            const double x = static_cast<double>(i) / static_cast<double>(kDomainSamplesC);
+            const double value = config.c(x);
+            if (!std::isfinite(value))
+                fail(c_entry, "c is not finite at x = " + shortest_decimal(x) + " (value " + shortest_decimal(value) + ")");
+            c_max = std::max(c_max, std::fabs(value));
+        }
+        for (std::size_t i = 0; i <= kDomainSamplesF; ++i) {
+            const double x = static_cast<double>(i) / static_cast<double>(kDomainSamplesF);
+            for (std::size_t j = i; j <= kDomainSamplesF; ++j) {
+                const double y = static_cast<double>(j) / static_cast<double>(kDomainSamplesF);
+                const double value = config.f(x, y);
+                if (!std::isfinite(value))
+                    fail(f_entry, "f is not finite at x = " + shortest_decimal(x) + ", y = " + shortest_decimal(y) +
+                                      " (value " + shortest_decimal(value) + ")");
+            }
+        }
+        if (config.allow_discontinuous_kernels) return;
+        const double tolerance = kEndValueTolerance * std::max(1.0, c_max);
+        for (const double x : {0.0, 1.0}) {
+            const double value = config.c(x);
+            if (std::fabs(value) > tolerance)
+                fail(c_entry, "c(" + shortest_decimal(x) + ") = " + shortest_decimal(value) +
+                                  ", but the kernels are continuous only when c(0) = c(1) = 0 (Assumption 1); "
+                                  "set allow_discontinuous_kernels = true to accept it");
+        }
+    }
+
+    std::string source_;
+    std::map<std::string, Entry> entries_;
+};
+
+}  // namespace
+
+Config parse_config(std::string_view text, std::string_view source_name) { return Parser(source_name).run(text); }
+
+Config load_config(const std::filesystem::path& path) {
+    std::string text;
+    try {
+        text = read_text_file(path);
+    } catch (const TableError& error) {
+        throw ConfigError(path.string() + ": " + error.what());
+    }
+    return parse_config(text, path.string());
+}
+
+}  // namespace pide::gains

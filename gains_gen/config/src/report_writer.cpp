@@ -1,0 +1,53 @@
+#include "pide/gains/report_writer.hpp"
+
+#include <cstdio>
+
+#include "pide/gains/digest.hpp"
+#include "pide/gains/number_format.hpp"
+
+namespace pide::gains {
+
+std::string json_string(const std::string& s) {
+    std::string text = "\"";
+    for (const char ch : s) {
+        if (ch == '"' || ch == '\\') {
+            text += '\\';
+            text += ch;
+        } else if (static_cast<unsigned char>(ch) < 0x20) {
+            char escape[7];
+            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
+            text += escape;
+        } else {
+            text += ch;
+        }
+    }
+    return text + "\"";
+}
+
+std::string report_json(const Generated& generated) {
+    const auto& solve = generated.solve;
+    const double relative = solve.max_abs > 0.0 ? solve.error_estimate / solve.max_abs : solve.error_estimate;
+    std::string text = "{\n";
+    const auto field = [&text](const char* key, const std::string& value, bool last = false) {
+        text += "  \"";
+        text += key;
+        text += "\": " + value + (last ? "\n" : ",\n");
+    };
+    field("config", json_string(generated.config.source_path));
+    field("config_digest", json_string(hex_digest(config_digest(generated.config))));
+    field("grid", std::to_string(solve.grid));
+    field("error_estimate", shortest_decimal(solve.error_estimate));
+    field("relative_error_estimate", shortest_decimal(relative));
+    field("max_abs_kernel", shortest_decimal(solve.max_abs));
+    field("solve_seconds", shortest_decimal(solve.seconds));
+    field("rank", std::to_string(solve.rank));
+    field("reached_tolerance", solve.reached_tolerance ? "true" : "false");
+    field("reconstruction_factor", std::to_string(generated.config.reconstruction_factor()));
+    field("table_sizes", "{\"j1\": " + std::to_string(generated.tables.j1.size()) +
+                             ", \"g1\": " + std::to_string(generated.tables.g1.size()) +
+                             ", \"j0\": " + std::to_string(generated.tables.j0.size()) + "}",
+          true);
+    return text + "}\n";
+}
+
+}  // namespace pide::gains

@@ -1,0 +1,129 @@
+#include "pide/gains/table_file.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace pide::gains {
+
+namespace {
+
+constexpr std::size_t kMinKnots = 4;
+constexpr double kCoverTolerance = 1e-9;
+
+std::string_view trim(std::string_view text) {
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+    return text;
+}
+
+struct Row {
+    std::size_t line;
+    std::vector<std::string_view> fields;
+};
+
+std::vector<Row> split_rows(std::string_view contents) {
+    std::vector<Row> rows;
+    std::size_t line = 0;
+    while (!contents.empty()) {
+        ++line;
+        const std::size_t end = contents.find('\n');
+        const std::string_view text = trim(contents.substr(0, end));
+        contents.remove_prefix(end == std::string_view::npos ? contents.size() : end + 1);
+        if (text.empty() || text.front() == '#') continue;
+        Row row{line, {}};
+        std::string_view rest = text;
+        for (;;) {
+            const std::size_t comma = rest.find(',');
+            row.fields.push_back(trim(rest.substr(0, comma)));
+            if (comma == std::string_view::npos) break;
+            rest.remove_prefix(comma + 1);
+        }
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+[[noreturn]] void fail(std::string_view source, std::size_t line, const std::string& what) {
+    throw TableError(std::string(source) + ":" + std::to_string(line) + ": " + what);
+}
+
+bool looks_numeric(std::string_view field) {
+    return !field.empty() && (std::isdigit(static_cast<unsigned char>(field.front())) || field.front() == '.' ||
+                              field.front() == '-' || field.front() == '+');
+}
+
+double parse_number(std::string_view source, const Row& row, std::size_t column) {
+    std::string_view field = row.fields[column];
+    std::string_view digits = field;
+    if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+    double value = 0.0;
+    const auto [last, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (digits.empty() || error != std::errc() || last != digits.data() + digits.size() || !std::isfinite(value))
+        fail(source, row.line, "column " + std::to_string(column + 1) + ": malformed number '" + std::string(field) + "'");
+    return value;
+}
+
+void check_knots(std::string_view source, std::size_t line, const std::vector<double>& knots, std::string_view what) {
+    if (knots.size() < kMinKnots)
+        fail(source, line, std::string(what) + ": " + std::to_string(knots.size()) + " knots, at least " +
+                               std::to_string(kMinKnots) + " are needed");
+    for (std::size_t i = 1; i < knots.size(); ++i)
+        if (!(knots[i] > knots[i - 1]))
+            fail(source, line, std::string(what) + " must be strictly increasing (knot " + std::to_string(i + 1) + ")");
+    if (knots.front() > kCoverTolerance || knots.back() < 1.0 - kCoverTolerance)
+        fail(source, line, std::string(what) + " must cover [0, 1]");
+}
+
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw TableError("cannot read '" + path.string() + "': " + std::strerror(errno));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) throw TableError("cannot read '" + path.string() + "': read error");
+    return std::move(buffer).str();
+}
+
+CubicSpline parse_c_table(std::string_view contents, std::string_view source_name) {
+    std::vector<Row> rows = split_rows(contents);
+    std::size_t first = 0;
+    if (!rows.empty() && !looks_numeric(rows[0].fields[0])) first = 1;  // header row
+    std::vector<double> knots, values;
+    for (std::size_t r = first; r < rows.size(); ++r) {
+        if (rows[r].fields.size() != 2)
+            fail(source_name, rows[r].line, "expected 2 fields 'x,c', found " + std::to_string(rows[r].fields.size()));
+        knots.push_back(parse_number(source_name, rows[r], 0));
+        values.push_back(parse_number(source_name, rows[r], 1));
+    }
+    check_knots(source_name, rows.empty() ? 1 : rows.back().line, knots, "x knots");
+    return CubicSpline(std::move(knots), std::move(values));
+}
+
+BicubicSpline parse_f_table(std::string_view contents, std::string_view source_name) {
+    std::vector<Row> rows = split_rows(contents);
+    if (rows.empty()) fail(source_name, 1, "empty table: the first row must hold the y knots");
+    const Row& header = rows[0];
+    std::vector<double> y_knots;
+    for (std::size_t c = 1; c < header.fields.size(); ++c) y_knots.push_back(parse_number(source_name, header, c));
+    check_knots(source_name, header.line, y_knots, "y knots (first row)");
+    std::vector<double> x_knots, values;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const Row& row = rows[r];
+        if (row.fields.size() != y_knots.size() + 1)
+            fail(source_name, row.line, "expected " + std::to_string(y_knots.size() + 1) + " fields (x and one value per y knot), found " +
+                                            std::to_string(row.fields.size()));
+        x_knots.push_back(parse_number(source_name, row, 0));
+        for (std::size_t c = 1; c < row.fields.size(); ++c) values.push_back(parse_number(source_name, row, c));
+    }
+    check_knots(source_name, rows.back().line, x_knots, "x knots (first column)");
+    return BicubicSpline(std::move(x_knots), std::move(y_knots), values);
+}
+
+}  // namespace pide::gains
