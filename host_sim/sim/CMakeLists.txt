@@ -4,11 +4,15 @@ add_library(pide_sim
   src/initial_state.cpp
   src/input_line.cpp
   src/kernel_factors.cpp
+  src/loop_setup.cpp
+  src/nominal_law.cpp
   src/outlet_line.cpp
   src/plant.cpp
   src/plant_grid.cpp
+  src/run.cpp
 )
 add_library(pide::sim ALIAS pide_sim)
 target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_sim PUBLIC cxx_std_20)
+target_link_libraries(pide_sim PUBLIC pide::firmware pide::kernels pide::gains_config)
 pide_host_options(pide_sim)

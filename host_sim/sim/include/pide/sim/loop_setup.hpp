@@ -1,0 +1,54 @@
+// pide/sim/loop_setup.hpp - from a configuration and run settings to a loop:
+// the plant with its true delays, the plant grid, the completed initial data,
+// and the firmware controller's parameters and preload.
+//
+//     D1_true = settings.d1_true_s or config D1,  D2_true likewise
+//     N       = settings.plant_grid or default_plant_grid(T, M, D2_true)
+//     preload: U(-l T) = input_history(-l T),  u(1, -l T) = outlet_history(-l T)
+#pragma once
+
+#include "pide/gains/config.hpp"
+#include "pide/runtime_controller.hpp"
+#include "pide/sim/closed_loop.hpp"
+#include "pide/sim/run_types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace pide::sim {
+
+/// Throws std::invalid_argument on delays <= 0 or a plant grid the sensors cannot use.
+LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings);
+
+/// The controller's parameters with tables solved now (pide::gains::generate).
+pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config);
+
+/// 1 + D1 + D2 of the configuration (the controller's delays).
+double finite_time_s(const pide::gains::Config& config);
+
+/// Preloads any firmware controller with the run's initial histories.
+template <class Controller>
+void preload_histories(Controller& controller, const InitialState& initial, double period_s) {
+    using Scalar = decltype(controller.last_applied());
+    controller.preload(
+        [&](std::size_t lag) {
+            return static_cast<Scalar>(initial.input_history(-static_cast<double>(lag) * period_s));
+        },
+        [&](std::size_t lag) {
+            return static_cast<Scalar>(initial.outlet_history(-static_cast<double>(lag) * period_s));
+        });
+}
+
+/// Wraps a firmware controller (step(const Scalar*)) as a ControlLaw.
+template <class Controller>
+ControlLaw controller_law(Controller& controller) {
+    using Scalar = decltype(controller.last_applied());
+    auto buffer = std::make_shared<std::vector<Scalar>>();
+    return [&controller, buffer](std::span<const double> samples) {
+        buffer->resize(samples.size());
+        for (std::size_t j = 0; j < samples.size(); ++j) (*buffer)[j] = static_cast<Scalar>(samples[j]);
+        return static_cast<double>(controller.step(buffer->data()));
+    };
+}
+
+}  // namespace pide::sim

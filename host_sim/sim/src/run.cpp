@@ -1,0 +1,38 @@
+#include "pide/sim/run.hpp"
+
+#include "pide/runtime_controller.hpp"
+#include "pide/sim/nominal_law.hpp"
+
+namespace pide::sim {
+
+RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSettings& settings) {
+    const LoopSpec spec = make_loop_spec(config, settings);
+    RunResult result;
+    switch (scenario) {
+        case Scenario::open:
+            result = simulate(spec, [](std::span<const double>) { return 0.0; });
+            break;
+        case Scenario::nominal: {
+            const NominalLaw law(config.plant(), config.sensor_count);
+            result = simulate(spec, [&law](std::span<const double> samples) { return law(samples); });
+            break;
+        }
+        case Scenario::compensated: {
+            const pide::RuntimeParameters parameters = runtime_parameters(config);
+            if (config.scalar_is_double) {
+                pide::RuntimeController<double> controller(parameters);
+                preload_histories(controller, spec.initial, spec.period_s);
+                result = simulate(spec, controller_law(controller));
+            } else {
+                pide::RuntimeController<float> controller(parameters);
+                preload_histories(controller, spec.initial, spec.period_s);
+                result = simulate(spec, controller_law(controller));
+            }
+            break;
+        }
+    }
+    result.finite_time_s = finite_time_s(config);
+    return result;
+}
+
+}  // namespace pide::sim
