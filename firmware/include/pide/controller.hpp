@@ -1,0 +1,154 @@
+// pide/controller.hpp - the fixed-size controller for one generated gains header.
+//
+//     pide::Controller<pide_case_i::Gains> controller;     // Scalar = the tables' type
+//     float u = controller.step(samples);                   // samples[M]: u(y_j, t_k), last = u(1, t_k)
+//
+// All coefficients of the discrete law (law_tables.hpp: quadrature weights x
+// kernel values, end corrections, reconstruction FIR weights and history
+// interpolation) are static constexpr arrays computed at compile time from
+// the header's raw tables (flash on the target). The object holds only the
+// histories and a few words of state (RAM):
+//
+//     sensor_rows_ [L_s * (M-1)]   outlet_ [L_o]   input_ [L_i - 1]   core_ (heads, status)
+//
+// A header whose format version, sizes or constants do not match fails to
+// compile with a static_assert naming the mismatch.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <type_traits>
+
+#include "pide/controller_core.hpp"
+#include "pide/gains_format.hpp"
+#include "pide/law_tables.hpp"
+#include "pide/layout.hpp"
+#include "pide/status.hpp"
+
+namespace pide {
+
+namespace detail {
+
+template <class Gains>
+constexpr LawShape gains_law_shape() {
+    return make_law_shape(Gains::quadrature, Gains::sensor_count, Gains::reconstruction_factor, Gains::period_s,
+                          Gains::input_delay_s, Gains::state_delay_s);
+}
+
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> gains_spatial_coefficients() {
+    std::array<Scalar, N> out{};
+    build_spatial_coefficients(gains_law_shape<Gains>(), Gains::j1.data(), out.data());
+    return out;
+}
+
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> gains_outlet_coefficients() {
+    std::array<Scalar, N> out{};
+    build_outlet_coefficients(gains_law_shape<Gains>(), Gains::g1.data(), Gains::j1.data(), out.data());
+    return out;
+}
+
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> gains_input_coefficients() {
+    std::array<Scalar, N> out{};
+    build_input_coefficients(gains_law_shape<Gains>(), Gains::j0.data(), out.data());
+    return out;
+}
+
+template <class Gains>
+using table_scalar_t = std::remove_cv_t<typename std::remove_reference_t<decltype(Gains::j1)>::value_type>;
+
+}  // namespace detail
+
+template <class Gains, class Scalar = detail::table_scalar_t<Gains>>
+class Controller {
+    static_assert(Gains::format_version == kGainsFormatVersion,
+                  "pide::Controller: the gains header's format_version does not match "
+                  "pide::kGainsFormatVersion; regenerate it with the matching gains_gen");
+    static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                  "pide::Controller: Scalar must be float or double");
+    static_assert(Gains::sensor_count >= 2, "pide::Controller: sensor_count must be at least 2");
+    static_assert(Gains::period_s > 0.0 && Gains::input_delay_s > 0.0 && Gains::state_delay_s > 0.0,
+                  "pide::Controller: period_s, input_delay_s and state_delay_s must be positive");
+    static_assert(Gains::reconstruction_factor >= 1, "pide::Controller: reconstruction_factor must be >= 1");
+    static_assert(Gains::spatial_node_count ==
+                      layout::spatial_node_count(Gains::sensor_count, Gains::reconstruction_factor),
+                  "pide::Controller: spatial_node_count != (sensor_count - 1) * reconstruction_factor + 1");
+    static_assert(Gains::j1.size() == Gains::spatial_node_count,
+                  "pide::Controller: table j1 must have spatial_node_count entries");
+    static_assert(Gains::outlet_lag_count == layout::delay_grid(Gains::state_delay_s, Gains::period_s).node_count,
+                  "pide::Controller: outlet_lag_count does not match layout::delay_grid(state_delay_s, period_s)");
+    static_assert(Gains::input_lag_count == layout::delay_grid(Gains::input_delay_s, Gains::period_s).node_count,
+                  "pide::Controller: input_lag_count does not match layout::delay_grid(input_delay_s, period_s)");
+    static_assert(Gains::g1.size() == Gains::outlet_lag_count,
+                  "pide::Controller: table g1 must have outlet_lag_count entries");
+    static_assert(Gains::j0.size() == Gains::input_lag_count,
+                  "pide::Controller: table j0 must have input_lag_count entries");
+    static_assert(Gains::output_filter_tau_s >= 0.0, "pide::Controller: output_filter_tau_s must be >= 0");
+    static_assert(!Gains::saturation_enabled || Gains::saturation_lo <= Gains::saturation_hi,
+                  "pide::Controller: saturation_lo must not exceed saturation_hi");
+
+public:
+    using scalar_type = Scalar;
+    static constexpr LawShape kShape = detail::gains_law_shape<Gains>();
+    static constexpr std::size_t sensor_count = Gains::sensor_count;
+    static constexpr std::size_t kSpatialSize = kShape.spatial_size();
+    static constexpr std::size_t kOutletSize = kShape.outlet_size();
+    static constexpr std::size_t kInputSize = kShape.input_size();
+    /// Multiply-adds per step, and the history words the law needs.
+    static constexpr std::size_t kTapCount = kShape.tap_count();
+    static constexpr std::size_t kHistoryWords = kTapCount;
+
+    static constexpr std::array<Scalar, kSpatialSize> kSpatialCoefficients =
+        detail::gains_spatial_coefficients<Gains, Scalar, kSpatialSize>();
+    static constexpr std::array<Scalar, kOutletSize> kOutletCoefficients =
+        detail::gains_outlet_coefficients<Gains, Scalar, kOutletSize>();
+    static constexpr std::array<Scalar, kInputSize> kInputCoefficients =
+        detail::gains_input_coefficients<Gains, Scalar, kInputSize>();
+    static constexpr Scalar kImplicitGain = static_cast<Scalar>(implicit_input_gain(kShape, Gains::j0.data()));
+    static constexpr OutputStage<Scalar> kOutputStage{
+        static_cast<Scalar>(Gains::period_s / (Gains::output_filter_tau_s + Gains::period_s)),
+        Gains::saturation_enabled, static_cast<Scalar>(Gains::saturation_lo),
+        static_cast<Scalar>(Gains::saturation_hi)};
+
+    Controller() noexcept { reset(); }
+
+    /// samples[j] = u(y_j, t_k), j = 0..sensor_count-1 (the last is the outlet u(1, t_k)).
+    /// Returns the input to apply for the next period.
+    Scalar step(const Scalar* samples) noexcept { return core_.step(tables(), buffers(), samples); }
+    Scalar step(const std::array<Scalar, sensor_count>& samples) noexcept { return step(samples.data()); }
+
+    /// Zero history, counters and status.
+    void reset() noexcept { core_.reset(tables(), buffers()); }
+
+    /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
+    /// l = 1..kInputSize; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletSize-1.
+    template <class InputAtLag, class OutletAtLag>
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
+        core_.preload(tables(), buffers(), input_at_lag, outlet_at_lag);
+    }
+
+    const StepStatus& last_status() const noexcept { return core_.last_status(); }
+    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }
+    const FaultPolicy<Scalar>& fault_policy() const noexcept { return core_.fault_policy(); }
+    Scalar last_applied() const noexcept { return core_.last_applied(); }
+
+private:
+    static constexpr LawTables<Scalar> tables() noexcept {
+        return LawTables<Scalar>{kSpatialCoefficients.data(), kShape.spatial.row_width, kShape.spatial.history_rows,
+                                 kOutletCoefficients.data(),  kOutletSize,
+                                 kInputCoefficients.data(),   kInputSize,
+                                 kImplicitGain,               kOutputStage};
+    }
+    LawBuffers<Scalar> buffers() noexcept {
+        return LawBuffers<Scalar>{sensor_rows_.data(), outlet_.data(), input_.data()};
+    }
+
+    std::array<Scalar, kSpatialSize> sensor_rows_{};
+    std::array<Scalar, kOutletSize> outlet_{};
+    std::array<Scalar, kInputSize> input_{};
+    ControllerCore<Scalar> core_{};
+};
+
+}  // namespace pide

@@ -1,0 +1,187 @@
+// pide/controller_core.hpp - one implementation of the controller step, on
+// tables and buffers given by pointers (used by pide::Controller with fixed
+// arrays and by pide::RuntimeController on the host).
+//
+// Per step k, with samples u(y_j, t_k), j = 0..M-1 (j = M-1 is the outlet):
+//
+//     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
+//     outlet <- push u(1, t_k)                  (bad sample: last good outlet value)
+//     A      = ring_dot(spatial, rows) + ring_dot(outlet coeffs, outlet)
+//              + ring_dot(input coeffs, input)          (input holds U_{k-1}, U_{k-2}, ...)
+//     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
+//     U_f    = U_{k-1} + a (U_cmd - U_{k-1}),  a = T/(tau + T)   (a = 1: no filter)
+//     U_k    = clamp(U_f, lo, hi)  if saturation, or safe_output in the safe state
+//     input  <- push U_k;  return U_k
+//
+// Buffers (all rings grow downwards, history_ring.hpp):
+//
+//     sensor_rows [L_s][M-1]  ring of rows, one row = the M-1 sensor samples of one period
+//     outlet      [L_o]       u(1, t_k - l T), l = 0..L_o-1
+//     input       [L_i - 1]   U_{k-l},         l = 1..L_i-1 (the applied values)
+//
+// The instruction path does not depend on the data except for the one-time
+// priming of the sensor rows on the first step after reset() (rows are filled
+// with that step's samples, the best guess of the unseen upstream past).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "pide/history_ring.hpp"
+#include "pide/status.hpp"
+
+namespace pide {
+
+template <class Scalar>
+struct OutputStage {
+    Scalar filter_gain = Scalar(1);  ///< a = T/(tau + T); 1 means no filter
+    bool saturation_enabled = false;
+    Scalar saturation_lo = Scalar(0);
+    Scalar saturation_hi = Scalar(0);
+};
+
+template <class Scalar>
+struct LawTables {
+    const Scalar* spatial = nullptr;  ///< [sensor_rows * sensor_width], lag-major
+    std::size_t sensor_width = 0;     ///< M-1
+    std::size_t sensor_rows = 0;      ///< L_s >= 1
+    const Scalar* outlet = nullptr;   ///< [outlet_length], lags 0..
+    std::size_t outlet_length = 0;    ///< L_o >= 1
+    const Scalar* input = nullptr;    ///< [input_length], lags 1..
+    std::size_t input_length = 0;     ///< L_i - 1 >= 1
+    Scalar implicit_gain = Scalar(1); ///< 1 / (1 - c_0)
+    OutputStage<Scalar> output{};
+};
+
+template <class Scalar>
+struct LawBuffers {
+    Scalar* sensor_rows = nullptr;  ///< [sensor_rows * sensor_width]
+    Scalar* outlet = nullptr;       ///< [outlet_length]
+    Scalar* input = nullptr;        ///< [input_length]
+};
+
+template <class Scalar>
+inline bool is_finite(Scalar x) noexcept {
+    return __builtin_isfinite(x);
+}
+
+template <class Scalar>
+class ControllerCore {
+public:
+    void reset(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
+        for (std::size_t i = 0; i < t.sensor_rows * t.sensor_width; ++i) b.sensor_rows[i] = Scalar(0);
+        for (std::size_t i = 0; i < t.outlet_length; ++i) b.outlet[i] = Scalar(0);
+        for (std::size_t i = 0; i < t.input_length; ++i) b.input[i] = Scalar(0);
+        row_head_ = 0;
+        outlet_head_ = 0;
+        input_head_ = 0;
+        applied_ = Scalar(0);
+        primed_ = false;
+        status_ = StepStatus{};
+    }
+
+    /// input_at_lag(l) = U(t_0 - l T), l = 1..input_length; outlet_at_lag(l) =
+    /// u(1, t_0 - l T), l = 1..outlet_length-1 (lag 0 is the first step's sample).
+    /// Non-finite values are stored as 0.
+    template <class InputAtLag, class OutletAtLag>
+    void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
+                 OutletAtLag&& outlet_at_lag) noexcept {
+        input_head_ = 0;
+        for (std::size_t l = 1; l <= t.input_length; ++l) b.input[l - 1] = finite_or_zero(input_at_lag(l));
+        applied_ = b.input[0];
+        // The next push writes lag 0 at slot outlet_length-1; lag l then sits at slot l-1.
+        outlet_head_ = 0;
+        for (std::size_t l = 1; l < t.outlet_length; ++l) b.outlet[l - 1] = finite_or_zero(outlet_at_lag(l));
+    }
+
+    Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
+        StepStatus& st = status_;
+        st.flags = kStatusOk;
+        std::uint32_t bad = 0;
+
+        const std::size_t width = t.sensor_width;
+        const Scalar* previous_row = b.sensor_rows + row_head_ * width;
+        row_head_ = ring_previous_slot(row_head_, t.sensor_rows);
+        Scalar* row = b.sensor_rows + row_head_ * width;
+        for (std::size_t j = 0; j < width; ++j) {
+            const Scalar x = samples[j];
+            const bool good = is_finite(x);
+            bad += good ? 0u : 1u;
+            row[j] = good ? x : previous_row[j];
+        }
+        if (!primed_) prime_rows(t, b);
+        st.flags |= bad > 0 ? kSensorSampleBad : kStatusOk;
+
+        const Scalar outlet_sample = samples[width];
+        const bool outlet_good = is_finite(outlet_sample);
+        const Scalar last_outlet = b.outlet[outlet_head_];
+        outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_length);
+        b.outlet[outlet_head_] = outlet_good ? outlet_sample : last_outlet;
+        bad += outlet_good ? 0u : 1u;
+        st.flags |= outlet_good ? kStatusOk : kOutletSampleBad;
+        st.consecutive_bad_outlet = outlet_good ? 0u : st.consecutive_bad_outlet + 1u;
+
+        const Scalar a = ring_dot(t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width) +
+                         ring_dot(t.outlet, b.outlet, t.outlet_length, outlet_head_) +
+                         ring_dot(t.input, b.input, t.input_length, input_head_);
+        const Scalar command = a * t.implicit_gain;
+
+        const OutputStage<Scalar>& o = t.output;
+        Scalar applied = applied_ + o.filter_gain * (command - applied_);
+        if (o.saturation_enabled) {
+            const Scalar clipped = applied < o.saturation_lo ? o.saturation_lo
+                                   : applied > o.saturation_hi ? o.saturation_hi : applied;
+            st.flags |= clipped != applied ? kSaturated : kStatusOk;
+            applied = clipped;
+        }
+        const bool command_finite = is_finite(applied);
+        const bool safe = !command_finite || st.consecutive_bad_outlet >= policy_.max_bad_outlet_steps;
+        st.flags |= command_finite ? kStatusOk : kCommandNotFinite;
+        st.flags |= safe ? kSafeOutput : kStatusOk;
+        applied = safe ? policy_.safe_output : applied;
+
+        input_head_ = ring_previous_slot(input_head_, t.input_length);
+        b.input[input_head_] = applied;
+        applied_ = applied;
+
+        st.bad_samples = bad;
+        st.total_bad_samples = saturating_add(st.total_bad_samples, bad);
+        st.total_safe_steps = saturating_add(st.total_safe_steps, safe ? 1u : 0u);
+        return applied;
+    }
+
+    const StepStatus& last_status() const noexcept { return status_; }
+    const FaultPolicy<Scalar>& fault_policy() const noexcept { return policy_; }
+    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept {
+        policy_ = policy;
+        if (policy_.max_bad_outlet_steps == 0) policy_.max_bad_outlet_steps = 1;
+        if (!is_finite(policy_.safe_output)) policy_.safe_output = Scalar(0);
+    }
+    /// The input applied by the last step (or preloaded U(t_0 - T)).
+    Scalar last_applied() const noexcept { return applied_; }
+
+private:
+    static Scalar finite_or_zero(Scalar x) noexcept { return is_finite(x) ? x : Scalar(0); }
+    static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
+        const std::uint32_t sum = a + b;
+        return sum < a ? UINT32_MAX : sum;
+    }
+    void prime_rows(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
+        const Scalar* row = b.sensor_rows + row_head_ * t.sensor_width;
+        for (std::size_t r = 0; r < t.sensor_rows; ++r) {
+            if (r == row_head_) continue;
+            for (std::size_t j = 0; j < t.sensor_width; ++j) b.sensor_rows[r * t.sensor_width + j] = row[j];
+        }
+        primed_ = true;
+    }
+
+    std::size_t row_head_ = 0;
+    std::size_t outlet_head_ = 0;
+    std::size_t input_head_ = 0;
+    Scalar applied_ = Scalar(0);
+    bool primed_ = false;
+    StepStatus status_{};
+    FaultPolicy<Scalar> policy_{};
+};
+
+}  // namespace pide

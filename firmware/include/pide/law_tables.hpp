@@ -1,0 +1,84 @@
+// pide/law_tables.hpp - the discrete control law as three FIR coefficient
+// tables, built from the raw gain tables (C++17, constexpr; the same builders
+// run at compile time for pide::Controller and at run time on the host).
+//
+//     U_k (1 - c_0) = sum_{l<L_s} sum_{j<M-1} s_{l,j} u(y_j, t_k - l T)     spatial, J(1,.)
+//                   + sum_{l<L_o} o_l u(1, t_k - l T)                        outlet,  G(1,.)/D2
+//                   + sum_{1<=l<L_i} c_l U_{k-l}                              input,   J(.,0)
+//
+// s: spatial_quadrature.hpp (lag-major, rows of M-1 sensors); o and c:
+// delay_quadrature.hpp, o_0 also carries the spatial weight of the outlet
+// sensor. The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
+// implicit_gain = 1/(1 - c_0) is stored, and the input table starts at lag 1.
+//
+//   spatial [L_s][M-1]   outlet [L_o]   input [L_i - 1] (lags 1..L_i-1)
+#pragma once
+
+#include <cstddef>
+
+#include "pide/delay_quadrature.hpp"
+#include "pide/gains_format.hpp"
+#include "pide/spatial_quadrature.hpp"
+
+namespace pide {
+
+struct LawShape {
+    SpatialQuadrature spatial{};
+    DelayQuadrature outlet{};  ///< state delay D2, kernel G(1, 1 - lag/D2)/D2
+    DelayQuadrature input{};   ///< input delay D1, kernel J(lag/D1, 0)
+    double period_s = 0.0;
+    double state_delay_s = 0.0;
+
+    constexpr std::size_t sensor_count() const { return spatial.sensor_count; }
+    constexpr std::size_t spatial_size() const { return spatial.history_rows * spatial.row_width; }
+    constexpr std::size_t outlet_size() const { return outlet.history_length; }
+    constexpr std::size_t input_size() const { return input.history_length - 1; }
+    constexpr std::size_t tap_count() const { return spatial_size() + outlet_size() + input_size(); }
+};
+
+constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std::size_t reconstruction_factor,
+                                  double period_s, double input_delay_s, double state_delay_s) {
+    LawShape shape;
+    shape.spatial = make_spatial_quadrature(rule, sensor_count, reconstruction_factor, period_s);
+    shape.outlet = make_delay_quadrature(rule, state_delay_s, period_s);
+    shape.input = make_delay_quadrature(rule, input_delay_s, period_s);
+    shape.period_s = period_s;
+    shape.state_delay_s = state_delay_s;
+    return shape;
+}
+
+/// out[l * (M-1) + j] = s_{l,j}; j1 has (M-1)R + 1 entries.
+template <class Scalar, class TableScalar>
+constexpr void build_spatial_coefficients(const LawShape& shape, const TableScalar* j1, Scalar* out) {
+    const SpatialQuadrature& s = shape.spatial;
+    for (std::size_t lag = 0; lag < s.history_rows; ++lag)
+        for (std::size_t j = 0; j < s.row_width; ++j)
+            out[lag * s.row_width + j] = static_cast<Scalar>(spatial_coefficient(s, j1, lag, j));
+}
+
+/// out[l] = o_l, l = 0..outlet_size()-1; g1 has outlet node_count entries.
+template <class Scalar, class TableScalar>
+constexpr void build_outlet_coefficients(const LawShape& shape, const TableScalar* g1, const TableScalar* j1,
+                                         Scalar* out) {
+    const double scale = 1.0 / shape.state_delay_s;
+    for (std::size_t lag = 0; lag < shape.outlet_size(); ++lag) {
+        double c = delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag);
+        if (lag == 0) c += spatial_outlet_coefficient(shape.spatial, j1);
+        out[lag] = static_cast<Scalar>(c);
+    }
+}
+
+/// out[l-1] = c_l, l = 1..input_size(); j0 has input node_count entries.
+template <class Scalar, class TableScalar>
+constexpr void build_input_coefficients(const LawShape& shape, const TableScalar* j0, Scalar* out) {
+    for (std::size_t lag = 1; lag <= shape.input_size(); ++lag)
+        out[lag - 1] = static_cast<Scalar>(delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag));
+}
+
+/// 1 / (1 - c_0): the exact solution of the implicit lag-0 input term.
+template <class TableScalar>
+constexpr double implicit_input_gain(const LawShape& shape, const TableScalar* j0) {
+    return 1.0 / (1.0 - delay_coefficient(shape.input, shape.period_s, 1.0, j0, 0));
+}
+
+}  // namespace pide

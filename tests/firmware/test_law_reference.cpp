@@ -1,0 +1,202 @@
+// The step against the independent long-double evaluation (reference_law.hpp),
+// over shapes that hit every unroll tail (lengths mod 4) and, by running
+// several times the longest history, every ring split position.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "law_fixtures.hpp"
+#include "pide/controller.hpp"
+#include "pide/runtime_controller.hpp"
+#include "synthetic_gains.hpp"
+
+namespace {
+
+using fixtures::Case;
+using pide::Quadrature;
+
+template <class Scalar, class Step>
+double max_relative_error(const pide::RuntimeParameters& p, Step&& step, std::size_t steps) {
+    reference::Law law(fixtures::reference_config(p));
+    double worst = 0.0;
+    std::vector<Scalar> samples(p.sensor_count);
+    std::vector<reference::Real> exact_samples(p.sensor_count);
+    for (std::size_t k = 0; k < steps; ++k) {
+        for (std::size_t j = 0; j < p.sensor_count; ++j) {
+            samples[j] = static_cast<Scalar>(fixtures::sample(j, p.sensor_count, k, p.period_s));
+            exact_samples[j] = samples[j];
+        }
+        reference::Real scale = 0;
+        const reference::Real expected = law.step(exact_samples, &scale);
+        const Scalar got = step(samples.data());
+        worst = std::max(worst, static_cast<double>(std::fabs(static_cast<reference::Real>(got) - expected) / scale));
+    }
+    return worst;
+}
+
+template <class Scalar>
+double runtime_error(const Case& c) {
+    const pide::RuntimeParameters p = fixtures::parameters(c);
+    pide::RuntimeController<Scalar> controller(p);
+    const std::size_t longest = std::max({controller.outlet_history_length(), controller.input_history_length(),
+                                          controller.shape().spatial.history_rows});
+    return max_relative_error<Scalar>(p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
+}
+
+std::vector<Case> sweep_cases() {
+    std::vector<Case> cases;
+    const Quadrature rules[] = {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid};
+    std::size_t variant = 0;
+    for (Quadrature rule : rules) {
+        for (std::size_t sensors = 2; sensors <= 10; ++sensors) {
+            for (int fraction = 0; fraction < 4; ++fraction) {
+                Case c;
+                c.rule = rule;
+                c.sensors = sensors;
+                c.period_s = 0.01;
+                // Whole and fractional delays, history lengths covering every residue mod 4.
+                c.state_delay_s = 0.01 * (static_cast<double>(3 + variant % 13) + 0.25 * fraction);
+                c.input_delay_s = 0.01 * (static_cast<double>(1 + (variant * 7) % 11) + 0.3 * (fraction % 2));
+                cases.push_back(c);
+                ++variant;
+            }
+        }
+    }
+    return cases;
+}
+
+}  // namespace
+
+TEST_CASE("step matches the long-double law in double (1e-12) over many shapes") {
+    for (const Case& c : sweep_cases()) {
+        CAPTURE(c.sensors);
+        CAPTURE(c.state_delay_s);
+        CAPTURE(c.input_delay_s);
+        CAPTURE(static_cast<int>(c.rule));
+        CHECK(runtime_error<double>(c) < 1e-12);
+    }
+}
+
+TEST_CASE("step matches the long-double law in float (1e-6) over many shapes") {
+    for (const Case& c : sweep_cases()) {
+        CAPTURE(c.sensors);
+        CAPTURE(c.state_delay_s);
+        CAPTURE(c.input_delay_s);
+        CAPTURE(static_cast<int>(c.rule));
+        CHECK(runtime_error<float>(c) < 1e-6);
+    }
+}
+
+TEST_CASE("delays shorter than a few periods, down to below one period") {
+    for (Quadrature rule : {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid}) {
+        for (double d : {0.004, 0.01, 0.013, 0.02, 0.027, 0.035}) {
+            Case c;
+            c.rule = rule;
+            c.sensors = 4;
+            c.state_delay_s = d;
+            c.input_delay_s = d * 0.9;
+            CAPTURE(d);
+            CHECK(runtime_error<double>(c) < 1e-12);
+        }
+    }
+}
+
+TEST_CASE("reconstruction: whole and fractional dy/T, against the node-by-node evaluation") {
+    // dy/T = 5 (whole), 4.44 (fractional, linear time interpolation), 12.5.
+    const std::pair<std::size_t, double> shapes[] = {{5, 0.05}, {4, 0.075}, {9, 0.01}, {3, 0.04}};
+    for (auto [sensors, period] : shapes) {
+        for (Quadrature rule : {Quadrature::simpson_alt, Quadrature::trapezoid, Quadrature::simpson}) {
+            Case c;
+            c.rule = rule;
+            c.sensors = sensors;
+            c.reconstruct = true;
+            c.period_s = period;
+            c.state_delay_s = 0.31;
+            c.input_delay_s = 0.17;
+            CAPTURE(sensors);
+            CAPTURE(period);
+            CHECK(fixtures::parameters(c).reconstruction_factor > 1);
+            CHECK(runtime_error<double>(c) < 1e-12);
+            CHECK(runtime_error<float>(c) < 1e-6);
+        }
+    }
+}
+
+TEST_CASE("output filter and saturation match the reference") {
+    Case c;
+    c.sensors = 6;
+    c.filter_tau_s = 0.03;
+    CHECK(runtime_error<double>(c) < 1e-12);
+    c.saturation = true;
+    c.lo = -0.8;
+    c.hi = 0.5;
+    CHECK(runtime_error<double>(c) < 1e-12);
+    c.filter_tau_s = 0.0;
+    CHECK(runtime_error<double>(c) < 1e-12);
+}
+
+// Compile-time tables (pide::Controller) from synthetic headers.
+PIDE_TEST_GAINS(gains_double_frac, double, 0.137, 0.2213, 0.01, 7, false, simpson_alt, 0.0, false, 0.0, 0.0,
+                pide::kGainsFormatVersion)
+PIDE_TEST_GAINS(gains_float_recon, float, 0.2, 0.35, 0.02, 5, true, simpson_alt, 0.0, false, 0.0, 0.0,
+                pide::kGainsFormatVersion)
+PIDE_TEST_GAINS(gains_double_recon_frac, double, 0.1234, 0.0777, 0.0123, 6, true, simpson, 0.02, true, -1.0, 0.6,
+                pide::kGainsFormatVersion)
+PIDE_TEST_GAINS(gains_float_trap, float, 0.09, 0.3, 0.01, 11, false, trapezoid, 0.0, false, 0.0, 0.0,
+                pide::kGainsFormatVersion)
+
+namespace {
+
+template <class Gains>
+pide::RuntimeParameters parameters_of() {
+    pide::RuntimeParameters p;
+    p.j1.assign(Gains::j1.begin(), Gains::j1.end());
+    p.g1.assign(Gains::g1.begin(), Gains::g1.end());
+    p.j0.assign(Gains::j0.begin(), Gains::j0.end());
+    p.period_s = Gains::period_s;
+    p.input_delay_s = Gains::input_delay_s;
+    p.state_delay_s = Gains::state_delay_s;
+    p.sensor_count = Gains::sensor_count;
+    p.reconstruction_factor = Gains::reconstruction_factor;
+    p.quadrature = Gains::quadrature;
+    p.output_filter_tau_s = Gains::output_filter_tau_s;
+    p.saturation_enabled = Gains::saturation_enabled;
+    p.saturation_lo = Gains::saturation_lo;
+    p.saturation_hi = Gains::saturation_hi;
+    return p;
+}
+
+template <class Gains>
+double compile_time_error() {
+    using Scalar = typename Gains::Scalar;
+    static pide::Controller<Gains> controller;
+    controller.reset();
+    const std::size_t steps = 3 * (controller.kOutletSize + controller.kInputSize) + 13;
+    return max_relative_error<Scalar>(parameters_of<Gains>(), [&](const Scalar* s) { return controller.step(s); },
+                                      steps);
+}
+
+}  // namespace
+
+TEST_CASE("pide::Controller with compile-time tables matches the reference") {
+    CHECK(compile_time_error<gains_double_frac::Gains>() < 1e-12);
+    CHECK(compile_time_error<gains_double_recon_frac::Gains>() < 1e-12);
+    CHECK(compile_time_error<gains_float_recon::Gains>() < 1e-6);
+    CHECK(compile_time_error<gains_float_trap::Gains>() < 1e-6);
+}
+
+TEST_CASE("compile-time and run-time tables give bit-identical steps") {
+    using G = gains_double_recon_frac::Gains;
+    pide::Controller<G> fixed;
+    pide::RuntimeController<double> runtime(parameters_of<G>());
+    for (std::size_t k = 0; k < 200; ++k) {
+        std::array<double, G::sensor_count> s{};
+        for (std::size_t j = 0; j < s.size(); ++j) s[j] = fixtures::sample(j, s.size(), k, G::period_s);
+        const double a = fixed.step(s);
+        const double b = runtime.step(s.data());
+        REQUIRE(a == b);
+    }
+}
