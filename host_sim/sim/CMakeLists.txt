@@ -10,6 +10,8 @@ add_library(pide_sim
   src/plant.cpp
   src/plant_grid.cpp
   src/run.cpp
+  src/sweep.cpp
+  src/verify.cpp
 )
 add_library(pide::sim ALIAS pide_sim)
 target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -50,7 +50,7 @@ private:
 
 }  // namespace
 
-RunResult simulate(const LoopSpec& spec, const ControlLaw& law) {
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer) {
     if (spec.sensor_count < 2) throw std::invalid_argument("simulate: needs at least 2 sensors");
     if (!(spec.period_s > 0.0) || !(spec.t_end_s >= 0.0))
         throw std::invalid_argument("simulate: period must be > 0 and t_end >= 0");
@@ -81,6 +81,10 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law) {
         const double norm = plant.l2_norm();
         result.trace.push_back({t_k, norm, applied, plant.outlet()});
         result.peak_norm = std::max(result.peak_norm, norm);
+        if (observer && !observer(t_k, plant, input)) {
+            result.field = recorder.take();
+            return result;
+        }
     }
     while (plant.time_s() < spec.t_end_s - 0.5 * h) {
         plant.step(input.value_at(plant.time_s() + h - d1));

@@ -20,6 +20,10 @@ namespace pide::sim {
 
 using ControlLaw = std::function<double(std::span<const double> samples)>;
 
+class InputLine;
+/// Called at every sample instant after U_k is held; returning false ends the run there.
+using SampleObserver = std::function<bool(double t_s, const Plant& plant, const InputLine& input)>;
+
 struct LoopSpec {
     PlantModel plant;          ///< with the TRUE delays
     std::size_t plant_grid = 400;
@@ -31,7 +35,7 @@ struct LoopSpec {
 };
 
 /// Runs the loop from t = 0 to t_end; finite_time_s is left 0 for the caller.
-RunResult simulate(const LoopSpec& spec, const ControlLaw& law);
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer = {});
 
 /// Reads the M sensor samples from the plant (linear interpolation off the nodes).
 void read_sensors(const Plant& plant, std::span<double> samples);
