@@ -1,1 +1,38 @@
-# placeholder, filled by the part's own work
+# host_sim command line: single runs, the paper's experiment set, verification
+# and delay-mismatch sweeps. The logic is a library (pide::host_sim_cli) so the
+# tests can call it; host_sim itself is a thin main().
+add_library(pide_host_sim_cli
+  src/app.cpp
+  src/csv_output.cpp
+  src/index_page.cpp
+  src/modes.cpp
+  src/options.cpp
+  src/paper_experiments.cpp
+  src/run_outputs.cpp
+  src/run_plots.cpp
+  src/run_summary.cpp
+  src/sweep_mode.cpp)
+add_library(pide::host_sim_cli ALIAS pide_host_sim_cli)
+target_include_directories(pide_host_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(pide_host_sim_cli PUBLIC cxx_std_20)
+target_link_libraries(pide_host_sim_cli PUBLIC pide::sim pide::plot pide::gains_config)
+# Default for `host_sim --paper` without --configs and without ./configs.
+target_compile_definitions(pide_host_sim_cli PRIVATE
+  PIDE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+pide_host_options(pide_host_sim_cli)
+
+add_executable(host_sim src/main.cpp)
+add_executable(pide::host_sim ALIAS host_sim)
+target_link_libraries(host_sim PRIVATE pide::host_sim_cli)
+pide_host_options(host_sim)
+
+# `cmake --build <dir> --target paper`: the paper's experiment set into <dir>/paper.
+add_custom_target(paper
+  COMMAND host_sim --paper --out ${CMAKE_BINARY_DIR}/paper --configs ${PROJECT_SOURCE_DIR}/configs
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL
+  COMMENT "host_sim --paper: writing ${CMAKE_BINARY_DIR}/paper/index.html")
+
+if(PIDE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -28,7 +28,7 @@ struct ColourMapChart {
     Palette palette = Palette::diverging;
     bool symmetric_range = true;
     std::optional<Range> value_range;
-    int levels = 48;
+    int levels = 49;  // odd: zero of a symmetric range sits mid-band (white)
     std::vector<MarkerLine> markers;
     std::optional<double> mark_at_or_above;
     bool annotate_values = false;

@@ -1,0 +1,23 @@
+// pide/cli/modes.hpp - one function per host_sim mode; each returns the exit code.
+//
+//   single run  --config --scenario --out   (t_end default: 12 open/nominal, 30 compensated)
+//   paper       --paper --out [--configs]
+//   verify      --verify --config            (t_end = power-iteration horizon, default 60)
+//   sweep       --sweep --config --out
+#pragma once
+
+#include <iosfwd>
+
+#include "pide/cli/options.hpp"
+
+namespace pide::cli {
+
+/// Default run length for a scenario when --t-end is not given.
+double default_t_end_s(pide::sim::Scenario scenario);
+
+int run_single(const Options& options, std::ostream& out);
+int run_paper_mode(const Options& options, std::ostream& out);
+int run_verify(const Options& options, std::ostream& out);
+int run_sweep(const Options& options, std::ostream& out);
+
+}  // namespace pide::cli

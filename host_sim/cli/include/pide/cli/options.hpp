@@ -1,0 +1,63 @@
+// pide/cli/options.hpp - the host_sim command line, parsed and checked.
+//
+//   host_sim --config FILE --scenario open|nominal|compensated --out DIR
+//            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N] [--seed S]
+//   host_sim --paper --out DIR [--configs DIR]
+//   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
+//   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
+//            [--d2-offsets a:b:n] [--periods p1,p2,...] [--t-end T] [--seed S]
+//   host_sim --help
+//
+// Every option takes its value as the next argument or after '='
+// ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
+// names the option and the offending value.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pide/sim/run_types.hpp"
+
+namespace pide::cli {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class Mode { run, paper, verify, sweep, help };
+
+struct Options {
+    Mode mode = Mode::run;
+    std::filesystem::path config;
+    std::filesystem::path out;
+    std::optional<std::filesystem::path> configs_dir;  ///< --paper only
+    pide::sim::Scenario scenario = pide::sim::Scenario::compensated;
+    std::optional<double> t_end_s;
+    std::optional<double> d1_true_s;
+    std::optional<double> d2_true_s;
+    std::optional<std::size_t> plant_grid;
+    std::optional<std::uint64_t> seed;
+    std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
+    std::vector<double> d2_offsets_s;
+    std::vector<double> periods_s;
+};
+
+/// args excludes the program name.
+Options parse_options(std::span<const std::string_view> args);
+
+std::string usage_text();
+
+/// "a:b:n" -> n equally spaced values from a to b (n >= 1; n == 1 needs a == b).
+std::vector<double> parse_range(std::string_view option, std::string_view text);
+/// "p1,p2,..." -> the values, each > 0.
+std::vector<double> parse_positive_list(std::string_view option, std::string_view text);
+
+}  // namespace pide::cli

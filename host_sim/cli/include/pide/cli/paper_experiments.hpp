@@ -1,0 +1,48 @@
+// pide/cli/paper_experiments.hpp - the paper's experiment set.
+//
+//   folder                        config               scenario     t_end  true delays
+//   case_i_open                   paper_case_i.conf    open         12     design
+//   case_ii_open                  paper_case_ii.conf   open         12     design
+//   case_i_nominal                paper_case_i.conf    nominal      12     design
+//   case_ii_nominal               paper_case_ii.conf   nominal      12     design
+//   case_i_compensated            paper_case_i.conf    compensated  30     design
+//   case_ii_compensated           paper_case_ii.conf   compensated  30     design
+//   case_i_delays_underestimated  paper_case_i.conf    compensated  30     D1 + 0.1, D2 + 0.1
+//   case_i_delays_overestimated   paper_case_i.conf    compensated  30     D1 - 0.1, D2 - 0.1
+// ("underestimated": the design delays are 0.1 below the true ones.)
+// run_paper() writes one folder per run (run_outputs.hpp), comparison plots
+// in DIR (open_vs_nominal.svg, compensated_norms.svg, compensated_inputs.svg,
+// mismatch_norms.svg) and DIR/index.html.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pide/cli/run_summary.hpp"
+#include "pide/sim/run_types.hpp"
+
+namespace pide::cli {
+
+struct PaperRun {
+    std::string folder;
+    std::string config_file;
+    pide::sim::Scenario scenario;
+    double t_end_s;
+    double delay_offset_s;  ///< added to both design delays to get the plant's
+    std::string caption;
+};
+
+const std::vector<PaperRun>& paper_runs();
+
+/// --configs if given, else ./configs when it holds the paper configurations,
+/// else the source tree's configs/ (built in at compile time).
+std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given);
+
+/// Runs everything, prints one progress line per run to `progress`.
+void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
+               std::ostream& progress);
+
+}  // namespace pide::cli

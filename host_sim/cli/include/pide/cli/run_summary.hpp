@@ -1,0 +1,37 @@
+// pide/cli/run_summary.hpp - the key numbers of one run, from its trace.
+//
+//   peak        = max_k ||u(t_k)||                (and the t_k where it occurs)
+//   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F)
+//   end         = ||u|| at the last sample
+//   max |U|     = max_k |U(t_k)|
+// Ratios are relative to the peak (0 when the peak is 0).
+#pragma once
+
+#include <string>
+
+#include "pide/sim/run_types.hpp"
+
+namespace pide::cli {
+
+struct RunSummary {
+    double finite_time_s = 0.0;
+    double peak_norm = 0.0;
+    double peak_time_s = 0.0;
+    double after_tf_time_s = 0.0;  ///< NaN when the run ends before t_F
+    double after_tf_norm = 0.0;    ///< NaN when the run ends before t_F
+    double end_time_s = 0.0;
+    double end_norm = 0.0;
+    double max_abs_input = 0.0;
+    std::size_t plant_grid = 0;
+
+    double after_tf_ratio() const;
+    double end_ratio() const;
+};
+
+/// period_s: the controller period (spacing of the trace rows).
+RunSummary summarize(const pide::sim::RunResult& result, double period_s);
+
+/// "key = value" lines (units in the key names), for summary.txt.
+std::string summary_text(const RunSummary& summary);
+
+}  // namespace pide::cli

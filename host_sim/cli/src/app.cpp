@@ -1,0 +1,41 @@
+#include "pide/cli/app.hpp"
+
+#include <ostream>
+
+#include "pide/cli/modes.hpp"
+#include "pide/cli/options.hpp"
+#include "pide/gains/atomic_file.hpp"
+#include "pide/gains/config.hpp"
+
+namespace pide::cli {
+
+int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    try {
+        const Options options = parse_options(args);
+        switch (options.mode) {
+            case Mode::help: out << usage_text(); return exit_ok;
+            case Mode::run: return run_single(options, out);
+            case Mode::paper: return run_paper_mode(options, out);
+            case Mode::verify: return run_verify(options, out);
+            case Mode::sweep: return run_sweep(options, out);
+        }
+        return exit_failure;
+    } catch (const UsageError& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_usage;
+    } catch (const pide::gains::ConfigError& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_usage;
+    } catch (const pide::gains::OutputError& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_usage;
+    } catch (const std::invalid_argument& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_usage;
+    } catch (const std::exception& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_failure;
+    }
+}
+
+}  // namespace pide::cli

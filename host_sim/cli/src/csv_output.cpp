@@ -1,0 +1,47 @@
+#include "pide/cli/csv_output.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace pide::cli {
+
+namespace {
+
+void append_row(std::string& out, std::initializer_list<double> values) {
+    char buffer[40];
+    bool first = true;
+    for (const double v : values) {
+        if (!first) out += ',';
+        first = false;
+        std::snprintf(buffer, sizeof buffer, "%.9g", v);
+        out += buffer;
+    }
+    out += '\n';
+}
+
+}  // namespace
+
+std::string trace_csv(const pide::sim::RunResult& result) {
+    std::string out = "t,u_norm,U,u_outlet\n";
+    out.reserve(out.size() + result.trace.size() * 56);
+    for (const pide::sim::TraceRow& row : result.trace) append_row(out, {row.t_s, row.u_norm, row.input, row.outlet});
+    return out;
+}
+
+std::string field_csv(const pide::sim::Field& field) {
+    if (field.u.size() != field.t_s.size() * field.x.size()) {
+        throw std::invalid_argument("field has " + std::to_string(field.u.size()) + " values for " +
+                                    std::to_string(field.t_s.size()) + " x " + std::to_string(field.x.size()) +
+                                    " nodes");
+    }
+    std::string out = "t,x,u\n";
+    out.reserve(out.size() + field.u.size() * 36);
+    for (std::size_t r = 0; r < field.t_s.size(); ++r) {
+        for (std::size_t q = 0; q < field.x.size(); ++q) {
+            append_row(out, {field.t_s[r], field.x[q], field.u[r * field.x.size() + q]});
+        }
+    }
+    return out;
+}
+
+}  // namespace pide::cli

@@ -1,0 +1,238 @@
+#include "pide/cli/options.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace pide::cli {
+
+namespace {
+
+[[noreturn]] void fail(std::string_view option, std::string_view value, std::string_view why) {
+    throw UsageError("option " + std::string(option) + ": value '" + std::string(value) + "': " + std::string(why));
+}
+
+double parse_number(std::string_view option, std::string_view text) {
+    double value = 0.0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc{} || ptr != end) fail(option, text, "not a number");
+    if (!std::isfinite(value)) fail(option, text, "not a finite number");
+    return value;
+}
+
+double parse_positive(std::string_view option, std::string_view text) {
+    const double value = parse_number(option, text);
+    if (!(value > 0.0)) fail(option, text, "must be > 0");
+    return value;
+}
+
+std::uint64_t parse_unsigned(std::string_view option, std::string_view text) {
+    std::uint64_t value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc{} || ptr != end) fail(option, text, "not a non-negative integer");
+    return value;
+}
+
+enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods };
+
+const std::map<std::string_view, Flag>& valued_options() {
+    static const std::map<std::string_view, Flag> table{
+        {"--config", Flag::config},         {"--scenario", Flag::scenario},     {"--out", Flag::out},
+        {"--t-end", Flag::t_end},           {"--d1-true", Flag::d1_true},       {"--d2-true", Flag::d2_true},
+        {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
+        {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods}};
+    return table;
+}
+
+const std::map<std::string_view, Mode>& mode_options() {
+    static const std::map<std::string_view, Mode> table{
+        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--help", Mode::help},
+        {"-h", Mode::help}};
+    return table;
+}
+
+std::string_view mode_name(Mode mode) {
+    switch (mode) {
+        case Mode::run: return "a single run (--scenario)";
+        case Mode::paper: return "--paper";
+        case Mode::verify: return "--verify";
+        case Mode::sweep: return "--sweep";
+        case Mode::help: return "--help";
+    }
+    return "?";
+}
+
+/// Which options each mode accepts.
+bool accepts(Mode mode, Flag flag) {
+    switch (mode) {
+        case Mode::run:
+            return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
+                   flag != Flag::periods;
+        case Mode::paper: return flag == Flag::out || flag == Flag::configs;
+        case Mode::verify:
+            return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
+        case Mode::sweep:
+            return flag == Flag::config || flag == Flag::out || flag == Flag::d1_offsets ||
+                   flag == Flag::d2_offsets || flag == Flag::periods || flag == Flag::t_end || flag == Flag::seed;
+        case Mode::help: return false;
+    }
+    return false;
+}
+
+pide::sim::Scenario parse_scenario(std::string_view text) {
+    if (text == "open") return pide::sim::Scenario::open;
+    if (text == "nominal") return pide::sim::Scenario::nominal;
+    if (text == "compensated") return pide::sim::Scenario::compensated;
+    fail("--scenario", text, "expected open, nominal or compensated");
+}
+
+}  // namespace
+
+std::vector<double> parse_range(std::string_view option, std::string_view text) {
+    const auto first_colon = text.find(':');
+    const auto second_colon = first_colon == std::string_view::npos ? first_colon : text.find(':', first_colon + 1);
+    if (second_colon == std::string_view::npos || text.find(':', second_colon + 1) != std::string_view::npos) {
+        fail(option, text, "expected first:last:count");
+    }
+    const double first = parse_number(option, text.substr(0, first_colon));
+    const double last = parse_number(option, text.substr(first_colon + 1, second_colon - first_colon - 1));
+    const std::uint64_t count = parse_unsigned(option, text.substr(second_colon + 1));
+    if (count < 1 || count > 1000) fail(option, text, "count must be between 1 and 1000");
+    if (count == 1 && first != last) fail(option, text, "a count of 1 needs first == last");
+    std::vector<double> values;
+    for (std::uint64_t k = 0; k < count; ++k) {
+        values.push_back(count == 1 ? first
+                                    : first + (last - first) * static_cast<double>(k) / static_cast<double>(count - 1));
+    }
+    return values;
+}
+
+std::vector<double> parse_positive_list(std::string_view option, std::string_view text) {
+    std::vector<double> values;
+    std::size_t begin = 0;
+    while (true) {
+        const auto comma = text.find(',', begin);
+        const std::string_view item = text.substr(begin, comma == std::string_view::npos ? text.npos : comma - begin);
+        if (item.empty()) fail(option, text, "empty list entry");
+        values.push_back(parse_positive(option, item));
+        if (comma == std::string_view::npos) break;
+        begin = comma + 1;
+    }
+    return values;
+}
+
+Options parse_options(std::span<const std::string_view> args) {
+    Options options;
+    std::optional<std::string_view> mode_flag;
+    std::vector<std::pair<Flag, std::string_view>> given;
+    std::set<std::string_view> seen;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string_view arg = args[i];
+        std::optional<std::string_view> inline_value;
+        if (const auto eq = arg.find('='); arg.starts_with("--") && eq != std::string_view::npos) {
+            inline_value = arg.substr(eq + 1);
+            arg = arg.substr(0, eq);
+        }
+        if (const auto m = mode_options().find(arg); m != mode_options().end()) {
+            if (inline_value) fail(arg, *inline_value, "this option takes no value");
+            if (mode_flag && *mode_flag != arg) {
+                throw UsageError("option " + std::string(arg) + ": cannot be combined with " + std::string(*mode_flag));
+            }
+            mode_flag = arg;
+            options.mode = m->second;
+            continue;
+        }
+        const auto v = valued_options().find(arg);
+        if (v == valued_options().end()) {
+            throw UsageError("unknown option '" + std::string(args[i]) + "' (see host_sim --help)");
+        }
+        if (!seen.insert(arg).second) throw UsageError("option " + std::string(arg) + ": given more than once");
+        std::string_view value;
+        if (inline_value) {
+            value = *inline_value;
+        } else {
+            if (i + 1 >= args.size()) throw UsageError("option " + std::string(arg) + ": missing value");
+            value = args[++i];
+        }
+        given.emplace_back(v->second, value);
+    }
+    if (options.mode == Mode::help) return options;
+    if (!mode_flag && given.empty()) throw UsageError("no options given (see host_sim --help)");
+
+    for (const auto& [flag, value] : given) {
+        const auto name = std::find_if(valued_options().begin(), valued_options().end(),
+                                       [f = flag](const auto& entry) { return entry.second == f; })
+                              ->first;
+        if (!accepts(options.mode, flag)) {
+            throw UsageError("option " + std::string(name) + ": not used by " + std::string(mode_name(options.mode)));
+        }
+        switch (flag) {
+            case Flag::config: options.config = std::string(value); break;
+            case Flag::out: options.out = std::string(value); break;
+            case Flag::configs: options.configs_dir = std::string(value); break;
+            case Flag::scenario: options.scenario = parse_scenario(value); break;
+            case Flag::t_end: options.t_end_s = parse_positive(name, value); break;
+            case Flag::d1_true: options.d1_true_s = parse_positive(name, value); break;
+            case Flag::d2_true: options.d2_true_s = parse_positive(name, value); break;
+            case Flag::plant_grid: {
+                const std::uint64_t grid = parse_unsigned(name, value);
+                if (grid < 2 || grid > 100000) fail(name, value, "must be between 2 and 100000");
+                options.plant_grid = static_cast<std::size_t>(grid);
+                break;
+            }
+            case Flag::seed: options.seed = parse_unsigned(name, value); break;
+            case Flag::d1_offsets: options.d1_offsets_s = parse_range(name, value); break;
+            case Flag::d2_offsets: options.d2_offsets_s = parse_range(name, value); break;
+            case Flag::periods: options.periods_s = parse_positive_list(name, value); break;
+        }
+        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
+            fail(name, value, "must not be empty");
+        }
+    }
+    const auto require = [&](Flag flag, std::string_view name) {
+        const bool present = std::any_of(given.begin(), given.end(), [flag](const auto& g) { return g.first == flag; });
+        if (!present) throw UsageError(std::string(mode_name(options.mode)) + " needs option " + std::string(name));
+    };
+    switch (options.mode) {
+        case Mode::run:
+            require(Flag::config, "--config");
+            require(Flag::scenario, "--scenario");
+            require(Flag::out, "--out");
+            break;
+        case Mode::paper: require(Flag::out, "--out"); break;
+        case Mode::verify: require(Flag::config, "--config"); break;
+        case Mode::sweep:
+            require(Flag::config, "--config");
+            require(Flag::out, "--out");
+            break;
+        case Mode::help: break;
+    }
+    return options;
+}
+
+std::string usage_text() {
+    return R"(usage:
+  host_sim --config FILE --scenario open|nominal|compensated --out DIR
+           [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N] [--seed S]
+      one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
+      field_map.svg, field_surface.svg, norm.svg, input.svg
+  host_sim --paper --out DIR [--configs DIR]
+      the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
+      one folder per run and DIR/index.html
+  host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
+      growth per unit time of the sampled closed loop (power iteration);
+      exit 0 when accepted, 3 when not below 1 with margin
+  host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]
+           [--periods p1,p2,...] [--t-end T] [--seed S]
+      growth rate over true-delay offsets: DIR/sweep.csv and sweep*.svg
+  host_sim --help
+exit status: 0 ok, 2 usage, configuration or output error, 3 verification
+rejected or numerical failure, 1 any other failure
+)";
+}
+
+}  // namespace pide::cli

@@ -1,0 +1,66 @@
+#include "pide/cli/run_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace pide::cli {
+
+namespace {
+
+double ratio(double value, double peak) { return peak > 0.0 ? value / peak : 0.0; }
+
+std::string line(const char* key, double value) {
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "%s = %.6g\n", key, value);
+    return buffer;
+}
+
+}  // namespace
+
+double RunSummary::after_tf_ratio() const { return ratio(after_tf_norm, peak_norm); }
+double RunSummary::end_ratio() const { return ratio(end_norm, peak_norm); }
+
+RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
+    RunSummary s;
+    s.finite_time_s = result.finite_time_s;
+    s.plant_grid = result.plant_grid;
+    s.after_tf_time_s = std::numeric_limits<double>::quiet_NaN();
+    s.after_tf_norm = std::numeric_limits<double>::quiet_NaN();
+    bool after_found = false;
+    for (const pide::sim::TraceRow& row : result.trace) {
+        if (row.u_norm > s.peak_norm || &row == &result.trace.front()) {
+            s.peak_norm = row.u_norm;
+            s.peak_time_s = row.t_s;
+        }
+        s.max_abs_input = std::max(s.max_abs_input, std::fabs(row.input));
+        if (!after_found && row.t_s > result.finite_time_s + 0.5 * period_s) {
+            after_found = true;
+            s.after_tf_time_s = row.t_s;
+            s.after_tf_norm = row.u_norm;
+        }
+    }
+    if (!result.trace.empty()) {
+        s.end_time_s = result.trace.back().t_s;
+        s.end_norm = result.trace.back().u_norm;
+    }
+    return s;
+}
+
+std::string summary_text(const RunSummary& s) {
+    std::string text;
+    text += line("finite_time_s", s.finite_time_s);
+    text += line("peak_norm", s.peak_norm);
+    text += line("peak_time_s", s.peak_time_s);
+    text += line("after_tf_time_s", s.after_tf_time_s);
+    text += line("after_tf_norm", s.after_tf_norm);
+    text += line("after_tf_over_peak", s.after_tf_ratio());
+    text += line("end_time_s", s.end_time_s);
+    text += line("end_norm", s.end_norm);
+    text += line("end_over_peak", s.end_ratio());
+    text += line("max_abs_input", s.max_abs_input);
+    text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
+    return text;
+}
+
+}  // namespace pide::cli
