@@ -1,0 +1,71 @@
+// pide/kernels/kernel_solution.hpp - the solved kernels K, F, J, G on a grid of N intervals.
+//
+// Storage (h = 1/N, all tables row-major, (N+1) x (N+1) doubles):
+//
+//     k_table[i*(N+1) + j] = K(x_i, y_j)   for j >= i (entries j < i are unused, 0)
+//     j_table[n*(N+1) + j] = J(s_n, y_j)   s_n = n h, y_j = j h
+//     f_boundary[i]        = Fb(x_i) = F(x_i, 0)
+//     gamma[n]             = Gam(s_n) = G(s_n, 0)
+//
+// F and G are not stored as surfaces; they follow from their characteristics
+// (NOTES.md section 3, r = D1/D2):
+//
+//     F(x,y) = Fb(x + D2 y)  if x + D2 y <= 1,   else 0
+//     G(s,y) = F(0, y - r s) if y >= r s,        else Gam(s - y/r)
+//
+// One-dimensional evaluations (j1, j0, g1, Fb, Gam) interpolate with the cubic
+// Lagrange polynomial through the four nodes around the point (shifted inward
+// at the ends): fourth order on smooth stretches, exact on nodes. G keeps its
+// two branches apart, so its kink at y = r s is not smeared. The surfaces k()
+// and j() interpolate linearly on triangles (for plotting).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace pide::kernels {
+
+class KernelSolution {
+public:
+    KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
+                   std::vector<double> k_table, std::vector<double> j_table, std::vector<double> f_boundary,
+                   std::vector<double> gamma);
+
+    std::size_t grid() const { return grid_; }
+    double input_delay_s() const { return input_delay_s_; }
+    double state_delay_s() const { return state_delay_s_; }
+    /// Rank of the separable f used by the solve; 0 = general (dense) path.
+    std::size_t rank() const { return rank_; }
+
+    double k(double x, double y) const;         ///< K on 0 <= x <= y <= 1
+    double f_kernel(double x, double y) const;  ///< F on [0,1]^2
+    double j(double s, double y) const;         ///< J on [0,1]^2
+    double g(double s, double y) const;         ///< G on [0,1]^2, from its characteristics
+    double j1(double y) const;                  ///< J(1, y)
+    double j0(double s) const;                  ///< J(s, 0)
+    double g1(double y) const;                  ///< G(1, y)
+    double f_boundary(double x) const;          ///< Fb(x) = F(x, 0); 0 for x > 1
+    double gamma(double s) const;               ///< Gam(s) = G(s, 0)
+
+    double k_node(std::size_t i, std::size_t j) const { return k_table_[i * (grid_ + 1) + j]; }
+    double j_node(std::size_t n, std::size_t j) const { return j_table_[n * (grid_ + 1) + j]; }
+
+    /// Largest |value| over the grid nodes of J(1,.), J(.,0) and G(1,.).
+    double max_abs() const { return max_abs_; }
+    /// False when any stored kernel value is NaN or infinite.
+    bool all_finite() const;
+
+private:
+    std::size_t grid_;
+    double input_delay_s_;
+    double state_delay_s_;
+    std::size_t rank_;
+    std::vector<double> k_table_;
+    std::vector<double> j_table_;
+    std::vector<double> f_boundary_;
+    std::vector<double> gamma_;
+    std::vector<double> j0_column_;  ///< J(s_n, 0), n = 0..N, contiguous copy of column 0
+    double max_abs_ = 0.0;
+};
+
+}  // namespace pide::kernels

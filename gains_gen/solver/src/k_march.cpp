@@ -1,0 +1,91 @@
+#include <utility>
+
+#include "marching.hpp"
+#include "uniform_interpolation.hpp"
+
+namespace pide::kernels::detail {
+namespace {
+
+constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last node is on it
+
+double f_value(const SampledPlant& plant, std::size_t i, std::size_t j) {
+    if (!plant.low_rank) return plant.f_by_y[j * (plant.grid + 1) + i];
+    double value = 0.0;
+    for (std::size_t r = 0; r < plant.low_rank->rank; ++r) value += plant.low_rank->a[r][i] * plant.low_rank->b[r][j];
+    return value;
+}
+
+}  // namespace
+
+KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+    const std::size_t n = plant.grid;
+    const std::size_t nodes = n + 1;
+    const double h = plant.step;
+    const double* c = plant.c_nodes.data();
+    KMarch result;
+    result.k_table.assign(nodes * nodes, 0.0);
+    result.f_boundary.assign(nodes, 0.0);
+    std::vector<double> source_below(nodes, 0.0);  // S(i+1, j)
+    std::vector<double> source_here(nodes, 0.0);    // S(i, j)
+
+    // Row x = 1: only the inflow node; the integrals have zero length.
+    const double corner = inflow == KInflow::nominal ? -c[n] : 0.0;
+    result.k_table[n * nodes + n] = corner;
+    source_below[n] = f_value(plant, n, n);
+    if (inflow == KInflow::delayed) result.f_boundary[n] = -state_delay_s * c[n];
+
+    const double delay_cells = state_delay_s * static_cast<double>(n);
+    for (std::size_t i = n; i-- > 0;) {
+        double* row = result.k_table.data() + i * nodes;
+        const double* row_below = row + nodes;
+        RowIntegral integral(plant, row, i);
+        for (std::size_t j = i; j < n; ++j) {
+            const double explicit_part = integral.explicit_part(j);
+            const double diagonal = integral.diagonal(j);
+            const double f_ij = f_value(plant, i, j);
+            const double value = (row_below[j + 1] - 0.5 * h * (f_ij - explicit_part + source_below[j + 1])) /
+                                 (1.0 - 0.5 * h * diagonal);
+            row[j] = value;
+            integral.commit(j, value);
+            source_here[j] = f_ij - (explicit_part + diagonal * value);
+        }
+
+        // \int_{x_i}^1 K(x_i,y) c(y) dy without the node y = 1.
+        const double partial = h * (0.5 * row[i] * c[i] + dot(row + i + 1, c + i + 1, n - i - 1));
+        const double end_weight = 0.5 * h * c[n];
+        double inflow_value = 0.0;
+        if (inflow == KInflow::nominal) {
+            inflow_value = (partial - c[i]) / (1.0 - end_weight);
+        } else {
+            // Fb(x_i) = alpha + beta K(x_i,1); K(x_i,1) = Fb(x_i + D2)/D2 from rows >= i.
+            const double alpha = state_delay_s * (partial - c[i]);
+            const double beta = state_delay_s * end_weight;
+            const double target = static_cast<double>(i) + delay_cells;
+            if (target <= static_cast<double>(n) + kNodeSlack) {
+                const Stencil stencil = lagrange_stencil(target, i, n);
+                double known = 0.0;
+                double own_weight = 0.0;
+                for (std::size_t k = 0; k < stencil.count; ++k) {
+                    const std::size_t node = stencil.first + k;
+                    if (node == i) own_weight = stencil.weight[k];
+                    else known += stencil.weight[k] * result.f_boundary[node];
+                }
+                inflow_value = (known + own_weight * alpha) / (state_delay_s - own_weight * beta);
+            }
+            result.f_boundary[i] = alpha + beta * inflow_value;
+        }
+        const double explicit_end = integral.explicit_part(n);
+        row[n] = inflow_value;
+        source_here[n] = f_value(plant, i, n) - (explicit_end + integral.diagonal(n) * inflow_value);
+        std::swap(source_below, source_here);
+    }
+    return result;
+}
+
+double trapezoid_with_c(const SampledPlant& plant, const double* row) {
+    const std::size_t n = plant.grid;
+    const double* c = plant.c_nodes.data();
+    return plant.step * (0.5 * row[0] * c[0] + dot(row + 1, c + 1, n - 1) + 0.5 * row[n] * c[n]);
+}
+
+}  // namespace pide::kernels::detail

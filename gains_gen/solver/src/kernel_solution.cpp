@@ -1,0 +1,96 @@
+#include "pide/kernels/kernel_solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "uniform_interpolation.hpp"
+
+namespace pide::kernels {
+namespace {
+
+constexpr double kDomainSlack = 1e-12;
+
+/// Linear interpolation on the triangles of the cell split along the x = y
+/// direction, so a point with x <= y never reads a node with x > y.
+double triangle_interpolation(const std::vector<double>& table, std::size_t grid, double x, double y) {
+    const std::size_t nodes = grid + 1;
+    const double cells = static_cast<double>(grid);
+    const double tx = std::clamp(x, 0.0, 1.0) * cells;
+    const double ty = std::clamp(y, 0.0, 1.0) * cells;
+    const std::size_t i = std::min(static_cast<std::size_t>(tx), grid - 1);
+    const std::size_t j = std::min(static_cast<std::size_t>(ty), grid - 1);
+    const double fx = tx - static_cast<double>(i);
+    const double fy = ty - static_cast<double>(j);
+    const double v00 = table[i * nodes + j];
+    const double v11 = table[(i + 1) * nodes + j + 1];
+    if (fx <= fy) return v00 + fx * (v11 - v00) + (fy - fx) * (table[i * nodes + j + 1] - v00);
+    return v00 + fy * (v11 - v00) + (fx - fy) * (table[(i + 1) * nodes + j] - v00);
+}
+
+}  // namespace
+
+KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
+                               std::vector<double> k_table, std::vector<double> j_table,
+                               std::vector<double> f_boundary, std::vector<double> gamma)
+    : grid_(grid),
+      input_delay_s_(input_delay_s),
+      state_delay_s_(state_delay_s),
+      rank_(rank),
+      k_table_(std::move(k_table)),
+      j_table_(std::move(j_table)),
+      f_boundary_(std::move(f_boundary)),
+      gamma_(std::move(gamma)) {
+    const std::size_t nodes = grid_ + 1;
+    j0_column_.resize(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) j0_column_[n] = j_table_[n * nodes];
+    for (std::size_t i = 0; i < nodes; ++i) {
+        const double y = static_cast<double>(i) / static_cast<double>(grid_);
+        max_abs_ = std::max({max_abs_, std::abs(j_table_[grid_ * nodes + i]), std::abs(j0_column_[i]), std::abs(g1(y))});
+    }
+}
+
+double KernelSolution::k(double x, double y) const { return triangle_interpolation(k_table_, grid_, std::min(x, y), y); }
+
+double KernelSolution::j(double s, double y) const { return triangle_interpolation(j_table_, grid_, s, y); }
+
+double KernelSolution::j1(double y) const {
+    const double t = std::clamp(y, 0.0, 1.0) * static_cast<double>(grid_);
+    return detail::interpolate(j_table_.data() + grid_ * (grid_ + 1), 0, grid_, t);
+}
+
+double KernelSolution::j0(double s) const {
+    const double t = std::clamp(s, 0.0, 1.0) * static_cast<double>(grid_);
+    return detail::interpolate(j0_column_.data(), 0, grid_, t);
+}
+
+double KernelSolution::f_boundary(double x) const {
+    if (x > 1.0 + kDomainSlack) return 0.0;
+    const double t = std::clamp(x, 0.0, 1.0) * static_cast<double>(grid_);
+    return detail::interpolate(f_boundary_.data(), 0, grid_, t);
+}
+
+double KernelSolution::f_kernel(double x, double y) const { return f_boundary(x + state_delay_s_ * y); }
+
+double KernelSolution::gamma(double s) const {
+    const double t = std::clamp(s, 0.0, 1.0) * static_cast<double>(grid_);
+    return detail::interpolate(gamma_.data(), 0, grid_, t);
+}
+
+double KernelSolution::g(double s, double y) const {
+    // y >= r s  <=>  D2 y >= D1 s:  F(0, y - r s) = Fb(D2 y - D1 s); else Gam(s - y/r).
+    const double f_argument = state_delay_s_ * y - input_delay_s_ * s;
+    if (f_argument >= 0.0) return f_boundary(f_argument);
+    return gamma(s - state_delay_s_ * y / input_delay_s_);
+}
+
+double KernelSolution::g1(double y) const { return g(1.0, y); }
+
+bool KernelSolution::all_finite() const {
+    auto finite = [](const std::vector<double>& values) {
+        return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+    };
+    return finite(k_table_) && finite(j_table_) && finite(f_boundary_) && finite(gamma_);
+}
+
+}  // namespace pide::kernels

@@ -1,0 +1,37 @@
+// The two marches of NOTES.md section 3 on a sampled plant (formulas in
+// pide/kernels/solve.hpp). Tables are (N+1) x (N+1), row-major.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sampled_plant.hpp"
+
+namespace pide::kernels::detail {
+
+enum class KInflow {
+    delayed,  ///< K(x,1) = Fb(x + D2)/D2
+    nominal,  ///< Kn(x,1) = \int_x^1 Kn(x,y) c(y) dy - c(x)
+};
+
+struct KMarch {
+    std::vector<double> k_table;     ///< K(x_i, y_j) at [i*(N+1) + j], j >= i
+    std::vector<double> f_boundary;  ///< Fb(x_i) (delayed inflow only; zeros for nominal)
+};
+
+KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s);
+
+struct JMarch {
+    std::vector<double> j_table;  ///< J(s_n, y_j) at [n*(N+1) + j]
+    std::vector<double> gamma;    ///< Gam(s_n)
+};
+
+/// Sub-steps of the J march per grid level: ceil(D1), so a foot moves at most one cell.
+std::size_t j_substeps(double input_delay_s);
+
+JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s);
+
+/// Trapezoid rule h [v_0 c_0/2 + sum v_m c_m + v_N c_N/2] over a full row.
+double trapezoid_with_c(const SampledPlant& plant, const double* row);
+
+}  // namespace pide::kernels::detail

@@ -1,0 +1,40 @@
+#include "pide/kernels/solve.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "marching.hpp"
+
+namespace pide::kernels {
+namespace {
+
+void check_arguments(const Plant& plant, std::size_t grid, bool needs_delays) {
+    if (grid < 4) throw std::invalid_argument("pide::kernels: grid must be at least 4, got " + std::to_string(grid));
+    if (!needs_delays) return;
+    auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
+    if (!positive(plant.input_delay_s))
+        throw std::invalid_argument("pide::kernels: input delay D1 must be > 0, got " + std::to_string(plant.input_delay_s));
+    if (!positive(plant.state_delay_s))
+        throw std::invalid_argument("pide::kernels: state delay D2 must be > 0, got " + std::to_string(plant.state_delay_s));
+}
+
+}  // namespace
+
+KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& options) {
+    check_arguments(plant, grid, true);
+    const detail::SampledPlant sampled = detail::sample_plant(plant, grid, options);
+    detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s);
+    detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s);
+    return KernelSolution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
+                          std::move(j.j_table), std::move(k.f_boundary), std::move(j.gamma));
+}
+
+std::vector<double> nominal_gain(const Plant& plant, std::size_t grid, const SolveOptions& options) {
+    check_arguments(plant, grid, false);
+    const detail::SampledPlant sampled = detail::sample_plant(plant, grid, options);
+    const detail::KMarch k = detail::march_k(sampled, detail::KInflow::nominal, 0.0);
+    return std::vector<double>(k.k_table.begin(), k.k_table.begin() + static_cast<std::ptrdiff_t>(grid + 1));
+}
+
+}  // namespace pide::kernels

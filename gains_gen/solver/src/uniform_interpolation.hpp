@@ -1,0 +1,52 @@
+// Cubic Lagrange interpolation on a uniform grid, in units of cells.
+//
+//     v(t) ~ sum_{k < count} weight[k] v[first + k],   count = min(4, hi - lo + 1)
+//
+// The stencil is the four nodes floor(t)-1 .. floor(t)+2 around t, shifted to
+// stay inside [lo, hi]; a t outside [lo, hi] extrapolates from the end nodes.
+// At a node (t whole, not shifted) the weights are exactly 0 and 1.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace pide::kernels::detail {
+
+struct Stencil {
+    std::size_t first = 0;
+    std::size_t count = 0;
+    std::array<double, 4> weight{};
+};
+
+inline Stencil lagrange_stencil(double t, std::size_t lo, std::size_t hi) {
+    Stencil stencil;
+    stencil.count = std::min<std::size_t>(4, hi - lo + 1);
+    const double highest_first = static_cast<double>(hi + 1 - stencil.count);
+    const double first = std::clamp(std::floor(t) - 1.0, static_cast<double>(lo), highest_first);
+    stencil.first = static_cast<std::size_t>(first);
+    for (std::size_t k = 0; k < stencil.count; ++k) {
+        const double node_k = first + static_cast<double>(k);
+        double weight = 1.0;
+        for (std::size_t m = 0; m < stencil.count; ++m) {
+            if (m == k) continue;
+            const double node_m = first + static_cast<double>(m);
+            weight *= (t - node_m) / (node_k - node_m);
+        }
+        stencil.weight[k] = weight;
+    }
+    return stencil;
+}
+
+inline double apply(const Stencil& stencil, const double* values) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < stencil.count; ++k) sum += stencil.weight[k] * values[stencil.first + k];
+    return sum;
+}
+
+inline double interpolate(const double* values, std::size_t lo, std::size_t hi, double t) {
+    return apply(lagrange_stencil(t, lo, hi), values);
+}
+
+}  // namespace pide::kernels::detail
