@@ -1,1 +1,60 @@
-# placeholder, filled by the part's own work
+# gains_gen tests: configuration, expressions, tables, digest, number printing,
+# output files, the header writer, headers generated at build time, and the CLI.
+set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+pide_add_test(gains_config_test
+  SOURCES test_main.cpp expression_test.cpp config_test.cpp table_test.cpp digest_test.cpp
+          number_format_test.cpp atomic_file_test.cpp
+  LIBS pide::gains_config)
+target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
+
+pide_add_test(gains_header_writer_test SOURCES test_main.cpp header_writer_test.cpp LIBS pide::gains_config)
+
+# Headers generated at build time through the CMake function users call.
+pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)
+pide_generate_gains(gains_test_small_double CONFIG data/small_double.conf HEADER_NAME small_double_gains.hpp)
+add_library(gains_header_strict_check OBJECT header_strict_check.cpp)
+target_link_libraries(gains_header_strict_check PRIVATE gains_test_small_float gains_test_small_double)
+set_target_properties(gains_header_strict_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+pide_firmware_options(gains_header_strict_check)
+pide_add_test(gains_generated_header_test
+  SOURCES test_main.cpp generated_header_test.cpp $<TARGET_OBJECTS:gains_header_strict_check>
+  LIBS pide::gains_config gains_test_small_float gains_test_small_double)
+target_compile_definitions(gains_generated_header_test PRIVATE
+  PIDE_GAINS_SMALL_FLOAT_CONFIG="${data_dir}/small_float.conf"
+  PIDE_GAINS_SMALL_DOUBLE_CONFIG="${data_dir}/small_double.conf")
+
+# gains_gen_cli(<name> <exit code> <stderr regex> <arguments...>): one run of the
+# executable; after a failure no output may remain, except for usage_* cases
+# (their outputs are not known when the command line is wrong).
+function(gains_gen_cli name exit_code error_regex)
+  list(JOIN ARGN "|" arguments)
+  set(check_clean ON)
+  if(name MATCHES "^usage_")
+    set(check_clean OFF)
+  endif()
+  add_test(NAME gains_gen_cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name} -DEXPECT_EXIT=${exit_code}
+            -DEXPECT_ERROR=${error_regex} -DARGS=${arguments} -DCHECK_CLEAN=${check_clean}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gains_gen.cmake)
+endfunction()
+
+set(outputs --out @W@/gains.hpp --report @W@/report.json --csv @W@/csv)
+gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
+gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
+gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
+gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
+gains_gen_cli(usage_option_without_value 2 "option '--out' needs a value" --config ${data_dir}/cli_ok.conf --out)
+gains_gen_cli(missing_config_file 2 "no_such.conf: cannot read" --config ${data_dir}/no_such.conf ${outputs})
+gains_gen_cli(missing_key 2 "missing_key.conf: key 'D2': missing"
+  --config ${data_dir}/missing_key.conf ${outputs})
+gains_gen_cli(syntax_error 2 "syntax_error.conf:2: key 'f': value 'exp\\(x \\+ y\\^2': column 12: expected '\\)'"
+  --config ${data_dir}/syntax_error.conf ${outputs})
+gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the automatic grid cannot reach"
+  --config ${data_dir}/unreachable.conf ${outputs})
+gains_gen_cli(non_finite_kernel 3 "non_finite.conf: numerical failure"
+  --config ${data_dir}/non_finite.conf ${outputs})
+# The header is written first, then the report fails: the header must be removed again.
+gains_gen_cli(unwritable_output 2 "cannot write '.*blocker/report.json'"
+  --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp --report @W@/blocker/report.json)

@@ -56,7 +56,7 @@ int run(const cli::Options& options) {
         if (options.csv_directory)
             for (auto& [name, text] : gains::csv_files(generated))
                 files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
-        summary = "grid " + std::to_string(generated.solve.grid) + ", error estimate " +
+        summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
                   gains::shortest_decimal(generated.solve.error_estimate) + ", " +
                   std::to_string(generated.tables.j1.size() + generated.tables.g1.size() + generated.tables.j0.size()) +
                   " taps";

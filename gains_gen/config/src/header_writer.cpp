@@ -1,5 +1,6 @@
 #include "pide/gains/header_writer.hpp"
 
+#include <cstdio>
 #include <sstream>
 #include <vector>
 
@@ -31,6 +32,12 @@ std::string table_literal(const std::vector<double>& table, bool as_double) {
         if (i % kValuesPerLine == kValuesPerLine - 1 || i + 1 == table.size()) text += '\n';
     }
     return text + "}";
+}
+
+std::string three_digits(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+    return buffer;
 }
 
 struct Constant {
@@ -87,9 +94,9 @@ std::string header_text(const Generated& generated) {
         << "// Configuration (canonical form, digest " << hex_digest(digest) << "):\n";
     std::istringstream canonical(canonical_form(config));
     for (std::string line; std::getline(canonical, line);) out << "//   " << line << '\n';
-    out << "// Kernel solver: grid " << generated.solve.grid << ", estimated table error "
-        << shortest_decimal(generated.solve.error_estimate) << ", max |kernel| "
-        << shortest_decimal(generated.solve.max_abs) << ".\n"
+    out << "// Kernel solver: grid " << generated.solve.grid << ", estimated relative table error "
+        << three_digits(generated.solve.error_estimate) << ", max |kernel| " << three_digits(generated.solve.max_abs)
+        << ".\n"
         << "#pragma once\n\n"
         << "#include <array>\n#include <cstddef>\n#include <cstdint>\n\n"
         << "#include \"pide/gains_format.hpp\"\n\n"

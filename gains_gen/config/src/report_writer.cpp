@@ -26,7 +26,6 @@ std::string json_string(const std::string& s) {
 
 std::string report_json(const Generated& generated) {
     const auto& solve = generated.solve;
-    const double relative = solve.max_abs > 0.0 ? solve.error_estimate / solve.max_abs : solve.error_estimate;
     std::string text = "{\n";
     const auto field = [&text](const char* key, const std::string& value, bool last = false) {
         text += "  \"";
@@ -36,8 +35,7 @@ std::string report_json(const Generated& generated) {
     field("config", json_string(generated.config.source_path));
     field("config_digest", json_string(hex_digest(config_digest(generated.config))));
     field("grid", std::to_string(solve.grid));
-    field("error_estimate", shortest_decimal(solve.error_estimate));
-    field("relative_error_estimate", shortest_decimal(relative));
+    field("relative_error_estimate", shortest_decimal(solve.error_estimate));
     field("max_abs_kernel", shortest_decimal(solve.max_abs));
     field("solve_seconds", shortest_decimal(solve.seconds));
     field("rank", std::to_string(solve.rank));

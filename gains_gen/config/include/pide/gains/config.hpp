@@ -35,7 +35,7 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
-#include "pide/kernels/kernels.hpp"
+#include "pide/kernels.hpp"
 
 namespace pide::gains {
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "pide/gains/config.hpp"
-#include "pide/kernels/kernels.hpp"
+#include "pide/kernels.hpp"
 
 namespace pide::gains {
 

@@ -1,7 +1,7 @@
 // pide/gains/report_writer.hpp - the JSON report of one generation:
 //
-//     {"config": "...", "config_digest": "0x...", "grid": N, "error_estimate": e,
-//      "relative_error_estimate": e / max|kernel|, "max_abs_kernel": m,
+//     {"config": "...", "config_digest": "0x...", "grid": N,
+//      "relative_error_estimate": e (Richardson, relative to max |table|), "max_abs_kernel": m,
 //      "solve_seconds": t, "rank": r, "reached_tolerance": true,
 //      "reconstruction_factor": R, "table_sizes": {"j1": n1, "g1": n2, "j0": n3}}
 #pragma once

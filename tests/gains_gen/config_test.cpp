@@ -1,0 +1,235 @@
+// The configuration file: every key, every default, every error message.
+#include "pide/gains/config.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "pide/layout.hpp"
+
+namespace {
+
+using pide::gains::Config;
+using pide::gains::ConfigError;
+using pide::gains::parse_config;
+
+const std::string kMinimal =
+    "c = sin(pi * x)\n"
+    "f = exp(x + y^2)\n"
+    "D1 = 1\n"
+    "D2 = 2\n"
+    "period = 0.01\n"
+    "sensors = 101\n";
+
+/// kMinimal with the line of `key` replaced by `line` (removed when line is empty).
+std::string with_line(const std::string& key, const std::string& line) {
+    std::string text;
+    std::size_t start = 0;
+    while (start < kMinimal.size()) {
+        const std::size_t end = kMinimal.find('\n', start);
+        const std::string current = kMinimal.substr(start, end - start);
+        text += current.rfind(key + " =", 0) == 0 ? (line.empty() ? "" : line + "\n") : current + "\n";
+        start = end + 1;
+    }
+    return text;
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        (void)parse_config(text, "plant.conf");
+    } catch (const ConfigError& error) {
+        return error.what();
+    }
+    FAIL("no ConfigError for:\n" << text);
+    return {};
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("config: the minimal file and its defaults") {
+    const Config config = parse_config("# the paper's case\n\n" + kMinimal, "plant.conf");
+    CHECK(config.source_path == "plant.conf");
+    CHECK(config.input_delay_s == 1.0);
+    CHECK(config.state_delay_s == 2.0);
+    CHECK(config.period_s == 0.01);
+    CHECK(config.sensor_count == 101);
+    CHECK_FALSE(config.grid.has_value());
+    CHECK(config.quadrature == pide::Quadrature::simpson_alt);
+    CHECK_FALSE(config.scalar_is_double);
+    CHECK(config.name_space == "pide_gains");
+    CHECK(config.output_filter_tau_s == 0.0);
+    CHECK_FALSE(config.saturation.has_value());
+    CHECK(config.reconstruction == pide::gains::Reconstruction::automatic);
+    CHECK_FALSE(config.allow_discontinuous_kernels);
+    CHECK(config.relative_tolerance == 1e-5);
+    CHECK(config.max_grid == 1280);
+    CHECK(config.c_text == "sin(pi * x)");
+    CHECK(config.f_text == "exp(x + y^2)");
+    CHECK(config.c(0.25) == std::sin(std::numbers::pi * 0.25));
+    CHECK(config.f(0.25, 0.5) == std::exp(0.25 + 0.25));
+    const auto plant = config.plant();
+    CHECK(plant.input_delay_s == 1.0);
+    CHECK(plant.state_delay_s == 2.0);
+    CHECK(plant.f(0.1, 0.2) == std::exp(0.1 + 0.04));
+    CHECK(config.reconstruction_factor() == 1);  // T = dy
+}
+
+TEST_CASE("config: every optional key") {
+    const Config config = parse_config(kMinimal +
+                                           "grid = 80\n"
+                                           "quadrature = trapezoid\n"
+                                           "scalar = double\n"
+                                           "namespace = plant::case_one\n"
+                                           "output_filter_tau = 0.02\n"
+                                           "saturation = -5, 2.5\n"
+                                           "reconstruction = off   # point sensors\n"
+                                           "allow_discontinuous_kernels = true\n"
+                                           "tolerance = 1e-6\n"
+                                           "max_grid = 640\n",
+                                       "plant.conf");
+    CHECK(config.grid == std::optional<std::size_t>(80));
+    CHECK(config.quadrature == pide::Quadrature::trapezoid);
+    CHECK(config.scalar_is_double);
+    CHECK(config.name_space == "plant::case_one");
+    CHECK(config.output_filter_tau_s == 0.02);
+    REQUIRE(config.saturation.has_value());
+    CHECK(config.saturation->first == -5.0);
+    CHECK(config.saturation->second == 2.5);
+    CHECK(config.reconstruction == pide::gains::Reconstruction::off);
+    CHECK(config.allow_discontinuous_kernels);
+    CHECK(config.relative_tolerance == 1e-6);
+    CHECK(config.max_grid == 640);
+    CHECK(parse_config(with_line("quadrature", "") + "quadrature = simpson\n", "p").quadrature ==
+          pide::Quadrature::simpson);
+}
+
+TEST_CASE("config: the reconstruction factor follows pide::layout") {
+    const Config fast = parse_config(with_line("period", "period = 0.001"), "plant.conf");
+    CHECK(fast.reconstruction_factor() == pide::layout::reconstruction_factor(101, 0.001, true));
+    CHECK(fast.reconstruction_factor() == 10);
+    const Config off = parse_config(with_line("period", "period = 0.001") + "reconstruction = off\n", "plant.conf");
+    CHECK(off.reconstruction_factor() == 1);
+}
+
+TEST_CASE("config: error messages name file, line, key and value") {
+    const std::string message = error_of(with_line("D1", "D1 = 1.5x"));
+    CHECK(message == "plant.conf:3: key 'D1': value '1.5x': malformed number");
+}
+
+TEST_CASE("config: missing keys") {
+    for (const char* key : {"c", "f", "D1", "D2", "period", "sensors"}) {
+        CAPTURE(key);
+        const std::string message = error_of(with_line(key, ""));
+        CHECK(message == std::string("plant.conf: key '") + key + "': missing (this key is required)");
+    }
+}
+
+TEST_CASE("config: unknown and duplicate keys, lines without '='") {
+    CHECK(contains(error_of(kMinimal + "delay = 3\n"), "plant.conf:7: key 'delay': value '3': unknown key"));
+    CHECK(contains(error_of(kMinimal + "D2 = 3\n"),
+                   "plant.conf:7: key 'D2': value '3': duplicate key (first set on line 4)"));
+    CHECK(error_of(kMinimal + "sensors 12\n") == "plant.conf:7: expected 'key = value', found 'sensors 12'");
+    CHECK(contains(error_of(kMinimal + "c_table = t.csv\n"), "key 'c_table': value 't.csv': conflicts with key 'c'"));
+    CHECK(contains(error_of(kMinimal + "f_table = t.csv\n"), "key 'f_table': value 't.csv': conflicts with key 'f'"));
+}
+
+TEST_CASE("config: malformed numbers") {
+    CHECK(contains(error_of(with_line("D2", "D2 = two")), "plant.conf:4: key 'D2': value 'two': malformed number"));
+    CHECK(contains(error_of(with_line("period", "period = 1e-3.5")), "key 'period': value '1e-3.5': malformed number"));
+    CHECK(contains(error_of(with_line("period", "period =")), "key 'period': value '': malformed number"));
+    CHECK(contains(error_of(with_line("D1", "D1 = inf")), "key 'D1': value 'inf': malformed number"));
+    CHECK(contains(error_of(with_line("sensors", "sensors = 10.5")), "key 'sensors': value '10.5': malformed integer"));
+    CHECK(contains(error_of(with_line("sensors", "sensors = -4")), "key 'sensors': value '-4': malformed integer"));
+    CHECK(contains(error_of(kMinimal + "grid = 1e2\n"), "key 'grid': value '1e2': malformed integer"));
+    CHECK(contains(error_of(kMinimal + "output_filter_tau = fast\n"), "value 'fast': malformed number"));
+    CHECK(contains(error_of(kMinimal + "saturation = -1; 1\n"), "key 'saturation': value '-1; 1': expected two numbers"));
+    CHECK(contains(error_of(kMinimal + "saturation = -1, big\n"), "value '-1, big': malformed number"));
+    CHECK(contains(error_of(kMinimal + "tolerance = small\n"), "key 'tolerance': value 'small': malformed number"));
+    CHECK(parse_config(with_line("D1", "D1 = +1.5e0"), "p").input_delay_s == 1.5);
+}
+
+TEST_CASE("config: values out of range") {
+    CHECK(contains(error_of(with_line("D1", "D1 = 0")), "plant.conf:3: key 'D1': value '0': must be > 0"));
+    CHECK(contains(error_of(with_line("D1", "D1 = -1")), "key 'D1': value '-1': must be > 0"));
+    CHECK(contains(error_of(with_line("D2", "D2 = 0")), "plant.conf:4: key 'D2': value '0': must be > 0"));
+    CHECK(contains(error_of(with_line("D2", "D2 = -0.5")), "key 'D2': value '-0.5': must be > 0"));
+    CHECK(contains(error_of(with_line("period", "period = 0")), "plant.conf:5: key 'period': value '0': must be > 0"));
+    CHECK(contains(error_of(with_line("period", "period = -0.01")), "key 'period': value '-0.01': must be > 0"));
+    CHECK(contains(error_of(with_line("sensors", "sensors = 2")), "plant.conf:6: key 'sensors': value '2': must be >= 3"));
+    CHECK(parse_config(with_line("sensors", "sensors = 3"), "p").sensor_count == 3);
+    CHECK(contains(error_of(kMinimal + "grid = 3\n"), "key 'grid': value '3': must be >= 4"));
+    CHECK(contains(error_of(kMinimal + "max_grid = 2\n"), "key 'max_grid': value '2': must be >= 4"));
+    CHECK(contains(error_of(kMinimal + "output_filter_tau = -0.1\n"), "value '-0.1': must be >= 0"));
+    CHECK(contains(error_of(kMinimal + "saturation = 1, 1\n"), "value '1, 1': needs lo < hi"));
+    CHECK(contains(error_of(kMinimal + "tolerance = 0\n"), "key 'tolerance': value '0': must be > 0 and < 1"));
+}
+
+TEST_CASE("config: choices") {
+    CHECK(contains(error_of(kMinimal + "quadrature = gauss\n"),
+                   "key 'quadrature': value 'gauss': must be one of: simpson_alt, simpson, trapezoid"));
+    CHECK(contains(error_of(kMinimal + "scalar = half\n"), "key 'scalar': value 'half': must be one of: float, double"));
+    CHECK(contains(error_of(kMinimal + "reconstruction = on\n"),
+                   "key 'reconstruction': value 'on': must be one of: auto, off"));
+    CHECK(contains(error_of(kMinimal + "allow_discontinuous_kernels = yes\n"),
+                   "value 'yes': must be one of: true, false"));
+}
+
+TEST_CASE("config: namespace names") {
+    CHECK(contains(error_of(kMinimal + "namespace = 9lives\n"), "key 'namespace': value '9lives': not a C++ namespace"));
+    CHECK(contains(error_of(kMinimal + "namespace = a::\n"), "value 'a::': not a C++ namespace"));
+    CHECK(contains(error_of(kMinimal + "namespace = my-gains\n"), "not a C++ namespace"));
+    CHECK(contains(error_of(kMinimal + "namespace = class\n"), "'class' is a C++ keyword"));
+    CHECK(contains(error_of(kMinimal + "namespace = _Gains\n"), "reserved identifier"));
+    CHECK(contains(error_of(kMinimal + "namespace = std\n"), "belongs to the library"));
+    CHECK(contains(error_of(kMinimal + "namespace = pide\n"), "belongs to the library"));
+    CHECK(parse_config(kMinimal + "namespace = board::pide\n", "p").name_space == "board::pide");
+}
+
+TEST_CASE("config: expression errors carry the column inside the value") {
+    CHECK(error_of(with_line("c", "c = sin(pi * x")) ==
+          "plant.conf:1: key 'c': value 'sin(pi * x': column 11: expected ')' to close the argument list of 'sin', "
+          "found end of expression");
+    CHECK(contains(error_of(with_line("f", "f = exp(x +* y)")), "plant.conf:2: key 'f': value 'exp(x +* y)': column 8:"));
+    CHECK(contains(error_of(with_line("f", "f = erf(x)")), "key 'f': value 'erf(x)': column 1: unknown function 'erf'"));
+    CHECK(contains(error_of(with_line("c", "c = sin(pi * y)")), "key 'c': value 'sin(pi * y)': column 10: unknown variable 'y'"));
+    CHECK(contains(error_of(with_line("f", "f = x * t")), "key 'f': value 'x * t': column 5: unknown variable 't'"));
+}
+
+TEST_CASE("config: c and f must be finite on their domain") {
+    CHECK(contains(error_of(with_line("c", "c = sin(pi * x) / (x - 0.5)")),
+                   "key 'c': value 'sin(pi * x) / (x - 0.5)': c is not finite at x = 0.5"));
+    CHECK(contains(error_of(with_line("c", "c = sqrt(x - 0.25) * sin(pi * x)")), "c is not finite at x = 0 "));
+    CHECK(contains(error_of(with_line("f", "f = 1 / (y - x)")), "key 'f': value '1 / (y - x)': f is not finite at x = 0, y = 0"));
+    CHECK(contains(error_of(with_line("f", "f = log(y - 0.5)")), "f is not finite at x = 0, y = 0 "));
+    // only 0 <= x <= y <= 1 is the domain of f: a singularity below the diagonal is accepted
+    CHECK(parse_config(with_line("f", "f = 1 / (1 + y - x)"), "p").f(0.5, 0.5) == 1.0);
+}
+
+TEST_CASE("config: c(0) = c(1) = 0 unless discontinuous kernels are allowed") {
+    CHECK(contains(error_of(with_line("c", "c = cos(pi * x / 2)")),
+                   "key 'c': value 'cos(pi * x / 2)': c(0) = 1, but the kernels are continuous only when c(0) = c(1) = 0"));
+    CHECK(contains(error_of(with_line("c", "c = x")), "c(1) = 1, but"));
+    CHECK(contains(error_of(with_line("c", "c = x")), "allow_discontinuous_kernels = true"));
+    const Config allowed = parse_config(with_line("c", "c = x") + "allow_discontinuous_kernels = true\n", "p");
+    CHECK(allowed.c(1.0) == 1.0);
+    CHECK_NOTHROW((void)parse_config(with_line("c", "c = 0"), "p"));
+}
+
+TEST_CASE("config: files") {
+    const std::string data = PIDE_GAINS_TEST_DATA_DIR;
+    const Config from_file = pide::gains::load_config(data + "/small_float.conf");
+    CHECK(from_file.source_path == data + "/small_float.conf");
+    CHECK(from_file.name_space == "test_gains_float");
+    CHECK(from_file.state_delay_s == 0.73);
+    std::string message;
+    try {
+        (void)pide::gains::load_config(data + "/no_such.conf");
+    } catch (const ConfigError& error) {
+        message = error.what();
+    }
+    CHECK(contains(message, data + "/no_such.conf: cannot read '" + data + "/no_such.conf': No such file"));
+}

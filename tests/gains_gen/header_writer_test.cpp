@@ -1,0 +1,186 @@
+// The generated header text: reproducible, complete, and its literals read back exactly.
+#include "pide/gains/csv_writer.hpp"
+#include "pide/gains/digest.hpp"
+#include "pide/gains/generate.hpp"
+#include "pide/gains/header_writer.hpp"
+#include "pide/gains/report_writer.hpp"
+
+#include <doctest/doctest.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "pide/layout.hpp"
+
+namespace {
+
+using pide::gains::Generated;
+
+const std::string kPlant =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.73\nperiod = 0.05\nsensors = 11\ngrid = 20\n";
+
+Generated generate_text(const std::string& text) { return pide::gains::generate(pide::gains::parse_config(text, "p.conf")); }
+
+/// The comma-separated literals between "<name> = {" and "};" (the namespace-level table).
+std::vector<std::string> table_literals(const std::string& header, const std::string& name) {
+    const std::string opening = "> " + name + " = {";
+    const std::size_t start = header.find(opening);
+    REQUIRE(start != std::string::npos);
+    const std::size_t end = header.find("};", start);
+    std::vector<std::string> literals;
+    std::string current;
+    for (std::size_t i = start + opening.size(); i < end; ++i) {
+        const char ch = header[i];
+        if (ch == ',') {
+            literals.push_back(current);
+            current.clear();
+        } else if (ch != ' ' && ch != '\n') {
+            current += ch;
+        }
+    }
+    REQUIRE(current.empty());
+    return literals;
+}
+
+template <typename Real>
+Real parse(std::string text) {
+    if (text.back() == 'f') text.pop_back();
+    Real value{};
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    REQUIRE(error == std::errc());
+    REQUIRE(end == text.data() + text.size());
+    return value;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("header: the same input gives a byte-identical header") {
+    const std::string first = pide::gains::header_text(generate_text(kPlant));
+    const std::string second = pide::gains::header_text(generate_text(kPlant));
+    CHECK(first == second);
+    // the same configuration written differently
+    const std::string shuffled = "# comment\nsensors = 11\nperiod=0.05\ngrid = 20\nD2 = 0.73\nD1 = 0.5\n"
+                                 "f = exp( x + y^2 )\nc = sin(pi*x)\n";
+    CHECK(pide::gains::header_text(generate_text(shuffled)) == first);
+    CHECK(pide::gains::header_text(generate_text(kPlant + "namespace = other\n")) != first);
+}
+
+TEST_CASE("header: float literals read back to the tables rounded to float") {
+    const Generated generated = generate_text(kPlant);
+    const std::string header = pide::gains::header_text(generated);
+    const std::vector<double>* tables[] = {&generated.tables.j1, &generated.tables.g1, &generated.tables.j0};
+    const char* names[] = {"j1", "g1", "j0"};
+    for (int t = 0; t < 3; ++t) {
+        CAPTURE(names[t]);
+        const std::vector<std::string> literals = table_literals(header, names[t]);
+        REQUIRE(literals.size() == tables[t]->size());
+        for (std::size_t i = 0; i < literals.size(); ++i) {
+            CHECK(literals[i].back() == 'f');
+            CHECK(std::bit_cast<std::uint32_t>(parse<float>(literals[i])) ==
+                  std::bit_cast<std::uint32_t>(static_cast<float>((*tables[t])[i])));
+        }
+    }
+}
+
+TEST_CASE("header: double literals read back to the solver's doubles") {
+    const Generated generated = generate_text(kPlant + "scalar = double\n");
+    const std::string header = pide::gains::header_text(generated);
+    CHECK(contains(header, "using Scalar = double;"));
+    const std::vector<std::string> literals = table_literals(header, "j0");
+    REQUIRE(literals.size() == generated.tables.j0.size());
+    for (std::size_t i = 0; i < literals.size(); ++i)
+        CHECK(std::bit_cast<std::uint64_t>(parse<double>(literals[i])) ==
+              std::bit_cast<std::uint64_t>(generated.tables.j0[i]));
+}
+
+TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
+    const Generated generated = generate_text(kPlant + "saturation = -4, 2.5\noutput_filter_tau = 0.02\n"
+                                                       "quadrature = simpson\nnamespace = board::gains\n");
+    const std::string header = pide::gains::header_text(generated);
+    const std::string digest = pide::gains::hex_digest(pide::gains::config_digest(generated.config));
+    for (const std::string& line : {
+             std::string("#include \"pide/gains_format.hpp\""),
+             std::string("namespace board::gains {"),
+             std::string("inline constexpr std::uint32_t format_version = 1U;"),
+             "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
+             std::string("using Scalar = float;"),
+             std::string("inline constexpr double input_delay_s = 0.5;"),
+             std::string("inline constexpr double state_delay_s = 0.73;"),
+             std::string("inline constexpr double period_s = 0.05;"),
+             std::string("inline constexpr std::size_t sensor_count = 11;"),
+             std::string("inline constexpr ::pide::Quadrature quadrature = ::pide::Quadrature::simpson;"),
+             std::string("inline constexpr double output_filter_tau_s = 0.02;"),
+             std::string("inline constexpr bool saturation_enabled = true;"),
+             std::string("inline constexpr double saturation_lo = -4.0;"),
+             std::string("inline constexpr double saturation_hi = 2.5;"),
+             std::string("inline constexpr std::size_t reconstruction_factor = 2;"),
+             std::string("inline constexpr std::size_t spatial_node_count = 21;"),
+             std::string("inline constexpr std::size_t outlet_lag_count = 16;"),
+             std::string("inline constexpr std::size_t input_lag_count = 11;"),
+             std::string("struct Gains {"),
+             std::string("    static constexpr std::size_t input_lag_count = ::board::gains::input_lag_count;"),
+         }) {
+        CAPTURE(line);
+        CHECK(contains(header, line));
+    }
+    CHECK(pide::layout::delay_grid(0.73, 0.05).node_count == 16);  // 14 whole lags + 0 + the end node
+    CHECK_FALSE(contains(header, "p.conf"));                      // no paths
+}
+
+TEST_CASE("csv and report: one row per table node") {
+    const Generated generated = generate_text(kPlant);
+    const auto files = pide::gains::csv_files(generated);
+    REQUIRE(files.size() == 5);
+    const auto rows = [](const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); };
+    CHECK(files[0].first == "J1.csv");
+    CHECK(files[0].second.rfind("y,value\n0,", 0) == 0);
+    CHECK(rows(files[0].second) == generated.tables.j1.size() + 1);
+    CHECK(files[1].first == "G1.csv");
+    CHECK(files[1].second.rfind("lag,value\n", 0) == 0);
+    CHECK(rows(files[1].second) == generated.tables.g1.size() + 1);
+    CHECK(contains(files[1].second, "\n0.73,"));  // the end node of the outlet delay
+    CHECK(files[2].first == "J0.csv");
+    CHECK(rows(files[2].second) == generated.tables.j0.size() + 1);
+    CHECK(contains(files[2].second, "\n0.5,"));
+    CHECK(files[3].first == "K.csv");
+    CHECK(rows(files[3].second) == 1 + 41 * 42 / 2);
+    CHECK(files[4].first == "J.csv");
+    CHECK(rows(files[4].second) == 1 + 41 * 41);
+    const std::string report = pide::gains::report_json(generated);
+    CHECK(contains(report, "\"grid\": 20,"));
+    CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11}"));
+    CHECK(pide::gains::json_string("a\"b\\c\n") == "\"a\\\"b\\\\c\\u000a\"");
+}
+
+TEST_CASE("generate: non-finite kernels and unreachable tolerances are numerical errors") {
+    const std::string explode =
+        "c = sin(pi * x)\nf = exp(700 * y)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 20\n";
+    CHECK_THROWS_AS(generate_text(explode), pide::gains::NumericalError);
+    const std::string strict = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n"
+                               "tolerance = 1e-13\nmax_grid = 80\n";
+    std::string message;
+    try {
+        (void)generate_text(strict);
+    } catch (const pide::gains::NumericalError& error) {
+        message = error.what();
+    }
+    CHECK(contains(message, "p.conf: numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80"));
+}
+
+TEST_CASE("generate: float overflow of a kernel value is a numerical error") {
+    const std::string large =
+        "c = 1e39 * sin(pi * x)\nf = 0\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 8\n";
+    std::string message;
+    try {
+        (void)generate_text(large);
+    } catch (const pide::gains::NumericalError& error) {
+        message = error.what();
+    }
+    CHECK(contains(message, "overflows scalar = float"));
+    CHECK_NOTHROW((void)generate_text(large + "scalar = double\n"));
+}
