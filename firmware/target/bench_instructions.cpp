@@ -1,0 +1,89 @@
+// Instructions per controller step on the target, under QEMU with
+// `-icount shift=0` (virtual time advances with each executed instruction).
+// SysTick counts virtual time; a calibration loop of a known instruction count
+// converts ticks to instructions. Prints `name = value unit` lines.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+
+#include "pide/controller.hpp"
+#include "pide/dot_product.hpp"
+#include "pide_example_gains.hpp"
+#include "sample_sequence.hpp"
+
+namespace {
+using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
+using Controller = pide::Controller<Gains, float>;
+Controller g_controller;
+std::array<float, Controller::kTapCount> g_plain_data{};  // RAM, like the histories
+
+constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
+    std::array<float, Controller::kTapCount> c{};
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = static_cast<float>(i % 13) * 0.125f - 0.75f;
+    return c;
+}
+constexpr std::array<float, Controller::kTapCount> kPlainCoefficients = plain_coefficients();  // flash, like the tables
+
+volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
+constexpr std::uintptr_t kSysTickControl = 0xE000E010u, kSysTickReload = 0xE000E014u, kSysTickValue = 0xE000E018u;
+
+void systick_start() {
+    reg(kSysTickReload) = 0x00FFFFFFu;
+    reg(kSysTickValue) = 0u;
+    reg(kSysTickControl) = 5u;  // enable, processor clock, no interrupt
+}
+std::uint32_t systick_now() { return reg(kSysTickValue); }
+std::uint32_t ticks_between(std::uint32_t start, std::uint32_t end) { return (start - end) & 0x00FFFFFFu; }
+
+// Exactly 2 instructions per iteration (subs, bne).
+[[gnu::noinline]] void spin(std::uint32_t iterations) {
+    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(iterations) : : "cc");
+}
+
+[[gnu::noinline]] float plain_dot(const float* a, const float* b, std::size_t n) { return pide::dot(a, b, n); }
+}  // namespace
+
+int main() {
+    systick_start();
+    constexpr std::uint32_t kSpin = 1000000u;
+    std::uint32_t t0 = systick_now();
+    spin(kSpin);
+    std::uint32_t t1 = systick_now();
+    const double instructions_per_tick = 2.0 * kSpin / static_cast<double>(ticks_between(t0, t1));
+
+    std::array<float, Gains::sensor_count> samples{};
+    constexpr std::size_t kWarmup = 3100, kMeasured = 200;
+    const std::size_t steps_per_gap = static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
+    std::uint32_t ticks = 0;
+    float sink = 0.0f;
+    for (std::size_t k = 0; k < kWarmup + kMeasured; ++k) {
+        for (std::size_t j = 0; j < Gains::sensor_count; ++j)
+            samples[j] = pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
+        const std::uint32_t start = systick_now();
+        const float u = g_controller.step(samples);
+        __asm volatile("" : : "t"(u) : "memory");
+        const std::uint32_t end = systick_now();
+        sink += u;
+        if (k >= kWarmup) ticks += ticks_between(start, end);
+    }
+    std::uint32_t plain_ticks = 0;
+    for (std::size_t r = 0; r < kMeasured; ++r) {
+        const std::uint32_t start = systick_now();
+        const float d = plain_dot(kPlainCoefficients.data(), g_plain_data.data(), Controller::kTapCount);
+        __asm volatile("" : : "t"(d) : "memory");
+        const std::uint32_t end = systick_now();
+        sink += d;
+        plain_ticks += ticks_between(start, end);
+    }
+    const double per_step = instructions_per_tick * ticks / kMeasured;
+    const double per_dot = instructions_per_tick * plain_ticks / kMeasured;
+    const double taps = static_cast<double>(Controller::kTapCount);
+    std::printf("target_instructions_per_tick = %.3f insn\n", instructions_per_tick);
+    std::printf("target_taps_per_step = %u taps\n", static_cast<unsigned>(Controller::kTapCount));
+    std::printf("target_step = %.0f insn\n", per_step);
+    std::printf("target_step_per_tap = %.3f insn/tap\n", per_step / taps);
+    std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", per_dot / taps);
+    std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / per_dot);
+    return sink == sink ? 0 : 1;
+}

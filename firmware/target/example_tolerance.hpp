@@ -1,0 +1,11 @@
+// Acceptance band of the target example: the float controller on the target
+// against the same law in double on the host, per step,
+//     |U_target - U_host| <= kAbsoluteTolerance + kRelativeTolerance |U_host|.
+// Float rounding of ~4000 coefficients and of the input-history recursion
+// over 4500 steps stays well below this band (measured: see the README).
+#pragma once
+
+namespace pide_example {
+inline constexpr double kAbsoluteTolerance = 5e-6;
+inline constexpr double kRelativeTolerance = 2e-5;
+}  // namespace pide_example
