@@ -8,7 +8,6 @@
 #include <cstdio>
 
 #include "pide/controller.hpp"
-#include "pide/dot_product.hpp"
 #include "pide_example_gains.hpp"
 #include "sample_sequence.hpp"
 
@@ -41,7 +40,12 @@ std::uint32_t ticks_between(std::uint32_t start, std::uint32_t end) { return (st
     __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(iterations) : : "cc");
 }
 
-[[gnu::noinline]] float plain_dot(const float* a, const float* b, std::size_t n) { return pide::dot(a, b, n); }
+// The plain C loop, for comparison with the controller's kernel (pide/dot_product.hpp).
+[[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
+    float s = 0.0f;
+    for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
+    return s;
+}
 }  // namespace
 
 int main() {
