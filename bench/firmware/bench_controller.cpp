@@ -1,0 +1,137 @@
+// Host benchmark of the controller step for the paper's case (i) at T = 0.001
+// with 101 sensors (reconstruction R = 10), side by side in one run with
+//   limit:        a plain contiguous dot product over the same number of taps,
+//   limit_4acc:   the same with four accumulators (pide::dot),
+//   naive:        modulo-indexed rings with the weights recomputed every step.
+// Median of several repetitions; prints `name = value unit` lines.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdio>
+#include <vector>
+
+#include "pide/controller.hpp"
+#include "pide/delay_quadrature.hpp"
+#include "pide/dot_product.hpp"
+#include "pide/quadrature.hpp"
+#include "pide_bench_gains.hpp"
+
+namespace {
+
+using Gains = pide_case_i::Gains;
+using Controller = pide::Controller<Gains, float>;
+constexpr std::size_t kSensors = Gains::sensor_count;
+constexpr std::size_t kTaps = Controller::kTapCount;
+constexpr std::size_t kSampleSets = 64;
+
+template <class F>
+double median_ns_per_call(F&& f, std::size_t calls) {
+    std::vector<double> runs;
+    for (int r = 0; r < 9; ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        for (std::size_t i = 0; i < calls; ++i) f(i);
+        const auto stop = std::chrono::steady_clock::now();
+        runs.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(calls));
+    }
+    std::sort(runs.begin(), runs.end());
+    return runs[runs.size() / 2];
+}
+
+[[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
+    float s = 0.0f;
+    for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
+    return s;
+}
+
+// The law written the straightforward way: per-sensor, outlet and input rings
+// indexed modulo their length, every weight recomputed from the rule per tap.
+class NaiveController {
+public:
+    NaiveController()
+        : spatial_(pide::make_spatial_quadrature(Gains::quadrature, kSensors, Gains::reconstruction_factor,
+                                                 Gains::period_s)),
+          outlet_(pide::make_delay_quadrature(Gains::quadrature, Gains::state_delay_s, Gains::period_s)),
+          input_(pide::make_delay_quadrature(Gains::quadrature, Gains::input_delay_s, Gains::period_s)),
+          sensor_history_(kSensors * spatial_.history_rows, 0.0f),
+          outlet_history_(outlet_.history_length, 0.0f),
+          input_history_(input_.history_length, 0.0f) {}
+
+    float step(const float* samples) {
+        ++k_;
+        const std::size_t rows = spatial_.history_rows;
+        for (std::size_t j = 0; j < kSensors; ++j) sensor_history_[j * rows + k_ % rows] = samples[j];
+        outlet_history_[k_ % outlet_history_.size()] = samples[kSensors - 1];
+        const std::size_t intervals = (kSensors - 1) * Gains::reconstruction_factor;
+        const double h = 1.0 / static_cast<double>(intervals);
+        float a = 0.0f;
+        for (std::size_t i = 0; i <= intervals; ++i) {
+            const std::size_t j = i / Gains::reconstruction_factor;
+            const std::size_t m = i % Gains::reconstruction_factor;
+            const float w = static_cast<float>(h * pide::quadrature::rule_weight(Gains::quadrature, intervals, i));
+            a += w * Gains::j1[i] * sensor_history_[j * rows + (k_ + rows - m) % rows];
+        }
+        const std::size_t n_out = outlet_history_.size();
+        for (std::size_t l = 0; l < n_out; ++l) {
+            const float c = static_cast<float>(
+                pide::delay_coefficient(outlet_, Gains::period_s, 1.0 / Gains::state_delay_s, Gains::g1.data(), l));
+            a += c * outlet_history_[(k_ + n_out - l) % n_out];
+        }
+        const std::size_t n_in = input_history_.size();
+        for (std::size_t l = 1; l < n_in; ++l) {
+            const float c =
+                static_cast<float>(pide::delay_coefficient(input_, Gains::period_s, 1.0, Gains::j0.data(), l));
+            a += c * input_history_[(k_ + n_in - l) % n_in];
+        }
+        const float c0 = static_cast<float>(pide::delay_coefficient(input_, Gains::period_s, 1.0, Gains::j0.data(), 0));
+        const float u = a / (1.0f - c0);
+        input_history_[k_ % n_in] = u;
+        return u;
+    }
+
+private:
+    pide::SpatialQuadrature spatial_;
+    pide::DelayQuadrature outlet_, input_;
+    std::vector<float> sensor_history_, outlet_history_, input_history_;
+    std::size_t k_ = 0;
+};
+
+}  // namespace
+
+int main() {
+    std::vector<std::array<float, kSensors>> samples(kSampleSets);
+    for (std::size_t s = 0; s < kSampleSets; ++s)
+        for (std::size_t j = 0; j < kSensors; ++j)
+            samples[s][j] = 0.01f * static_cast<float>((s * 37 + j * 11) % 101) - 0.5f;
+    std::vector<float> a(kTaps), b(kTaps);
+    for (std::size_t i = 0; i < kTaps; ++i) {
+        a[i] = 0.001f * static_cast<float>(i % 97);
+        b[i] = 0.002f * static_cast<float>(i % 89) - 0.05f;
+    }
+
+    static Controller controller;
+    static NaiveController naive;
+    volatile float sink = 0.0f;
+    const std::size_t calls = 20000;
+    // Warm the rings past their length so that every split position occurs.
+    for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
+
+    const double step_ns = median_ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls);
+    const double limit_ns = median_ns_per_call([&](std::size_t) { sink = sink + plain_dot(a.data(), b.data(), kTaps); }, calls);
+    const double limit4_ns =
+        median_ns_per_call([&](std::size_t) { sink = sink + pide::dot(a.data(), b.data(), kTaps); }, calls);
+    const double naive_ns =
+        median_ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20);
+
+    std::printf("controller_taps = %zu taps\n", kTaps);
+    std::printf("controller_history_words = %zu words\n", Controller::kHistoryWords);
+    std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
+    std::printf("controller_step = %.1f ns\n", step_ns);
+    std::printf("limit_plain_dot = %.1f ns\n", limit_ns);
+    std::printf("limit_dot_4acc = %.1f ns\n", limit4_ns);
+    std::printf("naive_modulo_step = %.1f ns\n", naive_ns);
+    std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
+    std::printf("step_over_limit_4acc = %.3f ratio\n", step_ns / limit4_ns);
+    std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
+    return 0;
+}
