@@ -96,7 +96,7 @@ TEST_CASE("a run of bad outlet samples switches to the safe output and keeps his
     CHECK(controller.last_status().total_bad_samples == 10 + 1 + 2 + 1);
 }
 
-TEST_CASE("output is never NaN or infinite, even when the command overflows") {
+TEST_CASE("output is never NaN or infinite even when the command overflows") {
     Case c = fault_case();
     pide::RuntimeParameters p = fixtures::parameters(c);
     p.safe_output = -0.5;
@@ -151,7 +151,7 @@ TEST_CASE("output filter: first-order step response in closed form") {
     for (int k = 0; k < 30; ++k) CHECK(controller.step(ones.data()) == doctest::Approx(1.0 - std::pow(1.0 - a, k + 1)));
 }
 
-TEST_CASE("reset restores the initial state; preload gives a bumpless start") {
+TEST_CASE("reset restores the initial state and preload gives a bumpless start") {
     const Case c = fault_case();
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<double> controller(p);

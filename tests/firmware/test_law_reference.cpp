@@ -90,7 +90,7 @@ TEST_CASE("step matches the long-double law in float (1e-6) over many shapes") {
     }
 }
 
-TEST_CASE("delays shorter than a few periods, down to below one period") {
+TEST_CASE("delays shorter than a few periods down to below one period") {
     for (Quadrature rule : {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid}) {
         for (double d : {0.004, 0.01, 0.013, 0.02, 0.027, 0.035}) {
             Case c;
@@ -104,7 +104,7 @@ TEST_CASE("delays shorter than a few periods, down to below one period") {
     }
 }
 
-TEST_CASE("reconstruction: whole and fractional dy/T, against the node-by-node evaluation") {
+TEST_CASE("reconstruction with whole and fractional dy/T against the node-by-node evaluation") {
     // dy/T = 5 (whole), 4.44 (fractional, linear time interpolation), 12.5.
     const std::pair<std::size_t, double> shapes[] = {{5, 0.05}, {4, 0.075}, {9, 0.01}, {3, 0.04}};
     for (auto [sensors, period] : shapes) {

@@ -33,7 +33,7 @@ double smooth_integral() {  // \int_0^1 e^{0.8x} cos 2x dx
 
 }  // namespace
 
-TEST_CASE("rules integrate polynomials exactly up to their degree, for every interval count") {
+TEST_CASE("rules integrate polynomials exactly up to their degree for every interval count") {
     for (std::size_t n = 1; n <= 40; ++n) {
         CAPTURE(n);
         for (int degree = 0; degree <= 3; ++degree) {
@@ -55,7 +55,7 @@ TEST_CASE("rules integrate polynomials exactly up to their degree, for every int
     }
 }
 
-TEST_CASE("simpson_alt has a constant interior weight; classic Simpson alternates") {
+TEST_CASE("simpson_alt has a constant interior weight and classic Simpson alternates") {
     for (std::size_t i = 4; i <= 16; ++i) CHECK(pide::quadrature::rule_weight(Quadrature::simpson_alt, 20, i) == 1.0);
     CHECK(pide::quadrature::rule_weight(Quadrature::simpson, 20, 5) == doctest::Approx(4.0 / 3.0));
     CHECK(pide::quadrature::rule_weight(Quadrature::simpson, 20, 6) == doctest::Approx(2.0 / 3.0));
