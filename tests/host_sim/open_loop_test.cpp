@@ -34,7 +34,7 @@ RunResult open_loop(double d1, double d2) {
 
 }  // namespace
 
-TEST_CASE("open loop, paper case (i): ||u|| = 0.76, 3.7, 34 at t = 4, 8, 12") {
+TEST_CASE("sim: open loop, paper case (i): ||u|| = 0.76, 3.7, 34 at t = 4, 8, 12") {
     const RunResult result = open_loop(1.0, 2.0);
     CHECK(norm_at(result, 4.0) == doctest::Approx(0.76).epsilon(0.02));
     CHECK(norm_at(result, 8.0) == doctest::Approx(3.7).epsilon(0.02));
@@ -44,7 +44,7 @@ TEST_CASE("open loop, paper case (i): ||u|| = 0.76, 3.7, 34 at t = 4, 8, 12") {
     CHECK(result.field.t_s.back() == doctest::Approx(12.0));
 }
 
-TEST_CASE("open loop, paper case (ii): ||u|| = 0.16, 2.5, 47 at t = 4, 8, 12") {
+TEST_CASE("sim: open loop, paper case (ii): ||u|| = 0.16, 2.5, 47 at t = 4, 8, 12") {
     const RunResult result = open_loop(2.0, 1.0);
     CHECK(norm_at(result, 4.0) == doctest::Approx(0.16).epsilon(0.03));
     CHECK(norm_at(result, 8.0) == doctest::Approx(2.5).epsilon(0.02));

@@ -68,7 +68,7 @@ double run_delayed_outlet(std::size_t grid) {
 
 }  // namespace
 
-TEST_CASE("pure transport (c = f = 0) is an exact shift") {
+TEST_CASE("sim: pure transport (c = f = 0) is an exact shift") {
     PlantModel model{[](double) { return 0.0; }, [](double, double) { return 0.0; }, 1.0, 1.0};
     const auto initial = [](double x) { return std::sin(2.0 * pi * x) + x * x; };
     const auto inlet = [](double t) { return std::cos(3.0 * t) - 1.0; };
@@ -80,7 +80,7 @@ TEST_CASE("pure transport (c = f = 0) is an exact shift") {
     CHECK(error < 1e-13);
 }
 
-TEST_CASE("constant kernel mode: dense and low-rank paths are second order and agree") {
+TEST_CASE("sim: constant kernel mode: dense and low-rank paths are second order and agree") {
     const double e1 = run_constant_kernel(40, KernelPath::dense);
     const double e2 = run_constant_kernel(80, KernelPath::dense);
     const double e3 = run_constant_kernel(160, KernelPath::dense);
@@ -91,7 +91,7 @@ TEST_CASE("constant kernel mode: dense and low-rank paths are second order and a
     CHECK(run_constant_kernel(80, KernelPath::low_rank) == doctest::Approx(e2).epsilon(1e-6));
 }
 
-TEST_CASE("delayed outlet mode with a delay off the grid: second order") {
+TEST_CASE("sim: delayed outlet mode with a delay off the grid: second order") {
     const double e1 = run_delayed_outlet(40);
     const double e2 = run_delayed_outlet(80);
     const double e3 = run_delayed_outlet(160);

@@ -21,28 +21,28 @@ RunResult run_to(const pide::gains::Config& config, Scenario scenario, double t_
 
 }  // namespace
 
-TEST_CASE("run(open) from a configuration file reproduces the open-loop figures") {
+TEST_CASE("sim: run(open) from a configuration file reproduces the open-loop figures") {
     const RunResult result = run_to(test_config("case_i_t010.conf"), Scenario::open, 12.0);
     CHECK(result.plant_grid == 400);
     CHECK(norm_at(result, 4.0) == doctest::Approx(0.76).epsilon(0.02));
     CHECK(norm_at(result, 12.0) == doctest::Approx(34.0).epsilon(0.02));
 }
 
-TEST_CASE("nominal (delay-free) law diverges faster than the open loop, case (i)") {
+TEST_CASE("sim: nominal (delay-free) law diverges faster than the open loop, case (i)") {
     const RunResult result = run_to(test_config("case_i_t010.conf"), Scenario::nominal, 12.0);
     CHECK(norm_at(result, 4.0) == doctest::Approx(27.0).epsilon(0.05));
     CHECK(norm_at(result, 8.0) == doctest::Approx(2.3e3).epsilon(0.05));
     CHECK(norm_at(result, 12.0) == doctest::Approx(1.7e5).epsilon(0.05));
 }
 
-TEST_CASE("nominal (delay-free) law diverges faster than the open loop, case (ii)") {
+TEST_CASE("sim: nominal (delay-free) law diverges faster than the open loop, case (ii)") {
     const RunResult result = run_to(test_config("case_ii_t010.conf"), Scenario::nominal, 12.0);
     CHECK(norm_at(result, 4.0) == doctest::Approx(1.9).epsilon(0.05));
     CHECK(norm_at(result, 8.0) == doctest::Approx(43.0).epsilon(0.05));
     CHECK(norm_at(result, 12.0) == doctest::Approx(590.0).epsilon(0.05));
 }
 
-TEST_CASE("compensated loop does not grow after t_F, both cases") {
+TEST_CASE("sim: compensated loop does not grow after t_F, both cases") {
     for (const std::string name : {"case_i_t010.conf", "case_ii_t010.conf"}) {
         CAPTURE(name);
         const RunResult result = run_to(test_config(name), Scenario::compensated, 20.0);
@@ -55,7 +55,7 @@ TEST_CASE("compensated loop does not grow after t_F, both cases") {
     }
 }
 
-TEST_CASE("case (i) with both delays under- or over-estimated by 0.1 stays stable (slow decay)") {
+TEST_CASE("sim: case (i) with both delays under- or over-estimated by 0.1 stays stable (slow decay)") {
     for (const double offset : {-0.1, 0.1}) {
         CAPTURE(offset);
         RunSettings settings;
@@ -74,7 +74,7 @@ TEST_CASE("case (i) with both delays under- or over-estimated by 0.1 stays stabl
     }
 }
 
-TEST_CASE("the residual after t_F falls when period and sensor spacing are refined together") {
+TEST_CASE("sim: the residual after t_F falls when period and sensor spacing are refined together") {
     for (const std::string name : {"case_i", "case_ii"}) {
         CAPTURE(name);
         double residual[3];

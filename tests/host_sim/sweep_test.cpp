@@ -8,7 +8,7 @@
 using namespace pide::sim;
 using namespace pide::sim::test;
 
-TEST_CASE("sweep over d1 mismatch, case (i): stable around the design, slowest decay away from it") {
+TEST_CASE("sim: sweep over d1 mismatch, case (i): stable around the design, slowest decay away from it") {
     const pide::gains::Config config = test_config("case_i_t010.conf");
     SweepSettings settings;
     settings.d1_offsets_s = {-0.1, 0.0, 0.1};

@@ -19,7 +19,7 @@ VerifyResult verify_config(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("verify accepts the default design (alternative extended Simpson), both cases") {
+TEST_CASE("sim: verify accepts the default design (alternative extended Simpson), both cases") {
     for (const char* name : {"case_i_t010.conf", "case_ii_t010.conf"}) {
         const VerifyResult result = verify_config(name);
         CHECK(result.accepted);
@@ -27,13 +27,13 @@ TEST_CASE("verify accepts the default design (alternative extended Simpson), bot
     }
 }
 
-TEST_CASE("verify rejects case (ii) with the classic composite Simpson rule") {
+TEST_CASE("sim: verify rejects case (ii) with the classic composite Simpson rule") {
     const VerifyResult result = verify_config("case_ii_simpson_t010.conf");
     CHECK_FALSE(result.accepted);
     CHECK(result.growth_per_unit_time > 1.5);
 }
 
-TEST_CASE("verify rejects point sensors sampled faster than their spacing, accepts the reconstruction") {
+TEST_CASE("sim: verify rejects point sensors sampled faster than their spacing, accepts the reconstruction") {
     for (const char* name : {"case_i_points_m51.conf", "case_ii_points_m51.conf"}) {
         const VerifyResult result = verify_config(name);
         CHECK_FALSE(result.accepted);
@@ -43,7 +43,7 @@ TEST_CASE("verify rejects point sensors sampled faster than their spacing, accep
     CHECK(cured.accepted);
 }
 
-TEST_CASE("verify's windows agree once the dominant mode has taken over") {
+TEST_CASE("sim: verify's windows agree once the dominant mode has taken over") {
     const VerifyResult result = verify_config("case_ii_simpson_t010.conf");
     REQUIRE(result.window_growth.size() >= 6);
     const std::size_t n = result.window_growth.size();

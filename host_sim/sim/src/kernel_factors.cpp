@@ -1,7 +1,10 @@
 #include "pide/sim/kernel_factors.hpp"
 
+#include "pide/kernels/low_rank.hpp"
+
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pide::sim {
 
@@ -22,39 +25,21 @@ std::vector<double> sample_kernel(const std::function<double(double, double)>& f
     return samples;
 }
 
-std::optional<KernelFactors> factor_kernel(const std::vector<double>& samples, std::size_t grid, double tol,
-                                           std::size_t max_rank) {
+std::optional<KernelFactors> factor_kernel(const std::vector<double>& samples, std::size_t grid, double tol) {
     const std::size_t n = grid + 1;
     if (samples.size() != n * n) throw std::invalid_argument("factor_kernel: sample count does not match grid");
-    std::vector<double> residual = samples;
-    double scale = 0.0;
-    for (double v : samples) scale = std::fmax(scale, std::fabs(v));
+    std::vector<double> by_y(n * n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) by_y[j * n + i] = samples[i * n + j];
+    const std::optional<pide::kernels::LowRank> low_rank = pide::kernels::low_rank_factor_samples(by_y, grid, tol);
+    if (!low_rank) return std::nullopt;
     KernelFactors factors;
-    if (scale == 0.0) return factors;
-    for (std::size_t r = 0; r <= max_rank; ++r) {
-        std::size_t pivot = 0;
-        double largest = 0.0;
-        for (std::size_t k = 0; k < n * n; ++k) {
-            if (std::fabs(residual[k]) > largest) {
-                largest = std::fabs(residual[k]);
-                pivot = k;
-            }
-        }
-        if (largest <= tol * scale) return factors;
-        if (r == max_rank) return std::nullopt;
-        const std::size_t pi = pivot / n;
-        const std::size_t pj = pivot % n;
-        const double pivot_value = residual[pivot];
-        std::vector<double> column(n), row(n);
-        for (std::size_t i = 0; i < n; ++i) column[i] = residual[i * n + pj] / pivot_value;
-        for (std::size_t j = 0; j < n; ++j) row[j] = residual[pi * n + j];
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = 0; j < n; ++j) residual[i * n + j] -= column[i] * row[j];
-        factors.a.insert(factors.a.end(), column.begin(), column.end());
-        factors.b.insert(factors.b.end(), row.begin(), row.end());
-        ++factors.rank;
+    factors.rank = low_rank->rank;
+    for (std::size_t r = 0; r < low_rank->rank; ++r) {
+        factors.a.insert(factors.a.end(), low_rank->a[r].begin(), low_rank->a[r].end());
+        factors.b.insert(factors.b.end(), low_rank->b[r].begin(), low_rank->b[r].end());
     }
-    return std::nullopt;
+    return factors;
 }
 
 }  // namespace pide::sim

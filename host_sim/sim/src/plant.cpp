@@ -35,7 +35,7 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
             factors_ = std::move(*factors);
             low_rank_ = true;
         } else if (path == KernelPath::low_rank) {
-            throw std::invalid_argument("plant kernel f is not numerically low-rank (rank <= 8 at 1e-12)");
+            throw std::invalid_argument("plant kernel f is not numerically low-rank at 1e-12");
         }
     }
     if (!low_rank_) f_dense_ = std::move(samples);

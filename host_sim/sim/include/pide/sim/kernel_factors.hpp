@@ -2,7 +2,7 @@
 //
 //     f(x_i, x_j) ~ sum_{r < rank} a[r (N+1) + i] b[r (N+1) + j],   x_i = i/N
 //
-// found by cross approximation with full pivoting on the (N+1) x (N+1) samples,
+// found by the solver's cross approximation (pide::kernels::low_rank_factor_samples),
 // accepted when the largest residual is below tol times the largest |f|.
 // With it the plant's integral term costs O(rank N) per step instead of O(N^2).
 #pragma once
@@ -23,8 +23,8 @@ struct KernelFactors {
 /// Row-major (N+1) x (N+1) samples f(x_i, x_j).
 std::vector<double> sample_kernel(const std::function<double(double, double)>& f, std::size_t grid);
 
-/// Low-rank factors of the samples, or nothing when rank max_rank does not reach tol.
+/// Low-rank factors of the samples, or nothing when rank pide::kernels::kMaxLowRank does not reach tol.
 std::optional<KernelFactors> factor_kernel(const std::vector<double>& samples, std::size_t grid,
-                                           double tol = 1e-12, std::size_t max_rank = 8);
+                                           double tol = 1e-12);
 
 }  // namespace pide::sim
