@@ -1,1 +1,5 @@
-# placeholder, filled by the part's own work
+# Tests of pide::kernels: reference values, identities, convergence order,
+# independent solutions, the low-rank path and the table sampling.
+pide_add_test(test_solver
+  SOURCES test_convergence.cpp test_identities.cpp test_reference.cpp test_main.cpp
+  LIBS pide::kernels)

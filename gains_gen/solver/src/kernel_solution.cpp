@@ -32,7 +32,8 @@ double triangle_interpolation(const std::vector<double>& table, std::size_t grid
 
 KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
                                std::vector<double> k_table, std::vector<double> j_table,
-                               std::vector<double> f_boundary, std::vector<double> gamma)
+                               std::vector<double> f_boundary, std::vector<double> level_s,
+                               std::vector<double> j0_levels, std::vector<double> gamma_levels)
     : grid_(grid),
       input_delay_s_(input_delay_s),
       state_delay_s_(state_delay_s),
@@ -40,14 +41,15 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
       k_table_(std::move(k_table)),
       j_table_(std::move(j_table)),
       f_boundary_(std::move(f_boundary)),
-      gamma_(std::move(gamma)) {
+      level_s_(std::move(level_s)),
+      j0_levels_(std::move(j0_levels)),
+      gamma_levels_(std::move(gamma_levels)) {
     const std::size_t nodes = grid_ + 1;
-    j0_column_.resize(nodes);
-    for (std::size_t n = 0; n < nodes; ++n) j0_column_[n] = j_table_[n * nodes];
     for (std::size_t i = 0; i < nodes; ++i) {
         const double y = static_cast<double>(i) / static_cast<double>(grid_);
-        max_abs_ = std::max({max_abs_, std::abs(j_table_[grid_ * nodes + i]), std::abs(j0_column_[i]), std::abs(g1(y))});
+        max_abs_ = std::max({max_abs_, std::abs(j_table_[grid_ * nodes + i]), std::abs(g1(y))});
     }
+    for (double value : j0_levels_) max_abs_ = std::max(max_abs_, std::abs(value));
 }
 
 double KernelSolution::k(double x, double y) const { return triangle_interpolation(k_table_, grid_, std::min(x, y), y); }
@@ -60,8 +62,7 @@ double KernelSolution::j1(double y) const {
 }
 
 double KernelSolution::j0(double s) const {
-    const double t = std::clamp(s, 0.0, 1.0) * static_cast<double>(grid_);
-    return detail::interpolate(j0_column_.data(), 0, grid_, t);
+    return detail::interpolate_on_nodes(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0));
 }
 
 double KernelSolution::f_boundary(double x) const {
@@ -73,8 +74,7 @@ double KernelSolution::f_boundary(double x) const {
 double KernelSolution::f_kernel(double x, double y) const { return f_boundary(x + state_delay_s_ * y); }
 
 double KernelSolution::gamma(double s) const {
-    const double t = std::clamp(s, 0.0, 1.0) * static_cast<double>(grid_);
-    return detail::interpolate(gamma_.data(), 0, grid_, t);
+    return detail::interpolate_on_nodes(level_s_, gamma_levels_, std::clamp(s, 0.0, 1.0));
 }
 
 double KernelSolution::g(double s, double y) const {
@@ -90,7 +90,7 @@ bool KernelSolution::all_finite() const {
     auto finite = [](const std::vector<double>& values) {
         return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
     };
-    return finite(k_table_) && finite(j_table_) && finite(f_boundary_) && finite(gamma_);
+    return finite(k_table_) && finite(j_table_) && finite(f_boundary_) && finite(j0_levels_) && finite(gamma_levels_);
 }
 
 }  // namespace pide::kernels

@@ -22,12 +22,11 @@ struct KMarch {
 KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s);
 
 struct JMarch {
-    std::vector<double> j_table;  ///< J(s_n, y_j) at [n*(N+1) + j]
-    std::vector<double> gamma;    ///< Gam(s_n)
+    std::vector<double> j_table;       ///< J(n/N, y_j) at [n*(N+1) + j]; rows between march levels interpolated linearly in s
+    std::vector<double> level_s;       ///< march levels k h/D1, k = 0..floor(N D1), then s = 1
+    std::vector<double> j0_levels;     ///< J(level_s[k], 0)
+    std::vector<double> gamma_levels;  ///< Gam(level_s[k])
 };
-
-/// Sub-steps of the J march per grid level: ceil(D1), so a foot moves at most one cell.
-std::size_t j_substeps(double input_delay_s);
 
 JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s);
 

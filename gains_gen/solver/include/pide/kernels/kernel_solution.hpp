@@ -3,9 +3,11 @@
 // Storage (h = 1/N, all tables row-major, (N+1) x (N+1) doubles):
 //
 //     k_table[i*(N+1) + j] = K(x_i, y_j)   for j >= i (entries j < i are unused, 0)
-//     j_table[n*(N+1) + j] = J(s_n, y_j)   s_n = n h, y_j = j h
+//     j_table[n*(N+1) + j] = J(s_n, y_j)   s_n = n h, y_j = j h (rows 0 and N exact, the
+//                                          others interpolated in s between march levels)
 //     f_boundary[i]        = Fb(x_i) = F(x_i, 0)
-//     gamma[n]             = Gam(s_n) = G(s_n, 0)
+//     level_s[k]           = s of the J march levels: k h/D1, k = 0..floor(N D1), then 1
+//     j0_levels[k]         = J(level_s[k], 0),   gamma_levels[k] = Gam(level_s[k]) = G(level_s[k], 0)
 //
 // F and G are not stored as surfaces; they follow from their characteristics
 // (NOTES.md section 3, r = D1/D2):
@@ -13,9 +15,10 @@
 //     F(x,y) = Fb(x + D2 y)  if x + D2 y <= 1,   else 0
 //     G(s,y) = F(0, y - r s) if y >= r s,        else Gam(s - y/r)
 //
-// One-dimensional evaluations (j1, j0, g1, Fb, Gam) interpolate with the cubic
-// Lagrange polynomial through the four nodes around the point (shifted inward
-// at the ends): fourth order on smooth stretches, exact on nodes. G keeps its
+// One-dimensional evaluations (j1 on the y nodes, j0 and Gam on the level
+// nodes, Fb on the x nodes) interpolate with the cubic Lagrange polynomial
+// through the four nodes around the point (shifted inward at the ends):
+// fourth order on smooth stretches, exact on nodes. G keeps its
 // two branches apart, so its kink at y = r s is not smeared. The surfaces k()
 // and j() interpolate linearly on triangles (for plotting).
 #pragma once
@@ -29,7 +32,7 @@ class KernelSolution {
 public:
     KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
                    std::vector<double> k_table, std::vector<double> j_table, std::vector<double> f_boundary,
-                   std::vector<double> gamma);
+                   std::vector<double> level_s, std::vector<double> j0_levels, std::vector<double> gamma_levels);
 
     std::size_t grid() const { return grid_; }
     double input_delay_s() const { return input_delay_s_; }
@@ -50,7 +53,12 @@ public:
     double k_node(std::size_t i, std::size_t j) const { return k_table_[i * (grid_ + 1) + j]; }
     double j_node(std::size_t n, std::size_t j) const { return j_table_[n * (grid_ + 1) + j]; }
 
-    /// Largest |value| over the grid nodes of J(1,.), J(.,0) and G(1,.).
+    /// The J march levels in s and J, Gam there (see the storage above).
+    const std::vector<double>& level_s() const { return level_s_; }
+    const std::vector<double>& j0_levels() const { return j0_levels_; }
+    const std::vector<double>& gamma_levels() const { return gamma_levels_; }
+
+    /// Largest |value| over the nodes of J(1,.), J(.,0) (levels) and G(1,.) (y nodes).
     double max_abs() const { return max_abs_; }
     /// False when any stored kernel value is NaN or infinite.
     bool all_finite() const;
@@ -63,8 +71,9 @@ private:
     std::vector<double> k_table_;
     std::vector<double> j_table_;
     std::vector<double> f_boundary_;
-    std::vector<double> gamma_;
-    std::vector<double> j0_column_;  ///< J(s_n, 0), n = 0..N, contiguous copy of column 0
+    std::vector<double> level_s_;
+    std::vector<double> j0_levels_;
+    std::vector<double> gamma_levels_;
     double max_abs_ = 0.0;
 };
 
