@@ -7,3 +7,15 @@ pide_add_test(host_sim_loop_test SOURCES test_main.cpp scenarios_test.cpp verify
 target_compile_definitions(host_sim_loop_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
+
+# Host-in-the-loop: headers generated at build time, pide::Controller<Gains> in the loop.
+pide_generate_gains(sim_case_i_t010_gains CONFIG configs/case_i_t010.conf)
+pide_generate_gains(sim_case_ii_t010_gains CONFIG configs/case_ii_t010.conf)
+pide_generate_gains(paper_case_i_gains CONFIG ../../configs/paper_case_i.conf)
+pide_generate_gains(paper_case_ii_gains CONFIG ../../configs/paper_case_ii.conf)
+pide_add_test(host_sim_hil_test SOURCES test_main.cpp host_in_the_loop_test.cpp
+              LIBS pide::sim pide::sim_case_i_t010_gains pide::sim_case_ii_t010_gains
+                   pide::paper_case_i_gains pide::paper_case_ii_gains)
+target_compile_definitions(host_sim_hil_test PRIVATE
+  PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
