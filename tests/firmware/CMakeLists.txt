@@ -21,3 +21,17 @@ add_test(NAME firmware_compile_fail_table_size COMMAND ${_fw_syntax_check} -DPID
 set_tests_properties(firmware_compile_fail_table_size PROPERTIES
   PASS_REGULAR_EXPRESSION "table j1 must have spatial_node_count entries")
 add_test(NAME firmware_compile_fail_control COMMAND ${_fw_syntax_check} -Wall -Wextra -Werror)
+
+# Every firmware header compiles on its own, in C++17, with the firmware warnings.
+file(GLOB _fw_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/include/pide/*.hpp)
+set(_fw_header_sources "")
+foreach(_header IN LISTS _fw_public_headers)
+  get_filename_component(_name ${_header} NAME_WE)
+  set(_source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp)
+  file(CONFIGURE OUTPUT ${_source} CONTENT "#include \"pide/${_name}.hpp\"\n")
+  list(APPEND _fw_header_sources ${_source})
+endforeach()
+add_library(firmware_header_check OBJECT ${_fw_header_sources})
+target_link_libraries(firmware_header_check PRIVATE pide::firmware)
+set_target_properties(firmware_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+pide_firmware_options(firmware_header_check)
