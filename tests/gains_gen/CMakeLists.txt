@@ -9,6 +9,7 @@ pide_add_test(gains_config_test
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
 
 pide_add_test(gains_header_writer_test SOURCES test_main.cpp header_writer_test.cpp LIBS pide::gains_config)
+target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
 
 # Headers generated at build time through the CMake function users call.
 pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)

@@ -184,3 +184,18 @@ TEST_CASE("generate: float overflow of a kernel value is a numerical error") {
     CHECK(contains(message, "overflows scalar = float"));
     CHECK_NOTHROW((void)generate_text(large + "scalar = double\n"));
 }
+
+TEST_CASE("generate: a plant given by tables has the kernels of the same plant given by formulas") {
+    const std::string data = PIDE_GAINS_TEST_DATA_DIR;
+    const Generated tables = pide::gains::generate(pide::gains::load_config(data + "/tables.conf"));
+    const Generated formulas = generate_text(
+        "c = x * (1 - x)\nf = (1 + x) * (2 - y)\nD1 = 1\nD2 = 1\nperiod = 0.1\nsensors = 11\ngrid = 20\n");
+    REQUIRE(tables.tables.j1.size() == formulas.tables.j1.size());
+    for (std::size_t i = 0; i < tables.tables.j1.size(); ++i)
+        CHECK(tables.tables.j1[i] == doctest::Approx(formulas.tables.j1[i]).epsilon(1e-10));
+    for (std::size_t m = 0; m < tables.tables.g1.size(); ++m)
+        CHECK(tables.tables.g1[m] == doctest::Approx(formulas.tables.g1[m]).epsilon(1e-10));
+    for (std::size_t m = 0; m < tables.tables.j0.size(); ++m)
+        CHECK(tables.tables.j0[m] == doctest::Approx(formulas.tables.j0[m]).epsilon(1e-10));
+    CHECK(pide::gains::header_text(tables) != pide::gains::header_text(formulas));  // different digests
+}

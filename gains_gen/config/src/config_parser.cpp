@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "pide/gains/config.hpp"
@@ -241,8 +242,8 @@ private:
             const Entry& entry = at("c_table");
             const std::string contents = table_contents(entry, config);
             try {
-                auto spline = parse_c_table(contents, resolve(entry.value).string());
-                config.c = [spline](double x) { return spline(x); };
+                auto spline = std::make_shared<const CubicSpline>(parse_c_table(contents, resolve(entry.value).string()));
+                config.c = [spline](double x) { return (*spline)(x); };
             } catch (const TableError& error) {
                 fail(entry, error.what());
             }
@@ -257,8 +258,8 @@ private:
             const Entry& entry = at("f_table");
             const std::string contents = table_contents(entry, config);
             try {
-                auto spline = parse_f_table(contents, resolve(entry.value).string());
-                config.f = [spline](double x, double y) { return spline(x, y); };
+                auto spline = std::make_shared<const BicubicSpline>(parse_f_table(contents, resolve(entry.value).string()));
+                config.f = [spline](double x, double y) { return (*spline)(x, y); };
             } catch (const TableError& error) {
                 fail(entry, error.what());
             }
