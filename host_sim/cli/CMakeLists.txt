@@ -11,7 +11,8 @@ add_library(pide_host_sim_cli
   src/run_outputs.cpp
   src/run_plots.cpp
   src/run_summary.cpp
-  src/sweep_mode.cpp)
+  src/sweep_mode.cpp
+  src/sweep_outputs.cpp)
 add_library(pide::host_sim_cli ALIAS pide_host_sim_cli)
 target_include_directories(pide_host_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_host_sim_cli PUBLIC cxx_std_20)

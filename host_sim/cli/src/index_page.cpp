@@ -27,12 +27,12 @@ std::string index_html(const std::string& intro, const std::vector<IndexRun>& ru
         "<title>Delay-compensated backstepping: the paper's experiments</title>\n<style>\n"
         "body{font-family:Helvetica,Arial,sans-serif;margin:24px auto;max-width:1700px;color:#222}\n"
         "table{border-collapse:collapse;margin:12px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}\n"
-        "td:first-child,th:first-child{text-align:left}th{background:#f2f2f2}\n"
+        "td:first-child,th:first-child,td:nth-child(2){text-align:left}th{background:#f2f2f2}\n"
         ".grid{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:12px}\n"
         "figure{margin:0}img{width:100%;border:1px solid #ddd}figcaption{font-size:14px;color:#444}\n"
         "</style>\n</head>\n<body>\n<h1>Delay-compensated backstepping: the paper's experiments</h1>\n<p>" +
         escape_xml(intro) + "</p>\n<h2>Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
-        "<th>at t</th><th>||u|| one period after t_F</th><th>/ peak</th><th>||u|| at the end</th><th>/ peak</th>"
+        "<th>peak at t</th><th>||u|| one period after t_F</th><th>/ peak</th><th>||u|| at the end</th><th>/ peak</th>"
         "<th>max |U|</th></tr>\n";
     for (const IndexRun& run : runs) {
         const RunSummary& s = run.summary;

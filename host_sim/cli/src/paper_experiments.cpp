@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <utility>
 #include <ostream>
 
 #include "pide/cli/index_page.hpp"
@@ -119,21 +120,32 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
 
     using pide::plot::Scale;
     auto open_nominal = comparison("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, "||u(t)||");
-    for (const char* folder : {"case_i_open", "case_ii_open", "case_i_nominal", "case_ii_nominal"}) {
-        open_nominal.series.push_back(norm_series(results.at(folder), folder));
+    const std::pair<const char*, const char*> open_nominal_runs[] = {{"case_i_open", "case (i), open loop"},
+                                                                     {"case_ii_open", "case (ii), open loop"},
+                                                                     {"case_i_nominal", "case (i), nominal law"},
+                                                                     {"case_ii_nominal", "case (ii), nominal law"}};
+    for (const auto& [folder, label] : open_nominal_runs) {
+        open_nominal.series.push_back(norm_series(results.at(folder), label));
     }
+    open_nominal.markers.push_back(finite_time_marker(results.at("case_i_open").finite_time_s));
     auto compensated = comparison("||u(t)|| with delay compensation", Scale::log10, "||u(t)||");
     auto inputs = comparison("U(t) with delay compensation", Scale::linear, "U(t)");
     inputs.x_range = pide::plot::Range{0.0, 12.0};
-    for (const char* folder : {"case_i_compensated", "case_ii_compensated"}) {
-        compensated.series.push_back(norm_series(results.at(folder), folder));
-        inputs.series.push_back(input_series(results.at(folder), folder));
+    const std::pair<const char*, const char*> compensated_runs[] = {{"case_i_compensated", "case (i) D1=1, D2=2"},
+                                                                    {"case_ii_compensated", "case (ii) D1=2, D2=1"}};
+    for (const auto& [folder, label] : compensated_runs) {
+        compensated.series.push_back(norm_series(results.at(folder), label));
+        inputs.series.push_back(input_series(results.at(folder), label));
     }
     compensated.markers.push_back(finite_time_marker(results.at("case_i_compensated").finite_time_s));
     inputs.markers.push_back(finite_time_marker(results.at("case_i_compensated").finite_time_s));
     auto mismatch = comparison("||u(t)||, case (i) with delay mismatch", Scale::log10, "||u(t)||");
-    for (const char* folder : {"case_i_compensated", "case_i_delays_underestimated", "case_i_delays_overestimated"}) {
-        mismatch.series.push_back(norm_series(results.at(folder), folder));
+    const std::pair<const char*, const char*> mismatch_runs[] = {
+        {"case_i_compensated", "exact delays"},
+        {"case_i_delays_underestimated", "plant delays +0.1"},
+        {"case_i_delays_overestimated", "plant delays -0.1"}};
+    for (const auto& [folder, label] : mismatch_runs) {
+        mismatch.series.push_back(norm_series(results.at(folder), label));
     }
     mismatch.markers.push_back(finite_time_marker(results.at("case_i_compensated").finite_time_s));
 

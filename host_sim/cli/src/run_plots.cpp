@@ -61,7 +61,7 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     map.horizontal_label = "t";
     map.vertical_label = "x";
     map.value_label = "u";
-    map.field = grid;
+    map.field = grid.thinned(map_max_columns, grid.vertical.size());
     map.markers.push_back(t_f);
     plots.field_map_svg = render_colour_map(map);
 

@@ -40,7 +40,11 @@ std::string render_line_chart(const LineChart& chart) {
     PlotArea area;
     area.left = 78.0;
     area.top = 46.0;
-    area.width = chart.width_px - area.left - (has_legend ? 190.0 : 28.0);
+    std::size_t longest_label = 0;
+    for (const Series& s : chart.series) longest_label = std::max(longest_label, s.label.size());
+    // Legend: 26 px sample line, 6 px gap, about 0.6 em per character at 12 px.
+    const double legend_px = has_legend ? 16.0 + 32.0 + 7.2 * static_cast<double>(longest_label) + 12.0 : 28.0;
+    area.width = chart.width_px - area.left - legend_px;
     area.height = chart.height_px - area.top - 62.0;
 
     const Axis x{chart.x_range.value_or(default_x_range(chart)), Scale::linear, area.left, area.right()};

@@ -3,10 +3,12 @@
 //   single run  --config --scenario --out   (t_end default: 12 open/nominal, 30 compensated)
 //   paper       --paper --out [--configs]
 //   verify      --verify --config            (t_end = power-iteration horizon, default 60)
-//   sweep       --sweep --config --out
+//   sweep       --sweep --config --out      (offsets default: -0.2:0.2:5 on both delays,
+//                                            t_end = horizon per point, default 30)
 #pragma once
 
 #include <iosfwd>
+#include <vector>
 
 #include "pide/cli/options.hpp"
 
@@ -14,6 +16,9 @@ namespace pide::cli {
 
 /// Default run length for a scenario when --t-end is not given.
 double default_t_end_s(pide::sim::Scenario scenario);
+
+/// -0.2, -0.1, 0, 0.1, 0.2: the sweep's offsets when none are given.
+std::vector<double> default_sweep_offsets_s();
 
 int run_single(const Options& options, std::ostream& out);
 int run_paper_mode(const Options& options, std::ostream& out);

@@ -1,6 +1,8 @@
 // pide/cli/run_plots.hpp - the SVG pictures of one run.
 //
-//   field_map      u(x,t) as a colour map (t across, x up), t_F dashed
+//   field_map      u(x,t) as a colour map (t across, x up), t_F dashed; at most
+//                  map_max_columns time columns (equal-colour runs merge, so
+//                  smooth fields stay far below the worst case of ~1 MB)
 //   field_surface  u(x,t) as a 3-D surface, as in the paper's figures, over
 //                  t <= surface_window_s (the transport waves need about 0.05
 //                  time units per cell to look smooth; later times are in the map)
@@ -19,6 +21,7 @@
 namespace pide::cli {
 
 inline constexpr double surface_window_s = 12.0;
+inline constexpr std::size_t map_max_columns = 320;  ///< time columns of the colour map (about 2 px each)
 
 struct RunPlots {
     std::string field_map_svg;

@@ -1,0 +1,18 @@
+# cmake -DEXPECTED_CODE=N -DEXPECTED_OUTPUT=REGEX -P expect_exit.cmake -- PROGRAM ARGS...
+# Runs PROGRAM and fails unless it exits with N and stdout+stderr match REGEX.
+set(command)
+set(after_separator FALSE)
+foreach(i RANGE ${CMAKE_ARGC})
+  if(after_separator AND DEFINED CMAKE_ARGV${i})
+    list(APPEND command "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(after_separator TRUE)
+  endif()
+endforeach()
+execute_process(COMMAND ${command} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT "${code}" STREQUAL "${EXPECTED_CODE}")
+  message(FATAL_ERROR "exit code ${code}, expected ${EXPECTED_CODE}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+if(NOT "${out}${err}" MATCHES "${EXPECTED_OUTPUT}")
+  message(FATAL_ERROR "output does not match '${EXPECTED_OUTPUT}'\nstdout:\n${out}\nstderr:\n${err}")
+endif()

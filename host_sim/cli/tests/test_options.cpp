@@ -1,0 +1,123 @@
+#include <doctest/doctest.h>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pide/cli/options.hpp"
+
+using namespace pide::cli;
+
+namespace {
+
+Options parse(std::vector<std::string_view> args) { return parse_options(args); }
+
+std::string error_of(std::vector<std::string_view> args) {
+    try {
+        parse_options(args);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+bool contains(const std::string& text, std::string_view part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("a single run with every option") {
+    const Options o = parse({"--config", "a.conf", "--scenario", "nominal", "--out", "dir", "--t-end=7.5",
+                             "--d1-true", "1.1", "--d2-true", "1.9", "--plant-grid", "800", "--seed", "42"});
+    CHECK(o.mode == Mode::run);
+    CHECK(o.config == "a.conf");
+    CHECK(o.out == "dir");
+    CHECK(o.scenario == pide::sim::Scenario::nominal);
+    CHECK(*o.t_end_s == 7.5);
+    CHECK(*o.d1_true_s == 1.1);
+    CHECK(*o.d2_true_s == 1.9);
+    CHECK(*o.plant_grid == 800);
+    CHECK(*o.seed == 42);
+}
+
+TEST_CASE("paper, verify, sweep and help modes") {
+    const Options paper = parse({"--paper", "--out", "p"});
+    CHECK(paper.mode == Mode::paper);
+    CHECK(!paper.configs_dir);
+    CHECK(*parse({"--paper", "--out", "p", "--configs", "cfg"}).configs_dir == "cfg");
+    const Options verify = parse({"--verify", "--config", "a.conf", "--t-end", "40"});
+    CHECK(verify.mode == Mode::verify);
+    CHECK(*verify.t_end_s == 40.0);
+    const Options sweep = parse({"--sweep", "--config", "a.conf", "--out", "s", "--d1-offsets", "-0.2:0.2:5",
+                                 "--d2-offsets=0:0:1", "--periods", "0.01,0.005"});
+    CHECK(sweep.mode == Mode::sweep);
+    REQUIRE(sweep.d1_offsets_s.size() == 5);
+    CHECK(sweep.d1_offsets_s[1] == doctest::Approx(-0.1));
+    CHECK(sweep.d2_offsets_s == std::vector<double>{0.0});
+    CHECK(sweep.periods_s == std::vector<double>{0.01, 0.005});
+    CHECK(parse({"--help"}).mode == Mode::help);
+    CHECK(parse({"-h", "--out", "ignored"}).mode == Mode::help);
+}
+
+TEST_CASE("errors name the option and the value") {
+    CHECK(contains(error_of({}), "no options"));
+    CHECK(contains(error_of({"--bogus"}), "unknown option '--bogus'"));
+    CHECK(contains(error_of({"--config"}), "option --config: missing value"));
+    const std::string bad_number = error_of({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", "12s"});
+    CHECK(contains(bad_number, "--t-end"));
+    CHECK(contains(bad_number, "'12s'"));
+    CHECK(contains(bad_number, "not a number"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", "-1"}), "must be > 0"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", "inf"}), "finite"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "closed", "--out", "o"}),
+                   "option --scenario: value 'closed'"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--plant-grid", "1.5"}),
+                   "option --plant-grid: value '1.5'"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--seed", "-3"}),
+                   "option --seed: value '-3'"));
+    CHECK(contains(error_of({"--config", "a", "--config", "b"}), "given more than once"));
+    CHECK(contains(error_of({"--paper", "--verify"}), "cannot be combined"));
+    CHECK(contains(error_of({"--paper", "--out", "o", "--scenario", "open"}), "option --scenario: not used by --paper"));
+    CHECK(contains(error_of({"--verify", "--config", "a", "--out", "o"}), "option --out: not used by --verify"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--periods", "0.1"}),
+                   "option --periods: not used"));
+    CHECK(contains(error_of({"--config", "a", "--out", "o"}), "needs option --scenario"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open"}), "needs option --out"));
+    CHECK(contains(error_of({"--paper"}), "--paper needs option --out"));
+    CHECK(contains(error_of({"--sweep", "--config", "a"}), "--sweep needs option --out"));
+    CHECK(contains(error_of({"--verify"}), "--verify needs option --config"));
+    CHECK(contains(error_of({"--paper=yes", "--out", "o"}), "takes no value"));
+    CHECK(contains(error_of({"--config=", "--scenario", "open", "--out", "o"}), "must not be empty"));
+}
+
+TEST_CASE("ranges and lists") {
+    const std::vector<double> r = parse_range("--d1-offsets", "-0.3:0.3:7");
+    REQUIRE(r.size() == 7);
+    for (std::size_t k = 0; k < r.size(); ++k) CHECK(r[k] == doctest::Approx(-0.3 + 0.1 * static_cast<double>(k)));
+    CHECK(parse_range("--x", "0.5:0.5:1") == std::vector<double>{0.5});
+    CHECK(parse_range("--x", "1:0:3") == std::vector<double>{1.0, 0.5, 0.0});
+    for (const char* bad : {"0:1", "0:1:2:3", "a:1:2", "0:1:0", "0:1:1", "0:1:x", "0:1:-2", "0:1:5000"}) {
+        CAPTURE(bad);
+        CHECK_THROWS_AS(parse_range("--d2-offsets", bad), UsageError);
+    }
+    try {
+        parse_range("--d2-offsets", "0:1");
+    } catch (const UsageError& e) {
+        CHECK(contains(e.what(), "option --d2-offsets: value '0:1': expected first:last:count"));
+    }
+    CHECK(parse_positive_list("--periods", "0.01") == std::vector<double>{0.01});
+    CHECK(parse_positive_list("--periods", "0.02,0.01,5e-3") == std::vector<double>{0.02, 0.01, 0.005});
+    for (const char* bad : {"", "0.01,", ",0.01", "0.01,,0.02", "0", "-0.01", "abc"}) {
+        CAPTURE(bad);
+        CHECK_THROWS_AS(parse_positive_list("--periods", bad), UsageError);
+    }
+}
+
+TEST_CASE("usage text mentions every option") {
+    const std::string usage = usage_text();
+    for (const char* option : {"--config", "--scenario", "--out", "--t-end", "--d1-true", "--d2-true", "--plant-grid",
+                               "--seed", "--paper", "--configs", "--verify", "--sweep", "--d1-offsets", "--d2-offsets",
+                               "--periods", "--help"}) {
+        CAPTURE(option);
+        CHECK(contains(usage, option));
+    }
+}

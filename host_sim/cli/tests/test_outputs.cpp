@@ -1,0 +1,162 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pide/cli/csv_output.hpp"
+#include "pide/cli/index_page.hpp"
+#include "pide/cli/run_plots.hpp"
+#include "pide/cli/run_summary.hpp"
+#include "pide/cli/sweep_outputs.hpp"
+#include "synthetic_run.hpp"
+#include "xml_check.hpp"
+
+using namespace pide::cli;
+using pide::cli::test::synthetic_run;
+using pide::plot::test::count_elements;
+using pide::plot::test::xml_problem;
+
+namespace {
+
+std::vector<std::vector<double>> parse_csv(const std::string& text, std::string& header) {
+    std::istringstream in(text);
+    std::getline(in, header);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<double> row;
+        std::istringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST_CASE("trace.csv: header, one row per period, values round trip") {
+    const auto run = synthetic_run(0.01, 3.0, 2.0, 11, 6);
+    std::string header;
+    const auto rows = parse_csv(trace_csv(run), header);
+    CHECK(header == "t,u_norm,U,u_outlet");
+    REQUIRE(rows.size() == 301);
+    for (std::size_t k = 0; k < rows.size(); k += 37) {
+        REQUIRE(rows[k].size() == 4);
+        const double t = 0.01 * static_cast<double>(k);
+        CHECK(rows[k][0] == doctest::Approx(t).epsilon(1e-9));
+        CHECK(rows[k][1] == doctest::Approx(run.trace[k].u_norm).epsilon(1e-8));
+        CHECK(rows[k][2] == doctest::Approx(std::sin(t)).epsilon(1e-8));
+        CHECK(rows[k][3] == doctest::Approx(std::cos(t)).epsilon(1e-8));
+    }
+}
+
+TEST_CASE("field.csv: header t,x,u and nt x nx rows, time outermost") {
+    const auto run = synthetic_run(0.01, 3.0, 2.0, 11, 6);
+    std::string header;
+    const auto rows = parse_csv(field_csv(run.field), header);
+    CHECK(header == "t,x,u");
+    REQUIRE(rows.size() == 66);
+    CHECK(rows[0][0] == 0.0);
+    CHECK(rows[5][1] == doctest::Approx(1.0));
+    CHECK(rows[6][0] == doctest::Approx(0.3));
+    CHECK(rows[6][1] == 0.0);
+    CHECK(rows[65][2] == doctest::Approx(4.0 * std::sin(2.0 * std::numbers::pi * (1.0 - 3.0))).epsilon(1e-6));
+    auto broken = run.field;
+    broken.u.pop_back();
+    CHECK_THROWS_AS(field_csv(broken), std::invalid_argument);
+}
+
+TEST_CASE("summary: peak, one period after t_F, end, max |U|") {
+    const auto run = synthetic_run(0.01, 6.0, 4.0, 11, 6);
+    const RunSummary s = summarize(run, 0.01);
+    CHECK(s.peak_norm == 5.0);
+    CHECK(s.peak_time_s == doctest::Approx(1.0));
+    CHECK(s.after_tf_time_s == doctest::Approx(4.01));
+    CHECK(s.after_tf_norm == doctest::Approx(1e-3 * std::exp(-4.01)));
+    CHECK(s.after_tf_ratio() == doctest::Approx(1e-3 * std::exp(-4.01) / 5.0));
+    CHECK(s.end_time_s == doctest::Approx(6.0));
+    CHECK(s.end_norm == doctest::Approx(1e-3 * std::exp(-6.0)));
+    CHECK(s.max_abs_input == doctest::Approx(1.0).epsilon(1e-4));  // sin t reaches 1 near t = pi/2
+    CHECK(s.plant_grid == 123);
+    const std::string text = summary_text(s);
+    CHECK(text.find("peak_norm = 5\n") != std::string::npos);
+    CHECK(text.find("plant_grid = 123\n") != std::string::npos);
+    const RunSummary short_run = summarize(synthetic_run(0.01, 3.0, 4.0, 3, 3), 0.01);
+    CHECK(std::isnan(short_run.after_tf_norm));
+}
+
+TEST_CASE("run plots are well formed and carry the caption and t_F") {
+    const auto run = synthetic_run(0.001, 30.0, 4.0, 601, 51);
+    const RunPlots plots = make_run_plots(run, "case <i> & co");
+    for (const std::string* svg : {&plots.field_map_svg, &plots.field_surface_svg, &plots.norm_svg, &plots.input_svg}) {
+        CHECK(xml_problem(*svg).empty());
+        CHECK(svg->find("case &lt;i&gt; &amp; co") != std::string::npos);
+        CHECK(svg->size() < 1200000);  // worst case: a wave that never merges colours
+    }
+    CHECK(plots.norm_svg.find("t_F = 4") != std::string::npos);
+    CHECK(plots.input_svg.find("t_F = 4") != std::string::npos);
+    CHECK(plots.field_map_svg.find("t_F = 4") != std::string::npos);
+    // 30001 trace points, decimated to a few per pixel column.
+    CHECK(plots.norm_svg.size() < 60000);
+}
+
+TEST_CASE("the surface window keeps the first 12 time units") {
+    const auto run = synthetic_run(0.01, 30.0, 4.0, 601, 11);
+    const auto window = leading_times(field_grid(run.field), 12.0);
+    CHECK(window.horizontal.size() == 241);
+    CHECK(window.horizontal.back() == doctest::Approx(12.0));
+    CHECK(window.values.size() == 241 * 11);
+    CHECK(window.at(240, 3) == run.field.u[240 * 11 + 3]);
+}
+
+TEST_CASE("index page is well formed, escaped, and links every plot") {
+    std::vector<IndexRun> runs;
+    for (const char* folder : {"case_i_open", "case_ii_compensated"}) {
+        runs.push_back({folder, std::string(folder) + " <caption>", "T = 0.001 & 101 sensors",
+                        summarize(synthetic_run(0.01, 6.0, 4.0, 3, 3), 0.01)});
+    }
+    const std::string html = index_html("intro with int_x^1 & <tags>", runs, {{"cmp.svg", "a comparison"}});
+    CHECK(xml_problem(html).empty());
+    CHECK(html.find("intro with int_x^1 &amp; &lt;tags&gt;") != std::string::npos);
+    CHECK(count_elements(html, "img") == 1 + 4 * 2);
+    for (const char* file : {"case_i_open/norm.svg", "case_i_open/input.svg", "case_i_open/field_map.svg",
+                             "case_i_open/field_surface.svg", "case_ii_compensated/trace.csv", "cmp.svg"}) {
+        CAPTURE(file);
+        CHECK(html.find(std::string("\"") + file + "\"") != std::string::npos);
+    }
+    CHECK(count_elements(html, "tr") == 3);
+}
+
+TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
+    pide::sim::SweepResult result;
+    for (const double period : {0.02, 0.01}) {
+        for (const double d1 : {-0.1, 0.0, 0.1}) {
+            for (const double d2 : {-0.1, 0.1}) {
+                result.points.push_back({period, d1, d2, 0.9 + d1 + d2, 0.9 + d1 + d2 <= 0.95});
+            }
+        }
+    }
+    std::string header;
+    const auto rows = parse_csv(sweep_csv(result), header);
+    CHECK(header == "period,d1_offset,d2_offset,growth_per_unit_time,accepted");
+    REQUIRE(rows.size() == 12);
+    CHECK(rows[11][0] == 0.01);
+    CHECK(rows[11][3] == doctest::Approx(1.1));
+    CHECK(rows[11][4] == 0.0);
+    CHECK(rows[0][4] == 1.0);
+    const auto plots = sweep_plots(result, "x.conf", 0.95);
+    REQUIRE(plots.size() == 2);
+    CHECK(plots[0].file == "sweep_1.svg");
+    CHECK(plots[1].file == "sweep_2.svg");
+    CHECK(plots[1].period_s == 0.01);
+    for (const auto& p : plots) {
+        CHECK(xml_problem(p.svg).empty());
+        CHECK(p.svg.find(">1.1<") != std::string::npos);
+    }
+    pide::sim::SweepResult single;
+    single.points = {result.points.begin(), result.points.begin() + 6};
+    CHECK(sweep_plots(single, "x.conf", 0.95).at(0).file == "sweep.svg");
+    single.points.pop_back();
+    CHECK_THROWS_AS(sweep_plots(single, "x.conf", 0.95), std::invalid_argument);
+}
