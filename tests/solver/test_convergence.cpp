@@ -32,14 +32,14 @@ void check_order(const pide::kernels::Plant& plant, bool low_rank) {
 
 }  // namespace
 
-TEST_CASE("second order on the paper's plant (kinks on nodes: N D1 and N D2 whole)") {
+TEST_CASE("solver: second order on the paper's plant (kinks on nodes: N D1 and N D2 whole)") {
     check_order(solver_test::paper_plant(1.0, 2.0), false);
     check_order(solver_test::paper_plant(2.0, 1.0), true);
     check_order(solver_test::paper_plant(2.45, 0.7), false);
     check_order(solver_test::wavy_plant(1.5, 0.6), false);
 }
 
-TEST_CASE("second order with delays that are not multiples of the step (smooth plant)") {
+TEST_CASE("solver: second order with delays that are not multiples of the step (smooth plant)") {
     check_order(solver_test::smooth_plant(0.37, 1.61), false);  // D1 < 1 < D2
     check_order(solver_test::smooth_plant(1.73, 0.43), false);  // D1 > 1 > D2, K(x,1) coupled to Fb
     check_order(solver_test::smooth_plant(3.2, 0.71), false);   // several delay periods per unit length

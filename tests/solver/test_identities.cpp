@@ -17,7 +17,7 @@ constexpr Delays kDelays[] = {{1.0, 2.0}, {2.0, 1.0}, {0.37, 1.61}, {1.73, 0.43}
 
 }  // namespace
 
-TEST_CASE("J(0,1) = K(0,1) = F(0,1)/D2, G(0,0) = Gam(0) = F(0,0), J1(0) = J0(1), F(1,0) = 0") {
+TEST_CASE("solver: J(0,1) = K(0,1) = F(0,1)/D2, G(0,0) = Gam(0) = F(0,0), J1(0) = J0(1), F(1,0) = 0") {
     for (const Delays& delays : kDelays) {
         for (bool wavy : {false, true}) {
             const auto plant = wavy ? solver_test::wavy_plant(delays.input_delay_s, delays.state_delay_s)
@@ -49,7 +49,7 @@ TEST_CASE("J(0,1) = K(0,1) = F(0,1)/D2, G(0,0) = Gam(0) = F(0,0), J1(0) = J0(1),
     }
 }
 
-TEST_CASE("solve rejects invalid arguments") {
+TEST_CASE("solver: solve rejects invalid arguments") {
     CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(0.0, 1.0), 40), std::invalid_argument);
     CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(1.0, -1.0), 40), std::invalid_argument);
     CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(1.0, NAN), 40), std::invalid_argument);

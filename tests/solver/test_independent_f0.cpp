@@ -141,7 +141,7 @@ pide::kernels::Plant no_f_plant(double input_delay_s, double state_delay_s) {
 
 }  // namespace
 
-TEST_CASE("f = 0: tables equal the hand-derived delay equations, delays in every regime") {
+TEST_CASE("solver: f = 0: tables equal the hand-derived delay equations, delays in every regime") {
     struct Delays {
         double input_delay_s, state_delay_s;
     };
@@ -173,7 +173,7 @@ TEST_CASE("f = 0: tables equal the hand-derived delay equations, delays in every
     }
 }
 
-TEST_CASE("f = 0: the nominal gain Kn(0,y) equals the hand-derived Volterra equation") {
+TEST_CASE("solver: f = 0: the nominal gain Kn(0,y) equals the hand-derived Volterra equation") {
     const auto plant = no_f_plant(1.0, 1.0);
     const std::vector<double> gain = pide::kernels::nominal_gain(plant, 200);
     const std::vector<double> reference = nominal_reference(plant.c, 200);

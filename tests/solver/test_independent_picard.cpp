@@ -172,7 +172,7 @@ pide::kernels::Plant smooth_dense_plant(double input_delay_s, double state_delay
 
 }  // namespace
 
-TEST_CASE("f != 0, delays never seen: tables equal an independent successive-approximation solve") {
+TEST_CASE("solver: f != 0, delays never seen: tables equal an independent successive-approximation solve") {
     struct Delays {
         double input_delay_s, state_delay_s;
     };

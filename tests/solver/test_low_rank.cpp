@@ -33,7 +33,7 @@ pide::kernels::Plant rank_three_plant(double input_delay_s, double state_delay_s
 
 }  // namespace
 
-TEST_CASE("low_rank_factor finds the rank of separable kernels and reproduces them") {
+TEST_CASE("solver: low_rank_factor finds the rank of separable kernels and reproduces them") {
     const std::size_t grid = 64;
     struct Case {
         std::function<double(double, double)> f;
@@ -55,7 +55,7 @@ TEST_CASE("low_rank_factor finds the rank of separable kernels and reproduces th
     }
 }
 
-TEST_CASE("low_rank_factor: zero kernel has rank 0, a non-separable kernel is refused, a loose tolerance truncates") {
+TEST_CASE("solver: low_rank_factor: zero kernel has rank 0, a non-separable kernel is refused, a loose tolerance truncates") {
     const auto zero = pide::kernels::low_rank_factor([](double, double) { return 0.0; }, 32, 1e-12);
     REQUIRE(zero.has_value());
     CHECK(zero->rank == 0);
@@ -73,7 +73,7 @@ TEST_CASE("low_rank_factor: zero kernel has rank 0, a non-separable kernel is re
     CHECK(error > 1e-12 * largest);
 }
 
-TEST_CASE("the low-rank path gives the general path's tables to 1e-12") {
+TEST_CASE("solver: the low-rank path gives the general path's tables to 1e-12") {
     struct Case {
         pide::kernels::Plant plant;
         std::size_t rank;
@@ -111,7 +111,7 @@ TEST_CASE("the low-rank path gives the general path's tables to 1e-12") {
     }
 }
 
-TEST_CASE("a kernel that is not separable takes the general path") {
+TEST_CASE("solver: a kernel that is not separable takes the general path") {
     pide::kernels::AutoOptions options;
     options.grid = 60;
     const pide::kernels::AutoSolve result = pide::kernels::solve_auto(solver_test::wavy_plant(1.2, 0.8), options);

@@ -46,15 +46,15 @@ void check_case(const Reference& reference) {
 
 }  // namespace
 
-TEST_CASE("paper case (i), D1 = 1, D2 = 2: tables match NOTES.md within 1e-4 at the automatic grid") {
+TEST_CASE("solver: paper case (i), D1 = 1, D2 = 2: tables match NOTES.md within 1e-4 at the automatic grid") {
     check_case(kCaseI);
 }
 
-TEST_CASE("paper case (ii), D1 = 2, D2 = 1: tables match NOTES.md within 1e-4 at the automatic grid") {
+TEST_CASE("solver: paper case (ii), D1 = 2, D2 = 1: tables match NOTES.md within 1e-4 at the automatic grid") {
     check_case(kCaseII);
 }
 
-TEST_CASE("the Richardson estimate of the automatic grid is close to the true error") {
+TEST_CASE("solver: the Richardson estimate of the automatic grid is close to the true error") {
     // Against the reference values (error ~1e-5), at grids where the
     // discretisation error is well above that.
     for (std::size_t grid : {40u, 80u}) {
@@ -79,7 +79,7 @@ TEST_CASE("the Richardson estimate of the automatic grid is close to the true er
     }
 }
 
-TEST_CASE("a fixed grid that cannot reach the tolerance is reported as such") {
+TEST_CASE("solver: a fixed grid that cannot reach the tolerance is reported as such") {
     pide::kernels::AutoOptions options;
     options.grid = 20;
     const pide::kernels::AutoSolve result = pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options);

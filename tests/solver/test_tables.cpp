@@ -19,7 +19,7 @@ struct Setting {
 
 }  // namespace
 
-TEST_CASE("sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) where pide::layout says") {
+TEST_CASE("solver: sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) where pide::layout says") {
     const Setting settings[] = {
         // Paper case (i), T = 0.01, 11 sensors, reconstruction R = 10: lags whole.
         {1.0, 2.0, 0.01, 11, 10, 100, 200, false, false},
@@ -66,7 +66,7 @@ TEST_CASE("sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) where pide::
     }
 }
 
-TEST_CASE("sample_tables rejects a non-positive period, too few sensors, a zero factor") {
+TEST_CASE("solver: sample_tables rejects a non-positive period, too few sensors, a zero factor") {
     const auto solution = pide::kernels::solve(solver_test::paper_plant(1.0, 2.0), 20);
     CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.0, 11, 1), std::invalid_argument);
     CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.01, 1, 1), std::invalid_argument);
