@@ -1,11 +1,13 @@
 // Instructions per controller step on the target, under QEMU with
 // `-icount shift=0` (virtual time advances with each executed instruction).
 // SysTick counts virtual time; a calibration loop of a known instruction count
-// converts ticks to instructions. Prints `name = value unit` lines.
+// converts ticks to instructions. Prints `name = value unit` lines, and fails
+// (exit 3) when steps with bad samples take a different number of instructions.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include "pide/controller.hpp"
 #include "pide_example_gains.hpp"
@@ -15,6 +17,8 @@ namespace {
 using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
 using Controller = pide::Controller<Gains, float>;
 Controller g_controller;
+constexpr std::size_t kBatch = 1000;
+std::array<float, Gains::sensor_count> g_batch[kBatch];  // prepared samples of a timed batch
 std::array<float, Controller::kTapCount> g_plain_data{};  // RAM, like the histories
 
 constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
@@ -80,6 +84,33 @@ int main() {
         sink += d;
         plain_ticks += ticks_between(start, end);
     }
+    // Constant time: the same steps after reset(), once with clean samples and
+    // once with NaN/inf in sensors and outlet (including a safe-output run),
+    // samples prepared beforehand and the whole batch timed as one interval.
+    auto batch_ticks = [&](bool with_bad_samples) {
+        for (std::size_t k = 0; k < kBatch; ++k) {
+            for (std::size_t j = 0; j < Gains::sensor_count; ++j)
+                g_batch[k][j] = pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
+            if (with_bad_samples && k % 3 == 1) {
+                g_batch[k][k % (Gains::sensor_count - 1)] = std::numeric_limits<float>::quiet_NaN();
+                g_batch[k][Gains::sensor_count - 1] = std::numeric_limits<float>::infinity();
+            }
+        }
+        g_controller.reset();
+        const std::uint32_t start = systick_now();
+        for (std::size_t k = 0; k < kBatch; ++k) {
+            const float u = g_controller.step(g_batch[k]);
+            __asm volatile("" : : "t"(u) : "memory");
+        }
+        const std::uint32_t end = systick_now();
+        sink += g_controller.last_applied();
+        return ticks_between(start, end);
+    };
+    const std::uint32_t clean_ticks = batch_ticks(false);
+    const std::uint32_t bad_ticks = batch_ticks(true);
+    const double bad_sample_delta =
+        instructions_per_tick * (static_cast<double>(bad_ticks) - static_cast<double>(clean_ticks)) / kBatch;
+
     const double per_step = instructions_per_tick * ticks / kMeasured;
     const double per_dot = instructions_per_tick * plain_ticks / kMeasured;
     const double taps = static_cast<double>(Controller::kTapCount);
@@ -89,5 +120,11 @@ int main() {
     std::printf("target_step_per_tap = %.3f insn/tap\n", per_step / taps);
     std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", per_dot / taps);
     std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / per_dot);
+    std::printf("target_bad_sample_step_delta = %.3f insn\n", bad_sample_delta);
+    // One SysTick tick (~40 instructions) over the batch is 0.04 instructions per step.
+    if (bad_sample_delta > 0.1 || bad_sample_delta < -0.1) {
+        std::printf("FAIL: steps with bad samples take a different instruction count\n");
+        return 3;
+    }
     return sink == sink ? 0 : 1;
 }

@@ -19,14 +19,17 @@
 //     outlet      [L_o]       u(1, t_k - l T), l = 0..L_o-1
 //     input       [L_i - 1]   U_{k-l},         l = 1..L_i-1 (the applied values)
 //
-// The instruction path does not depend on the data except for the one-time
-// priming of the sensor rows on the first step after reset() (rows are filled
-// with that step's samples, the best guess of the unseen upstream past).
+// Bad samples and the safe state are handled with integer masks (finite.hpp),
+// so the instruction path does not depend on the data; the only branch on
+// state is the one-time priming of the sensor rows on the first step after
+// reset() (rows are filled with that step's samples, the best guess of the
+// unseen upstream past).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "pide/finite.hpp"
 #include "pide/history_ring.hpp"
 #include "pide/status.hpp"
 
@@ -61,11 +64,6 @@ struct LawBuffers {
 };
 
 template <class Scalar>
-inline bool is_finite(Scalar x) noexcept {
-    return __builtin_isfinite(x);
-}
-
-template <class Scalar>
 class ControllerCore {
 public:
     void reset(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
@@ -96,30 +94,23 @@ public:
 
     Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
         StepStatus& st = status_;
-        st.flags = kStatusOk;
-        std::uint32_t bad = 0;
+        std::uint32_t flags = kStatusOk;
 
         const std::size_t width = t.sensor_width;
         const Scalar* previous_row = b.sensor_rows + row_head_ * width;
         row_head_ = ring_previous_slot(row_head_, t.sensor_rows);
         Scalar* row = b.sensor_rows + row_head_ * width;
-        for (std::size_t j = 0; j < width; ++j) {
-            const Scalar x = samples[j];
-            const bool good = is_finite(x);
-            bad += good ? 0u : 1u;
-            row[j] = good ? x : previous_row[j];
-        }
+        std::uint32_t bad_sensors = 0;
+        for (std::size_t j = 0; j < width; ++j) row[j] = finite_or(samples[j], previous_row[j], bad_sensors);
         if (!primed_) prime_rows(t, b);
-        st.flags |= bad > 0 ? kSensorSampleBad : kStatusOk;
+        flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 
-        const Scalar outlet_sample = samples[width];
-        const bool outlet_good = is_finite(outlet_sample);
         const Scalar last_outlet = b.outlet[outlet_head_];
         outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_length);
-        b.outlet[outlet_head_] = outlet_good ? outlet_sample : last_outlet;
-        bad += outlet_good ? 0u : 1u;
-        st.flags |= outlet_good ? kStatusOk : kOutletSampleBad;
-        st.consecutive_bad_outlet = outlet_good ? 0u : st.consecutive_bad_outlet + 1u;
+        std::uint32_t bad_outlet = 0;
+        b.outlet[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
+        flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
+        st.consecutive_bad_outlet = (st.consecutive_bad_outlet + 1u) * bad_outlet;
 
         const Scalar a = ring_dot(t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width) +
                          ring_dot(t.outlet, b.outlet, t.outlet_length, outlet_head_) +
@@ -131,22 +122,24 @@ public:
         if (o.saturation_enabled) {
             const Scalar clipped = applied < o.saturation_lo ? o.saturation_lo
                                    : applied > o.saturation_hi ? o.saturation_hi : applied;
-            st.flags |= clipped != applied ? kSaturated : kStatusOk;
+            flags |= clipped != applied ? kSaturated : kStatusOk;
             applied = clipped;
         }
-        const bool command_finite = is_finite(applied);
-        const bool safe = !command_finite || st.consecutive_bad_outlet >= policy_.max_bad_outlet_steps;
-        st.flags |= command_finite ? kStatusOk : kCommandNotFinite;
-        st.flags |= safe ? kSafeOutput : kStatusOk;
-        applied = safe ? policy_.safe_output : applied;
+        const std::uint32_t command_bad = not_finite(applied);
+        const std::uint32_t safe =
+            command_bad | static_cast<std::uint32_t>(st.consecutive_bad_outlet >= policy_.max_bad_outlet_steps);
+        flags |= command_bad != 0 ? kCommandNotFinite : kStatusOk;
+        flags |= safe != 0 ? kSafeOutput : kStatusOk;
+        applied = select_fallback(safe, applied, policy_.safe_output);
 
         input_head_ = ring_previous_slot(input_head_, t.input_length);
         b.input[input_head_] = applied;
         applied_ = applied;
 
-        st.bad_samples = bad;
-        st.total_bad_samples = saturating_add(st.total_bad_samples, bad);
-        st.total_safe_steps = saturating_add(st.total_safe_steps, safe ? 1u : 0u);
+        st.flags = flags;
+        st.bad_samples = bad_sensors + bad_outlet;
+        st.total_bad_samples = saturating_add(st.total_bad_samples, st.bad_samples);
+        st.total_safe_steps = saturating_add(st.total_safe_steps, safe);
         return applied;
     }
 
