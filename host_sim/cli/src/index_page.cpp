@@ -12,6 +12,7 @@ using pide::plot::compact_number;
 using pide::plot::escape_xml;
 
 std::string number(double v) { return std::isnan(v) ? "-" : compact_number(v, 3); }
+std::string time_value(double t_s) { return std::isnan(t_s) ? "-" : compact_number(t_s, 6); }
 
 std::string figure(const std::string& file, const std::string& caption) {
     return "<figure><a href=\"" + escape_xml(file) + "\"><img src=\"" + escape_xml(file) + "\" alt=\"" +
@@ -27,7 +28,7 @@ std::string index_html(const std::string& intro, const std::vector<IndexRun>& ru
         "<title>Delay-compensated backstepping: the paper's experiments</title>\n<style>\n"
         "body{font-family:Helvetica,Arial,sans-serif;margin:24px auto;max-width:1700px;color:#222}\n"
         "table{border-collapse:collapse;margin:12px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}\n"
-        "td:first-child,th:first-child,td:nth-child(2){text-align:left}th{background:#f2f2f2}\n"
+        "td:first-child,th:first-child,td:nth-child(2),th:nth-child(2){text-align:left}th{background:#f2f2f2}\n"
         ".grid{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:12px}\n"
         "figure{margin:0}img{width:100%;border:1px solid #ddd}figcaption{font-size:14px;color:#444}\n"
         "</style>\n</head>\n<body>\n<h1>Delay-compensated backstepping: the paper's experiments</h1>\n<p>" +
@@ -37,9 +38,9 @@ std::string index_html(const std::string& intro, const std::vector<IndexRun>& ru
     for (const IndexRun& run : runs) {
         const RunSummary& s = run.summary;
         html += "<tr><td><a href=\"#" + escape_xml(run.folder) + "\">" + escape_xml(run.caption) + "</a></td><td>" +
-                escape_xml(run.settings) + "</td><td>" + number(s.peak_norm) + "</td><td>" + number(s.peak_time_s) +
-                "</td><td>" + number(s.after_tf_norm) + " (t = " + number(s.after_tf_time_s) + ")</td><td>" +
-                number(s.after_tf_ratio()) + "</td><td>" + number(s.end_norm) + " (t = " + number(s.end_time_s) +
+                escape_xml(run.settings) + "</td><td>" + number(s.peak_norm) + "</td><td>" + time_value(s.peak_time_s) +
+                "</td><td>" + number(s.after_tf_norm) + " (t = " + time_value(s.after_tf_time_s) + ")</td><td>" +
+                number(s.after_tf_ratio()) + "</td><td>" + number(s.end_norm) + " (t = " + time_value(s.end_time_s) +
                 ")</td><td>" + number(s.end_ratio()) + "</td><td>" + number(s.max_abs_input) + "</td></tr>\n";
     }
     html += "</table>\n";

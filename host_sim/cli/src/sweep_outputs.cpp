@@ -64,7 +64,7 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
             throw std::invalid_argument("sweep points do not form a full grid of offsets");
         }
         chart.title = "growth per unit time, " + config_name + ", T = " + pide::plot::compact_number(periods[k]) +
-                      " (x: not below " + pide::plot::compact_number(accept_below) + ")";
+                      "; crossed: above " + pide::plot::compact_number(accept_below) + ", not accepted";
         chart.horizontal_label = "D1 offset (plant - design)";
         chart.vertical_label = "D2 offset (plant - design)";
         chart.value_label = "growth";
