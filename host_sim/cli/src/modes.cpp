@@ -34,6 +34,15 @@ bool all_finite(const pide::sim::RunResult& result) {
     return true;
 }
 
+std::string given_run_settings(const Options& options) {
+    std::string text = "--config " + options.config.string();
+    if (options.plant_grid) text += ", --plant-grid " + std::to_string(*options.plant_grid);
+    if (options.d1_true_s) text += ", --d1-true " + compact_number(*options.d1_true_s, 9);
+    if (options.d2_true_s) text += ", --d2-true " + compact_number(*options.d2_true_s, 9);
+    if (options.t_end_s) text += ", --t-end " + compact_number(*options.t_end_s, 9);
+    return text;
+}
+
 }  // namespace
 
 double default_t_end_s(pide::sim::Scenario scenario) {
@@ -50,7 +59,12 @@ int run_single(const Options& options, std::ostream& out) {
     settings.seed = options.seed.value_or(1);
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
-    const pide::sim::RunResult result = pide::sim::run(config, options.scenario, settings);
+    pide::sim::RunResult result;
+    try {
+        result = pide::sim::run(config, options.scenario, settings);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
+    }
     const double d1 = options.d1_true_s.value_or(config.input_delay_s);
     const double d2 = options.d2_true_s.value_or(config.state_delay_s);
     const std::string caption = options.config.filename().string() + ", " + scenario_word(options.scenario) +

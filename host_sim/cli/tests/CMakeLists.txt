@@ -44,6 +44,8 @@ host_sim_expect("bad scenario" 2 "option --scenario: value 'closed'"
                 --config ${cfg}/quick_case_i.conf --scenario closed --out ${out})
 host_sim_expect("config error" 2 "bad_number.conf:3.*D1.*1x"
                 --config ${cfg}/bad_number.conf --scenario open --out ${out})
+host_sim_expect("plant grid the simulator refuses" 2 "refused the run settings.*--plant-grid 37"
+                --config ${cfg}/quick_case_i.conf --scenario open --plant-grid 37 --out ${out}/refused)
 host_sim_expect("verify rejects simpson case (ii)" 3 "rejected" --verify --config ${cfg}/case_ii_simpson.conf)
 host_sim_expect("open loop run" 0 "wrote .*trace.csv"
                 --config ${cfg}/quick_case_i.conf --scenario open --t-end 2 --out ${out}/open)
