@@ -37,6 +37,13 @@ constexpr std::array<std::string_view, 88> kCppKeywords{
     "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
     "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile"};
 
+std::string quoted(std::string_view text) {
+    std::string result(1, '\'');
+    result.append(text);
+    result += '\'';
+    return result;
+}
+
 std::string_view trim(std::string_view text) {
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
     while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
@@ -196,10 +203,10 @@ private:
                             [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
             if (!identifier) fail(entry, "not a C++ namespace name (identifiers separated by '::')");
             for (std::string_view keyword : kCppKeywords)
-                if (part == keyword) fail(entry, "'" + std::string(part) + "' is a C++ keyword");
+                if (part == keyword) fail(entry, quoted(part) + " is a C++ keyword");
             if (part.find("__") != std::string_view::npos ||
                 (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1]))))
-                fail(entry, "'" + std::string(part) + "' is a reserved identifier");
+                fail(entry, quoted(part) + " is a reserved identifier");
             if (first && (part == "std" || part == "pide"))
                 fail(entry, "namespace '" + std::string(part) + "' belongs to the library; choose another");
             first = false;

@@ -10,6 +10,13 @@ namespace pide::gains {
 
 namespace {
 
+std::string quoted(std::string_view text) {
+    std::string result(1, '\'');
+    result.append(text);
+    result += '\'';
+    return result;
+}
+
 enum class Op : unsigned char {
     constant, var_x, var_y,
     add, sub, mul, div, power, negate,
@@ -65,7 +72,7 @@ private:
     void expect(char c, std::string_view context) {
         if (!is_symbol(c)) {
             const std::string found =
-                current_.kind == TokenKind::end ? "end of expression" : "'" + std::string(current_.text) + "'";
+                current_.kind == TokenKind::end ? "end of expression" : quoted(current_.text);
             throw ExpressionError(current_.column,
                                   "expected '" + std::string(1, c) + "' " + std::string(context) + ", found " + found);
         }
