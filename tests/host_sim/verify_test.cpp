@@ -31,6 +31,11 @@ TEST_CASE("sim: verify rejects case (ii) with the classic composite Simpson rule
     const VerifyResult result = verify_config("case_ii_simpson_t010.conf");
     CHECK_FALSE(result.accepted);
     CHECK(result.growth_per_unit_time > 1.5);
+    // The power iteration has converged: the last windows agree with each other and with the estimate.
+    REQUIRE(result.window_growth.size() >= 6);
+    const std::size_t n = result.window_growth.size();
+    CHECK(result.window_growth[n - 1] == doctest::Approx(result.window_growth[n - 2]).epsilon(0.02));
+    CHECK(result.growth_per_unit_time == doctest::Approx(result.window_growth[n - 1]).epsilon(0.02));
 }
 
 TEST_CASE("sim: verify rejects point sensors sampled faster than their spacing, accepts the reconstruction") {
@@ -43,10 +48,12 @@ TEST_CASE("sim: verify rejects point sensors sampled faster than their spacing, 
     CHECK(cured.accepted);
 }
 
-TEST_CASE("sim: verify's windows agree once the dominant mode has taken over") {
-    const VerifyResult result = verify_config("case_ii_simpson_t010.conf");
-    REQUIRE(result.window_growth.size() >= 6);
-    const std::size_t n = result.window_growth.size();
-    CHECK(result.window_growth[n - 1] == doctest::Approx(result.window_growth[n - 2]).epsilon(0.02));
-    CHECK(result.growth_per_unit_time == doctest::Approx(result.window_growth[n - 1]).epsilon(0.02));
+TEST_CASE("sim: verify accepts the paper's configuration as shipped (period 0.001, reconstruction), case (ii)") {
+    VerifySettings settings;
+    settings.horizon_s = 20.0;
+    settings.renormalise_every_s = 4.0;
+    const VerifyResult result = verify(paper_config("paper_case_ii.conf"), settings);
+    MESSAGE("paper_case_ii.conf: growth per unit time " << result.growth_per_unit_time);
+    CHECK(result.plant_grid == 1000);
+    CHECK(result.accepted);
 }
