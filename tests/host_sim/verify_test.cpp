@@ -57,3 +57,15 @@ TEST_CASE("sim: verify accepts the paper's configuration as shipped (period 0.00
     CHECK(result.plant_grid == 1000);
     CHECK(result.accepted);
 }
+
+TEST_CASE("sim: verify rejects, at the paper's period 0.001, case (ii) with Simpson and with point sensors") {
+    VerifySettings settings;
+    settings.horizon_s = 20.0;
+    settings.renormalise_every_s = 4.0;
+    for (const std::string name : {"paper_case_ii_simpson.conf", "paper_case_ii_points.conf"}) {
+        const VerifyResult result = verify(test_config(name), settings);
+        MESSAGE(name << ": growth per unit time " << result.growth_per_unit_time);
+        CHECK_FALSE(result.accepted);
+        CHECK(result.growth_per_unit_time > 1.5);
+    }
+}
