@@ -1,10 +1,9 @@
 // Host benchmark of the controller step for the paper's case (i) at T = 0.001
 // with 101 sensors (reconstruction R = 10), side by side in one run with
 //   limit:        a plain contiguous dot product over the same number of taps,
-//   limit_4acc:   the same with four accumulators (pide::dot),
+//   limit_unrolled: the same with the controller's unrolled kernel (pide::dot),
 //   naive:        modulo-indexed rings with the weights recomputed every step.
-// Median of several repetitions; prints `name = value unit` lines.
-#include <algorithm>
+// Best of 15 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -25,17 +24,19 @@ constexpr std::size_t kSensors = Gains::sensor_count;
 constexpr std::size_t kTaps = Controller::kTapCount;
 constexpr std::size_t kSampleSets = 64;
 
+// Best of several rounds; the kernels are interleaved round by round so that
+// a busy machine slows all of them alike.
+struct Timing {
+    double best_ns = 1e300;
+    void add(double ns) { best_ns = ns < best_ns ? ns : best_ns; }
+};
+
 template <class F>
-double median_ns_per_call(F&& f, std::size_t calls) {
-    std::vector<double> runs;
-    for (int r = 0; r < 9; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        for (std::size_t i = 0; i < calls; ++i) f(i);
-        const auto stop = std::chrono::steady_clock::now();
-        runs.push_back(std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(calls));
-    }
-    std::sort(runs.begin(), runs.end());
-    return runs[runs.size() / 2];
+double ns_per_call(F&& f, std::size_t calls) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < calls; ++i) f(i);
+    const auto stop = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(calls);
 }
 
 [[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
@@ -112,26 +113,28 @@ int main() {
     static Controller controller;
     static NaiveController naive;
     volatile float sink = 0.0f;
-    const std::size_t calls = 20000;
+    const std::size_t calls = 5000;
     // Warm the rings past their length so that every split position occurs.
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
 
-    const double step_ns = median_ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls);
-    const double limit_ns = median_ns_per_call([&](std::size_t) { sink = sink + plain_dot(a.data(), b.data(), kTaps); }, calls);
-    const double limit4_ns =
-        median_ns_per_call([&](std::size_t) { sink = sink + pide::dot(a.data(), b.data(), kTaps); }, calls);
-    const double naive_ns =
-        median_ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20);
+    Timing step, limit, limit4, slow;
+    for (int round = 0; round < 15; ++round) {
+        step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
+        limit.add(ns_per_call([&](std::size_t) { sink = sink + plain_dot(a.data(), b.data(), kTaps); }, calls));
+        limit4.add(ns_per_call([&](std::size_t) { sink = sink + pide::dot(a.data(), b.data(), kTaps); }, calls));
+        slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
+    }
+    const double step_ns = step.best_ns, limit_ns = limit.best_ns, limit4_ns = limit4.best_ns, naive_ns = slow.best_ns;
 
     std::printf("controller_taps = %zu taps\n", kTaps);
     std::printf("controller_history_words = %zu words\n", Controller::kHistoryWords);
     std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
     std::printf("controller_step = %.1f ns\n", step_ns);
     std::printf("limit_plain_dot = %.1f ns\n", limit_ns);
-    std::printf("limit_dot_4acc = %.1f ns\n", limit4_ns);
+    std::printf("limit_dot_unrolled = %.1f ns\n", limit4_ns);
     std::printf("naive_modulo_step = %.1f ns\n", naive_ns);
     std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
-    std::printf("step_over_limit_4acc = %.3f ratio\n", step_ns / limit4_ns);
+    std::printf("step_over_limit_unrolled = %.3f ratio\n", step_ns / limit4_ns);
     std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
     return 0;
 }

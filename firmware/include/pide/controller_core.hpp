@@ -100,8 +100,7 @@ public:
         const Scalar* previous_row = b.sensor_rows + row_head_ * width;
         row_head_ = ring_previous_slot(row_head_, t.sensor_rows);
         Scalar* row = b.sensor_rows + row_head_ * width;
-        std::uint32_t bad_sensors = 0;
-        for (std::size_t j = 0; j < width; ++j) row[j] = finite_or(samples[j], previous_row[j], bad_sensors);
+        const std::uint32_t bad_sensors = copy_finite(samples, previous_row, row, width);
         if (!primed_) prime_rows(t, b);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 

@@ -2,9 +2,9 @@
 //
 //     dot(a, b, n) = sum_{i<n} a_i b_i
 //
-// Portable version: four independent accumulators (summed pairwise at the
-// end) break the floating-point add dependency chain; the n mod 4 tail
-// follows the unrolled body.
+// Portable version: eight independent accumulators (lanes, summed pairwise at
+// the end) break the floating-point add dependency chain and let the compiler
+// keep them in two SIMD registers; the n mod 8 tail follows the body.
 // Cortex-M4F/M7 (float, hard-float ABI): blocks of 8 taps, each loaded with
 // two vldmia (8 coefficients, 8 samples) and accumulated by 8 vfma into four
 // accumulators, 12 instructions per 8 taps; the n mod 8 tail is portable.
@@ -17,16 +17,12 @@ namespace pide {
 
 template <class Scalar>
 inline Scalar dot(const Scalar* a, const Scalar* b, std::size_t n) noexcept {
-    Scalar s0 = Scalar(0), s1 = Scalar(0), s2 = Scalar(0), s3 = Scalar(0);
+    Scalar lane[8] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
     std::size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-        s0 += a[i] * b[i];
-        s1 += a[i + 1] * b[i + 1];
-        s2 += a[i + 2] * b[i + 2];
-        s3 += a[i + 3] * b[i + 3];
-    }
-    for (; i < n; ++i) s0 += a[i] * b[i];
-    return (s0 + s1) + (s2 + s3);
+    for (; i + 8 <= n; i += 8)
+        for (std::size_t k = 0; k < 8; ++k) lane[k] += a[i + k] * b[i + k];
+    for (; i < n; ++i) lane[0] += a[i] * b[i];
+    return ((lane[0] + lane[4]) + (lane[1] + lane[5])) + ((lane[2] + lane[6]) + (lane[3] + lane[7]));
 }
 
 #if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA) && \

@@ -2,13 +2,14 @@
 //
 // A value is finite unless all its exponent bits are set (inf or NaN). The
 // test and the replacement work on the IEEE-754 bit pattern with integer
-// masks, so a bad sample costs the same instructions as a good one:
+// arithmetic, so a bad sample costs the same instructions as a good one:
 //
-//     bad  = (bits(x) & exponent_mask) == exponent_mask          (0 or 1)
+//     bad  = ((bits(x) & E) + lowest bit of E) >> (width - 1)    (0 or 1, E = exponent mask)
 //     mask = 0 - bad                                              (all ones if bad)
 //     out  = bits(x) & ~mask | bits(fallback) & mask
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -40,13 +41,18 @@ inline Scalar from_bits(typename FloatBits<Scalar>::type b) noexcept {
     std::memcpy(&x, &b, sizeof x);
     return x;
 }
+/// (x & exponent) + the lowest exponent bit reaches the sign bit only when every exponent bit is set.
+template <class Bits>
+constexpr Bits bad_bit(Bits x, Bits exponent) noexcept {
+    return static_cast<Bits>(((x & exponent) + (exponent & ~(exponent << 1))) >> (8 * sizeof(Bits) - 1));
+}
 }  // namespace detail
 
 /// 1 when x is inf or NaN, else 0.
 template <class Scalar>
 inline std::uint32_t not_finite(Scalar x) noexcept {
     using Bits = detail::FloatBits<Scalar>;
-    return static_cast<std::uint32_t>((detail::bits_of(x) & Bits::exponent_mask) == Bits::exponent_mask);
+    return static_cast<std::uint32_t>(detail::bad_bit(detail::bits_of(x), Bits::exponent_mask));
 }
 
 template <class Scalar>
@@ -68,6 +74,41 @@ inline Scalar finite_or(Scalar x, Scalar fallback, std::uint32_t& bad_count) noe
     const std::uint32_t bad = not_finite(x);
     bad_count += bad;
     return select_fallback(bad, x, fallback);
+}
+
+/// out[i] = samples[i] if finite, else fallback[i]; returns the count of non-finite
+/// samples. Blocks of 8 in independent lanes (the compiler may keep them in SIMD registers).
+template <class Scalar>
+inline std::uint32_t copy_finite(const Scalar* samples, const Scalar* fallback, Scalar* out, std::size_t n) noexcept {
+    using Bits = typename detail::FloatBits<Scalar>::type;
+    constexpr Bits exponent = detail::FloatBits<Scalar>::exponent_mask;
+    Bits bad_lanes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        Bits x[8], f[8], r[8];
+        std::memcpy(x, samples + i, sizeof x);
+        std::memcpy(f, fallback + i, sizeof f);
+        for (std::size_t k = 0; k < 8; ++k) {
+            const Bits bad = detail::bad_bit(x[k], exponent);
+            const Bits mask = static_cast<Bits>(Bits{0} - bad);
+            r[k] = static_cast<Bits>((x[k] & ~mask) | (f[k] & mask));
+            bad_lanes[k] = static_cast<Bits>(bad_lanes[k] + bad);
+        }
+        std::memcpy(out + i, r, sizeof r);
+    }
+    for (; i < n; ++i) {
+        Bits x, f;
+        std::memcpy(&x, samples + i, sizeof x);
+        std::memcpy(&f, fallback + i, sizeof f);
+        const Bits bad = detail::bad_bit(x, exponent);
+        const Bits mask = static_cast<Bits>(Bits{0} - bad);
+        const Bits r = static_cast<Bits>((x & ~mask) | (f & mask));
+        std::memcpy(out + i, &r, sizeof r);
+        bad_lanes[0] = static_cast<Bits>(bad_lanes[0] + bad);
+    }
+    Bits bad = 0;
+    for (Bits lane : bad_lanes) bad = static_cast<Bits>(bad + lane);
+    return static_cast<std::uint32_t>(bad);
 }
 
 }  // namespace pide
