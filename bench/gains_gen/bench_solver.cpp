@@ -1,15 +1,19 @@
 // bench_solver - solve time of pide::kernels on the paper's case (ii)
 // (c = sin(pi x), f = exp(x + y^2), D1 = 2, D2 = 1), general and separable paths.
 //
-// For each N the median over repeated solves is reported (after one untimed
-// warm-up solve, so page faults of fresh memory are not counted; the first,
-// cold solve is reported separately). The scaling exponent p of t ~ N^p is the
-// least-squares slope of log t against log N over the grids measured.
+// For each N the best (minimum) over repeated solves is reported, as wall
+// time and as process CPU time, after one untimed warm-up solve (so the page
+// faults of fresh memory are not counted; a cold first solve is reported
+// separately). The minimum is the least disturbed sample on a shared machine;
+// `load_average_1min` tells how shared it was. The scaling exponent p of
+// t ~ N^p is the least-squares slope of log t against log N (CPU times).
 // Output: `name = value unit` lines.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <numbers>
 #include <vector>
 
@@ -29,24 +33,46 @@ Plant paper_case_ii() {
     return plant;
 }
 
-double seconds_of_one_solve(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
-    const auto start = std::chrono::steady_clock::now();
-    const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, grid, options);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    checksum += solution.j1(0.0);
-    return seconds;
+struct Timing {
+    double wall_s = 0.0;
+    double cpu_s = 0.0;
+};
+
+double cpu_seconds() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-double median_seconds(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
-    seconds_of_one_solve(plant, grid, options, checksum);
-    std::vector<double> samples;
+Timing time_one_solve(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_seconds();
+    const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, grid, options);
+    Timing timing;
+    timing.cpu_s = cpu_seconds() - cpu_start;
+    timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    checksum += solution.j1(0.0);
+    return timing;
+}
+
+Timing best_timing(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
+    time_one_solve(plant, grid, options, checksum);
+    Timing best{1e300, 1e300};
     double total_s = 0.0;
-    while (samples.size() < 3 || (total_s < 1.0 && samples.size() < 25)) {
-        samples.push_back(seconds_of_one_solve(plant, grid, options, checksum));
-        total_s += samples.back();
+    for (std::size_t runs = 0; runs < 5 || (total_s < 2.0 && runs < 40); ++runs) {
+        const Timing timing = time_one_solve(plant, grid, options, checksum);
+        best.wall_s = std::min(best.wall_s, timing.wall_s);
+        best.cpu_s = std::min(best.cpu_s, timing.cpu_s);
+        total_s += timing.wall_s;
     }
-    std::sort(samples.begin(), samples.end());
-    return samples[samples.size() / 2];
+    return best;
+}
+
+double load_average() {
+    std::ifstream file("/proc/loadavg");
+    double load = -1.0;
+    file >> load;
+    return load;
 }
 
 double fitted_exponent(const std::vector<std::size_t>& grids, const std::vector<double>& seconds) {
@@ -79,16 +105,19 @@ int main() {
     };
     const Path paths[] = {{"general", SolveOptions{false, 1e-12}}, {"low_rank", SolveOptions{true, 1e-12}}};
 
+    std::printf("load_average_1min = %.2f 1\n", load_average());
     {
-        const double cold_s = seconds_of_one_solve(plant, 1000, paths[0].options, checksum);
-        std::printf("solve_general_N1000_cold = %.6g s\n", cold_s);
+        const Timing cold = time_one_solve(plant, 1000, paths[1].options, checksum);
+        std::printf("solve_low_rank_N1000_cold_wall = %.6g s\n", cold.wall_s);
     }
     std::vector<double> general_s;
     for (const Path& path : paths) {
         std::vector<double> seconds;
         for (std::size_t grid : grids) {
-            seconds.push_back(median_seconds(plant, grid, path.options, checksum));
-            std::printf("solve_%s_N%zu = %.6g s\n", path.name, grid, seconds.back());
+            const Timing best = best_timing(plant, grid, path.options, checksum);
+            seconds.push_back(best.cpu_s);
+            std::printf("solve_%s_N%zu_wall = %.6g s\n", path.name, grid, best.wall_s);
+            std::printf("solve_%s_N%zu_cpu = %.6g s\n", path.name, grid, best.cpu_s);
         }
         std::printf("scaling_exponent_%s = %.3f 1\n", path.name, fitted_exponent(grids, seconds));
         if (general_s.empty()) general_s = seconds;
@@ -96,6 +125,7 @@ int main() {
             for (std::size_t k = 0; k < grids.size(); ++k)
                 std::printf("speedup_low_rank_over_general_N%zu = %.3g x\n", grids[k], general_s[k] / seconds[k]);
     }
+    std::printf("load_average_1min_end = %.2f 1\n", load_average());
     const auto factors = pide::kernels::low_rank_factor(plant.f, 1000, 1e-12);
     std::printf("low_rank_rank_N1000 = %zu 1\n", factors ? factors->rank : 0);
     std::printf("checksum = %.6g 1\n", checksum);

@@ -10,12 +10,13 @@ namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells or levels]
 
-}  // namespace
-
 // Levels s_k = k h/D1: the characteristic through (s_{k+1}, y_j) starts at
 // (s_k, y_{j+1}), so J is transported without interpolation; only the last,
 // partial step to s = 1 (when N D1 is not whole) interpolates along the level.
-JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s) {
+template <std::size_t Rank, bool Dense>
+JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
+                    std::vector<double> storage) {
+    using Integral = RowIntegral<Rank, Dense>;
     const std::size_t n = plant.grid;
     const std::size_t nodes = n + 1;
     const double h = plant.step;
@@ -27,7 +28,8 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
     if (remainder < kNodeSlack * level_step) remainder = 0.0;
 
     JMarch result;
-    result.j_table.assign(nodes * nodes, 0.0);
+    result.j_table = std::move(storage);
+    result.j_table.resize(nodes * nodes);  // every row is written below
     result.level_s.reserve(whole_levels + 2);
     std::vector<double> j_below(k.k_table.begin(), k.k_table.begin() + static_cast<std::ptrdiff_t>(nodes));
     std::vector<double> j_here(nodes, 0.0);
@@ -45,7 +47,7 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
         return interpolate(result.gamma_levels.data(), 0, known, s / level_step - gamma_shift);
     };
     auto integrate_level = [&](const std::vector<double>& row, std::vector<double>& integral_row) {
-        RowIntegral integral(plant, row.data(), 0);
+        Integral integral(plant, row.data(), 0);
         for (std::size_t j = 0; j < nodes; ++j) {
             integral_row[j] = integral.explicit_part(j) + integral.diagonal(j) * row[j];
             integral.commit(j, row[j]);
@@ -71,12 +73,12 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
     const double half = 0.5 * h;  // (level_step D1)/2
     for (std::size_t level = 0; level < whole_levels; ++level) {
         const double s_next = remainder == 0.0 && level + 1 == whole_levels ? 1.0 : static_cast<double>(level + 1) * level_step;
-        RowIntegral integral(plant, j_here.data(), 0);
+        Integral integral(plant, j_here.data(), 0);
         for (std::size_t j = 0; j < n; ++j) {
             const double explicit_part = integral.explicit_part(j);
             const double diagonal = integral.diagonal(j);
-            const double value =
-                (j_below[j + 1] + half * (integral_below[j + 1] + explicit_part)) / (1.0 - half * diagonal);
+            const double scale = j == 0 ? 1.0 : plant.implicit_inverse[j];  // 1/(1 - half diagonal)
+            const double value = (j_below[j + 1] + half * (integral_below[j + 1] + explicit_part)) * scale;
             j_here[j] = value;
             integral.commit(j, value);
             integral_here[j] = explicit_part + diagonal * value;
@@ -96,7 +98,7 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
         const double offset = input_delay_s * remainder * cells;  // [cells] in (0, 1)
         const double partial_half = 0.5 * remainder * input_delay_s;
         const std::size_t known = result.gamma_levels.size() - 1;
-        RowIntegral integral(plant, j_here.data(), 0);
+        Integral integral(plant, j_here.data(), 0);
         for (std::size_t j = 0; j < n; ++j) {
             const double explicit_part = integral.explicit_part(j);
             const double diagonal = integral.diagonal(j);
@@ -112,6 +114,15 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
         finish_level(1.0, j_here, j_below);
     }
     return result;
+}
+
+}  // namespace
+
+JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
+               std::vector<double> storage) {
+    return with_row_integral(plant, [&]<std::size_t Rank, bool Dense>() {
+        return march_j_path<Rank, Dense>(plant, k, input_delay_s, state_delay_s, std::move(storage));
+    });
 }
 
 }  // namespace pide::kernels::detail

@@ -1,6 +1,7 @@
 #include <utility>
 
 #include "marching.hpp"
+#include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
 namespace pide::kernels::detail {
@@ -8,50 +9,43 @@ namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last node is on it
 
-double f_value(const SampledPlant& plant, std::size_t i, std::size_t j) {
-    if (!plant.low_rank) return plant.f_by_y[j * (plant.grid + 1) + i];
-    double value = 0.0;
-    for (std::size_t r = 0; r < plant.low_rank->rank; ++r) value += plant.low_rank->a[r][i] * plant.low_rank->b[r][j];
-    return value;
-}
-
-}  // namespace
-
-KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+template <std::size_t Rank, bool Dense>
+KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+    using Integral = RowIntegral<Rank, Dense>;
     const std::size_t n = plant.grid;
     const std::size_t nodes = n + 1;
     const double h = plant.step;
     const double* c = plant.c_nodes.data();
     KMarch result;
-    result.k_table.assign(nodes * nodes, 0.0);
+    result.k_table.assign(packed_size(n), 0.0);
     result.f_boundary.assign(nodes, 0.0);
     std::vector<double> source_below(nodes, 0.0);  // S(i+1, j)
     std::vector<double> source_here(nodes, 0.0);    // S(i, j)
 
     // Row x = 1: only the inflow node; the integrals have zero length.
     const double corner = inflow == KInflow::nominal ? -c[n] : 0.0;
-    result.k_table[n * nodes + n] = corner;
-    source_below[n] = f_value(plant, n, n);
+    result.k_table[packed_row_offset(n, n)] = corner;
+    source_below[n] = Integral(plant, nullptr, n).f_at(n, n);
     if (inflow == KInflow::delayed) result.f_boundary[n] = -state_delay_s * c[n];
 
     const double delay_cells = state_delay_s * static_cast<double>(n);
     for (std::size_t i = n; i-- > 0;) {
-        double* row = result.k_table.data() + i * nodes;
-        const double* row_below = row + nodes;
-        RowIntegral integral(plant, row, i);
+        double* row = result.k_table.data() + packed_row_offset(i, n);  // row[j - i] = K(x_i, y_j)
+        const double* row_below = result.k_table.data() + packed_row_offset(i + 1, n);
+        Integral integral(plant, row, i);
         for (std::size_t j = i; j < n; ++j) {
             const double explicit_part = integral.explicit_part(j);
             const double diagonal = integral.diagonal(j);
-            const double f_ij = f_value(plant, i, j);
-            const double value = (row_below[j + 1] - 0.5 * h * (f_ij - explicit_part + source_below[j + 1])) /
-                                 (1.0 - 0.5 * h * diagonal);
-            row[j] = value;
+            const double f_ij = integral.f_at(i, j);
+            const double scale = j == i ? 1.0 : plant.implicit_inverse[j];  // 1/(1 - h diagonal/2)
+            const double value = (row_below[j - i] - 0.5 * h * (f_ij - explicit_part + source_below[j + 1])) * scale;
+            row[j - i] = value;
             integral.commit(j, value);
             source_here[j] = f_ij - (explicit_part + diagonal * value);
         }
 
         // \int_{x_i}^1 K(x_i,y) c(y) dy without the node y = 1.
-        const double partial = h * (0.5 * row[i] * c[i] + dot(row + i + 1, c + i + 1, n - i - 1));
+        const double partial = h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1));
         const double end_weight = 0.5 * h * c[n];
         double inflow_value = 0.0;
         if (inflow == KInflow::nominal) {
@@ -75,11 +69,19 @@ KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s) 
             result.f_boundary[i] = alpha + beta * inflow_value;
         }
         const double explicit_end = integral.explicit_part(n);
-        row[n] = inflow_value;
-        source_here[n] = f_value(plant, i, n) - (explicit_end + integral.diagonal(n) * inflow_value);
+        row[n - i] = inflow_value;
+        source_here[n] = integral.f_at(i, n) - (explicit_end + integral.diagonal(n) * inflow_value);
         std::swap(source_below, source_here);
     }
     return result;
+}
+
+}  // namespace
+
+KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+    return with_row_integral(plant, [&]<std::size_t Rank, bool Dense>() {
+        return march_k_path<Rank, Dense>(plant, inflow, state_delay_s);
+    });
 }
 
 double trapezoid_with_c(const SampledPlant& plant, const double* row) {

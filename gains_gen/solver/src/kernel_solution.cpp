@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
 namespace pide::kernels {
@@ -13,8 +14,8 @@ constexpr double kDomainSlack = 1e-12;
 
 /// Linear interpolation on the triangles of the cell split along the x = y
 /// direction, so a point with x <= y never reads a node with x > y.
-double triangle_interpolation(const std::vector<double>& table, std::size_t grid, double x, double y) {
-    const std::size_t nodes = grid + 1;
+template <class NodeValue>
+double triangle_interpolation(NodeValue value, std::size_t grid, double x, double y) {
     const double cells = static_cast<double>(grid);
     const double tx = std::clamp(x, 0.0, 1.0) * cells;
     const double ty = std::clamp(y, 0.0, 1.0) * cells;
@@ -22,10 +23,10 @@ double triangle_interpolation(const std::vector<double>& table, std::size_t grid
     const std::size_t j = std::min(static_cast<std::size_t>(ty), grid - 1);
     const double fx = tx - static_cast<double>(i);
     const double fy = ty - static_cast<double>(j);
-    const double v00 = table[i * nodes + j];
-    const double v11 = table[(i + 1) * nodes + j + 1];
-    if (fx <= fy) return v00 + fx * (v11 - v00) + (fy - fx) * (table[i * nodes + j + 1] - v00);
-    return v00 + fy * (v11 - v00) + (fx - fy) * (table[(i + 1) * nodes + j] - v00);
+    const double v00 = value(i, j);
+    const double v11 = value(i + 1, j + 1);
+    if (fx <= fy) return v00 + fx * (v11 - v00) + (fy - fx) * (value(i, j + 1) - v00);
+    return v00 + fy * (v11 - v00) + (fx - fy) * (value(i + 1, j) - v00);
 }
 
 }  // namespace
@@ -52,9 +53,17 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
     for (double value : j0_levels_) max_abs_ = std::max(max_abs_, std::abs(value));
 }
 
-double KernelSolution::k(double x, double y) const { return triangle_interpolation(k_table_, grid_, std::min(x, y), y); }
+double KernelSolution::k_node(std::size_t i, std::size_t j) const {
+    return k_table_[detail::packed_row_offset(i, grid_) + (j - i)];
+}
 
-double KernelSolution::j(double s, double y) const { return triangle_interpolation(j_table_, grid_, s, y); }
+double KernelSolution::k(double x, double y) const {
+    return triangle_interpolation([this](std::size_t i, std::size_t j) { return k_node(i, j); }, grid_, std::min(x, y), y);
+}
+
+double KernelSolution::j(double s, double y) const {
+    return triangle_interpolation([this](std::size_t n, std::size_t j) { return j_node(n, j); }, grid_, s, y);
+}
 
 double KernelSolution::j1(double y) const {
     const double t = std::clamp(y, 0.0, 1.0) * static_cast<double>(grid_);

@@ -15,7 +15,7 @@ enum class KInflow {
 };
 
 struct KMarch {
-    std::vector<double> k_table;     ///< K(x_i, y_j) at [i*(N+1) + j], j >= i
+    std::vector<double> k_table;     ///< K(x_i, y_j), j >= i, packed (packed_triangle.hpp); row 0 = K(0, y_j) first
     std::vector<double> f_boundary;  ///< Fb(x_i) (delayed inflow only; zeros for nominal)
 };
 
@@ -28,7 +28,9 @@ struct JMarch {
     std::vector<double> gamma_levels;  ///< Gam(level_s[k])
 };
 
-JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s);
+/// `storage` is reused for the J table when it has (N+1)^2 values (it may be empty).
+JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
+               std::vector<double> storage = {});
 
 /// Trapezoid rule h [v_0 c_0/2 + sum v_m c_m + v_N c_N/2] over a full row.
 double trapezoid_with_c(const SampledPlant& plant, const double* row);

@@ -28,10 +28,14 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
             for (std::size_t r = 0; r < factors.rank; ++r) value += factors.a[r][j] * factors.b[r][j];
             sampled.f_diagonal[j] = value;
         }
+        sampled.spare = std::move(f_by_y);
     } else {
         for (std::size_t j = 0; j < nodes; ++j) sampled.f_diagonal[j] = f_by_y[j * nodes + j];
         sampled.f_by_y = std::move(f_by_y);
     }
+    sampled.implicit_inverse.resize(nodes);
+    for (std::size_t j = 0; j < nodes; ++j)
+        sampled.implicit_inverse[j] = 1.0 / (1.0 - 0.25 * sampled.step * sampled.step * sampled.f_diagonal[j]);
     return sampled;
 }
 
@@ -40,30 +44,6 @@ double dot(const double* a, const double* b, std::size_t count) {
 #pragma omp simd reduction(+ : sum)
     for (std::size_t m = 0; m < count; ++m) sum += a[m] * b[m];
     return sum;
-}
-
-RowIntegral::RowIntegral(const SampledPlant& plant, const double* row, std::size_t lo)
-    : plant_(plant), row_(row), lo_(lo) {}
-
-double RowIntegral::explicit_part(std::size_t j) const {
-    if (j == lo_) return 0.0;
-    const double h = plant_.step;
-    if (plant_.low_rank) {
-        const LowRank& factors = *plant_.low_rank;
-        double sum = 0.0;
-        for (std::size_t r = 0; r < factors.rank; ++r) sum += factors.b[r][j] * running_[r];
-        return sum;
-    }
-    const double* f_row = plant_.f_by_y.data() + j * (plant_.grid + 1);
-    const double interior = dot(row_ + lo_ + 1, f_row + lo_ + 1, j - lo_ - 1);
-    return h * (0.5 * row_[lo_] * f_row[lo_] + interior);
-}
-
-void RowIntegral::commit(std::size_t j, double value) {
-    if (!plant_.low_rank) return;
-    const LowRank& factors = *plant_.low_rank;
-    const double weight = (j == lo_ ? 0.5 : 1.0) * plant_.step * value;
-    for (std::size_t r = 0; r < factors.rank; ++r) running_[r] += weight * factors.a[r][j];
 }
 
 }  // namespace pide::kernels::detail

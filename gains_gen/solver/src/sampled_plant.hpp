@@ -4,7 +4,7 @@
 //     c_nodes[i]                = c(x_i)
 //     f_by_y[j*(N+1) + i]       = f(x_i, y_j)      (row j: the integrand of node j, contiguous in i)
 //
-//     RowIntegral over v_lo..v_j (trapezoid, h = 1/N):
+//     RowIntegral over v_lo..v_j (trapezoid, h = 1/N), row[m - lo] = v_m:
 //       \int_{y_lo}^{y_j} v(th) f(th, y_j) dth = explicit_part(j) + diagonal(j) v_j
 //       explicit_part(j) = h [v_lo f(lo,j)/2 + sum_{lo<m<j} v_m f(m,j)]   (0 for j = lo)
 //       diagonal(j)      = h f(j,j)/2                                     (0 for j = lo)
@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct SampledPlant {
     std::vector<double> f_by_y;  ///< empty on the separable path
     std::optional<LowRank> low_rank;
     std::vector<double> f_diagonal;  ///< f(x_j, y_j) (or its separable value), j = 0..N
+    std::vector<double> spare;       ///< the (N+1)^2 samples once factored, reusable as table storage
+    /// 1 / (1 - (h/2) diagonal(j)) = 1 / (1 - h^2 f(j,j)/4): the implicit same-row factor of a
+    /// trapezoid step of length h along a characteristic (both marches), j = 0..N.
+    std::vector<double> implicit_inverse;
 
     std::size_t rank() const { return low_rank ? low_rank->rank : 0; }
 };
@@ -40,21 +45,76 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
 /// Contiguous dot product sum_{m < count} a[m] b[m].
 double dot(const double* a, const double* b, std::size_t count);
 
+/// The Volterra row integral; Rank and Dense are compile-time so the running
+/// sums of the separable path live in registers.
+template <std::size_t Rank, bool Dense>
 class RowIntegral {
 public:
-    /// `row` holds v_m at row[m]; it is read on the dense path only.
-    RowIntegral(const SampledPlant& plant, const double* row, std::size_t lo);
+    /// `row` holds v_m at row[m - lo]; it is read on the dense path only.
+    RowIntegral(const SampledPlant& plant, const double* row, std::size_t lo) : plant_(plant), row_(row), lo_(lo) {
+        if constexpr (!Dense) {
+            for (std::size_t r = 0; r < Rank; ++r) {
+                a_[r] = plant.low_rank->a[r].data();
+                b_[r] = plant.low_rank->b[r].data();
+            }
+        }
+    }
 
-    double explicit_part(std::size_t j) const;
+    /// f(x_i, y_j) as the integral sees it (the samples, or the separable sum).
+    double f_at(std::size_t i, std::size_t j) const {
+        if constexpr (Dense) {
+            return plant_.f_by_y[j * (plant_.grid + 1) + i];
+        } else {
+            double value = 0.0;
+            for (std::size_t r = 0; r < Rank; ++r) value += a_[r][i] * b_[r][j];
+            return value;
+        }
+    }
+
+    double explicit_part(std::size_t j) const {
+        if (j == lo_) return 0.0;
+        if constexpr (Dense) {
+            const double* f_row = plant_.f_by_y.data() + j * (plant_.grid + 1) + lo_;
+            return plant_.step * (0.5 * row_[0] * f_row[0] + dot(row_ + 1, f_row + 1, j - lo_ - 1));
+        } else {
+            double sum = 0.0;
+            for (std::size_t r = 0; r < Rank; ++r) sum += b_[r][j] * running_[r];
+            return sum;
+        }
+    }
     double diagonal(std::size_t j) const { return j == lo_ ? 0.0 : 0.5 * plant_.step * plant_.f_diagonal[j]; }
     /// Records v_j (call for j = lo, lo+1, ... in order).
-    void commit(std::size_t j, double value);
+    void commit(std::size_t j, double value) {
+        if constexpr (!Dense) {
+            const double weight = (j == lo_ ? 0.5 : 1.0) * plant_.step * value;
+            for (std::size_t r = 0; r < Rank; ++r) running_[r] += weight * a_[r][j];
+        }
+    }
 
 private:
     const SampledPlant& plant_;
     const double* row_;
     std::size_t lo_;
-    std::array<double, kMaxLowRank> running_{};
+    std::array<const double*, Rank> a_{};
+    std::array<const double*, Rank> b_{};
+    std::array<double, Rank> running_{};
 };
+
+/// Calls body.template operator()<Rank, Dense>() for the plant's path.
+template <class Body>
+decltype(auto) with_row_integral(const SampledPlant& plant, Body&& body) {
+    if (!plant.low_rank) return body.template operator()<0, true>();
+    switch (plant.low_rank->rank) {
+        case 0: return body.template operator()<0, false>();
+        case 1: return body.template operator()<1, false>();
+        case 2: return body.template operator()<2, false>();
+        case 3: return body.template operator()<3, false>();
+        case 4: return body.template operator()<4, false>();
+        case 5: return body.template operator()<5, false>();
+        case 6: return body.template operator()<6, false>();
+        case 7: return body.template operator()<7, false>();
+        default: return body.template operator()<8, false>();
+    }
+}
 
 }  // namespace pide::kernels::detail

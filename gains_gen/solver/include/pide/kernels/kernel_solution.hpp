@@ -1,8 +1,8 @@
 // pide/kernels/kernel_solution.hpp - the solved kernels K, F, J, G on a grid of N intervals.
 //
-// Storage (h = 1/N, all tables row-major, (N+1) x (N+1) doubles):
+// Storage (h = 1/N, tables row-major; J (N+1) x (N+1), K its upper triangle):
 //
-//     k_table[i*(N+1) + j] = K(x_i, y_j)   for j >= i (entries j < i are unused, 0)
+//     k_table[o(i) + j - i] = K(x_i, y_j)  for j >= i, packed rows, o(i) = i(N+1) - i(i-1)/2
 //     j_table[n*(N+1) + j] = J(s_n, y_j)   s_n = n h, y_j = j h (rows 0 and N exact, the
 //                                          others interpolated in s between march levels)
 //     f_boundary[i]        = Fb(x_i) = F(x_i, 0)
@@ -50,7 +50,7 @@ public:
     double f_boundary(double x) const;          ///< Fb(x) = F(x, 0); 0 for x > 1
     double gamma(double s) const;               ///< Gam(s) = G(s, 0)
 
-    double k_node(std::size_t i, std::size_t j) const { return k_table_[i * (grid_ + 1) + j]; }
+    double k_node(std::size_t i, std::size_t j) const;  ///< K(x_i, y_j), j >= i
     double j_node(std::size_t n, std::size_t j) const { return j_table_[n * (grid_ + 1) + j]; }
 
     /// The J march levels in s and J, Gam there (see the storage above).
