@@ -12,6 +12,7 @@
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/run_types.hpp"
 
+#include <memory>
 #include <span>
 #include <vector>
 
