@@ -8,6 +8,15 @@ pide_add_test(firmware_tests
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The paper's case (i) through the real generator (gains_gen at build time).
+pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
+                    HEADER_NAME pide_test_case_i.hpp)
+pide_add_test(firmware_generated_tests
+  SOURCES test_main.cpp test_generated_gains.cpp
+  LIBS pide::firmware pide::firmware_test_case_i)
+pide_firmware_options(firmware_generated_tests)
+target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # Compile-time checks: the compiler is run on one file with a broken gains
 # header; the test passes only when it fails with the static_assert's message.
 # A control build of the same file without the break must compile.
