@@ -1,5 +1,6 @@
 #include "sampled_plant.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace pide::kernels::detail {
@@ -40,9 +41,29 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
 }
 
 double dot(const double* a, const double* b, std::size_t count) {
-    double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-    for (std::size_t m = 0; m < count; ++m) sum += a[m] * b[m];
+    // Four independent 2-wide partial sums hide the add latency; the summation
+    // order is fixed, so results do not depend on the machine.
+    using Pair = double __attribute__((vector_size(16)));
+    Pair sum0{0.0, 0.0}, sum1{0.0, 0.0}, sum2{0.0, 0.0}, sum3{0.0, 0.0};
+    std::size_t m = 0;
+    for (; m + 8 <= count; m += 8) {
+        Pair a0, a1, a2, a3, b0, b1, b2, b3;
+        std::memcpy(&a0, a + m, sizeof a0);
+        std::memcpy(&a1, a + m + 2, sizeof a1);
+        std::memcpy(&a2, a + m + 4, sizeof a2);
+        std::memcpy(&a3, a + m + 6, sizeof a3);
+        std::memcpy(&b0, b + m, sizeof b0);
+        std::memcpy(&b1, b + m + 2, sizeof b1);
+        std::memcpy(&b2, b + m + 4, sizeof b2);
+        std::memcpy(&b3, b + m + 6, sizeof b3);
+        sum0 += a0 * b0;
+        sum1 += a1 * b1;
+        sum2 += a2 * b2;
+        sum3 += a3 * b3;
+    }
+    const Pair total = (sum0 + sum1) + (sum2 + sum3);
+    double sum = total[0] + total[1];
+    for (; m < count; ++m) sum += a[m] * b[m];
     return sum;
 }
 

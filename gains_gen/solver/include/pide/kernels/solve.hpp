@@ -3,19 +3,24 @@
 // Marching order (no iteration, every value depends on values already known):
 //   1. K rows from x = 1 down to x = 0; along each characteristic (x+s, y+s)
 //        K(i,j) = K(i+1,j+1) - h/2 [S(i,j) + S(i+1,j+1)],  S = f - \int_x^y K(x,th) f(th,y) dth
-//      with the trapezoid rule in th, implicit in K(i,j) (a scalar division),
+//      with the trapezoid rule in th, implicit in K(i,j) (one scalar factor),
 //      j swept upward; the inflow K(i,N) = Fb(x_i + D2)/D2 interpolates Fb on
 //      rows >= i (row i itself enters implicitly when D2 < 2h).
 //      Fb(x_i) = D2 \int K(x_i,y) c(y) dy - D2 c(x_i) once the row is done.
-//   2. J levels s_n = n h from J(0,.) = K(0,.) upward; the characteristic
-//      through (s_{n+1}, y_j) has its foot at (s_n, y_j + D1 h):
-//        J(n+1,j) = J(n,foot) + h D1/2 [I(n,foot) + I(n+1,j)],  I = \int_0^y J(s,th) f(th,y) dth
-//      J and I at the foot by centred cubic interpolation along level n (exact
-//      when D1 is a whole number; stable for every foot offset and third order
-//      per step, so the march stays second order). Feet beyond y = 1 enter at
-//      (s*, 1) with J(s*,1) = G(s*,1)/D2, G from Fb or from Gam at an earlier level.
-//      Gam(s_n) = D2 \int J(s_n,y) c(y) dy once the level is done.
-// Cost O(N^3) with contiguous dot products, O(rank N^2) when f is separable.
+//   2. J on levels s_k = k h/D1 (k = 0..floor(N D1)) from J(0,.) = K(0,.): the
+//      characteristic through (s_{k+1}, y_j) starts at (s_k, y_{j+1}), a node, so
+//        J(k+1,j) = J(k,j+1) + h/2 [I(k,j+1) + I(k+1,j)],  I = \int_0^y J(s,th) f(th,y) dth
+//      (trapezoid, implicit in J(k+1,j)) transports J without interpolation for
+//      any D1, and kinks of J (from the corners of its boundary data) stay sharp.
+//      J(k+1,N) = G(s_{k+1},1)/D2, with G(s,1) = Fb(D2 - D1 s) or Gam(s - D2/D1)
+//      from earlier levels (cubic interpolation on the level nodes).
+//      When N D1 is not whole, one partial step of length 1 - s_K reaches s = 1,
+//      with J and I at its feet by centred cubic interpolation along level K.
+//      Gam(s_k) = D2 \int J(s_k,y) c(y) dy once a level is done.
+//      The stored J surface has rows n/N, linear in s between levels.
+// Cost O((1/6 + D1/2) N^3) multiply-adds (contiguous dot products), O(rank (1 + D1) N^2)
+// when f is separable. Memory: K packed ((N+1)(N+2)/2 doubles), J and the samples of f
+// ((N+1)^2 each; on the separable path the samples' storage becomes J's).
 #pragma once
 
 #include <cstddef>
