@@ -87,3 +87,22 @@ TEST_CASE("solver: a fixed grid that cannot reach the tolerance is reported as s
     CHECK_FALSE(result.reached_tolerance);
     CHECK(result.error_estimate > 1e-5);
 }
+
+TEST_CASE("solver: the automatic grid respects max_grid and stops on non-finite kernels") {
+    pide::kernels::AutoOptions options;
+    options.max_grid = 60;
+    const pide::kernels::AutoSolve capped = pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options);
+    CHECK(capped.grid == 60);
+    CHECK_FALSE(capped.reached_tolerance);
+
+    options.max_grid = 24;
+    CHECK(pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options).grid == 24);
+
+    pide::kernels::Plant broken = solver_test::paper_plant(1.0, 1.0);
+    broken.c = [](double x) { return x > 0.5 ? std::nan("") : 0.0; };
+    options.max_grid = 1280;
+    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(broken, options);
+    CHECK_FALSE(result.reached_tolerance);
+    CHECK_FALSE(result.solution.all_finite());
+    CHECK(result.grid == 40);
+}

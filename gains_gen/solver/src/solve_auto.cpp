@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "pide/kernels/solve.hpp"
@@ -21,6 +22,7 @@ double richardson_estimate(const KernelSolution& fine, const KernelSolution& coa
                                std::abs(fine.g1(at) - coarse.g1(at))});
     }
     const double ratio = static_cast<double>(fine.grid()) / static_cast<double>(coarse_grid);
+    if (ratio <= 1.0) return std::numeric_limits<double>::infinity();  // no coarser grid to compare with
     const double scale = fine.max_abs() > 0.0 ? fine.max_abs() : 1.0;
     return difference / (ratio * ratio - 1.0) / scale;
 }
@@ -48,12 +50,14 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
         return make_result(std::move(fine), coarse, options.relative_tolerance, elapsed());
     }
 
-    const std::size_t cap = std::max<std::size_t>(options.max_grid, kFirstGrid);
-    KernelSolution coarse = solve(plant, kFirstGrid / 2, options.solve);
-    KernelSolution fine = solve(plant, kFirstGrid, options.solve);
+    const std::size_t cap = std::max<std::size_t>(options.max_grid, 8);
+    const std::size_t first = std::min(kFirstGrid, cap);
+    KernelSolution coarse = solve(plant, first / 2, options.solve);
+    KernelSolution fine = solve(plant, first, options.solve);
     for (;;) {
         const double estimate = richardson_estimate(fine, coarse);
-        if (estimate <= options.relative_tolerance || fine.grid() >= cap) break;
+        // A non-finite kernel does not get better on a finer grid.
+        if (!(estimate > options.relative_tolerance) || fine.grid() >= cap || !fine.all_finite()) break;
         const std::size_t next = std::min(2 * fine.grid(), cap);
         coarse = std::move(fine);
         fine = solve(plant, next, options.solve);

@@ -60,8 +60,10 @@ struct AutoSolve {
 
 /// Solves at N and a coarser N' (N/2 when doubling) and estimates the error of
 /// the finer tables as max |T_N - T_N'| / ((N/N')^2 - 1) over the nodes of the
-/// coarser grid. Without a fixed grid, starts at N = 40 and doubles (the last
-/// step capped at max_grid) until the estimate is below relative_tolerance.
+/// coarser grid. Without a fixed grid, starts at N = min(40, max_grid) and
+/// doubles (the last step capped at max_grid) until the estimate is below
+/// relative_tolerance; it stops early when a solution is not finite
+/// (reached_tolerance is then false and error_estimate NaN or infinite).
 AutoSolve solve_auto(const Plant& plant, const AutoOptions& options = {});
 
 /// The delay-free design: Kn(0, y_i), y_i = i/grid, i = 0..grid, where Kn solves
