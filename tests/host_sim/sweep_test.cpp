@@ -22,7 +22,8 @@ TEST_CASE("sim: sweep over d1 mismatch, case (i): stable around the design, slow
     for (const SweepPoint& point : result.points) {
         CAPTURE(point.d1_offset_s);
         CAPTURE(point.d2_offset_s);
-        MESSAGE("growth " << point.growth_per_unit_time);
+        MESSAGE("d1 offset " << point.d1_offset_s << ", d2 offset " << point.d2_offset_s << ": growth "
+                             << point.growth_per_unit_time);
         CHECK(point.period_s == config.period_s);
         CHECK(point.accepted);
     }

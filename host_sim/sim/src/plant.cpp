@@ -39,6 +39,8 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
         }
     }
     if (!low_rank_) f_dense_ = std::move(samples);
+    implicit_scale_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) implicit_scale_[i] = 1.0 / (1.0 - 0.25 * step_s_ * step_s_ * f_diagonal_[i]);
     suffix_.assign(factors_.rank, 0.0);
     u_next_.resize(n);
     source_.resize(n);
@@ -68,42 +70,57 @@ void Plant::initial_source() {
 }
 
 void Plant::step(double inlet_value) {
-    const std::size_t n = grid_ + 1;
-    const double h = step_s_;
-    const double delayed = delayed_outlet(static_cast<double>(steps_ + 1) * h);
-    const std::size_t rank = factors_.rank;
-    std::fill(suffix_.begin(), suffix_.end(), 0.0);
-    for (std::size_t i = grid_;; --i) {
-        // rest = sum_{j > i} w_j f_ij u_j^{n+1}, w_N = 1/2
-        double rest = 0.0;
-        if (low_rank_) {
-            for (std::size_t r = 0; r < rank; ++r) rest += factors_.a[r * n + i] * suffix_[r];
-        } else if (i < grid_) {
-            const double* row = &f_dense_[i * n];
-            for (std::size_t j = i + 1; j < grid_; ++j) rest += row[j] * u_next_[j];
-            rest += 0.5 * row[grid_] * u_next_[grid_];
-        }
-        double value;
-        if (i == 0) {
-            value = inlet_value;
-        } else if (i == grid_) {
-            value = u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed);
-        } else {
-            value = (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed + h * rest)) /
-                    (1.0 - 0.25 * h * h * f_diagonal_[i]);
-        }
-        u_next_[i] = value;
-        source_next_[i] = c_[i] * delayed + (i == grid_ ? 0.0 : h * (0.5 * f_diagonal_[i] * value + rest));
-        if (low_rank_) {
-            const double weight = i == grid_ ? 0.5 : 1.0;
-            for (std::size_t r = 0; r < rank; ++r) suffix_[r] += weight * factors_.b[r * n + i] * value;
-        }
-        if (i == 0) break;
+    const std::size_t last = grid_;
+    const double delayed = delayed_outlet(static_cast<double>(steps_ + 1) * step_s_);
+    // Node N: the integral over [1, 1] vanishes.
+    u_next_[last] = u_[last - 1] + 0.5 * step_s_ * (source_[last - 1] + c_[last] * delayed);
+    source_next_[last] = c_[last] * delayed;
+    if (low_rank_) {
+        sweep_low_rank(inlet_value, delayed);
+    } else {
+        sweep_dense(inlet_value, delayed);
     }
     u_.swap(u_next_);
     source_.swap(source_next_);
     ++steps_;
-    outlet_line_.push(u_[grid_]);
+    outlet_line_.push(u_[last]);
+}
+
+// Node i < N given rest = sum_{j > i} w_j f_ij u_j^{n+1} (w_N = 1/2): value and source.
+inline double Plant::update_node(std::size_t i, double rest, double delayed, double inlet_value) {
+    const double h = step_s_;
+    const double value =
+        i == 0 ? inlet_value
+               : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed + h * rest)) * implicit_scale_[i];
+    u_next_[i] = value;
+    source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * value + rest);
+    return value;
+}
+
+void Plant::sweep_dense(double inlet_value, double delayed) {
+    const std::size_t n = grid_ + 1;
+    const double half_outlet = 0.5 * u_next_[grid_];
+    for (std::size_t i = grid_; i-- > 0;) {
+        const double* row = &f_dense_[i * n];
+        double rest = row[grid_] * half_outlet;
+        for (std::size_t j = i + 1; j < grid_; ++j) rest += row[j] * u_next_[j];
+        update_node(i, rest, delayed, inlet_value);
+    }
+}
+
+void Plant::sweep_low_rank(double inlet_value, double delayed) {
+    const std::size_t n = grid_ + 1;
+    const std::size_t rank = factors_.rank;
+    const double* a = factors_.a.data();
+    const double* b = factors_.b.data();
+    double* suffix = suffix_.data();
+    for (std::size_t r = 0; r < rank; ++r) suffix[r] = 0.5 * b[r * n + grid_] * u_next_[grid_];
+    for (std::size_t i = grid_; i-- > 0;) {
+        double rest = 0.0;
+        for (std::size_t r = 0; r < rank; ++r) rest += a[r * n + i] * suffix[r];
+        const double value = update_node(i, rest, delayed, inlet_value);
+        for (std::size_t r = 0; r < rank; ++r) suffix[r] += b[r * n + i] * value;
+    }
 }
 
 double Plant::value_at(double x) const {

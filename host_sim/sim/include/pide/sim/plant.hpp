@@ -60,6 +60,9 @@ public:
 
 private:
     void initial_source();
+    double update_node(std::size_t i, double rest, double delayed, double inlet_value);
+    void sweep_dense(double inlet_value, double delayed);
+    void sweep_low_rank(double inlet_value, double delayed);
     double delayed_outlet(double t_s) const;
 
     std::size_t grid_;
@@ -69,6 +72,7 @@ private:
     std::vector<double> u_, u_next_, source_, source_next_;
     std::vector<double> c_;          ///< c(x_i)
     std::vector<double> f_diagonal_; ///< f(x_i, x_i)
+    std::vector<double> implicit_scale_;  ///< 1 / (1 - h^2 f_ii / 4)
     bool low_rank_ = false;
     std::vector<double> f_dense_;    ///< (N+1)^2, used when !low_rank_
     KernelFactors factors_;          ///< used when low_rank_
