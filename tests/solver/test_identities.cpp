@@ -1,6 +1,7 @@
 // Exact identities of NOTES.md section 3, for delays in every regime.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -57,4 +58,42 @@ TEST_CASE("solver: solve rejects invalid arguments") {
     pide::kernels::Plant no_f = solver_test::paper_plant(1.0, 1.0);
     no_f.f = nullptr;
     CHECK_THROWS_AS(pide::kernels::solve(no_f, 40), std::invalid_argument);
+}
+
+TEST_CASE("solver: K(0,0) = Kn(0,0) = -\\int_0^1 f(t,t) dt (the diagonal characteristic from K(1,1) = 0)") {
+    // Along the diagonal S = f, so the march is the trapezoid rule of g(t) = f(t,t):
+    // K(0,0) = -\int g - h^2/12 (g'(1) - g'(0)) + O(h^4) (Euler-Maclaurin).
+    for (bool wavy : {false, true}) {
+        const auto plant = wavy ? solver_test::wavy_plant(1.37, 0.61) : solver_test::paper_plant(2.0, 1.0);
+        auto g = [&](double t) { return plant.f(t, t); };
+        constexpr std::size_t kIntervals = 2000;  // composite Simpson
+        double integral = 0.0;
+        for (std::size_t k = 0; k <= kIntervals; ++k) {
+            const double t = static_cast<double>(k) / static_cast<double>(kIntervals);
+            const double weight = (k == 0 || k == kIntervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+            integral += weight * g(t);
+        }
+        integral /= 3.0 * static_cast<double>(kIntervals);
+        constexpr double kStep = 1e-4;  // one-sided second-order differences at the ends
+        const double slope_end = (3.0 * g(1.0) - 4.0 * g(1.0 - kStep) + g(1.0 - 2.0 * kStep)) / (2.0 * kStep);
+        const double slope_start = (-3.0 * g(0.0) + 4.0 * g(kStep) - g(2.0 * kStep)) / (2.0 * kStep);
+        const std::size_t grid = 200;
+        const double h = 1.0 / static_cast<double>(grid);
+        const double expected = -integral - h * h / 12.0 * (slope_end - slope_start);
+
+        const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, grid);
+        const std::vector<double> nominal = pide::kernels::nominal_gain(plant, grid);
+        CAPTURE(wavy);
+        CHECK(std::abs(solution.k_node(0, 0) - expected) <= 1e-7 * std::abs(integral));
+        CHECK(std::abs(nominal.front() - expected) <= 1e-7 * std::abs(integral));
+        CHECK(std::abs(solution.k_node(0, 0) + integral) > 1e-6 * std::abs(integral));  // the h^2 term is seen
+    }
+}
+
+TEST_CASE("solver: nominal gain of the paper's plant spans NOTES.md's range (-6.02 .. -2.74)") {
+    const std::vector<double> nominal = pide::kernels::nominal_gain(solver_test::paper_plant(1.0, 2.0), 200);
+    REQUIRE(nominal.size() == 201);
+    const auto [lowest, highest] = std::minmax_element(nominal.begin(), nominal.end());
+    CHECK(std::abs(*lowest - (-6.02)) <= 5e-3);
+    CHECK(std::abs(*highest - (-2.74)) <= 5e-3);
 }
