@@ -2,4 +2,6 @@
 add_custom_target(bench)
 add_subdirectory(firmware)
 add_subdirectory(gains_gen)
-add_subdirectory(host_sim)
+if(PIDE_BUILD_HOST_SIM)
+  add_subdirectory(host_sim)
+endif()

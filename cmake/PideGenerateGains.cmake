@@ -58,6 +58,7 @@ function(_pide_gains_generator out_command out_depends)
         -DCMAKE_BUILD_TYPE=Release
         -DPIDE_BUILD_TESTS=OFF
         -DPIDE_BUILD_BENCH=OFF
+        -DPIDE_BUILD_HOST_SIM=OFF
       BUILD_COMMAND ${CMAKE_COMMAND} --build "${host_binary_dir}" --target gains_gen
       INSTALL_COMMAND ""
       BUILD_ALWAYS ON

@@ -1,31 +1,14 @@
 # Tests of the host_sim command line: the library in-process (test_host_sim_cli)
 # and the executable's exit codes and messages (expect_exit.cmake).
-# host_sim/ is added before the top level calls enable_testing(), so when
-# testing is not yet on, enable it for this directory and link this
-# directory's test file into the top-level one.
-if(NOT CMAKE_TESTING_ENABLED)
-  enable_testing()
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/ctest_link.cmake "subdirs(\"${CMAKE_CURRENT_BINARY_DIR}\")\n")
-  set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY TEST_INCLUDE_FILES
-               ${CMAKE_CURRENT_BINARY_DIR}/ctest_link.cmake)
-endif()
-find_package(doctest REQUIRED)
-include(doctest)
 
-add_executable(test_host_sim_cli
-  test_main.cpp
-  synthetic_run.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests/xml_check.cpp
-  test_options.cpp
-  test_outputs.cpp
-  test_app.cpp)
+pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
+  SOURCES test_main.cpp synthetic_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests/xml_check.cpp
+          test_options.cpp test_outputs.cpp test_app.cpp
+  LIBS pide::host_sim_cli)
 target_include_directories(test_host_sim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests)
-target_link_libraries(test_host_sim_cli PRIVATE doctest::doctest pide::host_sim_cli)
-target_compile_definitions(test_host_sim_cli PRIVATE DOCTEST_CONFIG_SUPER_FAST_ASSERTS
+target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs")
-pide_host_options(test_host_sim_cli)
-doctest_discover_tests(test_host_sim_cli TEST_PREFIX "host_sim cli: " ADD_LABELS 0)
 
 # The executable itself: exit code and a regular expression on its output.
 function(host_sim_expect name code regex)
