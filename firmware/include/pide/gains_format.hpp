@@ -3,7 +3,7 @@
 // gains_gen writes one header per plant configuration. It includes this file
 // and defines, inside the configured namespace (default `pide_gains`):
 //
-//   inline constexpr std::uint32_t format_version = pide::kGainsFormatVersion;
+//   inline constexpr std::uint32_t format_version = 1U;         // literal: the version written, checked against pide::kGainsFormatVersion
 //   inline constexpr std::uint64_t config_digest  = 0x...ULL;  // FNV-1a 64 of the canonical config
 //   using Scalar = float;                                       // or double (`scalar` key)
 //   inline constexpr double input_delay_s  = D1;                // [s]
