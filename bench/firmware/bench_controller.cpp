@@ -39,11 +39,15 @@ double ns_per_call(F&& f, std::size_t calls) {
     return std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(calls);
 }
 
+// Both limits are opaque calls on data that changes between calls, so that
+// no part of them can be hoisted out of the timing loop.
 [[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
     float s = 0.0f;
     for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
 }
+
+[[gnu::noipa]] float unrolled_dot(const float* a, const float* b, std::size_t n) { return pide::dot(a, b, n); }
 
 // The law written the straightforward way: per-sensor, outlet and input rings
 // indexed modulo their length, every weight recomputed from the rule per tap.
@@ -120,8 +124,18 @@ int main() {
     Timing step, limit, limit4, slow;
     for (int round = 0; round < 15; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
-        limit.add(ns_per_call([&](std::size_t) { sink = sink + plain_dot(a.data(), b.data(), kTaps); }, calls));
-        limit4.add(ns_per_call([&](std::size_t) { sink = sink + pide::dot(a.data(), b.data(), kTaps); }, calls));
+        limit.add(ns_per_call(
+            [&](std::size_t i) {
+                b[i % kTaps] = samples[i % kSampleSets][0];
+                sink = sink + plain_dot(a.data(), b.data(), kTaps);
+            },
+            calls));
+        limit4.add(ns_per_call(
+            [&](std::size_t i) {
+                b[i % kTaps] = samples[i % kSampleSets][0];
+                sink = sink + unrolled_dot(a.data(), b.data(), kTaps);
+            },
+            calls));
         slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
     }
     const double step_ns = step.best_ns, limit_ns = limit.best_ns, limit4_ns = limit4.best_ns, naive_ns = slow.best_ns;

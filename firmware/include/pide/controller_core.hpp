@@ -6,8 +6,8 @@
 //
 //     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
 //     outlet <- push u(1, t_k)                  (bad sample: last good outlet value)
-//     A      = ring_dot(spatial, rows) + ring_dot(outlet coeffs, outlet)
-//              + ring_dot(input coeffs, input)          (input holds U_{k-1}, U_{k-2}, ...)
+//     A      = sum over the three rings of coefficients x history, two contiguous
+//              segments per ring, one set of dot lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
 //     U_f    = U_{k-1} + a (U_cmd - U_{k-1}),  a = T/(tau + T)   (a = 1: no filter)
 //     U_k    = clamp(U_f, lo, hi)  if saturation, or safe_output in the safe state
@@ -111,10 +111,11 @@ public:
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = (st.consecutive_bad_outlet + 1u) * bad_outlet;
 
-        const Scalar a = ring_dot(t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width) +
-                         ring_dot(t.outlet, b.outlet, t.outlet_length, outlet_head_) +
-                         ring_dot(t.input, b.input, t.input_length, input_head_);
-        const Scalar command = a * t.implicit_gain;
+        DotLanes<Scalar> acc;
+        ring_accumulate(acc, t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width);
+        ring_accumulate(acc, t.outlet, b.outlet, t.outlet_length, outlet_head_);
+        ring_accumulate(acc, t.input, b.input, t.input_length, input_head_);
+        const Scalar command = lanes_total(acc) * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
         Scalar applied = applied_ + o.filter_gain * (command - applied_);

@@ -1,14 +1,16 @@
 // pide/dot_product.hpp - the one inner loop of the controller (C++17, no libm).
 //
-//     dot(a, b, n) = sum_{i<n} a_i b_i
+//     accumulate_dot(acc, a, b, n):  acc.lane[i mod 8] += a_i b_i,  i < n
+//     lanes_total(acc)            =  pairwise sum of the 8 lanes
+//     dot(a, b, n)                =  lanes_total of one accumulation
 //
-// Portable version: eight independent accumulators (lanes, summed pairwise at
-// the end) break the floating-point add dependency chain and let the compiler
-// keep them in two SIMD registers; the n mod 8 tail follows the body.
+// Eight independent lanes break the floating-point add dependency chain and
+// let the compiler keep them in SIMD registers; several segments (the two
+// halves of each history ring) accumulate into the same lanes and are reduced
+// once. The n mod 8 tail goes to distinct lanes, so it adds no serial chain.
 // Cortex-M4F/M7 (float, hard-float ABI): blocks of 8 taps, each loaded with
-// two vldmia (8 coefficients, 8 samples) and accumulated by 8 vfma into four
-// accumulators, 12 instructions per 8 taps; the n mod 8 tail is portable.
-// Define PIDE_PORTABLE_DOT to use the portable loop everywhere.
+// two vldmia (8 coefficients, 8 samples) and accumulated by 8 vfma into
+// lanes 0-3, 12 instructions per 8 taps. PIDE_PORTABLE_DOT disables it.
 #pragma once
 
 #include <cstddef>
@@ -16,19 +18,27 @@
 namespace pide {
 
 template <class Scalar>
-inline Scalar dot(const Scalar* a, const Scalar* b, std::size_t n) noexcept {
+struct DotLanes {
     Scalar lane[8] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+};
+
+template <class Scalar>
+inline Scalar lanes_total(const DotLanes<Scalar>& acc) noexcept {
+    const Scalar* l = acc.lane;
+    return ((l[0] + l[4]) + (l[1] + l[5])) + ((l[2] + l[6]) + (l[3] + l[7]));
+}
+
+template <class Scalar>
+inline void accumulate_dot(DotLanes<Scalar>& acc, const Scalar* a, const Scalar* b, std::size_t n) noexcept {
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8)
-        for (std::size_t k = 0; k < 8; ++k) lane[k] += a[i + k] * b[i + k];
-    for (; i < n; ++i) lane[0] += a[i] * b[i];
-    return ((lane[0] + lane[4]) + (lane[1] + lane[5])) + ((lane[2] + lane[6]) + (lane[3] + lane[7]));
+        for (std::size_t k = 0; k < 8; ++k) acc.lane[k] += a[i + k] * b[i + k];
+    for (std::size_t k = 0; i + k < n; ++k) acc.lane[k] += a[i + k] * b[i + k];
 }
 
 #if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA) && \
     !defined(PIDE_PORTABLE_DOT)
-inline float dot(const float* a, const float* b, std::size_t n) noexcept {
-    float s0 = 0.0f, s1 = 0.0f, s2 = 0.0f, s3 = 0.0f;
+inline void accumulate_dot(DotLanes<float>& acc, const float* a, const float* b, std::size_t n) noexcept {
     std::size_t blocks = n / 8;
     if (blocks != 0) {
         __asm volatile(
@@ -45,15 +55,21 @@ inline float dot(const float* a, const float* b, std::size_t n) noexcept {
             "vfma.f32 %[s3], s15, s23\n\t"
             "subs %[blocks], %[blocks], #1\n\t"
             "bne 1b"
-            : [a] "+r"(a), [b] "+r"(b), [blocks] "+r"(blocks), [s0] "+t"(s0), [s1] "+t"(s1), [s2] "+t"(s2),
-              [s3] "+t"(s3)
+            : [a] "+r"(a), [b] "+r"(b), [blocks] "+r"(blocks), [s0] "+t"(acc.lane[0]), [s1] "+t"(acc.lane[1]),
+              [s2] "+t"(acc.lane[2]), [s3] "+t"(acc.lane[3])
             :
             : "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21",
               "s22", "s23", "cc", "memory");
     }
-    for (std::size_t i = 0; i < n % 8; ++i) s0 += a[i] * b[i];
-    return (s0 + s1) + (s2 + s3);
+    for (std::size_t k = 0; k < n % 8; ++k) acc.lane[k] += a[k] * b[k];
 }
 #endif
+
+template <class Scalar>
+inline Scalar dot(const Scalar* a, const Scalar* b, std::size_t n) noexcept {
+    DotLanes<Scalar> acc;
+    accumulate_dot(acc, a, b, n);
+    return lanes_total(acc);
+}
 
 }  // namespace pide

@@ -8,7 +8,7 @@
 //             `-- segment 2 --' `--- segment 1 ---'
 //
 // so sum_l c_l x(lag l) = dot(c, x + h, n - h) + dot(c + n - h, x, h), with
-// the coefficients c in lag order. push() moves the head down by one slot.
+// the coefficients c in lag order. A push moves the head down by one slot.
 // A ring of rows (width w) is the same ring on n*w scalars with head h*w.
 #pragma once
 
@@ -22,10 +22,12 @@ constexpr std::size_t ring_previous_slot(std::size_t head, std::size_t slots) no
     return head == 0 ? slots - 1 : head - 1;
 }
 
-/// sum_{l<n} c[l] * (lag l of the ring of n scalars starting at `head`).
+/// acc += sum_{l<n} c[l] * (lag l of the ring of n scalars whose head is `head`).
 template <class Scalar>
-inline Scalar ring_dot(const Scalar* c, const Scalar* ring, std::size_t n, std::size_t head) noexcept {
-    return dot(c, ring + head, n - head) + dot(c + (n - head), ring, head);
+inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar* ring, std::size_t n,
+                            std::size_t head) noexcept {
+    accumulate_dot(acc, c, ring + head, n - head);
+    accumulate_dot(acc, c + (n - head), ring, head);
 }
 
 }  // namespace pide
