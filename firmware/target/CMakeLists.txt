@@ -4,6 +4,7 @@
 #                           host's double outputs, every step (exit 3 on mismatch)
 #   example_case_i_forced_fail  the same with one expected value perturbed (must fail)
 #   bench_instructions      instructions per step with -icount shift=0
+#   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #
 # Gains: pide_generate_gains() on configs/paper_case_i.conf (gains_gen built for
@@ -72,6 +73,7 @@ foreach(example example_case_i example_case_i_forced_fail)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
+pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(uses_new uses_new.cpp)
 set_target_properties(uses_new PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
@@ -80,6 +82,8 @@ add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)
 set_tests_properties(firmware_target_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
+add_test(NAME firmware_target_size_probe COMMAND size_probe)
+set_tests_properties(firmware_target_size_probe PROPERTIES TIMEOUT 60)
 add_test(NAME firmware_target_no_operator_new
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses_new)
 set_tests_properties(firmware_target_no_operator_new PROPERTIES TIMEOUT 120

@@ -2,7 +2,8 @@
 // against the same law in double on the host, per step,
 //     |U_target - U_host| <= kAbsoluteTolerance + kRelativeTolerance |U_host|.
 // Float rounding of ~4000 coefficients and of the input-history recursion
-// over 4500 steps stays well below this band (measured: see the README).
+// over 4500 steps stays well below this band (measured under QEMU: largest
+// error 1.1e-6, 0.18 of the band; the program prints both).
 #pragma once
 
 namespace pide_example {

@@ -2,7 +2,8 @@
 #   cmake -DELF=<file.elf> -DNM=<arm-none-eabi-nm> -DSIZE=<arm-none-eabi-size> -P size_report.cmake
 # Flash = text + data (init values), RAM = data + bss (arm-none-eabi-size), and
 # the controller's share from the symbol table: its coefficient tables
-# (flash) and the controller object (RAM: histories and state).
+# (flash), its code when kept out of line (size_probe) and the controller
+# object (RAM: histories and state).
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "size_report: '${SIZE} ${ELF}' failed")
@@ -17,6 +18,8 @@ set(tables 0)
 set(code 0)
 set(controller 0)
 set(test_data 0)
+set(controller_code 0)
+set(test_buffers 0)
 foreach(line IN LISTS nm_lines)
   if(line MATCHES "^[0-9a-f]+ ([0-9a-f]+) ([A-Za-z]) (.*)$")
     math(EXPR bytes "0x${CMAKE_MATCH_1}")
@@ -26,8 +29,13 @@ foreach(line IN LISTS nm_lines)
       math(EXPR tables "${tables} + ${bytes}")
     elseif(name MATCHES "g_controller")
       math(EXPR controller "${controller} + ${bytes}")
-    elseif(name MATCHES "pide_example::kExpected|kPlainCoefficients|g_plain_data")
+    elseif(name MATCHES "pide_example::kExpected|kPlainCoefficients")
       math(EXPR test_data "${test_data} + ${bytes}")
+    elseif(name MATCHES "g_plain_data|g_batch")
+      math(EXPR test_buffers "${test_buffers} + ${bytes}")
+    elseif(kind MATCHES "^[tTwW]$" AND name MATCHES "pide_probe_|pide::")
+      math(EXPR controller_code "${controller_code} + ${bytes}")
+      math(EXPR code "${code} + ${bytes}")
     elseif(kind MATCHES "^[tTwW]$")
       math(EXPR code "${code} + ${bytes}")
     endif()
@@ -36,5 +44,10 @@ endforeach()
 math(EXPR flash "${text} + ${data}")
 math(EXPR ram "${data} + ${bss}")
 get_filename_component(name "${ELF}" NAME_WE)
-message("size ${name}: flash ${flash} B (controller tables ${tables} B, test data ${test_data} B, code ${code} B), "
-        "static RAM ${ram} B (controller ${controller} B: histories and state)")
+set(controller_code_note "")
+if(controller_code GREATER 0)
+  set(controller_code_note " of which controller step+reset ${controller_code} B")
+endif()
+message("size ${name}: flash ${flash} B (controller tables ${tables} B, test data ${test_data} B, "
+        "code ${code} B${controller_code_note}), static RAM ${ram} B (controller ${controller} B: histories and state; "
+        "test buffers ${test_buffers} B)")
