@@ -2,6 +2,7 @@
 // from the formulas in that header's comment.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,4 +72,22 @@ TEST_CASE("solver: sample_tables rejects a non-positive period, too few sensors,
     CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.0, 11, 1), std::invalid_argument);
     CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.01, 1, 1), std::invalid_argument);
     CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.01, 11, 0), std::invalid_argument);
+}
+
+TEST_CASE("solver: tables sampled off the solver's nodes keep the accuracy the Richardson estimate reports") {
+    // Paper case (ii): J(s,0) has a kink at s = 1/D1 = 0.5 (the corner characteristic),
+    // and the input-delay lags (T = 0.001) sample it densely on both sides.
+    const auto plant = solver_test::paper_plant(2.0, 1.0);
+    const pide::kernels::AutoSolve automatic = pide::kernels::solve_auto(plant);
+    const pide::kernels::KernelSolution fine = pide::kernels::solve(plant, 1280);
+    const auto tables = pide::kernels::sample_tables(automatic.solution, 0.001, 101, 10);
+    const auto reference = pide::kernels::sample_tables(fine, 0.001, 101, 10);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < tables.j1.size(); ++i) worst = std::max(worst, std::abs(tables.j1[i] - reference.j1[i]));
+    for (std::size_t i = 0; i < tables.g1.size(); ++i) worst = std::max(worst, std::abs(tables.g1[i] - reference.g1[i]));
+    for (std::size_t i = 0; i < tables.j0.size(); ++i) worst = std::max(worst, std::abs(tables.j0[i] - reference.j0[i]));
+    const double estimate = automatic.error_estimate * automatic.max_abs;
+    CAPTURE(worst);
+    CAPTURE(estimate);
+    CHECK(worst <= 2.0 * estimate);
 }

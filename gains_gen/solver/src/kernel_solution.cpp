@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "eno_interpolation.hpp"
 #include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
@@ -46,6 +47,9 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
       j0_levels_(std::move(j0_levels)),
       gamma_levels_(std::move(gamma_levels)) {
     const std::size_t nodes = grid_ + 1;
+    y_nodes_.resize(nodes);
+    for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(grid_);
+    j1_row_.assign(j_table_.begin() + static_cast<std::ptrdiff_t>(grid_ * nodes), j_table_.end());
     for (std::size_t i = 0; i < nodes; ++i) {
         const double y = static_cast<double>(i) / static_cast<double>(grid_);
         max_abs_ = std::max({max_abs_, std::abs(j_table_[grid_ * nodes + i]), std::abs(g1(y))});
@@ -66,15 +70,15 @@ double KernelSolution::j(double s, double y) const {
 }
 
 double KernelSolution::j1(double y) const {
-    const double t = std::clamp(y, 0.0, 1.0) * static_cast<double>(grid_);
-    return detail::interpolate(j_table_.data() + grid_ * (grid_ + 1), 0, grid_, t);
+    return detail::interpolate_eno(y_nodes_, j1_row_, std::clamp(y, 0.0, 1.0));
 }
 
 double KernelSolution::j0(double s) const {
-    return detail::interpolate_on_nodes(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0));
+    return detail::interpolate_eno(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0));
 }
 
 double KernelSolution::f_boundary(double x) const {
+    // The centred stencil of the K march's inflow, so K(x,1) = F(x,1)/D2 holds exactly.
     if (x > 1.0 + kDomainSlack) return 0.0;
     const double t = std::clamp(x, 0.0, 1.0) * static_cast<double>(grid_);
     return detail::interpolate(f_boundary_.data(), 0, grid_, t);
@@ -83,7 +87,7 @@ double KernelSolution::f_boundary(double x) const {
 double KernelSolution::f_kernel(double x, double y) const { return f_boundary(x + state_delay_s_ * y); }
 
 double KernelSolution::gamma(double s) const {
-    return detail::interpolate_on_nodes(level_s_, gamma_levels_, std::clamp(s, 0.0, 1.0));
+    return detail::interpolate_eno(level_s_, gamma_levels_, std::clamp(s, 0.0, 1.0));
 }
 
 double KernelSolution::g(double s, double y) const {

@@ -16,10 +16,13 @@
 //     G(s,y) = F(0, y - r s) if y >= r s,        else Gam(s - y/r)
 //
 // One-dimensional evaluations (j1 on the y nodes, j0 and Gam on the level
-// nodes, Fb on the x nodes) interpolate with the cubic Lagrange polynomial
-// through the four nodes around the point (shifted inward at the ends):
-// fourth order on smooth stretches, exact on nodes. G keeps its
-// two branches apart, so its kink at y = r s is not smeared. The surfaces k()
+// nodes) interpolate with a cubic through four nodes around the point,
+// choosing among the windows that contain the interval the smoothest one
+// (smallest third divided difference): fourth order on smooth stretches,
+// exact on nodes, and a kink on a node (the corner characteristic of J reaches
+// y = 0 exactly at level s = 1/D1) is not smeared. Fb uses the centred window
+// of the K march's inflow, so K(x,1) = F(x,1)/D2 holds to rounding. G keeps its two branches
+// apart, so its kink at y = r s is not smeared either. The surfaces k()
 // and j() interpolate linearly on triangles (for plotting).
 #pragma once
 
@@ -74,6 +77,8 @@ private:
     std::vector<double> level_s_;
     std::vector<double> j0_levels_;
     std::vector<double> gamma_levels_;
+    std::vector<double> y_nodes_;  ///< i/N, i = 0..N
+    std::vector<double> j1_row_;   ///< J(1, y_i), copy of the last table row
     double max_abs_ = 0.0;
 };
 
