@@ -11,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <vector>
 
 namespace pide::kernels::detail {
 
@@ -48,26 +47,6 @@ inline double apply(const Stencil& stencil, const double* values) {
 
 inline double interpolate(const double* values, std::size_t lo, std::size_t hi, double t) {
     return apply(lagrange_stencil(t, lo, hi), values);
-}
-
-}  // namespace pide::kernels::detail
-
-namespace pide::kernels::detail {
-
-/// Cubic Lagrange interpolation on sorted nodes (any spacing): the four nodes
-/// around `at`, shifted inward at the ends.
-inline double interpolate_on_nodes(const std::vector<double>& nodes, const std::vector<double>& values, double at) {
-    const std::size_t count = std::min<std::size_t>(4, nodes.size());
-    const auto above = static_cast<std::size_t>(std::upper_bound(nodes.begin(), nodes.end(), at) - nodes.begin());
-    const std::size_t first = std::min(above >= 2 ? above - 2 : 0, nodes.size() - count);
-    double sum = 0.0;
-    for (std::size_t k = first; k < first + count; ++k) {
-        double weight = 1.0;
-        for (std::size_t m = first; m < first + count; ++m)
-            if (m != k) weight *= (at - nodes[m]) / (nodes[k] - nodes[m]);
-        sum += weight * values[k];
-    }
-    return sum;
 }
 
 }  // namespace pide::kernels::detail
