@@ -4,11 +4,16 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
+# The doctest runner (main and the framework's implementation), compiled once.
+add_library(pide_doctest_main STATIC ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+target_link_libraries(pide_doctest_main PUBLIC doctest::doctest)
+target_compile_definitions(pide_doctest_main PUBLIC DOCTEST_CONFIG_SUPER_FAST_ASSERTS)
+pide_host_options(pide_doctest_main)
+
 function(pide_add_test name)
   cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE doctest::doctest ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE DOCTEST_CONFIG_SUPER_FAST_ASSERTS)
+  target_link_libraries(${name} PRIVATE pide_doctest_main ${ARG_LIBS})
   pide_host_options(${name})
   doctest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" ADD_LABELS 0)
 endfunction()

@@ -2,7 +2,7 @@
 # evaluation of the law, quadrature orders, faults, heap use, and the
 # compile-time checks of a gains header.
 pide_add_test(firmware_tests
-  SOURCES test_main.cpp test_law_reference.cpp test_quadrature.cpp
+  SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp
   LIBS pide::firmware)
 pide_firmware_options(firmware_tests)
@@ -12,7 +12,7 @@ target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
                     HEADER_NAME pide_test_case_i.hpp)
 pide_add_test(firmware_generated_tests
-  SOURCES test_main.cpp test_generated_gains.cpp
+  SOURCES test_generated_gains.cpp
   LIBS pide::firmware pide::firmware_test_case_i)
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,9 +1,9 @@
 # host_sim tests: the plant against closed forms, the loop against the paper and NOTES.md.
-pide_add_test(host_sim_plant_test SOURCES test_main.cpp plant_closed_form_test.cpp open_loop_test.cpp delay_lines_test.cpp
+pide_add_test(host_sim_plant_test SOURCES plant_closed_form_test.cpp open_loop_test.cpp delay_lines_test.cpp
               plant_grid_test.cpp
               LIBS pide::sim)
 
-pide_add_test(host_sim_loop_test SOURCES test_main.cpp scenarios_test.cpp verify_test.cpp sweep_test.cpp
+pide_add_test(host_sim_loop_test SOURCES scenarios_test.cpp verify_test.cpp sweep_test.cpp
               LIBS pide::sim)
 target_compile_definitions(host_sim_loop_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
@@ -14,7 +14,7 @@ pide_generate_gains(sim_case_i_t010_gains CONFIG configs/case_i_t010.conf)
 pide_generate_gains(sim_case_ii_t010_gains CONFIG configs/case_ii_t010.conf)
 pide_generate_gains(paper_case_i_gains CONFIG ../../configs/paper_case_i.conf)
 pide_generate_gains(paper_case_ii_gains CONFIG ../../configs/paper_case_ii.conf)
-pide_add_test(host_sim_hil_test SOURCES test_main.cpp host_in_the_loop_test.cpp
+pide_add_test(host_sim_hil_test SOURCES host_in_the_loop_test.cpp
               LIBS pide::sim pide::sim_case_i_t010_gains pide::sim_case_ii_t010_gains
                    pide::paper_case_i_gains pide::paper_case_ii_gains)
 target_compile_definitions(host_sim_hil_test PRIVATE

@@ -2,7 +2,7 @@
 # and the executable's exit codes and messages (expect_exit.cmake).
 
 pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
-  SOURCES test_main.cpp synthetic_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests/xml_check.cpp
+  SOURCES synthetic_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests/xml_check.cpp
           test_options.cpp test_outputs.cpp test_app.cpp
   LIBS pide::host_sim_cli)
 target_include_directories(test_host_sim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests)
