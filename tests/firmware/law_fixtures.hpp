@@ -9,6 +9,7 @@
 
 #include "pide/layout.hpp"
 #include "pide/runtime_controller.hpp"
+#include "pide/source_correction.hpp"
 #include "reference_law.hpp"
 #include "synthetic_gains.hpp"
 
@@ -22,6 +23,7 @@ struct Case {
     double filter_tau_s = 0.0;
     bool saturation = false;
     double lo = 0.0, hi = 0.0;
+    bool source_correction = false;  ///< with c(x) = x (1 - x), f(x, y) = 1 + x y
 };
 
 inline pide::RuntimeParameters parameters(const Case& c) {
@@ -45,6 +47,15 @@ inline pide::RuntimeParameters parameters(const Case& c) {
     const auto input = pide::layout::delay_grid(c.input_delay_s, c.period_s);
     for (std::size_t m = 0; m < input.node_count; ++m)
         p.j0.push_back(synthetic::j0_kernel(pide::layout::lag_s(m, input, c.period_s) / c.input_delay_s));
+    if (c.source_correction) {
+        p.source_correction = true;
+        const pide::LawShape shape = pide::make_law_shape(c.rule, c.sensors, p.reconstruction_factor, c.period_s,
+                                                          c.input_delay_s, c.state_delay_s, true);
+        pide::SourceCorrectionTables tables = pide::build_source_correction(
+            shape, p.j1.data(), [](double x) { return x * (1.0 - x); }, [](double x, double y) { return 1.0 + x * y; });
+        p.spatial_correction = std::move(tables.spatial);
+        p.outlet_correction = std::move(tables.outlet);
+    }
     return p;
 }
 
@@ -60,6 +71,8 @@ inline reference::Config reference_config(const pide::RuntimeParameters& p) {
     r.j1 = as_real(p.j1);
     r.g1 = as_real(p.g1);
     r.j0 = as_real(p.j0);
+    r.spatial_correction = as_real(p.spatial_correction);
+    r.outlet_correction = as_real(p.outlet_correction);
     r.period_s = p.period_s;
     r.input_delay_s = p.input_delay_s;
     r.state_delay_s = p.state_delay_s;

@@ -2,7 +2,9 @@
 // the tests: full sample records instead of rings, quadrature weights written
 // out per rule, end-interval weights by moment matching (a Vandermonde solve),
 // history interpolation by Neville's scheme, the reconstruction evaluated node
-// by node, and the implicit lag-0 input term solved by linearity.
+// by node, and the implicit lag-0 input term solved by linearity. The
+// header's source-term correction tables (already law coefficients on the
+// sensor rows and the outlet history) are applied as given.
 #pragma once
 
 #include <cmath>
@@ -19,6 +21,8 @@ using Real = long double;
 
 struct Config {
     std::vector<Real> j1, g1, j0;
+    std::vector<Real> spatial_correction;  ///< [lag][sensor < M-1], empty: none
+    std::vector<Real> outlet_correction;   ///< [lag], empty: none
     Real period_s = 0, input_delay_s = 0, state_delay_s = 0;
     std::size_t sensor_count = 0, reconstruction_factor = 1;
     pide::Quadrature rule = pide::Quadrature::simpson_alt;
@@ -147,7 +151,7 @@ public:
         bad_outlet_run_ = outlet_good ? 0 : bad_outlet_run_ + 1;
 
         Real abs_sum = 0;
-        Real known = spatial(k, &abs_sum);
+        Real known = spatial(k, &abs_sum) + correction(k, &abs_sum);
         known += delay_integral(c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
                                 [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);
         auto input_integral = [&](Real u_now, Real* sum) {
@@ -206,6 +210,22 @@ private:
             }
             sum += h * w[i] * c_.j1[i] * value;
             *abs_sum += std::fabs(h * w[i] * c_.j1[i] * value);
+        }
+        return sum;
+    }
+
+    Real correction(long k, Real* abs_sum) const {
+        const std::size_t width = c_.sensor_count - 1;
+        Real sum = 0;
+        for (std::size_t i = 0; i < c_.spatial_correction.size(); ++i) {
+            const Real term = c_.spatial_correction[i] * sensor(i % width, k - static_cast<long>(i / width));
+            sum += term;
+            *abs_sum += std::fabs(term);
+        }
+        for (std::size_t l = 0; l < c_.outlet_correction.size(); ++l) {
+            const Real term = c_.outlet_correction[l] * outlet(k - static_cast<long>(l));
+            sum += term;
+            *abs_sum += std::fabs(term);
         }
         return sum;
     }

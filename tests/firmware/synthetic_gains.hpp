@@ -59,6 +59,11 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
         synthetic::lag_table<Scalar, outlet_lag_count>(D2, T, synthetic::g1_kernel);                             \
     inline constexpr std::array<Scalar, input_lag_count> j0 =                                                    \
         synthetic::lag_table<Scalar, input_lag_count>(D1, T, synthetic::j0_kernel);                              \
+    inline constexpr bool source_correction = false;                                                             \
+    inline constexpr std::size_t spatial_correction_count = 0;                                                   \
+    inline constexpr std::size_t outlet_correction_count = 0;                                                    \
+    inline constexpr std::array<Scalar, 0> spatial_correction{};                                                 \
+    inline constexpr std::array<Scalar, 0> outlet_correction{};                                                  \
     struct Gains {                                                                                               \
         using Scalar = NS::Scalar;                                                                               \
         static constexpr std::uint32_t format_version = NS::format_version;                                      \
@@ -79,5 +84,10 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
         static constexpr const std::array<Scalar, spatial_node_count>& j1 = NS::j1;                              \
         static constexpr const std::array<Scalar, outlet_lag_count>& g1 = NS::g1;                                \
         static constexpr const std::array<Scalar, input_lag_count>& j0 = NS::j0;                                 \
+        static constexpr bool source_correction = NS::source_correction;                                         \
+        static constexpr std::size_t spatial_correction_count = 0;                                               \
+        static constexpr std::size_t outlet_correction_count = 0;                                                \
+        static constexpr const std::array<Scalar, 0>& spatial_correction = NS::spatial_correction;               \
+        static constexpr const std::array<Scalar, 0>& outlet_correction = NS::outlet_correction;                 \
     };                                                                                                           \
     }

@@ -185,4 +185,20 @@ TEST_CASE("run-time parameters are validated with a message naming the value") {
     p = fixtures::parameters(fault_case());
     p.period_s = -1.0;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("period_s = -1"), std::invalid_argument);
+    fixtures::Case corrected;
+    corrected.sensors = 5;
+    corrected.period_s = 0.05;
+    corrected.reconstruct = true;
+    corrected.source_correction = true;
+    p = fixtures::parameters(corrected);
+    p.outlet_correction.pop_back();
+    CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("outlet_correction has"),
+                         std::invalid_argument);
+    fixtures::Case points = fault_case();
+    points.reconstruct = false;
+    p = fixtures::parameters(points);
+    REQUIRE(p.reconstruction_factor == 1);
+    p.source_correction = true;
+    CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("source_correction needs"),
+                         std::invalid_argument);
 }

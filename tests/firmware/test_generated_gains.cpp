@@ -25,6 +25,8 @@ double max_error_against_reference(std::size_t steps) {
     c.j1 = fixtures::as_real(Gains::j1);
     c.g1 = fixtures::as_real(Gains::g1);
     c.j0 = fixtures::as_real(Gains::j0);
+    c.spatial_correction = fixtures::as_real(Gains::spatial_correction);
+    c.outlet_correction = fixtures::as_real(Gains::outlet_correction);
     c.period_s = Gains::period_s;
     c.input_delay_s = Gains::input_delay_s;
     c.state_delay_s = Gains::state_delay_s;
@@ -55,9 +57,11 @@ TEST_CASE("generated case (i) header: shape of the law") {
     CHECK(Gains::reconstruction_factor == 10);
     CHECK(C::kShape.spatial.history_rows == 10);
     CHECK(C::kSpatialSize == 10 * 100);
-    CHECK(C::kOutletSize == 2001);
+    CHECK(Gains::source_correction);
+    CHECK(C::kShape.outlet.history_length == 2001);
+    CHECK(C::kOutletSize == 2010);  // the source-term correction reads u(1, t - D2 - s), s <= 9 dy/10
     CHECK(C::kInputSize == 1000);
-    CHECK(C::kTapCount == 4001);
+    CHECK(C::kTapCount == 4010);
 }
 
 TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes") {
@@ -68,7 +72,7 @@ TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64
 }
 
 TEST_CASE("generated case (i) header: step matches the long-double law over 2100 steps") {
-    // Longer than the 2001-sample outlet ring, so every ring wraps.
+    // Longer than the 2010-sample outlet ring, so every ring wraps.
     CHECK(max_error_against_reference<double>(2100) < 1e-12);
     CHECK(max_error_against_reference<float>(2100) < 1e-6);
 }

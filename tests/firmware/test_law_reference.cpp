@@ -125,6 +125,30 @@ TEST_CASE("reconstruction with whole and fractional dy/T against the node-by-nod
     }
 }
 
+TEST_CASE("reconstruction with the source-term correction against the reference applying the tables") {
+    const std::pair<std::size_t, double> shapes[] = {{5, 0.05}, {4, 0.075}, {9, 0.01}};
+    for (auto [sensors, period] : shapes) {
+        for (Quadrature rule : {Quadrature::simpson_alt, Quadrature::trapezoid}) {
+            Case c;
+            c.rule = rule;
+            c.sensors = sensors;
+            c.reconstruct = true;
+            c.source_correction = true;
+            c.period_s = period;
+            c.state_delay_s = 0.31;
+            c.input_delay_s = 0.17;
+            CAPTURE(sensors);
+            CAPTURE(period);
+            const pide::RuntimeParameters p = fixtures::parameters(c);
+            REQUIRE(!p.outlet_correction.empty());
+            pide::RuntimeController<double> controller(p);
+            CHECK(controller.outlet_history_length() == p.outlet_correction.size());  // D2 + dy > D2
+            CHECK(runtime_error<double>(c) < 1e-12);
+            CHECK(runtime_error<float>(c) < 1e-6);
+        }
+    }
+}
+
 TEST_CASE("output filter and saturation match the reference") {
     Case c;
     c.sensors = 6;

@@ -115,6 +115,21 @@ TEST_CASE("config: the reconstruction factor follows pide::layout") {
     CHECK(off.reconstruction_factor() == 1);
 }
 
+TEST_CASE("config: source_correction is on by default and acts only with the reconstruction") {
+    const Config fast = parse_config(with_line("period", "period = 0.001"), "plant.conf");
+    CHECK(fast.source_correction);
+    CHECK(fast.source_correction_active());
+    const Config fast_off = parse_config(with_line("period", "period = 0.001") + "source_correction = off\n", "p.conf");
+    CHECK_FALSE(fast_off.source_correction);
+    CHECK_FALSE(fast_off.source_correction_active());
+    const Config points = parse_config(with_line("period", "period = 0.001") + "reconstruction = off\n", "p.conf");
+    CHECK(points.source_correction);
+    CHECK_FALSE(points.source_correction_active());
+    CHECK_FALSE(parse_config(kMinimal, "plant.conf").source_correction_active());  // T = dy: R = 1
+    CHECK(error_of(kMinimal + "source_correction = yes\n") ==
+          "plant.conf:7: key 'source_correction': value 'yes': must be one of: on, off");
+}
+
 TEST_CASE("config: error messages name file, line, key and value") {
     const std::string message = error_of(with_line("D1", "D1 = 1.5x"));
     CHECK(message == "plant.conf:3: key 'D1': value '1.5x': malformed number");

@@ -27,7 +27,11 @@ static_assert(flt::outlet_lag_count == layout::delay_grid(0.73, 0.05).node_count
 static_assert(flt::input_lag_count == layout::delay_grid(0.5, 0.05).node_count);
 static_assert(flt::j1.size() == flt::spatial_node_count && flt::g1.size() == flt::outlet_lag_count &&
               flt::j0.size() == flt::input_lag_count);
+static_assert(flt::source_correction && flt::spatial_correction.size() == flt::spatial_correction_count &&
+              flt::outlet_correction.size() == flt::outlet_correction_count);
+static_assert(flt::spatial_correction_count == 2 * 10 && flt::outlet_correction_count == 17);  // lags to (0.73 + 0.05)/0.05
 static_assert(dbl::reconstruction_factor == 1);  // reconstruction = off
+static_assert(!dbl::source_correction && dbl::spatial_correction_count == 0 && dbl::outlet_correction_count == 0);
 static_assert(dbl::spatial_node_count == 7);
 static_assert(dbl::outlet_lag_count == layout::delay_grid(0.4, 0.03).node_count);
 static_assert(dbl::input_lag_count == layout::delay_grid(0.9, 0.03).node_count);

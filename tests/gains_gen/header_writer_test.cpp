@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -106,7 +107,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 1U;"),
+             std::string("inline constexpr std::uint32_t format_version = 2U;"),
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
              std::string("inline constexpr double input_delay_s = 0.5;"),
@@ -122,6 +123,11 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t spatial_node_count = 21;"),
              std::string("inline constexpr std::size_t outlet_lag_count = 16;"),
              std::string("inline constexpr std::size_t input_lag_count = 11;"),
+             std::string("inline constexpr bool source_correction = true;"),
+             std::string("inline constexpr std::size_t spatial_correction_count = 20;"),  // 2 rows x 10 sensors
+             std::string("inline constexpr std::size_t outlet_correction_count = 17;"),   // lags up to 0.78 / 0.05
+             std::string("inline constexpr std::array<Scalar, spatial_correction_count> spatial_correction = {"),
+             std::string("inline constexpr std::array<Scalar, outlet_correction_count> outlet_correction = {"),
              std::string("struct Gains {"),
              std::string("    static constexpr std::size_t input_lag_count = ::board::gains::input_lag_count;"),
          }) {
@@ -130,6 +136,38 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     }
     CHECK(pide::layout::delay_grid(0.73, 0.05).node_count == 16);  // 14 whole lags + 0 + the end node
     CHECK_FALSE(contains(header, "p.conf"));                      // no paths
+}
+
+TEST_CASE("header: source-term correction tables read back, and source_correction = off removes them") {
+    const Generated generated = generate_text(kPlant);
+    const std::string header = pide::gains::header_text(generated);
+    REQUIRE(generated.correction.spatial.size() == 20);
+    REQUIRE(generated.correction.outlet.size() == 17);
+    const std::vector<std::string> spatial = table_literals(header, "spatial_correction");
+    REQUIRE(spatial.size() == generated.correction.spatial.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < spatial.size(); ++i) {
+        CHECK(parse<float>(spatial[i]) == static_cast<float>(generated.correction.spatial[i]));
+        largest = std::max(largest, std::fabs(generated.correction.spatial[i]));
+    }
+    CHECK(largest > 0.0);
+    const std::vector<std::string> outlet = table_literals(header, "outlet_correction");
+    REQUIRE(outlet.size() == generated.correction.outlet.size());
+    for (std::size_t i = 0; i < outlet.size(); ++i)
+        CHECK(parse<float>(outlet[i]) == static_cast<float>(generated.correction.outlet[i]));
+
+    const Generated off = generate_text(kPlant + "source_correction = off\n");
+    const std::string off_header = pide::gains::header_text(off);
+    CHECK(off.correction.spatial.empty());
+    CHECK(off.correction.outlet.empty());
+    CHECK(contains(off_header, "inline constexpr bool source_correction = false;"));
+    CHECK(contains(off_header, "inline constexpr std::size_t spatial_correction_count = 0;"));
+    CHECK(contains(off_header, "inline constexpr std::size_t outlet_correction_count = 0;"));
+    CHECK(off_header != header);
+    // without reconstruction there is nothing to correct, whatever the key says
+    const Generated point = generate_text(kPlant + "reconstruction = off\nsource_correction = on\n");
+    CHECK(point.correction.spatial.empty());
+    CHECK(contains(pide::gains::header_text(point), "inline constexpr bool source_correction = false;"));
 }
 
 TEST_CASE("csv and report: one row per table node") {

@@ -53,15 +53,17 @@ TEST_CASE("sim: host-in-the-loop, period 0.01 and 101 sensors, case (ii): finite
 
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (i)") {
     static_assert(pide_case_i::Gains::reconstruction_factor == 10);
+    static_assert(pide_case_i::Gains::source_correction);
     const FiniteTimeResidual r = finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"));
-    CHECK(r.after_t_f <= 5e-2);
+    CHECK(r.after_t_f <= 2e-4);  // 1.8e-5 measured with the source-term correction (5.5e-3 without)
     CHECK(r.at_30 <= 1e-6);
 }
 
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (ii)") {
     static_assert(pide_case_ii::Gains::reconstruction_factor == 10);
+    static_assert(pide_case_ii::Gains::source_correction);
     const FiniteTimeResidual r = finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"));
-    CHECK(r.after_t_f <= 5e-2);
+    CHECK(r.after_t_f <= 5e-4);  // 7.8e-5 measured with the source-term correction (2.7e-2 without)
     CHECK(r.at_30 <= 1e-6);
 }
 

@@ -5,8 +5,9 @@
 //
 // All coefficients of the discrete law (law_tables.hpp: quadrature weights x
 // kernel values, end corrections, reconstruction FIR weights and history
-// interpolation) are static constexpr arrays computed at compile time from
-// the header's raw tables (flash on the target). The object holds only the
+// interpolation, plus the header's source-term correction tables) are static
+// constexpr arrays computed at compile time from the header's tables (flash
+// on the target). The object holds only the
 // histories and a few words of state (RAM):
 //
 //     sensor_rows_ [L_s * (M-1)]   outlet_ [L_o]   input_ [L_i - 1]   core_ (heads, status)
@@ -32,20 +33,22 @@ namespace detail {
 template <class Gains>
 constexpr LawShape gains_law_shape() {
     return make_law_shape(Gains::quadrature, Gains::sensor_count, Gains::reconstruction_factor, Gains::period_s,
-                          Gains::input_delay_s, Gains::state_delay_s);
+                          Gains::input_delay_s, Gains::state_delay_s, Gains::source_correction);
 }
 
 template <class Gains, class Scalar, std::size_t N>
 constexpr std::array<Scalar, N> gains_spatial_coefficients() {
     std::array<Scalar, N> out{};
-    build_spatial_coefficients(gains_law_shape<Gains>(), Gains::j1.data(), out.data());
+    build_spatial_coefficients(gains_law_shape<Gains>(), Gains::j1.data(), out.data(),
+                               Gains::spatial_correction.data());
     return out;
 }
 
 template <class Gains, class Scalar, std::size_t N>
 constexpr std::array<Scalar, N> gains_outlet_coefficients() {
     std::array<Scalar, N> out{};
-    build_outlet_coefficients(gains_law_shape<Gains>(), Gains::g1.data(), Gains::j1.data(), out.data());
+    build_outlet_coefficients(gains_law_shape<Gains>(), Gains::g1.data(), Gains::j1.data(), out.data(),
+                              Gains::outlet_correction.data());
     return out;
 }
 
@@ -85,6 +88,16 @@ class Controller {
                   "pide::Controller: table g1 must have outlet_lag_count entries");
     static_assert(Gains::j0.size() == Gains::input_lag_count,
                   "pide::Controller: table j0 must have input_lag_count entries");
+    static_assert(!Gains::source_correction || Gains::reconstruction_factor > 1,
+                  "pide::Controller: source_correction requires reconstruction_factor > 1");
+    static_assert(Gains::spatial_correction.size() == Gains::spatial_correction_count &&
+                      Gains::spatial_correction_count == detail::gains_law_shape<Gains>().spatial_correction_size(),
+                  "pide::Controller: spatial_correction must have history_rows * (sensor_count - 1) entries "
+                  "(0 without source_correction)");
+    static_assert(Gains::outlet_correction.size() == Gains::outlet_correction_count &&
+                      Gains::outlet_correction_count == detail::gains_law_shape<Gains>().outlet_correction_length,
+                  "pide::Controller: outlet_correction_count does not match "
+                  "source_correction_outlet_length (0 without source_correction)");
     static_assert(Gains::output_filter_tau_s >= 0.0, "pide::Controller: output_filter_tau_s must be >= 0");
     static_assert(!Gains::saturation_enabled || Gains::saturation_lo <= Gains::saturation_hi,
                   "pide::Controller: saturation_lo must not exceed saturation_hi");

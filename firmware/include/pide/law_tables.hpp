@@ -8,7 +8,10 @@
 //
 // s: spatial_quadrature.hpp (lag-major, rows of M-1 sensors); o and c:
 // delay_quadrature.hpp, o_0 also carries the spatial weight of the outlet
-// sensor. The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
+// sensor. With the source-term correction (source_correction.hpp) the
+// generator's precomputed correction tables are added to s and o, and the
+// outlet history is long enough for the lags up to D2 + dy it needs
+// (L_o = max(outlet quadrature history, correction length)). The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
 // implicit_gain = 1/(1 - c_0) is stored, and the input table starts at lag 1.
 //
 //   spatial [L_s][M-1]   outlet [L_o]   input [L_i - 1] (lags 1..L_i-1)
@@ -28,41 +31,71 @@ struct LawShape {
     DelayQuadrature input{};   ///< input delay D1, kernel J(lag/D1, 0)
     double period_s = 0.0;
     double state_delay_s = 0.0;
+    std::size_t outlet_correction_length = 0;  ///< 0: no source-term correction
 
+    constexpr bool source_correction() const { return outlet_correction_length > 0; }
     constexpr std::size_t sensor_count() const { return spatial.sensor_count; }
     constexpr std::size_t spatial_size() const { return spatial.history_rows * spatial.row_width; }
-    constexpr std::size_t outlet_size() const { return outlet.history_length; }
+    constexpr std::size_t outlet_size() const {
+        return outlet.history_length > outlet_correction_length ? outlet.history_length : outlet_correction_length;
+    }
+    /// Entries of the generated correction tables (0 when the correction is off).
+    constexpr std::size_t spatial_correction_size() const { return source_correction() ? spatial_size() : 0; }
     constexpr std::size_t input_size() const { return input.history_length - 1; }
     constexpr std::size_t tap_count() const { return spatial_size() + outlet_size() + input_size(); }
 };
 
+/// Outlet-history lags the source-term correction reads: u(1, t - D2 - s) for
+/// the deepest fine-node offset s = (R-1) dy/R, interpolated linearly in time.
+/// 0 without reconstruction (R = 1), where there is nothing to correct.
+constexpr std::size_t source_correction_outlet_length(const SpatialQuadrature& spatial, double period_s,
+                                                      double state_delay_s) {
+    if (spatial.factor < 2) return 0;
+    const NodeLag deepest =
+        split_lag(state_delay_s / period_s + spatial.lag_per_node * static_cast<double>(spatial.factor - 1));
+    return deepest.whole + (deepest.fraction > 0.0 ? 2 : 1);
+}
+
 constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std::size_t reconstruction_factor,
-                                  double period_s, double input_delay_s, double state_delay_s) {
+                                  double period_s, double input_delay_s, double state_delay_s,
+                                  bool source_correction = false) {
     LawShape shape;
     shape.spatial = make_spatial_quadrature(rule, sensor_count, reconstruction_factor, period_s);
     shape.outlet = make_delay_quadrature(rule, state_delay_s, period_s);
     shape.input = make_delay_quadrature(rule, input_delay_s, period_s);
     shape.period_s = period_s;
     shape.state_delay_s = state_delay_s;
+    if (source_correction)
+        shape.outlet_correction_length = source_correction_outlet_length(shape.spatial, period_s, state_delay_s);
     return shape;
 }
 
-/// out[l * (M-1) + j] = s_{l,j}; j1 has (M-1)R + 1 entries.
+/// out[l * (M-1) + j] = s_{l,j}; j1 has (M-1)R + 1 entries; correction (same
+/// layout, spatial_correction_size() entries) is read only when the shape has
+/// the source-term correction.
 template <class Scalar, class TableScalar>
-constexpr void build_spatial_coefficients(const LawShape& shape, const TableScalar* j1, Scalar* out) {
+constexpr void build_spatial_coefficients(const LawShape& shape, const TableScalar* j1, Scalar* out,
+                                          const TableScalar* correction = nullptr) {
     const SpatialQuadrature& s = shape.spatial;
     for (std::size_t lag = 0; lag < s.history_rows; ++lag)
-        for (std::size_t j = 0; j < s.row_width; ++j)
-            out[lag * s.row_width + j] = static_cast<Scalar>(spatial_coefficient(s, j1, lag, j));
+        for (std::size_t j = 0; j < s.row_width; ++j) {
+            const std::size_t k = lag * s.row_width + j;
+            double c = spatial_coefficient(s, j1, lag, j);
+            if (shape.source_correction()) c += static_cast<double>(correction[k]);
+            out[k] = static_cast<Scalar>(c);
+        }
 }
 
-/// out[l] = o_l, l = 0..outlet_size()-1; g1 has outlet node_count entries.
+/// out[l] = o_l, l = 0..outlet_size()-1; g1 has outlet node_count entries;
+/// correction has outlet_correction_length entries (read only when it is > 0).
 template <class Scalar, class TableScalar>
 constexpr void build_outlet_coefficients(const LawShape& shape, const TableScalar* g1, const TableScalar* j1,
-                                         Scalar* out) {
+                                         Scalar* out, const TableScalar* correction = nullptr) {
     const double scale = 1.0 / shape.state_delay_s;
     for (std::size_t lag = 0; lag < shape.outlet_size(); ++lag) {
-        double c = delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag);
+        double c = lag < shape.outlet.history_length ? delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag)
+                                                      : 0.0;
+        if (lag < shape.outlet_correction_length) c += static_cast<double>(correction[lag]);
         if (lag == 0) c += spatial_outlet_coefficient(shape.spatial, j1);
         out[lag] = static_cast<Scalar>(c);
     }

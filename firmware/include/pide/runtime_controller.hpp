@@ -37,6 +37,9 @@ struct RuntimeParameters {
     double state_delay_s = 0.0;     ///< D2 [s]
     std::size_t sensor_count = 0;   ///< M point sensors y_j = j/(M-1), the last is the outlet
     std::size_t reconstruction_factor = 1;  ///< R, layout::reconstruction_factor(M, T, enabled)
+    bool source_correction = false;  ///< needs R > 1 and the two tables below
+    std::vector<double> spatial_correction;  ///< build_source_correction(...).spatial
+    std::vector<double> outlet_correction;   ///< build_source_correction(...).outlet
     Quadrature quadrature = Quadrature::simpson_alt;
     double output_filter_tau_s = 0.0;  ///< 0: no output filter
     bool saturation_enabled = false;
@@ -53,8 +56,9 @@ public:
         spatial_.resize(shape_.spatial_size());
         outlet_coefficients_.resize(shape_.outlet_size());
         input_coefficients_.resize(shape_.input_size());
-        build_spatial_coefficients(shape_, p.j1.data(), spatial_.data());
-        build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data());
+        build_spatial_coefficients(shape_, p.j1.data(), spatial_.data(), p.spatial_correction.data());
+        build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
+                                  p.outlet_correction.data());
         build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
         tables_.spatial = spatial_.data();
         tables_.sensor_width = shape_.spatial.row_width;
@@ -132,8 +136,18 @@ private:
             return true;
         };
         require(all_finite(p.j1) && all_finite(p.g1) && all_finite(p.j0), "a gain table holds a non-finite value");
+        require(!p.source_correction || p.reconstruction_factor > 1,
+                "source_correction needs reconstruction_factor > 1");
         const LawShape shape = make_law_shape(p.quadrature, p.sensor_count, p.reconstruction_factor, p.period_s,
-                                              p.input_delay_s, p.state_delay_s);
+                                              p.input_delay_s, p.state_delay_s, p.source_correction);
+        require(p.spatial_correction.size() == shape.spatial_correction_size(),
+                "spatial_correction has " + std::to_string(p.spatial_correction.size()) + " values, expected " +
+                    std::to_string(shape.spatial_correction_size()));
+        require(p.outlet_correction.size() == shape.outlet_correction_length,
+                "outlet_correction has " + std::to_string(p.outlet_correction.size()) + " values, expected " +
+                    std::to_string(shape.outlet_correction_length));
+        require(all_finite(p.spatial_correction) && all_finite(p.outlet_correction),
+                "a correction table holds a non-finite value");
         require(std::isfinite(implicit_input_gain(shape, p.j0.data())),
                 "1 - w0 J(0,0) is zero: the implicit input term cannot be solved");
         return shape;

@@ -40,14 +40,19 @@ struct NodeLag {
     double fraction = 0.0;
 };
 
-constexpr NodeLag spatial_node_lag(double lag_per_node, std::size_t m) {
-    const double lag = lag_per_node * static_cast<double>(m);
+/// A lag in periods split into whole periods and a fraction (a fraction below
+/// the whole-number tolerance counts as 0).
+constexpr NodeLag split_lag(double lag) {
     const double tolerance = layout::kWholeTolerance * (1.0 + lag);
     NodeLag result;
     result.whole = static_cast<std::size_t>(lag + tolerance);
     result.fraction = lag - static_cast<double>(result.whole);
     if (result.fraction < tolerance) result.fraction = 0.0;
     return result;
+}
+
+constexpr NodeLag spatial_node_lag(double lag_per_node, std::size_t m) {
+    return split_lag(lag_per_node * static_cast<double>(m));
 }
 
 constexpr SpatialQuadrature make_spatial_quadrature(Quadrature rule, std::size_t sensor_count,

@@ -8,6 +8,8 @@ std::size_t Config::reconstruction_factor() const {
     return pide::layout::reconstruction_factor(sensor_count, period_s, reconstruction == Reconstruction::automatic);
 }
 
+bool Config::source_correction_active() const { return source_correction && reconstruction_factor() > 1; }
+
 pide::kernels::Plant Config::plant() const {
     pide::kernels::Plant plant;
     plant.c = c;

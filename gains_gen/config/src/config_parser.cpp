@@ -21,10 +21,10 @@ constexpr std::size_t kDomainSamplesC = 4096;  // intervals of the finiteness ch
 constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 
-constexpr std::array<std::string_view, 18> kKnownKeys{
+constexpr std::array<std::string_view, 19> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
-    "tolerance", "max_grid"};
+    "tolerance", "max_grid", "source_correction"};
 
 constexpr std::array<std::string_view, 88> kCppKeywords{
     "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
@@ -183,6 +183,7 @@ private:
         config.reconstruction = choice<Reconstruction, 2>(
             "reconstruction", {{{"auto", Reconstruction::automatic}, {"off", Reconstruction::off}}},
             Reconstruction::automatic);
+        config.source_correction = choice<bool, 2>("source_correction", {{{"on", true}, {"off", false}}}, true);
         config.allow_discontinuous_kernels =
             choice<bool, 2>("allow_discontinuous_kernels", {{{"true", true}, {"false", false}}}, false);
         if (has("namespace")) {

@@ -61,6 +61,7 @@ std::string canonical_form(const Config& config) {
                                                shortest_decimal(config.saturation->second)
                                          : "none");
     line("reconstruction", config.reconstruction == Reconstruction::automatic ? "auto" : "off");
+    line("source_correction", config.source_correction ? "on" : "off");
     line("allow_discontinuous_kernels", config.allow_discontinuous_kernels ? "true" : "false");
     return text;
 }

@@ -29,7 +29,20 @@ void check_table(const Config& config, const std::vector<double>& table, std::si
     }
 }
 
+std::vector<double> as_stored(const Config& config, const std::vector<double>& table) {
+    std::vector<double> stored(table);
+    if (!config.scalar_is_double)
+        for (double& value : stored) value = static_cast<double>(static_cast<float>(value));
+    return stored;
+}
+
 }  // namespace
+
+pide::LawShape law_shape(const Config& config) {
+    return pide::make_law_shape(config.quadrature, config.sensor_count, config.reconstruction_factor(),
+                                config.period_s, config.input_delay_s, config.state_delay_s,
+                                config.source_correction_active());
+}
 
 Generated generate(const Config& config) {
     pide::kernels::AutoOptions options;
@@ -52,7 +65,12 @@ Generated generate(const Config& config) {
     check_table(config, tables.j1, pide::layout::spatial_node_count(config.sensor_count, factor), "j1");
     check_table(config, tables.g1, pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count, "g1");
     check_table(config, tables.j0, pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count, "j0");
-    return Generated{config, std::move(solve), std::move(tables)};
+    const pide::LawShape shape = law_shape(config);
+    const std::vector<double> j1 = as_stored(config, tables.j1);
+    pide::SourceCorrectionTables correction = pide::build_source_correction(shape, j1.data(), config.c, config.f);
+    check_table(config, correction.spatial, shape.spatial_correction_size(), "spatial_correction");
+    check_table(config, correction.outlet, shape.outlet_correction_length, "outlet_correction");
+    return Generated{config, std::move(solve), std::move(tables), std::move(correction)};
 }
 
 }  // namespace pide::gains

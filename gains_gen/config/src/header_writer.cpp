@@ -74,6 +74,12 @@ std::string header_text(const Generated& generated) {
         {"std::size_t", "spatial_node_count", std::to_string(pide::layout::spatial_node_count(config.sensor_count, factor)), "(M-1)R + 1"},
         {"std::size_t", "outlet_lag_count", std::to_string(outlet.node_count), "lags 0, T, ... over D2"},
         {"std::size_t", "input_lag_count", std::to_string(input.node_count), "lags 0, T, ... over D1"},
+        {"bool", "source_correction", config.source_correction_active() ? "true" : "false",
+         "source-term correction of the reconstruction"},
+        {"std::size_t", "spatial_correction_count", std::to_string(generated.correction.spatial.size()),
+         "L_s (M-1), or 0"},
+        {"std::size_t", "outlet_correction_count", std::to_string(generated.correction.outlet.size()),
+         "outlet lags over D2 + dy, or 0"},
     };
     const std::string scalar = config.scalar_is_double ? "double" : "float";
     struct Table {
@@ -86,6 +92,10 @@ std::string header_text(const Generated& generated) {
         {"j1", "spatial_node_count", &generated.tables.j1, "J(1, y_i), y_i = i/((M-1)R)"},
         {"g1", "outlet_lag_count", &generated.tables.g1, "G(1, 1 - lag_m/D2)"},
         {"j0", "input_lag_count", &generated.tables.j0, "J(lag_m/D1, 0)"},
+        {"spatial_correction", "spatial_correction_count", &generated.correction.spatial,
+         "added to the spatial coefficients [L_s][M-1] (pide/source_correction.hpp)"},
+        {"outlet_correction", "outlet_correction_count", &generated.correction.outlet,
+         "added to the outlet coefficients, lags 0, T, ..."},
     };
 
     std::ostringstream out;

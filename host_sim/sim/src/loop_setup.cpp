@@ -42,6 +42,9 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     p.state_delay_s = config.state_delay_s;
     p.sensor_count = config.sensor_count;
     p.reconstruction_factor = config.reconstruction_factor();
+    p.source_correction = config.source_correction_active();
+    p.spatial_correction = generated.correction.spatial;
+    p.outlet_correction = generated.correction.outlet;
     p.quadrature = config.quadrature;
     p.output_filter_tau_s = config.output_filter_tau_s;
     if (config.saturation) {

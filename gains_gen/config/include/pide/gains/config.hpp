@@ -14,6 +14,8 @@
 //     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none)
 //     saturation = -5, 5              input limits lo < hi (default: none)
 //     reconstruction = auto           auto | off (transport reconstruction, NOTES.md 5)
+//     source_correction = on          on | off: source-term correction of the reconstruction
+//                                     (pide/source_correction.hpp); only acts when R > 1
 //     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
 //     tolerance = 1e-5                relative table error of the automatic grid
 //     max_grid = 1280                 cap of the automatic grid
@@ -64,9 +66,11 @@ struct Config {
     double output_filter_tau_s = 0.0;
     std::optional<std::pair<double, double>> saturation;  ///< (lo, hi)
     Reconstruction reconstruction = Reconstruction::automatic;
+    bool source_correction = true;  ///< as configured; see source_correction_active()
     bool allow_discontinuous_kernels = false;
 
     std::size_t reconstruction_factor() const;  ///< pide::layout::reconstruction_factor
+    bool source_correction_active() const;      ///< source_correction and reconstruction_factor() > 1
     pide::kernels::Plant plant() const;
 };
 

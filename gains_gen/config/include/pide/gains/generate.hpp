@@ -5,13 +5,17 @@
 //
 // with R = config.reconstruction_factor(). The table lengths are checked
 // against pide::layout: j1 has (M-1)R + 1 entries, g1 and j0 have
-// delay_grid(D2, T).node_count and delay_grid(D1, T).node_count.
+// delay_grid(D2, T).node_count and delay_grid(D1, T).node_count. With
+// config.source_correction_active(), correction holds the firmware's
+// pide::build_source_correction of the law shape, c, f and j1 as the header
+// stores it (rounded to the header's scalar); otherwise both tables are empty.
 #pragma once
 
 #include <stdexcept>
 
 #include "pide/gains/config.hpp"
 #include "pide/kernels.hpp"
+#include "pide/source_correction.hpp"
 
 namespace pide::gains {
 
@@ -26,7 +30,11 @@ struct Generated {
     Config config;
     pide::kernels::AutoSolve solve;
     pide::kernels::ControllerTables tables;
+    pide::SourceCorrectionTables correction;
 };
+
+/// The firmware's law shape of a configuration (pide::make_law_shape).
+pide::LawShape law_shape(const Config& config);
 
 /// Throws NumericalError.
 Generated generate(const Config& config);
