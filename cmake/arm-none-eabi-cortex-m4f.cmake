@@ -1,29 +1,42 @@
-# Toolchain: Debian's arm-none-eabi GCC for a Cortex-M4F (hard float, single
-# precision FPU), newlib-nano with semihosting. Programs run under QEMU's
-# mps2-an386 board; add_test(COMMAND <target>) goes through the emulator below.
-#   cmake --preset cortex-m4f     (or -DCMAKE_TOOLCHAIN_FILE=<this file>)
+# Cross toolchain for a Cortex-M4F (ARMv7E-M, single-precision FPU, hard-float
+# calling convention) with Debian's arm-none-eabi GCC and newlib-nano.
+#
+#   cmake --preset cortex-m4f          (or -DCMAKE_TOOLCHAIN_FILE=<this file>)
+#
+# Test programs talk to the host through semihosting and run under QEMU
+# (board PIDE_QEMU_MACHINE); CMake prefixes every add_test(COMMAND <target>)
+# with CMAKE_CROSSCOMPILING_EMULATOR, so the ELF file becomes QEMU's -kernel.
 set(CMAKE_SYSTEM_NAME Generic)
-set(CMAKE_SYSTEM_PROCESSOR arm)
+set(CMAKE_SYSTEM_PROCESSOR cortex-m4)
 
-set(CMAKE_C_COMPILER arm-none-eabi-gcc)
-set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
-# A bare-metal link needs our linker script and startup code: probe by archiving only.
+set(PIDE_CROSS_PREFIX "arm-none-eabi-" CACHE STRING "Prefix of the cross compiler and binutils")
+set(CMAKE_C_COMPILER "${PIDE_CROSS_PREFIX}gcc")
+set(CMAKE_CXX_COMPILER "${PIDE_CROSS_PREFIX}g++")
+
+# A linked probe would need the project's startup code and memory map, so the
+# compiler checks stop at a static library.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
-set(PIDE_MCU_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")
-# CMAKE_<LANG>_FLAGS also reach the link step, which selects the hard-float multilib.
-set(CMAKE_C_FLAGS_INIT "${PIDE_MCU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_CXX_FLAGS_INIT "${PIDE_MCU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "--specs=nano.specs --specs=rdimon.specs -nostartfiles -Wl,--gc-sections")
-set(CMAKE_EXECUTABLE_SUFFIX_C .elf)
-set(CMAKE_EXECUTABLE_SUFFIX_CXX .elf)
+# Core selection goes into the compile flags, which CMake also hands to the
+# link step: that is how the hard-float multilib of newlib is picked.
+string(JOIN " " _pide_core_flags
+  -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+  -ffunction-sections -fdata-sections)
+set(CMAKE_C_FLAGS_INIT "${_pide_core_flags}")
+set(CMAKE_CXX_FLAGS_INIT "${_pide_core_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostartfiles -Wl,--gc-sections --specs=nano.specs --specs=rdimon.specs")
+foreach(_pide_lang IN ITEMS C CXX)
+  set(CMAKE_EXECUTABLE_SUFFIX_${_pide_lang} .elf)
+endforeach()
 
+# Libraries and headers come from the cross sysroot, programs from the host.
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+foreach(_pide_kind IN ITEMS LIBRARY INCLUDE PACKAGE)
+  set(CMAKE_FIND_ROOT_PATH_MODE_${_pide_kind} ONLY)
+endforeach()
 
+set(PIDE_QEMU_MACHINE "mps2-an386" CACHE STRING "QEMU board that runs the target tests (Cortex-M4F)")
 find_program(PIDE_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
 set(CMAKE_CROSSCOMPILING_EMULATOR
-    ${PIDE_QEMU_SYSTEM_ARM} -machine mps2-an386 -nographic -monitor none -serial null
+    "${PIDE_QEMU_SYSTEM_ARM}" -machine "${PIDE_QEMU_MACHINE}" -nographic -monitor none -serial null
     -semihosting-config enable=on,target=native -kernel)
