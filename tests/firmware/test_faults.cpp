@@ -1,8 +1,10 @@
 // Bad samples, the safe state, saturation, the output filter, preload and reset.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -201,4 +203,68 @@ TEST_CASE("run-time parameters are validated with a message naming the value") {
     p.source_correction = true;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("source_correction needs"),
                          std::invalid_argument);
+}
+
+TEST_CASE("bad-outlet run counter saturates instead of wrapping") {
+    // Exhaustive in 8 bits against min(x + 1, 255) * take, then the 32-bit ends.
+    for (unsigned x = 0; x < 256; ++x)
+        for (unsigned take = 0; take < 2; ++take) {
+            const unsigned expected = (x == 255u ? 255u : x + 1u) * take;
+            CHECK(pide::detail::saturating_increment_or_zero(static_cast<std::uint8_t>(x),
+                                                             static_cast<std::uint8_t>(take)) == expected);
+        }
+    using pide::detail::saturating_increment_or_zero;
+    CHECK(saturating_increment_or_zero<std::uint32_t>(UINT32_MAX - 1u, 1u) == UINT32_MAX);
+    CHECK(saturating_increment_or_zero<std::uint32_t>(UINT32_MAX, 1u) == UINT32_MAX);
+    CHECK(saturating_increment_or_zero<std::uint32_t>(UINT32_MAX, 0u) == 0u);
+    CHECK(saturating_increment_or_zero<std::uint32_t>(0x7FFFFFFFu, 1u) == 0x80000000u);
+}
+
+TEST_CASE("branch-free clamp orders values as the reals and leaves NaN alone") {
+    const float values[] = {-std::numeric_limits<float>::infinity(), -3e38f, -2.5f, -1e-40f, -0.0f, 0.0f,
+                            1e-45f, 0.25f, 0.5f, 7.0f, 3e38f, std::numeric_limits<float>::infinity()};
+    for (float a : values)
+        for (float b : values) {
+            const std::uint32_t less = pide::detail::less_bit(pide::detail::order_key(pide::detail::bits_of(a)),
+                                                              pide::detail::order_key(pide::detail::bits_of(b)));
+            CHECK(less == static_cast<std::uint32_t>(a < b));
+        }
+    for (double x : {-kInf, -1.0, -0.3, -0.0, 0.1, 0.2, 0.21, 5.0, kInf}) {
+        std::uint32_t clipped = 7;
+        const double y = pide::clamp_select(x, -0.3, 0.2, 1u, clipped);
+        CHECK(y == std::min(std::max(x, -0.3), 0.2));
+        CHECK(clipped == static_cast<std::uint32_t>(x < -0.3 || x > 0.2));
+        CHECK(pide::clamp_select(x, -0.3, 0.2, 0u, clipped) == x);
+        CHECK(clipped == 0u);
+    }
+    std::uint32_t clipped = 7;
+    CHECK(std::isnan(pide::clamp_select(std::numeric_limits<float>::quiet_NaN(), -0.3f, 0.2f, 1u, clipped)));
+    CHECK(clipped == 0u);
+    CHECK(pide::is_nan_bit(kInf) == 0u);
+    CHECK(pide::is_nan_bit(-kNaN) == 1u);
+}
+
+TEST_CASE("a NaN command with saturation on is not reported as saturated") {
+    // Sensor 0 carries +1e30 and the others -1e30: with samples near FLT_MAX the
+    // products are +inf and -inf and the command is NaN.
+    pide::RuntimeParameters p;
+    p.period_s = 0.01;
+    p.input_delay_s = 0.05;
+    p.state_delay_s = 0.05;
+    p.sensor_count = 9;
+    p.j1.assign(9, -1e30);
+    p.j1[0] = 1e30;
+    p.g1.assign(6, 0.0);
+    p.j0.assign(6, 0.0);
+    p.saturation_enabled = true;
+    p.saturation_lo = -0.3;
+    p.saturation_hi = 0.2;
+    p.safe_output = 0.125;
+    pide::RuntimeController<float> controller(p);
+    std::vector<float> huge(9, 3e38f);
+    CHECK(controller.step(huge.data()) == 0.125f);
+    const std::uint32_t flags = controller.last_status().flags;
+    CHECK((flags & pide::kCommandNotFinite) != 0);
+    CHECK((flags & pide::kSafeOutput) != 0);
+    CHECK((flags & pide::kSaturated) == 0);
 }

@@ -10,7 +10,7 @@
 //              segments per ring, one set of dot lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
 //     U_f    = U_{k-1} + a (U_cmd - U_{k-1}),  a = T/(tau + T)   (a = 1: no filter)
-//     U_k    = clamp(U_f, lo, hi)  if saturation, or safe_output in the safe state
+//     U_k    = clamp(U_f, lo, hi)  if saturation (not for NaN), or safe_output in the safe state
 //     input  <- push U_k;  return U_k
 //
 // Buffers (all rings grow downwards, history_ring.hpp):
@@ -19,8 +19,8 @@
 //     outlet      [L_o]       u(1, t_k - l T), l = 0..L_o-1
 //     input       [L_i - 1]   U_{k-l},         l = 1..L_i-1 (the applied values)
 //
-// Bad samples and the safe state are handled with integer masks (finite.hpp),
-// so the instruction path does not depend on the data; the only branch on
+// Bad samples, the clamp and the safe state are handled with integer masks
+// (finite.hpp), the bad-outlet run saturates at UINT32_MAX, so the instruction path does not depend on the data; the only branch on
 // state is the one-time priming of the sensor rows on the first step after
 // reset() (rows are filled with that step's samples, the best guess of the
 // unseen upstream past).
@@ -109,7 +109,7 @@ public:
         std::uint32_t bad_outlet = 0;
         b.outlet[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
-        st.consecutive_bad_outlet = (st.consecutive_bad_outlet + 1u) * bad_outlet;
+        st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
 
         DotLanes<Scalar> acc;
         ring_accumulate(acc, t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width);
@@ -118,13 +118,10 @@ public:
         const Scalar command = lanes_total(acc) * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
-        Scalar applied = applied_ + o.filter_gain * (command - applied_);
-        if (o.saturation_enabled) {
-            const Scalar clipped = applied < o.saturation_lo ? o.saturation_lo
-                                   : applied > o.saturation_hi ? o.saturation_hi : applied;
-            flags |= clipped != applied ? kSaturated : kStatusOk;
-            applied = clipped;
-        }
+        std::uint32_t clipped = 0;
+        Scalar applied = clamp_select(applied_ + o.filter_gain * (command - applied_), o.saturation_lo,
+                                      o.saturation_hi, static_cast<std::uint32_t>(o.saturation_enabled), clipped);
+        flags |= clipped * kSaturated;
         const std::uint32_t command_bad = not_finite(applied);
         const std::uint32_t safe =
             command_bad | static_cast<std::uint32_t>(st.consecutive_bad_outlet >= policy_.max_bad_outlet_steps);

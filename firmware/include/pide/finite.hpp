@@ -7,6 +7,11 @@
 //     bad  = ((bits(x) & E) + lowest bit of E) >> (width - 1)    (0 or 1, E = exponent mask)
 //     mask = 0 - bad                                              (all ones if bad)
 //     out  = bits(x) & ~mask | bits(fallback) & mask
+//
+// Ordered comparisons use the same bits: key(x) = 2^(w-1) + (x < 0 ? -|x| : |x|)
+// (w = bit width, |x| = bits without the sign) orders finite values and
+// infinities as the reals do (-0 = +0), and a < b on keys is the borrow of
+// key(a) - key(b), computed with integer logic only.
 #pragma once
 
 #include <cstddef>
@@ -46,6 +51,30 @@ template <class Bits>
 constexpr Bits bad_bit(Bits x, Bits exponent) noexcept {
     return static_cast<Bits>(((x & exponent) + (exponent & ~(exponent << 1))) >> (8 * sizeof(Bits) - 1));
 }
+template <class Bits>
+constexpr Bits top_bit(Bits x) noexcept {
+    return static_cast<Bits>(x >> (8 * sizeof(Bits) - 1));
+}
+/// key(x) above: monotone in the real value of x (not for NaN).
+template <class Bits>
+constexpr Bits order_key(Bits x) noexcept {
+    constexpr Bits sign = static_cast<Bits>(Bits{1} << (8 * sizeof(Bits) - 1));
+    const Bits magnitude = static_cast<Bits>(x & ~sign);
+    const Bits negative = static_cast<Bits>(Bits{0} - top_bit(x));
+    return static_cast<Bits>(sign + static_cast<Bits>((magnitude ^ negative) - negative));
+}
+/// 1 when a < b (unsigned), else 0: the borrow of a - b.
+template <class Bits>
+constexpr Bits less_bit(Bits a, Bits b) noexcept {
+    return top_bit(static_cast<Bits>((~a & b) | ((~a | b) & static_cast<Bits>(a - b))));
+}
+/// x + 1 stopping at the largest value, times take (0 or 1).
+template <class Bits>
+constexpr Bits saturating_increment_or_zero(Bits x, Bits take) noexcept {
+    const Bits next = static_cast<Bits>(x + 1u);
+    const Bits carry = top_bit(static_cast<Bits>(x & ~next));
+    return static_cast<Bits>(static_cast<Bits>(next - carry) * take);
+}
 }  // namespace detail
 
 /// 1 when x is inf or NaN, else 0.
@@ -66,6 +95,29 @@ inline Scalar select_fallback(std::uint32_t take_fallback, Scalar x, Scalar fall
     using Bits = typename detail::FloatBits<Scalar>::type;
     const Bits mask = static_cast<Bits>(Bits{0} - static_cast<Bits>(take_fallback));
     return detail::from_bits<Scalar>(static_cast<Bits>((detail::bits_of(x) & ~mask) | (detail::bits_of(fallback) & mask)));
+}
+
+/// 1 when x is NaN, else 0.
+template <class Scalar>
+inline std::uint32_t is_nan_bit(Scalar x) noexcept {
+    using Bits = typename detail::FloatBits<Scalar>::type;
+    constexpr Bits exponent = detail::FloatBits<Scalar>::exponent_mask;
+    constexpr Bits sign = static_cast<Bits>(Bits{1} << (8 * sizeof(Bits) - 1));
+    const Bits mantissa = static_cast<Bits>(detail::bits_of(x) & ~exponent & ~sign);
+    const Bits nonzero = detail::top_bit(static_cast<Bits>(mantissa | (Bits{0} - mantissa)));
+    return not_finite(x) & static_cast<std::uint32_t>(nonzero);
+}
+
+/// clamp(x, lo, hi) when enabled (0 or 1) and x is not NaN, else x; clipped = 1
+/// when the value changed. lo <= hi, both not NaN. No branch on the data.
+template <class Scalar>
+inline Scalar clamp_select(Scalar x, Scalar lo, Scalar hi, std::uint32_t enabled, std::uint32_t& clipped) noexcept {
+    const auto kx = detail::order_key(detail::bits_of(x));
+    const std::uint32_t active = enabled & (is_nan_bit(x) ^ 1u);
+    const std::uint32_t below = active & static_cast<std::uint32_t>(detail::less_bit(kx, detail::order_key(detail::bits_of(lo))));
+    const std::uint32_t above = active & static_cast<std::uint32_t>(detail::less_bit(detail::order_key(detail::bits_of(hi)), kx));
+    clipped = below | above;
+    return select_fallback(above, select_fallback(below, x, lo), hi);
 }
 
 /// x if finite, else fallback; adds 1 to bad_count for a non-finite x.
