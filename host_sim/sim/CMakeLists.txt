@@ -18,6 +18,3 @@ target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_sim PUBLIC cxx_std_20)
 target_link_libraries(pide_sim PUBLIC pide::firmware pide::kernels pide::gains_config)
 pide_host_options(pide_sim)
-# The simulator's inner loops dominate the host_sim test time; keep them optimised in
-# Debug (sanitizer) builds too, where the instrumentation stays on.
-target_compile_options(pide_sim PRIVATE $<$<CONFIG:Debug>:-O2>)
