@@ -2,6 +2,9 @@
 pide_add_test(host_sim_plant_test SOURCES plant_closed_form_test.cpp open_loop_test.cpp delay_lines_test.cpp
               plant_grid_test.cpp
               LIBS pide::sim)
+target_compile_definitions(host_sim_plant_test PRIVATE
+  PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
 
 pide_add_test(host_sim_loop_test SOURCES scenarios_test.cpp verify_test.cpp sweep_test.cpp
               LIBS pide::sim)

@@ -1,6 +1,7 @@
 // Open loop (U = 0 after the input history) against the figures of NOTES.md section 6.
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/initial_state.hpp"
+#include "loop_support.hpp"
 
 #include <doctest/doctest.h>
 
@@ -11,13 +12,7 @@
 namespace {
 
 using namespace pide::sim;
-
-double norm_at(const RunResult& result, double t_s) {
-    for (const TraceRow& row : result.trace)
-        if (std::fabs(row.t_s - t_s) < 1e-9) return row.u_norm;
-    FAIL("no trace row at t = " << t_s);
-    return 0.0;
-}
+using pide::sim::test::norm_at;
 
 RunResult open_loop(double d1, double d2) {
     constexpr double pi = std::numbers::pi;
