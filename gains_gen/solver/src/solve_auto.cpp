@@ -10,21 +10,36 @@ namespace pide::kernels {
 namespace {
 
 constexpr std::size_t kFirstGrid = 40;
+constexpr double kWholeSlack = 1e-9;  // relative, for N D whole
 
-/// max |fine - coarse| / ((N_fine/N_coarse)^2 - 1) over the coarse nodes of
-/// the three tables, relative to the fine solution's max_abs.
+/// max |fine - coarse| / ((N_fine/N_coarse)^2 - 1) relative to the fine
+/// solution's max_abs, over the three tables j1(y), g1(y), j0(s) as read by the
+/// controller (interpolated), at the fine nodes and the fine cell midpoints
+/// t = k/(2 N_fine): kinks between coarse nodes are seen.
 double richardson_estimate(const KernelSolution& fine, const KernelSolution& coarse) {
-    const std::size_t coarse_grid = coarse.grid();
+    const double ratio = static_cast<double>(fine.grid()) / static_cast<double>(coarse.grid());
+    if (ratio <= 1.0) return std::numeric_limits<double>::infinity();  // no coarser grid to compare with
+    const std::size_t points = 2 * fine.grid();
     double difference = 0.0;
-    for (std::size_t i = 0; i <= coarse_grid; ++i) {
-        const double at = static_cast<double>(i) / static_cast<double>(coarse_grid);
+    for (std::size_t k = 0; k <= points; ++k) {
+        const double at = static_cast<double>(k) / static_cast<double>(points);
         difference = std::max({difference, std::abs(fine.j1(at) - coarse.j1(at)), std::abs(fine.j0(at) - coarse.j0(at)),
                                std::abs(fine.g1(at) - coarse.g1(at))});
     }
-    const double ratio = static_cast<double>(fine.grid()) / static_cast<double>(coarse_grid);
-    if (ratio <= 1.0) return std::numeric_limits<double>::infinity();  // no coarser grid to compare with
     const double scale = fine.max_abs() > 0.0 ? fine.max_abs() : 1.0;
     return difference / (ratio * ratio - 1.0) / scale;
+}
+
+/// Smallest b <= limit with b D1 and b D2 whole (kinks of J and G from the
+/// corners and the G branch switch then fall on nodes of every multiple of b);
+/// 0 when there is none.
+std::size_t aligned_base(double input_delay_s, double state_delay_s, std::size_t limit) {
+    auto whole = [](double value) { return std::abs(value - std::round(value)) <= kWholeSlack * std::max(1.0, value); };
+    for (std::size_t base = 1; base <= limit; ++base) {
+        const double cells = static_cast<double>(base);
+        if (whole(cells * input_delay_s) && whole(cells * state_delay_s)) return base;
+    }
+    return 0;
 }
 
 AutoSolve make_result(KernelSolution fine, const KernelSolution& coarse, double tolerance, double seconds) {
@@ -50,10 +65,22 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
         return make_result(std::move(fine), coarse, options.relative_tolerance, elapsed());
     }
 
+    // Grids 2^k N_0 (the last capped): N_0 = the smallest multiple >= 20 of the
+    // aligned base when 2 N_0 fits under the cap, else min(40, cap)/2.
     const std::size_t cap = std::max<std::size_t>(options.max_grid, 8);
     const std::size_t first = std::min(kFirstGrid, cap);
-    KernelSolution coarse = solve(plant, first / 2, options.solve);
-    KernelSolution fine = solve(plant, first, options.solve);
+    std::size_t coarse_grid = first / 2;
+    std::size_t fine_grid = first;
+    const std::size_t base = aligned_base(plant.input_delay_s, plant.state_delay_s, cap / 2);
+    if (base > 0) {
+        const std::size_t aligned = base * ((coarse_grid + base - 1) / base);
+        if (2 * aligned <= cap) {
+            coarse_grid = aligned;
+            fine_grid = 2 * aligned;
+        }
+    }
+    KernelSolution coarse = solve(plant, coarse_grid, options.solve);
+    KernelSolution fine = solve(plant, fine_grid, options.solve);
     for (;;) {
         const double estimate = richardson_estimate(fine, coarse);
         // A non-finite kernel does not get better on a finer grid.

@@ -59,9 +59,11 @@ struct AutoSolve {
 };
 
 /// Solves at N and a coarser N' (N/2 when doubling) and estimates the error of
-/// the finer tables as max |T_N - T_N'| / ((N/N')^2 - 1) over the nodes of the
-/// coarser grid. Without a fixed grid, starts at N = min(40, max_grid) and
-/// doubles (the last step capped at max_grid) until the estimate is below
+/// the finer tables as max |T_N - T_N'| / ((N/N')^2 - 1) over the fine nodes
+/// and fine cell midpoints of j1, g1 and j0. Without a fixed grid, starts at
+/// N = min(40, max_grid), or at 2 N_0 with N_0 the smallest multiple >= 20 of
+/// the smallest b making b D1 and b D2 whole (kinks on nodes) when 2 N_0 <=
+/// max_grid, and doubles (the last step capped at max_grid) until the estimate is below
 /// relative_tolerance; it stops early when a solution is not finite
 /// (reached_tolerance is then false and error_estimate NaN or infinite).
 AutoSolve solve_auto(const Plant& plant, const AutoOptions& options = {});
