@@ -4,6 +4,7 @@
 pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
+          test_fine_period.cpp
   LIBS pide::firmware)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -29,6 +30,12 @@ set_tests_properties(firmware_compile_fail_format_version PROPERTIES
 add_test(NAME firmware_compile_fail_table_size COMMAND ${_fw_syntax_check} -DPIDE_BREAK_SIZE)
 set_tests_properties(firmware_compile_fail_table_size PROPERTIES
   PASS_REGULAR_EXPRESSION "table j1 must have spatial_node_count entries")
+add_test(NAME firmware_compile_fail_implicit COMMAND ${_fw_syntax_check} -DPIDE_BREAK_IMPLICIT)
+set_tests_properties(firmware_compile_fail_implicit PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 - c_0 == 0")
+add_test(NAME firmware_compile_fail_tap_budget COMMAND ${_fw_syntax_check} -DPIDE_BREAK_BUDGET)
+set_tests_properties(firmware_compile_fail_tap_budget PROPERTIES
+  PASS_REGULAR_EXPRESSION "more than pide::kMaxCompileTimeSpatialNodes spatial intervals")
 add_test(NAME firmware_compile_fail_control COMMAND ${_fw_syntax_check} -Wall -Wextra -Werror)
 
 # Every firmware header compiles on its own, in C++17, with the firmware warnings.

@@ -12,8 +12,9 @@
 //
 //     sensor_rows_ [L_s * (M-1)]   outlet_ [L_o]   input_ [L_i - 1]   core_ (heads, status)
 //
-// A header whose format version, sizes or constants do not match fails to
-// compile with a static_assert naming the mismatch.
+// A header whose format version, sizes or constants do not match, whose
+// 1 - c_0 is 0, or whose spatial grid exceeds kMaxCompileTimeSpatialNodes fails
+// to compile with a static_assert naming the problem.
 #pragma once
 
 #include <array>
@@ -27,6 +28,11 @@
 #include "pide/status.hpp"
 
 namespace pide {
+
+/// Spatial intervals (M-1)R whose coefficients pide::Controller builds at
+/// compile time: 10^5 (M = 1001, T = 1e-5 s) stays under GCC's default
+/// -fconstexpr-ops-limit (2^25), about 300 operations per fine node.
+inline constexpr std::size_t kMaxCompileTimeSpatialNodes = 100000;
 
 namespace detail {
 
@@ -102,6 +108,12 @@ class Controller {
     static_assert(!Gains::saturation_enabled || Gains::saturation_lo <= Gains::saturation_hi,
                   "pide::Controller: saturation_lo must not exceed saturation_hi");
 
+    static_assert((Gains::sensor_count - 1) * Gains::reconstruction_factor <= kMaxCompileTimeSpatialNodes,
+                  "pide::Controller: more than pide::kMaxCompileTimeSpatialNodes spatial intervals "
+                  "(sensor_count - 1) * reconstruction_factor: the compile-time coefficient build would "
+                  "exceed the compiler's constexpr operation limit; use fewer sensors or a longer period, "
+                  "or pide::RuntimeController");
+
 public:
     using scalar_type = Scalar;
     static constexpr LawShape kShape = detail::gains_law_shape<Gains>();
@@ -119,7 +131,12 @@ public:
         detail::gains_outlet_coefficients<Gains, Scalar, kOutletSize>();
     static constexpr std::array<Scalar, kInputSize> kInputCoefficients =
         detail::gains_input_coefficients<Gains, Scalar, kInputSize>();
-    static constexpr Scalar kImplicitGain = static_cast<Scalar>(implicit_input_gain(kShape, Gains::j0.data()));
+    static constexpr double kImplicitFactor = implicit_input_factor(kShape, Gains::j0.data());
+    static_assert(kImplicitFactor != 0.0,
+                  "pide::Controller: 1 - c_0 == 0 (c_0 = w_0 T J(0,0), the lag-0 input coefficient, is 1): "
+                  "the implicit input term U_k (1 - c_0) = ... cannot be solved");
+    static constexpr Scalar kImplicitGain =
+        static_cast<Scalar>(kImplicitFactor != 0.0 ? 1.0 / kImplicitFactor : 0.0);
     static constexpr OutputStage<Scalar> kOutputStage{
         static_cast<Scalar>(Gains::period_s / (Gains::output_filter_tau_s + Gains::period_s)),
         Gains::saturation_enabled, static_cast<Scalar>(Gains::saturation_lo),

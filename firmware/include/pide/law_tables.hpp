@@ -72,18 +72,39 @@ constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std
 
 /// out[l * (M-1) + j] = s_{l,j}; j1 has (M-1)R + 1 entries; correction (same
 /// layout, spatial_correction_size() entries) is read only when the shape has
-/// the source-term correction.
+/// the source-term correction. One pass over the (M-1)R fine nodes: node m of
+/// gap j feeds lags floor(m rho) and floor(m rho) + 1, which never decrease
+/// with m, so each sensor keeps two open sums (lags `next` and `next` + 1) and
+/// writes a lag once no later node can reach it. Each s_{l,j} adds its terms in
+/// increasing m, as spatial_coefficient() does.
 template <class Scalar, class TableScalar>
 constexpr void build_spatial_coefficients(const LawShape& shape, const TableScalar* j1, Scalar* out,
                                           const TableScalar* correction = nullptr) {
     const SpatialQuadrature& s = shape.spatial;
-    for (std::size_t lag = 0; lag < s.history_rows; ++lag)
-        for (std::size_t j = 0; j < s.row_width; ++j) {
-            const std::size_t k = lag * s.row_width + j;
-            double c = spatial_coefficient(s, j1, lag, j);
+    const std::size_t intervals = spatial_interval_count(s);
+    const double h = 1.0 / static_cast<double>(intervals);
+    for (std::size_t j = 0; j < s.row_width; ++j) {
+        std::size_t next = 0;
+        double open[2] = {0.0, 0.0};
+        auto close_lag = [&]() {
+            const std::size_t k = next * s.row_width + j;
+            double c = open[0];
             if (shape.source_correction()) c += static_cast<double>(correction[k]);
             out[k] = static_cast<Scalar>(c);
+            open[0] = open[1];
+            open[1] = 0.0;
+            ++next;
+        };
+        for (std::size_t m = 0; m < s.factor; ++m) {
+            const NodeLag node_lag = spatial_node_lag(s.lag_per_node, m);
+            while (next < node_lag.whole) close_lag();
+            const std::size_t i = j * s.factor + m;
+            const double term = h * quadrature::rule_weight(s.rule, intervals, i) * static_cast<double>(j1[i]);
+            open[0] += term * (1.0 - node_lag.fraction);
+            if (node_lag.fraction > 0.0) open[1] += term * node_lag.fraction;
         }
+        while (next < s.history_rows) close_lag();
+    }
 }
 
 /// out[l] = o_l, l = 0..outlet_size()-1; g1 has outlet node_count entries;
@@ -108,10 +129,16 @@ constexpr void build_input_coefficients(const LawShape& shape, const TableScalar
         out[lag - 1] = static_cast<Scalar>(delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag));
 }
 
+/// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution).
+template <class TableScalar>
+constexpr double implicit_input_factor(const LawShape& shape, const TableScalar* j0) {
+    return 1.0 - delay_coefficient(shape.input, shape.period_s, 1.0, j0, 0);
+}
+
 /// 1 / (1 - c_0): the exact solution of the implicit lag-0 input term.
 template <class TableScalar>
 constexpr double implicit_input_gain(const LawShape& shape, const TableScalar* j0) {
-    return 1.0 / (1.0 - delay_coefficient(shape.input, shape.period_s, 1.0, j0, 0));
+    return 1.0 / implicit_input_factor(shape, j0);
 }
 
 }  // namespace pide
