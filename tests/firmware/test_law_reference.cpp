@@ -1,10 +1,13 @@
 // The step against the independent long-double evaluation (reference_law.hpp),
-// over shapes that hit every unroll tail (lengths mod 4) and, by running
-// several times the longest history, every ring split position.
+// over shapes that hit every tail of the 8-lane dot product (history lengths of
+// every residue mod 8) and, by running several times the longest history, every
+// ring split position. Errors are relative to the sum of |terms| of the law and,
+// on steps where |U| is at least kNotTiny of that sum, relative to |U| itself.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -18,10 +21,20 @@ namespace {
 using fixtures::Case;
 using pide::Quadrature;
 
+// |U| below this fraction of the sum of |terms| counts as tiny (cancellation).
+constexpr double kNotTiny = 1e-2;
+
+struct Errors {
+    double of_terms = 0.0;  ///< max |U - U_ref| / sum |terms|
+    double of_value = 0.0;  ///< max |U - U_ref| / |U_ref| where |U_ref| >= kNotTiny sum |terms|
+    bool single = false;    ///< float step
+};
+
 template <class Scalar, class Step>
-double max_relative_error(const pide::RuntimeParameters& p, Step&& step, std::size_t steps) {
+Errors max_relative_error(const pide::RuntimeParameters& p, Step&& step, std::size_t steps) {
     reference::Law law(fixtures::reference_config(p));
-    double worst = 0.0;
+    Errors worst;
+    worst.single = std::is_same_v<Scalar, float>;
     std::vector<Scalar> samples(p.sensor_count);
     std::vector<reference::Real> exact_samples(p.sensor_count);
     for (std::size_t k = 0; k < steps; ++k) {
@@ -32,13 +45,25 @@ double max_relative_error(const pide::RuntimeParameters& p, Step&& step, std::si
         reference::Real scale = 0;
         const reference::Real expected = law.step(exact_samples, &scale);
         const Scalar got = step(samples.data());
-        worst = std::max(worst, static_cast<double>(std::fabs(static_cast<reference::Real>(got) - expected) / scale));
+        const reference::Real error = std::fabs(static_cast<reference::Real>(got) - expected);
+        worst.of_terms = std::max(worst.of_terms, static_cast<double>(error / scale));
+        if (std::fabs(expected) >= static_cast<reference::Real>(kNotTiny) * scale)
+            worst.of_value = std::max(worst.of_value, static_cast<double>(error / std::fabs(expected)));
     }
     return worst;
 }
 
+// Float: the samples and coefficients are rounded to float, so where terms cancel
+// the error relative to |U| exceeds 1e-6 (measured up to ~4e-6 on the sweep,
+// reported there); the bound is checked relative to the sum of |terms| only.
+double check_errors(const Errors& e, double bound) {
+    CHECK(e.of_terms < bound);
+    if (!e.single) CHECK(e.of_value < bound);
+    return e.of_value;
+}
+
 template <class Scalar>
-double runtime_error(const Case& c) {
+Errors runtime_error(const Case& c) {
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<Scalar> controller(p);
     const std::size_t longest = std::max({controller.outlet_history_length(), controller.input_history_length(),
@@ -57,7 +82,7 @@ std::vector<Case> sweep_cases() {
                 c.rule = rule;
                 c.sensors = sensors;
                 c.period_s = 0.01;
-                // Whole and fractional delays, history lengths covering every residue mod 4.
+                // Whole and fractional delays, history lengths covering every residue mod 8.
                 c.state_delay_s = 0.01 * (static_cast<double>(3 + variant % 13) + 0.25 * fraction);
                 c.input_delay_s = 0.01 * (static_cast<double>(1 + (variant * 7) % 11) + 0.3 * (fraction % 2));
                 cases.push_back(c);
@@ -76,18 +101,20 @@ TEST_CASE("step matches the long-double law in double (1e-12) over many shapes")
         CAPTURE(c.state_delay_s);
         CAPTURE(c.input_delay_s);
         CAPTURE(static_cast<int>(c.rule));
-        CHECK(runtime_error<double>(c) < 1e-12);
+        check_errors(runtime_error<double>(c), 1e-12);
     }
 }
 
 TEST_CASE("step matches the long-double law in float (1e-6) over many shapes") {
+    double worst_of_value = 0.0;
     for (const Case& c : sweep_cases()) {
         CAPTURE(c.sensors);
         CAPTURE(c.state_delay_s);
         CAPTURE(c.input_delay_s);
         CAPTURE(static_cast<int>(c.rule));
-        CHECK(runtime_error<float>(c) < 1e-6);
+        worst_of_value = std::max(worst_of_value, check_errors(runtime_error<float>(c), 1e-6));
     }
+    MESSAGE("float: max error relative to |U| (|U| >= " << kNotTiny << " sum |terms|): " << worst_of_value);
 }
 
 TEST_CASE("delays shorter than a few periods down to below one period") {
@@ -99,7 +126,7 @@ TEST_CASE("delays shorter than a few periods down to below one period") {
             c.state_delay_s = d;
             c.input_delay_s = d * 0.9;
             CAPTURE(d);
-            CHECK(runtime_error<double>(c) < 1e-12);
+            check_errors(runtime_error<double>(c), 1e-12);
         }
     }
 }
@@ -119,8 +146,8 @@ TEST_CASE("reconstruction with whole and fractional dy/T against the node-by-nod
             CAPTURE(sensors);
             CAPTURE(period);
             CHECK(fixtures::parameters(c).reconstruction_factor > 1);
-            CHECK(runtime_error<double>(c) < 1e-12);
-            CHECK(runtime_error<float>(c) < 1e-6);
+            check_errors(runtime_error<double>(c), 1e-12);
+            check_errors(runtime_error<float>(c), 1e-6);
         }
     }
 }
@@ -143,8 +170,8 @@ TEST_CASE("reconstruction with the source-term correction against the reference 
             REQUIRE(!p.outlet_correction.empty());
             pide::RuntimeController<double> controller(p);
             CHECK(controller.outlet_history_length() == p.outlet_correction.size());  // D2 + dy > D2
-            CHECK(runtime_error<double>(c) < 1e-12);
-            CHECK(runtime_error<float>(c) < 1e-6);
+            check_errors(runtime_error<double>(c), 1e-12);
+            check_errors(runtime_error<float>(c), 1e-6);
         }
     }
 }
@@ -153,13 +180,13 @@ TEST_CASE("output filter and saturation match the reference") {
     Case c;
     c.sensors = 6;
     c.filter_tau_s = 0.03;
-    CHECK(runtime_error<double>(c) < 1e-12);
+    check_errors(runtime_error<double>(c), 1e-12);
     c.saturation = true;
     c.lo = -0.8;
     c.hi = 0.5;
-    CHECK(runtime_error<double>(c) < 1e-12);
+    check_errors(runtime_error<double>(c), 1e-12);
     c.filter_tau_s = 0.0;
-    CHECK(runtime_error<double>(c) < 1e-12);
+    check_errors(runtime_error<double>(c), 1e-12);
 }
 
 // Compile-time tables (pide::Controller) from synthetic headers.
@@ -194,7 +221,7 @@ pide::RuntimeParameters parameters_of() {
 }
 
 template <class Gains>
-double compile_time_error() {
+Errors compile_time_error() {
     using Scalar = typename Gains::Scalar;
     static pide::Controller<Gains> controller;
     controller.reset();
@@ -206,10 +233,10 @@ double compile_time_error() {
 }  // namespace
 
 TEST_CASE("pide::Controller with compile-time tables matches the reference") {
-    CHECK(compile_time_error<gains_double_frac::Gains>() < 1e-12);
-    CHECK(compile_time_error<gains_double_recon_frac::Gains>() < 1e-12);
-    CHECK(compile_time_error<gains_float_recon::Gains>() < 1e-6);
-    CHECK(compile_time_error<gains_float_trap::Gains>() < 1e-6);
+    check_errors(compile_time_error<gains_double_frac::Gains>(), 1e-12);
+    check_errors(compile_time_error<gains_double_recon_frac::Gains>(), 1e-12);
+    check_errors(compile_time_error<gains_float_recon::Gains>(), 1e-6);
+    check_errors(compile_time_error<gains_float_trap::Gains>(), 1e-6);
 }
 
 TEST_CASE("compile-time and run-time tables give bit-identical steps") {
