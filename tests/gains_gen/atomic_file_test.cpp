@@ -3,8 +3,10 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -25,9 +27,17 @@ std::size_t entries(const fs::path& directory) {
     return count;
 }
 
+/// A scratch name no other test process uses at the same time: name + random token + counter.
+std::string unique_name(const std::string& name) {
+    static const unsigned long long token = (static_cast<unsigned long long>(std::random_device{}()) << 32) ^
+                                            std::random_device{}();
+    static std::atomic<unsigned> counter{0};
+    return name + "_" + std::to_string(token) + "_" + std::to_string(counter++);
+}
+
 struct ScratchDirectory {
     fs::path path;
-    explicit ScratchDirectory(const char* name) : path(fs::temp_directory_path() / name) {
+    explicit ScratchDirectory(const char* name) : path(fs::temp_directory_path() / unique_name(name)) {
         fs::remove_all(path);
         fs::create_directories(path);
     }

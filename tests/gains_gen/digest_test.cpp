@@ -3,7 +3,10 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
+#include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 
 namespace {
@@ -48,8 +51,20 @@ TEST_CASE("digest: every key changes it") {
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 51\n") != reference);
 }
 
+namespace {
+
+/// A scratch name no other test process uses at the same time: name + random token + counter.
+std::string unique_name(const std::string& name) {
+    static const unsigned long long token = (static_cast<unsigned long long>(std::random_device{}()) << 32) ^
+                                            std::random_device{}();
+    static std::atomic<unsigned> counter{0};
+    return name + "_" + std::to_string(token) + "_" + std::to_string(counter++);
+}
+
+}  // namespace
+
 TEST_CASE("digest: a table's contents count, not its path") {
-    const std::filesystem::path directory = std::filesystem::temp_directory_path() / "pide_gains_digest_test";
+    const std::filesystem::path directory = std::filesystem::temp_directory_path() / unique_name("pide_gains_digest_test");
     std::filesystem::create_directories(directory);
     const auto write = [&](const std::string& name, const std::string& contents) {
         std::ofstream(directory / name) << contents;
