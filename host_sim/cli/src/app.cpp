@@ -6,6 +6,7 @@
 #include "pide/cli/options.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/gains/generate.hpp"
 
 namespace pide::cli {
 
@@ -32,6 +33,9 @@ int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostr
     } catch (const std::invalid_argument& e) {
         err << "host_sim: " << e.what() << "\n";
         return exit_usage;
+    } catch (const pide::gains::NumericalError& e) {
+        err << "host_sim: " << e.what() << "\n";
+        return exit_rejected;
     } catch (const std::exception& e) {
         err << "host_sim: " << e.what() << "\n";
         return exit_failure;

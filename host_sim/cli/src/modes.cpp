@@ -56,7 +56,11 @@ int run_single(const Options& options, std::ostream& out) {
     settings.d1_true_s = options.d1_true_s;
     settings.d2_true_s = options.d2_true_s;
     settings.plant_grid = options.plant_grid;
-    settings.seed = options.seed.value_or(1);
+    const double d1 = options.d1_true_s.value_or(config.input_delay_s);
+    const double d2 = options.d2_true_s.value_or(config.state_delay_s);
+    if (options.u0) settings.initial.u0 = [e = *options.u0](double x) { return e(x); };
+    if (options.v0) settings.initial.input_history = [e = *options.v0, d1](double tau) { return e(1.0 + tau / d1); };
+    if (options.p0) settings.initial.outlet_history = [e = *options.p0, d2](double tau) { return e(1.0 + tau / d2); };
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
     pide::sim::RunResult result;
@@ -65,8 +69,6 @@ int run_single(const Options& options, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
-    const double d1 = options.d1_true_s.value_or(config.input_delay_s);
-    const double d2 = options.d2_true_s.value_or(config.state_delay_s);
     const std::string caption = options.config.filename().string() + ", " + scenario_word(options.scenario) +
                                 ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
     const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption);

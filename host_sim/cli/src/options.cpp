@@ -1,10 +1,13 @@
 #include "pide/cli/options.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
+
+#include "pide/gains/expression.hpp"
 
 namespace pide::cli {
 
@@ -37,14 +40,51 @@ std::uint64_t parse_unsigned(std::string_view option, std::string_view text) {
     return value;
 }
 
-enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods };
+bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+/// The expression in s, as the same text in x (columns unchanged); x itself is refused.
+std::string s_as_x(std::string_view text) {
+    std::string out(text);
+    std::size_t i = 0;
+    while (i < out.size()) {
+        if (std::isdigit(static_cast<unsigned char>(out[i])) || out[i] == '.') {
+            while (i < out.size() && (std::isdigit(static_cast<unsigned char>(out[i])) || out[i] == '.')) ++i;
+            if (i < out.size() && (out[i] == 'e' || out[i] == 'E')) {
+                ++i;
+                if (i < out.size() && (out[i] == '+' || out[i] == '-')) ++i;
+            }
+        } else if (name_start(out[i])) {
+            const std::size_t begin = i;
+            while (i < out.size() && name_char(out[i])) ++i;
+            const std::string_view name = std::string_view(out).substr(begin, i - begin);
+            if (name == "x") throw pide::gains::ExpressionError(begin + 1, "unknown variable 'x' (the variable is s)");
+            if (name == "s") out[begin] = 'x';
+        } else {
+            ++i;
+        }
+    }
+    return out;
+}
+
+pide::gains::Expression parse_expression(std::string_view option, std::string_view text, bool in_s) {
+    try {
+        return pide::gains::Expression::compile(in_s ? s_as_x(text) : std::string(text), pide::gains::Variables::x);
+    } catch (const pide::gains::ExpressionError& e) {
+        fail(option, text, "column " + std::to_string(e.column()) + ": " + e.message());
+    }
+}
+
+enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
+                  u0, v0, p0 };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
         {"--config", Flag::config},         {"--scenario", Flag::scenario},     {"--out", Flag::out},
         {"--t-end", Flag::t_end},           {"--d1-true", Flag::d1_true},       {"--d2-true", Flag::d2_true},
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
-        {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods}};
+        {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
+        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0}};
     return table;
 }
 
@@ -71,7 +111,7 @@ bool accepts(Mode mode, Flag flag) {
     switch (mode) {
         case Mode::run:
             return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
-                   flag != Flag::periods;
+                   flag != Flag::periods && flag != Flag::seed;
         case Mode::paper: return flag == Flag::out || flag == Flag::configs;
         case Mode::verify:
             return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
@@ -188,6 +228,9 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::d1_offsets: options.d1_offsets_s = parse_range(name, value); break;
             case Flag::d2_offsets: options.d2_offsets_s = parse_range(name, value); break;
             case Flag::periods: options.periods_s = parse_positive_list(name, value); break;
+            case Flag::u0: options.u0 = parse_expression(name, value, false); break;
+            case Flag::v0: options.v0 = parse_expression(name, value, true); break;
+            case Flag::p0: options.p0 = parse_expression(name, value, true); break;
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
             fail(name, value, "must not be empty");
@@ -217,13 +260,19 @@ Options parse_options(std::span<const std::string_view> args) {
 std::string usage_text() {
     return R"(usage:
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
-           [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N] [--seed S]
+           [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
+           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
+      initial data (expressions as in configuration files; X, Y the true delays):
+        --u0  u(x, 0) in x                         default sin(2*pi*x)
+        --v0  U(tau) = v0(1 + tau/X), v0 in s      default 0.02*sin(pi*s)
+        --p0  u(1, tau) = p0(1 + tau/Y), p0 in s   default cos(3*pi*s/2)
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
       one folder per run and DIR/index.html
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
+      (--seed: the random initial data of the power iteration; default 1)
       growth per unit time of the sampled closed loop (power iteration);
       exit 0 when accepted, 3 when not below 1 with margin
   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]

@@ -8,7 +8,8 @@ pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
 target_include_directories(test_host_sim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests)
 target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
-  PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs")
+  PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs"
+  PIDE_CLI_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
 # The executable itself: exit code and a regular expression on its output.
 function(host_sim_expect name code regex)
@@ -32,3 +33,9 @@ host_sim_expect("plant grid the simulator refuses" 2 "refused the run settings.*
 host_sim_expect("verify rejects simpson case (ii)" 3 "rejected" --verify --config ${cfg}/case_ii_simpson.conf)
 host_sim_expect("open loop run" 0 "wrote .*trace.csv"
                 --config ${cfg}/quick_case_i.conf --scenario open --t-end 2 --out ${out}/open)
+host_sim_expect("numerical failure" 3 "cannot reach relative error 1e-12 within max_grid = 40"
+                --config ${cfg}/unreachable_tolerance.conf --scenario compensated --out ${out}/unreachable)
+host_sim_expect("seed in a single run" 2 "option --seed: not used by a single run"
+                --config ${cfg}/quick_case_i.conf --scenario open --seed 3 --out ${out}/seeded)
+host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
+                --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)

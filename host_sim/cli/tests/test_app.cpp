@@ -31,7 +31,7 @@ Outcome app(std::vector<std::string> args) {
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("pide_cli_test_" + name);
+    const auto dir = std::filesystem::path(PIDE_CLI_TEST_SCRATCH) / name;
     std::filesystem::remove_all(dir);
     return dir;
 }
@@ -147,4 +147,42 @@ TEST_CASE("sweep writes the csv and the heatmap") {
     CHECK(csv.rfind("period,d1_offset,d2_offset,growth_per_unit_time,accepted\n", 0) == 0);
     CHECK(lines(csv) == 3);
     CHECK(xml_problem(read(dir / "sweep.svg")).empty());
+}
+
+TEST_CASE("initial data from expressions: zero data stays zero, the default expression is the default") {
+    const std::string config = (configs / "quick_case_i.conf").string();
+    const auto zero = fresh_dir("zero_data");
+    const Outcome run = app({"--config", config, "--scenario", "compensated", "--t-end", "2", "--u0", "0", "--v0", "0",
+                             "--p0", "0", "--out", zero.string()});
+    INFO(run.err);
+    REQUIRE(run.code == exit_ok);
+    std::istringstream trace(read(zero / "trace.csv"));
+    std::string row;
+    std::getline(trace, row);
+    std::size_t rows = 0;
+    while (std::getline(trace, row)) {
+        CAPTURE(row);
+        CHECK(row.substr(row.find(',')) == ",0,0,0");
+        ++rows;
+    }
+    CHECK(rows == 101);  // t = 0, 0.02, ..., 2
+    const auto standard = fresh_dir("default_data");
+    const auto given = fresh_dir("given_u0");
+    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", standard.string()}).code == exit_ok);
+    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--u0", "sin(2*pi*x)", "--out",
+                 given.string()})
+                .code == exit_ok);
+    CHECK(read(given / "trace.csv") == read(standard / "trace.csv"));
+    CHECK(read(given / "field.csv") == read(standard / "field.csv"));
+    const Outcome bad = app({"--config", config, "--scenario", "open", "--u0", "sin(2*pi*x", "--out",
+                             fresh_dir("bad_u0").string()});
+    CHECK(bad.code == exit_usage);
+    CHECK(bad.err.find("option --u0: value 'sin(2*pi*x': column") != std::string::npos);
+}
+
+TEST_CASE("a generation that cannot reach its tolerance exits 3 with the solver's message") {
+    const Outcome failed = app({"--config", (configs / "unreachable_tolerance.conf").string(), "--scenario",
+                                "compensated", "--t-end", "1", "--out", fresh_dir("unreachable").string()});
+    CHECK(failed.code == exit_rejected);
+    CHECK(failed.err.find("cannot reach relative error 1e-12 within max_grid = 40") != std::string::npos);
 }

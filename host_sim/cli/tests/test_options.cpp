@@ -27,7 +27,8 @@ bool contains(const std::string& text, std::string_view part) { return text.find
 
 TEST_CASE("a single run with every option") {
     const Options o = parse({"--config", "a.conf", "--scenario", "nominal", "--out", "dir", "--t-end=7.5",
-                             "--d1-true", "1.1", "--d2-true", "1.9", "--plant-grid", "800", "--seed", "42"});
+                             "--d1-true", "1.1", "--d2-true", "1.9", "--plant-grid", "800", "--u0", "1 - x",
+                             "--v0", "s^2", "--p0=2*s"});
     CHECK(o.mode == Mode::run);
     CHECK(o.config == "a.conf");
     CHECK(o.out == "dir");
@@ -36,7 +37,14 @@ TEST_CASE("a single run with every option") {
     CHECK(*o.d1_true_s == 1.1);
     CHECK(*o.d2_true_s == 1.9);
     CHECK(*o.plant_grid == 800);
-    CHECK(*o.seed == 42);
+    CHECK(!o.seed);
+    REQUIRE(o.u0);
+    REQUIRE(o.v0);
+    REQUIRE(o.p0);
+    CHECK((*o.u0)(0.25) == 0.75);
+    CHECK((*o.v0)(0.5) == 0.25);
+    CHECK((*o.p0)(0.5) == 1.0);
+    CHECK(*parse({"--verify", "--config", "a.conf", "--seed", "42"}).seed == 42);
 }
 
 TEST_CASE("paper, verify, sweep and help modes") {
@@ -72,8 +80,16 @@ TEST_CASE("errors name the option and the value") {
                    "option --scenario: value 'closed'"));
     CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--plant-grid", "1.5"}),
                    "option --plant-grid: value '1.5'"));
-    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--seed", "-3"}),
-                   "option --seed: value '-3'"));
+    CHECK(contains(error_of({"--verify", "--config", "a", "--seed", "-3"}), "option --seed: value '-3'"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--seed", "3"}),
+                   "option --seed: not used by a single run"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--u0", "sin(2*pi*q)"}),
+                   "option --u0: value 'sin(2*pi*q)': column 10"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--v0", "0.02*sin(pi*x)"}),
+                   "option --v0: value '0.02*sin(pi*x)': column 13"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--p0", "cos(1.5e0*pi*s"}),
+                   "option --p0: value 'cos(1.5e0*pi*s'"));
+    CHECK(contains(error_of({"--verify", "--config", "a", "--u0", "0"}), "option --u0: not used by --verify"));
     CHECK(contains(error_of({"--config", "a", "--config", "b"}), "given more than once"));
     CHECK(contains(error_of({"--paper", "--verify"}), "cannot be combined"));
     CHECK(contains(error_of({"--paper", "--out", "o", "--scenario", "open"}), "option --scenario: not used by --paper"));
@@ -116,7 +132,7 @@ TEST_CASE("usage text mentions every option") {
     const std::string usage = usage_text();
     for (const char* option : {"--config", "--scenario", "--out", "--t-end", "--d1-true", "--d2-true", "--plant-grid",
                                "--seed", "--paper", "--configs", "--verify", "--sweep", "--d1-offsets", "--d2-offsets",
-                               "--periods", "--help"}) {
+                               "--periods", "--help", "--u0", "--v0", "--p0"}) {
         CAPTURE(option);
         CHECK(contains(usage, option));
     }

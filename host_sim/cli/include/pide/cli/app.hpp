@@ -6,7 +6,8 @@
 //   2  usage error, configuration error (pide::gains::ConfigError), an input
 //      the simulator refuses (std::invalid_argument), an unwritable output
 //   3  verify: growth per unit time not below 1 with margin; a run that
-//      produced a non-finite value
+//      produced a non-finite value; a numerical failure of the gain
+//      generation (pide::gains::NumericalError)
 //   1  anything else
 // Messages go to err, prefixed "host_sim: ".
 #pragma once

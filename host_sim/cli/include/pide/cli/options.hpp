@@ -1,7 +1,8 @@
 // pide/cli/options.hpp - the host_sim command line, parsed and checked.
 //
 //   host_sim --config FILE --scenario open|nominal|compensated --out DIR
-//            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N] [--seed S]
+//            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
+//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR]
 //   host_sim --paper --out DIR [--configs DIR]
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
@@ -10,7 +11,10 @@
 //
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
-// names the option and the offending value.
+// names the option and the offending value (for an expression, also the column).
+// Initial data of a single run (pide::gains::Expression, default the paper's):
+//   u(x, 0) = u0(x),   U(tau) = v0(1 + tau/D1),   u(1, tau) = p0(1 + tau/D2),
+// v0 and p0 in the variable s, D1 and D2 the true plant delays.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pide/gains/expression.hpp"
 #include "pide/sim/run_types.hpp"
 
 namespace pide::cli {
@@ -44,7 +49,8 @@ struct Options {
     std::optional<double> d1_true_s;
     std::optional<double> d2_true_s;
     std::optional<std::size_t> plant_grid;
-    std::optional<std::uint64_t> seed;
+    std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data
+    std::optional<pide::gains::Expression> u0, v0, p0;  ///< single run: initial data
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;
