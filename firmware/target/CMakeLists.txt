@@ -46,8 +46,21 @@ add_custom_command(
 add_custom_target(pide_example_expected DEPENDS ${expected_header})
 
 set(linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
-# Any use of global operator new becomes an undefined reference to __wrap__Znwj...
-set(no_operator_new LINKER:--wrap=_Znwj,--wrap=_Znaj,--wrap=_ZnwjRKSt9nothrow_t,--wrap=_ZnajRKSt9nothrow_t,--wrap=_ZnwjSt11align_val_t,--wrap=_ZnajSt11align_val_t)
+# No heap: every global operator new (scalar and array; plain, nothrow,
+# aligned, aligned nothrow) is wrapped, so a use links to the undefined
+# __wrap_<name>. The size_t parameter mangles as 'j' (unsigned int) on this
+# 32-bit target and 'm' (unsigned long) on LP64.
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  set(size_code m)
+else()
+  set(size_code j)
+endif()
+set(no_operator_new "")
+foreach(kind w a)
+  foreach(extra "" RKSt9nothrow_t St11align_val_t St11align_val_tRKSt9nothrow_t)
+    list(APPEND no_operator_new "LINKER:--wrap=_Zn${kind}${size_code}${extra}")
+  endforeach()
+endforeach()
 
 function(pide_add_firmware_example name)
   add_executable(${name} ${ARGN} startup.c)
@@ -87,7 +100,7 @@ set_tests_properties(firmware_target_size_probe PROPERTIES TIMEOUT 60)
 add_test(NAME firmware_target_no_operator_new
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses_new)
 set_tests_properties(firmware_target_no_operator_new PROPERTIES TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "undefined reference to `__wrap__Znwj'" RESOURCE_LOCK pide_build_tree)
+  PASS_REGULAR_EXPRESSION "undefined reference to `__wrap__Zn[wa]${size_code}" RESOURCE_LOCK pide_build_tree)
 # Deterministic instruction counts: QEMU with -icount shift=0.
 set(qemu_icount ${CMAKE_CROSSCOMPILING_EMULATOR})
 list(INSERT qemu_icount 1 -icount shift=0)

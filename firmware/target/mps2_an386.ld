@@ -1,36 +1,81 @@
-/* QEMU mps2-an386 (Cortex-M4F). The 4 MiB ZBT SSRAM at 0x0 serves as flash
-   (the vector table sits at reset VTOR = 0); RAM is the SSRAM at 0x20000000.
-   Flash: vectors, code, constant tables (.rodata), initialisers of .data.
-   RAM:   .data, .bss (controller histories), heap end marker, stack at the top. */
+/* Memory map of the QEMU mps2-an386 board (Cortex-M4F) for the firmware examples.
+ *
+ *   0x00000000  CODE_SSRAM  4 MiB  read-only image: vector table (fetched at
+ *                                  reset, VTOR = 0), code, constant tables,
+ *                                  constructor lists, initial values of .data
+ *   0x20000000  DATA_SSRAM  4 MiB  .data | .bss | heap ->   ...   <- stack
+ *
+ * Symbols for startup.c:  __pide_data_load / __pide_data_start / __pide_data_end,
+ * __pide_bss_start / __pide_bss_end, __pide_stack_top.  Guards: the heap may grow
+ * from `end` up to __pide_heap_limit, the stack keeps at least PIDE_STACK_BYTES
+ * below __pide_stack_top; the link fails if the static data leave no room.
+ * newlib reads `end` (heap start) and the __*_array_* constructor lists. */
+
+PIDE_STACK_BYTES = 64K;
+
 MEMORY
 {
-  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
+  CODE_SSRAM (rx)  : ORIGIN = 0x00000000, LENGTH = 0x00400000
+  DATA_SSRAM (rwx) : ORIGIN = 0x20000000, LENGTH = 0x00400000
 }
-ENTRY(Reset_Handler)
-_estack = ORIGIN(RAM) + LENGTH(RAM);
+
+ENTRY(pide_reset)
+
+__pide_stack_top = ORIGIN(DATA_SSRAM) + LENGTH(DATA_SSRAM);
+__pide_stack_floor = __pide_stack_top - PIDE_STACK_BYTES;
 
 SECTIONS
 {
-  .text : {
-    KEEP(*(.isr_vector))
+  .vectors ORIGIN(CODE_SSRAM) : {
+    KEEP(*(.pide_vectors))
+  } > CODE_SSRAM
+
+  .text : ALIGN(4) {
     *(.text .text.*)
+    KEEP(*(.init))
+    KEEP(*(.fini))
+  } > CODE_SSRAM
+
+  .rodata : ALIGN(4) {
     *(.rodata .rodata.*)
-    KEEP(*(.init)) KEEP(*(.fini))
+  } > CODE_SSRAM
+
+  .ARM.exidx : ALIGN(4) {
+    __exidx_start = .;
+    *(.ARM.exidx .ARM.exidx.* .gnu.linkonce.armexidx.*)
+    __exidx_end = .;
+  } > CODE_SSRAM
+
+  .ctor_lists : ALIGN(4) {
+    __preinit_array_start = .;
+    KEEP(*(.preinit_array))
+    __preinit_array_end = .;
+    __init_array_start = .;
+    KEEP(*(SORT_BY_INIT_PRIORITY(.init_array.*)))
+    KEEP(*(.init_array))
+    __init_array_end = .;
+    __fini_array_start = .;
+    KEEP(*(SORT_BY_INIT_PRIORITY(.fini_array.*)))
+    KEEP(*(.fini_array))
+    __fini_array_end = .;
+  } > CODE_SSRAM
+
+  .data : ALIGN(4) {
+    __pide_data_start = .;
+    *(.data .data.*)
     . = ALIGN(4);
-  } > FLASH
-  .ARM.exidx : { __exidx_start = .; *(.ARM.exidx* .gnu.linkonce.armexidx.*) __exidx_end = .; } > FLASH
-  .init_array : {
-    __preinit_array_start = .; KEEP(*(.preinit_array)) __preinit_array_end = .;
-    __init_array_start = .; KEEP(*(SORT(.init_array.*))) KEEP(*(.init_array)) __init_array_end = .;
-    __fini_array_start = .; KEEP(*(SORT(.fini_array.*))) KEEP(*(.fini_array)) __fini_array_end = .;
-  } > FLASH
-  .data : {
-    _sdata = .; *(.data .data.*) . = ALIGN(4); _edata = .;
-  } > RAM AT > FLASH
-  _sidata = LOADADDR(.data);
-  .bss (NOLOAD) : {
-    __bss_start__ = .; *(.bss .bss.* COMMON) . = ALIGN(4); __bss_end__ = .;
-  } > RAM
-  end = .;
+    __pide_data_end = .;
+  } > DATA_SSRAM AT > CODE_SSRAM
+  __pide_data_load = LOADADDR(.data);
+
+  .bss (NOLOAD) : ALIGN(4) {
+    __pide_bss_start = .;
+    *(.bss .bss.* COMMON)
+    . = ALIGN(4);
+    __pide_bss_end = .;
+  } > DATA_SSRAM
+
+  end = ALIGN(__pide_bss_end, 8);
+  __pide_heap_limit = __pide_stack_floor;
+  ASSERT(end <= __pide_heap_limit, "mps2_an386.ld: .data + .bss leave less than PIDE_STACK_BYTES for the stack")
 }
