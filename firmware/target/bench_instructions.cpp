@@ -2,7 +2,9 @@
 // `-icount shift=0` (virtual time advances with each executed instruction).
 // SysTick counts virtual time; a calibration loop of a known instruction count
 // converts ticks to instructions. Prints `name = value unit` lines, and fails
-// (exit 3) when steps with bad samples take a different number of instructions.
+// (exit 3) when steps with bad samples take a different number of instructions,
+// or when, with saturation on (the same gains with lo/hi = -/+kClip), steps that
+// clip take a different number from steps that do not.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +19,19 @@ namespace {
 using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
 using Controller = pide::Controller<Gains, float>;
 Controller g_controller;
+
+// The example's gains with saturation on: samples scaled by 1e-6 keep |U| far
+// inside [-kClip, kClip], samples scaled by 1e3 push it outside.
+constexpr double kClip = 1e-3;
+struct SaturatingGains : Gains {
+    static constexpr bool saturation_enabled = true;
+    static constexpr double saturation_lo = -kClip;
+    static constexpr double saturation_hi = kClip;
+};
+using SaturatingController = pide::Controller<SaturatingGains, float>;
+SaturatingController g_saturating;
 constexpr std::size_t kBatch = 1000;
+std::uint32_t g_flags[kBatch];  // status flags of each step of a timed saturation batch
 std::array<float, Gains::sensor_count> g_batch[kBatch];  // prepared samples of a timed batch
 std::array<float, Controller::kTapCount> g_plain_data{};  // RAM, like the histories
 
@@ -106,6 +120,30 @@ int main() {
         sink += g_controller.last_applied();
         return ticks_between(start, end);
     };
+    // Saturating configuration: one batch that never clips, one that clips.
+    auto saturating_batch = [&](float scale, std::uint32_t& clipped_steps) {
+        for (std::size_t k = 0; k < kBatch; ++k)
+            for (std::size_t j = 0; j < Gains::sensor_count; ++j)
+                g_batch[k][j] = scale * pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
+        g_saturating.reset();
+        const std::uint32_t start = systick_now();
+        for (std::size_t k = 0; k < kBatch; ++k) {
+            const float u = g_saturating.step(g_batch[k]);
+            __asm volatile("" : : "t"(u) : "memory");
+            g_flags[k] = g_saturating.last_status().flags;
+        }
+        const std::uint32_t end = systick_now();
+        clipped_steps = 0;
+        for (std::uint32_t flags : g_flags) clipped_steps += (flags & pide::kSaturated) != 0 ? 1u : 0u;
+        sink += g_saturating.last_applied();
+        return ticks_between(start, end);
+    };
+    std::uint32_t inside_clipped = 0, outside_clipped = 0;
+    const std::uint32_t inside_ticks = saturating_batch(1e-6f, inside_clipped);
+    const std::uint32_t outside_ticks = saturating_batch(1e3f, outside_clipped);
+    const double saturation_delta =
+        instructions_per_tick * (static_cast<double>(outside_ticks) - static_cast<double>(inside_ticks)) / kBatch;
+
     const std::uint32_t clean_ticks = batch_ticks(false);
     const std::uint32_t bad_ticks = batch_ticks(true);
     const double bad_sample_delta =
@@ -121,9 +159,21 @@ int main() {
     std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", per_dot / taps);
     std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / per_dot);
     std::printf("target_bad_sample_step_delta = %.3f insn\n", bad_sample_delta);
+    std::printf("target_saturating_step = %.0f insn\n", instructions_per_tick * outside_ticks / kBatch);
+    std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside_clipped),
+                static_cast<unsigned>(kBatch), static_cast<unsigned>(inside_clipped));
+    std::printf("target_saturation_step_delta = %.3f insn\n", saturation_delta);
     // One SysTick tick (~40 instructions) over the batch is 0.04 instructions per step.
     if (bad_sample_delta > 0.1 || bad_sample_delta < -0.1) {
         std::printf("FAIL: steps with bad samples take a different instruction count\n");
+        return 3;
+    }
+    if (inside_clipped != 0 || outside_clipped < kBatch / 2) {
+        std::printf("FAIL: the saturation batches do not stay inside / go outside the limits\n");
+        return 3;
+    }
+    if (saturation_delta > 0.1 || saturation_delta < -0.1) {
+        std::printf("FAIL: saturating and non-saturating steps take a different instruction count\n");
         return 3;
     }
     return sink == sink ? 0 : 1;
