@@ -1,5 +1,5 @@
 // bench_plant: plant steps per second, dense vs low-rank kernel, and the wall
-// time of 10 time units at N = 1000 (paper case (i) plant, open loop).
+// time of 10 time units at N = 1000 (paper case (i) plant, open loop), low-rank and dense.
 // Prints `name = value unit`; the dense/low-rank ratio is measured in the same run.
 #include "pide/sim/plant.hpp"
 
@@ -57,5 +57,10 @@ int main() {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("ten_time_units_n1000 = %.3f s\n", seconds);
     std::printf("ten_time_units_n1000_rank = %zu\n", plant.kernel_rank());
+    const auto dense_start = std::chrono::steady_clock::now();
+    Plant dense = make_plant(1000, KernelPath::dense);
+    while (dense.time_s() < 10.0 - 0.5 * dense.step_s()) dense.step(0.0);
+    const double dense_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - dense_start).count();
+    std::printf("ten_time_units_n1000_dense = %.3f s\n", dense_seconds);
     return 0;
 }

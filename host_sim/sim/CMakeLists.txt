@@ -18,3 +18,6 @@ target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_sim PUBLIC cxx_std_20)
 target_link_libraries(pide_sim PUBLIC pide::firmware pide::kernels pide::gains_config)
 pide_host_options(pide_sim)
+# The dense plant step is a chain of dot products (plant.cpp, eight partial sums):
+# -O3 lets the compiler vectorise them in every build type (no -ffast-math).
+set_source_files_properties(src/plant.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -100,3 +100,27 @@ TEST_CASE("sim: delayed outlet mode with a delay off the grid: second order") {
     CHECK(std::log2(e1 / e2) > 1.9);
     CHECK(std::log2(e2 / e3) > 1.9);
 }
+
+TEST_CASE("sim: paper plant, dense and low-rank paths agree to rounding on every node (grids 203 and 400)") {
+    const PlantModel model{[](double x) { return std::sin(pi * x); },
+                           [](double x, double y) { return std::exp(x + y * y); }, 1.0, 2.0};
+    for (const std::size_t grid : {std::size_t{203}, std::size_t{400}}) {
+        CAPTURE(grid);
+        const auto u0 = [](double x) { return std::sin(2.0 * pi * x); };
+        const auto history = [](double tau) { return std::cos(1.5 * pi * (1.0 + tau / 2.0)); };
+        Plant dense(model, grid, u0, history, KernelPath::dense);
+        Plant low_rank(model, grid, u0, history, KernelPath::low_rank);
+        REQUIRE(low_rank.kernel_rank() == 1);
+        while (dense.time_s() < 3.0 - 1e-12) {
+            dense.step(0.0);
+            low_rank.step(0.0);
+        }
+        double scale = 0.0, worst = 0.0;
+        for (std::size_t i = 0; i <= grid; ++i) {
+            scale = std::fmax(scale, std::fabs(low_rank.field()[i]));
+            worst = std::fmax(worst, std::fabs(dense.field()[i] - low_rank.field()[i]));
+        }
+        CHECK(scale > 0.1);
+        CHECK(worst <= 1e-11 * scale);
+    }
+}

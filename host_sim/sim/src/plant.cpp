@@ -97,13 +97,27 @@ inline double Plant::update_node(std::size_t i, double rest, double delayed, dou
     return value;
 }
 
+namespace {
+
+// sum_{m < count} a[m] b[m] in eight independent partial sums (lanes m mod 8),
+// so the loop pipelines and vectorises without reassociation by the compiler.
+double dot(const double* a, const double* b, std::size_t count) {
+    double s[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    std::size_t m = 0;
+    for (; m + 8 <= count; m += 8)
+        for (std::size_t l = 0; l < 8; ++l) s[l] += a[m + l] * b[m + l];
+    for (std::size_t l = 0; m < count; ++m, ++l) s[l] += a[m] * b[m];
+    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+}  // namespace
+
 void Plant::sweep_dense(double inlet_value, double delayed) {
     const std::size_t n = grid_ + 1;
     const double half_outlet = 0.5 * u_next_[grid_];
     for (std::size_t i = grid_; i-- > 0;) {
         const double* row = &f_dense_[i * n];
-        double rest = row[grid_] * half_outlet;
-        for (std::size_t j = i + 1; j < grid_; ++j) rest += row[j] * u_next_[j];
+        const double rest = row[grid_] * half_outlet + dot(row + i + 1, &u_next_[i + 1], grid_ - i - 1);
         update_node(i, rest, delayed, inlet_value);
     }
 }
