@@ -1,8 +1,12 @@
 // Host benchmark of the controller step for the paper's case (i) at T = 0.001
 // with 101 sensors (reconstruction R = 10), side by side in one run with
-//   limit:        a plain contiguous dot product over the same number of taps,
-//   limit_unrolled: the same with the controller's unrolled kernel (pide::dot),
-//   naive:        modulo-indexed rings with the weights recomputed every step.
+//   limit:             the step's own 8-lane kernel (pide::dot) over one
+//                      contiguous array of the same number of taps: the cost of
+//                      the multiply-adds alone, so step/limit is the overhead
+//                      (sample copy, ring segments and tails, lane reduction,
+//                      output stage); goal <= 1.3
+//   serial_plain_dot:  a plain C loop with one accumulator over the same taps
+//   naive:             modulo-indexed rings with the weights recomputed every step.
 // Best of 15 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
@@ -39,7 +43,7 @@ double ns_per_call(F&& f, std::size_t calls) {
     return std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(calls);
 }
 
-// Both limits are opaque calls on data that changes between calls, so that
+// Both dot products are opaque calls on data that changes between calls, so that
 // no part of them can be hoisted out of the timing loop.
 [[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
     float s = 0.0f;
@@ -121,34 +125,34 @@ int main() {
     // Warm the rings past their length so that every split position occurs.
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
 
-    Timing step, limit, limit4, slow;
+    Timing step, limit, serial, slow;
     for (int round = 0; round < 15; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
         limit.add(ns_per_call(
             [&](std::size_t i) {
                 b[i % kTaps] = samples[i % kSampleSets][0];
-                sink = sink + plain_dot(a.data(), b.data(), kTaps);
+                sink = sink + unrolled_dot(a.data(), b.data(), kTaps);
             },
             calls));
-        limit4.add(ns_per_call(
+        serial.add(ns_per_call(
             [&](std::size_t i) {
                 b[i % kTaps] = samples[i % kSampleSets][0];
-                sink = sink + unrolled_dot(a.data(), b.data(), kTaps);
+                sink = sink + plain_dot(a.data(), b.data(), kTaps);
             },
             calls));
         slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
     }
-    const double step_ns = step.best_ns, limit_ns = limit.best_ns, limit4_ns = limit4.best_ns, naive_ns = slow.best_ns;
+    const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
 
     std::printf("controller_taps = %zu taps\n", kTaps);
     std::printf("controller_history_words = %zu words\n", Controller::kHistoryWords);
     std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
     std::printf("controller_step = %.1f ns\n", step_ns);
-    std::printf("limit_plain_dot = %.1f ns\n", limit_ns);
-    std::printf("limit_dot_unrolled = %.1f ns\n", limit4_ns);
+    std::printf("limit_contiguous_dot = %.1f ns\n", limit_ns);
+    std::printf("serial_plain_dot = %.1f ns\n", serial_ns);
     std::printf("naive_modulo_step = %.1f ns\n", naive_ns);
     std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
-    std::printf("step_over_limit_unrolled = %.3f ratio\n", step_ns / limit4_ns);
+    std::printf("step_over_serial_plain_dot = %.3f ratio\n", step_ns / serial_ns);
     std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
     return 0;
 }
