@@ -23,7 +23,7 @@ enum StatusFlag : std::uint32_t {
 struct StepStatus {
     std::uint32_t flags = kStatusOk;            ///< StatusFlag bits of the last step
     std::uint32_t bad_samples = 0;              ///< non-finite samples in the last step
-    std::uint32_t consecutive_bad_outlet = 0;   ///< current run of bad outlet samples
+    std::uint32_t consecutive_bad_outlet = 0;   ///< current run of bad outlet samples, saturating
     std::uint32_t total_bad_samples = 0;        ///< since reset(), saturating
     std::uint32_t total_safe_steps = 0;         ///< steps that applied safe_output, since reset()
 };
