@@ -28,8 +28,19 @@ target_link_libraries(host_sim PRIVATE pide::host_sim_cli)
 pide_host_options(host_sim)
 
 # `cmake --build <dir> --target paper`: the paper's experiment set into <dir>/paper.
+# The gain tables of both cases (header, CSV, report) go into <dir>/paper/gains.
+set(paper_dir ${CMAKE_BINARY_DIR}/paper)
+set(paper_gains_commands "")
+foreach(paper_case IN ITEMS i ii)
+  set(paper_config ${PROJECT_SOURCE_DIR}/configs/paper_case_${paper_case}.conf)
+  list(APPEND paper_gains_commands
+    COMMAND gains_gen --config ${paper_config} --out ${paper_dir}/gains/paper_case_${paper_case}.hpp
+            --csv ${paper_dir}/gains/case_${paper_case} --report ${paper_dir}/gains/case_${paper_case}.json)
+endforeach()
 add_custom_target(paper
-  COMMAND host_sim --paper --out ${CMAKE_BINARY_DIR}/paper --configs ${PROJECT_SOURCE_DIR}/configs
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${paper_dir}/gains
+  ${paper_gains_commands}
+  COMMAND host_sim --paper --out ${paper_dir} --configs ${PROJECT_SOURCE_DIR}/configs
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   COMMENT "host_sim --paper: writing ${CMAKE_BINARY_DIR}/paper/index.html")
