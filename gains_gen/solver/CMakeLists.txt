@@ -1,4 +1,4 @@
-# pide::kernels - the kernel solver (K, F, J, G by marching; NOTES.md sections 2-3),
+# pide::kernels - the kernel solver (K, F, J, G by marching; docs/numerics.md sections 2-3),
 # the Richardson-controlled automatic grid, the nominal kernel and the
 # controller table sampling at the nodes of pide/layout.hpp.
 add_library(pide_kernels STATIC

@@ -1,4 +1,4 @@
-# host_sim tests: the plant against closed forms, the loop against the paper and NOTES.md.
+# host_sim tests: the plant against closed forms, the loop against the paper and docs/numerics.md.
 pide_add_test(host_sim_plant_test SOURCES plant_closed_form_test.cpp open_loop_test.cpp delay_lines_test.cpp
               plant_grid_test.cpp
               LIBS pide::sim)

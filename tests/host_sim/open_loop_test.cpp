@@ -1,4 +1,4 @@
-// Open loop (U = 0 after the input history) against the figures of NOTES.md section 6.
+// Open loop (U = 0 after the input history) against the figures of docs/numerics.md section 6.
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/initial_state.hpp"
 #include "loop_support.hpp"

@@ -1,5 +1,5 @@
 // The paper's comparisons through run() (tables solved at run time, the
-// firmware's RuntimeController), against the reference figures of NOTES.md section 6.
+// firmware's RuntimeController), against the reference figures of docs/numerics.md section 6.
 #include "loop_support.hpp"
 #include "pide/sim/run.hpp"
 
@@ -64,7 +64,7 @@ TEST_CASE("sim: case (i) with both delays under- or over-estimated by 0.1 stays 
         settings.d1_true_s = 1.0 + offset;
         settings.d2_true_s = 2.0 + offset;
         const RunResult result = run(test_config("case_i_t010.conf"), Scenario::compensated, settings);
-        // NOTES.md section 6: about 0.2, 0.022, 0.003, 3e-4 at t = 4, 10, 20, 30.
+        // docs/numerics.md section 6: about 0.2, 0.022, 0.003, 3e-4 at t = 4, 10, 20, 30.
         const double expected[][2] = {{4.0, 0.2}, {10.0, 0.022}, {20.0, 0.003}, {30.0, 3e-4}};
         for (const auto& [t, norm] : expected) {
             CAPTURE(t);

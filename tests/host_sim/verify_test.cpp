@@ -1,5 +1,5 @@
 // verify(): accepts the stable designs and rejects the two failure modes of
-// NOTES.md sections 4 and 5 (on the coarser period 0.01 to keep the run short).
+// docs/numerics.md sections 4 and 5 (on the coarser period 0.01 to keep the run short).
 #include "loop_support.hpp"
 #include "pide/sim/verify.hpp"
 

@@ -1,4 +1,4 @@
-// Exact identities of NOTES.md section 3, for delays in every regime.
+// Exact identities of docs/numerics.md section 3, for delays in every regime.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -90,7 +90,7 @@ TEST_CASE("solver: K(0,0) = Kn(0,0) = -\\int_0^1 f(t,t) dt (the diagonal charact
     }
 }
 
-TEST_CASE("solver: nominal gain of the paper's plant spans NOTES.md's range (-6.02 .. -2.74)") {
+TEST_CASE("solver: nominal gain of the paper's plant spans docs/numerics.md's range (-6.02 .. -2.74)") {
     const std::vector<double> nominal = pide::kernels::nominal_gain(solver_test::paper_plant(1.0, 2.0), 200);
     REQUIRE(nominal.size() == 201);
     const auto [lowest, highest] = std::minmax_element(nominal.begin(), nominal.end());

@@ -1,5 +1,5 @@
 // The paper's two cases against the independently computed reference values
-// of NOTES.md section 3, at the automatically chosen grid.
+// of docs/numerics.md section 3, at the automatically chosen grid.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -46,11 +46,11 @@ void check_case(const Reference& reference) {
 
 }  // namespace
 
-TEST_CASE("solver: paper case (i), D1 = 1, D2 = 2: tables match NOTES.md within 1e-4 at the automatic grid") {
+TEST_CASE("solver: paper case (i), D1 = 1, D2 = 2: tables match docs/numerics.md within 1e-4 at the automatic grid") {
     check_case(kCaseI);
 }
 
-TEST_CASE("solver: paper case (ii), D1 = 2, D2 = 1: tables match NOTES.md within 1e-4 at the automatic grid") {
+TEST_CASE("solver: paper case (ii), D1 = 2, D2 = 1: tables match docs/numerics.md within 1e-4 at the automatic grid") {
     check_case(kCaseII);
 }
 

@@ -1,4 +1,4 @@
-// The two marches of NOTES.md section 3 on a sampled plant (formulas in
+// The two marches of docs/numerics.md section 3 on a sampled plant (formulas in
 // pide/kernels/solve.hpp). Tables are (N+1) x (N+1), row-major.
 #pragma once
 

@@ -91,7 +91,7 @@ TEST_CASE("a single compensated run writes every file; the loop settles after t_
         CAPTURE(svg);
         CHECK(xml_problem(read(dir / svg)).empty());
     }
-    // NOTES.md 6: at T = sensor spacing the residual one period after t_F is about 1e-3 of the peak.
+    // docs/numerics.md 6: at T = sensor spacing the residual one period after t_F is about 1e-3 of the peak.
     const std::string summary = read(dir / "summary.txt");
     const auto at = summary.find("after_tf_over_peak = ");
     REQUIRE(at != std::string::npos);

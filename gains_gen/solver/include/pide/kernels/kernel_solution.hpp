@@ -10,7 +10,7 @@
 //     j0_levels[k]         = J(level_s[k], 0),   gamma_levels[k] = Gam(level_s[k]) = G(level_s[k], 0)
 //
 // F and G are not stored as surfaces; they follow from their characteristics
-// (NOTES.md section 3, r = D1/D2):
+// (docs/numerics.md section 3, r = D1/D2):
 //
 //     F(x,y) = Fb(x + D2 y)  if x + D2 y <= 1,   else 0
 //     G(s,y) = F(0, y - r s) if y >= r s,        else Gam(s - y/r)

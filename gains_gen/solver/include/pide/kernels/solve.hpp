@@ -1,4 +1,4 @@
-// pide/kernels/solve.hpp - solving the kernel equations of NOTES.md section 2.
+// pide/kernels/solve.hpp - solving the kernel equations of docs/numerics.md section 2.
 //
 // Marching order (no iteration, every value depends on values already known):
 //   1. K rows from x = 1 down to x = 0; along each characteristic (x+s, y+s)

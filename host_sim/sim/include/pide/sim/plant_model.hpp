@@ -1,4 +1,4 @@
-// pide/sim/plant_model.hpp - the plant the simulator integrates (NOTES.md section 1):
+// pide/sim/plant_model.hpp - the plant the simulator integrates (docs/numerics.md section 1):
 //
 //     u_t(x,t) = -u_x(x,t) + c(x) u(1, t - D2) + \int_x^1 f(x,y) u(y,t) dy,   x in [0,1]
 //     u(0,t)   = U(t - D1)

@@ -1,4 +1,4 @@
-// pide/sim/verify.hpp - the sampled closed loop's growth per unit time (NOTES.md section 4).
+// pide/sim/verify.hpp - the sampled closed loop's growth per unit time (docs/numerics.md section 4).
 //
 // Power iteration on the simulation: start from random u0 and random input and
 // outlet histories, run the loop (plant + firmware controller exactly as it
