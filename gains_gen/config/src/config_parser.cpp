@@ -12,10 +12,14 @@
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/table_file.hpp"
+#include "text.hpp"
 
 namespace pide::gains {
 
 namespace {
+
+using text::quoted;
+using text::trim;
 
 constexpr std::size_t kDomainSamplesC = 4096;  // intervals of the finiteness check of c
 constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
@@ -36,19 +40,6 @@ constexpr std::array<std::string_view, 88> kCppKeywords{
     "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
     "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
     "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile"};
-
-std::string quoted(std::string_view text) {
-    std::string result(1, '\'');
-    result.append(text);
-    result += '\'';
-    return result;
-}
-
-std::string_view trim(std::string_view text) {
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-    return text;
-}
 
 struct Entry {
     std::size_t line = 0;

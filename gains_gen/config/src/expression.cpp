@@ -5,17 +5,13 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include "text.hpp"
 
 namespace pide::gains {
 
 namespace {
 
-std::string quoted(std::string_view text) {
-    std::string result(1, '\'');
-    result.append(text);
-    result += '\'';
-    return result;
-}
+using text::quoted;
 
 enum class Op : unsigned char {
     constant, var_x, var_y,

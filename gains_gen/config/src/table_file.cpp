@@ -8,19 +8,16 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+#include "text.hpp"
 
 namespace pide::gains {
 
 namespace {
 
+using text::trim;
+
 constexpr std::size_t kMinKnots = 4;
 constexpr double kCoverTolerance = 1e-9;
-
-std::string_view trim(std::string_view text) {
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-    return text;
-}
 
 struct Row {
     std::size_t line;
