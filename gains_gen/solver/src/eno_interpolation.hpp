@@ -14,22 +14,24 @@
 #include <cstddef>
 #include <vector>
 
+#include "pide/quadrature.hpp"
+
 namespace pide::kernels::detail {
+
+/// sum_k L_k(at) values[first + k] on the nodes first .. first+count-1.
+inline double lagrange_window(const std::vector<double>& nodes, const std::vector<double>& values,
+                              std::size_t first, std::size_t count, double at) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < count; ++k)
+        sum += pide::quadrature::lagrange_value(nodes.data() + first, count, k, at) * values[first + k];
+    return sum;
+}
 
 /// nodes sorted ascending, values[k] at nodes[k], nodes.size() >= 1.
 inline double interpolate_eno(const std::vector<double>& nodes, const std::vector<double>& values, double at) {
     const std::size_t size = nodes.size();
     const std::size_t count = std::min<std::size_t>(4, size);
-    if (count < 4) {
-        double sum = 0.0;
-        for (std::size_t k = 0; k < count; ++k) {
-            double weight = 1.0;
-            for (std::size_t m = 0; m < count; ++m)
-                if (m != k) weight *= (at - nodes[m]) / (nodes[k] - nodes[m]);
-            sum += weight * values[k];
-        }
-        return sum;
-    }
+    if (count < 4) return lagrange_window(nodes, values, 0, count, at);
     const auto above = static_cast<std::size_t>(std::upper_bound(nodes.begin(), nodes.end(), at) - nodes.begin());
     const std::size_t interval = std::clamp<std::size_t>(above == 0 ? 0 : above - 1, 0, size - 2);  // [x_i, x_{i+1}]
     const std::size_t lowest = interval >= 2 ? interval - 2 : 0;
@@ -51,14 +53,7 @@ inline double interpolate_eno(const std::vector<double>& nodes, const std::vecto
             best_first = first;
         }
     }
-    double sum = 0.0;
-    for (std::size_t k = best_first; k < best_first + 4; ++k) {
-        double weight = 1.0;
-        for (std::size_t m = best_first; m < best_first + 4; ++m)
-            if (m != k) weight *= (at - nodes[m]) / (nodes[k] - nodes[m]);
-        sum += weight * values[k];
-    }
-    return sum;
+    return lagrange_window(nodes, values, best_first, 4, at);
 }
 
 }  // namespace pide::kernels::detail

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "pide/quadrature.hpp"
+
 namespace pide::kernels::detail {
 
 struct Stencil {
@@ -26,16 +28,10 @@ inline Stencil lagrange_stencil(double t, std::size_t lo, std::size_t hi) {
     const double highest_first = static_cast<double>(hi + 1 - stencil.count);
     const double first = std::clamp(std::floor(t) - 1.0, static_cast<double>(lo), highest_first);
     stencil.first = static_cast<std::size_t>(first);
-    for (std::size_t k = 0; k < stencil.count; ++k) {
-        const double node_k = first + static_cast<double>(k);
-        double weight = 1.0;
-        for (std::size_t m = 0; m < stencil.count; ++m) {
-            if (m == k) continue;
-            const double node_m = first + static_cast<double>(m);
-            weight *= (t - node_m) / (node_k - node_m);
-        }
-        stencil.weight[k] = weight;
-    }
+    double nodes[4] = {};
+    for (std::size_t k = 0; k < stencil.count; ++k) nodes[k] = first + static_cast<double>(k);
+    for (std::size_t k = 0; k < stencil.count; ++k)
+        stencil.weight[k] = pide::quadrature::lagrange_value(nodes, stencil.count, k, t);
     return stencil;
 }
 
