@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "pide/dot_product.hpp"
 
 namespace pide::sim {
 
@@ -97,20 +98,9 @@ inline double Plant::update_node(std::size_t i, double rest, double delayed, dou
     return value;
 }
 
-namespace {
-
-// sum_{m < count} a[m] b[m] in eight independent partial sums (lanes m mod 8),
-// so the loop pipelines and vectorises without reassociation by the compiler.
-double dot(const double* a, const double* b, std::size_t count) {
-    double s[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    std::size_t m = 0;
-    for (; m + 8 <= count; m += 8)
-        for (std::size_t l = 0; l < 8; ++l) s[l] += a[m + l] * b[m + l];
-    for (std::size_t l = 0; m < count; ++m, ++l) s[l] += a[m] * b[m];
-    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
-}
-
-}  // namespace
+// The dense rows use the controller's eight-lane dot product (pide/dot_product.hpp),
+// which pipelines and vectorises without reassociation by the compiler.
+using pide::dot;
 
 void Plant::sweep_dense(double inlet_value, double delayed) {
     const std::size_t n = grid_ + 1;
