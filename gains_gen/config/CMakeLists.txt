@@ -12,6 +12,7 @@ add_library(pide_gains_config STATIC
   src/number_format.cpp
   src/report_writer.cpp
   src/spline.cpp
+  src/table_budget.cpp
   src/table_file.cpp)
 add_library(pide::gains_config ALIAS pide_gains_config)
 target_include_directories(pide_gains_config PUBLIC

@@ -4,9 +4,10 @@ set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
   SOURCES expression_test.cpp config_test.cpp table_test.cpp digest_test.cpp
-          number_format_test.cpp atomic_file_test.cpp
+          number_format_test.cpp atomic_file_test.cpp table_budget_test.cpp
   LIBS pide::gains_config)
-target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
+target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
+  PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp LIBS pide::gains_config)
 target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
@@ -56,6 +57,14 @@ gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the 
   --config ${data_dir}/unreachable.conf ${outputs})
 gains_gen_cli(non_finite_kernel 3 "non_finite.conf: numerical failure"
   --config ${data_dir}/non_finite.conf ${outputs})
+# Table budget: refused before the solve, with no output left; the exact size passes.
+gains_gen_cli(over_budget 2
+  "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28040012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"
+  --config ${data_dir}/over_budget.conf ${outputs})
+gains_gen_cli(budget_one_byte_short 2
+  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 172 bytes .*more than max_table_bytes = 171 \\(line 9\\)"
+  --config ${data_dir}/budget_short.conf ${outputs})
+gains_gen_cli(budget_exact 0 "^$" --config ${data_dir}/budget_exact.conf ${outputs})
 # The header is written first, then the report fails: the header must be removed again.
 gains_gen_cli(unwritable_output 2 "cannot write '.*blocker/report.json'"
   --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp --report @W@/blocker/report.json)

@@ -67,6 +67,7 @@ TEST_CASE("config: the minimal file and its defaults") {
     CHECK_FALSE(config.allow_discontinuous_kernels);
     CHECK(config.relative_tolerance == 1e-5);
     CHECK(config.max_grid == 1280);
+    CHECK(config.max_table_bytes == 262144);
     CHECK(config.c_text == "sin(pi * x)");
     CHECK(config.f_text == "exp(x + y^2)");
     CHECK(config.c(0.25) == std::sin(std::numbers::pi * 0.25));
@@ -89,7 +90,8 @@ TEST_CASE("config: every optional key") {
                                            "reconstruction = off   # point sensors\n"
                                            "allow_discontinuous_kernels = true\n"
                                            "tolerance = 1e-6\n"
-                                           "max_grid = 640\n",
+                                           "max_grid = 640\n"
+                                           "max_table_bytes = 65536\n",
                                        "plant.conf");
     CHECK(config.grid == std::optional<std::size_t>(80));
     CHECK(config.quadrature == pide::Quadrature::trapezoid);
@@ -103,6 +105,7 @@ TEST_CASE("config: every optional key") {
     CHECK(config.allow_discontinuous_kernels);
     CHECK(config.relative_tolerance == 1e-6);
     CHECK(config.max_grid == 640);
+    CHECK(config.max_table_bytes == 65536);
     CHECK(parse_config(with_line("quadrature", "") + "quadrature = simpson\n", "p").quadrature ==
           pide::Quadrature::simpson);
 }
@@ -133,6 +136,31 @@ TEST_CASE("config: source_correction is on by default and acts only with the rec
 TEST_CASE("config: error messages name file, line, key and value") {
     const std::string message = error_of(with_line("D1", "D1 = 1.5x"));
     CHECK(message == "plant.conf:3: key 'D1': value '1.5x': malformed number");
+}
+
+TEST_CASE("config: checks after parsing report the key's line and value (key_error)") {
+    const Config config = parse_config(kMinimal, "plant.conf");
+    CHECK(std::string(pide::gains::key_error(config, "period", "too short").what()) ==
+          "plant.conf:5: key 'period': value '0.01': too short");
+    CHECK(std::string(pide::gains::key_error(config, "max_table_bytes", "too small").what()) ==
+          "plant.conf: key 'max_table_bytes': too small");
+    REQUIRE(config.key_sites.count("sensors") == 1);
+    CHECK(config.key_sites.find("sensors")->second.line == 6);
+    CHECK(config.key_sites.find("sensors")->second.value == "101");
+}
+
+TEST_CASE("config: max_table_bytes is a whole number of bytes from 1 to 2^40") {
+    CHECK(parse_config(kMinimal + "max_table_bytes = 1\n", "p").max_table_bytes == 1);
+    CHECK(parse_config(kMinimal + "max_table_bytes = 1099511627776\n", "p").max_table_bytes == 1099511627776U);
+    CHECK(error_of(kMinimal + "max_table_bytes = 0\n") == "plant.conf:7: key 'max_table_bytes': value '0': must be >= 1");
+    CHECK(error_of(kMinimal + "max_table_bytes = -4096\n") ==
+          "plant.conf:7: key 'max_table_bytes': value '-4096': malformed integer (a whole number is expected)");
+    CHECK(contains(error_of(kMinimal + "max_table_bytes = 256k\n"), "key 'max_table_bytes': value '256k': malformed integer"));
+    CHECK(contains(error_of(kMinimal + "max_table_bytes = 2.5e5\n"), "value '2.5e5': malformed integer"));
+    CHECK(contains(error_of(kMinimal + "max_table_bytes =\n"), "key 'max_table_bytes': value '': malformed integer"));
+    CHECK(error_of(kMinimal + "max_table_bytes = 1099511627777\n") ==
+          "plant.conf:7: key 'max_table_bytes': value '1099511627777': must be <= 1099511627776 (1 TiB)");
+    CHECK(contains(error_of(kMinimal + "max_table_bytes = 99999999999999999999999\n"), "malformed integer"));
 }
 
 TEST_CASE("config: missing keys") {

@@ -1,6 +1,7 @@
 // gains_gen: plant configuration -> constexpr gains header (+ CSV tables, JSON report).
 //
-// Everything is computed in memory first; then each output is written to a
+// The configuration is read and its table budget checked (before the kernel
+// solve); everything is computed in memory; then each output is written to a
 // temporary and renamed. On any failure every requested output is removed,
 // so no partial or stale file survives an error.
 #include <filesystem>
@@ -44,6 +45,7 @@ int run(const cli::Options& options) {
     gains::Config config;
     try {
         config = gains::load_config(options.config_path);
+        gains::check_table_budget(config);
     } catch (const gains::ConfigError& error) {
         return fail(outputs, error.what(), cli::kExitUsage);
     }
@@ -59,7 +61,8 @@ int run(const cli::Options& options) {
         summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
                   gains::shortest_decimal(generated.solve.error_estimate) + ", " +
                   std::to_string(generated.tables.j1.size() + generated.tables.g1.size() + generated.tables.j0.size()) +
-                  " taps";
+                  " taps, " + std::to_string(gains::table_sizes(config)->bytes()) + " of " +
+                  std::to_string(config.max_table_bytes) + " table bytes";
     } catch (const gains::NumericalError& error) {
         return fail(outputs, error.what(), cli::kExitNumerical);
     } catch (const std::exception& error) {

@@ -1,6 +1,7 @@
 #include "pide/gains/config.hpp"
 
 #include "pide/layout.hpp"
+#include "text.hpp"
 
 namespace pide::gains {
 
@@ -9,6 +10,12 @@ std::size_t Config::reconstruction_factor() const {
 }
 
 bool Config::source_correction_active() const { return source_correction && reconstruction_factor() > 1; }
+
+ConfigError key_error(const Config& config, std::string_view key, std::string_view what) {
+    if (const auto site = config.key_sites.find(key); site != config.key_sites.end())
+        return ConfigError(text::key_message(config.source_path, site->second.line, key, site->second.value, what));
+    return ConfigError(config.source_path + ": key " + text::quoted(key) + ": " + std::string(what));
+}
 
 pide::kernels::Plant Config::plant() const {
     pide::kernels::Plant plant;

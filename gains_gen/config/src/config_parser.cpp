@@ -25,10 +25,10 @@ constexpr std::size_t kDomainSamplesC = 4096;  // intervals of the finiteness ch
 constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 
-constexpr std::array<std::string_view, 19> kKnownKeys{
+constexpr std::array<std::string_view, 20> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
-    "tolerance", "max_grid", "source_correction"};
+    "tolerance", "max_grid", "source_correction", "max_table_bytes"};
 
 constexpr std::array<std::string_view, 88> kCppKeywords{
     "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
@@ -73,14 +73,19 @@ public:
             if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");
         }
         if (has("saturation")) config.saturation = saturation();
+        if (has("max_table_bytes")) {
+            config.max_table_bytes = integer_at_least("max_table_bytes", 1);
+            if (config.max_table_bytes > kLargestMaxTableBytes)
+                fail(at("max_table_bytes"), "must be <= " + std::to_string(kLargestMaxTableBytes) + " (1 TiB)");
+        }
         validate_plant(config);
+        for (const auto& [key, entry] : entries_) config.key_sites.emplace(key, Config::KeySite{entry.line, entry.value});
         return config;
     }
 
 private:
     [[noreturn]] void fail(const Entry& entry, const std::string& what) const {
-        throw ConfigError(source_ + ":" + std::to_string(entry.line) + ": key '" + entry.key + "': value '" +
-                          entry.value + "': " + what);
+        throw ConfigError(text::key_message(source_, entry.line, entry.key, entry.value, what));
     }
 
     void read_entries(std::string_view text) {

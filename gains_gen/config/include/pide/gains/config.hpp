@@ -19,16 +19,20 @@
 //     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
 //     tolerance = 1e-5                relative table error of the automatic grid
 //     max_grid = 1280                 cap of the automatic grid
+//     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
+//                                     1 .. 2^40; gains_gen refuses larger (pide/gains/table_budget.hpp)
 //
 // Table paths are relative to the configuration file's directory. Every
 // error is a ConfigError with the message "FILE:LINE: key 'k': value 'v':
-// what is wrong" (a missing key has no line: "FILE: key 'k': ...").
+// what is wrong" (a missing key has no line: "FILE: key 'k': ..."); checks
+// made after parsing use key_error() for the same form.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -42,6 +46,9 @@
 namespace pide::gains {
 
 enum class Reconstruction { automatic, off };
+
+inline constexpr std::size_t kDefaultMaxTableBytes = 262144;         ///< 256 KiB
+inline constexpr std::size_t kLargestMaxTableBytes = std::size_t{1} << 40;  ///< 1 TiB
 
 struct Config {
     std::string source_path;  ///< the file as named by the caller (for messages)
@@ -68,6 +75,13 @@ struct Config {
     Reconstruction reconstruction = Reconstruction::automatic;
     bool source_correction = true;  ///< as configured; see source_correction_active()
     bool allow_discontinuous_kernels = false;
+    std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
+
+    struct KeySite {
+        std::size_t line = 0;
+        std::string value;  ///< as written
+    };
+    std::map<std::string, KeySite, std::less<>> key_sites;  ///< where each key of the file was set
 
     std::size_t reconstruction_factor() const;  ///< pide::layout::reconstruction_factor
     bool source_correction_active() const;      ///< source_correction and reconstruction_factor() > 1
@@ -78,6 +92,10 @@ class ConfigError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// "FILE:LINE: key 'k': value 'v': what" for a key of config's file, or
+/// "FILE: key 'k': what" when the file did not set it.
+ConfigError key_error(const Config& config, std::string_view key, std::string_view what);
 
 /// Reads and validates a configuration file; throws ConfigError.
 Config load_config(const std::filesystem::path& path);

@@ -7,7 +7,8 @@
 // round-trip decimals, expressions without whitespace and tables replaced by
 // the FNV-1a 64 digest of their bytes (so moving a table file does not change
 // the digest, editing it does). Comments, blank lines, spacing and key order
-// of the file do not change it.
+// of the file do not change it, nor does max_table_bytes (a check of
+// gains_gen that does not change the header).
 #pragma once
 
 #include <cstdint>

@@ -11,4 +11,5 @@
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/report_writer.hpp"
 #include "pide/gains/spline.hpp"
+#include "pide/gains/table_budget.hpp"
 #include "pide/gains/table_file.hpp"

@@ -3,7 +3,8 @@
 //     {"config": "...", "config_digest": "0x...", "grid": N,
 //      "relative_error_estimate": e (Richardson, relative to max |table|), "max_abs_kernel": m,
 //      "solve_seconds": t, "rank": r, "reached_tolerance": true,
-//      "reconstruction_factor": R, "table_sizes": {"j1": n1, "g1": n2, "j0": n3}}
+//      "reconstruction_factor": R, "table_bytes": b (all five tables at the header's scalar),
+//      "max_table_bytes": budget, "table_sizes": {"j1": n1, "g1": n2, "j0": n3}}
 #pragma once
 
 #include <string>

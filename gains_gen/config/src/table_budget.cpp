@@ -1,0 +1,79 @@
+#include "pide/gains/table_budget.hpp"
+
+#include <string>
+
+#include "pide/gains/generate.hpp"
+#include "pide/gains/number_format.hpp"
+#include "pide/layout.hpp"
+
+namespace pide::gains {
+
+namespace {
+
+/// An upper bound of entries() in double: R <= dy/T + 1, L_s <= dy/T + 2,
+/// node_count <= D/T + 2, L_c <= (D2 + dy)/T + 2.
+double entry_bound(const Config& config) {
+    const double gaps = static_cast<double>(config.sensor_count - 1);
+    const double gap_periods = 1.0 / (gaps * config.period_s);
+    return gaps * (3.0 + 2.0 * gap_periods) + config.input_delay_s / config.period_s +
+           2.0 * config.state_delay_s / config.period_s + gap_periods + 8.0;
+}
+
+std::string site_of(const Config& config, const std::string& key) {
+    const auto site = config.key_sites.find(key);
+    if (site == config.key_sites.end()) return key;
+    return key + " = " + site->second.value + " (line " + std::to_string(site->second.line) + ")";
+}
+
+std::string budget_text(const Config& config) {
+    const std::string budget = "max_table_bytes = " + std::to_string(config.max_table_bytes);
+    const auto site = config.key_sites.find("max_table_bytes");
+    if (site == config.key_sites.end()) return "the default " + budget;
+    return budget + " (line " + std::to_string(site->second.line) + ")";
+}
+
+}  // namespace
+
+std::optional<TableSizes> table_sizes(const Config& config) {
+    if (!(entry_bound(config) <= kCountableEntries)) return std::nullopt;
+    const std::size_t factor = config.reconstruction_factor();
+    const pide::LawShape shape = law_shape(config);
+    TableSizes sizes;
+    sizes.j1 = pide::layout::spatial_node_count(config.sensor_count, factor);
+    sizes.g1 = pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count;
+    sizes.j0 = pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count;
+    sizes.spatial_correction = shape.spatial_correction_size();
+    sizes.outlet_correction = shape.outlet_correction_length;
+    sizes.scalar_bytes = config.scalar_is_double ? sizeof(double) : sizeof(float);
+    return sizes;
+}
+
+void check_table_budget(const Config& config) {
+    const std::optional<TableSizes> sizes = table_sizes(config);
+    if (sizes && sizes->bytes() <= config.max_table_bytes) return;
+    const std::string scalar = config.scalar_is_double ? "double" : "float";
+    std::string key = "period";
+    std::string what;
+    if (sizes) {
+        const bool point_sensors_dominate = config.reconstruction_factor() == 1 &&
+                                            sizes->j1 + sizes->spatial_correction >
+                                                sizes->g1 + sizes->j0 + sizes->outlet_correction;
+        if (point_sensors_dominate) key = "sensors";
+        what = "the gain tables would take " + std::to_string(sizes->bytes()) + " bytes (" +
+               std::to_string(sizes->entries()) + " " + scalar + " values: j1 " + std::to_string(sizes->j1) +
+               ", g1 " + std::to_string(sizes->g1) + ", j0 " + std::to_string(sizes->j0) + ", spatial_correction " +
+               std::to_string(sizes->spatial_correction) + ", outlet_correction " +
+               std::to_string(sizes->outlet_correction) + "), more than " + budget_text(config);
+    } else {
+        what = "the gain tables would need more than " + shortest_decimal(kCountableEntries) + " " + scalar +
+               " values, far more than " + budget_text(config);
+    }
+    std::string others;
+    for (const std::string other : {"period", "sensors", "D1", "D2"})
+        if (other != key) others += ", " + site_of(config, other);
+    what += "; their lengths follow from " + key + others +
+            ": use a longer period, fewer sensors or shorter delays, or raise max_table_bytes";
+    throw key_error(config, key, what);
+}
+
+}  // namespace pide::gains
