@@ -146,6 +146,7 @@ int main() {
 
     std::printf("controller_taps = %zu taps\n", kTaps);
     std::printf("controller_history_words = %zu words\n", Controller::kHistoryWords);
+    std::printf("controller_history_storage_words = %zu words\n", Controller::kHistoryStorageWords);
     std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
     std::printf("controller_step = %.1f ns\n", step_ns);
     std::printf("limit_contiguous_dot = %.1f ns\n", limit_ns);

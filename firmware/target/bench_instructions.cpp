@@ -154,6 +154,8 @@ int main() {
     const double taps = static_cast<double>(Controller::kTapCount);
     std::printf("target_instructions_per_tick = %.3f insn\n", instructions_per_tick);
     std::printf("target_taps_per_step = %u taps\n", static_cast<unsigned>(Controller::kTapCount));
+    std::printf("target_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
+                static_cast<unsigned>(Controller::kMultiplyAddCount));
     std::printf("target_step = %.0f insn\n", per_step);
     std::printf("target_step_per_tap = %.3f insn/tap\n", per_step / taps);
     std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", per_dot / taps);

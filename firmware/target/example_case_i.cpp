@@ -55,9 +55,13 @@ int main() {
     std::printf("steps = %u\ntaps_per_step = %u\nmax_abs_error = %.3g\nmax_error_over_band = %.3g\n",
                 static_cast<unsigned>(pide_example::kSteps), static_cast<unsigned>(Controller::kTapCount), worst_error,
                 worst_band);
-    std::printf("controller_ram = %u bytes (histories %u bytes)\n", static_cast<unsigned>(sizeof(Controller)),
-                static_cast<unsigned>(Controller::kHistoryWords * sizeof(float)));
-    std::printf("controller_flash_tables = %u bytes\n", static_cast<unsigned>(Controller::kTapCount * sizeof(float)));
+    std::printf("controller_ram = %u bytes (histories %u bytes: %u history words + 3 x %u mirror words)\n",
+                static_cast<unsigned>(sizeof(Controller)),
+                static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
+                static_cast<unsigned>(Controller::kHistoryWords), static_cast<unsigned>(pide::kRingMirrorWords));
+    std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
+                static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
+                static_cast<unsigned>(Controller::kMultiplyAddCount));
     if (mismatches != 0) {
         std::printf("FAIL: %u mismatches\n", static_cast<unsigned>(mismatches));
         return 3;

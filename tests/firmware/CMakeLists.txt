@@ -4,7 +4,7 @@
 pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
-          test_fine_period.cpp
+          test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp
   LIBS pide::firmware)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

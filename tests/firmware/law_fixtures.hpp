@@ -100,4 +100,29 @@ inline double sample(std::size_t j, std::size_t sensors, std::size_t k, double p
     return std::sin(0.7 + 3.1 * (y - t)) + 0.3 * std::cos(11.0 * t + 2.0 * y) + 0.2 * noise;
 }
 
+/// 108 shapes: three rules, 2..10 sensors, whole and fractional delays whose
+/// history lengths cover every residue mod 8.
+inline std::vector<Case> shape_sweep() {
+    std::vector<Case> cases;
+    const pide::Quadrature rules[] = {pide::Quadrature::simpson_alt, pide::Quadrature::simpson,
+                                      pide::Quadrature::trapezoid};
+    std::size_t variant = 0;
+    for (pide::Quadrature rule : rules) {
+        for (std::size_t sensors = 2; sensors <= 10; ++sensors) {
+            for (int fraction = 0; fraction < 4; ++fraction) {
+                Case c;
+                c.rule = rule;
+                c.sensors = sensors;
+                c.period_s = 0.01;
+                // Whole and fractional delays, history lengths covering every residue mod 8.
+                c.state_delay_s = 0.01 * (static_cast<double>(3 + variant % 13) + 0.25 * fraction);
+                c.input_delay_s = 0.01 * (static_cast<double>(1 + (variant * 7) % 11) + 0.3 * (fraction % 2));
+                cases.push_back(c);
+                ++variant;
+            }
+        }
+    }
+    return cases;
+}
+
 }  // namespace fixtures

@@ -53,9 +53,10 @@ Errors max_relative_error(const pide::RuntimeParameters& p, Step&& step, std::si
     return worst;
 }
 
-// Float: the samples and coefficients are rounded to float, so where terms cancel
-// the error relative to |U| exceeds 1e-6 (measured up to ~4e-6 on the sweep,
-// reported there); the bound is checked relative to the sum of |terms| only.
+// Float: the coefficients are the law's rounded to float, within 2u (u = 2^-24)
+// of the sum of |terms| (test_float_arithmetic.cpp), so the bound is checked
+// relative to that sum; relative to |U| it would be u times the condition
+// number, unbounded as U -> 0.
 double check_errors(const Errors& e, double bound) {
     CHECK(e.of_terms < bound);
     if (!e.single) CHECK(e.of_value < bound);
@@ -71,32 +72,10 @@ Errors runtime_error(const Case& c) {
     return max_relative_error<Scalar>(p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
 }
 
-std::vector<Case> sweep_cases() {
-    std::vector<Case> cases;
-    const Quadrature rules[] = {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid};
-    std::size_t variant = 0;
-    for (Quadrature rule : rules) {
-        for (std::size_t sensors = 2; sensors <= 10; ++sensors) {
-            for (int fraction = 0; fraction < 4; ++fraction) {
-                Case c;
-                c.rule = rule;
-                c.sensors = sensors;
-                c.period_s = 0.01;
-                // Whole and fractional delays, history lengths covering every residue mod 8.
-                c.state_delay_s = 0.01 * (static_cast<double>(3 + variant % 13) + 0.25 * fraction);
-                c.input_delay_s = 0.01 * (static_cast<double>(1 + (variant * 7) % 11) + 0.3 * (fraction % 2));
-                cases.push_back(c);
-                ++variant;
-            }
-        }
-    }
-    return cases;
-}
-
 }  // namespace
 
 TEST_CASE("step matches the long-double law in double (1e-12) over many shapes") {
-    for (const Case& c : sweep_cases()) {
+    for (const Case& c : fixtures::shape_sweep()) {
         CAPTURE(c.sensors);
         CAPTURE(c.state_delay_s);
         CAPTURE(c.input_delay_s);
@@ -107,7 +86,7 @@ TEST_CASE("step matches the long-double law in double (1e-12) over many shapes")
 
 TEST_CASE("step matches the long-double law in float (1e-6) over many shapes") {
     double worst_of_value = 0.0;
-    for (const Case& c : sweep_cases()) {
+    for (const Case& c : fixtures::shape_sweep()) {
         CAPTURE(c.sensors);
         CAPTURE(c.state_delay_s);
         CAPTURE(c.input_delay_s);

@@ -7,10 +7,11 @@
 // kernel values, end corrections, reconstruction FIR weights and history
 // interpolation, plus the header's source-term correction tables) are static
 // constexpr arrays computed at compile time from the header's tables (flash
-// on the target). The object holds only the
-// histories and a few words of state (RAM):
+// on the target), each zero-padded to a multiple of 8 entries. The object
+// holds only the histories, each with a 7-word mirror (history_ring.hpp),
+// and a few words of state (RAM):
 //
-//     sensor_rows_ [L_s * (M-1)]   outlet_ [L_o]   input_ [L_i - 1]   core_ (heads, status)
+//     sensor_rows_ [L_s (M-1) + 7]   outlet_ [L_o + 7]   input_ [L_i - 1 + 7]   core_ (heads, status)
 //
 // A header whose format version, sizes or constants do not match, whose
 // 1 - c_0 is 0, or whose spatial grid exceeds kMaxCompileTimeSpatialNodes fails
@@ -121,16 +122,23 @@ public:
     static constexpr std::size_t kSpatialSize = kShape.spatial_size();
     static constexpr std::size_t kOutletSize = kShape.outlet_size();
     static constexpr std::size_t kInputSize = kShape.input_size();
-    /// Multiply-adds per step, and the history words the law needs.
+    /// Taps of the law, and the history words it needs.
     static constexpr std::size_t kTapCount = kShape.tap_count();
     static constexpr std::size_t kHistoryWords = kTapCount;
+    /// Words the rings store (histories plus three mirrors), and multiply-adds per step
+    /// (each ring's taps rounded up to whole blocks of 8).
+    static constexpr std::size_t kHistoryStorageWords =
+        ring_storage_words(kSpatialSize) + ring_storage_words(kOutletSize) + ring_storage_words(kInputSize);
+    static constexpr std::size_t kMultiplyAddCount = ring_coefficient_words(kSpatialSize) +
+                                                     ring_coefficient_words(kOutletSize) +
+                                                     ring_coefficient_words(kInputSize);
 
-    static constexpr std::array<Scalar, kSpatialSize> kSpatialCoefficients =
-        detail::gains_spatial_coefficients<Gains, Scalar, kSpatialSize>();
-    static constexpr std::array<Scalar, kOutletSize> kOutletCoefficients =
-        detail::gains_outlet_coefficients<Gains, Scalar, kOutletSize>();
-    static constexpr std::array<Scalar, kInputSize> kInputCoefficients =
-        detail::gains_input_coefficients<Gains, Scalar, kInputSize>();
+    static constexpr std::array<Scalar, ring_coefficient_words(kSpatialSize)> kSpatialCoefficients =
+        detail::gains_spatial_coefficients<Gains, Scalar, ring_coefficient_words(kSpatialSize)>();
+    static constexpr std::array<Scalar, ring_coefficient_words(kOutletSize)> kOutletCoefficients =
+        detail::gains_outlet_coefficients<Gains, Scalar, ring_coefficient_words(kOutletSize)>();
+    static constexpr std::array<Scalar, ring_coefficient_words(kInputSize)> kInputCoefficients =
+        detail::gains_input_coefficients<Gains, Scalar, ring_coefficient_words(kInputSize)>();
     static constexpr double kImplicitFactor = implicit_input_factor(kShape, Gains::j0.data());
     static_assert(kImplicitFactor != 0.0,
                   "pide::Controller: 1 - c_0 == 0 (c_0 = w_0 T J(0,0), the lag-0 input coefficient, is 1): "
@@ -146,17 +154,17 @@ public:
 
     /// samples[j] = u(y_j, t_k), j = 0..sensor_count-1 (the last is the outlet u(1, t_k)).
     /// Returns the input to apply for the next period.
-    Scalar step(const Scalar* samples) noexcept { return core_.step(tables(), buffers(), samples); }
+    Scalar step(const Scalar* samples) noexcept { return core_.step(law_tables(), buffers(), samples); }
     Scalar step(const std::array<Scalar, sensor_count>& samples) noexcept { return step(samples.data()); }
 
     /// Zero history, counters and status.
-    void reset() noexcept { core_.reset(tables(), buffers()); }
+    void reset() noexcept { core_.reset(law_tables(), buffers()); }
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
     /// l = 1..kInputSize; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletSize-1.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
-        core_.preload(tables(), buffers(), input_at_lag, outlet_at_lag);
+        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
     }
 
     const StepStatus& last_status() const noexcept { return core_.last_status(); }
@@ -164,20 +172,21 @@ public:
     const FaultPolicy<Scalar>& fault_policy() const noexcept { return core_.fault_policy(); }
     Scalar last_applied() const noexcept { return core_.last_applied(); }
 
-private:
-    static constexpr LawTables<Scalar> tables() noexcept {
+    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
+    static constexpr LawTables<Scalar> law_tables() noexcept {
         return LawTables<Scalar>{kSpatialCoefficients.data(), kShape.spatial.row_width, kShape.spatial.history_rows,
                                  kOutletCoefficients.data(),  kOutletSize,
                                  kInputCoefficients.data(),   kInputSize,
                                  kImplicitGain,               kOutputStage};
     }
+private:
     LawBuffers<Scalar> buffers() noexcept {
         return LawBuffers<Scalar>{sensor_rows_.data(), outlet_.data(), input_.data()};
     }
 
-    std::array<Scalar, kSpatialSize> sensor_rows_{};
-    std::array<Scalar, kOutletSize> outlet_{};
-    std::array<Scalar, kInputSize> input_{};
+    std::array<Scalar, ring_storage_words(kSpatialSize)> sensor_rows_{};
+    std::array<Scalar, ring_storage_words(kOutletSize)> outlet_{};
+    std::array<Scalar, ring_storage_words(kInputSize)> input_{};
     ControllerCore<Scalar> core_{};
 };
 

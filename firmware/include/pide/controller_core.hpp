@@ -6,18 +6,19 @@
 //
 //     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
 //     outlet <- push u(1, t_k)                  (bad sample: last good outlet value)
-//     A      = sum over the three rings of coefficients x history, two contiguous
-//              segments per ring, one set of dot lanes  (input holds U_{k-1}, U_{k-2}, ...)
+//     A      = sum over the three rings of coefficients x history, two runs of
+//              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
 //     U_f    = U_{k-1} + a (U_cmd - U_{k-1}),  a = T/(tau + T)   (a = 1: no filter)
 //     U_k    = clamp(U_f, lo, hi)  if saturation (not for NaN), or safe_output in the safe state
 //     input  <- push U_k;  return U_k
 //
-// Buffers (all rings grow downwards, history_ring.hpp):
+// Buffers (all rings grow downwards and end in a 7-word mirror, history_ring.hpp;
+// each coefficient table is zero-padded to a multiple of 8 entries):
 //
-//     sensor_rows [L_s][M-1]  ring of rows, one row = the M-1 sensor samples of one period
-//     outlet      [L_o]       u(1, t_k - l T), l = 0..L_o-1
-//     input       [L_i - 1]   U_{k-l},         l = 1..L_i-1 (the applied values)
+//     sensor_rows [L_s (M-1) + 7]  ring of rows, one row = the M-1 sensor samples of one period
+//     outlet      [L_o + 7]        u(1, t_k - l T), l = 0..L_o-1
+//     input       [L_i - 1 + 7]    U_{k-l},         l = 1..L_i-1 (the applied values)
 //
 // Bad samples, the clamp and the safe state are handled with integer masks
 // (finite.hpp), the bad-outlet run saturates at UINT32_MAX, so the instruction path does not depend on the data; the only branch on
@@ -33,6 +34,12 @@
 #include "pide/history_ring.hpp"
 #include "pide/status.hpp"
 
+#if defined(__GNUC__)
+#define PIDE_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define PIDE_ALWAYS_INLINE inline
+#endif
+
 namespace pide {
 
 template <class Scalar>
@@ -44,7 +51,7 @@ struct OutputStage {
 };
 
 template <class Scalar>
-struct LawTables {
+struct LawTables {  // coefficient tables hold ring_coefficient_words(length) entries
     const Scalar* spatial = nullptr;  ///< [sensor_rows * sensor_width], lag-major
     std::size_t sensor_width = 0;     ///< M-1
     std::size_t sensor_rows = 0;      ///< L_s >= 1
@@ -57,19 +64,19 @@ struct LawTables {
 };
 
 template <class Scalar>
-struct LawBuffers {
-    Scalar* sensor_rows = nullptr;  ///< [sensor_rows * sensor_width]
-    Scalar* outlet = nullptr;       ///< [outlet_length]
-    Scalar* input = nullptr;        ///< [input_length]
+struct LawBuffers {  // each ring holds ring_storage_words(length) words
+    Scalar* sensor_rows = nullptr;  ///< [sensor_rows * sensor_width + 7]
+    Scalar* outlet = nullptr;       ///< [outlet_length + 7]
+    Scalar* input = nullptr;        ///< [input_length + 7]
 };
 
 template <class Scalar>
 class ControllerCore {
 public:
     void reset(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
-        for (std::size_t i = 0; i < t.sensor_rows * t.sensor_width; ++i) b.sensor_rows[i] = Scalar(0);
-        for (std::size_t i = 0; i < t.outlet_length; ++i) b.outlet[i] = Scalar(0);
-        for (std::size_t i = 0; i < t.input_length; ++i) b.input[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.sensor_rows * t.sensor_width); ++i) b.sensor_rows[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.outlet_length); ++i) b.outlet[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.input_length); ++i) b.input[i] = Scalar(0);
         row_head_ = 0;
         outlet_head_ = 0;
         input_head_ = 0;
@@ -86,13 +93,15 @@ public:
                  OutletAtLag&& outlet_at_lag) noexcept {
         input_head_ = 0;
         for (std::size_t l = 1; l <= t.input_length; ++l) b.input[l - 1] = finite_or_zero(input_at_lag(l));
+        ring_refresh_mirror(b.input, t.input_length);
         applied_ = b.input[0];
         // The next push writes lag 0 at slot outlet_length-1; lag l then sits at slot l-1.
         outlet_head_ = 0;
         for (std::size_t l = 1; l < t.outlet_length; ++l) b.outlet[l - 1] = finite_or_zero(outlet_at_lag(l));
+        ring_refresh_mirror(b.outlet, t.outlet_length);
     }
 
-    Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
+    PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
         StepStatus& st = status_;
         std::uint32_t flags = kStatusOk;
 
@@ -102,12 +111,14 @@ public:
         Scalar* row = b.sensor_rows + row_head_ * width;
         const std::uint32_t bad_sensors = copy_finite(samples, previous_row, row, width);
         if (!primed_) prime_rows(t, b);
+        ring_refresh_mirror(b.sensor_rows, t.sensor_rows * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 
         const Scalar last_outlet = b.outlet[outlet_head_];
         outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_length);
         std::uint32_t bad_outlet = 0;
         b.outlet[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
+        ring_refresh_mirror(b.outlet, t.outlet_length);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
 
@@ -131,6 +142,7 @@ public:
 
         input_head_ = ring_previous_slot(input_head_, t.input_length);
         b.input[input_head_] = applied;
+        ring_refresh_mirror(b.input, t.input_length);
         applied_ = applied;
 
         st.flags = flags;

@@ -1,25 +1,32 @@
 // pide/dot_product.hpp - the one inner loop of the controller (C++17, no libm).
 //
-//     accumulate_dot(acc, a, b, n):  acc.lane[i mod 8] += a_i b_i,  i < n
-//     lanes_total(acc)            =  pairwise sum of the 8 lanes
-//     dot(a, b, n)                =  lanes_total of one accumulation
+//     accumulate_blocks(acc, a, b, q): acc.lane[i mod 8] += a_i b_i,  i < 8q
+//     accumulate_dot(acc, a, b, n):    acc.lane[i mod 8] += a_i b_i,  i < n
+//     lanes_total(acc)               = pairwise sum of the 8 lanes
+//     dot(a, b, n)                   = lanes_total of one accumulation
 //
 // Eight independent lanes break the floating-point add dependency chain and
-// let the compiler keep them in SIMD registers; several segments (the two
-// halves of each history ring) accumulate into the same lanes and are reduced
-// once. The n mod 8 tail goes to distinct lanes, so it adds no serial chain.
-// Cortex-M4F/M7 (float, hard-float ABI): blocks of 8 taps, each loaded with
-// two vldmia (8 coefficients, 8 samples) and accumulated by 8 vfma into
-// lanes 0-3, 12 instructions per 8 taps. PIDE_PORTABLE_DOT disables it.
+// let the compiler keep them in SIMD registers; several segments accumulate
+// into the same lanes and are reduced once. The history rings
+// (history_ring.hpp) are padded so that every segment is a whole number of
+// blocks and the step never runs a tail; accumulate_dot sends the n mod 8
+// tail to distinct lanes, so it adds no serial chain either.
+// Cortex-M4F/M7 (float, hard-float ABI): each block is loaded with two vldmia
+// (8 coefficients, 8 samples) and accumulated by 8 vfma into lanes 0-3, 12
+// instructions per 8 taps. PIDE_PORTABLE_DOT disables it.
 #pragma once
 
 #include <cstddef>
 
 namespace pide {
 
+/// Taps per block of the dot kernel.
+inline constexpr std::size_t kDotBlock = 8;
+
 template <class Scalar>
 struct DotLanes {
-    Scalar lane[8] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+    Scalar lane[kDotBlock] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0),
+                              Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
 };
 
 template <class Scalar>
@@ -29,41 +36,44 @@ inline Scalar lanes_total(const DotLanes<Scalar>& acc) noexcept {
 }
 
 template <class Scalar>
-inline void accumulate_dot(DotLanes<Scalar>& acc, const Scalar* a, const Scalar* b, std::size_t n) noexcept {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8)
-        for (std::size_t k = 0; k < 8; ++k) acc.lane[k] += a[i + k] * b[i + k];
-    for (std::size_t k = 0; i + k < n; ++k) acc.lane[k] += a[i + k] * b[i + k];
+inline void accumulate_blocks(DotLanes<Scalar>& acc, const Scalar* a, const Scalar* b, std::size_t blocks) noexcept {
+    for (; blocks != 0; --blocks, a += kDotBlock, b += kDotBlock)
+        for (std::size_t k = 0; k < kDotBlock; ++k) acc.lane[k] += a[k] * b[k];
 }
 
 #if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA) && \
     !defined(PIDE_PORTABLE_DOT)
-inline void accumulate_dot(DotLanes<float>& acc, const float* a, const float* b, std::size_t n) noexcept {
-    std::size_t blocks = n / 8;
-    if (blocks != 0) {
-        __asm volatile(
-            "1:\n\t"
-            "vldmia %[a]!, {s8-s15}\n\t"
-            "vldmia %[b]!, {s16-s23}\n\t"
-            "vfma.f32 %[s0], s8, s16\n\t"
-            "vfma.f32 %[s1], s9, s17\n\t"
-            "vfma.f32 %[s2], s10, s18\n\t"
-            "vfma.f32 %[s3], s11, s19\n\t"
-            "vfma.f32 %[s0], s12, s20\n\t"
-            "vfma.f32 %[s1], s13, s21\n\t"
-            "vfma.f32 %[s2], s14, s22\n\t"
-            "vfma.f32 %[s3], s15, s23\n\t"
-            "subs %[blocks], %[blocks], #1\n\t"
-            "bne 1b"
-            : [a] "+r"(a), [b] "+r"(b), [blocks] "+r"(blocks), [s0] "+t"(acc.lane[0]), [s1] "+t"(acc.lane[1]),
-              [s2] "+t"(acc.lane[2]), [s3] "+t"(acc.lane[3])
-            :
-            : "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21",
-              "s22", "s23", "cc", "memory");
-    }
-    for (std::size_t k = 0; k < n % 8; ++k) acc.lane[k] += a[k] * b[k];
+inline void accumulate_blocks(DotLanes<float>& acc, const float* a, const float* b, std::size_t blocks) noexcept {
+    if (blocks == 0) return;
+    __asm volatile(
+        "1:\n\t"
+        "vldmia %[a]!, {s8-s15}\n\t"
+        "vldmia %[b]!, {s16-s23}\n\t"
+        "vfma.f32 %[s0], s8, s16\n\t"
+        "vfma.f32 %[s1], s9, s17\n\t"
+        "vfma.f32 %[s2], s10, s18\n\t"
+        "vfma.f32 %[s3], s11, s19\n\t"
+        "vfma.f32 %[s0], s12, s20\n\t"
+        "vfma.f32 %[s1], s13, s21\n\t"
+        "vfma.f32 %[s2], s14, s22\n\t"
+        "vfma.f32 %[s3], s15, s23\n\t"
+        "subs %[blocks], %[blocks], #1\n\t"
+        "bne 1b"
+        : [a] "+r"(a), [b] "+r"(b), [blocks] "+r"(blocks), [s0] "+t"(acc.lane[0]), [s1] "+t"(acc.lane[1]),
+          [s2] "+t"(acc.lane[2]), [s3] "+t"(acc.lane[3])
+        :
+        : "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22",
+          "s23", "cc", "memory");
 }
 #endif
+
+template <class Scalar>
+inline void accumulate_dot(DotLanes<Scalar>& acc, const Scalar* a, const Scalar* b, std::size_t n) noexcept {
+    const std::size_t blocks = n / kDotBlock;
+    accumulate_blocks(acc, a, b, blocks);
+    const std::size_t done = blocks * kDotBlock;
+    for (std::size_t k = 0; done + k < n; ++k) acc.lane[k] += a[done + k] * b[done + k];
+}
 
 template <class Scalar>
 inline Scalar dot(const Scalar* a, const Scalar* b, std::size_t n) noexcept {

@@ -129,38 +129,21 @@ inline Scalar finite_or(Scalar x, Scalar fallback, std::uint32_t& bad_count) noe
 }
 
 /// out[i] = samples[i] if finite, else fallback[i]; returns the count of non-finite
-/// samples. Blocks of 8 in independent lanes (the compiler may keep them in SIMD registers).
+/// samples. out must not overlap samples or fallback (the loop is vectorised).
 template <class Scalar>
-inline std::uint32_t copy_finite(const Scalar* samples, const Scalar* fallback, Scalar* out, std::size_t n) noexcept {
+inline std::uint32_t copy_finite(const Scalar* __restrict samples, const Scalar* __restrict fallback,
+                                 Scalar* __restrict out, std::size_t n) noexcept {
     using Bits = typename detail::FloatBits<Scalar>::type;
     constexpr Bits exponent = detail::FloatBits<Scalar>::exponent_mask;
-    Bits bad_lanes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        Bits x[8], f[8], r[8];
-        std::memcpy(x, samples + i, sizeof x);
-        std::memcpy(f, fallback + i, sizeof f);
-        for (std::size_t k = 0; k < 8; ++k) {
-            const Bits bad = detail::bad_bit(x[k], exponent);
-            const Bits mask = static_cast<Bits>(Bits{0} - bad);
-            r[k] = static_cast<Bits>((x[k] & ~mask) | (f[k] & mask));
-            bad_lanes[k] = static_cast<Bits>(bad_lanes[k] + bad);
-        }
-        std::memcpy(out + i, r, sizeof r);
-    }
-    for (; i < n; ++i) {
-        Bits x, f;
-        std::memcpy(&x, samples + i, sizeof x);
-        std::memcpy(&f, fallback + i, sizeof f);
+    Bits bad_count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Bits x = detail::bits_of(samples[i]);
         const Bits bad = detail::bad_bit(x, exponent);
         const Bits mask = static_cast<Bits>(Bits{0} - bad);
-        const Bits r = static_cast<Bits>((x & ~mask) | (f & mask));
-        std::memcpy(out + i, &r, sizeof r);
-        bad_lanes[0] = static_cast<Bits>(bad_lanes[0] + bad);
+        out[i] = detail::from_bits<Scalar>(static_cast<Bits>((x & ~mask) | (detail::bits_of(fallback[i]) & mask)));
+        bad_count = static_cast<Bits>(bad_count + bad);
     }
-    Bits bad = 0;
-    for (Bits lane : bad_lanes) bad = static_cast<Bits>(bad + lane);
-    return static_cast<std::uint32_t>(bad);
+    return static_cast<std::uint32_t>(bad_count);
 }
 
 }  // namespace pide

@@ -1,15 +1,25 @@
 // pide/history_ring.hpp - sampled histories stored as rings that grow downwards,
-// read as two contiguous segments (no modulo per tap, no copy per step).
+// read as two contiguous runs of whole dot blocks (no modulo per tap, no copy
+// per step, no tail loop).
 //
-// A ring of n slots with head h holds lag l (0 = newest) at slot (h + l) mod n:
+// A ring of n slots with head h holds lag l (0 = newest) at slot (h + l) mod n.
+// It is stored in n + 7 words: words n..n+6 mirror words 0..6 (refreshed
+// after every push, ring_refresh_mirror), and its coefficient table, in lag
+// order, is padded with zeros to P = ceil8(n) entries:
 //
-//     slot:   0 .. h-1          h  h+1 ...  n-1
-//     lag:    n-h .. n-1        0  1   ...  n-1-h
-//             `-- segment 2 --' `--- segment 1 ---'
+//     word:  0 .. e-1 | e ............. h-1 | h ........ n-1 | n .. n+6
+//     lag:            |   run 2: lags L..   | run 1: lags 0.. | mirror of 0..6
+//                                             `-- run 1 reads on into the mirror
 //
-// so sum_l c_l x(lag l) = dot(c, x + h, n - h) + dot(c + n - h, x, h), with
-// the coefficients c in lag order. A push moves the head down by one slot.
-// A ring of rows (width w) is the same ring on n*w scalars with head h*w.
+//     run 1 = lags 0 .. L-1      at words h .. h+L-1,   L = ceil8(n - h)
+//     run 2 = lags L .. P-1      at words e .. e+P-L-1, e = h + L - n
+//
+// Both runs are whole blocks of 8 (L and P are multiples of 8) and together
+// always P taps, whatever h. Lags n..P-1 have zero coefficients, so the words
+// they read (mirror or older slots) only need to be finite, which every
+// stored value is. A ring of rows (width w) is the same ring on n*w scalars
+// with head h*w. The ring needs n >= 1; the mirror copy runs forwards, so it
+// is right for n < 7 too (a mirror word then repeats an earlier mirror word).
 #pragma once
 
 #include <cstddef>
@@ -18,16 +28,36 @@
 
 namespace pide {
 
+/// Words past the n slots that mirror the first ones.
+inline constexpr std::size_t kRingMirrorWords = kDotBlock - 1;
+
+constexpr std::size_t round_up_to_block(std::size_t n) noexcept {
+    return (n + kDotBlock - 1) / kDotBlock * kDotBlock;
+}
+/// Words of storage for a ring of n slots.
+constexpr std::size_t ring_storage_words(std::size_t n) noexcept { return n + kRingMirrorWords; }
+/// Entries of the zero-padded coefficient table of a ring of n slots.
+constexpr std::size_t ring_coefficient_words(std::size_t n) noexcept { return round_up_to_block(n); }
+
 constexpr std::size_t ring_previous_slot(std::size_t head, std::size_t slots) noexcept {
     return head == 0 ? slots - 1 : head - 1;
 }
 
-/// acc += sum_{l<n} c[l] * (lag l of the ring of n scalars whose head is `head`).
+/// Words n..n+6 <- words 0..6 (after any write to the first 7 slots).
+template <class Scalar>
+inline void ring_refresh_mirror(Scalar* ring, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < kRingMirrorWords; ++i) ring[n + i] = ring[i];
+}
+
+/// acc += sum_{l<n} c[l] * (lag l of the ring of n slots whose head is `head`);
+/// c has ring_coefficient_words(n) entries, ring has ring_storage_words(n).
 template <class Scalar>
 inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar* ring, std::size_t n,
                             std::size_t head) noexcept {
-    accumulate_dot(acc, c, ring + head, n - head);
-    accumulate_dot(acc, c + (n - head), ring, head);
+    const std::size_t first = round_up_to_block(n - head);
+    const std::size_t padded = round_up_to_block(n);
+    accumulate_blocks(acc, c, ring + head, first / kDotBlock);
+    accumulate_blocks(acc, c + first, ring + (head + first - n), (padded - first) / kDotBlock);
 }
 
 }  // namespace pide

@@ -53,9 +53,9 @@ template <class Scalar>
 class RuntimeController {
 public:
     explicit RuntimeController(const RuntimeParameters& p) : shape_(validated_shape(p)) {
-        spatial_.resize(shape_.spatial_size());
-        outlet_coefficients_.resize(shape_.outlet_size());
-        input_coefficients_.resize(shape_.input_size());
+        spatial_.assign(ring_coefficient_words(shape_.spatial_size()), Scalar(0));
+        outlet_coefficients_.assign(ring_coefficient_words(shape_.outlet_size()), Scalar(0));
+        input_coefficients_.assign(ring_coefficient_words(shape_.input_size()), Scalar(0));
         build_spatial_coefficients(shape_, p.j1.data(), spatial_.data(), p.spatial_correction.data());
         build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
                                   p.outlet_correction.data());
@@ -72,9 +72,9 @@ public:
         tables_.output.saturation_enabled = p.saturation_enabled;
         tables_.output.saturation_lo = static_cast<Scalar>(p.saturation_lo);
         tables_.output.saturation_hi = static_cast<Scalar>(p.saturation_hi);
-        sensor_rows_.assign(shape_.spatial_size(), Scalar(0));
-        outlet_.assign(shape_.outlet_size(), Scalar(0));
-        input_.assign(shape_.input_size(), Scalar(0));
+        sensor_rows_.assign(ring_storage_words(shape_.spatial_size()), Scalar(0));
+        outlet_.assign(ring_storage_words(shape_.outlet_size()), Scalar(0));
+        input_.assign(ring_storage_words(shape_.input_size()), Scalar(0));
         FaultPolicy<Scalar> policy;
         policy.max_bad_outlet_steps = p.max_bad_outlet_steps;
         policy.safe_output = static_cast<Scalar>(p.safe_output);
@@ -102,6 +102,8 @@ public:
     std::size_t outlet_history_length() const noexcept { return shape_.outlet_size(); }
     std::size_t tap_count() const noexcept { return shape_.tap_count(); }
     const LawShape& shape() const noexcept { return shape_; }
+    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
+    const LawTables<Scalar>& tables() const noexcept { return tables_; }
 
 private:
     static void require(bool ok, const std::string& what) {
