@@ -15,8 +15,12 @@
 #
 # VERIFY additionally runs `host_sim --verify --config <file>` (closed-loop
 # spectral radius check) after the generation and fails the build when it
-# exits non-zero. It needs the host_sim target, i.e. a host build; in a cross
-# build (or a build without host_sim) VERIFY is skipped with a status message.
+# exits non-zero (the header stays; the verification runs again on the next
+# build). Which host_sim runs:
+#   - the host_sim target of this build (host builds of this repository);
+#   - otherwise PIDE_HOST_SIM_EXECUTABLE, when set (a host_sim built elsewhere
+#     for the build machine; this also lets a cross build verify);
+#   - otherwise VERIFY is skipped with a status message.
 #
 # Which gains_gen runs:
 #   - the gains_gen target of this build (host builds);
@@ -24,10 +28,16 @@
 #   - otherwise (cross builds) gains_gen is built once for the host from this
 #     source tree with ExternalProject (host compiler, no toolchain file, no
 #     tests or benchmarks) in ${CMAKE_BINARY_DIR}/host_gains_gen.
+#
+# A project that includes this module without this repository's top level
+# (no pide::firmware target yet) gets pide::firmware from the firmware/ folder
+# next to this cmake/ folder, in ${CMAKE_BINARY_DIR}/pide_firmware.
 include_guard(GLOBAL)
 
 set(PIDE_GAINS_GEN_EXECUTABLE "" CACHE FILEPATH
     "gains_gen built for the host, used when this build has no gains_gen target (empty: build it)")
+set(PIDE_HOST_SIM_EXECUTABLE "" CACHE FILEPATH
+    "host_sim built for the host, used by VERIFY when this build has no host_sim target (empty: VERIFY is skipped)")
 
 # Sets <out_command> to the gains_gen to run and <out_depends> to what the
 # generation step must depend on.
@@ -66,6 +76,24 @@ function(_pide_gains_generator out_command out_depends)
   endif()
   set(${out_command} "${host_executable}" PARENT_SCOPE)
   set(${out_depends} pide_host_gains_gen "${host_executable}" PARENT_SCOPE)
+endfunction()
+
+# Sets <out_command> to the host_sim that VERIFY runs (empty: none) and
+# <out_depends> to what the verification must depend on.
+function(_pide_gains_verifier out_command out_depends)
+  if(TARGET host_sim)
+    set(${out_command} "$<TARGET_FILE:host_sim>" PARENT_SCOPE)
+    set(${out_depends} host_sim PARENT_SCOPE)
+  elseif(PIDE_HOST_SIM_EXECUTABLE)
+    if(NOT EXISTS "${PIDE_HOST_SIM_EXECUTABLE}")
+      message(FATAL_ERROR "PIDE_HOST_SIM_EXECUTABLE='${PIDE_HOST_SIM_EXECUTABLE}' does not exist")
+    endif()
+    set(${out_command} "${PIDE_HOST_SIM_EXECUTABLE}" PARENT_SCOPE)
+    set(${out_depends} "${PIDE_HOST_SIM_EXECUTABLE}" PARENT_SCOPE)
+  else()
+    set(${out_command} "" PARENT_SCOPE)
+    set(${out_depends} "" PARENT_SCOPE)
+  endif()
 endfunction()
 
 # Sets <out_files> to the absolute paths of the c_table / f_table files named in <config>.
@@ -111,6 +139,9 @@ function(pide_generate_gains target)
   # A new table key must reach the DEPENDS list: re-configure when the config changes.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${config}")
   _pide_gains_generator(generator generator_depends)
+  if(NOT TARGET pide::firmware)
+    add_subdirectory("${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../firmware" "${CMAKE_BINARY_DIR}/pide_firmware")
+  endif()
 
   add_custom_command(
     OUTPUT "${header}" "${report}"
@@ -121,18 +152,20 @@ function(pide_generate_gains target)
   set(outputs "${header}")
 
   if(ARG_VERIFY)
-    if(TARGET host_sim)
+    _pide_gains_verifier(verifier verifier_depends)
+    if(verifier)
       set(stamp "${output_dir}/verified.stamp")
       add_custom_command(
         OUTPUT "${stamp}"
-        COMMAND "$<TARGET_FILE:host_sim>" --verify --config "${config}"
+        COMMAND "${verifier}" --verify --config "${config}"
         COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
-        DEPENDS "${header}" "${config}" ${tables} host_sim
+        DEPENDS "${header}" "${config}" ${tables} ${verifier_depends}
         COMMENT "Verifying the closed loop of ${ARG_CONFIG} with host_sim"
         VERBATIM)
       list(APPEND outputs "${stamp}")
     else()
-      message(STATUS "pide_generate_gains(${target}): VERIFY skipped (no host_sim target in this build)")
+      message(STATUS "pide_generate_gains(${target}): VERIFY skipped "
+                     "(no host_sim target in this build and PIDE_HOST_SIM_EXECUTABLE not set)")
     endif()
   endif()
 
