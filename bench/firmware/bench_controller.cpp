@@ -3,11 +3,11 @@
 //   limit:             the step's own 8-lane kernel (pide::dot) over one
 //                      contiguous array of the same number of taps: the cost of
 //                      the multiply-adds alone, so step/limit is the overhead
-//                      (sample copy, ring segments and tails, lane reduction,
+//                      (sample copy, mirror refresh, two runs per ring, lane reduction,
 //                      output stage); goal <= 1.3
 //   serial_plain_dot:  a plain C loop with one accumulator over the same taps
 //   naive:             modulo-indexed rings with the weights recomputed every step.
-// Best of 15 interleaved rounds; prints `name = value unit` lines.
+// Best of 41 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -126,7 +126,7 @@ int main() {
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
 
     Timing step, limit, serial, slow;
-    for (int round = 0; round < 15; ++round) {
+    for (int round = 0; round < 41; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
         limit.add(ns_per_call(
             [&](std::size_t i) {

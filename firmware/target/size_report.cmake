@@ -2,7 +2,8 @@
 #   cmake -DELF=<file.elf> -DNM=<arm-none-eabi-nm> -DSIZE=<arm-none-eabi-size> -P size_report.cmake
 # Flash = text + data (init values), RAM = data + bss (arm-none-eabi-size), and
 # the controller's share from the symbol table: its coefficient tables
-# (flash), its code when kept out of line (size_probe) and the controller
+# (flash), its code where it is out of line (the pide:: functions and
+# size_probe's pide_probe_ wrappers) and the controller
 # object (RAM: histories and state).
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -33,7 +34,7 @@ foreach(line IN LISTS nm_lines)
       math(EXPR test_data "${test_data} + ${bytes}")
     elseif(name MATCHES "g_plain_data|g_batch")
       math(EXPR test_buffers "${test_buffers} + ${bytes}")
-    elseif(kind MATCHES "^[tTwW]$" AND name MATCHES "pide_probe_")
+    elseif(kind MATCHES "^[tTwW]$" AND name MATCHES "^(pide_probe_|pide::)")
       math(EXPR controller_code "${controller_code} + ${bytes}")
       math(EXPR code "${code} + ${bytes}")
     elseif(kind MATCHES "^[tTwW]$")
@@ -46,7 +47,7 @@ math(EXPR ram "${data} + ${bss}")
 get_filename_component(name "${ELF}" NAME_WE)
 set(controller_code_note "")
 if(controller_code GREATER 0)
-  set(controller_code_note " of which controller step+reset ${controller_code} B")
+  set(controller_code_note " of which controller code ${controller_code} B")
 endif()
 message("size ${name}: flash ${flash} B (controller tables ${tables} B, test data ${test_data} B, "
         "code ${code} B${controller_code_note}), static RAM ${ram} B (controller ${controller} B: histories and state; "

@@ -36,6 +36,9 @@ set_tests_properties(firmware_compile_fail_implicit PROPERTIES
 add_test(NAME firmware_compile_fail_tap_budget COMMAND ${_fw_syntax_check} -DPIDE_BREAK_BUDGET)
 set_tests_properties(firmware_compile_fail_tap_budget PROPERTIES
   PASS_REGULAR_EXPRESSION "more than pide::kMaxCompileTimeSpatialNodes spatial intervals")
+add_test(NAME firmware_compile_fail_input_delay COMMAND ${_fw_syntax_check} -DPIDE_BREAK_INPUT_DELAY)
+set_tests_properties(firmware_compile_fail_input_delay PROPERTIES
+  PASS_REGULAR_EXPRESSION "the input history has no lag")
 add_test(NAME firmware_compile_fail_control COMMAND ${_fw_syntax_check} -Wall -Wextra -Werror)
 
 # Every firmware header compiles on its own, in C++17, with the firmware warnings.

@@ -3,7 +3,8 @@
 // (PIDE_BREAK_SIZE), 1 - c_0 = 0 (PIDE_BREAK_IMPLICIT: trapezoid, T = 1/16,
 // D1 = 2T, J(0,0) = 32, so c_0 = (1/2) T J(0,0) = 1 exactly) or more spatial
 // intervals than the compile-time budget (PIDE_BREAK_BUDGET: 2000 sensors,
-// R = 500) is rejected by pide::Controller's static_asserts.
+// R = 500) or an input delay below 1e-9 T (PIDE_BREAK_INPUT_DELAY: no input
+// lag) is rejected by pide::Controller's static_asserts.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -37,6 +38,13 @@ struct BrokenGains : checked::Gains {
     static constexpr std::size_t reconstruction_factor = 500;
     static constexpr std::size_t spatial_node_count = 1999 * 500 + 1;
     static constexpr std::array<float, spatial_node_count> j1{};
+};
+using Tested = BrokenGains;
+#elif defined(PIDE_BREAK_INPUT_DELAY)
+struct BrokenGains : checked::Gains {
+    static constexpr double input_delay_s = 1e-14;
+    static constexpr std::size_t input_lag_count = 1;
+    static constexpr std::array<float, 1> j0{0.5f};
 };
 using Tested = BrokenGains;
 #else

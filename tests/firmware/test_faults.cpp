@@ -203,6 +203,18 @@ TEST_CASE("run-time parameters are validated with a message naming the value") {
     p.source_correction = true;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("source_correction needs"),
                          std::invalid_argument);
+    // An input delay below 1e-9 T leaves the input history without a lag.
+    p = fixtures::parameters(fault_case());
+    p.input_delay_s = 1e-12 * p.period_s;
+    p.j0.assign(pide::layout::delay_grid(p.input_delay_s, p.period_s).node_count, 0.0);
+    CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("input history has no lag"),
+                         std::invalid_argument);
+    // A gain that is finite in double but overflows float.
+    p = fixtures::parameters(fault_case());
+    p.g1[1] = 1e300;
+    CHECK_NOTHROW(pide::RuntimeController<double>{p});
+    CHECK_THROWS_WITH_AS(pide::RuntimeController<float>{p}, doctest::Contains("overflows the controller's scalar"),
+                         std::invalid_argument);
 }
 
 TEST_CASE("bad-outlet run counter saturates instead of wrapping") {

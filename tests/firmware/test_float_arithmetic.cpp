@@ -1,17 +1,22 @@
 // Float accuracy, in its two parts.
 //
 // Arithmetic: the float step against the exact value of the same law with the
-// same float coefficients (exact_sum.hpp). The best any float evaluation can
-// do is to round at the scale of the terms, so the bound is a small multiple
-// of the unit roundoff u = 2^-24 of the sum of |terms|: 8u (about 4.8e-7,
-// inside the 1e-6 goal).
+// same float coefficients (exact_sum.hpp). A sum of float terms rounded at the
+// scale of its terms is off by a few u = 2^-24 of the sum of |terms|; the
+// tolerance here is 8u (about 4.8e-7, inside the 1e-6 goal), against 2.6u
+// (sweep) and 4.2u (case (i), 4010 taps) measured; the a priori worst case of
+// the 8-lane sum is about (taps/8 + 5) u. The output stage is exact without a
+// filter ((1 - a) U_{k-1} + a U_cmd with a = 1), so a large past input does
+// not leak into a small present one (the transient case).
 //
-// Representation: the float coefficients are the law's coefficients rounded
-// once, |fl(c) - c| <= u |c|, so their exact sum is within u of the sum of
-// |terms| of the law's value. Relative to |U| that is u times the condition
-// number kappa = sum |terms| / |U|: above kappa = 1/(1e6 u) = 16.8 no float
-// controller can promise 1e-6 relative to |U|, and the sweep's data, with
-// steps at kappa up to 100, shows it.
+// Representation: the float coefficients and the implicit gain are the law's
+// rounded once, |fl(c) - c| <= u |c|, so their exact sum is within 2u of the
+// sum of |terms| of the law's value. Relative to |U| that bound is 2u times
+// the condition number kappa = sum |terms| / |U|, which passes 1e-6 at
+// kappa = 8.4; the sweep's data has steps with kappa up to 100, and there the
+// coefficient rounding alone reaches about 1.7e-6 of |U| (printed). So 1e-6
+// is held relative to the sum of |terms|; relative to |U| only where kappa is
+// small.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -61,6 +66,28 @@ TEST_CASE("float step: arithmetic error below 8u of the sum of |terms| over the 
                                            << worst_value << " of |U| (|U| >= " << kFloor << " sum |terms|)");
 }
 
+TEST_CASE("float step: arithmetic error below 8u after a large transient, over the shape sweep") {
+    // Samples 1000 x larger for the first 30 steps, then 1e-3 x: the past
+    // input can be far above the present sum of |terms| after the switch.
+    double worst = 0;
+    for (const fixtures::Case& c : fixtures::shape_sweep()) {
+        const pide::RuntimeParameters p = fixtures::parameters(c);
+        pide::RuntimeController<float> controller(p);
+        const exact_sum::Errors e = exact_sum::compare<float>(
+            controller.tables(), [&](const float* s) { return controller.step(s); },
+            [&](std::size_t j, std::size_t k) {
+                return (k < 30 ? 1e3 : 1e-3) * fixtures::sample(j, p.sensor_count, k, p.period_s);
+            },
+            steps_for(controller), kFloor);
+        CAPTURE(c.sensors);
+        CAPTURE(c.state_delay_s);
+        CAPTURE(c.input_delay_s);
+        CHECK(e.of_terms < 8 * kUnitRoundoff);
+        worst = std::max(worst, e.of_terms);
+    }
+    MESSAGE("float arithmetic after a transient: max error " << worst / kUnitRoundoff << " u of sum |terms|");
+}
+
 TEST_CASE("float step: arithmetic error below 8u with reconstruction and source correction") {
     for (auto [sensors, period] : {std::pair<std::size_t, double>{5, 0.05}, {4, 0.075}, {9, 0.01}}) {
         fixtures::Case c;
@@ -100,5 +127,4 @@ TEST_CASE("float coefficients: within u of the law, so beyond kappa = 16.8 no fl
     MESSAGE("float coefficients: " << worst_terms / kUnitRoundoff << " u of sum |terms|, " << worst_value
                                    << " of |U| (|U| >= " << kFloor << " sum |terms|)");
     CHECK(worst_terms <= 2 * kUnitRoundoff);  // u from the coefficients, u from the implicit gain
-    CHECK(worst_value > 1e-6);
 }

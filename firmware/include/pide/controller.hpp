@@ -105,6 +105,9 @@ class Controller {
                       Gains::outlet_correction_count == detail::gains_law_shape<Gains>().outlet_correction_length,
                   "pide::Controller: outlet_correction_count does not match "
                   "source_correction_outlet_length (0 without source_correction)");
+    static_assert(detail::gains_law_shape<Gains>().input_size() >= 1,
+                  "pide::Controller: input_delay_s is below 1e-9 period_s: the input history has no lag "
+                  "(the law needs at least one past input)");
     static_assert(Gains::output_filter_tau_s >= 0.0, "pide::Controller: output_filter_tau_s must be >= 0");
     static_assert(!Gains::saturation_enabled || Gains::saturation_lo <= Gains::saturation_hi,
                   "pide::Controller: saturation_lo must not exceed saturation_hi");
@@ -147,6 +150,7 @@ public:
         static_cast<Scalar>(kImplicitFactor != 0.0 ? 1.0 / kImplicitFactor : 0.0);
     static constexpr OutputStage<Scalar> kOutputStage{
         static_cast<Scalar>(Gains::period_s / (Gains::output_filter_tau_s + Gains::period_s)),
+        static_cast<Scalar>(Gains::output_filter_tau_s / (Gains::output_filter_tau_s + Gains::period_s)),
         Gains::saturation_enabled, static_cast<Scalar>(Gains::saturation_lo),
         static_cast<Scalar>(Gains::saturation_hi)};
 

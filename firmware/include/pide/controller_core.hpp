@@ -9,7 +9,7 @@
 //     A      = sum over the three rings of coefficients x history, two runs of
 //              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
-//     U_f    = U_{k-1} + a (U_cmd - U_{k-1}),  a = T/(tau + T)   (a = 1: no filter)
+//     U_f    = (1 - a) U_{k-1} + a U_cmd,  a = T/(tau + T)   (a = 1: no filter, U_f = U_cmd exactly)
 //     U_k    = clamp(U_f, lo, hi)  if saturation (not for NaN), or safe_output in the safe state
 //     input  <- push U_k;  return U_k
 //
@@ -21,23 +21,31 @@
 //     input       [L_i - 1 + 7]    U_{k-l},         l = 1..L_i-1 (the applied values)
 //
 // Bad samples, the clamp and the safe state are handled with integer masks
-// (finite.hpp), the bad-outlet run saturates at UINT32_MAX, so the instruction path does not depend on the data; the only branch on
-// state is the one-time priming of the sensor rows on the first step after
+// (finite.hpp) and the bad-outlet run saturates at UINT32_MAX, so the
+// instruction path does not depend on the data. It depends on state only
+// through the ring heads (wrap-around, and whether a ring's second run is
+// empty) and the one-time priming of the sensor rows on the first step after
 // reset() (rows are filled with that step's samples, the best guess of the
 // unseen upstream past).
+//
+// PIDE_ALWAYS_INLINE makes the compiler inline the step into
+// pide::Controller::step, where the table sizes are compile-time constants.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "pide/finite.hpp"
 #include "pide/history_ring.hpp"
 #include "pide/status.hpp"
 
+#ifndef PIDE_ALWAYS_INLINE
 #if defined(__GNUC__)
 #define PIDE_ALWAYS_INLINE [[gnu::always_inline]] inline
 #else
 #define PIDE_ALWAYS_INLINE inline
+#endif
 #endif
 
 namespace pide {
@@ -45,6 +53,7 @@ namespace pide {
 template <class Scalar>
 struct OutputStage {
     Scalar filter_gain = Scalar(1);  ///< a = T/(tau + T); 1 means no filter
+    Scalar hold_gain = Scalar(0);    ///< 1 - a
     bool saturation_enabled = false;
     Scalar saturation_lo = Scalar(0);
     Scalar saturation_hi = Scalar(0);
@@ -52,12 +61,12 @@ struct OutputStage {
 
 template <class Scalar>
 struct LawTables {  // coefficient tables hold ring_coefficient_words(length) entries
-    const Scalar* spatial = nullptr;  ///< [sensor_rows * sensor_width], lag-major
+    const Scalar* spatial = nullptr;  ///< [ceil8(sensor_rows * sensor_width)], lag-major
     std::size_t sensor_width = 0;     ///< M-1
     std::size_t sensor_rows = 0;      ///< L_s >= 1
-    const Scalar* outlet = nullptr;   ///< [outlet_length], lags 0..
+    const Scalar* outlet = nullptr;   ///< [ceil8(outlet_length)], lags 0..
     std::size_t outlet_length = 0;    ///< L_o >= 1
-    const Scalar* input = nullptr;    ///< [input_length], lags 1..
+    const Scalar* input = nullptr;    ///< [ceil8(input_length)], lags 1..
     std::size_t input_length = 0;     ///< L_i - 1 >= 1
     Scalar implicit_gain = Scalar(1); ///< 1 / (1 - c_0)
     OutputStage<Scalar> output{};
@@ -130,7 +139,7 @@ public:
 
         const OutputStage<Scalar>& o = t.output;
         std::uint32_t clipped = 0;
-        Scalar applied = clamp_select(applied_ + o.filter_gain * (command - applied_), o.saturation_lo,
+        Scalar applied = clamp_select(o.hold_gain * applied_ + o.filter_gain * command, o.saturation_lo,
                                       o.saturation_hi, static_cast<std::uint32_t>(o.saturation_enabled), clipped);
         flags |= clipped * kSaturated;
         const std::uint32_t command_bad = not_finite(applied);
@@ -163,7 +172,13 @@ public:
     Scalar last_applied() const noexcept { return applied_; }
 
 private:
-    static Scalar finite_or_zero(Scalar x) noexcept { return is_finite(x) ? x : Scalar(0); }
+    /// x as Scalar when it is finite and in Scalar's range, else 0 (checked before the conversion).
+    template <class Value>
+    static Scalar finite_or_zero(Value x) noexcept {
+        const double v = static_cast<double>(x);
+        const double largest = static_cast<double>(std::numeric_limits<Scalar>::max());
+        return v >= -largest && v <= largest ? static_cast<Scalar>(v) : Scalar(0);
+    }
     static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
         const std::uint32_t sum = a + b;
         return sum < a ? UINT32_MAX : sum;

@@ -129,13 +129,20 @@ inline Scalar finite_or(Scalar x, Scalar fallback, std::uint32_t& bad_count) noe
 }
 
 /// out[i] = samples[i] if finite, else fallback[i]; returns the count of non-finite
-/// samples. out must not overlap samples or fallback (the loop is vectorised).
+/// samples. out may be fallback (in-place replacement) but must not overlap samples.
 template <class Scalar>
-inline std::uint32_t copy_finite(const Scalar* __restrict samples, const Scalar* __restrict fallback,
-                                 Scalar* __restrict out, std::size_t n) noexcept {
+inline std::uint32_t copy_finite(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
+                                 std::size_t n) noexcept {
     using Bits = typename detail::FloatBits<Scalar>::type;
     constexpr Bits exponent = detail::FloatBits<Scalar>::exponent_mask;
     Bits bad_count = 0;
+    // Element i reads samples[i] and fallback[i] before writing out[i], so the
+    // iterations are independent even when out == fallback.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC ivdep
+#elif defined(__clang__)
+#pragma clang loop vectorize(assume_safety)
+#endif
     for (std::size_t i = 0; i < n; ++i) {
         const Bits x = detail::bits_of(samples[i]);
         const Bits bad = detail::bad_bit(x, exponent);

@@ -5,18 +5,19 @@
 // A ring of n slots with head h holds lag l (0 = newest) at slot (h + l) mod n.
 // It is stored in n + 7 words: words n..n+6 mirror words 0..6 (refreshed
 // after every push, ring_refresh_mirror), and its coefficient table, in lag
-// order, is padded with zeros to P = ceil8(n) entries:
+// order, is padded with zeros to P = ceil8(n) entries (c[n..P-1] = 0):
 //
-//     word:  0 .. e-1 | e ............. h-1 | h ........ n-1 | n .. n+6
-//     lag:            |   run 2: lags L..   | run 1: lags 0.. | mirror of 0..6
-//                                             `-- run 1 reads on into the mirror
+//     word:  0 .. e-1 | e ....... h-1 | h ........ n-1 | n .. n+6
+//     lag:            | run 2: L..    | run 1: 0..     | mirror of words 0..6
 //
-//     run 1 = lags 0 .. L-1      at words h .. h+L-1,   L = ceil8(n - h)
-//     run 2 = lags L .. P-1      at words e .. e+P-L-1, e = h + L - n
+//     run 1 = lags 0 .. L-1   at words h .. h+L-1          L = ceil8(n - h)
+//     run 2 = lags L .. P-1   at words e .. h+P-n-1        e = h + L - n
 //
-// Both runs are whole blocks of 8 (L and P are multiples of 8) and together
-// always P taps, whatever h. Lags n..P-1 have zero coefficients, so the words
-// they read (mirror or older slots) only need to be finite, which every
+// Run 1 reads on into the mirror where h + L > n; run 2 may read a few words
+// past h-1 (into slots of newer lags, or the mirror). Both runs are whole
+// blocks of 8 (L and P are multiples of 8) and together always P taps,
+// whatever h; the highest word read is n+6. The lags n..P-1 meet zero
+// coefficients, so the words they read only need to be finite, which every
 // stored value is. A ring of rows (width w) is the same ring on n*w scalars
 // with head h*w. The ring needs n >= 1; the mirror copy runs forwards, so it
 // is right for n < 7 too (a mirror word then repeats an earlier mirror word).
@@ -50,7 +51,7 @@ inline void ring_refresh_mirror(Scalar* ring, std::size_t n) noexcept {
 }
 
 /// acc += sum_{l<n} c[l] * (lag l of the ring of n slots whose head is `head`);
-/// c has ring_coefficient_words(n) entries, ring has ring_storage_words(n).
+/// c has ring_coefficient_words(n) entries, zero from c[n] on; ring has ring_storage_words(n).
 template <class Scalar>
 inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar* ring, std::size_t n,
                             std::size_t head) noexcept {

@@ -69,9 +69,13 @@ public:
         tables_.input_length = shape_.input_size();
         tables_.implicit_gain = static_cast<Scalar>(implicit_input_gain(shape_, p.j0.data()));
         tables_.output.filter_gain = static_cast<Scalar>(p.period_s / (p.output_filter_tau_s + p.period_s));
+        tables_.output.hold_gain = static_cast<Scalar>(p.output_filter_tau_s / (p.output_filter_tau_s + p.period_s));
         tables_.output.saturation_enabled = p.saturation_enabled;
         tables_.output.saturation_lo = static_cast<Scalar>(p.saturation_lo);
         tables_.output.saturation_hi = static_cast<Scalar>(p.saturation_hi);
+        require(all_representable(spatial_) && all_representable(outlet_coefficients_) &&
+                    all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
+                "a law coefficient or the implicit gain overflows the controller's scalar type");
         sensor_rows_.assign(ring_storage_words(shape_.spatial_size()), Scalar(0));
         outlet_.assign(ring_storage_words(shape_.outlet_size()), Scalar(0));
         input_.assign(ring_storage_words(shape_.input_size()), Scalar(0));
@@ -142,6 +146,8 @@ private:
                 "source_correction needs reconstruction_factor > 1");
         const LawShape shape = make_law_shape(p.quadrature, p.sensor_count, p.reconstruction_factor, p.period_s,
                                               p.input_delay_s, p.state_delay_s, p.source_correction);
+        require(shape.input_size() >= 1, "input_delay_s = " + std::to_string(p.input_delay_s) +
+                                             " is below 1e-9 period_s: the input history has no lag");
         require(p.spatial_correction.size() == shape.spatial_correction_size(),
                 "spatial_correction has " + std::to_string(p.spatial_correction.size()) + " values, expected " +
                     std::to_string(shape.spatial_correction_size()));
@@ -153,6 +159,11 @@ private:
         require(std::isfinite(implicit_input_gain(shape, p.j0.data())),
                 "1 - w0 J(0,0) is zero: the implicit input term cannot be solved");
         return shape;
+    }
+    static bool all_representable(const std::vector<Scalar>& v) {
+        for (Scalar x : v)
+            if (!std::isfinite(x)) return false;
+        return true;
     }
     LawBuffers<Scalar> buffers() noexcept {
         return LawBuffers<Scalar>{sensor_rows_.data(), outlet_.data(), input_.data()};
