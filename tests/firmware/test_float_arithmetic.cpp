@@ -102,7 +102,7 @@ TEST_CASE("float step: arithmetic error below 8u with reconstruction and source 
     }
 }
 
-TEST_CASE("float coefficients: within u of the law, so beyond kappa = 16.8 no float step has 1e-6 of |U|") {
+TEST_CASE("float coefficients: within 2u of the sum of |terms| of the double law") {
     double worst_terms = 0, worst_value = 0;
     for (const fixtures::Case& c : fixtures::shape_sweep()) {
         const pide::RuntimeParameters p = fixtures::parameters(c);
@@ -121,7 +121,8 @@ TEST_CASE("float coefficients: within u of the law, so beyond kappa = 16.8 no fl
             const double error = std::fabs(static_cast<double>(rounded.u - law.u));
             const double value = std::fabs(static_cast<double>(law.u));
             worst_terms = std::max(worst_terms, error / static_cast<double>(law.sum_of_terms));
-            if (value >= kFloor * static_cast<double>(law.sum_of_terms)) worst_value = std::max(worst_value, error / value);
+            if (value >= kFloor * static_cast<double>(law.sum_of_terms))
+                worst_value = std::max(worst_value, error / value);
         }
     }
     MESSAGE("float coefficients: " << worst_terms / kUnitRoundoff << " u of sum |terms|, " << worst_value
