@@ -1,5 +1,7 @@
 // bench_solver - solve time of pide::kernels on the paper's case (ii)
-// (c = sin(pi x), f = exp(x + y^2), D1 = 2, D2 = 1), general and separable paths.
+// (c = sin(pi x), f = exp(x + y^2), D1 = 2, D2 = 1), general and separable paths,
+// and at N = 1000 with delays off every grid (D1 = sqrt(0.5), D2 = 1.2345678:
+// kinks inside cells, the kink masses and the partial step of the J march).
 //
 // For each N the best (minimum) over repeated solves is reported, as wall
 // time and as process CPU time, after one untimed warm-up solve (so the page
@@ -124,6 +126,13 @@ int main() {
         else
             for (std::size_t k = 0; k < grids.size(); ++k)
                 std::printf("speedup_low_rank_over_general_N%zu = %.3g x\n", grids[k], general_s[k] / seconds[k]);
+    }
+    Plant off_grid = plant;
+    off_grid.input_delay_s = std::sqrt(0.5);
+    off_grid.state_delay_s = 1.2345678;
+    for (const Path& path : paths) {
+        const Timing best = best_timing(off_grid, 1000, path.options, checksum);
+        std::printf("solve_%s_offgrid_N1000_cpu = %.6g s\n", path.name, best.cpu_s);
     }
     std::printf("load_average_1min_end = %.2f 1\n", load_average());
     const auto factors = pide::kernels::low_rank_factor(plant.f, 1000, 1e-12);

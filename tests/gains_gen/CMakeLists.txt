@@ -42,8 +42,24 @@ function(gains_gen_cli name exit_code error_regex)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gains_gen.cmake)
 endfunction()
 
+# gains_gen_cli_summary(<name> <stdout regex> <arguments...>): a successful run
+# whose summary line matches.
+function(gains_gen_cli_summary name output_regex)
+  list(JOIN ARGN "|" arguments)
+  add_test(NAME gains_gen_cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name} -DEXPECT_EXIT=0 -DEXPECT_ERROR=^$
+            -DEXPECT_OUTPUT=${output_regex} -DARGS=${arguments} -DCHECK_CLEAN=ON
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gains_gen.cmake)
+endfunction()
+
 set(outputs --out @W@/gains.hpp --report @W@/report.json --csv @W@/csv)
 gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
+# The summary counts the header's table entries (j1 11 + g1 21 + j0 11) and the
+# controller's taps per step (10 spatial + 21 outlet + 10 input lags).
+gains_gen_cli_summary(summary
+  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 43 table entries, 41 taps per step, 172 of 262144 table bytes[)]"
+  --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
 gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
@@ -57,6 +73,14 @@ gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the 
   --config ${data_dir}/unreachable.conf ${outputs})
 gains_gen_cli(non_finite_kernel 3 "non_finite.conf: numerical failure"
   --config ${data_dir}/non_finite.conf ${outputs})
+# A delay within 1e-9 periods of 0: the history would have no lag (a header
+# that pide::Controller rejects); a configuration error, no output left.
+gains_gen_cli(no_input_lag 2
+  "no_input_lag.conf:4: key 'D1': value '1e-13': D1 = 1e-12 periods is within pide::layout's whole-number tolerance \\(1e-9\\) of 0: the controller's input history would have no lag"
+  --config ${data_dir}/no_input_lag.conf ${outputs})
+gains_gen_cli(no_outlet_lag 2
+  "no_outlet_lag.conf:5: key 'D2': value '1e-13': D2 = 1e-12 periods .* the controller's outlet history would have no lag"
+  --config ${data_dir}/no_outlet_lag.conf ${outputs})
 # Table budget: refused before the solve, with no output left; the exact size passes.
 gains_gen_cli(over_budget 2
   "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28040012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"

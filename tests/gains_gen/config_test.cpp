@@ -211,6 +211,21 @@ TEST_CASE("config: values out of range") {
     CHECK(contains(error_of(kMinimal + "tolerance = 0\n"), "key 'tolerance': value '0': must be > 0 and < 1"));
 }
 
+TEST_CASE("config: a delay within 1e-9 periods of 0 leaves the controller's history without a lag") {
+    // pide::layout::delay_grid(D, T) then has one node (lag 0): pide::Controller
+    // rejects such an input history, and the outlet integral would vanish.
+    CHECK(contains(error_of(with_line("D1", "D1 = 1e-12")),
+                   "plant.conf:3: key 'D1': value '1e-12': D1 = 1e-10 periods is within pide::layout's whole-number "
+                   "tolerance (1e-9) of 0: the controller's input history would have no lag but 0; use a longer D1 "
+                   "or a shorter period"));
+    CHECK(contains(error_of(with_line("D2", "D2 = 5e-12")),
+                   "plant.conf:4: key 'D2': value '5e-12': D2 = 5e-10 periods is within pide::layout's whole-number "
+                   "tolerance (1e-9) of 0: the controller's outlet history would have no lag but 0"));
+    // Just above the tolerance the history has the end node D: accepted.
+    const Config config = parse_config(with_line("D1", "D1 = 2e-11"), "p");
+    CHECK(pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count == 2);
+}
+
 TEST_CASE("config: choices") {
     CHECK(contains(error_of(kMinimal + "quadrature = gauss\n"),
                    "key 'quadrature': value 'gauss': must be one of: simpson_alt, simpson, trapezoid"));

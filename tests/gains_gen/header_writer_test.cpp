@@ -191,7 +191,10 @@ TEST_CASE("csv and report: one row per table node") {
     CHECK(rows(files[4].second) == 1 + 41 * 41);
     const std::string report = pide::gains::report_json(generated);
     CHECK(contains(report, "\"grid\": 20,"));
-    CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11}"));
+    CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
+                           "\"outlet_correction\": 17},"));
+    CHECK(contains(report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) +
+                               "\n"));
     CHECK(contains(report, "\"table_bytes\": 340,"));  // 4 * (21 + 16 + 11 + 20 + 17)
     CHECK(contains(report, "\"max_table_bytes\": 262144,"));
     CHECK(pide::gains::json_string("a\"b\\c\n") == "\"a\\\"b\\\\c\\u000a\"");

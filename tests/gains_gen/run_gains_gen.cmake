@@ -1,6 +1,7 @@
 # One command-line case of gains_gen, run with cmake -P:
 #   -DGAINS_GEN=<exe> -DWORK_DIR=<dir> -DEXPECT_EXIT=<code> -DEXPECT_ERROR=<regex>
 #   -DARGS=<arguments separated by '|'; @W@ stands for WORK_DIR> [-DCHECK_CLEAN=ON]
+#   [-DEXPECT_OUTPUT=<regex stdout must match>]
 # The outputs named in ARGS start as stale files from "an earlier run". On
 # success they must be replaced; with CHECK_CLEAN, a failure must leave no
 # output file and no temporary (only the "blocker" file the case may need).
@@ -24,6 +25,9 @@ if(NOT "${exit_code}" STREQUAL "${EXPECT_EXIT}")
 endif()
 if(DEFINED EXPECT_ERROR AND NOT err MATCHES "${EXPECT_ERROR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_ERROR}'")
+endif()
+if(DEFINED EXPECT_OUTPUT AND NOT out MATCHES "${EXPECT_OUTPUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_OUTPUT}'")
 endif()
 file(GLOB_RECURSE left RELATIVE "${WORK_DIR}" "${WORK_DIR}/*")
 if(EXPECT_EXIT EQUAL 0)

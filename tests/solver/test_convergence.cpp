@@ -1,8 +1,9 @@
 // Observed order of accuracy: the change of the tables between successive
 // grid halvings (N = 40, 80, 160, 320, compared at nodes common to all grids)
-// must shrink by a factor >= 2^1.9. Kinks of the kernels (from incompatible
-// corner data) cost pointwise order wherever they do not fall on nodes, so
-// delays that are not multiples of the step are tested on the smooth plant.
+// must shrink by a factor >= 2^1.9. The kernels' kinks (from incompatible
+// corner data) are on nodes when N D1 and N D2 are whole; delays that are not
+// multiples of the step are tested here on the smooth plant (no kinks) and in
+// test_arbitrary_delays.cpp on the paper's plant (kinks inside cells).
 #include <doctest/doctest.h>
 
 #include <cmath>

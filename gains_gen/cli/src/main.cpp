@@ -58,11 +58,11 @@ int run(const cli::Options& options) {
         if (options.csv_directory)
             for (auto& [name, text] : gains::csv_files(generated))
                 files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
+        const gains::TableSizes sizes = *gains::table_sizes(config);
         summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
-                  gains::shortest_decimal(generated.solve.error_estimate) + ", " +
-                  std::to_string(generated.tables.j1.size() + generated.tables.g1.size() + generated.tables.j0.size()) +
-                  " taps, " + std::to_string(gains::table_sizes(config)->bytes()) + " of " +
-                  std::to_string(config.max_table_bytes) + " table bytes";
+                  gains::shortest_decimal(generated.solve.error_estimate) + ", " + std::to_string(sizes.entries()) +
+                  " table entries, " + std::to_string(gains::law_shape(config).tap_count()) + " taps per step, " +
+                  std::to_string(sizes.bytes()) + " of " + std::to_string(config.max_table_bytes) + " table bytes";
     } catch (const gains::NumericalError& error) {
         return fail(outputs, error.what(), cli::kExitNumerical);
     } catch (const std::exception& error) {

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/table_file.hpp"
+#include "pide/layout.hpp"
 #include "text.hpp"
 
 namespace pide::gains {
@@ -59,6 +61,8 @@ public:
         config.input_delay_s = positive_number("D1");
         config.state_delay_s = positive_number("D2");
         config.period_s = positive_number("period");
+        check_history_lag("D1", config.input_delay_s, config.period_s, "input history");
+        check_history_lag("D2", config.state_delay_s, config.period_s, "outlet history");
         config.sensor_count = integer_at_least("sensors", 3);
         if (has("grid")) config.grid = integer_at_least("grid", 4);
         if (has("max_grid")) config.max_grid = integer_at_least("max_grid", 4);
@@ -144,6 +148,20 @@ private:
         const double value = number(key);
         if (!(value > 0.0)) fail(at(key), "must be > 0");
         return value;
+    }
+
+    /// pide::layout::delay_grid(D, T) has a lag besides 0 only for D/T above about
+    /// layout::kWholeTolerance = 1e-9; below it the controller's history of that delay
+    /// has no lag (pide::Controller rejects an input history without one, and an outlet
+    /// history without one would drop the state-delay integral).
+    void check_history_lag(const std::string& key, double delay_s, double period_s, const char* history) const {
+        const double ratio = delay_s / period_s;
+        if (ratio >= 1.0 || pide::layout::delay_grid(delay_s, period_s).node_count >= 2) return;
+        char periods[32];
+        std::snprintf(periods, sizeof periods, "%.3g", ratio);
+        fail(at(key), key + " = " + periods +
+                          " periods is within pide::layout's whole-number tolerance (1e-9) of 0: the controller's " +
+                          history + " would have no lag but 0; use a longer " + key + " or a shorter period");
     }
 
     std::size_t integer_at_least(const std::string& key, std::size_t minimum) const {

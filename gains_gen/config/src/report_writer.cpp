@@ -36,6 +36,7 @@ std::string report_json(const Generated& generated) {
     field("config_digest", json_string(hex_digest(config_digest(generated.config))));
     field("grid", std::to_string(solve.grid));
     field("relative_error_estimate", shortest_decimal(solve.error_estimate));
+    field("observed_order", shortest_decimal(solve.observed_order));
     field("max_abs_kernel", shortest_decimal(solve.max_abs));
     field("solve_seconds", shortest_decimal(solve.seconds));
     field("rank", std::to_string(solve.rank));
@@ -48,8 +49,10 @@ std::string report_json(const Generated& generated) {
     field("max_table_bytes", std::to_string(generated.config.max_table_bytes));
     field("table_sizes", "{\"j1\": " + std::to_string(generated.tables.j1.size()) +
                              ", \"g1\": " + std::to_string(generated.tables.g1.size()) +
-                             ", \"j0\": " + std::to_string(generated.tables.j0.size()) + "}",
-          true);
+                             ", \"j0\": " + std::to_string(generated.tables.j0.size()) +
+                             ", \"spatial_correction\": " + std::to_string(generated.correction.spatial.size()) +
+                             ", \"outlet_correction\": " + std::to_string(generated.correction.outlet.size()) + "}");
+    field("taps_per_step", std::to_string(law_shape(generated.config).tap_count()), true);
     return text + "}\n";
 }
 

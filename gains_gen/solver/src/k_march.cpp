@@ -1,5 +1,6 @@
 #include <utility>
 
+#include "kink_quadrature.hpp"
 #include "marching.hpp"
 #include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
@@ -8,6 +9,10 @@ namespace pide::kernels::detail {
 namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last node is on it
+
+// K(x,1) = Fb(x + D2)/D2 vanishes beyond x = 1 - D2, so for D2 < 1 row x_i has a
+// kink at y = x_i + D2 (kink_lines.hpp): its integrals carry the kink mass of
+// kink_quadrature.hpp, with [K_y] from row i+1 (kink one cell further right).
 
 template <std::size_t Rank, bool Dense>
 KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
@@ -33,8 +38,17 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
         double* row = result.k_table.data() + packed_row_offset(i, n);  // row[j - i] = K(x_i, y_j)
         const double* row_below = result.k_table.data() + packed_row_offset(i + 1, n);
         Integral integral(plant, row, i);
+        KinkList kink_here;
+        KinkList kink_below;
+        if (inflow == KInflow::delayed && static_cast<double>(i) + delay_cells < static_cast<double>(n)) {
+            kink_here.add(static_cast<double>(i) + delay_cells);
+            kink_below.add(static_cast<double>(i + 1) + delay_cells);
+        }
+        const KinkMasses masses = kink_masses(kink_here, i, n, row_below, i + 1, n, kink_below, 1.0, h);
+        if (i == 0) result.row0_masses = masses;
         for (std::size_t j = i; j < n; ++j) {
-            const double explicit_part = integral.explicit_part(j);
+            auto f_column = [&](std::size_t m) { return integral.f_at(m, j); };
+            const double explicit_part = integral.explicit_part(j) + masses.sum_below(j, f_column);
             const double diagonal = integral.diagonal(j);
             const double f_ij = integral.f_at(i, j);
             const double scale = j == i ? 1.0 : plant.implicit_inverse[j];  // 1/(1 - h diagonal/2)
@@ -45,7 +59,8 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
         }
 
         // \int_{x_i}^1 K(x_i,y) c(y) dy without the node y = 1.
-        const double partial = h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1));
+        auto c_at = [c](std::size_t m) { return c[m]; };
+        const double partial = h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1)) + masses.sum_below(n, c_at);
         const double end_weight = 0.5 * h * c[n];
         double inflow_value = 0.0;
         if (inflow == KInflow::nominal) {
@@ -68,7 +83,8 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
             }
             result.f_boundary[i] = alpha + beta * inflow_value;
         }
-        const double explicit_end = integral.explicit_part(n);
+        auto f_end = [&](std::size_t m) { return integral.f_at(m, n); };
+        const double explicit_end = integral.explicit_part(n) + masses.sum_below(n, f_end);
         row[n - i] = inflow_value;
         source_here[n] = integral.f_at(i, n) - (explicit_end + integral.diagonal(n) * inflow_value);
         std::swap(source_below, source_here);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "eno_interpolation.hpp"
+#include "kink_lines.hpp"
 #include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
@@ -45,7 +46,9 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
       f_boundary_(std::move(f_boundary)),
       level_s_(std::move(level_s)),
       j0_levels_(std::move(j0_levels)),
-      gamma_levels_(std::move(gamma_levels)) {
+      gamma_levels_(std::move(gamma_levels)),
+      j1_kinks_(detail::j_row_kinks(input_delay_s, state_delay_s, 1.0)),
+      j0_kinks_(detail::j0_kinks(input_delay_s, state_delay_s)) {
     const std::size_t nodes = grid_ + 1;
     y_nodes_.resize(nodes);
     for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(grid_);
@@ -70,11 +73,11 @@ double KernelSolution::j(double s, double y) const {
 }
 
 double KernelSolution::j1(double y) const {
-    return detail::interpolate_eno(y_nodes_, j1_row_, std::clamp(y, 0.0, 1.0));
+    return detail::interpolate_eno(y_nodes_, j1_row_, std::clamp(y, 0.0, 1.0), j1_kinks_);
 }
 
 double KernelSolution::j0(double s) const {
-    return detail::interpolate_eno(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0));
+    return detail::interpolate_eno(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0), j0_kinks_);
 }
 
 double KernelSolution::f_boundary(double x) const {

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "kink_quadrature.hpp"
 #include "sampled_plant.hpp"
 
 namespace pide::kernels::detail {
@@ -17,6 +18,7 @@ enum class KInflow {
 struct KMarch {
     std::vector<double> k_table;     ///< K(x_i, y_j), j >= i, packed (packed_triangle.hpp); row 0 = K(0, y_j) first
     std::vector<double> f_boundary;  ///< Fb(x_i) (delayed inflow only; zeros for nominal)
+    KinkMasses row0_masses;          ///< kink masses of row 0's integrals, so J's level 0 = K(0,.) uses the same rule
 };
 
 KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s);

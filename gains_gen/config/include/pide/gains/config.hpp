@@ -3,8 +3,8 @@
 //     # comment                       blank lines and '#' comments are ignored
 //     c = sin(pi * x)                 (or c_table = FILE)     required, one of the two
 //     f = exp(x + y^2)                (or f_table = FILE)     required, one of the two
-//     D1 = 1                          input delay [s], > 0    required
-//     D2 = 2                          state delay [s], > 0    required
+//     D1 = 1                          input delay [s], >= 1e-9 period (a lag in the history)   required
+//     D2 = 2                          state delay [s], >= 1e-9 period                          required
 //     period = 0.001                  controller period T [s], > 0   required
 //     sensors = 101                   point sensors on [0, 1], ends included, >= 3   required
 //     grid = 320                      solver N (default: automatic)

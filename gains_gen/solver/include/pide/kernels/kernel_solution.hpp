@@ -20,7 +20,10 @@
 // choosing among the windows that contain the interval the smoothest one
 // (smallest third divided difference): fourth order on smooth stretches,
 // exact on nodes, and a kink on a node (the corner characteristic of J reaches
-// y = 0 exactly at level s = 1/D1) is not smeared. Fb uses the centred window
+// y = 0 exactly at level s = 1/D1) is not smeared. J has kinks along
+// y + D1 s = c, c in {1, D2, 1 + D2} (src/kink_lines.hpp): J(1,.) at y = c - D1 and
+// J(.,0) at s = c/D1; where one falls inside a cell (N D1 or N D2 not whole) the
+// windows are restricted to the nodes on the point's side of it. Fb uses the centred window
 // of the K march's inflow, so K(x,1) = F(x,1)/D2 holds to rounding. G keeps its two branches
 // apart, so its kink at y = r s is not smeared either. The surfaces k()
 // and j() interpolate linearly on triangles (for plotting).
@@ -77,6 +80,8 @@ private:
     std::vector<double> level_s_;
     std::vector<double> j0_levels_;
     std::vector<double> gamma_levels_;
+    std::vector<double> j1_kinks_;  ///< kinks of J(1, .) inside (0, 1), the y = c - D1 of kink_lines.hpp
+    std::vector<double> j0_kinks_;  ///< kinks of J(., 0) inside (0, 1), the s = c/D1
     std::vector<double> y_nodes_;  ///< i/N, i = 0..N
     std::vector<double> j1_row_;   ///< J(1, y_i), copy of the last table row
     double max_abs_ = 0.0;

@@ -13,11 +13,18 @@
 //      (trapezoid, implicit in J(k+1,j)) transports J without interpolation for
 //      any D1, and kinks of J (from the corners of its boundary data) stay sharp.
 //      J(k+1,N) = G(s_{k+1},1)/D2, with G(s,1) = Fb(D2 - D1 s) or Gam(s - D2/D1)
-//      from earlier levels (cubic interpolation on the level nodes).
+//      from earlier levels (cubic interpolation on the level nodes); when
+//      s - D2/D1 is past the last finished level (N D2 < 1) the level in progress
+//      is a node of that interpolation, solved as a scalar with its own Gam.
 //      When N D1 is not whole, one partial step of length 1 - s_K reaches s = 1,
-//      with J and I at its feet by centred cubic interpolation along level K.
+//      with J and I at its feet by ENO cubic interpolation along level K that
+//      does not reach across J's kinks.
 //      Gam(s_k) = D2 \int J(s_k,y) c(y) dy once a level is done.
 //      The stored J surface has rows n/N, linear in s between levels.
+//   Kinks of K and J (y - x = D2 in K for D2 < 1; y + D1 s = 1, D2, 1 + D2 in J,
+//   src/kink_lines.hpp) lie inside cells unless N D1 and N D2 are whole; every
+//   trapezoid integral across one adds its kink mass -(h^2/2) theta (1 - theta) [v'] g
+//   (src/kink_quadrature.hpp), so the error keeps a smooth h^2 expansion for any delays.
 // Cost O((1/6 + D1/2) N^3) multiply-adds (contiguous dot products), O(rank (1 + D1) N^2)
 // when f is separable. Memory: K packed ((N+1)(N+2)/2 doubles), J and the samples of f
 // ((N+1)^2 each; on the separable path the samples' storage becomes J's).
@@ -42,7 +49,7 @@ struct SolveOptions {
 KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& options = {});
 
 struct AutoOptions {
-    std::optional<std::size_t> grid;   ///< fixed N (the estimate then uses N and N/2)
+    std::optional<std::size_t> grid;   ///< fixed N (the estimate then uses N, N/2 and, when >= 4, N/4)
     double relative_tolerance = 1e-5;  ///< target of the Richardson estimate, relative to max |table|
     std::size_t max_grid = 1280;
     SolveOptions solve;
@@ -56,11 +63,16 @@ struct AutoSolve {
     double seconds = 0.0;         ///< wall time of all solves
     std::size_t rank = 0;         ///< 0 = general path
     bool reached_tolerance = false;
+    double observed_order = 0.0;  ///< of the last three grids (solve_auto below; 0 without a third)
 };
 
 /// Solves at N and a coarser N' (N/2 when doubling) and estimates the error of
-/// the finer tables as max |T_N - T_N'| / ((N/N')^2 - 1) over the fine nodes
-/// and fine cell midpoints of j1, g1 and j0. Without a fixed grid, starts at
+/// the finer tables as d / ((N/N')^p - 1), d = max |T_N - T_N'| over the fine
+/// nodes and fine cell midpoints of j1, g1 and j0. p = 2 unless the grid pair
+/// below (N'' = N'/2, difference d') shows slower convergence: the observed
+/// order p_obs, d'/d = r^p (r'^p - 1)/(r^p - 1) with r = N/N', r' = N'/N''
+/// (log2(d'/d) when both are 2), replaces p when below 1.8 (at least 0.5), so a
+/// pre-asymptotic pair never claims second-order accuracy. Without a fixed grid, starts at
 /// N = min(40, max_grid), or at 2 N_0 with N_0 the smallest multiple >= 20 of
 /// the smallest b making b D1 and b D2 whole (kinks on nodes) when 2 N_0 <=
 /// max_grid, and doubles (the last step capped at max_grid) until the estimate is below
