@@ -53,6 +53,20 @@ function(gains_gen_cli_summary name output_regex)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gains_gen.cmake)
 endfunction()
 
+# gains_gen_cli_inputs(<name> <exit code> <stderr regex> <inputs> <arguments...>):
+# like gains_gen_cli, with the data files <inputs> (a ';' list) copied into the
+# work directory first; they must be unchanged after the run.
+function(gains_gen_cli_inputs name exit_code error_regex inputs)
+  list(JOIN ARGN "|" arguments)
+  list(TRANSFORM inputs PREPEND "${data_dir}/")
+  list(JOIN inputs "|" input_files)
+  add_test(NAME gains_gen_cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name} -DEXPECT_EXIT=${exit_code}
+            -DEXPECT_ERROR=${error_regex} -DARGS=${arguments} -DCHECK_CLEAN=ON -DINPUTS=${input_files}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gains_gen.cmake)
+endfunction()
+
 set(outputs --out @W@/gains.hpp --report @W@/report.json --csv @W@/csv)
 gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
 # The summary counts the header's table entries (j1 11 + g1 21 + j0 11) and the
@@ -92,3 +106,23 @@ gains_gen_cli(budget_exact 0 "^$" --config ${data_dir}/budget_exact.conf ${outpu
 # The header is written first, then the report fails: the header must be removed again.
 gains_gen_cli(unwritable_output 2 "cannot write '.*blocker/report.json'"
   --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp --report @W@/blocker/report.json)
+
+# Outputs that are inputs, or each other: refused (exit 2) before anything is
+# read or removed, so the inputs survive a configuration error and a success.
+gains_gen_cli_inputs(out_is_config_with_error 2
+  "option '--out': output '.*missing_key.conf' is the configuration"
+  missing_key.conf --config @W@/missing_key.conf --out @W@/missing_key.conf)
+gains_gen_cli_inputs(out_is_config 2 "option '--out': output '.*cli_ok.conf' is the configuration"
+  cli_ok.conf --config @W@/cli_ok.conf --out @W@/cli_ok.conf)
+gains_gen_cli_inputs(out_is_config_other_spelling 2 "option '--out': output '.*/sub/../cli_ok.conf' is the configuration"
+  cli_ok.conf --config @W@/cli_ok.conf --out @W@/sub/../cli_ok.conf)
+gains_gen_cli_inputs(report_is_table 2
+  "option '--report': output '.*c_table.csv' is a table file the configuration names"
+  "table_error.conf;c_table.csv;f_table.csv" --config @W@/table_error.conf --out @W@/out.hpp --report @W@/c_table.csv)
+gains_gen_cli_inputs(csv_holds_config 2 "option '--csv': output '.*J1.csv' is the configuration"
+  J1.csv --config @W@/J1.csv --out @W@/out.hpp --csv @W@)
+gains_gen_cli_inputs(report_in_csv 2
+  "option '--csv': output '.*csv/J1.csv' is also the output of option '--report' \\('.*csv/J1.csv'\\)"
+  cli_ok.conf --config @W@/cli_ok.conf --out @W@/out.hpp --report @W@/csv/J1.csv --csv @W@/csv)
+gains_gen_cli_inputs(report_is_out 2 "option '--report': output '.*out.hpp' is also the output of option '--out'"
+  cli_ok.conf --config @W@/cli_ok.conf --out @W@/out.hpp --report @W@/./out.hpp)

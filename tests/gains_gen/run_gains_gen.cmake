@@ -1,7 +1,8 @@
 # One command-line case of gains_gen, run with cmake -P:
 #   -DGAINS_GEN=<exe> -DWORK_DIR=<dir> -DEXPECT_EXIT=<code> -DEXPECT_ERROR=<regex>
 #   -DARGS=<arguments separated by '|'; @W@ stands for WORK_DIR> [-DCHECK_CLEAN=ON]
-#   [-DEXPECT_OUTPUT=<regex stdout must match>]
+#   [-DEXPECT_OUTPUT=<regex stdout must match>] [-DINPUTS=<files separated by '|'>]
+# INPUTS are copied into WORK_DIR before the run and must be unchanged after it.
 # The outputs named in ARGS start as stale files from "an earlier run". On
 # success they must be replaced; with CHECK_CLEAN, a failure must leave no
 # output file and no temporary (only the "blocker" file the case may need).
@@ -10,6 +11,10 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 string(REPLACE "@W@" "${WORK_DIR}" ARGS "${ARGS}")
 string(REPLACE "|" ";" ARGS "${ARGS}")
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
+foreach(input IN LISTS INPUTS)
+  file(COPY "${input}" DESTINATION "${WORK_DIR}")
+endforeach()
 foreach(stale gains.hpp report.json)
   if("${WORK_DIR}/${stale}" IN_LIST ARGS)
     file(WRITE "${WORK_DIR}/${stale}" "stale ${stale}\n")
@@ -29,7 +34,22 @@ endif()
 if(DEFINED EXPECT_OUTPUT AND NOT out MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "stdout does not match '${EXPECT_OUTPUT}'")
 endif()
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name "${input}" NAME)
+  file(READ "${input}" original)
+  if(NOT EXISTS "${WORK_DIR}/${name}")
+    message(FATAL_ERROR "the input ${name} was removed")
+  endif()
+  file(READ "${WORK_DIR}/${name}" now)
+  if(NOT now STREQUAL original)
+    message(FATAL_ERROR "the input ${name} was changed")
+  endif()
+endforeach()
 file(GLOB_RECURSE left RELATIVE "${WORK_DIR}" "${WORK_DIR}/*")
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name "${input}" NAME)
+  list(REMOVE_ITEM left "${name}")
+endforeach()
 if(EXPECT_EXIT EQUAL 0)
   file(READ "${WORK_DIR}/gains.hpp" header)
   if(NOT header MATCHES "struct Gains" OR NOT header MATCHES "#include \"pide/gains_format.hpp\"")

@@ -49,6 +49,36 @@ struct Entry {
     std::string value;
 };
 
+/// One non-blank line of a configuration: key and value, or (no key) the
+/// content of a line without '='.
+struct RawLine {
+    std::optional<std::string_view> key;
+    std::string_view value;
+};
+
+/// The next non-blank, non-comment line of text (consumed); line counts lines.
+std::optional<RawLine> next_line(std::string_view& text, std::size_t& line) {
+    while (!text.empty()) {
+        ++line;
+        const std::size_t end = text.find('\n');
+        std::string_view content = text.substr(0, end);
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+        content = trim(content.substr(0, content.find('#')));
+        if (content.empty()) continue;
+        const std::size_t equals = content.find('=');
+        if (equals == std::string_view::npos) return RawLine{std::nullopt, content};
+        return RawLine{trim(content.substr(0, equals)), trim(content.substr(equals + 1))};
+    }
+    return std::nullopt;
+}
+
+/// A table path of a configuration at source: absolute, or relative to its directory.
+std::filesystem::path resolve_table(std::string_view source, const std::string& path) {
+    const std::filesystem::path table(path);
+    if (table.is_absolute()) return table;
+    return std::filesystem::path(source).parent_path() / table;
+}
+
 class Parser {
 public:
     explicit Parser(std::string_view source_name) : source_(source_name) {}
@@ -94,18 +124,10 @@ private:
 
     void read_entries(std::string_view text) {
         std::size_t line = 0;
-        while (!text.empty()) {
-            ++line;
-            const std::size_t end = text.find('\n');
-            std::string_view content = text.substr(0, end);
-            text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
-            content = trim(content.substr(0, content.find('#')));
-            if (content.empty()) continue;
-            const std::size_t equals = content.find('=');
-            if (equals == std::string_view::npos)
-                throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
-                                  std::string(content) + "'");
-            Entry entry{line, std::string(trim(content.substr(0, equals))), std::string(trim(content.substr(equals + 1)))};
+        while (auto raw = next_line(text, line)) {
+            if (!raw->key) throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
+                                             std::string(raw->value) + "'");
+            Entry entry{line, std::string(*raw->key), std::string(raw->value)};
             bool known = false;
             for (std::string_view key : kKnownKeys) known = known || key == entry.key;
             if (!known) {
@@ -241,11 +263,7 @@ private:
         return {*lo, *hi};
     }
 
-    std::filesystem::path resolve(const std::string& path) const {
-        const std::filesystem::path table(path);
-        if (table.is_absolute()) return table;
-        return std::filesystem::path(source_).parent_path() / table;
-    }
+    std::filesystem::path resolve(const std::string& path) const { return resolve_table(source_, path); }
 
     std::string table_contents(const Entry& entry, Config& config) const {
         const std::filesystem::path path = resolve(entry.value);
@@ -351,6 +369,22 @@ Config load_config(const std::filesystem::path& path) {
         throw ConfigError(path.string() + ": " + error.what());
     }
     return parse_config(text, path.string());
+}
+
+std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path) {
+    std::vector<std::filesystem::path> tables;
+    std::string text;
+    try {
+        text = read_text_file(path);
+    } catch (const TableError&) {
+        return tables;
+    }
+    std::string_view rest = text;
+    std::size_t line = 0;
+    while (auto raw = next_line(rest, line))
+        if (raw->key && (*raw->key == "c_table" || *raw->key == "f_table") && !raw->value.empty())
+            tables.push_back(resolve_table(path.string(), std::string(raw->value)));
+    return tables;
 }
 
 }  // namespace pide::gains

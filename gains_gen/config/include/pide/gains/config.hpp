@@ -100,6 +100,12 @@ ConfigError key_error(const Config& config, std::string_view key, std::string_vi
 /// Reads and validates a configuration file; throws ConfigError.
 Config load_config(const std::filesystem::path& path);
 
+/// The table files (c_table, f_table) the configuration file at `path` names,
+/// resolved as load_config resolves them; found even when the rest of the file
+/// has errors, so that a caller can keep its outputs off them. Empty when the
+/// file cannot be read.
+std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path);
+
 /// Parses configuration text; table paths are resolved against the directory
 /// of source_name. Throws ConfigError.
 Config parse_config(std::string_view text, std::string_view source_name);
