@@ -160,7 +160,8 @@ TEST_CASE("config: max_table_bytes is a whole number of bytes from 1 to 2^40") {
     CHECK(contains(error_of(kMinimal + "max_table_bytes =\n"), "key 'max_table_bytes': value '': malformed integer"));
     CHECK(error_of(kMinimal + "max_table_bytes = 1099511627777\n") ==
           "plant.conf:7: key 'max_table_bytes': value '1099511627777': must be <= 1099511627776 (1 TiB)");
-    CHECK(contains(error_of(kMinimal + "max_table_bytes = 99999999999999999999999\n"), "malformed integer"));
+    CHECK(contains(error_of(kMinimal + "max_table_bytes = 99999999999999999999999\n"),
+                   "out of range: must be <= 1099511627776 (1 TiB)"));
 }
 
 TEST_CASE("config: missing keys") {
@@ -205,10 +206,25 @@ TEST_CASE("config: values out of range") {
     CHECK(contains(error_of(with_line("sensors", "sensors = 2")), "plant.conf:6: key 'sensors': value '2': must be >= 3"));
     CHECK(parse_config(with_line("sensors", "sensors = 3"), "p").sensor_count == 3);
     CHECK(contains(error_of(kMinimal + "grid = 3\n"), "key 'grid': value '3': must be >= 4"));
-    CHECK(contains(error_of(kMinimal + "max_grid = 2\n"), "key 'max_grid': value '2': must be >= 4"));
+    CHECK(contains(error_of(kMinimal + "max_grid = 2\n"), "key 'max_grid': value '2': must be >= 8"));
     CHECK(contains(error_of(kMinimal + "output_filter_tau = -0.1\n"), "value '-0.1': must be >= 0"));
     CHECK(contains(error_of(kMinimal + "saturation = 1, 1\n"), "value '1, 1': needs lo < hi"));
     CHECK(contains(error_of(kMinimal + "tolerance = 0\n"), "key 'tolerance': value '0': must be > 0 and < 1"));
+}
+
+TEST_CASE("config: grid and max_grid are bounded by the solver's memory, max_grid below by the automatic grid") {
+    CHECK(contains(error_of(kMinimal + "grid = 100000\n"), "key 'grid': value '100000': must be <= 10240: the solver needs"));
+    CHECK(contains(error_of(kMinimal + "grid = 18446744073709551615\n"),
+                   "key 'grid': value '18446744073709551615': must be <= 10240"));
+    CHECK(contains(error_of(kMinimal + "grid = 18446744073709551616\n"),
+                   "key 'grid': value '18446744073709551616': out of range: must be <= 10240"));
+    CHECK(contains(error_of(kMinimal + "max_grid = 20481\n"), "key 'max_grid': value '20481': must be <= 10240"));
+    CHECK(parse_config(kMinimal + "grid = 10240\n", "p").grid == std::optional<std::size_t>(pide::gains::kLargestGrid));
+    CHECK(parse_config(kMinimal + "max_grid = 10240\n", "p").max_grid == 10240);
+    // The automatic grid compares N/4, N/2 and N: a cap below 8 used to become 8 silently.
+    CHECK(contains(error_of(kMinimal + "max_grid = 7\n"), "key 'max_grid': value '7': must be >= 8"));
+    CHECK(contains(error_of(kMinimal + "max_grid = 4\n"), "key 'max_grid': value '4': must be >= 8"));
+    CHECK(parse_config(kMinimal + "max_grid = 8\n", "p").max_grid == 8);
 }
 
 TEST_CASE("config: a delay within 1e-9 periods of 0 leaves the controller's history without a lag") {

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@ using text::trim;
 constexpr std::size_t kDomainSamplesC = 4096;  // intervals of the finiteness check of c
 constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
+constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
 constexpr std::array<std::string_view, 20> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
@@ -94,8 +96,8 @@ public:
         check_history_lag("D1", config.input_delay_s, config.period_s, "input history");
         check_history_lag("D2", config.state_delay_s, config.period_s, "outlet history");
         config.sensor_count = integer_at_least("sensors", 3);
-        if (has("grid")) config.grid = integer_at_least("grid", 4);
-        if (has("max_grid")) config.max_grid = integer_at_least("max_grid", 4);
+        if (has("grid")) config.grid = integer_in("grid", 4, kLargestGrid, kGridLimitReason);
+        if (has("max_grid")) config.max_grid = integer_in("max_grid", kSmallestMaxGrid, kLargestGrid, kGridLimitReason);
         if (has("tolerance")) {
             config.relative_tolerance = number("tolerance");
             if (!(config.relative_tolerance > 0.0 && config.relative_tolerance < 1.0))
@@ -108,9 +110,7 @@ public:
         }
         if (has("saturation")) config.saturation = saturation();
         if (has("max_table_bytes")) {
-            config.max_table_bytes = integer_at_least("max_table_bytes", 1);
-            if (config.max_table_bytes > kLargestMaxTableBytes)
-                fail(at("max_table_bytes"), "must be <= " + std::to_string(kLargestMaxTableBytes) + " (1 TiB)");
+            config.max_table_bytes = integer_in("max_table_bytes", 1, kLargestMaxTableBytes, " (1 TiB)");
         }
         validate_plant(config);
         for (const auto& [key, entry] : entries_) config.key_sites.emplace(key, Config::KeySite{entry.line, entry.value});
@@ -187,13 +187,23 @@ private:
     }
 
     std::size_t integer_at_least(const std::string& key, std::size_t minimum) const {
+        return integer_in(key, minimum, std::numeric_limits<std::size_t>::max(), "");
+    }
+
+    /// A whole number in minimum .. maximum; `why` explains the maximum.
+    std::size_t integer_in(const std::string& key, std::size_t minimum, std::size_t maximum, std::string_view why) const {
         const Entry& entry = at(key);
         std::size_t value = 0;
         const std::string& text = entry.value;
         const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || error != std::errc() || last != text.data() + text.size())
-            fail(entry, "malformed integer (a whole number is expected)");
+        const bool whole = !text.empty() && last == text.data() + text.size();
+        if (whole && error == std::errc::result_out_of_range)
+            fail(entry, maximum == std::numeric_limits<std::size_t>::max()
+                            ? "out of range (larger than " + std::to_string(maximum) + ")"
+                            : "out of range: must be <= " + std::to_string(maximum) + std::string(why));
+        if (!whole || error != std::errc()) fail(entry, "malformed integer (a whole number is expected)");
         if (value < minimum) fail(entry, "must be >= " + std::to_string(minimum));
+        if (value > maximum) fail(entry, "must be <= " + std::to_string(maximum) + std::string(why));
         return value;
     }
 

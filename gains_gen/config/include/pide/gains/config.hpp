@@ -7,7 +7,7 @@
 //     D2 = 2                          state delay [s], >= 1e-9 period                          required
 //     period = 0.001                  controller period T [s], > 0   required
 //     sensors = 101                   point sensors on [0, 1], ends included, >= 3   required
-//     grid = 320                      solver N (default: automatic)
+//     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
 //     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
 //     scalar = float                  float | double
 //     namespace = pide_gains          C++ namespace of the header (a::b allowed)
@@ -18,7 +18,7 @@
 //                                     (pide/source_correction.hpp); only acts when R > 1
 //     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
 //     tolerance = 1e-5                relative table error of the automatic grid
-//     max_grid = 1280                 cap of the automatic grid
+//     max_grid = 1280                 cap of the automatic grid, 8 .. kLargestGrid
 //     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
 //                                     1 .. 2^40; gains_gen refuses larger (pide/gains/table_budget.hpp)
 //
@@ -49,6 +49,16 @@ enum class Reconstruction { automatic, off };
 
 inline constexpr std::size_t kDefaultMaxTableBytes = 262144;         ///< 256 KiB
 inline constexpr std::size_t kLargestMaxTableBytes = std::size_t{1} << 40;  ///< 1 TiB
+
+/// Largest `grid` and `max_grid`. The solver holds about 2 (N+1)^2 doubles at
+/// its peak (the J table, the packed K triangle, the sampled f, and the grids
+/// N/2 and N/4 of the Richardson estimate), 16 N^2 bytes as measured: 0.1 GB at
+/// N = 2560, 0.4 GB at 5120, so about 1.7 GB and some 11 s at this limit.
+inline constexpr std::size_t kLargestGrid = 10240;
+
+/// Smallest `max_grid`: the automatic grid starts from the pair N/2, N with
+/// N/4 below, and the solver's smallest grid is 4.
+inline constexpr std::size_t kSmallestMaxGrid = 8;
 
 struct Config {
     std::string source_path;  ///< the file as named by the caller (for messages)
