@@ -259,6 +259,10 @@ TEST_CASE("config: namespace names") {
     CHECK(contains(error_of(kMinimal + "namespace = class\n"), "'class' is a C++ keyword"));
     CHECK(contains(error_of(kMinimal + "namespace = _Gains\n"), "reserved identifier"));
     CHECK(contains(error_of(kMinimal + "namespace = std\n"), "belongs to the library"));
+    // Not only as the first component: inside x::std the header's std::uint32_t breaks.
+    CHECK(contains(error_of(kMinimal + "namespace = x::std\n"), "key 'namespace': value 'x::std': namespace 'std' belongs to the library"));
+    CHECK(contains(error_of(kMinimal + "namespace = a::std::b\n"), "value 'a::std::b': namespace 'std' belongs"));
+    CHECK(parse_config(kMinimal + "namespace = a::stdx::pides\n", "p").name_space == "a::stdx::pides");
     CHECK(contains(error_of(kMinimal + "namespace = pide\n"), "belongs to the library"));
     CHECK(parse_config(kMinimal + "namespace = board::pide\n", "p").name_space == "board::pide");
 }

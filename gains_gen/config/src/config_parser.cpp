@@ -254,8 +254,14 @@ private:
             if (part.find("__") != std::string_view::npos ||
                 (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1]))))
                 fail(entry, quoted(part) + " is a reserved identifier");
-            if (first && (part == "std" || part == "pide"))
-                fail(entry, "namespace '" + std::string(part) + "' belongs to the library; choose another");
+            if (first && part == "pide")
+                fail(entry, "namespace 'pide' belongs to the library; choose another");
+            // std in any component: the header writes std::array and std::uint32_t
+            // unqualified by '::' (the paper headers' bytes), which inside x::std name x::std.
+            // A nested pide is harmless: the header names the library as ::pide.
+            if (part == "std")
+                fail(entry, "namespace 'std' belongs to the library (in any component: inside it the header's "
+                            "std:: names would not resolve); choose another");
             first = false;
             if (separator == std::string_view::npos) break;
             rest.remove_prefix(separator + 2);
