@@ -85,8 +85,17 @@ gains_gen_cli(syntax_error 2 "syntax_error.conf:2: key 'f': value 'exp\\(x \\+ y
   --config ${data_dir}/syntax_error.conf ${outputs})
 gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the automatic grid cannot reach"
   --config ${data_dir}/unreachable.conf ${outputs})
-gains_gen_cli(non_finite_kernel 3 "non_finite.conf: numerical failure"
+# Kernels that are not finite: the message names the key of c or f (file, line, value).
+gains_gen_cli(non_finite_kernel 3
+  "non_finite.conf:3: key 'f': value 'exp\\(700 \\* y\\)': numerical failure: table j1\\[0\\] is not finite .*[|]f[|] reaches 1.01[0-9]*e[+]304 at x = 0, y = 1"
   --config ${data_dir}/non_finite.conf ${outputs})
+# f not finite at a solver node that the validation's 257 x 257 samples miss: a configuration error.
+gains_gen_cli(non_finite_sample 2
+  "pole_on_node.conf:3: key 'f': value '1/\\(x - 0.001953125\\)': f is not finite at x = 0.001953125, y = 0.001953125 \\(value inf\\), a sample point of the kernel solver"
+  --config ${data_dir}/pole_on_node.conf ${outputs})
+gains_gen_cli(pole_between_nodes 3
+  "pole_between_nodes.conf:3: key 'f': value '1/\\(x - 0.3\\)': numerical failure: the kernels are not finite .*[|]f[|] reaches 18014398509481984 at x = 0.3"
+  --config ${data_dir}/pole_between_nodes.conf ${outputs})
 # A delay within 1e-9 periods of 0: the history would have no lag (a header
 # that pide::Controller rejects); a configuration error, no output left.
 gains_gen_cli(no_input_lag 2

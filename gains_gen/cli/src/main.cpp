@@ -109,6 +109,8 @@ int run(const cli::Options& options) {
                   std::to_string(sizes.bytes()) + " of " + std::to_string(config.max_table_bytes) + " table bytes";
     } catch (const gains::NumericalError& error) {
         return fail(outputs, error.what(), cli::kExitNumerical);
+    } catch (const gains::ConfigError& error) {
+        return fail(outputs, error.what(), cli::kExitUsage);
     } catch (const std::exception& error) {
         return fail(outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,20 +13,115 @@ namespace pide::gains {
 
 namespace {
 
+/// What the solver saw of one coefficient: its first non-finite sample, and
+/// its sample of largest magnitude, at the points the solver evaluated.
+struct SampleWatch {
+    bool non_finite = false;
+    double largest = 0.0;  ///< |value|, or the non-finite value once one is seen
+    double x = 0.0, y = 0.0;
+    void see(double value, double at_x, double at_y) {
+        if (non_finite) return;
+        if (!std::isfinite(value)) {
+            non_finite = true;
+            largest = value;
+        } else if (std::fabs(value) > largest) {
+            largest = std::fabs(value);
+        } else {
+            return;
+        }
+        x = at_x;
+        y = at_y;
+    }
+};
+
+struct PlantWatch {
+    SampleWatch c, f;
+};
+
+/// config.plant() with c and f recorded at every point the solver evaluates
+/// (the values themselves are unchanged). f is watched on x <= y, where it is
+/// used; the solver samples the whole square.
+pide::kernels::Plant watched_plant(const Config& config, const std::shared_ptr<PlantWatch>& watch) {
+    pide::kernels::Plant plant = config.plant();
+    plant.c = [c = config.c, watch](double x) {
+        const double value = c(x);
+        watch->c.see(value, x, 0.0);
+        return value;
+    };
+    plant.f = [f = config.f, watch](double x, double y) {
+        const double value = f(x, y);
+        if (x <= y) watch->f.see(value, x, y);
+        return value;
+    };
+    return plant;
+}
+
+/// The coefficient a failure of the kernels is put down to: the one with a
+/// non-finite sample, else the one with the larger sample.
+struct Blame {
+    std::string name;  ///< "c" or "f"
+    std::string key;   ///< "c", "c_table", "f" or "f_table"
+    const SampleWatch* seen;
+    std::string at;    ///< "x = .." or "x = .., y = .."
+};
+
+Blame blame_of(const Config& config, const PlantWatch& watch) {
+    const bool blame_f = watch.f.non_finite || (!watch.c.non_finite && watch.f.largest >= watch.c.largest);
+    Blame blame;
+    blame.seen = blame_f ? &watch.f : &watch.c;
+    blame.name = blame_f ? "f" : "c";
+    blame.key = config.key_sites.count(blame.name + "_table") != 0 ? blame.name + "_table" : blame.name;
+    blame.at = "x = " + shortest_decimal(blame.seen->x);
+    if (blame_f) blame.at += ", y = " + shortest_decimal(blame.seen->y);
+    return blame;
+}
+
+/// The key ('c' or 'c_table', 'f' or 'f_table') that gave the solver a
+/// non-finite sample, or, when every sample was finite but the kernels were
+/// not, the one with the larger sample: a ConfigError naming file, line and
+/// value for a non-finite sample, else a NumericalError that names the key.
+[[noreturn]] void kernel_failure(const Config& config, const PlantWatch& watch, double max_abs, double estimate) {
+    const Blame blame = blame_of(config, watch);
+    if (blame.seen->non_finite)
+        throw key_error(config, blame.key,
+                        blame.name + " is not finite at " + blame.at + " (value " +
+                            shortest_decimal(blame.seen->largest) +
+                            "), a sample point of the kernel solver (the validation's coarser check missed it)");
+    throw NumericalError(key_error(config, blame.key,
+                                   "numerical failure: the kernels are not finite (max |kernel| " +
+                                       shortest_decimal(max_abs) + ", error estimate " + shortest_decimal(estimate) +
+                                       ") although c and f are finite on the solver's samples; |" + blame.name +
+                                       "| reaches " + shortest_decimal(blame.seen->largest) + " at " + blame.at +
+                                       " (the larger of the two): the kernels overflow")
+                             .what());
+}
+
+/// Throws NumericalError when a table entry is not finite or overflows the
+/// scalar; with a watch (tables sampled from the kernels), the message names
+/// the key of c or f with the larger sample, as kernel_failure does.
 void check_table(const Config& config, const std::vector<double>& table, std::size_t expected_size,
-                 const char* name) {
+                 const char* name, const PlantWatch* watch = nullptr) {
     if (table.size() != expected_size)
         throw std::logic_error(std::string("table ") + name + " has " + std::to_string(table.size()) +
                                " entries, pide::layout expects " + std::to_string(expected_size));
     const double largest = config.scalar_is_double ? std::numeric_limits<double>::max()
                                                    : static_cast<double>(std::numeric_limits<float>::max());
+    auto failure = [&](const std::string& what) {
+        if (watch == nullptr) throw NumericalError(config.source_path + ": numerical failure: " + what);
+        const Blame blame = blame_of(config, *watch);
+        throw NumericalError(key_error(config, blame.key,
+                                       "numerical failure: " + what + "; |" + blame.name + "| reaches " +
+                                           shortest_decimal(blame.seen->largest) + " at " + blame.at +
+                                           " (the larger of c and f on the solver's samples)")
+                                 .what());
+    };
     for (std::size_t i = 0; i < table.size(); ++i) {
         if (!std::isfinite(table[i]))
-            throw NumericalError(config.source_path + ": numerical failure: table " + name + "[" + std::to_string(i) +
-                                 "] is not finite (" + shortest_decimal(table[i]) + ")");
+            failure(std::string("table ") + name + "[" + std::to_string(i) + "] is not finite (" +
+                    shortest_decimal(table[i]) + ")");
         if (std::fabs(table[i]) > largest)
-            throw NumericalError(config.source_path + ": numerical failure: table " + name + "[" + std::to_string(i) +
-                                 "] = " + shortest_decimal(table[i]) + " overflows scalar = float");
+            failure(std::string("table ") + name + "[" + std::to_string(i) + "] = " + shortest_decimal(table[i]) +
+                    " overflows scalar = float");
     }
 }
 
@@ -49,11 +145,11 @@ Generated generate(const Config& config) {
     options.grid = config.grid;
     options.relative_tolerance = config.relative_tolerance;
     options.max_grid = config.max_grid;
-    pide::kernels::AutoSolve solve = pide::kernels::solve_auto(config.plant(), options);
-    if (!std::isfinite(solve.max_abs) || !std::isfinite(solve.error_estimate))
-        throw NumericalError(config.source_path + ": numerical failure: the kernels are not finite (max |kernel| " +
-                             shortest_decimal(solve.max_abs) + ", error estimate " +
-                             shortest_decimal(solve.error_estimate) + ")");
+    const auto watch = std::make_shared<PlantWatch>();
+    pide::kernels::AutoSolve solve = pide::kernels::solve_auto(watched_plant(config, watch), options);
+    if (watch->c.non_finite || watch->f.non_finite || !std::isfinite(solve.max_abs) ||
+        !std::isfinite(solve.error_estimate))
+        kernel_failure(config, *watch, solve.max_abs, solve.error_estimate);
     if (!config.grid && !solve.reached_tolerance)
         throw NumericalError(config.source_path + ": numerical failure: the automatic grid cannot reach relative error " +
                              shortest_decimal(config.relative_tolerance) + " within max_grid = " +
@@ -62,9 +158,11 @@ Generated generate(const Config& config) {
     const std::size_t factor = config.reconstruction_factor();
     pide::kernels::ControllerTables tables =
         pide::kernels::sample_tables(solve.solution, config.period_s, config.sensor_count, factor);
-    check_table(config, tables.j1, pide::layout::spatial_node_count(config.sensor_count, factor), "j1");
-    check_table(config, tables.g1, pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count, "g1");
-    check_table(config, tables.j0, pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count, "j0");
+    check_table(config, tables.j1, pide::layout::spatial_node_count(config.sensor_count, factor), "j1", watch.get());
+    check_table(config, tables.g1, pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count, "g1",
+                watch.get());
+    check_table(config, tables.j0, pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count, "j0",
+                watch.get());
     const pide::LawShape shape = law_shape(config);
     const std::vector<double> j1 = as_stored(config, tables.j1);
     pide::SourceCorrectionTables correction = pide::build_source_correction(shape, j1.data(), config.c, config.f);

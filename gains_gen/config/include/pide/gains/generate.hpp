@@ -36,7 +36,8 @@ struct Generated {
 /// The firmware's law shape of a configuration (pide::make_law_shape).
 pide::LawShape law_shape(const Config& config);
 
-/// Throws NumericalError.
+/// Throws NumericalError; ConfigError (naming the key) when c or f is not
+/// finite at a point the kernel solver samples.
 Generated generate(const Config& config);
 
 }  // namespace pide::gains
