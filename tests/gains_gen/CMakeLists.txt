@@ -135,3 +135,6 @@ gains_gen_cli_inputs(report_in_csv 2
   cli_ok.conf --config @W@/cli_ok.conf --out @W@/out.hpp --report @W@/csv/J1.csv --csv @W@/csv)
 gains_gen_cli_inputs(report_is_out 2 "option '--report': output '.*out.hpp' is also the output of option '--out'"
   cli_ok.conf --config @W@/cli_ok.conf --out @W@/out.hpp --report @W@/./out.hpp)
+# A directory given as the configuration: named as such (it used to read as an empty file).
+gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directory, not a file"
+  --config ${data_dir} ${outputs})

@@ -310,4 +310,35 @@ TEST_CASE("config: files") {
         message = error.what();
     }
     CHECK(contains(message, data + "/no_such.conf: cannot read '" + data + "/no_such.conf': No such file"));
+    message.clear();
+    try {
+        (void)pide::gains::load_config(data);
+    } catch (const ConfigError& error) {
+        message = error.what();
+    }
+    CHECK(message == data + ": cannot read '" + data + "': it is a directory, not a file");
+}
+
+TEST_CASE("config: a leading UTF-8 byte order mark is skipped") {
+    const Config config = parse_config("\xEF\xBB\xBF" + kMinimal, "p");
+    CHECK(config.c_text == parse_config(kMinimal, "p").c_text);
+    // Only at the start: elsewhere it is part of the key, and the message shows it.
+    CHECK(contains(error_of(kMinimal + "\xEF\xBB\xBFgrid = 40\n"),
+                   "unknown key: it contains a UTF-8 byte order mark (EF BB BF), which is skipped only at the start"));
+}
+
+TEST_CASE("config: numbers out of the range of double say so") {
+    CHECK(contains(error_of(with_line("D1", "D1 = 1e-400")),
+                   "key 'D1': value '1e-400': out of range: underflows double (nonzero magnitudes below about 4.9e-324"));
+    CHECK(contains(error_of(with_line("period", "period = 1e400")), "key 'period': value '1e400': out of range: overflows double"));
+    CHECK(contains(error_of(kMinimal + "tolerance = -1e999\n"), "value '-1e999': out of range: overflows double"));
+}
+
+TEST_CASE("config: the saturation range contains U = 0, where the loop rests") {
+    CHECK(contains(error_of(kMinimal + "saturation = 1, 2\n"),
+                   "key 'saturation': value '1, 2': the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, "
+                   "which this range would clip to 1"));
+    CHECK(contains(error_of(kMinimal + "saturation = -2, -0.5\n"), "would clip to -0.5"));
+    CHECK(parse_config(kMinimal + "saturation = 0, 2\n", "p").saturation == std::pair<double, double>(0.0, 2.0));
+    CHECK(parse_config(kMinimal + "saturation = -3, 0\n", "p").saturation == std::pair<double, double>(-3.0, 0.0));
 }

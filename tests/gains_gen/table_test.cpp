@@ -91,8 +91,28 @@ TEST_CASE("table files: errors name the table file and line") {
     CHECK(table_error("x\\y,0,0.3,0.6,1\n0,1,1,1,1\n0.5,1,1,1\n", true) ==
           "t.csv:3: expected 5 fields (x and one value per y knot), found 4");
     CHECK(table_error("x\\y,0,0.3,0.6,1\n0,1,1,1,1\n0.3,1,1,1,1\n0.6,1,1,1,1\n1,1,1,nan,1\n", true) ==
-          "t.csv:5: column 4: malformed number 'nan'");
+          "t.csv:5: column 4: 'nan' is not a finite number");
     CHECK(contains(table_error("", true), "empty table"));
+}
+
+TEST_CASE("table files: a UTF-8 byte order mark, number-like first rows, numbers out of range") {
+    const std::string bom = "\xEF\xBB\xBF";
+    const std::string c_rows = "0,0\n0.25,0.1875\n0.5,0.25\n0.75,0.1875\n1,0\n";
+    CHECK(pide::gains::parse_c_table(bom + "x,c\n" + c_rows, "t.csv")(0.5) == doctest::Approx(0.25));
+    CHECK(pide::gains::parse_c_table(bom + c_rows, "t.csv")(0.5) == doctest::Approx(0.25));
+    CHECK(pide::gains::parse_f_table(bom + "x\\y,0,0.3,0.6,1\n0,1,1,1,1\n0.3,1,1,1,1\n0.6,1,1,1,1\n1,1,1,1,1\n",
+                                     "t.csv")(0.5, 0.7) == doctest::Approx(1.0));
+    // A first row with a number-like cell is data, not a header: 'nan' is named, not dropped.
+    CHECK(table_error("nan,0\n0.25,0.1875\n0.5,0.25\n0.75,0.1875\n1,0\n", false) ==
+          "t.csv:1: column 1: 'nan' is not a finite number");
+    CHECK(table_error("x,inf\n" + c_rows, false) == "t.csv:1: column 1: malformed number 'x'");
+    CHECK(table_error("0,0\n0.25,-inf\n0.5,0.25\n0.75,0.1875\n1,0\n", false) ==
+          "t.csv:2: column 2: '-inf' is not a finite number");
+    CHECK(table_error("0,0\n0.25,1e-400\n0.5,0.25\n0.75,0.1875\n1,0\n", false) ==
+          "t.csv:2: column 2: '1e-400' is out of range: underflows double (nonzero magnitudes below about 4.9e-324 "
+          "round to 0)");
+    CHECK(contains(table_error("0,0\n0.25,-1e400\n0.5,0.25\n0.75,0.1875\n1,0\n", false),
+                   "t.csv:2: column 2: '-1e400' is out of range: overflows double"));
 }
 
 TEST_CASE("table files: plants given by tables through the configuration") {
@@ -127,4 +147,12 @@ TEST_CASE("table files: unreadable or malformed table files are configuration er
     }
     CHECK(contains(message, "plant.conf:1: key 'c_table': value 'small_float.conf': " + data +
                                 "/small_float.conf:4: expected 2 fields 'x,c', found 1"));
+    message.clear();
+    try {
+        (void)pide::gains::parse_config("f_table = .\nc = 0\nD1 = 1\nD2 = 1\nperiod = 0.1\nsensors = 5\n", data + "/plant.conf");
+    } catch (const pide::gains::ConfigError& error) {
+        message = error.what();
+    }
+    CHECK(contains(message, "plant.conf:1: key 'f_table': value '.': unreadable table file: cannot read '" + data +
+                                "/.': it is a directory, not a file"));
 }

@@ -86,7 +86,7 @@ public:
     explicit Parser(std::string_view source_name) : source_(source_name) {}
 
     Config run(std::string_view text) {
-        read_entries(text);
+        read_entries(text::without_bom(text));
         Config config;
         config.source_path = source_;
         parse_plant(config);
@@ -133,7 +133,11 @@ private:
             if (!known) {
                 std::string list;
                 for (std::string_view key : kKnownKeys) list += (list.empty() ? "" : ", ") + std::string(key);
-                fail(entry, "unknown key (known keys: " + list + ")");
+                const bool bom = entry.key.find("\xEF\xBB\xBF") != std::string::npos;
+                fail(entry, std::string(bom ? "unknown key: it contains a UTF-8 byte order mark (EF BB BF), "
+                                              "which is skipped only at the start of the file"
+                                            : "unknown key") +
+                                " (known keys: " + list + ")");
             }
             if (const auto previous = entries_.find(entry.key); previous != entries_.end())
                 fail(entry, "duplicate key (first set on line " + std::to_string(previous->second.line) + ")");
@@ -153,7 +157,7 @@ private:
     double number(const std::string& key) const {
         const Entry& entry = at(key);
         const auto value = parse_double(entry.value);
-        if (!value) fail(entry, "malformed number");
+        if (!value) fail(entry, number_problem(entry.value));
         return *value;
     }
 
@@ -164,6 +168,16 @@ private:
         if (text.empty() || error != std::errc() || last != text.data() + text.size() || !std::isfinite(value))
             return std::nullopt;
         return value;
+    }
+
+    /// Why parse_double rejected text: out of range (1e-400, 1e400), or malformed.
+    static std::string number_problem(std::string_view text) {
+        if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+        double value = 0.0;
+        const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (!text.empty() && last == text.data() + text.size() && error == std::errc::result_out_of_range)
+            return text::range_problem(text);
+        return "malformed number";
     }
 
     double positive_number(const std::string& key) const {
@@ -276,6 +290,11 @@ private:
         const auto hi = parse_double(trim(std::string_view(entry.value).substr(comma + 1)));
         if (!lo || !hi) fail(entry, "malformed number (expected 'lo, hi')");
         if (!(*lo < *hi)) fail(entry, "needs lo < hi");
+        // The loop rests at U = 0 (u = 0 is the equilibrium the gains stabilize, and the
+        // input history starts at 0): a range without 0 would clip the input at rest.
+        if (*lo > 0.0 || *hi < 0.0)
+            fail(entry, "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
+                        "would clip to " + shortest_decimal(*lo > 0.0 ? *lo : *hi));
         return {*lo, *hi};
     }
 

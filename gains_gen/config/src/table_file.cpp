@@ -25,6 +25,7 @@ struct Row {
 };
 
 std::vector<Row> split_rows(std::string_view contents) {
+    contents = text::without_bom(contents);
     std::vector<Row> rows;
     std::size_t line = 0;
     while (!contents.empty()) {
@@ -50,9 +51,22 @@ std::vector<Row> split_rows(std::string_view contents) {
     throw TableError(std::string(source) + ":" + std::to_string(line) + ": " + what);
 }
 
+/// Whether a cell is meant as a number: starts like one, or from_chars reads
+/// a number from its start (so "nan", "inf", "infinity" count).
 bool looks_numeric(std::string_view field) {
-    return !field.empty() && (std::isdigit(static_cast<unsigned char>(field.front())) || field.front() == '.' ||
-                              field.front() == '-' || field.front() == '+');
+    if (field.empty()) return false;
+    if (std::isdigit(static_cast<unsigned char>(field.front())) || field.front() == '.' || field.front() == '-' ||
+        field.front() == '+')
+        return true;
+    double value = 0.0;
+    return std::from_chars(field.data(), field.data() + field.size(), value).ptr != field.data();
+}
+
+/// A first row is a header (column names) only when none of its cells looks like a number.
+bool is_header(const Row& row) {
+    for (const std::string_view field : row.fields)
+        if (looks_numeric(field)) return false;
+    return true;
 }
 
 double parse_number(std::string_view source, const Row& row, std::size_t column) {
@@ -61,8 +75,14 @@ double parse_number(std::string_view source, const Row& row, std::size_t column)
     if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
     double value = 0.0;
     const auto [last, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (digits.empty() || error != std::errc() || last != digits.data() + digits.size() || !std::isfinite(value))
-        fail(source, row.line, "column " + std::to_string(column + 1) + ": malformed number '" + std::string(field) + "'");
+    const bool whole = !digits.empty() && last == digits.data() + digits.size();
+    const std::string where = "column " + std::to_string(column + 1) + ": ";
+    if (whole && error == std::errc::result_out_of_range)
+        fail(source, row.line, where + "'" + std::string(field) + "' is " + text::range_problem(digits));
+    if (whole && error == std::errc() && !std::isfinite(value))
+        fail(source, row.line, where + "'" + std::string(field) + "' is not a finite number");
+    if (!whole || error != std::errc())
+        fail(source, row.line, where + "malformed number '" + std::string(field) + "'");
     return value;
 }
 
@@ -80,6 +100,9 @@ void check_knots(std::string_view source, std::size_t line, const std::vector<do
 }  // namespace
 
 std::string read_text_file(const std::filesystem::path& path) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(path, ignored))
+        throw TableError("cannot read '" + path.string() + "': it is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw TableError("cannot read '" + path.string() + "': " + std::strerror(errno));
     std::ostringstream buffer;
@@ -91,7 +114,7 @@ std::string read_text_file(const std::filesystem::path& path) {
 CubicSpline parse_c_table(std::string_view contents, std::string_view source_name) {
     std::vector<Row> rows = split_rows(contents);
     std::size_t first = 0;
-    if (!rows.empty() && !looks_numeric(rows[0].fields[0])) first = 1;  // header row
+    if (!rows.empty() && is_header(rows[0])) first = 1;
     std::vector<double> knots, values;
     for (std::size_t r = first; r < rows.size(); ++r) {
         if (rows[r].fields.size() != 2)

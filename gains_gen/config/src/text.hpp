@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <cstddef>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,22 @@ inline std::string key_message(std::string_view source, std::size_t line, std::s
     message += ':' + std::to_string(line) + ": key " + quoted(key) + ": value " + quoted(value) + ": ";
     message.append(what);
     return message;
+}
+
+/// text without a leading UTF-8 byte order mark (editors on Windows write one).
+inline std::string_view without_bom(std::string_view text) {
+    constexpr std::string_view bom = "\xEF\xBB\xBF";
+    if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
+    return text;
+}
+
+/// Why from_chars rejected `text` with result_out_of_range: "underflows double"
+/// or "overflows double" (strtod gives 0 or HUGE_VAL then).
+inline std::string range_problem(std::string_view text) {
+    const std::string copy(text);
+    const double value = std::strtod(copy.c_str(), nullptr);
+    return value == 0.0 ? "out of range: underflows double (nonzero magnitudes below about 4.9e-324 round to 0)"
+                        : "out of range: overflows double (magnitudes above about 1.8e308)";
 }
 
 /// text without leading and trailing white space.

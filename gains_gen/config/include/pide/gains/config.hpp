@@ -12,7 +12,7 @@
 //     scalar = float                  float | double
 //     namespace = pide_gains          C++ namespace of the header (a::b allowed)
 //     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none)
-//     saturation = -5, 5              input limits lo < hi (default: none)
+//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none)
 //     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
