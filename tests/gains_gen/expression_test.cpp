@@ -116,6 +116,9 @@ TEST_CASE("expression: malformed numbers") {
     CHECK(error_column("1e+") == 1);
     CHECK(error_column("1e999") == 1);  // overflows to infinity
     CHECK(error_message("x + 1.2.3").find("malformed number '1.2.3'") != std::string::npos);
+    CHECK(error_message("x + 1e999").find("number '1e999' is out of range: overflows double") != std::string::npos);
+    CHECK(error_message("1e-400 * x").find("number '1e-400' is out of range: underflows double") != std::string::npos);
+    CHECK(error_column("2 * 1e-400") == 5);
 }
 
 TEST_CASE("expression: unknown functions and variables") {

@@ -100,6 +100,8 @@ private:
             const std::string_view word = text_.substr(start, end - start);
             double value = 0.0;
             const auto [last, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+            if (error == std::errc::result_out_of_range && last == word.data() + word.size())
+                throw ExpressionError(column, "number '" + std::string(word) + "' is " + text::range_problem(word));
             if (error != std::errc() || last != word.data() + word.size() || !std::isfinite(value))
                 throw ExpressionError(column, "malformed number '" + std::string(word) + "'");
             current_ = {TokenKind::number, word, column, value};
