@@ -15,8 +15,12 @@ target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA
 # Headers generated at build time through the CMake function users call.
 pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)
 pide_generate_gains(gains_test_small_double CONFIG data/small_double.conf HEADER_NAME small_double_gains.hpp)
+# A namespace with a nested component named pide must compile too ('std' in any
+# component is a configuration error: the header writes std:: unqualified).
+pide_generate_gains(gains_test_nested_pide CONFIG data/nested_pide.conf HEADER_NAME nested_pide_gains.hpp)
 add_library(gains_header_strict_check OBJECT header_strict_check.cpp)
-target_link_libraries(gains_header_strict_check PRIVATE gains_test_small_float gains_test_small_double)
+target_link_libraries(gains_header_strict_check PRIVATE gains_test_small_float gains_test_small_double
+  gains_test_nested_pide)
 set_target_properties(gains_header_strict_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 pide_firmware_options(gains_header_strict_check)
 pide_add_test(gains_generated_header_test

@@ -2,6 +2,7 @@
 // where the firmware compiles (-Wconversion -Wshadow -Wdouble-promotion -Werror).
 #include <cstddef>
 
+#include "nested_pide_gains.hpp"
 #include "small_double_gains.hpp"
 #include "small_float_gains.hpp"
 
@@ -18,3 +19,10 @@ std::size_t strict_table_total() {
     const bool used = sum_f != 0.0f || sum_d != 0.0;
     return (used ? 0U : 0U) + F::j1.size() + F::g1.size() + F::j0.size() + D::j1.size() + D::g1.size() + D::j0.size();
 }
+
+// Inside test_gains::pide::nested a plain pide:: would name test_gains::pide;
+// the header's ::pide:: and std:: names still resolve.
+static_assert(test_gains::pide::nested::Gains::format_version == ::pide::kGainsFormatVersion,
+              "a header in a namespace with a nested pide component compiles");
+static_assert(test_gains::pide::nested::Gains::quadrature == ::pide::Quadrature::simpson_alt,
+              "its library enumerators resolve");
