@@ -18,8 +18,29 @@ TEST_CASE("sim: input line holds each value over its period and reads the histor
     CHECK(line.value_at(0.2) == 2.0);        // right-continuous at the switching instant
     CHECK(line.value_at(0.2 - 1e-6) == 1.0);
     CHECK(line.value_at(0.4999) == 4.0);
-    CHECK_THROWS(line.value_at(0.5));        // U_5 is not held yet
+    CHECK(line.value_at(0.5) == 4.0);        // the step to U_5 (not held yet) reads the older side
+    CHECK_THROWS(line.value_at(0.55));       // U_5 is not held yet
     CHECK(line.energy_over_window(0.2) == doctest::Approx(0.1 * (16.0 + 9.0)));
+}
+
+TEST_CASE("sim: input line reports the steps of the hold, and its energy reaches into the history") {
+    InputLine line(0.1, [](double tau) { return 10.0 + tau; });
+    for (int k = 0; k < 3; ++k) line.push(static_cast<double>(2 * k));
+    const auto at_two = line.step_between(0.15, 0.2);  // the step to U_2 at t = 0.2 counts at the end
+    REQUIRE(at_two);
+    CHECK(at_two->jump == 2.0);
+    CHECK(at_two->time_s == doctest::Approx(0.2));
+    CHECK_FALSE(line.step_between(0.2, 0.25));         // ... and not at the start
+    CHECK_FALSE(line.step_between(0.21, 0.29));
+    const auto first = line.step_between(-0.05, 0.0);  // from the history's end, 10, to U_0 = 0
+    REQUIRE(first);
+    CHECK(first->jump == -10.0);
+    CHECK_FALSE(line.step_between(0.25, 0.3 + 0.01));   // the step to U_3: not held yet, no jump
+    InputLine fresh(0.1, [](double tau) { return 10.0 + tau; });
+    fresh.push(1.0);
+    // U_0 and the history at -0.1, -0.2: the window [t - 0.3, t] before any other push.
+    const double expected = 0.1 * (1.0 + 9.9 * 9.9 + 9.8 * 9.8);
+    CHECK(fresh.energy_over_window(0.3) == doctest::Approx(expected));
 }
 
 TEST_CASE("sim: outlet line interpolates linearly between plant steps and keeps D2 of samples") {
@@ -34,7 +55,12 @@ TEST_CASE("sim: outlet line interpolates linearly between plant steps and keeps 
     OutletLine fresh(h, d2, [](double tau) { return -1.0 + tau; });
     fresh.push(1.0);
     CHECK(fresh.value_at(-0.02) == doctest::Approx(-1.02));
+    // One sample so far: the window [-D2, 0] is the history at -h, ..., -5h.
+    double history_energy = 1.0;
+    for (int m = 1; m <= 5; ++m) history_energy += (-1.0 - m * h) * (-1.0 - m * h);
+    CHECK(fresh.energy_over_window() == doctest::Approx(h * history_energy));
     fresh.scale(2.0);
     CHECK(fresh.value_at(-0.02) == doctest::Approx(-2.04));
     CHECK(fresh.value_at(0.0) == 2.0);
+    CHECK(fresh.energy_over_window() == doctest::Approx(4.0 * h * history_energy));
 }

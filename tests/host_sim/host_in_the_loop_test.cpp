@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 
 using namespace pide::sim;
 using namespace pide::sim::test;
@@ -20,51 +21,114 @@ namespace {
 
 struct FiniteTimeResidual {
     double after_t_f;  ///< ||u|| one period after t_F, relative to the peak
-    double at_30;      ///< ||u|| at t = 30, relative to the peak
+    double at_end;     ///< ||u|| at t_end, relative to the peak
+    std::size_t plant_grid;
 };
 
 template <class Gains>
-FiniteTimeResidual finite_time_residual(const pide::gains::Config& config) {
-    RunSettings settings;
-    settings.t_end_s = 30.0;
+FiniteTimeResidual finite_time_residual(const pide::gains::Config& config, RunSettings settings) {
     settings.field_times = 2;
     const RunResult result = run_generated<Gains>(config, settings);
     const FiniteTimeResidual residual{norm_at(result, result.finite_time_s + Gains::period_s) / result.peak_norm,
-                                      norm_at(result, 30.0) / result.peak_norm};
-    MESSAGE(config.source_path << " (plant grid " << result.plant_grid << "): ||u||/peak one period after t_F = "
-                               << residual.after_t_f << ", at t = 30: " << residual.at_30);
+                                      norm_at(result, settings.t_end_s) / result.peak_norm, result.plant_grid};
+    MESSAGE(config.source_path << " (plant grid " << result.plant_grid << ", true D1 " << std::setprecision(9)
+                               << settings.d1_true_s.value_or(config.input_delay_s)
+                               << "): ||u||/peak one period after t_F = " << residual.after_t_f << ", at t = "
+                               << settings.t_end_s << ": " << residual.at_end);
     return residual;
 }
+
+template <class Gains>
+FiniteTimeResidual finite_time_residual(const pide::gains::Config& config, double t_end_s) {
+    RunSettings settings;
+    settings.t_end_s = t_end_s;
+    return finite_time_residual<Gains>(config, settings);
+}
+
+// One period after t_F = 4 of the paper's cases: the residual, not the decay after it.
+constexpr double kJustAfterTf = 4.01;
 
 }  // namespace
 
 TEST_CASE("sim: host-in-the-loop, period 0.01 and 101 sensors, case (i): finite-time convergence") {
-    const FiniteTimeResidual r = finite_time_residual<pide_test_case_i_t010::Gains>(test_config("case_i_t010.conf"));
+    const FiniteTimeResidual r =
+        finite_time_residual<pide_test_case_i_t010::Gains>(test_config("case_i_t010.conf"), 30.0);
     CHECK(r.after_t_f <= 1e-2);
-    CHECK(r.at_30 <= 1e-6);
+    CHECK(r.at_end <= 1e-6);
 }
 
 TEST_CASE("sim: host-in-the-loop, period 0.01 and 101 sensors, case (ii): finite-time convergence") {
     const FiniteTimeResidual r =
-        finite_time_residual<pide_test_case_ii_t010::Gains>(test_config("case_ii_t010.conf"));
+        finite_time_residual<pide_test_case_ii_t010::Gains>(test_config("case_ii_t010.conf"), 30.0);
     CHECK(r.after_t_f <= 1e-2);
-    CHECK(r.at_30 <= 1e-6);
+    CHECK(r.at_end <= 1e-6);
 }
 
+// Bounds from the plant-refinement study (the next test; docs/numerics.md section 6):
+// converged residuals 4.19e-4 (i) and 1.99e-4 (ii), the default grid 4000 within 1%.
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (i)") {
     static_assert(pide_case_i::Gains::reconstruction_factor == 10);
     static_assert(pide_case_i::Gains::source_correction);
-    const FiniteTimeResidual r = finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"));
-    CHECK(r.after_t_f <= 2e-4);  // 1.8e-5 measured with the source-term correction (5.5e-3 without)
-    CHECK(r.at_30 <= 1e-6);
+    const FiniteTimeResidual r =
+        finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"), kJustAfterTf);
+    CHECK(r.plant_grid == 4000);
+    CHECK(r.after_t_f >= 3.5e-4);  // 4.22e-4 measured (5.5e-3 without the source-term correction)
+    CHECK(r.after_t_f <= 5.0e-4);
 }
 
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (ii)") {
     static_assert(pide_case_ii::Gains::reconstruction_factor == 10);
     static_assert(pide_case_ii::Gains::source_correction);
-    const FiniteTimeResidual r = finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"));
-    CHECK(r.after_t_f <= 5e-4);  // 7.8e-5 measured with the source-term correction (2.7e-2 without)
-    CHECK(r.at_30 <= 1e-6);
+    const FiniteTimeResidual r =
+        finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"), kJustAfterTf);
+    CHECK(r.plant_grid == 4000);
+    CHECK(r.after_t_f >= 1.5e-4);  // 1.99e-4 measured (2.7e-2 without the source-term correction)
+    CHECK(r.after_t_f <= 2.5e-4);
+}
+
+TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 decays after t_F, both cases (plant grid 1000)") {
+    RunSettings settings;
+    settings.t_end_s = 12.0;  // 3 t_F
+    settings.plant_grid = 1000;
+    CHECK(finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"), settings).at_end <= 1e-6);
+    CHECK(finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"), settings).at_end <= 2e-6);
+}
+
+TEST_CASE("sim: host-in-the-loop residual at the paper's period converges as the plant grid is refined") {
+    const pide::gains::Config config = paper_config("paper_case_i.conf");
+    double residual[3];
+    const std::size_t grids[3] = {1000, 2000, 4000};
+    for (int k = 0; k < 3; ++k) {
+        RunSettings settings;
+        settings.t_end_s = kJustAfterTf;
+        settings.plant_grid = grids[k];
+        residual[k] = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
+    }
+    const double first_change = std::fabs(residual[0] - residual[1]);   // 2.9e-5
+    const double second_change = std::fabs(residual[1] - residual[2]);  // 7.5e-6: second order
+    MESSAGE("changes between successive grids: " << first_change << ", " << second_change);
+    CHECK(second_change < 0.5 * first_change);
+    CHECK(second_change < 0.05 * residual[2]);
+    // No cancellation at one plant step per period (N = 1000): the same residual to 15%.
+    CHECK(residual[0] == doctest::Approx(residual[2]).epsilon(0.15));
+}
+
+TEST_CASE("sim: host-in-the-loop with a true input delay just off the design value, case (i)") {
+    // At D1 = 1 the input's steps reach the sensors exactly at the sampling instants (a tie,
+    // read as the newer value, input_line.hpp); 1e-7 longer they arrive just after, and each
+    // sensor reads the older value; 1e-7 shorter is the tie's side.
+    const pide::gains::Config config = paper_config("paper_case_i.conf");
+    RunSettings settings;
+    settings.t_end_s = kJustAfterTf;
+    settings.plant_grid = 2000;  // off the grid the jumps fall between nodes; still within 2% here
+    const double design = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
+    settings.d1_true_s = 1.0 + 1e-7;
+    const double longer = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
+    settings.d1_true_s = 1.0 - 1e-7;
+    const double shorter = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
+    CHECK(longer >= 1.0e-3);  // 1.21e-3 measured, converged 1.23e-3 (N = 16000)
+    CHECK(longer <= 1.5e-3);
+    CHECK(shorter == doctest::Approx(design).epsilon(0.01));
 }
 
 TEST_CASE("sim: the generated-header controller and the run-time controller close the same loop") {

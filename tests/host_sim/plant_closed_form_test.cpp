@@ -72,12 +72,33 @@ TEST_CASE("sim: pure transport (c = f = 0) is an exact shift") {
     PlantModel model{[](double) { return 0.0; }, [](double, double) { return 0.0; }, 1.0, 1.0};
     const auto initial = [](double x) { return std::sin(2.0 * pi * x) + x * x; };
     const auto inlet = [](double t) { return std::cos(3.0 * t) - 1.0; };
+    const auto exact = [&](double x, double t) { return x >= t ? initial(x - t) : inlet(t - x); };
     Plant plant(model, 64, initial, [](double) { return 0.0; });
-    for (int n = 0; n < 100; ++n) plant.step(inlet(plant.time_s() + plant.step_s()));
-    const double error = max_error(plant, [&](double x, double t) {
-        return x >= t ? initial(x - t) : inlet(t - x);
-    });
-    CHECK(error < 1e-13);
+    // t = 0.5: nodes x >= t still carry the initial field, the others the inlet.
+    for (int n = 0; n < 32; ++n) plant.step(inlet(plant.time_s() + plant.step_s()));
+    REQUIRE(plant.time_s() == doctest::Approx(0.5));
+    CHECK(max_error(plant, exact) < 1e-13);
+    CHECK(plant.value_at(0.75) == doctest::Approx(initial(0.25)).epsilon(1e-13));
+    for (int n = 32; n < 100; ++n) plant.step(inlet(plant.time_s() + plant.step_s()));
+    CHECK(max_error(plant, exact) < 1e-13);
+}
+
+TEST_CASE("sim: a held input's step is carried as a jump: the norm is exact on and off the nodes") {
+    // c = f = 0, the inlet steps from 0 to 1 at t = 0.25 (a node time of N = 64), and the
+    // plant is told: ||u||^2 at t = 0.5 is the length of [0, 0.25] where u = 1, exactly.
+    PlantModel model{[](double) { return 0.0; }, [](double, double) { return 0.0; }, 1.0, 1.0};
+    Plant plant(model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
+    for (int n = 0; n < 32; ++n) {
+        const double t = plant.time_s() + plant.step_s();
+        plant.step(t >= 0.25 - 1e-12 ? 1.0 : 0.0, n == 15 ? 1.0 : 0.0);
+    }
+    CHECK(plant.value_at(0.25) == 1.0);  // the node on the jump holds the newer side
+    CHECK(plant.l2_norm() * plant.l2_norm() == doctest::Approx(0.25).epsilon(1e-14));
+    // Off the nodes: the step at t = 0.25 - 0.3 h, seen at the node time after it.
+    Plant off(model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
+    const double h = off.step_s();
+    for (int n = 0; n < 32; ++n) off.step(n >= 15 ? 1.0 : 0.0, n == 15 ? 1.0 : 0.0, n == 15 ? 0.3 : 0.0);
+    CHECK(off.l2_norm() * off.l2_norm() == doctest::Approx(0.25 + 0.3 * h).epsilon(1e-14));
 }
 
 TEST_CASE("sim: constant kernel mode: dense and low-rank paths are second order and agree") {
@@ -123,4 +144,27 @@ TEST_CASE("sim: paper plant, dense and low-rank paths agree to rounding on every
         CHECK(scale > 0.1);
         CHECK(worst <= 1e-11 * scale);
     }
+}
+
+TEST_CASE("sim: the plant samples f only where it is used (y >= x), and finds low-rank factors from evaluations") {
+    // Not finite below y = x - 0.5: the cross approximation gives up, the triangle is sampled.
+    const PlantModel sqrt_kernel{[](double) { return 0.0; }, [](double x, double y) { return std::sqrt(y - x + 0.5); },
+                                 1.0, 1.0};
+    Plant triangle(sqrt_kernel, 200, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; });
+    CHECK(triangle.kernel_rank() == 0);
+    for (int n = 0; n < 50; ++n) triangle.step(0.0);
+    CHECK(std::isfinite(triangle.l2_norm()));
+    // A rank-two kernel is found as such from evaluations, and agrees with the dense path.
+    const PlantModel rank_two{[](double) { return 0.0; },
+                              [](double x, double y) { return std::exp(x) * std::cos(y) + x * x * y; }, 1.0, 1.0};
+    Plant dense(rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; },
+                KernelPath::dense);
+    Plant low_rank(rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; },
+                   KernelPath::low_rank);
+    CHECK(low_rank.kernel_rank() == 2);
+    for (int n = 0; n < 300; ++n) {
+        dense.step(0.0);
+        low_rank.step(0.0);
+    }
+    CHECK(low_rank.l2_norm() == doctest::Approx(dense.l2_norm()).epsilon(1e-11));
 }

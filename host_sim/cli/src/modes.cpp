@@ -1,6 +1,9 @@
 #include "pide/cli/modes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string_view>
 #include <ostream>
 #include <stdexcept>
 
@@ -17,6 +20,8 @@ namespace pide::cli {
 namespace {
 
 using pide::plot::compact_number;
+
+constexpr double kShortestRun = 0.1;  // two rows of field.csv, 0.05 apart
 
 std::string scenario_word(pide::sim::Scenario s) {
     switch (s) {
@@ -40,7 +45,23 @@ std::string given_run_settings(const Options& options) {
     if (options.d1_true_s) text += ", --d1-true " + compact_number(*options.d1_true_s, 9);
     if (options.d2_true_s) text += ", --d2-true " + compact_number(*options.d2_true_s, 9);
     if (options.t_end_s) text += ", --t-end " + compact_number(*options.t_end_s, 9);
+    if (options.u0) text += ", --u0 '" + options.u0->text + "'";
+    if (options.v0) text += ", --v0 '" + options.v0->text + "'";
+    if (options.p0) text += ", --p0 '" + options.p0->text + "'";
     return text;
+}
+
+/// UsageError naming the option when the expression is not finite somewhere on [0, 1].
+void check_finite_on_unit_interval(std::string_view option, const std::optional<InitialExpression>& given,
+                                   const char* variable) {
+    if (!given) return;
+    constexpr int samples = 1000;
+    for (int k = 0; k <= samples; ++k) {
+        const double at = static_cast<double>(k) / samples;
+        if (!std::isfinite(given->expression(at)))
+            throw UsageError("option " + std::string(option) + ": value '" + given->text + "': not finite at " +
+                             variable + " = " + compact_number(at, 6) + " (needed on [0, 1])");
+    }
 }
 
 }  // namespace
@@ -53,14 +74,24 @@ int run_single(const Options& options, std::ostream& out) {
     const pide::gains::Config config = pide::gains::load_config(options.config);
     pide::sim::RunSettings settings;
     settings.t_end_s = options.t_end_s.value_or(default_t_end_s(options.scenario));
+    const double shortest = std::max(kShortestRun, 2.0 * config.period_s);
+    if (settings.t_end_s < shortest)
+        throw UsageError("option --t-end: value '" + compact_number(settings.t_end_s, 9) +
+                         "': a run needs at least " + compact_number(shortest, 6) +
+                         " (two periods and two rows of field.csv)");
+    check_finite_on_unit_interval("--u0", options.u0, "x");
+    check_finite_on_unit_interval("--v0", options.v0, "s");
+    check_finite_on_unit_interval("--p0", options.p0, "s");
     settings.d1_true_s = options.d1_true_s;
     settings.d2_true_s = options.d2_true_s;
     settings.plant_grid = options.plant_grid;
     const double d1 = options.d1_true_s.value_or(config.input_delay_s);
     const double d2 = options.d2_true_s.value_or(config.state_delay_s);
-    if (options.u0) settings.initial.u0 = [e = *options.u0](double x) { return e(x); };
-    if (options.v0) settings.initial.input_history = [e = *options.v0, d1](double tau) { return e(1.0 + tau / d1); };
-    if (options.p0) settings.initial.outlet_history = [e = *options.p0, d2](double tau) { return e(1.0 + tau / d2); };
+    if (options.u0) settings.initial.u0 = [e = options.u0->expression](double x) { return e(x); };
+    if (options.v0)
+        settings.initial.input_history = [e = options.v0->expression, d1](double tau) { return e(1.0 + tau / d1); };
+    if (options.p0)
+        settings.initial.outlet_history = [e = options.p0->expression, d2](double tau) { return e(1.0 + tau / d2); };
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
     pide::sim::RunResult result;
@@ -91,17 +122,51 @@ int run_paper_mode(const Options& options, std::ostream& out) {
 int run_verify(const Options& options, std::ostream& out) {
     const pide::gains::Config config = pide::gains::load_config(options.config);
     pide::sim::VerifySettings settings;
-    if (options.t_end_s) settings.horizon_s = *options.t_end_s;
+    settings.horizon_s = options.t_end_s;
     if (options.seed) settings.seed = *options.seed;
     settings.plant_grid = options.plant_grid;
-    const pide::sim::VerifyResult result = pide::sim::verify(config, settings);
+    check_verify_horizon(config, settings, "--t-end");
+    pide::sim::VerifyResult result;
+    try {
+        result = pide::sim::verify(config, settings);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("the simulator refused the verification (--config " + options.config.string() +
+                         (options.plant_grid ? ", --plant-grid " + std::to_string(*options.plant_grid) : "") +
+                         "): " + e.what());
+    }
     out << "growth_per_unit_time = " << compact_number(result.growth_per_unit_time, 6) << "\n";
     out << "accept_below = " << compact_number(1.0 - settings.margin, 6) << "\n";
     out << "simulated_s = " << compact_number(result.simulated_s, 6) << "\n";
+    out << "window_s = " << compact_number(result.window_s, 6) << "\n";
     out << "windows = " << result.window_growth.size() << "\n";
+    out << "window_growth =";
+    for (double g : result.window_growth) out << " " << compact_number(g, 4);
+    out << "\n";
     out << "plant_grid = " << result.plant_grid << "\n";
-    out << (result.accepted ? "accepted" : "rejected: the sampled closed loop is not stable with margin") << "\n";
-    return result.accepted ? exit_ok : exit_rejected;
+    if (!result.plant_period_on_grid) out << "plant_sampling = nearest plant step (the period is not on the grid)\n";
+    out << "verdict_reason = " << result.reason << "\n";
+    switch (result.verdict) {
+        case pide::sim::Verdict::accepted: out << "accepted\n"; return exit_ok;
+        case pide::sim::Verdict::rejected:
+            out << "rejected: the sampled closed loop is not stable with margin\n";
+            return exit_rejected;
+        case pide::sim::Verdict::inconclusive:
+            out << "inconclusive: the power iteration has not converged over the horizon\n";
+            return exit_inconclusive;
+    }
+    return exit_failure;
+}
+
+void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,
+                          std::string_view option) {
+    if (!settings.horizon_s) return;
+    const double minimum = pide::sim::minimum_horizon_s(config, settings);
+    if (*settings.horizon_s < minimum * (1.0 - 1e-12))
+        throw UsageError("option " + std::string(option) + ": value '" + compact_number(*settings.horizon_s, 9) +
+                         "': below the verification's minimum horizon " + compact_number(minimum, 6) +
+                         " for " + config.source_path + " (3 t_F = 3 (1 + D1 + D2) and " +
+                         std::to_string(pide::sim::kMinWindows) + " windows of " + compact_number(settings.window_s) +
+                         ")");
 }
 
 }  // namespace pide::cli

@@ -8,6 +8,9 @@
 #include <set>
 
 #include "pide/gains/expression.hpp"
+#include "pide/plot/text_format.hpp"
+#include "pide/sim/loop_setup.hpp"
+#include "pide/sim/plant_grid.hpp"
 
 namespace pide::cli {
 
@@ -29,6 +32,15 @@ double parse_number(std::string_view option, std::string_view text) {
 double parse_positive(std::string_view option, std::string_view text) {
     const double value = parse_number(option, text);
     if (!(value > 0.0)) fail(option, text, "must be > 0");
+    return value;
+}
+
+/// A number in (low, high].
+double parse_in_range(std::string_view option, std::string_view text, double low, double high) {
+    const double value = parse_number(option, text);
+    if (!(value > low) || !(value <= high))
+        fail(option, text, "must be > " + pide::plot::compact_number(low) + " and at most " +
+                               pide::plot::compact_number(high));
     return value;
 }
 
@@ -215,12 +227,18 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::out: options.out = std::string(value); break;
             case Flag::configs: options.configs_dir = std::string(value); break;
             case Flag::scenario: options.scenario = parse_scenario(value); break;
-            case Flag::t_end: options.t_end_s = parse_positive(name, value); break;
-            case Flag::d1_true: options.d1_true_s = parse_positive(name, value); break;
-            case Flag::d2_true: options.d2_true_s = parse_positive(name, value); break;
+            case Flag::t_end: options.t_end_s = parse_in_range(name, value, 0.0, kMaxTEnd); break;
+            case Flag::d1_true: options.d1_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay); break;
+            case Flag::d2_true:
+                options.d2_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay);
+                if (*options.d2_true_s * static_cast<double>(pide::sim::kMaxPlantGrid) < 1.0)
+                    fail(name, value, "must be at least 1/" + std::to_string(pide::sim::kMaxPlantGrid) +
+                                          " (one step of the finest plant grid)");
+                break;
             case Flag::plant_grid: {
                 const std::uint64_t grid = parse_unsigned(name, value);
-                if (grid < 2 || grid > 100000) fail(name, value, "must be between 2 and 100000");
+                if (grid < 2 || grid > pide::sim::kMaxPlantGrid)
+                    fail(name, value, "must be between 2 and " + std::to_string(pide::sim::kMaxPlantGrid));
                 options.plant_grid = static_cast<std::size_t>(grid);
                 break;
             }
@@ -228,9 +246,9 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::d1_offsets: options.d1_offsets_s = parse_range(name, value); break;
             case Flag::d2_offsets: options.d2_offsets_s = parse_range(name, value); break;
             case Flag::periods: options.periods_s = parse_positive_list(name, value); break;
-            case Flag::u0: options.u0 = parse_expression(name, value, false); break;
-            case Flag::v0: options.v0 = parse_expression(name, value, true); break;
-            case Flag::p0: options.p0 = parse_expression(name, value, true); break;
+            case Flag::u0: options.u0 = {std::string(value), parse_expression(name, value, false)}; break;
+            case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
+            case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
             fail(name, value, "must not be empty");
@@ -273,14 +291,16 @@ std::string usage_text() {
       one folder per run and DIR/index.html
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)
-      growth per unit time of the sampled closed loop (power iteration);
-      exit 0 when accepted, 3 when not below 1 with margin
+      growth per unit time of the sampled closed loop (power iteration over
+      windows of 5 time units; --t-end: horizon, default max(60, the minimum),
+      at least 3 t_F and 8 windows); exit 0 when accepted, 3 when not below 1
+      with margin, 4 when the last windows disagree (inconclusive)
   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]
            [--periods p1,p2,...] [--t-end T] [--seed S]
       growth rate over true-delay offsets: DIR/sweep.csv and sweep*.svg
   host_sim --help
 exit status: 0 ok, 2 usage, configuration or output error, 3 verification
-rejected or numerical failure, 1 any other failure
+rejected or numerical failure, 4 verification inconclusive, 1 any other failure
 )";
 }
 

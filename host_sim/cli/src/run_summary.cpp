@@ -25,6 +25,7 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     RunSummary s;
     s.finite_time_s = result.finite_time_s;
     s.plant_grid = result.plant_grid;
+    s.period_on_grid = result.period_on_grid;
     s.after_tf_time_s = std::numeric_limits<double>::quiet_NaN();
     s.after_tf_norm = std::numeric_limits<double>::quiet_NaN();
     bool after_found = false;
@@ -60,6 +61,8 @@ std::string summary_text(const RunSummary& s) {
     text += line("end_over_peak", s.end_ratio());
     text += line("max_abs_input", s.max_abs_input);
     text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
+    text += std::string("plant_period_on_grid = ") + (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") +
+            "\n";
     return text;
 }
 

@@ -1,14 +1,21 @@
+#include <optional>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "pide/cli/app.hpp"
 #include "pide/cli/modes.hpp"
 #include "pide/cli/sweep_outputs.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/gains/table_budget.hpp"
 #include "pide/plot/text_format.hpp"
+#include "pide/sim/sweep.hpp"
 #include "pide/sim/verify.hpp"
 
 namespace pide::cli {
+
+using pide::plot::compact_number;
 
 std::vector<double> default_sweep_offsets_s() { return parse_range("--d1-offsets", "-0.2:0.2:5"); }
 
@@ -18,18 +25,36 @@ int run_sweep(const Options& options, std::ostream& out) {
     settings.d1_offsets_s = options.d1_offsets_s.empty() ? default_sweep_offsets_s() : options.d1_offsets_s;
     settings.d2_offsets_s = options.d2_offsets_s.empty() ? default_sweep_offsets_s() : options.d2_offsets_s;
     settings.periods_s = options.periods_s;
-    if (options.t_end_s) settings.t_end_s = *options.t_end_s;
+    settings.t_end_s = options.t_end_s;
     if (options.seed) settings.seed = *options.seed;
-    const pide::sim::SweepResult result = pide::sim::sweep(config, settings);
+    pide::sim::VerifySettings horizon;
+    horizon.horizon_s = options.t_end_s;
+    for (double period : settings.periods_s.empty() ? std::vector<double>{config.period_s} : settings.periods_s) {
+        pide::gains::Config at_period = config;
+        at_period.period_s = period;
+        check_verify_horizon(at_period, horizon, "--t-end");
+        if (settings.periods_s.empty()) continue;
+        const std::optional<pide::gains::TableSizes> sizes = pide::gains::table_sizes(at_period);
+        if (!sizes || sizes->bytes() > at_period.max_table_bytes)
+            throw UsageError("option --periods: value '" + compact_number(period, 9) + "': the gain tables at this " +
+                             "period would take " + (sizes ? std::to_string(sizes->bytes()) : "too many") +
+                             " bytes, more than max_table_bytes = " + std::to_string(at_period.max_table_bytes) +
+                             " of " + config.source_path);
+    }
+    pide::sim::SweepResult result;
+    try {
+        result = pide::sim::sweep(config, settings);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("the simulator refused the sweep (--config " + options.config.string() + "): " + e.what());
+    }
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;
     pide::gains::write_file_atomic(options.out / "sweep.csv", sweep_csv(result));
-    out << "period d1_offset d2_offset growth accepted\n";
-    using pide::plot::compact_number;
+    out << "period d1_offset d2_offset growth verdict\n";
     for (const auto& p : result.points) {
         out << compact_number(p.period_s) << " " << compact_number(p.d1_offset_s) << " "
             << compact_number(p.d2_offset_s) << " " << compact_number(p.growth_per_unit_time, 5) << " "
-            << (p.accepted ? "yes" : "no") << "\n";
+            << pide::sim::verdict_name(p.verdict) << "\n";
     }
     out << "wrote " << (options.out / "sweep.csv").string();
     for (const SweepPlot& plot : sweep_plots(result, options.config.filename().string(), accept_below)) {

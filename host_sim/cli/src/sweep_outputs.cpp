@@ -24,11 +24,12 @@ std::size_t index_of(const std::vector<double>& nodes, double value) {
 }  // namespace
 
 std::string sweep_csv(const pide::sim::SweepResult& result) {
-    std::string out = "period,d1_offset,d2_offset,growth_per_unit_time,accepted\n";
-    char buffer[160];
+    std::string out = "period,d1_offset,d2_offset,growth_per_unit_time,accepted,conclusive\n";
+    char buffer[200];
     for (const auto& p : result.points) {
-        std::snprintf(buffer, sizeof buffer, "%.9g,%.9g,%.9g,%.9g,%d\n", p.period_s, p.d1_offset_s, p.d2_offset_s,
-                      p.growth_per_unit_time, p.accepted ? 1 : 0);
+        std::snprintf(buffer, sizeof buffer, "%.9g,%.9g,%.9g,%.9g,%d,%d\n", p.period_s, p.d1_offset_s, p.d2_offset_s,
+                      p.growth_per_unit_time, p.verdict == pide::sim::Verdict::accepted ? 1 : 0,
+                      p.verdict == pide::sim::Verdict::inconclusive ? 0 : 1);
         out += buffer;
     }
     return out;
@@ -43,10 +44,12 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
     std::vector<SweepPlot> plots;
     for (std::size_t k = 0; k < periods.size(); ++k) {
         std::vector<double> d1, d2;
+        std::size_t inconclusive = 0;
         for (const auto& p : result.points) {
             if (p.period_s != periods[k]) continue;
             d1.push_back(p.d1_offset_s);
             d2.push_back(p.d2_offset_s);
+            if (p.verdict == pide::sim::Verdict::inconclusive) ++inconclusive;
         }
         pide::plot::ColourMapChart chart;
         chart.field.horizontal = distinct_sorted(d1);
@@ -65,6 +68,7 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
         }
         chart.title = "growth per unit time, " + config_name + ", T = " + pide::plot::compact_number(periods[k]) +
                       "; crossed: above " + pide::plot::compact_number(accept_below) + ", not accepted";
+        if (inconclusive > 0) chart.title += "; " + std::to_string(inconclusive) + " inconclusive (sweep.csv)";
         chart.horizontal_label = "D1 offset (plant - design)";
         chart.vertical_label = "D2 offset (plant - design)";
         chart.value_label = "growth";

@@ -31,6 +31,12 @@ host_sim_expect("config error" 2 "bad_number.conf:3.*D1.*1x"
 host_sim_expect("plant grid the simulator refuses" 2 "refused the run settings.*--plant-grid 37"
                 --config ${cfg}/quick_case_i.conf --scenario open --plant-grid 37 --out ${out}/refused)
 host_sim_expect("verify rejects simpson case (ii)" 3 "rejected" --verify --config ${cfg}/case_ii_simpson.conf)
+host_sim_expect("verify horizon below the minimum" 2 "option --t-end: value '10.01': below the verification's minimum"
+                --verify --config ${cfg}/quick_case_i.conf --t-end 10.01)
+host_sim_expect("plant grid off the sensors" 2 "plant grid 1001 puts the 51 sensors off the plant nodes.*usable grids"
+                --config ${cfg}/quick_case_i.conf --scenario open --plant-grid 1001 --out ${out}/off_grid)
+host_sim_expect("t-end out of range" 2 "option --t-end: value '1e17': must be > 0 and at most 1e5"
+                --config ${cfg}/quick_case_i.conf --scenario open --t-end 1e17 --out ${out}/long)
 host_sim_expect("open loop run" 0 "wrote .*trace.csv"
                 --config ${cfg}/quick_case_i.conf --scenario open --t-end 2 --out ${out}/open)
 host_sim_expect("numerical failure" 3 "cannot reach relative error 1e-12 within max_grid = 40"

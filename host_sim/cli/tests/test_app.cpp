@@ -101,11 +101,66 @@ TEST_CASE("a single compensated run writes every file; the loop settles after t_
     }
 }
 
+TEST_CASE("settings a run cannot use exit 2 with the option and value named") {
+    const std::string config = (configs / "quick_case_i.conf").string();
+    const auto out = fresh_dir("refused").string();
+    const Outcome short_run = app({"--config", config, "--scenario", "open", "--out", out, "--t-end", "0.001"});
+    CHECK(short_run.code == exit_usage);
+    CHECK(short_run.err.find("option --t-end: value '0.001': a run needs at least 0.1") != std::string::npos);
+    const Outcome grid = app({"--config", config, "--scenario", "open", "--out", out, "--plant-grid", "1001"});
+    CHECK(grid.code == exit_usage);
+    CHECK(grid.err.find("--plant-grid 1001") != std::string::npos);
+    CHECK(grid.err.find("usable grids: 50, 100, 150, 200, ... 16000 (every 50), default 400") != std::string::npos);
+    const Outcome u0 = app({"--config", config, "--scenario", "open", "--out", out, "--u0", "1/(x - 0.5)"});
+    CHECK(u0.code == exit_usage);
+    CHECK(u0.err.find("option --u0: value '1/(x - 0.5)': not finite at x = 0.5") != std::string::npos);
+    const Outcome p0 = app({"--config", config, "--scenario", "open", "--out", out, "--p0", "log(s)"});
+    CHECK(p0.code == exit_usage);
+    CHECK(p0.err.find("option --p0: value 'log(s)': not finite at s = 0") != std::string::npos);
+    const Outcome horizon = app({"--verify", "--config", config, "--t-end", "10.01"});
+    CHECK(horizon.code == exit_usage);
+    CHECK(horizon.err.find("option --t-end: value '10.01': below the verification's minimum horizon 40") !=
+          std::string::npos);
+    const Outcome sweep = app({"--sweep", "--config", config, "--out", out, "--t-end", "12"});
+    CHECK(sweep.code == exit_usage);
+    CHECK(sweep.err.find("option --t-end: value '12'") != std::string::npos);
+    const Outcome periods = app({"--sweep", "--config", config, "--out", out, "--periods", "1e-5"});
+    CHECK(periods.code == exit_usage);
+    CHECK(periods.err.find("option --periods: value '1e-5': the gain tables at this period would take") !=
+          std::string::npos);
+}
+
+TEST_CASE("a configuration over its table budget or with huge delays exits 2, before any memory is spent") {
+    const auto dir = fresh_dir("budget");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "tiny_period.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1\nD2 = 2\nperiod = 1e-6\n"
+                                               "sensors = 101\n";
+    std::ofstream(dir / "huge_delay.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1e300\nD2 = 2\nperiod = 0.01\n"
+                                              "sensors = 101\n";
+    const auto out = (dir / "out").string();
+    const Outcome tiny = app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "compensated", "--out", out});
+    CHECK(tiny.code == exit_usage);
+    CHECK(tiny.err.find("tiny_period.conf:5: key 'period'") != std::string::npos);
+    CHECK(tiny.err.find("max_table_bytes") != std::string::npos);
+    const Outcome tiny_open = app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "open", "--out", out});
+    CHECK(tiny_open.code == exit_usage);
+    CHECK(tiny_open.err.find("above the largest, 16000") != std::string::npos);
+    const Outcome tiny_verify = app({"--verify", "--config", (dir / "tiny_period.conf").string()});
+    CHECK(tiny_verify.code == exit_usage);
+    const Outcome huge = app({"--config", (dir / "huge_delay.conf").string(), "--scenario", "open", "--out", out});
+    CHECK(huge.code == exit_usage);
+    CHECK(huge.err.find("d1_true = 1e+300") != std::string::npos);
+    const Outcome huge_verify = app({"--verify", "--config", (dir / "huge_delay.conf").string()});
+    CHECK(huge_verify.code == exit_usage);
+    CHECK(huge_verify.err.find("max_table_bytes") != std::string::npos);
+}
+
 TEST_CASE("verify accepts the coarse paper case (i) and rejects case (ii) with Simpson weights") {
-    const Outcome accept = app({"--verify", "--config", (configs / "quick_case_i.conf").string(), "--t-end", "30"});
+    const Outcome accept = app({"--verify", "--config", (configs / "quick_case_i.conf").string(), "--t-end", "40"});
     INFO(accept.out);
     CHECK(accept.code == exit_ok);
     CHECK(accept.out.find("growth_per_unit_time = ") != std::string::npos);
+    CHECK(accept.out.find("window_growth = ") != std::string::npos);
     CHECK(accept.out.find("accepted") != std::string::npos);
     const Outcome reject = app({"--verify", "--config", (configs / "case_ii_simpson.conf").string()});
     INFO(reject.out);
@@ -140,13 +195,52 @@ TEST_CASE("paper mode writes every run folder and a well-formed index") {
 TEST_CASE("sweep writes the csv and the heatmap") {
     const auto dir = fresh_dir("sweep");
     const Outcome sweep = app({"--sweep", "--config", (configs / "quick_case_i.conf").string(), "--out", dir.string(),
-                               "--d1-offsets", "0:0.1:2", "--d2-offsets", "0:0:1", "--t-end", "20"});
+                               "--d1-offsets", "0:0.1:2", "--d2-offsets", "0:0:1", "--t-end", "40"});
     INFO(sweep.err);
     REQUIRE(sweep.code == exit_ok);
     const std::string csv = read(dir / "sweep.csv");
-    CHECK(csv.rfind("period,d1_offset,d2_offset,growth_per_unit_time,accepted\n", 0) == 0);
+    CHECK(csv.rfind("period,d1_offset,d2_offset,growth_per_unit_time,accepted,conclusive\n", 0) == 0);
     CHECK(lines(csv) == 3);
     CHECK(xml_problem(read(dir / "sweep.svg")).empty());
+    // The point at the design delays is what an independent --verify of the same horizon and seed finds.
+    std::istringstream rows(csv);
+    std::string header, first;
+    std::getline(rows, header);
+    std::getline(rows, first);
+    std::vector<double> fields;
+    std::istringstream cells(first);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(std::stod(cell));
+    REQUIRE(fields.size() == 6);
+    CHECK(fields[1] == 0.0);
+    const Outcome verify = app({"--verify", "--config", (configs / "quick_case_i.conf").string(), "--t-end", "40"});
+    const auto at = verify.out.find("growth_per_unit_time = ");
+    REQUIRE(at != std::string::npos);
+    CHECK(fields[3] == doctest::Approx(std::stod(verify.out.substr(at + 23))).epsilon(1e-5));
+    CHECK(fields[4] == (verify.code == exit_ok ? 1.0 : 0.0));
+    CHECK(fields[5] == 1.0);
+}
+
+TEST_CASE("verify accepts a loop that reaches exactly zero") {
+    const auto dir = fresh_dir("zero_loop");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "zero.conf") << "c = 0\nf = 0\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 11\n";
+    const Outcome zero = app({"--verify", "--config", (dir / "zero.conf").string()});
+    INFO(zero.out);
+    INFO(zero.err);
+    CHECK(zero.code == exit_ok);
+    CHECK(zero.out.find("growth_per_unit_time = 0\n") != std::string::npos);
+}
+
+TEST_CASE("a kernel not finite below the diagonal runs: only y >= x is sampled") {
+    const auto dir = fresh_dir("sqrt_kernel");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "sqrt.conf") << "c = sin(pi*x)\nf = sqrt(y - x + 0.5)\nD1 = 1\nD2 = 2\nperiod = 0.02\n"
+                                        "sensors = 51\n";
+    const Outcome run = app({"--config", (dir / "sqrt.conf").string(), "--scenario", "compensated", "--t-end", "5",
+                             "--out", (dir / "out").string()});
+    INFO(run.err);
+    CHECK(run.code == exit_ok);
+    CHECK(run.out.find("plant_grid = 400") != std::string::npos);
 }
 
 TEST_CASE("initial data from expressions: zero data stays zero, the default expression is the default") {

@@ -41,9 +41,10 @@ TEST_CASE("a single run with every option") {
     REQUIRE(o.u0);
     REQUIRE(o.v0);
     REQUIRE(o.p0);
-    CHECK((*o.u0)(0.25) == 0.75);
-    CHECK((*o.v0)(0.5) == 0.25);
-    CHECK((*o.p0)(0.5) == 1.0);
+    CHECK(o.u0->expression(0.25) == 0.75);
+    CHECK(o.v0->expression(0.5) == 0.25);
+    CHECK(o.v0->text == "s^2");
+    CHECK(o.p0->expression(0.5) == 1.0);
     CHECK(*parse({"--verify", "--config", "a.conf", "--seed", "42"}).seed == 42);
 }
 
@@ -103,6 +104,20 @@ TEST_CASE("errors name the option and the value") {
     CHECK(contains(error_of({"--verify"}), "--verify needs option --config"));
     CHECK(contains(error_of({"--paper=yes", "--out", "o"}), "takes no value"));
     CHECK(contains(error_of({"--config=", "--scenario", "open", "--out", "o"}), "must not be empty"));
+}
+
+TEST_CASE("numeric options are range-checked where they are parsed") {
+    const auto run = [](std::string_view option, std::string_view value) {
+        return error_of({"--config", "a", "--scenario", "open", "--out", "o", option, value});
+    };
+    CHECK(contains(run("--t-end", "1e17"), "option --t-end: value '1e17': must be > 0 and at most 1e5"));
+    CHECK(contains(run("--d2-true", "1e300"), "option --d2-true: value '1e300': must be > 0 and at most 1e4"));
+    CHECK(contains(run("--d1-true", "1e300"), "option --d1-true: value '1e300'"));
+    CHECK(contains(run("--d2-true", "1e-9"), "option --d2-true: value '1e-9': must be at least 1/16000"));
+    CHECK(contains(run("--plant-grid", "100001"), "option --plant-grid: value '100001': must be between 2 and 16000"));
+    CHECK(contains(run("--plant-grid", "1"), "option --plant-grid: value '1'"));
+    CHECK(*parse({"--config", "a", "--scenario", "open", "--out", "o", "--d1-true", "1e-12"}).d1_true_s == 1e-12);
+    CHECK(*parse({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", "1e5"}).t_end_s == 1e5);
 }
 
 TEST_CASE("ranges and lists") {

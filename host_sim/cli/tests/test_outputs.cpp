@@ -133,18 +133,26 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     for (const double period : {0.02, 0.01}) {
         for (const double d1 : {-0.1, 0.0, 0.1}) {
             for (const double d2 : {-0.1, 0.1}) {
-                result.points.push_back({period, d1, d2, 0.9 + d1 + d2, 0.9 + d1 + d2 <= 0.95});
+                const double growth = 0.9 + d1 + d2;
+                const auto verdict = growth <= 0.95 ? pide::sim::Verdict::accepted
+                                     : d1 > 0.0    ? pide::sim::Verdict::inconclusive
+                                                   : pide::sim::Verdict::rejected;
+                result.points.push_back({period, d1, d2, growth, verdict});
             }
         }
     }
     std::string header;
     const auto rows = parse_csv(sweep_csv(result), header);
-    CHECK(header == "period,d1_offset,d2_offset,growth_per_unit_time,accepted");
+    CHECK(header == "period,d1_offset,d2_offset,growth_per_unit_time,accepted,conclusive");
     REQUIRE(rows.size() == 12);
     CHECK(rows[11][0] == 0.01);
     CHECK(rows[11][3] == doctest::Approx(1.1));
     CHECK(rows[11][4] == 0.0);
+    CHECK(rows[11][5] == 0.0);  // inconclusive
+    CHECK(rows[3][4] == 0.0);   // 0.02, 0, 0.1: rejected
+    CHECK(rows[3][5] == 1.0);
     CHECK(rows[0][4] == 1.0);
+    CHECK(rows[0][5] == 1.0);
     const auto plots = sweep_plots(result, "x.conf", 0.95);
     REQUIRE(plots.size() == 2);
     CHECK(plots[0].file == "sweep_1.svg");
@@ -153,6 +161,7 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     for (const auto& p : plots) {
         CHECK(xml_problem(p.svg).empty());
         CHECK(p.svg.find(">1.1<") != std::string::npos);
+        CHECK(p.svg.find("1 inconclusive") != std::string::npos);
     }
     pide::sim::SweepResult single;
     single.points = {result.points.begin(), result.points.begin() + 6};

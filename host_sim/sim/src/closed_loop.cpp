@@ -1,9 +1,11 @@
 #include "pide/sim/closed_loop.hpp"
 
 #include "pide/sim/input_line.hpp"
+#include "pide/sim/plant_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -62,19 +64,24 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
 
     RunResult result;
     result.plant_grid = spec.plant_grid;
+    result.period_on_grid = period_on_grid(spec.period_s, spec.plant_grid);
     FieldRecorder recorder(spec.t_end_s, spec.field_times, spec.field_points, h);
     recorder.offer(plant);
     std::vector<double> samples(spec.sensor_count);
     const auto sample_count = static_cast<std::size_t>(std::floor(spec.t_end_s / spec.period_s + 1e-9)) + 1;
     result.trace.reserve(sample_count);
     const double d1 = spec.plant.input_delay_s;
+    const auto advance = [&] {
+        const double inlet_time = plant.time_s() + h - d1;
+        const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
+        const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
+        plant.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+        recorder.offer(plant);
+    };
     for (std::size_t k = 0; k < sample_count; ++k) {
         const double t_k = static_cast<double>(k) * spec.period_s;
         // Step to the plant time nearest to t_k (exactly t_k when T is on the grid).
-        while (plant.time_s() < t_k - 0.5 * h) {
-            plant.step(input.value_at(plant.time_s() + h - d1));
-            recorder.offer(plant);
-        }
+        while (plant.time_s() < t_k - 0.5 * h) advance();
         read_sensors(plant, samples);
         const double applied = law(samples);
         input.push(applied);
@@ -86,10 +93,7 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
             return result;
         }
     }
-    while (plant.time_s() < spec.t_end_s - 0.5 * h) {
-        plant.step(input.value_at(plant.time_s() + h - d1));
-        recorder.offer(plant);
-    }
+    while (plant.time_s() < spec.t_end_s - 0.5 * h) advance();
     result.field = recorder.take();
     return result;
 }

@@ -13,13 +13,34 @@ InputLine::InputLine(double period_s, std::function<double(double)> history)
 
 void InputLine::push(double value) { values_.push_back(value); }
 
-double InputLine::value_at(double t_s) const {
-    if (t_s < 0.0) return history_scale_ * history_(t_s);
-    const auto k = static_cast<std::size_t>(std::floor(t_s / period_s_ + 1e-9));
+double InputLine::held(std::size_t k) const {
     if (k >= values_.size())
-        throw std::logic_error("InputLine: input at t = " + std::to_string(t_s) + " is not held yet");
+        throw std::logic_error("InputLine: input of period " + std::to_string(k) + " is not held yet");
     return values_[k];
 }
+
+std::optional<std::size_t> InputLine::step_index(double t_s) const {
+    const double nearest = std::round(t_s / period_s_);
+    if (!(nearest >= 0.0) || std::fabs(t_s / period_s_ - nearest) > kTieTolerance) return std::nullopt;
+    return static_cast<std::size_t>(nearest);
+}
+
+double InputLine::value_at(double t_s) const {
+    const std::optional<std::size_t> step = step_index(t_s);
+    if (step) return *step < values_.size() ? values_[*step] : older_side(*step);
+    if (t_s < 0.0) return history_scale_ * history_(t_s);
+    return held(static_cast<std::size_t>(std::floor(t_s / period_s_)));
+}
+
+std::optional<HoldStep> InputLine::step_between(double from_s, double to_s) const {
+    const double last = std::floor(to_s / period_s_ + kTieTolerance);
+    if (!(last >= 0.0) || !(last > from_s / period_s_ + kTieTolerance)) return std::nullopt;
+    const auto k = static_cast<std::size_t>(last);
+    if (k >= values_.size()) return std::nullopt;
+    return HoldStep{values_[k] - older_side(k), last * period_s_};
+}
+
+double InputLine::older_side(std::size_t k) const { return k == 0 ? history_scale_ * history_(-0.0) : held(k - 1); }
 
 void InputLine::scale(double factor) {
     for (double& v : values_) v *= factor;
@@ -29,8 +50,10 @@ void InputLine::scale(double factor) {
 double InputLine::energy_over_window(double window_s) const {
     const auto periods = static_cast<std::size_t>(std::ceil(window_s / period_s_ - 1e-9));
     double sum = 0.0;
-    for (std::size_t m = 0; m < periods && m < values_.size(); ++m) {
-        const double v = values_[values_.size() - 1 - m];
+    for (std::size_t m = 0; m < periods; ++m) {
+        const double v = m < values_.size()
+                             ? values_[values_.size() - 1 - m]
+                             : history_scale_ * history_(-static_cast<double>(m + 1 - values_.size()) * period_s_);
         sum += v * v;
     }
     return sum * period_s_;

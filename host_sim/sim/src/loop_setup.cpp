@@ -1,6 +1,8 @@
 #include "pide/sim/loop_setup.hpp"
 
 #include "pide/gains/generate.hpp"
+#include "pide/gains/number_format.hpp"
+#include "pide/gains/table_budget.hpp"
 #include "pide/sim/initial_state.hpp"
 #include "pide/sim/plant_grid.hpp"
 
@@ -13,17 +15,24 @@ namespace pide::sim {
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings) {
     const double d1 = settings.d1_true_s.value_or(config.input_delay_s);
     const double d2 = settings.d2_true_s.value_or(config.state_delay_s);
-    if (!(d1 > 0.0) || !(d2 > 0.0) || !std::isfinite(d1) || !std::isfinite(d2))
-        throw std::invalid_argument("true delays must be finite and > 0: d1_true = " + std::to_string(d1) +
-                                    ", d2_true = " + std::to_string(d2));
+    if (!(d1 > 0.0) || !(d2 > 0.0) || !(d1 <= kMaxTrueDelay) || !(d2 <= kMaxTrueDelay))
+        throw std::invalid_argument("true delays must be > 0 and at most " + pide::gains::shortest_decimal(kMaxTrueDelay) +
+                                    ": d1_true = " + pide::gains::shortest_decimal(d1) + ", d2_true = " + pide::gains::shortest_decimal(d2));
+    if (!(settings.t_end_s >= 0.0) || !(settings.t_end_s <= kMaxSamples * config.period_s))
+        throw std::invalid_argument("t_end = " + pide::gains::shortest_decimal(settings.t_end_s) + " must be >= 0 and at most " +
+                                    std::to_string(static_cast<std::size_t>(kMaxSamples)) + " periods (" +
+                                    pide::gains::shortest_decimal(kMaxSamples * config.period_s) + ")");
     LoopSpec spec;
     spec.plant = {config.c, config.f, d1, d2};
     spec.period_s = config.period_s;
     spec.sensor_count = config.sensor_count;
+    if (settings.plant_grid) check_plant_grid(config.period_s, config.sensor_count, d2, *settings.plant_grid);
     spec.plant_grid = settings.plant_grid.value_or(default_plant_grid(config.period_s, config.sensor_count, d2).grid);
-    if (spec.plant_grid < 2 || 1.0 / static_cast<double>(spec.plant_grid) > d2)
-        throw std::invalid_argument("plant grid " + std::to_string(spec.plant_grid) +
-                                    " is too coarse: its step must not exceed D2_true = " + std::to_string(d2));
+    if (!(d2 * static_cast<double>(spec.plant_grid) <= kMaxOutletSamples))
+        throw std::invalid_argument("d2_true = " + pide::gains::shortest_decimal(d2) + " at plant grid " +
+                                    std::to_string(spec.plant_grid) + " needs more than " +
+                                    std::to_string(static_cast<std::size_t>(kMaxOutletSamples)) +
+                                    " outlet samples");
     spec.initial = complete_initial_state(settings.initial, d1, d2);
     spec.t_end_s = settings.t_end_s;
     spec.field_times = settings.field_times;
@@ -32,6 +41,7 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
 }
 
 pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
+    pide::gains::check_table_budget(config);
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p;
     p.j1 = generated.tables.j1;

@@ -40,8 +40,9 @@ void OutletLine::scale(double factor) {
 double OutletLine::energy_over_window() const {
     const auto lags = static_cast<std::size_t>(std::floor(window_s_ / step_s_ + 1e-9));
     double sum = 0.0;
-    for (std::size_t m = 0; m <= lags && m < count_; ++m) {
-        const double v = sample(count_ - 1 - m);
+    for (std::size_t m = 0; m <= lags; ++m) {
+        const double v = m < count_ ? sample(count_ - 1 - m)
+                                    : history_scale_ * history_(-static_cast<double>(m + 1 - count_) * step_s_);
         sum += v * v;
     }
     return sum * step_s_;

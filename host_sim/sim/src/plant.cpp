@@ -4,8 +4,13 @@
 #include <stdexcept>
 #include <string>
 #include "pide/dot_product.hpp"
+#include "pide/sim/plant_grid.hpp"
 
 namespace pide::sim {
+
+// The dense rows use the controller's eight-lane dot product (pide/dot_product.hpp),
+// which pipelines and vectorises without reassociation by the compiler.
+using pide::dot;
 
 Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<double(double)>& initial_field,
              std::function<double(double)> outlet_history, KernelPath path)
@@ -13,7 +18,9 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
       step_s_(1.0 / static_cast<double>(grid)),
       state_delay_s_(model.state_delay_s),
       outlet_line_(1.0 / static_cast<double>(grid), model.state_delay_s, std::move(outlet_history)) {
-    if (grid < 2) throw std::invalid_argument("plant grid must be >= 2, got " + std::to_string(grid));
+    if (grid < 2 || grid > kMaxPlantGrid)
+        throw std::invalid_argument("plant grid must be between 2 and " + std::to_string(kMaxPlantGrid) + ", got " +
+                                    std::to_string(grid));
     if (!(model.input_delay_s > 0.0) || !(model.state_delay_s >= step_s_))
         throw std::invalid_argument("plant delays must satisfy D1 > 0 and D2 >= plant step 1/" +
                                     std::to_string(grid) + " (D1 = " + std::to_string(model.input_delay_s) +
@@ -29,21 +36,49 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
         if (!std::isfinite(u_[i]) || !std::isfinite(c_[i]))
             throw std::invalid_argument("initial field or c is not finite at x = " + std::to_string(x));
     }
-    std::vector<double> samples = sample_kernel(model.f, grid);
-    for (std::size_t i = 0; i < n; ++i) f_diagonal_[i] = samples[i * n + i];
     if (path != KernelPath::dense) {
-        if (auto factors = factor_kernel(samples, grid)) {
+        if (auto factors = factor_kernel(model.f, grid)) {
             factors_ = std::move(*factors);
             low_rank_ = true;
         } else if (path == KernelPath::low_rank) {
             throw std::invalid_argument("plant kernel f is not numerically low-rank at 1e-12");
         }
     }
-    if (!low_rank_) f_dense_ = std::move(samples);
+    if (low_rank_) {
+        for (std::size_t i = 0; i < n; ++i) {
+            f_diagonal_[i] = model.f(static_cast<double>(i) * step_s_, static_cast<double>(i) * step_s_);
+            if (!std::isfinite(f_diagonal_[i]))
+                throw std::invalid_argument("plant kernel f is not finite at x = y = " +
+                                            std::to_string(static_cast<double>(i) * step_s_));
+        }
+    } else {
+        if (grid > kMaxDensePlantGrid)
+            throw std::invalid_argument("plant kernel f is not low-rank, and its triangle at plant grid " +
+                                        std::to_string(grid) + " is above the largest dense grid, " +
+                                        std::to_string(kMaxDensePlantGrid));
+        f_dense_ = sample_kernel_triangle(model.f, grid);
+        for (std::size_t i = 0; i < n; ++i) f_diagonal_[i] = f_dense_.row(i)[0];
+    }
     implicit_scale_.resize(n);
     for (std::size_t i = 0; i < n; ++i) implicit_scale_[i] = 1.0 / (1.0 - 0.25 * step_s_ * step_s_ * f_diagonal_[i]);
     suffix_.assign(factors_.rank, 0.0);
+    if (low_rank_ && factors_.rank == 1) {
+        known_.assign(n, 0.0);
+        chain_.assign(n, 0.0);
+        growth_.resize(n);
+        coupling_.resize(n);
+        const double h2 = step_s_ * step_s_;
+        for (std::size_t i = 0; i < n; ++i) {
+            coupling_[i] = 2.0 * h2 * factors_.a[i] / (4.0 - h2 * f_diagonal_[i]);
+            growth_[i] = 1.0 + coupling_[i] * factors_.b[i];
+        }
+    }
     u_next_.resize(n);
+    mean_next_.resize(n);
+    jump_.assign(n, 0.0);
+    jump_next_.assign(n, 0.0);
+    offset_.assign(n, 0.0);
+    offset_next_.assign(n, 0.0);
     source_.resize(n);
     source_next_.resize(n);
     outlet_line_.push(u_[grid_]);
@@ -55,60 +90,70 @@ double Plant::delayed_outlet(double t_s) const { return outlet_line_.value_at(t_
 void Plant::initial_source() {
     const std::size_t n = grid_ + 1;
     const double delayed = delayed_outlet(0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        double sum = 0.5 * f_diagonal_[i] * u_[i];
-        for (std::size_t j = i + 1; j < n; ++j) {
-            double fij = 0.0;
-            if (low_rank_) {
-                for (std::size_t r = 0; r < factors_.rank; ++r) fij += factors_.a[r * n + i] * factors_.b[r * n + j];
-            } else {
-                fij = f_dense_[i * n + j];
-            }
-            sum += (j == grid_ ? 0.5 : 1.0) * fij * u_[j];
+    source_[grid_] = c_[grid_] * delayed;
+    const std::size_t rank = low_rank_ ? factors_.rank : 0;
+    std::vector<double> suffix(rank);
+    for (std::size_t r = 0; r < rank; ++r) suffix[r] = 0.5 * factors_.b[r * n + grid_] * u_[grid_];
+    for (std::size_t i = grid_; i-- > 0;) {
+        double rest = 0.0;
+        if (low_rank_) {
+            for (std::size_t r = 0; r < rank; ++r) rest += factors_.a[r * n + i] * suffix[r];
+            for (std::size_t r = 0; r < rank; ++r) suffix[r] += factors_.b[r * n + i] * u_[i];
+        } else {
+            const double* row = f_dense_.row(i);
+            rest = 0.5 * row[grid_ - i] * u_[grid_] + dot(row + 1, &u_[i + 1], grid_ - i - 1);
         }
-        source_[i] = c_[i] * delayed + (i == grid_ ? 0.0 : step_s_ * sum);
+        source_[i] = c_[i] * delayed + step_s_ * (0.5 * f_diagonal_[i] * u_[i] + rest);
     }
 }
 
-void Plant::step(double inlet_value) {
+void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
     const std::size_t last = grid_;
     const double delayed = delayed_outlet(static_cast<double>(steps_ + 1) * step_s_);
+    if (!(jump_age >= 0.0 && jump_age < 1.0)) throw std::invalid_argument("Plant::step: jump_age must be in [0, 1)");
+    jump_next_[0] = inlet_jump;
+    offset_next_[0] = (jump_age - 0.5) * inlet_jump;
+    for (std::size_t i = 1; i <= last; ++i) {
+        jump_next_[i] = jump_[i - 1];
+        offset_next_[i] = offset_[i - 1];
+    }
     // Node N: the integral over [1, 1] vanishes.
     u_next_[last] = u_[last - 1] + 0.5 * step_s_ * (source_[last - 1] + c_[last] * delayed);
     source_next_[last] = c_[last] * delayed;
-    if (low_rank_) {
+    if (low_rank_ && factors_.rank == 1) {
+        sweep_rank_one(inlet_value, delayed);
+    } else if (low_rank_) {
         sweep_low_rank(inlet_value, delayed);
     } else {
         sweep_dense(inlet_value, delayed);
     }
     u_.swap(u_next_);
     source_.swap(source_next_);
+    jump_.swap(jump_next_);
+    offset_.swap(offset_next_);
     ++steps_;
-    outlet_line_.push(u_[last]);
+    outlet_line_.push(u_[last] + offset_[last]);
 }
 
-// Node i < N given rest = sum_{j > i} w_j f_ij u_j^{n+1} (w_N = 1/2): value and source.
+// Node i < N given rest = sum_{i<j<N} f_ij m_j + f_iN u_N / 2 at n+1: value and source; returns m_i.
 inline double Plant::update_node(std::size_t i, double rest, double delayed, double inlet_value) {
     const double h = step_s_;
-    const double value =
-        i == 0 ? inlet_value
-               : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed + h * rest)) * implicit_scale_[i];
+    const double offset = offset_next_[i];
+    const double value = i == 0 ? inlet_value
+                                : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed +
+                                                          h * f_diagonal_[i] * offset + h * rest)) *
+                                      implicit_scale_[i];
     u_next_[i] = value;
-    source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * value + rest);
-    return value;
+    source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset) + rest);
+    return value + offset;
 }
 
-// The dense rows use the controller's eight-lane dot product (pide/dot_product.hpp),
-// which pipelines and vectorises without reassociation by the compiler.
-using pide::dot;
-
 void Plant::sweep_dense(double inlet_value, double delayed) {
-    const std::size_t n = grid_ + 1;
     const double half_outlet = 0.5 * u_next_[grid_];
     for (std::size_t i = grid_; i-- > 0;) {
-        const double* row = &f_dense_[i * n];
-        const double rest = row[grid_] * half_outlet + dot(row + i + 1, &u_next_[i + 1], grid_ - i - 1);
-        update_node(i, rest, delayed, inlet_value);
+        const double* row = f_dense_.row(i);
+        const double rest = row[grid_ - i] * half_outlet + dot(row + 1, &mean_next_[i + 1], grid_ - i - 1);
+        mean_next_[i] = update_node(i, rest, delayed, inlet_value);
     }
 }
 
@@ -122,9 +167,36 @@ void Plant::sweep_low_rank(double inlet_value, double delayed) {
     for (std::size_t i = grid_; i-- > 0;) {
         double rest = 0.0;
         for (std::size_t r = 0; r < rank; ++r) rest += a[r * n + i] * suffix[r];
-        const double value = update_node(i, rest, delayed, inlet_value);
-        for (std::size_t r = 0; r < rank; ++r) suffix[r] += b[r * n + i] * value;
+        const double mean = update_node(i, rest, delayed, inlet_value);
+        for (std::size_t r = 0; r < rank; ++r) suffix[r] += b[r * n + i] * mean;
     }
+}
+
+// S(i) for every node first (the chain), then the values and sources from it.
+void Plant::sweep_rank_one(double inlet_value, double delayed) {
+    const double h = step_s_;
+    const double* a = factors_.a.data();
+    const double* b = factors_.b.data();
+    const double* offset = offset_next_.data();
+    double* known = known_.data();
+    double* chain = chain_.data();
+    for (std::size_t i = 1; i < grid_; ++i)
+        known[i] = (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed + h * f_diagonal_[i] * offset[i])) *
+                   implicit_scale_[i];
+    double suffix = 0.5 * b[grid_] * u_next_[grid_];
+    for (std::size_t i = grid_ - 1; i > 0; --i) {
+        chain[i] = suffix;
+        suffix = growth_[i] * suffix + b[i] * (known[i] + offset[i]);
+    }
+    chain[0] = suffix;
+    for (std::size_t i = 1; i < grid_; ++i) {
+        const double value = known[i] + coupling_[i] * chain[i];
+        u_next_[i] = value;
+        source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset[i]) + a[i] * chain[i]);
+    }
+    u_next_[0] = inlet_value;
+    source_next_[0] =
+        c_[0] * delayed + h * (0.5 * f_diagonal_[0] * (inlet_value + 2.0 * offset[0]) + a[0] * chain[0]);
 }
 
 double Plant::value_at(double x) const {
@@ -137,10 +209,12 @@ double Plant::value_at(double x) const {
     return (1.0 - weight) * u_[below] + weight * u_[below + 1];
 }
 
+// Interval [x_i, x_{i+1}]: (h/2) (u_i^2 + u_{i+1}^2) + h o_i (2 u_i - J_i), exact for steps.
 double Plant::l2_norm() const {
-    double sum = 0.5 * (u_.front() * u_.front() + u_.back() * u_.back());
-    for (std::size_t i = 1; i < grid_; ++i) sum += u_[i] * u_[i];
-    return std::sqrt(sum * step_s_);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < grid_; ++i)
+        sum += 0.5 * (u_[i] * u_[i] + u_[i + 1] * u_[i + 1]) + offset_[i] * (2.0 * u_[i] - jump_[i]);
+    return std::sqrt(std::fmax(0.0, sum * step_s_));
 }
 
 double Plant::state_energy() const {
@@ -151,6 +225,8 @@ double Plant::state_energy() const {
 void Plant::scale(double factor) {
     for (double& v : u_) v *= factor;
     for (double& v : source_) v *= factor;
+    for (double& v : jump_) v *= factor;
+    for (double& v : offset_) v *= factor;
     outlet_line_.scale(factor);
 }
 

@@ -3,9 +3,14 @@
 #include "pide/runtime_controller.hpp"
 #include "pide/sim/nominal_law.hpp"
 
+#include <optional>
+
 namespace pide::sim {
 
 RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSettings& settings) {
+    // The tables first: a configuration over its table budget is refused before any plant is built.
+    const std::optional<pide::RuntimeParameters> parameters =
+        scenario == Scenario::compensated ? std::optional(runtime_parameters(config)) : std::nullopt;
     const LoopSpec spec = make_loop_spec(config, settings);
     RunResult result;
     switch (scenario) {
@@ -18,13 +23,12 @@ RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSet
             break;
         }
         case Scenario::compensated: {
-            const pide::RuntimeParameters parameters = runtime_parameters(config);
             if (config.scalar_is_double) {
-                pide::RuntimeController<double> controller(parameters);
+                pide::RuntimeController<double> controller(*parameters);
                 preload_histories(controller, spec.initial, spec.period_s);
                 result = simulate(spec, controller_law(controller));
             } else {
-                pide::RuntimeController<float> controller(parameters);
+                pide::RuntimeController<float> controller(*parameters);
                 preload_histories(controller, spec.initial, spec.period_s);
                 result = simulate(spec, controller_law(controller));
             }

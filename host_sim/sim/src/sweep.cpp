@@ -22,7 +22,6 @@ SweepResult sweep(const pide::gains::Config& config, const SweepSettings& settin
             for (double e2 : settings.d2_offsets_s) {
                 VerifySettings verify_settings;
                 verify_settings.horizon_s = settings.t_end_s;
-                verify_settings.renormalise_every_s = settings.t_end_s / 6.0;
                 verify_settings.seed = settings.seed;
                 verify_settings.d1_true_s = config.input_delay_s + e1;
                 verify_settings.d2_true_s = config.state_delay_s + e2;
@@ -30,7 +29,7 @@ SweepResult sweep(const pide::gains::Config& config, const SweepSettings& settin
                     throw std::invalid_argument("sweep: offsets d1 = " + std::to_string(e1) + ", d2 = " +
                                                 std::to_string(e2) + " make a true delay <= 0");
                 const VerifyResult point = verify(at_period, parameters, verify_settings);
-                result.points.push_back({period, e1, e2, point.growth_per_unit_time, point.accepted});
+                result.points.push_back({period, e1, e2, point.growth_per_unit_time, point.verdict});
             }
         }
     }

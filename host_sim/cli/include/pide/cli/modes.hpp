@@ -2,15 +2,20 @@
 //
 //   single run  --config --scenario --out   (t_end default: 12 open/nominal, 30 compensated)
 //   paper       --paper --out [--configs]
-//   verify      --verify --config            (t_end = power-iteration horizon, default 60)
+//   verify      --verify --config            (t_end = power-iteration horizon, default
+//                                             max(60, 3 t_F, 8 windows); exit 4 inconclusive)
 //   sweep       --sweep --config --out      (offsets default: -0.2:0.2:5 on both delays,
-//                                            t_end = horizon per point, default 30)
+//                                            t_end = horizon per point, default as verify)
 #pragma once
 
 #include <iosfwd>
 #include <vector>
 
 #include "pide/cli/options.hpp"
+#include "pide/gains/config.hpp"
+#include "pide/sim/verify.hpp"
+
+#include <string_view>
 
 namespace pide::cli {
 
@@ -24,5 +29,9 @@ int run_single(const Options& options, std::ostream& out);
 int run_paper_mode(const Options& options, std::ostream& out);
 int run_verify(const Options& options, std::ostream& out);
 int run_sweep(const Options& options, std::ostream& out);
+
+/// UsageError naming option when settings.horizon_s is below verify's minimum for config.
+void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,
+                          std::string_view option);
 
 }  // namespace pide::cli

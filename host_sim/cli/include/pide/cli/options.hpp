@@ -12,6 +12,8 @@
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
 // names the option and the offending value (for an expression, also the column).
+// Ranges: --t-end in (0, kMaxTEnd], --d1-true in (0, 1e4], --d2-true in
+// [1/kMaxPlantGrid, 1e4], --plant-grid in [2, kMaxPlantGrid].
 // Initial data of a single run (pide::gains::Expression, default the paper's):
 //   u(x, 0) = u0(x),   U(tau) = v0(1 + tau/D1),   u(1, tau) = p0(1 + tau/D2),
 // v0 and p0 in the variable s, D1 and D2 the true plant delays.
@@ -39,6 +41,14 @@ public:
 
 enum class Mode { run, paper, verify, sweep, help };
 
+/// Largest --t-end [s].
+inline constexpr double kMaxTEnd = 1e5;
+
+struct InitialExpression {
+    std::string text;  ///< as given (for messages)
+    pide::gains::Expression expression;
+};
+
 struct Options {
     Mode mode = Mode::run;
     std::filesystem::path config;
@@ -50,7 +60,7 @@ struct Options {
     std::optional<double> d2_true_s;
     std::optional<std::size_t> plant_grid;
     std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data
-    std::optional<pide::gains::Expression> u0, v0, p0;  ///< single run: initial data
+    std::optional<InitialExpression> u0, v0, p0;  ///< single run: initial data
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;

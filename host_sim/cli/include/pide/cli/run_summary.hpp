@@ -23,6 +23,7 @@ struct RunSummary {
     double end_norm = 0.0;
     double max_abs_input = 0.0;
     std::size_t plant_grid = 0;
+    bool period_on_grid = true;
 
     double after_tf_ratio() const;
     double end_ratio() const;

@@ -1,9 +1,11 @@
 // pide/cli/sweep_outputs.hpp - what --sweep writes.
 //
-// sweep.csv: header "period,d1_offset,d2_offset,growth_per_unit_time,accepted",
-//            one row per point in the sweep's order (period slowest).
+// sweep.csv: header "period,d1_offset,d2_offset,growth_per_unit_time,accepted,conclusive",
+//            one row per point in the sweep's order (period slowest); accepted and
+//            conclusive 1/0 (pide::sim::Verdict: accepted 1 1, rejected 0 1, inconclusive 0 0).
 // A heatmap per period: growth per unit time over (d1 offset across, d2 offset
-// up), crosses on the points not accepted (growth above 1 - margin). One
+// up), crosses on the points above 1 - margin, the count of inconclusive points
+// in the title. One
 // period: sweep.svg; several: sweep_1.svg, sweep_2.svg, ... in --periods order.
 #pragma once
 

@@ -1,10 +1,16 @@
-// pide/sim/kernel_factors.hpp - f sampled on the plant grid, dense or as a low-rank sum.
+// pide/sim/kernel_factors.hpp - f on the plant grid where the plant uses it (y >= x).
 //
-//     f(x_i, x_j) ~ sum_{r < rank} a[r (N+1) + i] b[r (N+1) + j],   x_i = i/N
+//     dense:     KernelTriangle, row i holds f(x_i, x_j) for j = i..N:
+//                values[row_offset(i) + (j - i)],  row_offset(i) = i (N+1) - i (i-1)/2
+//     low rank:  f(x_i, x_j) ~ sum_{r < rank} a[r (N+1) + i] b[r (N+1) + j]   (j >= i)
 //
-// found by the solver's cross approximation (pide::kernels::low_rank_factor_samples),
-// accepted when the largest residual is below tol times the largest |f|.
-// With it the plant's integral term costs O(rank N) per step instead of O(N^2).
+// The factors come from cross approximation on evaluations of f, never an
+// (N+1)^2 array: crosses proposed by partial pivoting (a residual row, its
+// largest entry, that column), then every node of the triangle is checked and
+// the cross through the largest residual is added, until the residual is at
+// most tol max |f| over the triangle. A cross reads whole grid rows and
+// columns; where f is not finite there (below the diagonal too) there are no
+// factors, and the plant uses the triangle.
 #pragma once
 
 #include <cstddef>
@@ -14,17 +20,28 @@
 
 namespace pide::sim {
 
+using KernelFunction = std::function<double(double, double)>;
+
+struct KernelTriangle {
+    std::size_t grid = 0;
+    std::vector<double> values;  ///< (N+1)(N+2)/2 samples, rows as above
+
+    static std::size_t row_offset(std::size_t grid, std::size_t i) { return i * (grid + 1) - i * (i - 1) / 2; }
+    /// row(i)[k] = f(x_i, x_{i+k}), k = 0..N-i.
+    const double* row(std::size_t i) const { return values.data() + row_offset(grid, i); }
+};
+
 struct KernelFactors {
     std::size_t rank = 0;
     std::vector<double> a;  ///< rank x (N+1), row-major
     std::vector<double> b;  ///< rank x (N+1), row-major
 };
 
-/// Row-major (N+1) x (N+1) samples f(x_i, x_j).
-std::vector<double> sample_kernel(const std::function<double(double, double)>& f, std::size_t grid);
+/// Samples of f on the triangle y >= x; throws std::invalid_argument naming the node where f is not finite.
+KernelTriangle sample_kernel_triangle(const KernelFunction& f, std::size_t grid);
 
-/// Low-rank factors of the samples, or nothing when rank pide::kernels::kMaxLowRank does not reach tol.
-std::optional<KernelFactors> factor_kernel(const std::vector<double>& samples, std::size_t grid,
-                                           double tol = 1e-12);
+/// Low-rank factors with residual at most tol max |f| on the triangle, or nothing
+/// (rank above pide::kernels::kMaxLowRank, or f not finite on a row or column a cross needs).
+std::optional<KernelFactors> factor_kernel(const KernelFunction& f, std::size_t grid, double tol = 1e-12);
 
 }  // namespace pide::sim

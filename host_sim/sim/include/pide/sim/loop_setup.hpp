@@ -2,9 +2,12 @@
 // the plant with its true delays, the plant grid, the completed initial data,
 // and the firmware controller's parameters and preload.
 //
-//     D1_true = settings.d1_true_s or config D1,  D2_true likewise
-//     N       = settings.plant_grid or default_plant_grid(T, M, D2_true)
+//     D1_true = settings.d1_true_s or config D1,  D2_true likewise   (0 < D <= kMaxTrueDelay)
+//     N       = settings.plant_grid (check_plant_grid) or default_plant_grid(T, M, D2_true)
+//     t_end   <= kMaxSamples T,   D2_true N <= kMaxOutletSamples (the memory of a run)
 //     preload: U(-l T) = input_history(-l T),  u(1, -l T) = outlet_history(-l T)
+// The controller's tables are solved within the configuration's max_table_bytes
+// (pide::gains::check_table_budget, the same limit gains_gen applies).
 #pragma once
 
 #include "pide/gains/config.hpp"
@@ -18,10 +21,15 @@
 
 namespace pide::sim {
 
-/// Throws std::invalid_argument on delays <= 0 or a plant grid the sensors cannot use.
+inline constexpr double kMaxTrueDelay = 1e4;         ///< [s]
+inline constexpr double kMaxSamples = 2e7;           ///< trace rows of a run (32 B each)
+inline constexpr double kMaxOutletSamples = 2e7;     ///< outlet delay line (8 B each)
+
+/// Throws std::invalid_argument on delays or t_end out of range, or a plant grid the loop cannot use.
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings);
 
-/// The controller's parameters with tables solved now (pide::gains::generate).
+/// The controller's parameters with tables solved now (pide::gains::generate); throws
+/// pide::gains::ConfigError when they exceed config.max_table_bytes.
 pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config);
 
 /// 1 + D1 + D2 of the configuration (the controller's delays).

@@ -24,7 +24,8 @@ public:
     double value_at(double t_s) const;
     /// Multiplies every stored sample and the history by factor (renormalisation).
     void scale(double factor);
-    /// Sum of squares of the stored samples that lie in [t_n - window, t_n], times h.
+    /// Sum of squares of the samples at t_n, t_n - h, ... down to t_n - window, times h
+    /// (the history function before t = 0).
     double energy_over_window() const;
 
 private:

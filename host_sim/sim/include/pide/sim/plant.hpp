@@ -1,22 +1,34 @@
 // pide/sim/plant.hpp - the plant integrator: exact transport plus implicit trapezoid source.
 //
 // Grid x_i = i h, h = 1/N, i = 0..N, time step dt = h, so transport is an exact
-// shift along the characteristics. With the source
+// shift along the characteristics. The held input makes u jump across the
+// characteristics that left x = 0 at a step of the hold; a jump J is constant
+// along its characteristic (the source is continuous in x), so the plant
+// carries J_i = u(x_i-) - u(x_i+) with the node (0 elsewhere). The node holds
+// the newer side u(x_i-), which is what a sensor there reads. With the source
 //
-//     S_i^n = c(x_i) u(1, t_n - D2) + h [ f_ii u_i/2 + sum_{i<j<N} f_ij u_j + f_iN u_N/2 ]^n
+//     S_i^n = c(x_i) m_out(t_n - D2) + h [ f_ii (u_i - J_i)/2 + sum_{i<j<N} f_ij m_j + f_iN u_N/2 ]^n
+//     m_j = u_j - J_j/2 (the mean of both sides),  m_out = the outlet's mean, from its delay line
 //
 // one step is the trapezoid rule along the characteristic into (x_i, t_{n+1}):
 //
-//     u_i^{n+1} = u_{i-1}^n + (h/2) (S_{i-1}^n + S_i^{n+1}),     u_0^{n+1} = inlet
+//     u_i^{n+1} = u_{i-1}^n + (h/2) (S_{i-1}^n + S_i^{n+1}),   J_i^{n+1} = J_{i-1}^n,
+//     u_0^{n+1} = inlet,  J_0^{n+1} = inlet jump
 //
 // S_i^{n+1} needs u^{n+1} at x_j >= x_i only, so the sweep runs from i = N down to
-// 1 and solves the diagonal term as a scalar: second order in space and time.
+// 1 and solves the diagonal term as a scalar. Second order in space and time
+// when the input's steps fall on nodes (T a whole number of steps, D1 on the
+// grid); a step between nodes (D1 off the grid) leaves an O(h) error.
 // The delayed outlet comes from an interpolated delay line (any D2 >= h).
-// The integral is a dense row dot product (O(N^2) per step) or, when f is
-// numerically low-rank, a running suffix sum per rank (O(rank N) per step).
+// The integral is a dense row dot product over the triangle y >= x (O(N^2) per
+// step) or, when f is numerically low-rank, a running suffix sum per rank,
+// S_r(i) = sum_{i<j<N} b_r(x_j) m_j + b_r(1) u_N/2. With rank one the sweep is
+// the affine recurrence S(i-1) = G_i S(i) + b_i (P_i - J_i/2),
+// G_i = 1 + 2 h^2 a_i b_i/(4 - h^2 f_ii), P_i the part of u_i^{n+1} known before
+// the sweep (O(N) per step, one multiply-add on the dependency chain per node).
 //
-// Storage: u_, source_ (length N+1, node i at index i), f samples (N+1)^2 row-major
-// or rank x (N+1) factors, the outlet ring of OutletLine.
+// Storage: u_, source_, jump_ (length N+1, node i at index i), f as a
+// KernelTriangle ((N+1)(N+2)/2) or rank x (N+1) factors, the outlet ring of OutletLine.
 #pragma once
 
 #include "pide/sim/kernel_factors.hpp"
@@ -38,8 +50,9 @@ public:
     Plant(const PlantModel& model, std::size_t grid, const std::function<double(double)>& initial_field,
           std::function<double(double)> outlet_history, KernelPath path = KernelPath::automatic);
 
-    /// Advances t -> t + h with u(0, t + h) = inlet_value.
-    void step(double inlet_value);
+    /// Advances t -> t + h with u(0, t + h) = inlet_value. When the inlet stepped by inlet_jump
+    /// at t + h - jump_age h (jump_age in [0, 1); 0: exactly at t + h), the plant tracks that jump.
+    void step(double inlet_value, double inlet_jump = 0.0, double jump_age = 0.0);
 
     std::size_t grid() const { return grid_; }
     double step_s() const { return step_s_; }
@@ -49,7 +62,7 @@ public:
     double outlet() const { return u_[grid_]; }
     /// u(x, t) by linear interpolation between nodes.
     double value_at(double x) const;
-    /// L2 norm of u over [0, 1] (trapezoid on the nodes).
+    /// L2 norm of u over [0, 1] (trapezoid on the nodes, each interval with the sides facing it).
     double l2_norm() const;
     /// ||u||^2 plus \int_{t-D2}^t u(1,tau)^2 dtau: the plant part of the loop state.
     double state_energy() const;
@@ -63,6 +76,7 @@ private:
     double update_node(std::size_t i, double rest, double delayed, double inlet_value);
     void sweep_dense(double inlet_value, double delayed);
     void sweep_low_rank(double inlet_value, double delayed);
+    void sweep_rank_one(double inlet_value, double delayed);
     double delayed_outlet(double t_s) const;
 
     std::size_t grid_;
@@ -70,13 +84,20 @@ private:
     double state_delay_s_;
     std::size_t steps_ = 0;
     std::vector<double> u_, u_next_, source_, source_next_;
+    std::vector<double> jump_, jump_next_;      ///< J_i: a jump of u at x_i + phi_i h, 0 if none
+    std::vector<double> offset_, offset_next_;  ///< o_i = (phi_i - 1/2) J_i
+    std::vector<double> mean_next_;             ///< dense sweep: m_i = u_i + o_i at n+1
     std::vector<double> c_;          ///< c(x_i)
     std::vector<double> f_diagonal_; ///< f(x_i, x_i)
     std::vector<double> implicit_scale_;  ///< 1 / (1 - h^2 f_ii / 4)
     bool low_rank_ = false;
-    std::vector<double> f_dense_;    ///< (N+1)^2, used when !low_rank_
+    KernelTriangle f_dense_;         ///< used when !low_rank_
     KernelFactors factors_;          ///< used when low_rank_
     std::vector<double> suffix_;     ///< per rank: sum_{j > i} w_j b_r(x_j) u_j^{n+1}
+    std::vector<double> known_;      ///< rank one: P_i of the current sweep
+    std::vector<double> chain_;      ///< rank one: S(i) of the current sweep
+    std::vector<double> growth_;     ///< rank one: G_i
+    std::vector<double> coupling_;   ///< rank one: 2 h^2 a_i/(4 - h^2 f_ii), so u_i = P_i + coupling_i S(i)
     OutletLine outlet_line_;
 };
 

@@ -50,6 +50,7 @@ struct RunResult {
     double finite_time_s = 0.0;  ///< t_F = 1 + D1 + D2 of the controller's delays
     double peak_norm = 0.0;      ///< max over the trace of u_norm
     std::size_t plant_grid = 0;
+    bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
 };
 
 }  // namespace pide::sim

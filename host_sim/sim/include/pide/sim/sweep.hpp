@@ -8,9 +8,11 @@
 #pragma once
 
 #include "pide/gains/config.hpp"
+#include "pide/sim/verify.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pide::sim {
@@ -19,7 +21,7 @@ struct SweepSettings {
     std::vector<double> d1_offsets_s{0.0};
     std::vector<double> d2_offsets_s{0.0};
     std::vector<double> periods_s;  ///< empty: the configuration's period
-    double t_end_s = 30.0;          ///< power-iteration horizon per point
+    std::optional<double> t_end_s;  ///< power-iteration horizon per point; default: verify's
     std::uint64_t seed = 1;
 };
 
@@ -28,14 +30,15 @@ struct SweepPoint {
     double d1_offset_s = 0.0;
     double d2_offset_s = 0.0;
     double growth_per_unit_time = 0.0;
-    bool accepted = false;  ///< as verify: growth <= 1 - margin
+    Verdict verdict = Verdict::inconclusive;  ///< as verify
 };
 
 struct SweepResult {
     std::vector<SweepPoint> points;
 };
 
-/// Throws std::invalid_argument when a true delay would be <= 0.
+/// Throws std::invalid_argument when a true delay would be <= 0 or the horizon is below
+/// verify's minimum at a period.
 SweepResult sweep(const pide::gains::Config& config, const SweepSettings& settings);
 
 }  // namespace pide::sim
