@@ -1,5 +1,7 @@
-// bench_plant: plant steps per second, dense vs low-rank kernel, and the wall
-// time of 10 time units at N = 1000 (paper case (i) plant, open loop), low-rank and dense.
+// bench_plant: plant steps per second, dense vs low-rank kernel, the wall time of
+// 10 time units at N = 1000 (paper case (i) plant, open loop), low-rank and dense,
+// and at N = 4000 (the default plant grid at the paper's period 0.001) the
+// construction (cross approximation checked on the triangle) and 10 time units.
 // Prints `name = value unit`; the dense/low-rank ratio is measured in the same run.
 #include "pide/sim/plant.hpp"
 
@@ -57,6 +59,15 @@ int main() {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("ten_time_units_n1000 = %.3f s\n", seconds);
     std::printf("ten_time_units_n1000_rank = %zu\n", plant.kernel_rank());
+    const auto setup_start = std::chrono::steady_clock::now();
+    Plant fine = make_plant(4000, KernelPath::automatic);
+    const double setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+    std::printf("plant_setup_n4000 = %.3f s\n", setup_seconds);
+    std::printf("plant_steps_low_rank_n4000 = %.0f steps/s\n", steps_per_second(4000, KernelPath::low_rank, 0.3));
+    const auto fine_start = std::chrono::steady_clock::now();
+    while (fine.time_s() < 10.0 - 0.5 * fine.step_s()) fine.step(0.0);
+    const double fine_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - fine_start).count();
+    std::printf("ten_time_units_n4000 = %.3f s\n", fine_seconds);
     const auto dense_start = std::chrono::steady_clock::now();
     Plant dense = make_plant(1000, KernelPath::dense);
     while (dense.time_s() < 10.0 - 0.5 * dense.step_s()) dense.step(0.0);

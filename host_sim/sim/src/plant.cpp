@@ -1,5 +1,6 @@
 #include "pide/sim/plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -64,6 +65,7 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
     suffix_.assign(factors_.rank, 0.0);
     if (low_rank_ && factors_.rank == 1) {
         known_.assign(n, 0.0);
+        drive_.assign(n, 0.0);
         chain_.assign(n, 0.0);
         growth_.resize(n);
         coupling_.resize(n);
@@ -113,10 +115,8 @@ void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
     if (!(jump_age >= 0.0 && jump_age < 1.0)) throw std::invalid_argument("Plant::step: jump_age must be in [0, 1)");
     jump_next_[0] = inlet_jump;
     offset_next_[0] = (jump_age - 0.5) * inlet_jump;
-    for (std::size_t i = 1; i <= last; ++i) {
-        jump_next_[i] = jump_[i - 1];
-        offset_next_[i] = offset_[i - 1];
-    }
+    std::copy(jump_.begin(), jump_.end() - 1, jump_next_.begin() + 1);
+    std::copy(offset_.begin(), offset_.end() - 1, offset_next_.begin() + 1);
     // Node N: the integral over [1, 1] vanishes.
     u_next_[last] = u_[last - 1] + 0.5 * step_s_ * (source_[last - 1] + c_[last] * delayed);
     source_next_[last] = c_[last] * delayed;
@@ -172,31 +172,61 @@ void Plant::sweep_low_rank(double inlet_value, double delayed) {
     }
 }
 
-// S(i) for every node first (the chain), then the values and sources from it.
+// P_i and the drive H_i = b_i (P_i + o_i) first, then the chain S(i-1) = G_i S(i) + H_i
+// four nodes at a time (S(i-4) = g4 S(i) + d4, the products and partial drives off the
+// dependency chain), then the values and sources from it.
 void Plant::sweep_rank_one(double inlet_value, double delayed) {
+    const std::size_t last = grid_;
     const double h = step_s_;
     const double* a = factors_.a.data();
     const double* b = factors_.b.data();
     const double* offset = offset_next_.data();
+    const double* growth = growth_.data();
+    const double* coupling = coupling_.data();
+    const double* u = u_.data();
+    const double* source = source_.data();
+    const double* c = c_.data();
+    const double* f_diagonal = f_diagonal_.data();
+    const double* implicit_scale = implicit_scale_.data();
     double* known = known_.data();
+    double* drive = drive_.data();
     double* chain = chain_.data();
-    for (std::size_t i = 1; i < grid_; ++i)
-        known[i] = (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed + h * f_diagonal_[i] * offset[i])) *
-                   implicit_scale_[i];
-    double suffix = 0.5 * b[grid_] * u_next_[grid_];
-    for (std::size_t i = grid_ - 1; i > 0; --i) {
+#pragma GCC ivdep
+    for (std::size_t i = 1; i < last; ++i) {
+        const double p =
+            (u[i - 1] + 0.5 * h * (source[i - 1] + c[i] * delayed + h * f_diagonal[i] * offset[i])) * implicit_scale[i];
+        known[i] = p;
+        drive[i] = b[i] * (p + offset[i]);
+    }
+    double suffix = 0.5 * b[last] * u_next_[last];
+    std::size_t i = last - 1;
+    for (; i >= 4; i -= 4) {
+        const double g1 = growth[i], g2 = g1 * growth[i - 1], g3 = g2 * growth[i - 2], g4 = g3 * growth[i - 3];
+        const double d1 = drive[i];
+        const double d2 = growth[i - 1] * d1 + drive[i - 1];
+        const double d3 = growth[i - 2] * d2 + drive[i - 2];
+        const double d4 = growth[i - 3] * d3 + drive[i - 3];
         chain[i] = suffix;
-        suffix = growth_[i] * suffix + b[i] * (known[i] + offset[i]);
+        chain[i - 1] = g1 * suffix + d1;
+        chain[i - 2] = g2 * suffix + d2;
+        chain[i - 3] = g3 * suffix + d3;
+        suffix = g4 * suffix + d4;
+    }
+    for (; i > 0; --i) {
+        chain[i] = suffix;
+        suffix = growth[i] * suffix + drive[i];
     }
     chain[0] = suffix;
-    for (std::size_t i = 1; i < grid_; ++i) {
-        const double value = known[i] + coupling_[i] * chain[i];
-        u_next_[i] = value;
-        source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset[i]) + a[i] * chain[i]);
+    double* u_next = u_next_.data();
+    double* source_next = source_next_.data();
+#pragma GCC ivdep
+    for (std::size_t k = 1; k < last; ++k) {
+        const double value = known[k] + coupling[k] * chain[k];
+        u_next[k] = value;
+        source_next[k] = c[k] * delayed + h * (0.5 * f_diagonal[k] * (value + 2.0 * offset[k]) + a[k] * chain[k]);
     }
-    u_next_[0] = inlet_value;
-    source_next_[0] =
-        c_[0] * delayed + h * (0.5 * f_diagonal_[0] * (inlet_value + 2.0 * offset[0]) + a[0] * chain[0]);
+    u_next[0] = inlet_value;
+    source_next[0] = c[0] * delayed + h * (0.5 * f_diagonal[0] * (inlet_value + 2.0 * offset[0]) + a[0] * chain[0]);
 }
 
 double Plant::value_at(double x) const {

@@ -25,7 +25,7 @@
 // S_r(i) = sum_{i<j<N} b_r(x_j) m_j + b_r(1) u_N/2. With rank one the sweep is
 // the affine recurrence S(i-1) = G_i S(i) + b_i (P_i - J_i/2),
 // G_i = 1 + 2 h^2 a_i b_i/(4 - h^2 f_ii), P_i the part of u_i^{n+1} known before
-// the sweep (O(N) per step, one multiply-add on the dependency chain per node).
+// the sweep (O(N) per step), run four nodes per multiply-add on the dependency chain.
 //
 // Storage: u_, source_, jump_ (length N+1, node i at index i), f as a
 // KernelTriangle ((N+1)(N+2)/2) or rank x (N+1) factors, the outlet ring of OutletLine.
@@ -95,6 +95,7 @@ private:
     KernelFactors factors_;          ///< used when low_rank_
     std::vector<double> suffix_;     ///< per rank: sum_{j > i} w_j b_r(x_j) u_j^{n+1}
     std::vector<double> known_;      ///< rank one: P_i of the current sweep
+    std::vector<double> drive_;      ///< rank one: b_i (P_i + o_i)
     std::vector<double> chain_;      ///< rank one: S(i) of the current sweep
     std::vector<double> growth_;     ///< rank one: G_i
     std::vector<double> coupling_;   ///< rank one: 2 h^2 a_i/(4 - h^2 f_ii), so u_i = P_i + coupling_i S(i)
