@@ -33,9 +33,12 @@ struct KinkList {
     std::array<double, 3> at{};
     std::size_t count = 0;
 
+    /// Inserts in order; a row crosses at most three kink lines, so a fourth is never added.
     void add(double position) {
-        at[count++] = position;
-        std::sort(at.begin(), at.begin() + static_cast<std::ptrdiff_t>(count));
+        if (count == at.size()) return;
+        std::size_t slot = count++;
+        for (; slot > 0 && at[slot - 1] > position; --slot) at[slot] = at[slot - 1];
+        at[slot] = position;
     }
     const double* begin() const { return at.data(); }
     const double* end() const { return at.data() + count; }
