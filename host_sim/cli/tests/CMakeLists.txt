@@ -35,6 +35,8 @@ host_sim_expect("verify horizon below the minimum" 2 "option --t-end: value '10.
                 --verify --config ${cfg}/quick_case_i.conf --t-end 10.01)
 host_sim_expect("plant grid off the sensors" 2 "plant grid 1001 puts the 51 sensors off the plant nodes.*usable grids"
                 --config ${cfg}/quick_case_i.conf --scenario open --plant-grid 1001 --out ${out}/off_grid)
+host_sim_expect("tiny true input delay" 0 "wrote .*trace.csv"
+                --config ${cfg}/quick_case_i.conf --scenario compensated --t-end 1 --d1-true 1e-12 --out ${out}/tiny_d1)
 host_sim_expect("t-end out of range" 2 "option --t-end: value '1e17': must be > 0 and at most 1e5"
                 --config ${cfg}/quick_case_i.conf --scenario open --t-end 1e17 --out ${out}/long)
 host_sim_expect("open loop run" 0 "wrote .*trace.csv"
