@@ -19,7 +19,6 @@
 // a node, or when the six nodes leave the row or another kink lies among them.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
