@@ -1,5 +1,8 @@
-# gains_gen: kernel solver (solver/), configuration + expression parser and
-# writers (config/), and the command-line generator (cli/).
+# gains_gen, by stage: the kernel solver (solver/), the configuration file and
+# its languages (config/), the generation pipeline (pipeline/), the writers
+# (emit/) and the command (cli/).
 add_subdirectory(solver)
 add_subdirectory(config)
+add_subdirectory(pipeline)
+add_subdirectory(emit)
 add_subdirectory(cli)

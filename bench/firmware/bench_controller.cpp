@@ -145,7 +145,7 @@ int main() {
     const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
 
     std::printf("controller_taps = %zu taps\n", kTaps);
-    std::printf("controller_history_words = %zu words\n", Controller::kHistoryWords);
+    std::printf("controller_history_words = %zu words\n", Controller::kTapCount);
     std::printf("controller_history_storage_words = %zu words\n", Controller::kHistoryStorageWords);
     std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
     std::printf("controller_step = %.1f ns\n", step_ns);

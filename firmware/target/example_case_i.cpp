@@ -58,7 +58,7 @@ int main() {
     std::printf("controller_ram = %u bytes (histories %u bytes: %u history words + 3 x %u mirror words)\n",
                 static_cast<unsigned>(sizeof(Controller)),
                 static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
-                static_cast<unsigned>(Controller::kHistoryWords), static_cast<unsigned>(pide::kRingMirrorWords));
+                static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(pide::kRingMirrorWords));
     std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
                 static_cast<unsigned>(Controller::kMultiplyAddCount));

@@ -5,7 +5,7 @@ pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
           test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp
-  LIBS pide::firmware)
+  LIBS pide::firmware_host pide::gains_pipeline)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -13,8 +13,8 @@ target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
                     HEADER_NAME pide_test_case_i.hpp)
 pide_add_test(firmware_generated_tests
-  SOURCES test_generated_gains.cpp
-  LIBS pide::firmware pide::firmware_test_case_i)
+  SOURCES test_generated_gains.cpp test_gains_contract.cpp
+  LIBS pide::firmware_host pide::gains_pipeline pide::firmware_test_case_i)
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -26,22 +26,23 @@ set(_fw_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
     ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail_gains.cpp)
 add_test(NAME firmware_compile_fail_format_version COMMAND ${_fw_syntax_check} -DPIDE_BREAK_VERSION)
 set_tests_properties(firmware_compile_fail_format_version PROPERTIES
-  PASS_REGULAR_EXPRESSION "format_version does not match pide::kGainsFormatVersion")
+  PASS_REGULAR_EXPRESSION "GainsRule::format_version_mismatch")
 add_test(NAME firmware_compile_fail_table_size COMMAND ${_fw_syntax_check} -DPIDE_BREAK_SIZE)
 set_tests_properties(firmware_compile_fail_table_size PROPERTIES
-  PASS_REGULAR_EXPRESSION "table j1 must have spatial_node_count entries")
+  PASS_REGULAR_EXPRESSION "GainsRule::table_length_mismatch; pide::GainsTable table = pide::GainsTable::j1")
 add_test(NAME firmware_compile_fail_implicit COMMAND ${_fw_syntax_check} -DPIDE_BREAK_IMPLICIT)
 set_tests_properties(firmware_compile_fail_implicit PROPERTIES
-  PASS_REGULAR_EXPRESSION "1 - c_0 == 0")
+  PASS_REGULAR_EXPRESSION "GainsRule::implicit_factor_zero")
 add_test(NAME firmware_compile_fail_tap_budget COMMAND ${_fw_syntax_check} -DPIDE_BREAK_BUDGET)
 set_tests_properties(firmware_compile_fail_tap_budget PROPERTIES
   PASS_REGULAR_EXPRESSION "more than pide::kMaxCompileTimeSpatialNodes spatial intervals")
 add_test(NAME firmware_compile_fail_input_delay COMMAND ${_fw_syntax_check} -DPIDE_BREAK_INPUT_DELAY)
 set_tests_properties(firmware_compile_fail_input_delay PROPERTIES
-  PASS_REGULAR_EXPRESSION "the input history has no lag")
+  PASS_REGULAR_EXPRESSION "GainsRule::input_delay_has_no_lag")
 add_test(NAME firmware_compile_fail_control COMMAND ${_fw_syntax_check} -Wall -Wextra -Werror)
 
-# Every firmware header compiles on its own, in C++17, with the firmware warnings.
+# Every firmware header compiles on its own, in C++17 as the MCU build does
+# (no exceptions, no RTTI), with the firmware warnings ...
 file(GLOB _fw_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/include/pide/*.hpp)
 set(_fw_header_sources "")
 foreach(_header IN LISTS _fw_public_headers)
@@ -53,4 +54,10 @@ endforeach()
 add_library(firmware_header_check OBJECT ${_fw_header_sources})
 target_link_libraries(firmware_header_check PRIVATE pide::firmware)
 set_target_properties(firmware_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(firmware_header_check PRIVATE -fno-exceptions -fno-rtti)
 pide_firmware_options(firmware_header_check)
+
+# ... and none of them reaches a host-only standard header, directly or through another.
+add_test(NAME firmware_headers_mcu_only
+  COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/firmware/include
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mcu_headers.cmake)

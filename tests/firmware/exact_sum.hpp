@@ -34,13 +34,13 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
         sum += term;
         magnitude += term < 0 ? -term : term;
     };
-    for (std::size_t l = 0; l < t.sensor_rows; ++l) {
+    for (std::size_t l = 0; l < t.sensor_row_count; ++l) {
         const std::vector<Scalar>& row = samples[l <= k ? k - l : 0];
-        for (std::size_t j = 0; j < t.sensor_width; ++j) add(t.spatial[l * t.sensor_width + j], row[j]);
+        for (std::size_t j = 0; j < t.sensor_row_width; ++j) add(t.spatial_coefficients[l * t.sensor_row_width + j], row[j]);
     }
-    for (std::size_t l = 0; l < t.outlet_length; ++l)
-        add(t.outlet[l], l <= k ? samples[k - l][t.sensor_width] : Scalar(0));
-    for (std::size_t l = 1; l <= t.input_length; ++l) add(t.input[l - 1], l <= k ? applied[k - l] : Scalar(0));
+    for (std::size_t l = 0; l < t.outlet_tap_count; ++l)
+        add(t.outlet_coefficients[l], l <= k ? samples[k - l][t.sensor_row_width] : Scalar(0));
+    for (std::size_t l = 1; l <= t.input_tap_count; ++l) add(t.input_coefficients[l - 1], l <= k ? applied[k - l] : Scalar(0));
     const Real gain = static_cast<Real>(t.implicit_gain);
     return {sum * gain, magnitude * (gain < 0 ? -gain : gain)};
 }
@@ -55,7 +55,7 @@ struct Errors {
 /// output filter, saturation or bad samples) and compares each output with law_value.
 template <class Scalar, class Step, class Sample>
 Errors compare(const pide::LawTables<Scalar>& t, Step&& step, Sample&& sample, std::size_t steps, double floor) {
-    const std::size_t m = t.sensor_width + 1;
+    const std::size_t m = t.sensor_row_width + 1;
     std::vector<std::vector<Scalar>> samples;
     std::vector<Scalar> applied;
     Errors e;

@@ -9,7 +9,7 @@
 
 #include "pide/layout.hpp"
 #include "pide/runtime_controller.hpp"
-#include "pide/source_correction.hpp"
+#include "pide/gains/source_correction.hpp"
 #include "reference_law.hpp"
 #include "synthetic_gains.hpp"
 
@@ -51,7 +51,7 @@ inline pide::RuntimeParameters parameters(const Case& c) {
         p.source_correction = true;
         const pide::LawShape shape = pide::make_law_shape(c.rule, c.sensors, p.reconstruction_factor, c.period_s,
                                                           c.input_delay_s, c.state_delay_s, true);
-        pide::SourceCorrectionTables tables = pide::build_source_correction(
+        pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(
             shape, p.j1.data(), [](double x) { return x * (1.0 - x); }, [](double x, double y) { return 1.0 + x * y; });
         p.spatial_correction = std::move(tables.spatial);
         p.outlet_correction = std::move(tables.outlet);

@@ -27,7 +27,7 @@ void check_one_pass_builder(std::size_t sensors, double period, pide::Quadrature
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
     for (std::size_t i = 0; i < j1.size(); ++i)
         j1[i] = synthetic::j1_kernel(pide::layout::spatial_node_position(i, sensors, factor));
-    std::vector<double> built(shape.spatial_size(), -1.0);
+    std::vector<double> built(shape.spatial_tap_count(), -1.0);
     pide::build_spatial_coefficients(shape, j1.data(), built.data());
     for (std::size_t l = 0; l < shape.spatial.history_rows; ++l)
         for (std::size_t j = 0; j < shape.spatial.row_width; ++j)
@@ -47,7 +47,7 @@ TEST_CASE("one-pass spatial builder equals the per-coefficient sums") {
 TEST_CASE("period 0.0001 s with 101 sensors compiles and its rows integrate J(1,.)") {
     static_assert(fine_period::Gains::reconstruction_factor == 100);
     static_assert(Fine::kShape.spatial.history_rows == 100);
-    static_assert(Fine::kSpatialSize == 100 * 100);
+    static_assert(Fine::kSpatialTapCount == 100 * 100);
     // Each sensor's lags share one node's weight between two rows, so its row
     // sum is h sum_m w_{jR+m} J(1, y_{jR+m}), evaluated here in long double.
     const std::size_t intervals = 100 * 100;

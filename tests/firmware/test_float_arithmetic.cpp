@@ -34,7 +34,7 @@ const double kUnitRoundoff = std::ldexp(1.0, -24);
 constexpr double kFloor = 1e-2;
 
 std::size_t steps_for(const pide::RuntimeController<float>& controller) {
-    return 3 * std::max({controller.outlet_history_length(), controller.input_history_length(),
+    return 3 * std::max({controller.outlet_tap_count(), controller.input_tap_count(),
                          controller.shape().spatial.history_rows}) +
            11;
 }

@@ -58,17 +58,17 @@ TEST_CASE("generated case (i) header: shape of the law") {
     using C = pide::Controller<Gains, float>;
     CHECK(Gains::reconstruction_factor == 10);
     CHECK(C::kShape.spatial.history_rows == 10);
-    CHECK(C::kSpatialSize == 10 * 100);
+    CHECK(C::kSpatialTapCount == 10 * 100);
     CHECK(Gains::source_correction);
     CHECK(C::kShape.outlet.history_length == 2001);
-    CHECK(C::kOutletSize == 2010);  // the source-term correction reads u(1, t - D2 - s), s <= 9 dy/10
-    CHECK(C::kInputSize == 1000);
+    CHECK(C::kOutletTapCount == 2010);  // the source-term correction reads u(1, t - D2 - s), s <= 9 dy/10
+    CHECK(C::kInputTapCount == 1000);
     CHECK(C::kTapCount == 4010);
 }
 
 TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes") {
     using C = pide::Controller<Gains, float>;
-    const std::size_t history_bytes = C::kHistoryWords * sizeof(float);
+    const std::size_t history_bytes = C::kTapCount * sizeof(float);
     CHECK(sizeof(C) >= history_bytes);
     CHECK(static_cast<double>(sizeof(C)) <= 1.1 * static_cast<double>(history_bytes) + 64.0);
 }

@@ -67,7 +67,7 @@ template <class Scalar>
 Errors runtime_error(const Case& c) {
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<Scalar> controller(p);
-    const std::size_t longest = std::max({controller.outlet_history_length(), controller.input_history_length(),
+    const std::size_t longest = std::max({controller.outlet_tap_count(), controller.input_tap_count(),
                                           controller.shape().spatial.history_rows});
     return max_relative_error<Scalar>(p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
 }
@@ -148,7 +148,7 @@ TEST_CASE("reconstruction with the source-term correction against the reference 
             const pide::RuntimeParameters p = fixtures::parameters(c);
             REQUIRE(!p.outlet_correction.empty());
             pide::RuntimeController<double> controller(p);
-            CHECK(controller.outlet_history_length() == p.outlet_correction.size());  // D2 + dy > D2
+            CHECK(controller.outlet_tap_count() == p.outlet_correction.size());  // D2 + dy > D2
             check_errors(runtime_error<double>(c), 1e-12);
             check_errors(runtime_error<float>(c), 1e-6);
         }
@@ -204,7 +204,7 @@ Errors compile_time_error() {
     using Scalar = typename Gains::Scalar;
     static pide::Controller<Gains> controller;
     controller.reset();
-    const std::size_t steps = 3 * (controller.kOutletSize + controller.kInputSize) + 13;
+    const std::size_t steps = 3 * (controller.kOutletTapCount + controller.kInputTapCount) + 13;
     return max_relative_error<Scalar>(parameters_of<Gains>(), [&](const Scalar* s) { return controller.step(s); },
                                       steps);
 }

@@ -16,7 +16,7 @@
 
 #include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
-#include "pide/source_correction.hpp"
+#include "pide/gains/source_correction.hpp"
 
 namespace {
 
@@ -49,10 +49,10 @@ double spatial_error(std::size_t sensors, double period_s, bool correction,
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
     for (std::size_t i = 0; i < j1.size(); ++i) j1[i] = kernel_j(pide::layout::spatial_node_position(i, sensors, factor));
     const std::vector<double> g1(pide::layout::delay_grid(kStateDelay, period_s).node_count, 0.0);
-    const pide::SourceCorrectionTables tables = pide::build_source_correction(shape, j1.data(), plant_c, plant_f);
-    CHECK(tables.spatial.size() == shape.spatial_correction_size());
+    const pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
+    CHECK(tables.spatial.size() == shape.spatial_correction_length());
     CHECK(tables.outlet.size() == shape.outlet_correction_length);
-    std::vector<double> spatial(shape.spatial_size()), outlet(shape.outlet_size());
+    std::vector<double> spatial(shape.spatial_tap_count()), outlet(shape.outlet_tap_count());
     pide::build_spatial_coefficients(shape, j1.data(), spatial.data(), tables.spatial.data());
     pide::build_outlet_coefficients(shape, g1.data(), j1.data(), outlet.data(), tables.outlet.data());
     const std::size_t width = shape.spatial.row_width;
@@ -105,9 +105,9 @@ TEST_CASE("source correction: fractional lag per node (dy/T not whole) and the t
 TEST_CASE("source correction: nothing to correct without reconstruction") {
     const pide::LawShape shape = pide::make_law_shape(pide::Quadrature::simpson_alt, 11, 1, 0.1, 1.0, 0.5, true);
     CHECK_FALSE(shape.source_correction());
-    CHECK(shape.outlet_size() == shape.outlet.history_length);
+    CHECK(shape.outlet_tap_count() == shape.outlet.history_length);
     const std::vector<double> j1(11, 1.0);
-    const pide::SourceCorrectionTables tables = pide::build_source_correction(shape, j1.data(), plant_c, plant_f);
+    const pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
     CHECK(tables.spatial.empty());
     CHECK(tables.outlet.empty());
 }

@@ -73,11 +73,11 @@ TEST_CASE("table budget: the predicted bytes are the bytes of the generated head
         const auto predicted = pide::gains::table_sizes(config);
         REQUIRE(predicted.has_value());
         const std::string header = pide::gains::header_text(pide::gains::generate(config));
-        CHECK(predicted->j1 == literal_count(header, "j1"));
-        CHECK(predicted->g1 == literal_count(header, "g1"));
-        CHECK(predicted->j0 == literal_count(header, "j0"));
-        CHECK(predicted->spatial_correction == literal_count(header, "spatial_correction"));
-        CHECK(predicted->outlet_correction == literal_count(header, "outlet_correction"));
+        CHECK(predicted->lengths[pide::GainsTable::j1] == literal_count(header, "j1"));
+        CHECK(predicted->lengths[pide::GainsTable::g1] == literal_count(header, "g1"));
+        CHECK(predicted->lengths[pide::GainsTable::j0] == literal_count(header, "j0"));
+        CHECK(predicted->lengths[pide::GainsTable::spatial_correction] == literal_count(header, "spatial_correction"));
+        CHECK(predicted->lengths[pide::GainsTable::outlet_correction] == literal_count(header, "outlet_correction"));
         std::size_t bytes = 0;
         for (const char* table : {"j1", "g1", "j0", "spatial_correction", "outlet_correction"})
             bytes += literal_count(header, table) * scalar_bytes(header);

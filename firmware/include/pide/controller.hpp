@@ -11,11 +11,12 @@
 // holds only the histories, each with a 7-word mirror (history_ring.hpp),
 // and a few words of state (RAM):
 //
-//     sensor_rows_ [L_s (M-1) + 7]   outlet_ [L_o + 7]   input_ [L_i - 1 + 7]   core_ (heads, status)
+//     sensor_history_ [L_s (M-1) + 7]   outlet_history_ [L_o + 7]   input_history_ [L_i - 1 + 7]   core_
 //
-// A header whose format version, sizes or constants do not match, whose
-// 1 - c_0 is 0, or whose spatial grid exceeds kMaxCompileTimeSpatialNodes fails
-// to compile with a static_assert naming the problem.
+// A header that breaks a rule of the contract (pide::check_gains in
+// gains_format.hpp), or whose spatial grid exceeds kMaxCompileTimeSpatialNodes,
+// fails to compile with a static_assert; the instantiation it reports names
+// the rule (pide::GainsRule) and the table.
 #pragma once
 
 #include <array>
@@ -38,81 +39,115 @@ inline constexpr std::size_t kMaxCompileTimeSpatialNodes = 100000;
 namespace detail {
 
 template <class Gains>
-constexpr LawShape gains_law_shape() {
-    return make_law_shape(Gains::quadrature, Gains::sensor_count, Gains::reconstruction_factor, Gains::period_s,
-                          Gains::input_delay_s, Gains::state_delay_s, Gains::source_correction);
+constexpr GainsSettings header_settings() {
+    GainsSettings s;
+    s.format_version = Gains::format_version;
+    s.input_delay_s = Gains::input_delay_s;
+    s.state_delay_s = Gains::state_delay_s;
+    s.period_s = Gains::period_s;
+    s.sensor_count = Gains::sensor_count;
+    s.quadrature = Gains::quadrature;
+    s.output_filter_tau_s = Gains::output_filter_tau_s;
+    s.saturation_enabled = Gains::saturation_enabled;
+    s.saturation_lo = Gains::saturation_lo;
+    s.saturation_hi = Gains::saturation_hi;
+    s.reconstruction_factor = Gains::reconstruction_factor;
+    s.source_correction = Gains::source_correction;
+    return s;
 }
 
-template <class Gains, class Scalar, std::size_t N>
-constexpr std::array<Scalar, N> gains_spatial_coefficients() {
-    std::array<Scalar, N> out{};
-    build_spatial_coefficients(gains_law_shape<Gains>(), Gains::j1.data(), out.data(),
-                               Gains::spatial_correction.data());
-    return out;
+/// The header's length constants and its arrays' sizes and data, in kGainsTables order.
+template <class Gains>
+constexpr TableLengths header_declared_lengths() {
+    return TableLengths{{Gains::spatial_node_count, Gains::outlet_lag_count, Gains::input_lag_count,
+                         Gains::spatial_correction_count, Gains::outlet_correction_count}};
 }
 
-template <class Gains, class Scalar, std::size_t N>
-constexpr std::array<Scalar, N> gains_outlet_coefficients() {
-    std::array<Scalar, N> out{};
-    build_outlet_coefficients(gains_law_shape<Gains>(), Gains::g1.data(), Gains::j1.data(), out.data(),
-                              Gains::outlet_correction.data());
-    return out;
-}
-
-template <class Gains, class Scalar, std::size_t N>
-constexpr std::array<Scalar, N> gains_input_coefficients() {
-    std::array<Scalar, N> out{};
-    build_input_coefficients(gains_law_shape<Gains>(), Gains::j0.data(), out.data());
-    return out;
+template <class Gains>
+constexpr TableLengths header_stored_lengths() {
+    return TableLengths{{Gains::j1.size(), Gains::g1.size(), Gains::j0.size(), Gains::spatial_correction.size(),
+                         Gains::outlet_correction.size()}};
 }
 
 template <class Gains>
 using table_scalar_t = std::remove_cv_t<typename std::remove_reference_t<decltype(Gains::j1)>::value_type>;
 
+template <class Gains>
+constexpr bool within_compile_time_budget() {
+    return (Gains::sensor_count - 1) * Gains::reconstruction_factor <= kMaxCompileTimeSpatialNodes;
+}
+
+/// The contract's check of a header (not run beyond the compile-time budget, which has its own static_assert).
+template <class Gains>
+constexpr GainsCheck check_header() {
+    if (!within_compile_time_budget<Gains>()) return GainsCheck{};
+    const table_scalar_t<Gains>* const tables[kGainsTableCount] = {
+        Gains::j1.data(), Gains::g1.data(), Gains::j0.data(), Gains::spatial_correction.data(),
+        Gains::outlet_correction.data()};
+    return check_gains(header_settings<Gains>(), header_declared_lengths<Gains>(), header_stored_lengths<Gains>(),
+                       tables);
+}
+
+template <class Gains>
+constexpr bool header_usable() {
+    return within_compile_time_budget<Gains>() && check_header<Gains>().ok();
+}
+
+/// Fails to compile when a rule of pide/gains_format.hpp is broken; the
+/// compiler's "in instantiation of ... [with rule = pide::GainsRule::...;
+/// table = pide::GainsTable::...]" names the rule and the table.
+template <GainsRule rule, GainsTable table>
+constexpr bool header_obeys_contract() {
+    static_assert(rule == GainsRule::ok,
+                  "pide::Controller: the gains header breaks a rule of pide/gains_format.hpp: see 'rule = "
+                  "pide::GainsRule::...' (and 'table = pide::GainsTable::...' for a table rule) in the "
+                  "instantiation above; pide::gains_rule_message() explains each rule");
+    return rule == GainsRule::ok;
+}
+
+/// Coefficient builders; a header that breaks the contract or the budget gets zeros (a static_assert reports it).
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> spatial_coefficients_of() {
+    std::array<Scalar, N> out{};
+    if constexpr (header_usable<Gains>())
+        build_spatial_coefficients(law_shape(header_settings<Gains>()), Gains::j1.data(), out.data(),
+                                   Gains::spatial_correction.data());
+    return out;
+}
+
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> outlet_coefficients_of() {
+    std::array<Scalar, N> out{};
+    if constexpr (header_usable<Gains>())
+        build_outlet_coefficients(law_shape(header_settings<Gains>()), Gains::g1.data(), Gains::j1.data(),
+                                  out.data(), Gains::outlet_correction.data());
+    return out;
+}
+
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> input_coefficients_of() {
+    std::array<Scalar, N> out{};
+    if constexpr (header_usable<Gains>())
+        build_input_coefficients(law_shape(header_settings<Gains>()), Gains::j0.data(), out.data());
+    return out;
+}
+
+template <class Gains>
+constexpr double implicit_factor_of() {
+    if constexpr (header_usable<Gains>())
+        return implicit_input_factor(law_shape(header_settings<Gains>()), Gains::j0.data());
+    return 1.0;
+}
+
 }  // namespace detail
 
 template <class Gains, class Scalar = detail::table_scalar_t<Gains>>
 class Controller {
-    static_assert(Gains::format_version == kGainsFormatVersion,
-                  "pide::Controller: the gains header's format_version does not match "
-                  "pide::kGainsFormatVersion; regenerate it with the matching gains_gen");
+    static constexpr GainsCheck kContract = detail::check_header<Gains>();
+    static_assert(detail::header_obeys_contract<kContract.rule, kContract.table>());
     static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                   "pide::Controller: Scalar must be float or double");
-    static_assert(Gains::sensor_count >= 2, "pide::Controller: sensor_count must be at least 2");
-    static_assert(Gains::period_s > 0.0 && Gains::input_delay_s > 0.0 && Gains::state_delay_s > 0.0,
-                  "pide::Controller: period_s, input_delay_s and state_delay_s must be positive");
-    static_assert(Gains::reconstruction_factor >= 1, "pide::Controller: reconstruction_factor must be >= 1");
-    static_assert(Gains::spatial_node_count ==
-                      layout::spatial_node_count(Gains::sensor_count, Gains::reconstruction_factor),
-                  "pide::Controller: spatial_node_count != (sensor_count - 1) * reconstruction_factor + 1");
-    static_assert(Gains::j1.size() == Gains::spatial_node_count,
-                  "pide::Controller: table j1 must have spatial_node_count entries");
-    static_assert(Gains::outlet_lag_count == layout::delay_grid(Gains::state_delay_s, Gains::period_s).node_count,
-                  "pide::Controller: outlet_lag_count does not match layout::delay_grid(state_delay_s, period_s)");
-    static_assert(Gains::input_lag_count == layout::delay_grid(Gains::input_delay_s, Gains::period_s).node_count,
-                  "pide::Controller: input_lag_count does not match layout::delay_grid(input_delay_s, period_s)");
-    static_assert(Gains::g1.size() == Gains::outlet_lag_count,
-                  "pide::Controller: table g1 must have outlet_lag_count entries");
-    static_assert(Gains::j0.size() == Gains::input_lag_count,
-                  "pide::Controller: table j0 must have input_lag_count entries");
-    static_assert(!Gains::source_correction || Gains::reconstruction_factor > 1,
-                  "pide::Controller: source_correction requires reconstruction_factor > 1");
-    static_assert(Gains::spatial_correction.size() == Gains::spatial_correction_count &&
-                      Gains::spatial_correction_count == detail::gains_law_shape<Gains>().spatial_correction_size(),
-                  "pide::Controller: spatial_correction must have history_rows * (sensor_count - 1) entries "
-                  "(0 without source_correction)");
-    static_assert(Gains::outlet_correction.size() == Gains::outlet_correction_count &&
-                      Gains::outlet_correction_count == detail::gains_law_shape<Gains>().outlet_correction_length,
-                  "pide::Controller: outlet_correction_count does not match "
-                  "source_correction_outlet_length (0 without source_correction)");
-    static_assert(detail::gains_law_shape<Gains>().input_size() >= 1,
-                  "pide::Controller: input_delay_s is below 1e-9 period_s: the input history has no lag "
-                  "(the law needs at least one past input)");
-    static_assert(Gains::output_filter_tau_s >= 0.0, "pide::Controller: output_filter_tau_s must be >= 0");
-    static_assert(!Gains::saturation_enabled || Gains::saturation_lo <= Gains::saturation_hi,
-                  "pide::Controller: saturation_lo must not exceed saturation_hi");
-
-    static_assert((Gains::sensor_count - 1) * Gains::reconstruction_factor <= kMaxCompileTimeSpatialNodes,
+    static_assert(detail::within_compile_time_budget<Gains>(),
                   "pide::Controller: more than pide::kMaxCompileTimeSpatialNodes spatial intervals "
                   "(sensor_count - 1) * reconstruction_factor: the compile-time coefficient build would "
                   "exceed the compiler's constexpr operation limit; use fewer sensors or a longer period, "
@@ -120,52 +155,43 @@ class Controller {
 
 public:
     using scalar_type = Scalar;
-    static constexpr LawShape kShape = detail::gains_law_shape<Gains>();
-    static constexpr std::size_t sensor_count = Gains::sensor_count;
-    static constexpr std::size_t kSpatialSize = kShape.spatial_size();
-    static constexpr std::size_t kOutletSize = kShape.outlet_size();
-    static constexpr std::size_t kInputSize = kShape.input_size();
+    static constexpr GainsSettings kSettings = detail::header_settings<Gains>();
+    static constexpr LawShape kShape = law_shape(kSettings);
+    static constexpr std::size_t kSensorCount = Gains::sensor_count;
+    static constexpr std::size_t kSpatialTapCount = kShape.spatial_tap_count();
+    static constexpr std::size_t kOutletTapCount = kShape.outlet_tap_count();
+    static constexpr std::size_t kInputTapCount = kShape.input_tap_count();
     /// Taps of the law, and the history words it needs.
     static constexpr std::size_t kTapCount = kShape.tap_count();
-    static constexpr std::size_t kHistoryWords = kTapCount;
     /// Words the rings store (histories plus three mirrors), and multiply-adds per step
     /// (each ring's taps rounded up to whole blocks of 8).
     static constexpr std::size_t kHistoryStorageWords =
-        ring_storage_words(kSpatialSize) + ring_storage_words(kOutletSize) + ring_storage_words(kInputSize);
-    static constexpr std::size_t kMultiplyAddCount = ring_coefficient_words(kSpatialSize) +
-                                                     ring_coefficient_words(kOutletSize) +
-                                                     ring_coefficient_words(kInputSize);
+        ring_storage_words(kSpatialTapCount) + ring_storage_words(kOutletTapCount) + ring_storage_words(kInputTapCount);
+    static constexpr std::size_t kMultiplyAddCount = ring_coefficient_words(kSpatialTapCount) +
+                                                     ring_coefficient_words(kOutletTapCount) +
+                                                     ring_coefficient_words(kInputTapCount);
 
-    static constexpr std::array<Scalar, ring_coefficient_words(kSpatialSize)> kSpatialCoefficients =
-        detail::gains_spatial_coefficients<Gains, Scalar, ring_coefficient_words(kSpatialSize)>();
-    static constexpr std::array<Scalar, ring_coefficient_words(kOutletSize)> kOutletCoefficients =
-        detail::gains_outlet_coefficients<Gains, Scalar, ring_coefficient_words(kOutletSize)>();
-    static constexpr std::array<Scalar, ring_coefficient_words(kInputSize)> kInputCoefficients =
-        detail::gains_input_coefficients<Gains, Scalar, ring_coefficient_words(kInputSize)>();
-    static constexpr double kImplicitFactor = implicit_input_factor(kShape, Gains::j0.data());
-    static_assert(kImplicitFactor != 0.0,
-                  "pide::Controller: 1 - c_0 == 0 (c_0 = w_0 T J(0,0), the lag-0 input coefficient, is 1): "
-                  "the implicit input term U_k (1 - c_0) = ... cannot be solved");
-    static constexpr Scalar kImplicitGain =
-        static_cast<Scalar>(kImplicitFactor != 0.0 ? 1.0 / kImplicitFactor : 0.0);
-    static constexpr OutputStage<Scalar> kOutputStage{
-        static_cast<Scalar>(Gains::period_s / (Gains::output_filter_tau_s + Gains::period_s)),
-        static_cast<Scalar>(Gains::output_filter_tau_s / (Gains::output_filter_tau_s + Gains::period_s)),
-        Gains::saturation_enabled, static_cast<Scalar>(Gains::saturation_lo),
-        static_cast<Scalar>(Gains::saturation_hi)};
+    static constexpr std::array<Scalar, ring_coefficient_words(kSpatialTapCount)> kSpatialCoefficients =
+        detail::spatial_coefficients_of<Gains, Scalar, ring_coefficient_words(kSpatialTapCount)>();
+    static constexpr std::array<Scalar, ring_coefficient_words(kOutletTapCount)> kOutletCoefficients =
+        detail::outlet_coefficients_of<Gains, Scalar, ring_coefficient_words(kOutletTapCount)>();
+    static constexpr std::array<Scalar, ring_coefficient_words(kInputTapCount)> kInputCoefficients =
+        detail::input_coefficients_of<Gains, Scalar, ring_coefficient_words(kInputTapCount)>();
+    static constexpr Scalar kImplicitGain = static_cast<Scalar>(1.0 / detail::implicit_factor_of<Gains>());
+    static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
 
     Controller() noexcept { reset(); }
 
     /// samples[j] = u(y_j, t_k), j = 0..sensor_count-1 (the last is the outlet u(1, t_k)).
     /// Returns the input to apply for the next period.
     Scalar step(const Scalar* samples) noexcept { return core_.step(law_tables(), buffers(), samples); }
-    Scalar step(const std::array<Scalar, sensor_count>& samples) noexcept { return step(samples.data()); }
+    Scalar step(const std::array<Scalar, kSensorCount>& samples) noexcept { return step(samples.data()); }
 
     /// Zero history, counters and status.
     void reset() noexcept { core_.reset(law_tables(), buffers()); }
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
-    /// l = 1..kInputSize; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletSize-1.
+    /// l = 1..kInputTapCount; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletTapCount-1.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
         core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
@@ -178,19 +204,17 @@ public:
 
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
-        return LawTables<Scalar>{kSpatialCoefficients.data(), kShape.spatial.row_width, kShape.spatial.history_rows,
-                                 kOutletCoefficients.data(),  kOutletSize,
-                                 kInputCoefficients.data(),   kInputSize,
-                                 kImplicitGain,               kOutputStage};
+        return make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
+                               kInputCoefficients.data(), kImplicitGain, kOutputStage);
     }
 private:
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_rows_.data(), outlet_.data(), input_.data()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
     }
 
-    std::array<Scalar, ring_storage_words(kSpatialSize)> sensor_rows_{};
-    std::array<Scalar, ring_storage_words(kOutletSize)> outlet_{};
-    std::array<Scalar, ring_storage_words(kInputSize)> input_{};
+    std::array<Scalar, ring_storage_words(kSpatialTapCount)> sensor_history_{};
+    std::array<Scalar, ring_storage_words(kOutletTapCount)> outlet_history_{};
+    std::array<Scalar, ring_storage_words(kInputTapCount)> input_history_{};
     ControllerCore<Scalar> core_{};
 };
 

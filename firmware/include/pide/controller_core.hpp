@@ -16,9 +16,9 @@
 // Buffers (all rings grow downwards and end in a 7-word mirror, history_ring.hpp;
 // each coefficient table is zero-padded to a multiple of 8 entries):
 //
-//     sensor_rows [L_s (M-1) + 7]  ring of rows, one row = the M-1 sensor samples of one period
-//     outlet      [L_o + 7]        u(1, t_k - l T), l = 0..L_o-1
-//     input       [L_i - 1 + 7]    U_{k-l},         l = 1..L_i-1 (the applied values)
+//     sensor_history [L_s (M-1) + 7]  ring of rows, one row = the M-1 sensor samples of one period
+//     outlet_history [L_o + 7]        u(1, t_k - l T), l = 0..L_o-1
+//     input_history  [L_i - 1 + 7]    U_{k-l},         l = 1..L_i-1 (the applied values)
 //
 // Bad samples, the clamp and the safe state are handled with integer masks
 // (finite.hpp) and the bad-outlet run saturates at UINT32_MAX, so the
@@ -37,7 +37,9 @@
 #include <limits>
 
 #include "pide/finite.hpp"
+#include "pide/gains_format.hpp"
 #include "pide/history_ring.hpp"
+#include "pide/law_tables.hpp"
 #include "pide/status.hpp"
 
 #ifndef PIDE_ALWAYS_INLINE
@@ -60,32 +62,50 @@ struct OutputStage {
 };
 
 template <class Scalar>
-struct LawTables {  // coefficient tables hold ring_coefficient_words(length) entries
-    const Scalar* spatial = nullptr;  ///< [ceil8(sensor_rows * sensor_width)], lag-major
-    std::size_t sensor_width = 0;     ///< M-1
-    std::size_t sensor_rows = 0;      ///< L_s >= 1
-    const Scalar* outlet = nullptr;   ///< [ceil8(outlet_length)], lags 0..
-    std::size_t outlet_length = 0;    ///< L_o >= 1
-    const Scalar* input = nullptr;    ///< [ceil8(input_length)], lags 1..
-    std::size_t input_length = 0;     ///< L_i - 1 >= 1
-    Scalar implicit_gain = Scalar(1); ///< 1 / (1 - c_0)
+struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entries
+    const Scalar* spatial_coefficients = nullptr;  ///< [ceil8(sensor_row_count * sensor_row_width)], lag-major
+    std::size_t sensor_row_width = 0;              ///< M-1 sensors per row
+    std::size_t sensor_row_count = 0;              ///< L_s >= 1 rows (lags 0..L_s-1)
+    const Scalar* outlet_coefficients = nullptr;   ///< [ceil8(outlet_tap_count)], lags 0..
+    std::size_t outlet_tap_count = 0;              ///< L_o >= 1
+    const Scalar* input_coefficients = nullptr;    ///< [ceil8(input_tap_count)], lags 1..
+    std::size_t input_tap_count = 0;               ///< L_i - 1 >= 1
+    Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
     OutputStage<Scalar> output{};
 };
 
 template <class Scalar>
-struct LawBuffers {  // each ring holds ring_storage_words(length) words
-    Scalar* sensor_rows = nullptr;  ///< [sensor_rows * sensor_width + 7]
-    Scalar* outlet = nullptr;       ///< [outlet_length + 7]
-    Scalar* input = nullptr;        ///< [input_length + 7]
+struct LawBuffers {  // each ring holds ring_storage_words(taps) words
+    Scalar* sensor_history = nullptr;  ///< [sensor_row_count * sensor_row_width + 7]
+    Scalar* outlet_history = nullptr;  ///< [outlet_tap_count + 7]
+    Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
 };
+
+/// The output stage of a header's settings: a = T/(tau + T), the saturation limits.
+template <class Scalar>
+constexpr OutputStage<Scalar> make_output_stage(const GainsSettings& s) {
+    const double filter_gain = s.period_s / (s.output_filter_tau_s + s.period_s);
+    const double hold_gain = s.output_filter_tau_s / (s.output_filter_tau_s + s.period_s);
+    return OutputStage<Scalar>{static_cast<Scalar>(filter_gain), static_cast<Scalar>(hold_gain), s.saturation_enabled,
+                               static_cast<Scalar>(s.saturation_lo), static_cast<Scalar>(s.saturation_hi)};
+}
+
+/// The step's view of a law: shape, the three padded coefficient tables and the output stage.
+template <class Scalar>
+constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar* spatial, const Scalar* outlet,
+                                            const Scalar* input, Scalar implicit_gain,
+                                            const OutputStage<Scalar>& output) {
+    return LawTables<Scalar>{spatial, shape.spatial.row_width, shape.spatial.history_rows, outlet,
+                             shape.outlet_tap_count(), input, shape.input_tap_count(), implicit_gain, output};
+}
 
 template <class Scalar>
 class ControllerCore {
 public:
     void reset(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
-        for (std::size_t i = 0; i < ring_storage_words(t.sensor_rows * t.sensor_width); ++i) b.sensor_rows[i] = Scalar(0);
-        for (std::size_t i = 0; i < ring_storage_words(t.outlet_length); ++i) b.outlet[i] = Scalar(0);
-        for (std::size_t i = 0; i < ring_storage_words(t.input_length); ++i) b.input[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.sensor_row_count * t.sensor_row_width); ++i) b.sensor_history[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.outlet_tap_count); ++i) b.outlet_history[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.input_tap_count); ++i) b.input_history[i] = Scalar(0);
         row_head_ = 0;
         outlet_head_ = 0;
         input_head_ = 0;
@@ -94,47 +114,47 @@ public:
         status_ = StepStatus{};
     }
 
-    /// input_at_lag(l) = U(t_0 - l T), l = 1..input_length; outlet_at_lag(l) =
-    /// u(1, t_0 - l T), l = 1..outlet_length-1 (lag 0 is the first step's sample).
+    /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
+    /// u(1, t_0 - l T), l = 1..outlet_tap_count-1 (lag 0 is the first step's sample).
     /// Non-finite values are stored as 0.
     template <class InputAtLag, class OutletAtLag>
     void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
                  OutletAtLag&& outlet_at_lag) noexcept {
         input_head_ = 0;
-        for (std::size_t l = 1; l <= t.input_length; ++l) b.input[l - 1] = finite_or_zero(input_at_lag(l));
-        ring_refresh_mirror(b.input, t.input_length);
-        applied_ = b.input[0];
-        // The next push writes lag 0 at slot outlet_length-1; lag l then sits at slot l-1.
+        for (std::size_t l = 1; l <= t.input_tap_count; ++l) b.input_history[l - 1] = finite_or_zero(input_at_lag(l));
+        ring_refresh_mirror(b.input_history, t.input_tap_count);
+        applied_ = b.input_history[0];
+        // The next push writes lag 0 at slot outlet_tap_count-1; lag l then sits at slot l-1.
         outlet_head_ = 0;
-        for (std::size_t l = 1; l < t.outlet_length; ++l) b.outlet[l - 1] = finite_or_zero(outlet_at_lag(l));
-        ring_refresh_mirror(b.outlet, t.outlet_length);
+        for (std::size_t l = 1; l < t.outlet_tap_count; ++l) b.outlet_history[l - 1] = finite_or_zero(outlet_at_lag(l));
+        ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
     }
 
     PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
         StepStatus& st = status_;
         std::uint32_t flags = kStatusOk;
 
-        const std::size_t width = t.sensor_width;
-        const Scalar* previous_row = b.sensor_rows + row_head_ * width;
-        row_head_ = ring_previous_slot(row_head_, t.sensor_rows);
-        Scalar* row = b.sensor_rows + row_head_ * width;
+        const std::size_t width = t.sensor_row_width;
+        const Scalar* previous_row = b.sensor_history + row_head_ * width;
+        row_head_ = ring_previous_slot(row_head_, t.sensor_row_count);
+        Scalar* row = b.sensor_history + row_head_ * width;
         const std::uint32_t bad_sensors = copy_finite(samples, previous_row, row, width);
         if (!primed_) prime_rows(t, b);
-        ring_refresh_mirror(b.sensor_rows, t.sensor_rows * width);
+        ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 
-        const Scalar last_outlet = b.outlet[outlet_head_];
-        outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_length);
+        const Scalar last_outlet = b.outlet_history[outlet_head_];
+        outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_tap_count);
         std::uint32_t bad_outlet = 0;
-        b.outlet[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
-        ring_refresh_mirror(b.outlet, t.outlet_length);
+        b.outlet_history[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
+        ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
 
         DotLanes<Scalar> acc;
-        ring_accumulate(acc, t.spatial, b.sensor_rows, t.sensor_rows * width, row_head_ * width);
-        ring_accumulate(acc, t.outlet, b.outlet, t.outlet_length, outlet_head_);
-        ring_accumulate(acc, t.input, b.input, t.input_length, input_head_);
+        ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
+        ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
         const Scalar command = lanes_total(acc) * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
@@ -149,9 +169,9 @@ public:
         flags |= safe != 0 ? kSafeOutput : kStatusOk;
         applied = select_fallback(safe, applied, policy_.safe_output);
 
-        input_head_ = ring_previous_slot(input_head_, t.input_length);
-        b.input[input_head_] = applied;
-        ring_refresh_mirror(b.input, t.input_length);
+        input_head_ = ring_previous_slot(input_head_, t.input_tap_count);
+        b.input_history[input_head_] = applied;
+        ring_refresh_mirror(b.input_history, t.input_tap_count);
         applied_ = applied;
 
         st.flags = flags;
@@ -184,10 +204,10 @@ private:
         return sum < a ? UINT32_MAX : sum;
     }
     void prime_rows(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
-        const Scalar* row = b.sensor_rows + row_head_ * t.sensor_width;
-        for (std::size_t r = 0; r < t.sensor_rows; ++r) {
+        const Scalar* row = b.sensor_history + row_head_ * t.sensor_row_width;
+        for (std::size_t r = 0; r < t.sensor_row_count; ++r) {
             if (r == row_head_) continue;
-            for (std::size_t j = 0; j < t.sensor_width; ++j) b.sensor_rows[r * t.sensor_width + j] = row[j];
+            for (std::size_t j = 0; j < t.sensor_row_width; ++j) b.sensor_history[r * t.sensor_row_width + j] = row[j];
         }
         primed_ = true;
     }

@@ -21,7 +21,6 @@
 
 #include <cstddef>
 
-#include "pide/gains_format.hpp"
 #include "pide/layout.hpp"
 #include "pide/quadrature.hpp"
 

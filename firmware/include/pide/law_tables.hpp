@@ -20,7 +20,7 @@
 #include <cstddef>
 
 #include "pide/delay_quadrature.hpp"
-#include "pide/gains_format.hpp"
+#include "pide/quadrature.hpp"
 #include "pide/spatial_quadrature.hpp"
 
 namespace pide {
@@ -35,14 +35,14 @@ struct LawShape {
 
     constexpr bool source_correction() const { return outlet_correction_length > 0; }
     constexpr std::size_t sensor_count() const { return spatial.sensor_count; }
-    constexpr std::size_t spatial_size() const { return spatial.history_rows * spatial.row_width; }
-    constexpr std::size_t outlet_size() const {
+    constexpr std::size_t spatial_tap_count() const { return spatial.history_rows * spatial.row_width; }
+    constexpr std::size_t outlet_tap_count() const {
         return outlet.history_length > outlet_correction_length ? outlet.history_length : outlet_correction_length;
     }
     /// Entries of the generated correction tables (0 when the correction is off).
-    constexpr std::size_t spatial_correction_size() const { return source_correction() ? spatial_size() : 0; }
-    constexpr std::size_t input_size() const { return input.history_length - 1; }
-    constexpr std::size_t tap_count() const { return spatial_size() + outlet_size() + input_size(); }
+    constexpr std::size_t spatial_correction_length() const { return source_correction() ? spatial_tap_count() : 0; }
+    constexpr std::size_t input_tap_count() const { return input.history_length - 1; }
+    constexpr std::size_t tap_count() const { return spatial_tap_count() + outlet_tap_count() + input_tap_count(); }
 };
 
 /// Outlet-history lags the source-term correction reads: u(1, t - D2 - s) for
@@ -71,7 +71,7 @@ constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std
 }
 
 /// out[l * (M-1) + j] = s_{l,j}; j1 has (M-1)R + 1 entries; correction (same
-/// layout, spatial_correction_size() entries) is read only when the shape has
+/// layout, spatial_correction_length() entries) is read only when the shape has
 /// the source-term correction. One pass over the (M-1)R fine nodes: node m of
 /// gap j feeds lags floor(m rho) and floor(m rho) + 1, which never decrease
 /// with m, so each sensor keeps two open sums (lags `next` and `next` + 1) and
@@ -107,13 +107,13 @@ constexpr void build_spatial_coefficients(const LawShape& shape, const TableScal
     }
 }
 
-/// out[l] = o_l, l = 0..outlet_size()-1; g1 has outlet node_count entries;
+/// out[l] = o_l, l = 0..outlet_tap_count()-1; g1 has outlet node_count entries;
 /// correction has outlet_correction_length entries (read only when it is > 0).
 template <class Scalar, class TableScalar>
 constexpr void build_outlet_coefficients(const LawShape& shape, const TableScalar* g1, const TableScalar* j1,
                                          Scalar* out, const TableScalar* correction = nullptr) {
     const double scale = 1.0 / shape.state_delay_s;
-    for (std::size_t lag = 0; lag < shape.outlet_size(); ++lag) {
+    for (std::size_t lag = 0; lag < shape.outlet_tap_count(); ++lag) {
         double c = lag < shape.outlet.history_length ? delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag)
                                                       : 0.0;
         if (lag < shape.outlet_correction_length) c += static_cast<double>(correction[lag]);
@@ -122,10 +122,10 @@ constexpr void build_outlet_coefficients(const LawShape& shape, const TableScala
     }
 }
 
-/// out[l-1] = c_l, l = 1..input_size(); j0 has input node_count entries.
+/// out[l-1] = c_l, l = 1..input_tap_count(); j0 has input node_count entries.
 template <class Scalar, class TableScalar>
 constexpr void build_input_coefficients(const LawShape& shape, const TableScalar* j0, Scalar* out) {
-    for (std::size_t lag = 1; lag <= shape.input_size(); ++lag)
+    for (std::size_t lag = 1; lag <= shape.input_tap_count(); ++lag)
         out[lag - 1] = static_cast<Scalar>(delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag));
 }
 

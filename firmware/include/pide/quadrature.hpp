@@ -19,7 +19,30 @@
 
 #include <cstddef>
 
-#include "pide/gains_format.hpp"
+#include <cstdint>
+
+namespace pide {
+
+/// Quadrature rule of all three integrals of the control law.
+enum class Quadrature : std::uint8_t {
+    simpson_alt = 0,  ///< alternative extended Simpson h*(17,59,43,49,48,...,48,49,43,59,17)/48
+    simpson = 1,      ///< classic composite Simpson (odd interval counts end with a 3/8 panel)
+    trapezoid = 2,
+};
+
+inline constexpr Quadrature kQuadratures[] = {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid};
+
+/// The rule's name in configurations, digests and generated headers.
+constexpr const char* quadrature_name(Quadrature rule) {
+    switch (rule) {
+    case Quadrature::simpson_alt: return "simpson_alt";
+    case Quadrature::simpson: return "simpson";
+    case Quadrature::trapezoid: return "trapezoid";
+    }
+    return "";
+}
+
+}  // namespace pide
 
 namespace pide::quadrature {
 

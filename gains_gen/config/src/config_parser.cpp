@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "pide/gains/config.hpp"
-#include "pide/gains/digest.hpp"
+#include "pide/gains/fnv1a.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/table_file.hpp"
@@ -193,9 +193,7 @@ private:
     void check_history_lag(const std::string& key, double delay_s, double period_s, const char* history) const {
         const double ratio = delay_s / period_s;
         if (ratio >= 1.0 || pide::layout::delay_grid(delay_s, period_s).node_count >= 2) return;
-        char periods[32];
-        std::snprintf(periods, sizeof periods, "%.3g", ratio);
-        fail(at(key), key + " = " + periods +
+        fail(at(key), key + " = " + three_significant(ratio) +
                           " periods is within pide::layout's whole-number tolerance (1e-9) of 0: the controller's " +
                           history + " would have no lag but 0; use a longer " + key + " or a shorter period");
     }
@@ -235,10 +233,10 @@ private:
     }
 
     void parse_choices(Config& config) const {
-        using Q = pide::Quadrature;
-        config.quadrature = choice<Q, 3>(
-            "quadrature", {{{"simpson_alt", Q::simpson_alt}, {"simpson", Q::simpson}, {"trapezoid", Q::trapezoid}}},
-            Q::simpson_alt);
+        std::array<std::pair<std::string_view, pide::Quadrature>, std::size(pide::kQuadratures)> rules;
+        for (std::size_t i = 0; i < rules.size(); ++i)
+            rules[i] = {pide::quadrature_name(pide::kQuadratures[i]), pide::kQuadratures[i]};
+        config.quadrature = choice("quadrature", rules, pide::Quadrature::simpson_alt);
         config.scalar_is_double = choice<bool, 2>("scalar", {{{"float", false}, {"double", true}}}, false);
         config.reconstruction = choice<Reconstruction, 2>(
             "reconstruction", {{{"auto", Reconstruction::automatic}, {"off", Reconstruction::off}}},

@@ -44,24 +44,12 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     pide::gains::check_table_budget(config);
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p;
+    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(config);
     p.j1 = generated.tables.j1;
     p.g1 = generated.tables.g1;
     p.j0 = generated.tables.j0;
-    p.period_s = config.period_s;
-    p.input_delay_s = config.input_delay_s;
-    p.state_delay_s = config.state_delay_s;
-    p.sensor_count = config.sensor_count;
-    p.reconstruction_factor = config.reconstruction_factor();
-    p.source_correction = config.source_correction_active();
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
-    p.quadrature = config.quadrature;
-    p.output_filter_tau_s = config.output_filter_tau_s;
-    if (config.saturation) {
-        p.saturation_enabled = true;
-        p.saturation_lo = config.saturation->first;
-        p.saturation_hi = config.saturation->second;
-    }
     return p;
 }
 

@@ -6,6 +6,7 @@
 #include "pide/sim/input_line.hpp"
 #include "pide/sim/loop_setup.hpp"
 #include "pide/sim/plant_grid.hpp"
+#include "pide/gains/number_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,12 +21,6 @@ namespace {
 constexpr double kLogStop = 69.0;  // ln(1e30): the norm moved that far, the answer is clear
 constexpr double kDefaultHorizon = 60.0;
 constexpr double kLeadOfLimitMode = 27.6;  // ln(1e12)
-
-std::string short_number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", value);
-    return buffer;
-}
 
 std::size_t periods_per_window(double window_s, double period_s) {
     return static_cast<std::size_t>(std::max(1.0, std::round(window_s / period_s)));
@@ -79,10 +74,10 @@ VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const Ve
     const double accept_below = 1.0 - settings.margin;
     if (stop == Stop::decayed) {
         result.verdict = Verdict::accepted;
-        result.reason = "the loop state fell by more than 1e30 (or to zero) by t = " + short_number(last.t_s);
+        result.reason = "the loop state fell by more than 1e30 (or to zero) by t = " + pide::gains::three_significant(last.t_s);
     } else if (stop == Stop::grew) {
         result.verdict = Verdict::rejected;
-        result.reason = "the loop state grew by more than 1e30 by t = " + short_number(last.t_s);
+        result.reason = "the loop state grew by more than 1e30 by t = " + pide::gains::three_significant(last.t_s);
     } else {
         const std::size_t tail = std::max(kAgreeingWindows, windows / 4);
         const Observation& tail_start = seen[windows - std::min(windows, tail)];
@@ -93,17 +88,17 @@ VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const Ve
         if (windows >= 2 * tail && disagreement <= settings.tolerance) {
             result.verdict = result.growth_per_unit_time <= accept_below ? Verdict::accepted : Verdict::rejected;
             result.reason = "converged: the last " + std::to_string(tail) + " windows agree with the estimate to " +
-                            short_number(disagreement);
+                            pide::gains::three_significant(disagreement);
         } else if (windows >= 2 * tail && lead >= kLeadOfLimitMode) {
             result.verdict = Verdict::accepted;
-            result.reason = "the windows disagree by " + short_number(disagreement) +
+            result.reason = "the windows disagree by " + pide::gains::three_significant(disagreement) +
                             " but decay so fast that a mode at the limit would lead by " +
-                            short_number(std::exp(lead)) + " by t = " + short_number(tail_start.t_s);
+                            pide::gains::three_significant(std::exp(lead)) + " by t = " + pide::gains::three_significant(tail_start.t_s);
         } else {
             result.verdict = Verdict::inconclusive;
-            result.reason = "the last " + std::to_string(tail) + " windows (growth " + short_number(tail_growth) +
-                            ") differ from the estimate by " + short_number(disagreement) + ", more than " +
-                            short_number(settings.tolerance) + ": the power iteration has not converged";
+            result.reason = "the last " + std::to_string(tail) + " windows (growth " + pide::gains::three_significant(tail_growth) +
+                            ") differ from the estimate by " + pide::gains::three_significant(disagreement) + ", more than " +
+                            pide::gains::three_significant(settings.tolerance) + ": the power iteration has not converged";
         }
     }
     result.accepted = result.verdict == Verdict::accepted;
@@ -136,10 +131,10 @@ VerifyResult verify(const pide::gains::Config& config, const pide::RuntimeParame
     const double minimum = minimum_horizon_s(config, settings);
     const double horizon = settings.horizon_s.value_or(std::max(kDefaultHorizon, minimum));
     if (!(horizon >= minimum * (1.0 - 1e-12)))
-        throw std::invalid_argument("verify: horizon " + short_number(horizon) + " is below the minimum " +
-                                    short_number(minimum) + " (3 t_F = " + short_number(3.0 * finite_time_s(config)) +
+        throw std::invalid_argument("verify: horizon " + pide::gains::three_significant(horizon) + " is below the minimum " +
+                                    pide::gains::three_significant(minimum) + " (3 t_F = " + pide::gains::three_significant(3.0 * finite_time_s(config)) +
                                     " and " + std::to_string(kMinWindows) + " windows of " +
-                                    short_number(settings.window_s) + ")");
+                                    pide::gains::three_significant(settings.window_s) + ")");
     const std::size_t window_periods = periods_per_window(settings.window_s, config.period_s);
     const double window = static_cast<double>(window_periods) * config.period_s;
     const auto windows = static_cast<std::size_t>(std::ceil(horizon / window - 1e-9));

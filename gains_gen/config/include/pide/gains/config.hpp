@@ -40,7 +40,7 @@
 #include <utility>
 #include <vector>
 
-#include "pide/gains_format.hpp"
+#include "pide/quadrature.hpp"
 #include "pide/kernels.hpp"
 
 namespace pide::gains {

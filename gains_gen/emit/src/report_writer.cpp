@@ -42,16 +42,17 @@ std::string report_json(const Generated& generated) {
     field("rank", std::to_string(solve.rank));
     field("reached_tolerance", solve.reached_tolerance ? "true" : "false");
     field("reconstruction_factor", std::to_string(generated.config.reconstruction_factor()));
-    const std::size_t values = generated.tables.j1.size() + generated.tables.g1.size() + generated.tables.j0.size() +
-                               generated.correction.spatial.size() + generated.correction.outlet.size();
     const std::size_t scalar_bytes = generated.config.scalar_is_double ? sizeof(double) : sizeof(float);
+    std::size_t values = 0;
+    std::string sizes;
+    for (const pide::GainsTableSpec& spec : pide::kGainsTables) {
+        const std::size_t n = generated.table(spec.table).size();
+        values += n;
+        sizes += (sizes.empty() ? "{" : ", ") + json_string(spec.name) + ": " + std::to_string(n);
+    }
     field("table_bytes", std::to_string(values * scalar_bytes));
     field("max_table_bytes", std::to_string(generated.config.max_table_bytes));
-    field("table_sizes", "{\"j1\": " + std::to_string(generated.tables.j1.size()) +
-                             ", \"g1\": " + std::to_string(generated.tables.g1.size()) +
-                             ", \"j0\": " + std::to_string(generated.tables.j0.size()) +
-                             ", \"spatial_correction\": " + std::to_string(generated.correction.spatial.size()) +
-                             ", \"outlet_correction\": " + std::to_string(generated.correction.outlet.size()) + "}");
+    field("table_sizes", sizes + "}");
     field("taps_per_step", std::to_string(law_shape(generated.config).tap_count()), true);
     return text + "}\n";
 }

@@ -4,7 +4,6 @@
 
 #include "pide/gains/generate.hpp"
 #include "pide/gains/number_format.hpp"
-#include "pide/layout.hpp"
 
 namespace pide::gains {
 
@@ -36,14 +35,8 @@ std::string budget_text(const Config& config) {
 
 std::optional<TableSizes> table_sizes(const Config& config) {
     if (!(entry_bound(config) <= kCountableEntries)) return std::nullopt;
-    const std::size_t factor = config.reconstruction_factor();
-    const pide::LawShape shape = law_shape(config);
     TableSizes sizes;
-    sizes.j1 = pide::layout::spatial_node_count(config.sensor_count, factor);
-    sizes.g1 = pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count;
-    sizes.j0 = pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count;
-    sizes.spatial_correction = shape.spatial_correction_size();
-    sizes.outlet_correction = shape.outlet_correction_length;
+    sizes.lengths = pide::table_lengths(law_shape(config));
     sizes.scalar_bytes = config.scalar_is_double ? sizeof(double) : sizeof(float);
     return sizes;
 }
@@ -55,15 +48,19 @@ void check_table_budget(const Config& config) {
     std::string key = "period";
     std::string what;
     if (sizes) {
-        const bool point_sensors_dominate = config.reconstruction_factor() == 1 &&
-                                            sizes->j1 + sizes->spatial_correction >
-                                                sizes->g1 + sizes->j0 + sizes->outlet_correction;
+        using pide::GainsTable;
+        const pide::TableLengths& n = sizes->lengths;
+        const bool point_sensors_dominate =
+            config.reconstruction_factor() == 1 && n[GainsTable::j1] + n[GainsTable::spatial_correction] >
+                                                       n[GainsTable::g1] + n[GainsTable::j0] +
+                                                           n[GainsTable::outlet_correction];
         if (point_sensors_dominate) key = "sensors";
+        std::string listed;
+        for (const pide::GainsTableSpec& spec : pide::kGainsTables)
+            listed += (listed.empty() ? "" : ", ") + std::string(spec.name) + " " + std::to_string(n[spec.table]);
         what = "the gain tables would take " + std::to_string(sizes->bytes()) + " bytes (" +
-               std::to_string(sizes->entries()) + " " + scalar + " values: j1 " + std::to_string(sizes->j1) +
-               ", g1 " + std::to_string(sizes->g1) + ", j0 " + std::to_string(sizes->j0) + ", spatial_correction " +
-               std::to_string(sizes->spatial_correction) + ", outlet_correction " +
-               std::to_string(sizes->outlet_correction) + "), more than " + budget_text(config);
+               std::to_string(sizes->entries()) + " " + scalar + " values: " + listed + "), more than " +
+               budget_text(config);
     } else {
         what = "the gain tables would need more than " + shortest_decimal(kCountableEntries) + " " + scalar +
                " values, far more than " + budget_text(config);

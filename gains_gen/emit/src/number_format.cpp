@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace pide::gains {
@@ -31,5 +32,11 @@ std::string shortest_decimal(double value) { return shortest(value); }
 std::string shortest_decimal(float value) { return shortest(value); }
 std::string double_literal(double value) { return literal(value, ""); }
 std::string float_literal(float value) { return literal(value, "f"); }
+
+std::string three_significant(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+    return buffer;
+}
 
 }  // namespace pide::gains

@@ -1,6 +1,6 @@
 // pide/gains/digest.hpp - the configuration digest written into the header.
 //
-// FNV-1a 64: h = 0xcbf29ce484222325; for each byte b: h = (h xor b) * 0x100000001b3.
+// The digest is FNV-1a 64 (pide/gains/fnv1a.hpp) of the canonical form.
 //
 // The canonical form of a configuration is one "key=value" line per key, in a
 // fixed key order, with every default filled in, numbers as shortest
@@ -13,20 +13,11 @@
 
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "pide/gains/config.hpp"
+#include "pide/gains/fnv1a.hpp"
 
 namespace pide::gains {
-
-constexpr std::uint64_t fnv1a64(std::string_view bytes) noexcept {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (const char byte : bytes) {
-        hash ^= static_cast<unsigned char>(byte);
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
-}
 
 std::string canonical_form(const Config& config);
 std::uint64_t config_digest(const Config& config);

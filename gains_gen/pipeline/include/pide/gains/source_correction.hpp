@@ -1,6 +1,6 @@
-// pide/source_correction.hpp - HOST ONLY: the source-term correction of the
-// transport reconstruction, precomputed from c and f (gains_gen writes the
-// result into the gains header; the firmware adds it in law_tables.hpp).
+// pide/gains/source_correction.hpp - the source-term correction of the
+// transport reconstruction, precomputed from c and f by gains_gen (the header
+// carries the result; the firmware adds it in pide/law_tables.hpp).
 //
 // Along the characteristic through fine node y_i = y_j + s (s = m dy/R,
 // 0 < m < R, read from sensor j at the time lag s):
@@ -40,7 +40,7 @@
 #include "pide/quadrature.hpp"
 #include "pide/spatial_quadrature.hpp"
 
-namespace pide {
+namespace pide::gains {
 
 struct SourceCorrectionTables {
     std::vector<double> spatial;  ///< [L_s * (M-1)], lag-major like the spatial coefficients
@@ -88,7 +88,7 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
     SourceCorrectionTables out;
     const SpatialQuadrature& s = shape.spatial;
     if (!shape.source_correction()) return out;
-    out.spatial.assign(shape.spatial_size(), 0.0);
+    out.spatial.assign(shape.spatial_tap_count(), 0.0);
     out.outlet.assign(shape.outlet_correction_length, 0.0);
     const std::size_t sensors = s.sensor_count;
     const std::size_t intervals = spatial_interval_count(s);
@@ -126,4 +126,4 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
     return out;
 }
 
-}  // namespace pide
+}  // namespace pide::gains

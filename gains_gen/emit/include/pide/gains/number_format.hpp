@@ -10,6 +10,9 @@
 // The compiler rounds a decimal literal to the nearest value of its type, so
 // the shortest round-trip string of a float (or double) gives back the same
 // bits. Non-finite values have no literal and are rejected (std::domain_error).
+//
+// three_significant(v) is for messages and comments, not for data: printf's
+// "%.3g", e.g. 1.23456e-5 -> "1.23e-05", inf -> "inf".
 #pragma once
 
 #include <string>
@@ -20,5 +23,6 @@ std::string shortest_decimal(double value);
 std::string shortest_decimal(float value);
 std::string double_literal(double value);
 std::string float_literal(float value);
+std::string three_significant(double value);
 
 }  // namespace pide::gains

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "pide/gains/number_format.hpp"
-#include "pide/layout.hpp"
 
 namespace pide::gains {
 
@@ -103,7 +102,7 @@ void check_table(const Config& config, const std::vector<double>& table, std::si
                  const char* name, const PlantWatch* watch = nullptr) {
     if (table.size() != expected_size)
         throw std::logic_error(std::string("table ") + name + " has " + std::to_string(table.size()) +
-                               " entries, pide::layout expects " + std::to_string(expected_size));
+                               " entries, pide::table_lengths expects " + std::to_string(expected_size));
     const double largest = config.scalar_is_double ? std::numeric_limits<double>::max()
                                                    : static_cast<double>(std::numeric_limits<float>::max());
     auto failure = [&](const std::string& what) {
@@ -134,11 +133,34 @@ std::vector<double> as_stored(const Config& config, const std::vector<double>& t
 
 }  // namespace
 
-pide::LawShape law_shape(const Config& config) {
-    return pide::make_law_shape(config.quadrature, config.sensor_count, config.reconstruction_factor(),
-                                config.period_s, config.input_delay_s, config.state_delay_s,
-                                config.source_correction_active());
+const std::vector<double>& Generated::table(pide::GainsTable t) const {
+    switch (t) {
+    case pide::GainsTable::j1: return tables.j1;
+    case pide::GainsTable::g1: return tables.g1;
+    case pide::GainsTable::j0: return tables.j0;
+    case pide::GainsTable::spatial_correction: return correction.spatial;
+    case pide::GainsTable::outlet_correction: return correction.outlet;
+    }
+    throw std::logic_error("Generated::table: unknown table");
 }
+
+pide::GainsSettings gains_settings(const Config& config) {
+    pide::GainsSettings s;
+    s.input_delay_s = config.input_delay_s;
+    s.state_delay_s = config.state_delay_s;
+    s.period_s = config.period_s;
+    s.sensor_count = config.sensor_count;
+    s.quadrature = config.quadrature;
+    s.output_filter_tau_s = config.output_filter_tau_s;
+    s.saturation_enabled = config.saturation.has_value();
+    s.saturation_lo = config.saturation ? config.saturation->first : 0.0;
+    s.saturation_hi = config.saturation ? config.saturation->second : 0.0;
+    s.reconstruction_factor = config.reconstruction_factor();
+    s.source_correction = config.source_correction_active();
+    return s;
+}
+
+pide::LawShape law_shape(const Config& config) { return pide::law_shape(gains_settings(config)); }
 
 Generated generate(const Config& config) {
     pide::kernels::AutoOptions options;
@@ -155,20 +177,23 @@ Generated generate(const Config& config) {
                              shortest_decimal(config.relative_tolerance) + " within max_grid = " +
                              std::to_string(config.max_grid) + " (estimate " + shortest_decimal(solve.error_estimate) +
                              " at grid " + std::to_string(solve.grid) + "); raise max_grid or tolerance");
-    const std::size_t factor = config.reconstruction_factor();
-    pide::kernels::ControllerTables tables =
-        pide::kernels::sample_tables(solve.solution, config.period_s, config.sensor_count, factor);
-    check_table(config, tables.j1, pide::layout::spatial_node_count(config.sensor_count, factor), "j1", watch.get());
-    check_table(config, tables.g1, pide::layout::delay_grid(config.state_delay_s, config.period_s).node_count, "g1",
-                watch.get());
-    check_table(config, tables.j0, pide::layout::delay_grid(config.input_delay_s, config.period_s).node_count, "j0",
-                watch.get());
     const pide::LawShape shape = law_shape(config);
-    const std::vector<double> j1 = as_stored(config, tables.j1);
-    pide::SourceCorrectionTables correction = pide::build_source_correction(shape, j1.data(), config.c, config.f);
-    check_table(config, correction.spatial, shape.spatial_correction_size(), "spatial_correction");
-    check_table(config, correction.outlet, shape.outlet_correction_length, "outlet_correction");
-    return Generated{config, std::move(solve), std::move(tables), std::move(correction)};
+    const pide::TableLengths lengths = pide::table_lengths(shape);
+    pide::kernels::ControllerTables tables = pide::kernels::sample_tables(
+        solve.solution, config.period_s, config.sensor_count, config.reconstruction_factor());
+    Generated generated{config, std::move(solve), std::move(tables), {}};
+    // The kernel samples first (the correction reads j1 as stored), then the correction tables.
+    auto check_tables = [&](bool corrections) {
+        for (const pide::GainsTableSpec& spec : pide::kGainsTables)
+            if (spec.correction == corrections)
+                check_table(config, generated.table(spec.table), lengths[spec.table], spec.name,
+                            corrections ? nullptr : watch.get());
+    };
+    check_tables(false);
+    const std::vector<double> j1 = as_stored(config, generated.tables.j1);
+    generated.correction = pide::gains::build_source_correction(shape, j1.data(), config.c, config.f);
+    check_tables(true);
+    return generated;
 }
 
 }  // namespace pide::gains

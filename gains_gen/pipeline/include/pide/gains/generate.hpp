@@ -3,19 +3,22 @@
 //     solve = pide::kernels::solve_auto(config.plant(), {grid, tolerance, max_grid})
 //     tables = pide::kernels::sample_tables(solve.solution, T, M, R)
 //
-// with R = config.reconstruction_factor(). The table lengths are checked
-// against pide::layout: j1 has (M-1)R + 1 entries, g1 and j0 have
-// delay_grid(D2, T).node_count and delay_grid(D1, T).node_count. With
-// config.source_correction_active(), correction holds the firmware's
-// pide::build_source_correction of the law shape, c, f and j1 as the header
-// stores it (rounded to the header's scalar); otherwise both tables are empty.
+// with R = config.reconstruction_factor(). The header's settings and every
+// table length come from the contract (pide/gains_format.hpp):
+// gains_settings(config) -> pide::law_shape -> pide::table_lengths. With
+// config.source_correction_active(), correction holds
+// pide::gains::build_source_correction of the law shape, c, f and j1 as the
+// header stores it (rounded to the header's scalar); otherwise both tables are
+// empty.
 #pragma once
 
 #include <stdexcept>
+#include <vector>
 
 #include "pide/gains/config.hpp"
 #include "pide/kernels.hpp"
-#include "pide/source_correction.hpp"
+#include "pide/gains/source_correction.hpp"
+#include "pide/gains_format.hpp"
 
 namespace pide::gains {
 
@@ -30,10 +33,16 @@ struct Generated {
     Config config;
     pide::kernels::AutoSolve solve;
     pide::kernels::ControllerTables tables;
-    pide::SourceCorrectionTables correction;
+    pide::gains::SourceCorrectionTables correction;
+
+    /// The header's tables in pide::kGainsTables order.
+    const std::vector<double>& table(pide::GainsTable t) const;
 };
 
-/// The firmware's law shape of a configuration (pide::make_law_shape).
+/// The header's settings of a configuration (its scalar constants).
+pide::GainsSettings gains_settings(const Config& config);
+
+/// The firmware's law shape of a configuration: pide::law_shape(gains_settings(config)).
 pide::LawShape law_shape(const Config& config);
 
 /// Throws NumericalError; ConfigError (naming the key) when c or f is not

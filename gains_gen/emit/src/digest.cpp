@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "pide/gains/number_format.hpp"
+#include "pide/gains_format.hpp"
 
 namespace pide::gains {
 
@@ -14,15 +15,6 @@ std::string without_spaces(std::string_view text) {
     for (const char ch : text)
         if (!std::isspace(static_cast<unsigned char>(ch))) result += ch;
     return result;
-}
-
-std::string quadrature_name(pide::Quadrature rule) {
-    switch (rule) {
-    case pide::Quadrature::simpson_alt: return "simpson_alt";
-    case pide::Quadrature::simpson: return "simpson";
-    case pide::Quadrature::trapezoid: return "trapezoid";
-    }
-    return "unknown";
 }
 
 }  // namespace
@@ -53,7 +45,7 @@ std::string canonical_form(const Config& config) {
     line("grid", config.grid ? std::to_string(*config.grid) : "auto");
     line("tolerance", shortest_decimal(config.relative_tolerance));
     line("max_grid", std::to_string(config.max_grid));
-    line("quadrature", quadrature_name(config.quadrature));
+    line("quadrature", pide::quadrature_name(config.quadrature));
     line("scalar", config.scalar_is_double ? "double" : "float");
     line("namespace", config.name_space);
     line("output_filter_tau", shortest_decimal(config.output_filter_tau_s));

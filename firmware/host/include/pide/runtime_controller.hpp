@@ -1,0 +1,150 @@
+// pide/runtime_controller.hpp - the host-side controller for tables known at
+// run time (host_sim, tools; target pide::firmware_host). Same law builders and the same step code as
+// pide::Controller (controller_core.hpp); coefficients and histories live in
+// std::vector, allocated once in the constructor, never in step().
+//
+//     pide::RuntimeParameters p;                     // pide::GainsSettings plus the tables
+//     p.period_s = 0.01; p.input_delay_s = 1; p.state_delay_s = 2; p.sensor_count = 101;
+//     p.j1 = ...; p.g1 = ...; p.j0 = ...;            // lengths: pide::table_lengths(pide::law_shape(p))
+//     pide::RuntimeController<double> c(p);          // throws std::invalid_argument naming the broken rule
+//     double u = c.step(samples.data());             // samples: sensor_count values, last = u(1, t_k)
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pide/controller_core.hpp"
+#include "pide/gains_format.hpp"
+#include "pide/law_tables.hpp"
+#include "pide/layout.hpp"
+#include "pide/status.hpp"
+
+namespace pide {
+
+/// Everything a generated gains header holds, as run-time values: the
+/// settings (pide/gains_format.hpp) and the tables, each of its
+/// table_lengths(law_shape(settings)) length.
+struct RuntimeParameters : GainsSettings {
+    std::vector<double> j1;  ///< J(1, y_i) at the spatial nodes (pide/layout.hpp)
+    std::vector<double> g1;  ///< G(1, 1 - lag_m/D2) at the outlet history lags
+    std::vector<double> j0;  ///< J(lag_m/D1, 0) at the input history lags
+    std::vector<double> spatial_correction;  ///< pide::gains::build_source_correction(...).spatial
+    std::vector<double> outlet_correction;   ///< pide::gains::build_source_correction(...).outlet
+    std::uint32_t max_bad_outlet_steps = FaultPolicy<double>{}.max_bad_outlet_steps;
+    double safe_output = 0.0;
+
+    /// The tables in kGainsTables order.
+    const std::vector<double>& table(GainsTable t) const {
+        const std::vector<double>* const all[kGainsTableCount] = {&j1, &g1, &j0, &spatial_correction,
+                                                                  &outlet_correction};
+        return *all[static_cast<std::size_t>(t)];
+    }
+};
+
+template <class Scalar>
+class RuntimeController {
+public:
+    explicit RuntimeController(const RuntimeParameters& p) : shape_(validated_shape(p)) {
+        spatial_coefficients_.assign(ring_coefficient_words(shape_.spatial_tap_count()), Scalar(0));
+        outlet_coefficients_.assign(ring_coefficient_words(shape_.outlet_tap_count()), Scalar(0));
+        input_coefficients_.assign(ring_coefficient_words(shape_.input_tap_count()), Scalar(0));
+        build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(), p.spatial_correction.data());
+        build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
+                                  p.outlet_correction.data());
+        build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
+        tables_ = make_law_tables(shape_, spatial_coefficients_.data(), outlet_coefficients_.data(),
+                                  input_coefficients_.data(),
+                                  static_cast<Scalar>(implicit_input_gain(shape_, p.j0.data())),
+                                  make_output_stage<Scalar>(p));
+        require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
+                    all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
+                "a law coefficient or the implicit gain overflows the controller's scalar type");
+        sensor_history_.assign(ring_storage_words(shape_.spatial_tap_count()), Scalar(0));
+        outlet_history_.assign(ring_storage_words(shape_.outlet_tap_count()), Scalar(0));
+        input_history_.assign(ring_storage_words(shape_.input_tap_count()), Scalar(0));
+        FaultPolicy<Scalar> policy;
+        policy.max_bad_outlet_steps = p.max_bad_outlet_steps;
+        policy.safe_output = static_cast<Scalar>(p.safe_output);
+        core_.set_fault_policy(policy);
+        reset();
+    }
+
+    // The tables point into this object's vectors.
+    RuntimeController(const RuntimeController&) = delete;
+    RuntimeController& operator=(const RuntimeController&) = delete;
+
+    Scalar step(const Scalar* samples) noexcept { return core_.step(tables_, buffers(), samples); }
+    Scalar step(const std::vector<Scalar>& samples) noexcept { return step(samples.data()); }
+    void reset() noexcept { core_.reset(tables_, buffers()); }
+    template <class InputAtLag, class OutletAtLag>
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
+        core_.preload(tables_, buffers(), input_at_lag, outlet_at_lag);
+    }
+    const StepStatus& last_status() const noexcept { return core_.last_status(); }
+    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }
+    Scalar last_applied() const noexcept { return core_.last_applied(); }
+
+    std::size_t sensor_count() const noexcept { return shape_.sensor_count(); }
+    std::size_t input_tap_count() const noexcept { return shape_.input_tap_count(); }
+    std::size_t outlet_tap_count() const noexcept { return shape_.outlet_tap_count(); }
+    std::size_t tap_count() const noexcept { return shape_.tap_count(); }
+    const LawShape& shape() const noexcept { return shape_; }
+    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
+    const LawTables<Scalar>& tables() const noexcept { return tables_; }
+
+private:
+    static void require(bool ok, const std::string& what) {
+        if (!ok) throw std::invalid_argument("pide::RuntimeController: " + what);
+    }
+    /// The contract's check (pide::check_gains), with the values that break it.
+    static LawShape validated_shape(const RuntimeParameters& p) {
+        TableLengths stored;
+        const double* tables[kGainsTableCount] = {};
+        for (const GainsTableSpec& spec : kGainsTables) {
+            stored[spec.table] = p.table(spec.table).size();
+            tables[static_cast<std::size_t>(spec.table)] = p.table(spec.table).data();
+        }
+        const GainsCheck check = check_gains(static_cast<const GainsSettings&>(p), stored, stored, tables);
+        if (check.ok()) return law_shape(p);
+        std::string what = gains_rule_message(check.rule);
+        const GainsTableSpec& spec = kGainsTables[static_cast<std::size_t>(check.table)];
+        switch (check.rule) {
+        case GainsRule::declared_length_mismatch:
+        case GainsRule::table_length_mismatch:
+            what = std::string("table ") + spec.name + " has " + std::to_string(stored[check.table]) +
+                   " values, expected " + std::to_string(table_lengths(law_shape(p))[check.table]) + " (" +
+                   spec.length_name + ": " + spec.length_meaning + ")";
+            break;
+        case GainsRule::table_value_not_finite: what = std::string("table ") + spec.name + " holds a non-finite value"; break;
+        default:
+            what += " (period_s = " + std::to_string(p.period_s) + ", input_delay_s = " + std::to_string(p.input_delay_s) +
+                    ", state_delay_s = " + std::to_string(p.state_delay_s) + ", sensor_count = " +
+                    std::to_string(p.sensor_count) + ", reconstruction_factor = " +
+                    std::to_string(p.reconstruction_factor) + ", output_filter_tau_s = " +
+                    std::to_string(p.output_filter_tau_s) + ")";
+            break;
+        }
+        require(false, what);
+        return LawShape{};
+    }
+    static bool all_representable(const std::vector<Scalar>& v) {
+        for (Scalar x : v)
+            if (!std::isfinite(x)) return false;
+        return true;
+    }
+    LawBuffers<Scalar> buffers() noexcept {
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+    }
+
+    LawShape shape_;
+    std::vector<Scalar> spatial_coefficients_, outlet_coefficients_, input_coefficients_;
+    std::vector<Scalar> sensor_history_, outlet_history_, input_history_;
+    LawTables<Scalar> tables_{};
+    ControllerCore<Scalar> core_{};
+};
+
+}  // namespace pide

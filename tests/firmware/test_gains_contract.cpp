@@ -1,0 +1,157 @@
+// The contract of pide/gains_format.hpp: every rule of check_gains() is
+// reported when (and only when) it is broken, the table lengths follow the
+// layout's own definitions, and a header written by gains_gen obeys it.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "pide/gains_format.hpp"
+#include "pide_test_case_i.hpp"
+
+namespace {
+
+pide::GainsSettings valid_settings() {
+    pide::GainsSettings s;
+    s.input_delay_s = 0.1;
+    s.state_delay_s = 0.25;
+    s.period_s = 0.01;
+    s.sensor_count = 5;
+    s.quadrature = pide::Quadrature::trapezoid;
+    s.reconstruction_factor = pide::layout::reconstruction_factor(5, 0.01, true);
+    s.source_correction = true;
+    return s;
+}
+
+/// Tables of the settings' own lengths, filled with a small constant.
+struct Tables {
+    pide::TableLengths lengths;
+    std::vector<double> values[pide::kGainsTableCount];
+    const double* pointers[pide::kGainsTableCount] = {};
+
+    explicit Tables(const pide::GainsSettings& s) : lengths(pide::table_lengths(pide::law_shape(s))) {
+        for (std::size_t t = 0; t < pide::kGainsTableCount; ++t) {
+            values[t].assign(lengths.entries[t], 0.25);
+            pointers[t] = values[t].data();
+        }
+    }
+    pide::GainsCheck check(const pide::GainsSettings& s) const { return pide::check_gains(s, lengths, lengths, pointers); }
+};
+
+}  // namespace
+
+TEST_CASE("contract: table lengths are those of pide::layout and the law shape") {
+    const pide::GainsSettings s = valid_settings();
+    const pide::LawShape shape = pide::law_shape(s);
+    const pide::TableLengths n = pide::table_lengths(shape);
+    CHECK(s.reconstruction_factor == 25);  // dy = 0.25 over T = 0.01
+    CHECK(n[pide::GainsTable::j1] == 4 * 25 + 1);
+    CHECK(n[pide::GainsTable::g1] == 26);  // lags 0, T, ..., 25 T = D2
+    CHECK(n[pide::GainsTable::j0] == 11);
+    CHECK(n[pide::GainsTable::spatial_correction] == shape.spatial.history_rows * 4);
+    CHECK(n[pide::GainsTable::outlet_correction] > 26);  // lags over D2 + dy
+    CHECK(n.total() == 101 + 26 + 11 + n[pide::GainsTable::spatial_correction] + n[pide::GainsTable::outlet_correction]);
+    for (std::size_t t = 0; t < pide::kGainsTableCount; ++t)
+        CHECK(static_cast<std::size_t>(pide::kGainsTables[t].table) == t);
+}
+
+TEST_CASE("contract: each rule is reported when it is broken") {
+    using pide::GainsRule;
+    const pide::GainsSettings good = valid_settings();
+    CHECK(Tables(good).check(good).ok());
+
+    auto broken_setting = [&](auto&& breaking) {
+        pide::GainsSettings s = good;
+        breaking(s);
+        return pide::check_gains_settings(s).rule;
+    };
+    CHECK(broken_setting([](auto& s) { s.format_version = 1; }) == GainsRule::format_version_mismatch);
+    CHECK(broken_setting([](auto& s) { s.sensor_count = 1; }) == GainsRule::sensor_count_below_2);
+    CHECK(broken_setting([](auto& s) { s.period_s = 0.0; }) == GainsRule::delay_or_period_not_positive);
+    CHECK(broken_setting([](auto& s) { s.state_delay_s = std::numeric_limits<double>::infinity(); }) ==
+          GainsRule::delay_or_period_not_positive);
+    CHECK(broken_setting([](auto& s) { s.input_delay_s = std::nan(""); }) == GainsRule::delay_or_period_not_positive);
+    CHECK(broken_setting([](auto& s) { s.reconstruction_factor = 0; }) == GainsRule::reconstruction_factor_zero);
+    CHECK(broken_setting([](auto& s) { s.reconstruction_factor = 1; }) ==
+          GainsRule::source_correction_without_reconstruction);
+    CHECK(broken_setting([](auto& s) { s.input_delay_s = 1e-14; }) == GainsRule::input_delay_has_no_lag);
+    CHECK(broken_setting([](auto& s) { s.output_filter_tau_s = -1e-3; }) == GainsRule::output_filter_tau_negative);
+    CHECK(broken_setting([](auto& s) {
+              s.saturation_enabled = true;
+              s.saturation_lo = 1.0;
+              s.saturation_hi = -1.0;
+          }) == GainsRule::saturation_lo_above_hi);
+
+    for (const pide::GainsTableSpec& spec : pide::kGainsTables) {
+        CAPTURE(spec.name);
+        Tables tables(good);
+        pide::TableLengths declared = tables.lengths;
+        declared[spec.table] += 1;
+        const pide::GainsCheck declared_check = pide::check_gains(good, declared, tables.lengths, tables.pointers);
+        CHECK(declared_check.rule == GainsRule::declared_length_mismatch);
+        CHECK(declared_check.table == spec.table);
+        pide::TableLengths stored = tables.lengths;
+        stored[spec.table] -= 1;
+        const pide::GainsCheck stored_check = pide::check_gains(good, tables.lengths, stored, tables.pointers);
+        CHECK(stored_check.rule == GainsRule::table_length_mismatch);
+        CHECK(stored_check.table == spec.table);
+        tables.values[static_cast<std::size_t>(spec.table)].back() = std::numeric_limits<double>::quiet_NaN();
+        const pide::GainsCheck value_check = tables.check(good);
+        CHECK(value_check.rule == GainsRule::table_value_not_finite);
+        CHECK(value_check.table == spec.table);
+    }
+
+    // Trapezoid, D1 = 2T: c_0 = (1/2) T J(0,0) is 1 at J(0,0) = 2/T.
+    Tables singular(good);
+    pide::GainsSettings s = good;
+    s.input_delay_s = 2 * s.period_s;
+    singular = Tables(s);
+    singular.values[static_cast<std::size_t>(pide::GainsTable::j0)][0] = 2.0 / s.period_s;
+    CHECK(singular.check(s).rule == GainsRule::implicit_factor_zero);
+    singular.values[static_cast<std::size_t>(pide::GainsTable::j0)][0] = 1.9 / s.period_s;
+    CHECK(singular.check(s).ok());
+
+    for (GainsRule rule = GainsRule::ok; rule <= GainsRule::implicit_factor_zero;
+         rule = static_cast<GainsRule>(static_cast<int>(rule) + 1))
+        CHECK(std::strlen(pide::gains_rule_message(rule)) > 1);
+}
+
+TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it") {
+    using G = pide_case_i::Gains;
+    pide::GainsSettings s;
+    s.format_version = G::format_version;
+    s.input_delay_s = G::input_delay_s;
+    s.state_delay_s = G::state_delay_s;
+    s.period_s = G::period_s;
+    s.sensor_count = G::sensor_count;
+    s.quadrature = G::quadrature;
+    s.output_filter_tau_s = G::output_filter_tau_s;
+    s.saturation_enabled = G::saturation_enabled;
+    s.saturation_lo = G::saturation_lo;
+    s.saturation_hi = G::saturation_hi;
+    s.reconstruction_factor = G::reconstruction_factor;
+    s.source_correction = G::source_correction;
+    const pide::TableLengths stored{{G::j1.size(), G::g1.size(), G::j0.size(), G::spatial_correction.size(),
+                                     G::outlet_correction.size()}};
+    const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
+                                                         G::spatial_correction.data(), G::outlet_correction.data()};
+    constexpr pide::GainsCheck at_compile_time = [] {
+        const float* const t[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
+                                                        G::spatial_correction.data(), G::outlet_correction.data()};
+        return pide::check_gains(pide::GainsSettings{G::format_version, G::input_delay_s, G::state_delay_s, G::period_s,
+                                                     G::sensor_count, G::quadrature, G::output_filter_tau_s,
+                                                     G::saturation_enabled, G::saturation_lo, G::saturation_hi,
+                                                     G::reconstruction_factor, G::source_correction},
+                                 pide::TableLengths{{G::spatial_node_count, G::outlet_lag_count, G::input_lag_count,
+                                                     G::spatial_correction_count, G::outlet_correction_count}},
+                                 pide::TableLengths{{G::j1.size(), G::g1.size(), G::j0.size(),
+                                                     G::spatial_correction.size(), G::outlet_correction.size()}},
+                                 t);
+    }();
+    CHECK(at_compile_time.ok());
+    CHECK(pide::check_gains(s, stored, stored, tables).ok());
+    CHECK(stored.total() == 7013);  // 1001 + 2001 + 1001 + 1000 + 2010: the paper's case (i) at T = 1 ms
+}
