@@ -23,15 +23,6 @@ using pide::plot::compact_number;
 
 constexpr double kShortestRun = 0.1;  // two rows of field.csv, 0.05 apart
 
-std::string scenario_word(pide::sim::Scenario s) {
-    switch (s) {
-        case pide::sim::Scenario::open: return "open";
-        case pide::sim::Scenario::nominal: return "nominal";
-        case pide::sim::Scenario::compensated: return "compensated";
-    }
-    return "?";
-}
-
 bool all_finite(const pide::sim::RunResult& result) {
     for (const auto& row : result.trace) {
         if (!std::isfinite(row.u_norm) || !std::isfinite(row.input) || !std::isfinite(row.outlet)) return false;
@@ -100,7 +91,7 @@ int run_single(const Options& options, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
-    const std::string caption = options.config.filename().string() + ", " + scenario_word(options.scenario) +
+    const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                                 ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
     const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption);
     out << summary_text(summary);

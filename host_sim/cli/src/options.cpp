@@ -136,10 +136,13 @@ bool accepts(Mode mode, Flag flag) {
 }
 
 pide::sim::Scenario parse_scenario(std::string_view text) {
-    if (text == "open") return pide::sim::Scenario::open;
-    if (text == "nominal") return pide::sim::Scenario::nominal;
-    if (text == "compensated") return pide::sim::Scenario::compensated;
-    fail("--scenario", text, "expected open, nominal or compensated");
+    const auto& all = pide::sim::kScenarios;
+    std::string expected;
+    for (std::size_t i = 0; i < std::size(all); ++i) {
+        if (text == all[i].word) return all[i].scenario;
+        expected += (i == 0 ? "" : i + 1 == std::size(all) ? " or " : ", ") + std::string(all[i].word);
+    }
+    fail("--scenario", text, "expected " + expected);
 }
 
 }  // namespace

@@ -28,15 +28,6 @@ using pide::sim::Scenario;
 constexpr const char* case_i = "paper_case_i.conf";
 constexpr const char* case_ii = "paper_case_ii.conf";
 
-std::string scenario_name(Scenario s) {
-    switch (s) {
-        case Scenario::open: return "open loop";
-        case Scenario::nominal: return "nominal (delay-free) law";
-        case Scenario::compensated: return "delay-compensated law";
-    }
-    return "?";
-}
-
 std::string settings_text(const pide::gains::Config& config, const PaperRun& run, std::size_t plant_grid) {
     std::string text = "design D1 = " + compact_number(config.input_delay_s) +
                        ", D2 = " + compact_number(config.state_delay_s);
@@ -97,7 +88,7 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const PaperRun& run = runs[k];
         const pide::gains::Config& config = configs.at(run.config_file);
-        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": " << scenario_name(run.scenario)
+        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": " << pide::sim::scenario_names(run.scenario).description
                  << ", t_end = " << run.t_end_s << " ..." << std::flush;
         const auto start = std::chrono::steady_clock::now();
         pide::sim::RunSettings settings;

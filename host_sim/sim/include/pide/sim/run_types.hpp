@@ -15,6 +15,24 @@ namespace pide::sim {
 
 enum class Scenario { open, nominal, compensated };
 
+struct ScenarioNames {
+    Scenario scenario;
+    const char* word;         ///< on the command line (--scenario) and in captions
+    const char* description;  ///< in progress lines and pages
+};
+
+inline constexpr ScenarioNames kScenarios[] = {
+    {Scenario::open, "open", "open loop"},
+    {Scenario::nominal, "nominal", "nominal (delay-free) law"},
+    {Scenario::compensated, "compensated", "delay-compensated law"},
+};
+
+constexpr const ScenarioNames& scenario_names(Scenario s) {
+    for (const ScenarioNames& names : kScenarios)
+        if (names.scenario == s) return names;
+    return kScenarios[0];
+}
+
 /// Empty functions take the paper's defaults (see initial_state.hpp).
 struct InitialState {
     std::function<double(double)> u0;              ///< u(x, 0), x in [0, 1]
