@@ -3,9 +3,10 @@
 #
 #   cmake --preset cortex-m4f          (or -DCMAKE_TOOLCHAIN_FILE=<this file>)
 #
-# Test programs talk to the host through semihosting and run under QEMU
-# (board PIDE_QEMU_MACHINE); CMake prefixes every add_test(COMMAND <target>)
-# with CMAKE_CROSSCOMPILING_EMULATOR, so the ELF file becomes QEMU's -kernel.
+# Only the compiler is needed here. What a program links against besides
+# newlib-nano (startup code, memory map, the system-call layer: nosys.specs on
+# a board, rdimon.specs for runs under a semihosting host such as QEMU) is
+# chosen per program: see firmware/boards/pide_board.cmake and docs/porting.md.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR cortex-m4)
 
@@ -13,8 +14,8 @@ set(PIDE_CROSS_PREFIX "arm-none-eabi-" CACHE STRING "Prefix of the cross compile
 set(CMAKE_C_COMPILER "${PIDE_CROSS_PREFIX}gcc")
 set(CMAKE_CXX_COMPILER "${PIDE_CROSS_PREFIX}g++")
 
-# A linked probe would need the project's startup code and memory map, so the
-# compiler checks stop at a static library.
+# A linked probe would need a startup file and a memory map, so the compiler
+# checks stop at a static library.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 # Core selection goes into the compile flags, which CMake also hands to the
@@ -24,7 +25,7 @@ string(JOIN " " _pide_core_flags
   -ffunction-sections -fdata-sections)
 set(CMAKE_C_FLAGS_INIT "${_pide_core_flags}")
 set(CMAKE_CXX_FLAGS_INIT "${_pide_core_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostartfiles -Wl,--gc-sections --specs=nano.specs --specs=rdimon.specs")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-Wl,--gc-sections --specs=nano.specs")
 foreach(_pide_lang IN ITEMS C CXX)
   set(CMAKE_EXECUTABLE_SUFFIX_${_pide_lang} .elf)
 endforeach()
@@ -34,9 +35,3 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 foreach(_pide_kind IN ITEMS LIBRARY INCLUDE PACKAGE)
   set(CMAKE_FIND_ROOT_PATH_MODE_${_pide_kind} ONLY)
 endforeach()
-
-set(PIDE_QEMU_MACHINE "mps2-an386" CACHE STRING "QEMU board that runs the target tests (Cortex-M4F)")
-find_program(PIDE_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
-set(CMAKE_CROSSCOMPILING_EMULATOR
-    "${PIDE_QEMU_SYSTEM_ARM}" -machine "${PIDE_QEMU_MACHINE}" -nographic -monitor none -serial null
-    -semihosting-config enable=on,target=native -kernel)

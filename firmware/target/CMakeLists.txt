@@ -1,4 +1,5 @@
-# Cortex-M4F examples (cross build only, run under QEMU mps2-an386).
+# Cortex-M4F examples (cross build only). Images for QEMU's mps2-an386 board,
+# run under QEMU with semihosting:
 #
 #   example_case_i          pide::Controller<case (i) gains, float> against the
 #                           host's double outputs, every step (exit 3 on mismatch)
@@ -7,11 +8,21 @@
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #
+# and the board example of docs/porting.md, linked and checked, never run:
+#
+#   stm32f407_controller    SysTick at the control period calls step() (../boards/stm32f407)
+#
+# All are instances of the board-neutral start-up and linker script
+# (../boards, pide_board_image()). QEMU is needed only to run the tests:
+# PIDE_QEMU_TESTS = ON (qemu-system-arm required; the cortex-m4f preset),
+# AUTO (run when found) or OFF (images built, QEMU tests not registered).
+#
 # Gains: pide_generate_gains() on configs/paper_case_i.conf (gains_gen built for
 # the host). The expected outputs: pide_example_reference, a small host program
 # compiled here with the host C++ compiler (PIDE_HOST_CXX), runs the same law in
 # double and writes expected_outputs.hpp into the build tree.
 enable_language(C)
+include(${PROJECT_SOURCE_DIR}/firmware/boards/pide_board.cmake)
 
 pide_generate_gains(pide_example_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
                     HEADER_NAME pide_example_gains.hpp)
@@ -45,7 +56,33 @@ add_custom_command(
   VERBATIM)
 add_custom_target(pide_example_expected DEPENDS ${expected_header})
 
-set(linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+# QEMU mps2-an386 (Cortex-M4F): ZBT SSRAM1 at 0 serves as flash (VTOR resets
+# to 0), ZBT SSRAM2/3 at 0x20000000 as RAM, 4 MiB each; 64 KiB kept for the stack.
+set(mps2_an386_memory FLASH_ORIGIN 0x00000000 FLASH_LENGTH 4M RAM_ORIGIN 0x20000000 RAM_LENGTH 4M
+                      STACK_BYTES 64K)
+
+# Running the images: QEMU's mps2-an386 board with semihosting, the ELF file as
+# -kernel. Each example target carries this command as its
+# CROSSCOMPILING_EMULATOR, so add_test(COMMAND <target>) runs it under QEMU.
+set(PIDE_QEMU_TESTS AUTO CACHE STRING
+    "Run the example images under QEMU: ON (qemu-system-arm required), AUTO (when found), OFF")
+set_property(CACHE PIDE_QEMU_TESTS PROPERTY STRINGS ON AUTO OFF)
+set(PIDE_QEMU_MACHINE "mps2-an386" CACHE STRING "QEMU board that runs the target tests (Cortex-M4F)")
+set(qemu_command "")
+if(PIDE_QEMU_TESTS)
+  find_program(PIDE_QEMU_SYSTEM_ARM qemu-system-arm)
+  if(PIDE_QEMU_SYSTEM_ARM)
+    set(qemu_command "${PIDE_QEMU_SYSTEM_ARM}" -machine "${PIDE_QEMU_MACHINE}" -nographic -monitor none
+        -serial null -semihosting-config enable=on,target=native -kernel)
+  elseif(PIDE_QEMU_TESTS STREQUAL "AUTO")
+    message(STATUS "qemu-system-arm not found: the target images are built, the QEMU tests are not "
+                   "registered (PIDE_QEMU_TESTS=AUTO)")
+  else()
+    message(FATAL_ERROR "PIDE_QEMU_TESTS=${PIDE_QEMU_TESTS} needs qemu-system-arm on PATH "
+                        "(apt-get install qemu-system-arm); -DPIDE_QEMU_TESTS=OFF builds the images without running them")
+  endif()
+endif()
+
 # No heap: every global operator new (scalar and array; plain, nothrow,
 # aligned, aligned nothrow) is wrapped, so a use links to the undefined
 # __wrap_<name>. The size_t parameter mangles as 'j' (unsigned int) on this
@@ -63,17 +100,19 @@ foreach(kind w a)
 endforeach()
 
 function(pide_add_firmware_example name)
-  add_executable(${name} ${ARGN} startup.c)
+  add_executable(${name} ${ARGN})
+  pide_board_image(${name} ${mps2_an386_memory} SEMIHOSTING)
   pide_firmware_options(${name})
   target_compile_features(${name} PRIVATE cxx_std_17)
-  set_target_properties(${name} PROPERTIES CXX_EXTENSIONS OFF LINK_DEPENDS ${linker_script})
+  set_target_properties(${name} PROPERTIES CXX_EXTENSIONS OFF)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${expected_dir})
   target_compile_definitions(${name} PRIVATE PIDE_EXAMPLE_NAMESPACE=${example_namespace})
   target_link_libraries(${name} PRIVATE pide::firmware pide::pide_example_case_i)
-  target_link_options(${name} PRIVATE -T${linker_script} -Wl,-u,_printf_float ${no_operator_new}
-                      -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
+  target_link_options(${name} PRIVATE -Wl,-u,_printf_float ${no_operator_new})
+  if(qemu_command)
+    set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${qemu_command}")
+  endif()
   add_custom_command(TARGET ${name} POST_BUILD
-    COMMAND ${PIDE_ARM_SIZE} $<TARGET_FILE:${name}>
     COMMAND ${CMAKE_COMMAND} -DELF=$<TARGET_FILE:${name}> -DNM=${PIDE_ARM_NM} -DSIZE=${PIDE_ARM_SIZE}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/size_report.cmake
     VERBATIM)
@@ -90,19 +129,29 @@ pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(uses_new uses_new.cpp)
 set_target_properties(uses_new PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
-# add_test(COMMAND <target>) runs through CMAKE_CROSSCOMPILING_EMULATOR (QEMU).
+add_test(NAME firmware_target_no_operator_new
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses_new)
+set_tests_properties(firmware_target_no_operator_new PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "undefined reference to `__wrap__Zn[wa]${size_code}" RESOURCE_LOCK pide_build_tree)
+
+add_subdirectory(${PROJECT_SOURCE_DIR}/firmware/boards/stm32f407 ${CMAKE_CURRENT_BINARY_DIR}/stm32f407)
+# The board image check must reject a semihosting image.
+pide_board_image_test(firmware_board_check_rejects_semihosting size_probe)
+set_tests_properties(firmware_board_check_rejects_semihosting PROPERTIES
+  PASS_REGULAR_EXPRESSION "bkpt instructions in the code")
+
+if(NOT qemu_command)
+  return()
+endif()
+# add_test(COMMAND <target>) runs through the target's CROSSCOMPILING_EMULATOR (QEMU).
 add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)
 set_tests_properties(firmware_target_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_size_probe COMMAND size_probe)
 set_tests_properties(firmware_target_size_probe PROPERTIES TIMEOUT 60)
-add_test(NAME firmware_target_no_operator_new
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses_new)
-set_tests_properties(firmware_target_no_operator_new PROPERTIES TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "undefined reference to `__wrap__Zn[wa]${size_code}" RESOURCE_LOCK pide_build_tree)
 # Deterministic instruction counts: QEMU with -icount shift=0.
-set(qemu_icount ${CMAKE_CROSSCOMPILING_EMULATOR})
+set(qemu_icount ${qemu_command})
 list(INSERT qemu_icount 1 -icount shift=0)
 add_test(NAME firmware_target_bench_instructions COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>)
 set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
