@@ -30,6 +30,14 @@ include_guard(GLOBAL)
 
 set(PIDE_BOARD_DIR "${CMAKE_CURRENT_LIST_DIR}" CACHE INTERNAL "firmware/boards of pide")
 
+# Each image names its own specs; a second --specs=rdimon.specs breaks the link.
+if(CMAKE_EXE_LINKER_FLAGS MATCHES "(rdimon|nosys)\\.specs|-nostartfiles")
+  message(FATAL_ERROR "CMAKE_EXE_LINKER_FLAGS ('${CMAKE_EXE_LINKER_FLAGS}') name start files or a "
+                      "system-call layer (-nostartfiles, rdimon/nosys specs); pide_board_image() adds them per "
+                      "image. If this build tree was configured with an older toolchain file, configure it "
+                      "again with cmake --fresh.")
+endif()
+
 function(pide_board_image target)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "SEMIHOSTING"
                         "FLASH_ORIGIN;FLASH_LENGTH;RAM_ORIGIN;RAM_LENGTH;STACK_BYTES" "")
