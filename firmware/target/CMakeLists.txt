@@ -78,8 +78,8 @@ if(PIDE_QEMU_TESTS)
     message(STATUS "qemu-system-arm not found: the target images are built, the QEMU tests are not "
                    "registered (PIDE_QEMU_TESTS=AUTO)")
   else()
-    message(FATAL_ERROR "PIDE_QEMU_TESTS=${PIDE_QEMU_TESTS} needs qemu-system-arm on PATH "
-                        "(apt-get install qemu-system-arm); -DPIDE_QEMU_TESTS=OFF builds the images without running them")
+    message(FATAL_ERROR "PIDE_QEMU_TESTS=${PIDE_QEMU_TESTS} needs qemu-system-arm on PATH (apt-get install "
+                        "qemu-system-arm); -DPIDE_QEMU_TESTS=OFF builds the images without running them")
   endif()
 endif()
 
