@@ -64,6 +64,11 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
     inline constexpr std::size_t outlet_correction_count = 0;                                                    \
     inline constexpr std::array<Scalar, 0> spatial_correction{};                                                 \
     inline constexpr std::array<Scalar, 0> outlet_correction{};                                                  \
+    inline constexpr pide::Feedback feedback = pide::Feedback::state;                                            \
+    inline constexpr std::size_t outlet_filter_count = 0;                                                        \
+    inline constexpr std::size_t input_filter_count = 0;                                                         \
+    inline constexpr std::array<Scalar, 0> k_y{};                                                                \
+    inline constexpr std::array<Scalar, 0> k_u{};                                                                \
     struct Gains {                                                                                               \
         using Scalar = NS::Scalar;                                                                               \
         static constexpr std::uint32_t format_version = NS::format_version;                                      \
@@ -89,5 +94,10 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
         static constexpr std::size_t outlet_correction_count = 0;                                                \
         static constexpr const std::array<Scalar, 0>& spatial_correction = NS::spatial_correction;               \
         static constexpr const std::array<Scalar, 0>& outlet_correction = NS::outlet_correction;                 \
+        static constexpr pide::Feedback feedback = NS::feedback;                                                 \
+        static constexpr std::size_t outlet_filter_count = 0;                                                    \
+        static constexpr std::size_t input_filter_count = 0;                                                     \
+        static constexpr const std::array<Scalar, 0>& k_y = NS::k_y;                                             \
+        static constexpr const std::array<Scalar, 0>& k_u = NS::k_u;                                             \
     };                                                                                                           \
     }

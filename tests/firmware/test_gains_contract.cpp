@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
+#include "pide/gains_header.hpp"
 #include "pide_test_case_i.hpp"
 
 namespace {
@@ -32,7 +33,7 @@ struct Tables {
     std::vector<double> values[pide::kGainsTableCount];
     const double* pointers[pide::kGainsTableCount] = {};
 
-    explicit Tables(const pide::GainsSettings& s) : lengths(pide::table_lengths(pide::law_shape(s))) {
+    explicit Tables(const pide::GainsSettings& s) : lengths(pide::table_lengths(s)) {
         for (std::size_t t = 0; t < pide::kGainsTableCount; ++t) {
             values[t].assign(lengths.entries[t], 0.25);
             pointers[t] = values[t].data();
@@ -46,7 +47,7 @@ struct Tables {
 TEST_CASE("contract: table lengths are those of pide::layout and the law shape") {
     const pide::GainsSettings s = valid_settings();
     const pide::LawShape shape = pide::law_shape(s);
-    const pide::TableLengths n = pide::table_lengths(shape);
+    const pide::TableLengths n = pide::table_lengths(s);
     CHECK(s.reconstruction_factor == 25);  // dy = 0.25 over T = 0.01
     CHECK(n[pide::GainsTable::j1] == 4 * 25 + 1);
     CHECK(n[pide::GainsTable::g1] == 26);  // lags 0, T, ..., 25 T = D2
@@ -69,7 +70,9 @@ TEST_CASE("contract: each rule is reported when it is broken") {
         return pide::check_gains_settings(s).rule;
     };
     CHECK(broken_setting([](auto& s) { s.format_version = 1; }) == GainsRule::format_version_mismatch);
-    CHECK(broken_setting([](auto& s) { s.sensor_count = 1; }) == GainsRule::sensor_count_below_2);
+    CHECK(broken_setting([](auto& s) { s.sensor_count = 1; }) == GainsRule::sensor_count_invalid);
+    CHECK(broken_setting([](auto& s) { s.feedback = static_cast<pide::Feedback>(7); }) == GainsRule::feedback_unknown);
+    CHECK(broken_setting([](auto& s) { s.outlet_filter_length = 3; }) == GainsRule::filter_length_invalid);
     CHECK(broken_setting([](auto& s) { s.period_s = 0.0; }) == GainsRule::delay_or_period_not_positive);
     CHECK(broken_setting([](auto& s) { s.state_delay_s = std::numeric_limits<double>::infinity(); }) ==
           GainsRule::delay_or_period_not_positive);
@@ -87,6 +90,7 @@ TEST_CASE("contract: each rule is reported when it is broken") {
 
     for (const pide::GainsTableSpec& spec : pide::kGainsTables) {
         CAPTURE(spec.name);
+        if (spec.group == pide::TableGroup::filter) continue;  // empty for state feedback (below)
         Tables tables(good);
         pide::TableLengths declared = tables.lengths;
         declared[spec.table] += 1;
@@ -119,39 +123,53 @@ TEST_CASE("contract: each rule is reported when it is broken") {
         CHECK(std::strlen(pide::gains_rule_message(rule)) > 1);
 }
 
+TEST_CASE("contract: outlet feedback has only the two filters, and its own rules") {
+    using pide::GainsRule;
+    pide::GainsSettings s = valid_settings();
+    s.feedback = pide::Feedback::outlet;
+    s.sensor_count = 1;
+    s.reconstruction_factor = 1;
+    s.source_correction = false;
+    s.outlet_filter_length = 9;
+    s.input_filter_length = 4;
+    const pide::TableLengths n = pide::table_lengths(s);
+    CHECK(n.total() == 13);
+    CHECK(n[pide::GainsTable::k_y] == 9);
+    CHECK(n[pide::GainsTable::k_u] == 4);
+    const pide::LawShape shape = pide::law_shape(s);
+    CHECK(shape.spatial_tap_count() == 0);
+    CHECK(shape.outlet_tap_count() == 9);
+    CHECK(shape.input_tap_count() == 3);  // lags 1..3; k_u[0] is the implicit term
+    Tables tables(s);
+    CHECK(tables.check(s).ok());
+    tables.values[static_cast<std::size_t>(pide::GainsTable::k_u)][0] = 1.0;
+    const pide::GainsCheck singular = tables.check(s);
+    CHECK(singular.rule == GainsRule::implicit_factor_zero);
+    CHECK(singular.table == pide::GainsTable::k_u);
+
+    auto broken = [&](auto&& breaking) {
+        pide::GainsSettings b = s;
+        breaking(b);
+        return pide::check_gains_settings(b).rule;
+    };
+    CHECK(broken([](auto& b) { b.sensor_count = 2; }) == GainsRule::sensor_count_invalid);
+    CHECK(broken([](auto& b) { b.reconstruction_factor = 2; }) == GainsRule::outlet_settings_invalid);
+    CHECK(broken([](auto& b) { b.source_correction = true; }) == GainsRule::outlet_settings_invalid);
+    CHECK(broken([](auto& b) { b.outlet_filter_length = 0; }) == GainsRule::filter_length_invalid);
+    CHECK(broken([](auto& b) { b.input_filter_length = 1; }) == GainsRule::filter_length_invalid);
+}
+
 TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it") {
     using G = pide_case_i::Gains;
-    pide::GainsSettings s;
-    s.format_version = G::format_version;
-    s.input_delay_s = G::input_delay_s;
-    s.state_delay_s = G::state_delay_s;
-    s.period_s = G::period_s;
-    s.sensor_count = G::sensor_count;
-    s.quadrature = G::quadrature;
-    s.output_filter_tau_s = G::output_filter_tau_s;
-    s.saturation_enabled = G::saturation_enabled;
-    s.saturation_lo = G::saturation_lo;
-    s.saturation_hi = G::saturation_hi;
-    s.reconstruction_factor = G::reconstruction_factor;
-    s.source_correction = G::source_correction;
-    const pide::TableLengths stored{{G::j1.size(), G::g1.size(), G::j0.size(), G::spatial_correction.size(),
-                                     G::outlet_correction.size()}};
-    const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
-                                                         G::spatial_correction.data(), G::outlet_correction.data()};
-    constexpr pide::GainsCheck at_compile_time = [] {
-        const float* const t[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
-                                                        G::spatial_correction.data(), G::outlet_correction.data()};
-        return pide::check_gains(pide::GainsSettings{G::format_version, G::input_delay_s, G::state_delay_s, G::period_s,
-                                                     G::sensor_count, G::quadrature, G::output_filter_tau_s,
-                                                     G::saturation_enabled, G::saturation_lo, G::saturation_hi,
-                                                     G::reconstruction_factor, G::source_correction},
-                                 pide::TableLengths{{G::spatial_node_count, G::outlet_lag_count, G::input_lag_count,
-                                                     G::spatial_correction_count, G::outlet_correction_count}},
-                                 pide::TableLengths{{G::j1.size(), G::g1.size(), G::j0.size(),
-                                                     G::spatial_correction.size(), G::outlet_correction.size()}},
-                                 t);
-    }();
+    constexpr pide::GainsCheck at_compile_time = pide::detail::check_header<G>();
     CHECK(at_compile_time.ok());
+    const pide::GainsSettings s = pide::detail::header_settings<G>();
+    CHECK(s.feedback == pide::Feedback::state);
+    const pide::TableLengths stored = pide::detail::header_stored_lengths<G>();
+    CHECK(stored.entries[0] == G::j1.size());
+    const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
+                                                         G::spatial_correction.data(), G::outlet_correction.data(),
+                                                         G::k_y.data(), G::k_u.data()};
     CHECK(pide::check_gains(s, stored, stored, tables).ok());
     CHECK(stored.total() == 7013);  // 1001 + 2001 + 1001 + 1000 + 2010: the paper's case (i) at T = 1 ms
 }

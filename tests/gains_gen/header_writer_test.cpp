@@ -107,7 +107,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 2U;"),
+             std::string("inline constexpr std::uint32_t format_version = 3U;"),
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
              std::string("inline constexpr double input_delay_s = 0.5;"),
@@ -126,6 +126,10 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr bool source_correction = true;"),
              std::string("inline constexpr std::size_t spatial_correction_count = 20;"),  // 2 rows x 10 sensors
              std::string("inline constexpr std::size_t outlet_correction_count = 17;"),   // lags up to 0.78 / 0.05
+             std::string("inline constexpr ::pide::Feedback feedback = ::pide::Feedback::state;"),
+             std::string("inline constexpr std::size_t outlet_filter_count = 0;"),
+             std::string("inline constexpr std::size_t input_filter_count = 0;"),
+             std::string("inline constexpr std::array<Scalar, outlet_filter_count> k_y = {\n}"),
              std::string("inline constexpr std::array<Scalar, spatial_correction_count> spatial_correction = {"),
              std::string("inline constexpr std::array<Scalar, outlet_correction_count> outlet_correction = {"),
              std::string("struct Gains {"),
@@ -192,7 +196,7 @@ TEST_CASE("csv and report: one row per table node") {
     const std::string report = pide::gains::report_json(generated);
     CHECK(contains(report, "\"grid\": 20,"));
     CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
-                           "\"outlet_correction\": 17},"));
+                           "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0},"));
     CHECK(contains(report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) +
                                "\n"));
     CHECK(contains(report, "\"table_bytes\": 340,"));  // 4 * (21 + 16 + 11 + 20 + 17)

@@ -25,6 +25,7 @@
 
 #include "pide/controller_core.hpp"
 #include "pide/gains_format.hpp"
+#include "pide/gains_header.hpp"
 #include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
 #include "pide/status.hpp"
@@ -39,70 +40,34 @@ inline constexpr std::size_t kMaxCompileTimeSpatialNodes = 100000;
 namespace detail {
 
 template <class Gains>
-constexpr GainsSettings header_settings() {
-    GainsSettings s;
-    s.format_version = Gains::format_version;
-    s.input_delay_s = Gains::input_delay_s;
-    s.state_delay_s = Gains::state_delay_s;
-    s.period_s = Gains::period_s;
-    s.sensor_count = Gains::sensor_count;
-    s.quadrature = Gains::quadrature;
-    s.output_filter_tau_s = Gains::output_filter_tau_s;
-    s.saturation_enabled = Gains::saturation_enabled;
-    s.saturation_lo = Gains::saturation_lo;
-    s.saturation_hi = Gains::saturation_hi;
-    s.reconstruction_factor = Gains::reconstruction_factor;
-    s.source_correction = Gains::source_correction;
-    return s;
-}
-
-/// The header's length constants and its arrays' sizes and data, in kGainsTables order.
-template <class Gains>
-constexpr TableLengths header_declared_lengths() {
-    return TableLengths{{Gains::spatial_node_count, Gains::outlet_lag_count, Gains::input_lag_count,
-                         Gains::spatial_correction_count, Gains::outlet_correction_count}};
-}
-
-template <class Gains>
-constexpr TableLengths header_stored_lengths() {
-    return TableLengths{{Gains::j1.size(), Gains::g1.size(), Gains::j0.size(), Gains::spatial_correction.size(),
-                         Gains::outlet_correction.size()}};
-}
-
-template <class Gains>
-using table_scalar_t = std::remove_cv_t<typename std::remove_reference_t<decltype(Gains::j1)>::value_type>;
-
-template <class Gains>
 constexpr bool within_compile_time_budget() {
-    return (Gains::sensor_count - 1) * Gains::reconstruction_factor <= kMaxCompileTimeSpatialNodes;
+    return Gains::sensor_count < 2 ||
+           (Gains::sensor_count - 1) * Gains::reconstruction_factor <= kMaxCompileTimeSpatialNodes;
 }
 
-/// The contract's check of a header (not run beyond the compile-time budget, which has its own static_assert).
 template <class Gains>
-constexpr GainsCheck check_header() {
-    if (!within_compile_time_budget<Gains>()) return GainsCheck{};
-    const table_scalar_t<Gains>* const tables[kGainsTableCount] = {
-        Gains::j1.data(), Gains::g1.data(), Gains::j0.data(), Gains::spatial_correction.data(),
-        Gains::outlet_correction.data()};
-    return check_gains(header_settings<Gains>(), header_declared_lengths<Gains>(), header_stored_lengths<Gains>(),
-                       tables);
+constexpr GainsCheck check_state_header() {
+    return within_compile_time_budget<Gains>() ? check_header<Gains>() : GainsCheck{};
 }
 
+/// The header can be built into a state-feedback controller: within the
+/// compile-time budget (the contract's check is not run beyond it; a
+/// static_assert reports it), of the state kind, and obeying the contract.
 template <class Gains>
 constexpr bool header_usable() {
-    return within_compile_time_budget<Gains>() && check_header<Gains>().ok();
+    return within_compile_time_budget<Gains>() && header_settings<Gains>().feedback == Feedback::state &&
+           check_header<Gains>().ok();
 }
 
-/// Fails to compile when a rule of pide/gains_format.hpp is broken; the
-/// compiler's "in instantiation of ... [with rule = pide::GainsRule::...;
-/// table = pide::GainsTable::...]" names the rule and the table.
-template <GainsRule rule, GainsTable table>
-constexpr bool header_obeys_contract() {
-    static_assert(rule == GainsRule::ok,
-                  "pide::Controller: the gains header breaks a rule of pide/gains_format.hpp: see 'rule = "
-                  "pide::GainsRule::...' (and 'table = pide::GainsTable::...' for a table rule) in the "
-                  "instantiation above; pide::gains_rule_message() explains each rule");
-    return rule == GainsRule::ok;
+/// The law's shape of a usable header, else a small valid one (so that a
+/// broken header reports its static_assert, not errors of arrays it sizes).
+template <class Gains>
+constexpr LawShape state_law_shape() {
+    if constexpr (header_usable<Gains>()) return law_shape(header_settings<Gains>());
+    GainsSettings placeholder;
+    placeholder.input_delay_s = placeholder.state_delay_s = placeholder.period_s = 1.0;
+    placeholder.sensor_count = 2;
+    return law_shape(placeholder);
 }
 
 /// Coefficient builders; a header that breaks the contract or the budget gets zeros (a static_assert reports it).
@@ -143,8 +108,11 @@ constexpr double implicit_factor_of() {
 
 template <class Gains, class Scalar = detail::table_scalar_t<Gains>>
 class Controller {
-    static constexpr GainsCheck kContract = detail::check_header<Gains>();
+    static constexpr GainsCheck kContract = detail::check_state_header<Gains>();
     static_assert(detail::header_obeys_contract<kContract.rule, kContract.table>());
+    static_assert(!kContract.ok() || detail::header_settings<Gains>().feedback == Feedback::state,
+                  "pide::Controller: the gains header is for outlet feedback (feedback = outlet): "
+                  "use pide::OutletController (pide/outlet_controller.hpp)");
     static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                   "pide::Controller: Scalar must be float or double");
     static_assert(detail::within_compile_time_budget<Gains>(),
@@ -156,7 +124,7 @@ class Controller {
 public:
     using scalar_type = Scalar;
     static constexpr GainsSettings kSettings = detail::header_settings<Gains>();
-    static constexpr LawShape kShape = law_shape(kSettings);
+    static constexpr LawShape kShape = detail::state_law_shape<Gains>();
     static constexpr std::size_t kSensorCount = Gains::sensor_count;
     static constexpr std::size_t kSpatialTapCount = kShape.spatial_tap_count();
     static constexpr std::size_t kOutletTapCount = kShape.outlet_tap_count();

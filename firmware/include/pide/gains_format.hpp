@@ -14,6 +14,7 @@
 //   saturation_enabled, saturation_lo, _hi     input limits
 //   reconstruction_factor                      R (pide::layout::reconstruction_factor)
 //   source_correction                          bool, only with R > 1
+//   feedback                                   pide::Feedback: state (M sensors) or outlet (y = u(1, t) alone)
 //   <length_name> and <name> of each table of kGainsTables, in its order:
 //       inline constexpr std::size_t <length_name> = n;
 //       inline constexpr std::array<Scalar, <length_name>> <name> = {...};
@@ -21,7 +22,7 @@
 //
 // Settings are the header's scalar constants (GainsSettings). Every table
 // length follows from one LawShape (pide/law_tables.hpp) made from them:
-// table_lengths(shape). check_gains() is the one statement of the rules; the
+// table_lengths(settings). check_gains() is the one statement of the rules; the
 // compile-time check of pide::Controller and the run-time check of
 // pide::RuntimeController both call it.
 //
@@ -35,6 +36,13 @@
 // COEFFICIENTS (added to the spatial and outlet coefficients), because they
 // need c and f, which the firmware does not have (gains_gen's
 // pide/gains/source_correction.hpp computes them).
+//
+// Outlet feedback (feedback = outlet) has no sensors along the plant
+// (sensor_count 1, the outlet): its header carries FINISHED FILTER
+// COEFFICIENTS k_y and k_u, the impulse responses of the discrete observer
+// plus the discrete law (docs/numerics.md section 7), whose lengths the
+// generator chooses (outlet_filter_count, input_filter_count); the kernel and
+// correction tables are then empty, as k_y and k_u are for state feedback.
 //
 // Adding a table: one entry in GainsTable and kGainsTables and its length in
 // table_lengths() here, its producer in gains_gen (pipeline/src/generate.cpp)
@@ -53,7 +61,16 @@
 namespace pide {
 
 /// Bumped whenever the names, meaning or order of the generated constants change.
-inline constexpr std::uint32_t kGainsFormatVersion = 2;
+inline constexpr std::uint32_t kGainsFormatVersion = 3;
+
+/// What the controller measures: the M point sensors along the plant (the
+/// paper's law), or the outlet y(t) = u(1, t) alone (an observer folded into
+/// two FIR filters, docs/numerics.md section 7).
+enum class Feedback : std::uint8_t { state = 0, outlet = 1 };
+
+constexpr const char* feedback_name(Feedback feedback) {
+    return feedback == Feedback::outlet ? "outlet" : "state";
+}
 
 /// The header's scalar constants.
 struct GainsSettings {
@@ -69,10 +86,18 @@ struct GainsSettings {
     double saturation_hi = 0.0;
     std::size_t reconstruction_factor = 1;  ///< R
     bool source_correction = false;
+    Feedback feedback = Feedback::state;
+    std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
+    std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
 };
 
-enum class GainsTable : std::uint8_t { j1, g1, j0, spatial_correction, outlet_correction };
-inline constexpr std::size_t kGainsTableCount = 5;
+enum class GainsTable : std::uint8_t { j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u };
+inline constexpr std::size_t kGainsTableCount = 7;
+
+/// What a table is: a kernel sampled at the layout's nodes, a finished
+/// correction coefficient (state feedback with reconstruction), or a finished
+/// filter coefficient (outlet feedback). The groups a header does not use are empty.
+enum class TableGroup : std::uint8_t { kernel, correction, filter };
 
 struct GainsTableSpec {
     GainsTable table;
@@ -80,18 +105,26 @@ struct GainsTableSpec {
     const char* length_name;     ///< the name of its length constant
     const char* meaning;         ///< what an entry is
     const char* length_meaning;  ///< what the length is
-    bool correction;             ///< a source-term correction table (empty without the correction)
+    TableGroup group;
 };
 
 /// The tables of a header, in the order the header defines them.
 inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
-    {GainsTable::j1, "j1", "spatial_node_count", "J(1, y_i), y_i = i/((M-1)R)", "(M-1)R + 1", false},
-    {GainsTable::g1, "g1", "outlet_lag_count", "G(1, 1 - lag_m/D2)", "lags 0, T, ... over D2", false},
-    {GainsTable::j0, "j0", "input_lag_count", "J(lag_m/D1, 0)", "lags 0, T, ... over D1", false},
+    {GainsTable::j1, "j1", "spatial_node_count", "J(1, y_i), y_i = i/((M-1)R)", "(M-1)R + 1, or 0",
+     TableGroup::kernel},
+    {GainsTable::g1, "g1", "outlet_lag_count", "G(1, 1 - lag_m/D2)", "lags 0, T, ... over D2, or 0",
+     TableGroup::kernel},
+    {GainsTable::j0, "j0", "input_lag_count", "J(lag_m/D1, 0)", "lags 0, T, ... over D1, or 0", TableGroup::kernel},
     {GainsTable::spatial_correction, "spatial_correction", "spatial_correction_count",
-     "added to the spatial coefficients [L_s][M-1] (pide/gains/source_correction.hpp)", "L_s (M-1), or 0", true},
+     "added to the spatial coefficients [L_s][M-1] (pide/gains/source_correction.hpp)", "L_s (M-1), or 0",
+     TableGroup::correction},
     {GainsTable::outlet_correction, "outlet_correction", "outlet_correction_count",
-     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy, or 0", true},
+     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy, or 0", TableGroup::correction},
+    {GainsTable::k_y, "k_y", "outlet_filter_count", "k_y[l], the weight of y(t - l T) (outlet feedback)",
+     "L_y, or 0", TableGroup::filter},
+    {GainsTable::k_u, "k_u", "input_filter_count",
+     "k_u[l], the weight of U(t - l T); k_u[0] is the implicit lag-0 term (outlet feedback)", "L_u, or 0",
+     TableGroup::filter},
 };
 
 /// Entries of each table, indexed by GainsTable.
@@ -107,15 +140,38 @@ struct TableLengths {
     }
 };
 
-/// The law's shape of a header's settings.
+/// The law's shape of a header's settings. Outlet feedback is the same step
+/// with no sensor rows: the outlet ring holds y over lags 0..L_y-1 (k_y), the
+/// input ring U over lags 1..L_u-1 (k_u), and k_u[0] is the implicit term.
 constexpr LawShape law_shape(const GainsSettings& s) {
+    if (s.feedback == Feedback::outlet) {
+        LawShape shape;
+        shape.spatial.rule = s.quadrature;
+        shape.spatial.sensor_count = 1;
+        shape.spatial.row_width = 0;
+        shape.spatial.history_rows = 1;
+        shape.outlet.rule = s.quadrature;
+        shape.outlet.history_length = s.outlet_filter_length;
+        shape.input.rule = s.quadrature;
+        shape.input.history_length = s.input_filter_length;
+        shape.period_s = s.period_s;
+        shape.state_delay_s = s.state_delay_s;
+        return shape;
+    }
     return make_law_shape(s.quadrature, s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
                           s.state_delay_s, s.source_correction);
 }
 
-/// The length of every table for a law shape.
-constexpr TableLengths table_lengths(const LawShape& shape) {
+/// The length of every table for a header's settings (the tables of the
+/// other feedback kind are empty).
+constexpr TableLengths table_lengths(const GainsSettings& s) {
     TableLengths n;
+    if (s.feedback == Feedback::outlet) {
+        n[GainsTable::k_y] = s.outlet_filter_length;
+        n[GainsTable::k_u] = s.input_filter_length;
+        return n;
+    }
+    const LawShape shape = law_shape(s);
     n[GainsTable::j1] = layout::spatial_node_count(shape.spatial.sensor_count, shape.spatial.factor);
     n[GainsTable::g1] = shape.outlet.grid.node_count;
     n[GainsTable::j0] = shape.input.grid.node_count;
@@ -128,14 +184,17 @@ constexpr TableLengths table_lengths(const LawShape& shape) {
 enum class GainsRule : std::uint8_t {
     ok,
     format_version_mismatch,        ///< format_version != kGainsFormatVersion: regenerate the header
-    sensor_count_below_2,           ///< the law needs a sensor at each end
+    feedback_unknown,               ///< feedback is neither state nor outlet
+    sensor_count_invalid,           ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
+    outlet_settings_invalid,        ///< outlet feedback: reconstruction_factor 1, no source_correction
+    filter_length_invalid,          ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
     delay_or_period_not_positive,   ///< period_s, input_delay_s and state_delay_s must be finite and > 0
     reconstruction_factor_zero,     ///< reconstruction_factor must be >= 1
     source_correction_without_reconstruction,  ///< source_correction needs reconstruction_factor > 1
     input_delay_has_no_lag,         ///< D1 below 1e-9 T: the input history has no past lag
     output_filter_tau_negative,     ///< output_filter_tau_s must be finite and >= 0
     saturation_lo_above_hi,         ///< saturation_lo must not exceed saturation_hi
-    declared_length_mismatch,       ///< a length constant differs from table_lengths(law_shape(settings))
+    declared_length_mismatch,       ///< a length constant differs from table_lengths(settings)
     table_length_mismatch,          ///< a table's size differs from its length constant
     table_value_not_finite,         ///< a table entry is NaN or infinite
     implicit_factor_zero,           ///< 1 - c_0 == 0 (c_0 = w_0 T J(0,0)): U_k (1 - c_0) = ... has no solution
@@ -155,7 +214,15 @@ constexpr const char* gains_rule_message(GainsRule rule) {
     case GainsRule::format_version_mismatch:
         return "format_version does not match pide::kGainsFormatVersion; regenerate the header with the matching "
                "gains_gen";
-    case GainsRule::sensor_count_below_2: return "sensor_count must be at least 2";
+    case GainsRule::feedback_unknown: return "feedback must be state or outlet";
+    case GainsRule::sensor_count_invalid:
+        return "sensor_count must be at least 2 for state feedback and 1 (the outlet) for outlet feedback";
+    case GainsRule::outlet_settings_invalid:
+        return "outlet feedback has no sensors along the plant: reconstruction_factor must be 1 and "
+               "source_correction false";
+    case GainsRule::filter_length_invalid:
+        return "outlet feedback needs outlet_filter_count >= 1 and input_filter_count >= 2 (a past input); state "
+               "feedback has both 0";
     case GainsRule::delay_or_period_not_positive:
         return "period_s, input_delay_s and state_delay_s must be finite and positive";
     case GainsRule::reconstruction_factor_zero: return "reconstruction_factor must be >= 1";
@@ -193,15 +260,31 @@ constexpr bool all_finite(const TableScalar* values, std::size_t count) {
 
 }  // namespace detail
 
+/// 1 - c_0, the factor of U_k in the law: c_0 from J(0,0) (state feedback) or k_u[0] (outlet).
+template <class TableScalar>
+constexpr double implicit_factor(const GainsSettings& settings, const LawShape& shape,
+                                 const TableScalar* const (&tables)[kGainsTableCount]) {
+    if (settings.feedback == Feedback::outlet)
+        return 1.0 - static_cast<double>(tables[static_cast<std::size_t>(GainsTable::k_u)][0]);
+    return implicit_input_factor(shape, tables[static_cast<std::size_t>(GainsTable::j0)]);
+}
+
 /// The settings' own rules (no tables needed).
 constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
     auto broken = [](GainsRule rule) { return GainsCheck{rule, GainsTable::j1}; };
     if (s.format_version != kGainsFormatVersion) return broken(GainsRule::format_version_mismatch);
-    if (s.sensor_count < 2) return broken(GainsRule::sensor_count_below_2);
+    if (s.feedback != Feedback::state && s.feedback != Feedback::outlet) return broken(GainsRule::feedback_unknown);
+    const bool outlet = s.feedback == Feedback::outlet;
+    if (outlet ? s.sensor_count != 1 : s.sensor_count < 2) return broken(GainsRule::sensor_count_invalid);
     if (!detail::finite_positive(s.period_s) || !detail::finite_positive(s.input_delay_s) ||
         !detail::finite_positive(s.state_delay_s))
         return broken(GainsRule::delay_or_period_not_positive);
     if (s.reconstruction_factor < 1) return broken(GainsRule::reconstruction_factor_zero);
+    if (outlet && (s.reconstruction_factor != 1 || s.source_correction))
+        return broken(GainsRule::outlet_settings_invalid);
+    if (outlet ? s.outlet_filter_length < 1 || s.input_filter_length < 2
+               : s.outlet_filter_length != 0 || s.input_filter_length != 0)
+        return broken(GainsRule::filter_length_invalid);
     if (s.source_correction && s.reconstruction_factor < 2)
         return broken(GainsRule::source_correction_without_reconstruction);
     if (law_shape(s).input_tap_count() < 1) return broken(GainsRule::input_delay_has_no_lag);
@@ -220,7 +303,7 @@ constexpr GainsCheck check_gains(const GainsSettings& settings, const TableLengt
     const GainsCheck own = check_gains_settings(settings);
     if (!own.ok()) return own;
     const LawShape shape = law_shape(settings);
-    const TableLengths expected = table_lengths(shape);
+    const TableLengths expected = table_lengths(settings);
     for (const GainsTableSpec& spec : kGainsTables)
         if (declared[spec.table] != expected[spec.table]) return GainsCheck{GainsRule::declared_length_mismatch, spec.table};
     for (const GainsTableSpec& spec : kGainsTables)
@@ -230,8 +313,9 @@ constexpr GainsCheck check_gains(const GainsSettings& settings, const TableLengt
         if (!detail::all_finite(tables[t], stored[spec.table]))
             return GainsCheck{GainsRule::table_value_not_finite, spec.table};
     }
-    if (implicit_input_factor(shape, tables[static_cast<std::size_t>(GainsTable::j0)]) == 0.0)
-        return GainsCheck{GainsRule::implicit_factor_zero, GainsTable::j0};
+    if (implicit_factor(settings, shape, tables) == 0.0)
+        return GainsCheck{GainsRule::implicit_factor_zero,
+                          settings.feedback == Feedback::outlet ? GainsTable::k_u : GainsTable::j0};
     return GainsCheck{};
 }
 

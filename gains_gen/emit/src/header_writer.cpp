@@ -37,7 +37,7 @@ struct Constant {
 std::string header_text(const Generated& generated) {
     const Config& config = generated.config;
     const pide::GainsSettings settings = gains_settings(config);
-    const pide::TableLengths lengths = pide::table_lengths(pide::law_shape(settings));
+    const pide::TableLengths lengths = pide::table_lengths(settings);
     const std::uint64_t digest = config_digest(config);
     const std::string qualified = "::" + config.name_space + "::";
     auto length_constant = [&](const pide::GainsTableSpec& spec) {
@@ -58,12 +58,18 @@ std::string header_text(const Generated& generated) {
         {"double", "saturation_hi", double_literal(settings.saturation_hi), ""},
         {"std::size_t", "reconstruction_factor", std::to_string(settings.reconstruction_factor), "fine nodes per sensor gap"},
     };
-    for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-        if (!spec.correction) constants.push_back(length_constant(spec));
+    auto length_constants = [&](pide::TableGroup group) {
+        for (const pide::GainsTableSpec& spec : pide::kGainsTables)
+            if (spec.group == group) constants.push_back(length_constant(spec));
+    };
+    length_constants(pide::TableGroup::kernel);
     constants.push_back({"bool", "source_correction", settings.source_correction ? "true" : "false",
                          "source-term correction of the reconstruction"});
-    for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-        if (spec.correction) constants.push_back(length_constant(spec));
+    length_constants(pide::TableGroup::correction);
+    constants.push_back({"::pide::Feedback", "feedback",
+                         std::string("::pide::Feedback::") + pide::feedback_name(settings.feedback),
+                         "state: M sensors; outlet: y = u(1, t) alone"});
+    length_constants(pide::TableGroup::filter);
     const std::string scalar = config.scalar_is_double ? "double" : "float";
 
     std::ostringstream out;

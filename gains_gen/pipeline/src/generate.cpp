@@ -140,6 +140,8 @@ const std::vector<double>& Generated::table(pide::GainsTable t) const {
     case pide::GainsTable::j0: return tables.j0;
     case pide::GainsTable::spatial_correction: return correction.spatial;
     case pide::GainsTable::outlet_correction: return correction.outlet;
+    case pide::GainsTable::k_y: return filter.k_y;
+    case pide::GainsTable::k_u: return filter.k_u;
     }
     throw std::logic_error("Generated::table: unknown table");
 }
@@ -178,21 +180,22 @@ Generated generate(const Config& config) {
                              std::to_string(config.max_grid) + " (estimate " + shortest_decimal(solve.error_estimate) +
                              " at grid " + std::to_string(solve.grid) + "); raise max_grid or tolerance");
     const pide::LawShape shape = law_shape(config);
-    const pide::TableLengths lengths = pide::table_lengths(shape);
+    const pide::TableLengths lengths = pide::table_lengths(gains_settings(config));
     pide::kernels::ControllerTables tables = pide::kernels::sample_tables(
         solve.solution, config.period_s, config.sensor_count, config.reconstruction_factor());
-    Generated generated{config, std::move(solve), std::move(tables), {}};
-    // The kernel samples first (the correction reads j1 as stored), then the correction tables.
-    auto check_tables = [&](bool corrections) {
+    Generated generated{config, std::move(solve), std::move(tables), {}, {}};
+    // The kernel samples first (the correction reads j1 as stored), then the coefficient tables.
+    auto check_tables = [&](pide::TableGroup group) {
         for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-            if (spec.correction == corrections)
+            if (spec.group == group)
                 check_table(config, generated.table(spec.table), lengths[spec.table], spec.name,
-                            corrections ? nullptr : watch.get());
+                            group == pide::TableGroup::kernel ? watch.get() : nullptr);
     };
-    check_tables(false);
+    check_tables(pide::TableGroup::kernel);
     const std::vector<double> j1 = as_stored(config, generated.tables.j1);
     generated.correction = pide::gains::build_source_correction(shape, j1.data(), config.c, config.f);
-    check_tables(true);
+    check_tables(pide::TableGroup::correction);
+    check_tables(pide::TableGroup::filter);
     return generated;
 }
 

@@ -36,7 +36,7 @@ std::string budget_text(const Config& config) {
 std::optional<TableSizes> table_sizes(const Config& config) {
     if (!(entry_bound(config) <= kCountableEntries)) return std::nullopt;
     TableSizes sizes;
-    sizes.lengths = pide::table_lengths(law_shape(config));
+    sizes.lengths = pide::table_lengths(gains_settings(config));
     sizes.scalar_bytes = config.scalar_is_double ? sizeof(double) : sizeof(float);
     return sizes;
 }
@@ -57,7 +57,7 @@ void check_table_budget(const Config& config) {
         if (point_sensors_dominate) key = "sensors";
         std::string listed;
         for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-            listed += (listed.empty() ? "" : ", ") + std::string(spec.name) + " " + std::to_string(n[spec.table]);
+            if (n[spec.table] > 0) listed += (listed.empty() ? "" : ", ") + std::string(spec.name) + " " + std::to_string(n[spec.table]);
         what = "the gain tables would take " + std::to_string(sizes->bytes()) + " bytes (" +
                std::to_string(sizes->entries()) + " " + scalar + " values: " + listed + "), more than " +
                budget_text(config);

@@ -5,9 +5,13 @@
 //
 //     pide::RuntimeParameters p;                     // pide::GainsSettings plus the tables
 //     p.period_s = 0.01; p.input_delay_s = 1; p.state_delay_s = 2; p.sensor_count = 101;
-//     p.j1 = ...; p.g1 = ...; p.j0 = ...;            // lengths: pide::table_lengths(pide::law_shape(p))
+//     p.j1 = ...; p.g1 = ...; p.j0 = ...;            // lengths: pide::table_lengths(p)
 //     pide::RuntimeController<double> c(p);          // throws std::invalid_argument naming the broken rule
 //     double u = c.step(samples.data());             // samples: sensor_count values, last = u(1, t_k)
+//
+// Outlet feedback (p.feedback = Feedback::outlet, sensor_count 1) takes p.k_y
+// and p.k_u instead of the kernel tables, and step() reads the outlet sample
+// alone (the law of pide/outlet_controller.hpp).
 #pragma once
 
 #include <cmath>
@@ -27,20 +31,22 @@ namespace pide {
 
 /// Everything a generated gains header holds, as run-time values: the
 /// settings (pide/gains_format.hpp) and the tables, each of its
-/// table_lengths(law_shape(settings)) length.
+/// table_lengths(settings) length.
 struct RuntimeParameters : GainsSettings {
     std::vector<double> j1;  ///< J(1, y_i) at the spatial nodes (pide/layout.hpp)
     std::vector<double> g1;  ///< G(1, 1 - lag_m/D2) at the outlet history lags
     std::vector<double> j0;  ///< J(lag_m/D1, 0) at the input history lags
     std::vector<double> spatial_correction;  ///< pide::gains::build_source_correction(...).spatial
     std::vector<double> outlet_correction;   ///< pide::gains::build_source_correction(...).outlet
+    std::vector<double> k_y;  ///< outlet feedback: weights of y(t - l T), l = 0..L_y-1
+    std::vector<double> k_u;  ///< outlet feedback: weights of U(t - l T), l = 0..L_u-1 (k_u[0] implicit)
     std::uint32_t max_bad_outlet_steps = FaultPolicy<double>{}.max_bad_outlet_steps;
     double safe_output = 0.0;
 
     /// The tables in kGainsTables order.
     const std::vector<double>& table(GainsTable t) const {
         const std::vector<double>* const all[kGainsTableCount] = {&j1, &g1, &j0, &spatial_correction,
-                                                                  &outlet_correction};
+                                                                  &outlet_correction, &k_y, &k_u};
         return *all[static_cast<std::size_t>(t)];
     }
 };
@@ -52,13 +58,23 @@ public:
         spatial_coefficients_.assign(ring_coefficient_words(shape_.spatial_tap_count()), Scalar(0));
         outlet_coefficients_.assign(ring_coefficient_words(shape_.outlet_tap_count()), Scalar(0));
         input_coefficients_.assign(ring_coefficient_words(shape_.input_tap_count()), Scalar(0));
-        build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(), p.spatial_correction.data());
-        build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
-                                  p.outlet_correction.data());
-        build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
+        double implicit_factor = 1.0;
+        if (p.feedback == Feedback::outlet) {
+            for (std::size_t l = 0; l < shape_.outlet_tap_count(); ++l)
+                outlet_coefficients_[l] = static_cast<Scalar>(p.k_y[l]);
+            for (std::size_t l = 1; l <= shape_.input_tap_count(); ++l)
+                input_coefficients_[l - 1] = static_cast<Scalar>(p.k_u[l]);
+            implicit_factor = 1.0 - p.k_u[0];
+        } else {
+            build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(),
+                                       p.spatial_correction.data());
+            build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
+                                      p.outlet_correction.data());
+            build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
+            implicit_factor = implicit_input_factor(shape_, p.j0.data());
+        }
         tables_ = make_law_tables(shape_, spatial_coefficients_.data(), outlet_coefficients_.data(),
-                                  input_coefficients_.data(),
-                                  static_cast<Scalar>(implicit_input_gain(shape_, p.j0.data())),
+                                  input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
                                   make_output_stage<Scalar>(p));
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
@@ -116,7 +132,7 @@ private:
         case GainsRule::declared_length_mismatch:
         case GainsRule::table_length_mismatch:
             what = std::string("table ") + spec.name + " has " + std::to_string(stored[check.table]) +
-                   " values, expected " + std::to_string(table_lengths(law_shape(p))[check.table]) + " (" +
+                   " values, expected " + std::to_string(table_lengths(p)[check.table]) + " (" +
                    spec.length_name + ": " + spec.length_meaning + ")";
             break;
         case GainsRule::table_value_not_finite: what = std::string("table ") + spec.name + " holds a non-finite value"; break;

@@ -29,11 +29,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The observer plus the law as two FIR filters (outlet feedback; empty for state feedback).
+struct OutletFilter {
+    std::vector<double> k_y;  ///< weights of y(t - l T), l = 0..L_y-1
+    std::vector<double> k_u;  ///< weights of U(t - l T), l = 0..L_u-1 (k_u[0]: the implicit term)
+};
+
 struct Generated {
     Config config;
     pide::kernels::AutoSolve solve;
     pide::kernels::ControllerTables tables;
     pide::gains::SourceCorrectionTables correction;
+    OutletFilter filter;  ///< outlet feedback only
 
     /// The header's tables in pide::kGainsTables order.
     const std::vector<double>& table(pide::GainsTable t) const;

@@ -1,7 +1,7 @@
 // pide/gains/table_budget.hpp - the bytes of a header's gain tables, known from
 // the configuration alone (no kernel solve), and the max_table_bytes budget.
 //
-//     entries = sum of pide::table_lengths(law_shape(config)) over pide::kGainsTables
+//     entries = sum of pide::table_lengths(gains_settings(config)) over pide::kGainsTables
 //     bytes   = entries * sizeof(Scalar)          Scalar = float (4) or double (8)
 //
 // These are the lengths header_text() emits (one definition, the contract in

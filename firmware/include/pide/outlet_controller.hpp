@@ -1,0 +1,143 @@
+// pide/outlet_controller.hpp - the fixed-size controller for a gains header
+// generated with `feedback = outlet`: one outlet sample y(t_k) = u(1, t_k) in,
+// the input to apply out.
+//
+//     pide::OutletController<my_plant::Gains> controller;
+//     float u = controller.step(y);
+//
+// The observer plus the law is two FIR filters (docs/numerics.md section 7),
+// with the implicit lag-0 input term solved exactly:
+//
+//     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] y_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
+//
+// It is the state-feedback step of controller_core.hpp with no sensor rows:
+// the outlet ring holds y (k_y), the input ring the applied U (k_u[1..]), so
+// the fault handling (a bad y holds the last good one and never enters the
+// history; safe_output after max_bad_outlet_steps), the output filter, the
+// saturation, reset(), preload() and the status are the same code. Both
+// coefficient tables are static constexpr arrays (flash), zero-padded to
+// blocks of 8; the object holds the rings and the step's state (RAM):
+//
+//     outlet_history_ [L_y + 7]   input_history_ [L_u - 1 + 7]   empty sensor ring [7]   core_
+//
+// A header that breaks the contract, or one for state feedback, fails to
+// compile with a static_assert naming the rule.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <type_traits>
+
+#include "pide/controller_core.hpp"
+#include "pide/gains_format.hpp"
+#include "pide/gains_header.hpp"
+#include "pide/history_ring.hpp"
+#include "pide/status.hpp"
+
+namespace pide {
+
+namespace detail {
+
+template <class Gains>
+constexpr bool outlet_header_usable() {
+    return header_settings<Gains>().feedback == Feedback::outlet && check_header<Gains>().ok();
+}
+
+template <class Gains>
+constexpr LawShape outlet_law_shape() {
+    if constexpr (outlet_header_usable<Gains>()) return law_shape(header_settings<Gains>());
+    GainsSettings placeholder;
+    placeholder.input_delay_s = placeholder.state_delay_s = placeholder.period_s = 1.0;
+    placeholder.sensor_count = 1;
+    placeholder.feedback = Feedback::outlet;
+    placeholder.outlet_filter_length = 1;
+    placeholder.input_filter_length = 2;
+    return law_shape(placeholder);
+}
+
+/// out[l - first] = table[l] for l = first..first+count-1, the rest of out 0.
+template <class Scalar, std::size_t N, class Table>
+constexpr std::array<Scalar, N> filter_coefficients_of(const Table& table, std::size_t first, std::size_t count,
+                                                       bool usable) {
+    std::array<Scalar, N> out{};
+    if (usable)
+        for (std::size_t l = 0; l < count; ++l) out[l] = static_cast<Scalar>(table[first + l]);
+    return out;
+}
+
+}  // namespace detail
+
+template <class Gains, class Scalar = detail::table_scalar_t<Gains>>
+class OutletController {
+    static constexpr GainsCheck kContract = detail::check_header<Gains>();
+    static_assert(detail::header_obeys_contract<kContract.rule, kContract.table>());
+    static_assert(!kContract.ok() || detail::header_settings<Gains>().feedback == Feedback::outlet,
+                  "pide::OutletController: the gains header is for state feedback (feedback = state): "
+                  "use pide::Controller (pide/controller.hpp)");
+    static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                  "pide::OutletController: Scalar must be float or double");
+    static constexpr bool kUsable = detail::outlet_header_usable<Gains>();
+
+public:
+    using scalar_type = Scalar;
+    static constexpr GainsSettings kSettings = detail::header_settings<Gains>();
+    static constexpr LawShape kShape = detail::outlet_law_shape<Gains>();
+    static constexpr std::size_t kOutletTapCount = kShape.outlet_tap_count();  ///< L_y
+    static constexpr std::size_t kInputTapCount = kShape.input_tap_count();    ///< L_u - 1
+    static constexpr std::size_t kTapCount = kShape.tap_count();
+    static constexpr std::size_t kHistoryStorageWords =
+        ring_storage_words(0) + ring_storage_words(kOutletTapCount) + ring_storage_words(kInputTapCount);
+    static constexpr std::size_t kMultiplyAddCount =
+        ring_coefficient_words(kOutletTapCount) + ring_coefficient_words(kInputTapCount);
+
+    static constexpr std::array<Scalar, ring_coefficient_words(kOutletTapCount)> kOutletCoefficients =
+        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kOutletTapCount)>(Gains::k_y, 0,
+                                                                                        kOutletTapCount, kUsable);
+    static constexpr std::array<Scalar, ring_coefficient_words(kInputTapCount)> kInputCoefficients =
+        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kInputTapCount)>(Gains::k_u, 1,
+                                                                                       kInputTapCount, kUsable);
+    static constexpr Scalar kImplicitGain =
+        static_cast<Scalar>(kUsable ? 1.0 / (1.0 - static_cast<double>(Gains::k_u[0])) : 1.0);
+    static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
+
+    OutletController() noexcept { reset(); }
+
+    /// y = u(1, t_k). Returns the input to apply for the next period.
+    Scalar step(Scalar outlet_sample) noexcept { return core_.step(law_tables(), buffers(), &outlet_sample); }
+
+    /// Zero history, counters and status.
+    void reset() noexcept { core_.reset(law_tables(), buffers()); }
+
+    /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
+    /// l = 1..kInputTapCount; outlet_at_lag(l) = y(t_0 - l T), l = 1..kOutletTapCount-1.
+    /// Lags whose past is unknown may be given as 0.
+    template <class InputAtLag, class OutletAtLag>
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
+        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
+    }
+
+    const StepStatus& last_status() const noexcept { return core_.last_status(); }
+    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }
+    const FaultPolicy<Scalar>& fault_policy() const noexcept { return core_.fault_policy(); }
+    Scalar last_applied() const noexcept { return core_.last_applied(); }
+
+    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
+    static constexpr LawTables<Scalar> law_tables() noexcept {
+        return make_law_tables(kShape, kNoSensorCoefficients.data(), kOutletCoefficients.data(),
+                               kInputCoefficients.data(), kImplicitGain, kOutputStage);
+    }
+
+private:
+    static constexpr std::array<Scalar, 1> kNoSensorCoefficients{};
+
+    LawBuffers<Scalar> buffers() noexcept {
+        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+    }
+
+    std::array<Scalar, ring_storage_words(0)> no_sensor_history_{};
+    std::array<Scalar, ring_storage_words(kOutletTapCount)> outlet_history_{};
+    std::array<Scalar, ring_storage_words(kInputTapCount)> input_history_{};
+    ControllerCore<Scalar> core_{};
+};
+
+}  // namespace pide
