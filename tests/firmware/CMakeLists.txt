@@ -4,7 +4,7 @@
 pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
-          test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp
+          test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp test_outlet_controller.cpp
   LIBS pide::firmware_host pide::gains_pipeline)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -40,6 +40,21 @@ add_test(NAME firmware_compile_fail_input_delay COMMAND ${_fw_syntax_check} -DPI
 set_tests_properties(firmware_compile_fail_input_delay PROPERTIES
   PASS_REGULAR_EXPRESSION "GainsRule::input_delay_has_no_lag")
 add_test(NAME firmware_compile_fail_control COMMAND ${_fw_syntax_check} -Wall -Wextra -Werror)
+
+# The feedback kind and the format: each controller refuses the other kind's
+# header, and a header of the previous format reports its version.
+set(_fw_kind_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/firmware/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail_kind.cpp)
+add_test(NAME firmware_compile_fail_outlet_header_in_controller COMMAND ${_fw_kind_check} -DPIDE_BREAK_OUTLET_IN_STATE)
+set_tests_properties(firmware_compile_fail_outlet_header_in_controller PROPERTIES
+  PASS_REGULAR_EXPRESSION "the gains header is for outlet feedback \\(feedback = outlet\\): use pide::OutletController")
+add_test(NAME firmware_compile_fail_state_header_in_outlet_controller COMMAND ${_fw_kind_check} -DPIDE_BREAK_STATE_IN_OUTLET)
+set_tests_properties(firmware_compile_fail_state_header_in_outlet_controller PROPERTIES
+  PASS_REGULAR_EXPRESSION "the gains header is for state feedback \\(feedback = state\\): use pide::Controller")
+add_test(NAME firmware_compile_fail_stale_format COMMAND ${_fw_kind_check} -DPIDE_BREAK_STALE_FORMAT)
+set_tests_properties(firmware_compile_fail_stale_format PROPERTIES
+  PASS_REGULAR_EXPRESSION "GainsRule::format_version_mismatch")
+add_test(NAME firmware_compile_fail_kind_control COMMAND ${_fw_kind_check} -Wall -Wextra -Werror)
 
 # Every firmware header compiles on its own, in C++17 as the MCU build does
 # (no exceptions, no RTTI), with the firmware warnings ...
