@@ -24,6 +24,10 @@ struct SettingsOfBoth {
     static constexpr double output_filter_tau_s = 0.0;
     static constexpr bool saturation_enabled = false;
     static constexpr double saturation_lo = 0.0, saturation_hi = 0.0;
+    static constexpr bool sensor_range_enabled = false;
+    static constexpr double sensor_range_lo = 0.0, sensor_range_hi = 0.0;
+    static constexpr bool command_limit_enabled = false;
+    static constexpr double command_limit = 0.0;
     static constexpr std::size_t reconstruction_factor = 1;
     static constexpr bool source_correction = false;
     static constexpr std::size_t spatial_correction_count = 0, outlet_correction_count = 0;

@@ -64,6 +64,10 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
     inline constexpr std::size_t outlet_correction_count = 0;                                                    \
     inline constexpr std::array<Scalar, 0> spatial_correction{};                                                 \
     inline constexpr std::array<Scalar, 0> outlet_correction{};                                                  \
+    inline constexpr bool sensor_range_enabled = false;                                                          \
+    inline constexpr double sensor_range_lo = 0.0, sensor_range_hi = 0.0;                                        \
+    inline constexpr bool command_limit_enabled = false;                                                         \
+    inline constexpr double command_limit = 0.0;                                                                 \
     inline constexpr pide::Feedback feedback = pide::Feedback::state;                                            \
     inline constexpr std::size_t outlet_filter_count = 0;                                                        \
     inline constexpr std::size_t input_filter_count = 0;                                                         \
@@ -94,6 +98,10 @@ constexpr std::array<Scalar, N> lag_table(double delay_s, double period_s, doubl
         static constexpr std::size_t outlet_correction_count = 0;                                                \
         static constexpr const std::array<Scalar, 0>& spatial_correction = NS::spatial_correction;               \
         static constexpr const std::array<Scalar, 0>& outlet_correction = NS::outlet_correction;                 \
+        static constexpr bool sensor_range_enabled = false;                                                      \
+        static constexpr double sensor_range_lo = 0.0, sensor_range_hi = 0.0;                                    \
+        static constexpr bool command_limit_enabled = false;                                                     \
+        static constexpr double command_limit = 0.0;                                                             \
         static constexpr pide::Feedback feedback = NS::feedback;                                                 \
         static constexpr std::size_t outlet_filter_count = 0;                                                    \
         static constexpr std::size_t input_filter_count = 0;                                                     \

@@ -41,7 +41,7 @@ constexpr std::array<double, N> filter_table(double scale, double rate, double f
 
 /// A header as gains_gen writes it for `feedback = outlet`, written out by
 /// hand (named members) with chosen filter lengths.
-template <std::size_t Ly, std::size_t Lu, bool Saturate = false, int FilterTauMs = 0>
+template <std::size_t Ly, std::size_t Lu, bool Saturate = false, int FilterTauMs = 0, bool Plausible = false>
 struct OutletGains {
     using Scalar = double;
     static constexpr std::uint32_t format_version = pide::kGainsFormatVersion;
@@ -55,6 +55,11 @@ struct OutletGains {
     static constexpr bool saturation_enabled = Saturate;
     static constexpr double saturation_lo = Saturate ? -0.5 : 0.0;
     static constexpr double saturation_hi = Saturate ? 0.4 : 0.0;
+    static constexpr bool sensor_range_enabled = Plausible;
+    static constexpr double sensor_range_lo = Plausible ? -2.0 : 0.0;
+    static constexpr double sensor_range_hi = Plausible ? 2.0 : 0.0;
+    static constexpr bool command_limit_enabled = Plausible;
+    static constexpr double command_limit = Plausible ? 1.5 : 0.0;
     static constexpr std::size_t reconstruction_factor = 1;
     static constexpr std::size_t spatial_node_count = 0;
     static constexpr std::size_t outlet_lag_count = 0;
@@ -148,6 +153,29 @@ TEST_CASE("outlet controller: a bad outlet sample holds the last good one, flags
     }
     CHECK(controller.last_status().total_bad_samples == 9);
     CHECK(controller.last_status().total_safe_steps == 4);
+}
+
+TEST_CASE("outlet controller: a sample outside sensor_range is a fault like NaN; a large command is flagged") {
+    using G = OutletGains<23, 15, false, 0, true>;  // sensor_range [-2, 2], command_limit 1.5
+    pide::OutletController<G> controller;
+    std::vector<double> seen, applied;
+    std::size_t flagged_commands = 0;
+    for (std::size_t k = 0; k < 100; ++k) {
+        double y = 1.9 * outlet_sample(k) / 1.3;
+        const bool implausible = k == 30 || k == 31 || k == 70;
+        if (implausible) y = k == 70 ? -1e30 : 2.0001;
+        seen.push_back(implausible ? seen.back() : y);
+        const double u = controller.step(y);
+        applied.push_back(u);
+        const pide::StepStatus& st = controller.last_status();
+        CHECK(((st.flags & pide::kOutletSampleBad) != 0) == implausible);
+        CHECK(u == doctest::Approx(static_cast<double>(law_command<G>(seen, applied, k))).epsilon(1e-12));
+        const bool large = std::fabs(u) > 1.5;  // no filter, no clamp: the command is applied
+        CHECK(((st.flags & pide::kCommandOutOfRange) != 0) == large);
+        flagged_commands += large ? 1 : 0;
+    }
+    CHECK(flagged_commands > 0);
+    CHECK(controller.last_status().total_bad_samples == 3);
 }
 
 TEST_CASE("outlet controller: saturation and the output filter act on the applied input the history holds") {

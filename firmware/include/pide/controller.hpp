@@ -152,7 +152,9 @@ public:
 
     /// samples[j] = u(y_j, t_k), j = 0..sensor_count-1 (the last is the outlet u(1, t_k)).
     /// Returns the input to apply for the next period.
-    Scalar step(const Scalar* samples) noexcept { return core_.step(law_tables(), buffers(), samples); }
+    Scalar step(const Scalar* samples) noexcept {
+        return core_.template step<kSettings.sensor_range_enabled>(law_tables(), buffers(), samples);
+    }
     Scalar step(const std::array<Scalar, kSensorCount>& samples) noexcept { return step(samples.data()); }
 
     /// Zero history, counters and status.
@@ -173,7 +175,8 @@ public:
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
         return make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
-                               kInputCoefficients.data(), kImplicitGain, kOutputStage);
+                               kInputCoefficients.data(), kImplicitGain, kOutputStage,
+                               make_sample_range<Scalar>(kSettings));
     }
 private:
     LawBuffers<Scalar> buffers() noexcept {

@@ -59,6 +59,9 @@ struct OutputStage {
     bool saturation_enabled = false;
     Scalar saturation_lo = Scalar(0);
     Scalar saturation_hi = Scalar(0);
+    bool command_check_enabled = false;  ///< flag a command outside [command_lo, command_hi]
+    Scalar command_lo = Scalar(0);       ///< -command_limit, or saturation_lo
+    Scalar command_hi = Scalar(0);       ///< command_limit, or saturation_hi
 };
 
 template <class Scalar>
@@ -72,6 +75,7 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     std::size_t input_tap_count = 0;               ///< L_i - 1 >= 1
     Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
     OutputStage<Scalar> output{};
+    SampleRange<Scalar> sample_range{};            ///< read by step<true> only
 };
 
 template <class Scalar>
@@ -81,22 +85,35 @@ struct LawBuffers {  // each ring holds ring_storage_words(taps) words
     Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
 };
 
-/// The output stage of a header's settings: a = T/(tau + T), the saturation limits.
+/// The output stage of a header's settings: a = T/(tau + T), the saturation
+/// limits, and the command range that raises kCommandOutOfRange (command_limit,
+/// else the saturation range, else none).
 template <class Scalar>
 constexpr OutputStage<Scalar> make_output_stage(const GainsSettings& s) {
     const double filter_gain = s.period_s / (s.output_filter_tau_s + s.period_s);
     const double hold_gain = s.output_filter_tau_s / (s.output_filter_tau_s + s.period_s);
-    return OutputStage<Scalar>{static_cast<Scalar>(filter_gain), static_cast<Scalar>(hold_gain), s.saturation_enabled,
-                               static_cast<Scalar>(s.saturation_lo), static_cast<Scalar>(s.saturation_hi)};
+    OutputStage<Scalar> o{static_cast<Scalar>(filter_gain), static_cast<Scalar>(hold_gain), s.saturation_enabled,
+                          static_cast<Scalar>(s.saturation_lo), static_cast<Scalar>(s.saturation_hi)};
+    o.command_check_enabled = s.command_limit_enabled || s.saturation_enabled;
+    o.command_lo = static_cast<Scalar>(s.command_limit_enabled ? -s.command_limit : s.saturation_lo);
+    o.command_hi = static_cast<Scalar>(s.command_limit_enabled ? s.command_limit : s.saturation_hi);
+    return o;
+}
+
+/// The sensor range of a header's settings (disabled: only non-finite samples are bad).
+template <class Scalar>
+constexpr SampleRange<Scalar> make_sample_range(const GainsSettings& s) {
+    return SampleRange<Scalar>{s.sensor_range_enabled, static_cast<Scalar>(s.sensor_range_lo),
+                               static_cast<Scalar>(s.sensor_range_hi)};
 }
 
 /// The step's view of a law: shape, the three padded coefficient tables and the output stage.
 template <class Scalar>
 constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar* spatial, const Scalar* outlet,
                                             const Scalar* input, Scalar implicit_gain,
-                                            const OutputStage<Scalar>& output) {
+                                            const OutputStage<Scalar>& output, const SampleRange<Scalar>& range) {
     return LawTables<Scalar>{spatial, shape.spatial.row_width, shape.spatial.history_rows, outlet,
-                             shape.outlet_tap_count(), input, shape.input_tap_count(), implicit_gain, output};
+                             shape.outlet_tap_count(), input, shape.input_tap_count(), implicit_gain, output, range};
 }
 
 template <class Scalar>
@@ -130,6 +147,8 @@ public:
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
     }
 
+    /// kCheckRange: samples outside t.sample_range are bad too (the header's sensor_range).
+    template <bool kCheckRange = false>
     PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
         StepStatus& st = status_;
         std::uint32_t flags = kStatusOk;
@@ -138,7 +157,11 @@ public:
         const Scalar* previous_row = b.sensor_history + row_head_ * width;
         row_head_ = ring_previous_slot(row_head_, t.sensor_row_count);
         Scalar* row = b.sensor_history + row_head_ * width;
-        const std::uint32_t bad_sensors = copy_finite(samples, previous_row, row, width);
+        std::uint32_t bad_sensors = 0;
+        if constexpr (kCheckRange)
+            bad_sensors = copy_in_range(samples, previous_row, row, width, t.sample_range.lo, t.sample_range.hi);
+        else
+            bad_sensors = copy_finite(samples, previous_row, row, width);
         if (!primed_) prime_rows(t, b);
         ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
@@ -146,7 +169,11 @@ public:
         const Scalar last_outlet = b.outlet_history[outlet_head_];
         outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_tap_count);
         std::uint32_t bad_outlet = 0;
-        b.outlet_history[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
+        if constexpr (kCheckRange)
+            b.outlet_history[outlet_head_] =
+                in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet, bad_outlet);
+        else
+            b.outlet_history[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
@@ -158,6 +185,9 @@ public:
         const Scalar command = lanes_total(acc) * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
+        const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
+                                          (is_nan_bit(command) ^ 1u) & out_of_range(command, o.command_lo, o.command_hi);
+        flags |= command_out * kCommandOutOfRange;
         std::uint32_t clipped = 0;
         Scalar applied = clamp_select(o.hold_gain * applied_ + o.filter_gain * command, o.saturation_lo,
                                       o.saturation_hi, static_cast<std::uint32_t>(o.saturation_enabled), clipped);

@@ -8,6 +8,9 @@
 //     mask = 0 - bad                                              (all ones if bad)
 //     out  = bits(x) & ~mask | bits(fallback) & mask
 //
+// A sample range [lo, hi] (sensor_range) uses the same ordering: NaN and
+// values outside it are bad.
+//
 // Ordered comparisons use the same bits: key(x) = 2^(w-1) + (x < 0 ? -|x| : |x|)
 // (w = bit width, |x| = bits without the sign) orders finite values and
 // infinities as the reals do (-0 = +0), and a < b on keys is the borrow of
@@ -151,6 +154,50 @@ inline std::uint32_t copy_finite(const Scalar* __restrict samples, const Scalar*
         bad_count = static_cast<Bits>(bad_count + bad);
     }
     return static_cast<std::uint32_t>(bad_count);
+}
+
+/// The range a sample must lie in to be stored (sensor_range of the header);
+/// disabled, only non-finite samples are bad.
+template <class Scalar>
+struct SampleRange {
+    bool enabled = false;
+    Scalar lo = Scalar(0);
+    Scalar hi = Scalar(0);
+};
+
+/// 1 when x is NaN or outside [lo, hi] (lo <= hi, both finite), else 0. No branch on the data.
+template <class Scalar>
+inline std::uint32_t out_of_range(Scalar x, Scalar lo, Scalar hi) noexcept {
+    const auto kx = detail::order_key(detail::bits_of(x));
+    const auto below = detail::less_bit(kx, detail::order_key(detail::bits_of(lo)));
+    const auto above = detail::less_bit(detail::order_key(detail::bits_of(hi)), kx);
+    return is_nan_bit(x) | static_cast<std::uint32_t>(below | above);
+}
+
+/// x if in [lo, hi], else fallback; adds 1 to bad_count for a sample out of range or NaN.
+template <class Scalar>
+inline Scalar in_range_or(Scalar x, Scalar lo, Scalar hi, Scalar fallback, std::uint32_t& bad_count) noexcept {
+    const std::uint32_t bad = out_of_range(x, lo, hi);
+    bad_count += bad;
+    return select_fallback(bad, x, fallback);
+}
+
+/// copy_finite with [lo, hi] as the good range (NaN, inf and values outside it are bad).
+template <class Scalar>
+inline std::uint32_t copy_in_range(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
+                                   std::size_t n, Scalar lo, Scalar hi) noexcept {
+    std::uint32_t bad_count = 0;
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC ivdep
+#elif defined(__clang__)
+#pragma clang loop vectorize(assume_safety)
+#endif
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t bad = out_of_range(samples[i], lo, hi);
+        out[i] = select_fallback(bad, samples[i], fallback[i]);
+        bad_count += bad;
+    }
+    return bad_count;
 }
 
 }  // namespace pide

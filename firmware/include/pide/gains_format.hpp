@@ -12,6 +12,8 @@
 //   quadrature                                 pide::Quadrature
 //   output_filter_tau_s                        [s], 0: no output filter
 //   saturation_enabled, saturation_lo, _hi     input limits
+//   sensor_range_enabled, sensor_range_lo, _hi plausible samples; others are faults like NaN
+//   command_limit_enabled, command_limit       |U_cmd| above it is flagged (kCommandOutOfRange)
 //   reconstruction_factor                      R (pide::layout::reconstruction_factor)
 //   source_correction                          bool, only with R > 1
 //   feedback                                   pide::Feedback: state (M sensors) or outlet (y = u(1, t) alone)
@@ -86,6 +88,11 @@ struct GainsSettings {
     double saturation_hi = 0.0;
     std::size_t reconstruction_factor = 1;  ///< R
     bool source_correction = false;
+    bool sensor_range_enabled = false;  ///< samples outside [sensor_range_lo, sensor_range_hi] are faults
+    double sensor_range_lo = 0.0;
+    double sensor_range_hi = 0.0;
+    bool command_limit_enabled = false;  ///< flag a command with |U| > command_limit
+    double command_limit = 0.0;
     Feedback feedback = Feedback::state;
     std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
     std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
@@ -194,6 +201,8 @@ enum class GainsRule : std::uint8_t {
     input_delay_has_no_lag,         ///< D1 below 1e-9 T: the input history has no past lag
     output_filter_tau_negative,     ///< output_filter_tau_s must be finite and >= 0
     saturation_lo_above_hi,         ///< saturation_lo must not exceed saturation_hi
+    sensor_range_invalid,           ///< sensor_range_lo < sensor_range_hi, both finite
+    command_limit_invalid,          ///< command_limit must be finite and > 0
     declared_length_mismatch,       ///< a length constant differs from table_lengths(settings)
     table_length_mismatch,          ///< a table's size differs from its length constant
     table_value_not_finite,         ///< a table entry is NaN or infinite
@@ -233,6 +242,8 @@ constexpr const char* gains_rule_message(GainsRule rule) {
                "past input)";
     case GainsRule::output_filter_tau_negative: return "output_filter_tau_s must be finite and >= 0";
     case GainsRule::saturation_lo_above_hi: return "saturation_lo must not exceed saturation_hi";
+    case GainsRule::sensor_range_invalid: return "sensor_range needs finite sensor_range_lo < sensor_range_hi";
+    case GainsRule::command_limit_invalid: return "command_limit must be finite and > 0";
     case GainsRule::declared_length_mismatch:
         return "a table length constant does not match the law shape of the header's settings";
     case GainsRule::table_length_mismatch: return "a table's size does not match its length constant";
@@ -291,6 +302,12 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
     if (!(s.output_filter_tau_s >= 0.0 && s.output_filter_tau_s <= std::numeric_limits<double>::max()))
         return broken(GainsRule::output_filter_tau_negative);
     if (s.saturation_enabled && !(s.saturation_lo <= s.saturation_hi)) return broken(GainsRule::saturation_lo_above_hi);
+    constexpr double largest = std::numeric_limits<double>::max();
+    if (s.sensor_range_enabled && !(s.sensor_range_lo < s.sensor_range_hi && s.sensor_range_lo >= -largest &&
+                                    s.sensor_range_hi <= largest))
+        return broken(GainsRule::sensor_range_invalid);
+    if (s.command_limit_enabled && !detail::finite_positive(s.command_limit))
+        return broken(GainsRule::command_limit_invalid);
     return GainsCheck{};
 }
 

@@ -41,6 +41,11 @@ constexpr GainsSettings header_settings() {
         s.saturation_hi = Gains::saturation_hi;
         s.reconstruction_factor = Gains::reconstruction_factor;
         s.source_correction = Gains::source_correction;
+        s.sensor_range_enabled = Gains::sensor_range_enabled;
+        s.sensor_range_lo = Gains::sensor_range_lo;
+        s.sensor_range_hi = Gains::sensor_range_hi;
+        s.command_limit_enabled = Gains::command_limit_enabled;
+        s.command_limit = Gains::command_limit;
         s.feedback = Gains::feedback;
         s.outlet_filter_length = Gains::outlet_filter_count;
         s.input_filter_length = Gains::input_filter_count;

@@ -103,7 +103,9 @@ public:
     OutletController() noexcept { reset(); }
 
     /// y = u(1, t_k). Returns the input to apply for the next period.
-    Scalar step(Scalar outlet_sample) noexcept { return core_.step(law_tables(), buffers(), &outlet_sample); }
+    Scalar step(Scalar outlet_sample) noexcept {
+        return core_.template step<kSettings.sensor_range_enabled>(law_tables(), buffers(), &outlet_sample);
+    }
 
     /// Zero history, counters and status.
     void reset() noexcept { core_.reset(law_tables(), buffers()); }
@@ -124,7 +126,8 @@ public:
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
         return make_law_tables(kShape, kNoSensorCoefficients.data(), kOutletCoefficients.data(),
-                               kInputCoefficients.data(), kImplicitGain, kOutputStage);
+                               kInputCoefficients.data(), kImplicitGain, kOutputStage,
+                               make_sample_range<Scalar>(kSettings));
     }
 
 private:

@@ -1,6 +1,6 @@
 // pide/status.hpp - what one controller step reports, and the fault policy.
 //
-// A non-finite sample is never stored: the sensor's last good value is used
+// A non-finite sample, or one outside the header's sensor_range, is never stored: the sensor's last good value is used
 // and the step's flags and counters say so. After max_bad_outlet_steps
 // consecutive bad outlet samples (u(1,t) drives the state-delay history) the
 // controller applies safe_output until the outlet is good again; the input
@@ -18,6 +18,8 @@ enum StatusFlag : std::uint32_t {
     kSafeOutput = 1u << 2,        ///< safe_output applied (bad outlet run or non-finite command)
     kSaturated = 1u << 3,         ///< the filtered command was clipped to [lo, hi]
     kCommandNotFinite = 1u << 4,  ///< the law produced a non-finite value (never applied)
+    kCommandOutOfRange = 1u << 5, ///< the law's command (before filter and clamp) is outside
+                                  ///< [-command_limit, command_limit], or the saturation range
 };
 
 struct StepStatus {

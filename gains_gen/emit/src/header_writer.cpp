@@ -56,6 +56,11 @@ std::string header_text(const Generated& generated) {
         {"bool", "saturation_enabled", settings.saturation_enabled ? "true" : "false", ""},
         {"double", "saturation_lo", double_literal(settings.saturation_lo), ""},
         {"double", "saturation_hi", double_literal(settings.saturation_hi), ""},
+        {"bool", "sensor_range_enabled", settings.sensor_range_enabled ? "true" : "false", "samples outside are faults"},
+        {"double", "sensor_range_lo", double_literal(settings.sensor_range_lo), ""},
+        {"double", "sensor_range_hi", double_literal(settings.sensor_range_hi), ""},
+        {"bool", "command_limit_enabled", settings.command_limit_enabled ? "true" : "false", ""},
+        {"double", "command_limit", double_literal(settings.command_limit), "|U_cmd| above it is flagged"},
         {"std::size_t", "reconstruction_factor", std::to_string(settings.reconstruction_factor), "fine nodes per sensor gap"},
     };
     auto length_constants = [&](pide::TableGroup group) {

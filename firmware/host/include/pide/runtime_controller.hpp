@@ -75,7 +75,7 @@ public:
         }
         tables_ = make_law_tables(shape_, spatial_coefficients_.data(), outlet_coefficients_.data(),
                                   input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
-                                  make_output_stage<Scalar>(p));
+                                  make_output_stage<Scalar>(p), make_sample_range<Scalar>(p));
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
@@ -93,7 +93,10 @@ public:
     RuntimeController(const RuntimeController&) = delete;
     RuntimeController& operator=(const RuntimeController&) = delete;
 
-    Scalar step(const Scalar* samples) noexcept { return core_.step(tables_, buffers(), samples); }
+    Scalar step(const Scalar* samples) noexcept {
+        return tables_.sample_range.enabled ? core_.template step<true>(tables_, buffers(), samples)
+                                            : core_.template step<false>(tables_, buffers(), samples);
+    }
     Scalar step(const std::vector<Scalar>& samples) noexcept { return step(samples.data()); }
     void reset() noexcept { core_.reset(tables_, buffers()); }
     template <class InputAtLag, class OutletAtLag>
