@@ -6,6 +6,9 @@ add_library(pide_kernels STATIC
   src/k_march.cpp
   src/kernel_solution.cpp
   src/low_rank.cpp
+  src/observer_gain.cpp
+  src/outlet_fir.cpp
+  src/outlet_observer.cpp
   src/sampled_plant.cpp
   src/solve.cpp
   src/solve_auto.cpp

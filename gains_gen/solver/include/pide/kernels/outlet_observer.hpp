@@ -1,0 +1,127 @@
+// pide/kernels/outlet_observer.hpp - the discrete outlet observer and the control law on its estimate.
+//
+// Grid x_i = i T, i = 0..N, N = 1/T (whole), time t_k = k T: transport is exact (CFL 1).
+// Both delays must be whole numbers of periods, d1 = D1/T, d2 = D2/T. The observer
+// (pide/kernels/observer_gain.hpp) is integrated with the trapezoid rule along the
+// characteristics, implicit in the new time level:
+//
+//     uh_0^k = U_{k-d1}
+//     uh_i^k = uh_{i-1}^{k-1} + (T/2) (S_{i-1}^{k-1} + S_i^k),   i = 1..N
+//     S_i^k  = c_i y_{k-d2} + T [f_ii uh_i/2 + sum_{i<j<N} f_ij uh_j + f_iN uh_N/2]^k + p_i (y_k - uh_N^k)
+//
+// S_i^k needs uh^k at x_j >= x_i only: the sweep runs from i = N down (the node's own
+// trapezoid weight, and p_N at i = N, solved as scalars), O(N^2) per step, O(r N) when
+// f = sum_r a_r(x) b_r(y) (running sums from the outlet). The law is the firmware's
+// (pide/law_tables.hpp) with its quadrature rule on the observer grid, the spatial term
+// on the estimate:
+//
+//     R_k = sum_{i=0}^{N} s_i uh_i^k + sum_{l<L_o} o_l y_{k-l} + sum_{l<L_i} c_l U_{k-l}
+//     s_i = T w_i J(1, x_i)      (w: rule weights over N intervals, pide/spatial_quadrature.hpp)
+//     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2)),  L_o = d2 + 1
+//     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0)),       L_i = d1 + 1
+//
+// with the tables of pide::kernels::sample_tables (M = N + 1 nodes, no reconstruction).
+// The lag-0 input term c_0 U_k makes the law implicit: control() returns
+// U_k = (R_k - c_0 U_k) / (1 - c_0); advance() takes U_k as given and returns R_k.
+//
+// Memory: f as an (N+1) x (N+1) row-major table (row i = f(x_i, .), the part j >= i used)
+// or rank x (N+1) factors; uh, S, c, p and the spatial weights N+1 each; the outlet and
+// input histories are rings of max(L, d + 1) samples.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "pide/gains_format.hpp"
+#include "pide/kernels/kernel_solution.hpp"
+#include "pide/kernels/low_rank.hpp"
+#include "pide/kernels/observer_gain.hpp"
+
+namespace pide::kernels {
+
+struct ObserverOptions {
+    bool allow_low_rank = true;         ///< separable f on the observer grid: O(r N) per step
+    double low_rank_tolerance = 1e-12;  ///< relative to max |f| on the observer nodes
+};
+
+/// The law's coefficients on the observer grid (the three sums above).
+struct OutletLawWeights {
+    std::vector<double> spatial;  ///< s_i, i = 0..N
+    std::vector<double> outlet;   ///< o_l, l = 0..d2
+    std::vector<double> input;    ///< c_l, l = 0..d1 (c_0 the implicit term)
+};
+
+/// Sample ring: at(l) is the l-th newest value pushed (0 before any push).
+class SampleRing {
+public:
+    explicit SampleRing(std::size_t length = 1) : values_(length, 0.0) {}
+    void push(double value) {
+        head_ = head_ == 0 ? values_.size() - 1 : head_ - 1;
+        values_[head_] = value;
+    }
+    double at(std::size_t lag) const { return values_[(head_ + lag) % values_.size()]; }
+    std::size_t length() const { return values_.size(); }
+    void clear();
+
+private:
+    std::vector<double> values_;
+    std::size_t head_ = 0;
+};
+
+class OutletObserver {
+public:
+    /// Throws std::invalid_argument when 1/T, D1/T or D2/T is not whole (within
+    /// pide::layout::kWholeTolerance), when N < 2, or when the gain was solved for other delays.
+    OutletObserver(const KernelSolution& solution, const ObserverGain& gain, double period_s, Quadrature rule,
+                   const ObserverOptions& options = {});
+
+    std::size_t grid() const { return grid_; }
+    double period_s() const { return period_s_; }
+    std::size_t input_delay_steps() const { return input_steps_; }
+    std::size_t state_delay_steps() const { return state_steps_; }
+    /// Rank of f on the observer grid, 0 on the dense path.
+    std::size_t rank() const { return low_rank_ ? low_rank_->rank : 0; }
+    const OutletLawWeights& law() const { return law_; }
+    /// p(x_i) as the observer uses it.
+    std::span<const double> injection() const { return injection_; }
+
+    /// Zero estimate, zero histories.
+    void reset();
+    /// reset(), then U_{-l} = input(l) and y_{-l} = outlet(l) for l >= 1 (lags the
+    /// observer or the law reads); the estimate stays 0 and the source S^{-1} is that of a
+    /// zero estimate with these histories.
+    void preload(const std::function<double(std::size_t lag)>& input,
+                 const std::function<double(std::size_t lag)>& outlet);
+
+    /// Advances the estimate to t_k with the outlet sample y_k and returns R_k with U_k = input.
+    double advance(double outlet_sample, double input);
+    /// Advances with y_k and returns U_k solved from the implicit law (pushed into the history).
+    double control(double outlet_sample);
+
+    /// uh(x_i, t_k), i = 0..N, after the last advance.
+    std::span<const double> estimate() const { return estimate_; }
+
+private:
+    void step_estimate(double outlet_sample);
+    double law_without_input_lag0() const;
+
+    std::size_t grid_;
+    double period_s_;
+    std::size_t input_steps_;
+    std::size_t state_steps_;
+    OutletLawWeights law_;
+    std::vector<double> c_nodes_;
+    std::vector<double> injection_;
+    std::vector<double> f_rows_;               ///< dense path: f_rows_[i (N+1) + j] = f(x_i, y_j)
+    std::optional<LowRank> low_rank_;
+    std::vector<double> f_diagonal_;           ///< f(x_i, x_i) as the integral sees it
+    std::vector<double> implicit_factor_;      ///< 1 / (1 - T^2 f_ii / 4)
+    std::vector<double> estimate_, estimate_next_, source_, source_next_;
+    SampleRing outlet_history_;  ///< y_{k-l} after the push of y_k
+    SampleRing input_history_;   ///< U_{k-1-l} during a step, U_{k-l} after it
+};
+
+}  // namespace pide::kernels

@@ -1,0 +1,184 @@
+#include "pide/kernels/outlet_observer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pide/kernels/tables.hpp"
+#include "pide/law_tables.hpp"
+#include "pide/layout.hpp"
+#include "sampled_plant.hpp"
+
+namespace pide::kernels {
+namespace {
+
+/// n when value/period_s = n is whole (pide::layout's tolerance); nullopt otherwise.
+std::optional<std::size_t> whole_periods(double value, double period_s) {
+    const layout::DelayGrid grid = layout::delay_grid(value, period_s);
+    if (grid.end_fraction > 0.0) return std::nullopt;
+    return grid.whole_lags;
+}
+
+std::size_t require_whole(double value, double period_s, const char* what) {
+    const std::optional<std::size_t> steps = whole_periods(value, period_s);
+    if (!steps || *steps == 0)
+        throw std::invalid_argument(std::string("pide::kernels::OutletObserver: ") + what + " / T = " +
+                                    std::to_string(value / period_s) + " must be a whole number >= 1");
+    return *steps;
+}
+
+bool same_delay(double a, double b) { return std::abs(a - b) <= 1e-12 * (1.0 + std::abs(b)); }
+
+}  // namespace
+
+void SampleRing::clear() {
+    std::fill(values_.begin(), values_.end(), 0.0);
+    head_ = 0;
+}
+
+OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGain& gain, double period_s,
+                               Quadrature rule, const ObserverOptions& options)
+    : period_s_(period_s) {
+    if (!(period_s > 0.0) || !std::isfinite(period_s))
+        throw std::invalid_argument("pide::kernels::OutletObserver: period must be > 0");
+    const double d1 = solution.input_delay_s();
+    const double d2 = solution.state_delay_s();
+    if (!same_delay(gain.plant().input_delay_s, d1) || !same_delay(gain.plant().state_delay_s, d2))
+        throw std::invalid_argument("pide::kernels::OutletObserver: the observer gain was solved for other delays");
+    if (!gain.plant().c || !gain.plant().f)
+        throw std::invalid_argument("pide::kernels::OutletObserver: the gain's plant needs c and f");
+    grid_ = require_whole(1.0, period_s, "1");
+    if (grid_ < 2) throw std::invalid_argument("pide::kernels::OutletObserver: 1/T must be at least 2");
+    input_steps_ = require_whole(d1, period_s, "D1");
+    state_steps_ = require_whole(d2, period_s, "D2");
+
+    const std::size_t n = grid_;
+    const std::size_t nodes = n + 1;
+    const double h = 1.0 / static_cast<double>(n);  // = T
+    auto x = [h](std::size_t i) { return static_cast<double>(i) * h; };
+
+    const ControllerTables tables = sample_tables(solution, period_s, nodes, 1);
+    const LawShape shape = make_law_shape(rule, nodes, 1, period_s, d1, d2);
+    law_.spatial.resize(nodes);
+    for (std::size_t i = 0; i < n; ++i) law_.spatial[i] = spatial_coefficient(shape.spatial, tables.j1.data(), 0, i);
+    law_.spatial[n] = spatial_outlet_coefficient(shape.spatial, tables.j1.data());
+    law_.outlet.resize(shape.outlet.history_length);
+    for (std::size_t l = 0; l < law_.outlet.size(); ++l)
+        law_.outlet[l] = delay_coefficient(shape.outlet, period_s, 1.0 / d2, tables.g1.data(), l);
+    law_.input.resize(shape.input.history_length);
+    for (std::size_t l = 0; l < law_.input.size(); ++l)
+        law_.input[l] = delay_coefficient(shape.input, period_s, 1.0, tables.j0.data(), l);
+
+    c_nodes_.resize(nodes);
+    injection_.resize(nodes);
+    const bool gain_on_nodes = gain.grid() % n == 0;
+    for (std::size_t i = 0; i < nodes; ++i) {
+        c_nodes_[i] = gain.plant().c(x(i));
+        injection_[i] = gain_on_nodes ? gain.injection_node(i * (gain.grid() / n)) : gain.injection(x(i));
+    }
+
+    std::vector<double> by_y(nodes * nodes);  // by_y[j (N+1) + i] = f(x_i, y_j)
+    for (std::size_t j = 0; j < nodes; ++j)
+        for (std::size_t i = 0; i < nodes; ++i) by_y[j * nodes + i] = gain.plant().f(x(i), x(j));
+    if (options.allow_low_rank) low_rank_ = low_rank_factor_samples(by_y, n, options.low_rank_tolerance);
+    f_diagonal_.resize(nodes);
+    if (low_rank_) {
+        for (std::size_t i = 0; i < nodes; ++i) {
+            double value = 0.0;
+            for (std::size_t r = 0; r < low_rank_->rank; ++r) value += low_rank_->a[r][i] * low_rank_->b[r][i];
+            f_diagonal_[i] = value;
+        }
+    } else {
+        f_rows_.resize(nodes * nodes);
+        for (std::size_t i = 0; i < nodes; ++i)
+            for (std::size_t j = 0; j < nodes; ++j) f_rows_[i * nodes + j] = by_y[j * nodes + i];
+        for (std::size_t i = 0; i < nodes; ++i) f_diagonal_[i] = f_rows_[i * nodes + i];
+    }
+    implicit_factor_.resize(nodes);
+    for (std::size_t i = 0; i < nodes; ++i) implicit_factor_[i] = 1.0 / (1.0 - 0.25 * h * h * f_diagonal_[i]);
+
+    estimate_.assign(nodes, 0.0);
+    estimate_next_.assign(nodes, 0.0);
+    source_.assign(nodes, 0.0);
+    source_next_.assign(nodes, 0.0);
+    outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
+    input_history_ = SampleRing(std::max(law_.input.size(), input_steps_ + 1));
+}
+
+void OutletObserver::reset() {
+    std::fill(estimate_.begin(), estimate_.end(), 0.0);
+    std::fill(source_.begin(), source_.end(), 0.0);
+    outlet_history_.clear();
+    input_history_.clear();
+}
+
+void OutletObserver::preload(const std::function<double(std::size_t lag)>& input,
+                             const std::function<double(std::size_t lag)>& outlet) {
+    reset();
+    for (std::size_t lag = input_history_.length(); lag >= 1; --lag) input_history_.push(input(lag));
+    for (std::size_t lag = outlet_history_.length(); lag >= 1; --lag) outlet_history_.push(outlet(lag));
+    // outlet_history_.at(l) = y_{-1-l} until y_0 is pushed.
+    const double newest = outlet_history_.at(0);
+    const double delayed = outlet_history_.at(state_steps_);
+    for (std::size_t i = 0; i <= grid_; ++i) source_[i] = c_nodes_[i] * delayed + injection_[i] * newest;
+}
+
+void OutletObserver::step_estimate(double outlet_sample) {
+    const std::size_t n = grid_;
+    const double h = 1.0 / static_cast<double>(n);
+    const double half = 0.5 * h;
+    outlet_history_.push(outlet_sample);
+    const double delayed = outlet_history_.at(state_steps_);
+    double* next = estimate_next_.data();
+    double* source = source_next_.data();
+    const std::size_t rank = this->rank();
+    std::array<double, kMaxLowRank> running{};
+
+    next[0] = input_history_.at(input_steps_ - 1);
+    const double outlet_known = estimate_[n - 1] + half * (source_[n - 1] + c_nodes_[n] * delayed + injection_[n] * outlet_sample);
+    next[n] = outlet_known / (1.0 + half * injection_[n]);
+    const double innovation = outlet_sample - next[n];
+    source[n] = c_nodes_[n] * delayed + injection_[n] * innovation;
+    for (std::size_t r = 0; r < rank; ++r) running[r] = half * low_rank_->b[r][n] * next[n];
+
+    for (std::size_t i = n; i-- > 0;) {
+        double integral = 0.0;  // without the node's own term
+        if (rank == 0) {
+            const double* row = f_rows_.data() + i * (n + 1);
+            integral = h * (detail::dot(row + i + 1, next + i + 1, n - 1 - i) + 0.5 * row[n] * next[n]);
+        } else {
+            for (std::size_t r = 0; r < rank; ++r) integral += low_rank_->a[r][i] * running[r];
+        }
+        const double known = c_nodes_[i] * delayed + injection_[i] * innovation + integral;
+        if (i > 0) next[i] = (estimate_[i - 1] + half * (source_[i - 1] + known)) * implicit_factor_[i];
+        source[i] = known + half * f_diagonal_[i] * next[i];
+        for (std::size_t r = 0; r < rank; ++r) running[r] += h * low_rank_->b[r][i] * next[i];
+    }
+    std::swap(estimate_, estimate_next_);
+    std::swap(source_, source_next_);
+}
+
+double OutletObserver::law_without_input_lag0() const {
+    double sum = detail::dot(law_.spatial.data(), estimate_.data(), grid_ + 1);
+    for (std::size_t l = 0; l < law_.outlet.size(); ++l) sum += law_.outlet[l] * outlet_history_.at(l);
+    for (std::size_t l = 1; l < law_.input.size(); ++l) sum += law_.input[l] * input_history_.at(l - 1);
+    return sum;
+}
+
+double OutletObserver::advance(double outlet_sample, double input) {
+    step_estimate(outlet_sample);
+    const double value = law_without_input_lag0() + law_.input[0] * input;
+    input_history_.push(input);
+    return value;
+}
+
+double OutletObserver::control(double outlet_sample) {
+    step_estimate(outlet_sample);
+    const double value = law_without_input_lag0() / (1.0 - law_.input[0]);
+    input_history_.push(value);
+    return value;
+}
+
+}  // namespace pide::kernels
