@@ -7,5 +7,5 @@ pide_add_test(test_solver
 
 # Output feedback: the observer gain P, the discrete outlet observer and its FIR form.
 pide_add_test(test_outlet
-  SOURCES test_observer_gain.cpp test_observer_error.cpp
+  SOURCES test_observer_gain.cpp test_observer_error.cpp test_outlet_fir.cpp
   LIBS pide::kernels)

@@ -36,7 +36,7 @@
 namespace pide::kernels {
 
 struct FirOptions {
-    double tail_tolerance = 1e-7;  ///< sum |dropped| / sum |kept| allowed per filter
+    double tail_tolerance = 1e-8;  ///< sum |dropped| / sum |kept| allowed per filter (about 1 + D + 1 at T = 0.01 for the paper cases)
     double horizon_extra_s = 4.0;  ///< responses computed to 1 + D + this [s]
     ObserverOptions observer;
 };
