@@ -23,3 +23,6 @@ pide_add_test(host_sim_hil_test SOURCES host_in_the_loop_test.cpp
 target_compile_definitions(host_sim_hil_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
+
+# Output feedback from the outlet sensor: the FIR form of observer + law and the explicit observer in the loop.
+pide_add_test(host_sim_outlet_test SOURCES outlet_loop_test.cpp LIBS pide::sim)

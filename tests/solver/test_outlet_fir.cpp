@@ -1,7 +1,8 @@
 // The FIR form of observer + law against an explicit observer and law written here:
 // the same discretisation (trapezoid along the characteristics of the CFL-1 grid,
-// trapezoid integral in y, the law's rule on the estimate), but each implicit time level
-// is solved by fixed-point iteration instead of the sweep, and the law's weights are
+// trapezoid integral in y over cells with the held input's jumps at the nodes, the law's
+// rule on the estimate), but each implicit time level is solved by fixed-point iteration
+// instead of the sweep, the integral is summed cell by cell, and the law's weights are
 // taken from the rule weights directly.
 #include <doctest/doctest.h>
 
@@ -21,13 +22,28 @@ using pide::kernels::KernelSolution;
 using pide::kernels::ObserverGain;
 using pide::kernels::OutletFir;
 
+using pide::kernels::OutletLawSampling;
+
+/// Samples by absolute step m (0 before step 0 and past the newest).
+class History {
+public:
+    void push(double value) { values_.push_back(value); }
+    double operator()(long m) const {
+        return m >= 0 && m < static_cast<long>(values_.size()) ? values_[static_cast<std::size_t>(m)] : 0.0;
+    }
+    long newest() const { return static_cast<long>(values_.size()) - 1; }
+
+private:
+    std::vector<double> values_;
+};
+
 class ExplicitObserverLaw {
 public:
     ExplicitObserverLaw(const pide::kernels::Plant& plant, const KernelSolution& solution, const ObserverGain& gain,
-                        std::size_t grid, pide::Quadrature rule)
-        : n_(grid), t_(1.0 / static_cast<double>(grid)) {
-        d1_ = static_cast<std::size_t>(std::lround(plant.input_delay_s * static_cast<double>(n_)));
-        d2_ = static_cast<std::size_t>(std::lround(plant.state_delay_s * static_cast<double>(n_)));
+                        std::size_t grid, pide::Quadrature rule, OutletLawSampling law)
+        : n_(grid), t_(1.0 / static_cast<double>(grid)), law_(law) {
+        d1_ = std::lround(plant.input_delay_s * static_cast<double>(n_));
+        d2_ = std::lround(plant.state_delay_s * static_cast<double>(n_));
         const std::size_t ratio = gain.grid() / n_;
         for (std::size_t i = 0; i <= n_; ++i) {
             const double x = static_cast<double>(i) * t_;
@@ -36,59 +52,95 @@ public:
             spatial_.push_back(t_ * pide::quadrature::rule_weight(rule, n_, i) * solution.j1(x));
             for (std::size_t j = 0; j <= n_; ++j) f_.push_back(plant.f(x, static_cast<double>(j) * t_));
         }
-        for (std::size_t l = 0; l <= d2_; ++l)
-            outlet_.push_back(t_ * pide::quadrature::rule_weight(rule, d2_, l) *
+        const auto d1 = static_cast<std::size_t>(d1_), d2 = static_cast<std::size_t>(d2_);
+        for (std::size_t l = 0; l <= d2; ++l)
+            outlet_.push_back(t_ * pide::quadrature::rule_weight(rule, d2, l) *
                               solution.g1(1.0 - static_cast<double>(l) * t_ / plant.state_delay_s) / plant.state_delay_s);
-        for (std::size_t l = 0; l <= d1_; ++l)
-            input_.push_back(t_ * pide::quadrature::rule_weight(rule, d1_, l) *
+        for (std::size_t l = 0; l <= d1; ++l)
+            input_.push_back(t_ * pide::quadrature::rule_weight(rule, d1, l) *
                              solution.j0(static_cast<double>(l) * t_ / plant.input_delay_s));
         uh_.assign(n_ + 1, 0.0);
         source_.assign(n_ + 1, 0.0);
     }
 
-    /// y_k and U_k given; returns the law's value at t_k (U_k in its lag-0 term).
+    /// y_k and U_k given; returns the law's value at t_k with U_k where the law reads it.
     double advance(double y, double u) {
-        ys_.push_back(y);
-        us_.push_back(u);
-        const std::size_t k = ys_.size() - 1;
-        const double delayed = k >= d2_ ? ys_[k - d2_] : 0.0;
-        const double inlet = k >= d1_ ? us_[k - d1_] : 0.0;
-        std::vector<double> next = uh_;
-        next[0] = inlet;
-        std::vector<double> next_source(n_ + 1, 0.0);
+        ys_.push(y);
+        us_.push(u);
+        const long k = ys_.newest();
+        level(k, y, false, uh_, source_);
+        if (law_ == OutletLawSampling::firmware) {
+            double value = 0.0;
+            for (std::size_t i = 0; i <= n_; ++i) value += spatial_[i] * uh_[i];
+            for (long l = 0; l <= d2_; ++l) value += outlet_[static_cast<std::size_t>(l)] * ys_(k - l);
+            for (long l = 0; l <= d1_; ++l) value += input_[static_cast<std::size_t>(l)] * us_(k - l);
+            return value;
+        }
+        // The mean of the law over the hold [t_k, t_{k+1}]: its values at t_k^- and t_{k+1}^-, the
+        // latter on the estimate one step ahead with zero innovation.
+        std::vector<double> ahead = uh_, ahead_source = source_;
+        level(k + 1, 0.0, true, ahead, ahead_source);
+        return 0.5 * (hold_law(k, uh_, y) + hold_law(k + 1, ahead, ahead[n_]));
+    }
+
+private:
+    /// The jump at x_i at t_m, U_{m-i-d1} - U_{m-i-d1-1}; x_N's is the outlet's.
+    double jump(long m, std::size_t i) const {
+        const long inlet_step = m - static_cast<long>(i) - d1_;
+        return us_(inlet_step) - us_(inlet_step - 1);
+    }
+
+    /// Advances (uh, source) from level m - 1 to level m by fixed-point iteration.
+    void level(long m, double y, bool zero_innovation, std::vector<double>& uh, std::vector<double>& source) const {
+        const double delayed = ys_(m - d2_) - 0.5 * jump(m - d2_, n_);
+        std::vector<double> next = uh, next_source(n_ + 1, 0.0);
+        next[0] = us_(m - d1_);
+        auto source_at = [&](std::size_t i) {
+            double integral = 0.0;  // each cell with the sides facing it: uh_j - J_j right of x_j, uh_{j+1} left of x_{j+1}
+            const double* row = f_.data() + i * (n_ + 1);
+            for (std::size_t j = i; j < n_; ++j) integral += 0.5 * (row[j] * (next[j] - jump(m, j)) + row[j + 1] * next[j + 1]);
+            const double innovation = zero_innovation ? 0.0 : y - next[n_];
+            return c_[i] * delayed + t_ * integral + p_[i] * innovation;
+        };
         for (int iteration = 0; iteration < 200; ++iteration) {
-            for (std::size_t i = 0; i <= n_; ++i) next_source[i] = source(next, i, y, delayed);
+            for (std::size_t i = 0; i <= n_; ++i) next_source[i] = source_at(i);
             double change = 0.0;
             for (std::size_t i = 1; i <= n_; ++i) {
-                const double value = uh_[i - 1] + 0.5 * t_ * (source_[i - 1] + next_source[i]);
+                const double value = uh[i - 1] + 0.5 * t_ * (source[i - 1] + next_source[i]);
                 change = std::max(change, std::abs(value - next[i]));
                 next[i] = value;
             }
             if (change <= 1e-15 * (1.0 + std::abs(next[n_]))) break;
         }
-        for (std::size_t i = 0; i <= n_; ++i) next_source[i] = source(next, i, y, delayed);
-        uh_ = next;
-        source_ = next_source;
-        double value = 0.0;
-        for (std::size_t i = 0; i <= n_; ++i) value += spatial_[i] * uh_[i];
-        for (std::size_t l = 0; l <= d2_ && l <= k; ++l) value += outlet_[l] * ys_[k - l];
-        for (std::size_t l = 0; l <= d1_ && l <= k; ++l) value += input_[l] * us_[k - l];
+        for (std::size_t i = 0; i <= n_; ++i) next_source[i] = source_at(i);
+        uh = next;
+        source = next_source;
+    }
+
+    /// The law at t_m^- on the one-sided values of the held input: x = 0+ the older side,
+    /// inner nodes their means, x = 1- the newer; u(1, t_m^-) the older side, u(1, t_{m-d2}^+)
+    /// the newer; U(t_m^-) = U_{m-1}, U(t_{m-d1}^+) = U_{m-d1}. y_m = outlet_now.
+    double hold_law(long m, const std::vector<double>& uh, double outlet_now) const {
+        double value = spatial_[0] * (uh[0] - jump(m, 0)) + spatial_[n_] * uh[n_];
+        for (std::size_t i = 1; i < n_; ++i) value += spatial_[i] * (uh[i] - 0.5 * jump(m, i));
+        auto y = [&](long step) { return step == m ? outlet_now : ys_(step); };
+        for (long l = 0; l <= d2_; ++l) {
+            const double side = l == 0 ? 1.0 : (l == d2_ ? 0.0 : 0.5);
+            value += outlet_[static_cast<std::size_t>(l)] * (y(m - l) - side * jump(m - l, n_));
+        }
+        for (long l = 0; l <= d1_; ++l) {
+            const double held = l == 0 ? us_(m - 1) : (l == d1_ ? us_(m - l) : 0.5 * (us_(m - l) + us_(m - l - 1)));
+            value += input_[static_cast<std::size_t>(l)] * held;
+        }
         return value;
     }
 
-private:
-    double source(const std::vector<double>& uh, std::size_t i, double y, double delayed) const {
-        double integral = 0.0;
-        for (std::size_t j = i; j <= n_; ++j) {
-            const double weight = (j == i || j == n_) ? 0.5 : 1.0;
-            if (i < n_) integral += weight * f_[i * (n_ + 1) + j] * uh[j];
-        }
-        return c_[i] * delayed + t_ * integral + p_[i] * (y - uh[n_]);
-    }
-
-    std::size_t n_, d1_ = 0, d2_ = 0;
+    std::size_t n_;
+    long d1_ = 0, d2_ = 0;
     double t_;
-    std::vector<double> c_, p_, f_, spatial_, outlet_, input_, uh_, source_, ys_, us_;
+    OutletLawSampling law_;
+    std::vector<double> c_, p_, f_, spatial_, outlet_, input_, uh_, source_;
+    History ys_, us_;
 };
 
 /// sum_l k_y[l] y_{k-l} + sum_l k_u[l] U_{k-l} (zero before step 0).
@@ -118,14 +170,15 @@ Setup setup(double d1, double d2, std::size_t observer_grid) {
     return {plant, solution, gain};
 }
 
-void compare_with_explicit(double d1, double d2, pide::Quadrature rule, double tail_tolerance) {
+void compare_with_explicit(double d1, double d2, pide::Quadrature rule, OutletLawSampling law, double tail_tolerance) {
     constexpr std::size_t kGrid = 50;
     const Setup s = setup(d1, d2, kGrid);
     FirOptions options;
     options.tail_tolerance = tail_tolerance;
+    options.observer.law = law;
     const OutletFir fir = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, rule, options);
     REQUIRE(fir.observer_grid == kGrid);
-    ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, rule);
+    ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, rule, law);
 
     std::mt19937_64 engine(7);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -146,7 +199,7 @@ void compare_with_explicit(double d1, double d2, pide::Quadrature rule, double t
         if (k >= start_up) difference = std::max(difference, error);
         else start_difference = std::max(start_difference, error);
     }
-    MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", rule " << static_cast<int>(rule) << ", tail tolerance "
+    MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", rule " << static_cast<int>(rule) << ", law " << static_cast<int>(law) << ", tail tolerance "
                     << tail_tolerance << ": windows " << fir.y_window.window_s << " s (" << fir.k_y.size() << " taps), "
                     << fir.u_window.window_s << " s (" << fir.k_u.size() << "), dropped " << fir.y_window.dropped_tail
                     << ", " << fir.u_window.dropped_tail << "; max |R| " << largest << ", max |R_fir - R| "
@@ -159,14 +212,16 @@ void compare_with_explicit(double d1, double d2, pide::Quadrature rule, double t
 }  // namespace
 
 TEST_CASE("outlet FIR: equals the explicit observer and law for random outlet and input sequences") {
-    compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, 0.0);
-    compare_with_explicit(2.0, 1.0, pide::Quadrature::trapezoid, 0.0);
-    compare_with_explicit(1.0, 2.0, pide::Quadrature::simpson_alt, 0.0);
-    compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, 1e-8);
-    compare_with_explicit(2.0, 1.0, pide::Quadrature::simpson_alt, 1e-8);
+    for (OutletLawSampling law : {OutletLawSampling::hold, OutletLawSampling::firmware}) {
+        compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, law, 0.0);
+        compare_with_explicit(2.0, 1.0, pide::Quadrature::trapezoid, law, 0.0);
+        compare_with_explicit(1.0, 2.0, pide::Quadrature::simpson_alt, law, 0.0);
+        compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, law, 1e-8);
+        compare_with_explicit(2.0, 1.0, pide::Quadrature::simpson_alt, law, 1e-8);
+    }
 }
 
-TEST_CASE("outlet FIR: default windows are about 1 + D + 1, tails as reported") {
+TEST_CASE("outlet FIR: default windows are about 1 + D2 + 1 and 2 + D1 + D2 + 1, tails as reported") {
     constexpr std::size_t kGrid = 100;
     for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         const Setup s = setup(d1, d2, kGrid);
@@ -177,8 +232,8 @@ TEST_CASE("outlet FIR: default windows are about 1 + D + 1, tails as reported") 
                         << fir.u_window.dropped_tail << "), implicit gain " << fir.implicit_gain);
         CHECK(fir.y_window.window_s >= 1.0 + d2 + 0.5);
         CHECK(fir.y_window.window_s <= 1.0 + d2 + 1.5);
-        CHECK(fir.u_window.window_s >= 1.0 + d1 + 0.5);
-        CHECK(fir.u_window.window_s <= 1.0 + d1 + 1.5);
+        CHECK(fir.u_window.window_s >= 2.0 + d1 + d2 + 0.5);
+        CHECK(fir.u_window.window_s <= 2.0 + d1 + d2 + 1.5);
         CHECK(fir.y_window.dropped_tail <= 1e-8);
         CHECK(fir.u_window.dropped_tail <= 1e-8);
         // Dropped: the tail beyond the cut, recomputed from the uncut response.
@@ -195,24 +250,34 @@ TEST_CASE("outlet FIR: default windows are about 1 + D + 1, tails as reported") 
         for (std::size_t l = bulk + 1; l < full.k_y.size(); ++l) tail_peak = std::max(tail_peak, std::abs(full.k_y[l]));
         MESSAGE("max |k_y| past 1 + D2: " << tail_peak << " of peak " << full.y_window.peak);
         CHECK(tail_peak <= 1e-3 * full.y_window.peak);
-        // k_u[0] is the law's lag-0 input weight: T w_0 J(0, 0).
-        CHECK(fir.k_u[0] == doctest::Approx(0.5 * s.solution.j0(0.0) / kGrid).epsilon(1e-12));
+        // k_u[0]: the hold law's weight of U_k, half of its weight at t_{k+1}^- (trapezoid:
+        // T J(0,0)/2 at lag 0 and T J(T/D1, 0) at lag 1, on the mean of U_k and U_{k-1}).
+        const double t = 1.0 / kGrid;
+        CHECK(fir.k_u[0] == doctest::Approx(0.5 * (0.5 * t * s.solution.j0(0.0) + 0.5 * t * s.solution.j0(t / d1))).epsilon(1e-12));
+        FirOptions firmware;
+        firmware.observer.law = OutletLawSampling::firmware;
+        const OutletFir at_samples = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::trapezoid, firmware);
+        CHECK(at_samples.k_u[0] == doctest::Approx(0.5 * t * s.solution.j0(0.0)).epsilon(1e-12));
     }
 }
 
 TEST_CASE("outlet FIR: the library observer's advance() matches the explicit observer step by step") {
     constexpr std::size_t kGrid = 40;
     const Setup s = setup(2.0, 1.0, kGrid);
-    pide::kernels::OutletObserver observer(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::simpson_alt);
-    ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, pide::Quadrature::simpson_alt);
-    std::mt19937_64 engine(11);
-    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    double difference = 0.0;
-    for (int k = 0; k < 400; ++k) {
-        const double y = uniform(engine), u = uniform(engine);
-        difference = std::max(difference, std::abs(observer.advance(y, u) - reference.advance(y, u)));
+    for (OutletLawSampling law : {OutletLawSampling::hold, OutletLawSampling::firmware}) {
+        pide::kernels::ObserverOptions options;
+        options.law = law;
+        pide::kernels::OutletObserver observer(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::simpson_alt, options);
+        ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, pide::Quadrature::simpson_alt, law);
+        std::mt19937_64 engine(11);
+        std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+        double difference = 0.0;
+        for (int k = 0; k < 400; ++k) {
+            const double y = uniform(engine), u = uniform(engine);
+            difference = std::max(difference, std::abs(observer.advance(y, u) - reference.advance(y, u)));
+        }
+        CHECK(difference <= 1e-12);
     }
-    CHECK(difference <= 1e-12);
 }
 
 TEST_CASE("outlet FIR: refused grids and delays") {

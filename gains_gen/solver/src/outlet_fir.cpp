@@ -79,10 +79,14 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     const std::size_t y_lags = observer.law().outlet.size();
     const std::size_t u_lags = observer.law().input.size();
     const Response y_response = impulse_response(observer, true, n + d2 + 1 + extra, n + d2 + 1);
-    const Response u_response = impulse_response(observer, false, n + d1 + 1 + extra, n + d1 + 1);
+    // A held input's step reaches the outlet after d1 + N and, through the delayed outlet's
+    // mean, the source d2 later.
+    const std::size_t u_bulk = n + d1 + 1 + (observer.tracks_input_jumps() ? d2 + n + 1 : 0);
+    const Response u_response = impulse_response(observer, false, u_bulk + extra, u_bulk);
     fir.y_window = cut(y_response.values, y_lags, options.tail_tolerance, period_s, fir.k_y);
     fir.u_window = cut(u_response.values, u_lags, options.tail_tolerance, period_s, fir.k_u);
     fir.implicit_gain = 1.0 / (1.0 - fir.k_u[0]);
+    fir.law = observer.law_sampling();
     return fir;
 }
 

@@ -103,8 +103,19 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
     estimate_next_.assign(nodes, 0.0);
     source_.assign(nodes, 0.0);
     source_next_.assign(nodes, 0.0);
+    mean_.assign(nodes, 0.0);
+    jump_.assign(nodes, 0.0);
+    jump_next_.assign(nodes, 0.0);
+    predicted_.assign(nodes, 0.0);
+    predicted_mean_.assign(nodes, 0.0);
+    predicted_source_.assign(nodes, 0.0);
+    track_jumps_ = options.track_input_jumps;
+    law_sampling_ = options.law;
+    if (law_sampling_ == OutletLawSampling::hold && !track_jumps_)
+        throw std::invalid_argument("pide::kernels::OutletObserver: the hold law needs track_input_jumps");
     outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
-    input_history_ = SampleRing(std::max(law_.input.size(), input_steps_ + 1));
+    const std::size_t jump_lags = track_jumps_ ? state_steps_ + n + input_steps_ + 2 : input_steps_ + 1;
+    input_history_ = SampleRing(std::max(law_.input.size(), jump_lags));
 }
 
 void OutletObserver::reset() {
@@ -125,58 +136,130 @@ void OutletObserver::preload(const std::function<double(std::size_t lag)>& input
     for (std::size_t i = 0; i <= grid_; ++i) source_[i] = c_nodes_[i] * delayed + injection_[i] * newest;
 }
 
-void OutletObserver::step_estimate(double outlet_sample) {
+void OutletObserver::sweep(const SweepInput& in, const double* old_estimate, const double* old_source, double* next,
+                           double* mean, double* source) const {
     const std::size_t n = grid_;
     const double h = 1.0 / static_cast<double>(n);
     const double half = 0.5 * h;
-    outlet_history_.push(outlet_sample);
-    const double delayed = outlet_history_.at(state_steps_);
-    double* next = estimate_next_.data();
-    double* source = source_next_.data();
+    const double* jump = in.jump;
     const std::size_t rank = this->rank();
     std::array<double, kMaxLowRank> running{};
 
-    next[0] = input_history_.at(input_steps_ - 1);
-    const double outlet_known = estimate_[n - 1] + half * (source_[n - 1] + c_nodes_[n] * delayed + injection_[n] * outlet_sample);
-    next[n] = outlet_known / (1.0 + half * injection_[n]);
-    const double innovation = outlet_sample - next[n];
-    source[n] = c_nodes_[n] * delayed + injection_[n] * innovation;
+    next[0] = in.inlet;
+    const double outlet_known = old_estimate[n - 1] + half * (old_source[n - 1] + c_nodes_[n] * in.delayed);
+    next[n] = in.zero_innovation ? outlet_known
+                                 : (outlet_known + half * injection_[n] * in.outlet_sample) / (1.0 + half * injection_[n]);
+    mean[n] = next[n];
+    const double innovation = in.zero_innovation ? 0.0 : in.outlet_sample - next[n];
+    source[n] = c_nodes_[n] * in.delayed + injection_[n] * innovation;
     for (std::size_t r = 0; r < rank; ++r) running[r] = half * low_rank_->b[r][n] * next[n];
 
     for (std::size_t i = n; i-- > 0;) {
-        double integral = 0.0;  // without the node's own term
+        double integral = 0.0;  // without the node's own cell side
         if (rank == 0) {
             const double* row = f_rows_.data() + i * (n + 1);
-            integral = h * (detail::dot(row + i + 1, next + i + 1, n - 1 - i) + 0.5 * row[n] * next[n]);
+            integral = h * (detail::dot(row + i + 1, mean + i + 1, n - 1 - i) + 0.5 * row[n] * next[n]);
         } else {
             for (std::size_t r = 0; r < rank; ++r) integral += low_rank_->a[r][i] * running[r];
         }
-        const double known = c_nodes_[i] * delayed + injection_[i] * innovation + integral;
-        if (i > 0) next[i] = (estimate_[i - 1] + half * (source_[i - 1] + known)) * implicit_factor_[i];
+        const double known = c_nodes_[i] * in.delayed + injection_[i] * innovation + integral - half * f_diagonal_[i] * jump[i];
+        if (i > 0) next[i] = (old_estimate[i - 1] + half * (old_source[i - 1] + known)) * implicit_factor_[i];
         source[i] = known + half * f_diagonal_[i] * next[i];
-        for (std::size_t r = 0; r < rank; ++r) running[r] += h * low_rank_->b[r][i] * next[i];
+        mean[i] = next[i] - 0.5 * jump[i];
+        for (std::size_t r = 0; r < rank; ++r) running[r] += h * low_rank_->b[r][i] * mean[i];
     }
+}
+
+// During step k (y_k pushed, U_k not yet): input_history_.at(j) = U_{k-1-j}, outlet_history_.at(l) = y_{k-l}.
+double OutletObserver::past_input(std::size_t lag) const { return input_history_.at(lag - 1); }
+
+double OutletObserver::input_jump(std::size_t lag) const {
+    return track_jumps_ ? past_input(lag) - past_input(lag + 1) : 0.0;
+}
+
+void OutletObserver::step_estimate(double outlet_sample) {
+    const std::size_t n = grid_;
+    const std::size_t d1 = input_steps_;
+    outlet_history_.push(outlet_sample);
+    for (std::size_t i = 0; i <= n; ++i) jump_[i] = input_jump(i + d1);
+    SweepInput in;
+    in.inlet = past_input(d1);
+    in.jump = jump_.data();
+    in.delayed = outlet_history_.at(state_steps_) - 0.5 * input_jump(state_steps_ + n + d1);
+    in.outlet_sample = outlet_sample;
+    sweep(in, estimate_.data(), source_.data(), estimate_next_.data(), mean_.data(), source_next_.data());
     std::swap(estimate_, estimate_next_);
     std::swap(source_, source_next_);
 }
 
-double OutletObserver::law_without_input_lag0() const {
+double OutletObserver::firmware_law_without_input_lag0() const {
     double sum = detail::dot(law_.spatial.data(), estimate_.data(), grid_ + 1);
     for (std::size_t l = 0; l < law_.outlet.size(); ++l) sum += law_.outlet[l] * outlet_history_.at(l);
-    for (std::size_t l = 1; l < law_.input.size(); ++l) sum += law_.input[l] * input_history_.at(l - 1);
+    for (std::size_t l = 1; l < law_.input.size(); ++l) sum += law_.input[l] * past_input(l);
     return sum;
+}
+
+double OutletObserver::hold_law_without_input_now() {
+    const std::size_t n = grid_;
+    const std::size_t d1 = input_steps_;
+    const std::size_t d2 = state_steps_;
+    const std::vector<double>& s = law_.spatial;
+    const std::vector<double>& o = law_.outlet;
+    const std::vector<double>& c = law_.input;
+    // The outlet jumps at t_{k-l}: J_out = U_{k-l-N-d1} - U_{k-l-N-d1-1}.
+    auto outlet_jump = [&](std::size_t l) { return input_jump(l + n + d1); };
+
+    // At t_k^-: x = 0+ holds the older side, inner nodes their means, x = 1- the newer side;
+    // u(1, t_k^-) the older side, u(1, t_{k-d2}^+) the newer; U(t_k^-) = U_{k-1}.
+    double now = s[0] * past_input(d1 + 1) + s[n] * estimate_[n];
+    now += detail::dot(s.data() + 1, mean_.data() + 1, n - 1);
+    now += o[0] * (outlet_history_.at(0) - outlet_jump(0)) + o[d2] * outlet_history_.at(d2);
+    for (std::size_t l = 1; l < d2; ++l) now += o[l] * (outlet_history_.at(l) - 0.5 * outlet_jump(l));
+    now += c[0] * past_input(1) + c[d1] * past_input(d1);
+    for (std::size_t l = 1; l < d1; ++l) now += 0.5 * c[l] * (past_input(l) + past_input(l + 1));
+
+    // The estimate at t_{k+1} with zero innovation (y_{k+1} = its own outlet value); node 0
+    // (U_{k+1-d1}, possibly U_k) feeds no other node and is not read below.
+    for (std::size_t i = 1; i <= n; ++i) jump_next_[i] = input_jump(i + d1 - 1);
+    jump_next_[0] = 0.0;
+    SweepInput in;
+    in.inlet = 0.0;
+    in.jump = jump_next_.data();
+    in.delayed = outlet_history_.at(d2 - 1) - 0.5 * input_jump(d2 + n + d1 - 1);
+    in.zero_innovation = true;
+    sweep(in, estimate_.data(), source_.data(), predicted_.data(), predicted_mean_.data(), predicted_source_.data());
+    const double predicted_outlet = predicted_[n];
+    // At t_{k+1}^-, lag l counted from t_{k+1}: y_{k+1-l} = outlet_history_.at(l - 1), U_{k+1-l} = past_input(l - 1).
+    auto outlet_jump_next = [&](std::size_t l) { return input_jump(l + n + d1 - 1); };
+    double next = s[0] * past_input(d1) + s[n] * predicted_outlet;
+    next += detail::dot(s.data() + 1, predicted_mean_.data() + 1, n - 1);
+    next += o[0] * (predicted_outlet - outlet_jump_next(0)) + o[d2] * outlet_history_.at(d2 - 1);
+    for (std::size_t l = 1; l < d2; ++l) next += o[l] * (outlet_history_.at(l - 1) - 0.5 * outlet_jump_next(l));
+    if (d1 > 1) next += c[d1] * past_input(d1 - 1) + 0.5 * c[1] * past_input(1);
+    for (std::size_t l = 2; l < d1; ++l) next += 0.5 * c[l] * (past_input(l - 1) + past_input(l));
+    return 0.5 * (now + next);
+}
+
+double OutletObserver::implicit_weight() const {
+    if (law_sampling_ == OutletLawSampling::firmware) return law_.input[0];
+    const std::size_t d1 = input_steps_;
+    return 0.5 * (law_.input[0] + (d1 > 1 ? 0.5 : 1.0) * law_.input[1]);
+}
+
+double OutletObserver::law_without_input_now() {
+    return law_sampling_ == OutletLawSampling::firmware ? firmware_law_without_input_lag0() : hold_law_without_input_now();
 }
 
 double OutletObserver::advance(double outlet_sample, double input) {
     step_estimate(outlet_sample);
-    const double value = law_without_input_lag0() + law_.input[0] * input;
+    const double value = law_without_input_now() + implicit_weight() * input;
     input_history_.push(input);
     return value;
 }
 
 double OutletObserver::control(double outlet_sample) {
     step_estimate(outlet_sample);
-    const double value = law_without_input_lag0() / (1.0 - law_.input[0]);
+    const double value = law_without_input_now() / (1.0 - implicit_weight());
     input_history_.push(value);
     return value;
 }

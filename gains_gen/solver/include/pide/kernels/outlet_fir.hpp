@@ -10,10 +10,14 @@
 //
 // k_y[l] = R_l (OutletObserver::advance) after a unit outlet sample at step 0, U = 0;
 // k_u[l] = R_l after a unit input at step 0 (U_0 = 1 given, not solved), y = 0, so k_u[0] is
-// the law's lag-0 input weight c_0. The impulse is applied to an observer that was at rest
-// at step -1, so the implicit half step into t_0 belongs to the response. Both responses
-// are computed up to 1 + D + horizon_extra_s (they reach the discretisation level after
-// 1 + D2 and 1 + D1) and cut at the shortest length L whose dropped tail is small:
+// the law's lag-0 input weight (c_0 for the firmware sampling). The impulse is applied to an
+// observer that was at rest at step -1, so the implicit half step into t_0 belongs to the
+// response. The y response reaches the discretisation level after 1 + D2; the U response
+// after 1 + D1, or, with the held input's jumps tracked (the default), after
+// 2 + D1 + D2: a step of U reaches the outlet at D1 + 1, and the observer's delayed
+// outlet term uses the outlet's mean across it D2 later. Both are computed up to that
+// length plus horizon_extra_s (stopping once the estimate is 1e-17 of its peak) and cut at
+// the shortest length L whose dropped tail is small:
 //
 //     sum_{L <= l < H} |k[l]|  <=  tail_tolerance  sum_{l < L} |k[l]|
 //
@@ -60,6 +64,7 @@ struct OutletFir {
     std::size_t input_delay_steps = 0;  ///< D1/T
     std::size_t state_delay_steps = 0;  ///< D2/T
     std::size_t observer_rank = 0;      ///< rank of f on the observer grid, 0 = dense
+    OutletLawSampling law = OutletLawSampling::hold;
 
     /// U_k from the histories: outlet[l] = y_{k-l} (l < L_y), input[l] = U_{k-l} for l = 1..L_u-1
     /// (input[0] is not read).

@@ -7,7 +7,17 @@
 //
 //     uh_0^k = U_{k-d1}
 //     uh_i^k = uh_{i-1}^{k-1} + (T/2) (S_{i-1}^{k-1} + S_i^k),   i = 1..N
-//     S_i^k  = c_i y_{k-d2} + T [f_ii uh_i/2 + sum_{i<j<N} f_ij uh_j + f_iN uh_N/2]^k + p_i (y_k - uh_N^k)
+//     S_i^k  = c_i (y_{k-d2} - J_N^{k-d2}/2) + T [f_ii (uh_i - J_i)/2 + sum_{i<j<N} f_ij (uh_j - J_j/2) + f_iN uh_N/2]^k
+//              + p_i (y_k - uh_N^k)
+//
+// The plant's input is held, U(t) = U_m on [t_m, t_{m+1}), so u jumps across the
+// characteristic that left x = 0 at t_m + D1, by J = U_m - U_{m-1}; every node of this grid
+// sits on one, J_i^k = U_{k-i-d1} - U_{k-i-d1-1}, and the jump is constant along it. A node
+// holds the newer side (what a sensor there reads, and the measured y); the integral takes
+// each cell with the sides facing it (mean uh_j - J_j/2 inside, the older side uh_i - J_i at
+// x_i) and the delayed outlet its mean, as the plant simulator does (host_sim plant.hpp).
+// Without this (track_input_jumps = false) the one-sided values make the estimate first
+// order in T once the loop is closed.
 //
 // S_i^k needs uh^k at x_j >= x_i only: the sweep runs from i = N down (the node's own
 // trapezoid weight, and p_N at i = N, solved as scalars), O(N^2) per step, O(r N) when
@@ -25,8 +35,9 @@
 // U_k = (R_k - c_0 U_k) / (1 - c_0); advance() takes U_k as given and returns R_k.
 //
 // Memory: f as an (N+1) x (N+1) row-major table (row i = f(x_i, .), the part j >= i used)
-// or rank x (N+1) factors; uh, S, c, p and the spatial weights N+1 each; the outlet and
-// input histories are rings of max(L, d + 1) samples.
+// or rank x (N+1) factors; uh, S, c, p, the means, the jumps and the spatial weights N+1
+// each; the outlet history is a ring of d2 + 1 samples, the input history of
+// d2 + N + d1 + 1 (the outlet's jump at lag d2) or d1 + 1 without jump tracking.
 #pragma once
 
 #include <cstddef>
@@ -42,9 +53,17 @@
 
 namespace pide::kernels {
 
+/// How the law is sampled (see the header comment).
+enum class OutletLawSampling {
+    firmware,  ///< the firmware's evaluation at t_k on node values, U_k at lag 0 (pide/law_tables.hpp)
+    hold,      ///< the same coefficients on the held input's one-sided values, averaged over [t_k, t_{k+1}]
+};
+
 struct ObserverOptions {
     bool allow_low_rank = true;         ///< separable f on the observer grid: O(r N) per step
     double low_rank_tolerance = 1e-12;  ///< relative to max |f| on the observer nodes
+    bool track_input_jumps = true;      ///< the held input's steps: mean values in the integral and c term
+    OutletLawSampling law = OutletLawSampling::hold;  ///< hold needs track_input_jumps
 };
 
 /// The law's coefficients on the observer grid (the three sums above).
@@ -85,6 +104,10 @@ public:
     /// Rank of f on the observer grid, 0 on the dense path.
     std::size_t rank() const { return low_rank_ ? low_rank_->rank : 0; }
     const OutletLawWeights& law() const { return law_; }
+    OutletLawSampling law_sampling() const { return law_sampling_; }
+    bool tracks_input_jumps() const { return track_jumps_; }
+    /// The weight of U_k in the value advance() returns (firmware: c_0).
+    double implicit_weight() const;
     /// p(x_i) as the observer uses it.
     std::span<const double> injection() const { return injection_; }
 
@@ -105,8 +128,21 @@ public:
     std::span<const double> estimate() const { return estimate_; }
 
 private:
+    struct SweepInput {
+        double inlet = 0.0;         ///< uh_0 of the new level
+        const double* jump = nullptr;  ///< J_i of the new level
+        double delayed = 0.0;       ///< the outlet's mean at t - D2
+        bool zero_innovation = false;
+        double outlet_sample = 0.0; ///< y of the new level (unless zero_innovation)
+    };
+    void sweep(const SweepInput& in, const double* old_estimate, const double* old_source, double* next,
+               double* mean, double* source) const;
+    double past_input(std::size_t lag) const;  ///< U_{k-lag}, lag >= 1, during step k
+    double input_jump(std::size_t lag) const;  ///< U_{k-lag} - U_{k-lag-1} (0 without jump tracking)
     void step_estimate(double outlet_sample);
-    double law_without_input_lag0() const;
+    double firmware_law_without_input_lag0() const;
+    double hold_law_without_input_now();
+    double law_without_input_now();
 
     std::size_t grid_;
     double period_s_;
@@ -120,6 +156,11 @@ private:
     std::vector<double> f_diagonal_;           ///< f(x_i, x_i) as the integral sees it
     std::vector<double> implicit_factor_;      ///< 1 / (1 - T^2 f_ii / 4)
     std::vector<double> estimate_, estimate_next_, source_, source_next_;
+    std::vector<double> mean_;  ///< uh_j - J_j/2 of the level being swept
+    std::vector<double> jump_;  ///< J_j of the step
+    std::vector<double> jump_next_, predicted_, predicted_mean_, predicted_source_;  ///< the hold law's step ahead
+    bool track_jumps_ = true;
+    OutletLawSampling law_sampling_ = OutletLawSampling::firmware;
     SampleRing outlet_history_;  ///< y_{k-l} after the push of y_k
     SampleRing input_history_;   ///< U_{k-1-l} during a step, U_{k-l} after it
 };
