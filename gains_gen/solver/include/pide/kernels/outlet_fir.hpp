@@ -22,8 +22,9 @@
 //     sum_{L <= l < H} |k[l]|  <=  tail_tolerance  sum_{l < L} |k[l]|
 //
 // (L at least the law's own history, d + 1). The window reports that ratio (dropped_tail).
-// The cut is part of the discretisation: at exactly 1 + D the tails can destabilise the
-// sampled loop, so check the loop with the chosen tolerance.
+// The cut is part of the discretisation; check the sampled loop with the chosen tolerance.
+// The default 1e-8 gives about 1 + D2 + 1 and 2 + D1 + D2 + 1 for the paper's cases at
+// T = 0.01 (394 + 585 taps in case (i), 296 + 588 in case (ii)).
 //
 // Memory: k_y[L_y] (lags 0..L_y-1 of y), k_u[L_u] (lags 0..L_u-1 of U, k_u[0] implicit);
 // a firmware filter keeps rings of L_y outlet samples and L_u - 1 past inputs.
@@ -40,8 +41,8 @@
 namespace pide::kernels {
 
 struct FirOptions {
-    double tail_tolerance = 1e-8;  ///< sum |dropped| / sum |kept| allowed per filter (about 1 + D + 1 at T = 0.01 for the paper cases)
-    double horizon_extra_s = 4.0;  ///< responses computed to 1 + D + this [s]
+    double tail_tolerance = 1e-8;  ///< sum |dropped| / sum |kept| allowed per filter
+    double horizon_extra_s = 4.0;  ///< responses computed this far past their bulk [s]
     ObserverOptions observer;
 };
 

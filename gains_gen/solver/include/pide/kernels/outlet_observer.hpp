@@ -21,23 +21,36 @@
 //
 // S_i^k needs uh^k at x_j >= x_i only: the sweep runs from i = N down (the node's own
 // trapezoid weight, and p_N at i = N, solved as scalars), O(N^2) per step, O(r N) when
-// f = sum_r a_r(x) b_r(y) (running sums from the outlet). The law is the firmware's
-// (pide/law_tables.hpp) with its quadrature rule on the observer grid, the spatial term
-// on the estimate:
+// f = sum_r a_r(x) b_r(y) (running sums from the outlet). The law's coefficients are the
+// firmware's (pide/law_tables.hpp) with its quadrature rule on the observer grid:
 //
-//     R_k = sum_{i=0}^{N} s_i uh_i^k + sum_{l<L_o} o_l y_{k-l} + sum_{l<L_i} c_l U_{k-l}
+//     L = sum_{i=0}^{N} s_i v_i + sum_{l=0}^{d2} o_l z_l + sum_{l=0}^{d1} c_l w_l
 //     s_i = T w_i J(1, x_i)      (w: rule weights over N intervals, pide/spatial_quadrature.hpp)
-//     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2)),  L_o = d2 + 1
-//     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0)),       L_i = d1 + 1
+//     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2))
+//     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0))
 //
-// with the tables of pide::kernels::sample_tables (M = N + 1 nodes, no reconstruction).
-// The lag-0 input term c_0 U_k makes the law implicit: control() returns
-// U_k = (R_k - c_0 U_k) / (1 - c_0); advance() takes U_k as given and returns R_k.
+// with the tables of pide::kernels::sample_tables (M = N + 1 nodes, no reconstruction),
+// v the field (the estimate), z the outlet history (measured), w the input history.
+// Two samplings (ObserverOptions::law):
+//
+//   firmware  at t_k on node values, v = uh^k, z_l = y_{k-l}, w_l = U_{k-l}: U_k enters
+//             with c_0 (the firmware's implicit term), R_k = L.
+//   hold      U_k is held over [t_k, t_{k+1}), so it is set to the law's mean over the hold,
+//             R_k = (L(t_k^-) + L(t_{k+1}^-))/2, each on the one-sided values the integrals
+//             need at the jumps: at t_m^-, v_0 = uh_0 - J_0 (x = 0+), v_i = uh_i - J_i/2,
+//             v_N = uh_N; z_0 = y_m - J_out(m) (u(1, t_m^-)), z_l = y_{m-l} - J_out(m-l)/2,
+//             z_d2 = y_{m-d2}; w_0 = U_{m-1}, w_l = (U_{m-l} + U_{m-l-1})/2, w_d1 = U_{m-d1}
+//             (J_out(m) = U_{m-N-d1} - U_{m-N-d1-1}). L(t_{k+1}^-) uses the estimate one
+//             step ahead with zero innovation and y_{k+1} its outlet value; U_k enters it
+//             with c_0 + c_1/2 (c_0 + c_1 when d1 = 1), so R_k has U_k with half of that.
+//
+// control() returns U_k = (R_k - a U_k)/(1 - a), a = implicit_weight(); advance() takes U_k
+// as given and returns R_k.
 //
 // Memory: f as an (N+1) x (N+1) row-major table (row i = f(x_i, .), the part j >= i used)
-// or rank x (N+1) factors; uh, S, c, p, the means, the jumps and the spatial weights N+1
-// each; the outlet history is a ring of d2 + 1 samples, the input history of
-// d2 + N + d1 + 1 (the outlet's jump at lag d2) or d1 + 1 without jump tracking.
+// or rank x (N+1) factors; uh, S, c, p, the means, the jumps, the spatial weights and the
+// step-ahead buffers N+1 each; the outlet history is a ring of d2 + 1 samples, the input
+// history of d2 + N + d1 + 2 (the outlet's jump at lag d2) or d1 + 1 without jump tracking.
 #pragma once
 
 #include <cstddef>
