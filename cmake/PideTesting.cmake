@@ -7,7 +7,7 @@ include(doctest)
 # The doctest runner (main and the framework's implementation), compiled once
 # and, being third-party code, without sanitizer instrumentation (the test
 # executables link the sanitizer runtimes).
-add_library(pide_doctest_main STATIC ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
+add_library(pide_doctest_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/doctest_main.cpp)
 target_link_libraries(pide_doctest_main PUBLIC doctest::doctest)
 target_compile_definitions(pide_doctest_main PUBLIC DOCTEST_CONFIG_SUPER_FAST_ASSERTS)
 target_compile_options(pide_doctest_main PRIVATE -Wall -Wextra -Werror)

@@ -44,7 +44,3 @@ add_custom_target(paper
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   COMMENT "host_sim --paper: writing ${CMAKE_BINARY_DIR}/paper/index.html")
-
-if(PIDE_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()

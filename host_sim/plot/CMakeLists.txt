@@ -16,7 +16,3 @@ add_library(pide::plot ALIAS pide_plot)
 target_include_directories(pide_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_plot PUBLIC cxx_std_20)
 pide_host_options(pide_plot)
-
-if(PIDE_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()

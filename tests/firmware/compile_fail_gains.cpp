@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "pide/controller.hpp"
-#include "synthetic_gains.hpp"
+#include "synthetic_kernels.hpp"
 
 #if defined(PIDE_BREAK_VERSION)
 PIDE_TEST_GAINS(checked, float, 0.1, 0.2, 0.01, 5, false, simpson_alt, 0.0, false, 0.0, 0.0, 999u)

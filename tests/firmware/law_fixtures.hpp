@@ -11,7 +11,7 @@
 #include "pide/runtime_controller.hpp"
 #include "pide/gains/source_correction.hpp"
 #include "reference_law.hpp"
-#include "synthetic_gains.hpp"
+#include "synthetic_kernels.hpp"
 
 namespace fixtures {
 

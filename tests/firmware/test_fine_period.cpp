@@ -11,7 +11,7 @@
 #include "pide/controller.hpp"
 #include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
-#include "synthetic_gains.hpp"
+#include "synthetic_kernels.hpp"
 
 PIDE_TEST_GAINS(fine_period, double, 0.0123, 0.0157, 0.0001, 101, true, simpson_alt, 0.0, true, -0.4, 0.3,
                 pide::kGainsFormatVersion)

@@ -14,7 +14,7 @@
 #include "law_fixtures.hpp"
 #include "pide/controller.hpp"
 #include "pide/runtime_controller.hpp"
-#include "synthetic_gains.hpp"
+#include "synthetic_kernels.hpp"
 
 namespace {
 

@@ -3,13 +3,13 @@
 set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
-  SOURCES expression_test.cpp config_test.cpp table_test.cpp digest_test.cpp
-          number_format_test.cpp atomic_file_test.cpp table_budget_test.cpp
+  SOURCES test_expression.cpp test_config.cpp test_table.cpp test_digest.cpp
+          test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp
   LIBS pide::gains_emit)
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp LIBS pide::gains_emit)
+pide_add_test(gains_header_writer_test SOURCES test_header_writer.cpp LIBS pide::gains_emit)
 target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
 
 # Headers generated at build time through the CMake function users call.
@@ -24,7 +24,7 @@ target_link_libraries(gains_header_strict_check PRIVATE gains_test_small_float g
 set_target_properties(gains_header_strict_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 pide_firmware_options(gains_header_strict_check)
 pide_add_test(gains_generated_header_test
-  SOURCES generated_header_test.cpp $<TARGET_OBJECTS:gains_header_strict_check>
+  SOURCES test_generated_header.cpp $<TARGET_OBJECTS:gains_header_strict_check>
   LIBS pide::gains_emit gains_test_small_float gains_test_small_double)
 target_compile_definitions(gains_generated_header_test PRIVATE
   PIDE_GAINS_SMALL_FLOAT_CONFIG="${data_dir}/small_float.conf"

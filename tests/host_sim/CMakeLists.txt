@@ -1,12 +1,12 @@
 # host_sim tests: the plant against closed forms, the loop against the paper and docs/numerics.md.
-pide_add_test(host_sim_plant_test SOURCES plant_closed_form_test.cpp open_loop_test.cpp delay_lines_test.cpp
-              plant_grid_test.cpp
+pide_add_test(host_sim_plant_test SOURCES test_plant_closed_form.cpp test_open_loop.cpp test_delay_lines.cpp
+              test_plant_grid.cpp
               LIBS pide::sim)
 target_compile_definitions(host_sim_plant_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
 
-pide_add_test(host_sim_loop_test SOURCES scenarios_test.cpp verify_test.cpp sweep_test.cpp
+pide_add_test(host_sim_loop_test SOURCES test_scenarios.cpp test_verify.cpp test_sweep.cpp
               LIBS pide::sim)
 target_compile_definitions(host_sim_loop_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
@@ -17,7 +17,7 @@ pide_generate_gains(sim_case_i_t010_gains CONFIG configs/case_i_t010.conf)
 pide_generate_gains(sim_case_ii_t010_gains CONFIG configs/case_ii_t010.conf)
 pide_generate_gains(paper_case_i_gains CONFIG ../../configs/paper_case_i.conf)
 pide_generate_gains(paper_case_ii_gains CONFIG ../../configs/paper_case_ii.conf)
-pide_add_test(host_sim_hil_test SOURCES host_in_the_loop_test.cpp
+pide_add_test(host_sim_hil_test SOURCES test_host_in_the_loop.cpp
               LIBS pide::sim pide::sim_case_i_t010_gains pide::sim_case_ii_t010_gains
                    pide::paper_case_i_gains pide::paper_case_ii_gains)
 target_compile_definitions(host_sim_hil_test PRIVATE

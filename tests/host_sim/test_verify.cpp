@@ -26,7 +26,7 @@ VerifyResult verify_config(const pide::gains::Config& config, const VerifySettin
 VerifyResult verify_config(const std::string& name) { return verify_config(test_config(name)); }
 
 // The paper's period 0.001 on plant grid 1000 (a quarter of the default 4000, whose
-// residual study, host_in_the_loop_test.cpp, shows it within 10% there) and the
+// residual study, test_host_in_the_loop.cpp, shows it within 10% there) and the
 // minimum horizon, 8 windows of 5 (shorter windows leave the estimate unconverged).
 VerifySettings paper_period_settings() {
     VerifySettings settings;

@@ -1,11 +1,9 @@
 # Tests of the host_sim command line: the library in-process (test_host_sim_cli)
-# and the executable's exit codes and messages (expect_exit.cmake).
+# and the executable's exit codes and messages (support/expect_exit.cmake).
 
 pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
-  SOURCES synthetic_run.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests/xml_check.cpp
-          test_options.cpp test_outputs.cpp test_app.cpp
-  LIBS pide::host_sim_cli)
-target_include_directories(test_host_sim_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../plot/tests)
+  SOURCES synthetic_run.cpp test_options.cpp test_outputs.cpp test_app.cpp
+  LIBS pide::host_sim_cli pide_test_xml_check)
 target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs"
@@ -15,7 +13,7 @@ target_compile_definitions(test_host_sim_cli PRIVATE
 function(host_sim_expect name code regex)
   add_test(NAME "host_sim exe: ${name}"
            COMMAND ${CMAKE_COMMAND} -DEXPECTED_CODE=${code} "-DEXPECTED_OUTPUT=${regex}"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake -- $<TARGET_FILE:host_sim> ${ARGN})
+                   -P ${PIDE_TEST_EXPECT_EXIT} -- $<TARGET_FILE:host_sim> ${ARGN})
 endfunction()
 set(cfg ${CMAKE_CURRENT_SOURCE_DIR}/configs)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/exe_out)
