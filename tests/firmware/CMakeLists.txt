@@ -1,11 +1,21 @@
 # Firmware tests (host): the controller against an independent long-double
 # evaluation of the law, quadrature orders, faults, heap use, and the
 # compile-time checks of a gains header.
+
+# Gains headers for pide::Controller, written by gains_gen at build time from
+# data/<name>.conf (namespace <name>, header <name>.hpp).
+foreach(name IN ITEMS gains_double_frac gains_float_recon gains_double_recon_frac gains_float_trap
+                      gains_fine_period gains_no_heap gains_checked gains_singular)
+  pide_generate_gains(firmware_${name} CONFIG data/${name}.conf HEADER_NAME ${name}.hpp)
+endforeach()
+
 pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
           test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp
-  LIBS pide::firmware_host pide::gains_pipeline)
+  LIBS pide::firmware_host pide::gains_pipeline
+       pide::firmware_gains_double_frac pide::firmware_gains_float_recon pide::firmware_gains_double_recon_frac
+       pide::firmware_gains_float_trap pide::firmware_gains_fine_period pide::firmware_gains_no_heap)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -19,10 +29,19 @@ pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Compile-time checks: the compiler is run on one file with a broken gains
-# header; the test passes only when it fails with the static_assert's message.
-# A control build of the same file without the break must compile.
+# header (a generated one with one rule broken); the test passes only when it
+# fails with the static_assert's message. A control build of the same file
+# without the break must compile: as a test, and as part of the build, which
+# also generates the two headers before the tests run.
+add_library(compile_fail_gains_control OBJECT compile_fail_gains.cpp)
+target_link_libraries(compile_fail_gains_control PRIVATE pide::firmware_gains_checked pide::firmware_gains_singular)
+set_target_properties(compile_fail_gains_control PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+pide_firmware_options(compile_fail_gains_control)
+get_filename_component(_fw_checked_include ${firmware_gains_checked_HEADER} DIRECTORY)
+get_filename_component(_fw_singular_include ${firmware_gains_singular_HEADER} DIRECTORY)
 set(_fw_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
-    -I${PROJECT_SOURCE_DIR}/firmware/include -I${CMAKE_CURRENT_SOURCE_DIR}
+    -I${PROJECT_SOURCE_DIR}/firmware/include -I${_fw_checked_include} -I${_fw_singular_include}
     ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail_gains.cpp)
 add_test(NAME firmware_compile_fail_format_version COMMAND ${_fw_syntax_check} -DPIDE_BREAK_VERSION)
 set_tests_properties(firmware_compile_fail_format_version PROPERTIES

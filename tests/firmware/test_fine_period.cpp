@@ -1,7 +1,8 @@
 // A fine period at many sensors: T = 0.0001 s, M = 101 (dy/T = 100, so R = 100
 // fine nodes per gap and 100 history rows, 10^4 spatial taps) compiles as a
-// pide::Controller, and the one-pass spatial builder agrees with the
-// per-coefficient definition s_{l,j} = h sum_m w J q_{m,l} (spatial_quadrature.hpp).
+// pide::Controller (a gains_gen header, data/gains_fine_period.conf), and the
+// one-pass spatial builder agrees with the per-coefficient definition
+// s_{l,j} = h sum_m w J q_{m,l} (spatial_quadrature.hpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,15 +11,13 @@
 
 #include "pide/controller.hpp"
 #include "pide/law_tables.hpp"
+#include "gains_fine_period.hpp"
 #include "pide/layout.hpp"
 #include "synthetic_kernels.hpp"
 
-PIDE_TEST_GAINS(fine_period, double, 0.0123, 0.0157, 0.0001, 101, true, simpson_alt, 0.0, true, -0.4, 0.3,
-                pide::kGainsFormatVersion)
-
 namespace {
 
-using Fine = pide::Controller<fine_period::Gains>;
+using Fine = pide::Controller<gains_fine_period::Gains>;
 
 // Both builders, every (lag, sensor), bit for bit.
 void check_one_pass_builder(std::size_t sensors, double period, pide::Quadrature rule) {
@@ -45,7 +44,7 @@ TEST_CASE("one-pass spatial builder equals the per-coefficient sums") {
 }
 
 TEST_CASE("period 0.0001 s with 101 sensors compiles and its rows integrate J(1,.)") {
-    static_assert(fine_period::Gains::reconstruction_factor == 100);
+    static_assert(gains_fine_period::Gains::reconstruction_factor == 100);
     static_assert(Fine::kShape.spatial.history_rows == 100);
     static_assert(Fine::kSpatialTapCount == 100 * 100);
     // Each sensor's lags share one node's weight between two rows, so its row
@@ -58,7 +57,7 @@ TEST_CASE("period 0.0001 s with 101 sensors compiles and its rows integrate J(1,
             const std::size_t i = j * 100 + m;
             const long double term = h * static_cast<long double>(pide::quadrature::rule_weight(
                                              pide::Quadrature::simpson_alt, intervals, i)) *
-                                     static_cast<long double>(fine_period::j1[i]);
+                                     static_cast<long double>(gains_fine_period::j1[i]);
             expected += term;
             magnitude += std::fabs(term);
         }

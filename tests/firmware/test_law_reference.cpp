@@ -11,10 +11,13 @@
 #include <utility>
 #include <vector>
 
+#include "gains_double_frac.hpp"
+#include "gains_double_recon_frac.hpp"
+#include "gains_float_recon.hpp"
+#include "gains_float_trap.hpp"
 #include "law_fixtures.hpp"
 #include "pide/controller.hpp"
 #include "pide/runtime_controller.hpp"
-#include "synthetic_kernels.hpp"
 
 namespace {
 
@@ -168,15 +171,14 @@ TEST_CASE("output filter and saturation match the reference") {
     check_errors(runtime_error<double>(c), 1e-12);
 }
 
-// Compile-time tables (pide::Controller) from synthetic headers.
-PIDE_TEST_GAINS(gains_double_frac, double, 0.137, 0.2213, 0.01, 7, false, simpson_alt, 0.0, false, 0.0, 0.0,
-                pide::kGainsFormatVersion)
-PIDE_TEST_GAINS(gains_float_recon, float, 0.2, 0.35, 0.02, 5, true, simpson_alt, 0.0, false, 0.0, 0.0,
-                pide::kGainsFormatVersion)
-PIDE_TEST_GAINS(gains_double_recon_frac, double, 0.1234, 0.0777, 0.0123, 6, true, simpson, 0.02, true, -1.0, 0.6,
-                pide::kGainsFormatVersion)
-PIDE_TEST_GAINS(gains_float_trap, float, 0.09, 0.3, 0.01, 11, false, trapezoid, 0.0, false, 0.0, 0.0,
-                pide::kGainsFormatVersion)
+// Compile-time tables (pide::Controller) from headers that gains_gen generates
+// at build time (data/gains_*.conf). The reference reads each header's own
+// tables, so the solver's kernels serve as well as any closed form. What each
+// case is there for:
+static_assert(gains_double_recon_frac::source_correction && gains_double_recon_frac::output_filter_tau_s > 0.0 &&
+              gains_double_recon_frac::saturation_enabled);
+static_assert(gains_float_recon::reconstruction_factor > 1 && gains_double_frac::reconstruction_factor == 1);
+static_assert(gains_float_trap::quadrature == Quadrature::trapezoid);
 
 namespace {
 
@@ -186,6 +188,9 @@ pide::RuntimeParameters parameters_of() {
     p.j1.assign(Gains::j1.begin(), Gains::j1.end());
     p.g1.assign(Gains::g1.begin(), Gains::g1.end());
     p.j0.assign(Gains::j0.begin(), Gains::j0.end());
+    p.source_correction = Gains::source_correction;
+    p.spatial_correction.assign(Gains::spatial_correction.begin(), Gains::spatial_correction.end());
+    p.outlet_correction.assign(Gains::outlet_correction.begin(), Gains::outlet_correction.end());
     p.period_s = Gains::period_s;
     p.input_delay_s = Gains::input_delay_s;
     p.state_delay_s = Gains::state_delay_s;

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "law_fixtures.hpp"
+#include "gains_no_heap.hpp"
 #include "pide/controller.hpp"
 #include "pide/runtime_controller.hpp"
-#include "synthetic_kernels.hpp"
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
@@ -27,14 +27,16 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { release(p); }
 void operator delete(void* p, std::size_t) noexcept { release(p); }
 
-PIDE_TEST_GAINS(gains_no_heap, float, 0.3, 0.45, 0.01, 21, true, simpson_alt, 0.02, true, -2.0, 2.0,
-                pide::kGainsFormatVersion)
-
 TEST_CASE("the counting operator new sees allocations") {
     const std::size_t before = g_allocations.load();
     std::vector<int> v(10);
     CHECK(g_allocations.load() > before);
 }
+
+// data/gains_no_heap.conf: the run-time case below has the same sensors and period.
+static_assert(gains_no_heap::sensor_count == 21 && gains_no_heap::period_s == 0.01);
+static_assert(gains_no_heap::reconstruction_factor > 1 && gains_no_heap::output_filter_tau_s > 0.0 &&
+              gains_no_heap::saturation_enabled);
 
 TEST_CASE("no heap allocation in Controller and RuntimeController steps") {
     static pide::Controller<gains_no_heap::Gains> fixed;
