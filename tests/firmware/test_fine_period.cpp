@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "gains_fine_period.hpp"
 #include "pide/controller.hpp"
 #include "pide/law_tables.hpp"
-#include "gains_fine_period.hpp"
 #include "pide/layout.hpp"
 #include "synthetic_kernels.hpp"
 

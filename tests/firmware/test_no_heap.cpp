@@ -8,8 +8,8 @@
 #include <new>
 #include <vector>
 
-#include "law_fixtures.hpp"
 #include "gains_no_heap.hpp"
+#include "law_fixtures.hpp"
 #include "pide/controller.hpp"
 #include "pide/runtime_controller.hpp"
 
