@@ -1,8 +1,4 @@
-// Command line of gains_gen:
-//
-//     gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]
-//
-// Exit codes: 0 success, 2 usage, configuration or output error, 3 numerical failure.
+// Command line of gains_gen (pide/gains_cli/app.hpp).
 #pragma once
 
 #include <optional>
@@ -10,11 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace pide::gains_cli {
+#include "pide/gains_cli/app.hpp"
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitUsage = 2;
-inline constexpr int kExitNumerical = 3;
+namespace pide::gains_cli {
 
 struct Options {
     std::string config_path;

@@ -1,0 +1,146 @@
+// gains_gen's command: plant configuration -> constexpr gains header (+ CSV tables, JSON report).
+//
+// The configuration is read and its table budget checked (before the kernel
+// solve); everything is computed in memory; then each output is written to a
+// temporary and renamed. On any failure every requested output is removed,
+// so no partial or stale file survives an error. Before anything is read or
+// removed, outputs that are an input (the configuration or a table file it
+// names) or another output are refused: removing or replacing them would
+// destroy the input.
+#include "pide/gains_cli/app.hpp"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "options.hpp"
+#include "pide/gains/gains.hpp"
+
+namespace {
+
+namespace cli = pide::gains_cli;
+namespace gains = pide::gains;
+
+/// An output file and the option that names it.
+struct Output {
+    std::string option;
+    std::filesystem::path path;
+};
+
+std::vector<Output> requested_outputs(const cli::Options& options) {
+    std::vector<Output> outputs{{"--out", options.header_path}};
+    if (options.report_path) outputs.push_back({"--report", *options.report_path});
+    if (options.csv_directory)
+        for (const char* name : {"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
+            outputs.push_back({"--csv", std::filesystem::path(*options.csv_directory) / name});
+    return outputs;
+}
+
+/// Whether a and b name the same file: the same existing file (hard links
+/// included), or the same path once made absolute and normalized.
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code error;
+    if (std::filesystem::equivalent(a, b, error) && !error) return true;
+    const auto canonical_a = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
+    if (error) return false;
+    const auto canonical_b = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
+    return !error && canonical_a == canonical_b;
+}
+
+/// The first collision of an output with an input or with another output, as
+/// a message; empty when there is none.
+std::string output_collision(const cli::Options& options, const std::vector<Output>& outputs) {
+    std::vector<std::pair<std::string, std::filesystem::path>> inputs{{"the configuration", options.config_path}};
+    for (const auto& table : gains::named_table_files(options.config_path))
+        inputs.emplace_back("a table file the configuration names", table);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const Output& output = outputs[i];
+        const std::string named = "option '" + output.option + "': output '" + output.path.string() + "'";
+        for (const auto& [what, input] : inputs)
+            if (same_file(output.path, input))
+                return named + " is " + what + " ('" + input.string() + "'); refusing to overwrite an input";
+        for (std::size_t j = 0; j < i; ++j)
+            if (same_file(output.path, outputs[j].path))
+                return named + " is also the output of option '" + outputs[j].option + "' ('" +
+                       outputs[j].path.string() + "')";
+    }
+    return {};
+}
+
+void remove_outputs(const std::vector<Output>& outputs) {
+    for (const auto& [option, path] : outputs) {
+        std::error_code ignored;
+        if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);
+    }
+}
+
+int fail(std::ostream& err, const std::vector<Output>& outputs, const std::string& message, int exit_code) {
+    remove_outputs(outputs);
+    err << "gains_gen: error: " << message << '\n';
+    return exit_code;
+}
+
+int run_options(const cli::Options& options, std::ostream& out, std::ostream& err) {
+    const auto outputs = requested_outputs(options);
+    if (const std::string collision = output_collision(options, outputs); !collision.empty()) {
+        err << "gains_gen: error: " << collision << '\n';
+        return cli::kExitUsage;
+    }
+    gains::Config config;
+    try {
+        config = gains::load_config(options.config_path);
+        gains::check_table_budget(config);
+    } catch (const gains::ConfigError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    }
+    std::vector<std::pair<std::filesystem::path, std::string>> files;
+    std::string summary;
+    try {
+        const gains::Generated generated = gains::generate(config);
+        files.emplace_back(options.header_path, gains::header_text(generated));
+        if (options.report_path) files.emplace_back(*options.report_path, gains::report_json(generated));
+        if (options.csv_directory)
+            for (auto& [name, text] : gains::csv_files(generated))
+                files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
+        const gains::TableSizes sizes = *gains::table_sizes(config);
+        summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
+                  gains::shortest_decimal(generated.solve.error_estimate) + ", " + std::to_string(sizes.entries()) +
+                  " table entries, " + std::to_string(gains::law_shape(config).tap_count()) + " taps per step, " +
+                  std::to_string(sizes.bytes()) + " of " + std::to_string(config.max_table_bytes) + " table bytes";
+    } catch (const gains::NumericalError& error) {
+        return fail(err, outputs, error.what(), cli::kExitNumerical);
+    } catch (const gains::ConfigError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    } catch (const std::exception& error) {
+        return fail(err, outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
+    }
+    try {
+        for (const auto& [path, text] : files) gains::write_file_atomic(path, text);
+    } catch (const gains::OutputError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    }
+    out << "gains_gen: wrote " << options.header_path << " (" << summary << ")\n";
+    return cli::kExitOk;
+}
+
+}  // namespace
+
+namespace pide::gains_cli {
+
+int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+    Options options;
+    try {
+        options = parse_options(arguments);
+    } catch (const UsageError& error) {
+        err << "gains_gen: error: " << error.what() << '\n' << usage_text();
+        return kExitUsage;
+    }
+    if (options.help) {
+        out << usage_text();
+        return kExitOk;
+    }
+    return run_options(options, out, err);
+}
+
+}  // namespace pide::gains_cli
