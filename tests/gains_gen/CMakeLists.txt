@@ -142,3 +142,10 @@ gains_gen_cli_inputs(report_is_out 2 "option '--report': output '.*out.hpp' is a
 # A directory given as the configuration: named as such (it used to read as an empty file).
 gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directory, not a file"
   --config ${data_dir} ${outputs})
+
+# Inputs and outputs that are not regular files, namespace names, fixed grids
+# from the minimum, settings at the header's scalar, and messages; the command
+# runs in-process (pide::gains_cli).
+pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
+  SOURCES test_cli_inputs.cpp
+  LIBS pide::gains_cli)

@@ -3,13 +3,16 @@
 // The configuration is read and its table budget checked (before the kernel
 // solve); everything is computed in memory; then each output is written to a
 // temporary and renamed. On any failure every requested output is removed,
-// so no partial or stale file survives an error. Before anything is read or
-// removed, outputs that are an input (the configuration or a table file it
-// names) or another output are refused: removing or replacing them would
-// destroy the input.
+// so no partial or stale file survives an error. Before anything is read,
+// outputs that exist and are not regular files (a FIFO, a device such as
+// /dev/null, a directory) are refused; the configuration is then read once,
+// and before anything is removed, outputs that are an input (the
+// configuration or a table file it names) or another output are refused:
+// removing or replacing them would destroy the input.
 #include "pide/gains_cli/app.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,12 +51,48 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
     return !error && canonical_a == canonical_b;
 }
 
-/// The first collision of an output with an input or with another output, as
-/// a message; empty when there is none.
-std::string output_collision(const cli::Options& options, const std::vector<Output>& outputs) {
+/// What an existing path that is not a regular file is, for messages ("a
+/// FIFO (named pipe)"); empty for a regular file or a path that does not exist.
+/// Symbolic links are followed: a link to /dev/null is a character device.
+std::string special_file_kind(const std::filesystem::path& path) {
+    std::error_code error;
+    switch (std::filesystem::status(path, error).type()) {
+    case std::filesystem::file_type::regular:
+    case std::filesystem::file_type::not_found:
+    case std::filesystem::file_type::none: return {};
+    case std::filesystem::file_type::directory: return "a directory";
+    case std::filesystem::file_type::fifo: return "a FIFO (named pipe)";
+    case std::filesystem::file_type::character: return "a character device";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return error ? std::string{} : "a special file";
+    }
+}
+
+/// The first output that exists and is not a regular file (replacing it
+/// would replace the node, e.g. /dev/null), or a --csv directory that exists
+/// as something else, as a message; empty when there is none.
+std::string output_kind_problem(const cli::Options& options, const std::vector<Output>& outputs) {
+    if (options.csv_directory) {
+        std::error_code error;
+        const std::filesystem::path directory(*options.csv_directory);
+        if (std::filesystem::exists(directory, error) && !std::filesystem::is_directory(directory, error))
+            return "option '--csv': '" + *options.csv_directory + "' exists and is not a directory";
+    }
+    for (const Output& output : outputs)
+        if (const std::string kind = special_file_kind(output.path); !kind.empty())
+            return "option '" + output.option + "': output '" + output.path.string() + "' exists and is " + kind +
+                   ", not a regular file; refusing to replace it";
+    return {};
+}
+
+/// The first collision of an output with an input (the configuration and
+/// the table files it names) or with another output, as a message; empty
+/// when there is none.
+std::string output_collision(const cli::Options& options, const std::vector<Output>& outputs,
+                             const std::vector<std::filesystem::path>& tables) {
     std::vector<std::pair<std::string, std::filesystem::path>> inputs{{"the configuration", options.config_path}};
-    for (const auto& table : gains::named_table_files(options.config_path))
-        inputs.emplace_back("a table file the configuration names", table);
+    for (const auto& table : tables) inputs.emplace_back("a table file the configuration names", table);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const Output& output = outputs[i];
         const std::string named = "option '" + output.option + "': output '" + output.path.string() + "'";
@@ -83,13 +122,28 @@ int fail(std::ostream& err, const std::vector<Output>& outputs, const std::strin
 
 int run_options(const cli::Options& options, std::ostream& out, std::ostream& err) {
     const auto outputs = requested_outputs(options);
-    if (const std::string collision = output_collision(options, outputs); !collision.empty()) {
+    if (const std::string problem = output_kind_problem(options, outputs); !problem.empty()) {
+        err << "gains_gen: error: " << problem << '\n';
+        return cli::kExitUsage;
+    }
+    // The configuration is read once: the guard and the parser see the same bytes.
+    std::string text;
+    std::optional<std::string> read_error;
+    try {
+        text = gains::read_config_file(options.config_path);
+    } catch (const gains::ConfigError& error) {
+        read_error = error.what();
+    }
+    const auto tables = read_error ? std::vector<std::filesystem::path>{}
+                                   : gains::named_table_files(text, options.config_path);
+    if (const std::string collision = output_collision(options, outputs, tables); !collision.empty()) {
         err << "gains_gen: error: " << collision << '\n';
         return cli::kExitUsage;
     }
+    if (read_error) return fail(err, outputs, *read_error, cli::kExitUsage);
     gains::Config config;
     try {
-        config = gains::load_config(options.config_path);
+        config = gains::parse_config(text, options.config_path);
         gains::check_table_budget(config);
     } catch (const gains::ConfigError& error) {
         return fail(err, outputs, error.what(), cli::kExitUsage);

@@ -58,13 +58,11 @@ struct RawLine {
     std::string_view value;
 };
 
-/// The next non-blank, non-comment line of text (consumed); line counts lines.
-std::optional<RawLine> next_line(std::string_view& text, std::size_t& line) {
-    while (!text.empty()) {
-        ++line;
-        const std::size_t end = text.find('\n');
-        std::string_view content = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+/// The next non-blank, non-comment line (text::Lines skips a byte order mark
+/// at the start); line is its number.
+std::optional<RawLine> next_line(text::Lines& lines, std::size_t& line) {
+    std::string_view content;
+    while (lines.next(content, line)) {
         content = trim(content.substr(0, content.find('#')));
         if (content.empty()) continue;
         const std::size_t equals = content.find('=');
@@ -86,7 +84,7 @@ public:
     explicit Parser(std::string_view source_name) : source_(source_name) {}
 
     Config run(std::string_view text) {
-        read_entries(text::without_bom(text));
+        read_entries(text);
         Config config;
         config.source_path = source_;
         parse_plant(config);
@@ -123,8 +121,9 @@ private:
     }
 
     void read_entries(std::string_view text) {
+        text::Lines lines(text);
         std::size_t line = 0;
-        while (auto raw = next_line(text, line)) {
+        while (auto raw = next_line(lines, line)) {
             if (!raw->key) throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
                                              std::string(raw->value) + "'");
             Entry entry{line, std::string(*raw->key), std::string(raw->value)};
@@ -394,29 +393,23 @@ private:
 
 Config parse_config(std::string_view text, std::string_view source_name) { return Parser(source_name).run(text); }
 
-Config load_config(const std::filesystem::path& path) {
-    std::string text;
+std::string read_config_file(const std::filesystem::path& path) {
     try {
-        text = read_text_file(path);
+        return read_text_file(path, FileKind::any);
     } catch (const TableError& error) {
         throw ConfigError(path.string() + ": " + error.what());
     }
-    return parse_config(text, path.string());
 }
 
-std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path) {
+Config load_config(const std::filesystem::path& path) { return parse_config(read_config_file(path), path.string()); }
+
+std::vector<std::filesystem::path> named_table_files(std::string_view text, std::string_view source_name) {
     std::vector<std::filesystem::path> tables;
-    std::string text;
-    try {
-        text = read_text_file(path);
-    } catch (const TableError&) {
-        return tables;
-    }
-    std::string_view rest = text;
+    text::Lines lines(text);
     std::size_t line = 0;
-    while (auto raw = next_line(rest, line))
+    while (auto raw = next_line(lines, line))
         if (raw->key && (*raw->key == "c_table" || *raw->key == "f_table") && !raw->value.empty())
-            tables.push_back(resolve_table(path.string(), std::string(raw->value)));
+            tables.push_back(resolve_table(source_name, std::string(raw->value)));
     return tables;
 }
 

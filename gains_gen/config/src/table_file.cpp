@@ -1,13 +1,17 @@
 #include "pide/gains/table_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <vector>
+
 #include "text.hpp"
 
 namespace pide::gains {
@@ -25,14 +29,12 @@ struct Row {
 };
 
 std::vector<Row> split_rows(std::string_view contents) {
-    contents = text::without_bom(contents);
     std::vector<Row> rows;
+    text::Lines lines(contents);
+    std::string_view content;
     std::size_t line = 0;
-    while (!contents.empty()) {
-        ++line;
-        const std::size_t end = contents.find('\n');
-        const std::string_view text = trim(contents.substr(0, end));
-        contents.remove_prefix(end == std::string_view::npos ? contents.size() : end + 1);
+    while (lines.next(content, line)) {
+        const std::string_view text = trim(content);
         if (text.empty() || text.front() == '#') continue;
         Row row{line, {}};
         std::string_view rest = text;
@@ -45,6 +47,20 @@ std::vector<Row> split_rows(std::string_view contents) {
         rows.push_back(std::move(row));
     }
     return rows;
+}
+
+/// Closes a file descriptor at the end of its scope.
+struct Descriptor {
+    int fd;
+    ~Descriptor() { ::close(fd); }
+};
+
+std::string file_type_name(mode_t mode) {
+    if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "a special file";
 }
 
 [[noreturn]] void fail(std::string_view source, std::size_t line, const std::string& what) {
@@ -99,16 +115,32 @@ void check_knots(std::string_view source, std::size_t line, const std::vector<do
 
 }  // namespace
 
-std::string read_text_file(const std::filesystem::path& path) {
-    std::error_code ignored;
-    if (std::filesystem::is_directory(path, ignored))
-        throw TableError("cannot read '" + path.string() + "': it is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw TableError("cannot read '" + path.string() + "': " + std::strerror(errno));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw TableError("cannot read '" + path.string() + "': read error");
-    return std::move(buffer).str();
+std::string read_text_file(const std::filesystem::path& path, FileKind kind) {
+    const std::string name = path.string();
+    const auto failure = [&name](const std::string& reason) { return TableError("cannot read '" + name + "': " + reason); };
+    // O_NONBLOCK: opening a FIFO does not wait for a writer, so it can be refused.
+    const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC | (kind == FileKind::regular ? O_NONBLOCK : 0));
+    if (fd < 0) throw failure(std::strerror(errno));
+    const Descriptor closer{fd};
+    struct stat info {};
+    if (::fstat(fd, &info) != 0) throw failure(std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) throw failure("it is a directory, not a file");
+    if (kind == FileKind::regular && !S_ISREG(info.st_mode))
+        throw failure("it is " + file_type_name(info.st_mode) + ", not a regular file");
+    const std::string too_large = "it is larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MiB (" +
+                                  std::to_string(kMaxInputFileBytes) + " bytes), the limit of configuration and table files";
+    if (S_ISREG(info.st_mode) && static_cast<std::uintmax_t>(info.st_size) > kMaxInputFileBytes) throw failure(too_large);
+    std::string bytes;
+    char buffer[65536];
+    for (;;) {
+        const ssize_t count = ::read(fd, buffer, sizeof buffer);
+        if (count < 0 && errno == EINTR) continue;
+        if (count < 0) throw failure(std::strerror(errno));
+        if (count == 0) break;
+        if (bytes.size() + static_cast<std::size_t>(count) > kMaxInputFileBytes) throw failure(too_large);
+        bytes.append(buffer, static_cast<std::size_t>(count));
+    }
+    return bytes;
 }
 
 CubicSpline parse_c_table(std::string_view contents, std::string_view source_name) {

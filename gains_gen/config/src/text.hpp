@@ -33,6 +33,28 @@ inline std::string_view without_bom(std::string_view text) {
     return text;
 }
 
+/// The lines of a configuration or table file, numbered from 1: the one place
+/// that splits them. A byte order mark at the start of the text is skipped;
+/// a line ends at '\n' (a '\r' before it is left to trim()).
+class Lines {
+public:
+    explicit Lines(std::string_view text) : rest_(without_bom(text)) {}
+
+    /// The next line and its number; false after the last.
+    bool next(std::string_view& line, std::size_t& number) {
+        if (rest_.empty()) return false;
+        const std::size_t end = rest_.find('\n');
+        line = rest_.substr(0, end);
+        rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+        number = ++number_;
+        return true;
+    }
+
+private:
+    std::string_view rest_;
+    std::size_t number_ = 0;
+};
+
 /// Why from_chars rejected `text` with result_out_of_range: "underflows double"
 /// or "overflows double" (strtod gives 0 or HUGE_VAL then).
 inline std::string range_problem(std::string_view text) {

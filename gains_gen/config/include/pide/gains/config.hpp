@@ -107,14 +107,19 @@ public:
 /// "FILE: key 'k': what" when the file did not set it.
 ConfigError key_error(const Config& config, std::string_view key, std::string_view what);
 
+/// The bytes of a configuration file: a regular file, or a pipe or device
+/// (--config <(...)), read once and at most kMaxInputFileBytes
+/// (pide/gains/table_file.hpp); throws ConfigError("FILE: cannot read ...").
+std::string read_config_file(const std::filesystem::path& path);
+
 /// Reads and validates a configuration file; throws ConfigError.
 Config load_config(const std::filesystem::path& path);
 
-/// The table files (c_table, f_table) the configuration file at `path` names,
-/// resolved as load_config resolves them; found even when the rest of the file
-/// has errors, so that a caller can keep its outputs off them. Empty when the
-/// file cannot be read.
-std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path);
+/// The table files (c_table, f_table) that configuration text names,
+/// resolved as parse_config resolves them (split into lines as parse_config
+/// splits them, a byte order mark included); found even when the rest of the
+/// text has errors, so that a caller can keep its outputs off them.
+std::vector<std::filesystem::path> named_table_files(std::string_view text, std::string_view source_name);
 
 /// Parses configuration text; table paths are resolved against the directory
 /// of source_name. Throws ConfigError.

@@ -20,6 +20,7 @@
 // Errors name the table file and its line: "FILE:LINE: what is wrong".
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -34,8 +35,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Whole file as bytes; throws TableError("cannot read 'FILE': reason").
-std::string read_text_file(const std::filesystem::path& path);
+/// Largest configuration or table file that is read: 64 MiB (a table of a
+/// million knots takes some 20 MB).
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
+
+enum class FileKind {
+    regular,  ///< a regular file only (tables): a pipe or device is refused, without waiting on it
+    any,      ///< also a pipe or device (the configuration: --config <(...))
+};
+
+/// Whole file as bytes, at most kMaxInputFileBytes; throws
+/// TableError("cannot read 'FILE': reason") for a directory, a file that is
+/// not of `kind`, or a larger one.
+std::string read_text_file(const std::filesystem::path& path, FileKind kind = FileKind::regular);
 
 CubicSpline parse_c_table(std::string_view contents, std::string_view source_name);
 BicubicSpline parse_f_table(std::string_view contents, std::string_view source_name);
