@@ -4,6 +4,7 @@ add_library(pide_gains_config STATIC
   src/config.cpp
   src/config_parser.cpp
   src/expression.cpp
+  src/namespace_name.cpp
   src/spline.cpp
   src/table_file.cpp)
 add_library(pide::gains_config ALIAS pide_gains_config)

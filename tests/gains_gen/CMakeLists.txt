@@ -147,5 +147,15 @@ gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directo
 # from the minimum, settings at the header's scalar, and messages; the command
 # runs in-process (pide::gains_cli).
 pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
-  SOURCES test_cli_inputs.cpp
+  SOURCES test_cli_inputs.cpp test_namespace_names.cpp
   LIBS pide::gains_cli)
+
+# Every accepted namespace gives a header that compiles (C++17 and GNU C++17,
+# after <cerrno>, <cstdint>, <climits>, <cstddef>), with the host compiler.
+add_executable(gains_namespace_filter namespace_filter.cpp)
+target_link_libraries(gains_namespace_filter PRIVATE pide::gains_config)
+pide_host_options(gains_namespace_filter)
+add_test(NAME gains_gen_namespace_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
+          -DFILTER=$<TARGET_FILE:gains_namespace_filter> -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/namespace_compile -P ${CMAKE_CURRENT_SOURCE_DIR}/check_namespaces.cmake)

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/table_file.hpp"
+#include "namespace_name.hpp"
 #include "pide/layout.hpp"
 #include "text.hpp"
 
@@ -33,17 +35,6 @@ constexpr std::array<std::string_view, 20> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
     "tolerance", "max_grid", "source_correction", "max_table_bytes"};
-
-constexpr std::array<std::string_view, 88> kCppKeywords{
-    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
-    "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
-    "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype",
-    "default", "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
-    "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new",
-    "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
-    "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
-    "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile"};
 
 struct Entry {
     std::size_t line = 0;
@@ -250,33 +241,7 @@ private:
     }
 
     void check_namespace(const Entry& entry) const {
-        std::string_view rest = entry.value;
-        bool first = true;
-        for (;;) {
-            const std::size_t separator = rest.find("::");
-            const std::string_view part = rest.substr(0, separator);
-            const bool identifier =
-                !part.empty() && (std::isalpha(static_cast<unsigned char>(part.front())) || part.front() == '_') &&
-                std::all_of(part.begin(), part.end(),
-                            [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
-            if (!identifier) fail(entry, "not a C++ namespace name (identifiers separated by '::')");
-            for (std::string_view keyword : kCppKeywords)
-                if (part == keyword) fail(entry, quoted(part) + " is a C++ keyword");
-            if (part.find("__") != std::string_view::npos ||
-                (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1]))))
-                fail(entry, quoted(part) + " is a reserved identifier");
-            if (first && part == "pide")
-                fail(entry, "namespace 'pide' belongs to the library; choose another");
-            // std in any component: the header writes std::array and std::uint32_t
-            // unqualified by '::' (the paper headers' bytes), which inside x::std name x::std.
-            // A nested pide is harmless: the header names the library as ::pide.
-            if (part == "std")
-                fail(entry, "namespace 'std' belongs to the library (in any component: inside it the header's "
-                            "std:: names would not resolve); choose another");
-            first = false;
-            if (separator == std::string_view::npos) break;
-            rest.remove_prefix(separator + 2);
-        }
+        if (const std::string problem = namespace_problem(entry.value); !problem.empty()) fail(entry, problem);
     }
 
     std::pair<double, double> saturation() const {
