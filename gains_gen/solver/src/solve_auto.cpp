@@ -11,6 +11,8 @@ namespace pide::kernels {
 namespace {
 
 constexpr std::size_t kFirstGrid = 40;
+constexpr std::size_t kSmallestGrid = 4;         // of solve()
+constexpr std::size_t kSmallestHalvedGrid = 8;   // the smallest fixed grid whose N/2 is a grid
 constexpr double kWholeSlack = 1e-9;  // relative, for N D whole
 
 /// max |fine - coarse| over the three tables j1(y), g1(y), j0(s) as read by the
@@ -56,7 +58,8 @@ double observed_order(double ratio_below, double ratio, double quotient) {
 /// pair cannot claim second-order accuracy.
 struct Estimate {
     double error = std::numeric_limits<double>::infinity();
-    double order = 0.0;  ///< observed; 0 without a third grid
+    double order = 0.0;       ///< observed; 0 without a third grid
+    double used_order = 2.0;  ///< p of the estimate
 };
 
 constexpr double kTrustedOrder = 1.8;
@@ -77,6 +80,19 @@ Estimate richardson_estimate(const KernelSolution& fine, const KernelSolution& c
             order = std::max(estimate.order, kLowestOrder);
     }
     estimate.error = difference / (std::pow(ratio, order) - 1.0) / scale_of(fine);
+    estimate.used_order = order;
+    return estimate;
+}
+
+/// The error of the COARSEST of three grids N < N' < N'' (the fixed grids
+/// below kSmallestHalvedGrid, which have no grid of at least 4 below them):
+///     e_N = d / (1 - (N/N')^p),   d = max |T_N' - T_N|,
+/// with p as richardson_estimate() finds it for the pair (N', N'') over N.
+Estimate coarsest_estimate(const KernelSolution& coarsest, const KernelSolution& middle, const KernelSolution& finest) {
+    Estimate estimate = richardson_estimate(finest, middle, &coarsest);
+    const double ratio = static_cast<double>(middle.grid()) / static_cast<double>(coarsest.grid());
+    estimate.error = table_difference(middle, coarsest) / (1.0 - std::pow(ratio, -estimate.used_order)) /
+                     scale_of(coarsest);
     return estimate;
 }
 
@@ -111,16 +127,15 @@ std::size_t aligned_base(double input_delay_s, double state_delay_s, std::size_t
     return 0;
 }
 
-AutoSolve make_result(KernelSolution fine, const KernelSolution& coarse, const KernelSolution* coarser,
-                      const std::vector<double>& gaps, double tolerance, double seconds) {
-    Estimate estimate = richardson_estimate(fine, coarse, coarser);
-    if (has_narrow_piece(fine.grid(), gaps)) estimate.error *= kNarrowWidening;
-    const std::size_t grid = fine.grid();
-    const double max_abs = fine.max_abs();
-    const std::size_t rank = fine.rank();
+AutoSolve make_result(KernelSolution solution, Estimate estimate, const std::vector<double>& gaps, double tolerance,
+                      double seconds) {
+    if (has_narrow_piece(solution.grid(), gaps)) estimate.error *= kNarrowWidening;
+    const std::size_t grid = solution.grid();
+    const double max_abs = solution.max_abs();
+    const std::size_t rank = solution.rank();
     // A non-finite estimate never counts as reached.
     const bool reached = estimate.error <= tolerance;
-    return AutoSolve{std::move(fine), grid, estimate.error, max_abs, seconds, rank, reached, estimate.order};
+    return AutoSolve{std::move(solution), grid, estimate.error, max_abs, seconds, rank, reached, estimate.order};
 }
 
 }  // namespace
@@ -132,12 +147,20 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
     const std::vector<double> gaps = detail::kink_gaps(plant.input_delay_s, plant.state_delay_s);
     if (options.grid) {
         const std::size_t grid = *options.grid;
+        if (grid < kSmallestHalvedGrid) {
+            // N/2 would be below the solver's smallest grid: compare with 2N and 4N instead.
+            KernelSolution solution = solve(plant, grid, options.solve);
+            const KernelSolution middle = solve(plant, 2 * grid, options.solve);
+            const KernelSolution finest = solve(plant, 4 * grid, options.solve);
+            const Estimate estimate = coarsest_estimate(solution, middle, finest);
+            return make_result(std::move(solution), estimate, gaps, options.relative_tolerance, elapsed());
+        }
         std::optional<KernelSolution> coarser;
-        if (grid / 4 >= 4) coarser = solve(plant, grid / 4, options.solve);
-        KernelSolution coarse = solve(plant, std::max<std::size_t>(grid / 2, 4), options.solve);
+        if (grid / 4 >= kSmallestGrid) coarser = solve(plant, grid / 4, options.solve);
+        const KernelSolution coarse = solve(plant, grid / 2, options.solve);
         KernelSolution fine = solve(plant, grid, options.solve);
-        return make_result(std::move(fine), coarse, coarser ? &*coarser : nullptr, gaps, options.relative_tolerance,
-                           elapsed());
+        const Estimate estimate = richardson_estimate(fine, coarse, coarser ? &*coarser : nullptr);
+        return make_result(std::move(fine), estimate, gaps, options.relative_tolerance, elapsed());
     }
 
     // Grids 2^k N_0 (the last capped): N_0 = the smallest multiple >= 20 of the
@@ -154,7 +177,7 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
             fine_grid = 2 * aligned;
         }
     }
-    KernelSolution coarser = solve(plant, std::max<std::size_t>(coarse_grid / 2, 4), options.solve);
+    KernelSolution coarser = solve(plant, std::max(coarse_grid / 2, kSmallestGrid), options.solve);
     KernelSolution coarse = solve(plant, coarse_grid, options.solve);
     KernelSolution fine = solve(plant, fine_grid, options.solve);
     for (;;) {
@@ -167,7 +190,8 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
         coarse = std::move(fine);
         fine = solve(plant, next, options.solve);
     }
-    return make_result(std::move(fine), coarse, &coarser, gaps, options.relative_tolerance, elapsed());
+    const Estimate estimate = richardson_estimate(fine, coarse, &coarser);
+    return make_result(std::move(fine), estimate, gaps, options.relative_tolerance, elapsed());
 }
 
 }  // namespace pide::kernels

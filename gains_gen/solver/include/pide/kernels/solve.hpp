@@ -49,7 +49,7 @@ struct SolveOptions {
 KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& options = {});
 
 struct AutoOptions {
-    std::optional<std::size_t> grid;   ///< fixed N (the estimate then uses N, N/2 and, when >= 4, N/4)
+    std::optional<std::size_t> grid;   ///< fixed N: the estimate uses N, N/2 and, when >= 4, N/4; below 8, N, 2N and 4N
     double relative_tolerance = 1e-5;  ///< target of the Richardson estimate, relative to max |table|
     std::size_t max_grid = 1280;
     SolveOptions solve;
