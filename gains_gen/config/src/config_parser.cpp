@@ -96,8 +96,9 @@ public:
         if (has("output_filter_tau")) {
             config.output_filter_tau_s = number("output_filter_tau");
             if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");
+            check_filter_gain(config);
         }
-        if (has("saturation")) config.saturation = saturation();
+        if (has("saturation")) config.saturation = saturation(config);
         if (has("max_table_bytes")) {
             config.max_table_bytes = integer_in("max_table_bytes", 1, kLargestMaxTableBytes, " (1 TiB)");
         }
@@ -244,7 +245,58 @@ private:
         if (const std::string problem = namespace_problem(entry.value); !problem.empty()) fail(entry, problem);
     }
 
-    std::pair<double, double> saturation() const {
+    /// The header's scalar, for the settings pide::Controller stores as its Scalar.
+    struct ScalarRange {
+        std::string name;        ///< "float" or "double"
+        double largest;          ///< largest finite magnitude
+        double smallest_normal;  ///< smallest normal magnitude
+        std::string largest_text, smallest_text;
+    };
+
+    ScalarRange scalar_range(const Config& config) const {
+        if (config.scalar_is_double)
+            return {"double", std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                    shortest_decimal(std::numeric_limits<double>::max()),
+                    shortest_decimal(std::numeric_limits<double>::min())};
+        return {"float", static_cast<double>(std::numeric_limits<float>::max()),
+                static_cast<double>(std::numeric_limits<float>::min()), shortest_decimal(std::numeric_limits<float>::max()),
+                shortest_decimal(std::numeric_limits<float>::min())};
+    }
+
+    /// "the header's scalar (line 7)" or "(the default)".
+    std::string scalar_site() const {
+        return "the header's scalar (" + (has("scalar") ? "line " + std::to_string(at("scalar").line) : "the default") + ")";
+    }
+
+    /// A saturation limit as pide::OutputStage stores it (static_cast<Scalar>):
+    /// finite at the scalar, and 0 or of at least the smallest normal magnitude
+    /// (-4e-46 would be -0 as a float, clipping every input to 0).
+    void check_limit(const Entry& entry, const char* name, double limit, const ScalarRange& range) const {
+        const std::string what = std::string(name) + " = " + shortest_decimal(limit);
+        if (std::fabs(limit) > range.largest)
+            fail(entry, what + " is out of the range of " + range.name + " (magnitudes up to " + range.largest_text +
+                            "), " + scalar_site() + ": pide::Controller stores the limits as its Scalar");
+        if (limit != 0.0 && std::fabs(limit) < range.smallest_normal)
+            fail(entry, what + " is below the smallest normal " + range.name + " (" + range.smallest_text + "), " +
+                            scalar_site() + ": it would be stored as 0 or a subnormal (pide::Controller stores the "
+                            "limits as its Scalar); use 0 or a limit of larger magnitude");
+    }
+
+    /// The output filter's gain T/(tau + T), which pide::OutputStage stores as
+    /// Scalar, must be a normal scalar: below, the filtered input never moves.
+    void check_filter_gain(const Config& config) const {
+        const double tau = config.output_filter_tau_s;
+        if (tau == 0.0) return;
+        const double gain = config.period_s / (tau + config.period_s);
+        const ScalarRange range = scalar_range(config);
+        if (!(gain >= range.smallest_normal))
+            fail(at("output_filter_tau"), "the filter gain T/(tau + T) = " + shortest_decimal(gain) +
+                                              " is below the smallest normal " + range.name + " (" +
+                                              range.smallest_text + "), " + scalar_site() +
+                                              ": the filtered input would never move");
+    }
+
+    std::pair<double, double> saturation(const Config& config) const {
         const Entry& entry = at("saturation");
         const std::size_t comma = entry.value.find(',');
         if (comma == std::string::npos) fail(entry, "expected two numbers 'lo, hi'");
@@ -257,6 +309,9 @@ private:
         if (*lo > 0.0 || *hi < 0.0)
             fail(entry, "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
                         "would clip to " + shortest_decimal(*lo > 0.0 ? *lo : *hi));
+        const ScalarRange range = scalar_range(config);
+        check_limit(entry, "lo", *lo, range);
+        check_limit(entry, "hi", *hi, range);
         return {*lo, *hi};
     }
 

@@ -124,6 +124,23 @@ void check_table(const Config& config, const std::vector<double>& table, std::si
     }
 }
 
+/// pide::check_gains() on the header as written (tables at its scalar): the
+/// rules pide::Controller checks at compile time, so that gains_gen never
+/// writes a header the firmware rejects (e.g. 1 - c_0 == 0, c_0 = w_0 T J(0,0)).
+template <class TableScalar>
+pide::GainsCheck check_contract(const Generated& generated, const pide::GainsSettings& settings) {
+    std::vector<TableScalar> stored[pide::kGainsTableCount];
+    const TableScalar* data[pide::kGainsTableCount] = {};
+    pide::TableLengths lengths;
+    for (const pide::GainsTableSpec& spec : pide::kGainsTables) {
+        const auto t = static_cast<std::size_t>(spec.table);
+        for (const double value : generated.table(spec.table)) stored[t].push_back(static_cast<TableScalar>(value));
+        data[t] = stored[t].data();
+        lengths[spec.table] = stored[t].size();
+    }
+    return pide::check_gains(settings, pide::table_lengths(pide::law_shape(settings)), lengths, data);
+}
+
 std::vector<double> as_stored(const Config& config, const std::vector<double>& table) {
     std::vector<double> stored(table);
     if (!config.scalar_is_double)
@@ -193,6 +210,16 @@ Generated generate(const Config& config) {
     const std::vector<double> j1 = as_stored(config, generated.tables.j1);
     generated.correction = pide::gains::build_source_correction(shape, j1.data(), config.c, config.f);
     check_tables(true);
+    const pide::GainsSettings settings = gains_settings(config);
+    const pide::GainsCheck contract = config.scalar_is_double ? check_contract<double>(generated, settings)
+                                                              : check_contract<float>(generated, settings);
+    if (!contract.ok())
+        throw NumericalError(key_error(config, "period",
+                                       std::string("numerical failure: the header would break a rule of "
+                                                   "pide/gains_format.hpp that pide::Controller checks (table ") +
+                                           pide::kGainsTables[static_cast<std::size_t>(contract.table)].name + "): " +
+                                           pide::gains_rule_message(contract.rule))
+                                 .what());
     return generated;
 }
 

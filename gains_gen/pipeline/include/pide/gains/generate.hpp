@@ -23,7 +23,8 @@
 namespace pide::gains {
 
 /// A kernel that is not finite, a value that overflows the header's scalar,
-/// or an automatic grid that cannot reach the requested tolerance.
+/// an automatic grid that cannot reach the requested tolerance, or a header
+/// that would break a rule of pide::check_gains() (e.g. 1 - c_0 == 0).
 class NumericalError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
