@@ -87,7 +87,8 @@ gains_gen_cli(missing_key 2 "missing_key.conf: key 'D2': missing"
   --config ${data_dir}/missing_key.conf ${outputs})
 gains_gen_cli(syntax_error 2 "syntax_error.conf:2: key 'f': value 'exp\\(x \\+ y\\^2': column 12: expected '\\)'"
   --config ${data_dir}/syntax_error.conf ${outputs})
-gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the automatic grid cannot reach"
+gains_gen_cli(unreachable_tolerance 3
+  "unreachable.conf:8: key 'tolerance': value '1e-13': numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80 \\(estimate [0-9.e-]+ at grid 80. max_grid on line 9\\)"
   --config ${data_dir}/unreachable.conf ${outputs})
 # Kernels that are not finite: the message names the key of c or f (file, line, value).
 gains_gen_cli(non_finite_kernel 3
@@ -147,7 +148,7 @@ gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directo
 # from the minimum, settings at the header's scalar, and messages; the command
 # runs in-process (pide::gains_cli).
 pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
-  SOURCES test_cli_inputs.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp
+  SOURCES test_cli_inputs.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
   LIBS pide::gains_cli)
 
 # Every accepted namespace gives a header that compiles (C++17 and GNU C++17,

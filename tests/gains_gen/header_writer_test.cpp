@@ -212,7 +212,7 @@ TEST_CASE("generate: non-finite kernels and unreachable tolerances are numerical
     } catch (const pide::gains::NumericalError& error) {
         message = error.what();
     }
-    CHECK(contains(message, "p.conf: numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80"));
+    CHECK(contains(message, "numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80"));
 }
 
 TEST_CASE("generate: float overflow of a kernel value is a numerical error") {

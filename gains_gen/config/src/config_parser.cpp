@@ -116,8 +116,9 @@ private:
         text::Lines lines(text);
         std::size_t line = 0;
         while (auto raw = next_line(lines, line)) {
-            if (!raw->key) throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
-                                             std::string(raw->value) + "'");
+            if (!raw->key)
+                throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found " +
+                                  quoted(raw->value));
             Entry entry{line, std::string(*raw->key), std::string(raw->value)};
             bool known = false;
             for (std::string_view key : kKnownKeys) known = known || key == entry.key;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include "text.hpp"
 
@@ -27,6 +28,21 @@ struct Instruction {
 
 constexpr std::size_t kMaxStackDepth = 64;
 constexpr std::size_t kMaxNesting = 200;
+
+/// What the character at text[at] that no token starts with is: the whole
+/// UTF-8 character and its code point, or the byte when it is not UTF-8 or a
+/// control character.
+std::string unexpected_character(std::string_view text, std::size_t at) {
+    char32_t code = 0;
+    const std::size_t length = utf8::sequence_length(text, at, &code);
+    const auto byte = static_cast<unsigned>(static_cast<unsigned char>(text[at]));
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", byte);
+    if (length == 0) return std::string("unexpected byte ") + hex + " (not UTF-8)";
+    if (length == 1 && (byte < 0x20 || byte == 0x7F)) return std::string("unexpected byte ") + hex + " (a control character)";
+    if (length == 1) return "unexpected character '" + std::string(1, text[at]) + "'";
+    return "unexpected character '" + std::string(text.substr(at, length)) + "' (" + utf8::code_point_name(code) + ")";
+}
 
 struct FunctionName {
     std::string_view name;
@@ -58,7 +74,7 @@ public:
         if (current_.kind == TokenKind::end) throw ExpressionError(1, "empty expression");
         parse_sum();
         if (current_.kind != TokenKind::end)
-            throw ExpressionError(current_.column, "unexpected '" + std::string(current_.text) + "'");
+            throw ExpressionError(current_.column, "unexpected " + quoted(current_.text));
         return std::move(program_);
     }
 
@@ -101,9 +117,9 @@ private:
             double value = 0.0;
             const auto [last, error] = std::from_chars(word.data(), word.data() + word.size(), value);
             if (error == std::errc::result_out_of_range && last == word.data() + word.size())
-                throw ExpressionError(column, "number '" + std::string(word) + "' is " + text::range_problem(word));
+                throw ExpressionError(column, "number " + quoted(word) + " is " + text::range_problem(word));
             if (error != std::errc() || last != word.data() + word.size() || !std::isfinite(value))
-                throw ExpressionError(column, "malformed number '" + std::string(word) + "'");
+                throw ExpressionError(column, "malformed number " + quoted(word));
             current_ = {TokenKind::number, word, column, value};
             position_ = end;
             return;
@@ -122,7 +138,7 @@ private:
             position_ = start + 1;
             return;
         }
-        throw ExpressionError(column, "unexpected character '" + std::string(1, c) + "'");
+        throw ExpressionError(column, unexpected_character(text_, start));
     }
 
     void emit(Op op, double value = 0.0) { program_.push_back({op, value}); }
@@ -195,7 +211,7 @@ private:
                 expect(')', "to close the parenthesis");
                 return;
             }
-            throw ExpressionError(token.column, "unexpected '" + std::string(token.text) + "'");
+            throw ExpressionError(token.column, "unexpected " + quoted(token.text));
         case TokenKind::end:
             throw ExpressionError(token.column, "unexpected end of expression");
         }
@@ -208,17 +224,17 @@ private:
         if (token.text == "y" && allowed_ == Variables::x_and_y) return emit(Op::var_y);
         for (const FunctionName& function : kFunctions)
             if (function.name == token.text)
-                throw ExpressionError(token.column, "function '" + std::string(token.text) + "' needs arguments in parentheses");
+                throw ExpressionError(token.column, "function " + quoted(token.text) + " needs arguments in parentheses");
         const std::string allowed = allowed_ == Variables::x ? "x" : "x and y";
         throw ExpressionError(token.column,
-                              "unknown variable '" + std::string(token.text) + "' (allowed: " + allowed + ", pi, e)");
+                              "unknown variable " + quoted(token.text) + " (allowed: " + allowed + ", pi, e)");
     }
 
     void parse_call(const Token& token) {
         const FunctionName* function = nullptr;
         for (const FunctionName& candidate : kFunctions)
             if (candidate.name == token.text) function = &candidate;
-        if (function == nullptr) throw ExpressionError(token.column, "unknown function '" + std::string(token.text) + "'");
+        if (function == nullptr) throw ExpressionError(token.column, "unknown function " + quoted(token.text));
         advance();  // '('
         std::size_t arguments = 0;
         if (!is_symbol(')')) {

@@ -94,11 +94,11 @@ double parse_number(std::string_view source, const Row& row, std::size_t column)
     const bool whole = !digits.empty() && last == digits.data() + digits.size();
     const std::string where = "column " + std::to_string(column + 1) + ": ";
     if (whole && error == std::errc::result_out_of_range)
-        fail(source, row.line, where + "'" + std::string(field) + "' is " + text::range_problem(digits));
+        fail(source, row.line, where + text::quoted(field) + " is " + text::range_problem(digits));
     if (whole && error == std::errc() && !std::isfinite(value))
-        fail(source, row.line, where + "'" + std::string(field) + "' is not a finite number");
+        fail(source, row.line, where + text::quoted(field) + " is not a finite number");
     if (!whole || error != std::errc())
-        fail(source, row.line, where + "malformed number '" + std::string(field) + "'");
+        fail(source, row.line, where + "malformed number " + text::quoted(field));
     return value;
 }
 

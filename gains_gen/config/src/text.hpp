@@ -7,14 +7,27 @@
 #include <string>
 #include <string_view>
 
+#include "pide/gains/utf8.hpp"
+
 namespace pide::gains::text {
 
-/// 'text', as error messages quote keys and values.
+/// Characters of a key or value that messages echo: a longer one is cut.
+inline constexpr std::size_t kEchoedCharacters = 80;
+
+/// 'text', as error messages quote keys and values; longer than
+/// kEchoedCharacters characters (UTF-8, a byte that is not counts as one),
+/// its first ones and the length: 'abc...' (5000000 bytes). The cut never
+/// splits a character.
 inline std::string quoted(std::string_view text) {
+    std::size_t end = 0;
+    for (std::size_t characters = 0; end < text.size() && characters < kEchoedCharacters; ++characters) {
+        const std::size_t length = utf8::sequence_length(text, end);
+        end += length == 0 ? 1 : length;
+    }
     std::string result(1, '\'');
-    result.append(text);
-    result += '\'';
-    return result;
+    result.append(text.substr(0, end));
+    if (end == text.size()) return result + '\'';
+    return result + "...' (" + std::to_string(text.size()) + " bytes)";
 }
 
 /// "SOURCE:LINE: key 'k': value 'v': what", the form of every configuration error.

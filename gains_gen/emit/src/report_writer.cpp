@@ -4,22 +4,35 @@
 
 #include "pide/gains/digest.hpp"
 #include "pide/gains/number_format.hpp"
+#include "pide/gains/utf8.hpp"
 
 namespace pide::gains {
 
 std::string json_string(const std::string& s) {
     std::string text = "\"";
-    for (const char ch : s) {
+    const auto escape = [&text](unsigned byte) {
+        char buffer[7];
+        std::snprintf(buffer, sizeof buffer, "\\u%04x", byte);
+        text += buffer;
+    };
+    for (std::size_t i = 0; i < s.size();) {
+        const char ch = s[i];
+        const auto byte = static_cast<unsigned>(static_cast<unsigned char>(ch));
+        const std::size_t length = utf8::sequence_length(s, i);
+        if (length > 1) {
+            text.append(s, i, length);
+            i += length;
+            continue;
+        }
         if (ch == '"' || ch == '\\') {
             text += '\\';
             text += ch;
-        } else if (static_cast<unsigned char>(ch) < 0x20) {
-            char escape[7];
-            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(ch)));
-            text += escape;
+        } else if (byte < 0x20 || length == 0) {
+            escape(byte);  // a control character, or a byte that is not UTF-8 as U+0080 .. U+00FF
         } else {
             text += ch;
         }
+        ++i;
     }
     return text + "\"";
 }

@@ -141,6 +141,31 @@ pide::GainsCheck check_contract(const Generated& generated, const pide::GainsSet
     return pide::check_gains(settings, pide::table_lengths(pide::law_shape(settings)), lengths, data);
 }
 
+/// The automatic grid's failure, naming tolerance and max_grid and where they are set:
+/// "FILE:LINE: key 'tolerance': value '1e-13': numerical failure: ... (estimate e at
+/// grid N; max_grid on line 9); raise max_grid or tolerance" (the first of the two
+/// keys the file sets leads; neither: "FILE: key 'tolerance': ...").
+NumericalError unreachable_tolerance(const Config& config, const pide::kernels::AutoSolve& solve) {
+    const auto site = [&config](const std::string& key) {
+        const auto found = config.key_sites.find(key);
+        return found == config.key_sites.end() ? key + " not set: the default"
+                                               : key + " on line " + std::to_string(found->second.line);
+    };
+    const bool tolerance_set = config.key_sites.count("tolerance") != 0;
+    const bool max_grid_set = config.key_sites.count("max_grid") != 0;
+    const std::string lead = tolerance_set || !max_grid_set ? "tolerance" : "max_grid";
+    const std::string other = !tolerance_set && !max_grid_set ? "tolerance and max_grid not set: the defaults"
+                                                              : site(lead == "tolerance" ? "max_grid" : "tolerance");
+    return NumericalError(key_error(config, lead,
+                                    "numerical failure: the automatic grid cannot reach relative error " +
+                                        shortest_decimal(config.relative_tolerance) + " within max_grid = " +
+                                        std::to_string(config.max_grid) + " (estimate " +
+                                        shortest_decimal(solve.error_estimate) + " at grid " +
+                                        std::to_string(solve.grid) + "; " + other +
+                                        "); raise max_grid or tolerance")
+                              .what());
+}
+
 std::vector<double> as_stored(const Config& config, const std::vector<double>& table) {
     std::vector<double> stored(table);
     if (!config.scalar_is_double)
@@ -189,11 +214,7 @@ Generated generate(const Config& config) {
     if (watch->c.non_finite || watch->f.non_finite || !std::isfinite(solve.max_abs) ||
         !std::isfinite(solve.error_estimate))
         kernel_failure(config, *watch, solve.max_abs, solve.error_estimate);
-    if (!config.grid && !solve.reached_tolerance)
-        throw NumericalError(config.source_path + ": numerical failure: the automatic grid cannot reach relative error " +
-                             shortest_decimal(config.relative_tolerance) + " within max_grid = " +
-                             std::to_string(config.max_grid) + " (estimate " + shortest_decimal(solve.error_estimate) +
-                             " at grid " + std::to_string(solve.grid) + "); raise max_grid or tolerance");
+    if (!config.grid && !solve.reached_tolerance) throw unreachable_tolerance(config, solve);
     const pide::LawShape shape = law_shape(config);
     const pide::TableLengths lengths = pide::table_lengths(shape);
     pide::kernels::ControllerTables tables = pide::kernels::sample_tables(

@@ -19,7 +19,10 @@ namespace pide::gains {
 
 std::string report_json(const Generated& generated);
 
-/// s as a JSON string literal (quotes, escapes of '"', '\\' and control characters).
+/// s as a JSON string literal (quotes, escapes of '"', '\\' and control
+/// characters), always valid UTF-8: well-formed UTF-8 is copied, and each byte
+/// that is not (a path need not be UTF-8) becomes \u00XX, XX its value. As
+/// no character of s is written that way, the bytes can be told back.
 std::string json_string(const std::string& s);
 
 }  // namespace pide::gains
