@@ -116,6 +116,9 @@ TEST_CASE("messages: echoed values are cut to about 80 characters") {
     const std::string accent = config_error("c = " + std::string(79, 'x') + "\xC3\xA9" + std::string(100, 'x') + "\n" +
                                             kPaper.substr(kPaper.find("f =")));
     CHECK(contains(accent, "value '" + std::string(79, 'x') + "\xC3\xA9...' (181 bytes)"));
+    // Control characters and bytes that are not UTF-8 are shown as \xNN.
+    CHECK(contains(config_error("c = x\x01+ \xFF\n" + kPaper.substr(kPaper.find("f ="))),
+                   "plant.conf:1: key 'c': value 'x\\x01+ \\xFF': column 2: unexpected byte 0x01 (a control character)"));
     // Short values are echoed whole.
     CHECK(contains(config_error(kPaper + "grid = " + std::string(80, '9') + "\n"), "value '" + std::string(80, '9') + "': "));
 }

@@ -14,19 +14,28 @@ namespace pide::gains::text {
 /// Characters of a key or value that messages echo: a longer one is cut.
 inline constexpr std::size_t kEchoedCharacters = 80;
 
-/// 'text', as error messages quote keys and values; longer than
-/// kEchoedCharacters characters (UTF-8, a byte that is not counts as one),
-/// its first ones and the length: 'abc...' (5000000 bytes). The cut never
-/// splits a character.
+/// 'text', as error messages quote keys and values. Control characters and
+/// bytes that are not UTF-8 are shown as \xNN (they would garble a terminal);
+/// longer than kEchoedCharacters characters, only the first ones and the
+/// length: 'abc...' (5000000 bytes). The cut never splits a character.
 inline std::string quoted(std::string_view text) {
-    std::size_t end = 0;
-    for (std::size_t characters = 0; end < text.size() && characters < kEchoedCharacters; ++characters) {
-        const std::size_t length = utf8::sequence_length(text, end);
-        end += length == 0 ? 1 : length;
-    }
     std::string result(1, '\'');
-    result.append(text.substr(0, end));
-    if (end == text.size()) return result + '\'';
+    std::size_t at = 0;
+    for (std::size_t characters = 0; at < text.size() && characters < kEchoedCharacters; ++characters) {
+        const std::size_t length = utf8::sequence_length(text, at);
+        const auto byte = static_cast<unsigned char>(text[at]);
+        if (length == 0 || (length == 1 && (byte < 0x20 || byte == 0x7F) && byte != '\t')) {
+            constexpr char digits[] = "0123456789ABCDEF";
+            result += "\\x";
+            result += digits[byte >> 4];
+            result += digits[byte & 0xF];
+            ++at;
+        } else {
+            result.append(text.substr(at, length));
+            at += length;
+        }
+    }
+    if (at == text.size()) return result + '\'';
     return result + "...' (" + std::to_string(text.size()) + " bytes)";
 }
 
