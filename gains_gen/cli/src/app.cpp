@@ -11,6 +11,8 @@
 // removing or replacing them would destroy the input.
 #include "pide/gains_cli/app.hpp"
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -40,15 +42,26 @@ std::vector<Output> requested_outputs(const cli::Options& options) {
     return outputs;
 }
 
-/// Whether a and b name the same file: the same existing file (hard links
-/// included), or the same path once made absolute and normalized.
-bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code error;
-    if (std::filesystem::equivalent(a, b, error) && !error) return true;
-    const auto canonical_a = std::filesystem::weakly_canonical(std::filesystem::absolute(a, error), error);
-    if (error) return false;
-    const auto canonical_b = std::filesystem::weakly_canonical(std::filesystem::absolute(b, error), error);
-    return !error && canonical_a == canonical_b;
+/// What identifies a file: its device and inode when it exists (hard links
+/// and symbolic links resolve to the same), and its absolute normalized path.
+struct FileId {
+    std::optional<std::pair<dev_t, ino_t>> node;
+    std::optional<std::filesystem::path> canonical;
+
+    explicit FileId(const std::filesystem::path& path) {
+        struct stat info {};
+        if (::stat(path.c_str(), &info) == 0) node = std::make_pair(info.st_dev, info.st_ino);
+        std::error_code error;
+        auto absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(path, error), error);
+        if (!error) canonical = std::move(absolute);
+    }
+};
+
+/// Whether a and b name the same file: the same existing file, or the same
+/// path once made absolute and normalized.
+bool same_file(const FileId& a, const FileId& b) {
+    if (a.node && b.node && *a.node == *b.node) return true;
+    return a.canonical && b.canonical && *a.canonical == *b.canonical;
 }
 
 /// What an existing path that is not a regular file is, for messages ("a
@@ -91,16 +104,24 @@ std::string output_kind_problem(const cli::Options& options, const std::vector<O
 /// when there is none.
 std::string output_collision(const cli::Options& options, const std::vector<Output>& outputs,
                              const std::vector<std::filesystem::path>& tables) {
-    std::vector<std::pair<std::string, std::filesystem::path>> inputs{{"the configuration", options.config_path}};
-    for (const auto& table : tables) inputs.emplace_back("a table file the configuration names", table);
+    struct Input {
+        std::string what;
+        std::filesystem::path path;
+        FileId id;
+    };
+    std::vector<Input> inputs;
+    inputs.push_back({"the configuration", options.config_path, FileId(options.config_path)});
+    for (const auto& table : tables) inputs.push_back({"a table file the configuration names", table, FileId(table)});
+    std::vector<FileId> ids;
+    for (const Output& output : outputs) ids.emplace_back(output.path);
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const Output& output = outputs[i];
         const std::string named = "option '" + output.option + "': output '" + output.path.string() + "'";
-        for (const auto& [what, input] : inputs)
-            if (same_file(output.path, input))
-                return named + " is " + what + " ('" + input.string() + "'); refusing to overwrite an input";
+        for (const Input& input : inputs)
+            if (same_file(ids[i], input.id))
+                return named + " is " + input.what + " ('" + input.path.string() + "'); refusing to overwrite an input";
         for (std::size_t j = 0; j < i; ++j)
-            if (same_file(output.path, outputs[j].path))
+            if (same_file(ids[i], ids[j]))
                 return named + " is also the output of option '" + outputs[j].option + "' ('" +
                        outputs[j].path.string() + "')";
     }
