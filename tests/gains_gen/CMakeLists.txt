@@ -160,3 +160,18 @@ add_test(NAME gains_gen_namespace_compile
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
           -DFILTER=$<TARGET_FILE:gains_namespace_filter> -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/namespace_compile -P ${CMAKE_CURRENT_SOURCE_DIR}/check_namespaces.cmake)
+
+# A deterministic mutation run of the parsers and of the whole command
+# (in-process); it keeps a few accepted headers, which gains_gen_fuzz_compile
+# compiles with the host compiler (C++17 and GNU C++17, pide::Controller).
+add_executable(gains_gen_fuzz_test test_fuzz.cpp)
+target_link_libraries(gains_gen_fuzz_test PRIVATE pide_doctest_main pide::gains_cli)
+pide_host_options(gains_gen_fuzz_test)
+target_compile_definitions(gains_gen_fuzz_test PRIVATE PIDE_FUZZ_TEST_DATA_DIR="${data_dir}"
+  PIDE_FUZZ_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_FUZZ_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/fuzz")
+add_test(NAME gains_gen_fuzz COMMAND gains_gen_fuzz_test)
+set_tests_properties(gains_gen_fuzz PROPERTIES FIXTURES_SETUP gains_gen_fuzz_headers TIMEOUT 300)
+add_test(NAME gains_gen_fuzz_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DHEADERS_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/headers -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.cmake)
+set_tests_properties(gains_gen_fuzz_compile PROPERTIES FIXTURES_REQUIRED gains_gen_fuzz_headers)
