@@ -10,9 +10,12 @@
 //     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
 //     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
 //     scalar = float                  float | double
-//     namespace = pide_gains          C++ namespace of the header (a::b allowed)
-//     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none)
-//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none)
+//     namespace = pide_gains          C++ namespace of the header (a::b allowed; names that would
+//                                     not compile are refused: config/src/namespace_name.hpp)
+//     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none); its gain
+//                                     T/(tau + T) a normal number of the header's scalar
+//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none), each 0 or
+//                                     a normal number of the header's scalar
 //     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
@@ -22,7 +25,9 @@
 //     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
 //                                     1 .. 2^40; gains_gen refuses larger (pide/gains/table_budget.hpp)
 //
-// Table paths are relative to the configuration file's directory. Every
+// Table paths are relative to the configuration file's directory; tables
+// must be regular files, and tables and the configuration at most 64 MiB
+// (pide/gains/table_file.hpp). Every
 // error is a ConfigError with the message "FILE:LINE: key 'k': value 'v':
 // what is wrong" (a missing key has no line: "FILE: key 'k': ..."); checks
 // made after parsing use key_error() for the same form.
