@@ -155,7 +155,7 @@ TEST_CASE("outlet controller: a bad outlet sample holds the last good one, flags
     CHECK(controller.last_status().total_safe_steps == 4);
 }
 
-TEST_CASE("outlet controller: a sample outside sensor_range is a fault like NaN; a large command is flagged") {
+TEST_CASE("outlet controller: a sample outside sensor_range is a fault like NaN, a large command is flagged") {
     using G = OutletGains<23, 15, false, 0, true>;  // sensor_range [-2, 2], command_limit 1.5
     pide::OutletController<G> controller;
     std::vector<double> seen, applied;

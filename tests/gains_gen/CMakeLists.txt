@@ -87,7 +87,8 @@ gains_gen_cli(missing_key 2 "missing_key.conf: key 'D2': missing"
   --config ${data_dir}/missing_key.conf ${outputs})
 gains_gen_cli(syntax_error 2 "syntax_error.conf:2: key 'f': value 'exp\\(x \\+ y\\^2': column 12: expected '\\)'"
   --config ${data_dir}/syntax_error.conf ${outputs})
-gains_gen_cli(unreachable_tolerance 3 "unreachable.conf: numerical failure: the automatic grid cannot reach"
+gains_gen_cli(unreachable_tolerance 3
+  "unreachable.conf:8: key 'tolerance': value '1e-13': numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80 \\(estimate [0-9.e-]+ at grid 80. max_grid on line 9\\)"
   --config ${data_dir}/unreachable.conf ${outputs})
 # Kernels that are not finite: the message names the key of c or f (file, line, value).
 gains_gen_cli(non_finite_kernel 3
@@ -142,3 +143,35 @@ gains_gen_cli_inputs(report_is_out 2 "option '--report': output '.*out.hpp' is a
 # A directory given as the configuration: named as such (it used to read as an empty file).
 gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directory, not a file"
   --config ${data_dir} ${outputs})
+
+# Inputs and outputs that are not regular files, namespace names, fixed grids
+# from the minimum, settings at the header's scalar, and messages; the command
+# runs in-process (pide::gains_cli).
+pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
+  SOURCES test_cli_inputs.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
+  LIBS pide::gains_cli)
+
+# Every accepted namespace gives a header that compiles (C++17 and GNU C++17,
+# after <cerrno>, <cstdint>, <climits>, <cstddef>), with the host compiler.
+add_executable(gains_namespace_filter namespace_filter.cpp)
+target_link_libraries(gains_namespace_filter PRIVATE pide::gains_config)
+pide_host_options(gains_namespace_filter)
+add_test(NAME gains_gen_namespace_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
+          -DFILTER=$<TARGET_FILE:gains_namespace_filter> -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/namespace_compile -P ${CMAKE_CURRENT_SOURCE_DIR}/check_namespaces.cmake)
+
+# A deterministic mutation run of the parsers and of the whole command
+# (in-process); it keeps a few accepted headers, which gains_gen_fuzz_compile
+# compiles with the host compiler (C++17 and GNU C++17, pide::Controller).
+add_executable(gains_gen_fuzz_test test_fuzz.cpp)
+target_link_libraries(gains_gen_fuzz_test PRIVATE pide_doctest_main pide::gains_cli)
+pide_host_options(gains_gen_fuzz_test)
+target_compile_definitions(gains_gen_fuzz_test PRIVATE PIDE_FUZZ_TEST_DATA_DIR="${data_dir}"
+  PIDE_FUZZ_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_FUZZ_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/fuzz")
+add_test(NAME gains_gen_fuzz COMMAND gains_gen_fuzz_test)
+set_tests_properties(gains_gen_fuzz PROPERTIES FIXTURES_SETUP gains_gen_fuzz_headers TIMEOUT 300)
+add_test(NAME gains_gen_fuzz_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DHEADERS_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/headers -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.cmake)
+set_tests_properties(gains_gen_fuzz_compile PROPERTIES FIXTURES_REQUIRED gains_gen_fuzz_headers)

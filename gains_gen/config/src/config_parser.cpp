@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/table_file.hpp"
+#include "namespace_name.hpp"
 #include "pide/layout.hpp"
 #include "text.hpp"
 
@@ -34,17 +36,6 @@ constexpr std::array<std::string_view, 20> kKnownKeys{
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
     "tolerance", "max_grid", "source_correction", "max_table_bytes"};
 
-constexpr std::array<std::string_view, 88> kCppKeywords{
-    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
-    "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval",
-    "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype",
-    "default", "delete", "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
-    "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new",
-    "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private", "protected", "public",
-    "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
-    "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile"};
-
 struct Entry {
     std::size_t line = 0;
     std::string key;
@@ -58,13 +49,11 @@ struct RawLine {
     std::string_view value;
 };
 
-/// The next non-blank, non-comment line of text (consumed); line counts lines.
-std::optional<RawLine> next_line(std::string_view& text, std::size_t& line) {
-    while (!text.empty()) {
-        ++line;
-        const std::size_t end = text.find('\n');
-        std::string_view content = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+/// The next non-blank, non-comment line (text::Lines skips a byte order mark
+/// at the start); line is its number.
+std::optional<RawLine> next_line(text::Lines& lines, std::size_t& line) {
+    std::string_view content;
+    while (lines.next(content, line)) {
         content = trim(content.substr(0, content.find('#')));
         if (content.empty()) continue;
         const std::size_t equals = content.find('=');
@@ -86,7 +75,7 @@ public:
     explicit Parser(std::string_view source_name) : source_(source_name) {}
 
     Config run(std::string_view text) {
-        read_entries(text::without_bom(text));
+        read_entries(text);
         Config config;
         config.source_path = source_;
         parse_plant(config);
@@ -107,8 +96,9 @@ public:
         if (has("output_filter_tau")) {
             config.output_filter_tau_s = number("output_filter_tau");
             if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");
+            check_filter_gain(config);
         }
-        if (has("saturation")) config.saturation = saturation();
+        if (has("saturation")) config.saturation = saturation(config);
         if (has("max_table_bytes")) {
             config.max_table_bytes = integer_in("max_table_bytes", 1, kLargestMaxTableBytes, " (1 TiB)");
         }
@@ -123,10 +113,12 @@ private:
     }
 
     void read_entries(std::string_view text) {
+        text::Lines lines(text);
         std::size_t line = 0;
-        while (auto raw = next_line(text, line)) {
-            if (!raw->key) throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found '" +
-                                             std::string(raw->value) + "'");
+        while (auto raw = next_line(lines, line)) {
+            if (!raw->key)
+                throw ConfigError(source_ + ":" + std::to_string(line) + ": expected 'key = value', found " +
+                                  quoted(raw->value));
             Entry entry{line, std::string(*raw->key), std::string(raw->value)};
             bool known = false;
             for (std::string_view key : kKnownKeys) known = known || key == entry.key;
@@ -251,36 +243,61 @@ private:
     }
 
     void check_namespace(const Entry& entry) const {
-        std::string_view rest = entry.value;
-        bool first = true;
-        for (;;) {
-            const std::size_t separator = rest.find("::");
-            const std::string_view part = rest.substr(0, separator);
-            const bool identifier =
-                !part.empty() && (std::isalpha(static_cast<unsigned char>(part.front())) || part.front() == '_') &&
-                std::all_of(part.begin(), part.end(),
-                            [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
-            if (!identifier) fail(entry, "not a C++ namespace name (identifiers separated by '::')");
-            for (std::string_view keyword : kCppKeywords)
-                if (part == keyword) fail(entry, quoted(part) + " is a C++ keyword");
-            if (part.find("__") != std::string_view::npos ||
-                (part.size() > 1 && part[0] == '_' && std::isupper(static_cast<unsigned char>(part[1]))))
-                fail(entry, quoted(part) + " is a reserved identifier");
-            if (first && part == "pide")
-                fail(entry, "namespace 'pide' belongs to the library; choose another");
-            // std in any component: the header writes std::array and std::uint32_t
-            // unqualified by '::' (the paper headers' bytes), which inside x::std name x::std.
-            // A nested pide is harmless: the header names the library as ::pide.
-            if (part == "std")
-                fail(entry, "namespace 'std' belongs to the library (in any component: inside it the header's "
-                            "std:: names would not resolve); choose another");
-            first = false;
-            if (separator == std::string_view::npos) break;
-            rest.remove_prefix(separator + 2);
-        }
+        if (const std::string problem = namespace_problem(entry.value); !problem.empty()) fail(entry, problem);
     }
 
-    std::pair<double, double> saturation() const {
+    /// The header's scalar, for the settings pide::Controller stores as its Scalar.
+    struct ScalarRange {
+        std::string name;        ///< "float" or "double"
+        double largest;          ///< largest finite magnitude
+        double smallest_normal;  ///< smallest normal magnitude
+        std::string largest_text, smallest_text;
+    };
+
+    ScalarRange scalar_range(const Config& config) const {
+        if (config.scalar_is_double)
+            return {"double", std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                    shortest_decimal(std::numeric_limits<double>::max()),
+                    shortest_decimal(std::numeric_limits<double>::min())};
+        return {"float", static_cast<double>(std::numeric_limits<float>::max()),
+                static_cast<double>(std::numeric_limits<float>::min()), shortest_decimal(std::numeric_limits<float>::max()),
+                shortest_decimal(std::numeric_limits<float>::min())};
+    }
+
+    /// "the header's scalar (line 7)" or "(the default)".
+    std::string scalar_site() const {
+        return "the header's scalar (" + (has("scalar") ? "line " + std::to_string(at("scalar").line) : "the default") + ")";
+    }
+
+    /// A saturation limit as pide::OutputStage stores it (static_cast<Scalar>):
+    /// finite at the scalar, and 0 or of at least the smallest normal magnitude
+    /// (-4e-46 would be -0 as a float, clipping every input to 0).
+    void check_limit(const Entry& entry, const char* name, double limit, const ScalarRange& range) const {
+        const std::string what = std::string(name) + " = " + shortest_decimal(limit);
+        if (std::fabs(limit) > range.largest)
+            fail(entry, what + " is out of the range of " + range.name + " (magnitudes up to " + range.largest_text +
+                            "), " + scalar_site() + ": pide::Controller stores the limits as its Scalar");
+        if (limit != 0.0 && std::fabs(limit) < range.smallest_normal)
+            fail(entry, what + " is below the smallest normal " + range.name + " (" + range.smallest_text + "), " +
+                            scalar_site() + ": it would be stored as 0 or a subnormal (pide::Controller stores the "
+                            "limits as its Scalar); use 0 or a limit of larger magnitude");
+    }
+
+    /// The output filter's gain T/(tau + T), which pide::OutputStage stores as
+    /// Scalar, must be a normal scalar: below, the filtered input never moves.
+    void check_filter_gain(const Config& config) const {
+        const double tau = config.output_filter_tau_s;
+        if (tau == 0.0) return;
+        const double gain = config.period_s / (tau + config.period_s);
+        const ScalarRange range = scalar_range(config);
+        if (!(gain >= range.smallest_normal))
+            fail(at("output_filter_tau"), "the filter gain T/(tau + T) = " + shortest_decimal(gain) +
+                                              " is below the smallest normal " + range.name + " (" +
+                                              range.smallest_text + "), " + scalar_site() +
+                                              ": the filtered input would never move");
+    }
+
+    std::pair<double, double> saturation(const Config& config) const {
         const Entry& entry = at("saturation");
         const std::size_t comma = entry.value.find(',');
         if (comma == std::string::npos) fail(entry, "expected two numbers 'lo, hi'");
@@ -293,6 +310,9 @@ private:
         if (*lo > 0.0 || *hi < 0.0)
             fail(entry, "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
                         "would clip to " + shortest_decimal(*lo > 0.0 ? *lo : *hi));
+        const ScalarRange range = scalar_range(config);
+        check_limit(entry, "lo", *lo, range);
+        check_limit(entry, "hi", *hi, range);
         return {*lo, *hi};
     }
 
@@ -394,29 +414,23 @@ private:
 
 Config parse_config(std::string_view text, std::string_view source_name) { return Parser(source_name).run(text); }
 
-Config load_config(const std::filesystem::path& path) {
-    std::string text;
+std::string read_config_file(const std::filesystem::path& path) {
     try {
-        text = read_text_file(path);
+        return read_text_file(path, FileKind::any);
     } catch (const TableError& error) {
         throw ConfigError(path.string() + ": " + error.what());
     }
-    return parse_config(text, path.string());
 }
 
-std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path) {
+Config load_config(const std::filesystem::path& path) { return parse_config(read_config_file(path), path.string()); }
+
+std::vector<std::filesystem::path> named_table_files(std::string_view text, std::string_view source_name) {
     std::vector<std::filesystem::path> tables;
-    std::string text;
-    try {
-        text = read_text_file(path);
-    } catch (const TableError&) {
-        return tables;
-    }
-    std::string_view rest = text;
+    text::Lines lines(text);
     std::size_t line = 0;
-    while (auto raw = next_line(rest, line))
+    while (auto raw = next_line(lines, line))
         if (raw->key && (*raw->key == "c_table" || *raw->key == "f_table") && !raw->value.empty())
-            tables.push_back(resolve_table(path.string(), std::string(raw->value)));
+            tables.push_back(resolve_table(source_name, std::string(raw->value)));
     return tables;
 }
 

@@ -7,14 +7,36 @@
 #include <string>
 #include <string_view>
 
+#include "pide/gains/utf8.hpp"
+
 namespace pide::gains::text {
 
-/// 'text', as error messages quote keys and values.
+/// Characters of a key or value that messages echo: a longer one is cut.
+inline constexpr std::size_t kEchoedCharacters = 80;
+
+/// 'text', as error messages quote keys and values. Control characters and
+/// bytes that are not UTF-8 are shown as \xNN (they would garble a terminal);
+/// longer than kEchoedCharacters characters, only the first ones and the
+/// length: 'abc...' (5000000 bytes). The cut never splits a character.
 inline std::string quoted(std::string_view text) {
     std::string result(1, '\'');
-    result.append(text);
-    result += '\'';
-    return result;
+    std::size_t at = 0;
+    for (std::size_t characters = 0; at < text.size() && characters < kEchoedCharacters; ++characters) {
+        const std::size_t length = utf8::sequence_length(text, at);
+        const auto byte = static_cast<unsigned char>(text[at]);
+        if (length == 0 || (length == 1 && (byte < 0x20 || byte == 0x7F) && byte != '\t')) {
+            constexpr char digits[] = "0123456789ABCDEF";
+            result += "\\x";
+            result += digits[byte >> 4];
+            result += digits[byte & 0xF];
+            ++at;
+        } else {
+            result.append(text.substr(at, length));
+            at += length;
+        }
+    }
+    if (at == text.size()) return result + '\'';
+    return result + "...' (" + std::to_string(text.size()) + " bytes)";
 }
 
 /// "SOURCE:LINE: key 'k': value 'v': what", the form of every configuration error.
@@ -32,6 +54,28 @@ inline std::string_view without_bom(std::string_view text) {
     if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
     return text;
 }
+
+/// The lines of a configuration or table file, numbered from 1: the one place
+/// that splits them. A byte order mark at the start of the text is skipped;
+/// a line ends at '\n' (a '\r' before it is left to trim()).
+class Lines {
+public:
+    explicit Lines(std::string_view text) : rest_(without_bom(text)) {}
+
+    /// The next line and its number; false after the last.
+    bool next(std::string_view& line, std::size_t& number) {
+        if (rest_.empty()) return false;
+        const std::size_t end = rest_.find('\n');
+        line = rest_.substr(0, end);
+        rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+        number = ++number_;
+        return true;
+    }
+
+private:
+    std::string_view rest_;
+    std::size_t number_ = 0;
+};
 
 /// Why from_chars rejected `text` with result_out_of_range: "underflows double"
 /// or "overflows double" (strtod gives 0 or HUGE_VAL then).

@@ -10,9 +10,12 @@
 //     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
 //     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
 //     scalar = float                  float | double
-//     namespace = pide_gains          C++ namespace of the header (a::b allowed)
-//     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none)
-//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none)
+//     namespace = pide_gains          C++ namespace of the header (a::b allowed; names that would
+//                                     not compile are refused: config/src/namespace_name.hpp)
+//     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none); its gain
+//                                     T/(tau + T) a normal number of the header's scalar
+//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none), each 0 or
+//                                     a normal number of the header's scalar
 //     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
@@ -22,7 +25,9 @@
 //     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
 //                                     1 .. 2^40; gains_gen refuses larger (pide/gains/table_budget.hpp)
 //
-// Table paths are relative to the configuration file's directory. Every
+// Table paths are relative to the configuration file's directory; tables
+// must be regular files, and tables and the configuration at most 64 MiB
+// (pide/gains/table_file.hpp). Every
 // error is a ConfigError with the message "FILE:LINE: key 'k': value 'v':
 // what is wrong" (a missing key has no line: "FILE: key 'k': ..."); checks
 // made after parsing use key_error() for the same form.
@@ -107,14 +112,19 @@ public:
 /// "FILE: key 'k': what" when the file did not set it.
 ConfigError key_error(const Config& config, std::string_view key, std::string_view what);
 
+/// The bytes of a configuration file: a regular file, or a pipe or device
+/// (--config <(...)), read once and at most kMaxInputFileBytes
+/// (pide/gains/table_file.hpp); throws ConfigError("FILE: cannot read ...").
+std::string read_config_file(const std::filesystem::path& path);
+
 /// Reads and validates a configuration file; throws ConfigError.
 Config load_config(const std::filesystem::path& path);
 
-/// The table files (c_table, f_table) the configuration file at `path` names,
-/// resolved as load_config resolves them; found even when the rest of the file
-/// has errors, so that a caller can keep its outputs off them. Empty when the
-/// file cannot be read.
-std::vector<std::filesystem::path> named_table_files(const std::filesystem::path& path);
+/// The table files (c_table, f_table) that configuration text names,
+/// resolved as parse_config resolves them (split into lines as parse_config
+/// splits them, a byte order mark included); found even when the rest of the
+/// text has errors, so that a caller can keep its outputs off them.
+std::vector<std::filesystem::path> named_table_files(std::string_view text, std::string_view source_name);
 
 /// Parses configuration text; table paths are resolved against the directory
 /// of source_name. Throws ConfigError.

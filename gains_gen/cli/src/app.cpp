@@ -1,0 +1,221 @@
+// gains_gen's command: plant configuration -> constexpr gains header (+ CSV tables, JSON report).
+//
+// The configuration is read and its table budget checked (before the kernel
+// solve); everything is computed in memory; then each output is written to a
+// temporary and renamed. On any failure every requested output is removed,
+// so no partial or stale file survives an error. Before anything is read,
+// outputs that exist and are not regular files (a FIFO, a device such as
+// /dev/null, a directory) are refused; the configuration is then read once,
+// and before anything is removed, outputs that are an input (the
+// configuration or a table file it names) or another output are refused:
+// removing or replacing them would destroy the input.
+#include "pide/gains_cli/app.hpp"
+
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "options.hpp"
+#include "pide/gains/gains.hpp"
+
+namespace {
+
+namespace cli = pide::gains_cli;
+namespace gains = pide::gains;
+
+/// An output file and the option that names it.
+struct Output {
+    std::string option;
+    std::filesystem::path path;
+};
+
+std::vector<Output> requested_outputs(const cli::Options& options) {
+    std::vector<Output> outputs{{"--out", options.header_path}};
+    if (options.report_path) outputs.push_back({"--report", *options.report_path});
+    if (options.csv_directory)
+        for (const char* name : {"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
+            outputs.push_back({"--csv", std::filesystem::path(*options.csv_directory) / name});
+    return outputs;
+}
+
+/// What identifies a file: its device and inode when it exists (hard links
+/// and symbolic links resolve to the same), and its absolute normalized path.
+struct FileId {
+    std::optional<std::pair<dev_t, ino_t>> node;
+    std::optional<std::filesystem::path> canonical;
+
+    explicit FileId(const std::filesystem::path& path) {
+        struct stat info {};
+        if (::stat(path.c_str(), &info) == 0) node = std::make_pair(info.st_dev, info.st_ino);
+        std::error_code error;
+        auto absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(path, error), error);
+        if (!error) canonical = std::move(absolute);
+    }
+};
+
+/// Whether a and b name the same file: the same existing file, or the same
+/// path once made absolute and normalized.
+bool same_file(const FileId& a, const FileId& b) {
+    if (a.node && b.node && *a.node == *b.node) return true;
+    return a.canonical && b.canonical && *a.canonical == *b.canonical;
+}
+
+/// What an existing path that is not a regular file is, for messages ("a
+/// FIFO (named pipe)"); empty for a regular file or a path that does not exist.
+/// Symbolic links are followed: a link to /dev/null is a character device.
+std::string special_file_kind(const std::filesystem::path& path) {
+    std::error_code error;
+    switch (std::filesystem::status(path, error).type()) {
+    case std::filesystem::file_type::regular:
+    case std::filesystem::file_type::not_found:
+    case std::filesystem::file_type::none: return {};
+    case std::filesystem::file_type::directory: return "a directory";
+    case std::filesystem::file_type::fifo: return "a FIFO (named pipe)";
+    case std::filesystem::file_type::character: return "a character device";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return error ? std::string{} : "a special file";
+    }
+}
+
+/// The first output that exists and is not a regular file (replacing it
+/// would replace the node, e.g. /dev/null), or a --csv directory that exists
+/// as something else, as a message; empty when there is none.
+std::string output_kind_problem(const cli::Options& options, const std::vector<Output>& outputs) {
+    if (options.csv_directory) {
+        std::error_code error;
+        const std::filesystem::path directory(*options.csv_directory);
+        if (std::filesystem::exists(directory, error) && !std::filesystem::is_directory(directory, error))
+            return "option '--csv': '" + *options.csv_directory + "' exists and is not a directory";
+    }
+    for (const Output& output : outputs)
+        if (const std::string kind = special_file_kind(output.path); !kind.empty())
+            return "option '" + output.option + "': output '" + output.path.string() + "' exists and is " + kind +
+                   ", not a regular file; refusing to replace it";
+    return {};
+}
+
+/// The first collision of an output with an input (the configuration and
+/// the table files it names) or with another output, as a message; empty
+/// when there is none.
+std::string output_collision(const cli::Options& options, const std::vector<Output>& outputs,
+                             const std::vector<std::filesystem::path>& tables) {
+    struct Input {
+        std::string what;
+        std::filesystem::path path;
+        FileId id;
+    };
+    std::vector<Input> inputs;
+    inputs.push_back({"the configuration", options.config_path, FileId(options.config_path)});
+    for (const auto& table : tables) inputs.push_back({"a table file the configuration names", table, FileId(table)});
+    std::vector<FileId> ids;
+    for (const Output& output : outputs) ids.emplace_back(output.path);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const Output& output = outputs[i];
+        const std::string named = "option '" + output.option + "': output '" + output.path.string() + "'";
+        for (const Input& input : inputs)
+            if (same_file(ids[i], input.id))
+                return named + " is " + input.what + " ('" + input.path.string() + "'); refusing to overwrite an input";
+        for (std::size_t j = 0; j < i; ++j)
+            if (same_file(ids[i], ids[j]))
+                return named + " is also the output of option '" + outputs[j].option + "' ('" +
+                       outputs[j].path.string() + "')";
+    }
+    return {};
+}
+
+void remove_outputs(const std::vector<Output>& outputs) {
+    for (const auto& [option, path] : outputs) {
+        std::error_code ignored;
+        if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);
+    }
+}
+
+int fail(std::ostream& err, const std::vector<Output>& outputs, const std::string& message, int exit_code) {
+    remove_outputs(outputs);
+    err << "gains_gen: error: " << message << '\n';
+    return exit_code;
+}
+
+int run_options(const cli::Options& options, std::ostream& out, std::ostream& err) {
+    const auto outputs = requested_outputs(options);
+    if (const std::string problem = output_kind_problem(options, outputs); !problem.empty()) {
+        err << "gains_gen: error: " << problem << '\n';
+        return cli::kExitUsage;
+    }
+    // The configuration is read once: the guard and the parser see the same bytes.
+    std::string text;
+    std::optional<std::string> read_error;
+    try {
+        text = gains::read_config_file(options.config_path);
+    } catch (const gains::ConfigError& error) {
+        read_error = error.what();
+    }
+    const auto tables = read_error ? std::vector<std::filesystem::path>{}
+                                   : gains::named_table_files(text, options.config_path);
+    if (const std::string collision = output_collision(options, outputs, tables); !collision.empty()) {
+        err << "gains_gen: error: " << collision << '\n';
+        return cli::kExitUsage;
+    }
+    if (read_error) return fail(err, outputs, *read_error, cli::kExitUsage);
+    gains::Config config;
+    try {
+        config = gains::parse_config(text, options.config_path);
+        gains::check_table_budget(config);
+    } catch (const gains::ConfigError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    }
+    std::vector<std::pair<std::filesystem::path, std::string>> files;
+    std::string summary;
+    try {
+        const gains::Generated generated = gains::generate(config);
+        files.emplace_back(options.header_path, gains::header_text(generated));
+        if (options.report_path) files.emplace_back(*options.report_path, gains::report_json(generated));
+        if (options.csv_directory)
+            for (auto& [name, text] : gains::csv_files(generated))
+                files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
+        const gains::TableSizes sizes = *gains::table_sizes(config);
+        summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
+                  gains::shortest_decimal(generated.solve.error_estimate) + ", " + std::to_string(sizes.entries()) +
+                  " table entries, " + std::to_string(gains::law_shape(config).tap_count()) + " taps per step, " +
+                  std::to_string(sizes.bytes()) + " of " + std::to_string(config.max_table_bytes) + " table bytes";
+    } catch (const gains::NumericalError& error) {
+        return fail(err, outputs, error.what(), cli::kExitNumerical);
+    } catch (const gains::ConfigError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    } catch (const std::exception& error) {
+        return fail(err, outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
+    }
+    try {
+        for (const auto& [path, text] : files) gains::write_file_atomic(path, text);
+    } catch (const gains::OutputError& error) {
+        return fail(err, outputs, error.what(), cli::kExitUsage);
+    }
+    out << "gains_gen: wrote " << options.header_path << " (" << summary << ")\n";
+    return cli::kExitOk;
+}
+
+}  // namespace
+
+namespace pide::gains_cli {
+
+int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+    Options options;
+    try {
+        options = parse_options(arguments);
+    } catch (const UsageError& error) {
+        err << "gains_gen: error: " << error.what() << '\n' << usage_text();
+        return kExitUsage;
+    }
+    if (options.help) {
+        out << usage_text();
+        return kExitOk;
+    }
+    return run_options(options, out, err);
+}
+
+}  // namespace pide::gains_cli
