@@ -75,7 +75,9 @@ std::string xml_problem(std::string_view doc) {
 
 std::size_t count_elements(std::string_view doc, std::string_view name) {
     std::size_t count = 0;
-    const std::string needle = "<" + std::string(name);
+    // Built by appending: GCC 12 at -O3 reports a false -Wrestrict for "<" + std::string.
+    std::string needle(1, '<');
+    needle += name;
     for (auto pos = doc.find(needle); pos != std::string_view::npos; pos = doc.find(needle, pos + 1)) {
         const char next = pos + needle.size() < doc.size() ? doc[pos + needle.size()] : '\0';
         if (next == ' ' || next == '>' || next == '/') ++count;
