@@ -10,7 +10,7 @@ include(doctest)
 add_library(pide_doctest_main STATIC ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp)
 target_link_libraries(pide_doctest_main PUBLIC doctest::doctest)
 target_compile_definitions(pide_doctest_main PUBLIC DOCTEST_CONFIG_SUPER_FAST_ASSERTS)
-target_compile_options(pide_doctest_main PRIVATE -Wall -Wextra -Werror)
+target_compile_options(pide_doctest_main PRIVATE -Wall -Wextra ${PIDE_WERROR})
 
 function(pide_add_test name)
   cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS" ${ARGN})

@@ -39,9 +39,13 @@ set(reference_tool ${CMAKE_CURRENT_BINARY_DIR}/pide_example_reference)
 set(expected_dir ${CMAKE_CURRENT_BINARY_DIR}/expected)
 set(expected_header ${expected_dir}/expected_outputs.hpp)
 file(MAKE_DIRECTORY ${expected_dir})
+set(reference_werror "")
+if(PIDE_WARNINGS_AS_ERRORS)
+  set(reference_werror -Werror)
+endif()
 add_custom_command(
   OUTPUT ${reference_tool}
-  COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror
+  COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra ${reference_werror}
           -I${fw_include} -I${gains_include_dir} -I${CMAKE_CURRENT_SOURCE_DIR}
           -DPIDE_EXAMPLE_NAMESPACE=${example_namespace}
           ${CMAKE_CURRENT_SOURCE_DIR}/reference_outputs.cpp -o ${reference_tool}

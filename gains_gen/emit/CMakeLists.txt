@@ -1,7 +1,7 @@
 # The output stage of gains_gen, in two libraries:
 #   pide::gains_text  number format and atomic files (no dependencies; the
 #                     configuration's messages and host_sim's outputs use them)
-#   pide::gains_emit  the header, CSV and JSON writers and the configuration digest
+#   pide::gains_emit  the header, C interface, CSV and JSON writers and the configuration digest
 add_library(pide_gains_text STATIC
   src/atomic_file.cpp
   src/number_format.cpp)
@@ -12,6 +12,7 @@ target_compile_features(pide_gains_text PUBLIC cxx_std_20)
 pide_host_options(pide_gains_text)
 
 add_library(pide_gains_emit STATIC
+  src/c_api_writer.cpp
   src/csv_writer.cpp
   src/digest.cpp
   src/header_writer.cpp
@@ -20,5 +21,5 @@ add_library(pide::gains_emit ALIAS pide_gains_emit)
 target_include_directories(pide_gains_emit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(pide_gains_emit PUBLIC cxx_std_20)
-target_link_libraries(pide_gains_emit PUBLIC pide::gains_pipeline pide::gains_text)
+target_link_libraries(pide_gains_emit PUBLIC pide::gains_pipeline pide::gains_text PRIVATE pide::project_version)
 pide_host_options(pide_gains_emit)

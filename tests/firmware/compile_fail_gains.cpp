@@ -1,5 +1,5 @@
 // Must NOT compile unless PIDE_EXPECT_VALID is defined: a gains header with a
-// wrong format version (PIDE_BREAK_VERSION) or a table of the wrong size
+// stale format version (PIDE_BREAK_VERSION) or a table of the wrong size
 // (PIDE_BREAK_SIZE), 1 - c_0 = 0 (PIDE_BREAK_IMPLICIT: trapezoid, T = 1/16,
 // D1 = 2T, J(0,0) = 32, so c_0 = (1/2) T J(0,0) = 1 exactly) or more spatial
 // intervals than the compile-time budget (PIDE_BREAK_BUDGET: 2000 sensors,
@@ -13,7 +13,9 @@
 #include "synthetic_gains.hpp"
 
 #if defined(PIDE_BREAK_VERSION)
-PIDE_TEST_GAINS(checked, float, 0.1, 0.2, 0.01, 5, false, simpson_alt, 0.0, false, 0.0, 0.0, 999u)
+// A stale header: written for the previous format.
+PIDE_TEST_GAINS(checked, float, 0.1, 0.2, 0.01, 5, false, simpson_alt, 0.0, false, 0.0, 0.0,
+                pide::kGainsFormatVersion - 1u)
 #else
 PIDE_TEST_GAINS(checked, float, 0.1, 0.2, 0.01, 5, false, simpson_alt, 0.0, false, 0.0, 0.0,
                 pide::kGainsFormatVersion)

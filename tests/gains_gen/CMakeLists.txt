@@ -9,7 +9,7 @@ pide_add_test(gains_config_test
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp LIBS pide::gains_emit)
+pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp LIBS pide::gains_emit pide::project_version)
 target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
 
 # Headers generated at build time through the CMake function users call.
@@ -25,7 +25,7 @@ set_target_properties(gains_header_strict_check PROPERTIES CXX_STANDARD 17 CXX_S
 pide_firmware_options(gains_header_strict_check)
 pide_add_test(gains_generated_header_test
   SOURCES generated_header_test.cpp $<TARGET_OBJECTS:gains_header_strict_check>
-  LIBS pide::gains_emit gains_test_small_float gains_test_small_double)
+  LIBS pide::gains_emit pide::project_version gains_test_small_float gains_test_small_double)
 target_compile_definitions(gains_generated_header_test PRIVATE
   PIDE_GAINS_SMALL_FLOAT_CONFIG="${data_dir}/small_float.conf"
   PIDE_GAINS_SMALL_DOUBLE_CONFIG="${data_dir}/small_double.conf")

@@ -3,12 +3,14 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
 #include <type_traits>
 
 #include "pide/gains/config.hpp"
 #include "pide/gains/digest.hpp"
 #include "pide/kernels.hpp"
 #include "pide/layout.hpp"
+#include "pide/project_version.hpp"
 #include "small_double_gains.hpp"
 #include "small_float_gains.hpp"
 
@@ -20,6 +22,7 @@ namespace flt = test_gains_float;
 static_assert(std::is_same_v<flt::Scalar, float>);
 static_assert(std::is_same_v<dbl::Scalar, double>);
 static_assert(flt::format_version == pide::kGainsFormatVersion);
+static_assert(std::string_view(flt::Gains::generator_version) == pide::kProjectVersion);
 static_assert(flt::reconstruction_factor == layout::reconstruction_factor(11, 0.05, true));
 static_assert(flt::reconstruction_factor == 2);
 static_assert(flt::spatial_node_count == layout::spatial_node_count(11, flt::reconstruction_factor));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pide/layout.hpp"
+#include "pide/project_version.hpp"
 
 namespace {
 
@@ -107,7 +108,8 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 2U;"),
+             std::string("inline constexpr std::uint32_t format_version = 3U;"),
+             "inline constexpr const char* generator_version = \"" + std::string(pide::kProjectVersion) + "\";",
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
              std::string("inline constexpr double input_delay_s = 0.5;"),

@@ -5,7 +5,9 @@
 // gains_gen writes one header per plant configuration. It includes this file
 // and defines, inside the configured namespace (default `pide_gains`):
 //
-//   format_version, config_digest             std::uint32_t, std::uint64_t (FNV-1a 64 of the canonical config)
+//   format_version                             std::uint32_t, pide::kGainsFormatVersion of the writer
+//   generator_version                          const char*, the gains_gen release that wrote it ("0.1.0")
+//   config_digest                              std::uint64_t (FNV-1a 64 of the canonical config)
 //   using Scalar = float;                      or double (`scalar` key)
 //   input_delay_s, state_delay_s, period_s     D1, D2, T [s]
 //   sensor_count                               M point sensors y_j = j/(M-1), the last is the outlet
@@ -52,8 +54,9 @@
 
 namespace pide {
 
-/// Bumped whenever the names, meaning or order of the generated constants change.
-inline constexpr std::uint32_t kGainsFormatVersion = 2;
+/// Bumped whenever the names, meaning or order of the generated constants change
+/// (2: the source-correction tables; 3: generator_version).
+inline constexpr std::uint32_t kGainsFormatVersion = 3;
 
 /// The header's scalar constants.
 struct GainsSettings {

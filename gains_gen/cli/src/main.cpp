@@ -1,4 +1,4 @@
-// gains_gen: plant configuration -> constexpr gains header (+ CSV tables, JSON report).
+// gains_gen: plant configuration -> constexpr gains header (+ CSV tables, JSON report, C interface).
 //
 // The configuration is read and its table budget checked (before the kernel
 // solve); everything is computed in memory; then each output is written to a
@@ -13,8 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "c_api_output.hpp"
 #include "options.hpp"
 #include "pide/gains/gains.hpp"
+#include "pide/project_version.hpp"
 
 namespace {
 
@@ -30,6 +32,8 @@ struct Output {
 std::vector<Output> requested_outputs(const cli::Options& options) {
     std::vector<Output> outputs{{"--out", options.header_path}};
     if (options.report_path) outputs.push_back({"--report", *options.report_path});
+    if (options.c_header_path) outputs.push_back({"--c-header", *options.c_header_path});
+    if (options.c_source_path) outputs.push_back({"--c-source", *options.c_source_path});
     if (options.csv_directory)
         for (const char* name : {"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
             outputs.push_back({"--csv", std::filesystem::path(*options.csv_directory) / name});
@@ -93,12 +97,17 @@ int run(const cli::Options& options) {
     } catch (const gains::ConfigError& error) {
         return fail(outputs, error.what(), cli::kExitUsage);
     }
+    if (options.c_header_path)
+        if (const std::string problem = cli::c_api_prefix_problem(options, config); !problem.empty())
+            return fail(outputs, problem, cli::kExitUsage);
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     std::string summary;
     try {
         const gains::Generated generated = gains::generate(config);
         files.emplace_back(options.header_path, gains::header_text(generated));
         if (options.report_path) files.emplace_back(*options.report_path, gains::report_json(generated));
+        if (options.c_header_path)
+            for (auto& file : cli::c_api_outputs(options, generated)) files.push_back(std::move(file));
         if (options.csv_directory)
             for (auto& [name, text] : gains::csv_files(generated))
                 files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
@@ -135,6 +144,10 @@ int main(int argc, char** argv) {
     }
     if (options.help) {
         std::cout << cli::usage_text();
+        return cli::kExitOk;
+    }
+    if (options.version) {
+        std::cout << "gains_gen " << pide::kProjectVersion << '\n';
         return cli::kExitOk;
     }
     return run(options);

@@ -4,10 +4,17 @@ namespace pide::gains_cli {
 
 const char* usage_text() {
     return "usage: gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]\n"
+           "                 [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]\n"
+           "       gains_gen --help | --version\n"
            "  --config FILE    plant configuration (key = value lines)\n"
            "  --out HEADER     the constexpr gains header to write\n"
            "  --csv DIR        also write J1.csv, G1.csv, J0.csv, K.csv, J.csv into DIR\n"
            "  --report FILE    also write a JSON report (grid, error estimate, solve time)\n"
+           "  --c-header FILE  also write a C interface of one static pide::Controller: the C header\n"
+           "  --c-source FILE  and its C++ source (includes HEADER and pide/controller.hpp)\n"
+           "  --c-prefix NAME  prefix of its functions (NAME_step) and macros (NAME_SENSOR_COUNT, upper case);\n"
+           "                   default: the configuration's namespace with '::' as '_'\n"
+           "  --version        print gains_gen's version\n"
            "exit codes: 0 ok, 2 usage or configuration error, 3 numerical failure\n";
 }
 
@@ -20,20 +27,31 @@ Options parse_options(const std::vector<std::string>& arguments) {
             options.help = true;
             continue;
         }
+        if (option == "--version") {
+            options.version = true;
+            continue;
+        }
         std::optional<std::string>* target = nullptr;
         if (option == "--config") target = &config;
         else if (option == "--out") target = &header;
         else if (option == "--csv") target = &options.csv_directory;
         else if (option == "--report") target = &options.report_path;
+        else if (option == "--c-header") target = &options.c_header_path;
+        else if (option == "--c-source") target = &options.c_source_path;
+        else if (option == "--c-prefix") target = &options.c_prefix;
         else throw UsageError("unknown option '" + option + "'");
         if (i + 1 == arguments.size() || arguments[i + 1].empty())
             throw UsageError("option '" + option + "' needs a value");
         if (target->has_value()) throw UsageError("option '" + option + "' given twice");
         *target = arguments[++i];
     }
-    if (options.help) return options;
+    if (options.help || options.version) return options;
     if (!config) throw UsageError("missing --config FILE");
     if (!header) throw UsageError("missing --out HEADER");
+    if (options.c_header_path.has_value() != options.c_source_path.has_value())
+        throw UsageError(options.c_header_path ? "--c-header needs --c-source FILE" : "--c-source needs --c-header FILE");
+    if (options.c_prefix && !options.c_header_path)
+        throw UsageError("--c-prefix needs --c-header FILE and --c-source FILE");
     options.config_path = *config;
     options.header_path = *header;
     return options;

@@ -1,6 +1,8 @@
 // Command line of gains_gen:
 //
 //     gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]
+//               [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]
+//     gains_gen --help | --version
 //
 // Exit codes: 0 success, 2 usage, configuration or output error, 3 numerical failure.
 #pragma once
@@ -21,7 +23,11 @@ struct Options {
     std::string header_path;
     std::optional<std::string> csv_directory;
     std::optional<std::string> report_path;
+    std::optional<std::string> c_header_path;  ///< with c_source_path: the C interface
+    std::optional<std::string> c_source_path;
+    std::optional<std::string> c_prefix;       ///< default: pide::gains::default_c_prefix
     bool help = false;
+    bool version = false;
 };
 
 class UsageError : public std::runtime_error {

@@ -7,6 +7,7 @@
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/generate.hpp"
+#include "pide/project_version.hpp"
 
 namespace pide::cli {
 
@@ -15,6 +16,7 @@ int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostr
         const Options options = parse_options(args);
         switch (options.mode) {
             case Mode::help: out << usage_text(); return exit_ok;
+            case Mode::version: out << "host_sim " << pide::kProjectVersion << "\n"; return exit_ok;
             case Mode::run: return run_single(options, out);
             case Mode::paper: return run_paper_mode(options, out);
             case Mode::verify: return run_verify(options, out);

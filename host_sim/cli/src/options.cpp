@@ -103,7 +103,7 @@ const std::map<std::string_view, Flag>& valued_options() {
 const std::map<std::string_view, Mode>& mode_options() {
     static const std::map<std::string_view, Mode> table{
         {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--help", Mode::help},
-        {"-h", Mode::help}};
+        {"-h", Mode::help}, {"--version", Mode::version}};
     return table;
 }
 
@@ -114,6 +114,7 @@ std::string_view mode_name(Mode mode) {
         case Mode::verify: return "--verify";
         case Mode::sweep: return "--sweep";
         case Mode::help: return "--help";
+        case Mode::version: return "--version";
     }
     return "?";
 }
@@ -130,7 +131,8 @@ bool accepts(Mode mode, Flag flag) {
         case Mode::sweep:
             return flag == Flag::config || flag == Flag::out || flag == Flag::d1_offsets ||
                    flag == Flag::d2_offsets || flag == Flag::periods || flag == Flag::t_end || flag == Flag::seed;
-        case Mode::help: return false;
+        case Mode::help:
+        case Mode::version: return false;
     }
     return false;
 }
@@ -215,7 +217,7 @@ Options parse_options(std::span<const std::string_view> args) {
         }
         given.emplace_back(v->second, value);
     }
-    if (options.mode == Mode::help) return options;
+    if (options.mode == Mode::help || options.mode == Mode::version) return options;
     if (!mode_flag && given.empty()) throw UsageError("no options given (see host_sim --help)");
 
     for (const auto& [flag, value] : given) {
@@ -273,7 +275,8 @@ Options parse_options(std::span<const std::string_view> args) {
             require(Flag::config, "--config");
             require(Flag::out, "--out");
             break;
-        case Mode::help: break;
+        case Mode::help:
+        case Mode::version: break;
     }
     return options;
 }
@@ -301,7 +304,7 @@ std::string usage_text() {
   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]
            [--periods p1,p2,...] [--t-end T] [--seed S]
       growth rate over true-delay offsets: DIR/sweep.csv and sweep*.svg
-  host_sim --help
+  host_sim --help | --version
 exit status: 0 ok, 2 usage, configuration or output error, 3 verification
 rejected or numerical failure, 4 verification inconclusive, 1 any other failure
 )";

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "pide/gains/atomic_file.hpp"
+#include "pide/gains/c_api_writer.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/csv_writer.hpp"
 #include "pide/gains/digest.hpp"

@@ -5,14 +5,14 @@
 //     // banner: canonical configuration, digest, solver grid and error estimate
 //     #pragma once, includes
 //     namespace <ns> {
-//     format_version, config_digest, Scalar, delays, period, sensor_count,
+//     format_version, generator_version, config_digest, Scalar, delays, period, sensor_count,
 //     quadrature, filter, saturation, reconstruction_factor, table sizes,
 //     j1, g1, j0                         std::array<Scalar, N>, shortest round-trip literals
 //     struct Gains { the same names as static constexpr members };
 //     }
 //
 // Deterministic: no timestamps, no paths, so the same configuration gives a
-// byte-identical header.
+// byte-identical header (for one gains_gen version).
 #pragma once
 
 #include <string>

@@ -7,7 +7,7 @@
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
 //            [--d2-offsets a:b:n] [--periods p1,p2,...] [--t-end T] [--seed S]
-//   host_sim --help
+//   host_sim --help | --version
 //
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
@@ -39,7 +39,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-enum class Mode { run, paper, verify, sweep, help };
+enum class Mode { run, paper, verify, sweep, help, version };
 
 /// Largest --t-end [s].
 inline constexpr double kMaxTEnd = 1e5;
