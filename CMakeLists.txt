@@ -27,6 +27,7 @@ if(CMAKE_CROSSCOMPILING)
 else()
   if(PIDE_BUILD_TESTS)
     enable_testing()
+    enable_language(C)  # the C programs of the C-interface tests
     include(PideTesting)
   endif()
   # pide/project_version.hpp: the version gains_gen and host_sim print and write.

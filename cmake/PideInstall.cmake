@@ -6,6 +6,7 @@
 #   <P>/lib/cmake/pide/                   pideConfig.cmake, pideConfigVersion.cmake, pideTargets*.cmake,
 #                                         PideGenerateGains.cmake, arm-none-eabi-cortex-m4f.cmake
 #   <P>/lib/pkgconfig/pide-firmware.pc    the firmware headers for pkg-config
+#   <P>/share/doc/pide_backstepping/LICENSE
 #
 # (lib, bin and include as GNUInstallDirs names them). Every path inside is
 # relative to the file that holds it, so the prefix can be moved as a whole.
@@ -26,15 +27,13 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/include/" "${PROJECT_SOURCE_DI
 
 set_target_properties(pide_firmware PROPERTIES EXPORT_NAME firmware)
 set_target_properties(pide_firmware_host PROPERTIES EXPORT_NAME firmware_host)
-set(pide_exported pide_firmware pide_firmware_host)
+install(TARGETS pide_firmware pide_firmware_host EXPORT pideTargets
+        INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 foreach(tool IN ITEMS gains_gen host_sim)
   if(TARGET ${tool})
-    list(APPEND pide_exported ${tool})
+    install(TARGETS ${tool} EXPORT pideTargets RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
   endif()
 endforeach()
-install(TARGETS ${pide_exported} EXPORT pideTargets
-        RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
-        INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(EXPORT pideTargets NAMESPACE pide:: DESTINATION "${PIDE_INSTALL_CMAKEDIR}")
 
 # Header-only firmware and host tools: one package serves a cross build too
@@ -56,8 +55,10 @@ if(IS_ABSOLUTE "${PIDE_INSTALL_PKGCONFIGDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_IN
   set(pide_pc_includedir "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
 else()
   file(RELATIVE_PATH pide_pc_prefix "/prefix/${PIDE_INSTALL_PKGCONFIGDIR}" "/prefix")
+  string(REGEX REPLACE "/$" "" pide_pc_prefix "${pide_pc_prefix}")
   set(pide_pc_prefix "\${pcfiledir}/${pide_pc_prefix}")
   set(pide_pc_includedir "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 endif()
 configure_file("${PROJECT_SOURCE_DIR}/cmake/pide-firmware.pc.in" "${PROJECT_BINARY_DIR}/install/pide-firmware.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/install/pide-firmware.pc" DESTINATION "${PIDE_INSTALL_PKGCONFIGDIR}")
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")

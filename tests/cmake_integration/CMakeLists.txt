@@ -1,6 +1,17 @@
-# pide_generate_gains(... VERIFY) in a project of its own (consumer/), built
-# with this build's gains_gen and host_sim: a configuration that verify
-# accepts builds and runs, one that it rejects fails the build.
+# pide_generate_gains(... VERIFY) in projects of their own. consumer/ includes
+# the module from this source tree and is built with this build's gains_gen
+# and host_sim: a configuration that verify accepts builds and runs, one that
+# it rejects fails the build. installed/ uses the installed package (below).
+
+# The synopses in README.md are the tools' --help.
+foreach(tool IN ITEMS gains_gen host_sim)
+  if(TARGET ${tool})
+    add_test(NAME readme.${tool}_usage
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DNAME=${tool} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/usage -P ${CMAKE_CURRENT_SOURCE_DIR}/check_usage.cmake)
+  endif()
+endforeach()
+
 if(NOT TARGET host_sim)
   return()
 endif()
@@ -24,3 +35,22 @@ endfunction()
 
 pide_consumer_test(verify_accepts stable.conf accepted)
 pide_consumer_test(verify_rejects rejected.conf rejected)
+
+# The installed package (PIDE_INSTALL): this build installed into a scratch
+# prefix, which is then moved, and a consumer (installed/) that only calls
+# find_package(pide), pide_generate_gains(... VERIFY C_API) and runs.
+if(PIDE_INSTALL)
+  add_test(NAME cmake_integration.installed_package
+    COMMAND ${CMAKE_COMMAND}
+            -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_package
+            -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/installed
+            -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/stable.conf
+            -DVERSION=${PROJECT_VERSION}
+            -DGENERATOR=${CMAKE_GENERATOR}
+            -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+            -DC_COMPILER=${CMAKE_C_COMPILER}
+            -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_installed.cmake)
+  set_tests_properties(cmake_integration.installed_package PROPERTIES TIMEOUT 180)
+endif()

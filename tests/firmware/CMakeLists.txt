@@ -9,14 +9,26 @@ pide_add_test(firmware_tests
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The paper's case (i) through the real generator (gains_gen at build time).
+# The paper's case (i) through the real generator (gains_gen at build time),
+# with its C interface (case_i.h, the library firmware_test_case_i_c).
 pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
-                    HEADER_NAME pide_test_case_i.hpp)
+                    HEADER_NAME pide_test_case_i.hpp C_API C_PREFIX case_i)
+pide_firmware_options(firmware_test_case_i_c)
 pide_add_test(firmware_generated_tests
   SOURCES test_generated_gains.cpp test_gains_contract.cpp
   LIBS pide::firmware_host pide::gains_pipeline pide::firmware_test_case_i)
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The C interface from a C11 program, against pide::Controller called directly.
+add_executable(firmware_c_api_program c_api_program.c c_api_reference.cpp)
+target_link_libraries(firmware_c_api_program PRIVATE pide::firmware_test_case_i_c)
+set_target_properties(firmware_c_api_program PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                        CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+target_compile_options(firmware_c_api_program PRIVATE $<$<COMPILE_LANGUAGE:C>:-pedantic-errors>)
+pide_firmware_options(firmware_c_api_program)
+add_test(NAME firmware_c_api COMMAND firmware_c_api_program)
+set_tests_properties(firmware_c_api PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 
 # Compile-time checks: the compiler is run on one file with a broken gains
 # header; the test passes only when it fails with the static_assert's message.

@@ -9,12 +9,14 @@ pide_add_test(gains_config_test
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp LIBS pide::gains_emit pide::project_version)
+pide_add_test(gains_header_writer_test SOURCES header_writer_test.cpp c_api_writer_test.cpp
+  LIBS pide::gains_emit pide::project_version)
 target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
 
 # Headers generated at build time through the CMake function users call.
 pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)
-pide_generate_gains(gains_test_small_double CONFIG data/small_double.conf HEADER_NAME small_double_gains.hpp)
+pide_generate_gains(gains_test_small_double CONFIG data/small_double.conf HEADER_NAME small_double_gains.hpp C_API)
+pide_firmware_options(gains_test_small_double_c)
 # A namespace with a nested component named pide must compile too ('std' in any
 # component is a configuration error: the header writes std:: unqualified).
 pide_generate_gains(gains_test_nested_pide CONFIG data/nested_pide.conf HEADER_NAME nested_pide_gains.hpp)
@@ -25,7 +27,7 @@ set_target_properties(gains_header_strict_check PROPERTIES CXX_STANDARD 17 CXX_S
 pide_firmware_options(gains_header_strict_check)
 pide_add_test(gains_generated_header_test
   SOURCES generated_header_test.cpp $<TARGET_OBJECTS:gains_header_strict_check>
-  LIBS pide::gains_emit pide::project_version gains_test_small_float gains_test_small_double)
+  LIBS pide::gains_emit pide::project_version gains_test_small_float gains_test_small_double_c)
 target_compile_definitions(gains_generated_header_test PRIVATE
   PIDE_GAINS_SMALL_FLOAT_CONFIG="${data_dir}/small_float.conf"
   PIDE_GAINS_SMALL_DOUBLE_CONFIG="${data_dir}/small_double.conf")
@@ -79,6 +81,15 @@ gains_gen_cli_summary(summary
   "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 43 table entries, 41 taps per step, 172 of 262144 table bytes[)]"
   --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
+add_test(NAME gains_gen_cli.version COMMAND gains_gen --version)
+set_tests_properties(gains_gen_cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^gains_gen ${PROJECT_VERSION}\n$")
+# The C interface: both files or none, a usable prefix, distinct outputs; no output left after a refusal.
+gains_gen_cli(usage_c_header_alone 2 "--c-header needs --c-source FILE"
+  --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp --c-header @W@/plant.h)
+gains_gen_cli(c_prefix_trailing_underscore 2 "option '--c-prefix': value 'plant_': it must not end in '_'"
+  --config ${data_dir}/cli_ok.conf ${outputs} --c-header @W@/plant.h --c-source @W@/plant.cpp --c-prefix plant_)
+gains_gen_cli(c_header_is_out 2 "option '--c-header': output '.*out.hpp' is also the output of option '--out'"
+  --config ${data_dir}/cli_ok.conf --out @W@/out.hpp --c-header @W@/out.hpp --c-source @W@/plant.cpp)
 gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
 gains_gen_cli(usage_option_without_value 2 "option '--out' needs a value" --config ${data_dir}/cli_ok.conf --out)

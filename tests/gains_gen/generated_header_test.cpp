@@ -1,11 +1,14 @@
 // Headers generated at build time (pide_generate_gains) against the solver, and their sizes against pide::layout.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string_view>
 #include <type_traits>
 
+#include "gains_test_small_double.h"
+#include "pide/controller.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/digest.hpp"
 #include "pide/kernels.hpp"
@@ -96,4 +99,26 @@ std::size_t strict_table_total();
 TEST_CASE("generated header: compiles as C++17 with the firmware warnings") {
     CHECK(strict_table_total() == flt::j1.size() + flt::g1.size() + flt::j0.size() + dbl::j1.size() + dbl::g1.size() +
                                       dbl::j0.size());
+}
+
+// The C interface of the double header (C_API; prefix: the target's name).
+static_assert(GAINS_TEST_SMALL_DOUBLE_SCALAR_IS_DOUBLE == 1 && GAINS_TEST_SMALL_DOUBLE_SENSOR_COUNT == dbl::sensor_count);
+
+TEST_CASE("generated header: the C interface of a double header steps as pide::Controller does") {
+    pide::Controller<dbl::Gains> reference;
+    gains_test_small_double_init();
+    std::array<double, dbl::sensor_count> samples{};
+    bool saturated = false;
+    for (int k = 0; k < 300; ++k) {
+        for (std::size_t j = 0; j < samples.size(); ++j) samples[j] = 100.0 * std::sin(0.05 * k + static_cast<double>(j));
+        if (k == 100) samples[2] = std::numeric_limits<double>::quiet_NaN();
+        const double expected = reference.step(samples);
+        CHECK(gains_test_small_double_step(samples.data()) == expected);
+        const gains_test_small_double_step_status status = gains_test_small_double_status();
+        CHECK(status.flags == reference.last_status().flags);
+        CHECK(status.total_bad_samples == reference.last_status().total_bad_samples);
+        saturated = saturated || (status.flags & GAINS_TEST_SMALL_DOUBLE_STATUS_SATURATED) != 0;
+    }
+    CHECK(saturated);  // the limits -2, 3.5 were reached
+    CHECK(gains_test_small_double_status().total_bad_samples == 1);
 }

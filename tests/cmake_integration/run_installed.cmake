@@ -1,0 +1,146 @@
+# The installed package end to end, run with cmake -P:
+#   -DBUILD_DIR=<this build> -DWORK_DIR=<dir> -DCONSUMER_SOURCE_DIR=<dir> -DCONFIG=<plant.conf>
+#   -DVERSION=<x.y.z> -DGENERATOR=<name> -DMAKE_PROGRAM=<path> -DC_COMPILER=<path> -DCXX_COMPILER=<path>
+#
+# 1. cmake --install BUILD_DIR into WORK_DIR/staged, then the prefix is moved
+#    to WORK_DIR/prefix: nothing may depend on where it was installed;
+# 2. the installed gains_gen and host_sim print VERSION; pideConfigVersion.cmake
+#    accepts the same major version only, also for a 32-bit target;
+# 3. pide-firmware.pc (through pkg-config when there is one) gives the flags
+#    that compile pide/controller.hpp;
+# 4. the consumer (find_package(pide) only) builds with the installed gains_gen,
+#    VERIFY runs the installed host_sim, and its C++ and C programs print the
+#    same inputs.
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run)
+  cmake_parse_arguments(PARSE_ARGV 0 ARG "" "WHAT;OUTPUT" "COMMAND")
+  execute_process(COMMAND ${ARG_COMMAND} RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT exit_code EQUAL 0)
+    message(FATAL_ERROR "${ARG_WHAT} failed (${exit_code}): ${ARG_COMMAND}\n${out}\n${err}")
+  endif()
+  if(ARG_OUTPUT)
+    set(${ARG_OUTPUT} "${out}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# 1. Install, then move the prefix.
+run(WHAT "cmake --install" COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${WORK_DIR}/staged")
+file(RENAME "${WORK_DIR}/staged" "${prefix}")
+file(GLOB_RECURSE config_file "${prefix}/*/pideConfig.cmake")
+file(GLOB_RECURSE pc_file "${prefix}/*/pide-firmware.pc")
+foreach(installed IN ITEMS bin/gains_gen bin/host_sim include/pide/controller.hpp include/pide/gains_format.hpp
+                           include/pide/runtime_controller.hpp)
+  if(NOT EXISTS "${prefix}/${installed}")
+    message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+if(NOT config_file OR NOT pc_file)
+  message(FATAL_ERROR "not installed: pideConfig.cmake ('${config_file}') or pide-firmware.pc ('${pc_file}')")
+endif()
+get_filename_component(config_dir "${config_file}" DIRECTORY)
+foreach(installed IN ITEMS pideConfigVersion.cmake PideGenerateGains.cmake arm-none-eabi-cortex-m4f.cmake)
+  if(NOT EXISTS "${config_dir}/${installed}")
+    message(FATAL_ERROR "not installed beside pideConfig.cmake: ${installed}")
+  endif()
+endforeach()
+
+# 2. Versions.
+foreach(tool IN ITEMS gains_gen host_sim)
+  run(WHAT "${tool} --version" COMMAND "${prefix}/bin/${tool}" --version OUTPUT out)
+  if(NOT out STREQUAL "${tool} ${VERSION}\n")
+    message(FATAL_ERROR "${tool} --version printed '${out}', not '${tool} ${VERSION}'")
+  endif()
+endforeach()
+function(version_accepts requested pointer_bytes out)
+  string(REGEX MATCH "^[0-9]+" PACKAGE_FIND_VERSION_MAJOR "${requested}")
+  set(PACKAGE_FIND_VERSION "${requested}")
+  set(CMAKE_SIZEOF_VOID_P ${pointer_bytes})
+  include("${config_dir}/pideConfigVersion.cmake")
+  if(PACKAGE_VERSION_COMPATIBLE AND NOT PACKAGE_VERSION_UNSUITABLE)
+    set(${out} ON PARENT_SCOPE)
+  else()
+    set(${out} OFF PARENT_SCOPE)
+  endif()
+endfunction()
+string(REGEX MATCH "^([0-9]+)\\.([0-9]+)" _ "${VERSION}")
+math(EXPR next_major "${CMAKE_MATCH_1} + 1")
+math(EXPR next_minor "${CMAKE_MATCH_2} + 1")
+foreach(case IN ITEMS "${CMAKE_MATCH_1}.0;8;ON" "${VERSION};4;ON" "${CMAKE_MATCH_1}.${next_minor};8;OFF"
+                      "${next_major}.0;8;OFF")
+  list(GET case 0 requested)
+  list(GET case 1 pointer_bytes)
+  list(GET case 2 expected)
+  version_accepts("${requested}" ${pointer_bytes} accepted)
+  if(NOT accepted STREQUAL expected)
+    message(FATAL_ERROR "pideConfigVersion.cmake ${VERSION}: request ${requested} (pointer size ${pointer_bytes}): "
+                        "accepted ${accepted}, expected ${expected}")
+  endif()
+endforeach()
+
+# 3. pkg-config.
+# Sets <out_version> and <out_cflags> from a .pc file: its variables (${pcfiledir}
+# included), then the Version and Cflags fields.
+function(read_pc_file file out_version out_cflags)
+  file(STRINGS "${file}" lines)
+  get_filename_component(pcfiledir "${file}" DIRECTORY)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "^([a-z_]+)=(.*)$")
+      string(CONFIGURE "${CMAKE_MATCH_2}" "${CMAKE_MATCH_1}")
+    elseif(line MATCHES "^Version: *(.*)$")
+      set(${out_version} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+    elseif(line MATCHES "^Cflags: *(.*)$")
+      string(CONFIGURE "${CMAKE_MATCH_1}" cflags)
+      set(${out_cflags} "${cflags}" PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+get_filename_component(pc_dir "${pc_file}" DIRECTORY)
+find_program(PKG_CONFIG NAMES pkg-config pkgconf)
+if(PKG_CONFIG)
+  set(pkg_config "${CMAKE_COMMAND}" -E env "PKG_CONFIG_PATH=${pc_dir}" "${PKG_CONFIG}")
+  run(WHAT "pkg-config --modversion" COMMAND ${pkg_config} --modversion pide-firmware OUTPUT modversion)
+  run(WHAT "pkg-config --cflags" COMMAND ${pkg_config} --cflags pide-firmware OUTPUT cflags)
+  string(STRIP "${modversion}" modversion)
+else()
+  message(STATUS "no pkg-config: reading ${pc_file} as pkg-config does")
+  read_pc_file("${pc_file}" modversion cflags)
+endif()
+if(NOT modversion STREQUAL VERSION)
+  message(FATAL_ERROR "pide-firmware.pc: version '${modversion}', expected ${VERSION}")
+endif()
+separate_arguments(cflags UNIX_COMMAND "${cflags}")
+file(WRITE "${WORK_DIR}/pkg_config_check.cpp" "#include \"pide/controller.hpp\"\nint main() { return 0; }\n")
+run(WHAT "compiling with pkg-config's flags (${cflags})"
+    COMMAND "${CXX_COMPILER}" -std=c++17 -fsyntax-only ${cflags} "${WORK_DIR}/pkg_config_check.cpp")
+
+# 4. The consumer.
+set(consumer "${WORK_DIR}/consumer")
+run(WHAT "consumer configure" OUTPUT configure_out
+    COMMAND "${CMAKE_COMMAND}" -S "${CONSUMER_SOURCE_DIR}" -B "${consumer}" -G "${GENERATOR}"
+            "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_C_COMPILER=${C_COMPILER}"
+            "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" -DCMAKE_BUILD_TYPE=Release
+            "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DCONSUMER_CONFIG=${CONFIG}")
+file(STRINGS "${consumer}/CMakeCache.txt" found_dir REGEX "^pide_DIR:")
+if(NOT found_dir STREQUAL "pide_DIR:PATH=${config_dir}")
+  message(FATAL_ERROR "the consumer found another pide: ${found_dir}")
+endif()
+run(WHAT "consumer build" OUTPUT build_out COMMAND "${CMAKE_COMMAND}" --build "${consumer}" --verbose)
+foreach(command IN ITEMS "${prefix}/bin/gains_gen --config" "${prefix}/bin/host_sim --verify")
+  string(FIND "${build_out}" "${command}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the consumer build did not run '${command}':\n${build_out}")
+  endif()
+endforeach()
+if(NOT build_out MATCHES "growth_per_unit_time = [0-9.e-]+" OR EXISTS "${consumer}/host_gains_gen")
+  message(FATAL_ERROR "VERIFY did not run, or the consumer built tools of its own:\n${build_out}")
+endif()
+run(WHAT "consumer_cpp" COMMAND "${consumer}/consumer_cpp" OUTPUT cpp_out)
+run(WHAT "consumer_c" COMMAND "${consumer}/consumer_c" OUTPUT c_out)
+message(STATUS "consumer_cpp:\n${cpp_out}")
+if(NOT cpp_out MATCHES "flags 0 taps [1-9]" OR NOT c_out STREQUAL cpp_out)
+  message(FATAL_ERROR "the C interface printed\n${c_out}\nthe C++ controller\n${cpp_out}")
+endif()
+message(STATUS "installed package ${VERSION}: tools, pideConfig.cmake, pide-firmware.pc and the consumer are usable")
