@@ -4,6 +4,7 @@
 #   example_case_i          pide::Controller<case (i) gains, float> against the
 #                           host's double outputs, every step (exit 3 on mismatch)
 #   example_case_i_forced_fail  the same with one expected value perturbed (must fail)
+#   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   bench_instructions      instructions per step with -icount shift=0
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
@@ -18,14 +19,15 @@
 # AUTO (run when found) or OFF (images built, QEMU tests not registered).
 #
 # Gains: pide_generate_gains() on configs/paper_case_i.conf (gains_gen built for
-# the host). The expected outputs: pide_example_reference, a small host program
+# the host), with the C interface (C_API: pide_case_i.h, pide_example_case_i_c). The expected outputs: pide_example_reference, a small host program
 # compiled here with the host C++ compiler (PIDE_HOST_CXX), runs the same law in
 # double and writes expected_outputs.hpp into the build tree.
 enable_language(C)
 include(${PROJECT_SOURCE_DIR}/firmware/boards/pide_board.cmake)
 
 pide_generate_gains(pide_example_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
-                    HEADER_NAME pide_example_gains.hpp)
+                    HEADER_NAME pide_example_gains.hpp C_API C_PREFIX pide_case_i)
+pide_firmware_options(pide_example_case_i_c)
 set(example_namespace pide_case_i)
 get_filename_component(gains_include_dir "${pide_example_case_i_HEADER}" DIRECTORY)
 
@@ -125,7 +127,10 @@ endfunction()
 pide_add_firmware_example(example_case_i example_case_i.cpp)
 pide_add_firmware_example(example_case_i_forced_fail example_case_i.cpp)
 target_compile_definitions(example_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
-foreach(example example_case_i example_case_i_forced_fail)
+pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
+target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
+set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+foreach(example example_case_i example_case_i_forced_fail example_c_api)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
@@ -150,6 +155,8 @@ endif()
 # add_test(COMMAND <target>) runs through the target's CROSSCOMPILING_EMULATOR (QEMU).
 add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_c_api COMMAND example_c_api)
+set_tests_properties(firmware_target_c_api PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)
 set_tests_properties(firmware_target_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_size_probe COMMAND size_probe)

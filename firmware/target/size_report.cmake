@@ -2,9 +2,9 @@
 #   cmake -DELF=<file.elf> -DNM=<arm-none-eabi-nm> -DSIZE=<arm-none-eabi-size> -P size_report.cmake
 # Flash = text + data (init values), RAM = data + bss (arm-none-eabi-size), and
 # the controller's share from the symbol table: its coefficient tables
-# (flash), its code where it is out of line (the pide:: functions and
-# size_probe's pide_probe_ wrappers) and the controller
-# object (RAM: histories and state).
+# (flash), its code where it is out of line (the pide:: functions,
+# size_probe's pide_probe_ wrappers, the C interface's pide_case_i_ functions)
+# and the controller object (RAM: histories and state).
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "size_report: '${SIZE} ${ELF}' failed")
@@ -28,13 +28,13 @@ foreach(line IN LISTS nm_lines)
     set(name "${CMAKE_MATCH_3}")
     if(name MATCHES "pide::Controller<.*>::k(Spatial|Outlet|Input)Coefficients")
       math(EXPR tables "${tables} + ${bytes}")
-    elseif(name MATCHES "g_controller")
+    elseif(name MATCHES "g_controller|[(]anonymous namespace[)]::controller$")
       math(EXPR controller "${controller} + ${bytes}")
     elseif(name MATCHES "pide_example::kExpected|kPlainCoefficients")
       math(EXPR test_data "${test_data} + ${bytes}")
     elseif(name MATCHES "g_plain_data|g_batch")
       math(EXPR test_buffers "${test_buffers} + ${bytes}")
-    elseif(kind MATCHES "^[tTwW]$" AND name MATCHES "^(pide_probe_|pide::)")
+    elseif(kind MATCHES "^[tTwW]$" AND name MATCHES "^(pide_probe_|pide_case_i_|pide::)")
       math(EXPR controller_code "${controller_code} + ${bytes}")
       math(EXPR code "${code} + ${bytes}")
     elseif(kind MATCHES "^[tTwW]$")
