@@ -3,6 +3,14 @@
 # and host_sim: a configuration that verify accepts builds and runs, one that
 # it rejects fails the build. installed/ uses the installed package (below).
 
+# This repository as a subproject of another (subproject/): configure only.
+add_test(NAME cmake_integration.subproject_defaults
+  COMMAND ${CMAKE_COMMAND} --fresh -S ${CMAKE_CURRENT_SOURCE_DIR}/subproject -B ${CMAKE_CURRENT_BINARY_DIR}/subproject
+          -G ${CMAKE_GENERATOR} -DCMAKE_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DPIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCONSUMER_CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/stable.conf)
+set_tests_properties(cmake_integration.subproject_defaults PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "subproject: defaults ok")
+
 # The synopses in README.md are the tools' --help.
 foreach(tool IN ITEMS gains_gen host_sim)
   if(TARGET ${tool})
