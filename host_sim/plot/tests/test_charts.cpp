@@ -27,6 +27,16 @@ GridField travelling_wave(std::size_t nt, std::size_t nx, double t_end) {
     return f;
 }
 
+/// The labels of a u(x,t) chart, moved in: GCC 12 at -O3 reports a false
+/// -Wrestrict for the assignment of a one-letter literal to a std::string.
+template <class FieldChart>
+void label_field_chart(FieldChart& chart) {
+    chart.title = std::string("u(x,t)");
+    chart.horizontal_label = std::string("t");
+    chart.vertical_label = std::string("x");
+    chart.value_label = std::string("u");
+}
+
 }  // namespace
 
 TEST_CASE("a long log-scale line chart stays small and well formed") {
@@ -65,10 +75,7 @@ TEST_CASE("line chart rejects series of unequal length") {
 
 TEST_CASE("colour map of a field is well formed, merges cells and has a colour bar") {
     ColourMapChart chart;
-    chart.title = "u(x,t)";
-    chart.horizontal_label = "t";
-    chart.vertical_label = "x";
-    chart.value_label = "u";
+    label_field_chart(chart);
     chart.field = travelling_wave(241, 101, 12.0);
     chart.markers.push_back({4.0, "t_F", "#000"});
     const Range r = colour_map_value_range(chart);
@@ -118,10 +125,7 @@ TEST_CASE("surface projection is a rotation") {
 
 TEST_CASE("surface chart is well formed with one polygon per thinned cell") {
     SurfaceChart chart;
-    chart.title = "u(x,t)";
-    chart.horizontal_label = "t";
-    chart.vertical_label = "x";
-    chart.value_label = "u";
+    label_field_chart(chart);
     chart.field = travelling_wave(301, 101, 30.0);
     chart.max_cells_horizontal = 61;
     chart.max_cells_vertical = 21;
