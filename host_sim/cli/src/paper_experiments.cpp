@@ -43,7 +43,7 @@ std::string settings_text(const pide::gains::Config& config, const PaperRun& run
 pide::plot::LineChart comparison(const std::string& title, pide::plot::Scale scale, const std::string& y_label) {
     pide::plot::LineChart chart;
     chart.title = title;
-    chart.x_label = "t";
+    chart.x_label = std::string("t");  // moved in: GCC 12 -O3 reports a false -Wrestrict for = "t" here
     chart.y_label = y_label;
     chart.y_scale = scale;
     chart.max_log_decades = 20.0;
