@@ -45,3 +45,9 @@ host_sim_expect("seed in a single run" 2 "option --seed: not used by a single ru
                 --config ${cfg}/quick_case_i.conf --scenario open --seed 3 --out ${out}/seeded)
 host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
                 --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)
+# Off the grid (T = 0.00903), a true input delay below half a plant step (h/2 = 1/900).
+host_sim_expect("off-grid run with a true input delay below half a plant step" 0 "wrote .*trace.csv"
+                --config ${cfg}/off_grid_m11.conf --scenario open --d1-true 0.001 --t-end 2 --out ${out}/off_grid_d1)
+host_sim_expect("off-grid sweep to a true input delay below half a plant step" 0 "0.00903 -0.9995 0 .*wrote .*sweep.csv"
+                --sweep --config ${cfg}/off_grid_m11.conf --d1-offsets -0.9995:-0.9995:1 --d2-offsets 0:0:1
+                --out ${out}/off_grid_sweep)

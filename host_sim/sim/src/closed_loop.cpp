@@ -36,6 +36,16 @@ public:
         }
     }
 
+    /// At the end of the run: times up to a step and a half ahead (the plant stopped a step
+    /// short of the nearest step to t_end, see simulate()) from the last state.
+    void finish(const Plant& plant) {
+        while (next_ < times_ && next_time() <= plant.time_s() + 3.0 * half_step_s_) {
+            field_.t_s.push_back(plant.time_s());
+            for (double x : field_.x) field_.u.push_back(plant.value_at(x));
+            ++next_;
+        }
+    }
+
     Field take() { return std::move(field_); }
 
 private:
@@ -71,6 +81,8 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     const auto sample_count = static_cast<std::size_t>(std::floor(spec.t_end_s / spec.period_s + 1e-9)) + 1;
     result.trace.reserve(sample_count);
     const double d1 = spec.plant.input_delay_s;
+    // The step into t + h reads the inlet at t + h - D1: known unless it needs an input not computed yet.
+    const auto inlet_known = [&] { return input.known_at(plant.time_s() + h - d1); };
     const auto advance = [&] {
         const double inlet_time = plant.time_s() + h - d1;
         const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
@@ -80,8 +92,10 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     };
     for (std::size_t k = 0; k < sample_count; ++k) {
         const double t_k = static_cast<double>(k) * spec.period_s;
-        // Step to the plant time nearest to t_k (exactly t_k when T is on the grid).
-        while (plant.time_s() < t_k - 0.5 * h) advance();
+        // Step to the plant time nearest to t_k (exactly t_k when T is on the grid), but not to one
+        // whose inlet needs U_k, computed from these samples: off the grid, with D1 below half a step,
+        // the nearest step can lie after t_k + D1, and the samples are then taken a step earlier.
+        while (plant.time_s() < t_k - 0.5 * h && inlet_known()) advance();
         read_sensors(plant, samples);
         const double applied = law(samples);
         input.push(applied);
@@ -93,7 +107,8 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
             return result;
         }
     }
-    while (plant.time_s() < spec.t_end_s - 0.5 * h) advance();
+    while (plant.time_s() < spec.t_end_s - 0.5 * h && inlet_known()) advance();
+    recorder.finish(plant);
     result.field = recorder.take();
     return result;
 }

@@ -32,6 +32,11 @@ double InputLine::value_at(double t_s) const {
     return held(static_cast<std::size_t>(std::floor(t_s / period_s_)));
 }
 
+bool InputLine::known_at(double t_s) const {
+    // Half the tie tolerance: value_at's own rounding of t_s / T never disagrees at the boundary.
+    return t_s / period_s_ <= static_cast<double>(values_.size()) + 0.5 * kTieTolerance;
+}
+
 std::optional<HoldStep> InputLine::step_between(double from_s, double to_s) const {
     const double last = std::floor(to_s / period_s_ + kTieTolerance);
     if (!(last >= 0.0) || !(last > from_s / period_s_ + kTieTolerance)) return std::nullopt;

@@ -4,6 +4,11 @@
 //                 U_k = law(s)                     held on [t_k, t_{k+1})
 //     plant:      u(0, t) = U(t - D1_true),  u(1, t - D2_true) from its delay line
 //
+// When T is not a whole number of plant steps, the samples of t_k are taken at
+// the plant step nearest to t_k, or at the step before it when the nearest
+// lies after t_k + D1_true: U_k reaches the plant's inlet at t_k + D1_true and
+// must be computed before then (a true D1 below half a plant step).
+//
 // The law is any callable; run() and run_generated() pass the firmware
 // controller (already preloaded with the input and outlet histories).
 #pragma once

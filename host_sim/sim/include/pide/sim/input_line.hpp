@@ -31,6 +31,9 @@ public:
     /// Appends U_k for the next period (the first push is k = 0).
     void push(double value);
     double value_at(double t_s) const;
+    /// Whether value_at(t_s) is known already: t_s before the step to the first value not
+    /// pushed yet (or within its tie, which reads the older side).
+    bool known_at(double t_s) const;
     /// The step of the hold in (from, to] (to within the tolerance), if any; the plant tracks it.
     std::optional<HoldStep> step_between(double from_s, double to_s) const;
     void scale(double factor);

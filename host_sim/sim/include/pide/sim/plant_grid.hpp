@@ -9,7 +9,8 @@
 // cancel (docs/numerics.md section 6).
 // When no usable grid exists (T = 0.00903 needs N = 100000), the default is the
 // smallest multiple of M-1 above max(400, kMinStepsPerPeriod/T, 1/D2); samples
-// then land on the nearest plant step (period_on_grid = false, reported).
+// then land on the nearest plant step (period_on_grid = false, reported), or on
+// the step before when a true D1 below half a step needs them earlier (closed_loop.hpp).
 #pragma once
 
 #include <cstddef>
