@@ -93,3 +93,16 @@ TEST_CASE("sim: the residual after t_F falls when period and sensor spacing are 
         CHECK(observed_order > 0.8);
     }
 }
+
+TEST_CASE("sim: run() refuses a configuration over its table budget in every scenario, before the run settings") {
+    const pide::gains::Config config = test_config("over_budget.conf");
+    for (const Scenario scenario : {Scenario::open, Scenario::nominal, Scenario::compensated}) {
+        CAPTURE(scenario_names(scenario).word);
+        try {
+            run_to(config, scenario, 12.0);
+            FAIL("no error");
+        } catch (const pide::gains::ConfigError& e) {
+            CHECK(std::string(e.what()).find("max_table_bytes") != std::string::npos);
+        }
+    }
+}

@@ -142,14 +142,40 @@ TEST_CASE("a configuration over its table budget or with huge delays exits 2, be
     CHECK(tiny.code == exit_usage);
     CHECK(tiny.err.find("tiny_period.conf:5: key 'period'") != std::string::npos);
     CHECK(tiny.err.find("max_table_bytes") != std::string::npos);
-    const Outcome tiny_open = app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "open", "--out", out});
+    // Every scenario checks the budget first, as --verify does, whatever the run would refuse later.
+    std::ofstream(dir / "tiniest_period.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1\nD2 = 2\nperiod = 1e-300\n"
+                                                  "sensors = 11\n";
+    for (const char* scenario : {"open", "nominal", "compensated"}) {
+        for (const char* name : {"tiny_period.conf", "tiniest_period.conf"}) {
+            CAPTURE(scenario);
+            CAPTURE(name);
+            const Outcome over = app({"--config", (dir / name).string(), "--scenario", scenario, "--out", out});
+            CHECK(over.code == exit_usage);
+            CHECK(over.err.find(std::string(name) + ":5: key 'period'") != std::string::npos);
+            CHECK(over.err.find("max_table_bytes") != std::string::npos);
+            CHECK(over.err.find("t_end") == std::string::npos);
+        }
+    }
+    // Within a raised budget the open loop still needs a plant grid finer than the finest.
+    std::ofstream(dir / "tiny_period_big_budget.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1\nD2 = 2\n"
+                                                          "period = 1e-6\nsensors = 101\n"
+                                                          "max_table_bytes = 1099511627776\n";
+    const Outcome tiny_open =
+        app({"--config", (dir / "tiny_period_big_budget.conf").string(), "--scenario", "open", "--out", out});
     CHECK(tiny_open.code == exit_usage);
     CHECK(tiny_open.err.find("above the largest, 16000") != std::string::npos);
     const Outcome tiny_verify = app({"--verify", "--config", (dir / "tiny_period.conf").string()});
     CHECK(tiny_verify.code == exit_usage);
     const Outcome huge = app({"--config", (dir / "huge_delay.conf").string(), "--scenario", "open", "--out", out});
     CHECK(huge.code == exit_usage);
-    CHECK(huge.err.find("d1_true = 1e+300") != std::string::npos);
+    CHECK(huge.err.find("max_table_bytes") != std::string::npos);
+    std::ofstream(dir / "long_delay_big_budget.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 2e4\nD2 = 2\n"
+                                                         "period = 0.01\nsensors = 11\n"
+                                                         "max_table_bytes = 1099511627776\n";
+    const Outcome long_delay =
+        app({"--config", (dir / "long_delay_big_budget.conf").string(), "--scenario", "open", "--out", out});
+    CHECK(long_delay.code == exit_usage);
+    CHECK(long_delay.err.find("d1_true = 20000") != std::string::npos);
     const Outcome huge_verify = app({"--verify", "--config", (dir / "huge_delay.conf").string()});
     CHECK(huge_verify.code == exit_usage);
     CHECK(huge_verify.err.find("max_table_bytes") != std::string::npos);

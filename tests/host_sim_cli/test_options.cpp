@@ -152,3 +152,49 @@ TEST_CASE("usage text mentions every option") {
         CHECK(contains(usage, option));
     }
 }
+
+TEST_CASE("expressions in s name s, not x, in their errors") {
+    const auto run = [](std::string_view option, std::string_view value) {
+        return error_of({"--config", "a", "--scenario", "open", "--out", "o", option, value});
+    };
+    for (const char* option : {"--v0", "--p0"}) {
+        CAPTURE(option);
+        const std::string unknown = run(option, "y*s");
+        CHECK(contains(unknown, "value 'y*s': column 1: unknown variable 'y' (allowed: s, pi, e)"));
+        CHECK_FALSE(contains(unknown, "allowed: x"));
+        const std::string call = run(option, "1 + s(2)");
+        CHECK(contains(call, "column 5: unknown function 's'"));
+        CHECK(contains(run(option, "x*s"), "unknown variable 'x' (allowed: s, pi, e)"));
+    }
+    CHECK(contains(run("--u0", "y*x"), "unknown variable 'y' (allowed: x, pi, e)"));
+}
+
+TEST_CASE("echoed values are cut to about 80 characters") {
+    CHECK(echoed("short") == "short");
+    const std::string exact(80, 'a');
+    CHECK(echoed(exact) == exact);
+    const std::string long_text = std::string(100, 'a') + "TAIL";
+    const std::string cut = echoed(long_text);
+    CHECK(cut.size() <= 80);
+    CHECK(contains(cut, "..."));
+    CHECK(cut.rfind("aaaa", 0) == 0);
+    CHECK(cut.ends_with("TAIL"));
+    // A multi-byte UTF-8 character is never split.
+    std::string accents;
+    for (int k = 0; k < 60; ++k) accents += "\xc3\xa9";  // U+00E9, two bytes
+    const std::string cut_accents = echoed(accents);
+    CHECK(cut_accents.size() <= 80);
+    for (std::size_t i = 0; i + 1 < cut_accents.size(); ++i)
+        if (static_cast<unsigned char>(cut_accents[i]) == 0xc3) CHECK(static_cast<unsigned char>(cut_accents[i + 1]) == 0xa9);
+    CHECK(static_cast<unsigned char>(cut_accents.back()) != 0xc3);
+    const std::string huge(5000, '7');
+    for (const std::string& message :
+         {error_of({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", huge}),
+          error_of({"--config", "a", "--scenario", "open", "--out", "o", "--u0", "1 + " + huge + "q"}),
+          error_of({"--config", "a", "--scenario", huge, "--out", "o"}), error_of({"--" + huge}),
+          error_of({"--paper=" + huge, "--out", "o"})}) {
+        CAPTURE(message);
+        CHECK(message.size() < 250);
+        CHECK(contains(message, "..."));
+    }
+}

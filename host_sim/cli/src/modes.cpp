@@ -11,6 +11,7 @@
 #include "pide/cli/paper_experiments.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/gains/table_budget.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
 #include "pide/sim/verify.hpp"
@@ -31,14 +32,14 @@ bool all_finite(const pide::sim::RunResult& result) {
 }
 
 std::string given_run_settings(const Options& options) {
-    std::string text = "--config " + options.config.string();
+    std::string text = "--config " + echoed(options.config.string());
     if (options.plant_grid) text += ", --plant-grid " + std::to_string(*options.plant_grid);
     if (options.d1_true_s) text += ", --d1-true " + compact_number(*options.d1_true_s, 9);
     if (options.d2_true_s) text += ", --d2-true " + compact_number(*options.d2_true_s, 9);
     if (options.t_end_s) text += ", --t-end " + compact_number(*options.t_end_s, 9);
-    if (options.u0) text += ", --u0 '" + options.u0->text + "'";
-    if (options.v0) text += ", --v0 '" + options.v0->text + "'";
-    if (options.p0) text += ", --p0 '" + options.p0->text + "'";
+    if (options.u0) text += ", --u0 '" + echoed(options.u0->text) + "'";
+    if (options.v0) text += ", --v0 '" + echoed(options.v0->text) + "'";
+    if (options.p0) text += ", --p0 '" + echoed(options.p0->text) + "'";
     return text;
 }
 
@@ -50,7 +51,7 @@ void check_finite_on_unit_interval(std::string_view option, const std::optional<
     for (int k = 0; k <= samples; ++k) {
         const double at = static_cast<double>(k) / samples;
         if (!std::isfinite(given->expression(at)))
-            throw UsageError("option " + std::string(option) + ": value '" + given->text + "': not finite at " +
+            throw UsageError("option " + std::string(option) + ": value '" + echoed(given->text) + "': not finite at " +
                              variable + " = " + compact_number(at, 6) + " (needed on [0, 1])");
     }
 }
@@ -63,6 +64,7 @@ double default_t_end_s(pide::sim::Scenario scenario) {
 
 int run_single(const Options& options, std::ostream& out) {
     const pide::gains::Config config = pide::gains::load_config(options.config);
+    pide::gains::check_table_budget(config);  // first, as --verify and --sweep: it names the configuration's key
     pide::sim::RunSettings settings;
     settings.t_end_s = options.t_end_s.value_or(default_t_end_s(options.scenario));
     const double shortest = std::max(kShortestRun, 2.0 * config.period_s);
@@ -121,7 +123,7 @@ int run_verify(const Options& options, std::ostream& out) {
     try {
         result = pide::sim::verify(config, settings);
     } catch (const std::invalid_argument& e) {
-        throw UsageError("the simulator refused the verification (--config " + options.config.string() +
+        throw UsageError("the simulator refused the verification (--config " + echoed(options.config.string()) +
                          (options.plant_grid ? ", --plant-grid " + std::to_string(*options.plant_grid) : "") +
                          "): " + e.what());
     }

@@ -17,8 +17,10 @@ namespace pide::cli {
 namespace {
 
 [[noreturn]] void fail(std::string_view option, std::string_view value, std::string_view why) {
-    throw UsageError("option " + std::string(option) + ": value '" + std::string(value) + "': " + std::string(why));
+    throw UsageError("option " + echoed(option) + ": value '" + echoed(value) + "': " + std::string(why));
 }
+
+bool utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xc0) == 0x80; }
 
 double parse_number(std::string_view option, std::string_view text) {
     double value = 0.0;
@@ -55,6 +57,36 @@ std::uint64_t parse_unsigned(std::string_view option, std::string_view text) {
 bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+/// message with every '...' quotation (a token the compiler echoes) cut as echoed() does.
+std::string quotes_echoed(const std::string& message) {
+    std::string out;
+    std::size_t from = 0;
+    while (true) {
+        const auto open = message.find('\'', from);
+        const auto close = open == std::string::npos ? open : message.find('\'', open + 1);
+        if (close == std::string::npos) break;
+        out += message.substr(from, open + 1 - from) + echoed(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
+        from = close + 1;
+    }
+    return out + message.substr(from);
+}
+
+/// The compiler's message about the text in x (s_as_x) in terms of s: the allowed
+/// variables, and the token 's' where the compiler saw the x it became.
+std::string message_in_s(const pide::gains::ExpressionError& error, std::string_view original) {
+    std::string message = error.message();
+    const auto replace = [&message](std::string_view from, std::string_view to) {
+        if (const auto at = message.find(from); at != std::string::npos) message.replace(at, from.size(), to);
+    };
+    replace("(allowed: x, pi, e)", "(allowed: s, pi, e)");
+    const std::size_t at = error.column() - 1;
+    const bool token_is_s = at < original.size() && original[at] == 's' &&
+                            (at + 1 == original.size() || !name_char(original[at + 1])) &&
+                            (at == 0 || !name_char(original[at - 1]));
+    if (token_is_s) replace("'x'", "'s'");
+    return message;
+}
+
 /// The expression in s, as the same text in x (columns unchanged); x itself is refused.
 std::string s_as_x(std::string_view text) {
     std::string out(text);
@@ -70,7 +102,7 @@ std::string s_as_x(std::string_view text) {
             const std::size_t begin = i;
             while (i < out.size() && name_char(out[i])) ++i;
             const std::string_view name = std::string_view(out).substr(begin, i - begin);
-            if (name == "x") throw pide::gains::ExpressionError(begin + 1, "unknown variable 'x' (the variable is s)");
+            if (name == "x") throw pide::gains::ExpressionError(begin + 1, "unknown variable 'x' (allowed: s, pi, e)");
             if (name == "s") out[begin] = 'x';
         } else {
             ++i;
@@ -83,7 +115,8 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
     try {
         return pide::gains::Expression::compile(in_s ? s_as_x(text) : std::string(text), pide::gains::Variables::x);
     } catch (const pide::gains::ExpressionError& e) {
-        fail(option, text, "column " + std::to_string(e.column()) + ": " + e.message());
+        fail(option, text,
+             "column " + std::to_string(e.column()) + ": " + quotes_echoed(in_s ? message_in_s(e, text) : e.message()));
     }
 }
 
@@ -147,6 +180,16 @@ pide::sim::Scenario parse_scenario(std::string_view text) {
 
 }  // namespace
 
+std::string echoed(std::string_view value) {
+    if (value.size() <= kEchoLength) return std::string(value);
+    constexpr std::string_view gap = "...";
+    std::size_t head = (kEchoLength - gap.size()) / 2;
+    std::size_t tail_start = value.size() - (kEchoLength - gap.size() - head);
+    while (head > 0 && utf8_continuation(value[head])) --head;
+    while (tail_start < value.size() && utf8_continuation(value[tail_start])) ++tail_start;
+    return std::string(value.substr(0, head)) + std::string(gap) + std::string(value.substr(tail_start));
+}
+
 std::vector<double> parse_range(std::string_view option, std::string_view text) {
     const auto first_colon = text.find(':');
     const auto second_colon = first_colon == std::string_view::npos ? first_colon : text.find(':', first_colon + 1);
@@ -203,7 +246,7 @@ Options parse_options(std::span<const std::string_view> args) {
         }
         const auto v = valued_options().find(arg);
         if (v == valued_options().end()) {
-            throw UsageError("unknown option '" + std::string(args[i]) + "' (see host_sim --help)");
+            throw UsageError("unknown option '" + echoed(args[i]) + "' (see host_sim --help)");
         }
         if (!seen.insert(arg).second) throw UsageError("option " + std::string(arg) + ": given more than once");
         std::string_view value;

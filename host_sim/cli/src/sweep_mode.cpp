@@ -45,7 +45,7 @@ int run_sweep(const Options& options, std::ostream& out) {
     try {
         result = pide::sim::sweep(config, settings);
     } catch (const std::invalid_argument& e) {
-        throw UsageError("the simulator refused the sweep (--config " + options.config.string() + "): " + e.what());
+        throw UsageError("the simulator refused the sweep (--config " + echoed(options.config.string()) + "): " + e.what());
     }
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;

@@ -1,5 +1,6 @@
 #include "pide/sim/run.hpp"
 
+#include "pide/gains/table_budget.hpp"
 #include "pide/runtime_controller.hpp"
 #include "pide/sim/nominal_law.hpp"
 
@@ -8,7 +9,9 @@
 namespace pide::sim {
 
 RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSettings& settings) {
-    // The tables first: a configuration over its table budget is refused before any plant is built.
+    // The table budget first, in every scenario: a configuration over it is refused (as gains_gen and
+    // verify refuse it) before the run settings are checked or any plant is built.
+    pide::gains::check_table_budget(config);
     const std::optional<pide::RuntimeParameters> parameters =
         scenario == Scenario::compensated ? std::optional(runtime_parameters(config)) : std::nullopt;
     const LoopSpec spec = make_loop_spec(config, settings);

@@ -11,7 +11,8 @@
 //
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
-// names the option and the offending value (for an expression, also the column).
+// names the option and the offending value (for an expression, also the column),
+// cut to kEchoLength characters.
 // Ranges: --t-end in (0, kMaxTEnd], --d1-true in (0, 1e4], --d2-true in
 // [1/kMaxPlantGrid, 1e4], --plant-grid in [2, kMaxPlantGrid].
 // Initial data of a single run (pide::gains::Expression, default the paper's):
@@ -68,6 +69,13 @@ struct Options {
 
 /// args excludes the program name.
 Options parse_options(std::span<const std::string_view> args);
+
+/// Longest value echoed in a message.
+inline constexpr std::size_t kEchoLength = 80;
+
+/// value as messages echo it: at most kEchoLength bytes, a longer one as its
+/// beginning, "..." and its end (no UTF-8 sequence split).
+std::string echoed(std::string_view value);
 
 std::string usage_text();
 

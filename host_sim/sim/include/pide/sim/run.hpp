@@ -7,6 +7,8 @@
 //                                       (host-in-the-loop); config gives the plant
 //
 // Both controllers are preloaded with the initial input and outlet histories.
+// run() refuses a configuration over its max_table_bytes (pide::gains::ConfigError)
+// in every scenario, before anything else.
 #pragma once
 
 #include "pide/controller.hpp"
