@@ -7,6 +7,7 @@ add_library(pide_host_sim_cli
   src/index_page.cpp
   src/modes.cpp
   src/options.cpp
+  src/output_set.cpp
   src/paper_experiments.cpp
   src/run_outputs.cpp
   src/run_plots.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -305,4 +306,86 @@ TEST_CASE("a generation that cannot reach its tolerance exits 3 with the solver'
                                 "compensated", "--t-end", "1", "--out", fresh_dir("unreachable").string()});
     CHECK(failed.code == exit_rejected);
     CHECK(failed.err.find("cannot reach relative error 1e-12 within max_grid = 40") != std::string::npos);
+}
+
+namespace {
+
+/// Every regular file under dir (relative path -> contents).
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+        if (entry.is_regular_file()) files[std::filesystem::relative(entry.path(), dir).string()] = read(entry.path());
+    return files;
+}
+
+/// Replaces dir/name by a folder holding one file: no file can be renamed over it.
+void block_with_folder(const std::filesystem::path& dir, const std::string& name) {
+    std::filesystem::remove(dir / name);
+    std::filesystem::create_directories(dir / name);
+    std::ofstream(dir / name / "keep.txt") << "not an output\n";
+}
+
+}  // namespace
+
+TEST_CASE("a single run whose output cannot be written leaves the earlier run's files, not a mix") {
+    const auto dir = fresh_dir("mixed_run");
+    const std::string config = (configs / "quick_case_i.conf").string();
+    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", dir.string()}).code == exit_ok);
+    block_with_folder(dir, "norm.svg");
+    const auto before = snapshot(dir);
+    const Outcome failed = app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()});
+    CHECK(failed.code == exit_usage);
+    CHECK(failed.err.find("norm.svg") != std::string::npos);
+    CHECK(snapshot(dir) == before);
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+    CHECK(entries == run_output_files().size());  // no scratch folder left behind
+    // Unblocked, the same run replaces the whole set.
+    std::filesystem::remove_all(dir / "norm.svg");
+    REQUIRE(app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()}).code == exit_ok);
+    const auto after = snapshot(dir);
+    CHECK(after.size() == run_output_files().size());
+    CHECK(after.at("trace.csv") != before.at("trace.csv"));
+    CHECK(after.at("input.svg") != before.at("input.svg"));
+}
+
+TEST_CASE("a sweep writes all its files or none, and drops the heatmaps of an earlier sweep") {
+    const auto dir = fresh_dir("mixed_sweep");
+    const std::string config = (configs / "quick_case_i.conf").string();
+    const std::vector<std::string> two_periods{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
+                                               "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40",
+                                               "--periods", "0.02,0.04"};
+    REQUIRE(app(two_periods).code == exit_ok);
+    CHECK(std::filesystem::exists(dir / "sweep_1.svg"));
+    CHECK(std::filesystem::exists(dir / "sweep_2.svg"));
+    const std::vector<std::string> one_period{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
+                                              "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40"};
+    block_with_folder(dir, "sweep.svg");
+    const auto before = snapshot(dir);
+    const Outcome failed = app(one_period);
+    CHECK(failed.code == exit_usage);
+    CHECK(snapshot(dir) == before);
+    std::filesystem::remove_all(dir / "sweep.svg");
+    REQUIRE(app(one_period).code == exit_ok);
+    const auto after = snapshot(dir);
+    CHECK(after.size() == 2);
+    CHECK(after.count("sweep.csv") == 1);
+    CHECK(after.count("sweep.svg") == 1);
+    CHECK(after.at("sweep.csv") != before.at("sweep.csv"));
+}
+
+TEST_CASE("the paper's set is written whole or not at all") {
+    const auto dir = fresh_dir("mixed_paper");
+    block_with_folder(dir, "index.html");
+    const auto before = snapshot(dir);
+    const Outcome failed = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
+    CHECK(failed.code == exit_usage);
+    CHECK(failed.err.find("index.html") != std::string::npos);
+    CHECK(snapshot(dir) == before);
+    CHECK_FALSE(std::filesystem::exists(dir / "case_i_open"));
+    std::filesystem::remove_all(dir / "index.html");
+    const Outcome paper = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
+    REQUIRE(paper.code == exit_ok);
+    CHECK(paper.out.find("wrote " + (dir / "index.html").string()) != std::string::npos);
+    CHECK(snapshot(dir).size() == 8 * run_output_files().size() + 5);
 }

@@ -1,15 +1,20 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "pide/cli/csv_output.hpp"
 #include "pide/cli/index_page.hpp"
+#include "pide/cli/output_set.hpp"
 #include "pide/cli/run_plots.hpp"
 #include "pide/cli/run_summary.hpp"
 #include "pide/cli/sweep_outputs.hpp"
+#include "pide/gains/atomic_file.hpp"
 #include "synthetic_run.hpp"
 #include "xml_check.hpp"
 
@@ -168,4 +173,80 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     CHECK(sweep_plots(single, "x.conf", 0.95).at(0).file == "sweep.svg");
     single.points.pop_back();
     CHECK_THROWS_AS(sweep_plots(single, "x.conf", 0.95), std::invalid_argument);
+}
+
+namespace {
+
+std::filesystem::path scratch_dir(const std::string& name) {
+    const auto dir = std::filesystem::path(PIDE_CLI_TEST_SCRATCH) / name;
+    std::filesystem::remove_all(dir);
+    return dir;
+}
+
+std::string file_text(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<std::string> entries(const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+        names.push_back(std::filesystem::relative(entry.path(), dir).string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+}  // namespace
+
+TEST_CASE("output set: nothing reaches DIR before commit, nested names and their folders after it") {
+    const auto dir = scratch_dir("set_nested");
+    {
+        OutputSet set(dir);
+        pide::gains::write_file_atomic(set.staging() / "a.txt", "a");
+        pide::gains::write_file_atomic(set.staging() / "run" / "b.txt", "b");
+        CHECK_FALSE(std::filesystem::exists(dir / "a.txt"));
+        set.commit();
+    }
+    CHECK(entries(dir) == std::vector<std::string>{"a.txt", "run", "run/b.txt"});
+    CHECK(file_text(dir / "run" / "b.txt") == "b");
+    {
+        OutputSet abandoned(dir);
+        pide::gains::write_file_atomic(abandoned.staging() / "a.txt", "new");
+    }  // never committed: DIR as it was, no scratch folder
+    CHECK(entries(dir) == std::vector<std::string>{"a.txt", "run", "run/b.txt"});
+    CHECK(file_text(dir / "a.txt") == "a");
+}
+
+TEST_CASE("output set: a target that cannot take a file leaves DIR untouched") {
+    const auto dir = scratch_dir("set_blocked");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "a.txt") << "old a";
+    std::ofstream(dir / "run") << "a file where the set needs a folder";
+    OutputSet set(dir);
+    pide::gains::write_file_atomic(set.staging() / "a.txt", "new a");
+    pide::gains::write_file_atomic(set.staging() / "new_folder" / "c.txt", "c");
+    pide::gains::write_file_atomic(set.staging() / "run" / "b.txt", "b");
+    try {
+        set.commit();
+        FAIL("no error");
+    } catch (const pide::gains::OutputError& e) {
+        CHECK(std::string(e.what()).find("is not a folder") != std::string::npos);
+        CHECK(std::string(e.what()).find("keeps its earlier files") != std::string::npos);
+    }
+    CHECK(file_text(dir / "a.txt") == "old a");
+    CHECK_FALSE(std::filesystem::exists(dir / "new_folder"));
+}
+
+TEST_CASE("output set: claimed stale files of an earlier set go, other files stay") {
+    const auto dir = scratch_dir("set_claims");
+    std::filesystem::create_directories(dir / "old.keep");
+    for (const char* name : {"old_1.svg", "old_2.svg", "notes.txt"}) std::ofstream(dir / name) << name;
+    OutputSet set(dir);
+    set.claim([](const std::string& name) { return name.starts_with("old_") || name == "old.keep"; });
+    pide::gains::write_file_atomic(set.staging() / "old_1.svg", "new");
+    set.commit();
+    CHECK(entries(dir) == std::vector<std::string>{"notes.txt", "old.keep", "old_1.svg"});  // folders never claimed
+    CHECK(file_text(dir / "old_1.svg") == "new");
 }

@@ -1,6 +1,7 @@
 #include "pide/cli/modes.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string_view>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "pide/cli/app.hpp"
+#include "pide/cli/output_set.hpp"
 #include "pide/cli/paper_experiments.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/gains/config.hpp"
@@ -95,7 +97,9 @@ int run_single(const Options& options, std::ostream& out) {
     }
     const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                                 ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
-    const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption);
+    OutputSet files(options.out);
+    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption);
+    files.commit();
     out << summary_text(summary);
     out << "wrote";
     for (const std::string& name : run_output_files()) out << " " << (options.out / name).string();
@@ -108,7 +112,13 @@ int run_single(const Options& options, std::ostream& out) {
 }
 
 int run_paper_mode(const Options& options, std::ostream& out) {
-    run_paper(resolve_configs_dir(options.configs_dir), options.out, out);
+    const auto start = std::chrono::steady_clock::now();
+    OutputSet files(options.out);
+    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out);
+    files.commit();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "
+        << compact_number(seconds, 3) << " s)\n";
     return exit_ok;
 }
 

@@ -84,7 +84,6 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     std::vector<IndexRun> index_runs;
     std::map<std::string, pide::sim::RunResult> results;
     const auto& runs = paper_runs();
-    const auto start_all = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < runs.size(); ++k) {
         const PaperRun& run = runs[k];
         const pide::gains::Config& config = configs.at(run.config_file);
@@ -161,9 +160,6 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         {"mismatch_norms.svg", "Case (i): exact delays, and both delays under- or over-estimated by 0.1."},
     };
     write_file_atomic(out_dir / "index.html", index_html(intro, index_runs, figures));
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_all).count();
-    progress << "wrote " << (out_dir / "index.html").string() << " (" << runs.size() << " runs, "
-             << compact_number(total, 3) << " s)\n";
 }
 
 }  // namespace pide::cli

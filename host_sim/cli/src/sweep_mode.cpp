@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pide/cli/app.hpp"
 #include "pide/cli/modes.hpp"
+#include "pide/cli/output_set.hpp"
 #include "pide/cli/sweep_outputs.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
@@ -16,6 +19,20 @@
 namespace pide::cli {
 
 using pide::plot::compact_number;
+
+namespace {
+
+/// sweep.csv, sweep.svg, sweep_<n>.svg: the files of any sweep (sweep_outputs.hpp).
+bool is_sweep_file(const std::string& name) {
+    if (name == "sweep.csv" || name == "sweep.svg") return true;
+    constexpr std::string_view prefix = "sweep_", suffix = ".svg";
+    if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix))
+        return false;
+    const std::string_view number = std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    return std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
 
 std::vector<double> default_sweep_offsets_s() { return parse_range("--d1-offsets", "-0.2:0.2:5"); }
 
@@ -49,7 +66,12 @@ int run_sweep(const Options& options, std::ostream& out) {
     }
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;
-    pide::gains::write_file_atomic(options.out / "sweep.csv", sweep_csv(result));
+    OutputSet files(options.out);
+    files.claim(is_sweep_file);
+    pide::gains::write_file_atomic(files.staging() / "sweep.csv", sweep_csv(result));
+    const std::vector<SweepPlot> plots = sweep_plots(result, options.config.filename().string(), accept_below);
+    for (const SweepPlot& plot : plots) pide::gains::write_file_atomic(files.staging() / plot.file, plot.svg);
+    files.commit();
     out << "period d1_offset d2_offset growth verdict\n";
     for (const auto& p : result.points) {
         out << compact_number(p.period_s) << " " << compact_number(p.d1_offset_s) << " "
@@ -57,10 +79,7 @@ int run_sweep(const Options& options, std::ostream& out) {
             << pide::sim::verdict_name(p.verdict) << "\n";
     }
     out << "wrote " << (options.out / "sweep.csv").string();
-    for (const SweepPlot& plot : sweep_plots(result, options.config.filename().string(), accept_below)) {
-        pide::gains::write_file_atomic(options.out / plot.file, plot.svg);
-        out << " " << (options.out / plot.file).string();
-    }
+    for (const SweepPlot& plot : plots) out << " " << (options.out / plot.file).string();
     out << "\n";
     return exit_ok;
 }

@@ -41,7 +41,8 @@ const std::vector<PaperRun>& paper_runs();
 /// else the source tree's configs/ (built in at compile time).
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given);
 
-/// Runs everything, prints one progress line per run to `progress`.
+/// Runs everything, prints one progress line per run to `progress` (host_sim --paper
+/// writes into an OutputSet's staging folder and moves the set into place).
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
                std::ostream& progress);
 

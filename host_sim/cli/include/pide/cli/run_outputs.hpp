@@ -3,7 +3,8 @@
 //   DIR/trace.csv  DIR/field.csv  DIR/summary.txt
 //   DIR/field_map.svg  DIR/field_surface.svg  DIR/norm.svg  DIR/input.svg
 // Each file is written to a temporary and renamed (pide::gains::write_file_atomic),
-// so an interrupted run never leaves a partial file.
+// so an interrupted run never leaves a partial file; host_sim writes them into an
+// OutputSet's staging folder (output_set.hpp), so DIR never mixes two runs.
 #pragma once
 
 #include <filesystem>
