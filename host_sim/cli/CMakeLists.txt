@@ -4,6 +4,7 @@
 add_library(pide_host_sim_cli
   src/app.cpp
   src/csv_output.cpp
+  src/fault_spec.cpp
   src/index_page.cpp
   src/modes.cpp
   src/options.cpp

@@ -10,6 +10,7 @@ add_library(pide_sim
   src/plant.cpp
   src/plant_grid.cpp
   src/run.cpp
+  src/sample_faults.cpp
   src/sweep.cpp
   src/verify.cpp
 )

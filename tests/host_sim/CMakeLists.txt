@@ -6,7 +6,7 @@ target_compile_definitions(host_sim_plant_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
 
-pide_add_test(host_sim_loop_test SOURCES test_scenarios.cpp test_verify.cpp test_sweep.cpp
+pide_add_test(host_sim_loop_test SOURCES test_scenarios.cpp test_verify.cpp test_sweep.cpp test_sample_faults.cpp
               LIBS pide::sim)
 target_compile_definitions(host_sim_loop_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"

@@ -51,3 +51,10 @@ host_sim_expect("off-grid run with a true input delay below half a plant step" 0
 host_sim_expect("off-grid sweep to a true input delay below half a plant step" 0 "0.00903 -0.9995 0 .*wrote .*sweep.csv"
                 --sweep --config ${cfg}/off_grid_m11.conf --d1-offsets -0.9995:-0.9995:1 --d2-offsets 0:0:1
                 --out ${out}/off_grid_sweep)
+# (A ';' would split the CMake argument: items after the first are tested in test_options.cpp.)
+host_sim_expect("faults naming the item" 2 "option --faults: item 1 'spike:sensor=outlet,t=8': spike needs value"
+                --config ${cfg}/quick_case_i.conf --scenario compensated --faults "spike:sensor=outlet,t=8"
+                --out ${out}/faults_bad)
+host_sim_expect("faults in a run" 0 "flagged_steps = 50\n.*faults = nan:sensors=0-9,t=5,steps=50\n.*wrote .*trace.csv"
+                --config ${cfg}/quick_case_i.conf --scenario compensated --t-end 12 --faults "nan:sensors=0-9,t=5,steps=50"
+                --out ${out}/faults)

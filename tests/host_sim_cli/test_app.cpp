@@ -83,7 +83,7 @@ TEST_CASE("a single compensated run writes every file; the loop settles after t_
         CHECK(std::filesystem::exists(dir / name));
     }
     const std::string trace = read(dir / "trace.csv");
-    CHECK(trace.rfind("t,u_norm,U,u_outlet\n", 0) == 0);
+    CHECK(trace.rfind("t,u_norm,U,u_outlet,status,bad_samples\n", 0) == 0);
     CHECK(lines(trace) == 1 + 301);  // t = 0, 0.02, ..., 6
     const std::string field = read(dir / "field.csv");
     CHECK(field.rfind("t,x,u\n", 0) == 0);
@@ -283,7 +283,7 @@ TEST_CASE("initial data from expressions: zero data stays zero, the default expr
     std::size_t rows = 0;
     while (std::getline(trace, row)) {
         CAPTURE(row);
-        CHECK(row.substr(row.find(',')) == ",0,0,0");
+        CHECK(row.substr(row.find(',')) == ",0,0,0,0,0");
         ++rows;
     }
     CHECK(rows == 101);  // t = 0, 0.02, ..., 2
@@ -388,4 +388,39 @@ TEST_CASE("the paper's set is written whole or not at all") {
     REQUIRE(paper.code == exit_ok);
     CHECK(paper.out.find("wrote " + (dir / "index.html").string()) != std::string::npos);
     CHECK(snapshot(dir).size() == 8 * run_output_files().size() + 5);
+}
+
+TEST_CASE("a run with --faults: the status column flags the faulty steps, summary.txt names the faults") {
+    const auto dir = fresh_dir("faults");
+    const std::string spec = "nan:sensors=0-9,t=5,steps=10;dropout:t=6,duration=0.2";
+    const Outcome run = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
+                             "--t-end", "20", "--faults", spec, "--out", dir.string()});
+    INFO(run.err);
+    REQUIRE(run.code == exit_ok);
+    std::istringstream trace(read(dir / "trace.csv"));
+    std::string row;
+    std::getline(trace, row);
+    CHECK(row == "t,u_norm,U,u_outlet,status,bad_samples");
+    std::map<std::string, std::size_t> flagged;  // "status,bad_samples" -> rows
+    while (std::getline(trace, row)) {
+        const auto status = row.find(',', row.find(',', row.find(',', row.find(',') + 1) + 1) + 1);
+        ++flagged[row.substr(status + 1)];
+    }
+    CHECK(flagged["1,10"] == 10);  // sensors 0-9 at t = 5, 5.02, ..., 5.18
+    CHECK(flagged["2,1"] == 4);    // the outlet from t = 6: bad ...
+    CHECK(flagged["6,1"] == 6);    // ... then the safe output, 10 samples in [6, 6.2) in all
+    CHECK(flagged["0,0"] == 1001 - 20);
+    const std::string summary = read(dir / "summary.txt");
+    CHECK(summary.find("flagged_steps = 20\n") != std::string::npos);
+    CHECK(summary.find("safe_output_steps = 6\n") != std::string::npos);
+    CHECK(summary.find("bad_samples = 110\n") != std::string::npos);
+    CHECK(summary.find("faults = " + spec + "\n") != std::string::npos);
+    const auto at = summary.find("end_norm = ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(summary.substr(at + 11)) < 1e-4);
+    const Outcome wrong = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
+                               "--faults", "nan:sensors=0-60,t=5,steps=10", "--out", fresh_dir("faults_bad").string()});
+    CHECK(wrong.code == exit_usage);
+    CHECK(wrong.err.find("option --faults: item 1 'nan:sensors=0-60,t=5,steps=10': sensor 60 is not one of the 51 "
+                         "sensors (0 to 50, 50 = outlet)") != std::string::npos);
 }

@@ -1,9 +1,11 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "pide/cli/fault_spec.hpp"
 #include "pide/cli/options.hpp"
 
 using namespace pide::cli;
@@ -147,7 +149,7 @@ TEST_CASE("usage text mentions every option") {
     const std::string usage = usage_text();
     for (const char* option : {"--config", "--scenario", "--out", "--t-end", "--d1-true", "--d2-true", "--plant-grid",
                                "--seed", "--paper", "--configs", "--verify", "--sweep", "--d1-offsets", "--d2-offsets",
-                               "--periods", "--help", "--u0", "--v0", "--p0"}) {
+                               "--periods", "--help", "--u0", "--v0", "--p0", "--faults"}) {
         CAPTURE(option);
         CHECK(contains(usage, option));
     }
@@ -197,4 +199,93 @@ TEST_CASE("echoed values are cut to about 80 characters") {
         CHECK(message.size() < 250);
         CHECK(contains(message, "..."));
     }
+}
+
+namespace {
+
+std::string fault_error(std::string_view spec) {
+    try {
+        parse_fault_spec(spec);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+std::string resolve_error(std::string_view spec, double t_end_s = 30.0) {
+    try {
+        resolve_faults(parse_fault_spec(spec), 0.01, 101, t_end_s);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("--faults: the four kinds, sensor lists and the outlet") {
+    const FaultSpec spec = parse_fault_spec(
+        "nan:sensors=0-9+20,t=5,steps=50; spike:sensor=outlet,t=8,value=1e3;stuck:sensor=3,t=4;"
+        "dropout:t=6,duration=0.2;stuck:sensors=4,t=1,value=-2,duration=0.05;");
+    REQUIRE(spec.items.size() == 5);
+    CHECK(spec.items[0].kind == FaultItemKind::nan);
+    CHECK(spec.items[1].text == "spike:sensor=outlet,t=8,value=1e3");
+    const std::vector<pide::sim::SampleFault> faults = resolve_faults(spec, 0.01, 101, 30.0);
+    REQUIRE(faults.size() == 5);
+    std::vector<std::size_t> burst{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 20};
+    CHECK(faults[0].sensors == burst);
+    CHECK(faults[0].steps == 50);
+    CHECK(faults[0].t_s == 5.0);
+    CHECK(faults[1].kind == pide::sim::SampleFaultKind::spike);
+    CHECK(faults[1].sensors == std::vector<std::size_t>{100});
+    CHECK(faults[1].steps == 1);
+    CHECK(faults[1].value == 1e3);
+    CHECK(faults[2].kind == pide::sim::SampleFaultKind::stuck);
+    CHECK(faults[2].steps == pide::sim::SampleFault::kUntilTheEnd);
+    CHECK(std::isnan(faults[2].value));
+    CHECK(faults[3].kind == pide::sim::SampleFaultKind::nan);
+    CHECK(faults[3].sensors == std::vector<std::size_t>{100});
+    CHECK(faults[3].steps == 20);
+    CHECK(faults[4].steps == 5);
+    CHECK(faults[4].value == -2.0);
+    const Options o = parse({"--config", "a", "--scenario", "compensated", "--out", "o", "--faults", "dropout:t=1,duration=1"});
+    REQUIRE(o.faults);
+    CHECK(o.faults->text == "dropout:t=1,duration=1");
+}
+
+TEST_CASE("--faults: errors name the item and what is wrong with it") {
+    CHECK(contains(fault_error(""), "option --faults: value '': no fault given"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,steps=2;;spike:sensor=1,t=1,value=1"), "item 2 is empty"));
+    CHECK(contains(fault_error("drop:t=1"), "item 1 'drop:t=1': unknown kind 'drop' (expected nan, stuck, dropout or spike)"));
+    CHECK(contains(fault_error("nan"), "item 1 'nan': nan needs sensors, t and steps"));
+    CHECK(contains(fault_error("spike:sensor=outlet,t=8"), "item 1 'spike:sensor=outlet,t=8': spike needs value"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,steps=2;spike:sensor=1,t=2,valu=3"),
+                   "item 2 'spike:sensor=1,t=2,valu=3': spike takes sensors, t and value, not 'valu'"));
+    CHECK(contains(fault_error("stuck:sensor=1,t=2,steps=3"),
+                   "stuck takes sensors, t, and optionally value or duration, not 'steps'"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,t=2,steps=1"), "key 't' given twice"));
+    CHECK(contains(fault_error("nan:sensors=1,sensor=2,t=1,steps=1"), "key 'sensors' given twice"));
+    CHECK(contains(fault_error("nan:sensors=1,t=soon,steps=1"), "t = 'soon': not a finite number"));
+    CHECK(contains(fault_error("nan:sensors=1,t=-1,steps=1"), "t = -1: must be >= 0"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,steps=0"), "steps = 0: must be 1 to 1e9"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,steps=1.5"), "steps = '1.5': not a non-negative integer"));
+    CHECK(contains(fault_error("dropout:t=1,duration=0"), "duration = 0: must be > 0"));
+    CHECK(contains(fault_error("nan:sensors=9-3,t=1,steps=1"), "range '9-3' runs backwards"));
+    CHECK(contains(fault_error("nan:sensors=1+,t=1,steps=1"), "expected indices, A-B ranges or outlet joined by +"));
+    CHECK(contains(fault_error("nan:sensors=inlet,t=1,steps=1"), "sensors = 'inlet': not a non-negative integer"));
+    CHECK(contains(fault_error("nan:sensors=1,t=1,steps=1;t=1"), "item 2 't=1': unknown kind 't=1'"));
+    CHECK(contains(fault_error("nan:sensors=1,t"), "'t' is not key=value"));
+    CHECK(contains(resolve_error("nan:sensors=0-200,t=1,steps=1"),
+                   "item 1 'nan:sensors=0-200,t=1,steps=1': sensor 200 is not one of the 101 sensors (0 to 100, 100 = outlet)"));
+    CHECK(contains(resolve_error("spike:sensor=outlet,t=40,value=1"),
+                   "t = 40 is after the last sample instant of the run (t_end = 30)"));
+    CHECK(contains(resolve_error("dropout:t=1.001,duration=0.005"), "duration = 0.005 covers no sample instant (period 0.01)"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "nominal", "--out", "o", "--faults", "dropout:t=1,duration=1"}),
+                   "option --faults: needs --scenario compensated"));
+    CHECK(contains(error_of({"--verify", "--config", "a", "--faults", "dropout:t=1,duration=1"}),
+                   "option --faults: not used by --verify"));
+    const std::string long_item = "nan:sensors=1,t=1,steps=1,comment=" + std::string(300, 'x');
+    const std::string cut = fault_error(long_item);
+    CHECK(cut.size() < 250);
+    CHECK(contains(cut, "..."));
 }

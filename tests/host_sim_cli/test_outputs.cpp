@@ -41,13 +41,22 @@ std::vector<std::vector<double>> parse_csv(const std::string& text, std::string&
 }  // namespace
 
 TEST_CASE("trace.csv: header, one row per period, values round trip") {
-    const auto run = synthetic_run(0.01, 3.0, 2.0, 11, 6);
+    auto run = synthetic_run(0.01, 3.0, 2.0, 11, 6);
+    run.trace[37].status = 6;
+    run.trace[37].bad_samples = 1;
+    run.trace[74].status = 0xffffffffu;  // integers, printed exactly
+    run.trace[74].bad_samples = 1001;
     std::string header;
-    const auto rows = parse_csv(trace_csv(run), header);
-    CHECK(header == "t,u_norm,U,u_outlet");
+    const std::string csv = trace_csv(run);
+    const auto rows = parse_csv(csv, header);
+    CHECK(header == "t,u_norm,U,u_outlet,status,bad_samples");
+    CHECK(csv.find(",4294967295,1001\n") != std::string::npos);
     REQUIRE(rows.size() == 301);
+    CHECK(rows[37][4] == 6.0);
+    CHECK(rows[37][5] == 1.0);
+    CHECK(rows[38][4] == 0.0);
     for (std::size_t k = 0; k < rows.size(); k += 37) {
-        REQUIRE(rows[k].size() == 4);
+        REQUIRE(rows[k].size() == 6);
         const double t = 0.01 * static_cast<double>(k);
         CHECK(rows[k][0] == doctest::Approx(t).epsilon(1e-9));
         CHECK(rows[k][1] == doctest::Approx(run.trace[k].u_norm).epsilon(1e-8));

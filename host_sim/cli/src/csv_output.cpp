@@ -22,9 +22,13 @@ void append_row(std::string& out, std::initializer_list<double> values) {
 }  // namespace
 
 std::string trace_csv(const pide::sim::RunResult& result) {
-    std::string out = "t,u_norm,U,u_outlet\n";
-    out.reserve(out.size() + result.trace.size() * 56);
-    for (const pide::sim::TraceRow& row : result.trace) append_row(out, {row.t_s, row.u_norm, row.input, row.outlet});
+    std::string out = "t,u_norm,U,u_outlet,status,bad_samples\n";
+    out.reserve(out.size() + result.trace.size() * 60);
+    for (const pide::sim::TraceRow& row : result.trace) {
+        append_row(out, {row.t_s, row.u_norm, row.input, row.outlet});
+        out.pop_back();  // the newline: the counts follow
+        out += ',' + std::to_string(row.status) + ',' + std::to_string(row.bad_samples) + '\n';
+    }
     return out;
 }
 

@@ -42,6 +42,7 @@ std::string given_run_settings(const Options& options) {
     if (options.u0) text += ", --u0 '" + echoed(options.u0->text) + "'";
     if (options.v0) text += ", --v0 '" + echoed(options.v0->text) + "'";
     if (options.p0) text += ", --p0 '" + echoed(options.p0->text) + "'";
+    if (options.faults) text += ", --faults '" + echoed(options.faults->text) + "'";
     return text;
 }
 
@@ -87,6 +88,8 @@ int run_single(const Options& options, std::ostream& out) {
         settings.initial.input_history = [e = options.v0->expression, d1](double tau) { return e(1.0 + tau / d1); };
     if (options.p0)
         settings.initial.outlet_history = [e = options.p0->expression, d2](double tau) { return e(1.0 + tau / d2); };
+    if (options.faults)
+        settings.faults = resolve_faults(*options.faults, config.period_s, config.sensor_count, settings.t_end_s);
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
     pide::sim::RunResult result;
@@ -96,9 +99,11 @@ int run_single(const Options& options, std::ostream& out) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
     const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
-                                ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
+                                ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
+                                (options.faults ? ", with faults" : "");
     OutputSet files(options.out);
-    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption);
+    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption,
+                                                 options.faults ? options.faults->text : std::string());
     files.commit();
     out << summary_text(summary);
     out << "wrote";

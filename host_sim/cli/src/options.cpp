@@ -121,7 +121,7 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0 };
+                  u0, v0, p0, faults };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -129,7 +129,8 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--t-end", Flag::t_end},           {"--d1-true", Flag::d1_true},       {"--d2-true", Flag::d2_true},
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
-        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0}};
+        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
+        {"--faults", Flag::faults}};
     return table;
 }
 
@@ -295,6 +296,7 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::u0: options.u0 = {std::string(value), parse_expression(name, value, false)}; break;
             case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
             case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
+            case Flag::faults: options.faults = parse_fault_spec(value); break;
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
             fail(name, value, "must not be empty");
@@ -309,6 +311,10 @@ Options parse_options(std::span<const std::string_view> args) {
             require(Flag::config, "--config");
             require(Flag::scenario, "--scenario");
             require(Flag::out, "--out");
+            if (options.faults && options.scenario != pide::sim::Scenario::compensated)
+                throw UsageError("option --faults: needs --scenario compensated (the firmware controller sees the "
+                                 "faults; the " + std::string(pide::sim::scenario_names(options.scenario).description) +
+                                 " has no fault handling)");
             break;
         case Mode::paper: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
@@ -325,13 +331,19 @@ std::string usage_text() {
     return R"(usage:
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR]
+           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
       initial data (expressions as in configuration files; X, Y the true delays):
         --u0  u(x, 0) in x                         default sin(2*pi*x)
         --v0  U(tau) = v0(1 + tau/X), v0 in s      default 0.02*sin(pi*s)
         --p0  u(1, tau) = p0(1 + tau/Y), p0 in s   default cos(3*pi*s/2)
+      --faults (compensated only): faults on the samples the controller sees,
+        items separated by ';' (sensors: 0 .. M-1 or outlet; lists 0-9+outlet):
+        nan:sensors=LIST,t=T,steps=N              NaN for N samples
+        stuck:sensors=LIST,t=T[,value=V][,duration=D]  holds V or the reading at t
+        dropout:t=T,duration=D                    NaN on the outlet over [t, t+D)
+        spike:sensors=LIST,t=T,value=V            reads V at the one sample at t
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
       one folder per run and DIR/index.html

@@ -16,8 +16,9 @@ const std::vector<std::string>& run_output_files() {
 }
 
 RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption) {
-    const RunSummary summary = summarize(result, period_s);
+                             double period_s, const std::string& caption, const std::string& faults) {
+    RunSummary summary = summarize(result, period_s);
+    summary.faults = faults;
     const RunPlots plots = make_run_plots(result, caption);
     using pide::gains::write_file_atomic;
     write_file_atomic(dir / "trace.csv", trace_csv(result));

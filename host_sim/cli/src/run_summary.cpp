@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "pide/status.hpp"
+
 namespace pide::cli {
 
 namespace {
@@ -35,6 +37,9 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
             s.peak_time_s = row.t_s;
         }
         s.max_abs_input = std::max(s.max_abs_input, std::fabs(row.input));
+        s.flagged_steps += row.status != pide::kStatusOk ? 1 : 0;
+        s.safe_output_steps += (row.status & pide::kSafeOutput) != 0 ? 1 : 0;
+        s.bad_samples += row.bad_samples;
         if (!after_found && row.t_s > result.finite_time_s + 0.5 * period_s) {
             after_found = true;
             s.after_tf_time_s = row.t_s;
@@ -63,6 +68,10 @@ std::string summary_text(const RunSummary& s) {
     text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
     text += std::string("plant_period_on_grid = ") + (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") +
             "\n";
+    text += "flagged_steps = " + std::to_string(s.flagged_steps) + "\n";
+    text += "safe_output_steps = " + std::to_string(s.safe_output_steps) + "\n";
+    text += "bad_samples = " + std::to_string(s.bad_samples) + "\n";
+    if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
     return text;
 }
 

@@ -62,7 +62,8 @@ private:
 
 }  // namespace
 
-RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer) {
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer,
+                   const StatusReader& status) {
     if (spec.sensor_count < 2) throw std::invalid_argument("simulate: needs at least 2 sensors");
     if (!(spec.period_s > 0.0) || !(spec.t_end_s >= 0.0))
         throw std::invalid_argument("simulate: period must be > 0 and t_end >= 0");
@@ -71,6 +72,8 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     const double h = plant.step_s();
     if (spec.period_s < h * (1.0 - 1e-9))
         throw std::invalid_argument("simulate: the period is shorter than the plant step; use a finer plant grid");
+
+    FaultInjector faults(spec.faults, spec.period_s, spec.sensor_count);
 
     RunResult result;
     result.plant_grid = spec.plant_grid;
@@ -97,10 +100,12 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
         // the nearest step can lie after t_k + D1, and the samples are then taken a step earlier.
         while (plant.time_s() < t_k - 0.5 * h && inlet_known()) advance();
         read_sensors(plant, samples);
+        faults.apply(k, samples);
         const double applied = law(samples);
+        const pide::StepStatus step_status = status ? status() : pide::StepStatus{};
         input.push(applied);
         const double norm = plant.l2_norm();
-        result.trace.push_back({t_k, norm, applied, plant.outlet()});
+        result.trace.push_back({t_k, norm, applied, plant.outlet(), step_status.flags, step_status.bad_samples});
         result.peak_norm = std::max(result.peak_norm, norm);
         if (observer && !observer(t_k, plant, input)) {
             result.field = recorder.take();

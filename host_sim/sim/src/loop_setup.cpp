@@ -37,6 +37,7 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
     spec.t_end_s = settings.t_end_s;
     spec.field_times = settings.field_times;
     spec.field_points = settings.field_points;
+    spec.faults = settings.faults;
     return spec;
 }
 

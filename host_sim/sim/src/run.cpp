@@ -29,11 +29,11 @@ RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSet
             if (config.scalar_is_double) {
                 pide::RuntimeController<double> controller(*parameters);
                 preload_histories(controller, spec.initial, spec.period_s);
-                result = simulate(spec, controller_law(controller));
+                result = simulate(spec, controller_law(controller), {}, controller_status(controller));
             } else {
                 pide::RuntimeController<float> controller(*parameters);
                 preload_histories(controller, spec.initial, spec.period_s);
-                result = simulate(spec, controller_law(controller));
+                result = simulate(spec, controller_law(controller), {}, controller_status(controller));
             }
             break;
         }

@@ -1,10 +1,12 @@
 // pide/cli/csv_output.hpp - the CSV files of one run.
 //
-// trace.csv:  header "t,u_norm,U,u_outlet", one row per controller period:
-//             t_k = k T, ||u(., t_k)||_L2, U applied on [t_k, t_k + T), u(1, t_k)
+// trace.csv:  header "t,u_norm,U,u_outlet,status,bad_samples", one row per controller period:
+//             t_k = k T, ||u(., t_k)||_L2, U applied on [t_k, t_k + T), u(1, t_k) of the plant,
+//             the controller's StepStatus flags (pide/status.hpp; 0 without a controller) and
+//             the samples it refused in that step (integers)
 // field.csv:  header "t,x,u", one row per (time, position) of the recorded
 //             field, time outermost (u(x,t) on the subsampled grid)
-// Numbers are printed with 9 significant digits.
+// Other numbers are printed with 9 significant digits.
 #pragma once
 
 #include <string>

@@ -19,8 +19,9 @@ namespace pide::cli {
 /// The names written by write_run_outputs, in order.
 const std::vector<std::string>& run_output_files();
 
+/// faults: the --faults value of the run, for summary.txt (empty: none).
 RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption);
+                             double period_s, const std::string& caption, const std::string& faults = {});
 
 /// Field sampling for a run of length t_end_s: about every 0.05 time units, at most 601 times,
 /// at field_points positions (spacing 0.02).

@@ -4,6 +4,8 @@
 //   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F)
 //   end         = ||u|| at the last sample
 //   max |U|     = max_k |U(t_k)|
+//   the steps the controller flagged (status != 0), those that applied safe_output,
+//   and the samples it refused, summed over the trace
 // Ratios are relative to the peak (0 when the peak is 0).
 #pragma once
 
@@ -24,6 +26,10 @@ struct RunSummary {
     double max_abs_input = 0.0;
     std::size_t plant_grid = 0;
     bool period_on_grid = true;
+    std::size_t flagged_steps = 0;
+    std::size_t safe_output_steps = 0;
+    std::size_t bad_samples = 0;
+    std::string faults;  ///< the --faults value, if any (printed as given)
 
     double after_tf_ratio() const;
     double end_ratio() const;

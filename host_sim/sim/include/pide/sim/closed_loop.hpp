@@ -10,20 +10,27 @@
 // must be computed before then (a true D1 below half a plant step).
 //
 // The law is any callable; run() and run_generated() pass the firmware
-// controller (already preloaded with the input and outlet histories).
+// controller (already preloaded with the input and outlet histories) and its
+// status, recorded per trace row. spec.faults rewrite the samples the law sees
+// (sample_faults.hpp), never the plant.
 #pragma once
 
 #include "pide/sim/plant.hpp"
 #include "pide/sim/plant_model.hpp"
 #include "pide/sim/run_types.hpp"
+#include "pide/sim/sample_faults.hpp"
+#include "pide/status.hpp"
 
 #include <cstddef>
 #include <functional>
 #include <span>
+#include <vector>
 
 namespace pide::sim {
 
 using ControlLaw = std::function<double(std::span<const double> samples)>;
+/// The law's report of the step it just took; an empty one reports nothing (status 0).
+using StatusReader = std::function<pide::StepStatus()>;
 
 class InputLine;
 /// Called at every sample instant after U_k is held; returning false ends the run there.
@@ -37,10 +44,13 @@ struct LoopSpec {
     InitialState initial;      ///< complete (no empty function)
     double t_end_s = 12.0;
     std::size_t field_times = 300, field_points = 101;
+    std::vector<SampleFault> faults;  ///< on the samples the law sees
 };
 
 /// Runs the loop from t = 0 to t_end; finite_time_s is left 0 for the caller.
-RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer = {});
+/// Throws std::invalid_argument on a fault the loop cannot apply (FaultInjector).
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer = {},
+                   const StatusReader& status = {});
 
 /// Reads the M sensor samples from the plant (linear interpolation off the nodes).
 void read_sensors(const Plant& plant, std::span<double> samples);

@@ -48,6 +48,12 @@ void preload_histories(Controller& controller, const InitialState& initial, doub
         });
 }
 
+/// The controller's last_status() as the loop's StatusReader.
+template <class Controller>
+StatusReader controller_status(const Controller& controller) {
+    return [&controller] { return controller.last_status(); };
+}
+
 /// Wraps a firmware controller (step(const Scalar*)) as a ControlLaw.
 template <class Controller>
 ControlLaw controller_law(Controller& controller) {

@@ -36,7 +36,7 @@ RunResult run_generated(const pide::gains::Config& config, const RunSettings& se
     const LoopSpec spec = make_loop_spec(config, settings);
     auto controller = std::make_unique<pide::Controller<Gains>>();
     preload_histories(*controller, spec.initial, spec.period_s);
-    RunResult result = simulate(spec, controller_law(*controller));
+    RunResult result = simulate(spec, controller_law(*controller), {}, controller_status(*controller));
     result.finite_time_s = finite_time_s(config);
     return result;
 }

@@ -11,6 +11,8 @@
 #include <optional>
 #include <vector>
 
+#include "pide/sim/sample_faults.hpp"
+
 namespace pide::sim {
 
 enum class Scenario { open, nominal, compensated };
@@ -41,6 +43,7 @@ struct InitialState {
 };
 
 struct RunSettings {
+    std::vector<SampleFault> faults;          ///< injected into the controller's samples (sample_faults.hpp)
     double t_end_s = 12.0;
     std::optional<double> d1_true_s;          ///< plant input delay; default: the controller's D1
     std::optional<double> d2_true_s;          ///< plant state delay; default: the controller's D2
@@ -54,7 +57,9 @@ struct TraceRow {
     double t_s;     ///< sample instant k T
     double u_norm;  ///< L2 norm of u(., t) over [0, 1]
     double input;   ///< U applied on [t, t + T)
-    double outlet;  ///< u(1, t)
+    double outlet;  ///< u(1, t) of the plant (not what a fault made the controller see)
+    std::uint32_t status = 0;       ///< the controller's pide::StepStatus flags of this step (0 without one)
+    std::uint32_t bad_samples = 0;  ///< samples the controller refused in this step
 };
 
 struct Field {
