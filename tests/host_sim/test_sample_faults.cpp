@@ -125,7 +125,7 @@ TEST_CASE("sim: an outlet dropout puts the controller in its safe state, and the
     CHECK(norm_at(result, 30.0) <= 1e-4);
 }
 
-TEST_CASE("sim: a spike on the outlet is what the controller sees, not the plant; the loop recovers") {
+TEST_CASE("sim: a spike on the outlet is what the controller sees, not the plant, and the loop recovers") {
     const RunResult clean = faulty_run({});
     const RunResult spiked = faulty_run({fault(SampleFaultKind::spike, {100}, 8.0, 1, 1e3)});
     CHECK(row_at(spiked, 8.0).outlet == doctest::Approx(row_at(clean, 8.0).outlet));
@@ -137,7 +137,7 @@ TEST_CASE("sim: a spike on the outlet is what the controller sees, not the plant
     CHECK(norm_at(spiked, 30.0) <= 1e-5);
 }
 
-TEST_CASE("sim: a sensor stuck from t = 4 keeps the loop away from zero; nothing flags it") {
+TEST_CASE("sim: a sensor stuck from t = 4 keeps the loop away from zero, and nothing flags it") {
     const RunResult stuck = faulty_run({fault(SampleFaultKind::stuck, {30}, 4.0, SampleFault::kUntilTheEnd)}, 20.0);
     for (const TraceRow& row : stuck.trace) CHECK(row.status == pide::kStatusOk);
     const RunResult clean = faulty_run({}, 20.0);

@@ -72,7 +72,7 @@ TEST_CASE("configuration errors exit 2 with file, line, key and value") {
     CHECK(missing.err.find("no_such.conf") != std::string::npos);
 }
 
-TEST_CASE("a single compensated run writes every file; the loop settles after t_F") {
+TEST_CASE("a single compensated run writes every file, and the loop settles after t_F") {
     const auto dir = fresh_dir("run");
     const Outcome run = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
                              "--t-end", "6", "--out", dir.string()});
