@@ -11,7 +11,8 @@
 // A set may claim names it does not write (the stale heatmaps of an earlier sweep
 // over more periods): commit() moves them aside with the earlier set, so DIR never
 // mixes two sets. Both scratch folders are removed afterwards, and by the
-// destructor of a set that was never committed.
+// destructor of a set that was never committed; a killed process leaves its
+// scratch folder behind, and DIR's files as they were.
 #pragma once
 
 #include <filesystem>
