@@ -4,9 +4,11 @@
 add_library(pide_host_sim_cli
   src/app.cpp
   src/csv_output.cpp
+  src/fault_spec.cpp
   src/index_page.cpp
   src/modes.cpp
   src/options.cpp
+  src/output_set.cpp
   src/paper_experiments.cpp
   src/run_outputs.cpp
   src/run_plots.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,7 +72,7 @@ TEST_CASE("configuration errors exit 2 with file, line, key and value") {
     CHECK(missing.err.find("no_such.conf") != std::string::npos);
 }
 
-TEST_CASE("a single compensated run writes every file; the loop settles after t_F") {
+TEST_CASE("a single compensated run writes every file, and the loop settles after t_F") {
     const auto dir = fresh_dir("run");
     const Outcome run = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
                              "--t-end", "6", "--out", dir.string()});
@@ -82,7 +83,7 @@ TEST_CASE("a single compensated run writes every file; the loop settles after t_
         CHECK(std::filesystem::exists(dir / name));
     }
     const std::string trace = read(dir / "trace.csv");
-    CHECK(trace.rfind("t,u_norm,U,u_outlet\n", 0) == 0);
+    CHECK(trace.rfind("t,u_norm,U,u_outlet,status,bad_samples\n", 0) == 0);
     CHECK(lines(trace) == 1 + 301);  // t = 0, 0.02, ..., 6
     const std::string field = read(dir / "field.csv");
     CHECK(field.rfind("t,x,u\n", 0) == 0);
@@ -142,14 +143,40 @@ TEST_CASE("a configuration over its table budget or with huge delays exits 2, be
     CHECK(tiny.code == exit_usage);
     CHECK(tiny.err.find("tiny_period.conf:5: key 'period'") != std::string::npos);
     CHECK(tiny.err.find("max_table_bytes") != std::string::npos);
-    const Outcome tiny_open = app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "open", "--out", out});
+    // Every scenario checks the budget first, as --verify does, whatever the run would refuse later.
+    std::ofstream(dir / "tiniest_period.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1\nD2 = 2\nperiod = 1e-300\n"
+                                                  "sensors = 11\n";
+    for (const char* scenario : {"open", "nominal", "compensated"}) {
+        for (const char* name : {"tiny_period.conf", "tiniest_period.conf"}) {
+            CAPTURE(scenario);
+            CAPTURE(name);
+            const Outcome over = app({"--config", (dir / name).string(), "--scenario", scenario, "--out", out});
+            CHECK(over.code == exit_usage);
+            CHECK(over.err.find(std::string(name) + ":5: key 'period'") != std::string::npos);
+            CHECK(over.err.find("max_table_bytes") != std::string::npos);
+            CHECK(over.err.find("t_end") == std::string::npos);
+        }
+    }
+    // Within a raised budget the open loop still needs a plant grid finer than the finest.
+    std::ofstream(dir / "tiny_period_big_budget.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1\nD2 = 2\n"
+                                                          "period = 1e-6\nsensors = 101\n"
+                                                          "max_table_bytes = 1099511627776\n";
+    const Outcome tiny_open =
+        app({"--config", (dir / "tiny_period_big_budget.conf").string(), "--scenario", "open", "--out", out});
     CHECK(tiny_open.code == exit_usage);
     CHECK(tiny_open.err.find("above the largest, 16000") != std::string::npos);
     const Outcome tiny_verify = app({"--verify", "--config", (dir / "tiny_period.conf").string()});
     CHECK(tiny_verify.code == exit_usage);
     const Outcome huge = app({"--config", (dir / "huge_delay.conf").string(), "--scenario", "open", "--out", out});
     CHECK(huge.code == exit_usage);
-    CHECK(huge.err.find("d1_true = 1e+300") != std::string::npos);
+    CHECK(huge.err.find("max_table_bytes") != std::string::npos);
+    std::ofstream(dir / "long_delay_big_budget.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 2e4\nD2 = 2\n"
+                                                         "period = 0.01\nsensors = 11\n"
+                                                         "max_table_bytes = 1099511627776\n";
+    const Outcome long_delay =
+        app({"--config", (dir / "long_delay_big_budget.conf").string(), "--scenario", "open", "--out", out});
+    CHECK(long_delay.code == exit_usage);
+    CHECK(long_delay.err.find("d1_true = 20000") != std::string::npos);
     const Outcome huge_verify = app({"--verify", "--config", (dir / "huge_delay.conf").string()});
     CHECK(huge_verify.code == exit_usage);
     CHECK(huge_verify.err.find("max_table_bytes") != std::string::npos);
@@ -256,7 +283,7 @@ TEST_CASE("initial data from expressions: zero data stays zero, the default expr
     std::size_t rows = 0;
     while (std::getline(trace, row)) {
         CAPTURE(row);
-        CHECK(row.substr(row.find(',')) == ",0,0,0");
+        CHECK(row.substr(row.find(',')) == ",0,0,0,0,0");
         ++rows;
     }
     CHECK(rows == 101);  // t = 0, 0.02, ..., 2
@@ -279,4 +306,121 @@ TEST_CASE("a generation that cannot reach its tolerance exits 3 with the solver'
                                 "compensated", "--t-end", "1", "--out", fresh_dir("unreachable").string()});
     CHECK(failed.code == exit_rejected);
     CHECK(failed.err.find("cannot reach relative error 1e-12 within max_grid = 40") != std::string::npos);
+}
+
+namespace {
+
+/// Every regular file under dir (relative path -> contents).
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+        if (entry.is_regular_file()) files[std::filesystem::relative(entry.path(), dir).string()] = read(entry.path());
+    return files;
+}
+
+/// Replaces dir/name by a folder holding one file: no file can be renamed over it.
+void block_with_folder(const std::filesystem::path& dir, const std::string& name) {
+    std::filesystem::remove(dir / name);
+    std::filesystem::create_directories(dir / name);
+    std::ofstream(dir / name / "keep.txt") << "not an output\n";
+}
+
+}  // namespace
+
+TEST_CASE("a single run whose output cannot be written leaves the earlier run's files, not a mix") {
+    const auto dir = fresh_dir("mixed_run");
+    const std::string config = (configs / "quick_case_i.conf").string();
+    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", dir.string()}).code == exit_ok);
+    block_with_folder(dir, "norm.svg");
+    const auto before = snapshot(dir);
+    const Outcome failed = app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()});
+    CHECK(failed.code == exit_usage);
+    CHECK(failed.err.find("norm.svg") != std::string::npos);
+    CHECK(snapshot(dir) == before);
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+    CHECK(entries == run_output_files().size());  // no scratch folder left behind
+    // Unblocked, the same run replaces the whole set.
+    std::filesystem::remove_all(dir / "norm.svg");
+    REQUIRE(app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()}).code == exit_ok);
+    const auto after = snapshot(dir);
+    CHECK(after.size() == run_output_files().size());
+    CHECK(after.at("trace.csv") != before.at("trace.csv"));
+    CHECK(after.at("input.svg") != before.at("input.svg"));
+}
+
+TEST_CASE("a sweep writes all its files or none, and drops the heatmaps of an earlier sweep") {
+    const auto dir = fresh_dir("mixed_sweep");
+    const std::string config = (configs / "quick_case_i.conf").string();
+    const std::vector<std::string> two_periods{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
+                                               "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40",
+                                               "--periods", "0.02,0.04"};
+    REQUIRE(app(two_periods).code == exit_ok);
+    CHECK(std::filesystem::exists(dir / "sweep_1.svg"));
+    CHECK(std::filesystem::exists(dir / "sweep_2.svg"));
+    const std::vector<std::string> one_period{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
+                                              "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40"};
+    block_with_folder(dir, "sweep.svg");
+    const auto before = snapshot(dir);
+    const Outcome failed = app(one_period);
+    CHECK(failed.code == exit_usage);
+    CHECK(snapshot(dir) == before);
+    std::filesystem::remove_all(dir / "sweep.svg");
+    REQUIRE(app(one_period).code == exit_ok);
+    const auto after = snapshot(dir);
+    CHECK(after.size() == 2);
+    CHECK(after.count("sweep.csv") == 1);
+    CHECK(after.count("sweep.svg") == 1);
+    CHECK(after.at("sweep.csv") != before.at("sweep.csv"));
+}
+
+TEST_CASE("the paper's set is written whole or not at all") {
+    const auto dir = fresh_dir("mixed_paper");
+    block_with_folder(dir, "index.html");
+    const auto before = snapshot(dir);
+    const Outcome failed = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
+    CHECK(failed.code == exit_usage);
+    CHECK(failed.err.find("index.html") != std::string::npos);
+    CHECK(snapshot(dir) == before);
+    CHECK_FALSE(std::filesystem::exists(dir / "case_i_open"));
+    std::filesystem::remove_all(dir / "index.html");
+    const Outcome paper = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
+    REQUIRE(paper.code == exit_ok);
+    CHECK(paper.out.find("wrote " + (dir / "index.html").string()) != std::string::npos);
+    CHECK(snapshot(dir).size() == 8 * run_output_files().size() + 5);
+}
+
+TEST_CASE("a run with --faults: the status column flags the faulty steps, summary.txt names the faults") {
+    const auto dir = fresh_dir("faults");
+    const std::string spec = "nan:sensors=0-9,t=5,steps=10;dropout:t=6,duration=0.2";
+    const Outcome run = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
+                             "--t-end", "20", "--faults", spec, "--out", dir.string()});
+    INFO(run.err);
+    REQUIRE(run.code == exit_ok);
+    std::istringstream trace(read(dir / "trace.csv"));
+    std::string row;
+    std::getline(trace, row);
+    CHECK(row == "t,u_norm,U,u_outlet,status,bad_samples");
+    std::map<std::string, std::size_t> flagged;  // "status,bad_samples" -> rows
+    while (std::getline(trace, row)) {
+        const auto status = row.find(',', row.find(',', row.find(',', row.find(',') + 1) + 1) + 1);
+        ++flagged[row.substr(status + 1)];
+    }
+    CHECK(flagged["1,10"] == 10);  // sensors 0-9 at t = 5, 5.02, ..., 5.18
+    CHECK(flagged["2,1"] == 4);    // the outlet from t = 6: bad ...
+    CHECK(flagged["6,1"] == 6);    // ... then the safe output, 10 samples in [6, 6.2) in all
+    CHECK(flagged["0,0"] == 1001 - 20);
+    const std::string summary = read(dir / "summary.txt");
+    CHECK(summary.find("flagged_steps = 20\n") != std::string::npos);
+    CHECK(summary.find("safe_output_steps = 6\n") != std::string::npos);
+    CHECK(summary.find("bad_samples = 110\n") != std::string::npos);
+    CHECK(summary.find("faults = " + spec + "\n") != std::string::npos);
+    const auto at = summary.find("end_norm = ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(summary.substr(at + 11)) < 1e-4);
+    const Outcome wrong = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "compensated",
+                               "--faults", "nan:sensors=0-60,t=5,steps=10", "--out", fresh_dir("faults_bad").string()});
+    CHECK(wrong.code == exit_usage);
+    CHECK(wrong.err.find("option --faults: item 1 'nan:sensors=0-60,t=5,steps=10': sensor 60 is not one of the 51 "
+                         "sensors (0 to 50, 50 = outlet)") != std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include "pide/cli/modes.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string_view>
@@ -8,9 +9,11 @@
 #include <stdexcept>
 
 #include "pide/cli/app.hpp"
+#include "pide/cli/output_set.hpp"
 #include "pide/cli/paper_experiments.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/gains/table_budget.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
 #include "pide/sim/verify.hpp"
@@ -31,14 +34,15 @@ bool all_finite(const pide::sim::RunResult& result) {
 }
 
 std::string given_run_settings(const Options& options) {
-    std::string text = "--config " + options.config.string();
+    std::string text = "--config " + echoed(options.config.string());
     if (options.plant_grid) text += ", --plant-grid " + std::to_string(*options.plant_grid);
     if (options.d1_true_s) text += ", --d1-true " + compact_number(*options.d1_true_s, 9);
     if (options.d2_true_s) text += ", --d2-true " + compact_number(*options.d2_true_s, 9);
     if (options.t_end_s) text += ", --t-end " + compact_number(*options.t_end_s, 9);
-    if (options.u0) text += ", --u0 '" + options.u0->text + "'";
-    if (options.v0) text += ", --v0 '" + options.v0->text + "'";
-    if (options.p0) text += ", --p0 '" + options.p0->text + "'";
+    if (options.u0) text += ", --u0 '" + echoed(options.u0->text) + "'";
+    if (options.v0) text += ", --v0 '" + echoed(options.v0->text) + "'";
+    if (options.p0) text += ", --p0 '" + echoed(options.p0->text) + "'";
+    if (options.faults) text += ", --faults '" + echoed(options.faults->text) + "'";
     return text;
 }
 
@@ -50,7 +54,7 @@ void check_finite_on_unit_interval(std::string_view option, const std::optional<
     for (int k = 0; k <= samples; ++k) {
         const double at = static_cast<double>(k) / samples;
         if (!std::isfinite(given->expression(at)))
-            throw UsageError("option " + std::string(option) + ": value '" + given->text + "': not finite at " +
+            throw UsageError("option " + std::string(option) + ": value '" + echoed(given->text) + "': not finite at " +
                              variable + " = " + compact_number(at, 6) + " (needed on [0, 1])");
     }
 }
@@ -63,6 +67,7 @@ double default_t_end_s(pide::sim::Scenario scenario) {
 
 int run_single(const Options& options, std::ostream& out) {
     const pide::gains::Config config = pide::gains::load_config(options.config);
+    pide::gains::check_table_budget(config);  // first, as --verify and --sweep: it names the configuration's key
     pide::sim::RunSettings settings;
     settings.t_end_s = options.t_end_s.value_or(default_t_end_s(options.scenario));
     const double shortest = std::max(kShortestRun, 2.0 * config.period_s);
@@ -83,6 +88,8 @@ int run_single(const Options& options, std::ostream& out) {
         settings.initial.input_history = [e = options.v0->expression, d1](double tau) { return e(1.0 + tau / d1); };
     if (options.p0)
         settings.initial.outlet_history = [e = options.p0->expression, d2](double tau) { return e(1.0 + tau / d2); };
+    if (options.faults)
+        settings.faults = resolve_faults(*options.faults, config.period_s, config.sensor_count, settings.t_end_s);
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
     pide::sim::RunResult result;
@@ -92,8 +99,12 @@ int run_single(const Options& options, std::ostream& out) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
     const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
-                                ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
-    const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption);
+                                ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
+                                (options.faults ? ", with faults" : "");
+    OutputSet files(options.out);
+    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption,
+                                                 options.faults ? options.faults->text : std::string());
+    files.commit();
     out << summary_text(summary);
     out << "wrote";
     for (const std::string& name : run_output_files()) out << " " << (options.out / name).string();
@@ -106,7 +117,13 @@ int run_single(const Options& options, std::ostream& out) {
 }
 
 int run_paper_mode(const Options& options, std::ostream& out) {
-    run_paper(resolve_configs_dir(options.configs_dir), options.out, out);
+    const auto start = std::chrono::steady_clock::now();
+    OutputSet files(options.out);
+    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out);
+    files.commit();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "
+        << compact_number(seconds, 3) << " s)\n";
     return exit_ok;
 }
 
@@ -121,7 +138,7 @@ int run_verify(const Options& options, std::ostream& out) {
     try {
         result = pide::sim::verify(config, settings);
     } catch (const std::invalid_argument& e) {
-        throw UsageError("the simulator refused the verification (--config " + options.config.string() +
+        throw UsageError("the simulator refused the verification (--config " + echoed(options.config.string()) +
                          (options.plant_grid ? ", --plant-grid " + std::to_string(*options.plant_grid) : "") +
                          "): " + e.what());
     }

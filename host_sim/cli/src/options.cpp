@@ -17,8 +17,10 @@ namespace pide::cli {
 namespace {
 
 [[noreturn]] void fail(std::string_view option, std::string_view value, std::string_view why) {
-    throw UsageError("option " + std::string(option) + ": value '" + std::string(value) + "': " + std::string(why));
+    throw UsageError("option " + echoed(option) + ": value '" + echoed(value) + "': " + std::string(why));
 }
+
+bool utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xc0) == 0x80; }
 
 double parse_number(std::string_view option, std::string_view text) {
     double value = 0.0;
@@ -55,6 +57,36 @@ std::uint64_t parse_unsigned(std::string_view option, std::string_view text) {
 bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
+/// message with every '...' quotation (a token the compiler echoes) cut as echoed() does.
+std::string quotes_echoed(const std::string& message) {
+    std::string out;
+    std::size_t from = 0;
+    while (true) {
+        const auto open = message.find('\'', from);
+        const auto close = open == std::string::npos ? open : message.find('\'', open + 1);
+        if (close == std::string::npos) break;
+        out += message.substr(from, open + 1 - from) + echoed(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
+        from = close + 1;
+    }
+    return out + message.substr(from);
+}
+
+/// The compiler's message about the text in x (s_as_x) in terms of s: the allowed
+/// variables, and the token 's' where the compiler saw the x it became.
+std::string message_in_s(const pide::gains::ExpressionError& error, std::string_view original) {
+    std::string message = error.message();
+    const auto replace = [&message](std::string_view from, std::string_view to) {
+        if (const auto at = message.find(from); at != std::string::npos) message.replace(at, from.size(), to);
+    };
+    replace("(allowed: x, pi, e)", "(allowed: s, pi, e)");
+    const std::size_t at = error.column() - 1;
+    const bool token_is_s = at < original.size() && original[at] == 's' &&
+                            (at + 1 == original.size() || !name_char(original[at + 1])) &&
+                            (at == 0 || !name_char(original[at - 1]));
+    if (token_is_s) replace("'x'", "'s'");
+    return message;
+}
+
 /// The expression in s, as the same text in x (columns unchanged); x itself is refused.
 std::string s_as_x(std::string_view text) {
     std::string out(text);
@@ -70,7 +102,7 @@ std::string s_as_x(std::string_view text) {
             const std::size_t begin = i;
             while (i < out.size() && name_char(out[i])) ++i;
             const std::string_view name = std::string_view(out).substr(begin, i - begin);
-            if (name == "x") throw pide::gains::ExpressionError(begin + 1, "unknown variable 'x' (the variable is s)");
+            if (name == "x") throw pide::gains::ExpressionError(begin + 1, "unknown variable 'x' (allowed: s, pi, e)");
             if (name == "s") out[begin] = 'x';
         } else {
             ++i;
@@ -83,12 +115,13 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
     try {
         return pide::gains::Expression::compile(in_s ? s_as_x(text) : std::string(text), pide::gains::Variables::x);
     } catch (const pide::gains::ExpressionError& e) {
-        fail(option, text, "column " + std::to_string(e.column()) + ": " + e.message());
+        fail(option, text,
+             "column " + std::to_string(e.column()) + ": " + quotes_echoed(in_s ? message_in_s(e, text) : e.message()));
     }
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0 };
+                  u0, v0, p0, faults };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -96,7 +129,8 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--t-end", Flag::t_end},           {"--d1-true", Flag::d1_true},       {"--d2-true", Flag::d2_true},
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
-        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0}};
+        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
+        {"--faults", Flag::faults}};
     return table;
 }
 
@@ -148,6 +182,16 @@ pide::sim::Scenario parse_scenario(std::string_view text) {
 }
 
 }  // namespace
+
+std::string echoed(std::string_view value) {
+    if (value.size() <= kEchoLength) return std::string(value);
+    constexpr std::string_view gap = "...";
+    std::size_t head = (kEchoLength - gap.size()) / 2;
+    std::size_t tail_start = value.size() - (kEchoLength - gap.size() - head);
+    while (head > 0 && utf8_continuation(value[head])) --head;
+    while (tail_start < value.size() && utf8_continuation(value[tail_start])) ++tail_start;
+    return std::string(value.substr(0, head)) + std::string(gap) + std::string(value.substr(tail_start));
+}
 
 std::vector<double> parse_range(std::string_view option, std::string_view text) {
     const auto first_colon = text.find(':');
@@ -205,7 +249,7 @@ Options parse_options(std::span<const std::string_view> args) {
         }
         const auto v = valued_options().find(arg);
         if (v == valued_options().end()) {
-            throw UsageError("unknown option '" + std::string(args[i]) + "' (see host_sim --help)");
+            throw UsageError("unknown option '" + echoed(args[i]) + "' (see host_sim --help)");
         }
         if (!seen.insert(arg).second) throw UsageError("option " + std::string(arg) + ": given more than once");
         std::string_view value;
@@ -254,6 +298,7 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::u0: options.u0 = {std::string(value), parse_expression(name, value, false)}; break;
             case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
             case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
+            case Flag::faults: options.faults = parse_fault_spec(value); break;
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
             fail(name, value, "must not be empty");
@@ -268,6 +313,10 @@ Options parse_options(std::span<const std::string_view> args) {
             require(Flag::config, "--config");
             require(Flag::scenario, "--scenario");
             require(Flag::out, "--out");
+            if (options.faults && options.scenario != pide::sim::Scenario::compensated)
+                throw UsageError("option --faults: needs --scenario compensated (the firmware controller sees the "
+                                 "faults; the " + std::string(pide::sim::scenario_names(options.scenario).description) +
+                                 " has no fault handling)");
             break;
         case Mode::paper: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
@@ -285,13 +334,19 @@ std::string usage_text() {
     return R"(usage:
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR]
+           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
       initial data (expressions as in configuration files; X, Y the true delays):
         --u0  u(x, 0) in x                         default sin(2*pi*x)
         --v0  U(tau) = v0(1 + tau/X), v0 in s      default 0.02*sin(pi*s)
         --p0  u(1, tau) = p0(1 + tau/Y), p0 in s   default cos(3*pi*s/2)
+      --faults (compensated only): faults on the samples the controller sees,
+        items separated by ';' (sensors: 0 .. M-1 or outlet; lists 0-9+outlet):
+        nan:sensors=LIST,t=T,steps=N              NaN for N samples
+        stuck:sensors=LIST,t=T[,value=V][,duration=D]  holds V or the reading at t
+        dropout:t=T,duration=D                    NaN on the outlet over [t, t+D)
+        spike:sensors=LIST,t=T,value=V            reads V at the one sample at t
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
       one folder per run and DIR/index.html

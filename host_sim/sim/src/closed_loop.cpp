@@ -36,6 +36,16 @@ public:
         }
     }
 
+    /// At the end of the run: times up to a step and a half ahead (the plant stopped a step
+    /// short of the nearest step to t_end, see simulate()) from the last state.
+    void finish(const Plant& plant) {
+        while (next_ < times_ && next_time() <= plant.time_s() + 3.0 * half_step_s_) {
+            field_.t_s.push_back(plant.time_s());
+            for (double x : field_.x) field_.u.push_back(plant.value_at(x));
+            ++next_;
+        }
+    }
+
     Field take() { return std::move(field_); }
 
 private:
@@ -52,7 +62,8 @@ private:
 
 }  // namespace
 
-RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer) {
+RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer,
+                   const StatusReader& status) {
     if (spec.sensor_count < 2) throw std::invalid_argument("simulate: needs at least 2 sensors");
     if (!(spec.period_s > 0.0) || !(spec.t_end_s >= 0.0))
         throw std::invalid_argument("simulate: period must be > 0 and t_end >= 0");
@@ -61,6 +72,8 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     const double h = plant.step_s();
     if (spec.period_s < h * (1.0 - 1e-9))
         throw std::invalid_argument("simulate: the period is shorter than the plant step; use a finer plant grid");
+
+    FaultInjector faults(spec.faults, spec.period_s, spec.sensor_count);
 
     RunResult result;
     result.plant_grid = spec.plant_grid;
@@ -71,6 +84,8 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     const auto sample_count = static_cast<std::size_t>(std::floor(spec.t_end_s / spec.period_s + 1e-9)) + 1;
     result.trace.reserve(sample_count);
     const double d1 = spec.plant.input_delay_s;
+    // The step into t + h reads the inlet at t + h - D1: known unless it needs an input not computed yet.
+    const auto inlet_known = [&] { return input.known_at(plant.time_s() + h - d1); };
     const auto advance = [&] {
         const double inlet_time = plant.time_s() + h - d1;
         const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
@@ -80,20 +95,25 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     };
     for (std::size_t k = 0; k < sample_count; ++k) {
         const double t_k = static_cast<double>(k) * spec.period_s;
-        // Step to the plant time nearest to t_k (exactly t_k when T is on the grid).
-        while (plant.time_s() < t_k - 0.5 * h) advance();
+        // Step to the plant time nearest to t_k (exactly t_k when T is on the grid), but not to one
+        // whose inlet needs U_k, computed from these samples: off the grid, with D1 below half a step,
+        // the nearest step can lie after t_k + D1, and the samples are then taken a step earlier.
+        while (plant.time_s() < t_k - 0.5 * h && inlet_known()) advance();
         read_sensors(plant, samples);
+        faults.apply(k, samples);
         const double applied = law(samples);
+        const pide::StepStatus step_status = status ? status() : pide::StepStatus{};
         input.push(applied);
         const double norm = plant.l2_norm();
-        result.trace.push_back({t_k, norm, applied, plant.outlet()});
+        result.trace.push_back({t_k, norm, applied, plant.outlet(), step_status.flags, step_status.bad_samples});
         result.peak_norm = std::max(result.peak_norm, norm);
         if (observer && !observer(t_k, plant, input)) {
             result.field = recorder.take();
             return result;
         }
     }
-    while (plant.time_s() < spec.t_end_s - 0.5 * h) advance();
+    while (plant.time_s() < spec.t_end_s - 0.5 * h && inlet_known()) advance();
+    recorder.finish(plant);
     result.field = recorder.take();
     return result;
 }

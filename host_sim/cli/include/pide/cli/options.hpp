@@ -2,7 +2,7 @@
 //
 //   host_sim --config FILE --scenario open|nominal|compensated --out DIR
 //            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR]
+//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC]
 //   host_sim --paper --out DIR [--configs DIR]
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
@@ -11,12 +11,15 @@
 //
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
-// names the option and the offending value (for an expression, also the column).
+// names the option and the offending value (for an expression, also the column),
+// cut to kEchoLength characters.
 // Ranges: --t-end in (0, kMaxTEnd], --d1-true in (0, 1e4], --d2-true in
 // [1/kMaxPlantGrid, 1e4], --plant-grid in [2, kMaxPlantGrid].
 // Initial data of a single run (pide::gains::Expression, default the paper's):
 //   u(x, 0) = u0(x),   U(tau) = v0(1 + tau/D1),   u(1, tau) = p0(1 + tau/D2),
 // v0 and p0 in the variable s, D1 and D2 the true plant delays.
+// --faults (fault_spec.hpp) needs --scenario compensated: the firmware controller
+// is the law that sees (and reports) the faults.
 #pragma once
 
 #include <cstddef>
@@ -29,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pide/cli/fault_spec.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/sim/run_types.hpp"
 
@@ -61,6 +65,7 @@ struct Options {
     std::optional<std::size_t> plant_grid;
     std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data
     std::optional<InitialExpression> u0, v0, p0;  ///< single run: initial data
+    std::optional<FaultSpec> faults;              ///< single run: sensor faults
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;
@@ -68,6 +73,13 @@ struct Options {
 
 /// args excludes the program name.
 Options parse_options(std::span<const std::string_view> args);
+
+/// Longest value echoed in a message.
+inline constexpr std::size_t kEchoLength = 80;
+
+/// value as messages echo it: at most kEchoLength bytes, a longer one as its
+/// beginning, "..." and its end (no UTF-8 sequence split).
+std::string echoed(std::string_view value);
 
 std::string usage_text();
 
