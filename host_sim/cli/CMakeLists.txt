@@ -8,6 +8,7 @@ add_library(pide_host_sim_cli
   src/modes.cpp
   src/options.cpp
   src/paper_experiments.cpp
+  src/paper_figures.cpp
   src/run_outputs.cpp
   src/run_plots.cpp
   src/run_summary.cpp

@@ -19,23 +19,50 @@ std::string figure(const std::string& file, const std::string& caption) {
            escape_xml(caption) + "\"></a><figcaption>" + escape_xml(caption) + "</figcaption></figure>\n";
 }
 
+std::string link(const IndexLink& l) {
+    return "<a href=\"" + escape_xml(l.href) + "\">" + escape_xml(l.text) + "</a>";
+}
+
+std::string link_list(const IndexLinkGroup& group) {
+    std::string html = escape_xml(group.label) + ":";
+    for (std::size_t k = 0; k < group.links.size(); ++k) html += (k == 0 ? " " : ", ") + link(group.links[k]);
+    return html;
+}
+
+std::string figure_grid(const std::vector<IndexFigure>& figures) {
+    if (figures.empty()) return {};
+    std::string html = "<div class=\"grid\">\n";
+    for (const IndexFigure& f : figures) html += figure(f.file, f.caption);
+    return html + "</div>\n";
+}
+
 }  // namespace
 
-std::string index_html(const std::string& intro, const std::vector<IndexRun>& runs,
-                       const std::vector<IndexFigure>& comparisons) {
+std::string index_html(const IndexPage& page) {
     std::string html =
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         "<title>Delay-compensated backstepping: the paper's experiments</title>\n<style>\n"
-        "body{font-family:Helvetica,Arial,sans-serif;margin:24px auto;max-width:1700px;color:#222}\n"
+        "body{font-family:Helvetica,Arial,sans-serif;margin:24px auto;padding:0 16px;max-width:1700px;color:#222}\n"
+        "*,*::before,*::after{box-sizing:border-box}\n"
         "table{border-collapse:collapse;margin:12px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}\n"
         "td:first-child,th:first-child,td:nth-child(2),th:nth-child(2){text-align:left}th{background:#f2f2f2}\n"
         ".grid{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:12px}\n"
-        "figure{margin:0}img{width:100%;border:1px solid #ddd}figcaption{font-size:14px;color:#444}\n"
+        "figure{margin:0}img{display:block;width:100%;height:auto;border:1px solid #ddd}"
+        "figcaption{font-size:14px;color:#444;margin:4px 0 8px}\n"
         "</style>\n</head>\n<body>\n<h1>Delay-compensated backstepping: the paper's experiments</h1>\n<p>" +
-        escape_xml(intro) + "</p>\n<h2>Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
-        "<th>peak at t</th><th>||u|| one period after t_F</th><th>/ peak</th><th>||u|| at the end</th><th>/ peak</th>"
-        "<th>max |U|</th></tr>\n";
-    for (const IndexRun& run : runs) {
+        escape_xml(page.intro);
+    for (const IndexLinkGroup& group : page.sources) html += " " + link_list(group) + ".";
+    html += "</p>\n<p>Contents: <a href=\"#key-numbers\">key numbers</a>";
+    if (!page.comparisons.empty()) html += ", <a href=\"#comparisons\">comparisons</a>";
+    for (const IndexSection& s : page.sections) html += ", <a href=\"#" + escape_xml(s.id) + "\">" + escape_xml(s.heading) + "</a>";
+    html += ", the runs:";
+    for (std::size_t k = 0; k < page.runs.size(); ++k)
+        html += std::string(k == 0 ? " " : ", ") + "<a href=\"#" + escape_xml(page.runs[k].folder) + "\">" +
+                escape_xml(page.runs[k].folder) + "</a>";
+    html += ".</p>\n<h2 id=\"key-numbers\">Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
+            "<th>peak at t [s]</th><th>||u|| one period after t_F</th><th>/ peak</th><th>||u|| at the end</th>"
+            "<th>/ peak</th><th>max |U|</th></tr>\n";
+    for (const IndexRun& run : page.runs) {
         const RunSummary& s = run.summary;
         html += "<tr><td><a href=\"#" + escape_xml(run.folder) + "\">" + escape_xml(run.caption) + "</a></td><td>" +
                 escape_xml(run.settings) + "</td><td>" + number(s.peak_norm) + "</td><td>" + time_value(s.peak_time_s) +
@@ -44,22 +71,30 @@ std::string index_html(const std::string& intro, const std::vector<IndexRun>& ru
                 ")</td><td>" + number(s.end_ratio()) + "</td><td>" + number(s.max_abs_input) + "</td></tr>\n";
     }
     html += "</table>\n";
-    if (!comparisons.empty()) {
-        html += "<h2>Comparisons</h2>\n<div class=\"grid\">\n";
-        for (const IndexFigure& f : comparisons) html += figure(f.file, f.caption);
-        html += "</div>\n";
+    if (!page.comparisons.empty()) {
+        html += "<h2 id=\"comparisons\">Comparisons</h2>\n" + figure_grid(page.comparisons);
     }
-    for (const IndexRun& run : runs) {
+    for (const IndexSection& s : page.sections) {
+        html += "<h2 id=\"" + escape_xml(s.id) + "\">" + escape_xml(s.heading) + "</h2>\n";
+        if (!s.text.empty()) html += "<p>" + escape_xml(s.text) + "</p>\n";
+        if (!s.links.empty()) {
+            html += "<ul>\n";
+            for (const IndexLinkGroup& group : s.links) html += "<li>" + link_list(group) + "</li>\n";
+            html += "</ul>\n";
+        }
+        html += figure_grid(s.figures);
+    }
+    for (const IndexRun& run : page.runs) {
+        const std::string marked = run.marks_finite_time ? ", t_F dashed" : "";
         html += "<h2 id=\"" + escape_xml(run.folder) + "\">" + escape_xml(run.caption) + "</h2>\n<p>" +
                 escape_xml(run.settings) + ". Files: <a href=\"" + escape_xml(run.folder) +
                 "/trace.csv\">trace.csv</a>, <a href=\"" + escape_xml(run.folder) +
                 "/field.csv\">field.csv</a>, <a href=\"" + escape_xml(run.folder) +
-                "/summary.txt\">summary.txt</a>.</p>\n<div class=\"grid\">\n";
-        html += figure(run.folder + "/field_surface.svg", "u(x,t), " + run.caption + " (surface)");
-        html += figure(run.folder + "/field_map.svg", "u(x,t), " + run.caption + " (colour map, t_F dashed)");
-        html += figure(run.folder + "/norm.svg", "||u(t)||, " + run.caption + " (log axis, t_F dashed)");
-        html += figure(run.folder + "/input.svg", "U(t), " + run.caption);
-        html += "</div>\n";
+                "/summary.txt\">summary.txt</a>.</p>\n";
+        html += figure_grid({{run.folder + "/field_surface.svg", "u(x,t), " + run.caption + " (surface)"},
+                             {run.folder + "/field_map.svg", "u(x,t), " + run.caption + " (colour map" + marked + ")"},
+                             {run.folder + "/norm.svg", "||u(t)||, " + run.caption + " (log axis" + marked + ")"},
+                             {run.folder + "/input.svg", "U(t), " + run.caption + (run.marks_finite_time ? " (t_F dashed)" : "")}});
     }
     html += "</body>\n</html>\n";
     return html;

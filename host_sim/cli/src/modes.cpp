@@ -6,6 +6,7 @@
 #include <string_view>
 #include <ostream>
 #include <stdexcept>
+#include <utility>
 
 #include "pide/cli/app.hpp"
 #include "pide/cli/paper_experiments.hpp"
@@ -93,7 +94,7 @@ int run_single(const Options& options, std::ostream& out) {
     }
     const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                                 ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2);
-    const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption);
+    const RunSummary summary = write_run_outputs(options.out, result, config.period_s, caption, options.scenario);
     out << summary_text(summary);
     out << "wrote";
     for (const std::string& name : run_output_files()) out << " " << (options.out / name).string();
@@ -134,6 +135,7 @@ int run_verify(const Options& options, std::ostream& out) {
     for (double g : result.window_growth) out << " " << compact_number(g, 4);
     out << "\n";
     out << "plant_grid = " << result.plant_grid << "\n";
+    if (result.saturation_removed) out << saturation_note(config) << "\n";
     if (!result.plant_period_on_grid) out << "plant_sampling = nearest plant step (the period is not on the grid)\n";
     out << "verdict_reason = " << result.reason << "\n";
     switch (result.verdict) {
@@ -146,6 +148,13 @@ int run_verify(const Options& options, std::ostream& out) {
             return exit_inconclusive;
     }
     return exit_failure;
+}
+
+std::string saturation_note(const pide::gains::Config& config) {
+    const auto [lo, hi] = config.saturation.value_or(std::pair{0.0, 0.0});
+    return "saturation = not applied: the verdict is on the linear loop (the configuration's limits " +
+           compact_number(lo, 6) + ", " + compact_number(hi, 6) +
+           " removed; the saturated loop is the same while U stays within them)";
 }
 
 void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,

@@ -16,9 +16,9 @@ const std::vector<std::string>& run_output_files() {
 }
 
 RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption) {
+                             double period_s, const std::string& caption, pide::sim::Scenario scenario) {
     const RunSummary summary = summarize(result, period_s);
-    const RunPlots plots = make_run_plots(result, caption);
+    const RunPlots plots = make_run_plots(result, caption, scenario);
     using pide::gains::write_file_atomic;
     write_file_atomic(dir / "trace.csv", trace_csv(result));
     write_file_atomic(dir / "field.csv", field_csv(result.field));

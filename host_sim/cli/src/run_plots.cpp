@@ -1,6 +1,8 @@
 #include "pide/cli/run_plots.hpp"
 
-#include "pide/plot/colour_map_chart.hpp"
+#include <algorithm>
+#include <cmath>
+
 #include "pide/plot/surface_chart.hpp"
 #include "pide/plot/text_format.hpp"
 
@@ -12,6 +14,22 @@ GridField field_grid(const pide::sim::Field& field) {
     GridField grid{field.t_s, field.x, field.u};
     grid.validate();
     return grid;
+}
+
+FieldColouring field_colouring(const GridField& grid) {
+    double first = 0.0;
+    double largest = 0.0;
+    for (std::size_t h = 0; h < grid.horizontal.size(); ++h) {
+        double row = 0.0;
+        for (std::size_t v = 0; v < grid.vertical.size(); ++v) {
+            const double a = std::fabs(grid.at(h, v));
+            if (std::isfinite(a)) row = std::max(row, a);
+        }
+        if (first == 0.0) first = row;
+        largest = std::max(largest, row);
+    }
+    if (!(first > 0.0) || !(largest > std::pow(10.0, grows_by_decades) * first)) return {};
+    return {ValueMapping::signed_log, first / 20.0};
 }
 
 Series norm_series(const pide::sim::RunResult& result, const std::string& label) {
@@ -40,57 +58,61 @@ MarkerLine finite_time_marker(double finite_time_s) {
     return {finite_time_s, "t_F = " + compact_number(finite_time_s, 4), "#b03030"};
 }
 
-GridField leading_times(const GridField& grid, double t_max_s) {
-    GridField out;
-    out.vertical = grid.vertical;
-    for (std::size_t h = 0; h < grid.horizontal.size(); ++h) {
-        if (grid.horizontal[h] > t_max_s + 1e-9 && out.horizontal.size() >= 2) break;
-        out.horizontal.push_back(grid.horizontal[h]);
-        for (std::size_t v = 0; v < grid.vertical.size(); ++v) out.values.push_back(grid.at(h, v));
-    }
-    return out;
+std::string time_span_text(const GridField& grid) {
+    if (grid.horizontal.empty()) return {};
+    return ", " + compact_number(grid.horizontal.front(), 4) + " \u2264 t \u2264 " + compact_number(grid.horizontal.back(), 4) +
+           " s";
 }
 
-RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption) {
+RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
+                        pide::sim::Scenario scenario) {
     RunPlots plots;
     const GridField grid = field_grid(result.field);
+    const bool show_finite_time = scenario == pide::sim::Scenario::compensated;
     const MarkerLine t_f = finite_time_marker(result.finite_time_s);
+    const std::string span = time_span_text(grid);
 
     ColourMapChart map;
-    map.title = "u(x,t), " + caption;
-    map.horizontal_label = "t";
-    map.vertical_label = "x";
-    map.value_label = "u";
+    const FieldColouring colouring = field_colouring(grid);
+    map.mapping = colouring.mapping;
+    map.linear_below = colouring.linear_below;
+    const bool log_colours = colouring.mapping == ValueMapping::signed_log;
+    map.title = "u(x,t), " + caption + span + (log_colours ? "; signed log colour scale" : "");
+    map.horizontal_label = time_label;
+    map.vertical_label = position_label;
+    map.value_label = std::string(state_label) + (log_colours ? ", signed log (linear below " +
+                                                                    compact_number(colouring.linear_below, 2) + ")"
+                                                              : "");
     map.field = grid.thinned(map_max_columns, grid.vertical.size());
-    map.markers.push_back(t_f);
+    if (show_finite_time) map.markers.push_back(t_f);
     plots.field_map_svg = render_colour_map(map);
 
     SurfaceChart surface;
-    surface.title = "u(x,t), " + caption;
-    surface.horizontal_label = "t";
-    surface.vertical_label = "x";
-    surface.value_label = "u";
-    surface.field = leading_times(grid, surface_window_s);
-    surface.max_cells_horizontal = 241;
+    surface.title = "u(x,t), " + caption + span;
+    surface.horizontal_label = time_label;
+    surface.vertical_label = position_label;
+    surface.value_label = state_label;
+    surface.field = grid;
+    surface.max_cells_horizontal = surface_max_columns + 1;
     surface.max_cells_vertical = 26;
     plots.field_surface_svg = render_surface(surface);
 
     LineChart norm;
     norm.title = "||u(t)||, " + caption;
-    norm.x_label = "t";
-    norm.y_label = "||u(t)|| (L2 over x)";
+    norm.x_label = time_label;
+    norm.y_label = norm_label;
     norm.y_scale = Scale::log10;
     norm.max_log_decades = 20.0;
     norm.series.push_back(norm_series(result, {}));
-    norm.markers.push_back(t_f);
+    if (show_finite_time) norm.markers.push_back(t_f);
     plots.norm_svg = render_line_chart(norm);
 
     LineChart input;
     input.title = "U(t), " + caption;
-    input.x_label = "t";
-    input.y_label = "U(t)";
+    input.x_label = time_label;
+    input.y_label = input_label;
     input.series.push_back(input_series(result, {}));
-    input.markers.push_back(t_f);
+    if (show_finite_time) input.markers.push_back(t_f);
     plots.input_svg = render_line_chart(input);
     return plots;
 }

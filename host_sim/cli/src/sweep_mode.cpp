@@ -50,6 +50,7 @@ int run_sweep(const Options& options, std::ostream& out) {
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;
     pide::gains::write_file_atomic(options.out / "sweep.csv", sweep_csv(result));
+    if (result.saturation_removed) out << saturation_note(config) << "\n";
     out << "period d1_offset d2_offset growth verdict\n";
     for (const auto& p : result.points) {
         out << compact_number(p.period_s) << " " << compact_number(p.d1_offset_s) << " "

@@ -69,9 +69,10 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
         chart.title = "growth per unit time, " + config_name + ", T = " + pide::plot::compact_number(periods[k]) +
                       "; crossed: above " + pide::plot::compact_number(accept_below) + ", not accepted";
         if (inconclusive > 0) chart.title += "; " + std::to_string(inconclusive) + " inconclusive (sweep.csv)";
-        chart.horizontal_label = "D1 offset (plant - design)";
-        chart.vertical_label = "D2 offset (plant - design)";
-        chart.value_label = "growth";
+        if (result.saturation_removed) chart.title += "; linear loop (saturation not applied)";
+        chart.horizontal_label = "D1 offset (plant - design) [s]";
+        chart.vertical_label = "D2 offset (plant - design) [s]";
+        chart.value_label = "growth factor per s [-]";
         chart.palette = pide::plot::Palette::sequential;
         chart.symmetric_range = false;
         chart.levels = 0;

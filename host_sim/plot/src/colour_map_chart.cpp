@@ -31,15 +31,18 @@ std::string render_colour_map(const ColourMapChart& chart) {
     SvgDocument doc(chart.width_px, chart.height_px);
     PlotArea area;
     area.left = 78.0;
-    area.top = 46.0;
     area.width = chart.width_px - area.left - 120.0;
+    const double centre = area.left + 0.5 * area.width;
+    const std::size_t extra_lines = std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
+    area.top = 46.0 + title_line_px * static_cast<double>(extra_lines);
     area.height = chart.height_px - area.top - 62.0;
 
     const std::vector<double> h_edges = cell_edges(chart.field.horizontal);
     const std::vector<double> v_edges = cell_edges(chart.field.vertical);
     const Axis x{{h_edges.front(), h_edges.back()}, Scale::linear, area.left, area.right()};
     const Axis y{{v_edges.front(), v_edges.back()}, Scale::linear, area.bottom(), area.top};
-    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels};
+    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels, chart.mapping,
+                            chart.linear_below};
 
     doc.open_group({}, "shape-rendering=\"crispEdges\"");
     const std::size_t nv = chart.field.vertical.size();

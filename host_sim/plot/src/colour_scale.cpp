@@ -35,9 +35,35 @@ std::string to_hex(Rgb colour) {
     return buffer;
 }
 
-double ColourScale::fraction(double value) const {
+namespace {
+
+double signed_log(double value, double c) { return std::copysign(std::log10(1.0 + std::fabs(value) / c), value); }
+
+double signed_exp(double s, double c) { return std::copysign(c * (std::pow(10.0, std::fabs(s)) - 1.0), s); }
+
+}  // namespace
+
+double ColourScale::position(double value) const {
+    if (mapping == ValueMapping::signed_log && linear_below > 0.0) {
+        const double a = signed_log(values.lo, linear_below);
+        const double b = signed_log(values.hi, linear_below);
+        return b > a ? (signed_log(value, linear_below) - a) / (b - a) : 0.5;
+    }
     const double span = values.hi - values.lo;
-    double f = span > 0.0 ? (value - values.lo) / span : 0.5;
+    return span > 0.0 ? (value - values.lo) / span : 0.5;
+}
+
+double ColourScale::value_at(double p) const {
+    if (mapping == ValueMapping::signed_log && linear_below > 0.0) {
+        const double a = signed_log(values.lo, linear_below);
+        const double b = signed_log(values.hi, linear_below);
+        return signed_exp(a + p * (b - a), linear_below);
+    }
+    return values.lo + p * (values.hi - values.lo);
+}
+
+double ColourScale::fraction(double value) const {
+    double f = position(value);
     if (std::isnan(f)) f = 0.5;
     f = std::clamp(f, 0.0, 1.0);
     if (levels > 0) {

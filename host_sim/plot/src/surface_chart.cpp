@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "pide/plot/chart_frame.hpp"
 #include "pide/plot/svg_document.hpp"
@@ -99,27 +101,46 @@ void draw_surface_cells(SvgDocument& doc, const Box& box, const GridField& field
         double depth;
         std::size_t h, v;
     };
+    // The corners of cell (h, v) in drawing order; a corner with a non-finite value
+    // is left out (a triangle on the edge of a triangular domain), fewer than 3: no cell.
+    const auto finite_corners = [&](std::size_t h, std::size_t v) {
+        std::vector<std::pair<std::size_t, std::size_t>> corners;
+        for (const auto& [ch, cv] : {std::pair{h, v}, {h + 1, v}, {h + 1, v + 1}, {h, v + 1}}) {
+            if (std::isfinite(field.at(ch, cv))) corners.emplace_back(ch, cv);
+        }
+        return corners;
+    };
+    const auto mean_of = [&](const std::vector<std::pair<std::size_t, std::size_t>>& corners) {
+        double sum = 0.0;
+        for (const auto& [ch, cv] : corners) sum += field.at(ch, cv);
+        return sum / static_cast<double>(corners.size());
+    };
     std::vector<Cell> cells;
     const auto clamp_z = [&](double value) { return std::clamp(value, box.z.lo, box.z.hi); };
     for (std::size_t h = 0; h + 1 < field.horizontal.size(); ++h) {
         for (std::size_t v = 0; v + 1 < field.vertical.size(); ++v) {
-            const double mean = 0.25 * (field.at(h, v) + field.at(h + 1, v) + field.at(h, v + 1) + field.at(h + 1, v + 1));
+            const auto corners = finite_corners(h, v);
+            if (corners.size() < 3) continue;
             const double hc = 0.5 * (field.horizontal[h] + field.horizontal[h + 1]);
             const double vc = 0.5 * (field.vertical[v] + field.vertical[v + 1]);
-            cells.push_back({box.depth(hc, vc, clamp_z(mean)), h, v});
+            cells.push_back({box.depth(hc, vc, clamp_z(mean_of(corners))), h, v});
         }
     }
     std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.depth > b.depth; });
-    doc.open_group({}, "stroke=\"#2a2a2a\" stroke-width=\"0.3\" stroke-opacity=\"0.55\" stroke-linejoin=\"round\"");
+    // Cell outlines give the mesh its shading; below about 5 px per cell they fade, so a
+    // long run's narrow cells do not turn grey.
+    const double cells_h = static_cast<double>(std::max<std::size_t>(1, field.horizontal.size() - 1));
+    const double cell_px = box.scale * box.chart.box_h / cells_h;
+    const double opacity = std::clamp(0.55 * cell_px / 5.0, 0.15, 0.55);
+    doc.open_group({}, "stroke=\"#2a2a2a\" stroke-width=\"0.3\" stroke-opacity=\"" + compact_number(opacity, 2) +
+                           "\" stroke-linejoin=\"round\"");
+    std::vector<Point> polygon;
     for (const Cell& c : cells) {
-        const auto corner = [&](std::size_t h, std::size_t v) {
-            return box.screen(field.horizontal[h], field.vertical[v], clamp_z(field.at(h, v)));
-        };
-        const std::array<Point, 4> quad{corner(c.h, c.v), corner(c.h + 1, c.v), corner(c.h + 1, c.v + 1),
-                                        corner(c.h, c.v + 1)};
-        const double mean = 0.25 * (field.at(c.h, c.v) + field.at(c.h + 1, c.v) + field.at(c.h, c.v + 1) +
-                                    field.at(c.h + 1, c.v + 1));
-        doc.polygon(quad, colours.colour(mean));
+        const auto corners = finite_corners(c.h, c.v);
+        polygon.clear();
+        for (const auto& [ch, cv] : corners)
+            polygon.push_back(box.screen(field.horizontal[ch], field.vertical[cv], clamp_z(field.at(ch, cv))));
+        doc.polygon(polygon, colours.colour(mean_of(corners)));
     }
     doc.close_group();
 }
@@ -178,7 +199,10 @@ std::string render_surface(const SurfaceChart& chart) {
             value_range_of(chart)};
     if (!(box.h.hi > box.h.lo)) box.h.hi = box.h.lo + 1.0;
     if (!(box.v.hi > box.v.lo)) box.v.hi = box.v.lo + 1.0;
-    const PlotArea area{70.0, 48.0, chart.width_px - 230.0, chart.height_px - 110.0};
+    const double title_width = title_width_for(doc, 0.5 * chart.width_px);
+    const std::size_t extra_lines = std::max<std::size_t>(1, title_lines(chart.title, title_width).size()) - 1;
+    const double top = 48.0 + title_line_px * static_cast<double>(extra_lines);
+    const PlotArea area{70.0, top, chart.width_px - 230.0, chart.height_px - 62.0 - top};
     fit_box(box, area);
 
     const double magnitude = std::max(std::fabs(box.z.lo), std::fabs(box.z.hi));
@@ -187,13 +211,8 @@ std::string render_surface(const SurfaceChart& chart) {
     draw_surface_cells(doc, box, field, colours);
     draw_axis_labels(doc, box, chart);
     draw_colour_bar(doc, {chart.width_px - 110.0, area.top + 20.0, 16.0, area.height - 40.0}, colours, chart.value_label);
-    if (!chart.title.empty()) {
-        TextStyle title;
-        title.size_px = 15.0;
-        title.bold = true;
-        title.anchor = Anchor::middle;
-        doc.text({0.5 * chart.width_px, 24.0}, chart.title, title);
-    }
+    draw_title(doc, chart.title, 0.5 * chart.width_px, 24.0 + title_line_px * static_cast<double>(extra_lines),
+               title_width);
     return doc.finish();
 }
 

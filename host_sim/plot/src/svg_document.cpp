@@ -59,6 +59,13 @@ void SvgDocument::rect(double x, double y, double width, double height, std::str
     body_ += "/>\n";
 }
 
+void SvgDocument::circle(Point centre, double radius, std::string_view fill, const Stroke* outline) {
+    body_ += "<circle cx=\"" + coordinate(centre.x) + "\" cy=\"" + coordinate(centre.y) + "\" r=\"" +
+             coordinate(radius) + "\" fill=\"" + escape_xml(fill) + "\"";
+    if (outline != nullptr) body_ += stroke_attributes(*outline);
+    body_ += "/>\n";
+}
+
 std::string SvgDocument::text_open_tag(Point at, const TextStyle& style) const {
     static constexpr const char* anchors[] = {"start", "middle", "end"};
     std::string tag = "<text x=\"" + coordinate(at.x) + "\" y=\"" + coordinate(at.y) + "\" font-size=\"" +

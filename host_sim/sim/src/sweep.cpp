@@ -30,6 +30,7 @@ SweepResult sweep(const pide::gains::Config& config, const SweepSettings& settin
                                                 std::to_string(e2) + " make a true delay <= 0");
                 const VerifyResult point = verify(at_period, parameters, verify_settings);
                 result.points.push_back({period, e1, e2, point.growth_per_unit_time, point.verdict});
+                result.saturation_removed = result.saturation_removed || point.saturation_removed;
             }
         }
     }

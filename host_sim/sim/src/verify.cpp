@@ -147,9 +147,12 @@ VerifyResult verify(const pide::gains::Config& config, const pide::RuntimeParame
     LoopSpec spec = make_loop_spec(config, run);
     const double step_s = 1.0 / static_cast<double>(spec.plant_grid);
     spec.initial = random_initial_state(settings.seed, step_s, spec.plant.input_delay_s, spec.plant.state_delay_s);
+    pide::RuntimeParameters linear = parameters;
+    linear.saturation_enabled = false;
     VerifyResult result = config.scalar_is_double
-                              ? power_iteration<double>(parameters, settings, spec, window_periods)
-                              : power_iteration<float>(parameters, settings, spec, window_periods);
+                              ? power_iteration<double>(linear, settings, spec, window_periods)
+                              : power_iteration<float>(linear, settings, spec, window_periods);
+    result.saturation_removed = parameters.saturation_enabled;
     result.window_s = window;
     result.plant_grid = spec.plant_grid;
     result.plant_period_on_grid = period_on_grid(config.period_s, spec.plant_grid);

@@ -15,6 +15,7 @@
 #include "pide/gains/config.hpp"
 #include "pide/sim/verify.hpp"
 
+#include <string>
 #include <string_view>
 
 namespace pide::cli {
@@ -29,6 +30,10 @@ int run_single(const Options& options, std::ostream& out);
 int run_paper_mode(const Options& options, std::ostream& out);
 int run_verify(const Options& options, std::ostream& out);
 int run_sweep(const Options& options, std::ostream& out);
+
+/// The line --verify and --sweep print when the configuration's saturation was not applied
+/// ("saturation = not applied: the verdict is on the linear loop ...").
+std::string saturation_note(const pide::gains::Config& config);
 
 /// UsageError naming option when settings.horizon_s is below verify's minimum for config.
 void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,

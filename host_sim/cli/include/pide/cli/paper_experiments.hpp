@@ -10,9 +10,9 @@
 //   case_i_delays_underestimated  paper_case_i.conf    compensated  30     D1 + 0.1, D2 + 0.1
 //   case_i_delays_overestimated   paper_case_i.conf    compensated  30     D1 - 0.1, D2 - 0.1
 // ("underestimated": the design delays are 0.1 below the true ones.)
-// run_paper() writes one folder per run (run_outputs.hpp), comparison plots
-// in DIR (open_vs_nominal.svg, compensated_norms.svg, compensated_inputs.svg,
-// mismatch_norms.svg) and DIR/index.html.
+// run_paper() writes one folder per run (run_outputs.hpp), the comparison and
+// gains figures in DIR (paper_figures.hpp) and DIR/index.html, which links
+// the configurations relative to DIR and the gain tables in DIR/gains/.
 #pragma once
 
 #include <filesystem>

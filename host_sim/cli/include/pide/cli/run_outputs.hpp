@@ -18,8 +18,9 @@ namespace pide::cli {
 /// The names written by write_run_outputs, in order.
 const std::vector<std::string>& run_output_files();
 
+/// scenario: which plots mark t_F (run_plots.hpp).
 RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption);
+                             double period_s, const std::string& caption, pide::sim::Scenario scenario);
 
 /// Field sampling for a run of length t_end_s: about every 0.05 time units, at most 601 times,
 /// at field_points positions (spacing 0.02).

@@ -1,27 +1,42 @@
 // pide/cli/run_plots.hpp - the SVG pictures of one run.
 //
-//   field_map      u(x,t) as a colour map (t across, x up), t_F dashed; at most
-//                  map_max_columns time columns (equal-colour runs merge, so
-//                  smooth fields stay far below the worst case of ~1 MB)
-//   field_surface  u(x,t) as a 3-D surface, as in the paper's figures, over
-//                  t <= surface_window_s (the transport waves need about 0.05
-//                  time units per cell to look smooth; later times are in the map)
-//   norm           ||u(t)|| on a log10 axis with t_F = 1 + D1 + D2 marked
-//   input          U(t) with t_F marked
-// `caption` (for example "case (i), compensated") goes into every title.
+//   field_map      u(x,t) as a colour map (t across, x up) over the whole run; at
+//                  most map_max_columns time columns (equal-colour runs merge, so
+//                  smooth fields stay far below the worst case of ~1 MB). A field
+//                  that grows by more than grows_by_decades is coloured on a signed
+//                  log scale (said in the title and on the colour bar), so its
+//                  early values are not washed out by the late ones
+//   field_surface  u(x,t) as a 3-D surface over the whole run, as in the paper's
+//                  figures, at most surface_max_columns time cells (0.1 s per cell
+//                  at 30 s: the transport waves, period 1 s, stay smooth)
+//   norm           ||u(t)|| on a log10 axis
+//   input          U(t)
+// t_F = 1 + D1 + D2 is marked (dashed) on the map, norm and input of the
+// compensated scenario only: it is the compensated loop's finite time.
+// `caption` (for example "case (i), compensated") goes into every title, with
+// the time span of the run. Axes carry units: t [s], dimensionless x, u, U [-].
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "pide/plot/colour_map_chart.hpp"
 #include "pide/plot/grid_field.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/sim/run_types.hpp"
 
 namespace pide::cli {
 
-inline constexpr double surface_window_s = 12.0;
-inline constexpr std::size_t map_max_columns = 320;  ///< time columns of the colour map (about 2 px each)
+inline constexpr std::size_t map_max_columns = 320;      ///< time columns of the colour map (about 2 px each)
+inline constexpr std::size_t surface_max_columns = 300;  ///< time cells of the surface
+inline constexpr double grows_by_decades = 1.0;          ///< max |u| above 10^this x max |u(., 0)|: signed log map
+
+/// Axis labels with units.
+inline constexpr const char* time_label = "t [s]";
+inline constexpr const char* position_label = "x [-]";
+inline constexpr const char* state_label = "u [-]";
+inline constexpr const char* norm_label = "||u(t)|| [-] (L2 over x)";
+inline constexpr const char* input_label = "U(t) [-]";
 
 struct RunPlots {
     std::string field_map_svg;
@@ -30,13 +45,19 @@ struct RunPlots {
     std::string input_svg;
 };
 
-RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption);
+RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
+                        pide::sim::Scenario scenario);
 
 /// The recorded field as a plot grid (horizontal = t, vertical = x).
 pide::plot::GridField field_grid(const pide::sim::Field& field);
 
-/// The rows of grid with t <= t_max_s (at least two).
-pide::plot::GridField leading_times(const pide::plot::GridField& grid, double t_max_s);
+/// Linear, or for a field whose max |u| exceeds 10^grows_by_decades times that of its first
+/// time, signed log with the linear part below a twentieth of that first max |u|.
+struct FieldColouring {
+    pide::plot::ValueMapping mapping = pide::plot::ValueMapping::linear;
+    double linear_below = 1.0;
+};
+FieldColouring field_colouring(const pide::plot::GridField& grid);
 
 /// ||u|| and U as chart series (label = caption).
 pide::plot::Series norm_series(const pide::sim::RunResult& result, const std::string& label);
@@ -44,5 +65,8 @@ pide::plot::Series input_series(const pide::sim::RunResult& result, const std::s
 
 /// "t_F = 4" marker line.
 pide::plot::MarkerLine finite_time_marker(double finite_time_s);
+
+/// ", 0 <= t <= 30 s" (with the sign U+2264): the time span of a grid, for titles.
+std::string time_span_text(const pide::plot::GridField& grid);
 
 }  // namespace pide::cli

@@ -5,7 +5,8 @@
 //            conclusive 1/0 (pide::sim::Verdict: accepted 1 1, rejected 0 1, inconclusive 0 0).
 // A heatmap per period: growth per unit time over (d1 offset across, d2 offset
 // up), crosses on the points above 1 - margin, the count of inconclusive points
-// in the title. One
+// and, when the configuration has a saturation, "linear loop (saturation not
+// applied)" in the title. One
 // period: sweep.svg; several: sweep_1.svg, sweep_2.svg, ... in --periods order.
 #pragma once
 

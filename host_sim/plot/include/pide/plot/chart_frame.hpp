@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "pide/plot/axis.hpp"
 #include "pide/plot/colour_scale.hpp"
@@ -32,6 +33,25 @@ struct AxesLabels {
 
 /// Tick label text for a linear axis: the value with float noise removed.
 std::string linear_tick_label(double value, double step);
+
+inline constexpr double title_size_px = 15.0;
+inline constexpr double title_line_px = 19.0;
+
+/// Rough width of text in Helvetica at size_px (0.6 em per character: an upper bound for
+/// most labels, used to keep text apart, not to typeset).
+double text_width_px(const std::string& text, double size_px);
+
+/// The title in lines, broken at spaces (after a ';' when that keeps at least half the
+/// width), each at most max_width_px wide at title_size_px (a single longer word overflows).
+std::vector<std::string> title_lines(const std::string& title, double max_width_px);
+
+/// Draws the title lines centred on centre_x, the last line's baseline at last_baseline_y.
+/// Returns the number of lines. max_width_px: as title_lines.
+std::size_t draw_title(SvgDocument& doc, const std::string& title, double centre_x, double last_baseline_y,
+                       double max_width_px);
+
+/// The widest title line that fits centred on centre_x in the document, 10 px from its edges.
+double title_width_for(const SvgDocument& doc, double centre_x);
 
 void draw_axes(SvgDocument& doc, const PlotArea& area, const Axis& x, const Axis& y, const AxesLabels& labels,
                bool grid_lines = true);

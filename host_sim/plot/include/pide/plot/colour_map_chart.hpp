@@ -7,6 +7,9 @@
 // range defaults to [-m, m], m = max |value| (symmetric) or [min, max].
 // Cells whose value is >= `mark_at_or_above` get a cross; with
 // `annotate_values` each cell also prints its value when it is large enough.
+// mapping = signed_log colours by sign(v) log10(1 + |v|/c) (colour_scale.hpp),
+// c = linear_below, for fields that grow by decades; the colour bar then
+// has ticks at 0 and +-10^k.
 #pragma once
 
 #include <optional>
@@ -29,6 +32,8 @@ struct ColourMapChart {
     bool symmetric_range = true;
     std::optional<Range> value_range;
     int levels = 49;  // odd: zero of a symmetric range sits mid-band (white)
+    ValueMapping mapping = ValueMapping::linear;
+    double linear_below = 1.0;  ///< c of signed_log
     std::vector<MarkerLine> markers;
     std::optional<double> mark_at_or_above;
     bool annotate_values = false;

@@ -9,7 +9,10 @@
 //   depth        = (-X sin a + Y cos a) cos e - Z sin e
 // and is scaled to fit the plot area. Cells are quadrilaterals filled by the
 // colour of their mean value and drawn farthest first (painter's order) over
-// the two back walls and the floor, which carry the tick grid.
+// the two back walls and the floor, which carry the tick grid. A node whose
+// value is not finite is outside the domain: cells lose that corner (a cell
+// with three finite corners is drawn as a triangle, so a kernel on the
+// triangle x <= y gets a straight diagonal edge), cells with fewer are not drawn.
 #pragma once
 
 #include <optional>

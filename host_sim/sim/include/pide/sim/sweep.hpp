@@ -35,6 +35,7 @@ struct SweepPoint {
 
 struct SweepResult {
     std::vector<SweepPoint> points;
+    bool saturation_removed = false;  ///< as VerifyResult: the linear loop was verified
 };
 
 /// Throws std::invalid_argument when a true delay would be <= 0 or the horizon is below

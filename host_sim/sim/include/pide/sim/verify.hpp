@@ -24,6 +24,11 @@
 //   rejected      g > 1 - margin and |g_tail/g - 1| <= tolerance; or sqrt(E) grew by 1e30
 //   inconclusive  otherwise: the power iteration has not converged over the horizon
 // The horizon must be at least minimum_horizon_s = max(3 t_F, kMinWindows W).
+// A configured saturation is not applied: growth per unit time is a property of
+// the linear loop (a saturated loop grows at the open-loop rate from large data
+// whatever the law, and power iteration drives the data large), so verify runs the
+// controller with saturation_enabled = false and says so (saturation_removed).
+// The saturated loop is the same loop while U stays within [lo, hi].
 #pragma once
 
 #include "pide/gains/config.hpp"
@@ -62,6 +67,7 @@ struct VerifyResult {
     double simulated_s = 0.0;           ///< horizon actually run
     std::size_t plant_grid = 0;
     bool plant_period_on_grid = true;   ///< false: samples at the nearest plant step
+    bool saturation_removed = false;    ///< the parameters had a saturation; the linear loop was verified
 };
 
 /// max(3 t_F, kMinWindows W), t_F = 1 + D1 + D2 of config.
