@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "xml_check.hpp"
 
 using namespace pide::cli;
+using pide::plot::test::elements_with_text;
+using pide::plot::test::find_elements;
 using pide::plot::test::xml_problem;
 
 namespace {
@@ -168,8 +171,12 @@ TEST_CASE("verify accepts the coarse paper case (i) and rejects case (ii) with S
     CHECK(reject.out.find("rejected") != std::string::npos);
 }
 
-TEST_CASE("paper mode writes every run folder and a well-formed index") {
+TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a well-formed index") {
     const auto dir = fresh_dir("paper");
+    // What the paper target's gains_gen writes first, in part: the page links what it finds.
+    std::filesystem::create_directories(dir / "gains" / "case_i");
+    std::ofstream(dir / "gains" / "case_i" / "J1.csv") << "y,value\n";
+    std::ofstream(dir / "gains" / "paper_case_ii.hpp") << "// header\n";
     const Outcome paper = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
     INFO(paper.err);
     REQUIRE(paper.code == exit_ok);
@@ -183,13 +190,73 @@ TEST_CASE("paper mode writes every run folder and a well-formed index") {
         CHECK(std::filesystem::exists(dir / folder / "field_surface.svg"));
         CHECK(html.find(std::string(folder) + "/norm.svg") != std::string::npos);
     }
-    for (const char* svg : {"open_vs_nominal.svg", "compensated_norms.svg", "compensated_inputs.svg", "mismatch_norms.svg"}) {
+    for (const char* svg : {"open_vs_nominal.svg", "compensated_norms.svg", "compensated_inputs.svg", "mismatch_norms.svg",
+                            "mismatch_inputs.svg", "gains_K_case_i.svg", "gains_K_case_ii.svg", "gains_J_case_i.svg",
+                            "gains_J_case_ii.svg", "gains_J1.svg", "gains_G1.svg", "gains_J0.svg"}) {
         CAPTURE(svg);
-        CHECK(xml_problem(read(dir / svg)).empty());
+        const std::string text = read(dir / svg);
+        CHECK(xml_problem(text).empty());
+        CHECK(html.find(std::string("src=\"") + svg + "\"") != std::string::npos);
     }
+    // The mismatch runs' inputs: three series, each with its own dash pattern.
+    const std::string mismatch_inputs = read(dir / "mismatch_inputs.svg");
+    const auto polylines = find_elements(mismatch_inputs, "polyline");
+    REQUIRE(polylines.size() == 3);
+    CHECK(polylines[0].attribute("stroke-dasharray") != polylines[1].attribute("stroke-dasharray"));
+    CHECK(polylines[1].attribute("stroke-dasharray") != polylines[2].attribute("stroke-dasharray"));
+    CHECK(elements_with_text(mismatch_inputs, "text", "t [s]").size() == 1);
+    // t_F on the compensated runs only.
+    CHECK(read(dir / "open_vs_nominal.svg").find("t_F") == std::string::npos);
+    CHECK(read(dir / "case_i_open" / "norm.svg").find("t_F") == std::string::npos);
+    CHECK(read(dir / "case_i_nominal" / "field_map.svg").find("t_F") == std::string::npos);
+    CHECK(read(dir / "case_i_compensated" / "norm.svg").find("t_F = 4") != std::string::npos);
+    // The gains section links gains/ and the files found there; the configurations are
+    // linked relative to the page and no absolute path is printed.
+    std::set<std::string> hrefs;
+    for (const auto& a : find_elements(html, "a")) hrefs.insert(a.attribute("href"));
+    for (const char* href : {"gains/", "gains/case_i/J1.csv", "gains/paper_case_ii.hpp", "#gains"}) {
+        CAPTURE(href);
+        CHECK(hrefs.count(href) == 1);
+    }
+    CHECK(hrefs.count("gains/case_ii/J1.csv") == 0);
+    CHECK(find_elements(html, "h2").size() >= 3 + 8);
+    for (const char* name : {"paper_case_i.conf", "paper_case_ii.conf"}) {
+        CAPTURE(name);
+        const auto links = elements_with_text(html, "a", name);
+        REQUIRE(links.size() == 1);
+        const std::string href = links[0].attribute("href");
+        CHECK(std::filesystem::path(href).is_relative());
+        CHECK(std::filesystem::exists(dir / href));
+    }
+    CHECK(html.find(std::filesystem::absolute(PIDE_CLI_TEST_PAPER_CONFIGS).string()) == std::string::npos);
     // The mismatched runs were simulated with the shifted delays.
     CHECK(html.find("plant D1 = 1.1, D2 = 2.1") != std::string::npos);
     CHECK(html.find("plant D1 = 0.9, D2 = 1.9") != std::string::npos);
+}
+
+TEST_CASE("verify and sweep with a saturation verify the linear loop and say so") {
+    const Outcome linear = app({"--verify", "--config", (configs / "quick_case_i.conf").string(), "--t-end", "40"});
+    const Outcome saturated =
+        app({"--verify", "--config", (configs / "quick_case_i_saturated.conf").string(), "--t-end", "40"});
+    INFO(saturated.out);
+    INFO(saturated.err);
+    CHECK(saturated.code == exit_ok);
+    CHECK(linear.out.find("saturation") == std::string::npos);
+    CHECK(saturated.out.find("saturation = not applied: the verdict is on the linear loop (the configuration's limits "
+                             "-0.05, 0.05 removed") != std::string::npos);
+    const auto growth = [](const std::string& out) {
+        const auto at = out.find("growth_per_unit_time = ");
+        return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 23));
+    };
+    CHECK(growth(saturated.out) == growth(linear.out));
+    CHECK(growth(saturated.out) < 0.95);
+    const auto dir = fresh_dir("sweep_saturated");
+    const Outcome sweep = app({"--sweep", "--config", (configs / "quick_case_i_saturated.conf").string(), "--out",
+                               dir.string(), "--d1-offsets", "0:0.1:2", "--d2-offsets", "0:0:1", "--t-end", "40"});
+    INFO(sweep.err);
+    REQUIRE(sweep.code == exit_ok);
+    CHECK(sweep.out.find("saturation = not applied") != std::string::npos);
+    CHECK(read(dir / "sweep.svg").find("linear loop (saturation not applied)") != std::string::npos);
 }
 
 TEST_CASE("sweep writes the csv and the heatmap") {

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 using namespace pide::cli;
 using pide::cli::test::synthetic_run;
 using pide::plot::test::count_elements;
+using pide::plot::test::elements_with_text;
+using pide::plot::test::find_elements;
 using pide::plot::test::xml_problem;
 
 namespace {
@@ -86,45 +89,100 @@ TEST_CASE("summary: peak, one period after t_F, end, max |U|") {
     CHECK(std::isnan(short_run.after_tf_norm));
 }
 
-TEST_CASE("run plots are well formed and carry the caption and t_F") {
+TEST_CASE("run plots are well formed and carry the caption, units and t_F (compensated only)") {
     const auto run = synthetic_run(0.001, 30.0, 4.0, 601, 51);
-    const RunPlots plots = make_run_plots(run, "case <i> & co");
+    const RunPlots plots = make_run_plots(run, "case <i> & co", pide::sim::Scenario::compensated);
     for (const std::string* svg : {&plots.field_map_svg, &plots.field_surface_svg, &plots.norm_svg, &plots.input_svg}) {
         CHECK(xml_problem(*svg).empty());
         CHECK(svg->find("case &lt;i&gt; &amp; co") != std::string::npos);
         CHECK(svg->size() < 1200000);  // worst case: a wave that never merges colours
+        CHECK(elements_with_text(*svg, "text", "t [s]").size() == 1);
     }
+    CHECK(elements_with_text(plots.norm_svg, "text", "||u(t)|| [-] (L2 over x)").size() == 1);
+    CHECK(elements_with_text(plots.input_svg, "text", "U(t) [-]").size() == 1);
+    CHECK(elements_with_text(plots.field_map_svg, "text", "x [-]").size() == 1);
+    CHECK(elements_with_text(plots.field_surface_svg, "text", "x [-]").size() == 1);
     CHECK(plots.norm_svg.find("t_F = 4") != std::string::npos);
     CHECK(plots.input_svg.find("t_F = 4") != std::string::npos);
     CHECK(plots.field_map_svg.find("t_F = 4") != std::string::npos);
     // 30001 trace points, decimated to a few per pixel column.
     CHECK(plots.norm_svg.size() < 60000);
+
+    const RunPlots open = make_run_plots(run, "open", pide::sim::Scenario::open);
+    for (const std::string* svg : {&open.field_map_svg, &open.field_surface_svg, &open.norm_svg, &open.input_svg})
+        CHECK(svg->find("t_F") == std::string::npos);
+    const RunPlots nominal = make_run_plots(run, "nominal", pide::sim::Scenario::nominal);
+    CHECK(nominal.norm_svg.find("t_F") == std::string::npos);
 }
 
-TEST_CASE("the surface window keeps the first 12 time units") {
-    const auto run = synthetic_run(0.01, 30.0, 4.0, 601, 11);
-    const auto window = leading_times(field_grid(run.field), 12.0);
-    CHECK(window.horizontal.size() == 241);
-    CHECK(window.horizontal.back() == doctest::Approx(12.0));
-    CHECK(window.values.size() == 241 * 11);
-    CHECK(window.at(240, 3) == run.field.u[240 * 11 + 3]);
+TEST_CASE("the surface and the map cover the whole run and say so") {
+    const auto run = synthetic_run(0.01, 30.0, 4.0, 601, 51);
+    const RunPlots plots = make_run_plots(run, "c", pide::sim::Scenario::compensated);
+    const std::string span = "0 \u2264 t \u2264 30 s";
+    CHECK(plots.field_surface_svg.find(span) != std::string::npos);
+    CHECK(plots.field_map_svg.find(span) != std::string::npos);
+    // 601 x 51 samples thinned to 301 x 26 nodes: 300 x 25 cells, plus floor and two walls.
+    CHECK(count_elements(plots.field_surface_svg, "polygon") == surface_max_columns * 25 + 3);
+    // The last time tick of the surface is the end of the run.
+    CHECK(elements_with_text(plots.field_surface_svg, "text", "30").size() == 1);
 }
 
-TEST_CASE("index page is well formed, escaped, and links every plot") {
-    std::vector<IndexRun> runs;
-    for (const char* folder : {"case_i_open", "case_ii_compensated"}) {
-        runs.push_back({folder, std::string(folder) + " <caption>", "T = 0.001 & 101 sensors",
-                        summarize(synthetic_run(0.01, 6.0, 4.0, 3, 3), 0.01)});
+TEST_CASE("a field growing by decades gets a signed log colour map, labelled; a decaying one stays linear") {
+    const auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);  // |u| grows from 1 to 31
+    const FieldColouring c = field_colouring(field_grid(growing.field));
+    CHECK(c.mapping == pide::plot::ValueMapping::signed_log);
+    CHECK(c.linear_below == doctest::Approx(1.0 / 20.0).epsilon(1e-3));
+    const RunPlots plots = make_run_plots(growing, "c", pide::sim::Scenario::open);
+    CHECK(plots.field_map_svg.find("signed log colour scale") != std::string::npos);
+    CHECK(count_elements(plots.field_map_svg, "tspan") >= 2);  // +-10^k on the colour bar
+
+    auto decaying = growing;
+    for (std::size_t i = 0; i < decaying.field.t_s.size(); ++i) {
+        for (std::size_t j = 0; j < decaying.field.x.size(); ++j)
+            decaying.field.u[i * decaying.field.x.size() + j] /= (1.0 + decaying.field.t_s[i]) * (1.0 + decaying.field.t_s[i]);
     }
-    const std::string html = index_html("intro with int_x^1 & <tags>", runs, {{"cmp.svg", "a comparison"}});
+    CHECK(field_colouring(field_grid(decaying.field)).mapping == pide::plot::ValueMapping::linear);
+    const RunPlots linear = make_run_plots(decaying, "c", pide::sim::Scenario::compensated);
+    CHECK(linear.field_map_svg.find("signed log") == std::string::npos);
+}
+
+TEST_CASE("index page is well formed, escaped, and links every plot, the sources and the sections") {
+    IndexPage page;
+    page.intro = "intro with int_x^1 & <tags>";
+    page.sources.push_back({"Configurations", {{"../configs/a.conf", "a.conf"}, {"../configs/b.conf", "b.conf"}}});
+    page.sources.push_back({"Gain tables", {{"gains/", "gains/"}}});
+    for (const char* folder : {"case_i_open", "case_ii_compensated"}) {
+        page.runs.push_back({folder, std::string(folder) + " <caption>", "T = 0.001 & 101 sensors",
+                             summarize(synthetic_run(0.01, 6.0, 4.0, 3, 3), 0.01),
+                             std::string(folder) == "case_ii_compensated"});
+    }
+    page.comparisons = {{"cmp.svg", "a comparison"}};
+    page.sections.push_back({"gains", "Gains", "The kernels.", {{"case (i)", {{"gains/case_i/J1.csv", "J1.csv"}}}},
+                             {{"gains_K_case_i.svg", "K"}}});
+    const std::string html = index_html(page);
     CHECK(xml_problem(html).empty());
     CHECK(html.find("intro with int_x^1 &amp; &lt;tags&gt;") != std::string::npos);
-    CHECK(count_elements(html, "img") == 1 + 4 * 2);
+    CHECK(count_elements(html, "img") == 1 + 1 + 4 * 2);
     for (const char* file : {"case_i_open/norm.svg", "case_i_open/input.svg", "case_i_open/field_map.svg",
-                             "case_i_open/field_surface.svg", "case_ii_compensated/trace.csv", "cmp.svg"}) {
+                             "case_i_open/field_surface.svg", "case_ii_compensated/trace.csv", "cmp.svg",
+                             "gains_K_case_i.svg"}) {
         CAPTURE(file);
         CHECK(html.find(std::string("\"") + file + "\"") != std::string::npos);
     }
+    std::set<std::string> hrefs;
+    for (const auto& a : find_elements(html, "a")) hrefs.insert(a.attribute("href"));
+    for (const char* href : {"../configs/a.conf", "../configs/b.conf", "gains/", "gains/case_i/J1.csv", "#gains",
+                             "#comparisons", "#case_i_open"}) {
+        CAPTURE(href);
+        CHECK(hrefs.count(href) == 1);
+    }
+    CHECK(find_elements(html, "h2").size() == 2 + 1 + 2);  // key numbers, comparisons, gains, the runs
+    CHECK(elements_with_text(html, "li", "case (i): J1.csv").size() == 1);
+    // t_F is mentioned in the captions of the compensated run only (text as written: escaped).
+    CHECK(elements_with_text(html, "figcaption", "||u(t)||, case_i_open &lt;caption&gt; (log axis)").size() == 1);
+    CHECK(elements_with_text(html, "figcaption", "||u(t)||, case_ii_compensated &lt;caption&gt; (log axis, t_F dashed)")
+              .size() == 1);
+    CHECK(html.find("case_i_open &lt;caption&gt; (colour map, t_F") == std::string::npos);
     CHECK(count_elements(html, "tr") == 3);
 }
 
@@ -155,6 +213,9 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     CHECK(rows[0][5] == 1.0);
     const auto plots = sweep_plots(result, "x.conf", 0.95);
     REQUIRE(plots.size() == 2);
+    for (const char* label : {"D1 offset (plant - design) [s]", "D2 offset (plant - design) [s]", "growth factor per s [-]"})
+        CHECK(elements_with_text(plots[0].svg, "text", label).size() == 1);
+    CHECK(plots[0].svg.find("saturation") == std::string::npos);
     CHECK(plots[0].file == "sweep_1.svg");
     CHECK(plots[1].file == "sweep_2.svg");
     CHECK(plots[1].period_s == 0.01);
@@ -163,6 +224,10 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
         CHECK(p.svg.find(">1.1<") != std::string::npos);
         CHECK(p.svg.find("1 inconclusive") != std::string::npos);
     }
+    auto saturated = result;
+    saturated.saturation_removed = true;
+    for (const auto& p : sweep_plots(saturated, "x.conf", 0.95))
+        CHECK(p.svg.find("linear loop (saturation not applied)") != std::string::npos);
     pide::sim::SweepResult single;
     single.points = {result.points.begin(), result.points.begin() + 6};
     CHECK(sweep_plots(single, "x.conf", 0.95).at(0).file == "sweep.svg");

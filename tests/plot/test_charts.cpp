@@ -1,11 +1,15 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
+#include <tuple>
 #include <stdexcept>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "pide/plot/chart_frame.hpp"
 #include "pide/plot/colour_map_chart.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/plot/surface_chart.hpp"
@@ -13,6 +17,9 @@
 
 using namespace pide::plot;
 using pide::plot::test::count_elements;
+using pide::plot::test::elements_with_text;
+using pide::plot::test::find_elements;
+using pide::plot::test::XmlElement;
 using pide::plot::test::xml_problem;
 
 namespace {
@@ -26,6 +33,13 @@ GridField travelling_wave(std::size_t nt, std::size_t nx, double t_end) {
     }
     return f;
 }
+
+std::size_t point_count(const XmlElement& polygon) {
+    const std::string points = polygon.attribute("points");
+    return points.empty() ? 0 : static_cast<std::size_t>(std::count(points.begin(), points.end(), ' ')) + 1;
+}
+
+double number_attribute(const XmlElement& e, const std::string& key) { return std::stod(e.attribute(key)); }
 
 }  // namespace
 
@@ -131,4 +145,170 @@ TEST_CASE("surface chart is well formed with one polygon per thinned cell") {
     const std::size_t cells = (thin.horizontal.size() - 1) * (thin.vertical.size() - 1);
     CHECK(count_elements(svg, "polygon") == cells + 3);  // plus floor and two walls
     CHECK(svg.size() < 600000);
+}
+
+TEST_CASE("line chart: axis labels with units, a dash pattern and symbols per series, legend samples") {
+    LineChart chart;
+    chart.title = "U(t) under delay mismatch";
+    chart.x_label = "t [s]";
+    chart.y_label = "U(t) [-]";
+    for (std::size_t k = 0; k < 3; ++k) {
+        Series s;
+        s.label = "run " + std::to_string(k);
+        for (int i = 0; i <= 1000; ++i) {
+            s.x.push_back(0.01 * i);
+            s.y.push_back(std::sin(0.01 * i + static_cast<double>(k)));
+        }
+        apply_series_style(s, k);
+        chart.series.push_back(s);
+    }
+    const std::string svg = render_line_chart(chart);
+    CHECK(xml_problem(svg).empty());
+    CHECK(elements_with_text(svg, "text", "t [s]").size() == 1);
+    const auto y_label = elements_with_text(svg, "text", "U(t) [-]");
+    REQUIRE(y_label.size() == 1);
+    CHECK(y_label[0].attribute("transform").rfind("rotate(-90 ", 0) == 0);
+
+    const auto polylines = find_elements(svg, "polyline");
+    REQUIRE(polylines.size() == 3);
+    CHECK(!polylines[0].has("stroke-dasharray"));
+    CHECK(polylines[1].attribute("stroke-dasharray") == "9 4");
+    CHECK(polylines[2].attribute("stroke-dasharray") == "2 3");
+    std::set<std::string> colours;
+    for (const auto& p : polylines) colours.insert(p.attribute("stroke"));
+    CHECK(colours.size() == 3);
+    // The legend repeats each dash pattern on its sample line.
+    std::size_t legend_dashes = 0;
+    for (const auto& line : find_elements(svg, "line")) legend_dashes += line.attribute("stroke-dasharray") == "9 4";
+    CHECK(legend_dashes == 1);
+    // Series 1 carries circles, series 2 triangles: along the line every 90 px, and one in the legend.
+    const std::size_t circles = count_elements(svg, "circle");
+    CHECK(circles >= 5);
+    CHECK(circles <= 12);
+    std::size_t triangles = 0;
+    for (const auto& p : find_elements(svg, "polygon")) triangles += point_count(p) == 3;
+    CHECK(triangles >= 5);
+    CHECK(triangles <= 12);
+}
+
+TEST_CASE("series styles differ in dash, symbol and colour") {
+    std::set<std::tuple<std::string, int, std::string>> looks;
+    for (std::size_t k = 0; k < 5; ++k) {
+        Series s;
+        apply_series_style(s, k);
+        looks.insert({s.dash, static_cast<int>(s.symbol), s.colour});
+        if (k > 0) CHECK(!s.dash.empty());
+    }
+    CHECK(looks.size() == 5);
+}
+
+TEST_CASE("titles wrap at spaces, preferring a semicolon, and keep every word") {
+    const std::string title = "growth per unit time, plant.conf, T = 0.001; crossed: above 0.95, not accepted; 2 inconclusive";
+    const auto lines = title_lines(title, 420.0);
+    REQUIRE(lines.size() >= 2);
+    std::string joined;
+    for (const auto& line : lines) {
+        CHECK(text_width_px(line, title_size_px) <= 420.0);
+        joined += (joined.empty() ? "" : " ") + line;
+    }
+    CHECK(joined == title);
+    CHECK(lines[0].back() == ';');
+    CHECK(title_lines("short", 420.0).size() == 1);
+    CHECK(title_lines("", 420.0).empty());
+    CHECK(text_width_px("t \u2264 1", 10.0) == doctest::Approx(30.0));  // characters, not bytes
+}
+
+TEST_CASE("colour map layout: a long title wraps above the area, the colour-bar label stands right of its ticks") {
+    ColourMapChart chart;
+    chart.palette = Palette::sequential;
+    chart.symmetric_range = false;
+    chart.title = "growth per unit time, a_long_configuration_name.conf, T = 0.001; crossed: above 0.95, not accepted; "
+                  "3 inconclusive (sweep.csv); linear loop (saturation not applied)";
+    chart.horizontal_label = "D1 offset (plant - design) [s]";
+    chart.vertical_label = "D2 offset (plant - design) [s]";
+    chart.value_label = "growth factor per s [-]";
+    chart.field.horizontal = {-0.2, 0.0, 0.2};
+    chart.field.vertical = {-0.1, 0.1};
+    chart.field.values = {0.5, 0.9, 0.7, 1.2, 1.0, 0.3};
+    const std::string svg = render_colour_map(chart);
+    CHECK(xml_problem(svg).empty());
+    std::vector<XmlElement> title;
+    for (const auto& t : find_elements(svg, "text")) {
+        if (t.attribute("font-weight") == "bold") title.push_back(t);
+    }
+    REQUIRE(title.size() >= 2);
+    // The frame of the plot area is the first unfilled rectangle.
+    double area_top = -1.0;
+    for (const auto& r : find_elements(svg, "rect")) {
+        if (r.attribute("fill") == "none") {
+            area_top = number_attribute(r, "y");
+            break;
+        }
+    }
+    REQUIRE(area_top > 0.0);
+    for (const auto& line : title) {
+        CHECK(number_attribute(line, "y") < area_top - 10.0);
+        CHECK(text_width_px(line.text, title_size_px) <= chart.width_px);
+    }
+    const auto bar_label = elements_with_text(svg, "text", "growth factor per s [-]");
+    REQUIRE(bar_label.size() == 1);
+    CHECK(bar_label[0].attribute("transform").rfind("rotate(-90 ", 0) == 0);
+    const double label_x = number_attribute(bar_label[0], "x");
+    const double label_y = number_attribute(bar_label[0], "y");
+    CHECK(label_y > area_top);  // beside the bar, not above it where the title is
+    for (const char* tick : {"0.4", "0.6", "0.8", "1"}) {
+        const auto ticks = elements_with_text(svg, "text", tick);
+        REQUIRE(!ticks.empty());
+        for (const auto& t : ticks) CHECK(number_attribute(t, "x") + text_width_px(tick, 11.0) < label_x - 8.0);
+    }
+}
+
+TEST_CASE("colour map on a signed log scale: decade ticks on the bar, early small values coloured") {
+    ColourMapChart chart;
+    chart.value_label = "u [-]";
+    chart.field = travelling_wave(121, 21, 60.0);  // grows by e^12, about 1.6e5
+    chart.mapping = ValueMapping::signed_log;
+    chart.linear_below = 0.05;
+    const std::string svg = render_colour_map(chart);
+    CHECK(xml_problem(svg).empty());
+    std::set<std::string> decade_labels;
+    for (const auto& t : find_elements(svg, "text")) {
+        if (t.text.rfind("10", 0) == 0 || t.text.rfind("-10", 0) == 0) decade_labels.insert(t.text);
+    }
+    CHECK(decade_labels.count("105") == 1);   // 10^5: base and superscript
+    CHECK(decade_labels.count("-105") == 1);
+    CHECK(decade_labels.size() >= 4);
+    // The first time column (|u| <= 1) is not all the middle colour.
+    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels, chart.mapping, chart.linear_below};
+    const std::string middle = scale.colour(0.0);
+    CHECK(scale.colour(1.0) != middle);
+    CHECK(scale.colour(-1.0) != middle);
+}
+
+TEST_CASE("surface of a kernel on a triangle: diagonal cells become triangles, cells outside are not drawn") {
+    SurfaceChart chart;
+    const std::size_t n = 11;
+    for (std::size_t i = 0; i < n; ++i) {
+        chart.field.horizontal.push_back(static_cast<double>(i) / (n - 1));
+        chart.field.vertical.push_back(static_cast<double>(i) / (n - 1));
+    }
+    for (std::size_t h = 0; h < n; ++h) {
+        for (std::size_t v = 0; v < n; ++v)
+            chart.field.values.push_back(v >= h ? -1.0 - chart.field.horizontal[h] * chart.field.vertical[v] : NAN);
+    }
+    chart.title = "K(x,y)";
+    chart.horizontal_label = "x [-]";
+    chart.vertical_label = "y [-]";
+    chart.value_label = "K [-]";
+    const std::string svg = render_surface(chart);
+    CHECK(xml_problem(svg).empty());
+    std::size_t triangles = 0, quads = 0;
+    for (const auto& p : find_elements(svg, "polygon")) {
+        triangles += point_count(p) == 3;
+        quads += point_count(p) == 4;
+    }
+    CHECK(triangles == n - 1);
+    CHECK(quads == (n - 1) * (n - 2) / 2 + 3);  // plus floor and two walls
+    for (const char* label : {"x [-]", "y [-]"}) CHECK(elements_with_text(svg, "text", label).size() == 1);
+    CHECK(elements_with_text(svg, "text", "K [-]").size() == 2);  // the z axis and the colour bar
 }

@@ -50,3 +50,27 @@ TEST_CASE("scale fraction clamps and quantises to band centres") {
     for (int k = 0; k <= 1000; ++k) distinct.insert(q.colour(k / 1000.0));
     CHECK(distinct.size() == 4);
 }
+
+TEST_CASE("signed log scale: symmetric, one share of the colours per decade, invertible") {
+    const ColourScale s{Palette::diverging, {-1e5, 1e5}, 0, ValueMapping::signed_log, 0.1};
+    CHECK(s.position(0.0) == doctest::Approx(0.5));
+    CHECK(s.position(-1e5) == doctest::Approx(0.0));
+    CHECK(s.position(1e5) == doctest::Approx(1.0));
+    for (const double v : {0.01, 0.7, 30.0, 4e4}) {
+        CAPTURE(v);
+        CHECK(s.position(-v) == doctest::Approx(1.0 - s.position(v)));
+        CHECK(s.value_at(s.position(v)) == doctest::Approx(v).epsilon(1e-12));
+        CHECK(s.value_at(s.position(-v)) == doctest::Approx(-v).epsilon(1e-12));
+    }
+    // Far above c every decade takes the same step.
+    const double step = s.position(1e3) - s.position(1e2);
+    CHECK(s.position(1e4) - s.position(1e3) == doctest::Approx(step).epsilon(1e-3));
+    CHECK(step > 0.05);
+    // A value of 1 next to 1e5 is clearly coloured (a linear scale leaves it at the white middle).
+    const ColourScale linear{Palette::diverging, {-1e5, 1e5}, 49};
+    ColourScale logarithmic = s;
+    logarithmic.levels = 49;
+    CHECK(linear.colour(1.0) == linear.colour(0.0));
+    CHECK(logarithmic.colour(1.0) != logarithmic.colour(0.0));
+    CHECK(logarithmic.fraction(7e5) == doctest::Approx(1.0 - 0.5 / 49));
+}

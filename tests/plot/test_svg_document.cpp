@@ -8,6 +8,8 @@
 
 using namespace pide::plot;
 using pide::plot::test::count_elements;
+using pide::plot::test::elements_with_text;
+using pide::plot::test::find_elements;
 using pide::plot::test::xml_problem;
 
 TEST_CASE("the xml checker itself catches broken documents") {
@@ -28,6 +30,8 @@ TEST_CASE("an SVG document with every element kind is well formed") {
     doc.polyline(pts, {});
     doc.polygon(pts, "#abc");
     doc.rect(1, 2, 3, 4, "none");
+    const Stroke ring{"#0072b2", 1.4, {}};
+    doc.circle({7, 8}, 4, "#fff", &ring);
     doc.text({5, 5}, "a < b & \"c\" > 'd'", {});
     doc.text_with_superscript({5, 25}, "10", "-5", {});
     doc.open_group();
@@ -41,6 +45,28 @@ TEST_CASE("an SVG document with every element kind is well formed") {
     CHECK(count_elements(svg, "g") == 2);
     CHECK(count_elements(svg, "text") == 2);
     CHECK(count_elements(svg, "tspan") == 1);
+    const auto circles = find_elements(svg, "circle");
+    REQUIRE(circles.size() == 1);
+    CHECK(circles[0].attribute("cx") == "7");
+    CHECK(circles[0].attribute("r") == "4");
+    CHECK(circles[0].attribute("stroke") == "#0072b2");
+    const auto texts = find_elements(svg, "text");
+    REQUIRE(texts.size() == 2);
+    CHECK(texts[1].text == "10-5");  // base and superscript
+}
+
+TEST_CASE("find_elements reads attributes, text and nested elements") {
+    const std::string doc =
+        "<svg><g id=\"a\"><text x=\"1\" y=\"2\">t [s]</text><g id=\"b\"/></g><text>x<tspan>2</tspan></text></svg>";
+    const auto groups = find_elements(doc, "g");
+    REQUIRE(groups.size() == 2);
+    CHECK(groups[0].attribute("id") == "a");
+    CHECK(groups[0].text == "t [s]");
+    CHECK(groups[1].attribute("id") == "b");
+    CHECK(groups[1].text.empty());
+    CHECK(elements_with_text(doc, "text", "t [s]").size() == 1);
+    CHECK(elements_with_text(doc, "text", "x2").size() == 1);
+    CHECK(find_elements(doc, "tex").empty());
 }
 
 TEST_CASE("degenerate shapes are skipped and bad sizes rejected") {

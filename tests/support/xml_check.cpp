@@ -83,4 +83,82 @@ std::size_t count_elements(std::string_view doc, std::string_view name) {
     return count;
 }
 
+namespace {
+
+bool is_tag_start(std::string_view doc, std::size_t pos, std::string_view name) {
+    if (doc.substr(pos, name.size() + 1) != "<" + std::string(name)) return false;
+    const std::size_t after = pos + name.size() + 1;
+    return after < doc.size() && (doc[after] == ' ' || doc[after] == '>' || doc[after] == '/' || doc[after] == '\n');
+}
+
+std::string strip_tags(std::string_view inner) {
+    std::string text;
+    bool in_tag = false;
+    for (const char ch : inner) {
+        if (ch == '<') in_tag = true;
+        else if (ch == '>') in_tag = false;
+        else if (!in_tag) text += ch;
+    }
+    return text;
+}
+
+}  // namespace
+
+std::vector<XmlElement> find_elements(std::string_view doc, std::string_view name) {
+    std::vector<XmlElement> out;
+    const std::string open = "<" + std::string(name);
+    const std::string close = "</" + std::string(name) + ">";
+    for (auto pos = doc.find(open); pos != std::string_view::npos; pos = doc.find(open, pos + 1)) {
+        if (!is_tag_start(doc, pos, name)) continue;
+        const auto end = doc.find('>', pos);
+        if (end == std::string_view::npos) break;
+        XmlElement element;
+        std::string_view tag = doc.substr(pos + open.size(), end - pos - open.size());
+        const bool self_closing = !tag.empty() && tag.back() == '/';
+        std::size_t i = 0;
+        while (i < tag.size()) {
+            while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\n' || tag[i] == '/')) ++i;
+            const auto eq = tag.find('=', i);
+            if (eq == std::string_view::npos) break;
+            const auto quote = tag.find('"', eq);
+            const auto quote_end = quote == std::string_view::npos ? quote : tag.find('"', quote + 1);
+            if (quote_end == std::string_view::npos) break;
+            element.attributes[std::string(tag.substr(i, eq - i))] = std::string(tag.substr(quote + 1, quote_end - quote - 1));
+            i = quote_end + 1;
+        }
+        if (!self_closing) {
+            std::size_t depth = 1;
+            std::size_t scan = end + 1;
+            std::size_t inner_end = doc.size();
+            while (scan < doc.size()) {
+                const auto next_open = doc.find(open, scan);
+                const auto next_close = doc.find(close, scan);
+                if (next_close == std::string_view::npos) break;
+                if (next_open != std::string_view::npos && next_open < next_close && is_tag_start(doc, next_open, name)) {
+                    const auto open_end = doc.find('>', next_open);
+                    if (open_end != std::string_view::npos && doc[open_end - 1] != '/') ++depth;
+                    scan = next_open + 1;
+                    continue;
+                }
+                if (--depth == 0) {
+                    inner_end = next_close;
+                    break;
+                }
+                scan = next_close + 1;
+            }
+            element.text = strip_tags(doc.substr(end + 1, inner_end - end - 1));
+        }
+        out.push_back(std::move(element));
+    }
+    return out;
+}
+
+std::vector<XmlElement> elements_with_text(std::string_view doc, std::string_view name, std::string_view text) {
+    std::vector<XmlElement> out;
+    for (XmlElement& e : find_elements(doc, name)) {
+        if (e.text == text) out.push_back(std::move(e));
+    }
+    return out;
+}
+
 }  // namespace pide::plot::test

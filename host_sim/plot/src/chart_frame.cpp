@@ -18,7 +18,8 @@ constexpr double label_size_px = 12.0;
 
 double tick_step(const std::vector<double>& ticks) { return ticks.size() >= 2 ? ticks[1] - ticks[0] : 1.0; }
 
-void draw_tick_label(SvgDocument& doc, Point at, double value, Scale scale, double step, Anchor anchor) {
+/// Draws one tick label and returns its rough width (text_width_px).
+double draw_tick_label(SvgDocument& doc, Point at, double value, Scale scale, double step, Anchor anchor) {
     TextStyle style;
     style.size_px = label_size_px;
     style.anchor = anchor;
@@ -26,12 +27,14 @@ void draw_tick_label(SvgDocument& doc, Point at, double value, Scale scale, doub
         const long exponent = std::lround(std::log10(value));
         if (exponent == 0) {
             doc.text(at, "1", style);
-        } else {
-            doc.text_with_superscript(at, "10", std::to_string(exponent), style);
+            return text_width_px("1", label_size_px);
         }
-    } else {
-        doc.text(at, linear_tick_label(value, step), style);
+        doc.text_with_superscript(at, "10", std::to_string(exponent), style);
+        return text_width_px("10", label_size_px) + text_width_px(std::to_string(exponent), 0.75 * label_size_px);
     }
+    const std::string text = linear_tick_label(value, step);
+    doc.text(at, text, style);
+    return text_width_px(text, label_size_px);
 }
 
 std::vector<double> minor_log_ticks(const Axis& axis) {
@@ -159,11 +162,12 @@ void draw_axes(SvgDocument& doc, const PlotArea& area, const Axis& x, const Axis
         draw_tick_label(doc, {px, area.bottom() + tick_length_px + label_size_px + 2.0}, v, x.scale,
                         tick_step(x_ticks), Anchor::middle);
     }
+    double widest_y_label = 0.0;
     for (const double v : y_ticks) {
         const double py = y.to_pixel(v);
         doc.line({area.left - tick_length_px, py}, {area.left, py}, tick_stroke);
-        draw_tick_label(doc, {area.left - tick_length_px - 3.0, py + 4.0}, v, y.scale, tick_step(y_ticks),
-                        Anchor::end);
+        widest_y_label = std::max(widest_y_label, draw_tick_label(doc, {area.left - tick_length_px - 3.0, py + 4.0}, v,
+                                                                  y.scale, tick_step(y_ticks), Anchor::end));
     }
     if (y.scale == Scale::log10) {
         for (const double v : minor_log_ticks(y)) {
@@ -187,7 +191,9 @@ void draw_axes(SvgDocument& doc, const PlotArea& area, const Axis& x, const Axis
     if (!labels.y_label.empty()) {
         TextStyle rotated = axis_label;
         rotated.rotate_deg = -90.0;
-        doc.text({area.left - 52.0, area.top + 0.5 * area.height}, labels.y_label, rotated);
+        // Left of the widest tick label (rotated text extends about one ascent to the left of x).
+        const double x_at = std::max(14.0, std::min(area.left - 52.0, area.left - tick_length_px - 3.0 - widest_y_label - 6.0));
+        doc.text({x_at, area.top + 0.5 * area.height}, labels.y_label, rotated);
     }
     const double centre = area.left + 0.5 * area.width;
     draw_title(doc, labels.title, centre, area.top - 14.0, title_width_for(doc, centre));
