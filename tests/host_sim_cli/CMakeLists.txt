@@ -1,5 +1,6 @@
-# Tests of the host_sim command line: the library in-process (test_host_sim_cli)
-# and the executable's exit codes and messages (support/expect_exit.cmake).
+# Tests of the host_sim command line: the library in-process (test_host_sim_cli),
+# the executable's exit codes and messages (support/expect_exit.cmake) and the
+# paper page in a headless browser (browser_check.cmake, page_check.html).
 
 pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
   SOURCES synthetic_run.cpp test_options.cpp test_outputs.cpp test_app.cpp
@@ -45,3 +46,12 @@ host_sim_expect("seed in a single run" 2 "option --seed: not used by a single ru
                 --config ${cfg}/quick_case_i.conf --scenario open --seed 3 --out ${out}/seeded)
 host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
                 --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)
+
+# The paper page in a real browser (headless Chromium; skipped when none is installed).
+add_test(NAME "host_sim exe: paper page in a browser"
+         COMMAND ${CMAKE_COMMAND} -DHOST_SIM=$<TARGET_FILE:host_sim> -DCONFIGS=${CMAKE_CURRENT_SOURCE_DIR}/paper_configs
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/browser_paper
+                 -DCHECK_PAGE=${CMAKE_CURRENT_SOURCE_DIR}/page_check.html
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_check.cmake)
+set_tests_properties("host_sim exe: paper page in a browser" PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "no chromium found, skipped" TIMEOUT 400)

@@ -46,7 +46,7 @@ std::string index_html(const IndexPage& page) {
         "*,*::before,*::after{box-sizing:border-box}\n"
         "table{border-collapse:collapse;margin:12px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}\n"
         "td:first-child,th:first-child,td:nth-child(2),th:nth-child(2){text-align:left}th{background:#f2f2f2}\n"
-        ".grid{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:12px}\n"
+        ".grid{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(100%,620px),1fr));gap:12px}\n"
         "figure{margin:0}img{display:block;width:100%;height:auto;border:1px solid #ddd}"
         "figcaption{font-size:14px;color:#444;margin:4px 0 8px}\n"
         "</style>\n</head>\n<body>\n<h1>Delay-compensated backstepping: the paper's experiments</h1>\n<p>" +

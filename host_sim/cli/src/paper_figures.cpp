@@ -33,7 +33,6 @@ LineChart comparison(const std::string& title, Scale scale, const std::string& y
     chart.y_label = y_label;
     chart.y_scale = scale;
     chart.max_log_decades = 20.0;
-    chart.width_px = 900.0;
     return chart;
 }
 
