@@ -216,7 +216,7 @@ void draw_colour_bar(SvgDocument& doc, const PlotArea& bar, const ColourScale& s
     double widest = 0.0;
     if (scale.mapping == ValueMapping::signed_log) {
         // From 0 outwards, a decade label closer than min_gap to the previous one is left out.
-        constexpr double min_gap = 13.0;
+        constexpr double min_gap = 15.0;
         std::vector<double> kept;
         for (const double v : signed_log_ticks(scale)) {
             if (v != 0.0 && std::fabs(pixel_of(v) - pixel_of(0.0)) < min_gap) continue;
