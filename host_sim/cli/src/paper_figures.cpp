@@ -47,7 +47,8 @@ void add_series(LineChart& chart, const std::map<std::string, pide::sim::RunResu
     }
 }
 
-std::string span_of_first(const std::map<std::string, pide::sim::RunResult>& results, const char* folder) {
+/// The run's last trace time, for titles ("30").
+std::string run_length_text(const std::map<std::string, pide::sim::RunResult>& results, const char* folder) {
     const auto& trace = results.at(folder).trace;
     return trace.empty() ? std::string() : compact_number(trace.back().t_s, 4);
 }
@@ -123,7 +124,7 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
     add_series(compensated, results, compensated_runs, norm_series);
     compensated.markers.push_back(finite_time_marker(t_f));
     LineChart inputs = comparison("U(t) with delay compensation, 0 \u2264 t \u2264 " + window + " s of " +
-                                      span_of_first(results, "case_i_compensated") + " s",
+                                      run_length_text(results, "case_i_compensated") + " s",
                                   Scale::linear, input_label);
     inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
     add_series(inputs, results, compensated_runs, input_series);
@@ -136,7 +137,7 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
     add_series(mismatch, results, mismatch_runs, norm_series);
     mismatch.markers.push_back(finite_time_marker(t_f));
     LineChart mismatch_inputs = comparison("U(t), case (i) with delay mismatch, 0 \u2264 t \u2264 " + window + " s of " +
-                                               span_of_first(results, "case_i_compensated") + " s",
+                                               run_length_text(results, "case_i_compensated") + " s",
                                            Scale::linear, input_label);
     mismatch_inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
     add_series(mismatch_inputs, results, mismatch_runs, input_series);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pide/plot/colour_map_chart.hpp"
 #include "pide/plot/surface_chart.hpp"
 #include "pide/plot/text_format.hpp"
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "pide/plot/colour_map_chart.hpp"
+#include "pide/plot/colour_scale.hpp"
 #include "pide/plot/grid_field.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/sim/run_types.hpp"

@@ -25,10 +25,11 @@
 //   inconclusive  otherwise: the power iteration has not converged over the horizon
 // The horizon must be at least minimum_horizon_s = max(3 t_F, kMinWindows W).
 // A configured saturation is not applied: growth per unit time is a property of
-// the linear loop (a saturated loop grows at the open-loop rate from large data
-// whatever the law, and power iteration drives the data large), so verify runs the
-// controller with saturation_enabled = false and says so (saturation_removed).
-// The saturated loop is the same loop while U stays within [lo, hi].
+// the linear loop (the saturated loop is nonlinear, its growth depends on the size
+// of the data, and from random data of unit size its input sits at the limits,
+// whatever the law), so verify runs the controller with saturation_enabled = false
+// and says so (saturation_removed). The saturated loop is the same loop while U
+// stays within [lo, hi].
 #pragma once
 
 #include "pide/gains/config.hpp"
