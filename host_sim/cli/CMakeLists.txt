@@ -10,6 +10,7 @@ add_library(pide_host_sim_cli
   src/options.cpp
   src/output_set.cpp
   src/paper_experiments.cpp
+  src/paper_figures.cpp
   src/run_outputs.cpp
   src/run_plots.cpp
   src/run_summary.cpp

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <ostream>
 #include <stdexcept>
+#include <utility>
 
 #include "pide/cli/app.hpp"
 #include "pide/cli/output_set.hpp"
@@ -102,7 +103,7 @@ int run_single(const Options& options, std::ostream& out) {
                                 ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
                                 (options.faults ? ", with faults" : "");
     OutputSet files(options.out);
-    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption,
+    const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption, options.scenario,
                                                  options.faults ? options.faults->text : std::string());
     files.commit();
     out << summary_text(summary);
@@ -119,7 +120,7 @@ int run_single(const Options& options, std::ostream& out) {
 int run_paper_mode(const Options& options, std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
     OutputSet files(options.out);
-    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out);
+    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out);
     files.commit();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "
@@ -151,6 +152,7 @@ int run_verify(const Options& options, std::ostream& out) {
     for (double g : result.window_growth) out << " " << compact_number(g, 4);
     out << "\n";
     out << "plant_grid = " << result.plant_grid << "\n";
+    if (result.saturation_removed) out << saturation_note(config) << "\n";
     if (!result.plant_period_on_grid) out << "plant_sampling = nearest plant step (the period is not on the grid)\n";
     out << "verdict_reason = " << result.reason << "\n";
     switch (result.verdict) {
@@ -163,6 +165,13 @@ int run_verify(const Options& options, std::ostream& out) {
             return exit_inconclusive;
     }
     return exit_failure;
+}
+
+std::string saturation_note(const pide::gains::Config& config) {
+    const auto [lo, hi] = config.saturation.value_or(std::pair{0.0, 0.0});
+    return "saturation = not applied: the verdict is on the linear loop (the configuration's limits " +
+           compact_number(lo, 6) + ", " + compact_number(hi, 6) +
+           " removed; the saturated loop is the same while U stays within them)";
 }
 
 void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,

@@ -72,6 +72,7 @@ int run_sweep(const Options& options, std::ostream& out) {
     const std::vector<SweepPlot> plots = sweep_plots(result, options.config.filename().string(), accept_below);
     for (const SweepPlot& plot : plots) pide::gains::write_file_atomic(files.staging() / plot.file, plot.svg);
     files.commit();
+    if (result.saturation_removed) out << saturation_note(config) << "\n";
     out << "period d1_offset d2_offset growth verdict\n";
     for (const auto& p : result.points) {
         out << compact_number(p.period_s) << " " << compact_number(p.d1_offset_s) << " "

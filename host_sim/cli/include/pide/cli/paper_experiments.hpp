@@ -10,9 +10,9 @@
 //   case_i_delays_underestimated  paper_case_i.conf    compensated  30     D1 + 0.1, D2 + 0.1
 //   case_i_delays_overestimated   paper_case_i.conf    compensated  30     D1 - 0.1, D2 - 0.1
 // ("underestimated": the design delays are 0.1 below the true ones.)
-// run_paper() writes one folder per run (run_outputs.hpp), comparison plots
-// in DIR (open_vs_nominal.svg, compensated_norms.svg, compensated_inputs.svg,
-// mismatch_norms.svg) and DIR/index.html.
+// run_paper() writes one folder per run (run_outputs.hpp), the comparison and
+// gains figures in DIR (paper_figures.hpp) and DIR/index.html, which links
+// the configurations relative to DIR and the gain tables in DIR/gains/.
 #pragma once
 
 #include <filesystem>
@@ -41,9 +41,11 @@ const std::vector<PaperRun>& paper_runs();
 /// else the source tree's configs/ (built in at compile time).
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given);
 
-/// Runs everything, prints one progress line per run to `progress` (host_sim --paper
-/// writes into an OutputSet's staging folder and moves the set into place).
+/// Runs everything into out_dir, prints one progress line per run to `progress`.
+/// page_dir is where index.html will be read (its links are relative to it):
+/// host_sim --paper writes into an OutputSet's staging folder and moves the set
+/// into page_dir.
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress);
+               std::ostream& progress, const std::filesystem::path& page_dir);
 
 }  // namespace pide::cli
