@@ -3,6 +3,7 @@
 add_library(pide_gains_config STATIC
   src/config.cpp
   src/config_parser.cpp
+  src/observer_grid.cpp
   src/expression.cpp
   src/spline.cpp
   src/table_file.cpp)

@@ -221,7 +221,7 @@ TEST_CASE("outlet FIR: equals the explicit observer and law for random outlet an
     }
 }
 
-TEST_CASE("outlet FIR: default windows are about 1 + D2 + 1 and 2 + D1 + D2 + 1, tails as reported") {
+TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 + D2; tails as reported") {
     constexpr std::size_t kGrid = 100;
     for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         const Setup s = setup(d1, d2, kGrid);
@@ -230,12 +230,32 @@ TEST_CASE("outlet FIR: default windows are about 1 + D2 + 1 and 2 + D1 + D2 + 1,
                         << fir.y_window.window_s << " s, dropped " << fir.y_window.dropped_tail << "), k_u "
                         << fir.k_u.size() << " taps (" << fir.u_window.window_s << " s, dropped "
                         << fir.u_window.dropped_tail << "), implicit gain " << fir.implicit_gain);
-        CHECK(fir.y_window.window_s >= 1.0 + d2 + 0.5);
-        CHECK(fir.y_window.window_s <= 1.0 + d2 + 1.5);
-        CHECK(fir.u_window.window_s >= 2.0 + d1 + d2 + 0.5);
-        CHECK(fir.u_window.window_s <= 2.0 + d1 + d2 + 1.5);
-        CHECK(fir.y_window.dropped_tail <= 1e-8);
-        CHECK(fir.u_window.dropped_tail <= 1e-8);
+        // The continuous observer forgets a source one time unit after it acts: y acts at lags 0
+        // and D2, U at D1 (inlet) and, through the held input's jumps, until D1 + 1 + D2.
+        const auto lags = [](double seconds) { return static_cast<std::size_t>(std::lround(seconds * kGrid)); };
+        CHECK(fir.k_y.size() == lags(1.0 + d2) + 1);
+        CHECK(fir.k_u.size() == lags(2.0 + d1 + d2) + 1);
+        CHECK(fir.y_window.bulk == fir.k_y.size());
+        CHECK(fir.u_window.bulk == fir.k_u.size());
+        CHECK(fir.y_window.window_s == doctest::Approx(1.0 + d2));
+        CHECK(fir.u_window.window_s == doctest::Approx(2.0 + d1 + d2));
+        CHECK(fir.y_window.dropped_tail <= 1e-4);
+        CHECK(fir.u_window.dropped_tail <= 1e-4);
+        const pide::kernels::FirLengthBounds bounds = pide::kernels::outlet_fir_length_bounds(1.0 / kGrid, d1, d2);
+        CHECK(bounds.y_min == fir.k_y.size());
+        CHECK(bounds.u_min == fir.k_u.size());
+        CHECK(bounds.y_max == bounds.y_min + lags(FirOptions{}.horizon_extra_s));
+        CHECK(bounds.u_max == bounds.u_min + lags(FirOptions{}.horizon_extra_s));
+        // A tight tolerance keeps more, never less than the bulk, and at most the horizon.
+        FirOptions tight;
+        tight.tail_tolerance = 1e-8;
+        const OutletFir longer = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, tight);
+        CHECK(longer.k_y.size() > fir.k_y.size());
+        CHECK(longer.k_y.size() <= bounds.y_max);
+        CHECK(longer.k_u.size() >= fir.k_u.size());
+        CHECK(longer.k_u.size() <= bounds.u_max);
+        CHECK(longer.y_window.dropped_tail <= 1e-8);
+        CHECK(longer.u_window.dropped_tail <= 1e-8);
         // Dropped: the tail beyond the cut, recomputed from the uncut response.
         FirOptions uncut;
         uncut.tail_tolerance = 0.0;

@@ -31,7 +31,7 @@ std::vector<Output> requested_outputs(const cli::Options& options) {
     std::vector<Output> outputs{{"--out", options.header_path}};
     if (options.report_path) outputs.push_back({"--report", *options.report_path});
     if (options.csv_directory)
-        for (const char* name : {"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
+        for (const std::string& name : gains::csv_file_names())
             outputs.push_back({"--csv", std::filesystem::path(*options.csv_directory) / name});
     return outputs;
 }
@@ -102,11 +102,7 @@ int run(const cli::Options& options) {
         if (options.csv_directory)
             for (auto& [name, text] : gains::csv_files(generated))
                 files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
-        const gains::TableSizes sizes = *gains::table_sizes(config);
-        summary = "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
-                  gains::shortest_decimal(generated.solve.error_estimate) + ", " + std::to_string(sizes.entries()) +
-                  " table entries, " + std::to_string(gains::law_shape(config).tap_count()) + " taps per step, " +
-                  std::to_string(sizes.bytes()) + " of " + std::to_string(config.max_table_bytes) + " table bytes";
+        summary = gains::generation_summary(generated);
     } catch (const gains::NumericalError& error) {
         return fail(outputs, error.what(), cli::kExitNumerical);
     } catch (const gains::ConfigError& error) {

@@ -6,6 +6,7 @@
 namespace pide::gains {
 
 std::size_t Config::reconstruction_factor() const {
+    if (feedback == pide::Feedback::outlet) return 1;
     return pide::layout::reconstruction_factor(sensor_count, period_s, reconstruction == Reconstruction::automatic);
 }
 

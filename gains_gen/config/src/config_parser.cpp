@@ -13,6 +13,7 @@
 #include "pide/gains/fnv1a.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
+#include "pide/gains/observer_grid.hpp"
 #include "pide/gains/table_file.hpp"
 #include "pide/layout.hpp"
 #include "text.hpp"
@@ -29,10 +30,10 @@ constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
-constexpr std::array<std::string_view, 20> kKnownKeys{
+constexpr std::array<std::string_view, 22> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
-    "tolerance", "max_grid", "source_correction", "max_table_bytes"};
+    "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance"};
 
 constexpr std::array<std::string_view, 88> kCppKeywords{
     "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
@@ -95,7 +96,8 @@ public:
         config.period_s = positive_number("period");
         check_history_lag("D1", config.input_delay_s, config.period_s, "input history");
         check_history_lag("D2", config.state_delay_s, config.period_s, "outlet history");
-        config.sensor_count = integer_at_least("sensors", 3);
+        parse_feedback(config);
+        config.sensor_count = config.feedback == pide::Feedback::outlet ? 1 : integer_at_least("sensors", 3);
         if (has("grid")) config.grid = integer_in("grid", 4, kLargestGrid, kGridLimitReason);
         if (has("max_grid")) config.max_grid = integer_in("max_grid", kSmallestMaxGrid, kLargestGrid, kGridLimitReason);
         if (has("tolerance")) {
@@ -196,6 +198,37 @@ private:
         fail(at(key), key + " = " + three_significant(ratio) +
                           " periods is within pide::layout's whole-number tolerance (1e-9) of 0: the controller's " +
                           history + " would have no lag but 0; use a longer " + key + " or a shorter period");
+    }
+
+    /// feedback = state | outlet. Outlet feedback measures the outlet alone: the keys of the
+    /// sensors along the plant are refused (not ignored), the period must fit the observer
+    /// grid (pide/gains/observer_grid.hpp), and filter_tolerance is read. filter_tolerance
+    /// with state feedback is refused likewise.
+    void parse_feedback(Config& config) const {
+        config.feedback = choice<pide::Feedback, 2>(
+            "feedback", {{{"state", pide::Feedback::state}, {"outlet", pide::Feedback::outlet}}}, pide::Feedback::state);
+        if (config.feedback == pide::Feedback::state) {
+            if (has("filter_tolerance"))
+                fail(at("filter_tolerance"), "applies to feedback = outlet only (the cut of its two filters); remove "
+                                             "it or set feedback = outlet");
+            return;
+        }
+        const std::string outlet = "feedback = outlet (line " + std::to_string(at("feedback").line) + ")";
+        if (has("sensors"))
+            fail(at("sensors"), outlet + " measures the outlet y = u(1, t) alone, so the controller has no sensors "
+                                         "along the plant: remove 'sensors' or set feedback = state");
+        for (const char* key : {"reconstruction", "source_correction"})
+            if (has(key))
+                fail(at(key), outlet + " has no sensors along the plant: the transport reconstruction between them "
+                                       "and its source-term correction do not exist; remove '" + std::string(key) +
+                                  "' or set feedback = state");
+        if (has("filter_tolerance")) {
+            config.filter_tolerance = number("filter_tolerance");
+            if (!(config.filter_tolerance >= 0.0 && config.filter_tolerance < 1.0))
+                fail(at("filter_tolerance"), "must be >= 0 and < 1");
+        }
+        const std::string problem = observer_grid_problem(config.period_s, config.input_delay_s, config.state_delay_s);
+        if (!problem.empty()) fail(at("period"), problem);
     }
 
     std::size_t integer_at_least(const std::string& key, std::size_t minimum) const {

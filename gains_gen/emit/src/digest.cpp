@@ -41,7 +41,8 @@ std::string canonical_form(const Config& config) {
     line("D1", shortest_decimal(config.input_delay_s));
     line("D2", shortest_decimal(config.state_delay_s));
     line("period", shortest_decimal(config.period_s));
-    line("sensors", std::to_string(config.sensor_count));
+    const bool outlet = config.feedback == pide::Feedback::outlet;
+    if (!outlet) line("sensors", std::to_string(config.sensor_count));
     line("grid", config.grid ? std::to_string(*config.grid) : "auto");
     line("tolerance", shortest_decimal(config.relative_tolerance));
     line("max_grid", std::to_string(config.max_grid));
@@ -52,9 +53,16 @@ std::string canonical_form(const Config& config) {
     line("saturation", config.saturation ? shortest_decimal(config.saturation->first) + "," +
                                                shortest_decimal(config.saturation->second)
                                          : "none");
-    line("reconstruction", config.reconstruction == Reconstruction::automatic ? "auto" : "off");
-    line("source_correction", config.source_correction ? "on" : "off");
+    if (!outlet) {
+        line("reconstruction", config.reconstruction == Reconstruction::automatic ? "auto" : "off");
+        line("source_correction", config.source_correction ? "on" : "off");
+    }
     line("allow_discontinuous_kernels", config.allow_discontinuous_kernels ? "true" : "false");
+    // Outlet feedback only, so that the digests of state-feedback configurations stay as they were.
+    if (outlet) {
+        line("feedback", pide::feedback_name(config.feedback));
+        line("filter_tolerance", shortest_decimal(config.filter_tolerance));
+    }
     return text;
 }
 

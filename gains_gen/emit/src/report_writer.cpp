@@ -4,6 +4,7 @@
 
 #include "pide/gains/digest.hpp"
 #include "pide/gains/number_format.hpp"
+#include "pide/gains/table_budget.hpp"
 
 namespace pide::gains {
 
@@ -53,8 +54,39 @@ std::string report_json(const Generated& generated) {
     field("table_bytes", std::to_string(values * scalar_bytes));
     field("max_table_bytes", std::to_string(generated.config.max_table_bytes));
     field("table_sizes", sizes + "}");
-    field("taps_per_step", std::to_string(law_shape(generated.config).tap_count()), true);
+    field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
+    if (generated.outlet) {
+        const OutletDesign& design = *generated.outlet;
+        field("observer_grid", std::to_string(design.observer_grid));
+        field("gain_grid", std::to_string(design.gain.grid()));
+        field("observer_rank", std::to_string(design.observer_rank));
+        field("filter_tolerance", shortest_decimal(generated.config.filter_tolerance));
+        field("filter_seconds", shortest_decimal(design.seconds));
+        const auto window = [](const pide::kernels::FirWindow& w) {
+            return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
+                   ", \"bulk_taps\": " + std::to_string(w.bulk) + ", \"dropped_tail\": " +
+                   shortest_decimal(w.dropped_tail) + ", \"peak\": " + shortest_decimal(w.peak) + "}";
+        };
+        field("outlet_filter", window(design.y_window));
+        field("input_filter", window(design.u_window));
+    }
+    field("taps_per_step", std::to_string(law_shape(generated).tap_count()), true);
     return text + "}\n";
+}
+
+std::string generation_summary(const Generated& generated) {
+    const TableSizes sizes = table_sizes(generated);
+    std::string filters;
+    if (generated.outlet) {
+        const OutletDesign& design = *generated.outlet;
+        filters = "outlet filters k_y " + std::to_string(design.y_window.length) + " + k_u " +
+                  std::to_string(design.u_window.length) + " taps (" + three_significant(design.y_window.window_s) +
+                  " s + " + three_significant(design.u_window.window_s) + " s), ";
+    }
+    return "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
+           shortest_decimal(generated.solve.error_estimate) + ", " + filters + std::to_string(sizes.entries()) +
+           " table entries, " + std::to_string(law_shape(generated).tap_count()) + " taps per step, " +
+           std::to_string(sizes.bytes()) + " of " + std::to_string(generated.config.max_table_bytes) + " table bytes";
 }
 
 }  // namespace pide::gains

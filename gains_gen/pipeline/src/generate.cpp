@@ -1,5 +1,7 @@
 #include "pide/gains/generate.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -7,6 +9,8 @@
 #include <vector>
 
 #include "pide/gains/number_format.hpp"
+#include "pide/gains/observer_grid.hpp"
+#include "pide/gains/table_budget.hpp"
 
 namespace pide::gains {
 
@@ -159,10 +163,56 @@ pide::GainsSettings gains_settings(const Config& config) {
     s.saturation_hi = config.saturation ? config.saturation->second : 0.0;
     s.reconstruction_factor = config.reconstruction_factor();
     s.source_correction = config.source_correction_active();
+    s.feedback = config.feedback;
+    return s;
+}
+
+pide::GainsSettings gains_settings(const Generated& generated) {
+    pide::GainsSettings s = gains_settings(generated.config);
+    if (s.feedback == pide::Feedback::outlet) {
+        s.outlet_filter_length = generated.filter.k_y.size();
+        s.input_filter_length = generated.filter.k_u.size();
+    }
     return s;
 }
 
 pide::LawShape law_shape(const Config& config) { return pide::law_shape(gains_settings(config)); }
+pide::LawShape law_shape(const Generated& generated) { return pide::law_shape(gains_settings(generated)); }
+
+std::size_t outlet_gain_grid(std::size_t observer_grid) {
+    constexpr std::size_t kMultiple = 4;
+    constexpr std::size_t kLargest = 4096;
+    const std::size_t multiple = std::max<std::size_t>(1, std::min(kMultiple, kLargest / std::max<std::size_t>(observer_grid, 1)));
+    return multiple * observer_grid;
+}
+
+namespace {
+
+/// The observer gain and the two filters of an outlet-feedback configuration.
+void design_outlet(Generated& generated) {
+    const Config& config = generated.config;
+    const std::optional<std::size_t> grid = observer_grid(config.period_s, config.input_delay_s, config.state_delay_s);
+    if (!grid) throw key_error(config, "period", observer_grid_problem(config.period_s, config.input_delay_s, config.state_delay_s));
+    const auto start = std::chrono::steady_clock::now();
+    pide::kernels::ObserverGain gain = pide::kernels::solve_observer_gain(config.plant(), outlet_gain_grid(*grid));
+    if (!gain.all_finite()) {
+        const std::string key = config.key_sites.count("f_table") != 0 ? "f_table" : "f";
+        throw NumericalError(key_error(config, key, "numerical failure: the observer gain P is not finite on grid " +
+                                                        std::to_string(gain.grid()) + " (max |p| " +
+                                                        shortest_decimal(gain.max_abs_injection()) + ")")
+                                 .what());
+    }
+    pide::kernels::FirOptions options;
+    options.tail_tolerance = config.filter_tolerance;
+    pide::kernels::OutletFir fir =
+        pide::kernels::outlet_fir(generated.solve.solution, gain, config.period_s, config.quadrature, options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    generated.filter.k_y = std::move(fir.k_y);
+    generated.filter.k_u = std::move(fir.k_u);
+    generated.outlet = OutletDesign{std::move(gain), fir.y_window, fir.u_window, fir.observer_grid, fir.observer_rank, seconds};
+}
+
+}  // namespace
 
 Generated generate(const Config& config) {
     pide::kernels::AutoOptions options;
@@ -179,13 +229,14 @@ Generated generate(const Config& config) {
                              shortest_decimal(config.relative_tolerance) + " within max_grid = " +
                              std::to_string(config.max_grid) + " (estimate " + shortest_decimal(solve.error_estimate) +
                              " at grid " + std::to_string(solve.grid) + "); raise max_grid or tolerance");
-    const pide::LawShape shape = law_shape(config);
-    const pide::TableLengths lengths = pide::table_lengths(gains_settings(config));
-    pide::kernels::ControllerTables tables = pide::kernels::sample_tables(
-        solve.solution, config.period_s, config.sensor_count, config.reconstruction_factor());
-    Generated generated{config, std::move(solve), std::move(tables), {}, {}};
+    const bool outlet = config.feedback == pide::Feedback::outlet;
+    Generated generated{config, std::move(solve), {}, {}, {}, {}};
+    if (!outlet)
+        generated.tables = pide::kernels::sample_tables(generated.solve.solution, config.period_s, config.sensor_count,
+                                                        config.reconstruction_factor());
     // The kernel samples first (the correction reads j1 as stored), then the coefficient tables.
     auto check_tables = [&](pide::TableGroup group) {
+        const pide::TableLengths lengths = pide::table_lengths(gains_settings(generated));
         for (const pide::GainsTableSpec& spec : pide::kGainsTables)
             if (spec.group == group)
                 check_table(config, generated.table(spec.table), lengths[spec.table], spec.name,
@@ -193,8 +244,12 @@ Generated generate(const Config& config) {
     };
     check_tables(pide::TableGroup::kernel);
     const std::vector<double> j1 = as_stored(config, generated.tables.j1);
-    generated.correction = pide::gains::build_source_correction(shape, j1.data(), config.c, config.f);
+    generated.correction = pide::gains::build_source_correction(law_shape(config), j1.data(), config.c, config.f);
     check_tables(pide::TableGroup::correction);
+    if (outlet) {
+        design_outlet(generated);
+        check_table_budget(generated);
+    }
     check_tables(pide::TableGroup::filter);
     return generated;
 }

@@ -31,17 +31,85 @@ std::string budget_text(const Config& config) {
     return budget + " (line " + std::to_string(site->second.line) + ")";
 }
 
-}  // namespace
+std::size_t scalar_bytes(const Config& config) { return config.scalar_is_double ? sizeof(double) : sizeof(float); }
 
-std::optional<TableSizes> table_sizes(const Config& config) {
-    if (!(entry_bound(config) <= kCountableEntries)) return std::nullopt;
+/// The filter lengths with k_y, k_u at the bounds' minimum (bulk) or maximum (horizon).
+TableSizes outlet_sizes(const Config& config, bool largest) {
+    pide::kernels::FirOptions options;
+    options.tail_tolerance = config.filter_tolerance;
+    const pide::kernels::FirLengthBounds bounds =
+        pide::kernels::outlet_fir_length_bounds(config.period_s, config.input_delay_s, config.state_delay_s, options);
     TableSizes sizes;
-    sizes.lengths = pide::table_lengths(gains_settings(config));
-    sizes.scalar_bytes = config.scalar_is_double ? sizeof(double) : sizeof(float);
+    sizes.lengths[pide::GainsTable::k_y] = largest ? bounds.y_max : bounds.y_min;
+    sizes.lengths[pide::GainsTable::k_u] = largest ? bounds.u_max : bounds.u_min;
+    sizes.scalar_bytes = scalar_bytes(config);
+    sizes.exact = false;
     return sizes;
 }
 
+/// Outlet: an upper bound of y_max + u_max in double, (1 + D2 + 2 + D1 + D2 + 2 extra)/T + 2.
+double outlet_entry_bound(const Config& config) {
+    const double extra_s = pide::kernels::FirOptions{}.horizon_extra_s;
+    return (3.0 + config.input_delay_s + 2.0 * config.state_delay_s + 2.0 * extra_s) / config.period_s + 4.0;
+}
+
+std::string filter_text(const TableSizes& sizes) {
+    return "k_y " + std::to_string(sizes.lengths[pide::GainsTable::k_y]) + " and k_u " +
+           std::to_string(sizes.lengths[pide::GainsTable::k_u]) + " taps";
+}
+
+}  // namespace
+
+std::optional<TableSizes> table_sizes(const Config& config) {
+    if (config.feedback == pide::Feedback::outlet) {
+        if (!(outlet_entry_bound(config) <= kCountableEntries)) return std::nullopt;
+        return outlet_sizes(config, true);
+    }
+    if (!(entry_bound(config) <= kCountableEntries)) return std::nullopt;
+    TableSizes sizes;
+    sizes.lengths = pide::table_lengths(gains_settings(config));
+    sizes.scalar_bytes = scalar_bytes(config);
+    return sizes;
+}
+
+TableSizes table_sizes(const Generated& generated) {
+    TableSizes sizes;
+    sizes.lengths = pide::table_lengths(gains_settings(generated));
+    sizes.scalar_bytes = scalar_bytes(generated.config);
+    return sizes;
+}
+
+void check_table_budget(const Generated& generated) {
+    const Config& config = generated.config;
+    if (config.feedback != pide::Feedback::outlet) return;
+    const TableSizes sizes = table_sizes(generated);
+    if (sizes.bytes() <= config.max_table_bytes) return;
+    const TableSizes bulk = outlet_sizes(config, false);
+    const bool tolerance_set = config.key_sites.count("filter_tolerance") != 0;
+    throw key_error(config, tolerance_set ? "filter_tolerance" : "period",
+                    "the outlet filters take " + std::to_string(sizes.bytes()) + " bytes (" + filter_text(sizes) +
+                        " of " + (config.scalar_is_double ? "double" : "float") + ", cut at filter_tolerance = " +
+                        shortest_decimal(config.filter_tolerance) + "), more than " + budget_text(config) +
+                        "; their bulk alone takes " + std::to_string(bulk.bytes()) + " bytes (" + filter_text(bulk) +
+                        "): raise filter_tolerance, use a longer period, or raise max_table_bytes");
+}
+
 void check_table_budget(const Config& config) {
+    if (config.feedback == pide::Feedback::outlet) {
+        if (outlet_entry_bound(config) <= kCountableEntries) {
+            const TableSizes bulk = outlet_sizes(config, false);
+            if (bulk.bytes() <= config.max_table_bytes) return;
+            throw key_error(config, "period",
+                            "the outlet filters would take at least " + std::to_string(bulk.bytes()) + " bytes (" +
+                                filter_text(bulk) + " of " + (config.scalar_is_double ? "double" : "float") +
+                                ": their bulk, 1 + D2 and 2 + D1 + D2 in periods), more than " + budget_text(config) +
+                                "; their lengths follow from period, " + site_of(config, "D1") + ", " +
+                                site_of(config, "D2") + ": use a longer period or shorter delays, or raise max_table_bytes");
+        }
+        throw key_error(config, "period",
+                        "the outlet filters would need more than " + shortest_decimal(kCountableEntries) +
+                            " values, far more than " + budget_text(config));
+    }
     const std::optional<TableSizes> sizes = table_sizes(config);
     if (sizes && sizes->bytes() <= config.max_table_bytes) return;
     const std::string scalar = config.scalar_is_double ? "double" : "float";

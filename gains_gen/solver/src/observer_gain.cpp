@@ -110,6 +110,22 @@ double ObserverGain::injection(double x) const {
     return -detail::interpolate(last_level, 0, grid_, t);
 }
 
+double ObserverGain::kernel(double x, double y) const {
+    const double m = static_cast<double>(grid_);
+    const double v = std::clamp(y, 0.0, 1.0) * m;
+    const double t = std::min(std::clamp(x, 0.0, 1.0) * m, v);
+    const std::size_t j = std::min(static_cast<std::size_t>(v), grid_ - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(t), j);
+    const double a = t - static_cast<double>(i), b = v - static_cast<double>(j);
+    const double p00 = kernel_node(i, j), p11 = kernel_node(i + 1, j + 1);
+    if (a <= b) {
+        const double p01 = kernel_node(i, j + 1);  // the triangle above the diagonal of the cell
+        return p00 + b * (p01 - p00) + a * (p11 - p01);
+    }
+    const double p10 = kernel_node(i + 1, j);  // i < j here: the cell is off the diagonal
+    return p00 + a * (p10 - p00) + b * (p11 - p10);
+}
+
 double ObserverGain::max_abs_injection() const {
     double largest = 0.0;
     for (std::size_t i = 0; i <= grid_; ++i) largest = std::max(largest, std::abs(injection_node(i)));

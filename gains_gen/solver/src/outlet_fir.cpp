@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "pide/layout.hpp"
 
 namespace pide::kernels {
 namespace {
@@ -38,6 +41,7 @@ FirWindow cut(const std::vector<double>& values, std::size_t min_length, double 
     std::size_t length = std::min(std::max<std::size_t>(min_length, 1), count);
     while (length < count && suffix[length] > tolerance * (suffix[0] - suffix[length])) ++length;
     FirWindow window;
+    window.bulk = min_length;
     window.length = length;
     window.window_s = static_cast<double>(length - 1) * period_s;
     const double kept_sum = suffix[0] - suffix[length];
@@ -48,7 +52,54 @@ FirWindow cut(const std::vector<double>& values, std::size_t min_length, double 
     return window;
 }
 
+/// The bulk of each response (the cut never goes shorter) and the computed horizon.
+FirLengthBounds bounds_of(std::size_t n, std::size_t d1, std::size_t d2, std::size_t extra, std::size_t y_lags,
+                          std::size_t u_lags, bool input_jumps) {
+    FirLengthBounds b;
+    // y: the injection (lag 0) and the delayed outlet (lag d2) leave the observer N steps later.
+    b.y_min = std::max(n + d2 + 1, y_lags);
+    // U: the inlet at lag d1, transported to the outlet by d1 + N; with the held input's jumps
+    // tracked, every node of that characteristic is a source (gone N steps later), and the
+    // outlet's jump enters the law's outlet history (lags up to d1 + N + d2) and the
+    // observer's delayed outlet at lag d1 + N + d2 (gone N steps later).
+    b.u_min = std::max(input_jumps ? 2 * n + d1 + d2 + 1 : n + d1 + 1, u_lags);
+    b.y_max = b.y_min + extra;
+    b.u_max = b.u_min + extra;
+    return b;
+}
+
+std::size_t extra_steps(double horizon_extra_s, double period_s) {
+    return static_cast<std::size_t>(std::ceil(horizon_extra_s / period_s - 1e-9));
+}
+
+void check_options(const FirOptions& options) {
+    if (!(options.tail_tolerance >= 0.0))
+        throw std::invalid_argument("pide::kernels::outlet_fir: tail_tolerance must be >= 0");
+    if (!(options.horizon_extra_s >= 0.0) || !std::isfinite(options.horizon_extra_s))
+        throw std::invalid_argument("pide::kernels::outlet_fir: horizon_extra_s must be finite and >= 0");
+}
+
+/// n when value / period_s is a whole number >= 1 (pide::layout's tolerance), else throws.
+std::size_t whole_steps(double value, double period_s, const char* what) {
+    const bool countable = period_s > 0.0 && std::isfinite(period_s) && value / period_s <= 1e15;
+    const layout::DelayGrid grid = countable ? layout::delay_grid(value, period_s) : layout::DelayGrid{};
+    if (!countable || grid.end_fraction > 0.0 || grid.whole_lags == 0)
+        throw std::invalid_argument(std::string("pide::kernels::outlet_fir_length_bounds: ") + what +
+                                    " / T must be a whole number >= 1");
+    return grid.whole_lags;
+}
+
 }  // namespace
+
+FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, double state_delay_s,
+                                         const FirOptions& options) {
+    check_options(options);
+    const std::size_t n = whole_steps(1.0, period_s, "1");
+    const std::size_t d1 = whole_steps(input_delay_s, period_s, "D1");
+    const std::size_t d2 = whole_steps(state_delay_s, period_s, "D2");
+    return bounds_of(n, d1, d2, extra_steps(options.horizon_extra_s, period_s), d2 + 1, d1 + 1,
+                     options.observer.track_input_jumps);
+}
 
 double OutletFir::control(const double* outlet, const double* input) const {
     double sum = 0.0;
@@ -59,15 +110,12 @@ double OutletFir::control(const double* outlet, const double* input) const {
 
 OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, double period_s, Quadrature rule,
                      const FirOptions& options) {
-    if (!(options.tail_tolerance >= 0.0))
-        throw std::invalid_argument("pide::kernels::outlet_fir: tail_tolerance must be >= 0");
-    if (!(options.horizon_extra_s >= 0.0) || !std::isfinite(options.horizon_extra_s))
-        throw std::invalid_argument("pide::kernels::outlet_fir: horizon_extra_s must be finite and >= 0");
+    check_options(options);
     OutletObserver observer(solution, gain, period_s, rule, options.observer);
     const std::size_t n = observer.grid();
     const std::size_t d1 = observer.input_delay_steps();
     const std::size_t d2 = observer.state_delay_steps();
-    const auto extra = static_cast<std::size_t>(std::ceil(options.horizon_extra_s / period_s - 1e-9));
+    const std::size_t extra = extra_steps(options.horizon_extra_s, period_s);
 
     OutletFir fir;
     fir.observer_grid = n;
@@ -76,15 +124,12 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     fir.state_delay_steps = d2;
     fir.observer_rank = observer.rank();
 
-    const std::size_t y_lags = observer.law().outlet.size();
-    const std::size_t u_lags = observer.law().input.size();
-    const Response y_response = impulse_response(observer, true, n + d2 + 1 + extra, n + d2 + 1);
-    // A held input's step reaches the outlet after d1 + N and, through the delayed outlet's
-    // mean, the source d2 later.
-    const std::size_t u_bulk = n + d1 + 1 + (observer.tracks_input_jumps() ? d2 + n + 1 : 0);
-    const Response u_response = impulse_response(observer, false, u_bulk + extra, u_bulk);
-    fir.y_window = cut(y_response.values, y_lags, options.tail_tolerance, period_s, fir.k_y);
-    fir.u_window = cut(u_response.values, u_lags, options.tail_tolerance, period_s, fir.k_u);
+    const FirLengthBounds bounds = bounds_of(n, d1, d2, extra, observer.law().outlet.size(), observer.law().input.size(),
+                                             observer.tracks_input_jumps());
+    const Response y_response = impulse_response(observer, true, bounds.y_max, bounds.y_min);
+    const Response u_response = impulse_response(observer, false, bounds.u_max, bounds.u_min);
+    fir.y_window = cut(y_response.values, bounds.y_min, options.tail_tolerance, period_s, fir.k_y);
+    fir.u_window = cut(u_response.values, bounds.u_min, options.tail_tolerance, period_s, fir.k_u);
     fir.implicit_gain = 1.0 / (1.0 - fir.k_u[0]);
     fir.law = observer.law_sampling();
     return fir;

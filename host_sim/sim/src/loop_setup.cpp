@@ -13,6 +13,10 @@
 namespace pide::sim {
 
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings) {
+    if (config.feedback == pide::Feedback::outlet)
+        throw std::invalid_argument(config.source_path + ": feedback = outlet: host_sim runs the state-feedback "
+                                    "controller (pide::Controller) only; the outlet controller of a gains_gen header "
+                                    "is pide::OutletController");
     const double d1 = settings.d1_true_s.value_or(config.input_delay_s);
     const double d2 = settings.d2_true_s.value_or(config.state_delay_s);
     if (!(d1 > 0.0) || !(d2 > 0.0) || !(d1 <= kMaxTrueDelay) || !(d2 <= kMaxTrueDelay))

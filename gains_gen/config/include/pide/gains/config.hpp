@@ -7,6 +7,13 @@
 //     D2 = 2                          state delay [s], >= 1e-9 period                          required
 //     period = 0.001                  controller period T [s], > 0   required
 //     sensors = 101                   point sensors on [0, 1], ends included, >= 3   required
+//                                     for feedback = state; refused for outlet
+//     feedback = state                state (the sensors) | outlet (y = u(1, t) alone, an observer
+//                                     folded into two FIR filters; docs/numerics.md section 7):
+//                                     outlet needs 1/T, D1/T, D2/T whole (observer_grid.hpp) and
+//                                     refuses sensors, reconstruction and source_correction
+//     filter_tolerance = 1e-4         outlet: dropped tail of each filter past its bulk,
+//                                     0 <= tol < 1 (pide::kernels::FirOptions::tail_tolerance)
 //     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
 //     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
 //     scalar = float                  float | double
@@ -40,8 +47,9 @@
 #include <utility>
 #include <vector>
 
-#include "pide/quadrature.hpp"
+#include "pide/gains_format.hpp"
 #include "pide/kernels.hpp"
+#include "pide/quadrature.hpp"
 
 namespace pide::gains {
 
@@ -86,6 +94,8 @@ struct Config {
     bool source_correction = true;  ///< as configured; see source_correction_active()
     bool allow_discontinuous_kernels = false;
     std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
+    pide::Feedback feedback = pide::Feedback::state;  ///< outlet: sensor_count 1, no reconstruction
+    double filter_tolerance = pide::kernels::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
 
     struct KeySite {
         std::size_t line = 0;
@@ -93,7 +103,7 @@ struct Config {
     };
     std::map<std::string, KeySite, std::less<>> key_sites;  ///< where each key of the file was set
 
-    std::size_t reconstruction_factor() const;  ///< pide::layout::reconstruction_factor
+    std::size_t reconstruction_factor() const;  ///< pide::layout::reconstruction_factor; 1 for outlet feedback
     bool source_correction_active() const;      ///< source_correction and reconstruction_factor() > 1
     pide::kernels::Plant plant() const;
 };

@@ -8,7 +8,10 @@
 // the FNV-1a 64 digest of their bytes (so moving a table file does not change
 // the digest, editing it does). Comments, blank lines, spacing and key order
 // of the file do not change it, nor does max_table_bytes (a check of
-// gains_gen that does not change the header).
+// gains_gen that does not change the header). Outlet feedback has no sensors,
+// reconstruction and source_correction lines and ends with feedback=outlet and
+// filter_tolerance=...; a state-feedback configuration has no such lines (its
+// digest is that of the format before outlet feedback).
 #pragma once
 
 #include <cstdint>

@@ -3,11 +3,14 @@
 // Layout of the generated text:
 //
 //     // banner: canonical configuration, digest, solver grid and error estimate
+//     //         (outlet feedback: observer and gain grids, the filters' taps and windows)
 //     #pragma once, includes
 //     namespace <ns> {
 //     format_version, config_digest, Scalar, delays, period, sensor_count,
 //     quadrature, filter, saturation, reconstruction_factor, table sizes,
-//     j1, g1, j0                         std::array<Scalar, N>, shortest round-trip literals
+//     j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u
+//                                        std::array<Scalar, N>, shortest round-trip literals
+//                                        (the tables of the other feedback kind have N = 0)
 //     struct Gains { the same names as static constexpr members };
 //     }
 //

@@ -10,8 +10,23 @@
 // pide::gains::build_source_correction of the law shape, c, f and j1 as the
 // header stores it (rounded to the header's scalar); otherwise both tables are
 // empty.
+//
+// Outlet feedback (config.feedback == outlet) solves the same kernels, then the
+// observer gain P on outlet_gain_grid(N) (N = 1/T) and the two filters of
+// pide::kernels::outlet_fir with the law's quadrature and config.filter_tolerance:
+//
+//     gain   = pide::kernels::solve_observer_gain(config.plant(), outlet_gain_grid(N))
+//     fir    = pide::kernels::outlet_fir(solve.solution, gain, T, quadrature, {filter_tolerance})
+//     filter = {fir.k_y, fir.k_u}
+//
+// The kernel and correction tables are then empty, and the filter lengths are
+// known only now: gains_settings(generated) carries them, gains_settings(config)
+// has them 0. generate() checks the filters against max_table_bytes
+// (check_table_budget(generated), pide/gains/table_budget.hpp).
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -35,22 +50,43 @@ struct OutletFilter {
     std::vector<double> k_u;  ///< weights of U(t - l T), l = 0..L_u-1 (k_u[0]: the implicit term)
 };
 
+/// How the outlet filters were made (outlet feedback only).
+struct OutletDesign {
+    pide::kernels::ObserverGain gain;            ///< P and p = -P(., 1) on gain.grid() intervals
+    pide::kernels::FirWindow y_window, u_window;  ///< the cut of k_y and k_u
+    std::size_t observer_grid = 0;               ///< N = 1/T, the observer's intervals
+    std::size_t observer_rank = 0;               ///< rank of f on the observer grid, 0 = dense
+    double seconds = 0.0;                        ///< wall time of the gain and the filters
+};
+
+/// The grid of the observer gain P for observer grid N: 4N, or the largest multiple of N up to
+/// 4096 intervals, at least N. On a multiple of N the observer reads p at nodes; 4N makes the
+/// gain's error 16 times smaller than the observer's own (O(T^2) both). The sampled loop does
+/// not tell N from 8N at T = 0.01 (docs/numerics.md section 7).
+std::size_t outlet_gain_grid(std::size_t observer_grid);
+
 struct Generated {
     Config config;
     pide::kernels::AutoSolve solve;
     pide::kernels::ControllerTables tables;
     pide::gains::SourceCorrectionTables correction;
-    OutletFilter filter;  ///< outlet feedback only
+    OutletFilter filter;                 ///< outlet feedback only
+    std::optional<OutletDesign> outlet;  ///< outlet feedback only
 
     /// The header's tables in pide::kGainsTables order.
     const std::vector<double>& table(pide::GainsTable t) const;
 };
 
-/// The header's settings of a configuration (its scalar constants).
+/// The header's settings of a configuration (its scalar constants); for outlet
+/// feedback without the filter lengths, which only generate() knows.
 pide::GainsSettings gains_settings(const Config& config);
+/// The header's settings of a generation: gains_settings(config) with the filter lengths.
+pide::GainsSettings gains_settings(const Generated& generated);
 
 /// The firmware's law shape of a configuration: pide::law_shape(gains_settings(config)).
 pide::LawShape law_shape(const Config& config);
+/// The firmware's law shape of a generation (the one for outlet feedback).
+pide::LawShape law_shape(const Generated& generated);
 
 /// Throws NumericalError; ConfigError (naming the key) when c or f is not
 /// finite at a point the kernel solver samples.

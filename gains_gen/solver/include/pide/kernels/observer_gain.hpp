@@ -52,6 +52,9 @@ public:
     double injection_node(std::size_t i) const { return -kernel_node(i, grid_); }
     /// p(x) by cubic Lagrange interpolation on the nodes (exact on nodes), x in [0, 1].
     double injection(double x) const;
+    /// P(x, y), 0 <= x <= y <= 1, linear on the triangles of the grid (each cell split along
+    /// its diagonal, so that the diagonal cells use nodes with i <= j only); exact on nodes.
+    double kernel(double x, double y) const;
     /// max |p| over the nodes.
     double max_abs_injection() const;
     /// False when any stored value is NaN or infinite.

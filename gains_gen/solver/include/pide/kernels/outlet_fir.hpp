@@ -12,19 +12,33 @@
 // k_u[l] = R_l after a unit input at step 0 (U_0 = 1 given, not solved), y = 0, so k_u[0] is
 // the law's lag-0 input weight (c_0 for the firmware sampling). The impulse is applied to an
 // observer that was at rest at step -1, so the implicit half step into t_0 belongs to the
-// response. The y response reaches the discretisation level after 1 + D2; the U response
-// after 1 + D1, or, with the held input's jumps tracked (the default), after
-// 2 + D1 + D2: a step of U reaches the outlet at D1 + 1, and the observer's delayed
-// outlet term uses the outlet's mean across it D2 later. Both are computed up to that
-// length plus horizon_extra_s (stopping once the estimate is 1e-17 of its peak) and cut at
-// the shortest length L whose dropped tail is small:
+// response.
+//
+// The bulk of each response is where the continuous observer puts it (the observer forgets
+// its state one time unit after a source acts):
+//
+//     k_y   lags 0 .. N + d2            the injection at lag 0 and the delayed outlet at lag d2
+//     k_u   lags 0 .. 2N + d1 + d2      with the held input's jumps tracked (the default):
+//                                       the inlet at d1, the jump along its characteristic
+//                                       (a source at every node, until d1 + N), and the
+//                                       outlet's jump, which the law's outlet history reads
+//                                       up to lag d1 + N + d2 and the observer's delayed
+//                                       outlet at lag d1 + N + d2
+//           lags 0 .. N + d1            without jump tracking
+//
+// Past the bulk the response is the discrete observer's departure from nilpotency, O(T^2)
+// (the sum of |k_y| past 1 + D2 is 5.0e-5, 1.3e-5, 3.2e-6 of the kept sum at T = 0.02, 0.01,
+// 0.005 in the paper's case (i); that of k_u about 1e-7 at T = 0.01). Both responses are
+// computed to their bulk plus horizon_extra_s (stopping once the estimate is 1e-17 of its
+// peak) and cut at the shortest length L >= bulk whose dropped tail is small:
 //
 //     sum_{L <= l < H} |k[l]|  <=  tail_tolerance  sum_{l < L} |k[l]|
 //
-// (L at least the law's own history, d + 1). The window reports that ratio (dropped_tail).
-// The cut is part of the discretisation; check the sampled loop with the chosen tolerance.
-// The default 1e-8 gives about 1 + D2 + 1 and 2 + D1 + D2 + 1 for the paper's cases at
-// T = 0.01 (394 + 585 taps in case (i), 296 + 588 in case (ii)).
+// The window reports that ratio (dropped_tail). The default 1e-4 cuts at the bulk for the
+// paper's cases at T <= 0.02: 301 + 501 taps in case (i), 201 + 501 in case (ii) at
+// T = 0.01. The part of k_u past 2 + D1 (the outlet's jumps) is small but not a tail: cut
+// there, the sampled loop's residual after t_F grows again, to 4.9e-3 (i) and 1.8e-2 (ii) of
+// the peak against 2.2e-3 and 2.4e-3 with the bulk (tests/outlet_feedback).
 //
 // Memory: k_y[L_y] (lags 0..L_y-1 of y), k_u[L_u] (lags 0..L_u-1 of U, k_u[0] implicit);
 // a firmware filter keeps rings of L_y outlet samples and L_u - 1 past inputs.
@@ -41,13 +55,14 @@
 namespace pide::kernels {
 
 struct FirOptions {
-    double tail_tolerance = 1e-8;  ///< sum |dropped| / sum |kept| allowed per filter
+    double tail_tolerance = 1e-4;  ///< past the bulk: sum |dropped| / sum |kept| allowed per filter
     double horizon_extra_s = 4.0;  ///< responses computed this far past their bulk [s]
     ObserverOptions observer;
 };
 
 struct FirWindow {
     std::size_t length = 0;     ///< taps, lags 0..length-1
+    std::size_t bulk = 0;       ///< taps of the bulk (the header comment), the shortest cut
     double window_s = 0.0;      ///< (length - 1) T
     double dropped_tail = 0.0;  ///< sum |k[l]| over the computed lags >= length, over sum |k[l]| kept
     std::size_t computed = 0;   ///< lags computed (the response stops early once the observer is at rest)
@@ -71,6 +86,18 @@ struct OutletFir {
     /// (input[0] is not read).
     double control(const double* outlet, const double* input) const;
 };
+
+/// The lengths outlet_fir can give without solving anything: y_min, u_min the bulks (the
+/// shortest cut), y_max, u_max the computed horizons (the longest).
+struct FirLengthBounds {
+    std::size_t y_min = 0, y_max = 0;
+    std::size_t u_min = 0, u_max = 0;
+};
+
+/// Throws std::invalid_argument when 1/T, D1/T or D2/T is not a whole number >= 1, or for
+/// the options outlet_fir refuses.
+FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, double state_delay_s,
+                                         const FirOptions& options = {});
 
 /// Throws std::invalid_argument as OutletObserver does, and for tail_tolerance < 0 or
 /// horizon_extra_s < 0.
