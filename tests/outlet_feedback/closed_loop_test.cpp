@@ -1,0 +1,149 @@
+// Output feedback from GENERATED headers (gains_gen at build time, pide_generate_gains):
+// pide::OutletController<Gains> closes the loop through host_sim's plant (exact transport,
+// held input, plant grid 400) for the paper's cases (i) and (ii) at T = 0.01, the
+// controller preloaded with the known initial histories (U over [-D1, 0), y over
+// [-D2, 0), older values 0). The state reaches zero at 1 + t_F = 2 + D1 + D2 up to the
+// sampling residual, and decays after it.
+//
+// Why k_u spans 2 + D1 + D2: the same tables in pide::RuntimeController with k_u cut at
+// 2 + D1 (where the input's effect through the inlet is over) lose the part that tracks
+// the outlet's jumps (a held input's step reaches the outlet 1 + D1 later and the law's
+// outlet history and the observer's delayed outlet read it for D2 more); the residual
+// after t_F then grows again instead of decaying.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "outlet_case_i.hpp"
+#include "outlet_case_ii.hpp"
+#include "pide/outlet_controller.hpp"
+#include "pide/runtime_controller.hpp"
+#include "pide/sim/closed_loop.hpp"
+#include "pide/sim/initial_state.hpp"
+
+namespace {
+
+// The headers: outlet feedback, one sensor, the filters over 1 + D2 and 2 + D1 + D2 (the bulk).
+static_assert(outlet_case_i::feedback == pide::Feedback::outlet && outlet_case_ii::feedback == pide::Feedback::outlet);
+static_assert(outlet_case_i::sensor_count == 1 && outlet_case_i::reconstruction_factor == 1 && !outlet_case_i::source_correction);
+static_assert(outlet_case_i::spatial_node_count == 0 && outlet_case_i::outlet_lag_count == 0 && outlet_case_i::input_lag_count == 0);
+static_assert(outlet_case_i::outlet_filter_count == (1 + 2) * 100 + 1 && outlet_case_i::input_filter_count == (2 + 1 + 2) * 100 + 1);
+static_assert(outlet_case_ii::outlet_filter_count == (1 + 1) * 100 + 1 && outlet_case_ii::input_filter_count == (2 + 2 + 1) * 100 + 1);
+static_assert(pide::OutletController<outlet_case_i::Gains>::kTapCount == 301 + 501 - 1);
+static_assert(pide::OutletController<outlet_case_ii::Gains>::kTapCount == 201 + 501 - 1);
+static_assert(pide::OutletController<outlet_case_i::Gains>::kOutletTapCount == outlet_case_i::k_y.size());
+
+constexpr double kPeriod = 0.01;
+constexpr double kEnd = 30.0;
+
+struct Figures {
+    double peak = 0.0;
+    double after_finite_time = 0.0;  ///< ||u|| at 1 + t_F + 0.05, of the peak
+    double max_after = 0.0;          ///< max ||u|| from 1 + t_F + 0.05 to the end, of the peak
+    double at_end = 0.0;             ///< ||u||(30), of the peak
+};
+
+template <class Gains>
+pide::sim::LoopSpec loop_spec() {
+    pide::sim::LoopSpec spec;
+    spec.plant = {[](double x) { return std::sin(std::numbers::pi * x); }, [](double x, double y) { return std::exp(x + y * y); },
+                  Gains::input_delay_s, Gains::state_delay_s};
+    spec.plant_grid = 400;
+    spec.period_s = Gains::period_s;
+    spec.sensor_count = 2;  // the controller reads the last, the outlet
+    spec.initial = pide::sim::complete_initial_state({}, Gains::input_delay_s, Gains::state_delay_s);
+    spec.t_end_s = kEnd;
+    spec.field_times = 2;
+    spec.field_points = 2;
+    return spec;
+}
+
+/// Runs the loop with `controller` (step(y) and preload()), preloaded with the known past.
+template <class Gains, class Controller>
+Figures run(Controller& controller) {
+    const pide::sim::LoopSpec spec = loop_spec<Gains>();
+    const pide::sim::InitialState& initial = spec.initial;
+    const double d1 = Gains::input_delay_s, d2 = Gains::state_delay_s;
+    using Scalar = typename Controller::scalar_type;
+    controller.preload(
+        [&](std::size_t lag) {
+            const double tau = -static_cast<double>(lag) * kPeriod;
+            return static_cast<Scalar>(tau >= -d1 - 1e-12 ? initial.input_history(tau) : 0.0);
+        },
+        [&](std::size_t lag) {
+            const double tau = -static_cast<double>(lag) * kPeriod;
+            return static_cast<Scalar>(tau >= -d2 - 1e-12 ? initial.outlet_history(tau) : 0.0);
+        });
+    const pide::sim::RunResult result = pide::sim::simulate(spec, [&](std::span<const double> samples) {
+        return static_cast<double>(controller.step(static_cast<Scalar>(samples.back())));
+    });
+    const double after = 2.0 + d1 + d2 + 0.05;
+    Figures f;
+    f.peak = result.peak_norm;
+    for (const pide::sim::TraceRow& row : result.trace) {
+        if (std::abs(row.t_s - after) <= 0.5 * kPeriod) f.after_finite_time = row.u_norm / f.peak;
+        if (row.t_s >= after - 0.5 * kPeriod) f.max_after = std::max(f.max_after, row.u_norm / f.peak);
+        if (std::abs(row.t_s - kEnd) <= 0.5 * kPeriod) f.at_end = row.u_norm / f.peak;
+    }
+    return f;
+}
+
+/// RuntimeController<double> with the header's settings and filters, k_u cut to input_taps.
+template <class Gains>
+pide::RuntimeParameters parameters(std::size_t input_taps) {
+    pide::RuntimeParameters p;
+    static_cast<pide::GainsSettings&>(p) = pide::detail::header_settings<Gains>();
+    p.k_y.assign(Gains::k_y.begin(), Gains::k_y.end());
+    p.k_u.assign(Gains::k_u.begin(), Gains::k_u.begin() + static_cast<std::ptrdiff_t>(input_taps));
+    p.input_filter_length = input_taps;
+    return p;
+}
+
+/// A RuntimeController with scalar_type, for run().
+struct RuntimeLaw : pide::RuntimeController<double> {
+    using scalar_type = double;
+    using pide::RuntimeController<double>::RuntimeController;
+    double step(double y) { return pide::RuntimeController<double>::step(&y); }
+};
+
+template <class Gains>
+void check_case(const char* name) {
+    auto controller = std::make_unique<pide::OutletController<Gains>>();
+    const Figures f = run<Gains>(*controller);
+    MESSAGE(std::string(name) << ": OutletController from the generated header (" << Gains::outlet_filter_count << " + "
+                 << Gains::input_filter_count << " taps): peak " << f.peak << ", at 1 + t_F + 0.05 "
+                 << f.after_finite_time << " of peak, max after it " << f.max_after << ", at t = 30 " << f.at_end);
+    CHECK(f.after_finite_time <= 5e-3);
+    CHECK(f.max_after <= 5e-3);
+    CHECK(f.at_end <= 1e-6);
+
+    // The same tables at run time (double arithmetic): the same loop.
+    RuntimeLaw full(parameters<Gains>(Gains::input_filter_count));
+    const Figures r = run<Gains>(full);
+    CHECK(r.after_finite_time == doctest::Approx(f.after_finite_time).epsilon(1e-2));
+    CHECK(r.at_end <= 1e-6);
+
+    // k_u cut at 2 + D1: the outlet's jumps are lost, the residual grows again after t_F.
+    const auto at_inlet_bulk = static_cast<std::size_t>(std::lround((2.0 + Gains::input_delay_s) / kPeriod)) + 1;
+    RuntimeLaw cut(parameters<Gains>(at_inlet_bulk));
+    const Figures c = run<Gains>(cut);
+    MESSAGE(std::string(name) << ": k_u cut at 2 + D1 (" << at_inlet_bulk << " taps): at 1 + t_F + 0.05 " << c.after_finite_time
+                 << " of peak, max after it " << c.max_after << ", at t = 30 " << c.at_end);
+    CHECK(c.max_after >= 2.0 * f.max_after);
+}
+
+}  // namespace
+
+TEST_CASE("outlet feedback: generated header, OutletController in the host_sim loop, paper case (i) at T = 0.01") {
+    check_case<outlet_case_i::Gains>("case (i)");
+}
+
+TEST_CASE("outlet feedback: generated header, OutletController in the host_sim loop, paper case (ii) at T = 0.01") {
+    check_case<outlet_case_ii::Gains>("case (ii)");
+}
