@@ -27,6 +27,10 @@ add_test(NAME outlet_header_in_outlet_controller COMMAND ${_outlet_kind_check} -
 if(PIDE_BUILD_HOST_SIM)
   pide_add_test(outlet_closed_loop_test SOURCES closed_loop_test.cpp $<TARGET_OBJECTS:outlet_header_check>
                 LIBS pide::sim pide::firmware_host outlet_case_i outlet_case_ii)
+  target_compile_definitions(outlet_closed_loop_test PRIVATE
+    PIDE_OUTLET_CASE_I_CONFIG="${outlet_configs}/case_i_t010.conf"
+    PIDE_OUTLET_CASE_I_T001_CONFIG="${outlet_configs}/case_i_t001.conf"
+    PIDE_OUTLET_CASE_II_T001_CONFIG="${outlet_configs}/case_ii_t001.conf")
 endif()
 
 # The command line: a successful run (summary, files, rows) and refused configurations.

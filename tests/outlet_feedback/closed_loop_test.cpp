@@ -23,9 +23,11 @@
 #include "outlet_case_i.hpp"
 #include "outlet_case_ii.hpp"
 #include "pide/outlet_controller.hpp"
+#include "pide/gains/config.hpp"
 #include "pide/runtime_controller.hpp"
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/initial_state.hpp"
+#include "pide/sim/loop_setup.hpp"
 
 namespace {
 
@@ -39,7 +41,6 @@ static_assert(pide::OutletController<outlet_case_i::Gains>::kTapCount == 301 + 5
 static_assert(pide::OutletController<outlet_case_ii::Gains>::kTapCount == 201 + 501 - 1);
 static_assert(pide::OutletController<outlet_case_i::Gains>::kOutletTapCount == outlet_case_i::k_y.size());
 
-constexpr double kPeriod = 0.01;
 constexpr double kEnd = 30.0;
 
 struct Figures {
@@ -49,15 +50,25 @@ struct Figures {
     double at_end = 0.0;             ///< ||u||(30), of the peak
 };
 
+/// The plant and the loop: the paper's c, f and initial data, delays as designed.
+struct LoopCase {
+    double d1 = 0.0, d2 = 0.0, period_s = 0.0;
+    std::size_t plant_grid = 400;
+};
+
 template <class Gains>
-pide::sim::LoopSpec loop_spec() {
+constexpr LoopCase loop_case() {
+    return {Gains::input_delay_s, Gains::state_delay_s, Gains::period_s, 400};
+}
+
+pide::sim::LoopSpec loop_spec(const LoopCase& c) {
     pide::sim::LoopSpec spec;
-    spec.plant = {[](double x) { return std::sin(std::numbers::pi * x); }, [](double x, double y) { return std::exp(x + y * y); },
-                  Gains::input_delay_s, Gains::state_delay_s};
-    spec.plant_grid = 400;
-    spec.period_s = Gains::period_s;
+    spec.plant = {[](double x) { return std::sin(std::numbers::pi * x); },
+                  [](double x, double y) { return std::exp(x + y * y); }, c.d1, c.d2};
+    spec.plant_grid = c.plant_grid;
+    spec.period_s = c.period_s;
     spec.sensor_count = 2;  // the controller reads the last, the outlet
-    spec.initial = pide::sim::complete_initial_state({}, Gains::input_delay_s, Gains::state_delay_s);
+    spec.initial = pide::sim::complete_initial_state({}, c.d1, c.d2);
     spec.t_end_s = kEnd;
     spec.field_times = 2;
     spec.field_points = 2;
@@ -65,31 +76,31 @@ pide::sim::LoopSpec loop_spec() {
 }
 
 /// Runs the loop with `controller` (step(y) and preload()), preloaded with the known past.
-template <class Gains, class Controller>
-Figures run(Controller& controller) {
-    const pide::sim::LoopSpec spec = loop_spec<Gains>();
+template <class Controller>
+Figures run(Controller& controller, const LoopCase& c) {
+    const pide::sim::LoopSpec spec = loop_spec(c);
     const pide::sim::InitialState& initial = spec.initial;
-    const double d1 = Gains::input_delay_s, d2 = Gains::state_delay_s;
+    const double t = c.period_s;
     using Scalar = typename Controller::scalar_type;
     controller.preload(
         [&](std::size_t lag) {
-            const double tau = -static_cast<double>(lag) * kPeriod;
-            return static_cast<Scalar>(tau >= -d1 - 1e-12 ? initial.input_history(tau) : 0.0);
+            const double tau = -static_cast<double>(lag) * t;
+            return static_cast<Scalar>(tau >= -c.d1 - 1e-12 ? initial.input_history(tau) : 0.0);
         },
         [&](std::size_t lag) {
-            const double tau = -static_cast<double>(lag) * kPeriod;
-            return static_cast<Scalar>(tau >= -d2 - 1e-12 ? initial.outlet_history(tau) : 0.0);
+            const double tau = -static_cast<double>(lag) * t;
+            return static_cast<Scalar>(tau >= -c.d2 - 1e-12 ? initial.outlet_history(tau) : 0.0);
         });
     const pide::sim::RunResult result = pide::sim::simulate(spec, [&](std::span<const double> samples) {
         return static_cast<double>(controller.step(static_cast<Scalar>(samples.back())));
     });
-    const double after = 2.0 + d1 + d2 + 0.05;
+    const double after = 2.0 + c.d1 + c.d2 + 0.05;
     Figures f;
     f.peak = result.peak_norm;
     for (const pide::sim::TraceRow& row : result.trace) {
-        if (std::abs(row.t_s - after) <= 0.5 * kPeriod) f.after_finite_time = row.u_norm / f.peak;
-        if (row.t_s >= after - 0.5 * kPeriod) f.max_after = std::max(f.max_after, row.u_norm / f.peak);
-        if (std::abs(row.t_s - kEnd) <= 0.5 * kPeriod) f.at_end = row.u_norm / f.peak;
+        if (std::abs(row.t_s - after) <= 0.5 * t) f.after_finite_time = row.u_norm / f.peak;
+        if (row.t_s >= after - 0.5 * t) f.max_after = std::max(f.max_after, row.u_norm / f.peak);
+        if (std::abs(row.t_s - kEnd) <= 0.5 * t) f.at_end = row.u_norm / f.peak;
     }
     return f;
 }
@@ -115,7 +126,7 @@ struct RuntimeLaw : pide::RuntimeController<double> {
 template <class Gains>
 void check_case(const char* name) {
     auto controller = std::make_unique<pide::OutletController<Gains>>();
-    const Figures f = run<Gains>(*controller);
+    const Figures f = run(*controller, loop_case<Gains>());
     MESSAGE(std::string(name) << ": OutletController from the generated header (" << Gains::outlet_filter_count << " + "
                  << Gains::input_filter_count << " taps): peak " << f.peak << ", at 1 + t_F + 0.05 "
                  << f.after_finite_time << " of peak, max after it " << f.max_after << ", at t = 30 " << f.at_end);
@@ -125,14 +136,14 @@ void check_case(const char* name) {
 
     // The same tables at run time (double arithmetic): the same loop.
     RuntimeLaw full(parameters<Gains>(Gains::input_filter_count));
-    const Figures r = run<Gains>(full);
+    const Figures r = run(full, loop_case<Gains>());
     CHECK(r.after_finite_time == doctest::Approx(f.after_finite_time).epsilon(1e-2));
     CHECK(r.at_end <= 1e-6);
 
     // k_u cut at 2 + D1: the outlet's jumps are lost, the residual grows again after t_F.
-    const auto at_inlet_bulk = static_cast<std::size_t>(std::lround((2.0 + Gains::input_delay_s) / kPeriod)) + 1;
+    const auto at_inlet_bulk = static_cast<std::size_t>(std::lround((2.0 + Gains::input_delay_s) / Gains::period_s)) + 1;
     RuntimeLaw cut(parameters<Gains>(at_inlet_bulk));
-    const Figures c = run<Gains>(cut);
+    const Figures c = run(cut, loop_case<Gains>());
     MESSAGE(std::string(name) << ": k_u cut at 2 + D1 (" << at_inlet_bulk << " taps): at 1 + t_F + 0.05 " << c.after_finite_time
                  << " of peak, max after it " << c.max_after << ", at t = 30 " << c.at_end);
     CHECK(c.max_after >= 2.0 * f.max_after);
@@ -146,4 +157,35 @@ TEST_CASE("outlet feedback: generated header, OutletController in the host_sim l
 
 TEST_CASE("outlet feedback: generated header, OutletController in the host_sim loop, paper case (ii) at T = 0.01") {
     check_case<outlet_case_ii::Gains>("case (ii)");
+}
+
+TEST_CASE("outlet feedback in host_sim: the run-time parameters carry the filters, the loop setup refuses the kind") {
+    const pide::gains::Config config = pide::gains::load_config(PIDE_OUTLET_CASE_I_CONFIG);
+    const pide::RuntimeParameters p = pide::sim::runtime_parameters(config);
+    CHECK(p.feedback == pide::Feedback::outlet);
+    REQUIRE(p.k_y.size() == outlet_case_i::k_y.size());
+    REQUIRE(p.k_u.size() == outlet_case_i::k_u.size());
+    for (std::size_t l = 0; l < p.k_y.size(); ++l) CHECK(static_cast<float>(p.k_y[l]) == outlet_case_i::k_y[l]);
+    for (std::size_t l = 0; l < p.k_u.size(); ++l) CHECK(static_cast<float>(p.k_u[l]) == outlet_case_i::k_u[l]);
+    const pide::RuntimeController<double> controller(p);
+    CHECK(controller.tap_count() == outlet_case_i::k_y.size() + outlet_case_i::k_u.size() - 1);
+    CHECK_THROWS_WITH_AS(pide::sim::make_loop_spec(config, pide::sim::RunSettings{}),
+                         doctest::Contains("feedback = outlet: host_sim runs the state-feedback controller"),
+                         std::invalid_argument);
+}
+
+// The paper's period, T = 0.001 (plant grid 4000): about a minute, so run on request with
+// `outlet_closed_loop_test --no-skip -tc="*T = 0.001*"`.
+TEST_CASE("outlet feedback: the paper's cases at T = 0.001, run-time tables of the same generation" * doctest::skip()) {
+    for (const char* path : {PIDE_OUTLET_CASE_I_T001_CONFIG, PIDE_OUTLET_CASE_II_T001_CONFIG}) {
+        const pide::gains::Config config = pide::gains::load_config(path);
+        RuntimeLaw controller(pide::sim::runtime_parameters(config));
+        const Figures f = run(controller, {config.input_delay_s, config.state_delay_s, config.period_s, 4000});
+        MESSAGE("D1 = " << config.input_delay_s << ", D2 = " << config.state_delay_s << ", T = 0.001: "
+                        << controller.outlet_tap_count() << " + " << controller.input_tap_count() + 1
+                        << " taps: peak " << f.peak << ", at 1 + t_F + 0.05 " << f.after_finite_time
+                        << " of peak, max after it " << f.max_after << ", at t = 30 " << f.at_end);
+        CHECK(f.max_after <= 5e-4);
+        CHECK(f.at_end <= 1e-6);
+    }
 }

@@ -7,6 +7,7 @@ const char* usage_text() {
            "  --config FILE    plant configuration (key = value lines)\n"
            "  --out HEADER     the constexpr gains header to write\n"
            "  --csv DIR        also write J1.csv, G1.csv, J0.csv, K.csv, J.csv into DIR\n"
+           "                   (feedback = outlet: K.csv, J.csv, P1.csv, P.csv, KY.csv, KU.csv)\n"
            "  --report FILE    also write a JSON report (grid, error estimate, solve time)\n"
            "exit codes: 0 ok, 2 usage or configuration error, 3 numerical failure\n";
 }

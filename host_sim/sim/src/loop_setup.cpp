@@ -48,12 +48,14 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     pide::gains::check_table_budget(config);
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p;
-    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(config);
+    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
     p.j1 = generated.tables.j1;
     p.g1 = generated.tables.g1;
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    p.k_y = generated.filter.k_y;
+    p.k_u = generated.filter.k_u;
     return p;
 }
 

@@ -61,8 +61,9 @@ struct OutletDesign {
 
 /// The grid of the observer gain P for observer grid N: 4N, or the largest multiple of N up to
 /// 4096 intervals, at least N. On a multiple of N the observer reads p at nodes; 4N makes the
-/// gain's error 16 times smaller than the observer's own (O(T^2) both). The sampled loop does
-/// not tell N from 8N at T = 0.01 (docs/numerics.md section 7).
+/// gain's error 16 times smaller than the observer's own (O(T^2) both). The sampled loop hardly
+/// tells them apart: at T = 0.01 the paper's cases have the same residual after t_F (3 digits)
+/// with the gain on N, 2N, 4N and 8N.
 std::size_t outlet_gain_grid(std::size_t observer_grid);
 
 struct Generated {
