@@ -91,6 +91,13 @@ TEST_CASE("messages: a character that is not ASCII is shown whole, with its code
     }
 }
 
+/// Length of the known keys as an unknown-key message lists them ("k1, k2, ...").
+std::size_t known_keys_length() {
+    const std::string message = config_error(kPaper + "no_such_key = 1\n");
+    const std::size_t at = message.find("known keys: ");
+    return at == std::string::npos ? 0 : message.size() - at;
+}
+
 TEST_CASE("messages: echoed values are cut to about 80 characters") {
     const std::string huge(5'000'000, '7');
     const std::string cut = std::string(80, '7') + "...' (5000001 bytes)";
@@ -103,7 +110,7 @@ TEST_CASE("messages: echoed values are cut to about 80 characters") {
     CHECK(expression.size() < 400);
     CHECK(contains(expression, "value '" + cut + ": column 1: malformed number '" + cut));
     const std::string key = config_error(kPaper + huge + " = 1\n");
-    CHECK(key.size() < 400);
+    CHECK(key.size() < 200 + known_keys_length());  // the cut key, and the list of the known keys
     CHECK(contains(key, "plant.conf:7: key '" + std::string(80, '7') + "...' (5000000 bytes): value '1': unknown key"));
     const std::string line = config_error(kPaper + huge + "\n");
     CHECK(line.size() < 400);

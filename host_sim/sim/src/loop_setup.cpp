@@ -13,6 +13,10 @@
 namespace pide::sim {
 
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings) {
+    if (config.feedback == pide::Feedback::outlet)
+        throw std::invalid_argument(config.source_path + ": feedback = outlet: host_sim runs the state-feedback "
+                                    "controller (pide::Controller) only; the outlet controller of a gains_gen header "
+                                    "is pide::OutletController");
     const double d1 = settings.d1_true_s.value_or(config.input_delay_s);
     const double d2 = settings.d2_true_s.value_or(config.state_delay_s);
     if (!(d1 > 0.0) || !(d2 > 0.0) || !(d1 <= kMaxTrueDelay) || !(d2 <= kMaxTrueDelay))
@@ -45,12 +49,14 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     pide::gains::check_table_budget(config);
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p;
-    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(config);
+    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
     p.j1 = generated.tables.j1;
     p.g1 = generated.tables.g1;
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    p.k_y = generated.filter.k_y;
+    p.k_u = generated.filter.k_u;
     return p;
 }
 
