@@ -51,7 +51,12 @@ std::string index_html(const IndexPage& page) {
         "figcaption{font-size:14px;color:#444;margin:4px 0 8px}\n"
         "</style>\n</head>\n<body>\n<h1>Delay-compensated backstepping: the paper's experiments</h1>\n<p>" +
         escape_xml(page.intro);
-    for (const IndexLinkGroup& group : page.sources) html += " " + link_list(group) + ".";
+    for (const IndexLinkGroup& group : page.sources) {
+        // Appended piece by piece: GCC 12 -O3 reports a false -Wrestrict for " " + std::string&&.
+        html += ' ';
+        html += link_list(group);
+        html += '.';
+    }
     html += "</p>\n<p>Contents: <a href=\"#key-numbers\">key numbers</a>";
     if (!page.comparisons.empty()) html += ", <a href=\"#comparisons\">comparisons</a>";
     for (const IndexSection& s : page.sections) html += ", <a href=\"#" + escape_xml(s.id) + "\">" + escape_xml(s.heading) + "</a>";

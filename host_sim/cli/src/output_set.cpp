@@ -74,12 +74,21 @@ void OutputSet::commit() {
     }
     if (error) fail(dir_, error.message());
 
-    const std::string untouched = "; " + dir_.string() + " keeps its earlier files";
+    // Strings built by appending: GCC 12 -O3 reports a false -Wrestrict for "literal" + std::string&&.
+    std::string untouched = "; ";
+    untouched += dir_.string();
+    untouched += " keeps its earlier files";
+    auto quoted = [](const fs::path& path) {
+        std::string text(1, '\'');
+        text += path.string();
+        text += '\'';
+        return text;
+    };
     for (const fs::path& relative : written) {
         for (fs::path folder = relative.parent_path(); !folder.empty(); folder = folder.parent_path()) {
             const fs::file_status status = fs::status(dir_ / folder, error);
             if (fs::exists(status) && !fs::is_directory(status))
-                fail(dir_ / relative, "'" + (dir_ / folder).string() + "' is not a folder" + untouched);
+                fail(dir_ / relative, quoted(dir_ / folder) + " is not a folder" + untouched);
         }
         if (fs::is_directory(fs::symlink_status(dir_ / relative, error)))
             fail(dir_ / relative, "a folder of that name is in the way" + untouched);
