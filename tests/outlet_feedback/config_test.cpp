@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <optional>
-#include <regex>
+#include <string_view>
 #include <string>
 
 #include "pide/gains/config.hpp"
@@ -45,15 +45,19 @@ long long grid_step(long long p1, long long q1, long long p2, long long q2) {
     return std::lcm(r1, r2);
 }
 
-/// The N' named in "... (1/N') ..." after `after` in message, and checks its decimal reads back as 1/N'.
+/// The N' named in "... (1/N') ..." after `after` in message (the which-th such
+/// period), and checks that the decimal before it reads back as 1/N'.
 std::optional<long long> named_grid(const std::string& message, const std::string& after, std::size_t which) {
     const std::string rest = message.substr(message.find(after));
-    const std::regex period(R"(([0-9.e-]+) \(1/([0-9]+)\))");
     std::size_t index = 0;
-    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), period); it != std::sregex_iterator(); ++it, ++index) {
+    for (std::size_t at = rest.find(" (1/"); at != std::string::npos; at = rest.find(" (1/", at + 1), ++index) {
+        const std::size_t close = rest.find(')', at);
+        std::size_t start = at;
+        while (start > 0 && std::string_view("0123456789.e-").find(rest[start - 1]) != std::string_view::npos) --start;
+        if (close == std::string::npos || start == at) continue;
         if (index != which) continue;
-        const long long grid = std::atoll((*it)[2].str().c_str());
-        CHECK(std::strtod((*it)[1].str().c_str(), nullptr) == 1.0 / static_cast<double>(grid));
+        const long long grid = std::atoll(rest.substr(at + 4, close - at - 4).c_str());
+        CHECK(std::strtod(rest.substr(start, at - start).c_str(), nullptr) == 1.0 / static_cast<double>(grid));
         return grid;
     }
     return std::nullopt;
