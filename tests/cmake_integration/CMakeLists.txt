@@ -10,6 +10,7 @@ add_test(NAME cmake_integration.subproject_defaults
           -DPIDE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCONSUMER_CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/stable.conf)
 set_tests_properties(cmake_integration.subproject_defaults PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "subproject: defaults ok")
+set_property(TEST cmake_integration.subproject_defaults APPEND PROPERTY LABELS compile)
 
 # The synopses in README.md are the tools' --help.
 foreach(tool IN ITEMS gains_gen host_sim)

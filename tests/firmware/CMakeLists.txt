@@ -107,3 +107,10 @@ pide_firmware_options(firmware_header_check)
 add_test(NAME firmware_headers_mcu_only
   COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/firmware/include
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mcu_headers.cmake)
+
+# Checks made by the compiler alone: the sanitizer preset skips them (label compile).
+set_property(TEST firmware_compile_fail_format_version firmware_compile_fail_table_size firmware_compile_fail_implicit
+             firmware_compile_fail_tap_budget firmware_compile_fail_input_delay firmware_compile_fail_control
+             firmware_compile_fail_outlet_header_in_controller firmware_compile_fail_state_header_in_outlet_controller
+             firmware_compile_fail_stale_format firmware_compile_fail_kind_control firmware_headers_mcu_only
+             APPEND PROPERTY LABELS compile)

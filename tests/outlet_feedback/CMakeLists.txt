@@ -23,6 +23,7 @@ add_test(NAME outlet_header_in_state_controller COMMAND ${_outlet_kind_check} -D
 set_tests_properties(outlet_header_in_state_controller PROPERTIES
   PASS_REGULAR_EXPRESSION "the gains header is for outlet feedback \\(feedback = outlet\\): use pide::OutletController")
 add_test(NAME outlet_header_in_outlet_controller COMMAND ${_outlet_kind_check} -Wall -Wextra -Werror)
+set_property(TEST outlet_header_in_state_controller outlet_header_in_outlet_controller APPEND PROPERTY LABELS compile)
 
 if(PIDE_BUILD_HOST_SIM)
   pide_add_test(outlet_closed_loop_test SOURCES closed_loop_test.cpp $<TARGET_OBJECTS:outlet_header_check>
