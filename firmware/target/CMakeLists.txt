@@ -4,6 +4,8 @@
 #   example_case_i          pide::Controller<case (i) gains, float> against the
 #                           host's double outputs, every step (exit 3 on mismatch)
 #   example_case_i_forced_fail  the same with one expected value perturbed (must fail)
+#   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.01, float>
+#                           against the host's double outputs, every step, and its RAM bound
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   bench_instructions      instructions per step with -icount shift=0
 #   size_probe              the controller alone (no stdio), for the size report
@@ -19,9 +21,11 @@
 # AUTO (run when found) or OFF (images built, QEMU tests not registered).
 #
 # Gains: pide_generate_gains() on configs/paper_case_i.conf (gains_gen built for
-# the host), with the C interface (C_API: pide_case_i.h, pide_example_case_i_c). The expected outputs: pide_example_reference, a small host program
-# compiled here with the host C++ compiler (PIDE_HOST_CXX), runs the same law in
-# double and writes expected_outputs.hpp into the build tree.
+# the host), with the C interface (C_API: pide_case_i.h, pide_example_case_i_c),
+# and on configs/paper_case_i_outlet.conf. The expected outputs:
+# pide_example_reference and pide_example_outlet_reference, small host programs
+# compiled here with the host C++ compiler (PIDE_HOST_CXX), run the same law in
+# double and write expected_outputs.hpp / expected_outlet_outputs.hpp into the build tree.
 enable_language(C)
 include(${PROJECT_SOURCE_DIR}/firmware/boards/pide_board.cmake)
 
@@ -29,7 +33,9 @@ pide_generate_gains(pide_example_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/pap
                     HEADER_NAME pide_example_gains.hpp C_API C_PREFIX pide_case_i)
 pide_firmware_options(pide_example_case_i_c)
 set(example_namespace pide_case_i)
-get_filename_component(gains_include_dir "${pide_example_case_i_HEADER}" DIRECTORY)
+pide_generate_gains(pide_example_outlet_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
+                    HEADER_NAME pide_example_outlet_gains.hpp)
+set(example_outlet_namespace pide_outlet_case_i)
 
 find_program(PIDE_HOST_CXX NAMES g++ c++ clang++ REQUIRED)
 find_program(PIDE_ARM_SIZE arm-none-eabi-size REQUIRED)
@@ -37,30 +43,40 @@ find_program(PIDE_ARM_NM arm-none-eabi-nm REQUIRED)
 
 set(fw_include ${PROJECT_SOURCE_DIR}/firmware/include)
 file(GLOB fw_headers CONFIGURE_DEPENDS ${fw_include}/pide/*.hpp)
-set(reference_tool ${CMAKE_CURRENT_BINARY_DIR}/pide_example_reference)
 set(expected_dir ${CMAKE_CURRENT_BINARY_DIR}/expected)
-set(expected_header ${expected_dir}/expected_outputs.hpp)
 file(MAKE_DIRECTORY ${expected_dir})
 set(reference_werror "")
 if(PIDE_WARNINGS_AS_ERRORS)
   set(reference_werror -Werror)
 endif()
-add_custom_command(
-  OUTPUT ${reference_tool}
-  COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra ${reference_werror}
-          -I${fw_include} -I${gains_include_dir} -I${CMAKE_CURRENT_SOURCE_DIR}
-          -DPIDE_EXAMPLE_NAMESPACE=${example_namespace}
-          ${CMAKE_CURRENT_SOURCE_DIR}/reference_outputs.cpp -o ${reference_tool}
-  DEPENDS reference_outputs.cpp sample_sequence.hpp ${fw_headers} ${pide_example_case_i_HEADER}
-  COMMENT "Building the host reference tool pide_example_reference"
-  VERBATIM)
-add_custom_command(
-  OUTPUT ${expected_header}
-  COMMAND ${reference_tool} ${expected_header}
-  DEPENDS ${reference_tool}
-  COMMENT "Computing the expected outputs on the host"
-  VERBATIM)
-add_custom_target(pide_example_expected DEPENDS ${expected_header})
+# pide_example_reference_outputs(<tool> <expected header> <gains header> [flags...]):
+# builds the host reference tool <tool> with the flags and runs it into
+# ${expected_dir}/<expected header>.
+function(pide_example_reference_outputs tool expected gains_header)
+  set(tool_path ${CMAKE_CURRENT_BINARY_DIR}/${tool})
+  get_filename_component(gains_dir "${gains_header}" DIRECTORY)
+  add_custom_command(
+    OUTPUT ${tool_path}
+    COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra ${reference_werror}
+            -I${fw_include} -I${gains_dir} -I${CMAKE_CURRENT_SOURCE_DIR} ${ARGN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/reference_outputs.cpp -o ${tool_path}
+    DEPENDS reference_outputs.cpp sample_sequence.hpp ${fw_headers} ${gains_header}
+    COMMENT "Building the host reference tool ${tool}"
+    VERBATIM)
+  add_custom_command(
+    OUTPUT ${expected_dir}/${expected}
+    COMMAND ${tool_path} ${expected_dir}/${expected}
+    DEPENDS ${tool_path}
+    COMMENT "Computing the expected outputs of ${tool} on the host"
+    VERBATIM)
+endfunction()
+pide_example_reference_outputs(pide_example_reference expected_outputs.hpp ${pide_example_case_i_HEADER}
+                               -DPIDE_EXAMPLE_NAMESPACE=${example_namespace})
+pide_example_reference_outputs(pide_example_outlet_reference expected_outlet_outputs.hpp
+                               ${pide_example_outlet_case_i_HEADER} -DPIDE_EXAMPLE_OUTLET
+                               -DPIDE_EXAMPLE_OUTLET_NAMESPACE=${example_outlet_namespace})
+add_custom_target(pide_example_expected
+                  DEPENDS ${expected_dir}/expected_outputs.hpp ${expected_dir}/expected_outlet_outputs.hpp)
 
 # QEMU mps2-an386 (Cortex-M4F): ZBT SSRAM1 at 0 serves as flash (VTOR resets
 # to 0), ZBT SSRAM2/3 at 0x20000000 as RAM, 4 MiB each; 64 KiB kept for the stack.
@@ -112,8 +128,9 @@ function(pide_add_firmware_example name)
   target_compile_features(${name} PRIVATE cxx_std_17)
   set_target_properties(${name} PROPERTIES CXX_EXTENSIONS OFF)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${expected_dir})
-  target_compile_definitions(${name} PRIVATE PIDE_EXAMPLE_NAMESPACE=${example_namespace})
-  target_link_libraries(${name} PRIVATE pide::firmware pide::pide_example_case_i)
+  target_compile_definitions(${name} PRIVATE PIDE_EXAMPLE_NAMESPACE=${example_namespace}
+                                             PIDE_EXAMPLE_OUTLET_NAMESPACE=${example_outlet_namespace})
+  target_link_libraries(${name} PRIVATE pide::firmware pide::pide_example_case_i pide::pide_example_outlet_case_i)
   target_link_options(${name} PRIVATE -Wl,-u,_printf_float ${no_operator_new})
   if(qemu_command)
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${qemu_command}")
@@ -127,10 +144,11 @@ endfunction()
 pide_add_firmware_example(example_case_i example_case_i.cpp)
 pide_add_firmware_example(example_case_i_forced_fail example_case_i.cpp)
 target_compile_definitions(example_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
+pide_add_firmware_example(example_outlet_case_i example_outlet_case_i.cpp)
 pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
 target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
 set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-foreach(example example_case_i example_case_i_forced_fail example_c_api)
+foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_c_api)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
@@ -155,6 +173,8 @@ endif()
 # add_test(COMMAND <target>) runs through the target's CROSSCOMPILING_EMULATOR (QEMU).
 add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_outlet_case_i COMMAND example_outlet_case_i)
+set_tests_properties(firmware_target_outlet_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_c_api COMMAND example_c_api)
 set_tests_properties(firmware_target_c_api PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)

@@ -4,7 +4,11 @@
 // converts ticks to instructions. Prints `name = value unit` lines, and fails
 // (exit 3) when steps with bad samples take a different number of instructions,
 // or when, with saturation on (the same gains with lo/hi = -/+kClip), steps that
-// clip take a different number from steps that do not.
+// clip take a different number from steps that do not. The outlet-feedback
+// controller (pide::OutletController, configs/paper_case_i_outlet.conf at
+// T = 0.01) is measured the same way, its step per tap next to the state
+// controller's; it fails when that is above 2.0 instructions per tap or when its
+// steps with bad outlet samples take a different number.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -12,7 +16,9 @@
 #include <limits>
 
 #include "pide/controller.hpp"
+#include "pide/outlet_controller.hpp"
 #include "pide_example_gains.hpp"
+#include "pide_example_outlet_gains.hpp"
 #include "sample_sequence.hpp"
 
 namespace {
@@ -30,9 +36,14 @@ struct SaturatingGains : Gains {
 };
 using SaturatingController = pide::Controller<SaturatingGains, float>;
 SaturatingController g_saturating;
+using OutletGains = PIDE_EXAMPLE_OUTLET_NAMESPACE::Gains;
+using OutletController = pide::OutletController<OutletGains, float>;
+OutletController g_outlet_controller;
+constexpr double kOutletInstructionsPerTapGoal = 2.0;
 constexpr std::size_t kBatch = 1000;
 std::uint32_t g_flags[kBatch];  // status flags of each step of a timed saturation batch
 std::array<float, Gains::sensor_count> g_batch[kBatch];  // prepared samples of a timed batch
+float g_outlet_batch[kBatch];                            // prepared outlet samples of a timed batch
 std::array<float, Controller::kTapCount> g_plain_data{};  // RAM, like the histories
 
 constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
@@ -149,6 +160,43 @@ int main() {
     const double bad_sample_delta =
         instructions_per_tick * (static_cast<double>(bad_ticks) - static_cast<double>(clean_ticks)) / kBatch;
 
+    // The outlet controller: steps past the length of its rings, then the same
+    // constant-time check with NaN/inf outlet samples (safe-output runs included).
+    std::uint32_t outlet_ticks = 0;
+    constexpr std::size_t kOutletWarmup = 2 * OutletController::kTapCount;
+    for (std::size_t k = 0; k < kOutletWarmup + kMeasured; ++k) {
+        const float y = pide_example::outlet_sample<float>(k + 100);
+        const std::uint32_t start = systick_now();
+        const float u = g_outlet_controller.step(y);
+        __asm volatile("" : : "t"(u) : "memory");
+        const std::uint32_t end = systick_now();
+        sink += u;
+        if (k >= kOutletWarmup) outlet_ticks += ticks_between(start, end);
+    }
+    auto outlet_batch_ticks = [&](bool with_bad_samples) {
+        for (std::size_t k = 0; k < kBatch; ++k) {
+            g_outlet_batch[k] = pide_example::outlet_sample<float>(k + 100);
+            if (with_bad_samples && k % 3 == 1) g_outlet_batch[k] = std::numeric_limits<float>::quiet_NaN();
+            if (with_bad_samples && k >= 500 && k < 520) g_outlet_batch[k] = std::numeric_limits<float>::infinity();
+        }
+        g_outlet_controller.reset();
+        const std::uint32_t start = systick_now();
+        for (std::size_t k = 0; k < kBatch; ++k) {
+            const float u = g_outlet_controller.step(g_outlet_batch[k]);
+            __asm volatile("" : : "t"(u) : "memory");
+        }
+        const std::uint32_t end = systick_now();
+        sink += g_outlet_controller.last_applied();
+        return ticks_between(start, end);
+    };
+    const std::uint32_t outlet_clean_ticks = outlet_batch_ticks(false);
+    const std::uint32_t outlet_bad_ticks = outlet_batch_ticks(true);
+    const double outlet_bad_sample_delta =
+        instructions_per_tick * (static_cast<double>(outlet_bad_ticks) - static_cast<double>(outlet_clean_ticks)) /
+        kBatch;
+    const double outlet_per_step = instructions_per_tick * outlet_ticks / kMeasured;
+    const double outlet_taps = static_cast<double>(OutletController::kTapCount);
+
     const double per_step = instructions_per_tick * ticks / kMeasured;
     const double per_dot = instructions_per_tick * plain_ticks / kMeasured;
     const double taps = static_cast<double>(Controller::kTapCount);
@@ -165,6 +213,19 @@ int main() {
     std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside_clipped),
                 static_cast<unsigned>(kBatch), static_cast<unsigned>(inside_clipped));
     std::printf("target_saturation_step_delta = %.3f insn\n", saturation_delta);
+    std::printf("target_outlet_taps_per_step = %u taps (k_y %u + k_u %u - 1)\n",
+                static_cast<unsigned>(OutletController::kTapCount),
+                static_cast<unsigned>(OutletGains::outlet_filter_count),
+                static_cast<unsigned>(OutletGains::input_filter_count));
+    std::printf("target_outlet_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
+                static_cast<unsigned>(OutletController::kMultiplyAddCount));
+    std::printf("target_outlet_step = %.0f insn\n", outlet_per_step);
+    std::printf("target_outlet_step_per_tap = %.3f insn/tap (goal <= %.1f)\n", outlet_per_step / outlet_taps,
+                kOutletInstructionsPerTapGoal);
+    std::printf("target_outlet_over_state_per_tap = %.3f ratio\n", (outlet_per_step / outlet_taps) / (per_step / taps));
+    std::printf("target_outlet_bad_sample_step_delta = %.3f insn\n", outlet_bad_sample_delta);
+    std::printf("target_outlet_controller_ram = %u bytes (%u history words)\n",
+                static_cast<unsigned>(sizeof(OutletController)), static_cast<unsigned>(OutletController::kTapCount));
     // One SysTick tick (~40 instructions) over the batch is 0.04 instructions per step.
     if (bad_sample_delta > 0.1 || bad_sample_delta < -0.1) {
         std::printf("FAIL: steps with bad samples take a different instruction count\n");
@@ -176,6 +237,14 @@ int main() {
     }
     if (saturation_delta > 0.1 || saturation_delta < -0.1) {
         std::printf("FAIL: saturating and non-saturating steps take a different instruction count\n");
+        return 3;
+    }
+    if (outlet_bad_sample_delta > 0.1 || outlet_bad_sample_delta < -0.1) {
+        std::printf("FAIL: outlet steps with bad samples take a different instruction count\n");
+        return 3;
+    }
+    if (outlet_per_step / outlet_taps > kOutletInstructionsPerTapGoal) {
+        std::printf("FAIL: the outlet step takes more than %.1f instructions per tap\n", kOutletInstructionsPerTapGoal);
         return 3;
     }
     return sink == sink ? 0 : 1;

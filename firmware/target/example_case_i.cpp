@@ -1,14 +1,15 @@
 // Target example: pide::Controller with the paper's case (i) gains in float on
 // the Cortex-M4F, stepped over the host-generated sample sequence; every output
-// is compared with the host's double computation (example_tolerance.hpp).
-// Exit status 0 on success, 3 on any mismatch. PIDE_FORCE_FAIL perturbs one
-// expected value to prove that a mismatch reaches ctest.
+// is compared with the host's double computation (output_check.hpp, in the band
+// of example_tolerance.hpp). Exit status 0 on success, 3 on any mismatch.
+// PIDE_FORCE_FAIL perturbs one expected value to prove that a mismatch reaches ctest.
 #include <array>
 #include <cstddef>
 #include <cstdio>
 
 #include "example_tolerance.hpp"
 #include "expected_outputs.hpp"
+#include "output_check.hpp"
 #include "pide/controller.hpp"
 #include "pide_example_gains.hpp"
 #include "sample_sequence.hpp"
@@ -17,44 +18,23 @@ namespace {
 using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
 using Controller = pide::Controller<Gains, float>;
 Controller g_controller;  // .bss: histories and state
-
-double magnitude(double x) { return x < 0.0 ? -x : x; }
 }  // namespace
 
 int main() {
     const std::size_t steps_per_gap = static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
     std::array<float, Gains::sensor_count> samples{};
-    std::size_t mismatches = 0;
-    std::size_t safe_steps = 0;
-    double worst_error = 0.0;
-    double worst_band = 0.0;
+    pide_example::OutputCheck check(pide_example::kAbsoluteTolerance, pide_example::kRelativeTolerance);
     for (std::size_t k = 0; k < pide_example::kSteps; ++k) {
         for (std::size_t j = 0; j < Gains::sensor_count; ++j)
             samples[j] = pide_example::sample<float>(j, k, Gains::sensor_count, steps_per_gap);
         const double u = static_cast<double>(g_controller.step(samples));
-        safe_steps += (g_controller.last_status().flags & pide::kSafeOutput) != 0 ? 1 : 0;
         double expected = static_cast<double>(pide_example::kExpected[k]);
 #ifdef PIDE_FORCE_FAIL
         if (k == pide_example::kSteps / 2) expected += 1.0;
 #endif
-        const double error = magnitude(u - expected);
-        const double band = pide_example::kAbsoluteTolerance + pide_example::kRelativeTolerance * magnitude(expected);
-        if (error > worst_error) worst_error = error;
-        if (error / band > worst_band) worst_band = error / band;
-        if (error > band) {
-            if (mismatches < 5)
-                std::printf("mismatch at step %u: target %.9g, host %.9g\n", static_cast<unsigned>(k), u, expected);
-            ++mismatches;
-        }
+        check.add(k, u, expected, (g_controller.last_status().flags & pide::kSafeOutput) != 0);
     }
-    if (safe_steps != pide_example::kExpectedSafeSteps) {
-        std::printf("safe-output steps: target %u, host %u\n", static_cast<unsigned>(safe_steps),
-                    static_cast<unsigned>(pide_example::kExpectedSafeSteps));
-        ++mismatches;
-    }
-    std::printf("steps = %u\ntaps_per_step = %u\nmax_abs_error = %.3g\nmax_error_over_band = %.3g\n",
-                static_cast<unsigned>(pide_example::kSteps), static_cast<unsigned>(Controller::kTapCount), worst_error,
-                worst_band);
+    std::printf("taps_per_step = %u\n", static_cast<unsigned>(Controller::kTapCount));
     std::printf("controller_ram = %u bytes (histories %u bytes: %u history words + 3 x %u mirror words)\n",
                 static_cast<unsigned>(sizeof(Controller)),
                 static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
@@ -62,10 +42,5 @@ int main() {
     std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
                 static_cast<unsigned>(Controller::kMultiplyAddCount));
-    if (mismatches != 0) {
-        std::printf("FAIL: %u mismatches\n", static_cast<unsigned>(mismatches));
-        return 3;
-    }
-    std::printf("PASS\n");
-    return 0;
+    return check.finish(pide_example::kSteps, pide_example::kExpectedSafeSteps);
 }

@@ -9,6 +9,8 @@
 // float). Some samples are replaced by NaN to exercise the bad-sample path:
 // sensor 7 at steps k % 997 == 5, the outlet at steps 1500..1502 (a run
 // shorter than the default fault threshold) and 3000..3009 (a longer one).
+// An outlet-feedback example reads the outlet alone: y(t_k) = w(k) / 4096,
+// with the same NaN runs.
 #pragma once
 
 #include <cstddef>
@@ -45,6 +47,12 @@ Scalar sample(std::size_t j, std::size_t k, std::size_t sensor_count, std::size_
     if (bad) return std::numeric_limits<Scalar>::quiet_NaN();
     const std::int64_t index = static_cast<std::int64_t>(k) - static_cast<std::int64_t>(j * steps_per_gap);
     return static_cast<Scalar>(wave(index)) / Scalar(4096);
+}
+
+/// The outlet sample y(t_k) of an outlet-feedback example (one sensor, the outlet).
+template <class Scalar>
+Scalar outlet_sample(std::size_t k) {
+    return sample<Scalar>(0, k, 1, 0);
 }
 
 }  // namespace pide_example
