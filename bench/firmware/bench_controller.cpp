@@ -6,7 +6,10 @@
 //                      (sample copy, mirror refresh, two runs per ring, lane reduction,
 //                      output stage); goal <= 1.3
 //   serial_plain_dot:  a plain C loop with one accumulator over the same taps
-//   naive:             modulo-indexed rings with the weights recomputed every step.
+//   naive:             modulo-indexed rings with the weights recomputed every step;
+//   outlet:            pide::OutletController for the outlet-feedback case (i) at
+//                      T = 0.01 (configs/paper_case_i_outlet.conf): its ns per tap
+//                      over the state step's ns per tap; goal <= 1.1.
 // Best of 41 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
@@ -15,10 +18,12 @@
 #include <vector>
 
 #include "pide/controller.hpp"
+#include "pide/outlet_controller.hpp"
 #include "pide/delay_quadrature.hpp"
 #include "pide/dot_product.hpp"
 #include "pide/quadrature.hpp"
 #include "pide_bench_gains.hpp"
+#include "pide_bench_outlet_gains.hpp"
 
 namespace {
 
@@ -27,6 +32,8 @@ using Controller = pide::Controller<Gains, float>;
 constexpr std::size_t kSensors = Gains::sensor_count;
 constexpr std::size_t kTaps = Controller::kTapCount;
 constexpr std::size_t kSampleSets = 64;
+using OutletController = pide::OutletController<pide_outlet_case_i::Gains, float>;
+constexpr std::size_t kOutletTaps = OutletController::kTapCount;
 
 // Best of several rounds; the kernels are interleaved round by round so that
 // a busy machine slows all of them alike.
@@ -120,12 +127,16 @@ int main() {
 
     static Controller controller;
     static NaiveController naive;
+    static OutletController outlet;
     volatile float sink = 0.0f;
     const std::size_t calls = 5000;
     // Warm the rings past their length so that every split position occurs.
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
+    for (std::size_t i = 0; i < 2 * kOutletTaps; ++i) sink = sink + outlet.step(samples[i % kSampleSets][kSensors - 1]);
+    // Same work per call as the state step: its step costs kTaps / kOutletTaps outlet steps.
+    const std::size_t outlet_calls = calls * kTaps / kOutletTaps;
 
-    Timing step, limit, serial, slow;
+    Timing step, limit, serial, slow, outlet_step;
     for (int round = 0; round < 41; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
         limit.add(ns_per_call(
@@ -141,8 +152,13 @@ int main() {
             },
             calls));
         slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
+        outlet_step.add(ns_per_call(
+            [&](std::size_t i) { sink = sink + outlet.step(samples[i % kSampleSets][i % kSensors]); }, outlet_calls));
     }
     const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
+    const double outlet_ns = outlet_step.best_ns;
+    const double step_per_tap = step_ns / static_cast<double>(kTaps);
+    const double outlet_per_tap = outlet_ns / static_cast<double>(kOutletTaps);
 
     std::printf("controller_taps = %zu taps\n", kTaps);
     std::printf("controller_history_words = %zu words\n", Controller::kTapCount);
@@ -155,5 +171,11 @@ int main() {
     std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
     std::printf("step_over_serial_plain_dot = %.3f ratio\n", step_ns / serial_ns);
     std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
+    std::printf("outlet_taps = %zu taps\n", kOutletTaps);
+    std::printf("outlet_controller_object_size = %zu bytes\n", sizeof(OutletController));
+    std::printf("outlet_step = %.1f ns\n", outlet_ns);
+    std::printf("controller_step_per_tap = %.4f ns/tap\n", step_per_tap);
+    std::printf("outlet_step_per_tap = %.4f ns/tap\n", outlet_per_tap);
+    std::printf("outlet_over_state_per_tap = %.3f ratio (goal <= 1.1)\n", outlet_per_tap / step_per_tap);
     return 0;
 }

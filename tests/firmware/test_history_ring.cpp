@@ -3,7 +3,8 @@
 // onto itself), rings of rows, and every head position, ring_accumulate
 // equals the direct sum over lags, reads only the ring's storage and its
 // coefficient table, and performs exactly ring_coefficient_words(n)
-// multiply-adds whatever the head.
+// multiply-adds whatever the head; lengths on both sides of the one-loop
+// limit (kSelectedRingBlocks) take both ways of reading the two runs.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -77,6 +78,14 @@ TEST_CASE("padded ring: every length 1..40 and head against the direct lag sum, 
     for (std::size_t n = 1; n <= 40; ++n) {
         CAPTURE(n);
         check_ring_of_rows(n, 1, 3 * n + 9);
+    }
+}
+
+TEST_CASE("padded ring: lengths around the one-loop limit (kSelectedRingBlocks), both reads, every head") {
+    const std::size_t limit = pide::kSelectedRingBlocks * pide::kDotBlock;
+    for (std::size_t n : {limit - 7, limit - 1, limit, limit + 1, limit + 8, limit + 9}) {
+        CAPTURE(n);
+        check_ring_of_rows(n, 1, 2 * n + 9);
     }
 }
 

@@ -13,7 +13,8 @@
 // tail to distinct lanes, so it adds no serial chain either.
 // Cortex-M4F/M7 (float, hard-float ABI): each block is loaded with two vldmia
 // (8 coefficients, 8 samples) and accumulated by 8 vfma into lanes 0-3, 12
-// instructions per 8 taps. PIDE_PORTABLE_DOT disables it.
+// instructions per 8 taps (PIDE_DOT_BLOCKS_IN_ASM is then 1). PIDE_PORTABLE_DOT
+// disables it.
 #pragma once
 
 #include <cstddef>
@@ -43,6 +44,7 @@ inline void accumulate_blocks(DotLanes<Scalar>& acc, const Scalar* a, const Scal
 
 #if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA) && \
     !defined(PIDE_PORTABLE_DOT)
+#define PIDE_DOT_BLOCKS_IN_ASM 1
 inline void accumulate_blocks(DotLanes<float>& acc, const float* a, const float* b, std::size_t blocks) noexcept {
     if (blocks == 0) return;
     __asm volatile(

@@ -21,6 +21,16 @@
 // stored value is. A ring of rows (width w) is the same ring on n*w scalars
 // with head h*w. The ring needs n >= 1; the mirror copy runs forwards, so it
 // is right for n < 7 too (a mirror word then repeats an earlier mirror word).
+//
+// Short rings (at most kSelectedRingBlocks blocks, the portable kernel) are
+// read in one loop of P/8 blocks whose read pointer moves to run 2 at block
+// L/8 (a select, not a branch): the same blocks, lanes and order, but a trip
+// count that does not move with the head, so a host CPU does not mispredict
+// the end of each run. The select puts two cycles per block on the pointer's
+// chain, which costs more than those mispredictions in long rings; they and
+// the Cortex-M kernel in assembly (PIDE_DOT_BLOCKS_IN_ASM: no branch
+// predictor, 12 instructions per block) read the two runs as two loops.
+// Figures in docs/results.md (host time of the outlet step).
 #pragma once
 
 #include <cstddef>
@@ -28,6 +38,9 @@
 #include "pide/dot_product.hpp"
 
 namespace pide {
+
+/// Rings of at most this many blocks of taps are read in one loop (above).
+inline constexpr std::size_t kSelectedRingBlocks = 64;
 
 /// Words past the n slots that mirror the first ones.
 inline constexpr std::size_t kRingMirrorWords = kDotBlock - 1;
@@ -57,8 +70,19 @@ inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar
                             std::size_t head) noexcept {
     const std::size_t first = round_up_to_block(n - head);
     const std::size_t padded = round_up_to_block(n);
+    const Scalar* run_2 = ring + (head + first - n);
+#if !defined(PIDE_DOT_BLOCKS_IN_ASM)
+    if (padded <= kSelectedRingBlocks * kDotBlock) {
+        const Scalar* block = ring + head;
+        for (std::size_t tap = 0; tap < padded; tap += kDotBlock, block += kDotBlock) {
+            block = tap == first ? run_2 : block;
+            accumulate_blocks(acc, c + tap, block, 1);
+        }
+        return;
+    }
+#endif
     accumulate_blocks(acc, c, ring + head, first / kDotBlock);
-    accumulate_blocks(acc, c + first, ring + (head + first - n), (padded - first) / kDotBlock);
+    accumulate_blocks(acc, c + first, run_2, (padded - first) / kDotBlock);
 }
 
 }  // namespace pide
