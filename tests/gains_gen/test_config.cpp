@@ -342,3 +342,66 @@ TEST_CASE("config: the saturation range contains U = 0, where the loop rests") {
     CHECK(parse_config(kMinimal + "saturation = 0, 2\n", "p").saturation == std::pair<double, double>(0.0, 2.0));
     CHECK(parse_config(kMinimal + "saturation = -3, 0\n", "p").saturation == std::pair<double, double>(-3.0, 0.0));
 }
+
+TEST_CASE("config: sensor_range and command_limit are optional and read as numbers") {
+    const Config plain = parse_config(kMinimal, "p");
+    CHECK_FALSE(plain.sensor_range.has_value());
+    CHECK_FALSE(plain.command_limit.has_value());
+    const Config config = parse_config(kMinimal + "sensor_range = -2.5, +4e0\ncommand_limit = 0.75\n", "p");
+    CHECK(config.sensor_range == std::pair<double, double>(-2.5, 4.0));
+    CHECK(config.command_limit == 0.75);
+    CHECK(parse_config(kMinimal + "sensor_range = 0, 1\n", "p").sensor_range == std::pair<double, double>(0.0, 1.0));
+    CHECK(parse_config(kMinimal + "sensor_range = -1, 0\n", "p").sensor_range == std::pair<double, double>(-1.0, 0.0));
+    // With saturation: both are kept (the flag then uses [-B, B], the clamp [lo, hi]).
+    const Config both = parse_config(kMinimal + "saturation = -1, 1\ncommand_limit = 3\n", "p");
+    CHECK(both.saturation == std::pair<double, double>(-1.0, 1.0));
+    CHECK(both.command_limit == 3.0);
+    // Outlet feedback takes them too (the range applies to the outlet sample).
+    const Config outlet = parse_config(
+        "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.01\nfeedback = outlet\nsensor_range = -5, 5\n"
+        "command_limit = 10\n",
+        "p");
+    CHECK(outlet.sensor_range == std::pair<double, double>(-5.0, 5.0));
+    CHECK(outlet.command_limit == 10.0);
+}
+
+TEST_CASE("config: sensor_range errors name the file, line, key and value") {
+    CHECK(contains(error_of(kMinimal + "sensor_range = 3\n"),
+                   "plant.conf:7: key 'sensor_range': value '3': expected two numbers 'lo, hi'"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -1, big\n"),
+                   "plant.conf:7: key 'sensor_range': value '-1, big': malformed number (expected two finite numbers "
+                   "'lo, hi')"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -inf, 1\n"), "value '-inf, 1': malformed number"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = nan, 1\n"), "value 'nan, 1': malformed number"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -1, 1e999\n"),
+                   "value '-1, 1e999': out of range: overflows double"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = 2, -2\n"), "key 'sensor_range': value '2, -2': needs lo < hi"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = 1, 1\n"), "value '1, 1': needs lo < hi"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = 0.5, 2\n"),
+                   "key 'sensor_range': value '0.5, 2': the range must contain 0 (lo <= 0 <= hi): the samples of the "
+                   "plant at rest are 0"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -2, -0.5\n"), "the range must contain 0"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -1e39, 1\n"),
+                   "key 'sensor_range': value '-1e39, 1': lo = -1e+39 is out of the range of float (magnitudes up to "
+                   "3.4028235e+38), the header's scalar (the default): pide::Controller stores the range as its Scalar"));
+    CHECK(contains(error_of(kMinimal + "sensor_range = -1, 1e-40\n"), "hi = 1e-40 is below the smallest normal float"));
+    CHECK(parse_config(kMinimal + "scalar = double\nsensor_range = -1e39, 1e39\n", "p").sensor_range.has_value());
+    CHECK(contains(error_of(kMinimal + "sensor_range = -1, 1\nsensor_range = -2, 2\n"),
+                   "plant.conf:8: key 'sensor_range': value '-2, 2': duplicate key (first set on line 7)"));
+}
+
+TEST_CASE("config: command_limit errors name the file, line, key and value") {
+    CHECK(contains(error_of(kMinimal + "command_limit = 0\n"),
+                   "plant.conf:7: key 'command_limit': value '0': must be > 0 (the flag rises when |U_cmd| > "
+                   "command_limit)"));
+    CHECK(contains(error_of(kMinimal + "command_limit = -2\n"), "key 'command_limit': value '-2': must be > 0"));
+    CHECK(contains(error_of(kMinimal + "command_limit = large\n"), "key 'command_limit': value 'large': malformed number"));
+    CHECK(contains(error_of(kMinimal + "command_limit = inf\n"), "key 'command_limit': value 'inf': malformed number"));
+    CHECK(contains(error_of(kMinimal + "command_limit = 1, 2\n"), "key 'command_limit': value '1, 2': malformed number"));
+    CHECK(contains(error_of(kMinimal + "command_limit = 1e39\n"),
+                   "key 'command_limit': value '1e39': command_limit = 1e+39 is out of the range of float"));
+    CHECK(contains(error_of(kMinimal + "command_limit = 1e-40\n"),
+                   "command_limit = 1e-40 is below the smallest normal float (1.1754944e-38), the header's scalar (the "
+                   "default): it would be stored as 0 or a subnormal (pide::Controller stores the bound as its Scalar)"));
+    CHECK(parse_config(kMinimal + "scalar = double\ncommand_limit = 1e39\n", "p").command_limit == 1e39);
+}

@@ -42,10 +42,14 @@ TEST_CASE("digest: every key changes it") {
     const std::uint64_t reference = digest_of(kBase);
     for (const char* extra : {"grid = 80", "quadrature = trapezoid", "scalar = double", "namespace = other",
                               "output_filter_tau = 0.01", "saturation = -1, 1", "reconstruction = off",
-                              "allow_discontinuous_kernels = true", "tolerance = 1e-6", "max_grid = 640"}) {
+                              "allow_discontinuous_kernels = true", "tolerance = 1e-6", "max_grid = 640",
+                              "sensor_range = -1, 1", "command_limit = 2"}) {
         CAPTURE(extra);
         CHECK(digest_of(kBase + extra + "\n") != reference);
     }
+    CHECK(digest_of(kBase + "sensor_range = -1, 1\n") != digest_of(kBase + "sensor_range = -1, 2\n"));
+    CHECK(digest_of(kBase + "command_limit = 2\n") != digest_of(kBase + "command_limit = 3\n"));
+    CHECK(digest_of(kBase + "sensor_range = -1,1\n") == digest_of(kBase + "sensor_range = -1.0, 1e0\n"));
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^3)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 101\n") != reference);
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1.5\nD2 = 2\nperiod = 0.01\nsensors = 101\n") != reference);
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 51\n") != reference);

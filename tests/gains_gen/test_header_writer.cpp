@@ -176,6 +176,39 @@ TEST_CASE("header: source-term correction tables read back, and source_correctio
     CHECK(contains(pide::gains::header_text(point), "inline constexpr bool source_correction = false;"));
 }
 
+TEST_CASE("header and report: sensor_range and command_limit reach the header's settings and the report") {
+    const Generated plain = generate_text(kPlant);
+    const std::string plain_header = pide::gains::header_text(plain);
+    for (const char* line : {"inline constexpr bool sensor_range_enabled = false;",
+                             "inline constexpr bool command_limit_enabled = false;"})
+        CHECK(contains(plain_header, line));
+    const std::string plain_report = pide::gains::report_json(plain);
+    CHECK(contains(plain_report, "\"sensor_range\": null,"));
+    CHECK(contains(plain_report, "\"command_limit\": null,"));
+
+    const Generated checked = generate_text(kPlant + "sensor_range = -2.5, 4\ncommand_limit = 0.75\n");
+    const std::string header = pide::gains::header_text(checked);
+    for (const char* line : {"inline constexpr bool sensor_range_enabled = true;",
+                             "inline constexpr double sensor_range_lo = -2.5;",
+                             "inline constexpr double sensor_range_hi = 4.0;",
+                             "inline constexpr bool command_limit_enabled = true;",
+                             "inline constexpr double command_limit = 0.75;"}) {
+        CAPTURE(line);
+        CHECK(contains(header, line));
+    }
+    const std::string report = pide::gains::report_json(checked);
+    CHECK(contains(report, "\"saturation\": null,"));
+    CHECK(contains(report, "\"sensor_range\": [-2.5, 4],"));
+    CHECK(contains(report, "\"command_limit\": 0.75,"));
+    const pide::GainsSettings settings = pide::gains::gains_settings(checked.config);
+    CHECK(settings.sensor_range_enabled);
+    CHECK(settings.sensor_range_lo == -2.5);
+    CHECK(settings.sensor_range_hi == 4.0);
+    CHECK(settings.command_limit_enabled);
+    CHECK(settings.command_limit == 0.75);
+    CHECK(pide::check_gains_settings(settings).ok());
+}
+
 TEST_CASE("csv and report: one row per table node") {
     const Generated generated = generate_text(kPlant);
     const auto files = pide::gains::csv_files(generated);

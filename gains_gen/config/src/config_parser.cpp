@@ -32,10 +32,11 @@ constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
-constexpr std::array<std::string_view, 22> kKnownKeys{
+constexpr std::array<std::string_view, 24> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
-    "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance"};
+    "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance",
+    "sensor_range", "command_limit"};
 
 struct Entry {
     std::size_t line = 0;
@@ -101,6 +102,8 @@ public:
             check_filter_gain(config);
         }
         if (has("saturation")) config.saturation = saturation(config);
+        if (has("sensor_range")) config.sensor_range = sensor_range(config);
+        if (has("command_limit")) config.command_limit = command_limit(config);
         if (has("max_table_bytes")) {
             config.max_table_bytes = integer_in("max_table_bytes", 1, kLargestMaxTableBytes, " (1 TiB)");
         }
@@ -302,18 +305,19 @@ private:
         return "the header's scalar (" + (has("scalar") ? "line " + std::to_string(at("scalar").line) : "the default") + ")";
     }
 
-    /// A saturation limit as pide::OutputStage stores it (static_cast<Scalar>):
+    /// A saturation limit, sensor_range end or command_limit as the controller stores it (static_cast<Scalar>):
     /// finite at the scalar, and 0 or of at least the smallest normal magnitude
     /// (-4e-46 would be -0 as a float, clipping every input to 0).
-    void check_limit(const Entry& entry, const char* name, double limit, const ScalarRange& range) const {
+    void check_limit(const Entry& entry, const char* name, double limit, const ScalarRange& range,
+                     const char* stored = "the limits") const {
         const std::string what = std::string(name) + " = " + shortest_decimal(limit);
         if (std::fabs(limit) > range.largest)
             fail(entry, what + " is out of the range of " + range.name + " (magnitudes up to " + range.largest_text +
-                            "), " + scalar_site() + ": pide::Controller stores the limits as its Scalar");
+                            "), " + scalar_site() + ": pide::Controller stores " + stored + " as its Scalar");
         if (limit != 0.0 && std::fabs(limit) < range.smallest_normal)
             fail(entry, what + " is below the smallest normal " + range.name + " (" + range.smallest_text + "), " +
-                            scalar_site() + ": it would be stored as 0 or a subnormal (pide::Controller stores the "
-                            "limits as its Scalar); use 0 or a limit of larger magnitude");
+                            scalar_site() + ": it would be stored as 0 or a subnormal (pide::Controller stores " +
+                            stored + " as its Scalar); use 0 or a value of larger magnitude");
     }
 
     /// The output filter's gain T/(tau + T), which pide::OutputStage stores as
@@ -330,23 +334,56 @@ private:
                                               ": the filtered input would never move");
     }
 
-    std::pair<double, double> saturation(const Config& config) const {
-        const Entry& entry = at("saturation");
+    /// 'lo, hi': two finite numbers, lo < hi.
+    std::pair<double, double> ordered_pair(const Entry& entry) const {
         const std::size_t comma = entry.value.find(',');
         if (comma == std::string::npos) fail(entry, "expected two numbers 'lo, hi'");
-        const auto lo = parse_double(trim(std::string_view(entry.value).substr(0, comma)));
-        const auto hi = parse_double(trim(std::string_view(entry.value).substr(comma + 1)));
-        if (!lo || !hi) fail(entry, "malformed number (expected 'lo, hi')");
+        const std::string_view lo_text = trim(std::string_view(entry.value).substr(0, comma));
+        const std::string_view hi_text = trim(std::string_view(entry.value).substr(comma + 1));
+        const auto lo = parse_double(lo_text);
+        const auto hi = parse_double(hi_text);
+        if (!lo || !hi)
+            fail(entry, number_problem(!lo ? lo_text : hi_text) + " (expected two finite numbers 'lo, hi')");
         if (!(*lo < *hi)) fail(entry, "needs lo < hi");
+        return {*lo, *hi};
+    }
+
+    std::pair<double, double> saturation(const Config& config) const {
+        const Entry& entry = at("saturation");
+        const auto [lo, hi] = ordered_pair(entry);
         // The loop rests at U = 0 (u = 0 is the equilibrium the gains stabilize, and the
         // input history starts at 0): a range without 0 would clip the input at rest.
-        if (*lo > 0.0 || *hi < 0.0)
+        if (lo > 0.0 || hi < 0.0)
             fail(entry, "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
-                        "would clip to " + shortest_decimal(*lo > 0.0 ? *lo : *hi));
+                        "would clip to " + shortest_decimal(lo > 0.0 ? lo : hi));
         const ScalarRange range = scalar_range(config);
-        check_limit(entry, "lo", *lo, range);
-        check_limit(entry, "hi", *hi, range);
-        return {*lo, *hi};
+        check_limit(entry, "lo", lo, range);
+        check_limit(entry, "hi", hi, range);
+        return {lo, hi};
+    }
+
+    /// The plausible samples [lo, hi]: a sample outside is a fault like NaN (held, flagged,
+    /// never stored). It must contain 0, the plant's rest (u = 0 is the equilibrium the law
+    /// drives the samples to), and both ends are stored at the header's scalar.
+    std::pair<double, double> sensor_range(const Config& config) const {
+        const Entry& entry = at("sensor_range");
+        const auto [lo, hi] = ordered_pair(entry);
+        if (lo > 0.0 || hi < 0.0)
+            fail(entry, "the range must contain 0 (lo <= 0 <= hi): the samples of the plant at rest are 0, "
+                        "which this range would treat as faults");
+        const ScalarRange range = scalar_range(config);
+        check_limit(entry, "lo", lo, range, "the range");
+        check_limit(entry, "hi", hi, range, "the range");
+        return {lo, hi};
+    }
+
+    /// B > 0: the step flags a command |U_cmd| > B (kCommandOutOfRange), stored at the header's scalar.
+    double command_limit(const Config& config) const {
+        const Entry& entry = at("command_limit");
+        const double limit = number("command_limit");
+        if (!(limit > 0.0)) fail(entry, "must be > 0 (the flag rises when |U_cmd| > command_limit)");
+        check_limit(entry, "command_limit", limit, scalar_range(config), "the bound");
+        return limit;
     }
 
     std::filesystem::path resolve(const std::string& path) const { return resolve_table(source_, path); }

@@ -58,6 +58,11 @@ std::string canonical_form(const Config& config) {
         line("source_correction", config.source_correction ? "on" : "off");
     }
     line("allow_discontinuous_kernels", config.allow_discontinuous_kernels ? "true" : "false");
+    // Only when set, so that the digests of configurations without them stay as they were.
+    if (config.sensor_range)
+        line("sensor_range", shortest_decimal(config.sensor_range->first) + "," +
+                                 shortest_decimal(config.sensor_range->second));
+    if (config.command_limit) line("command_limit", shortest_decimal(*config.command_limit));
     // Outlet feedback only, so that the digests of state-feedback configurations stay as they were.
     if (outlet) {
         line("feedback", pide::feedback_name(config.feedback));

@@ -68,6 +68,14 @@ std::string report_json(const Generated& generated) {
     field("max_table_bytes", std::to_string(generated.config.max_table_bytes));
     field("table_sizes", sizes + "}");
     field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
+    const Config& config = generated.config;
+    field("saturation", config.saturation ? "[" + shortest_decimal(config.saturation->first) + ", " +
+                                                shortest_decimal(config.saturation->second) + "]"
+                                          : "null");
+    field("sensor_range", config.sensor_range ? "[" + shortest_decimal(config.sensor_range->first) + ", " +
+                                                    shortest_decimal(config.sensor_range->second) + "]"
+                                              : "null");
+    field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
     if (generated.outlet) {
         const OutletDesign& design = *generated.outlet;
         field("observer_grid", std::to_string(design.observer_grid));

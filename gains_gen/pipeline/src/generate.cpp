@@ -203,6 +203,11 @@ pide::GainsSettings gains_settings(const Config& config) {
     s.saturation_enabled = config.saturation.has_value();
     s.saturation_lo = config.saturation ? config.saturation->first : 0.0;
     s.saturation_hi = config.saturation ? config.saturation->second : 0.0;
+    s.sensor_range_enabled = config.sensor_range.has_value();
+    s.sensor_range_lo = config.sensor_range ? config.sensor_range->first : 0.0;
+    s.sensor_range_hi = config.sensor_range ? config.sensor_range->second : 0.0;
+    s.command_limit_enabled = config.command_limit.has_value();
+    s.command_limit = config.command_limit.value_or(0.0);
     s.reconstruction_factor = config.reconstruction_factor();
     s.source_correction = config.source_correction_active();
     s.feedback = config.feedback;

@@ -23,6 +23,14 @@
 //                                     T/(tau + T) a normal number of the header's scalar
 //     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none), each 0 or
 //                                     a normal number of the header's scalar
+//     sensor_range = -10, 10          plausible samples lo <= 0 <= hi, lo < hi (default: none): a
+//                                     sample outside (or NaN/inf) is a fault: held, flagged, never
+//                                     stored (pide/status.hpp); each end 0 or a normal number of the
+//                                     header's scalar
+//     command_limit = 20              B > 0 (default: none): the step flags |U_cmd| > B
+//                                     (kCommandOutOfRange); without it the flag uses the saturation
+//                                     range, with it [-B, B] (the clamp stays the saturation's); a
+//                                     normal number of the header's scalar
 //     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
@@ -95,6 +103,8 @@ struct Config {
     std::string name_space = "pide_gains";
     double output_filter_tau_s = 0.0;
     std::optional<std::pair<double, double>> saturation;  ///< (lo, hi)
+    std::optional<std::pair<double, double>> sensor_range;  ///< (lo, hi): plausible samples
+    std::optional<double> command_limit;                    ///< B: flag |U_cmd| > B
     Reconstruction reconstruction = Reconstruction::automatic;
     bool source_correction = true;  ///< as configured; see source_correction_active()
     bool allow_discontinuous_kernels = false;

@@ -11,6 +11,8 @@
 //                     (entries of each table of pide::kGainsTables; b = (n1 + .. + n7) sizeof(scalar);
 //                     the tables of the other feedback kind are 0),
 //      "feedback": "state" | "outlet",
+//      "saturation": [lo, hi] | null, "sensor_range": [lo, hi] | null, "command_limit": B | null
+//                     (the output stage and the fault checks the header configures),
 //      and for outlet feedback:
 //      "observer_grid": N (1/T), "gain_grid": M (the grid of P), "observer_rank": r (0 = dense f),
 //      "filter_tolerance": tol, "filter_seconds": t (gain and filters),
