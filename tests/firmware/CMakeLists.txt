@@ -5,7 +5,8 @@
 # Gains headers for pide::Controller, written by gains_gen at build time from
 # data/<name>.conf (namespace <name>, header <name>.hpp).
 foreach(name IN ITEMS gains_double_frac gains_float_recon gains_double_recon_frac gains_float_trap
-                      gains_fine_period gains_no_heap gains_checked gains_singular)
+                      gains_fine_period gains_no_heap gains_checked gains_singular gains_plausible
+                      gains_plausible_outlet)
   pide_generate_gains(firmware_${name} CONFIG data/${name}.conf HEADER_NAME ${name}.hpp)
 endforeach()
 
@@ -13,9 +14,11 @@ pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
           test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp test_outlet_controller.cpp
+          test_plausible_range.cpp
   LIBS pide::firmware_host pide::gains_pipeline
        pide::firmware_gains_double_frac pide::firmware_gains_float_recon pide::firmware_gains_double_recon_frac
-       pide::firmware_gains_float_trap pide::firmware_gains_fine_period pide::firmware_gains_no_heap)
+       pide::firmware_gains_float_trap pide::firmware_gains_fine_period pide::firmware_gains_no_heap
+       pide::firmware_gains_plausible pide::firmware_gains_plausible_outlet)
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
