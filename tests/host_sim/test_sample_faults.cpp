@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace pide::sim;
@@ -31,12 +32,13 @@ SampleFault fault(SampleFaultKind kind, std::vector<std::size_t> sensors, double
     return f;
 }
 
-RunResult faulty_run(std::vector<SampleFault> faults, double t_end_s = 30.0) {
+RunResult faulty_run(std::vector<SampleFault> faults, double t_end_s = 30.0,
+                     const std::string& config = "case_i_t010.conf") {
     RunSettings settings;
     settings.t_end_s = t_end_s;
     settings.field_times = 2;
     settings.faults = std::move(faults);
-    return run(test_config("case_i_t010.conf"), Scenario::compensated, settings);
+    return run(test_config(config), Scenario::compensated, settings);
 }
 
 const TraceRow& row_at(const RunResult& result, double t_s) {
@@ -142,4 +144,24 @@ TEST_CASE("sim: a sensor stuck from t = 4 keeps the loop away from zero, and not
     for (const TraceRow& row : stuck.trace) CHECK(row.status == pide::kStatusOk);
     const RunResult clean = faulty_run({}, 20.0);
     CHECK(norm_at(stuck, 20.0) > 100.0 * norm_at(clean, 20.0));
+}
+
+TEST_CASE("sim: a 1e30 spike outside sensor_range is a flagged fault, and the loop converges as without it") {
+    const std::string config = "case_i_t010_sensor_range.conf";  // sensor_range = -10, 10
+    const RunResult clean = faulty_run({}, 30.0, config);
+    const RunResult spiked = faulty_run({fault(SampleFaultKind::spike, {0}, 8.0, 1, 1e30),
+                                         fault(SampleFaultKind::spike, {100}, 9.0, 1, -20.0)},
+                                        30.0, config);
+    CHECK(row_at(spiked, 8.0).status == pide::kSensorSampleBad);
+    CHECK(row_at(spiked, 9.0).status == pide::kOutletSampleBad);
+    std::size_t flagged = 0;
+    double largest_input_change = 0.0;
+    for (std::size_t i = 0; i < spiked.trace.size(); ++i) {
+        flagged += spiked.trace[i].status != pide::kStatusOk ? 1 : 0;
+        largest_input_change = std::fmax(largest_input_change, std::fabs(spiked.trace[i].input - clean.trace[i].input));
+    }
+    CHECK(flagged == 2);
+    // The held samples are one period old: the input changes by far less than the loop's own size.
+    CHECK(largest_input_change <= 1e-3);
+    CHECK(norm_at(spiked, 30.0) <= 1e-6);
 }
