@@ -6,6 +6,7 @@
 #   example_case_i_forced_fail  the same with one expected value perturbed (must fail)
 #   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.01, float>
 #                           against the host's double outputs, every step, and its RAM bound
+#   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   bench_instructions      instructions per step with -icount shift=0
 #   size_probe              the controller alone (no stdio), for the size report
@@ -145,10 +146,13 @@ pide_add_firmware_example(example_case_i example_case_i.cpp)
 pide_add_firmware_example(example_case_i_forced_fail example_case_i.cpp)
 target_compile_definitions(example_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
 pide_add_firmware_example(example_outlet_case_i example_outlet_case_i.cpp)
+pide_add_firmware_example(example_outlet_case_i_forced_fail example_outlet_case_i.cpp)
+target_compile_definitions(example_outlet_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
 pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
 target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
 set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_c_api)
+foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_outlet_case_i_forced_fail
+                example_c_api)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
@@ -175,6 +179,8 @@ add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_outlet_case_i COMMAND example_outlet_case_i)
 set_tests_properties(firmware_target_outlet_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_outlet_forced_fail COMMAND example_outlet_case_i_forced_fail)
+set_tests_properties(firmware_target_outlet_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_c_api COMMAND example_c_api)
 set_tests_properties(firmware_target_c_api PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)

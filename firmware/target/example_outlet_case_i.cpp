@@ -8,6 +8,7 @@
 //     sizeof(OutletController) <= 1.1 * 4 w + 64 bytes
 //
 // Exit status 0 on success, 3 on any mismatch or a larger object.
+// PIDE_FORCE_FAIL perturbs one expected value to prove that a mismatch reaches ctest.
 #include <cstddef>
 #include <cstdio>
 
@@ -31,8 +32,11 @@ int main() {
     pide_example::OutputCheck check(pide_example::kOutletAbsoluteTolerance, pide_example::kOutletRelativeTolerance);
     for (std::size_t k = 0; k < pide_example::kSteps; ++k) {
         const double u = static_cast<double>(g_controller.step(pide_example::outlet_sample<float>(k)));
-        check.add(k, u, static_cast<double>(pide_example::kExpected[k]),
-                  (g_controller.last_status().flags & pide::kSafeOutput) != 0);
+        double expected = static_cast<double>(pide_example::kExpected[k]);
+#ifdef PIDE_FORCE_FAIL
+        if (k == pide_example::kSteps / 2) expected *= 1.0 + 1e-3;
+#endif
+        check.add(k, u, expected, (g_controller.last_status().flags & pide::kSafeOutput) != 0);
     }
     std::printf("outlet_taps_per_step = %u (k_y %u + k_u %u - 1)\n", static_cast<unsigned>(Controller::kTapCount),
                 static_cast<unsigned>(Gains::outlet_filter_count), static_cast<unsigned>(Gains::input_filter_count));
