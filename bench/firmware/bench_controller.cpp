@@ -8,7 +8,7 @@
 //   serial_plain_dot:  a plain C loop with one accumulator over the same taps
 //   naive:             modulo-indexed rings with the weights recomputed every step;
 //   outlet:            pide::OutletController for the outlet-feedback case (i) at
-//                      T = 0.01 (configs/paper_case_i_outlet.conf): its ns per tap
+//                      T = 0.001 (configs/paper_case_i_outlet.conf): its ns per tap
 //                      over the state step's ns per tap; goal <= 1.1.
 // Best of 41 interleaved rounds; prints `name = value unit` lines.
 #include <array>
@@ -32,7 +32,7 @@ using Controller = pide::Controller<Gains, float>;
 constexpr std::size_t kSensors = Gains::sensor_count;
 constexpr std::size_t kTaps = Controller::kTapCount;
 constexpr std::size_t kSampleSets = 64;
-using OutletController = pide::OutletController<pide_outlet_case_i::Gains, float>;
+using OutletController = pide::OutletController<pide_case_i_outlet::Gains, float>;
 constexpr std::size_t kOutletTaps = OutletController::kTapCount;
 
 // Best of several rounds; the kernels are interleaved round by round so that

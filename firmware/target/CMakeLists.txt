@@ -4,7 +4,7 @@
 #   example_case_i          pide::Controller<case (i) gains, float> against the
 #                           host's double outputs, every step (exit 3 on mismatch)
 #   example_case_i_forced_fail  the same with one expected value perturbed (must fail)
-#   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.01, float>
+#   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.001, float>
 #                           against the host's double outputs, every step, and its RAM bound
 #   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
@@ -36,7 +36,7 @@ pide_firmware_options(pide_example_case_i_c)
 set(example_namespace pide_case_i)
 pide_generate_gains(pide_example_outlet_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
                     HEADER_NAME pide_example_outlet_gains.hpp)
-set(example_outlet_namespace pide_outlet_case_i)
+set(example_outlet_namespace pide_case_i_outlet)
 
 find_program(PIDE_HOST_CXX NAMES g++ c++ clang++ REQUIRED)
 find_program(PIDE_ARM_SIZE arm-none-eabi-size REQUIRED)

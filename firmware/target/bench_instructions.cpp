@@ -6,7 +6,7 @@
 // or when, with saturation on (the same gains with lo/hi = -/+kClip), steps that
 // clip take a different number from steps that do not. The outlet-feedback
 // controller (pide::OutletController, configs/paper_case_i_outlet.conf at
-// T = 0.01) is measured the same way, its step per tap next to the state
+// T = 0.001) is measured the same way, its step per tap next to the state
 // controller's; it fails when that is above 2.0 instructions per tap or when its
 // steps with bad outlet samples take a different number.
 #include <array>

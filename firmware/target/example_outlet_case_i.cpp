@@ -1,5 +1,5 @@
 // Target example: pide::OutletController with the paper's case (i) outlet
-// gains (configs/paper_case_i_outlet.conf, T = 0.01) in float on the
+// gains (configs/paper_case_i_outlet.conf, T = 0.001) in float on the
 // Cortex-M4F, stepped over the outlet column of the sample sequence (with its
 // NaN runs); every output is compared with the host's double computation
 // (output_check.hpp, in the band of example_tolerance.hpp). It also checks the
