@@ -5,10 +5,13 @@ add_library(pide_sim
   src/input_line.cpp
   src/kernel_factors.cpp
   src/loop_setup.cpp
+  src/measured_outlet.cpp
   src/nominal_law.cpp
   src/outlet_line.cpp
+  src/outlet_noise.cpp
   src/plant.cpp
   src/plant_grid.cpp
+  src/reference_observer.cpp
   src/run.cpp
   src/sample_faults.cpp
   src/sweep.cpp

@@ -26,3 +26,6 @@ target_compile_definitions(host_sim_hil_test PRIVATE
 
 # Output feedback from the outlet sensor: the FIR form of observer + law and the explicit observer in the loop.
 pide_add_test(host_sim_outlet_test SOURCES outlet_loop_test.cpp LIBS pide::sim)
+
+# The reference observer beside the loop: error dynamics, second order, outlet noise.
+pide_add_test(host_sim_reference_observer_test SOURCES reference_observer_test.cpp LIBS pide::sim)

@@ -22,12 +22,22 @@ void append_row(std::string& out, std::initializer_list<double> values) {
 }  // namespace
 
 std::string trace_csv(const pide::sim::RunResult& result) {
-    std::string out = "t,u_norm,U,u_outlet,status,bad_samples\n";
-    out.reserve(out.size() + result.trace.size() * 60);
+    std::string out = result.has_observer_error ? "t,u_norm,U,u_outlet,status,bad_samples,e_norm\n"
+                                                : "t,u_norm,U,u_outlet,status,bad_samples\n";
+    out.reserve(out.size() + result.trace.size() * 76);
+    char e_norm[40];
     for (const pide::sim::TraceRow& row : result.trace) {
         append_row(out, {row.t_s, row.u_norm, row.input, row.outlet});
         out.pop_back();  // the newline: the counts follow
-        out += ',' + std::to_string(row.status) + ',' + std::to_string(row.bad_samples) + '\n';
+        out += ',';
+        out += std::to_string(row.status);
+        out += ',';
+        out += std::to_string(row.bad_samples);
+        if (result.has_observer_error) {
+            std::snprintf(e_norm, sizeof e_norm, ",%.9g", row.e_norm);
+            out += e_norm;
+        }
+        out += '\n';
     }
     return out;
 }

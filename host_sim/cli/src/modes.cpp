@@ -44,6 +44,8 @@ std::string given_run_settings(const Options& options) {
     if (options.v0) text += ", --v0 '" + echoed(options.v0->text) + "'";
     if (options.p0) text += ", --p0 '" + echoed(options.p0->text) + "'";
     if (options.faults) text += ", --faults '" + echoed(options.faults->text) + "'";
+    if (options.noise_sigma) text.append(", --noise ").append(compact_number(*options.noise_sigma, 9));
+    if (options.seed) text.append(", --seed ").append(std::to_string(*options.seed));
     return text;
 }
 
@@ -91,6 +93,7 @@ int run_single(const Options& options, std::ostream& out) {
         settings.initial.outlet_history = [e = options.p0->expression, d2](double tau) { return e(1.0 + tau / d2); };
     if (options.faults)
         settings.faults = resolve_faults(*options.faults, config.period_s, config.sensor_count, settings.t_end_s);
+    if (options.noise_sigma) settings.noise = {*options.noise_sigma, options.seed.value_or(1)};
     settings.field_times = field_times_for(settings.t_end_s);
     settings.field_points = field_points;
     pide::sim::RunResult result;
@@ -99,9 +102,10 @@ int run_single(const Options& options, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
-    const std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
-                                ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
-                                (options.faults ? ", with faults" : "");
+    std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
+                          ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
+                          (options.faults ? ", with faults" : "");
+    if (options.noise_sigma) caption.append(", outlet noise ").append(compact_number(*options.noise_sigma));
     OutputSet files(options.out);
     const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption, options.scenario,
                                                  options.faults ? options.faults->text : std::string());

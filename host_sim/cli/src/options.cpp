@@ -121,7 +121,7 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0, faults };
+                  u0, v0, p0, faults, noise };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -130,7 +130,7 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
         {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
-        {"--faults", Flag::faults}};
+        {"--faults", Flag::faults},         {"--noise", Flag::noise}};
     return table;
 }
 
@@ -158,7 +158,7 @@ bool accepts(Mode mode, Flag flag) {
     switch (mode) {
         case Mode::run:
             return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
-                   flag != Flag::periods && flag != Flag::seed;
+                   flag != Flag::periods;
         case Mode::paper: return flag == Flag::out || flag == Flag::configs;
         case Mode::verify:
             return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
@@ -299,6 +299,14 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
             case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
             case Flag::faults: options.faults = parse_fault_spec(value); break;
+            case Flag::noise: {
+                const double sigma = parse_number(name, value);
+                if (!(sigma >= 0.0) || !(sigma <= pide::sim::kMaxNoiseSigma))
+                    fail(name, value, "the standard deviation must be >= 0 and at most " +
+                                          pide::plot::compact_number(pide::sim::kMaxNoiseSigma));
+                options.noise_sigma = sigma;
+                break;
+            }
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
             fail(name, value, "must not be empty");
@@ -317,6 +325,11 @@ Options parse_options(std::span<const std::string_view> args) {
                 throw UsageError("option --faults: needs --scenario compensated (the firmware controller sees the "
                                  "faults; the " + std::string(pide::sim::scenario_names(options.scenario).description) +
                                  " has no fault handling)");
+            if (options.noise_sigma && options.scenario != pide::sim::Scenario::compensated)
+                throw UsageError("option --noise: needs --scenario compensated (the noise is on the outlet sample "
+                                 "the firmware controller sees)");
+            if (options.seed && !options.noise_sigma)
+                throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
             break;
         case Mode::paper: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
@@ -334,7 +347,7 @@ std::string usage_text() {
     return R"(usage:
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC]
+           [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
       initial data (expressions as in configuration files; X, Y the true delays):
@@ -347,6 +360,12 @@ std::string usage_text() {
         stuck:sensors=LIST,t=T[,value=V][,duration=D]  holds V or the reading at t
         dropout:t=T,duration=D                    NaN on the outlet over [t, t+D)
         spike:sensors=LIST,t=T,value=V            reads V at the one sample at t
+      --noise (compensated only): Gaussian noise of standard deviation SIGMA
+        (0 .. 1000) on the outlet sample the controller sees (and the reference
+        observer of outlet feedback), before any fault; --seed S (default 1)
+        gives the same noise on every platform
+      a feedback = outlet configuration runs the outlet controller on y = u(1,t)
+        alone, with an explicit observer beside it: trace.csv gains e_norm
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
       one folder per run and DIR/index.html

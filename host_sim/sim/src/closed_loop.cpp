@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +14,10 @@ namespace pide::sim {
 
 void read_sensors(const Plant& plant, std::span<double> samples) {
     const std::size_t count = samples.size();
+    if (count == 1) {
+        samples[0] = plant.outlet();
+        return;
+    }
     for (std::size_t j = 0; j < count; ++j)
         samples[j] = plant.value_at(static_cast<double>(j) / static_cast<double>(count - 1));
 }
@@ -64,7 +69,7 @@ private:
 
 RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer,
                    const StatusReader& status) {
-    if (spec.sensor_count < 2) throw std::invalid_argument("simulate: needs at least 2 sensors");
+    if (spec.sensor_count < 1) throw std::invalid_argument("simulate: needs at least 1 sensor");
     if (!(spec.period_s > 0.0) || !(spec.t_end_s >= 0.0))
         throw std::invalid_argument("simulate: period must be > 0 and t_end >= 0");
     Plant plant(spec.plant, spec.plant_grid, spec.initial.u0, spec.initial.outlet_history);
@@ -74,10 +79,14 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
         throw std::invalid_argument("simulate: the period is shorter than the plant step; use a finer plant grid");
 
     FaultInjector faults(spec.faults, spec.period_s, spec.sensor_count);
+    GaussianNoise noise(spec.noise);
+    std::optional<ReferenceObserver> reference;
+    if (spec.reference) reference.emplace(*spec.reference, spec.plant_grid, spec.period_s, spec.initial.outlet_history);
 
     RunResult result;
     result.plant_grid = spec.plant_grid;
     result.period_on_grid = period_on_grid(spec.period_s, spec.plant_grid);
+    result.has_observer_error = reference.has_value();
     FieldRecorder recorder(spec.t_end_s, spec.field_times, spec.field_points, h);
     recorder.offer(plant);
     std::vector<double> samples(spec.sensor_count);
@@ -100,12 +109,15 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
         // the nearest step can lie after t_k + D1, and the samples are then taken a step earlier.
         while (plant.time_s() < t_k - 0.5 * h && inlet_known()) advance();
         read_sensors(plant, samples);
+        samples.back() = noise.add_to(samples.back());
         faults.apply(k, samples);
+        if (reference) reference->update(samples.back(), input, plant.time_s());
         const double applied = law(samples);
         const pide::StepStatus step_status = status ? status() : pide::StepStatus{};
         input.push(applied);
         const double norm = plant.l2_norm();
-        result.trace.push_back({t_k, norm, applied, plant.outlet(), step_status.flags, step_status.bad_samples});
+        result.trace.push_back({t_k, norm, applied, plant.outlet(), step_status.flags, step_status.bad_samples,
+                                reference ? reference->error_norm(plant) : std::numeric_limits<double>::quiet_NaN()});
         result.peak_norm = std::max(result.peak_norm, norm);
         if (observer && !observer(t_k, plant, input)) {
             result.field = recorder.take();

@@ -7,16 +7,13 @@
 #include "pide/sim/plant_grid.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 namespace pide::sim {
 
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings) {
-    if (config.feedback == pide::Feedback::outlet)
-        throw std::invalid_argument(config.source_path + ": feedback = outlet: host_sim runs the state-feedback "
-                                    "controller (pide::Controller) only; the outlet controller of a gains_gen header "
-                                    "is pide::OutletController");
     const double d1 = settings.d1_true_s.value_or(config.input_delay_s);
     const double d2 = settings.d2_true_s.value_or(config.state_delay_s);
     if (!(d1 > 0.0) || !(d2 > 0.0) || !(d1 <= kMaxTrueDelay) || !(d2 <= kMaxTrueDelay))
@@ -30,8 +27,10 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
     spec.plant = {config.c, config.f, d1, d2};
     spec.period_s = config.period_s;
     spec.sensor_count = config.sensor_count;
-    if (settings.plant_grid) check_plant_grid(config.period_s, config.sensor_count, d2, *settings.plant_grid);
-    spec.plant_grid = settings.plant_grid.value_or(default_plant_grid(config.period_s, config.sensor_count, d2).grid);
+    // The outlet alone puts no sensor inside the plant: every grid has it on a node.
+    const std::size_t grid_sensors = config.feedback == pide::Feedback::outlet ? 2 : config.sensor_count;
+    if (settings.plant_grid) check_plant_grid(config.period_s, grid_sensors, d2, *settings.plant_grid);
+    spec.plant_grid = settings.plant_grid.value_or(default_plant_grid(config.period_s, grid_sensors, d2).grid);
     if (!(d2 * static_cast<double>(spec.plant_grid) <= kMaxOutletSamples))
         throw std::invalid_argument("d2_true = " + pide::gains::shortest_decimal(d2) + " at plant grid " +
                                     std::to_string(spec.plant_grid) + " needs more than " +
@@ -42,13 +41,19 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
     spec.field_times = settings.field_times;
     spec.field_points = settings.field_points;
     spec.faults = settings.faults;
+    spec.noise = settings.noise;
     return spec;
 }
 
 pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
+    return controller_design(config).parameters;
+}
+
+ControllerDesign controller_design(const pide::gains::Config& config) {
     pide::gains::check_table_budget(config);
     const pide::gains::Generated generated = pide::gains::generate(config);
-    pide::RuntimeParameters p;
+    ControllerDesign design;
+    pide::RuntimeParameters& p = design.parameters;
     static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
     p.j1 = generated.tables.j1;
     p.g1 = generated.tables.g1;
@@ -57,7 +62,17 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     p.outlet_correction = generated.correction.outlet;
     p.k_y = generated.filter.k_y;
     p.k_u = generated.filter.k_u;
-    return p;
+    if (generated.outlet) {
+        auto gain = std::make_shared<const pide::kernels::ObserverGain>(generated.outlet->gain);
+        design.injection_gain = [gain](double x) { return gain->injection(x); };
+    }
+    return design;
+}
+
+ReferenceObserverSpec reference_observer_spec(const pide::gains::Config& config, const ControllerDesign& design) {
+    if (!design.injection_gain)
+        throw std::invalid_argument(config.source_path + ": the reference observer needs outlet feedback");
+    return {{config.c, config.f, config.input_delay_s, config.state_delay_s}, design.injection_gain};
 }
 
 double finite_time_s(const pide::gains::Config& config) {

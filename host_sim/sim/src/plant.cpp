@@ -64,7 +64,7 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
     for (std::size_t i = 0; i < n; ++i) implicit_scale_[i] = 1.0 / (1.0 - 0.25 * step_s_ * step_s_ * f_diagonal_[i]);
     suffix_.assign(factors_.rank, 0.0);
     if (low_rank_ && factors_.rank == 1) {
-        known_.assign(n, 0.0);
+        known_part_.assign(n, 0.0);
         drive_.assign(n, 0.0);
         chain_.assign(n, 0.0);
         growth_.resize(n);
@@ -87,12 +87,36 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
     initial_source();
 }
 
-double Plant::delayed_outlet(double t_s) const { return outlet_line_.value_at(t_s - state_delay_s_); }
+Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<double(double)>& initial_field,
+             OutletInjection injection, KernelPath path)
+    : Plant(model, grid, initial_field, injection.measurement, path) {
+    if (!injection.gain || !injection.measurement)
+        throw std::invalid_argument("Plant: an outlet injection needs a gain and a measurement");
+    delayed_measurement_ = injection.delayed_measurement ? std::move(injection.delayed_measurement) : injection.measurement;
+    measurement_ = std::move(injection.measurement);
+    injection_.resize(grid_ + 1);
+    for (std::size_t i = 0; i <= grid_; ++i) {
+        injection_[i] = injection.gain(static_cast<double>(i) * step_s_);
+        if (!std::isfinite(injection_[i]))
+            throw std::invalid_argument("Plant: the injection gain is not finite at x = " +
+                                        std::to_string(static_cast<double>(i) * step_s_));
+    }
+    known_.assign(grid_ + 1, 0.0);
+    initial_source();
+}
+
+double Plant::delayed_outlet(double t_s) const {
+    return measurement_ ? delayed_measurement_(t_s - state_delay_s_) : outlet_line_.value_at(t_s - state_delay_s_);
+}
 
 void Plant::initial_source() {
     const std::size_t n = grid_ + 1;
     const double delayed = delayed_outlet(0.0);
-    source_[grid_] = c_[grid_] * delayed;
+    const double innovation = measurement_ ? measurement_(0.0) - u_[grid_] : 0.0;
+    const auto known = [&](std::size_t i) {
+        return c_[i] * delayed + (measurement_ ? injection_[i] * innovation : 0.0);
+    };
+    source_[grid_] = known(grid_);
     const std::size_t rank = low_rank_ ? factors_.rank : 0;
     std::vector<double> suffix(rank);
     for (std::size_t r = 0; r < rank; ++r) suffix[r] = 0.5 * factors_.b[r * n + grid_] * u_[grid_];
@@ -105,7 +129,7 @@ void Plant::initial_source() {
             const double* row = f_dense_.row(i);
             rest = 0.5 * row[grid_ - i] * u_[grid_] + dot(row + 1, &u_[i + 1], grid_ - i - 1);
         }
-        source_[i] = c_[i] * delayed + step_s_ * (0.5 * f_diagonal_[i] * u_[i] + rest);
+        source_[i] = known(i) + step_s_ * (0.5 * f_diagonal_[i] * u_[i] + rest);
     }
 }
 
@@ -118,14 +142,28 @@ void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
     std::copy(jump_.begin(), jump_.end() - 1, jump_next_.begin() + 1);
     std::copy(offset_.begin(), offset_.end() - 1, offset_next_.begin() + 1);
     // Node N: the integral over [1, 1] vanishes.
-    u_next_[last] = u_[last - 1] + 0.5 * step_s_ * (source_[last - 1] + c_[last] * delayed);
-    source_next_[last] = c_[last] * delayed;
-    if (low_rank_ && factors_.rank == 1) {
-        sweep_rank_one(inlet_value, delayed);
-    } else if (low_rank_) {
-        sweep_low_rank(inlet_value, delayed);
+    const double* c = c_.data();
+    double scale = delayed;
+    if (measurement_) {
+        // Observer mode: the injection at node N is implicit; then the known part per node.
+        const double y = measurement_(static_cast<double>(steps_ + 1) * step_s_);
+        const double h = step_s_;
+        u_next_[last] = (u_[last - 1] + 0.5 * h * (source_[last - 1] + c_[last] * delayed + injection_[last] * y)) /
+                        (1.0 + 0.5 * h * injection_[last]);
+        const double innovation = y - u_next_[last];
+        for (std::size_t i = 0; i <= last; ++i) known_[i] = c_[i] * delayed + injection_[i] * innovation;
+        c = known_.data();
+        scale = 1.0;
     } else {
-        sweep_dense(inlet_value, delayed);
+        u_next_[last] = u_[last - 1] + 0.5 * step_s_ * (source_[last - 1] + c_[last] * delayed);
+    }
+    source_next_[last] = c[last] * scale;
+    if (low_rank_ && factors_.rank == 1) {
+        sweep_rank_one(inlet_value, c, scale);
+    } else if (low_rank_) {
+        sweep_low_rank(inlet_value, c, scale);
+    } else {
+        sweep_dense(inlet_value, c, scale);
     }
     u_.swap(u_next_);
     source_.swap(source_next_);
@@ -136,28 +174,28 @@ void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
 }
 
 // Node i < N given rest = sum_{i<j<N} f_ij m_j + f_iN u_N / 2 at n+1: value and source; returns m_i.
-inline double Plant::update_node(std::size_t i, double rest, double delayed, double inlet_value) {
+inline double Plant::update_node(std::size_t i, double rest, const double* c, double delayed, double inlet_value) {
     const double h = step_s_;
     const double offset = offset_next_[i];
     const double value = i == 0 ? inlet_value
-                                : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c_[i] * delayed +
+                                : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c[i] * delayed +
                                                           h * f_diagonal_[i] * offset + h * rest)) *
                                       implicit_scale_[i];
     u_next_[i] = value;
-    source_next_[i] = c_[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset) + rest);
+    source_next_[i] = c[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset) + rest);
     return value + offset;
 }
 
-void Plant::sweep_dense(double inlet_value, double delayed) {
+void Plant::sweep_dense(double inlet_value, const double* c, double delayed) {
     const double half_outlet = 0.5 * u_next_[grid_];
     for (std::size_t i = grid_; i-- > 0;) {
         const double* row = f_dense_.row(i);
         const double rest = row[grid_ - i] * half_outlet + dot(row + 1, &mean_next_[i + 1], grid_ - i - 1);
-        mean_next_[i] = update_node(i, rest, delayed, inlet_value);
+        mean_next_[i] = update_node(i, rest, c, delayed, inlet_value);
     }
 }
 
-void Plant::sweep_low_rank(double inlet_value, double delayed) {
+void Plant::sweep_low_rank(double inlet_value, const double* c, double delayed) {
     const std::size_t n = grid_ + 1;
     const std::size_t rank = factors_.rank;
     const double* a = factors_.a.data();
@@ -167,7 +205,7 @@ void Plant::sweep_low_rank(double inlet_value, double delayed) {
     for (std::size_t i = grid_; i-- > 0;) {
         double rest = 0.0;
         for (std::size_t r = 0; r < rank; ++r) rest += a[r * n + i] * suffix[r];
-        const double mean = update_node(i, rest, delayed, inlet_value);
+        const double mean = update_node(i, rest, c, delayed, inlet_value);
         for (std::size_t r = 0; r < rank; ++r) suffix[r] += b[r * n + i] * mean;
     }
 }
@@ -175,7 +213,7 @@ void Plant::sweep_low_rank(double inlet_value, double delayed) {
 // P_i and the drive H_i = b_i (P_i + o_i) first, then the chain S(i-1) = G_i S(i) + H_i
 // four nodes at a time (S(i-4) = g4 S(i) + d4, the products and partial drives off the
 // dependency chain), then the values and sources from it.
-void Plant::sweep_rank_one(double inlet_value, double delayed) {
+void Plant::sweep_rank_one(double inlet_value, const double* c, double delayed) {
     const std::size_t last = grid_;
     const double h = step_s_;
     const double* a = factors_.a.data();
@@ -185,10 +223,9 @@ void Plant::sweep_rank_one(double inlet_value, double delayed) {
     const double* coupling = coupling_.data();
     const double* u = u_.data();
     const double* source = source_.data();
-    const double* c = c_.data();
     const double* f_diagonal = f_diagonal_.data();
     const double* implicit_scale = implicit_scale_.data();
-    double* known = known_.data();
+    double* known = known_part_.data();
     double* drive = drive_.data();
     double* chain = chain_.data();
 #pragma GCC ivdep

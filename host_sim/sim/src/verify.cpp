@@ -37,7 +37,7 @@ template <class Scalar>
 VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const VerifySettings& settings,
                              const LoopSpec& spec, std::size_t window_periods) {
     pide::RuntimeController<Scalar> controller(parameters);
-    preload_histories(controller, spec.initial, spec.period_s);
+    preload_loop(controller, parameters, spec);
     const double d1 = spec.plant.input_delay_s;
     std::vector<Observation> seen;
     Stop stop = Stop::horizon;

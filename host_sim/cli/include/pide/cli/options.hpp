@@ -2,7 +2,7 @@
 //
 //   host_sim --config FILE --scenario open|nominal|compensated --out DIR
 //            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC]
+//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
 //   host_sim --paper --out DIR [--configs DIR]
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
@@ -19,7 +19,9 @@
 //   u(x, 0) = u0(x),   U(tau) = v0(1 + tau/D1),   u(1, tau) = p0(1 + tau/D2),
 // v0 and p0 in the variable s, D1 and D2 the true plant delays.
 // --faults (fault_spec.hpp) needs --scenario compensated: the firmware controller
-// is the law that sees (and reports) the faults.
+// is the law that sees (and reports) the faults. So does --noise SIGMA (0 <= SIGMA
+// <= pide::sim::kMaxNoiseSigma, outlet_noise.hpp); --seed in a single run seeds
+// the noise and needs --noise.
 #pragma once
 
 #include <cstddef>
@@ -63,9 +65,10 @@ struct Options {
     std::optional<double> d1_true_s;
     std::optional<double> d2_true_s;
     std::optional<std::size_t> plant_grid;
-    std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data
+    std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data; a run: the noise
     std::optional<InitialExpression> u0, v0, p0;  ///< single run: initial data
     std::optional<FaultSpec> faults;              ///< single run: sensor faults
+    std::optional<double> noise_sigma;            ///< single run: outlet noise (--noise)
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;

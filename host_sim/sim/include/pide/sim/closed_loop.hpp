@@ -11,18 +11,23 @@
 //
 // The law is any callable; run() and run_generated() pass the firmware
 // controller (already preloaded with the input and outlet histories) and its
-// status, recorded per trace row. spec.faults rewrite the samples the law sees
-// (sample_faults.hpp), never the plant.
+// status, recorded per trace row. spec.noise is added to the outlet sample the
+// law sees, then spec.faults rewrite the samples (sample_faults.hpp), never the
+// plant. With M = 1 the law sees the outlet alone. With spec.reference, an
+// explicit observer (reference_observer.hpp) takes the same outlet sample before
+// the law runs, and every trace row carries its error ||u - uh||.
 #pragma once
 
 #include "pide/sim/plant.hpp"
 #include "pide/sim/plant_model.hpp"
+#include "pide/sim/reference_observer.hpp"
 #include "pide/sim/run_types.hpp"
 #include "pide/sim/sample_faults.hpp"
 #include "pide/status.hpp"
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -40,11 +45,13 @@ struct LoopSpec {
     PlantModel plant;          ///< with the TRUE delays
     std::size_t plant_grid = 400;
     double period_s = 0.01;
-    std::size_t sensor_count = 101;
+    std::size_t sensor_count = 101;  ///< 1: the outlet alone
     InitialState initial;      ///< complete (no empty function)
     double t_end_s = 12.0;
     std::size_t field_times = 300, field_points = 101;
     std::vector<SampleFault> faults;  ///< on the samples the law sees
+    OutletNoise noise;                ///< on the outlet sample the law sees, before the faults
+    std::optional<ReferenceObserverSpec> reference;  ///< the explicit observer beside the loop
 };
 
 /// Runs the loop from t = 0 to t_end; finite_time_s is left 0 for the caller.
@@ -52,7 +59,7 @@ struct LoopSpec {
 RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer = {},
                    const StatusReader& status = {});
 
-/// Reads the M sensor samples from the plant (linear interpolation off the nodes).
+/// Reads the M sensor samples from the plant (linear interpolation off the nodes); M = 1: the outlet.
 void read_sensors(const Plant& plant, std::span<double> samples);
 
 }  // namespace pide::sim

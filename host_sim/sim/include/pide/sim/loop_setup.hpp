@@ -8,6 +8,13 @@
 //     preload: U(-l T) = input_history(-l T),  u(1, -l T) = outlet_history(-l T)
 // The controller's tables are solved within the configuration's max_table_bytes
 // (pide::gains::check_table_budget, the same limit gains_gen applies).
+//
+// Outlet feedback (feedback = outlet): the loop's law sees the outlet alone (M = 1;
+// any plant grid with h <= T, D2 fits), and its filters reach back past the
+// initial histories (k_y over 1 + D2 and more, k_u over 2 + D1 + D2): the preload
+// gives the known past, U over [-D1, 0) and y over [-D2, 0) of the plant's true
+// delays, and 0 before it (preload_known_histories). The observer's estimate is
+// exact from t = 1 on whatever the older past was.
 #pragma once
 
 #include "pide/gains/config.hpp"
@@ -15,6 +22,7 @@
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/run_types.hpp"
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -32,6 +40,16 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
 /// pide::gains::ConfigError when they exceed config.max_table_bytes.
 pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config);
 
+/// The controller of a configuration and, for outlet feedback, the observer gain of the same solve.
+struct ControllerDesign {
+    pide::RuntimeParameters parameters;
+    std::function<double(double)> injection_gain;  ///< p(x) = -P(x, 1); empty for state feedback
+};
+ControllerDesign controller_design(const pide::gains::Config& config);
+
+/// The reference observer of an outlet-feedback design (the configuration's c, f and delays).
+ReferenceObserverSpec reference_observer_spec(const pide::gains::Config& config, const ControllerDesign& design);
+
 /// 1 + D1 + D2 of the configuration (the controller's delays).
 double finite_time_s(const pide::gains::Config& config);
 
@@ -46,6 +64,35 @@ void preload_histories(Controller& controller, const InitialState& initial, doub
         [&](std::size_t lag) {
             return static_cast<Scalar>(initial.outlet_history(-static_cast<double>(lag) * period_s));
         });
+}
+
+/// Preloads with the known past only: lags beyond known_input_s (U) or known_outlet_s (y) get 0.
+template <class Controller>
+void preload_known_histories(Controller& controller, const InitialState& initial, double period_s,
+                             double known_input_s, double known_outlet_s) {
+    using Scalar = decltype(controller.last_applied());
+    const auto known = [period_s](std::size_t lag, double window_s) {
+        return static_cast<double>(lag) * period_s <= window_s * (1.0 + 1e-12);
+    };
+    controller.preload(
+        [&](std::size_t lag) {
+            return static_cast<Scalar>(known(lag, known_input_s) ? initial.input_history(-static_cast<double>(lag) * period_s)
+                                                                 : 0.0);
+        },
+        [&](std::size_t lag) {
+            return static_cast<Scalar>(known(lag, known_outlet_s) ? initial.outlet_history(-static_cast<double>(lag) * period_s)
+                                                                  : 0.0);
+        });
+}
+
+/// preload_histories for state feedback, preload_known_histories (the spec's true delays) for outlet feedback.
+template <class Controller>
+void preload_loop(Controller& controller, const pide::RuntimeParameters& parameters, const LoopSpec& spec) {
+    if (parameters.feedback == pide::Feedback::outlet)
+        preload_known_histories(controller, spec.initial, spec.period_s, spec.plant.input_delay_s,
+                                spec.plant.state_delay_s);
+    else
+        preload_histories(controller, spec.initial, spec.period_s);
 }
 
 /// The controller's last_status() as the loop's StatusReader.

@@ -27,6 +27,18 @@
 // G_i = 1 + 2 h^2 a_i b_i/(4 - h^2 f_ii), P_i the part of u_i^{n+1} known before
 // the sweep (O(N) per step), run four nodes per multiply-add on the dependency chain.
 //
+// Observer mode (the second constructor, OutletInjection): the same scheme for
+//
+//     uh_t = -uh_x + c(x) y(t - D2) + \int_x^1 f uh dy + p(x) (y(t) - uh(1, t)),   uh(0, t) = inlet
+//
+// with y a measurement read at any time: the source's c term takes y(t - D2)
+// (OutletInjection::delayed_measurement) instead of the own delayed outlet, and
+// gains the injection p_i v^n, v = y - uh_N.
+// Node N goes first, implicit in its own injection,
+//     uh_N^{n+1} = (uh_{N-1}^n + (h/2)(S_{N-1}^n + c_N y(t_{n+1} - D2) + p_N y(t_{n+1}))) / (1 + h p_N / 2),
+// after which v^{n+1} is known and the sweep is the plant's with the known part
+// c_i y(t_{n+1} - D2) + p_i v^{n+1} in place of c_i m_out.
+//
 // Storage: u_, source_, jump_ (length N+1, node i at index i), f as a
 // KernelTriangle ((N+1)(N+2)/2) or rank x (N+1) factors, the outlet ring of OutletLine.
 #pragma once
@@ -44,11 +56,24 @@ namespace pide::sim {
 
 enum class KernelPath { automatic, dense, low_rank };
 
+/// Observer mode: the delayed-outlet term and an output injection driven by a measurement.
+struct OutletInjection {
+    std::function<double(double)> gain;         ///< p(x), x in [0, 1]
+    std::function<double(double)> measurement;  ///< y(t), read at t_{n+1} (the newer side at a jump)
+    /// y(t) for the delayed term, read at t_{n+1} - D2 (t < 0: the history): at a jump the
+    /// mean of both sides, as the plant's own outlet line holds it; empty: measurement.
+    std::function<double(double)> delayed_measurement;
+};
+
 class Plant {
 public:
     /// initial_field: u(x, 0); outlet_history: u(1, tau) for tau in [-D2, 0).
     Plant(const PlantModel& model, std::size_t grid, const std::function<double(double)>& initial_field,
           std::function<double(double)> outlet_history, KernelPath path = KernelPath::automatic);
+
+    /// Observer mode (see the header comment): starts from initial_field, driven by injection.
+    Plant(const PlantModel& model, std::size_t grid, const std::function<double(double)>& initial_field,
+          OutletInjection injection, KernelPath path = KernelPath::automatic);
 
     /// Advances t -> t + h with u(0, t + h) = inlet_value. When the inlet stepped by inlet_jump
     /// at t + h - jump_age h (jump_age in [0, 1); 0: exactly at t + h), the plant tracks that jump.
@@ -73,10 +98,10 @@ public:
 
 private:
     void initial_source();
-    double update_node(std::size_t i, double rest, double delayed, double inlet_value);
-    void sweep_dense(double inlet_value, double delayed);
-    void sweep_low_rank(double inlet_value, double delayed);
-    void sweep_rank_one(double inlet_value, double delayed);
+    double update_node(std::size_t i, double rest, const double* c, double delayed, double inlet_value);
+    void sweep_dense(double inlet_value, const double* c, double delayed);
+    void sweep_low_rank(double inlet_value, const double* c, double delayed);
+    void sweep_rank_one(double inlet_value, const double* c, double delayed);
     double delayed_outlet(double t_s) const;
 
     std::size_t grid_;
@@ -94,12 +119,16 @@ private:
     KernelTriangle f_dense_;         ///< used when !low_rank_
     KernelFactors factors_;          ///< used when low_rank_
     std::vector<double> suffix_;     ///< per rank: sum_{j > i} w_j b_r(x_j) u_j^{n+1}
-    std::vector<double> known_;      ///< rank one: P_i of the current sweep
+    std::vector<double> known_part_; ///< rank one: P_i of the current sweep
     std::vector<double> drive_;      ///< rank one: b_i (P_i + o_i)
     std::vector<double> chain_;      ///< rank one: S(i) of the current sweep
     std::vector<double> growth_;     ///< rank one: G_i
     std::vector<double> coupling_;   ///< rank one: 2 h^2 a_i/(4 - h^2 f_ii), so u_i = P_i + coupling_i S(i)
     OutletLine outlet_line_;
+    std::function<double(double)> measurement_;  ///< observer mode: y(t); empty for the plant
+    std::function<double(double)> delayed_measurement_;  ///< observer mode: y(t) for the c term
+    std::vector<double> injection_;              ///< observer mode: p(x_i)
+    std::vector<double> known_;                  ///< observer mode: c_i y(t - D2) + p_i v of the step
 };
 
 }  // namespace pide::sim

@@ -8,9 +8,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
+#include "pide/sim/outlet_noise.hpp"
 #include "pide/sim/sample_faults.hpp"
 
 namespace pide::sim {
@@ -44,6 +46,7 @@ struct InitialState {
 
 struct RunSettings {
     std::vector<SampleFault> faults;          ///< injected into the controller's samples (sample_faults.hpp)
+    OutletNoise noise;                        ///< added to the outlet sample before the faults (outlet_noise.hpp)
     double t_end_s = 12.0;
     std::optional<double> d1_true_s;          ///< plant input delay; default: the controller's D1
     std::optional<double> d2_true_s;          ///< plant state delay; default: the controller's D2
@@ -60,6 +63,8 @@ struct TraceRow {
     double outlet;  ///< u(1, t) of the plant (not what a fault made the controller see)
     std::uint32_t status = 0;       ///< the controller's pide::StepStatus flags of this step (0 without one)
     std::uint32_t bad_samples = 0;  ///< samples the controller refused in this step
+    /// ||u - uh|| of the reference observer (reference_observer.hpp); NaN without one.
+    double e_norm = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Field {
@@ -74,6 +79,7 @@ struct RunResult {
     double peak_norm = 0.0;      ///< max over the trace of u_norm
     std::size_t plant_grid = 0;
     bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
+    bool has_observer_error = false;  ///< the trace's e_norm is set (outlet feedback)
 };
 
 }  // namespace pide::sim
