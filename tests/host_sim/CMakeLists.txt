@@ -28,4 +28,8 @@ target_compile_definitions(host_sim_hil_test PRIVATE
 pide_add_test(host_sim_outlet_test SOURCES outlet_loop_test.cpp LIBS pide::sim)
 
 # The reference observer beside the loop: error dynamics, second order, outlet noise.
-pide_add_test(host_sim_reference_observer_test SOURCES reference_observer_test.cpp LIBS pide::sim)
+pide_add_test(host_sim_reference_observer_test SOURCES reference_observer_test.cpp outlet_host_loop_test.cpp
+              LIBS pide::sim)
+target_compile_definitions(host_sim_reference_observer_test PRIVATE
+  PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
