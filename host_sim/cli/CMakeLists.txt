@@ -8,6 +8,7 @@ add_library(pide_host_sim_cli
   src/index_page.cpp
   src/modes.cpp
   src/options.cpp
+  src/outlet_section.cpp
   src/output_set.cpp
   src/paper_experiments.cpp
   src/paper_figures.cpp

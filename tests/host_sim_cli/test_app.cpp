@@ -211,7 +211,7 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
     CHECK(xml_problem(html).empty());
     for (const char* folder : {"case_i_open", "case_ii_open", "case_i_nominal", "case_ii_nominal",
                                "case_i_compensated", "case_ii_compensated", "case_i_delays_underestimated",
-                               "case_i_delays_overestimated"}) {
+                               "case_i_delays_overestimated", "case_i_outlet", "case_ii_outlet", "case_i_outlet_noise"}) {
         CAPTURE(folder);
         CHECK(std::filesystem::exists(dir / folder / "trace.csv"));
         CHECK(std::filesystem::exists(dir / folder / "field_surface.svg"));
@@ -219,7 +219,8 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
     }
     for (const char* svg : {"open_vs_nominal.svg", "compensated_norms.svg", "compensated_inputs.svg", "mismatch_norms.svg",
                             "mismatch_inputs.svg", "gains_K_case_i.svg", "gains_K_case_ii.svg", "gains_J_case_i.svg",
-                            "gains_J_case_ii.svg", "gains_J1.svg", "gains_G1.svg", "gains_J0.svg"}) {
+                            "gains_J_case_ii.svg", "gains_J1.svg", "gains_G1.svg", "gains_J0.svg", "outlet_norms.svg",
+                            "outlet_noise.svg", "outlet_inputs.svg", "state_vs_outlet.svg"}) {
         CAPTURE(svg);
         const std::string text = read(dir / svg);
         CHECK(xml_problem(text).empty());
@@ -246,8 +247,17 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
         CHECK(hrefs.count(href) == 1);
     }
     CHECK(hrefs.count("gains/case_ii/J1.csv") == 0);
-    CHECK(find_elements(html, "h2").size() >= 3 + 8);
-    for (const char* name : {"paper_case_i.conf", "paper_case_ii.conf"}) {
+    CHECK(find_elements(html, "h2").size() >= 4 + 11);
+    // The outlet section: its heading, t = 1 and 1 + t_F on the norms, the observer error in the runs.
+    CHECK(elements_with_text(html, "h2", "Outlet sensor only").size() == 1);
+    const std::string outlet_norms = read(dir / "outlet_norms.svg");
+    CHECK(elements_with_text(outlet_norms, "text", "t = 1").size() == 1);
+    CHECK(elements_with_text(outlet_norms, "text", "1 + t_F = 5").size() == 1);
+    CHECK(find_elements(outlet_norms, "polyline").size() == 4);
+    CHECK(read(dir / "case_i_outlet" / "trace.csv").rfind("t,u_norm,U,u_outlet,status,bad_samples,e_norm\n", 0) == 0);
+    CHECK(read(dir / "case_i_compensated" / "trace.csv").find("e_norm") == std::string::npos);
+    CHECK(html.find("noise sigma = 0.001 on y") != std::string::npos);
+    for (const char* name : {"paper_case_i.conf", "paper_case_ii.conf", "paper_case_i_outlet.conf", "paper_case_ii_outlet.conf"}) {
         CAPTURE(name);
         const auto links = elements_with_text(html, "a", name);
         REQUIRE(links.size() == 1);

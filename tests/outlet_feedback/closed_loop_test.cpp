@@ -159,7 +159,7 @@ TEST_CASE("outlet feedback: generated header, OutletController in the host_sim l
     check_case<outlet_case_ii::Gains>("case (ii)");
 }
 
-TEST_CASE("outlet feedback in host_sim: the run-time parameters carry the filters, the loop setup refuses the kind") {
+TEST_CASE("outlet feedback in host_sim: the run-time parameters carry the filters, the loop reads the outlet alone") {
     const pide::gains::Config config = pide::gains::load_config(PIDE_OUTLET_CASE_I_CONFIG);
     const pide::RuntimeParameters p = pide::sim::runtime_parameters(config);
     CHECK(p.feedback == pide::Feedback::outlet);
@@ -169,9 +169,9 @@ TEST_CASE("outlet feedback in host_sim: the run-time parameters carry the filter
     for (std::size_t l = 0; l < p.k_u.size(); ++l) CHECK(static_cast<float>(p.k_u[l]) == outlet_case_i::k_u[l]);
     const pide::RuntimeController<double> controller(p);
     CHECK(controller.tap_count() == outlet_case_i::k_y.size() + outlet_case_i::k_u.size() - 1);
-    CHECK_THROWS_WITH_AS(pide::sim::make_loop_spec(config, pide::sim::RunSettings{}),
-                         doctest::Contains("feedback = outlet: host_sim runs the state-feedback controller"),
-                         std::invalid_argument);
+    const pide::sim::LoopSpec spec = pide::sim::make_loop_spec(config, pide::sim::RunSettings{});
+    CHECK(spec.sensor_count == 1);
+    CHECK(spec.plant_grid == 400);
 }
 
 // The paper's period, T = 0.001 (plant grid 4000): about a minute, so run on request with

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "pide/cli/index_page.hpp"
+#include "pide/cli/outlet_section.hpp"
 #include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/cli/run_plots.hpp"
@@ -27,6 +28,8 @@ using pide::sim::Scenario;
 
 constexpr const char* case_i = "paper_case_i.conf";
 constexpr const char* case_ii = "paper_case_ii.conf";
+constexpr const char* case_i_outlet = "paper_case_i_outlet.conf";
+constexpr const char* case_ii_outlet = "paper_case_ii_outlet.conf";
 
 std::string settings_text(const pide::gains::Config& config, const PaperRun& run, std::size_t plant_grid) {
     std::string text = "design D1 = " + compact_number(config.input_delay_s) +
@@ -35,8 +38,11 @@ std::string settings_text(const pide::gains::Config& config, const PaperRun& run
         text += "; plant D1 = " + compact_number(config.input_delay_s + run.delay_offset_s) +
                 ", D2 = " + compact_number(config.state_delay_s + run.delay_offset_s);
     }
-    text += "; T = " + compact_number(config.period_s) + ", " + std::to_string(config.sensor_count) +
-            " sensors, plant grid " + std::to_string(plant_grid) + ", t_end = " + compact_number(run.t_end_s);
+    text += "; T = " + compact_number(config.period_s) + ", ";
+    text += config.feedback == pide::Feedback::outlet ? std::string("the outlet sensor only")
+                                                      : std::to_string(config.sensor_count) + " sensors";
+    if (run.noise_sigma > 0.0) text.append(", noise sigma = ").append(compact_number(run.noise_sigma)).append(" on y");
+    text.append(", plant grid ").append(std::to_string(plant_grid)).append(", t_end = ").append(compact_number(run.t_end_s));
     return text;
 }
 
@@ -64,6 +70,10 @@ const std::vector<PaperRun>& paper_runs() {
          "case (i), delays underestimated by 0.1"},
         {"case_i_delays_overestimated", case_i, Scenario::compensated, 30.0, -0.1,
          "case (i), delays overestimated by 0.1"},
+        {"case_i_outlet", case_i_outlet, Scenario::compensated, 30.0, 0.0, "case (i) D1=1, D2=2, outlet sensor only"},
+        {"case_ii_outlet", case_ii_outlet, Scenario::compensated, 30.0, 0.0, "case (ii) D1=2, D2=1, outlet sensor only"},
+        {"case_i_outlet_noise", case_i_outlet, Scenario::compensated, 30.0, 0.0,
+         "case (i), outlet sensor only, noise sigma = 0.001 on y", kPaperOutletNoise},
     };
     return runs;
 }
@@ -78,7 +88,9 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
                std::ostream& progress, const std::filesystem::path& page_dir) {
     std::map<std::string, pide::gains::Config> configs;
-    for (const char* name : {case_i, case_ii}) configs.emplace(name, pide::gains::load_config(configs_dir / name));
+    for (const PaperRun& run : paper_runs())
+        if (!configs.count(run.config_file))
+            configs.emplace(run.config_file, pide::gains::load_config(configs_dir / run.config_file));
 
     std::vector<IndexRun> index_runs;
     std::map<std::string, pide::sim::RunResult> results;
@@ -95,6 +107,7 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
             settings.d1_true_s = config.input_delay_s + run.delay_offset_s;
             settings.d2_true_s = config.state_delay_s + run.delay_offset_s;
         }
+        settings.noise = {run.noise_sigma, 1};
         settings.field_times = field_times_for(run.t_end_s);
         settings.field_points = field_points;
         pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
@@ -111,6 +124,7 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     IndexPage page;
     page.runs = std::move(index_runs);
     page.comparisons = write_comparison_figures(out_dir, results);
+    page.sections.push_back(write_outlet_section(out_dir, results, kPaperOutletNoise));
     page.sections.push_back(write_gains_section(
         out_dir, {{"case_i", "paper_case_i", "case (i) D1=1, D2=2", &configs.at(case_i)},
                   {"case_ii", "paper_case_ii", "case (ii) D1=2, D2=1", &configs.at(case_ii)}},
@@ -124,7 +138,8 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         "delays the compensated loop reaches zero at t_F = 1 + D1 + D2 up to the sampling residual. Units: t and "
         "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes).";
     IndexLinkGroup sources{"Configurations", {}};
-    for (const char* name : {case_i, case_ii}) sources.links.push_back({page_relative(configs_dir / name, page_dir), name});
+    for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
+        sources.links.push_back({page_relative(configs_dir / name, page_dir), name});
     page.sources.push_back(std::move(sources));
     if (std::filesystem::is_directory(page_dir / "gains"))
         page.sources.push_back({"Gain tables", {{"gains/", "gains/"}, {"#gains", "their plots"}}});

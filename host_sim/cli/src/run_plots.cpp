@@ -55,6 +55,17 @@ Series input_series(const pide::sim::RunResult& result, const std::string& label
     return s;
 }
 
+Series observer_error_series(const pide::sim::RunResult& result, const std::string& label) {
+    Series s;
+    s.label = label;
+    if (!result.has_observer_error) return s;
+    for (const auto& row : result.trace) {
+        s.x.push_back(row.t_s);
+        s.y.push_back(row.e_norm);
+    }
+    return s;
+}
+
 MarkerLine finite_time_marker(double finite_time_s) {
     return {finite_time_s, "t_F = " + compact_number(finite_time_s, 4), "#b03030"};
 }
@@ -104,7 +115,17 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     norm.y_label = norm_label;
     norm.y_scale = Scale::log10;
     norm.max_log_decades = 20.0;
-    norm.series.push_back(norm_series(result, {}));
+    if (result.has_observer_error) {
+        norm.title = "||u(t)|| and the observer error ||e(t)||, " + caption;
+        norm.y_label = "||u(t)||, ||e(t)|| [-] (L2 over x)";
+        norm.series.push_back(norm_series(result, "||u||"));
+        Series error = observer_error_series(result, "||e|| = ||u - uh|| (reference observer)");
+        apply_series_style(error, 1);
+        norm.series.push_back(std::move(error));
+        norm.markers.push_back({1.0, "t = 1", "#606060"});
+    } else {
+        norm.series.push_back(norm_series(result, {}));
+    }
     if (show_finite_time) norm.markers.push_back(t_f);
     plots.norm_svg = render_line_chart(norm);
 

@@ -132,12 +132,22 @@ std::string render_line_chart(const LineChart& chart) {
         doc.line({px, area.top}, {px, area.bottom()}, {m.colour, 1.2, "6 4"});
     }
     doc.close_group();
-    for (const MarkerLine& m : chart.markers) {
-        if (m.label.empty()) continue;
+    // Labels left to right; one that would run into the previous label of its row drops a row.
+    std::vector<const MarkerLine*> labelled;
+    for (const MarkerLine& m : chart.markers)
+        if (!m.label.empty()) labelled.push_back(&m);
+    std::sort(labelled.begin(), labelled.end(), [](const MarkerLine* a, const MarkerLine* b) { return a->x < b->x; });
+    std::vector<double> row_end;  // right edge of the last label in each row [px]
+    for (const MarkerLine* m : labelled) {
         TextStyle style;
         style.size_px = 11.0;
-        style.colour = m.colour;
-        doc.text({x.to_pixel(m.x) + 4.0, area.top + 14.0}, m.label, style);
+        style.colour = m->colour;
+        const double left = x.to_pixel(m->x) + 4.0;
+        std::size_t row = 0;
+        while (row < row_end.size() && left < row_end[row] + 4.0) ++row;
+        if (row == row_end.size()) row_end.push_back(0.0);
+        row_end[row] = left + text_width_px(m->label, style.size_px);
+        doc.text({left, area.top + 14.0 + 14.0 * static_cast<double>(row)}, m->label, style);
     }
 
     if (has_legend) {

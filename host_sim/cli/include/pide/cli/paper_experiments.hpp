@@ -9,7 +9,11 @@
 //   case_ii_compensated           paper_case_ii.conf   compensated  30     design
 //   case_i_delays_underestimated  paper_case_i.conf    compensated  30     D1 + 0.1, D2 + 0.1
 //   case_i_delays_overestimated   paper_case_i.conf    compensated  30     D1 - 0.1, D2 - 0.1
-// ("underestimated": the design delays are 0.1 below the true ones.)
+//   case_i_outlet                 paper_case_i_outlet.conf   compensated  30  design (outlet sensor only)
+//   case_ii_outlet                paper_case_ii_outlet.conf  compensated  30  design (outlet sensor only)
+//   case_i_outlet_noise           paper_case_i_outlet.conf   compensated  30  design, noise sigma 1e-3 on y
+// ("underestimated": the design delays are 0.1 below the true ones.) The runs are
+// independent of each other; the outlet runs feed the section of outlet_section.hpp.
 // run_paper() writes one folder per run (run_outputs.hpp), the comparison and
 // gains figures in DIR (paper_figures.hpp) and DIR/index.html, which links
 // the configurations relative to DIR and the gain tables in DIR/gains/.
@@ -33,7 +37,11 @@ struct PaperRun {
     double t_end_s;
     double delay_offset_s;  ///< added to both design delays to get the plant's
     std::string caption;
+    double noise_sigma = 0.0;  ///< Gaussian noise on the outlet sample (seed 1)
 };
+
+/// sigma of the paper's noisy outlet run.
+inline constexpr double kPaperOutletNoise = 1e-3;
 
 const std::vector<PaperRun>& paper_runs();
 

@@ -9,7 +9,8 @@
 //   field_surface  u(x,t) as a 3-D surface over the whole run, as in the paper's
 //                  figures, at most surface_max_columns time cells (0.1 s per cell
 //                  at 30 s: the transport waves, period 1 s, stay smooth)
-//   norm           ||u(t)|| on a log10 axis
+//   norm           ||u(t)|| on a log10 axis; for outlet feedback also the reference
+//                  observer's error ||e(t)|| and t = 1 (from where e is zero)
 //   input          U(t)
 // t_F = 1 + D1 + D2 is marked (dashed) on the map, norm and input of the
 // compensated scenario only: it is the compensated loop's finite time.
@@ -62,6 +63,8 @@ FieldColouring field_colouring(const pide::plot::GridField& grid);
 /// ||u|| and U as chart series (label = caption).
 pide::plot::Series norm_series(const pide::sim::RunResult& result, const std::string& label);
 pide::plot::Series input_series(const pide::sim::RunResult& result, const std::string& label);
+/// ||e|| = ||u - uh|| of the reference observer (outlet feedback; empty without one).
+pide::plot::Series observer_error_series(const pide::sim::RunResult& result, const std::string& label);
 
 /// "t_F = 4" marker line.
 pide::plot::MarkerLine finite_time_marker(double finite_time_s);

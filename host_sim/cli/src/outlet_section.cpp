@@ -1,0 +1,149 @@
+#include "pide/cli/outlet_section.hpp"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "pide/cli/run_plots.hpp"
+#include "pide/gains/atomic_file.hpp"
+#include "pide/plot/line_chart.hpp"
+#include "pide/plot/text_format.hpp"
+
+namespace pide::cli {
+
+namespace {
+
+using pide::plot::compact_number;
+using pide::plot::LineChart;
+using pide::plot::Scale;
+using pide::plot::Series;
+
+constexpr double kInputWindowS = 12.0;
+constexpr const char* kNormLabel = "||u(t)||, ||e(t)|| [-] (L2 over x)";
+
+LineChart chart(const std::string& title, Scale scale, const std::string& y_label, double finite_time_s) {
+    LineChart c;
+    c.title = title;
+    c.x_label = time_label;
+    c.y_label = y_label;
+    c.y_scale = scale;
+    c.max_log_decades = 20.0;
+    c.markers.push_back({1.0, "t = 1", "#606060"});
+    c.markers.push_back({1.0 + finite_time_s, "1 + t_F = " + compact_number(1.0 + finite_time_s, 4), "#b03030"});
+    return c;
+}
+
+void add(LineChart& c, Series s) {
+    pide::plot::apply_series_style(s, c.series.size());
+    c.series.push_back(std::move(s));
+}
+
+/// ||u|| at the trace row nearest to t_s.
+double norm_near(const pide::sim::RunResult& result, double t_s) {
+    double best = NAN, distance = INFINITY;
+    for (const auto& row : result.trace)
+        if (std::fabs(row.t_s - t_s) < distance) {
+            distance = std::fabs(row.t_s - t_s);
+            best = row.u_norm;
+        }
+    return best;
+}
+
+double error_near(const pide::sim::RunResult& result, double t_s) {
+    double best = NAN, distance = INFINITY;
+    for (const auto& row : result.trace)
+        if (std::fabs(row.t_s - t_s) < distance) {
+            distance = std::fabs(row.t_s - t_s);
+            best = row.e_norm;
+        }
+    return best;
+}
+
+}  // namespace
+
+double rms_norm_from(const pide::sim::RunResult& result, double from_s) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (const auto& row : result.trace)
+        if (row.t_s >= from_s - 1e-9) {
+            sum += row.u_norm * row.u_norm;
+            ++count;
+        }
+    return count == 0 ? NAN : std::sqrt(sum / static_cast<double>(count));
+}
+
+IndexSection write_outlet_section(const std::filesystem::path& out_dir,
+                                  const std::map<std::string, pide::sim::RunResult>& results, double noise_sigma) {
+    const pide::sim::RunResult& one = results.at("case_i_outlet");
+    const pide::sim::RunResult& two = results.at("case_ii_outlet");
+    const pide::sim::RunResult& noisy = results.at("case_i_outlet_noise");
+    const double t_f = one.finite_time_s;
+    const std::string sigma = compact_number(noise_sigma, 3);
+
+    LineChart norms = chart("||u(t)|| and the observer error ||e(t)||, outlet sensor only", Scale::log10, kNormLabel, t_f);
+    add(norms, norm_series(one, "case (i): ||u||"));
+    add(norms, observer_error_series(one, "case (i): ||e||"));
+    add(norms, norm_series(two, "case (ii): ||u||"));
+    add(norms, observer_error_series(two, "case (ii): ||e||"));
+
+    LineChart noise = chart("Case (i), outlet sensor only, noise sigma = " + sigma + " on y", Scale::log10, kNormLabel, t_f);
+    add(noise, norm_series(noisy, "||u||, with noise"));
+    add(noise, observer_error_series(noisy, "||e||, with noise"));
+    add(noise, norm_series(one, "||u||, without noise"));
+
+    LineChart inputs = chart("U(t), outlet sensor only, 0 \u2264 t \u2264 " + compact_number(kInputWindowS, 3) + " s",
+                             Scale::linear, input_label, t_f);
+    inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
+    add(inputs, input_series(one, "case (i)"));
+    add(inputs, input_series(two, "case (ii)"));
+    add(inputs, input_series(noisy, "case (i), noise sigma = " + sigma));
+
+    LineChart versus = chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10,
+                             norm_label, t_f);
+    versus.markers.insert(versus.markers.begin() + 1, finite_time_marker(t_f));
+    add(versus, norm_series(results.at("case_i_compensated"), "case (i), state feedback"));
+    add(versus, norm_series(one, "case (i), outlet only"));
+    add(versus, norm_series(results.at("case_ii_compensated"), "case (ii), state feedback"));
+    add(versus, norm_series(two, "case (ii), outlet only"));
+
+    IndexSection section;
+    section.id = "outlet";
+    section.heading = "Outlet sensor only";
+    const double after = 1.0 + t_f + 0.05;
+    const double rms_gain = rms_norm_from(noisy, 1.0 + t_f) / noise_sigma;
+    section.text =
+        "Output feedback (feedback = outlet): the firmware's outlet controller reads y(t) = u(1,t) alone; the observer "
+        "uh_t = -uh_x + c(x) y(t-D2) + int_x^1 f uh dy + p(x) (y(t) - uh(1,t)), uh(0,t) = U(t-D1), p(x) = -P(x,1), "
+        "and the law on its estimate are folded into two FIR filters on the y and U histories (preloaded with the "
+        "known past, zero before it). Beside the loop, host_sim runs the same observer explicitly on the plant's grid "
+        "(uh(., 0) = 0) as an independent reference: ||e|| = ||u - uh||, zero from t = 1 on up to the discretisation, "
+        "so the loop reaches zero at 1 + t_F = 2 + D1 + D2 instead of t_F. Here: ||e(1.1)|| / ||e(0)|| = " +
+        compact_number(error_near(one, 1.1) / error_near(one, 0.0), 2) + " (case i), " +
+        compact_number(error_near(two, 1.1) / error_near(two, 0.0), 2) + " (case ii); ||u|| at 1 + t_F + 0.05 = " +
+        compact_number(after, 4) + " is " + compact_number(norm_near(one, after) / one.peak_norm, 2) + " and " +
+        compact_number(norm_near(two, after) / two.peak_norm, 2) +
+        " of the peak. With Gaussian noise of sigma = " + sigma + " on y (seed 1), the RMS of ||u|| over [1 + t_F, " +
+        compact_number(noisy.trace.empty() ? 0.0 : noisy.trace.back().t_s, 4) + "] is " + compact_number(rms_gain, 3) +
+        " sigma.";
+    const std::vector<std::pair<IndexFigure, const LineChart*>> figures{
+        {{"outlet_norms.svg", "||u(t)|| and the reference observer's error ||e(t)||, both cases, outlet sensor only; "
+                              "t = 1 and 1 + t_F dashed."},
+         &norms},
+        {{"outlet_noise.svg", "Case (i) with noise of sigma = " + sigma + " on the outlet measurement: ||u|| and ||e|| "
+                              "settle at the noise level."},
+         &noise},
+        {{"outlet_inputs.svg", "The input U(t) from the outlet sensor only, both cases and the noisy run, first " +
+                                   compact_number(kInputWindowS, 3) + " s."},
+         &inputs},
+        {{"state_vs_outlet.svg", "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
+                                 "cases."},
+         &versus},
+    };
+    for (const auto& [figure, c] : figures) {
+        pide::gains::write_file_atomic(out_dir / figure.file, pide::plot::render_line_chart(*c));
+        section.figures.push_back(figure);
+    }
+    return section;
+}
+
+}  // namespace pide::cli
