@@ -42,8 +42,26 @@ host_sim_expect("open loop run" 0 "wrote .*trace.csv"
                 --config ${cfg}/quick_case_i.conf --scenario open --t-end 2 --out ${out}/open)
 host_sim_expect("numerical failure" 3 "cannot reach relative error 1e-12 within max_grid = 40"
                 --config ${cfg}/unreachable_tolerance.conf --scenario compensated --out ${out}/unreachable)
-host_sim_expect("seed in a single run" 2 "option --seed: not used by a single run"
+host_sim_expect("seed in a single run without noise" 2 "option --seed: a single run uses it for --noise only"
                 --config ${cfg}/quick_case_i.conf --scenario open --seed 3 --out ${out}/seeded)
+# Outlet feedback and outlet noise.
+set(outlet_cfg ${CMAKE_CURRENT_SOURCE_DIR}/paper_configs/paper_case_i_outlet.conf)
+host_sim_expect("noise below zero" 2 "option --noise: value '-1e-3': the standard deviation must be >= 0 and at most 1000"
+                --config ${outlet_cfg} --scenario compensated --noise -1e-3 --out ${out}/noise_negative)
+host_sim_expect("noise not a number" 2 "option --noise: value 'small': not a number"
+                --config ${outlet_cfg} --scenario compensated --noise small --out ${out}/noise_word)
+host_sim_expect("noise not finite" 2 "option --noise: value 'inf': not a finite number"
+                --config ${outlet_cfg} --scenario compensated --noise inf --out ${out}/noise_inf)
+host_sim_expect("noise in the open loop" 2 "option --noise: needs --scenario compensated"
+                --config ${outlet_cfg} --scenario open --noise 0.1 --out ${out}/noise_open)
+host_sim_expect("seed not a number" 2 "option --seed: value '-4': not a non-negative integer"
+                --config ${outlet_cfg} --scenario compensated --noise 0.1 --seed -4 --out ${out}/noise_seed)
+host_sim_expect("outlet feedback refuses the nominal law" 2
+                "refused the run settings.*feedback = outlet: the nominal law reads sensors along the plant"
+                --config ${outlet_cfg} --scenario nominal --t-end 1 --out ${out}/outlet_nominal)
+host_sim_expect("outlet feedback with noise" 0 "wrote .*trace.csv"
+                --config ${outlet_cfg} --scenario compensated --t-end 2 --noise 1e-3 --seed 5 --out ${out}/outlet_noise)
+host_sim_expect("outlet feedback verified" 0 "accepted" --verify --config ${outlet_cfg})
 host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
                 --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)
 # Off the grid (T = 0.00903), a true input delay below half a plant step (h/2 = 1/900).
