@@ -464,8 +464,9 @@ TEST_CASE("the paper's set is written whole or not at all") {
     const Outcome paper = app({"--paper", "--configs", PIDE_CLI_TEST_PAPER_CONFIGS, "--out", dir.string()});
     REQUIRE(paper.code == exit_ok);
     CHECK(paper.out.find("wrote " + (dir / "index.html").string()) != std::string::npos);
-    // index.html, five comparisons, and the gains section: K and J surfaces of both cases, three tables.
-    CHECK(snapshot(dir).size() == 8 * run_output_files().size() + 1 + 5 + 4 + 3);
+    // index.html, five comparisons, the gains section (K and J surfaces of both cases, three tables),
+    // the outlet section's four figures.
+    CHECK(snapshot(dir).size() == 11 * run_output_files().size() + 1 + 5 + 4 + 3 + 4);
 }
 
 TEST_CASE("a run with --faults: the status column flags the faulty steps, summary.txt names the faults") {

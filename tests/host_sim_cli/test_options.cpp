@@ -85,7 +85,20 @@ TEST_CASE("errors name the option and the value") {
                    "option --plant-grid: value '1.5'"));
     CHECK(contains(error_of({"--verify", "--config", "a", "--seed", "-3"}), "option --seed: value '-3'"));
     CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--seed", "3"}),
-                   "option --seed: not used by a single run"));
+                   "option --seed: a single run uses it for --noise only; give --noise SIGMA too"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "compensated", "--out", "o", "--noise", "-0.5"}),
+                   "option --noise: value '-0.5': the standard deviation must be >= 0 and at most 1000"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "compensated", "--out", "o", "--noise", "1e4"}),
+                   "option --noise: value '1e4': the standard deviation must be >= 0 and at most 1000"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "compensated", "--out", "o", "--noise", "nan"}),
+                   "option --noise: value 'nan'"));
+    CHECK(contains(error_of({"--config", "a", "--scenario", "nominal", "--out", "o", "--noise", "0.1"}),
+                   "option --noise: needs --scenario compensated"));
+    CHECK(contains(error_of({"--paper", "--out", "o", "--noise", "0.1"}), "option --noise: not used by --paper"));
+    const Options noisy = parse_options(std::vector<std::string_view>{"--config", "a", "--scenario", "compensated",
+                                                                      "--out", "o", "--noise=0.002", "--seed", "9"});
+    CHECK(noisy.noise_sigma == 0.002);
+    CHECK(noisy.seed == 9u);
     CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--u0", "sin(2*pi*q)"}),
                    "option --u0: value 'sin(2*pi*q)': column 10"));
     CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--v0", "0.02*sin(pi*x)"}),

@@ -136,7 +136,8 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         "period T = " + compact_number(c1.period_s) + " s, " + std::to_string(c1.sensor_count) +
         " point sensors, the firmware controller with tables solved from the case's configuration. With exact "
         "delays the compensated loop reaches zero at t_F = 1 + D1 + D2 up to the sampling residual. Units: t and "
-        "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes).";
+        "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes). The section \"Outlet sensor "
+        "only\" closes the loop from y = u(1,t) alone (feedback = outlet).";
     IndexLinkGroup sources{"Configurations", {}};
     for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
         sources.links.push_back({page_relative(configs_dir / name, page_dir), name});
