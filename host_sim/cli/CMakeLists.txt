@@ -33,10 +33,11 @@ target_link_libraries(host_sim PRIVATE pide::host_sim_cli)
 pide_host_options(host_sim)
 
 # `cmake --build <dir> --target paper`: the paper's experiment set into <dir>/paper.
-# The gain tables of both cases (header, CSV, report) go into <dir>/paper/gains.
+# The gain tables of both cases, state and outlet feedback (header, CSV, report),
+# go into <dir>/paper/gains.
 set(paper_dir ${CMAKE_BINARY_DIR}/paper)
 set(paper_gains_commands "")
-foreach(paper_case IN ITEMS i ii)
+foreach(paper_case IN ITEMS i ii i_outlet ii_outlet)
   set(paper_config ${PROJECT_SOURCE_DIR}/configs/paper_case_${paper_case}.conf)
   list(APPEND paper_gains_commands
     COMMAND gains_gen --config ${paper_config} --out ${paper_dir}/gains/paper_case_${paper_case}.hpp

@@ -1,6 +1,8 @@
 #include "pide/gains/report_writer.hpp"
 
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "pide/gains/digest.hpp"
 #include "pide/gains/number_format.hpp"
@@ -69,12 +71,14 @@ std::string report_json(const Generated& generated) {
     field("table_sizes", sizes + "}");
     field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
     const Config& config = generated.config;
-    field("saturation", config.saturation ? "[" + shortest_decimal(config.saturation->first) + ", " +
-                                                shortest_decimal(config.saturation->second) + "]"
-                                          : "null");
-    field("sensor_range", config.sensor_range ? "[" + shortest_decimal(config.sensor_range->first) + ", " +
-                                                    shortest_decimal(config.sensor_range->second) + "]"
-                                              : "null");
+    const auto json_pair = [](const std::optional<std::pair<double, double>>& pair) {
+        if (!pair) return std::string("null");
+        std::string text = "[";
+        text.append(shortest_decimal(pair->first)).append(", ").append(shortest_decimal(pair->second)).append("]");
+        return text;
+    };
+    field("saturation", json_pair(config.saturation));
+    field("sensor_range", json_pair(config.sensor_range));
     field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
     if (generated.outlet) {
         const OutletDesign& design = *generated.outlet;
