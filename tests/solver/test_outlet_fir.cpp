@@ -3,7 +3,10 @@
 // trapezoid integral in y over cells with the held input's jumps at the nodes, the law's
 // rule on the estimate), but each implicit time level is solved by fixed-point iteration
 // instead of the sweep, the integral is summed cell by cell, and the law's weights are
-// taken from the rule weights directly.
+// taken from the rule weights directly. The reference takes the raw outlet sample y_k
+// or the jump-corrected z_k = y_k - (U_{k-N-d1} - U_{k-N-d1-1})/2 (it adds the half jump
+// back), and its law reads the outlet's newer side or its mean at the one lag where
+// they differ.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -22,7 +25,15 @@ using pide::kernels::KernelSolution;
 using pide::kernels::ObserverGain;
 using pide::kernels::OutletFir;
 
+using pide::kernels::OutletCoordinates;
 using pide::kernels::OutletLawSampling;
+
+/// The reference's coordinates: what advance() takes, and what the law reads where the
+/// raw law reads the outlet's newer side.
+struct Coordinates {
+    OutletCoordinates outlet = OutletCoordinates::jump_corrected;
+    bool law_on_means = true;
+};
 
 /// Samples by absolute step m (0 before step 0 and past the newest).
 class History {
@@ -40,8 +51,8 @@ private:
 class ExplicitObserverLaw {
 public:
     ExplicitObserverLaw(const pide::kernels::Plant& plant, const KernelSolution& solution, const ObserverGain& gain,
-                        std::size_t grid, pide::Quadrature rule, OutletLawSampling law)
-        : n_(grid), t_(1.0 / static_cast<double>(grid)), law_(law) {
+                        std::size_t grid, pide::Quadrature rule, OutletLawSampling law, Coordinates coordinates = {})
+        : n_(grid), t_(1.0 / static_cast<double>(grid)), law_(law), coordinates_(coordinates) {
         d1_ = std::lround(plant.input_delay_s * static_cast<double>(n_));
         d2_ = std::lround(plant.state_delay_s * static_cast<double>(n_));
         const std::size_t ratio = gain.grid() / n_;
@@ -63,16 +74,18 @@ public:
         source_.assign(n_ + 1, 0.0);
     }
 
-    /// y_k and U_k given; returns the law's value at t_k with U_k where the law reads it.
-    double advance(double y, double u) {
-        ys_.push(y);
+    /// y_k (or z_k) and U_k given; returns the law's value at t_k with U_k where the law reads it.
+    double advance(double sample, double u) {
         us_.push(u);
-        const long k = ys_.newest();
+        const long k = us_.newest();
+        const double y = coordinates_.outlet == OutletCoordinates::jump_corrected ? sample + 0.5 * jump(k, n_) : sample;
+        ys_.push(y);
         level(k, y, false, uh_, source_);
         if (law_ == OutletLawSampling::firmware) {
             double value = 0.0;
             for (std::size_t i = 0; i <= n_; ++i) value += spatial_[i] * uh_[i];
-            for (long l = 0; l <= d2_; ++l) value += outlet_[static_cast<std::size_t>(l)] * ys_(k - l);
+            const double side = coordinates_.law_on_means ? 0.5 : 0.0;
+            for (long l = 0; l <= d2_; ++l) value += outlet_[static_cast<std::size_t>(l)] * (ys_(k - l) - side * jump(k - l, n_));
             for (long l = 0; l <= d1_; ++l) value += input_[static_cast<std::size_t>(l)] * us_(k - l);
             return value;
         }
@@ -119,13 +132,13 @@ private:
 
     /// The law at t_m^- on the one-sided values of the held input: x = 0+ the older side,
     /// inner nodes their means, x = 1- the newer; u(1, t_m^-) the older side, u(1, t_{m-d2}^+)
-    /// the newer; U(t_m^-) = U_{m-1}, U(t_{m-d1}^+) = U_{m-d1}. y_m = outlet_now.
+    /// the newer (or the mean, law_on_means); U(t_m^-) = U_{m-1}, U(t_{m-d1}^+) = U_{m-d1}. y_m = outlet_now.
     double hold_law(long m, const std::vector<double>& uh, double outlet_now) const {
         double value = spatial_[0] * (uh[0] - jump(m, 0)) + spatial_[n_] * uh[n_];
         for (std::size_t i = 1; i < n_; ++i) value += spatial_[i] * (uh[i] - 0.5 * jump(m, i));
         auto y = [&](long step) { return step == m ? outlet_now : ys_(step); };
         for (long l = 0; l <= d2_; ++l) {
-            const double side = l == 0 ? 1.0 : (l == d2_ ? 0.0 : 0.5);
+            const double side = l == 0 ? 1.0 : (l == d2_ && !coordinates_.law_on_means ? 0.0 : 0.5);
             value += outlet_[static_cast<std::size_t>(l)] * (y(m - l) - side * jump(m - l, n_));
         }
         for (long l = 0; l <= d1_; ++l) {
@@ -139,6 +152,7 @@ private:
     long d1_ = 0, d2_ = 0;
     double t_;
     OutletLawSampling law_;
+    Coordinates coordinates_;
     std::vector<double> c_, p_, f_, spatial_, outlet_, input_, uh_, source_;
     History ys_, us_;
 };
@@ -170,15 +184,18 @@ Setup setup(double d1, double d2, std::size_t observer_grid) {
     return {plant, solution, gain};
 }
 
-void compare_with_explicit(double d1, double d2, pide::Quadrature rule, OutletLawSampling law, double tail_tolerance) {
+void compare_with_explicit(double d1, double d2, pide::Quadrature rule, OutletLawSampling law, double tail_tolerance,
+                           Coordinates coordinates = {}) {
     constexpr std::size_t kGrid = 50;
     const Setup s = setup(d1, d2, kGrid);
     FirOptions options;
     options.tail_tolerance = tail_tolerance;
     options.observer.law = law;
+    options.observer.outlet = coordinates.outlet;
+    options.observer.law_on_outlet_means = coordinates.law_on_means;
     const OutletFir fir = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, rule, options);
     REQUIRE(fir.observer_grid == kGrid);
-    ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, rule, law);
+    ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, rule, law, coordinates);
 
     std::mt19937_64 engine(7);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -218,10 +235,13 @@ TEST_CASE("outlet FIR: equals the explicit observer and law for random outlet an
         compare_with_explicit(1.0, 2.0, pide::Quadrature::simpson_alt, law, 0.0);
         compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, law, 1e-8);
         compare_with_explicit(2.0, 1.0, pide::Quadrature::simpson_alt, law, 1e-8);
+        // The raw outlet sample y and the law on its newer side.
+        compare_with_explicit(1.0, 2.0, pide::Quadrature::trapezoid, law, 0.0, {OutletCoordinates::raw, false});
+        compare_with_explicit(2.0, 1.0, pide::Quadrature::simpson_alt, law, 1e-8, {OutletCoordinates::raw, false});
     }
 }
 
-TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 + D2; tails as reported") {
+TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T); tails as reported") {
     constexpr std::size_t kGrid = 100;
     for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         const Setup s = setup(d1, d2, kGrid);
@@ -230,15 +250,17 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 + D2; tai
                         << fir.y_window.window_s << " s, dropped " << fir.y_window.dropped_tail << "), k_u "
                         << fir.k_u.size() << " taps (" << fir.u_window.window_s << " s, dropped "
                         << fir.u_window.dropped_tail << "), implicit gain " << fir.implicit_gain);
-        // The continuous observer forgets a source one time unit after it acts: y acts at lags 0
-        // and D2, U at D1 (inlet) and, through the held input's jumps, until D1 + 1 + D2.
+        // The continuous observer forgets a source one time unit after it acts: z acts at lags 0
+        // and D2, U at D1 (inlet) and, through the outlet's jump in the injection's
+        // y_k = z_k + (U_{k-N-d1} - U_{k-N-d1-1})/2, until 2 + D1 + T.
         const auto lags = [](double seconds) { return static_cast<std::size_t>(std::lround(seconds * kGrid)); };
+        CHECK(fir.outlet_jump_lag == lags(1.0 + d1));
         CHECK(fir.k_y.size() == lags(1.0 + d2) + 1);
-        CHECK(fir.k_u.size() == lags(2.0 + d1 + d2) + 1);
+        CHECK(fir.k_u.size() == lags(2.0 + d1) + 2);
         CHECK(fir.y_window.bulk == fir.k_y.size());
         CHECK(fir.u_window.bulk == fir.k_u.size());
         CHECK(fir.y_window.window_s == doctest::Approx(1.0 + d2));
-        CHECK(fir.u_window.window_s == doctest::Approx(2.0 + d1 + d2));
+        CHECK(fir.u_window.window_s == doctest::Approx(2.0 + d1 + 1.0 / kGrid));
         CHECK(fir.y_window.dropped_tail <= 1e-4);
         CHECK(fir.u_window.dropped_tail <= 1e-4);
         const pide::kernels::FirLengthBounds bounds = pide::kernels::outlet_fir_length_bounds(1.0 / kGrid, d1, d2);
@@ -311,4 +333,69 @@ TEST_CASE("outlet FIR: refused grids and delays") {
     FirOptions negative;
     negative.tail_tolerance = -1.0;
     CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.02, pide::Quadrature::trapezoid, negative), std::invalid_argument);
+}
+
+// The same observer and law in the outlet coordinates z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
+// M = N + d1: with the law on the outlet's newer side it is the (y, U) filter exactly
+// (a change of variables); with the law on the means (the default) the two differ by the
+// law's oldest outlet term alone, -(o_{d2}/4) (J_out(k-d2) + J_out(k+1-d2)) (the hold law's
+// two samplings of the lag-d2 value, each by half the jump).
+TEST_CASE("outlet FIR: the jump-corrected filter against the (y, U) filter on the same sequences") {
+    constexpr std::size_t kGrid = 50;
+    for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
+        const Setup s = setup(d1, d2, kGrid);
+        const double t = 1.0 / kGrid;
+        FirOptions raw;
+        raw.tail_tolerance = 0.0;
+        raw.observer.outlet = OutletCoordinates::raw;
+        raw.observer.law_on_outlet_means = false;
+        FirOptions exact = raw;
+        exact.observer.outlet = OutletCoordinates::jump_corrected;
+        FirOptions means = exact;
+        means.observer.law_on_outlet_means = true;
+        const OutletFir by_y = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, raw);
+        const OutletFir by_z_exact = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, exact);
+        const OutletFir by_z = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, means);
+        REQUIRE(by_y.outlet_jump_lag == 0);
+        const std::size_t m = by_z.outlet_jump_lag;
+        REQUIRE(m == static_cast<std::size_t>(std::lround((1.0 + d1) * kGrid)));
+        const pide::kernels::OutletObserver observer(s.solution, s.gain, t, pide::Quadrature::simpson_alt);
+        const double oldest_outlet_weight = observer.law().outlet.back();
+        const auto d2_steps = static_cast<long>(std::lround(d2 * kGrid));
+
+        std::mt19937_64 engine(5);
+        std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+        const std::size_t steps = 2 * (by_y.k_y.size() + by_y.k_u.size());
+        std::vector<double> y(steps), u(steps), z(steps);
+        auto at = [](const std::vector<double>& v, long k) { return k >= 0 ? v[static_cast<std::size_t>(k)] : 0.0; };
+        auto outlet_jump = [&](long k) { return at(u, k - static_cast<long>(m)) - at(u, k - static_cast<long>(m) - 1); };
+        for (std::size_t k = 0; k < steps; ++k) {
+            y[k] = uniform(engine);
+            u[k] = uniform(engine);
+            z[k] = y[k] - 0.5 * outlet_jump(static_cast<long>(k));
+            // The filter's own z of the sample, from U_{k-l} at input[l].
+            std::vector<double> input(m + 2, 0.0);
+            for (std::size_t l = 1; l < input.size(); ++l) input[l] = at(u, static_cast<long>(k) - static_cast<long>(l));
+            CHECK(by_z.outlet_coordinate(y[k], input.data()) == z[k]);
+        }
+        double exact_difference = 0.0, means_difference = 0.0, largest = 0.0, largest_term = 0.0;
+        for (std::size_t k = 0; k < steps; ++k) {
+            const auto kk = static_cast<long>(k);
+            const double reference = fir_value(by_y, y, u, k);
+            largest = std::max(largest, std::abs(reference));
+            exact_difference = std::max(exact_difference, std::abs(fir_value(by_z_exact, z, u, k) - reference));
+            const double oldest_term =
+                -0.25 * oldest_outlet_weight * (outlet_jump(kk - d2_steps) + outlet_jump(kk + 1 - d2_steps));
+            largest_term = std::max(largest_term, std::abs(oldest_term));
+            means_difference = std::max(means_difference, std::abs(fir_value(by_z, z, u, k) - reference - oldest_term));
+        }
+        MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", T = " << t << ": k_u " << by_y.k_u.size() << " taps on (y, U), "
+                        << by_z_exact.k_u.size() << " on (z, U) with the law on the newer side; max |R| " << largest
+                        << ", max |R_z - R_y| " << exact_difference << "; with the means: the oldest term up to "
+                        << largest_term << ", max |R_z - R_y - term| " << means_difference);
+        CHECK(largest > 0.5);
+        CHECK(largest_term > 1e-3);
+        CHECK(exact_difference <= 1e-12 * largest);
+        CHECK(means_difference <= 1e-12 * largest);
+    }
 }

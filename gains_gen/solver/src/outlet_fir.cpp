@@ -54,15 +54,24 @@ FirWindow cut(const std::vector<double>& values, std::size_t min_length, double 
 
 /// The bulk of each response (the cut never goes shorter) and the computed horizon.
 FirLengthBounds bounds_of(std::size_t n, std::size_t d1, std::size_t d2, std::size_t extra, std::size_t y_lags,
-                          std::size_t u_lags, bool input_jumps) {
+                          std::size_t u_lags, const ObserverOptions& observer) {
     FirLengthBounds b;
-    // y: the injection (lag 0) and the delayed outlet (lag d2) leave the observer N steps later.
+    // y (or z): the injection (lag 0) and the delayed outlet (lag d2) leave the observer N steps later.
     b.y_min = std::max(n + d2 + 1, y_lags);
     // U: the inlet at lag d1, transported to the outlet by d1 + N; with the held input's jumps
-    // tracked, every node of that characteristic is a source (gone N steps later), and the
-    // outlet's jump enters the law's outlet history (lags up to d1 + N + d2) and the
-    // observer's delayed outlet at lag d1 + N + d2 (gone N steps later).
-    b.u_min = std::max(input_jumps ? 2 * n + d1 + d2 + 1 : n + d1 + 1, u_lags);
+    // tracked, every node of that characteristic is a source (gone N steps later). The
+    // outlet's jump J_out (U at lags N + d1, N + d1 + 1 of the outlet sample):
+    //   raw y:  the observer's delayed outlet y - J_out/2 at lag d2 (U to N + d1 + d2 + 1,
+    //           gone N steps later) and the law's outlet history: lags 0 .. 2N + d1 + d2;
+    //   z:      only the injection's y_k = z_k + J_out(k)/2 (gone N steps later), and the
+    //           law's newer-side value at lag d2 unless it reads the mean: lags 0 .. 2N + d1 + 1
+    //           (0 .. N + d1 + d2 + 1 without the means when that is longer).
+    std::size_t u_bulk = n + d1 + 1;
+    if (observer.track_input_jumps) {
+        if (observer.outlet == OutletCoordinates::raw) u_bulk = 2 * n + d1 + d2 + 1;
+        else u_bulk = std::max(2 * n + d1 + 2, observer.law_on_outlet_means ? 0 : n + d1 + d2 + 2);
+    }
+    b.u_min = std::max(u_bulk, u_lags);
     b.y_max = b.y_min + extra;
     b.u_max = b.u_min + extra;
     return b;
@@ -97,8 +106,12 @@ FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, 
     const std::size_t n = whole_steps(1.0, period_s, "1");
     const std::size_t d1 = whole_steps(input_delay_s, period_s, "D1");
     const std::size_t d2 = whole_steps(state_delay_s, period_s, "D2");
-    return bounds_of(n, d1, d2, extra_steps(options.horizon_extra_s, period_s), d2 + 1, d1 + 1,
-                     options.observer.track_input_jumps);
+    return bounds_of(n, d1, d2, extra_steps(options.horizon_extra_s, period_s), d2 + 1, d1 + 1, options.observer);
+}
+
+double OutletFir::outlet_coordinate(double outlet_sample, const double* input) const {
+    if (outlet_jump_lag == 0) return outlet_sample;
+    return outlet_sample - 0.5 * (input[outlet_jump_lag] - input[outlet_jump_lag + 1]);
 }
 
 double OutletFir::control(const double* outlet, const double* input) const {
@@ -124,14 +137,15 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     fir.state_delay_steps = d2;
     fir.observer_rank = observer.rank();
 
-    const FirLengthBounds bounds = bounds_of(n, d1, d2, extra, observer.law().outlet.size(), observer.law().input.size(),
-                                             observer.tracks_input_jumps());
+    const FirLengthBounds bounds =
+        bounds_of(n, d1, d2, extra, observer.law().outlet.size(), observer.law().input.size(), options.observer);
     const Response y_response = impulse_response(observer, true, bounds.y_max, bounds.y_min);
     const Response u_response = impulse_response(observer, false, bounds.u_max, bounds.u_min);
     fir.y_window = cut(y_response.values, bounds.y_min, options.tail_tolerance, period_s, fir.k_y);
     fir.u_window = cut(u_response.values, bounds.u_min, options.tail_tolerance, period_s, fir.k_u);
     fir.implicit_gain = 1.0 / (1.0 - fir.k_u[0]);
     fir.law = observer.law_sampling();
+    fir.outlet_jump_lag = observer.outlet_coordinates() == OutletCoordinates::jump_corrected ? observer.outlet_jump_lag() : 0;
     return fir;
 }
 

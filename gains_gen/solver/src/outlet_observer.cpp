@@ -113,6 +113,12 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
     law_sampling_ = options.law;
     if (law_sampling_ == OutletLawSampling::hold && !track_jumps_)
         throw std::invalid_argument("pide::kernels::OutletObserver: the hold law needs track_input_jumps");
+    coordinates_ = options.outlet;
+    law_on_means_ = options.law_on_outlet_means;
+    if ((coordinates_ == OutletCoordinates::jump_corrected || law_on_means_) && !track_jumps_)
+        throw std::invalid_argument(
+            "pide::kernels::OutletObserver: jump-corrected outlet samples and the law on the outlet's means need "
+            "track_input_jumps");
     outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
     const std::size_t jump_lags = track_jumps_ ? state_steps_ + n + input_steps_ + 2 : input_steps_ + 1;
     input_history_ = SampleRing(std::max(law_.input.size(), jump_lags));
@@ -177,16 +183,22 @@ double OutletObserver::input_jump(std::size_t lag) const {
     return track_jumps_ ? past_input(lag) - past_input(lag + 1) : 0.0;
 }
 
+double OutletObserver::law_outlet(std::size_t history_lag, std::size_t jump_lag) const {
+    return outlet_history_.at(history_lag) - (law_on_means_ ? 0.5 * input_jump(jump_lag) : 0.0);
+}
+
 void OutletObserver::step_estimate(double outlet_sample) {
     const std::size_t n = grid_;
     const std::size_t d1 = input_steps_;
-    outlet_history_.push(outlet_sample);
+    const double measured =
+        coordinates_ == OutletCoordinates::jump_corrected ? outlet_sample + 0.5 * input_jump(n + d1) : outlet_sample;
+    outlet_history_.push(measured);
     for (std::size_t i = 0; i <= n; ++i) jump_[i] = input_jump(i + d1);
     SweepInput in;
     in.inlet = past_input(d1);
     in.jump = jump_.data();
     in.delayed = outlet_history_.at(state_steps_) - 0.5 * input_jump(state_steps_ + n + d1);
-    in.outlet_sample = outlet_sample;
+    in.outlet_sample = measured;
     sweep(in, estimate_.data(), source_.data(), estimate_next_.data(), mean_.data(), source_next_.data());
     std::swap(estimate_, estimate_next_);
     std::swap(source_, source_next_);
@@ -194,7 +206,7 @@ void OutletObserver::step_estimate(double outlet_sample) {
 
 double OutletObserver::firmware_law_without_input_lag0() const {
     double sum = detail::dot(law_.spatial.data(), estimate_.data(), grid_ + 1);
-    for (std::size_t l = 0; l < law_.outlet.size(); ++l) sum += law_.outlet[l] * outlet_history_.at(l);
+    for (std::size_t l = 0; l < law_.outlet.size(); ++l) sum += law_.outlet[l] * law_outlet(l, l + grid_ + input_steps_);
     for (std::size_t l = 1; l < law_.input.size(); ++l) sum += law_.input[l] * past_input(l);
     return sum;
 }
@@ -210,10 +222,10 @@ double OutletObserver::hold_law_without_input_now() {
     auto outlet_jump = [&](std::size_t l) { return input_jump(l + n + d1); };
 
     // At t_k^-: x = 0+ holds the older side, inner nodes their means, x = 1- the newer side;
-    // u(1, t_k^-) the older side, u(1, t_{k-d2}^+) the newer; U(t_k^-) = U_{k-1}.
+    // u(1, t_k^-) the older side, u(1, t_{k-d2}^+) the newer (or its mean); U(t_k^-) = U_{k-1}.
     double now = s[0] * past_input(d1 + 1) + s[n] * estimate_[n];
     now += detail::dot(s.data() + 1, mean_.data() + 1, n - 1);
-    now += o[0] * (outlet_history_.at(0) - outlet_jump(0)) + o[d2] * outlet_history_.at(d2);
+    now += o[0] * (outlet_history_.at(0) - outlet_jump(0)) + o[d2] * law_outlet(d2, d2 + n + d1);
     for (std::size_t l = 1; l < d2; ++l) now += o[l] * (outlet_history_.at(l) - 0.5 * outlet_jump(l));
     now += c[0] * past_input(1) + c[d1] * past_input(d1);
     for (std::size_t l = 1; l < d1; ++l) now += 0.5 * c[l] * (past_input(l) + past_input(l + 1));
@@ -233,7 +245,7 @@ double OutletObserver::hold_law_without_input_now() {
     auto outlet_jump_next = [&](std::size_t l) { return input_jump(l + n + d1 - 1); };
     double next = s[0] * past_input(d1) + s[n] * predicted_outlet;
     next += detail::dot(s.data() + 1, predicted_mean_.data() + 1, n - 1);
-    next += o[0] * (predicted_outlet - outlet_jump_next(0)) + o[d2] * outlet_history_.at(d2 - 1);
+    next += o[0] * (predicted_outlet - outlet_jump_next(0)) + o[d2] * law_outlet(d2 - 1, d2 + n + d1 - 1);
     for (std::size_t l = 1; l < d2; ++l) next += o[l] * (outlet_history_.at(l - 1) - 0.5 * outlet_jump_next(l));
     if (d1 > 1) next += c[d1] * past_input(d1 - 1) + 0.5 * c[1] * past_input(1);
     for (std::size_t l = 2; l < d1; ++l) next += 0.5 * c[l] * (past_input(l - 1) + past_input(l));

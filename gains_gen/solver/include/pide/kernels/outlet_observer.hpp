@@ -19,6 +19,23 @@
 // Without this (track_input_jumps = false) the one-sided values make the estimate first
 // order in T once the loop is closed.
 //
+// Outlet coordinates (ObserverOptions::outlet). The outlet sample y_k is the newer side of
+// the outlet's jump J_out(k) = U_{k-N-d1} - U_{k-N-d1-1}; jump_corrected (the default) takes
+// instead its mean
+//
+//     z_k = y_k - J_out(k)/2
+//
+// and adds the half jump back (y_k = z_k + J_out(k)/2) for the injection, the one place y
+// enters raw. The delayed outlet y_{k-d2} - J_out(k-d2)/2 above is z_{k-d2} itself, and so
+// are the law's inner outlet lags below, so in (z, U) the input reaches the estimate only
+// through the inlet, the jumps along the inlet's characteristic and the injection's
+// J_out(k): U lags up to 2N + d1 + 1 (the estimate forgets in N steps), against
+// 2N + d1 + d2 in (y, U), where the delayed outlet's jump is remembered N steps more.
+// law_on_outlet_means (the default) also reads the law's oldest outlet lag d2 as its mean
+// z where the raw law reads the newer side y (hold law; every lag of the firmware
+// sampling): one cell of the outlet integral changes by o_d2 J/2 = O(T |J|), and U at lag
+// N + d1 + d2 + 1 leaves the law.
+//
 // S_i^k needs uh^k at x_j >= x_i only: the sweep runs from i = N down (the node's own
 // trapezoid weight, and p_N at i = N, solved as scalars), O(N^2) per step, O(r N) when
 // f = sum_r a_r(x) b_r(y) (running sums from the outlet). The law's coefficients are the
@@ -39,7 +56,7 @@
 //             R_k = (L(t_k^-) + L(t_{k+1}^-))/2, each on the one-sided values the integrals
 //             need at the jumps: at t_m^-, v_0 = uh_0 - J_0 (x = 0+), v_i = uh_i - J_i/2,
 //             v_N = uh_N; z_0 = y_m - J_out(m) (u(1, t_m^-)), z_l = y_{m-l} - J_out(m-l)/2,
-//             z_d2 = y_{m-d2}; w_0 = U_{m-1}, w_l = (U_{m-l} + U_{m-l-1})/2, w_d1 = U_{m-d1}
+//             z_d2 = y_{m-d2} (its mean y_{m-d2} - J_out(m-d2)/2 with law_on_outlet_means); w_0 = U_{m-1}, w_l = (U_{m-l} + U_{m-l-1})/2, w_d1 = U_{m-d1}
 //             (J_out(m) = U_{m-N-d1} - U_{m-N-d1-1}). L(t_{k+1}^-) uses the estimate one
 //             step ahead with zero innovation and y_{k+1} its outlet value; U_k enters it
 //             with c_0 + c_1/2 (c_0 + c_1 when d1 = 1), so R_k has U_k with half of that.
@@ -49,8 +66,9 @@
 //
 // Memory: f as an (N+1) x (N+1) row-major table (row i = f(x_i, .), the part j >= i used)
 // or rank x (N+1) factors; uh, S, c, p, the means, the jumps, the spatial weights and the
-// step-ahead buffers N+1 each; the outlet history is a ring of d2 + 1 samples, the input
-// history of d2 + N + d1 + 2 (the outlet's jump at lag d2) or d1 + 1 without jump tracking.
+// step-ahead buffers N+1 each; the outlet history is a ring of d2 + 1 raw samples y (in
+// both coordinates), the input history of d2 + N + d1 + 2 (the outlet's jump at lag d2) or
+// d1 + 1 without jump tracking.
 #pragma once
 
 #include <cstddef>
@@ -72,11 +90,19 @@ enum class OutletLawSampling {
     hold,      ///< the same coefficients on the held input's one-sided values, averaged over [t_k, t_{k+1}]
 };
 
+/// What advance() and control() take as the outlet sample (see the header comment).
+enum class OutletCoordinates {
+    raw,             ///< y_k = u(1, t_k), the newer side of the outlet's jump
+    jump_corrected,  ///< z_k = y_k - J_out(k)/2, the mean of the two sides (needs track_input_jumps)
+};
+
 struct ObserverOptions {
     bool allow_low_rank = true;         ///< separable f on the observer grid: O(r N) per step
     double low_rank_tolerance = 1e-12;  ///< relative to max |f| on the observer nodes
     bool track_input_jumps = true;      ///< the held input's steps: mean values in the integral and c term
     OutletLawSampling law = OutletLawSampling::hold;  ///< hold needs track_input_jumps
+    OutletCoordinates outlet = OutletCoordinates::jump_corrected;
+    bool law_on_outlet_means = true;    ///< the law reads z where it would read the newer side y (needs track_input_jumps)
 };
 
 /// The law's coefficients on the observer grid (the three sums above).
@@ -119,6 +145,10 @@ public:
     const OutletLawWeights& law() const { return law_; }
     OutletLawSampling law_sampling() const { return law_sampling_; }
     bool tracks_input_jumps() const { return track_jumps_; }
+    OutletCoordinates outlet_coordinates() const { return coordinates_; }
+    bool law_on_outlet_means() const { return law_on_means_; }
+    /// M = N + d1: the outlet sample at t_k carries the jump U_{k-M} - U_{k-M-1}.
+    std::size_t outlet_jump_lag() const { return grid_ + input_steps_; }
     /// The weight of U_k in the value advance() returns (firmware: c_0).
     double implicit_weight() const;
     /// p(x_i) as the observer uses it.
@@ -127,14 +157,15 @@ public:
     /// Zero estimate, zero histories.
     void reset();
     /// reset(), then U_{-l} = input(l) and y_{-l} = outlet(l) for l >= 1 (lags the
-    /// observer or the law reads); the estimate stays 0 and the source S^{-1} is that of a
-    /// zero estimate with these histories.
+    /// observer or the law reads; raw samples y in both coordinates); the estimate stays 0
+    /// and the source S^{-1} is that of a zero estimate with these histories.
     void preload(const std::function<double(std::size_t lag)>& input,
                  const std::function<double(std::size_t lag)>& outlet);
 
-    /// Advances the estimate to t_k with the outlet sample y_k and returns R_k with U_k = input.
+    /// Advances the estimate to t_k with the outlet sample (z_k or y_k, outlet_coordinates())
+    /// and returns R_k with U_k = input.
     double advance(double outlet_sample, double input);
-    /// Advances with y_k and returns U_k solved from the implicit law (pushed into the history).
+    /// Advances with the outlet sample and returns U_k solved from the implicit law (pushed into the history).
     double control(double outlet_sample);
 
     /// uh(x_i, t_k), i = 0..N, after the last advance.
@@ -152,6 +183,7 @@ private:
                double* mean, double* source) const;
     double past_input(std::size_t lag) const;  ///< U_{k-lag}, lag >= 1, during step k
     double input_jump(std::size_t lag) const;  ///< U_{k-lag} - U_{k-lag-1} (0 without jump tracking)
+    double law_outlet(std::size_t history_lag, std::size_t jump_lag) const;  ///< y or z of the law (law_on_outlet_means)
     void step_estimate(double outlet_sample);
     double firmware_law_without_input_lag0() const;
     double hold_law_without_input_now();
@@ -174,7 +206,9 @@ private:
     std::vector<double> jump_next_, predicted_, predicted_mean_, predicted_source_;  ///< the hold law's step ahead
     bool track_jumps_ = true;
     OutletLawSampling law_sampling_ = OutletLawSampling::firmware;
-    SampleRing outlet_history_;  ///< y_{k-l} after the push of y_k
+    OutletCoordinates coordinates_ = OutletCoordinates::raw;
+    bool law_on_means_ = false;
+    SampleRing outlet_history_;  ///< y_{k-l} after the push of y_k (reconstructed from z_k in jump-corrected coordinates)
     SampleRing input_history_;   ///< U_{k-1-l} during a step, U_{k-l} after it
 };
 
