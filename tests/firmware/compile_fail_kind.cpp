@@ -35,13 +35,16 @@ struct SettingsOfBoth {
 };
 
 struct OutletHeader : SettingsOfBoth {
+    static constexpr double input_delay_s = 0.5;
+    static constexpr double period_s = 0.5;
+    static constexpr std::size_t outlet_jump_lag = 3;  // (1 + D1)/T
     static constexpr std::size_t sensor_count = 1;
     static constexpr std::size_t spatial_node_count = 0, outlet_lag_count = 0, input_lag_count = 0;
     static constexpr std::array<float, 0> j1{}, g1{}, j0{};
     static constexpr pide::Feedback feedback = pide::Feedback::outlet;
-    static constexpr std::size_t outlet_filter_count = 3, input_filter_count = 2;
+    static constexpr std::size_t outlet_filter_count = 3, input_filter_count = 5;
     static constexpr std::array<float, 3> k_y{-1.0f, -0.5f, -0.25f};
-    static constexpr std::array<float, 2> k_u{0.1f, 0.05f};
+    static constexpr std::array<float, 5> k_u{0.1f, 0.05f, 0.02f, 0.01f, 0.005f};
 };
 
 struct StateHeader : SettingsOfBoth {
@@ -52,16 +55,21 @@ struct StateHeader : SettingsOfBoth {
     static constexpr std::array<float, 5> j0{-0.5f, -0.5f, -0.5f, -0.5f, -0.5f};
     static constexpr pide::Feedback feedback = pide::Feedback::state;
     static constexpr std::size_t outlet_filter_count = 0, input_filter_count = 0;
+    static constexpr std::size_t outlet_jump_lag = 0;
     static constexpr std::array<float, 0> k_y{}, k_u{};
 };
 
-/// What a header of format 2 held: no feedback kind, no filters.
-struct StaleHeader {
-    using Scalar = float;
-    static constexpr std::uint32_t format_version = 2;
+/// What a header of format 3 held: the feedback kind and filters, no outlet_jump_lag.
+struct StaleHeader : SettingsOfBoth {
+    static constexpr std::uint32_t format_version = 3;
     static constexpr std::size_t sensor_count = 2;
-    static constexpr std::size_t reconstruction_factor = 1;
+    static constexpr std::size_t spatial_node_count = 2, outlet_lag_count = 4, input_lag_count = 5;
     static constexpr std::array<float, 2> j1{-1.0f, -0.5f};
+    static constexpr std::array<float, 4> g1{-1.0f, -1.0f, -1.0f, -1.0f};
+    static constexpr std::array<float, 5> j0{-0.5f, -0.5f, -0.5f, -0.5f, -0.5f};
+    static constexpr pide::Feedback feedback = pide::Feedback::state;
+    static constexpr std::size_t outlet_filter_count = 0, input_filter_count = 0;
+    static constexpr std::array<float, 0> k_y{}, k_u{};
 };
 
 }  // namespace

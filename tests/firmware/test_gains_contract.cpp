@@ -73,6 +73,7 @@ TEST_CASE("contract: each rule is reported when it is broken") {
     CHECK(broken_setting([](auto& s) { s.sensor_count = 1; }) == GainsRule::sensor_count_invalid);
     CHECK(broken_setting([](auto& s) { s.feedback = static_cast<pide::Feedback>(7); }) == GainsRule::feedback_unknown);
     CHECK(broken_setting([](auto& s) { s.outlet_filter_length = 3; }) == GainsRule::filter_length_invalid);
+    CHECK(broken_setting([](auto& s) { s.outlet_jump_lag = 110; }) == GainsRule::outlet_jump_lag_invalid);
     CHECK(broken_setting([](auto& s) { s.period_s = 0.0; }) == GainsRule::delay_or_period_not_positive);
     CHECK(broken_setting([](auto& s) { s.state_delay_s = std::numeric_limits<double>::infinity(); }) ==
           GainsRule::delay_or_period_not_positive);
@@ -130,16 +131,19 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     s.sensor_count = 1;
     s.reconstruction_factor = 1;
     s.source_correction = false;
+    s.period_s = 0.25;
+    s.input_delay_s = 0.25;
+    s.outlet_jump_lag = 5;  // (1 + D1)/T
     s.outlet_filter_length = 9;
-    s.input_filter_length = 4;
+    s.input_filter_length = 7;
     const pide::TableLengths n = pide::table_lengths(s);
-    CHECK(n.total() == 13);
+    CHECK(n.total() == 16);
     CHECK(n[pide::GainsTable::k_y] == 9);
-    CHECK(n[pide::GainsTable::k_u] == 4);
+    CHECK(n[pide::GainsTable::k_u] == 7);
     const pide::LawShape shape = pide::law_shape(s);
     CHECK(shape.spatial_tap_count() == 0);
     CHECK(shape.outlet_tap_count() == 9);
-    CHECK(shape.input_tap_count() == 3);  // lags 1..3; k_u[0] is the implicit term
+    CHECK(shape.input_tap_count() == 6);  // lags 1..6 (M + 1 = 6 the last); k_u[0] is the implicit term
     Tables tables(s);
     CHECK(tables.check(s).ok());
     tables.values[static_cast<std::size_t>(pide::GainsTable::k_u)][0] = 1.0;
@@ -157,6 +161,19 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     CHECK(broken([](auto& b) { b.source_correction = true; }) == GainsRule::outlet_settings_invalid);
     CHECK(broken([](auto& b) { b.outlet_filter_length = 0; }) == GainsRule::filter_length_invalid);
     CHECK(broken([](auto& b) { b.input_filter_length = 1; }) == GainsRule::filter_length_invalid);
+    // The jump lag: M T = 1 + D1, lags M and M + 1 in the input ring (1..L_u-1).
+    CHECK(broken([](auto& b) { b.outlet_jump_lag = 0; }) == GainsRule::outlet_jump_lag_invalid);
+    CHECK(broken([](auto& b) { b.outlet_jump_lag = 4; }) == GainsRule::outlet_jump_lag_invalid);
+    CHECK(broken([](auto& b) { b.input_filter_length = 6; }) == GainsRule::outlet_jump_lag_invalid);
+    CHECK(broken([](auto& b) {
+              b.period_s = 0.125;
+              b.outlet_jump_lag = 10;
+          }) == GainsRule::outlet_jump_lag_invalid);  // M T right, but lags 10, 11 past the ring
+    CHECK(broken([](auto& b) {
+              b.period_s = 0.125;
+              b.outlet_jump_lag = 10;
+              b.input_filter_length = 12;
+          }) == GainsRule::ok);
 }
 
 TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it") {

@@ -1,7 +1,8 @@
 // pide::OutletController (outlet feedback) against the law written out
-// directly from the header's k_y and k_u in long double:
+// directly from the header's k_y, k_u and outlet_jump_lag M in long double:
 //
-//     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] y_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
+//     z_k = y_k - (U_{k-M} - U_{k-M-1})/2
+//     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] z_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
 //
 // with y and U zero before the first step (reset) or the preloaded past, and
 // U the value the controller applied (after filter, clamp and safe state).
@@ -9,6 +10,7 @@
 // run-time controller of the same kind, and no heap.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -40,18 +42,20 @@ constexpr std::array<double, N> filter_table(double scale, double rate, double f
 }
 
 /// A header as gains_gen writes it for `feedback = outlet`, written out by
-/// hand (named members) with chosen filter lengths.
-template <std::size_t Ly, std::size_t Lu, bool Saturate = false, int FilterTauMs = 0, bool Plausible = false>
+/// hand (named members) with chosen filter lengths and jump lag M: T = 1/(M-1) and
+/// D1 = T, so that M T = 1 + D1 (the contract's rule), D2 = 2 T.
+template <std::size_t Ly, std::size_t Lu, bool Saturate = false, int FilterTauPeriods = 0, bool Plausible = false,
+          std::size_t M = 3>
 struct OutletGains {
     using Scalar = double;
     static constexpr std::uint32_t format_version = pide::kGainsFormatVersion;
     static constexpr std::uint64_t config_digest = 0x1ULL;
-    static constexpr double input_delay_s = 0.3;
-    static constexpr double state_delay_s = 0.2;
-    static constexpr double period_s = 0.01;
+    static constexpr double period_s = 1.0 / static_cast<double>(M - 1);
+    static constexpr double input_delay_s = period_s;
+    static constexpr double state_delay_s = 2.0 * period_s;
     static constexpr std::size_t sensor_count = 1;
     static constexpr pide::Quadrature quadrature = pide::Quadrature::trapezoid;
-    static constexpr double output_filter_tau_s = FilterTauMs * 1e-3;
+    static constexpr double output_filter_tau_s = FilterTauPeriods * period_s;
     static constexpr bool saturation_enabled = Saturate;
     static constexpr double saturation_lo = Saturate ? -0.5 : 0.0;
     static constexpr double saturation_hi = Saturate ? 0.4 : 0.0;
@@ -70,6 +74,7 @@ struct OutletGains {
     static constexpr pide::Feedback feedback = pide::Feedback::outlet;
     static constexpr std::size_t outlet_filter_count = Ly;
     static constexpr std::size_t input_filter_count = Lu;
+    static constexpr std::size_t outlet_jump_lag = M;
     static constexpr std::array<double, 0> j1{}, g1{}, j0{}, spatial_correction{}, outlet_correction{};
     static constexpr std::array<double, Ly> k_y = filter_table<Ly>(-0.9, 0.97, -1.3);
     static constexpr std::array<double, Lu> k_u = filter_table<Lu>(0.05, 0.95, 0.21);
@@ -89,8 +94,12 @@ Real law_command(const std::vector<double>& y, const std::vector<double>& applie
         const std::size_t back = l - k;
         return back < u_past.size() ? u_past[back] : 0.0;
     };
+    auto z_at = [&](std::size_t l) -> Real {
+        const std::size_t m = Gains::outlet_jump_lag;
+        return y_at(l) - (u_at(l + m) - u_at(l + m + 1)) / 2;
+    };
     Real sum = 0;
-    for (std::size_t l = 0; l < Gains::outlet_filter_count; ++l) sum += static_cast<Real>(Gains::k_y[l]) * y_at(l);
+    for (std::size_t l = 0; l < Gains::outlet_filter_count; ++l) sum += static_cast<Real>(Gains::k_y[l]) * z_at(l);
     for (std::size_t l = 1; l < Gains::input_filter_count; ++l) sum += static_cast<Real>(Gains::k_u[l]) * u_at(l);
     return sum / (1 - static_cast<Real>(Gains::k_u[0]));
 }
@@ -113,12 +122,14 @@ void check_against_law(std::size_t steps) {
 }  // namespace
 
 TEST_CASE("outlet controller: the step is the two-filter law, over filter lengths around the 8-tap blocks") {
-    check_against_law<OutletGains<1, 2>>(60);
+    check_against_law<OutletGains<1, 5>>(60);  // lag M + 1 = 4 is the input ring's last slot
     check_against_law<OutletGains<7, 9>>(80);
     check_against_law<OutletGains<8, 8>>(80);
-    check_against_law<OutletGains<17, 3>>(80);
-    check_against_law<OutletGains<301, 131>>(900);  // several ring wraps of both rings
-    using G = OutletGains<301, 131>;
+    check_against_law<OutletGains<17, 5>>(80);
+    check_against_law<OutletGains<17, 12, false, 0, false, 10>>(120);
+    check_against_law<OutletGains<301, 131, false, 0, false, 129>>(900);  // several ring wraps; lag M + 1 the last slot
+    check_against_law<OutletGains<301, 131, false, 0, false, 40>>(900);
+    using G = OutletGains<301, 131, false, 0, false, 129>;
     using C = pide::OutletController<G>;
     CHECK(C::kOutletTapCount == 301);
     CHECK(C::kInputTapCount == 130);
@@ -179,7 +190,7 @@ TEST_CASE("outlet controller: a sample outside sensor_range is a fault like NaN,
 }
 
 TEST_CASE("outlet controller: saturation and the output filter act on the applied input the history holds") {
-    using G = OutletGains<19, 11, true, 30>;  // tau = 30 ms, T = 10 ms: a = 0.25
+    using G = OutletGains<19, 11, true, 3>;  // tau = 3 T: a = 0.25
     pide::OutletController<G> controller;
     std::vector<double> y, applied;
     double previous = 0.0;
@@ -202,14 +213,20 @@ TEST_CASE("outlet controller: saturation and the output filter act on the applie
 }
 
 TEST_CASE("outlet controller: preload gives the law with the known past, unknown lags as zero") {
-    using G = OutletGains<40, 25>;
+    using G = OutletGains<40, 25, false, 0, false, 6>;
     pide::OutletController<G> controller;
     std::vector<double> y_past(40, 0.0), u_past(25, 0.0);  // [lag] before the first step
     for (std::size_t l = 1; l < 30; ++l) y_past[l] = std::cos(0.2 * static_cast<double>(l));  // known to lag 29
     for (std::size_t l = 1; l < 12; ++l) u_past[l] = 0.01 * static_cast<double>(l);          // known to lag 11
-    controller.preload([&](std::size_t l) { return l < 12 ? u_past[l] : 0.0; },
-                       [&](std::size_t l) { return l < 30 ? y_past[l] : 0.0; });
+    std::size_t deepest_input_lag = 0;  // the ring's 24 lags, and l + M + 1 for the outlet ring's z
+    controller.preload(
+        [&](std::size_t l) {
+            deepest_input_lag = std::max(deepest_input_lag, l);
+            return l < 12 ? u_past[l] : 0.0;
+        },
+        [&](std::size_t l) { return l < 30 ? y_past[l] : 0.0; });
     CHECK(controller.last_applied() == u_past[1]);
+    CHECK(deepest_input_lag == 39 + G::outlet_jump_lag + 1);
     std::vector<double> y, applied;
     for (std::size_t k = 0; k < 100; ++k) {
         y.push_back(outlet_sample(k));
@@ -232,6 +249,7 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
     p.feedback = pide::Feedback::outlet;
     p.outlet_filter_length = G::outlet_filter_count;
     p.input_filter_length = G::input_filter_count;
+    p.outlet_jump_lag = G::outlet_jump_lag;
     p.k_y.assign(G::k_y.begin(), G::k_y.end());
     p.k_u.assign(G::k_u.begin(), G::k_u.end());
     pide::RuntimeController<double> runtime(p);
@@ -239,6 +257,15 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
     for (std::size_t k = 0; k < 300; ++k) {
         double y = outlet_sample(k);
         CHECK(runtime.step(&y) == fixed.step(y));
+    }
+    // The jump lag must be (1 + D1)/T and leave lag M + 1 in the input ring.
+    for (std::size_t lag : {std::size_t{0}, std::size_t{4}, G::input_filter_count - 1}) {
+        pide::RuntimeParameters q = p;
+        q.outlet_jump_lag = lag;
+        if (lag == G::input_filter_count - 1) {
+            q.period_s = (1.0 + q.input_delay_s) / static_cast<double>(lag);  // M T = 1 + D1, but lag M + 1 is past the ring
+        }
+        CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{q}, doctest::Contains("outlet_jump_lag"), std::invalid_argument);
     }
     p.k_u[0] = 1.0;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("1 - c_0 == 0"), std::invalid_argument);

@@ -49,20 +49,22 @@ pide::sim::LoopSpec loop_spec(const Case& c, double t_end_s) {
     return spec;
 }
 
-/// The FIR law with its two histories, newest first (index = lag).
+/// The FIR law with its two histories, newest first (index = lag); the outlet history holds
+/// the filter's coordinates of the sample (jump-corrected z by default).
 class FirLaw {
 public:
     FirLaw(pide::kernels::OutletFir fir, const pide::sim::InitialState& initial, const Case& c)
         : fir_(std::move(fir)), outlet_(fir_.k_y.size(), 0.0), input_(fir_.k_u.size(), 0.0) {
         const auto d1 = static_cast<std::size_t>(std::lround(c.d1 / kPeriod));
         const auto d2 = static_cast<std::size_t>(std::lround(c.d2 / kPeriod));
-        // Before step 0, outlet_[l - 1] = y_{-l}: the push of y_0 shifts it to lag l.
+        // Before step 0, outlet_[l - 1] = y_{-l} (its z: the input older than D1 is 0, and
+        // the jump lag M = 1 + D1 is older): the push of y_0 shifts it to lag l.
         for (std::size_t l = 1; l <= d2 && l < outlet_.size(); ++l) outlet_[l - 1] = initial.outlet_history(-static_cast<double>(l) * kPeriod);
         for (std::size_t l = 1; l <= d1 && l < input_.size(); ++l) input_[l] = initial.input_history(-static_cast<double>(l) * kPeriod);
     }
 
     double operator()(std::span<const double> samples) {
-        outlet_.insert(outlet_.begin(), samples.back());
+        outlet_.insert(outlet_.begin(), fir_.outlet_coordinate(samples.back(), input_.data()));
         outlet_.pop_back();
         const double u = fir_.control(outlet_.data(), input_.data());
         input_.insert(input_.begin() + 1, u);
@@ -72,7 +74,7 @@ public:
 
 private:
     pide::kernels::OutletFir fir_;
-    std::vector<double> outlet_;  ///< y_{k-l} after the push of y_k (before it: y_{k-1-l})
+    std::vector<double> outlet_;  ///< z_{k-l} after the push of z_k (before it: z_{k-1-l})
     std::vector<double> input_;   ///< [l] = U_{k-l}, l >= 1, during step k (slot 0 unused)
 };
 
@@ -122,6 +124,7 @@ LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, 
     const pide::sim::LoopSpec spec = loop_spec(c, t_end_s);
     pide::kernels::ObserverOptions options;
     options.law = law;
+    options.outlet = pide::kernels::OutletCoordinates::raw;  // the plant's y; the same observer as the FIR's
     auto observer = std::make_shared<pide::kernels::OutletObserver>(d.solution, d.gain, kPeriod, rule, options);
     const pide::sim::InitialState initial = spec.initial;
     observer->preload([&](std::size_t lag) {
@@ -149,11 +152,11 @@ LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, 
     return f;
 }
 
-/// The FIR cut extra_s past the bulk of each response, 1 + D2 (y) and 2 + D1 + D2 (U, with the
+/// The FIR cut extra_s past the bulk of each response, 1 + D2 (z) and 2 + D1 + T (U, with the
 /// held input's jumps), for the comparison with shorter windows.
 pide::kernels::OutletFir truncated(pide::kernels::OutletFir fir, const Case& c, double extra_s) {
     const auto y_length = static_cast<std::size_t>(std::lround((1.0 + c.d2 + extra_s) / kPeriod)) + 1;
-    const auto u_length = static_cast<std::size_t>(std::lround((2.0 + c.d1 + c.d2 + extra_s) / kPeriod)) + 1;
+    const auto u_length = static_cast<std::size_t>(std::lround((2.0 + c.d1 + extra_s) / kPeriod)) + 2;
     if (fir.k_y.size() > y_length) fir.k_y.resize(y_length);
     if (fir.k_u.size() > u_length) fir.k_u.resize(u_length);
     return fir;
@@ -193,7 +196,7 @@ TEST_CASE("outlet feedback: FIR law in the host_sim loop, paper cases at T = 0.0
     }
 }
 
-TEST_CASE("outlet feedback: FIR windows cut at their bulk (1 + D2 and 2 + D1 + D2) plus 0, 0.25 and 1") {
+TEST_CASE("outlet feedback: FIR windows cut at their bulk (1 + D2 and 2 + D1 + T) plus 0, 0.25 and 1") {
     constexpr double kEnd = 30.0;
     for (const Case c : {Case{1.0, 2.0}, Case{2.0, 1.0}}) {
         const Design d = design(c);

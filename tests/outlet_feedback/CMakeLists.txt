@@ -6,9 +6,15 @@ set(outlet_configs "${CMAKE_CURRENT_SOURCE_DIR}/configs")
 pide_add_test(outlet_gen_test SOURCES config_test.cpp generate_test.cpp LIBS pide::gains_emit)
 target_compile_definitions(outlet_gen_test PRIVATE PIDE_OUTLET_CASE_I_CONFIG="${outlet_configs}/case_i_t010.conf")
 
-# Headers generated at build time for the paper's cases at T = 0.01.
+# Headers generated at build time for the paper's cases at T = 0.01 and 0.001.
 pide_generate_gains(outlet_case_i CONFIG configs/case_i_t010.conf)
 pide_generate_gains(outlet_case_ii CONFIG configs/case_ii_t010.conf)
+pide_generate_gains(outlet_case_i_t001 CONFIG configs/case_i_t001.conf)
+pide_generate_gains(outlet_case_ii_t001 CONFIG configs/case_ii_t001.conf)
+
+# Taps per step of those headers against (2 + D2)/T + (2 + D1)/T.
+pide_add_test(outlet_taps_test SOURCES taps_bound_test.cpp
+              LIBS pide::firmware outlet_case_i outlet_case_ii outlet_case_i_t001 outlet_case_ii_t001)
 
 # The outlet header compiles against pide::OutletController (firmware warnings, C++17) and
 # pide::Controller refuses it.

@@ -5,11 +5,12 @@
 // [-D2, 0), older values 0). The state reaches zero at 1 + t_F = 2 + D1 + D2 up to the
 // sampling residual, and decays after it.
 //
-// Why k_u spans 2 + D1 + D2: the same tables in pide::RuntimeController with k_u cut at
-// 2 + D1 (where the input's effect through the inlet is over) lose the part that tracks
-// the outlet's jumps (a held input's step reaches the outlet 1 + D1 later and the law's
-// outlet history and the observer's delayed outlet read it for D2 more); the residual
-// after t_F then grows again instead of decaying.
+// The filters weigh the jump-corrected outlet z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
+// M = (1 + D1)/T, which the controller forms from the raw sample: k_u then spans
+// 2 + D1 + T (the held input's step that reaches the outlet 1 + D1 later is taken out of
+// the outlet history instead of being tracked by the input filter for D2 more). The same
+// tables in pide::RuntimeController (raw y in, z formed inside) give the same loop; the
+// same tables with the ring fed raw y (no jump correction) do not.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -31,14 +32,15 @@
 
 namespace {
 
-// The headers: outlet feedback, one sensor, the filters over 1 + D2 and 2 + D1 + D2 (the bulk).
+// The headers: outlet feedback, one sensor, the filters over 1 + D2 and 2 + D1 + T (the bulk).
 static_assert(outlet_case_i::feedback == pide::Feedback::outlet && outlet_case_ii::feedback == pide::Feedback::outlet);
 static_assert(outlet_case_i::sensor_count == 1 && outlet_case_i::reconstruction_factor == 1 && !outlet_case_i::source_correction);
 static_assert(outlet_case_i::spatial_node_count == 0 && outlet_case_i::outlet_lag_count == 0 && outlet_case_i::input_lag_count == 0);
-static_assert(outlet_case_i::outlet_filter_count == (1 + 2) * 100 + 1 && outlet_case_i::input_filter_count == (2 + 1 + 2) * 100 + 1);
-static_assert(outlet_case_ii::outlet_filter_count == (1 + 1) * 100 + 1 && outlet_case_ii::input_filter_count == (2 + 2 + 1) * 100 + 1);
-static_assert(pide::OutletController<outlet_case_i::Gains>::kTapCount == 301 + 501 - 1);
-static_assert(pide::OutletController<outlet_case_ii::Gains>::kTapCount == 201 + 501 - 1);
+static_assert(outlet_case_i::outlet_filter_count == (1 + 2) * 100 + 1 && outlet_case_i::input_filter_count == (2 + 1) * 100 + 2);
+static_assert(outlet_case_ii::outlet_filter_count == (1 + 1) * 100 + 1 && outlet_case_ii::input_filter_count == (2 + 2) * 100 + 2);
+static_assert(outlet_case_i::outlet_jump_lag == (1 + 1) * 100 && outlet_case_ii::outlet_jump_lag == (1 + 2) * 100);
+static_assert(pide::OutletController<outlet_case_i::Gains>::kTapCount == 301 + 302 - 1);
+static_assert(pide::OutletController<outlet_case_ii::Gains>::kTapCount == 201 + 402 - 1);
 static_assert(pide::OutletController<outlet_case_i::Gains>::kOutletTapCount == outlet_case_i::k_y.size());
 
 constexpr double kEnd = 30.0;
@@ -116,6 +118,34 @@ pide::RuntimeParameters parameters(std::size_t input_taps) {
     return p;
 }
 
+/// The header's filters on the raw outlet samples (no jump correction), written out here:
+/// U_k (1 - k_u[0]) = sum k_y[l] y_{k-l} + sum_{l>=1} k_u[l] U_{k-l}.
+template <class Gains>
+class RawOutletLaw {
+public:
+    using scalar_type = double;
+    template <class InputAtLag, class OutletAtLag>
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) {
+        for (std::size_t l = 1; l < input_.size(); ++l) input_[l] = input_at_lag(l);
+        for (std::size_t l = 1; l < outlet_.size(); ++l) outlet_[l - 1] = outlet_at_lag(l);
+    }
+    double step(double y) {
+        outlet_.insert(outlet_.begin(), y);
+        outlet_.pop_back();
+        double sum = 0.0;
+        for (std::size_t l = 0; l < outlet_.size(); ++l) sum += static_cast<double>(Gains::k_y[l]) * outlet_[l];
+        for (std::size_t l = 1; l < input_.size(); ++l) sum += static_cast<double>(Gains::k_u[l]) * input_[l];
+        const double u = sum / (1.0 - static_cast<double>(Gains::k_u[0]));
+        input_.insert(input_.begin() + 1, u);
+        input_.pop_back();
+        return u;
+    }
+
+private:
+    std::vector<double> outlet_ = std::vector<double>(Gains::outlet_filter_count, 0.0);  ///< y_{k-l} after the push
+    std::vector<double> input_ = std::vector<double>(Gains::input_filter_count, 0.0);    ///< [l] = U_{k-l}, l >= 1
+};
+
 /// A RuntimeController with scalar_type, for run().
 struct RuntimeLaw : pide::RuntimeController<double> {
     using scalar_type = double;
@@ -140,11 +170,12 @@ void check_case(const char* name) {
     CHECK(r.after_finite_time == doctest::Approx(f.after_finite_time).epsilon(1e-2));
     CHECK(r.at_end <= 1e-6);
 
-    // k_u cut at 2 + D1: the outlet's jumps are lost, the residual grows again after t_F.
-    const auto at_inlet_bulk = static_cast<std::size_t>(std::lround((2.0 + Gains::input_delay_s) / Gains::period_s)) + 1;
-    RuntimeLaw cut(parameters<Gains>(at_inlet_bulk));
-    const Figures c = run(cut, loop_case<Gains>());
-    MESSAGE(std::string(name) << ": k_u cut at 2 + D1 (" << at_inlet_bulk << " taps): at 1 + t_F + 0.05 " << c.after_finite_time
+    // The same filters on the raw outlet y: the half jumps are then missing from the
+    // outlet history (a 2 + D1 + D2 filter in (y, U) would track them), and the residual
+    // after t_F grows again.
+    RawOutletLaw<Gains> on_raw;
+    const Figures c = run(on_raw, loop_case<Gains>());
+    MESSAGE(std::string(name) << ": the same filters on raw y: at 1 + t_F + 0.05 " << c.after_finite_time
                  << " of peak, max after it " << c.max_after << ", at t = 30 " << c.at_end);
     CHECK(c.max_after >= 2.0 * f.max_after);
 }

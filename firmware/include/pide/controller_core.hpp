@@ -5,7 +5,9 @@
 // Per step k, with samples u(y_j, t_k), j = 0..M-1 (j = M-1 is the outlet):
 //
 //     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
-//     outlet <- push u(1, t_k)                  (bad sample: last good outlet value)
+//     y      = u(1, t_k)                        (bad sample: last good outlet value)
+//     outlet <- push y, or with outlet_jump_lag M > 0 (outlet feedback)
+//               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1)
 //     A      = sum over the three rings of coefficients x history, two runs of
 //              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
@@ -24,7 +26,7 @@
 // (finite.hpp) and the bad-outlet run saturates at UINT32_MAX, so the
 // instruction path does not depend on the data. It depends on state only
 // through the ring heads (wrap-around, and whether a ring's second run is
-// empty) and the one-time priming of the sensor rows on the first step after
+// empty; the slot of lag M is a select) and the one-time priming of the sensor rows on the first step after
 // reset() (rows are filled with that step's samples, the best guess of the
 // unseen upstream past).
 //
@@ -74,6 +76,7 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     const Scalar* input_coefficients = nullptr;    ///< [ceil8(input_tap_count)], lags 1..
     std::size_t input_tap_count = 0;               ///< L_i - 1 >= 1
     Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
+    std::size_t outlet_jump_lag = 0;               ///< M > 0: the outlet ring holds y - (U_{k-M} - U_{k-M-1})/2
     OutputStage<Scalar> output{};
     SampleRange<Scalar> sample_range{};            ///< read by step<true> only
 };
@@ -111,9 +114,12 @@ constexpr SampleRange<Scalar> make_sample_range(const GainsSettings& s) {
 template <class Scalar>
 constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar* spatial, const Scalar* outlet,
                                             const Scalar* input, Scalar implicit_gain,
-                                            const OutputStage<Scalar>& output, const SampleRange<Scalar>& range) {
-    return LawTables<Scalar>{spatial, shape.spatial.row_width, shape.spatial.history_rows, outlet,
-                             shape.outlet_tap_count(), input, shape.input_tap_count(), implicit_gain, output, range};
+                                            const OutputStage<Scalar>& output, const SampleRange<Scalar>& range,
+                                            std::size_t outlet_jump_lag = 0) {
+    return LawTables<Scalar>{spatial,         shape.spatial.row_width,  shape.spatial.history_rows,
+                             outlet,          shape.outlet_tap_count(), input,
+                             shape.input_tap_count(), implicit_gain,    outlet_jump_lag,
+                             output,          range};
 }
 
 template <class Scalar>
@@ -127,13 +133,17 @@ public:
         outlet_head_ = 0;
         input_head_ = 0;
         applied_ = Scalar(0);
+        last_outlet_ = Scalar(0);
         primed_ = false;
         status_ = StepStatus{};
     }
 
     /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
     /// u(1, t_0 - l T), l = 1..outlet_tap_count-1 (lag 0 is the first step's sample).
-    /// Non-finite values are stored as 0.
+    /// Non-finite values are stored as 0. With outlet_jump_lag M > 0 the outlet ring gets
+    /// z at lag l from outlet_at_lag(l) and input_at_lag(l + M), input_at_lag(l + M + 1),
+    /// lags past the input ring included (up to outlet_tap_count + M): the past is taken
+    /// as the input the caller gives, 0 where it is unknown (no jump there).
     template <class InputAtLag, class OutletAtLag>
     void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
                  OutletAtLag&& outlet_at_lag) noexcept {
@@ -143,7 +153,13 @@ public:
         applied_ = b.input_history[0];
         // The next push writes lag 0 at slot outlet_tap_count-1; lag l then sits at slot l-1.
         outlet_head_ = 0;
-        for (std::size_t l = 1; l < t.outlet_tap_count; ++l) b.outlet_history[l - 1] = finite_or_zero(outlet_at_lag(l));
+        const std::size_t m = t.outlet_jump_lag;
+        for (std::size_t l = 1; l < t.outlet_tap_count; ++l) {
+            const Scalar y = finite_or_zero(outlet_at_lag(l));
+            if (l == 1) last_outlet_ = y;
+            b.outlet_history[l - 1] =
+                m == 0 ? y : y - Scalar(0.5) * (finite_or_zero(input_at_lag(l + m)) - finite_or_zero(input_at_lag(l + m + 1)));
+        }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
     }
 
@@ -166,14 +182,13 @@ public:
         ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 
-        const Scalar last_outlet = b.outlet_history[outlet_head_];
         outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_tap_count);
         std::uint32_t bad_outlet = 0;
         if constexpr (kCheckRange)
-            b.outlet_history[outlet_head_] =
-                in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet, bad_outlet);
+            last_outlet_ = in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet_, bad_outlet);
         else
-            b.outlet_history[outlet_head_] = finite_or(samples[width], last_outlet, bad_outlet);
+            last_outlet_ = finite_or(samples[width], last_outlet_, bad_outlet);
+        b.outlet_history[outlet_head_] = t.outlet_jump_lag == 0 ? last_outlet_ : last_outlet_ - outlet_half_jump(t, b);
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
@@ -213,6 +228,8 @@ public:
 
     const StepStatus& last_status() const noexcept { return status_; }
     const FaultPolicy<Scalar>& fault_policy() const noexcept { return policy_; }
+    /// The last good outlet sample y (what a bad one is replaced with).
+    Scalar last_outlet() const noexcept { return last_outlet_; }
     void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept {
         policy_ = policy;
         if (policy_.max_bad_outlet_steps == 0) policy_.max_bad_outlet_steps = 1;
@@ -228,6 +245,14 @@ private:
         const double v = static_cast<double>(x);
         const double largest = static_cast<double>(std::numeric_limits<Scalar>::max());
         return v >= -largest && v <= largest ? static_cast<Scalar>(v) : Scalar(0);
+    }
+    /// (U_{k-M} - U_{k-M-1})/2 during step k (the input ring holds U_{k-l} at slot head + l - 1,
+    /// mod its length; lag M + 1 may be the first mirror word).
+    Scalar outlet_half_jump(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) const noexcept {
+        const std::size_t n = t.input_tap_count;
+        const std::size_t unwrapped = input_head_ + t.outlet_jump_lag - 1;
+        const std::size_t slot = unwrapped >= n ? unwrapped - n : unwrapped;
+        return Scalar(0.5) * (b.input_history[slot] - b.input_history[slot + 1]);
     }
     static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
         const std::uint32_t sum = a + b;
@@ -246,6 +271,7 @@ private:
     std::size_t outlet_head_ = 0;
     std::size_t input_head_ = 0;
     Scalar applied_ = Scalar(0);
+    Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
     bool primed_ = false;
     StepStatus status_{};
     FaultPolicy<Scalar> policy_{};

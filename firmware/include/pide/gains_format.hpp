@@ -19,6 +19,8 @@
 //   reconstruction_factor                      R (pide::layout::reconstruction_factor)
 //   source_correction                          bool, only with R > 1
 //   feedback                                   pide::Feedback: state (M sensors) or outlet (y = u(1, t) alone)
+//   outlet_jump_lag                            M = (1 + D1)/T for outlet feedback (the outlet ring holds
+//                                              z_k = y_k - (U_{k-M} - U_{k-M-1})/2), 0 for state feedback
 //   <length_name> and <name> of each table of kGainsTables, in its order:
 //       inline constexpr std::size_t <length_name> = n;
 //       inline constexpr std::array<Scalar, <length_name>> <name> = {...};
@@ -47,6 +49,10 @@
 // plus the discrete law (docs/numerics.md section 7), whose lengths the
 // generator chooses (outlet_filter_count, input_filter_count); the kernel and
 // correction tables are then empty, as k_y and k_u are for state feedback.
+// k_y weighs the jump-corrected outlet samples z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
+// the mean of the two sides of the outlet's jump (M = outlet_jump_lag = (1 + D1)/T,
+// the lag at which an input step reaches the outlet), which the controller forms
+// from the sample and its input ring (lags 1..L_u-1, so M + 1 <= L_u - 1).
 //
 // Adding a table: one entry in GainsTable and kGainsTables and its length in
 // table_lengths() here, its producer in gains_gen (pipeline/src/generate.cpp)
@@ -66,8 +72,9 @@ namespace pide {
 
 /// Bumped whenever the names, meaning or order of the generated constants change
 /// (2: the source-correction tables; 3: generator_version, the feedback kind and
-/// filters, the sensor range and the command limit).
-inline constexpr std::uint32_t kGainsFormatVersion = 3;
+/// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
+/// jump-corrected outlet samples).
+inline constexpr std::uint32_t kGainsFormatVersion = 4;
 
 /// What the controller measures: the M point sensors along the plant (the
 /// paper's law), or the outlet y(t) = u(1, t) alone (an observer folded into
@@ -100,6 +107,7 @@ struct GainsSettings {
     Feedback feedback = Feedback::state;
     std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
     std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
+    std::size_t outlet_jump_lag = 0;       ///< M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet; else 0)
 };
 
 enum class GainsTable : std::uint8_t { j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u };
@@ -199,6 +207,7 @@ enum class GainsRule : std::uint8_t {
     sensor_count_invalid,           ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
     outlet_settings_invalid,        ///< outlet feedback: reconstruction_factor 1, no source_correction
     filter_length_invalid,          ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
+    outlet_jump_lag_invalid,        ///< outlet feedback: M = (1 + D1)/T and M + 1 <= L_u - 1; state feedback: 0
     delay_or_period_not_positive,   ///< period_s, input_delay_s and state_delay_s must be finite and > 0
     reconstruction_factor_zero,     ///< reconstruction_factor must be >= 1
     source_correction_without_reconstruction,  ///< source_correction needs reconstruction_factor > 1
@@ -236,6 +245,9 @@ constexpr const char* gains_rule_message(GainsRule rule) {
     case GainsRule::filter_length_invalid:
         return "outlet feedback needs outlet_filter_count >= 1 and input_filter_count >= 2 (a past input); state "
                "feedback has both 0";
+    case GainsRule::outlet_jump_lag_invalid:
+        return "outlet feedback needs outlet_jump_lag = (1 + input_delay_s)/period_s with outlet_jump_lag + 1 < "
+               "input_filter_count (the input ring holds the lags of the outlet's jump); state feedback has 0";
     case GainsRule::delay_or_period_not_positive:
         return "period_s, input_delay_s and state_delay_s must be finite and positive";
     case GainsRule::reconstruction_factor_zero: return "reconstruction_factor must be >= 1";
@@ -262,6 +274,14 @@ constexpr const char* gains_rule_message(GainsRule rule) {
 namespace detail {
 
 constexpr bool finite_positive(double x) { return x > 0.0 && x <= std::numeric_limits<double>::max(); }
+
+/// Outlet feedback: M T = 1 + D1 (to 1e-9 relative) and lags M, M + 1 in the input ring (1..L_u-1).
+constexpr bool outlet_jump_lag_fits(const GainsSettings& s) {
+    const double travel_s = 1.0 + s.input_delay_s;
+    const double lag_s = static_cast<double>(s.outlet_jump_lag) * s.period_s;
+    const double off = lag_s > travel_s ? lag_s - travel_s : travel_s - lag_s;
+    return s.outlet_jump_lag >= 1 && s.outlet_jump_lag + 2 <= s.input_filter_length && off <= 1e-9 * travel_s;
+}
 
 template <class TableScalar>
 constexpr bool all_finite(const TableScalar* values, std::size_t count) {
@@ -300,6 +320,8 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
     if (outlet ? s.outlet_filter_length < 1 || s.input_filter_length < 2
                : s.outlet_filter_length != 0 || s.input_filter_length != 0)
         return broken(GainsRule::filter_length_invalid);
+    if (outlet ? !detail::outlet_jump_lag_fits(s) : s.outlet_jump_lag != 0)
+        return broken(GainsRule::outlet_jump_lag_invalid);
     if (s.source_correction && s.reconstruction_factor < 2)
         return broken(GainsRule::source_correction_without_reconstruction);
     if (law_shape(s).input_tap_count() < 1) return broken(GainsRule::input_delay_has_no_lag);

@@ -22,7 +22,8 @@ namespace pide::detail {
 template <class Gains, class = void>
 struct has_current_format : std::false_type {};
 template <class Gains>
-struct has_current_format<Gains, std::void_t<decltype(Gains::feedback), decltype(Gains::k_y), decltype(Gains::k_u)>>
+struct has_current_format<Gains, std::void_t<decltype(Gains::feedback), decltype(Gains::k_y), decltype(Gains::k_u),
+                                             decltype(Gains::outlet_jump_lag)>>
     : std::true_type {};
 
 template <class Gains>
@@ -49,6 +50,7 @@ constexpr GainsSettings header_settings() {
         s.feedback = Gains::feedback;
         s.outlet_filter_length = Gains::outlet_filter_count;
         s.input_filter_length = Gains::input_filter_count;
+        s.outlet_jump_lag = Gains::outlet_jump_lag;
     } else if (s.format_version == kGainsFormatVersion) {
         s.format_version = 0;  // claims the current version without its constants
     }

@@ -8,15 +8,20 @@
 // The observer plus the law is two FIR filters (docs/numerics.md section 7),
 // with the implicit lag-0 input term solved exactly:
 //
-//     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] y_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
+//     z_k = y_k - (U_{k-M} - U_{k-M-1}) / 2,      M = outlet_jump_lag = (1 + D1)/T
+//     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] z_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
 //
-// It is the state-feedback step of controller_core.hpp with no sensor rows:
-// the outlet ring holds y (k_y), the input ring the applied U (k_u[1..]), so
-// the fault handling (a bad y holds the last good one and never enters the
-// history; safe_output after max_bad_outlet_steps), the output filter, the
-// saturation, reset(), preload() and the status are the same code. Both
-// coefficient tables are static constexpr arrays (flash), zero-padded to
-// blocks of 8; the object holds the rings and the step's state (RAM):
+// z_k is the outlet sample with half the held input's jump that reaches the
+// outlet at t_k taken out (the mean of its two sides): in these coordinates the
+// input filter spans 2 + D1 (+ T) instead of 2 + D1 + D2. It is the
+// state-feedback step of controller_core.hpp with no sensor rows: the outlet
+// ring holds z (k_y), formed from the held sample and the input ring, which
+// holds the applied U (k_u[1..], lags 1..L_u-1 >= M + 1), so the fault
+// handling (a bad y holds the last good one and never enters the history;
+// safe_output after max_bad_outlet_steps), the output filter, the saturation,
+// reset(), preload() and the status are the same code. Both coefficient
+// tables are static constexpr arrays (flash), zero-padded to blocks of 8; the
+// object holds the rings and the step's state (RAM):
 //
 //     outlet_history_ [L_y + 7]   input_history_ [L_u - 1 + 7]   empty sensor ring [7]   core_
 //
@@ -96,6 +101,8 @@ public:
     static constexpr std::array<Scalar, ring_coefficient_words(kInputTapCount)> kInputCoefficients =
         detail::filter_coefficients_of<Scalar, ring_coefficient_words(kInputTapCount)>(Gains::k_u, 1,
                                                                                        kInputTapCount, kUsable);
+    /// M: the outlet ring holds y_k - (U_{k-M} - U_{k-M-1})/2.
+    static constexpr std::size_t kOutletJumpLag = kUsable ? kSettings.outlet_jump_lag : 0;
     static constexpr Scalar kImplicitGain =
         static_cast<Scalar>(kUsable ? 1.0 / (1.0 - static_cast<double>(Gains::k_u[0])) : 1.0);
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
@@ -111,8 +118,12 @@ public:
     void reset() noexcept { core_.reset(law_tables(), buffers()); }
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
-    /// l = 1..kInputTapCount; outlet_at_lag(l) = y(t_0 - l T), l = 1..kOutletTapCount-1.
-    /// Lags whose past is unknown may be given as 0.
+    /// l = 1..kInputTapCount + ... (below); outlet_at_lag(l) = y(t_0 - l T), raw samples,
+    /// l = 1..kOutletTapCount-1. The outlet ring gets z at lag l from y(t_0 - l T) and the
+    /// input at lags l + M and l + M + 1, so input_at_lag is also called past the input
+    /// ring, up to lag kOutletTapCount + M. Lags whose past is unknown may be given as 0:
+    /// the past is then taken as that input (an unknown stretch of zeros has no jumps), as
+    /// the observer the filters stand for would take it.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
         core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
@@ -127,7 +138,7 @@ public:
     static constexpr LawTables<Scalar> law_tables() noexcept {
         return make_law_tables(kShape, kNoSensorCoefficients.data(), kOutletCoefficients.data(),
                                kInputCoefficients.data(), kImplicitGain, kOutputStage,
-                               make_sample_range<Scalar>(kSettings));
+                               make_sample_range<Scalar>(kSettings), kOutletJumpLag);
     }
 
 private:

@@ -77,6 +77,8 @@ std::string header_text(const Generated& generated) {
     constants.push_back({"::pide::Feedback", "feedback",
                          std::string("::pide::Feedback::") + pide::feedback_name(settings.feedback),
                          "state: M sensors; outlet: y = u(1, t) alone"});
+    constants.push_back({"std::size_t", "outlet_jump_lag", std::to_string(settings.outlet_jump_lag),
+                         "M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet feedback), else 0"});
     length_constants(pide::TableGroup::filter);
     const std::string scalar = config.scalar_is_double ? "double" : "float";
 

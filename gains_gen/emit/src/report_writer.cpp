@@ -1,6 +1,9 @@
 #include "pide/gains/report_writer.hpp"
 
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "pide/gains/digest.hpp"
 #include "pide/gains/number_format.hpp"
@@ -69,12 +72,18 @@ std::string report_json(const Generated& generated) {
     field("table_sizes", sizes + "}");
     field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
     const Config& config = generated.config;
-    field("saturation", config.saturation ? "[" + shortest_decimal(config.saturation->first) + ", " +
-                                                shortest_decimal(config.saturation->second) + "]"
-                                          : "null");
-    field("sensor_range", config.sensor_range ? "[" + shortest_decimal(config.sensor_range->first) + ", " +
-                                                    shortest_decimal(config.sensor_range->second) + "]"
-                                              : "null");
+    // Built by appending (GCC 12 -O3 raises -Wrestrict false positives on "literal" + std::string&&).
+    const auto pair_or_null = [](const std::optional<std::pair<double, double>>& range) {
+        if (!range) return std::string("null");
+        std::string pair = "[";
+        pair += shortest_decimal(range->first);
+        pair += ", ";
+        pair += shortest_decimal(range->second);
+        pair += "]";
+        return pair;
+    };
+    field("saturation", pair_or_null(config.saturation));
+    field("sensor_range", pair_or_null(config.sensor_range));
     field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
     if (generated.outlet) {
         const OutletDesign& design = *generated.outlet;
@@ -90,6 +99,7 @@ std::string report_json(const Generated& generated) {
         };
         field("outlet_filter", window(design.y_window));
         field("input_filter", window(design.u_window));
+        field("outlet_jump_lag", std::to_string(design.outlet_jump_lag));
     }
     field("taps_per_step", std::to_string(law_shape(generated).tap_count()), true);
     return text + "}\n";

@@ -219,6 +219,7 @@ pide::GainsSettings gains_settings(const Generated& generated) {
     if (s.feedback == pide::Feedback::outlet) {
         s.outlet_filter_length = generated.filter.k_y.size();
         s.input_filter_length = generated.filter.k_u.size();
+        s.outlet_jump_lag = generated.outlet ? generated.outlet->outlet_jump_lag : 0;
     }
     return s;
 }
@@ -256,7 +257,9 @@ void design_outlet(Generated& generated) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     generated.filter.k_y = std::move(fir.k_y);
     generated.filter.k_u = std::move(fir.k_u);
-    generated.outlet = OutletDesign{std::move(gain), fir.y_window, fir.u_window, fir.observer_grid, fir.observer_rank, seconds};
+    generated.outlet = OutletDesign{std::move(gain),    fir.y_window,        fir.u_window,
+                                    fir.observer_grid,  fir.observer_rank,   fir.outlet_jump_lag,
+                                    seconds};
 }
 
 }  // namespace

@@ -9,9 +9,10 @@
 //     pide::RuntimeController<double> c(p);          // throws std::invalid_argument naming the broken rule
 //     double u = c.step(samples.data());             // samples: sensor_count values, last = u(1, t_k)
 //
-// Outlet feedback (p.feedback = Feedback::outlet, sensor_count 1) takes p.k_y
-// and p.k_u instead of the kernel tables, and step() reads the outlet sample
-// alone (the law of pide/outlet_controller.hpp).
+// Outlet feedback (p.feedback = Feedback::outlet, sensor_count 1) takes p.k_y,
+// p.k_u and p.outlet_jump_lag instead of the kernel tables, and step() reads
+// the raw outlet sample alone and forms the jump-corrected z_k itself (the law
+// of pide/outlet_controller.hpp); preload() takes raw y as well.
 #pragma once
 
 #include <cmath>
@@ -75,7 +76,8 @@ public:
         }
         tables_ = make_law_tables(shape_, spatial_coefficients_.data(), outlet_coefficients_.data(),
                                   input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
-                                  make_output_stage<Scalar>(p), make_sample_range<Scalar>(p));
+                                  make_output_stage<Scalar>(p), make_sample_range<Scalar>(p),
+                                  p.feedback == Feedback::outlet ? p.outlet_jump_lag : 0);
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
@@ -144,7 +146,9 @@ private:
                     ", state_delay_s = " + std::to_string(p.state_delay_s) + ", sensor_count = " +
                     std::to_string(p.sensor_count) + ", reconstruction_factor = " +
                     std::to_string(p.reconstruction_factor) + ", output_filter_tau_s = " +
-                    std::to_string(p.output_filter_tau_s) + ")";
+                    std::to_string(p.output_filter_tau_s) + ", input_filter_count = " +
+                    std::to_string(p.input_filter_length) + ", outlet_jump_lag = " +
+                    std::to_string(p.outlet_jump_lag) + ")";
             break;
         }
         require(false, what);
