@@ -108,7 +108,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 3U;"),
+             std::string("inline constexpr std::uint32_t format_version = 4U;"),
              "inline constexpr const char* generator_version = \"" + std::string(pide::kProjectVersion) + "\";",
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
@@ -131,6 +131,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr ::pide::Feedback feedback = ::pide::Feedback::state;"),
              std::string("inline constexpr std::size_t outlet_filter_count = 0;"),
              std::string("inline constexpr std::size_t input_filter_count = 0;"),
+             std::string("inline constexpr std::size_t outlet_jump_lag = 0;"),
              std::string("inline constexpr std::array<Scalar, outlet_filter_count> k_y = {\n}"),
              std::string("inline constexpr std::array<Scalar, spatial_correction_count> spatial_correction = {"),
              std::string("inline constexpr std::array<Scalar, outlet_correction_count> outlet_correction = {"),

@@ -43,7 +43,7 @@ endif()
 # The command line: a successful run (summary, files, rows) and refused configurations.
 add_test(NAME outlet_gains_gen_cli.ok
   COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/ok
-          -DCONFIG=${outlet_configs}/small.conf -DTAPS_Y=27 -DTAPS_U=57 -DPERIOD=0.05
+          -DCONFIG=${outlet_configs}/small.conf -DTAPS_Y=27 -DTAPS_U=52 -DPERIOD=0.05
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outlet_cli.cmake)
 function(outlet_cli_error name error_regex config)
   add_test(NAME outlet_gains_gen_cli.${name}
@@ -58,5 +58,5 @@ outlet_cli_error(period
   "off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
   off_grid_period.conf)
 outlet_cli_error(budget
-  "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 336 bytes \\(k_y 27 and k_u 57 taps of float"
+  "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
   small_budget.conf)
