@@ -42,8 +42,8 @@
 //
 // The window reports that ratio (dropped_tail). The default 1e-4 cuts at the bulk for the
 // paper's cases at T <= 0.02: 301 + 302 taps in case (i), 201 + 402 in case (ii) at
-// T = 0.01, (1 + D2)/T + (2 + D1)/T + 3 in all, within (2 + D2)/T + (2 + D1)/T when
-// T <= 1/3. In (y, U) the part of k_u past 2 + D1 (the outlet's jumps) is small but not a
+// T = 0.01; the step's taps L_y + L_u - 1 = (1 + D2)/T + (2 + D1)/T + 2 stay within
+// (2 + D2)/T + (2 + D1)/T when T <= 1/2. In (y, U) the part of k_u past 2 + D1 (the outlet's jumps) is small but not a
 // tail: cut there, the sampled loop's residual after t_F grows again, to 4.9e-3 (i) and
 // 1.8e-2 (ii) of the peak (tests/outlet_feedback); in (z, U) it is not there.
 //
