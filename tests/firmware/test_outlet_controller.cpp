@@ -275,3 +275,21 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("input_filter_count >= 2"),
                          std::invalid_argument);
 }
+
+TEST_CASE("outlet controller: a jump correction that would overflow stores the sample itself, and stays finite") {
+    using G = OutletGains<4, 6>;  // M = 3: z_k = y_k - (U_{k-3} - U_{k-4})/2
+    pide::OutletController<G, float> controller;
+    const double big = 0.5 * static_cast<double>(std::numeric_limits<float>::max());
+    const double jump = 1.2 * big;  // U_{-3} - U_{-4} = 2 jump: y_0 - jump overflows float
+    controller.preload([&](std::size_t l) { return static_cast<float>(l == 3 ? jump : (l == 4 ? -jump : 0.0)); },
+                       [](std::size_t) { return 0.0f; });
+    const float u = controller.step(static_cast<float>(-big));
+    CHECK(std::isfinite(u));
+    CHECK(controller.last_status().flags == pide::kStatusOk);
+    // The stored outlet value is y_0 itself; the preloaded z_{-1} = 0 - (U_{-4} - U_{-5})/2 = jump/2.
+    const double stored_jump = static_cast<double>(static_cast<float>(jump));
+    const double expected =
+        (G::k_y[0] * -big + G::k_y[1] * 0.5 * stored_jump + G::k_u[3] * stored_jump - G::k_u[4] * stored_jump) /
+        (1.0 - G::k_u[0]);
+    CHECK(static_cast<double>(u) == doctest::Approx(expected).epsilon(1e-5));
+}

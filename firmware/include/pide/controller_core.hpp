@@ -7,7 +7,8 @@
 //     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
 //     y      = u(1, t_k)                        (bad sample: last good outlet value)
 //     outlet <- push y, or with outlet_jump_lag M > 0 (outlet feedback)
-//               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1)
+//               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1;
+//                                                     y where z would overflow)
 //     A      = sum over the three rings of coefficients x history, two runs of
 //              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
@@ -157,8 +158,9 @@ public:
         for (std::size_t l = 1; l < t.outlet_tap_count; ++l) {
             const Scalar y = finite_or_zero(outlet_at_lag(l));
             if (l == 1) last_outlet_ = y;
-            b.outlet_history[l - 1] =
-                m == 0 ? y : y - Scalar(0.5) * (finite_or_zero(input_at_lag(l + m)) - finite_or_zero(input_at_lag(l + m + 1)));
+            const Scalar half_jump =
+                Scalar(0.5) * finite_or_zero(input_at_lag(l + m)) - Scalar(0.5) * finite_or_zero(input_at_lag(l + m + 1));
+            b.outlet_history[l - 1] = m == 0 ? y : jump_corrected(y, half_jump);
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
     }
@@ -188,7 +190,7 @@ public:
             last_outlet_ = in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet_, bad_outlet);
         else
             last_outlet_ = finite_or(samples[width], last_outlet_, bad_outlet);
-        b.outlet_history[outlet_head_] = t.outlet_jump_lag == 0 ? last_outlet_ : last_outlet_ - outlet_half_jump(t, b);
+        b.outlet_history[outlet_head_] = t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, outlet_half_jump(t, b));
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
@@ -252,7 +254,12 @@ private:
         const std::size_t n = t.input_tap_count;
         const std::size_t unwrapped = input_head_ + t.outlet_jump_lag - 1;
         const std::size_t slot = unwrapped >= n ? unwrapped - n : unwrapped;
-        return Scalar(0.5) * (b.input_history[slot] - b.input_history[slot + 1]);
+        return Scalar(0.5) * b.input_history[slot] - Scalar(0.5) * b.input_history[slot + 1];
+    }
+    /// y - half_jump, or y where that overflows (every stored value stays finite).
+    static Scalar jump_corrected(Scalar y, Scalar half_jump) noexcept {
+        const Scalar z = y - half_jump;
+        return select_fallback(not_finite(z), z, y);
     }
     static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
         const std::uint32_t sum = a + b;
