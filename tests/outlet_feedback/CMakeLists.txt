@@ -6,9 +6,15 @@ set(outlet_configs "${CMAKE_CURRENT_SOURCE_DIR}/configs")
 pide_add_test(outlet_gen_test SOURCES config_test.cpp generate_test.cpp LIBS pide::gains_emit)
 target_compile_definitions(outlet_gen_test PRIVATE PIDE_OUTLET_CASE_I_CONFIG="${outlet_configs}/case_i_t010.conf")
 
-# Headers generated at build time for the paper's cases at T = 0.01.
+# Headers generated at build time for the paper's cases at T = 0.01 and 0.001.
 pide_generate_gains(outlet_case_i CONFIG configs/case_i_t010.conf)
 pide_generate_gains(outlet_case_ii CONFIG configs/case_ii_t010.conf)
+pide_generate_gains(outlet_case_i_t001 CONFIG configs/case_i_t001.conf)
+pide_generate_gains(outlet_case_ii_t001 CONFIG configs/case_ii_t001.conf)
+
+# Taps per step of those headers against (2 + D2)/T + (2 + D1)/T.
+pide_add_test(outlet_taps_test SOURCES taps_bound_test.cpp
+              LIBS pide::firmware outlet_case_i outlet_case_ii outlet_case_i_t001 outlet_case_ii_t001)
 
 # The outlet header compiles against pide::OutletController (firmware warnings, C++17) and
 # pide::Controller refuses it.
@@ -37,7 +43,7 @@ endif()
 # The command line: a successful run (summary, files, rows) and refused configurations.
 add_test(NAME outlet_gains_gen_cli.ok
   COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/ok
-          -DCONFIG=${outlet_configs}/small.conf -DTAPS_Y=27 -DTAPS_U=57 -DPERIOD=0.05
+          -DCONFIG=${outlet_configs}/small.conf -DTAPS_Y=27 -DTAPS_U=52 -DPERIOD=0.05
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outlet_cli.cmake)
 function(outlet_cli_error name error_regex config)
   add_test(NAME outlet_gains_gen_cli.${name}
@@ -52,5 +58,5 @@ outlet_cli_error(period
   "off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
   off_grid_period.conf)
 outlet_cli_error(budget
-  "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 336 bytes \\(k_y 27 and k_u 57 taps of float"
+  "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
   small_budget.conf)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "pide/gains/digest.hpp"
@@ -71,14 +72,18 @@ std::string report_json(const Generated& generated) {
     field("table_sizes", sizes + "}");
     field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
     const Config& config = generated.config;
-    const auto json_pair = [](const std::optional<std::pair<double, double>>& pair) {
-        if (!pair) return std::string("null");
-        std::string text = "[";
-        text.append(shortest_decimal(pair->first)).append(", ").append(shortest_decimal(pair->second)).append("]");
-        return text;
+    // Built by appending (GCC 12 -O3 raises -Wrestrict false positives on "literal" + std::string&&).
+    const auto pair_or_null = [](const std::optional<std::pair<double, double>>& range) {
+        if (!range) return std::string("null");
+        std::string pair = "[";
+        pair += shortest_decimal(range->first);
+        pair += ", ";
+        pair += shortest_decimal(range->second);
+        pair += "]";
+        return pair;
     };
-    field("saturation", json_pair(config.saturation));
-    field("sensor_range", json_pair(config.sensor_range));
+    field("saturation", pair_or_null(config.saturation));
+    field("sensor_range", pair_or_null(config.sensor_range));
     field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
     if (generated.outlet) {
         const OutletDesign& design = *generated.outlet;
@@ -94,6 +99,7 @@ std::string report_json(const Generated& generated) {
         };
         field("outlet_filter", window(design.y_window));
         field("input_filter", window(design.u_window));
+        field("outlet_jump_lag", std::to_string(design.outlet_jump_lag));
     }
     field("taps_per_step", std::to_string(law_shape(generated).tap_count()), true);
     return text + "}\n";
