@@ -4,3 +4,10 @@ add_executable(bench_plant bench_plant.cpp)
 target_link_libraries(bench_plant PRIVATE pide::sim)
 pide_host_options(bench_plant)
 pide_add_bench(bench_plant bench_host_sim)
+
+# bench_paper: host_sim --paper's run set on one thread and on every core, outputs compared.
+# Run: cmake --build <dir> --target bench_paper_run
+add_executable(bench_paper bench_paper.cpp)
+target_link_libraries(bench_paper PRIVATE pide::host_sim_cli)
+pide_host_options(bench_paper)
+pide_add_bench(bench_paper bench_paper_run)

@@ -7,6 +7,6 @@ target_include_directories(pide_gains_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
 target_link_libraries(pide_gains_cli PUBLIC pide::gains_emit pide::project_version)
 pide_host_options(pide_gains_cli)
 
-add_executable(gains_gen src/main.cpp)
+add_executable(gains_gen src/main.cpp src/large_blocks.cpp)
 target_link_libraries(gains_gen PRIVATE pide::gains_cli)
 pide_host_options(gains_gen)

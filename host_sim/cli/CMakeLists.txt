@@ -19,8 +19,9 @@ add_library(pide_host_sim_cli
 add_library(pide::host_sim_cli ALIAS pide_host_sim_cli)
 target_include_directories(pide_host_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_host_sim_cli PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
 target_link_libraries(pide_host_sim_cli PUBLIC pide::sim pide::plot pide::gains_config pide::gains_text
-  PRIVATE pide::project_version)
+  Threads::Threads PRIVATE pide::project_version)
 # Default for `host_sim --paper` without --configs and without ./configs.
 target_compile_definitions(pide_host_sim_cli PRIVATE
   PIDE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

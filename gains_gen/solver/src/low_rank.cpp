@@ -62,6 +62,167 @@ std::optional<LowRank> low_rank_factor_samples(const std::vector<double>& sample
     return factors;
 }
 
+namespace {
+
+/// Rows and columns of the residual f - sum_r a_r b_r, sampled on demand.
+class CrossBuilder {
+public:
+    CrossBuilder(const std::function<double(double, double)>& f, std::size_t grid)
+        : f_(f), nodes_(grid + 1), step_(1.0 / static_cast<double>(grid)) {}
+
+    std::size_t nodes() const { return nodes_; }
+    double node(std::size_t k) const { return static_cast<double>(k) * step_; }
+    double largest() const { return largest_; }
+    const LowRank& factors() const { return factors_; }
+    LowRank take() { return std::move(factors_); }
+
+    /// f(x_i, y_j) - sum_r a_r(i) b_r(j); false when f is not finite there.
+    bool residual_at(std::size_t i, std::size_t j, double& value) {
+        if (!sample(i, j, value)) return false;
+        for (std::size_t r = 0; r < factors_.rank; ++r) value -= factors_.b[r][j] * factors_.a[r][i];
+        return true;
+    }
+    /// The residual row y = y_j, as a function of x_i.
+    bool residual_row(std::size_t j, std::vector<double>& row) {
+        row.resize(nodes_);
+        for (std::size_t i = 0; i < nodes_; ++i)
+            if (!sample(i, j, row[i])) return false;
+        for (std::size_t r = 0; r < factors_.rank; ++r) {
+            const double scale = factors_.b[r][j];
+            const double* a = factors_.a[r].data();
+            for (std::size_t i = 0; i < nodes_; ++i) row[i] -= scale * a[i];
+        }
+        return true;
+    }
+    /// The residual column x = x_i, as a function of y_j.
+    bool residual_column(std::size_t i, std::vector<double>& column) {
+        column.resize(nodes_);
+        for (std::size_t j = 0; j < nodes_; ++j) {
+            double value = 0.0;
+            if (!sample(i, j, value)) return false;
+            for (std::size_t r = 0; r < factors_.rank; ++r) value -= factors_.b[r][j] * factors_.a[r][i];
+            column[j] = value;
+        }
+        return true;
+    }
+    /// Adds a_r = row, b_r = column / pivot.
+    void add_cross(std::vector<double> row, std::vector<double> column, double pivot) {
+        for (double& value : column) value /= pivot;
+        factors_.a.push_back(std::move(row));
+        factors_.b.push_back(std::move(column));
+        ++factors_.rank;
+    }
+
+private:
+    bool sample(std::size_t i, std::size_t j, double& value) {
+        value = f_(node(i), node(j));
+        if (!std::isfinite(value)) return false;
+        largest_ = std::max(largest_, std::abs(value));
+        return true;
+    }
+
+    const std::function<double(double, double)>& f_;
+    std::size_t nodes_;
+    double step_;
+    double largest_ = 0.0;
+    LowRank factors_;
+};
+
+/// Index of the largest |values[k]| (the first of equals) over k with !excluded[k].
+std::size_t index_of_largest(const std::vector<double>& values, const std::vector<char>& excluded) {
+    std::size_t best = values.size();
+    double best_abs = -1.0;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        if (excluded[k]) continue;
+        const double magnitude = std::abs(values[k]);
+        if (magnitude > best_abs) {
+            best_abs = magnitude;
+            best = k;
+        }
+    }
+    return best;
+}
+
+constexpr std::size_t kLatticeCells = 64;
+constexpr std::size_t kRookSearches = 6;
+
+}  // namespace
+
+std::optional<LowRank> cross_approximation(const std::function<double(double, double)>& f, std::size_t grid,
+                                           double relative_tolerance, std::size_t max_rank) {
+    if (grid < 1) throw std::invalid_argument("pide::kernels::cross_approximation: grid must be >= 1");
+    CrossBuilder builder(f, grid);
+    const std::size_t nodes = builder.nodes();
+    std::vector<char> used_rows(nodes, 0), no_columns(nodes, 0), no_rows(nodes, 0);
+    std::vector<double> row, column;
+
+    // The check lattice: every `stride`-th node and the last one.
+    const std::size_t stride = std::max<std::size_t>(1, grid / kLatticeCells);
+    std::vector<std::size_t> lattice;
+    for (std::size_t k = 0; k < nodes; k += stride) lattice.push_back(k);
+    if (lattice.back() != grid) lattice.push_back(grid);
+
+    // A cross through the rook pivot found from row `start`; false when the
+    // pivot is at most the threshold (nothing added), nullopt on a non-finite sample.
+    auto add_cross_from = [&](std::size_t start) -> std::optional<bool> {
+        std::size_t j = start;
+        std::size_t i = 0;
+        for (std::size_t search = 0;; ++search) {
+            if (!builder.residual_row(j, row)) return std::nullopt;
+            i = index_of_largest(row, no_columns);
+            if (!builder.residual_column(i, column)) return std::nullopt;
+            const std::size_t best_row = index_of_largest(column, no_rows);
+            if (best_row == j || search + 1 == kRookSearches ||
+                !(std::abs(column[best_row]) > std::abs(row[i])))
+                break;
+            j = best_row;
+        }
+        const double pivot = row[i];
+        if (!(std::abs(pivot) > relative_tolerance * builder.largest())) return false;
+        used_rows[j] = 1;
+        builder.add_cross(row, column, pivot);
+        return true;
+    };
+
+    std::size_t start = 0;
+    for (;;) {
+        // Crosses until the pivot falls to the threshold.
+        for (;;) {
+            if (builder.factors().rank == max_rank) break;
+            const std::optional<bool> added = add_cross_from(start);
+            if (!added) return std::nullopt;
+            if (!*added) break;
+            start = index_of_largest(builder.factors().b.back(), used_rows);
+            if (start == nodes) break;
+        }
+        // The residual on the lattice.
+        double worst = 0.0;
+        std::size_t worst_row = nodes;
+        for (std::size_t j : lattice) {
+            for (std::size_t i : lattice) {
+                double value = 0.0;
+                if (!builder.residual_at(i, j, value)) return std::nullopt;
+                if (std::abs(value) > worst) {
+                    worst = std::abs(value);
+                    worst_row = j;
+                }
+            }
+        }
+        const double threshold = relative_tolerance * builder.largest();
+        if (worst <= threshold) {
+            LowRank factors = builder.take();
+            factors.relative_error = factors.rank == 0 && builder.largest() == 0.0 ? 0.0 : worst / builder.largest();
+            return factors;
+        }
+        if (builder.factors().rank == max_rank) return std::nullopt;
+        const std::optional<bool> added = add_cross_from(worst_row);
+        if (!added) return std::nullopt;
+        if (!*added) return std::nullopt;  // the lattice's worst row has no pivot above the threshold: cannot happen
+        start = index_of_largest(builder.factors().b.back(), used_rows);
+        if (start == nodes) start = worst_row;
+    }
+}
+
 std::optional<LowRank> low_rank_factor(const std::function<double(double, double)>& f, std::size_t grid,
                                        double relative_tolerance) {
     if (grid < 1) throw std::invalid_argument("pide::kernels::low_rank_factor: grid must be >= 1");

@@ -1,5 +1,6 @@
 #include "sampled_plant.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -14,23 +15,27 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
     sampled.c_nodes.resize(nodes);
     for (std::size_t i = 0; i < nodes; ++i) sampled.c_nodes[i] = plant.c(static_cast<double>(i) * sampled.step);
 
-    std::vector<double> f_by_y(nodes * nodes);
-    for (std::size_t j = 0; j < nodes; ++j) {
-        const double y = static_cast<double>(j) * sampled.step;
-        for (std::size_t i = 0; i < nodes; ++i) f_by_y[j * nodes + i] = plant.f(static_cast<double>(i) * sampled.step, y);
+    if (options.allow_low_rank) {
+        const std::size_t max_rank = std::min(kMaxCrossRank, std::max(kMaxLowRank, grid / 4));
+        sampled.low_rank = cross_approximation(plant.f, grid, options.low_rank_tolerance, max_rank);
     }
-    if (options.allow_low_rank) sampled.low_rank = low_rank_factor_samples(f_by_y, grid, options.low_rank_tolerance);
-
     sampled.f_diagonal.resize(nodes);
     if (sampled.low_rank) {
-        const LowRank& factors = *sampled.low_rank;
+        LowRank& factors = *sampled.low_rank;
         for (std::size_t j = 0; j < nodes; ++j) {
             double value = 0.0;
             for (std::size_t r = 0; r < factors.rank; ++r) value += factors.a[r][j] * factors.b[r][j];
             sampled.f_diagonal[j] = value;
         }
-        sampled.spare = std::move(f_by_y);
+        // Zero factors up to the compiled rank: they add exact zeros.
+        factors.a.resize(padded_rank(factors.rank), std::vector<double>(nodes, 0.0));
+        factors.b.resize(padded_rank(factors.rank), std::vector<double>(nodes, 0.0));
     } else {
+        std::vector<double> f_by_y(nodes * nodes);
+        for (std::size_t j = 0; j < nodes; ++j) {
+            const double y = static_cast<double>(j) * sampled.step;
+            for (std::size_t i = 0; i < nodes; ++i) f_by_y[j * nodes + i] = plant.f(static_cast<double>(i) * sampled.step, y);
+        }
         for (std::size_t j = 0; j < nodes; ++j) sampled.f_diagonal[j] = f_by_y[j * nodes + j];
         sampled.f_by_y = std::move(f_by_y);
     }

@@ -10,7 +10,8 @@
 //       diagonal(j)      = h f(j,j)/2                                     (0 for j = lo)
 //     Dense: a contiguous dot product per node. Separable f = sum_r a_r b_r:
 //       explicit_part(j) = sum_r b_r(j) Q_r,  Q_r the running sum of h w_m v_m a_r(m),
-//       updated by commit(j, v_j) in O(rank).
+//       updated by commit(j, v_j) in O(rank). The factors come from cross_approximation()
+//       (low_rank.hpp), which samples f on a few rows, columns and a check lattice only.
 #pragma once
 
 #include <array>
@@ -32,12 +33,12 @@ struct SampledPlant {
     std::vector<double> f_by_y;  ///< empty on the separable path
     std::optional<LowRank> low_rank;
     std::vector<double> f_diagonal;  ///< f(x_j, y_j) (or its separable value), j = 0..N
-    std::vector<double> spare;       ///< the (N+1)^2 samples once factored, reusable as table storage
     /// 1 / (1 - (h/2) diagonal(j)) = 1 / (1 - h^2 f(j,j)/4): the implicit same-row factor of a
     /// trapezoid step of length h along a characteristic (both marches), j = 0..N.
     std::vector<double> implicit_inverse;
 
     std::size_t rank() const { return low_rank ? low_rank->rank : 0; }
+    double approximation_error() const { return low_rank ? low_rank->relative_error : 0.0; }
 };
 
 SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptions& options);
@@ -100,11 +101,20 @@ private:
     std::array<double, Rank> running_{};
 };
 
+/// The rank the separable path is compiled for: the rank up to 8, else the
+/// next of 12, 16, 24, 32 (the factors are padded with zeros up to it).
+constexpr std::size_t padded_rank(std::size_t rank) {
+    if (rank <= 8) return rank;
+    if (rank <= 12) return 12;
+    if (rank <= 16) return 16;
+    return rank <= 24 ? 24 : 32;
+}
+
 /// Calls body.template operator()<Rank, Dense>() for the plant's path.
 template <class Body>
 decltype(auto) with_row_integral(const SampledPlant& plant, Body&& body) {
     if (!plant.low_rank) return body.template operator()<0, true>();
-    switch (plant.low_rank->rank) {
+    switch (padded_rank(plant.low_rank->rank)) {
         case 0: return body.template operator()<0, false>();
         case 1: return body.template operator()<1, false>();
         case 2: return body.template operator()<2, false>();
@@ -113,7 +123,11 @@ decltype(auto) with_row_integral(const SampledPlant& plant, Body&& body) {
         case 5: return body.template operator()<5, false>();
         case 6: return body.template operator()<6, false>();
         case 7: return body.template operator()<7, false>();
-        default: return body.template operator()<8, false>();
+        case 8: return body.template operator()<8, false>();
+        case 12: return body.template operator()<12, false>();
+        case 16: return body.template operator()<16, false>();
+        case 24: return body.template operator()<24, false>();
+        default: return body.template operator()<32, false>();
     }
 }
 

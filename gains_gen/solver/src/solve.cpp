@@ -25,10 +25,12 @@ KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& o
     check_arguments(plant, grid, true);
     detail::SampledPlant sampled = detail::sample_plant(plant, grid, options);
     detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s);
-    detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, std::move(sampled.spare));
-    return KernelSolution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
-                          std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s),
-                          std::move(j.j0_levels), std::move(j.gamma_levels));
+    detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, {});
+    KernelSolution solution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
+                            std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s),
+                            std::move(j.j0_levels), std::move(j.gamma_levels));
+    solution.set_approximation_error(sampled.approximation_error());
+    return solution;
 }
 
 std::vector<double> nominal_gain(const Plant& plant, std::size_t grid, const SolveOptions& options) {

@@ -130,6 +130,8 @@ std::size_t aligned_base(double input_delay_s, double state_delay_s, std::size_t
 AutoSolve make_result(KernelSolution solution, Estimate estimate, const std::vector<double>& gaps, double tolerance,
                       double seconds) {
     if (has_narrow_piece(solution.grid(), gaps)) estimate.error *= kNarrowWidening;
+    // The separable f's error, relative to max |f|, taken as the same relative error of the tables.
+    estimate.error += solution.approximation_error();
     const std::size_t grid = solution.grid();
     const double max_abs = solution.max_abs();
     const std::size_t rank = solution.rank();

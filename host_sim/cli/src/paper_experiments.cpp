@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "pide/cli/index_page.hpp"
+#include "pide/cli/parallel_map.hpp"
 #include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/cli/run_plots.hpp"
@@ -76,18 +77,21 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 }
 
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir) {
+               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers) {
     std::map<std::string, pide::gains::Config> configs;
     for (const char* name : {case_i, case_ii}) configs.emplace(name, pide::gains::load_config(configs_dir / name));
 
-    std::vector<IndexRun> index_runs;
-    std::map<std::string, pide::sim::RunResult> results;
+    // Each run is independent (its own folder); they run in parallel and are
+    // collected, reported and indexed in the list's order.
+    struct Finished {
+        IndexRun index;
+        pide::sim::RunResult result;
+        double seconds;
+    };
     const auto& runs = paper_runs();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
+    auto one_run = [&](std::size_t k) {
         const PaperRun& run = runs[k];
         const pide::gains::Config& config = configs.at(run.config_file);
-        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": " << pide::sim::scenario_names(run.scenario).description
-                 << ", t_end = " << run.t_end_s << " ..." << std::flush;
         const auto start = std::chrono::steady_clock::now();
         pide::sim::RunSettings settings;
         settings.t_end_s = run.t_end_s;
@@ -100,12 +104,26 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
         const RunSummary summary = write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress << " " << compact_number(seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
+        IndexRun index{run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
+                       run.scenario == Scenario::compensated};
+        return Finished{std::move(index), std::move(result), seconds};
+    };
+    auto report = [&](std::size_t k, const Finished& done) {
+        const PaperRun& run = runs[k];
+        const RunSummary& summary = done.index.summary;
+        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": "
+                 << pide::sim::scenario_names(run.scenario).description << ", t_end = " << run.t_end_s << " ... "
+                 << compact_number(done.seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
                  << ", after t_F " << compact_number(summary.after_tf_norm) << ", at t = "
-                 << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n";
-        index_runs.push_back({run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
-                              run.scenario == Scenario::compensated});
-        results.emplace(run.folder, std::move(result));
+                 << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
+                 << std::flush;
+    };
+    std::vector<Finished> finished = parallel_map<Finished>(runs.size(), workers, one_run, report);
+    std::vector<IndexRun> index_runs;
+    std::map<std::string, pide::sim::RunResult> results;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        index_runs.push_back(std::move(finished[k].index));
+        results.emplace(runs[k].folder, std::move(finished[k].result));
     }
 
     IndexPage page;

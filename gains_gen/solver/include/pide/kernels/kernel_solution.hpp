@@ -45,6 +45,9 @@ public:
     double state_delay_s() const { return state_delay_s_; }
     /// Rank of the separable f used by the solve; 0 = general (dense) path.
     std::size_t rank() const { return rank_; }
+    /// max |f - separable f| / max |f| on the nodes the cross approximation checked; 0 on the general path.
+    double approximation_error() const { return approximation_error_; }
+    void set_approximation_error(double relative_error) { approximation_error_ = relative_error; }
 
     double k(double x, double y) const;         ///< K on 0 <= x <= y <= 1
     double f_kernel(double x, double y) const;  ///< F on [0,1]^2
@@ -74,6 +77,7 @@ private:
     double input_delay_s_;
     double state_delay_s_;
     std::size_t rank_;
+    double approximation_error_ = 0.0;
     std::vector<double> k_table_;
     std::vector<double> j_table_;
     std::vector<double> f_boundary_;

@@ -26,8 +26,9 @@
 //   trapezoid integral across one adds its kink mass -(h^2/2) theta (1 - theta) [v'] g
 //   (src/kink_quadrature.hpp), so the error keeps a smooth h^2 expansion for any delays.
 // Cost O((1/6 + D1/2) N^3) multiply-adds (contiguous dot products), O(rank (1 + D1) N^2)
-// when f is separable. Memory: K packed ((N+1)(N+2)/2 doubles), J and the samples of f
-// ((N+1)^2 each; on the separable path the samples' storage becomes J's).
+// when f is separable to low_rank_tolerance (cross approximation, low_rank.hpp: O(rank N)
+// samples of f; its error is added to solve_auto's estimate). Memory: K packed
+// ((N+1)(N+2)/2 doubles), J ((N+1)^2) and on the general path the samples of f ((N+1)^2).
 #pragma once
 
 #include <cstddef>
@@ -41,7 +42,7 @@ namespace pide::kernels {
 
 struct SolveOptions {
     bool allow_low_rank = true;         ///< use the separable path when f factors to low_rank_tolerance
-    double low_rank_tolerance = 1e-12;  ///< relative to max |f| on the grid nodes
+    double low_rank_tolerance = 1e-12;  ///< relative to max |f|; the rank follows it (up to kMaxCrossRank, N/4)
 };
 
 /// Solves on N = grid intervals. Throws std::invalid_argument for grid < 4,
@@ -58,7 +59,7 @@ struct AutoOptions {
 struct AutoSolve {
     KernelSolution solution;
     std::size_t grid = 0;
-    double error_estimate = 0.0;  ///< estimated max table error of `solution`, relative to max_abs
+    double error_estimate = 0.0;  ///< estimated max table error of `solution`, relative to max_abs (incl. the separable f's error)
     double max_abs = 0.0;         ///< solution.max_abs()
     double seconds = 0.0;         ///< wall time of all solves
     std::size_t rank = 0;         ///< 0 = general path

@@ -41,11 +41,13 @@ const std::vector<PaperRun>& paper_runs();
 /// else the source tree's configs/ (built in at compile time).
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given);
 
-/// Runs everything into out_dir, prints one progress line per run to `progress`.
+/// Runs everything into out_dir on `workers` threads (0: one per core; the
+/// files do not depend on it), prints one progress line per run to `progress`
+/// in the list's order.
 /// page_dir is where index.html will be read (its links are relative to it):
 /// host_sim --paper writes into an OutputSet's staging folder and moves the set
 /// into page_dir.
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir);
+               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers = 0);
 
 }  // namespace pide::cli
