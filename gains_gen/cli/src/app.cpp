@@ -179,7 +179,7 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     std::string summary;
     try {
-        const gains::Generated generated = gains::generate(config);
+        const gains::Generated generated = gains::generate(config, options.csv_directory.has_value());
         files.emplace_back(options.header_path, gains::header_text(generated));
         if (options.report_path) files.emplace_back(*options.report_path, gains::report_json(generated));
         if (options.c_header_path)

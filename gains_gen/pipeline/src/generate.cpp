@@ -256,8 +256,9 @@ void design_outlet(Generated& generated) {
 
 }  // namespace
 
-Generated generate(const Config& config) {
+Generated generate(const Config& config, bool surfaces) {
     pide::kernels::AutoOptions options;
+    options.solve.surfaces = surfaces;
     options.grid = config.grid;
     options.relative_tolerance = config.relative_tolerance;
     options.max_grid = config.max_grid;

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <utility>
 
@@ -28,7 +30,7 @@ constexpr double kNodeSlack = 1e-9;  // [cells or levels]
 //     J(s,1) = (sum_known w_m Gam_m + w Gam_rest) / (D2 - w D2 (h/2) c(1)).
 template <std::size_t Rank, bool Dense>
 JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
-                    std::vector<double> storage) {
+                    bool surfaces) {
     using Integral = RowIntegral<Rank, Dense>;
     const std::size_t n = plant.grid;
     const std::size_t nodes = n + 1;
@@ -42,8 +44,8 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
     if (remainder < kNodeSlack * level_step) remainder = 0.0;
 
     JMarch result;
-    result.j_table = std::move(storage);
-    result.j_table.resize(nodes * nodes);  // every row is written below
+    // Every row is written below (without surfaces only the last, into the only row).
+    result.j_table.resize(surfaces ? nodes * nodes : nodes);
     result.level_s.reserve(whole_levels + 2);
     std::vector<double> j_below(k.k_table.begin(), k.k_table.begin() + static_cast<std::ptrdiff_t>(nodes));
     std::vector<double> j_here(nodes, 0.0);
@@ -110,7 +112,11 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
         result.gamma_levels.push_back(gamma_value);
         while (rows_written <= n && static_cast<double>(rows_written) * h <= s + kNodeSlack * level_step) {
             const double weight = s > s_before ? (static_cast<double>(rows_written) * h - s_before) / (s - s_before) : 1.0;
-            double* out = result.j_table.data() + rows_written * nodes;
+            if (!surfaces && rows_written < n) {
+                ++rows_written;
+                continue;
+            }
+            double* out = result.j_table.data() + (surfaces ? rows_written * nodes : 0);
             for (std::size_t j = 0; j < nodes; ++j) out[j] = row_before[j] + weight * (row[j] - row_before[j]);
             ++rows_written;
         }
@@ -124,7 +130,81 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
     }
 
     const double half = 0.5 * h;  // (level_step D1)/2
-    for (std::size_t level = 0; level < whole_levels; ++level) {
+    auto level_position = [&](std::size_t level) {
+        const bool last = remainder == 0.0 && level + 1 == whole_levels;
+        return last ? levels_exact : static_cast<double>(level + 1);
+    };
+    auto level_s_next = [&](std::size_t level) {
+        const bool last = remainder == 0.0 && level + 1 == whole_levels;
+        return last ? 1.0 : static_cast<double>(level + 1) * level_step;
+    };
+    // A level whose kinks all sit on nodes (or outside) has no kink masses, so
+    // it needs nothing of the level below but the nodes of its characteristics.
+    auto without_masses = [&](std::size_t level) {
+        for (double t : row_kinks(level_position(level))) {
+            const double fraction = t - std::floor(t);
+            if (fraction >= kKinkSlack && fraction <= 1.0 - kKinkSlack) return false;
+        }
+        return true;
+    };
+    const KinkMasses no_masses{};
+    // Wavefront over up to kWavefrontDepth such levels (one sweep of t): level
+    // L+q computes node t - q, which needs level L+q-1 at node t - q + 1, done
+    // earlier in the same sweep. Each f row (dense path) is read by the block's
+    // levels within a few nodes of each other (from cache), and the running sums
+    // of consecutive levels (separable path) are independent chains. Every node
+    // is computed exactly as in the level-by-level march.
+    constexpr std::size_t kWavefrontDepth = 8;
+    std::vector<std::vector<double>> block_rows(kWavefrontDepth + 1, std::vector<double>(nodes, 0.0));
+    std::vector<std::vector<double>> block_integrals(kWavefrontDepth + 1, std::vector<double>(nodes, 0.0));
+    auto wavefront = [&](std::size_t first, std::size_t depth) {
+        std::swap(block_rows[0], j_below);
+        std::swap(block_integrals[0], integral_below);
+        std::array<std::optional<Integral>, kWavefrontDepth> integrals;
+        for (std::size_t q = 0; q < depth; ++q) integrals[q].emplace(plant, block_rows[q + 1].data(), 0);
+        for (std::size_t t = 0; t < n + depth; ++t) {
+            for (std::size_t q = 0; q < depth && q <= t; ++q) {
+                const std::size_t j = t - q;
+                if (j > n) continue;
+                Integral& integral = *integrals[q];
+                const std::vector<double>& below = block_rows[q];
+                const std::vector<double>& integral_below_q = block_integrals[q];
+                std::vector<double>& here = block_rows[q + 1];
+                std::vector<double>& integral_here_q = block_integrals[q + 1];
+                if (j < n) {
+                    auto f_column = [&](std::size_t m) { return integral.f_at(m, j); };
+                    const double explicit_part = integral.explicit_part(j) + no_masses.sum_below(j, f_column);
+                    const double diagonal = integral.diagonal(j);
+                    const double scale = j == 0 ? 1.0 : plant.implicit_inverse[j];
+                    const double value = (below[j + 1] + half * (integral_below_q[j + 1] + explicit_part)) * scale;
+                    here[j] = value;
+                    integral.commit(j, value);
+                    integral_here_q[j] = explicit_part + diagonal * value;
+                    continue;
+                }
+                const std::size_t level = first + q;
+                here[n] = 0.0;
+                auto rest = [&] { return gamma_rest(here, no_masses); };
+                const double value = j_top(level_s_next(level), level_position(level), level, rest);
+                auto f_column = [&](std::size_t m) { return integral.f_at(m, n); };
+                here[n] = value;
+                integral_here_q[n] =
+                    integral.explicit_part(n) + no_masses.sum_below(n, f_column) + integral.diagonal(n) * value;
+                finish_level(level_s_next(level), here, below, gamma(here, no_masses));
+            }
+        }
+        std::swap(block_rows[depth], j_below);
+        std::swap(block_integrals[depth], integral_below);
+        kinks_below = row_kinks(level_position(first + depth - 1));
+    };
+    for (std::size_t level = 0; level < whole_levels;) {
+        std::size_t depth = 0;
+        while (depth < kWavefrontDepth && level + depth < whole_levels && without_masses(level + depth)) ++depth;
+        if (depth >= 2) {
+            wavefront(level, depth);
+            level += depth;
+            continue;
+        }
         const bool last = remainder == 0.0 && level + 1 == whole_levels;
         const double s_next = last ? 1.0 : static_cast<double>(level + 1) * level_step;
         const double position = last ? levels_exact : static_cast<double>(level + 1);
@@ -153,6 +233,7 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
         std::swap(j_below, j_here);
         kinks_below = kinks_here;
         finish_level(s_next, j_below, j_here, gamma(j_below, masses));
+        ++level;
     }
 
     if (remainder > 0.0) {
@@ -188,9 +269,9 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
 }  // namespace
 
 JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
-               std::vector<double> storage) {
+               bool surfaces) {
     return with_row_integral(plant, [&]<std::size_t Rank, bool Dense>() {
-        return march_j_path<Rank, Dense>(plant, k, input_delay_s, state_delay_s, std::move(storage));
+        return march_j_path<Rank, Dense>(plant, k, input_delay_s, state_delay_s, surfaces);
     });
 }
 

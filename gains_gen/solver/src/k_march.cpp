@@ -15,28 +15,32 @@ constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last
 // kink_quadrature.hpp, with [K_y] from row i+1 (kink one cell further right).
 
 template <std::size_t Rank, bool Dense>
-KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_delay_s, bool surfaces) {
     using Integral = RowIntegral<Rank, Dense>;
     const std::size_t n = plant.grid;
     const std::size_t nodes = n + 1;
     const double h = plant.step;
     const double* c = plant.c_nodes.data();
     KMarch result;
-    result.k_table.assign(packed_size(n), 0.0);
+    // Without surfaces two rows of N+1 values take turns (row i at [(i % 2)(N+1)]).
+    std::vector<double> table(surfaces ? packed_size(n) : 2 * nodes, 0.0);
+    auto row_at = [&](std::size_t i) {
+        return table.data() + (surfaces ? packed_row_offset(i, n) : (i % 2) * nodes);
+    };
     result.f_boundary.assign(nodes, 0.0);
     std::vector<double> source_below(nodes, 0.0);  // S(i+1, j)
     std::vector<double> source_here(nodes, 0.0);    // S(i, j)
 
     // Row x = 1: only the inflow node; the integrals have zero length.
     const double corner = inflow == KInflow::nominal ? -c[n] : 0.0;
-    result.k_table[packed_row_offset(n, n)] = corner;
+    row_at(n)[0] = corner;
     source_below[n] = Integral(plant, nullptr, n).f_at(n, n);
     if (inflow == KInflow::delayed) result.f_boundary[n] = -state_delay_s * c[n];
 
     const double delay_cells = state_delay_s * static_cast<double>(n);
     for (std::size_t i = n; i-- > 0;) {
-        double* row = result.k_table.data() + packed_row_offset(i, n);  // row[j - i] = K(x_i, y_j)
-        const double* row_below = result.k_table.data() + packed_row_offset(i + 1, n);
+        double* row = row_at(i);  // row[j - i] = K(x_i, y_j)
+        const double* row_below = row_at(i + 1);
         Integral integral(plant, row, i);
         KinkList kink_here;
         KinkList kink_below;
@@ -89,14 +93,16 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
         source_here[n] = integral.f_at(i, n) - (explicit_end + integral.diagonal(n) * inflow_value);
         std::swap(source_below, source_here);
     }
+    if (!surfaces) table.resize(nodes);  // row 0
+    result.k_table = std::move(table);
     return result;
 }
 
 }  // namespace
 
-KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s) {
+KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s, bool surfaces) {
     return with_row_integral(plant, [&]<std::size_t Rank, bool Dense>() {
-        return march_k_path<Rank, Dense>(plant, inflow, state_delay_s);
+        return march_k_path<Rank, Dense>(plant, inflow, state_delay_s, surfaces);
     });
 }
 

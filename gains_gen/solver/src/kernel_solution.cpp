@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include "pide/kernels/kernel_solution.hpp"
 
 #include <algorithm>
@@ -52,16 +53,22 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
     const std::size_t nodes = grid_ + 1;
     y_nodes_.resize(nodes);
     for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(grid_);
-    j1_row_.assign(j_table_.begin() + static_cast<std::ptrdiff_t>(grid_ * nodes), j_table_.end());
+    j1_row_.assign(j_table_.end() - static_cast<std::ptrdiff_t>(nodes), j_table_.end());
     for (std::size_t i = 0; i < nodes; ++i) {
         const double y = static_cast<double>(i) / static_cast<double>(grid_);
-        max_abs_ = std::max({max_abs_, std::abs(j_table_[grid_ * nodes + i]), std::abs(g1(y))});
+        max_abs_ = std::max({max_abs_, std::abs(j1_row_[i]), std::abs(g1(y))});
     }
     for (double value : j0_levels_) max_abs_ = std::max(max_abs_, std::abs(value));
 }
 
 double KernelSolution::k_node(std::size_t i, std::size_t j) const {
+    if (!has_surfaces()) throw std::logic_error("pide::kernels::KernelSolution: solved without surfaces");
     return k_table_[detail::packed_row_offset(i, grid_) + (j - i)];
+}
+
+double KernelSolution::j_node(std::size_t n, std::size_t j) const {
+    if (!has_surfaces()) throw std::logic_error("pide::kernels::KernelSolution: solved without surfaces");
+    return j_table_[n * (grid_ + 1) + j];
 }
 
 double KernelSolution::k(double x, double y) const {

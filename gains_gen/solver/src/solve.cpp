@@ -24,8 +24,8 @@ void check_arguments(const Plant& plant, std::size_t grid, bool needs_delays) {
 KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& options) {
     check_arguments(plant, grid, true);
     detail::SampledPlant sampled = detail::sample_plant(plant, grid, options);
-    detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s);
-    detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, {});
+    detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s, options.surfaces);
+    detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, options.surfaces);
     KernelSolution solution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
                             std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s),
                             std::move(j.j0_levels), std::move(j.gamma_levels));

@@ -147,19 +147,21 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
     const std::vector<double> gaps = detail::kink_gaps(plant.input_delay_s, plant.state_delay_s);
+    SolveOptions tables_only = options.solve;
+    tables_only.surfaces = false;
     if (options.grid) {
         const std::size_t grid = *options.grid;
         if (grid < kSmallestHalvedGrid) {
             // N/2 would be below the solver's smallest grid: compare with 2N and 4N instead.
             KernelSolution solution = solve(plant, grid, options.solve);
-            const KernelSolution middle = solve(plant, 2 * grid, options.solve);
-            const KernelSolution finest = solve(plant, 4 * grid, options.solve);
+            const KernelSolution middle = solve(plant, 2 * grid, tables_only);
+            const KernelSolution finest = solve(plant, 4 * grid, tables_only);
             const Estimate estimate = coarsest_estimate(solution, middle, finest);
             return make_result(std::move(solution), estimate, gaps, options.relative_tolerance, elapsed());
         }
         std::optional<KernelSolution> coarser;
-        if (grid / 4 >= kSmallestGrid) coarser = solve(plant, grid / 4, options.solve);
-        const KernelSolution coarse = solve(plant, grid / 2, options.solve);
+        if (grid / 4 >= kSmallestGrid) coarser = solve(plant, grid / 4, tables_only);
+        const KernelSolution coarse = solve(plant, grid / 2, tables_only);
         KernelSolution fine = solve(plant, grid, options.solve);
         const Estimate estimate = richardson_estimate(fine, coarse, coarser ? &*coarser : nullptr);
         return make_result(std::move(fine), estimate, gaps, options.relative_tolerance, elapsed());
@@ -179,8 +181,8 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
             fine_grid = 2 * aligned;
         }
     }
-    KernelSolution coarser = solve(plant, std::max(coarse_grid / 2, kSmallestGrid), options.solve);
-    KernelSolution coarse = solve(plant, coarse_grid, options.solve);
+    KernelSolution coarser = solve(plant, std::max(coarse_grid / 2, kSmallestGrid), tables_only);
+    KernelSolution coarse = solve(plant, coarse_grid, tables_only);
     KernelSolution fine = solve(plant, fine_grid, options.solve);
     for (;;) {
         const Estimate estimate = richardson_estimate(fine, coarse, &coarser);

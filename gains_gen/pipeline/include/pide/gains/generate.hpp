@@ -91,7 +91,8 @@ pide::LawShape law_shape(const Config& config);
 pide::LawShape law_shape(const Generated& generated);
 
 /// Throws NumericalError; ConfigError (naming the key) when c or f is not
-/// finite at a point the kernel solver samples.
-Generated generate(const Config& config);
+/// finite at a point the kernel solver samples. Without surfaces the solution
+/// keeps only what the header needs (no K.csv, J.csv or surface plots).
+Generated generate(const Config& config, bool surfaces = true);
 
 }  // namespace pide::gains

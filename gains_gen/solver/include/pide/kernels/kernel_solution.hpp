@@ -26,7 +26,9 @@
 // windows are restricted to the nodes on the point's side of it. Fb uses the centred window
 // of the K march's inflow, so K(x,1) = F(x,1)/D2 holds to rounding. G keeps its two branches
 // apart, so its kink at y = r s is not smeared either. The surfaces k()
-// and j() interpolate linearly on triangles (for plotting).
+// and j() interpolate linearly on triangles (for plotting). A solve without
+// surfaces (SolveOptions::surfaces = false) keeps only K(0, .) and J(1, .)
+// (k_table and j_table of N+1 values): the tables, not k(), j(), k_node(), j_node().
 #pragma once
 
 #include <cstddef>
@@ -59,8 +61,10 @@ public:
     double f_boundary(double x) const;          ///< Fb(x) = F(x, 0); 0 for x > 1
     double gamma(double s) const;               ///< Gam(s) = G(s, 0)
 
+    /// False after a solve without surfaces: k(), j(), k_node() and j_node() throw std::logic_error.
+    bool has_surfaces() const { return j_table_.size() > grid_ + 1; }
     double k_node(std::size_t i, std::size_t j) const;  ///< K(x_i, y_j), j >= i
-    double j_node(std::size_t n, std::size_t j) const { return j_table_[n * (grid_ + 1) + j]; }
+    double j_node(std::size_t n, std::size_t j) const;
 
     /// The J march levels in s and J, Gam there (see the storage above).
     const std::vector<double>& level_s() const { return level_s_; }

@@ -43,6 +43,7 @@ namespace pide::kernels {
 struct SolveOptions {
     bool allow_low_rank = true;         ///< use the separable path when f factors to low_rank_tolerance
     double low_rank_tolerance = 1e-12;  ///< relative to max |f|; the rank follows it (up to kMaxCrossRank, N/4)
+    bool surfaces = true;               ///< keep the K and J surfaces (KernelSolution::has_surfaces)
 };
 
 /// Solves on N = grid intervals. Throws std::invalid_argument for grid < 4,
@@ -53,7 +54,7 @@ struct AutoOptions {
     std::optional<std::size_t> grid;   ///< fixed N: the estimate uses N, N/2 and, when >= 4, N/4; below 8, N, 2N and 4N
     double relative_tolerance = 1e-5;  ///< target of the Richardson estimate, relative to max |table|
     std::size_t max_grid = 1280;
-    SolveOptions solve;
+    SolveOptions solve;  ///< of the returned solve; the coarser grids' solves never keep surfaces
 };
 
 struct AutoSolve {
