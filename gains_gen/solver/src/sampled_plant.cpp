@@ -45,9 +45,13 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
     return sampled;
 }
 
-double dot(const double* a, const double* b, std::size_t count) {
-    // Four independent 2-wide partial sums hide the add latency; the summation
-    // order is fixed, so results do not depend on the machine.
+namespace {
+
+// Eight lanes: lane l sums a[m] b[m] over m = l mod 8 (m below the last
+// multiple of 8), the lanes are added as ((l0+l2)+(l4+l6)) + ((l1+l3)+(l5+l7)),
+// then the tail in order. Both versions below keep exactly this order (and no
+// fused multiply-add), so results do not depend on the machine.
+double dot_sse2(const double* a, const double* b, std::size_t count) {
     using Pair = double __attribute__((vector_size(16)));
     Pair sum0{0.0, 0.0}, sum1{0.0, 0.0}, sum2{0.0, 0.0}, sum3{0.0, 0.0};
     std::size_t m = 0;
@@ -71,5 +75,42 @@ double dot(const double* a, const double* b, std::size_t count) {
     for (; m < count; ++m) sum += a[m] * b[m];
     return sum;
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define PIDE_DOT_AVX2 1
+__attribute__((target("avx2"))) double dot_avx2(const double* a, const double* b, std::size_t count) {
+    using Quad = double __attribute__((vector_size(32)));
+    using Pair = double __attribute__((vector_size(16)));
+    Quad low{0.0, 0.0, 0.0, 0.0}, high{0.0, 0.0, 0.0, 0.0};  // lanes 0..3, 4..7
+    std::size_t m = 0;
+    for (; m + 8 <= count; m += 8) {
+        Quad a0, a1, b0, b1;
+        std::memcpy(&a0, a + m, sizeof a0);
+        std::memcpy(&a1, a + m + 4, sizeof a1);
+        std::memcpy(&b0, b + m, sizeof b0);
+        std::memcpy(&b1, b + m + 4, sizeof b1);
+        low += a0 * b0;
+        high += a1 * b1;
+    }
+    const Pair low_pair = Pair{low[0], low[1]} + Pair{low[2], low[3]};
+    const Pair high_pair = Pair{high[0], high[1]} + Pair{high[2], high[3]};
+    const Pair total = low_pair + high_pair;
+    double sum = total[0] + total[1];
+    for (; m < count; ++m) sum += a[m] * b[m];
+    return sum;
+}
+#endif
+
+}  // namespace
+
+double dot(const double* a, const double* b, std::size_t count) {
+#ifdef PIDE_DOT_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) return dot_avx2(a, b, count);
+#endif
+    return dot_sse2(a, b, count);
+}
+
+double dot_portable(const double* a, const double* b, std::size_t count) { return dot_sse2(a, b, count); }
 
 }  // namespace pide::kernels::detail

@@ -43,8 +43,10 @@ struct SampledPlant {
 
 SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptions& options);
 
-/// Contiguous dot product sum_{m < count} a[m] b[m].
+/// Contiguous dot product sum_{m < count} a[m] b[m], in a fixed order (AVX2 when
+/// the machine has it, the same sums and roundings as dot_portable()).
 double dot(const double* a, const double* b, std::size_t count);
+double dot_portable(const double* a, const double* b, std::size_t count);
 
 /// The Volterra row integral; Rank and Dense are compile-time so the running
 /// sums of the separable path live in registers.
