@@ -9,6 +9,9 @@
 // separately). The minimum is the least disturbed sample on a shared machine;
 // `load_average_1min` tells how shared it was. The scaling exponent p of
 // t ~ N^p is the least-squares slope of log t against log N (CPU times).
+// Then the general path at N = 2000 against N = 1000 (exponent between them),
+// and two smooth kernels of numerical rank above 8 (exp(xy), exp(-4 (y-x)^2))
+// at N = 1000 on the low-rank path against the general path.
 // Output: `name = value unit` lines.
 #include <algorithm>
 #include <chrono>
@@ -134,8 +137,39 @@ int main() {
         const Timing best = best_timing(off_grid, 1000, path.options, checksum);
         std::printf("solve_%s_offgrid_N1000_cpu = %.6g s\n", path.name, best.cpu_s);
     }
+    // Past the memory wall: the general path at N = 2000 against N = 1000 (same run).
+    {
+        const Timing n1000 = best_timing(plant, 1000, paths[0].options, checksum);
+        const Timing n2000 = best_timing(plant, 2000, paths[0].options, checksum);
+        std::printf("solve_general_N2000_wall = %.6g s\n", n2000.wall_s);
+        std::printf("solve_general_N2000_cpu = %.6g s\n", n2000.cpu_s);
+        std::printf("scaling_exponent_general_N1000_to_N2000 = %.3f 1\n", std::log2(n2000.cpu_s / n1000.cpu_s));
+    }
+    // Smooth f of numerical rank above 8: low-rank path (rank by tolerance) against the general path.
+    {
+        struct Smooth {
+            const char* name;
+            double (*f)(double, double);
+        };
+        const Smooth smooth[] = {{"exp_xy", [](double x, double y) { return std::exp(x * y); }},
+                                 {"gaussian", [](double x, double y) { return std::exp(-4.0 * (y - x) * (y - x)); }}};
+        for (const Smooth& kernel : smooth) {
+            Plant smooth_plant = plant;
+            smooth_plant.f = kernel.f;
+            const Timing general = best_timing(smooth_plant, 1000, paths[0].options, checksum);
+            const Timing low_rank = best_timing(smooth_plant, 1000, paths[1].options, checksum);
+            const pide::kernels::KernelSolution solution = pide::kernels::solve(smooth_plant, 1000, paths[1].options);
+            std::printf("smooth_%s_rank_N1000 = %zu 1\n", kernel.name, solution.rank());
+            std::printf("smooth_%s_f_relative_error_N1000 = %.3g 1\n", kernel.name, solution.approximation_error());
+            std::printf("solve_smooth_%s_low_rank_N1000_wall = %.6g s\n", kernel.name, low_rank.wall_s);
+            std::printf("solve_smooth_%s_low_rank_N1000_cpu = %.6g s\n", kernel.name, low_rank.cpu_s);
+            std::printf("solve_smooth_%s_general_N1000_cpu = %.6g s\n", kernel.name, general.cpu_s);
+            std::printf("speedup_smooth_%s_low_rank_over_general_N1000 = %.3g x\n", kernel.name,
+                        general.cpu_s / low_rank.cpu_s);
+        }
+    }
     std::printf("load_average_1min_end = %.2f 1\n", load_average());
-    const auto factors = pide::kernels::low_rank_factor(plant.f, 1000, 1e-12);
+    const auto factors = pide::kernels::cross_approximation(plant.f, 1000, 1e-12);
     std::printf("low_rank_rank_N1000 = %zu 1\n", factors ? factors->rank : 0);
     std::printf("checksum = %.6g 1\n", checksum);
     return 0;
