@@ -43,7 +43,9 @@ struct PlantWatch {
 
 /// config.plant() with c and f recorded at every point the solver evaluates
 /// (the values themselves are unchanged). f is watched on x <= y, where it is
-/// used; the solver samples the whole square.
+/// used; the solver samples rows and columns of the whole square and a check
+/// lattice (separable f), or every node (general f, and whenever a sample of
+/// the cross approximation is not finite).
 pide::kernels::Plant watched_plant(const Config& config, const std::shared_ptr<PlantWatch>& watch) {
     pide::kernels::Plant plant = config.plant();
     plant.c = [c = config.c, watch](double x) {

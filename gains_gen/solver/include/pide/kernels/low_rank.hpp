@@ -27,7 +27,9 @@
 
 namespace pide::kernels {
 
-/// Largest rank the solver accepts as "low rank".
+/// Largest rank of low_rank_factor() (the observer's separable paths); the
+/// kernel solver's cross approximation allows kMaxCrossRank (at least this
+/// many on every grid).
 inline constexpr std::size_t kMaxLowRank = 8;
 
 /// Largest rank of cross_approximation() (the kernel solver's separable path).
