@@ -3,7 +3,7 @@
 # paper page in a headless browser (browser_check.cmake, page_check.html).
 
 pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
-  SOURCES synthetic_run.cpp test_options.cpp test_outputs.cpp test_app.cpp
+  SOURCES synthetic_run.cpp test_options.cpp test_outputs.cpp test_app.cpp test_parallel_map.cpp
   LIBS pide::host_sim_cli pide_test_xml_check)
 target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"

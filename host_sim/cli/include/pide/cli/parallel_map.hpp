@@ -7,8 +7,9 @@
 // balance. The calling thread hands each result to in_order(k, results[k])
 // for k = 0, 1, ... as soon as it and every earlier one are done (progress
 // lines come out in task order whatever the finishing order). A task that
-// throws stops the hand-out of new tasks; the exception of the lowest k is
-// rethrown once every started task has finished.
+// throws stops the hand-out of new tasks; once every started task has
+// finished, the tasks before the lowest failing k are handed to in_order and
+// that task's exception is rethrown (so is one thrown by in_order).
 #pragma once
 
 #include <algorithm>
@@ -70,25 +71,32 @@ std::vector<Result> parallel_map(std::size_t count, std::size_t workers, Task ta
         }
     } joiner{threads};
 
-    std::exception_ptr first_failure;
-    for (std::size_t k = 0; k < count && !first_failure && !stop.load(); ++k) {
-        std::unique_lock<std::mutex> lock(mutex);
-        finished.wait(lock, [&] { return done[k] != 0 || stop.load(); });
-        if (done[k] == 0 || failures[k]) break;
-        lock.unlock();
-        try {
-            in_order(k, *slots[k]);
-        } catch (...) {
-            stop.store(true);
-            first_failure = std::current_exception();
+    // Hands out results in order; returns the failure that ends the hand-out (or none).
+    std::size_t k = 0;
+    auto hand_out = [&](bool wait) -> std::exception_ptr {
+        for (; k < count; ++k) {
+            std::unique_lock<std::mutex> lock(mutex);
+            if (wait) finished.wait(lock, [&] { return done[k] != 0 || stop.load(); });
+            if (done[k] == 0) return nullptr;
+            if (failures[k]) return failures[k];
+            lock.unlock();
+            try {
+                in_order(k, *slots[k]);
+            } catch (...) {
+                stop.store(true);
+                return std::current_exception();
+            }
         }
-    }
-    if (first_failure || stop.load()) {
+        return nullptr;
+    };
+    std::exception_ptr failure = hand_out(true);
+    if (k < count) {
+        // Stopped: let the started tasks finish, report those before the first failure.
         for (std::thread& thread : threads) thread.join();
         threads.clear();
-        for (std::size_t k = 0; k < count && !first_failure; ++k)
-            if (failures[k]) first_failure = failures[k];
-        if (first_failure) std::rethrow_exception(first_failure);
+        if (!failure) failure = hand_out(false);
+        for (std::size_t m = k; m < count && !failure; ++m) failure = failures[m];
+        if (failure) std::rethrow_exception(failure);
     }
     std::vector<Result> results;
     results.reserve(count);
