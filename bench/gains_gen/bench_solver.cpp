@@ -3,8 +3,8 @@
 // and at N = 1000 with delays off every grid (D1 = sqrt(0.5), D2 = 1.2345678:
 // kinks inside cells, the kink masses and the partial step of the J march).
 //
-// For each N the best (minimum) over repeated solves is reported, as wall
-// time and as process CPU time, after one untimed warm-up solve (so the page
+// For each N the best (minimum) over at least 5 repeated solves is reported, as wall
+// time and as process CPU time (and the median CPU time), after one untimed warm-up solve (so the page
 // faults of fresh memory are not counted; a cold first solve is reported
 // separately). The minimum is the least disturbed sample on a shared machine;
 // `load_average_1min` tells how shared it was. The scaling exponent p of
@@ -41,6 +41,7 @@ Plant paper_case_ii() {
 struct Timing {
     double wall_s = 0.0;
     double cpu_s = 0.0;
+    double cpu_median_s = 0.0;  ///< best_timing() only
 };
 
 double cpu_seconds() {
@@ -62,14 +63,18 @@ Timing time_one_solve(const Plant& plant, std::size_t grid, const SolveOptions& 
 
 Timing best_timing(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
     time_one_solve(plant, grid, options, checksum);
-    Timing best{1e300, 1e300};
+    Timing best{1e300, 1e300, 0.0};
     double total_s = 0.0;
+    std::vector<double> cpu;
     for (std::size_t runs = 0; runs < 5 || (total_s < 2.0 && runs < 40); ++runs) {
         const Timing timing = time_one_solve(plant, grid, options, checksum);
         best.wall_s = std::min(best.wall_s, timing.wall_s);
         best.cpu_s = std::min(best.cpu_s, timing.cpu_s);
+        cpu.push_back(timing.cpu_s);
         total_s += timing.wall_s;
     }
+    std::sort(cpu.begin(), cpu.end());
+    best.cpu_median_s = cpu[cpu.size() / 2];
     return best;
 }
 
@@ -123,6 +128,7 @@ int main() {
             seconds.push_back(best.cpu_s);
             std::printf("solve_%s_N%zu_wall = %.6g s\n", path.name, grid, best.wall_s);
             std::printf("solve_%s_N%zu_cpu = %.6g s\n", path.name, grid, best.cpu_s);
+            std::printf("solve_%s_N%zu_cpu_median = %.6g s\n", path.name, grid, best.cpu_median_s);
         }
         std::printf("scaling_exponent_%s = %.3f 1\n", path.name, fitted_exponent(grids, seconds));
         if (general_s.empty()) general_s = seconds;
@@ -143,6 +149,8 @@ int main() {
         const Timing n2000 = best_timing(plant, 2000, paths[0].options, checksum);
         std::printf("solve_general_N2000_wall = %.6g s\n", n2000.wall_s);
         std::printf("solve_general_N2000_cpu = %.6g s\n", n2000.cpu_s);
+        std::printf("solve_general_N2000_cpu_median = %.6g s\n", n2000.cpu_median_s);
+        std::printf("solve_general_N1000_cpu_median = %.6g s\n", n1000.cpu_median_s);
         std::printf("scaling_exponent_general_N1000_to_N2000 = %.3f 1\n", std::log2(n2000.cpu_s / n1000.cpu_s));
     }
     // Smooth f of numerical rank above 8: low-rank path (rank by tolerance) against the general path.
@@ -163,6 +171,7 @@ int main() {
             std::printf("smooth_%s_f_relative_error_N1000 = %.3g 1\n", kernel.name, solution.approximation_error());
             std::printf("solve_smooth_%s_low_rank_N1000_wall = %.6g s\n", kernel.name, low_rank.wall_s);
             std::printf("solve_smooth_%s_low_rank_N1000_cpu = %.6g s\n", kernel.name, low_rank.cpu_s);
+            std::printf("solve_smooth_%s_low_rank_N1000_cpu_median = %.6g s\n", kernel.name, low_rank.cpu_median_s);
             std::printf("solve_smooth_%s_general_N1000_cpu = %.6g s\n", kernel.name, general.cpu_s);
             std::printf("speedup_smooth_%s_low_rank_over_general_N1000 = %.3g x\n", kernel.name,
                         general.cpu_s / low_rank.cpu_s);

@@ -1,11 +1,14 @@
 // bench_paper: the wall time of the paper's experiment set (pide::cli::run_paper,
 // the work of `host_sim --paper`) on one worker thread and on one per core, in
 // the same run, and whether the two output folders are byte-for-byte identical.
-// Prints `name = value unit`; exits non-zero when the outputs differ.
+// `bench_paper [PAIRS]` repeats the pair (one thread, then every core) PAIRS
+// times (default 1) and reports minimum and median wall times; the ratio is of
+// the minima. Prints `name = value unit`; exits non-zero when the outputs differ.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -16,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "pide/cli/paper_experiments.hpp"
 
@@ -55,22 +59,40 @@ std::map<std::string, std::string> folder_contents(const fs::path& root) {
     return files;
 }
 
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
     const fs::path root = fs::temp_directory_path() / ("bench_paper_" + std::to_string(::getpid()));
     const fs::path configs = pide::cli::resolve_configs_dir(std::nullopt);
     const fs::path page = root / "page";
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
     std::printf("hardware_threads = %zu 1\n", cores);
     std::printf("paper_runs = %zu 1\n", pide::cli::paper_runs().size());
-    const Timing serial = time_paper(configs, root / "serial", page, 1);
-    const Timing parallel = time_paper(configs, root / "parallel", page, 0);
-    std::printf("paper_one_thread_wall = %.3f s\n", serial.wall_s);
-    std::printf("paper_one_thread_cpu = %.3f s\n", serial.cpu_s);
-    std::printf("paper_all_cores_wall = %.3f s\n", parallel.wall_s);
-    std::printf("paper_all_cores_cpu = %.3f s\n", parallel.cpu_s);
-    std::printf("paper_all_cores_over_one_thread_wall = %.3f 1\n", parallel.wall_s / serial.wall_s);
+    std::vector<double> serial_wall, serial_cpu, parallel_wall, parallel_cpu;
+    for (int pair = 0; pair < pairs; ++pair) {
+        const Timing serial = time_paper(configs, root / "serial", page, 1);
+        const Timing parallel = time_paper(configs, root / "parallel", page, 0);
+        serial_wall.push_back(serial.wall_s);
+        serial_cpu.push_back(serial.cpu_s);
+        parallel_wall.push_back(parallel.wall_s);
+        parallel_cpu.push_back(parallel.cpu_s);
+    }
+    const double serial_min = *std::min_element(serial_wall.begin(), serial_wall.end());
+    const double parallel_min = *std::min_element(parallel_wall.begin(), parallel_wall.end());
+    std::printf("paper_pairs = %d 1\n", pairs);
+    std::printf("paper_one_thread_wall_min = %.3f s\n", serial_min);
+    std::printf("paper_one_thread_wall_median = %.3f s\n", median(serial_wall));
+    std::printf("paper_one_thread_cpu_median = %.3f s\n", median(serial_cpu));
+    std::printf("paper_all_cores_wall_min = %.3f s\n", parallel_min);
+    std::printf("paper_all_cores_wall_median = %.3f s\n", median(parallel_wall));
+    std::printf("paper_all_cores_cpu_median = %.3f s\n", median(parallel_cpu));
+    std::printf("paper_all_cores_over_one_thread_wall = %.3f 1\n", parallel_min / serial_min);
     const auto a = folder_contents(root / "serial");
     const auto b = folder_contents(root / "parallel");
     std::size_t differing = a.size() == b.size() ? 0 : 1;
