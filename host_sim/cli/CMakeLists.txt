@@ -8,6 +8,7 @@ add_library(pide_host_sim_cli
   src/index_page.cpp
   src/modes.cpp
   src/options.cpp
+  src/outlet_section.cpp
   src/output_set.cpp
   src/paper_experiments.cpp
   src/paper_figures.cpp
@@ -33,10 +34,11 @@ target_link_libraries(host_sim PRIVATE pide::host_sim_cli)
 pide_host_options(host_sim)
 
 # `cmake --build <dir> --target paper`: the paper's experiment set into <dir>/paper.
-# The gain tables of both cases (header, CSV, report) go into <dir>/paper/gains.
+# The gain tables of both cases, state and outlet feedback (header, CSV, report),
+# go into <dir>/paper/gains.
 set(paper_dir ${CMAKE_BINARY_DIR}/paper)
 set(paper_gains_commands "")
-foreach(paper_case IN ITEMS i ii)
+foreach(paper_case IN ITEMS i ii i_outlet ii_outlet)
   set(paper_config ${PROJECT_SOURCE_DIR}/configs/paper_case_${paper_case}.conf)
   list(APPEND paper_gains_commands
     COMMAND gains_gen --config ${paper_config} --out ${paper_dir}/gains/paper_case_${paper_case}.hpp
