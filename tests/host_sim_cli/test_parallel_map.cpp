@@ -37,6 +37,16 @@ TEST_CASE("parallel_map returns results and reports them in task order") {
     CHECK(pide::cli::parallel_map<int>(0, 2, [](std::size_t) { return 1; }, [](std::size_t, const int&) {}).empty());
 }
 
+TEST_CASE("parallel_map starts tasks in the given order and still returns them in task order") {
+    std::vector<std::size_t> started;
+    const std::vector<std::size_t> order{3, 0, 2, 1};
+    const auto results = pide::cli::parallel_map<std::size_t>(
+        4, 1, [&](std::size_t k) { started.push_back(k); return k + 10; }, [](std::size_t, const std::size_t&) {},
+        order);
+    CHECK(started == order);
+    CHECK(results == std::vector<std::size_t>{10, 11, 12, 13});
+}
+
 TEST_CASE("parallel_map rethrows the failure of the lowest task and reports only the tasks before it") {
     std::vector<std::size_t> reported;
     auto task = [](std::size_t k) -> int {

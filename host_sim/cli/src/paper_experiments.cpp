@@ -1,5 +1,6 @@
 #include "pide/cli/paper_experiments.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <utility>
@@ -131,7 +132,16 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
                  << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
                  << std::flush;
     };
-    std::vector<Finished> finished = parallel_map<Finished>(runs.size(), workers, one_run, report);
+    // Longest expected first: simulated time, three times for outlet feedback (its reference observer).
+    auto expected_cost = [&](std::size_t k) {
+        const bool outlet = configs.at(runs[k].config_file).feedback == pide::Feedback::outlet;
+        return runs[k].t_end_s * (outlet ? 3.0 : 1.0);
+    };
+    std::vector<std::size_t> start_order(runs.size());
+    for (std::size_t k = 0; k < runs.size(); ++k) start_order[k] = k;
+    std::stable_sort(start_order.begin(), start_order.end(),
+                     [&](std::size_t a, std::size_t b) { return expected_cost(a) > expected_cost(b); });
+    std::vector<Finished> finished = parallel_map<Finished>(runs.size(), workers, one_run, report, start_order);
     std::vector<IndexRun> index_runs;
     std::map<std::string, pide::sim::RunResult> results;
     for (std::size_t k = 0; k < runs.size(); ++k) {

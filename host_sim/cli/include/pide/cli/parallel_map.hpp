@@ -4,7 +4,8 @@
 //
 // `workers` threads (at most count; 0 = std::thread::hardware_concurrency())
 // take the next unstarted k from a shared counter, so long and short tasks
-// balance. The calling thread hands each result to in_order(k, results[k])
+// balance; `start_order` (a permutation of 0..count-1, empty = ascending)
+// says which task to start next: longest first keeps the last one short. The calling thread hands each result to in_order(k, results[k])
 // for k = 0, 1, ... as soon as it and every earlier one are done (progress
 // lines come out in task order whatever the finishing order). A task that
 // throws stops the hand-out of new tasks; once every started task has
@@ -30,7 +31,8 @@ inline std::size_t worker_count(std::size_t requested, std::size_t count) {
 }
 
 template <class Result, class Task, class InOrder>
-std::vector<Result> parallel_map(std::size_t count, std::size_t workers, Task task, InOrder in_order) {
+std::vector<Result> parallel_map(std::size_t count, std::size_t workers, Task task, InOrder in_order,
+                                 const std::vector<std::size_t>& start_order = {}) {
     std::vector<std::optional<Result>> slots(count);
     std::vector<std::exception_ptr> failures(count);
     std::vector<char> done(count, 0);
@@ -42,8 +44,9 @@ std::vector<Result> parallel_map(std::size_t count, std::size_t workers, Task ta
     auto work = [&] {
         for (;;) {
             if (stop.load()) return;
-            const std::size_t k = next.fetch_add(1);
-            if (k >= count) return;
+            const std::size_t started = next.fetch_add(1);
+            if (started >= count) return;
+            const std::size_t k = start_order.empty() ? started : start_order[started];
             std::optional<Result> result;
             std::exception_ptr failure;
             try {
