@@ -1,5 +1,6 @@
 #include "pide/cli/paper_experiments.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <utility>
@@ -7,6 +8,7 @@
 
 #include "pide/cli/index_page.hpp"
 #include "pide/cli/outlet_section.hpp"
+#include "pide/cli/parallel_map.hpp"
 #include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/cli/run_plots.hpp"
@@ -86,20 +88,23 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 }
 
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir) {
+               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers) {
     std::map<std::string, pide::gains::Config> configs;
     for (const PaperRun& run : paper_runs())
         if (!configs.count(run.config_file))
             configs.emplace(run.config_file, pide::gains::load_config(configs_dir / run.config_file));
 
-    std::vector<IndexRun> index_runs;
-    std::map<std::string, pide::sim::RunResult> results;
+    // Each run is independent (its own folder); they run in parallel and are
+    // collected, reported and indexed in the list's order.
+    struct Finished {
+        IndexRun index;
+        pide::sim::RunResult result;
+        double seconds;
+    };
     const auto& runs = paper_runs();
-    for (std::size_t k = 0; k < runs.size(); ++k) {
+    auto one_run = [&](std::size_t k) {
         const PaperRun& run = runs[k];
         const pide::gains::Config& config = configs.at(run.config_file);
-        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": " << pide::sim::scenario_names(run.scenario).description
-                 << ", t_end = " << run.t_end_s << " ..." << std::flush;
         const auto start = std::chrono::steady_clock::now();
         pide::sim::RunSettings settings;
         settings.t_end_s = run.t_end_s;
@@ -113,12 +118,35 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
         const RunSummary summary = write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress << " " << compact_number(seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
+        IndexRun index{run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
+                       run.scenario == Scenario::compensated};
+        return Finished{std::move(index), std::move(result), seconds};
+    };
+    auto report = [&](std::size_t k, const Finished& done) {
+        const PaperRun& run = runs[k];
+        const RunSummary& summary = done.index.summary;
+        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": "
+                 << pide::sim::scenario_names(run.scenario).description << ", t_end = " << run.t_end_s << " ... "
+                 << compact_number(done.seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
                  << ", after t_F " << compact_number(summary.after_tf_norm) << ", at t = "
-                 << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n";
-        index_runs.push_back({run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
-                              run.scenario == Scenario::compensated});
-        results.emplace(run.folder, std::move(result));
+                 << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
+                 << std::flush;
+    };
+    // Longest expected first: simulated time, three times for outlet feedback (its reference observer).
+    auto expected_cost = [&](std::size_t k) {
+        const bool outlet = configs.at(runs[k].config_file).feedback == pide::Feedback::outlet;
+        return runs[k].t_end_s * (outlet ? 3.0 : 1.0);
+    };
+    std::vector<std::size_t> start_order(runs.size());
+    for (std::size_t k = 0; k < runs.size(); ++k) start_order[k] = k;
+    std::stable_sort(start_order.begin(), start_order.end(),
+                     [&](std::size_t a, std::size_t b) { return expected_cost(a) > expected_cost(b); });
+    std::vector<Finished> finished = parallel_map<Finished>(runs.size(), workers, one_run, report, start_order);
+    std::vector<IndexRun> index_runs;
+    std::map<std::string, pide::sim::RunResult> results;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        index_runs.push_back(std::move(finished[k].index));
+        results.emplace(runs[k].folder, std::move(finished[k].result));
     }
 
     IndexPage page;

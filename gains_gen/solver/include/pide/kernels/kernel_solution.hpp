@@ -26,7 +26,9 @@
 // windows are restricted to the nodes on the point's side of it. Fb uses the centred window
 // of the K march's inflow, so K(x,1) = F(x,1)/D2 holds to rounding. G keeps its two branches
 // apart, so its kink at y = r s is not smeared either. The surfaces k()
-// and j() interpolate linearly on triangles (for plotting).
+// and j() interpolate linearly on triangles (for plotting). A solve without
+// surfaces (SolveOptions::surfaces = false) keeps only K(0, .) and J(1, .)
+// (k_table and j_table of N+1 values): the tables, not k(), j(), k_node(), j_node().
 #pragma once
 
 #include <cstddef>
@@ -45,6 +47,9 @@ public:
     double state_delay_s() const { return state_delay_s_; }
     /// Rank of the separable f used by the solve; 0 = general (dense) path.
     std::size_t rank() const { return rank_; }
+    /// max |f - separable f| / max |f| on the nodes the cross approximation checked; 0 on the general path.
+    double approximation_error() const { return approximation_error_; }
+    void set_approximation_error(double relative_error) { approximation_error_ = relative_error; }
 
     double k(double x, double y) const;         ///< K on 0 <= x <= y <= 1
     double f_kernel(double x, double y) const;  ///< F on [0,1]^2
@@ -56,8 +61,10 @@ public:
     double f_boundary(double x) const;          ///< Fb(x) = F(x, 0); 0 for x > 1
     double gamma(double s) const;               ///< Gam(s) = G(s, 0)
 
+    /// False after a solve without surfaces: k(), j(), k_node() and j_node() throw std::logic_error.
+    bool has_surfaces() const { return j_table_.size() > grid_ + 1; }
     double k_node(std::size_t i, std::size_t j) const;  ///< K(x_i, y_j), j >= i
-    double j_node(std::size_t n, std::size_t j) const { return j_table_[n * (grid_ + 1) + j]; }
+    double j_node(std::size_t n, std::size_t j) const;
 
     /// The J march levels in s and J, Gam there (see the storage above).
     const std::vector<double>& level_s() const { return level_s_; }
@@ -74,6 +81,7 @@ private:
     double input_delay_s_;
     double state_delay_s_;
     std::size_t rank_;
+    double approximation_error_ = 0.0;
     std::vector<double> k_table_;
     std::vector<double> j_table_;
     std::vector<double> f_boundary_;
