@@ -11,26 +11,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "low_rank_error.hpp"
 #include "plants.hpp"
 
 namespace {
 
 using Kernel = std::function<double(double, double)>;
-
-/// max |f - sum_r a_r b_r| over all (grid+1)^2 nodes, relative to max |f| there.
-double relative_error_on_every_node(const Kernel& f, const pide::kernels::LowRank& factors, std::size_t grid) {
-    double error = 0.0, largest = 0.0;
-    for (std::size_t j = 0; j <= grid; ++j)
-        for (std::size_t i = 0; i <= grid; ++i) {
-            const double x = static_cast<double>(i) / static_cast<double>(grid);
-            const double y = static_cast<double>(j) / static_cast<double>(grid);
-            double approximation = 0.0;
-            for (std::size_t r = 0; r < factors.rank; ++r) approximation += factors.a[r][i] * factors.b[r][j];
-            error = std::max(error, std::abs(f(x, y) - approximation));
-            largest = std::max(largest, std::abs(f(x, y)));
-        }
-    return error / largest;
-}
 
 /// Rank of complete cross approximation (full pivoting on all (grid+1)^2
 /// samples) to max |residual| <= tolerance max |f|: the reference rank.
@@ -100,7 +86,7 @@ TEST_CASE("solver: cross approximation finds the numerical rank above 8 of smoot
             CAPTURE(factors->rank);
             CHECK(factors->rank + 1 >= reference[k]);
             CHECK(factors->rank <= reference[k] + 2);
-            const double error = relative_error_on_every_node(f, *factors, grid);
+            const double error = solver_test::low_rank_error(f, *factors, grid).relative();
             CAPTURE(error);
             CAPTURE(factors->relative_error);
             CHECK(factors->relative_error <= 1e-12);
@@ -116,7 +102,7 @@ TEST_CASE("solver: cross approximation of a separable kernel is exact in rank, r
     const auto one = pide::kernels::cross_approximation(rank_one, 500, 1e-12);
     REQUIRE(one.has_value());
     CHECK(one->rank == 1);
-    CHECK(relative_error_on_every_node(rank_one, *one, 500) <= 1e-15);
+    CHECK(solver_test::low_rank_error(rank_one, *one, 500).relative() <= 1e-15);
     const auto zero = pide::kernels::cross_approximation([](double, double) { return 0.0; }, 64, 1e-12);
     REQUIRE(zero.has_value());
     CHECK(zero->rank == 0);

@@ -5,25 +5,10 @@
 #include <cmath>
 #include <functional>
 
+#include "low_rank_error.hpp"
 #include "plants.hpp"
 
 namespace {
-
-/// max |f(x_i,y_j) - sum_r a_r(x_i) b_r(y_j)| and max |f| over the grid nodes.
-std::pair<double, double> reconstruction_error(const std::function<double(double, double)>& f,
-                                               const pide::kernels::LowRank& factors, std::size_t grid) {
-    double error = 0.0, largest = 0.0;
-    for (std::size_t i = 0; i <= grid; ++i)
-        for (std::size_t j = 0; j <= grid; ++j) {
-            const double x = static_cast<double>(i) / static_cast<double>(grid);
-            const double y = static_cast<double>(j) / static_cast<double>(grid);
-            double approximation = 0.0;
-            for (std::size_t r = 0; r < factors.rank; ++r) approximation += factors.a[r][i] * factors.b[r][j];
-            error = std::max(error, std::abs(f(x, y) - approximation));
-            largest = std::max(largest, std::abs(f(x, y)));
-        }
-    return {error, largest};
-}
 
 pide::kernels::Plant rank_three_plant(double input_delay_s, double state_delay_s) {
     pide::kernels::Plant plant = solver_test::wavy_plant(input_delay_s, state_delay_s);
@@ -50,7 +35,7 @@ TEST_CASE("solver: low_rank_factor finds the rank of separable kernels and repro
         CHECK(factors->rank == c.rank);
         REQUIRE(factors->a.size() == factors->rank);
         REQUIRE(factors->b.size() == factors->rank);
-        const auto [error, largest] = reconstruction_error(c.f, *factors, grid);
+        const auto [error, largest] = solver_test::low_rank_error(c.f, *factors, grid);
         CHECK(error <= 1e-12 * largest);
     }
 }
@@ -68,7 +53,7 @@ TEST_CASE("solver: low_rank_factor: zero kernel has rank 0, a non-separable kern
     REQUIRE(truncated.has_value());
     CHECK(truncated->rank >= 2);
     CHECK(truncated->rank <= pide::kernels::kMaxLowRank);
-    const auto [error, largest] = reconstruction_error(growing, *truncated, 64);
+    const auto [error, largest] = solver_test::low_rank_error(growing, *truncated, 64);
     CHECK(error <= 1e-4 * largest);
     CHECK(error > 1e-12 * largest);
 }

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_plots.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/plot/line_chart.hpp"
@@ -18,16 +19,10 @@ using pide::plot::LineChart;
 using pide::plot::Scale;
 using pide::plot::Series;
 
-constexpr double kInputWindowS = 12.0;
 constexpr const char* kNormLabel = "||u(t)||, ||e(t)|| [-] (L2 over x)";
 
 LineChart chart(const std::string& title, Scale scale, const std::string& y_label, double finite_time_s) {
-    LineChart c;
-    c.title = title;
-    c.x_label = time_label;
-    c.y_label = y_label;
-    c.y_scale = scale;
-    c.max_log_decades = 20.0;
+    LineChart c = comparison_chart(title, scale, y_label);
     c.markers.push_back({1.0, "t = 1", "#606060"});
     c.markers.push_back({1.0 + finite_time_s, "1 + t_F = " + compact_number(1.0 + finite_time_s, 4), "#b03030"});
     return c;
@@ -38,23 +33,13 @@ void add(LineChart& c, Series s) {
     c.series.push_back(std::move(s));
 }
 
-/// ||u|| at the trace row nearest to t_s.
-double norm_near(const pide::sim::RunResult& result, double t_s) {
+/// A trace column (u_norm, e_norm) at the row nearest to t_s; NaN for an empty trace.
+double value_near(const pide::sim::RunResult& result, double t_s, double pide::sim::TraceRow::*column) {
     double best = NAN, distance = INFINITY;
     for (const auto& row : result.trace)
         if (std::fabs(row.t_s - t_s) < distance) {
             distance = std::fabs(row.t_s - t_s);
-            best = row.u_norm;
-        }
-    return best;
-}
-
-double error_near(const pide::sim::RunResult& result, double t_s) {
-    double best = NAN, distance = INFINITY;
-    for (const auto& row : result.trace)
-        if (std::fabs(row.t_s - t_s) < distance) {
-            distance = std::fabs(row.t_s - t_s);
-            best = row.e_norm;
+            best = row.*column;
         }
     return best;
 }
@@ -91,9 +76,9 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     add(noise, observer_error_series(noisy, "||e||, with noise"));
     add(noise, norm_series(one, "||u||, without noise"));
 
-    LineChart inputs = chart("U(t), outlet sensor only, 0 \u2264 t \u2264 " + compact_number(kInputWindowS, 3) + " s",
+    LineChart inputs = chart("U(t), outlet sensor only, 0 \u2264 t \u2264 " + compact_number(kComparisonInputWindowS, 3) + " s",
                              Scale::linear, input_label, t_f);
-    inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
+    inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
     add(inputs, input_series(one, "case (i)"));
     add(inputs, input_series(two, "case (ii)"));
     add(inputs, input_series(noisy, "case (i), noise sigma = " + sigma));
@@ -111,17 +96,21 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     section.heading = "Outlet sensor only";
     const double after = 1.0 + t_f + 0.05;
     const double rms_gain = rms_norm_from(noisy, 1.0 + t_f) / noise_sigma;
+    constexpr auto e = &pide::sim::TraceRow::e_norm;
+    constexpr auto u = &pide::sim::TraceRow::u_norm;
+    const double e_ratio_i = value_near(one, 1.1, e) / value_near(one, 0.0, e);
+    const double e_ratio_ii = value_near(two, 1.1, e) / value_near(two, 0.0, e);
     section.text =
         "Output feedback (feedback = outlet): the firmware's outlet controller reads y(t) = u(1,t) alone; the observer "
         "uh_t = -uh_x + c(x) y(t-D2) + int_x^1 f uh dy + p(x) (y(t) - uh(1,t)), uh(0,t) = U(t-D1), p(x) = -P(x,1), "
-        "and the law on its estimate are folded into two FIR filters on the y and U histories (preloaded with the "
+        "and the law on its estimate are folded into two FIR filters on the outlet (jump-corrected) and U histories (preloaded with the "
         "known past, zero before it). Beside the loop, host_sim runs the same observer explicitly on the plant's grid "
         "(uh(., 0) = 0) as an independent reference: ||e|| = ||u - uh||, zero from t = 1 on up to the discretisation, "
         "so the loop reaches zero at 1 + t_F = 2 + D1 + D2 instead of t_F. Here: ||e(1.1)|| / ||e(0)|| = " +
-        compact_number(error_near(one, 1.1) / error_near(one, 0.0), 2) + " (case i), " +
-        compact_number(error_near(two, 1.1) / error_near(two, 0.0), 2) + " (case ii); ||u|| at 1 + t_F + 0.05 = " +
-        compact_number(after, 4) + " is " + compact_number(norm_near(one, after) / one.peak_norm, 2) + " and " +
-        compact_number(norm_near(two, after) / two.peak_norm, 2) +
+        compact_number(e_ratio_i, 2) + " (case i), " +
+        compact_number(e_ratio_ii, 2) + " (case ii); ||u|| at 1 + t_F + 0.05 = " +
+        compact_number(after, 4) + " is " + compact_number(value_near(one, after, u) / one.peak_norm, 2) + " and " +
+        compact_number(value_near(two, after, u) / two.peak_norm, 2) +
         " of the peak. With Gaussian noise of sigma = " + sigma + " on y (seed 1), the RMS of ||u|| over [1 + t_F, " +
         compact_number(noisy.trace.empty() ? 0.0 : noisy.trace.back().t_s, 4) + "] is " + compact_number(rms_gain, 3) +
         " sigma.";
@@ -133,7 +122,7 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
                               "settle at the noise level."},
          &noise},
         {{"outlet_inputs.svg", "The input U(t) from the outlet sensor only, both cases and the noisy run, first " +
-                                   compact_number(kInputWindowS, 3) + " s."},
+                                   compact_number(kComparisonInputWindowS, 3) + " s."},
          &inputs},
         {{"state_vs_outlet.svg", "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
                                  "cases."},

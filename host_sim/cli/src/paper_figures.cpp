@@ -23,18 +23,7 @@ using pide::plot::compact_number;
 using pide::plot::LineChart;
 using pide::plot::Scale;
 
-constexpr double kInputWindowS = 12.0;      // U(t) comparisons: the transient, t_F = 4 and after
 constexpr std::size_t kSurfaceIntervals = 40;  // as gains_gen's J.csv and K.csv
-
-LineChart comparison(const std::string& title, Scale scale, const std::string& y_label) {
-    LineChart chart;
-    chart.title = title;
-    chart.x_label = time_label;
-    chart.y_label = y_label;
-    chart.y_scale = scale;
-    chart.max_log_decades = 20.0;
-    return chart;
-}
 
 using RunList = std::vector<std::pair<const char*, const char*>>;  // folder, label
 
@@ -105,12 +94,22 @@ pide::plot::SurfaceChart kernel_surface(const std::string& title, const std::str
 
 }  // namespace
 
+LineChart comparison_chart(const std::string& title, Scale scale, const std::string& y_label) {
+    LineChart chart;
+    chart.title = title;
+    chart.x_label = time_label;
+    chart.y_label = y_label;
+    chart.y_scale = scale;
+    chart.max_log_decades = 20.0;
+    return chart;
+}
+
 std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& out_dir,
                                                   const std::map<std::string, pide::sim::RunResult>& results) {
     const double t_f = results.at("case_i_compensated").finite_time_s;
-    const std::string window = compact_number(kInputWindowS, 3);
+    const std::string window = compact_number(kComparisonInputWindowS, 3);
 
-    LineChart open_nominal = comparison("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, norm_label);
+    LineChart open_nominal = comparison_chart("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, norm_label);
     add_series(open_nominal, results,
                {{"case_i_open", "case (i), open loop"},
                 {"case_ii_open", "case (ii), open loop"},
@@ -120,26 +119,26 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
 
     const RunList compensated_runs{{"case_i_compensated", "case (i) D1=1, D2=2"},
                                    {"case_ii_compensated", "case (ii) D1=2, D2=1"}};
-    LineChart compensated = comparison("||u(t)|| with delay compensation", Scale::log10, norm_label);
+    LineChart compensated = comparison_chart("||u(t)|| with delay compensation", Scale::log10, norm_label);
     add_series(compensated, results, compensated_runs, norm_series);
     compensated.markers.push_back(finite_time_marker(t_f));
-    LineChart inputs = comparison("U(t) with delay compensation, 0 \u2264 t \u2264 " + window + " s of " +
+    LineChart inputs = comparison_chart("U(t) with delay compensation, 0 \u2264 t \u2264 " + window + " s of " +
                                       run_length_text(results, "case_i_compensated") + " s",
                                   Scale::linear, input_label);
-    inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
+    inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
     add_series(inputs, results, compensated_runs, input_series);
     inputs.markers.push_back(finite_time_marker(t_f));
 
     const RunList mismatch_runs{{"case_i_compensated", "exact delays"},
                                 {"case_i_delays_underestimated", "plant delays +0.1"},
                                 {"case_i_delays_overestimated", "plant delays -0.1"}};
-    LineChart mismatch = comparison("||u(t)||, case (i) with delay mismatch", Scale::log10, norm_label);
+    LineChart mismatch = comparison_chart("||u(t)||, case (i) with delay mismatch", Scale::log10, norm_label);
     add_series(mismatch, results, mismatch_runs, norm_series);
     mismatch.markers.push_back(finite_time_marker(t_f));
-    LineChart mismatch_inputs = comparison("U(t), case (i) with delay mismatch, 0 \u2264 t \u2264 " + window + " s of " +
+    LineChart mismatch_inputs = comparison_chart("U(t), case (i) with delay mismatch, 0 \u2264 t \u2264 " + window + " s of " +
                                                run_length_text(results, "case_i_compensated") + " s",
                                            Scale::linear, input_label);
-    mismatch_inputs.x_range = pide::plot::Range{0.0, kInputWindowS};
+    mismatch_inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
     add_series(mismatch_inputs, results, mismatch_runs, input_series);
     mismatch_inputs.markers.push_back(finite_time_marker(t_f));
 
@@ -169,10 +168,10 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
     IndexSection section;
     section.id = "gains";
     section.heading = "Gains";
-    LineChart j1 = comparison("J(1,y): weights of the sensor samples", Scale::linear, "J(1,y) [-]");
-    LineChart g1 = comparison("G(1,y): weights of the outlet history u(1, t - (1-y) D2)", Scale::linear,
+    LineChart j1 = comparison_chart("J(1,y): weights of the sensor samples", Scale::linear, "J(1,y) [-]");
+    LineChart g1 = comparison_chart("G(1,y): weights of the outlet history u(1, t - (1-y) D2)", Scale::linear,
                               "G(1,y) [-]");
-    LineChart j0 = comparison("J(s,0): weights of the input history U(t - s D1)", Scale::linear, "J(s,0) [-]");
+    LineChart j0 = comparison_chart("J(s,0): weights of the input history U(t - s D1)", Scale::linear, "J(s,0) [-]");
     j1.x_label = "y [-]";
     g1.x_label = "y [-]";
     j0.x_label = "s [-]";

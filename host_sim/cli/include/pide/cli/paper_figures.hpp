@@ -23,9 +23,16 @@
 
 #include "pide/cli/index_page.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/plot/line_chart.hpp"
 #include "pide/sim/run_types.hpp"
 
 namespace pide::cli {
+
+/// U(t) comparisons show the first 12 s: the transient, t_F = 4 and after.
+inline constexpr double kComparisonInputWindowS = 12.0;
+
+/// An empty chart of the comparisons over t [s] (log axes span up to 20 decades).
+pide::plot::LineChart comparison_chart(const std::string& title, pide::plot::Scale scale, const std::string& y_label);
 
 /// Writes the comparison SVGs into out_dir; results by run folder (paper_runs()).
 std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& out_dir,
