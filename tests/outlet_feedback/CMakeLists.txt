@@ -46,10 +46,14 @@ add_test(NAME outlet_gains_gen_cli.ok
           -DCONFIG=${outlet_configs}/small.conf -DTAPS_Y=27 -DTAPS_U=52 -DPERIOD=0.05
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outlet_cli.cmake)
 function(outlet_cli_error name error_regex config)
+  set(extra_args "")
+  foreach(arg IN LISTS ARGN)
+    string(APPEND extra_args "|${arg}")
+  endforeach()
   add_test(NAME outlet_gains_gen_cli.${name}
     COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name} -DEXPECT_EXIT=2 -DEXPECT_ERROR=${error_regex}
-            "-DARGS=--config|${outlet_configs}/${config}|--out|@W@/gains.hpp|--report|@W@/report.json|--csv|@W@/csv"
+            "-DARGS=--config|${outlet_configs}/${config}|--out|@W@/gains.hpp|--report|@W@/report.json|--csv|@W@/csv${extra_args}"
             -DCHECK_CLEAN=ON -P ${PROJECT_SOURCE_DIR}/tests/gains_gen/run_gains_gen.cmake)
 endfunction()
 outlet_cli_error(sensors "with_sensors.conf:7: key 'sensors': value '11': feedback = outlet \\(line 6\\) measures the outlet"
@@ -57,6 +61,8 @@ outlet_cli_error(sensors "with_sensors.conf:7: key 'sensors': value '11': feedba
 outlet_cli_error(period
   "off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
   off_grid_period.conf)
+outlet_cli_error(c_api "small.conf: feedback = outlet: the C interface \\(--c-header, --c-source\\) wraps the state-feedback controller only"
+  small.conf --c-header @W@/plant.h --c-source @W@/plant.cpp)
 outlet_cli_error(budget
   "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
   small_budget.conf)

@@ -174,7 +174,7 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
         return fail(err, outputs, error.what(), cli::kExitUsage);
     }
     if (options.c_header_path)
-        if (const std::string problem = cli::c_api_prefix_problem(options, config); !problem.empty())
+        if (const std::string problem = cli::c_api_problem(options, config); !problem.empty())
             return fail(err, outputs, problem, cli::kExitUsage);
     std::vector<std::pair<std::filesystem::path, std::string>> files;
     std::string summary;

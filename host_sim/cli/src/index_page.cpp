@@ -65,7 +65,7 @@ std::string index_html(const IndexPage& page) {
         html += std::string(k == 0 ? " " : ", ") + "<a href=\"#" + escape_xml(page.runs[k].folder) + "\">" +
                 escape_xml(page.runs[k].folder) + "</a>";
     html += ".</p>\n<h2 id=\"key-numbers\">Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
-            "<th>peak at t [s]</th><th>||u|| one period after t_F</th><th>/ peak</th><th>||u|| at the end</th>"
+            "<th>peak at t [s]</th><th>||u|| one period after t_F (1 + t_F for outlet feedback)</th><th>/ peak</th><th>||u|| at the end</th>"
             "<th>/ peak</th><th>max |U|</th></tr>\n";
     for (const IndexRun& run : page.runs) {
         const RunSummary& s = run.summary;

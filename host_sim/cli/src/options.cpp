@@ -367,8 +367,9 @@ std::string usage_text() {
       a feedback = outlet configuration runs the outlet controller on y = u(1,t)
         alone, with an explicit observer beside it: trace.csv gains e_norm
   host_sim --paper --out DIR [--configs DIR]
-      the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf),
-      one folder per run and DIR/index.html
+      the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
+      paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it
+      holds all four, else the source tree's), one folder per run and DIR/index.html
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)
       growth per unit time of the sampled closed loop (power iteration over

@@ -83,8 +83,9 @@ const std::vector<PaperRun>& paper_runs() {
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given) {
     if (given) return *given;
     const std::filesystem::path local = "configs";
-    if (std::filesystem::exists(local / case_i) && std::filesystem::exists(local / case_ii)) return local;
-    return PIDE_SOURCE_CONFIGS_DIR;
+    for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
+        if (!std::filesystem::exists(local / name)) return PIDE_SOURCE_CONFIGS_DIR;
+    return local;
 }
 
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,

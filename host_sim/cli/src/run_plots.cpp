@@ -70,6 +70,12 @@ MarkerLine finite_time_marker(double finite_time_s) {
     return {finite_time_s, "t_F = " + compact_number(finite_time_s, 4), "#b03030"};
 }
 
+MarkerLine loop_finite_time_marker(const pide::sim::RunResult& result) {
+    if (!result.has_observer_error) return finite_time_marker(result.finite_time_s);
+    const double t_s = result.loop_finite_time_s();
+    return {t_s, "1 + t_F = " + compact_number(t_s, 4), "#b03030"};
+}
+
 std::string time_span_text(const GridField& grid) {
     if (grid.horizontal.empty()) return {};
     return ", " + compact_number(grid.horizontal.front(), 4) + " \u2264 t \u2264 " + compact_number(grid.horizontal.back(), 4) +
@@ -81,7 +87,7 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     RunPlots plots;
     const GridField grid = field_grid(result.field);
     const bool show_finite_time = scenario == pide::sim::Scenario::compensated;
-    const MarkerLine t_f = finite_time_marker(result.finite_time_s);
+    const MarkerLine t_f = loop_finite_time_marker(result);
     const std::string span = time_span_text(grid);
 
     ColourMapChart map;

@@ -25,7 +25,7 @@ double RunSummary::end_ratio() const { return ratio(end_norm, peak_norm); }
 
 RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     RunSummary s;
-    s.finite_time_s = result.finite_time_s;
+    s.finite_time_s = result.loop_finite_time_s();
     s.plant_grid = result.plant_grid;
     s.period_on_grid = result.period_on_grid;
     s.after_tf_time_s = std::numeric_limits<double>::quiet_NaN();
@@ -40,7 +40,7 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
         s.flagged_steps += row.status != pide::kStatusOk ? 1 : 0;
         s.safe_output_steps += (row.status & pide::kSafeOutput) != 0 ? 1 : 0;
         s.bad_samples += row.bad_samples;
-        if (!after_found && row.t_s > result.finite_time_s + 0.5 * period_s) {
+        if (!after_found && row.t_s > s.finite_time_s + 0.5 * period_s) {
             after_found = true;
             s.after_tf_time_s = row.t_s;
             s.after_tf_norm = row.u_norm;

@@ -68,6 +68,8 @@ pide::plot::Series observer_error_series(const pide::sim::RunResult& result, con
 
 /// "t_F = 4" marker line.
 pide::plot::MarkerLine finite_time_marker(double finite_time_s);
+/// The run's own finite time: t_F, or "1 + t_F" for outlet feedback (RunResult::loop_finite_time_s).
+pide::plot::MarkerLine loop_finite_time_marker(const pide::sim::RunResult& result);
 
 /// ", 0 <= t <= 30 s" (with the sign U+2264): the time span of a grid, for titles.
 std::string time_span_text(const pide::plot::GridField& grid);

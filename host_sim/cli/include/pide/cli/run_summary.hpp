@@ -1,7 +1,9 @@
 // pide/cli/run_summary.hpp - the key numbers of one run, from its trace.
 //
 //   peak        = max_k ||u(t_k)||                (and the t_k where it occurs)
-//   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F)
+//   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F), where
+//                 t_F is the loop's finite time, 1 + t_F with outlet feedback
+//                 (RunResult::loop_finite_time_s)
 //   end         = ||u|| at the last sample
 //   max |U|     = max_k |U(t_k)|
 //   the steps the controller flagged (status != 0), those that applied safe_output,

@@ -80,6 +80,10 @@ struct RunResult {
     std::size_t plant_grid = 0;
     bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
     bool has_observer_error = false;  ///< the trace's e_norm is set (outlet feedback)
+
+    /// When the compensated loop reaches zero: t_F, or 1 + t_F with outlet feedback
+    /// (the observer's error vanishes one time unit after the start).
+    double loop_finite_time_s() const { return finite_time_s + (has_observer_error ? 1.0 : 0.0); }
 };
 
 }  // namespace pide::sim
