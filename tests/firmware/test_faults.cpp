@@ -167,7 +167,20 @@ TEST_CASE("reset restores the initial state and preload gives a bumpless start")
     auto input_past = [&](std::size_t lag) { return 0.02 * std::sin(3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.21)); };
     auto outlet_past = [&](std::size_t lag) { return std::cos(1.5 * 3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.33)); };
     controller.reset();
-    controller.preload(input_past, outlet_past);
+    std::size_t deepest_input_lag = 0, deepest_outlet_lag = 0;
+    controller.preload(
+        [&](std::size_t lag) {
+            deepest_input_lag = std::max(deepest_input_lag, lag);
+            return input_past(lag);
+        },
+        [&](std::size_t lag) {
+            deepest_outlet_lag = std::max(deepest_outlet_lag, lag);
+            return outlet_past(lag);
+        });
+    // State feedback reads its past only over the documented lags (here fewer input than outlet lags).
+    REQUIRE(controller.input_tap_count() < controller.outlet_tap_count() - 1);
+    CHECK(deepest_input_lag == controller.input_tap_count());
+    CHECK(deepest_outlet_lag == controller.outlet_tap_count() - 1);
     CHECK(controller.last_applied() == input_past(1));
     reference::Law law(fixtures::reference_config(p));
     law.input_preload = [&](std::size_t lag) { return static_cast<reference::Real>(input_past(lag)); };

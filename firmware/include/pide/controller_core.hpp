@@ -158,9 +158,11 @@ public:
         for (std::size_t l = 1; l < t.outlet_tap_count; ++l) {
             const Scalar y = finite_or_zero(outlet_at_lag(l));
             if (l == 1) last_outlet_ = y;
-            const Scalar half_jump =
-                Scalar(0.5) * finite_or_zero(input_at_lag(l + m)) - Scalar(0.5) * finite_or_zero(input_at_lag(l + m + 1));
-            b.outlet_history[l - 1] = m == 0 ? y : jump_corrected(y, half_jump);
+            // State feedback (m = 0) stores y and reads no input past its ring.
+            b.outlet_history[l - 1] =
+                m == 0 ? y
+                       : jump_corrected(y, half_difference(finite_or_zero(input_at_lag(l + m)),
+                                                           finite_or_zero(input_at_lag(l + m + 1))));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
     }
@@ -254,7 +256,11 @@ private:
         const std::size_t n = t.input_tap_count;
         const std::size_t unwrapped = input_head_ + t.outlet_jump_lag - 1;
         const std::size_t slot = unwrapped >= n ? unwrapped - n : unwrapped;
-        return Scalar(0.5) * b.input_history[slot] - Scalar(0.5) * b.input_history[slot + 1];
+        return half_difference(b.input_history[slot], b.input_history[slot + 1]);
+    }
+    /// (newer - older)/2, as two halves (no overflow for finite inputs).
+    static Scalar half_difference(Scalar newer, Scalar older) noexcept {
+        return Scalar(0.5) * newer - Scalar(0.5) * older;
     }
     /// y - half_jump, or y where that overflows (every stored value stays finite).
     static Scalar jump_corrected(Scalar y, Scalar half_jump) noexcept {

@@ -118,7 +118,7 @@ public:
     void reset() noexcept { core_.reset(law_tables(), buffers()); }
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
-    /// l = 1..kInputTapCount + ... (below); outlet_at_lag(l) = y(t_0 - l T), raw samples,
+    /// l = 1..kOutletTapCount + kOutletJumpLag (below); outlet_at_lag(l) = y(t_0 - l T), raw samples,
     /// l = 1..kOutletTapCount-1. The outlet ring gets z at lag l from y(t_0 - l T) and the
     /// input at lags l + M and l + M + 1, so input_at_lag is also called past the input
     /// ring, up to lag kOutletTapCount + M. Lags whose past is unknown may be given as 0:
