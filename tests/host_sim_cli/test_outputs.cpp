@@ -103,6 +103,31 @@ TEST_CASE("summary: peak, one period after t_F, end, max |U|") {
     CHECK(std::isnan(short_run.after_tf_norm));
 }
 
+TEST_CASE("summary: max ||u|| after the transit past t_fin, max |U| after the quiet time") {
+    auto run = synthetic_run(0.01, 6.0, 4.0, 11, 6);
+    run.state_delay_s = 2.0;  // the exact loop's input is zero from 1 + D2 = 3 (4 with outlet feedback)
+    for (pide::sim::TraceRow& row : run.trace) {
+        if (row.t_s > 2.995) row.input *= 1e-2;
+        if (row.t_s > 2.995 && row.t_s < 3.995) row.input = 0.5;
+    }
+    const RunSummary state = summarize(run, 0.01);
+    CHECK(state.max_after_transit_norm == doctest::Approx(1e-3 * std::exp(-5.0)));
+    CHECK(state.after_transit_ratio() == doctest::Approx(1e-3 * std::exp(-5.0) / 5.0));
+    CHECK(state.max_input_after == doctest::Approx(0.5));
+    CHECK(state.input_after_ratio() == doctest::Approx(0.5 / state.max_abs_input));
+    const std::string text = summary_text(state);
+    CHECK(text.find("max_after_transit_over_peak = ") != std::string::npos);
+    CHECK(text.find("max_input_after_over_peak = ") != std::string::npos);
+
+    run.has_observer_error = true;  // outlet feedback: t_fin = 1 + t_F = 5, quiet from 2 + D2 = 4
+    const RunSummary outlet = summarize(run, 0.01);
+    CHECK(outlet.max_after_transit_norm == doctest::Approx(1e-3 * std::exp(-6.0)));
+    CHECK(outlet.max_input_after == doctest::Approx(1e-2).epsilon(1e-4));  // |sin t| reaches 1 near 3 pi/2
+
+    const RunSummary short_run = summarize(synthetic_run(0.01, 4.5, 4.0, 3, 3), 0.01);
+    CHECK(std::isnan(short_run.max_after_transit_norm));
+}
+
 TEST_CASE("run plots are well formed and carry the caption, units and t_F (compensated only)") {
     const auto run = synthetic_run(0.001, 30.0, 4.0, 601, 51);
     const RunPlots plots = make_run_plots(run, "case <i> & co", pide::sim::Scenario::compensated);

@@ -66,14 +66,16 @@ std::string index_html(const IndexPage& page) {
                 escape_xml(page.runs[k].folder) + "</a>";
     html += ".</p>\n<h2 id=\"key-numbers\">Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
             "<th>peak at t [s]</th><th>||u|| one period after t_F (1 + t_F for outlet feedback)</th><th>/ peak</th><th>||u|| at the end</th>"
-            "<th>/ peak</th><th>max |U|</th></tr>\n";
+            "<th>/ peak</th><th>max |U|</th><th>max ||u|| after t_F + 1 (2 + t_F), / peak</th>"
+            "<th>max |U| after 1 + D2 (2 + D2), / max |U|</th></tr>\n";
     for (const IndexRun& run : page.runs) {
         const RunSummary& s = run.summary;
         html += "<tr><td><a href=\"#" + escape_xml(run.folder) + "\">" + escape_xml(run.caption) + "</a></td><td>" +
                 escape_xml(run.settings) + "</td><td>" + number(s.peak_norm) + "</td><td>" + time_value(s.peak_time_s) +
                 "</td><td>" + number(s.after_tf_norm) + " (t = " + time_value(s.after_tf_time_s) + ")</td><td>" +
                 number(s.after_tf_ratio()) + "</td><td>" + number(s.end_norm) + " (t = " + time_value(s.end_time_s) +
-                ")</td><td>" + number(s.end_ratio()) + "</td><td>" + number(s.max_abs_input) + "</td></tr>\n";
+                ")</td><td>" + number(s.end_ratio()) + "</td><td>" + number(s.max_abs_input) + "</td><td>" +
+                number(s.after_transit_ratio()) + "</td><td>" + number(s.input_after_ratio()) + "</td></tr>\n";
     }
     html += "</table>\n";
     if (!page.comparisons.empty()) {

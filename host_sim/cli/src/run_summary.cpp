@@ -22,6 +22,8 @@ std::string line(const char* key, double value) {
 
 double RunSummary::after_tf_ratio() const { return ratio(after_tf_norm, peak_norm); }
 double RunSummary::end_ratio() const { return ratio(end_norm, peak_norm); }
+double RunSummary::after_transit_ratio() const { return ratio(max_after_transit_norm, peak_norm); }
+double RunSummary::input_after_ratio() const { return ratio(max_input_after, max_abs_input); }
 
 RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     RunSummary s;
@@ -31,6 +33,12 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     s.after_tf_time_s = std::numeric_limits<double>::quiet_NaN();
     s.after_tf_norm = std::numeric_limits<double>::quiet_NaN();
     bool after_found = false;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double transit_from_s = result.loop_finite_time_s() + 1.0 - 0.5 * period_s;
+    const double quiet_from_s = result.loop_input_quiet_s() - 0.5 * period_s;
+    s.max_after_transit_norm = nan;
+    s.max_input_after = nan;
+    const auto raise = [](double& max, double value) { max = std::isnan(max) ? value : std::max(max, value); };
     for (const pide::sim::TraceRow& row : result.trace) {
         if (row.u_norm > s.peak_norm || &row == &result.trace.front()) {
             s.peak_norm = row.u_norm;
@@ -40,6 +48,8 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
         s.flagged_steps += row.status != pide::kStatusOk ? 1 : 0;
         s.safe_output_steps += (row.status & pide::kSafeOutput) != 0 ? 1 : 0;
         s.bad_samples += row.bad_samples;
+        if (row.t_s >= transit_from_s) raise(s.max_after_transit_norm, row.u_norm);
+        if (row.t_s >= quiet_from_s) raise(s.max_input_after, std::fabs(row.input));
         if (!after_found && row.t_s > s.finite_time_s + 0.5 * period_s) {
             after_found = true;
             s.after_tf_time_s = row.t_s;
@@ -61,6 +71,10 @@ std::string summary_text(const RunSummary& s) {
     text += line("after_tf_time_s", s.after_tf_time_s);
     text += line("after_tf_norm", s.after_tf_norm);
     text += line("after_tf_over_peak", s.after_tf_ratio());
+    text += line("max_after_transit_norm", s.max_after_transit_norm);
+    text += line("max_after_transit_over_peak", s.after_transit_ratio());
+    text += line("max_input_after", s.max_input_after);
+    text += line("max_input_after_over_peak", s.input_after_ratio());
     text += line("end_time_s", s.end_time_s);
     text += line("end_norm", s.end_norm);
     text += line("end_over_peak", s.end_ratio());

@@ -44,6 +44,7 @@ RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSet
         }
     }
     result.finite_time_s = finite_time_s(config);
+    result.state_delay_s = config.state_delay_s;
     return result;
 }
 

@@ -4,6 +4,10 @@
 //   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F), where
 //                 t_F is the loop's finite time, 1 + t_F with outlet feedback
 //                 (RunResult::loop_finite_time_s)
+//   after transit = max ||u|| over [t_fin + 1, end], t_fin = RunResult::loop_finite_time_s
+//                 (the held input's sawtooth, O(T) by nature, has left the domain by then)
+//   input after = max |U| over [RunResult::loop_input_quiet_s, end]: the exact loop's input is
+//                 zero there
 //   end         = ||u|| at the last sample
 //   max |U|     = max_k |U(t_k)|
 //   the steps the controller flagged (status != 0), those that applied safe_output,
@@ -23,6 +27,8 @@ struct RunSummary {
     double peak_time_s = 0.0;
     double after_tf_time_s = 0.0;  ///< NaN when the run ends before t_F
     double after_tf_norm = 0.0;    ///< NaN when the run ends before t_F
+    double max_after_transit_norm = 0.0;  ///< NaN when the run ends before t_fin + 1
+    double max_input_after = 0.0;         ///< NaN when the run ends before the quiet time
     double end_time_s = 0.0;
     double end_norm = 0.0;
     double max_abs_input = 0.0;
@@ -34,6 +40,8 @@ struct RunSummary {
     std::string faults;  ///< the --faults value, if any (printed as given)
 
     double after_tf_ratio() const;
+    double after_transit_ratio() const;  ///< max_after_transit_norm / peak_norm
+    double input_after_ratio() const;    ///< max_input_after / max_abs_input
     double end_ratio() const;
 };
 

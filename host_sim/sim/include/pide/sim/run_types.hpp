@@ -76,6 +76,7 @@ struct RunResult {
     std::vector<TraceRow> trace;
     Field field;
     double finite_time_s = 0.0;  ///< t_F = 1 + D1 + D2 of the controller's delays
+    double state_delay_s = 0.0;  ///< D2 of the controller
     double peak_norm = 0.0;      ///< max over the trace of u_norm
     std::size_t plant_grid = 0;
     bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
@@ -84,6 +85,9 @@ struct RunResult {
     /// When the compensated loop reaches zero: t_F, or 1 + t_F with outlet feedback
     /// (the observer's error vanishes one time unit after the start).
     double loop_finite_time_s() const { return finite_time_s + (has_observer_error ? 1.0 : 0.0); }
+    /// From when the exact loop's input is zero: 1 + D2 (anything applied later reaches the
+    /// domain after t_F), 2 + D2 with outlet feedback.
+    double loop_input_quiet_s() const { return 1.0 + state_delay_s + (has_observer_error ? 1.0 : 0.0); }
 };
 
 }  // namespace pide::sim
