@@ -69,6 +69,7 @@ struct OutletGains {
     static constexpr std::size_t outlet_lag_count = 0;
     static constexpr std::size_t input_lag_count = 0;
     static constexpr bool source_correction = false;
+    static constexpr bool hold_midpoint = false;
     static constexpr std::size_t spatial_correction_count = 0;
     static constexpr std::size_t outlet_correction_count = 0;
     static constexpr pide::Feedback feedback = pide::Feedback::outlet;

@@ -45,7 +45,7 @@ double spatial_error(std::size_t sensors, double period_s, bool correction,
     REQUIRE(factor > 1);
     const pide::LawShape shape =
         pide::make_law_shape(rule, sensors, factor, period_s, 1.0, kStateDelay, correction);
-    REQUIRE(shape.source_correction() == correction);
+    REQUIRE(shape.source_correction == correction);
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
     for (std::size_t i = 0; i < j1.size(); ++i) j1[i] = kernel_j(pide::layout::spatial_node_position(i, sensors, factor));
     const std::vector<double> g1(pide::layout::delay_grid(kStateDelay, period_s).node_count, 0.0);
@@ -104,7 +104,7 @@ TEST_CASE("source correction: fractional lag per node (dy/T not whole) and the t
 
 TEST_CASE("source correction: nothing to correct without reconstruction") {
     const pide::LawShape shape = pide::make_law_shape(pide::Quadrature::simpson_alt, 11, 1, 0.1, 1.0, 0.5, true);
-    CHECK_FALSE(shape.source_correction());
+    CHECK_FALSE(shape.source_correction);
     CHECK(shape.outlet_tap_count() == shape.outlet.history_length);
     const std::vector<double> j1(11, 1.0);
     const pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);

@@ -129,12 +129,15 @@ public:
     static constexpr std::size_t kSpatialTapCount = kShape.spatial_tap_count();
     static constexpr std::size_t kOutletTapCount = kShape.outlet_tap_count();
     static constexpr std::size_t kInputTapCount = kShape.input_tap_count();
+    /// Half jumps of the held input kept for hold_midpoint (jump_history.hpp), 0 without it.
+    static constexpr std::size_t kJumpSlots = kShape.jump_slots;
     /// Taps of the law, and the history words it needs.
     static constexpr std::size_t kTapCount = kShape.tap_count();
     /// Words the rings store (histories plus three mirrors), and multiply-adds per step
     /// (each ring's taps rounded up to whole blocks of 8).
     static constexpr std::size_t kHistoryStorageWords =
-        ring_storage_words(kSpatialTapCount) + ring_storage_words(kOutletTapCount) + ring_storage_words(kInputTapCount);
+        ring_storage_words(kSpatialTapCount) + ring_storage_words(kOutletTapCount) + ring_storage_words(kInputTapCount) +
+        (kJumpSlots > 0 ? ring_storage_words(kJumpSlots) : 0);
     static constexpr std::size_t kMultiplyAddCount = ring_coefficient_words(kSpatialTapCount) +
                                                      ring_coefficient_words(kOutletTapCount) +
                                                      ring_coefficient_words(kInputTapCount);
@@ -174,18 +177,22 @@ public:
 
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
-        return make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
-                               kInputCoefficients.data(), kImplicitGain, kOutputStage,
-                               make_sample_range<Scalar>(kSettings));
+        LawTables<Scalar> t = make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
+                                              kInputCoefficients.data(), kImplicitGain, kOutputStage,
+                                              make_sample_range<Scalar>(kSettings));
+        t.end_jump_gain = static_cast<Scalar>(end_jump_gain(kShape, Gains::g1.data()));
+        return t;
     }
 private:
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+                                  kJumpSlots > 0 ? jump_history_.data() : nullptr};
     }
 
     std::array<Scalar, ring_storage_words(kSpatialTapCount)> sensor_history_{};
     std::array<Scalar, ring_storage_words(kOutletTapCount)> outlet_history_{};
     std::array<Scalar, ring_storage_words(kInputTapCount)> input_history_{};
+    std::array<Scalar, (kJumpSlots > 0 ? ring_storage_words(kJumpSlots) : 1)> jump_history_{};
     ControllerCore<Scalar> core_{};
 };
 

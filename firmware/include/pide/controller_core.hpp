@@ -42,6 +42,7 @@
 #include "pide/finite.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/history_ring.hpp"
+#include "pide/jump_history.hpp"
 #include "pide/law_tables.hpp"
 #include "pide/status.hpp"
 
@@ -78,6 +79,11 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     std::size_t input_tap_count = 0;               ///< L_i - 1 >= 1
     Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
     std::size_t outlet_jump_lag = 0;               ///< M > 0: the outlet ring holds y - (U_{k-M} - U_{k-M-1})/2
+    // hold_midpoint (jump_history.hpp): samples corrected by the half jumps of the jump ring
+    std::size_t inlet_lag = 0;           ///< N: input lag entering the plant (lags N, N+1 give the half jump)
+    std::size_t jump_stride = 0;         ///< q: jump-ring lags from one sensor to the next
+    std::size_t jump_slots = 0;          ///< J > 0: the jump ring is used (0: it is not)
+    Scalar end_jump_gain = Scalar(0);    ///< (T/2) G(1,0)/D2: weight of the one-sided outlet sample at lag D2/T
     OutputStage<Scalar> output{};
     SampleRange<Scalar> sample_range{};            ///< read by step<true> only
 };
@@ -87,6 +93,7 @@ struct LawBuffers {  // each ring holds ring_storage_words(taps) words
     Scalar* sensor_history = nullptr;  ///< [sensor_row_count * sensor_row_width + 7]
     Scalar* outlet_history = nullptr;  ///< [outlet_tap_count + 7]
     Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
+    Scalar* jump_history = nullptr;    ///< [jump_slots + 7], or none
 };
 
 /// The output stage of a header's settings: a = T/(tau + T), the saturation
@@ -117,10 +124,25 @@ constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar*
                                             const Scalar* input, Scalar implicit_gain,
                                             const OutputStage<Scalar>& output, const SampleRange<Scalar>& range,
                                             std::size_t outlet_jump_lag = 0) {
-    return LawTables<Scalar>{spatial,         shape.spatial.row_width,  shape.spatial.history_rows,
-                             outlet,          shape.outlet_tap_count(), input,
-                             shape.input_tap_count(), implicit_gain,    outlet_jump_lag,
-                             output,          range};
+    LawTables<Scalar> t{spatial,         shape.spatial.row_width,  shape.spatial.history_rows,
+                        outlet,          shape.outlet_tap_count(), input,
+                        shape.input_tap_count(), implicit_gain,    outlet_jump_lag};
+    t.output = output;
+    t.sample_range = range;
+    if (shape.jump_slots > 0) {
+        t.outlet_jump_lag = shape.inlet_lag + shape.outlet_jump_history_lag();
+        t.inlet_lag = shape.inlet_lag;
+        t.jump_stride = shape.jump_stride;
+        t.jump_slots = shape.jump_slots;
+    }
+    return t;
+}
+
+/// (T/2) G(1,0)/D2 from the g1 table (its last node is lag D2), for a shape with hold_midpoint.
+template <class TableScalar>
+constexpr double end_jump_gain(const LawShape& shape, const TableScalar* g1) {
+    if (shape.jump_slots == 0) return 0.0;
+    return 0.5 * shape.period_s * static_cast<double>(g1[shape.outlet.grid.node_count - 1]) / shape.state_delay_s;
 }
 
 template <class Scalar>
@@ -130,6 +152,10 @@ public:
         for (std::size_t i = 0; i < ring_storage_words(t.sensor_row_count * t.sensor_row_width); ++i) b.sensor_history[i] = Scalar(0);
         for (std::size_t i = 0; i < ring_storage_words(t.outlet_tap_count); ++i) b.outlet_history[i] = Scalar(0);
         for (std::size_t i = 0; i < ring_storage_words(t.input_tap_count); ++i) b.input_history[i] = Scalar(0);
+        if (t.jump_slots > 0)
+            for (std::size_t i = 0; i < ring_storage_words(t.jump_slots); ++i) b.jump_history[i] = Scalar(0);
+        jump_head_ = 0;
+        inlet_previous_ = Scalar(0);
         row_head_ = 0;
         outlet_head_ = 0;
         input_head_ = 0;
@@ -144,7 +170,8 @@ public:
     /// Non-finite values are stored as 0. With outlet_jump_lag M > 0 the outlet ring gets
     /// z at lag l from outlet_at_lag(l) and input_at_lag(l + M), input_at_lag(l + M + 1),
     /// lags past the input ring included (up to outlet_tap_count + M): the past is taken
-    /// as the input the caller gives, 0 where it is unknown (no jump there).
+    /// as the input the caller gives, 0 where it is unknown (no jump there). With the jump
+    /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J.
     template <class InputAtLag, class OutletAtLag>
     void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
                  OutletAtLag&& outlet_at_lag) noexcept {
@@ -165,6 +192,14 @@ public:
                                                            finite_or_zero(input_at_lag(l + m + 1))));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
+        if (t.jump_slots == 0) return;
+        // Jump lag l (after the first step's push) at slot l-1: h = (U(lag l + N) - U(lag l + N + 1))/2.
+        jump_head_ = 0;
+        const std::size_t n = t.inlet_lag;
+        for (std::size_t l = 1; l < t.jump_slots; ++l)
+            b.jump_history[l - 1] = half_difference(finite_or_zero(input_at_lag(l + n)), finite_or_zero(input_at_lag(l + n + 1)));
+        ring_refresh_mirror(b.jump_history, t.jump_slots);
+        inlet_previous_ = finite_or_zero(input_at_lag(n + 1));
     }
 
     /// kCheckRange: samples outside t.sample_range are bad too (the header's sensor_range).
@@ -178,10 +213,18 @@ public:
         row_head_ = ring_previous_slot(row_head_, t.sensor_row_count);
         Scalar* row = b.sensor_history + row_head_ * width;
         std::uint32_t bad_sensors = 0;
-        if constexpr (kCheckRange)
+        Scalar outlet_half_jump_now = Scalar(0);
+        if (t.jump_slots > 0) {
+            push_inlet_jump(t, b);
+            bad_sensors = copy_jump_corrected<kCheckRange>(samples, previous_row, row, width, b.jump_history, jump_head_,
+                                                           t.jump_slots, t.jump_stride, t.sample_range.lo,
+                                                           t.sample_range.hi);
+            outlet_half_jump_now = b.jump_history[jump_slot(jump_head_, width * t.jump_stride, t.jump_slots)];
+        } else if constexpr (kCheckRange) {
             bad_sensors = copy_in_range(samples, previous_row, row, width, t.sample_range.lo, t.sample_range.hi);
-        else
+        } else {
             bad_sensors = copy_finite(samples, previous_row, row, width);
+        }
         if (!primed_) prime_rows(t, b);
         ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
@@ -192,7 +235,11 @@ public:
             last_outlet_ = in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet_, bad_outlet);
         else
             last_outlet_ = finite_or(samples[width], last_outlet_, bad_outlet);
-        b.outlet_history[outlet_head_] = t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, outlet_half_jump(t, b));
+        if (t.jump_slots > 0)
+            b.outlet_history[outlet_head_] = jump_corrected(last_outlet_, outlet_half_jump_now);
+        else
+            b.outlet_history[outlet_head_] =
+                t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, outlet_half_jump(t, b));
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
@@ -201,7 +248,9 @@ public:
         ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
         ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
         ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
-        const Scalar command = lanes_total(acc) * t.implicit_gain;
+        Scalar sum = lanes_total(acc);
+        if (t.jump_slots > 0) sum += t.end_jump_gain * b.jump_history[jump_slot(jump_head_, t.jump_slots - 1, t.jump_slots)];
+        const Scalar command = sum * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
         const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
@@ -258,14 +307,14 @@ private:
         const std::size_t slot = unwrapped >= n ? unwrapped - n : unwrapped;
         return half_difference(b.input_history[slot], b.input_history[slot + 1]);
     }
-    /// (newer - older)/2, as two halves (no overflow for finite inputs).
-    static Scalar half_difference(Scalar newer, Scalar older) noexcept {
-        return Scalar(0.5) * newer - Scalar(0.5) * older;
-    }
-    /// y - half_jump, or y where that overflows (every stored value stays finite).
-    static Scalar jump_corrected(Scalar y, Scalar half_jump) noexcept {
-        const Scalar z = y - half_jump;
-        return select_fallback(not_finite(z), z, y);
+    /// Pushes h_k = (U_{k-N} - U_{k-N-1})/2 onto the jump ring (U_{k-N} is input lag N now,
+    /// U_{k-N-1} was input lag N a step ago).
+    void push_inlet_jump(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
+        const Scalar entering = b.input_history[jump_slot(input_head_, t.inlet_lag - 1, t.input_tap_count)];
+        jump_head_ = ring_previous_slot(jump_head_, t.jump_slots);
+        b.jump_history[jump_head_] = half_difference(entering, inlet_previous_);
+        ring_refresh_mirror(b.jump_history, t.jump_slots);
+        inlet_previous_ = entering;
     }
     static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
         const std::uint32_t sum = a + b;
@@ -283,6 +332,8 @@ private:
     std::size_t row_head_ = 0;
     std::size_t outlet_head_ = 0;
     std::size_t input_head_ = 0;
+    std::size_t jump_head_ = 0;
+    Scalar inlet_previous_ = Scalar(0);  ///< U_{k-1-N}: input lag N of the previous step (hold_midpoint)
     Scalar applied_ = Scalar(0);
     Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
     bool primed_ = false;

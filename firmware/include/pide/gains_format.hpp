@@ -18,6 +18,9 @@
 //   command_limit_enabled, command_limit       |U_cmd| above it is flagged (kCommandOutOfRange)
 //   reconstruction_factor                      R (pide::layout::reconstruction_factor)
 //   source_correction                          bool, only with R > 1
+//   hold_midpoint                              bool, state feedback: the state terms at t_k + T/2, the
+//                                              samples as the means at the held input's jumps
+//                                              (hold_midpoint.hpp, jump_history.hpp)
 //   feedback                                   pide::Feedback: state (M sensors) or outlet (y = u(1, t) alone)
 //   outlet_jump_lag                            M = (1 + D1)/T for outlet feedback (the outlet ring holds
 //                                              z_k = y_k - (U_{k-M} - U_{k-M-1})/2), 0 for state feedback
@@ -40,8 +43,9 @@
 // forms, and j1 has (M-1)R + 1 entries where its coefficients would take
 // L_s (M-1). The two correction tables are the exception: they are FINISHED
 // COEFFICIENTS (added to the spatial and outlet coefficients), because they
-// need c and f, which the firmware does not have (gains_gen's
-// pide/gains/source_correction.hpp computes them).
+// need c, f or the kernels off the table nodes, which the firmware does not
+// have (gains_gen's pide/gains/source_correction.hpp and hold_midpoint.hpp
+// compute them). They are present when source_correction or hold_midpoint is.
 //
 // Outlet feedback (feedback = outlet) has no sensors along the plant
 // (sensor_count 1, the outlet): its header carries FINISHED FILTER
@@ -73,8 +77,9 @@ namespace pide {
 /// Bumped whenever the names, meaning or order of the generated constants change
 /// (2: the source-correction tables; 3: generator_version, the feedback kind and
 /// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
-/// jump-corrected outlet samples).
-inline constexpr std::uint32_t kGainsFormatVersion = 4;
+/// jump-corrected outlet samples; 5: hold_midpoint, correction tables without
+/// reconstruction).
+inline constexpr std::uint32_t kGainsFormatVersion = 5;
 
 /// What the controller measures: the M point sensors along the plant (the
 /// paper's law), or the outlet y(t) = u(1, t) alone (an observer folded into
@@ -99,6 +104,7 @@ struct GainsSettings {
     double saturation_hi = 0.0;
     std::size_t reconstruction_factor = 1;  ///< R
     bool source_correction = false;
+    bool hold_midpoint = false;  ///< state feedback: spatial and outlet terms on the state at t_k + T/2
     bool sensor_range_enabled = false;  ///< samples outside [sensor_range_lo, sensor_range_hi] are faults
     double sensor_range_lo = 0.0;
     double sensor_range_hi = 0.0;
@@ -135,10 +141,10 @@ inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
      TableGroup::kernel},
     {GainsTable::j0, "j0", "input_lag_count", "J(lag_m/D1, 0)", "lags 0, T, ... over D1, or 0", TableGroup::kernel},
     {GainsTable::spatial_correction, "spatial_correction", "spatial_correction_count",
-     "added to the spatial coefficients [L_s][M-1] (pide/gains/source_correction.hpp)", "L_s (M-1), or 0",
+     "added to the spatial coefficients [L_s][M-1] (source_correction.hpp, hold_midpoint.hpp)", "L_s (M-1), or 0",
      TableGroup::correction},
     {GainsTable::outlet_correction, "outlet_correction", "outlet_correction_count",
-     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy, or 0", TableGroup::correction},
+     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy (or D2 + T), or 0", TableGroup::correction},
     {GainsTable::k_y, "k_y", "outlet_filter_count", "k_y[l], the weight of y(t - l T) (outlet feedback)",
      "L_y, or 0", TableGroup::filter},
     {GainsTable::k_u, "k_u", "input_filter_count",
@@ -178,7 +184,7 @@ constexpr LawShape law_shape(const GainsSettings& s) {
         return shape;
     }
     return make_law_shape(s.quadrature, s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
-                          s.state_delay_s, s.source_correction);
+                          s.state_delay_s, s.source_correction, s.hold_midpoint);
 }
 
 /// The length of every table for a header's settings (the tables of the
@@ -205,12 +211,13 @@ enum class GainsRule : std::uint8_t {
     format_version_mismatch,        ///< format_version != kGainsFormatVersion: regenerate the header
     feedback_unknown,               ///< feedback is neither state nor outlet
     sensor_count_invalid,           ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
-    outlet_settings_invalid,        ///< outlet feedback: reconstruction_factor 1, no source_correction
+    outlet_settings_invalid,        ///< outlet feedback: reconstruction_factor 1, no source_correction or hold_midpoint
     filter_length_invalid,          ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
     outlet_jump_lag_invalid,        ///< outlet feedback: M = (1 + D1)/T and M + 1 <= L_u - 1; state feedback: 0
     delay_or_period_not_positive,   ///< period_s, input_delay_s and state_delay_s must be finite and > 0
     reconstruction_factor_zero,     ///< reconstruction_factor must be >= 1
     source_correction_without_reconstruction,  ///< source_correction needs reconstruction_factor > 1
+    hold_midpoint_off_grid,         ///< hold_midpoint needs D1 = N T, D2 = L T (L >= 2) and dy = R T
     input_delay_has_no_lag,         ///< D1 below 1e-9 T: the input history has no past lag
     output_filter_tau_negative,     ///< output_filter_tau_s must be finite and >= 0
     saturation_lo_above_hi,         ///< saturation_lo must not exceed saturation_hi
@@ -241,7 +248,7 @@ constexpr const char* gains_rule_message(GainsRule rule) {
         return "sensor_count must be at least 2 for state feedback and 1 (the outlet) for outlet feedback";
     case GainsRule::outlet_settings_invalid:
         return "outlet feedback has no sensors along the plant: reconstruction_factor must be 1 and "
-               "source_correction false";
+               "source_correction and hold_midpoint false";
     case GainsRule::filter_length_invalid:
         return "outlet feedback needs outlet_filter_count >= 1 and input_filter_count >= 2 (a past input); state "
                "feedback has both 0";
@@ -253,6 +260,9 @@ constexpr const char* gains_rule_message(GainsRule rule) {
     case GainsRule::reconstruction_factor_zero: return "reconstruction_factor must be >= 1";
     case GainsRule::source_correction_without_reconstruction:
         return "source_correction needs reconstruction_factor > 1";
+    case GainsRule::hold_midpoint_off_grid:
+        return "hold_midpoint needs input_delay_s and state_delay_s whole multiples of period_s (the state delay at "
+               "least 2 periods) and the sensor spacing 1/(sensor_count - 1) = reconstruction_factor periods";
     case GainsRule::input_delay_has_no_lag:
         return "input_delay_s is below 1e-9 period_s: the input history has no lag (the law needs at least one "
                "past input)";
@@ -315,7 +325,7 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
         !detail::finite_positive(s.state_delay_s))
         return broken(GainsRule::delay_or_period_not_positive);
     if (s.reconstruction_factor < 1) return broken(GainsRule::reconstruction_factor_zero);
-    if (outlet && (s.reconstruction_factor != 1 || s.source_correction))
+    if (outlet && (s.reconstruction_factor != 1 || s.source_correction || s.hold_midpoint))
         return broken(GainsRule::outlet_settings_invalid);
     if (outlet ? s.outlet_filter_length < 1 || s.input_filter_length < 2
                : s.outlet_filter_length != 0 || s.input_filter_length != 0)
@@ -324,6 +334,9 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
         return broken(GainsRule::outlet_jump_lag_invalid);
     if (s.source_correction && s.reconstruction_factor < 2)
         return broken(GainsRule::source_correction_without_reconstruction);
+    if (s.hold_midpoint && !hold_midpoint_fits(s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
+                                                s.state_delay_s))
+        return broken(GainsRule::hold_midpoint_off_grid);
     if (law_shape(s).input_tap_count() < 1) return broken(GainsRule::input_delay_has_no_lag);
     if (!(s.output_filter_tau_s >= 0.0 && s.output_filter_tau_s <= std::numeric_limits<double>::max()))
         return broken(GainsRule::output_filter_tau_negative);

@@ -42,6 +42,7 @@ constexpr GainsSettings header_settings() {
         s.saturation_hi = Gains::saturation_hi;
         s.reconstruction_factor = Gains::reconstruction_factor;
         s.source_correction = Gains::source_correction;
+        s.hold_midpoint = Gains::hold_midpoint;
         s.sensor_range_enabled = Gains::sensor_range_enabled;
         s.sensor_range_lo = Gains::sensor_range_lo;
         s.sensor_range_hi = Gains::sensor_range_hi;

@@ -8,10 +8,12 @@
 //
 // s: spatial_quadrature.hpp (lag-major, rows of M-1 sensors); o and c:
 // delay_quadrature.hpp, o_0 also carries the spatial weight of the outlet
-// sensor. With the source-term correction (source_correction.hpp) the
-// generator's precomputed correction tables are added to s and o, and the
-// outlet history is long enough for the lags up to D2 + dy it needs
-// (L_o = max(outlet quadrature history, correction length)). The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
+// sensor. The generator's correction tables, finished coefficients, are added
+// to s and o: the source-term correction of the reconstruction
+// (source_correction.hpp) and the hold-midpoint correction, which evaluates
+// the spatial and outlet terms on the state at t_k + T/2
+// (hold_midpoint.hpp). The outlet history is long enough for the lags they
+// read (L_o = max(outlet quadrature history, correction length)). The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
 // implicit_gain = 1/(1 - c_0) is stored, and the input table starts at lag 1.
 //
 //   spatial [L_s][M-1]   outlet [L_o]   input [L_i - 1] (lags 1..L_i-1)
@@ -31,19 +33,45 @@ struct LawShape {
     DelayQuadrature input{};   ///< input delay D1, kernel J(lag/D1, 0)
     double period_s = 0.0;
     double state_delay_s = 0.0;
-    std::size_t outlet_correction_length = 0;  ///< 0: no source-term correction
+    bool source_correction = false;            ///< the reconstruction's source-term correction (R > 1)
+    bool hold_midpoint = false;                ///< the state terms at t_k + T/2 (hold_midpoint.hpp)
+    std::size_t outlet_correction_length = 0;  ///< 0: no correction tables
+    // With hold_midpoint the samples are read as the mean of the two sides of the held
+    // input's jumps (jump_history.hpp):
+    std::size_t inlet_lag = 0;    ///< N = D1/T: the input lag that enters the plant now
+    std::size_t jump_stride = 0;  ///< q = dy/T: periods a jump takes from one sensor to the next
+    std::size_t jump_slots = 0;   ///< J = (1 + D2)/T + 1 half jumps kept; 0 without hold_midpoint
 
-    constexpr bool source_correction() const { return outlet_correction_length > 0; }
+    /// The header carries correction tables (finished coefficients added to the spatial and outlet ones).
+    constexpr bool has_correction() const { return outlet_correction_length > 0; }
     constexpr std::size_t sensor_count() const { return spatial.sensor_count; }
     constexpr std::size_t spatial_tap_count() const { return spatial.history_rows * spatial.row_width; }
     constexpr std::size_t outlet_tap_count() const {
         return outlet.history_length > outlet_correction_length ? outlet.history_length : outlet_correction_length;
     }
     /// Entries of the generated correction tables (0 when the correction is off).
-    constexpr std::size_t spatial_correction_length() const { return source_correction() ? spatial_tap_count() : 0; }
+    constexpr std::size_t spatial_correction_length() const { return has_correction() ? spatial_tap_count() : 0; }
     constexpr std::size_t input_tap_count() const { return input.history_length - 1; }
     constexpr std::size_t tap_count() const { return spatial_tap_count() + outlet_tap_count() + input_tap_count(); }
+    /// Jump-history lag of the outlet sample's jump: (1 + D1)/T - N = 1/T (0 without hold_midpoint).
+    constexpr std::size_t outlet_jump_history_lag() const { return jump_slots > 0 ? jump_stride * (sensor_count() - 1) : 0; }
 };
+
+/// The periods in a length of time, when it is a whole number of them (to layout::kWholeTolerance), else 0.
+constexpr std::size_t whole_periods(double length_s, double period_s) {
+    const NodeLag lag = split_lag(length_s / period_s);
+    return lag.fraction > 0.0 ? 0 : lag.whole;
+}
+
+/// hold_midpoint needs every jump of the held input on a sample: D1 = N T, D2 = L T (L >= 2)
+/// and the sensor spacing dy = q T with the reconstruction on the grid of spacing T (R = q).
+constexpr bool hold_midpoint_fits(std::size_t sensor_count, std::size_t reconstruction_factor, double period_s,
+                                  double input_delay_s, double state_delay_s) {
+    if (sensor_count < 2 || !(period_s > 0.0)) return false;
+    const double spacing_s = 1.0 / static_cast<double>(sensor_count - 1);
+    return whole_periods(input_delay_s, period_s) >= 1 && whole_periods(state_delay_s, period_s) >= 2 &&
+           whole_periods(spacing_s, period_s) == reconstruction_factor;
+}
 
 /// Outlet-history lags the source-term correction reads: u(1, t - D2 - s) for
 /// the deepest fine-node offset s = (R-1) dy/R, interpolated linearly in time.
@@ -58,15 +86,26 @@ constexpr std::size_t source_correction_outlet_length(const SpatialQuadrature& s
 
 constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std::size_t reconstruction_factor,
                                   double period_s, double input_delay_s, double state_delay_s,
-                                  bool source_correction = false) {
+                                  bool source_correction = false, bool hold_midpoint = false) {
     LawShape shape;
     shape.spatial = make_spatial_quadrature(rule, sensor_count, reconstruction_factor, period_s);
     shape.outlet = make_delay_quadrature(rule, state_delay_s, period_s);
     shape.input = make_delay_quadrature(rule, input_delay_s, period_s);
     shape.period_s = period_s;
     shape.state_delay_s = state_delay_s;
-    if (source_correction)
+    shape.source_correction = source_correction && shape.spatial.factor > 1;
+    shape.hold_midpoint =
+        hold_midpoint && hold_midpoint_fits(sensor_count, shape.spatial.factor, period_s, input_delay_s, state_delay_s);
+    if (shape.source_correction)
         shape.outlet_correction_length = source_correction_outlet_length(shape.spatial, period_s, state_delay_s);
+    if (shape.hold_midpoint) {
+        // The midpoint correction weighs outlet lags 0..D2/T, the plain outlet history.
+        if (shape.outlet.history_length > shape.outlet_correction_length)
+            shape.outlet_correction_length = shape.outlet.history_length;
+        shape.inlet_lag = whole_periods(input_delay_s, period_s);
+        shape.jump_stride = shape.spatial.factor;
+        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + 1;
+    }
     return shape;
 }
 
@@ -89,7 +128,7 @@ constexpr void build_spatial_coefficients(const LawShape& shape, const TableScal
         auto close_lag = [&]() {
             const std::size_t k = next * s.row_width + j;
             double c = open[0];
-            if (shape.source_correction()) c += static_cast<double>(correction[k]);
+            if (shape.has_correction()) c += static_cast<double>(correction[k]);
             out[k] = static_cast<Scalar>(c);
             open[0] = open[1];
             open[1] = 0.0;

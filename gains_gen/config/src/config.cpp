@@ -1,5 +1,6 @@
 #include "pide/gains/config.hpp"
 
+#include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
 #include "text.hpp"
 
@@ -11,6 +12,11 @@ std::size_t Config::reconstruction_factor() const {
 }
 
 bool Config::source_correction_active() const { return source_correction && reconstruction_factor() > 1; }
+
+bool Config::hold_midpoint_active() const {
+    return feedback == pide::Feedback::state && hold_midpoint != HoldMidpoint::off &&
+           pide::hold_midpoint_fits(sensor_count, reconstruction_factor(), period_s, input_delay_s, state_delay_s);
+}
 
 ConfigError key_error(const Config& config, std::string_view key, std::string_view what) {
     if (const auto site = config.key_sites.find(key); site != config.key_sites.end())

@@ -32,11 +32,11 @@ constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
-constexpr std::array<std::string_view, 24> kKnownKeys{
+constexpr std::array<std::string_view, 25> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
     "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance",
-    "sensor_range", "command_limit"};
+    "sensor_range", "command_limit", "hold_midpoint"};
 
 struct Entry {
     std::size_t line = 0;
@@ -96,6 +96,7 @@ public:
                 fail(at("tolerance"), "must be > 0 and < 1");
         }
         parse_choices(config);
+        check_hold_midpoint(config);
         if (has("output_filter_tau")) {
             config.output_filter_tau_s = number("output_filter_tau");
             if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");
@@ -217,6 +218,10 @@ private:
                 fail(at(key), outlet + " has no sensors along the plant: the transport reconstruction between them "
                                        "and its source-term correction do not exist; remove '" + std::string(key) +
                                   "' or set feedback = state");
+        if (has("hold_midpoint"))
+            fail(at("hold_midpoint"), outlet + " derives its filters from a discrete model of the held loop; "
+                                               "hold_midpoint applies to the state-feedback law only: remove it or "
+                                               "set feedback = state");
         if (has("filter_tolerance")) {
             config.filter_tolerance = number("filter_tolerance");
             if (!(config.filter_tolerance >= 0.0 && config.filter_tolerance < 1.0))
@@ -260,6 +265,18 @@ private:
         fail(entry, "must be one of: " + list);
     }
 
+    /// hold_midpoint = on needs every jump of the held input on a sample.
+    void check_hold_midpoint(const Config& config) const {
+        if (config.hold_midpoint != HoldMidpoint::on || config.hold_midpoint_active()) return;
+        const double t = config.period_s;
+        const std::string periods = "D1/T = " + three_significant(config.input_delay_s / t) + ", D2/T = " +
+                                    three_significant(config.state_delay_s / t) + ", dy/T = " +
+                                    three_significant(1.0 / (static_cast<double>(config.sensor_count - 1) * t));
+        fail(at("hold_midpoint"), "needs D1, D2 (at least 2 periods) and the sensor spacing dy = 1/(sensors - 1) "
+                                  "whole multiples of the period, with reconstruction on when dy > T (here " +
+                                      periods + "); use hold_midpoint = auto or off, or such a period");
+    }
+
     void parse_choices(Config& config) const {
         std::array<std::pair<std::string_view, pide::Quadrature>, std::size(pide::kQuadratures)> rules;
         for (std::size_t i = 0; i < rules.size(); ++i)
@@ -270,6 +287,10 @@ private:
             "reconstruction", {{{"auto", Reconstruction::automatic}, {"off", Reconstruction::off}}},
             Reconstruction::automatic);
         config.source_correction = choice<bool, 2>("source_correction", {{{"on", true}, {"off", false}}}, true);
+        config.hold_midpoint = choice<HoldMidpoint, 3>(
+            "hold_midpoint",
+            {{{"auto", HoldMidpoint::automatic}, {"on", HoldMidpoint::on}, {"off", HoldMidpoint::off}}},
+            HoldMidpoint::automatic);
         config.allow_discontinuous_kernels =
             choice<bool, 2>("allow_discontinuous_kernels", {{{"true", true}, {"false", false}}}, false);
         if (has("namespace")) {

@@ -56,6 +56,9 @@ std::string canonical_form(const Config& config) {
     if (!outlet) {
         line("reconstruction", config.reconstruction == Reconstruction::automatic ? "auto" : "off");
         line("source_correction", config.source_correction ? "on" : "off");
+        line("hold_midpoint", config.hold_midpoint == HoldMidpoint::automatic ? "auto"
+                              : config.hold_midpoint == HoldMidpoint::on  ? "on"
+                                                                          : "off");
     }
     line("allow_discontinuous_kernels", config.allow_discontinuous_kernels ? "true" : "false");
     // Only when set, so that the digests of configurations without them stay as they were.

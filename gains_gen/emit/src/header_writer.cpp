@@ -73,6 +73,8 @@ std::string header_text(const Generated& generated) {
     length_constants(pide::TableGroup::kernel);
     constants.push_back({"bool", "source_correction", settings.source_correction ? "true" : "false",
                          "source-term correction of the reconstruction"});
+    constants.push_back({"bool", "hold_midpoint", settings.hold_midpoint ? "true" : "false",
+                         "spatial and outlet terms on the state at t_k + T/2"});
     length_constants(pide::TableGroup::correction);
     constants.push_back({"::pide::Feedback", "feedback",
                          std::string("::pide::Feedback::") + pide::feedback_name(settings.feedback),

@@ -212,6 +212,7 @@ pide::GainsSettings gains_settings(const Config& config) {
     s.command_limit = config.command_limit.value_or(0.0);
     s.reconstruction_factor = config.reconstruction_factor();
     s.source_correction = config.source_correction_active();
+    s.hold_midpoint = config.hold_midpoint_active();
     s.feedback = config.feedback;
     return s;
 }
@@ -293,7 +294,18 @@ Generated generate(const Config& config, bool surfaces) {
     };
     check_tables(pide::TableGroup::kernel);
     const std::vector<double> j1 = as_stored(config, generated.tables.j1);
-    generated.correction = pide::gains::build_source_correction(law_shape(config), j1.data(), config.c, config.f);
+    const pide::LawShape shape = law_shape(config);
+    if (shape.jump_slots > 0) {
+        const pide::kernels::KernelSolution& solution = generated.solve.solution;
+        const auto j1_at = [&](double y) { return solution.j1(y); };
+        const auto g1_at = [&](double y) { return solution.g1(y); };
+        const std::vector<double> node_kernel = pide::gains::hold_midpoint_node_kernel(shape, j1_at, g1_at, config.f);
+        generated.correction = pide::gains::build_source_correction(shape, node_kernel.data(), config.c, config.f);
+        pide::gains::add_hold_midpoint(shape, j1, as_stored(config, generated.tables.g1), node_kernel, j1_at, g1_at,
+                                       generated.correction);
+    } else {
+        generated.correction = pide::gains::build_source_correction(shape, j1.data(), config.c, config.f);
+    }
     check_tables(pide::TableGroup::correction);
     if (outlet) {
         design_outlet(generated);

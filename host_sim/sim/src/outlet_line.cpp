@@ -10,11 +10,22 @@ OutletLine::OutletLine(double step_s, double window_s, std::function<double(doub
     : step_s_(step_s), window_s_(window_s), history_(std::move(history)) {
     if (!(step_s > 0.0) || !(window_s >= 0.0)) throw std::invalid_argument("OutletLine: step must be > 0");
     ring_.assign(static_cast<std::size_t>(std::ceil(window_s / step_s)) + 3, 0.0);
+    jumps_.assign(ring_.size(), 0.0);
 }
 
-void OutletLine::push(double value) {
+void OutletLine::push(double value, double jump) {
     ring_[count_ % ring_.size()] = value;
+    jumps_[count_ % ring_.size()] = jump;
     ++count_;
+}
+
+double OutletLine::jump_at(double t_s) const {
+    if (t_s < 0.0) return 0.0;
+    const double position = t_s / step_s_;
+    const auto below = static_cast<std::size_t>(std::floor(position + 1e-9));
+    if (position - static_cast<double>(below) > 1e-9) return 0.0;
+    sample(below);  // the window check
+    return jumps_[below % jumps_.size()];
 }
 
 double OutletLine::sample(std::size_t n) const {
@@ -34,6 +45,7 @@ double OutletLine::value_at(double t_s) const {
 
 void OutletLine::scale(double factor) {
     for (double& v : ring_) v *= factor;
+    for (double& v : jumps_) v *= factor;
     history_scale_ *= factor;
 }
 

@@ -135,8 +135,16 @@ void Plant::initial_source() {
 
 void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
     const std::size_t last = grid_;
-    const double delayed = delayed_outlet(static_cast<double>(steps_ + 1) * step_s_);
     if (!(jump_age >= 0.0 && jump_age < 1.0)) throw std::invalid_argument("Plant::step: jump_age must be in [0, 1)");
+    // The trapezoid in time reads the delayed outlet on the step's side of a jump that sits
+    // exactly on a step boundary: the older side at the end, the newer side at the start
+    // (S^n, computed a step ago on its older side, moves by c times the jump).
+    const double t_next_s = static_cast<double>(steps_ + 1) * step_s_;
+    const double end_jump = measurement_ ? 0.0 : outlet_line_.jump_at(t_next_s - state_delay_s_);
+    const double delayed = delayed_outlet(t_next_s) - 0.5 * end_jump;
+    if (start_jump_ != 0.0)
+        for (std::size_t i = 0; i <= last; ++i) source_[i] += c_[i] * start_jump_;
+    start_jump_ = end_jump;
     jump_next_[0] = inlet_jump;
     offset_next_[0] = (jump_age - 0.5) * inlet_jump;
     std::copy(jump_.begin(), jump_.end() - 1, jump_next_.begin() + 1);
@@ -170,7 +178,7 @@ void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
     jump_.swap(jump_next_);
     offset_.swap(offset_next_);
     ++steps_;
-    outlet_line_.push(u_[last] + offset_[last]);
+    outlet_line_.push(u_[last] + offset_[last], offset_[last] == -0.5 * jump_[last] ? jump_[last] : 0.0);
 }
 
 // Node i < N given rest = sum_{i<j<N} f_ij m_j + f_iN u_N / 2 at n+1: value and source; returns m_i.
@@ -294,6 +302,7 @@ void Plant::scale(double factor) {
     for (double& v : source_) v *= factor;
     for (double& v : jump_) v *= factor;
     for (double& v : offset_) v *= factor;
+    start_jump_ *= factor;
     outlet_line_.scale(factor);
 }
 

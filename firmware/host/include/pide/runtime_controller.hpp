@@ -78,12 +78,14 @@ public:
                                   input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
                                   make_output_stage<Scalar>(p), make_sample_range<Scalar>(p),
                                   p.feedback == Feedback::outlet ? p.outlet_jump_lag : 0);
+        if (p.feedback == Feedback::state) tables_.end_jump_gain = static_cast<Scalar>(end_jump_gain(shape_, p.g1.data()));
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
         sensor_history_.assign(ring_storage_words(shape_.spatial_tap_count()), Scalar(0));
         outlet_history_.assign(ring_storage_words(shape_.outlet_tap_count()), Scalar(0));
         input_history_.assign(ring_storage_words(shape_.input_tap_count()), Scalar(0));
+        if (shape_.jump_slots > 0) jump_history_.assign(ring_storage_words(shape_.jump_slots), Scalar(0));
         FaultPolicy<Scalar> policy;
         policy.max_bad_outlet_steps = p.max_bad_outlet_steps;
         policy.safe_output = static_cast<Scalar>(p.safe_output);
@@ -160,12 +162,13 @@ private:
         return true;
     }
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+                                  jump_history_.empty() ? nullptr : jump_history_.data()};
     }
 
     LawShape shape_;
     std::vector<Scalar> spatial_coefficients_, outlet_coefficients_, input_coefficients_;
-    std::vector<Scalar> sensor_history_, outlet_history_, input_history_;
+    std::vector<Scalar> sensor_history_, outlet_history_, input_history_, jump_history_;
     LawTables<Scalar> tables_{};
     ControllerCore<Scalar> core_{};
 };

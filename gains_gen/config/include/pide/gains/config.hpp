@@ -11,7 +11,8 @@
 //     feedback = state                state (the sensors) | outlet (y = u(1, t) alone, an observer
 //                                     folded into two FIR filters; docs/numerics.md section 7):
 //                                     outlet needs 1/T, D1/T, D2/T whole (observer_grid.hpp) and
-//                                     refuses sensors, reconstruction and source_correction
+//                                     refuses sensors, reconstruction, source_correction
+//                                     and hold_midpoint
 //     filter_tolerance = 1e-4         outlet: dropped tail of each filter past its bulk,
 //                                     0 <= tol < 1 (pide::kernels::FirOptions::tail_tolerance)
 //     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
@@ -34,6 +35,13 @@
 //     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
+//     hold_midpoint = auto            auto | on | off: the spatial and outlet terms on the state at
+//                                     the middle of the hold, t_k + T/2, the samples read as the means
+//                                     at the held input's jumps (pide/gains/hold_midpoint.hpp,
+//                                     docs/numerics.md section 8). It needs D1, D2 (>= 2 T) and the
+//                                     sensor spacing whole multiples of T; auto uses it where they
+//                                     are, on refuses a configuration where they are not; state
+//                                     feedback only
 //     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
 //     tolerance = 1e-5                relative table error of the automatic grid
 //     max_grid = 1280                 cap of the automatic grid, 8 .. kLargestGrid
@@ -67,6 +75,8 @@
 namespace pide::gains {
 
 enum class Reconstruction { automatic, off };
+/// hold_midpoint: where every jump of the held input meets a sample (auto), required (on), or never.
+enum class HoldMidpoint { automatic, on, off };
 
 inline constexpr std::size_t kDefaultMaxTableBytes = 262144;         ///< 256 KiB
 inline constexpr std::size_t kLargestMaxTableBytes = std::size_t{1} << 40;  ///< 1 TiB
@@ -107,6 +117,7 @@ struct Config {
     std::optional<double> command_limit;                    ///< B: flag |U_cmd| > B
     Reconstruction reconstruction = Reconstruction::automatic;
     bool source_correction = true;  ///< as configured; see source_correction_active()
+    HoldMidpoint hold_midpoint = HoldMidpoint::automatic;  ///< as configured; see hold_midpoint_active()
     bool allow_discontinuous_kernels = false;
     std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
     pide::Feedback feedback = pide::Feedback::state;  ///< outlet: sensor_count 1, no reconstruction
@@ -120,6 +131,8 @@ struct Config {
 
     std::size_t reconstruction_factor() const;  ///< pide::layout::reconstruction_factor; 1 for outlet feedback
     bool source_correction_active() const;      ///< source_correction and reconstruction_factor() > 1
+    /// State feedback, hold_midpoint not off, and pide::hold_midpoint_fits (D1, D2 and dy whole periods).
+    bool hold_midpoint_active() const;
     pide::kernels::Plant plant() const;
 };
 

@@ -8,8 +8,9 @@
 // gains_settings(config) -> pide::law_shape -> pide::table_lengths. With
 // config.source_correction_active(), correction holds
 // pide::gains::build_source_correction of the law shape, c, f and j1 as the
-// header stores it (rounded to the header's scalar); otherwise both tables are
-// empty.
+// header stores it (rounded to the header's scalar), and with hold_midpoint
+// (state feedback, the default) pide::gains::add_hold_midpoint is added to the
+// same tables; without either both tables are empty.
 //
 // Outlet feedback (config.feedback == outlet) solves the same kernels, then the
 // observer gain P on outlet_gain_grid(N) (N = 1/T) and the two filters of
@@ -32,6 +33,7 @@
 
 #include "pide/gains/config.hpp"
 #include "pide/kernels.hpp"
+#include "pide/gains/hold_midpoint.hpp"
 #include "pide/gains/source_correction.hpp"
 #include "pide/gains_format.hpp"
 

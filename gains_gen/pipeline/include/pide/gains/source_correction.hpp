@@ -80,16 +80,19 @@ inline void add_at_lag(std::vector<double>& table, double lag_periods, double va
 
 }  // namespace detail
 
-/// The correction tables for a shape made with source_correction = true;
+/// The correction tables for a shape (sized by it: empty when it has no
+/// correction; zero unless it has source_correction); with hold_midpoint, j1 is the
+/// node kernel of hold_midpoint_node_kernel (the midpoint law's node weights);
 /// j1 holds (M-1)R + 1 values J(1, y_i); c(x) and f(x, eta) (x <= eta) the plant.
 template <class TableScalar, class KernelC, class KernelF>
 SourceCorrectionTables build_source_correction(const LawShape& shape, const TableScalar* j1, KernelC&& c,
                                                KernelF&& f) {
     SourceCorrectionTables out;
     const SpatialQuadrature& s = shape.spatial;
-    if (!shape.source_correction()) return out;
-    out.spatial.assign(shape.spatial_tap_count(), 0.0);
+    if (!shape.has_correction()) return out;
+    out.spatial.assign(shape.spatial_correction_length(), 0.0);
     out.outlet.assign(shape.outlet_correction_length, 0.0);
+    if (!shape.source_correction) return out;
     const std::size_t sensors = s.sensor_count;
     const std::size_t intervals = spatial_interval_count(s);
     const double h = 1.0 / static_cast<double>(intervals);
@@ -107,8 +110,19 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
                                 static_cast<double>(j1[i]);
             const double node_lag = s.lag_per_node * static_cast<double>(m);
             const NodeLag row_lag = spatial_node_lag(s.lag_per_node, m);
-            // S(y_j, t - s): outlet at lag D2 + s, sensors at lag s.
-            detail::add_at_lag(out.outlet, state_delay_periods + node_lag, half * c_j);
+            // S(y_j, t - s): outlet at lag D2 + s, sensors at lag s. With hold_midpoint (whole node
+            // lags) the c part is the trapezoid over every outlet sample of [D2, D2 + s] instead:
+            // exact, up to its two ends, for the staircase the held input's jumps make there.
+            const double weight = h * quadrature::rule_weight(s.rule, intervals, i) * static_cast<double>(j1[i]);
+            if (shape.hold_midpoint) {
+                for (std::size_t p = 0; p < m; ++p) {
+                    const double lag = state_delay_periods + static_cast<double>(m - p);
+                    detail::add_at_lag(out.outlet, lag, 0.5 * h * weight * c(y_j + static_cast<double>(p) * h));
+                    detail::add_at_lag(out.outlet, lag - 1.0, 0.5 * h * weight * c(y_j + static_cast<double>(p + 1) * h));
+                }
+            } else {
+                detail::add_at_lag(out.outlet, state_delay_periods + node_lag, half * c_j);
+            }
             for (std::size_t k = 0; k + 1 < sensors; ++k) {
                 const double value = half * at_sensor[k];
                 out.spatial[row_lag.whole * s.row_width + k] += (1.0 - row_lag.fraction) * value;
@@ -117,7 +131,7 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
             detail::add_at_lag(out.outlet, node_lag, half * at_sensor[sensors - 1]);
             // S(y_j + s, t): outlet at lag D2, sensors now.
             const double x = y_j + offset;
-            detail::add_at_lag(out.outlet, state_delay_periods, half * c(x));
+            if (!shape.hold_midpoint) detail::add_at_lag(out.outlet, state_delay_periods, half * c(x));
             detail::hat_integrals(f, x, sensors, at_node);
             for (std::size_t k = 0; k + 1 < sensors; ++k) out.spatial[k] += half * at_node[k];
             out.outlet[0] += half * at_node[sensors - 1];

@@ -109,6 +109,7 @@ private:
     double state_delay_s_;
     std::size_t steps_ = 0;
     std::vector<double> u_, u_next_, source_, source_next_;
+    double start_jump_ = 0.0;  ///< jump of the delayed outlet at the current step's start (outlet_line.hpp)
     std::vector<double> jump_, jump_next_;      ///< J_i: a jump of u at x_i + phi_i h, 0 if none
     std::vector<double> offset_, offset_next_;  ///< o_i = (phi_i - 1/2) J_i
     std::vector<double> mean_next_;             ///< dense sweep: m_i = u_i + o_i at n+1

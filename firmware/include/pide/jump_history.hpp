@@ -1,0 +1,71 @@
+// pide/jump_history.hpp - the held input's jumps where they meet the samples
+// (hold_midpoint; docs/numerics.md section 8).
+//
+// With D1 = N T and the sensor spacing dy = q T, the step the hold makes at
+// t_m enters the plant at t_m + D1 and passes sensor j (y_j = j dy) exactly at
+// the sampling instant t_m + D1 + j q T; the right-continuous hold makes that
+// sample read the newer side. The law weighs the mean of the two sides,
+//
+//     z_j(t_k) = u(y_j, t_k) - h_{k - j q},      h_m = (U_{m-N} - U_{m-N-1}) / 2,
+//
+// h_m being the half jump that entered the inlet at t_m. The outlet sample is
+// sensor M-1 (lag (M-1) q = 1/T). The ring keeps h over lags 0..J-1,
+// J = (1 + D2)/T + 1, so that the outlet sample leaving the law's outlet
+// history (lag D2/T) can be read on its one-sided value, z + h at lag J-1.
+//
+//     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
+//
+// Slots along the sensors advance by q with one conditional wrap each (a
+// select on the index, not a branch on the data).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "pide/finite.hpp"
+
+namespace pide {
+
+/// (head + lag) mod slots, for lag < slots.
+constexpr std::size_t jump_slot(std::size_t head, std::size_t lag, std::size_t slots) noexcept {
+    const std::size_t unwrapped = head + lag;
+    return unwrapped >= slots ? unwrapped - slots : unwrapped;
+}
+
+/// (newer - older)/2, as two halves (no overflow for finite inputs).
+template <class Scalar>
+inline Scalar half_difference(Scalar newer, Scalar older) noexcept {
+    return Scalar(0.5) * newer - Scalar(0.5) * older;
+}
+
+/// sample - half_jump, or the sample where that overflows (a stored value stays finite).
+template <class Scalar>
+inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
+    const Scalar z = sample - half_jump;
+    return select_fallback(not_finite(z), z, sample);
+}
+
+/// out[j] = samples[j] - h at lag j*stride of the jump ring (slots, head) when the sample is
+/// good, else fallback[j] (already a mean); returns the count of bad samples. A sample is bad
+/// when it is not finite or, with kCheckRange, outside [lo, hi]. out may be fallback.
+template <bool kCheckRange, class Scalar>
+inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
+                                         std::size_t n, const Scalar* jumps, std::size_t head, std::size_t slots,
+                                         std::size_t stride, Scalar lo, Scalar hi) noexcept {
+    std::uint32_t bad_count = 0;
+    std::size_t slot = head;
+    for (std::size_t j = 0; j < n; ++j) {
+        const Scalar x = samples[j];
+        std::uint32_t bad = 0;
+        if constexpr (kCheckRange)
+            bad = out_of_range(x, lo, hi);
+        else
+            bad = not_finite(x);
+        out[j] = select_fallback(bad, jump_corrected(x, jumps[slot]), fallback[j]);
+        bad_count += bad;
+        slot = jump_slot(slot, stride, slots);
+    }
+    return bad_count;
+}
+
+}  // namespace pide
