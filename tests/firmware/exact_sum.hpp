@@ -6,6 +6,11 @@
 //
 //     U_k = g (sum_{l,j} s_{l,j} u_j(k-l) + sum_l o_l u_out(k-l) + sum_{l>=1} c_l U(k-l))
 //
+// With the jump ring (hold_midpoint) every sample is read as z = u - h, the half
+// jump h = (U(k - N - j q) - U(k - N - j q - 1))/2 of the held input that passes it
+// (jump_history.hpp), and the sum adds end_jump_gain times the half jump of the
+// outlet sample at lag D2/T.
+//
 // With the coefficients fixed, what differs between this and the float step
 // is only the rounding of the multiply-adds and of the final scaling.
 #pragma once
@@ -34,13 +39,32 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
         sum += term;
         magnitude += term < 0 ? -term : term;
     };
+    const auto input = [&](long step) { return step >= 0 ? static_cast<Real>(applied[static_cast<std::size_t>(step)]) : Real(0); };
+    // The half jump at sensor j (j = width: the outlet) during step s.
+    const auto half_jump = [&](std::size_t s, std::size_t j) {
+        if (t.jump_slots == 0) return Real(0);
+        const long lag = static_cast<long>(t.inlet_lag + j * t.jump_stride);
+        const long at = static_cast<long>(s) - lag;
+        return Real(0.5) * (input(at) - input(at - 1));
+    };
+    const auto stored = [&](std::size_t s, std::size_t j) { return static_cast<Real>(samples[s][j]) - half_jump(s, j); };
+    auto add_exact = [&](TableScalar c, Real x) {
+        const Real term = static_cast<Real>(c) * x;
+        sum += term;
+        magnitude += term < 0 ? -term : term;
+    };
     for (std::size_t l = 0; l < t.sensor_row_count; ++l) {
-        const std::vector<Scalar>& row = samples[l <= k ? k - l : 0];
-        for (std::size_t j = 0; j < t.sensor_row_width; ++j) add(t.spatial_coefficients[l * t.sensor_row_width + j], row[j]);
+        const std::size_t s = l <= k ? k - l : 0;
+        for (std::size_t j = 0; j < t.sensor_row_width; ++j)
+            add_exact(t.spatial_coefficients[l * t.sensor_row_width + j], stored(s, j));
     }
     for (std::size_t l = 0; l < t.outlet_tap_count; ++l)
-        add(t.outlet_coefficients[l], l <= k ? samples[k - l][t.sensor_row_width] : Scalar(0));
+        add_exact(t.outlet_coefficients[l], l <= k ? stored(k - l, t.sensor_row_width) : Real(0));
     for (std::size_t l = 1; l <= t.input_tap_count; ++l) add(t.input_coefficients[l - 1], l <= k ? applied[k - l] : Scalar(0));
+    if (t.jump_slots > 0) {
+        const std::size_t end_lag = t.jump_slots - 1 - t.jump_stride * t.sensor_row_width;  // D2/T
+        if (end_lag <= k) add_exact(t.end_jump_gain, half_jump(k - end_lag, t.sensor_row_width));
+    }
     const Real gain = static_cast<Real>(t.implicit_gain);
     return {sum * gain, magnitude * (gain < 0 ? -gain : gain)};
 }

@@ -24,6 +24,7 @@ struct Case {
     bool saturation = false;
     double lo = 0.0, hi = 0.0;
     bool source_correction = false;  ///< with c(x) = x (1 - x), f(x, y) = 1 + x y
+    bool hold_midpoint = false;      ///< with pseudo-random correction tables (finished coefficients)
 };
 
 inline pide::RuntimeParameters parameters(const Case& c) {
@@ -56,6 +57,16 @@ inline pide::RuntimeParameters parameters(const Case& c) {
         p.spatial_correction = std::move(tables.spatial);
         p.outlet_correction = std::move(tables.outlet);
     }
+    if (c.hold_midpoint) {
+        p.hold_midpoint = true;
+        const pide::LawShape shape = pide::law_shape(p);
+        p.spatial_correction.resize(shape.spatial_correction_length());
+        p.outlet_correction.resize(shape.outlet_correction_length);
+        for (std::size_t i = 0; i < p.spatial_correction.size(); ++i)
+            p.spatial_correction[i] = 0.01 * std::sin(1.0 + 0.37 * static_cast<double>(i));
+        for (std::size_t l = 0; l < p.outlet_correction.size(); ++l)
+            p.outlet_correction[l] = 0.01 * std::cos(2.0 + 0.53 * static_cast<double>(l));
+    }
     return p;
 }
 
@@ -85,6 +96,7 @@ inline reference::Config reference_config(const pide::RuntimeParameters& p) {
     r.hi = p.saturation_hi;
     r.max_bad_outlet = p.max_bad_outlet_steps;
     r.safe_output = p.safe_output;
+    r.hold_midpoint = p.hold_midpoint;
     return r;
 }
 

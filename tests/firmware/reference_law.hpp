@@ -4,7 +4,11 @@
 // history interpolation by Neville's scheme, the reconstruction evaluated node
 // by node, and the implicit lag-0 input term solved by linearity. The
 // header's source-term correction tables (already law coefficients on the
-// sensor rows and the outlet history) are applied as given.
+// sensor rows and the outlet history) are applied as given. With
+// hold_midpoint every sample is stored as the mean of the two sides of the held
+// input's jump on it, u - (U_{k-N-jq} - U_{k-N-jq-1})/2 from the record of
+// applied inputs (N = D1/T, q = dy/T), and the law adds (T/2) G(1,0)/D2 times the
+// half jump of the outlet sample at lag D2/T.
 #pragma once
 
 #include <cmath>
@@ -31,6 +35,7 @@ struct Config {
     Real lo = 0, hi = 0;
     std::uint32_t max_bad_outlet = 5;
     Real safe_output = 0;
+    bool hold_midpoint = false;
 };
 
 /// Composite weights over n intervals, in units of h.
@@ -144,14 +149,23 @@ public:
         const long k = static_cast<long>(outlet_.size());
         std::vector<Real> row(M - 1);
         for (std::size_t j = 0; j + 1 < M; ++j)
-            row[j] = std::isfinite(raw[j]) ? raw[j] : (k == 0 ? 0.0L : sensors_.back()[j]);
+            row[j] = std::isfinite(raw[j]) ? raw[j] - half_jump(k, j) : (k == 0 ? 0.0L : sensors_.back()[j]);
         sensors_.push_back(row);
         const bool outlet_good = std::isfinite(raw[M - 1]);
-        outlet_.push_back(outlet_good ? raw[M - 1] : outlet(k - 1));
+        if (k == 0) last_outlet_ = outlet_preload(1);
+        if (outlet_good) last_outlet_ = raw[M - 1];
+        outlet_.push_back(c_.hold_midpoint ? last_outlet_ - half_jump(k, M - 1)
+                                           : (outlet_good ? raw[M - 1] : outlet(k - 1)));
         bad_outlet_run_ = outlet_good ? 0 : bad_outlet_run_ + 1;
 
         Real abs_sum = 0;
         Real known = spatial(k, &abs_sum) + correction(k, &abs_sum);
+        if (c_.hold_midpoint) {
+            const long last = static_cast<long>(std::lround(c_.state_delay_s / c_.period_s));
+            const Real end = c_.period_s / 2 * c_.g1.back() / c_.state_delay_s * half_jump(k - last, M - 1);
+            known += end;
+            abs_sum += std::fabs(end);
+        }
         known += delay_integral(c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
                                 [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);
         auto input_integral = [&](Real u_now, Real* sum) {
@@ -175,6 +189,13 @@ public:
     }
 
 private:
+    /// (U_{s-L} - U_{s-L-1})/2 with L = D1/T + j dy/T: the held input's jump on sensor j at step s.
+    Real half_jump(long s, std::size_t j) const {
+        if (!c_.hold_midpoint) return 0;
+        const Real dy = 1.0L / static_cast<Real>(c_.sensor_count - 1);
+        const long lag = std::lround(c_.input_delay_s / c_.period_s + static_cast<Real>(j) * dy / c_.period_s);
+        return (applied(s - lag) - applied(s - lag - 1)) / 2;
+    }
     static std::vector<Real> scaled(std::vector<Real> v, Real s) {
         for (Real& x : v) x *= s;
         return v;
@@ -183,7 +204,8 @@ private:
         return sensors_[static_cast<std::size_t>(k < 0 ? 0 : k)][j];
     }
     Real outlet(long k) const {
-        return k >= 0 ? outlet_[static_cast<std::size_t>(k)] : outlet_preload(static_cast<std::size_t>(-k));
+        return k >= 0 ? outlet_[static_cast<std::size_t>(k)]
+                      : outlet_preload(static_cast<std::size_t>(-k)) - half_jump(k, c_.sensor_count - 1);
     }
     Real applied(long k) const {
         return k >= 0 ? applied_[static_cast<std::size_t>(k)] : input_preload(static_cast<std::size_t>(-k));
@@ -234,6 +256,7 @@ private:
     std::vector<std::vector<Real>> sensors_;
     std::vector<Real> outlet_, applied_;
     std::uint32_t bad_outlet_run_ = 0;
+    Real last_outlet_ = 0;  ///< the last good outlet sample (raw)
 };
 
 }  // namespace reference

@@ -35,6 +35,7 @@ double max_error_against_reference(std::size_t steps) {
     c.sensor_count = Gains::sensor_count;
     c.reconstruction_factor = Gains::reconstruction_factor;
     c.rule = Gains::quadrature;
+    c.hold_midpoint = Gains::hold_midpoint;
     reference::Law law(c);
     std::array<Scalar, Gains::sensor_count> samples{};
     std::vector<reference::Real> exact(Gains::sensor_count);
@@ -68,7 +69,8 @@ TEST_CASE("generated case (i) header: shape of the law") {
 
 TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes") {
     using C = pide::Controller<Gains, float>;
-    const std::size_t history_bytes = C::kTapCount * sizeof(float);
+    static_assert(Gains::hold_midpoint && C::kJumpSlots == 3001);  // (1 + D2)/T + 1 half jumps
+    const std::size_t history_bytes = (C::kTapCount + C::kJumpSlots) * sizeof(float);
     CHECK(sizeof(C) >= history_bytes);
     CHECK(static_cast<double>(sizeof(C)) <= 1.1 * static_cast<double>(history_bytes) + 64.0);
 }

@@ -99,6 +99,52 @@ TEST_CASE("step matches the long-double law in float (1e-6) over many shapes") {
     MESSAGE("float: max error relative to |U| (|U| >= " << kNotTiny << " sum |terms|): " << worst_of_value);
 }
 
+TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end against the record of inputs") {
+    // Point sensors at T = dy (q = 1) and the reconstruction at dy = 4 T (q = 4); each run is
+    // longer than three times the jump ring ((1 + D2)/T + 1 slots), with a preloaded past and
+    // bad samples, whose held values must not be corrected twice.
+    Case point;
+    point.sensors = 11;
+    point.period_s = 0.1;
+    point.input_delay_s = 0.3;
+    point.state_delay_s = 0.2;
+    Case recon = point;
+    recon.sensors = 6;
+    recon.reconstruct = true;
+    recon.period_s = 0.05;
+    recon.input_delay_s = 0.15;
+    recon.state_delay_s = 0.25;
+    for (Case c : {point, recon}) {
+        c.hold_midpoint = true;
+        const pide::RuntimeParameters p = fixtures::parameters(c);
+        pide::RuntimeController<double> controller(p);
+        REQUIRE(controller.shape().jump_slots == pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + 1);
+        const auto past_input = [](std::size_t l) { return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3); };
+        const auto past_outlet = [](std::size_t l) { return std::cos(0.4 * static_cast<double>(l)); };
+        controller.preload(past_input, past_outlet);
+        reference::Law law(fixtures::reference_config(p));
+        law.input_preload = [&](std::size_t l) { return static_cast<reference::Real>(past_input(l)); };
+        law.outlet_preload = [&](std::size_t l) { return static_cast<reference::Real>(past_outlet(l)); };
+        std::vector<double> samples(p.sensor_count);
+        std::vector<reference::Real> exact(p.sensor_count);
+        double worst = 0.0;
+        const std::size_t steps = 3 * controller.shape().jump_slots + 17;
+        for (std::size_t k = 0; k < steps; ++k) {
+            for (std::size_t j = 0; j < p.sensor_count; ++j) {
+                samples[j] = fixtures::sample(j, p.sensor_count, k, p.period_s);
+                if ((k * 7 + j) % 23 == 5) samples[j] = std::nan("");  // a sensor, sometimes the outlet
+                exact[j] = samples[j];
+            }
+            reference::Real scale = 0;
+            const reference::Real expected = law.step(exact, &scale);
+            const double got = controller.step(samples.data());
+            worst = std::max(worst, static_cast<double>(std::fabs(got - expected) / scale));
+        }
+        CAPTURE(c.sensors);
+        CHECK(worst < 1e-12);
+    }
+}
+
 TEST_CASE("delays shorter than a few periods down to below one period") {
     for (Quadrature rule : {Quadrature::simpson_alt, Quadrature::simpson, Quadrature::trapezoid}) {
         for (double d : {0.004, 0.01, 0.013, 0.02, 0.027, 0.035}) {

@@ -78,7 +78,7 @@ gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
 # The summary counts the header's table entries (j1 11 + g1 21 + j0 11) and the
 # controller's taps per step (10 spatial + 21 outlet + 10 input lags).
 gains_gen_cli_summary(summary
-  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 43 table entries, 41 taps per step, 172 of 262144 table bytes[)]"
+  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 74 table entries, 41 taps per step, 296 of 262144 table bytes[)]"
   --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
 add_test(NAME gains_gen_cli.version COMMAND gains_gen --version)
@@ -125,7 +125,7 @@ gains_gen_cli(over_budget 2
   "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28040012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"
   --config ${data_dir}/over_budget.conf ${outputs})
 gains_gen_cli(budget_one_byte_short 2
-  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 172 bytes .*more than max_table_bytes = 171 \\(line 9\\)"
+  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 296 bytes .*more than max_table_bytes = 295 \\(line 9\\)"
   --config ${data_dir}/budget_short.conf ${outputs})
 gains_gen_cli(budget_exact 0 "^$" --config ${data_dir}/budget_exact.conf ${outputs})
 # The header is written first, then the report fails: the header must be removed again.

@@ -108,7 +108,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 4U;"),
+             "inline constexpr std::uint32_t format_version = " + std::to_string(pide::kGainsFormatVersion) + "U;",
              "inline constexpr const char* generator_version = \"" + std::string(pide::kProjectVersion) + "\";",
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
@@ -126,6 +126,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t outlet_lag_count = 16;"),
              std::string("inline constexpr std::size_t input_lag_count = 11;"),
              std::string("inline constexpr bool source_correction = true;"),
+             std::string("inline constexpr bool hold_midpoint = false;"),  // D2 = 0.73 is no whole number of periods
              std::string("inline constexpr std::size_t spatial_correction_count = 20;"),  // 2 rows x 10 sensors
              std::string("inline constexpr std::size_t outlet_correction_count = 17;"),   // lags up to 0.78 / 0.05
              std::string("inline constexpr ::pide::Feedback feedback = ::pide::Feedback::state;"),

@@ -117,7 +117,9 @@ TEST_CASE("table budget: many point sensors are blamed on 'sensors', long delays
     CHECK(contains(sensors, "follow from sensors, period = 0.1 (line 6), D1 = 1 (line 4), D2 = 2 (line 5)"));
     const std::string delays =
         budget_error(parse_config(kKernels + "D1 = 20000\nD2 = 40000\nperiod = 0.1\nsensors = 11\n", "p.conf"));
-    CHECK(contains(delays, "p.conf:6: key 'period': value '0.1': the gain tables would take 2400052 bytes"));
+    // j1 11 + g1 400001 + j0 200001, and hold_midpoint's corrections (T = dy, D1/T and D2/T whole):
+    // spatial 10 + outlet 400001 floats.
+    CHECK(contains(delays, "p.conf:6: key 'period': value '0.1': the gain tables would take 4000096 bytes"));
 }
 
 TEST_CASE("table budget: periods too small to count are refused without counting") {

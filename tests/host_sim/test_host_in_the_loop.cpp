@@ -65,25 +65,26 @@ TEST_CASE("sim: host-in-the-loop, period 0.01 and 101 sensors, case (ii): finite
 }
 
 // Bounds from the plant-refinement study (the next test; docs/numerics.md section 6):
-// converged residuals 4.19e-4 (i) and 1.99e-4 (ii), the default grid 4000 within 1%.
+// converged residuals 1.35e-4 (i) and 1.02e-4 (ii) with hold_midpoint, the default grid 4000
+// within 6% and 2%.
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (i)") {
     static_assert(pide_case_i::Gains::reconstruction_factor == 10);
-    static_assert(pide_case_i::Gains::source_correction);
+    static_assert(pide_case_i::Gains::source_correction && pide_case_i::Gains::hold_midpoint);
     const FiniteTimeResidual r =
         finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"), kJustAfterTf);
     CHECK(r.plant_grid == 4000);
-    CHECK(r.after_t_f >= 3.5e-4);  // 4.22e-4 measured (5.5e-3 without the source-term correction)
-    CHECK(r.after_t_f <= 5.0e-4);
+    CHECK(r.after_t_f >= 1.2e-4);  // 1.43e-4 measured (4.22e-4 without hold_midpoint)
+    CHECK(r.after_t_f <= 1.7e-4);
 }
 
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), case (ii)") {
     static_assert(pide_case_ii::Gains::reconstruction_factor == 10);
-    static_assert(pide_case_ii::Gains::source_correction);
+    static_assert(pide_case_ii::Gains::source_correction && pide_case_ii::Gains::hold_midpoint);
     const FiniteTimeResidual r =
         finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"), kJustAfterTf);
     CHECK(r.plant_grid == 4000);
-    CHECK(r.after_t_f >= 1.5e-4);  // 1.99e-4 measured (2.7e-2 without the source-term correction)
-    CHECK(r.after_t_f <= 2.5e-4);
+    CHECK(r.after_t_f >= 0.85e-4);  // 1.04e-4 measured (1.99e-4 without hold_midpoint)
+    CHECK(r.after_t_f <= 1.25e-4);
 }
 
 TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 decays after t_F, both cases (plant grid 1000)") {
@@ -96,21 +97,22 @@ TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 decays after t_F, b
 
 TEST_CASE("sim: host-in-the-loop residual at the paper's period converges as the plant grid is refined") {
     const pide::gains::Config config = paper_config("paper_case_i.conf");
-    double residual[3];
-    const std::size_t grids[3] = {1000, 2000, 4000};
-    for (int k = 0; k < 3; ++k) {
+    double residual[4];
+    const std::size_t grids[4] = {1000, 2000, 4000, 8000};
+    for (int k = 0; k < 4; ++k) {
         RunSettings settings;
         settings.t_end_s = kJustAfterTf;
         settings.plant_grid = grids[k];
         residual[k] = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
     }
-    const double first_change = std::fabs(residual[0] - residual[1]);   // 2.9e-5
-    const double second_change = std::fabs(residual[1] - residual[2]);  // 7.5e-6: second order
-    MESSAGE("changes between successive grids: " << first_change << ", " << second_change);
+    const double first_change = std::fabs(residual[1] - residual[2]);   // 2.1e-5
+    const double second_change = std::fabs(residual[2] - residual[3]);  // 5.9e-6: second order
+    MESSAGE("changes between successive grids: " << std::fabs(residual[0] - residual[1]) << ", " << first_change
+                                                 << ", " << second_change);
     CHECK(second_change < 0.5 * first_change);
-    CHECK(second_change < 0.05 * residual[2]);
-    // No cancellation at one plant step per period (N = 1000): the same residual to 15%.
-    CHECK(residual[0] == doctest::Approx(residual[2]).epsilon(0.15));
+    CHECK(second_change < 0.05 * residual[3]);
+    // No cancellation at one plant step per period (N = 1000): not below the refined residual.
+    CHECK(residual[0] >= residual[3]);
 }
 
 TEST_CASE("sim: host-in-the-loop with a true input delay just off the design value, case (i)") {
@@ -126,8 +128,10 @@ TEST_CASE("sim: host-in-the-loop with a true input delay just off the design val
     const double longer = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
     settings.d1_true_s = 1.0 - 1e-7;
     const double shorter = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
-    CHECK(longer >= 1.0e-3);  // 1.21e-3 measured, converged 1.23e-3 (N = 16000)
-    CHECK(longer <= 1.5e-3);
+    // hold_midpoint reads the tie as the mean of both sides; off the tie it subtracts a half jump
+    // the samples did not see: 1.54e-3 measured (1.21e-3 without hold_midpoint).
+    CHECK(longer >= 1.0e-3);
+    CHECK(longer <= 2.0e-3);
     CHECK(shorter == doctest::Approx(design).epsilon(0.01));
 }
 
