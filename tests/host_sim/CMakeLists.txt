@@ -12,6 +12,12 @@ target_compile_definitions(host_sim_loop_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
 
+# The state-feedback law at the middle of the hold: its parts and its order in the loop.
+pide_add_test(host_sim_hold_midpoint_test SOURCES test_hold_midpoint.cpp LIBS pide::sim)
+target_compile_definitions(host_sim_hold_midpoint_test PRIVATE
+  PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
+
 # Host-in-the-loop: headers generated at build time, pide::Controller<Gains> in the loop.
 pide_generate_gains(sim_case_i_t010_gains CONFIG configs/case_i_t010.conf)
 pide_generate_gains(sim_case_ii_t010_gains CONFIG configs/case_ii_t010.conf)
