@@ -35,10 +35,12 @@ int main() {
         check.add(k, u, expected, (g_controller.last_status().flags & pide::kSafeOutput) != 0);
     }
     std::printf("taps_per_step = %u\n", static_cast<unsigned>(Controller::kTapCount));
-    std::printf("controller_ram = %u bytes (histories %u bytes: %u history words + 3 x %u mirror words)\n",
+    std::printf("controller_ram = %u bytes (histories %u bytes: %u history words, %u half jumps, mirror words of "
+                "%u each ring)\n",
                 static_cast<unsigned>(sizeof(Controller)),
                 static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
-                static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(pide::kRingMirrorWords));
+                static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(Controller::kJumpSlots),
+                static_cast<unsigned>(pide::kRingMirrorWords));
     std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
                 static_cast<unsigned>(Controller::kMultiplyAddCount));

@@ -97,7 +97,8 @@ template <class Scalar>
 inline Scalar select_fallback(std::uint32_t take_fallback, Scalar x, Scalar fallback) noexcept {
     using Bits = typename detail::FloatBits<Scalar>::type;
     const Bits mask = static_cast<Bits>(Bits{0} - static_cast<Bits>(take_fallback));
-    return detail::from_bits<Scalar>(static_cast<Bits>((detail::bits_of(x) & ~mask) | (detail::bits_of(fallback) & mask)));
+    const Bits keep = detail::bits_of(x);
+    return detail::from_bits<Scalar>(static_cast<Bits>(keep ^ ((keep ^ detail::bits_of(fallback)) & mask)));
 }
 
 /// 1 when x is NaN, else 0.

@@ -45,27 +45,42 @@ inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
     return select_fallback(not_finite(z), z, sample);
 }
 
-/// out[j] = samples[j] - h at lag j*stride of the jump ring (slots, head) when the sample is
-/// good, else fallback[j] (already a mean); returns the count of bad samples. A sample is bad
-/// when it is not finite or, with kCheckRange, outside [lo, hi]. out may be fallback.
+namespace detail {
+
+/// One run of copy_jump_corrected: the half jumps at jumps[0], jumps[stride], ...
 template <bool kCheckRange, class Scalar>
-inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
-                                         std::size_t n, const Scalar* jumps, std::size_t head, std::size_t slots,
-                                         std::size_t stride, Scalar lo, Scalar hi) noexcept {
+inline std::uint32_t copy_jump_corrected_run(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
+                                             std::size_t n, const Scalar* jumps, std::size_t stride, Scalar lo,
+                                             Scalar hi) noexcept {
     std::uint32_t bad_count = 0;
-    std::size_t slot = head;
-    for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t j = 0; j < n; ++j, jumps += stride) {
         const Scalar x = samples[j];
-        std::uint32_t bad = 0;
-        if constexpr (kCheckRange)
-            bad = out_of_range(x, lo, hi);
-        else
-            bad = not_finite(x);
-        out[j] = select_fallback(bad, jump_corrected(x, jumps[slot]), fallback[j]);
+        const Scalar z = x - *jumps;  // not finite when x is not (h is finite) or when it overflows
+        std::uint32_t bad = not_finite(z);
+        if constexpr (kCheckRange) bad |= out_of_range(x, lo, hi);
+        out[j] = select_fallback(bad, z, fallback[j]);
         bad_count += bad;
-        slot = jump_slot(slot, stride, slots);
     }
     return bad_count;
+}
+
+}  // namespace detail
+
+/// out[j] = samples[j] - h at lag j*stride of the jump ring (slots, head) when the sample is
+/// good, else fallback[j] (already a mean); returns the count of bad samples. A sample is bad
+/// when it is not finite, when its mean would overflow, or, with kCheckRange, when it is
+/// outside [lo, hi]. out may be fallback. Two runs, before and after the ring's wrap.
+template <bool kCheckRange, class Scalar>
+inline std::uint32_t copy_jump_corrected(const Scalar* samples, const Scalar* fallback, Scalar* out, std::size_t n,
+                                         const Scalar* jumps, std::size_t head, std::size_t slots, std::size_t stride,
+                                         Scalar lo, Scalar hi) noexcept {
+    const std::size_t before_wrap = (slots - head + stride - 1) / stride;
+    const std::size_t first = before_wrap < n ? before_wrap : n;
+    const std::uint32_t bad =
+        detail::copy_jump_corrected_run<kCheckRange>(samples, fallback, out, first, jumps + head, stride, lo, hi);
+    const std::size_t wrapped = first < n ? head + first * stride - slots : 0;
+    return bad + detail::copy_jump_corrected_run<kCheckRange>(samples + first, fallback + first, out + first,
+                                                              n - first, jumps + wrapped, stride, lo, hi);
 }
 
 }  // namespace pide
