@@ -9,7 +9,10 @@
 //   naive:             modulo-indexed rings with the weights recomputed every step;
 //   outlet:            pide::OutletController for the outlet-feedback case (i) at
 //                      T = 0.001 (configs/paper_case_i_outlet.conf): its ns per tap
-//                      over the state step's ns per tap; goal <= 1.1.
+//                      over the state step's ns per tap; goal <= 1.1;
+//   plain:             the same case with the plain state law (hold_midpoint = off,
+//                      bench/firmware/case_i_plain.conf): the state step's ns per tap
+//                      over the plain step's; goal <= 1.1.
 // Best of 41 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
@@ -24,6 +27,7 @@
 #include "pide/quadrature.hpp"
 #include "pide_bench_gains.hpp"
 #include "pide_bench_outlet_gains.hpp"
+#include "pide_bench_plain_gains.hpp"
 
 namespace {
 
@@ -34,6 +38,8 @@ constexpr std::size_t kTaps = Controller::kTapCount;
 constexpr std::size_t kSampleSets = 64;
 using OutletController = pide::OutletController<pide_case_i_outlet::Gains, float>;
 constexpr std::size_t kOutletTaps = OutletController::kTapCount;
+using PlainController = pide::Controller<pide_case_i_plain::Gains, float>;
+static_assert(!pide_case_i_plain::Gains::hold_midpoint && Gains::hold_midpoint);
 
 // Best of several rounds; the kernels are interleaved round by round so that
 // a busy machine slows all of them alike.
@@ -128,15 +134,17 @@ int main() {
     static Controller controller;
     static NaiveController naive;
     static OutletController outlet;
+    static PlainController plain;
     volatile float sink = 0.0f;
     const std::size_t calls = 5000;
     // Warm the rings past their length so that every split position occurs.
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
+    for (std::size_t i = 0; i < 4000; ++i) sink = sink + plain.step(samples[i % kSampleSets]);
     for (std::size_t i = 0; i < 2 * kOutletTaps; ++i) sink = sink + outlet.step(samples[i % kSampleSets][kSensors - 1]);
     // Same work per call as the state step: its step costs kTaps / kOutletTaps outlet steps.
     const std::size_t outlet_calls = calls * kTaps / kOutletTaps;
 
-    Timing step, limit, serial, slow, outlet_step;
+    Timing step, limit, serial, slow, outlet_step, plain_step;
     for (int round = 0; round < 41; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
         limit.add(ns_per_call(
@@ -151,6 +159,8 @@ int main() {
                 sink = sink + plain_dot(a.data(), b.data(), kTaps);
             },
             calls));
+        plain_step.add(
+            ns_per_call([&](std::size_t i) { sink = sink + plain.step(samples[i % kSampleSets]); }, calls));
         slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
         outlet_step.add(ns_per_call(
             [&](std::size_t i) { sink = sink + outlet.step(samples[i % kSampleSets][i % kSensors]); }, outlet_calls));
@@ -177,5 +187,10 @@ int main() {
     std::printf("controller_step_per_tap = %.4f ns/tap\n", step_per_tap);
     std::printf("outlet_step_per_tap = %.4f ns/tap\n", outlet_per_tap);
     std::printf("outlet_over_state_per_tap = %.3f ratio (goal <= 1.1)\n", outlet_per_tap / step_per_tap);
+    const double plain_per_tap = plain_step.best_ns / static_cast<double>(PlainController::kTapCount);
+    std::printf("plain_taps = %zu taps\n", PlainController::kTapCount);
+    std::printf("plain_step = %.1f ns\n", plain_step.best_ns);
+    std::printf("plain_step_per_tap = %.4f ns/tap\n", plain_per_tap);
+    std::printf("state_over_plain_per_tap = %.3f ratio (goal <= 1.1)\n", step_per_tap / plain_per_tap);
     return 0;
 }
