@@ -1,19 +1,26 @@
 // gains_gen's command: plant configuration -> constexpr gains header (+ CSV tables, JSON report, C interface).
 //
 // The configuration is read and its table budget checked (before the kernel
-// solve); everything is computed in memory; then each output is written to a
-// temporary and renamed. On any failure every requested output is removed,
-// so no partial or stale file survives an error. Before anything is read,
-// outputs that exist and are not regular files (a FIFO, a device such as
-// /dev/null, a directory) are refused; the configuration is then read once,
-// and before anything is removed, outputs that are an input (the
-// configuration or a table file it names) or another output are refused:
-// removing or replacing them would destroy the input.
+// solve); everything is computed in memory; then the outputs replace the earlier
+// ones as one journaled commit (pide/gains/commit_journal.hpp; journal
+// HEADER.journal): every file is written as a scratch file beside its target, the
+// journal is written, the earlier CSV files the new set does not have are
+// removed, the files are renamed into place with the header last, the journal is
+// removed. On any failure every requested output is removed (a commit of
+// removals, the header last), so no partial or stale file survives an error.
+// Each run first finishes a commit a killed run left (its journal) and removes
+// the scratch files of its outputs that a killed run left; --repair does only
+// that. Before anything is read, outputs that exist and are not regular files
+// (a FIFO, a device such as /dev/null, a directory) are refused; the
+// configuration is then read once, and before anything is removed, outputs that
+// are an input (the configuration or a table file it names) or another output
+// are refused: removing or replacing them would destroy the input.
 #include "pide/gains_cli/app.hpp"
 
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -132,23 +139,120 @@ std::string output_collision(const cli::Options& options, const std::vector<Outp
     return {};
 }
 
-void remove_outputs(const std::vector<Output>& outputs) {
-    for (const auto& [option, path] : outputs) {
-        std::error_code ignored;
-        if (std::filesystem::is_regular_file(path, ignored)) std::filesystem::remove(path, ignored);
+std::filesystem::path journal_path(const cli::Options& options) {
+    std::filesystem::path journal = options.header_path;
+    journal += ".journal";
+    return journal;
+}
+
+bool is_plain_file(const std::filesystem::path& path) {
+    std::error_code ignored;
+    return std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ignored));
+}
+
+/// Replaces or removes outputs as one journaled commit, under the lock of the journal's folder.
+void commit_outputs(const cli::Options& options, const gains::CommitPlan& plan) {
+    if (plan.removals.empty() && plan.renames.empty()) return;
+    const gains::DirectoryLock lock(journal_path(options).parent_path());
+    gains::commit_with_journal(journal_path(options), plan);
+}
+
+/// Finishes the commit a killed run left and removes the scratch files of these outputs
+/// that killed runs left; returns a line for each thing done.
+std::vector<std::string> recover_outputs(const cli::Options& options, const std::vector<Output>& outputs) {
+    std::vector<std::string> notes;
+    const std::filesystem::path journal = journal_path(options);
+    std::map<std::filesystem::path, std::vector<std::string>> prefixes;
+    prefixes[journal.parent_path()].push_back(journal.filename().string() + ".tmp-");
+    for (const Output& output : outputs)
+        prefixes[output.path.parent_path()].push_back(output.path.filename().string() + ".tmp-");
+    std::error_code error;
+    std::optional<gains::DirectoryLock> lock;
+    if (std::filesystem::is_directory(journal.parent_path().empty() ? "." : journal.parent_path(), error))
+        lock.emplace(journal.parent_path());
+    if (auto completed = gains::complete_interrupted_commit(journal)) notes.push_back(std::move(*completed));
+    for (const auto& [dir, names] : prefixes) {
+        const std::vector<std::string> removed = gains::remove_abandoned_scratch(dir, names);
+        for (const std::string& name : removed)
+            notes.push_back("removed the scratch file '" + (dir / name).string() + "' of a killed run");
+    }
+    return notes;
+}
+
+void remove_outputs(const cli::Options& options, const std::vector<Output>& outputs) {
+    gains::CommitPlan plan;
+    for (auto it = outputs.rbegin(); it != outputs.rend(); ++it)  // the header (first) last
+        if (is_plain_file(it->path)) plan.removals.push_back(it->path);
+    try {
+        commit_outputs(options, plan);
+    } catch (const gains::OutputError&) {
+        // The error being reported is the run's; a removal that failed leaves that file.
     }
 }
 
-int fail(std::ostream& err, const std::vector<Output>& outputs, const std::string& message, int exit_code) {
-    remove_outputs(outputs);
+int fail(std::ostream& err, const cli::Options& options, const std::vector<Output>& outputs,
+         const std::string& message, int exit_code) {
+    remove_outputs(options, outputs);
     err << "gains_gen: error: " << message << '\n';
     return exit_code;
+}
+
+/// The CSV files of an earlier set that this set does not write (the other feedback's).
+std::vector<std::filesystem::path> stale_csv_files(const cli::Options& options,
+                                                   const std::vector<std::pair<std::string, std::string>>& written) {
+    std::vector<std::filesystem::path> stale;
+    if (!options.csv_directory) return stale;
+    for (const std::string& name : gains::csv_file_names()) {
+        bool kept = false;
+        for (const auto& file : written) kept = kept || file.first == name;
+        const std::filesystem::path path = std::filesystem::path(*options.csv_directory) / name;
+        if (!kept && is_plain_file(path)) stale.push_back(path);
+    }
+    return stale;
+}
+
+/// Writes every file as a scratch file (the header last), then commits them.
+void write_outputs(const cli::Options& options, const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                   std::vector<std::filesystem::path> stale) {
+    gains::CommitPlan plan;
+    plan.removals = std::move(stale);
+    try {
+        for (const auto& [path, text] : files) plan.renames.push_back({gains::write_scratch_file(path, text), path});
+    } catch (const gains::OutputError&) {
+        for (const gains::FileRename& rename : plan.renames) {
+            std::error_code ignored;
+            std::filesystem::remove(rename.scratch, ignored);
+            gains::release_scratch(rename.scratch);
+        }
+        throw;
+    }
+    commit_outputs(options, plan);
+}
+
+int repair(const cli::Options& options, const std::vector<Output>& outputs, std::ostream& out, std::ostream& err) {
+    std::vector<std::string> notes;
+    try {
+        notes = recover_outputs(options, outputs);
+    } catch (const gains::OutputError& error) {
+        err << "gains_gen: error: " << error.what() << '\n';
+        return cli::kExitUsage;
+    }
+    for (const std::string& note : notes) out << "gains_gen: repaired: " << note << '\n';
+    if (notes.empty()) out << "gains_gen: nothing to repair for " << options.header_path << '\n';
+    return cli::kExitOk;
 }
 
 int run_options(const cli::Options& options, std::ostream& out, std::ostream& err) {
     const auto outputs = requested_outputs(options);
     if (const std::string problem = output_kind_problem(options, outputs); !problem.empty()) {
         err << "gains_gen: error: " << problem << '\n';
+        return cli::kExitUsage;
+    }
+    if (options.repair) return repair(options, outputs, out, err);
+    try {
+        for (const std::string& note : recover_outputs(options, outputs)) out << "gains_gen: recovered: " << note << '\n';
+    } catch (const gains::OutputError& error) {
+        err << "gains_gen: error: " << error.what() << '\n';
         return cli::kExitUsage;
     }
     // The configuration is read once: the guard and the parser see the same bytes.
@@ -165,40 +269,47 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
         err << "gains_gen: error: " << collision << '\n';
         return cli::kExitUsage;
     }
-    if (read_error) return fail(err, outputs, *read_error, cli::kExitUsage);
+    if (read_error) return fail(err, options, outputs, *read_error, cli::kExitUsage);
     gains::Config config;
     try {
         config = gains::parse_config(text, options.config_path);
         gains::check_table_budget(config);
     } catch (const gains::ConfigError& error) {
-        return fail(err, outputs, error.what(), cli::kExitUsage);
+        return fail(err, options, outputs, error.what(), cli::kExitUsage);
     }
     if (options.c_header_path)
         if (const std::string problem = cli::c_api_problem(options, config); !problem.empty())
-            return fail(err, outputs, problem, cli::kExitUsage);
-    std::vector<std::pair<std::filesystem::path, std::string>> files;
+            return fail(err, options, outputs, problem, cli::kExitUsage);
+    std::vector<std::pair<std::filesystem::path, std::string>> files;  // the header last
+    std::vector<std::filesystem::path> stale;
     std::string summary;
     try {
         const gains::Generated generated = gains::generate(config, options.csv_directory.has_value());
-        files.emplace_back(options.header_path, gains::header_text(generated));
+        if (options.csv_directory) {
+            auto csv = gains::csv_files(generated);
+            stale = stale_csv_files(options, csv);
+            for (auto& [name, text] : csv)
+                files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
+        }
         if (options.report_path) files.emplace_back(*options.report_path, gains::report_json(generated));
         if (options.c_header_path)
             for (auto& file : cli::c_api_outputs(options, generated)) files.push_back(std::move(file));
-        if (options.csv_directory)
-            for (auto& [name, text] : gains::csv_files(generated))
-                files.emplace_back(std::filesystem::path(*options.csv_directory) / name, std::move(text));
+        files.emplace_back(options.header_path, gains::header_text(generated));
         summary = gains::generation_summary(generated);
     } catch (const gains::NumericalError& error) {
-        return fail(err, outputs, error.what(), cli::kExitNumerical);
+        return fail(err, options, outputs, error.what(), cli::kExitNumerical);
     } catch (const gains::ConfigError& error) {
-        return fail(err, outputs, error.what(), cli::kExitUsage);
+        return fail(err, options, outputs, error.what(), cli::kExitUsage);
     } catch (const std::exception& error) {
-        return fail(err, outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
+        return fail(err, options, outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
     }
     try {
-        for (const auto& [path, text] : files) gains::write_file_atomic(path, text);
+        write_outputs(options, files, std::move(stale));
+    } catch (const gains::IncompleteCommit& error) {
+        err << "gains_gen: error: " << error.what() << '\n';  // the journal finishes it: nothing is removed
+        return cli::kExitUsage;
     } catch (const gains::OutputError& error) {
-        return fail(err, outputs, error.what(), cli::kExitUsage);
+        return fail(err, options, outputs, error.what(), cli::kExitUsage);
     }
     out << "gains_gen: wrote " << options.header_path << " (" << summary << ")\n";
     return cli::kExitOk;

@@ -5,6 +5,7 @@ namespace pide::gains_cli {
 const char* usage_text() {
     return "usage: gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]\n"
            "                 [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]\n"
+           "       gains_gen --repair --out HEADER [the other outputs' options]\n"
            "       gains_gen --help | --version\n"
            "  --config FILE    plant configuration (key = value lines)\n"
            "  --out HEADER     the constexpr gains header to write\n"
@@ -15,6 +16,8 @@ const char* usage_text() {
            "  --c-source FILE  and its C++ source (includes HEADER and pide/controller.hpp)\n"
            "  --c-prefix NAME  prefix of its functions (NAME_step) and macros (NAME_SENSOR_COUNT, upper case);\n"
            "                   default: the configuration's namespace with '::' as '_'\n"
+           "  --repair         only finish the commit of a killed run (HEADER.journal) and remove\n"
+           "                   the scratch files of these outputs (every run does this first)\n"
            "  --version        print gains_gen's version\n"
            "exit codes: 0 ok, 2 usage or configuration error, 3 numerical failure\n";
 }
@@ -32,6 +35,11 @@ Options parse_options(const std::vector<std::string>& arguments) {
             options.version = true;
             continue;
         }
+        if (option == "--repair") {
+            if (options.repair) throw UsageError("option '--repair' given twice");
+            options.repair = true;
+            continue;
+        }
         std::optional<std::string>* target = nullptr;
         if (option == "--config") target = &config;
         else if (option == "--out") target = &header;
@@ -47,13 +55,15 @@ Options parse_options(const std::vector<std::string>& arguments) {
         *target = arguments[++i];
     }
     if (options.help || options.version) return options;
-    if (!config) throw UsageError("missing --config FILE");
+    if (!config && !options.repair) throw UsageError("missing --config FILE");
     if (!header) throw UsageError("missing --out HEADER");
+    if (options.repair && (config || options.c_prefix))
+        throw UsageError(std::string("--repair takes the outputs only, not ") + (config ? "--config" : "--c-prefix"));
     if (options.c_header_path.has_value() != options.c_source_path.has_value())
         throw UsageError(options.c_header_path ? "--c-header needs --c-source FILE" : "--c-source needs --c-header FILE");
     if (options.c_prefix && !options.c_header_path)
         throw UsageError("--c-prefix needs --c-header FILE and --c-source FILE");
-    options.config_path = *config;
+    options.config_path = config.value_or("");
     options.header_path = *header;
     return options;
 }

@@ -2,6 +2,7 @@
 //
 //     gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]
 //               [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]
+//     gains_gen --repair --out HEADER [--csv DIR] [--report FILE.json] [--c-header FILE.h --c-source FILE.cpp]
 //     gains_gen --help | --version
 //
 // Exit codes: 0 success, 2 usage, configuration or output error, 3 numerical failure.
@@ -24,6 +25,7 @@ struct Options {
     std::optional<std::string> c_header_path;  ///< with c_source_path: the C interface
     std::optional<std::string> c_source_path;
     std::optional<std::string> c_prefix;       ///< default: pide::gains::default_c_prefix
+    bool repair = false;  ///< only finish an interrupted commit and remove scratch files
     bool help = false;
     bool version = false;
 };

@@ -21,6 +21,7 @@ int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostr
             case Mode::paper: return run_paper_mode(options, out);
             case Mode::verify: return run_verify(options, out);
             case Mode::sweep: return run_sweep(options, out);
+            case Mode::repair: return run_repair(options, out);
         }
         return exit_failure;
     } catch (const UsageError& e) {

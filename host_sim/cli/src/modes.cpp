@@ -102,11 +102,13 @@ int run_single(const Options& options, std::ostream& out) {
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
+    std::vector<std::string> notes;
     std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                           ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
                           (options.faults ? ", with faults" : "");
     if (options.noise_sigma) caption.append(", outlet noise ").append(compact_number(*options.noise_sigma));
-    OutputSet files(options.out);
+    OutputSet files(options.out, &notes);
+    print_notes(out, notes);
     const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption, options.scenario,
                                                  options.faults ? options.faults->text : std::string());
     files.commit();
@@ -123,13 +125,26 @@ int run_single(const Options& options, std::ostream& out) {
 
 int run_paper_mode(const Options& options, std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
-    OutputSet files(options.out);
+    std::vector<std::string> notes;
+    OutputSet files(options.out, &notes);
+    print_notes(out, notes);
     run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out);
     files.commit();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "
         << compact_number(seconds, 3) << " s)\n";
     return exit_ok;
+}
+
+int run_repair(const Options& options, std::ostream& out) {
+    const std::vector<std::string> notes = repair_output_dir(options.out);
+    for (const std::string& note : notes) out << "host_sim: repaired: " << note << "\n";
+    if (notes.empty()) out << "host_sim: nothing to repair in " << options.out.string() << "\n";
+    return exit_ok;
+}
+
+void print_notes(std::ostream& out, const std::vector<std::string>& notes) {
+    for (const std::string& note : notes) out << "host_sim: recovered: " << note << "\n";
 }
 
 int run_verify(const Options& options, std::ostream& out) {

@@ -136,7 +136,8 @@ const std::map<std::string_view, Flag>& valued_options() {
 
 const std::map<std::string_view, Mode>& mode_options() {
     static const std::map<std::string_view, Mode> table{
-        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--help", Mode::help},
+        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--repair", Mode::repair},
+        {"--help", Mode::help},
         {"-h", Mode::help}, {"--version", Mode::version}};
     return table;
 }
@@ -147,6 +148,7 @@ std::string_view mode_name(Mode mode) {
         case Mode::paper: return "--paper";
         case Mode::verify: return "--verify";
         case Mode::sweep: return "--sweep";
+        case Mode::repair: return "--repair";
         case Mode::help: return "--help";
         case Mode::version: return "--version";
     }
@@ -160,6 +162,7 @@ bool accepts(Mode mode, Flag flag) {
             return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
                    flag != Flag::periods;
         case Mode::paper: return flag == Flag::out || flag == Flag::configs;
+        case Mode::repair: return flag == Flag::out;
         case Mode::verify:
             return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
         case Mode::sweep:
@@ -331,7 +334,8 @@ Options parse_options(std::span<const std::string_view> args) {
             if (options.seed && !options.noise_sigma)
                 throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
             break;
-        case Mode::paper: require(Flag::out, "--out"); break;
+        case Mode::paper:
+        case Mode::repair: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
         case Mode::sweep:
             require(Flag::config, "--config");
@@ -379,6 +383,9 @@ std::string usage_text() {
   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]
            [--periods p1,p2,...] [--t-end T] [--seed S]
       growth rate over true-delay offsets: DIR/sweep.csv and sweep*.svg
+  host_sim --repair --out DIR
+      only finish the commit of a killed host_sim in DIR (DIR/.host_sim-journal)
+      and remove its scratch folders; every mode that writes DIR does this first
   host_sim --help | --version
 exit status: 0 ok, 2 usage, configuration or output error, 3 verification
 rejected or numerical failure, 4 verification inconclusive, 1 any other failure

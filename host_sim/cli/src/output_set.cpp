@@ -1,14 +1,15 @@
 #include "pide/cli/output_set.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <set>
 #include <system_error>
 #include <utility>
 
 #include "pide/gains/atomic_file.hpp"
+#include "pide/gains/commit_journal.hpp"
+#include "pide/gains/interrupt_cleanup.hpp"
+#include "pide/gains/output_steps.hpp"
+#include "pide/gains/scratch_files.hpp"
 
 namespace pide::cli {
 
@@ -16,38 +17,49 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::atomic<unsigned long> scratch_counter{0};
-
-std::string scratch_suffix() {
-    return std::to_string(::getpid()) + "-" + std::to_string(scratch_counter++);
-}
+constexpr const char* kStagingPrefix = ".host_sim-new-";
+constexpr const char* kJournalName = ".host_sim-journal";
 
 [[noreturn]] void fail(const fs::path& path, const std::string& reason) {
     throw pide::gains::OutputError("cannot write '" + path.string() + "': " + reason);
 }
 
-bool is_there(const fs::path& path) {
-    std::error_code error;
-    return fs::exists(fs::symlink_status(path, error));
-}
-
 }  // namespace
 
-OutputSet::OutputSet(fs::path dir) : dir_(std::move(dir)) {
+std::vector<std::string> repair_output_dir(const fs::path& dir) {
+    std::vector<std::string> notes;
     std::error_code error;
-    fs::create_directories(dir_, error);
-    if (error) fail(dir_, error.message());
-    const std::string suffix = scratch_suffix();
-    staging_ = dir_ / (".host_sim-new-" + suffix);
-    aside_ = dir_ / (".host_sim-old-" + suffix);
+    if (!fs::is_directory(dir, error)) return notes;
+    const pide::gains::DirectoryLock lock(dir);
+    if (auto completed = pide::gains::complete_interrupted_commit(dir / kJournalName)) notes.push_back(*completed);
+    const std::vector<std::string> prefixes{kStagingPrefix, ".host_sim-old-", std::string(kJournalName) + ".tmp-"};
+    for (const std::string& name : pide::gains::remove_abandoned_scratch(dir, prefixes))
+        notes.push_back("removed '" + (dir / name).string() + "', left by a killed run");
+    return notes;
+}
+
+OutputSet::OutputSet(fs::path dir, std::vector<std::string>* notes) : dir_(std::move(dir)) {
+    pide::gains::create_output_directories(dir_, dir_);
+    std::vector<std::string> repaired = repair_output_dir(dir_);
+    if (notes) notes->insert(notes->end(), repaired.begin(), repaired.end());
+    staging_ = dir_ / (kStagingPrefix + pide::gains::scratch_tag());
+    const pide::gains::ScratchGuard guard;
+    pide::gains::register_scratch(staging_);
+    std::error_code error;
     fs::create_directory(staging_, error);
-    if (error) fail(dir_, error.message());
+    if (error) {
+        pide::gains::release_scratch(staging_);
+        fail(dir_, error.message());
+    }
+    pide::gains::output_step();
 }
 
 OutputSet::~OutputSet() {
+    if (keep_staging_) return;
+    const pide::gains::ScratchGuard guard;
     std::error_code error;
-    fs::remove_all(staging_, error);
-    if (!keep_aside_) fs::remove_all(aside_, error);
+    if (fs::remove_all(staging_, error) > 0) pide::gains::output_step();
+    pide::gains::release_scratch(staging_);
 }
 
 void OutputSet::claim(std::function<bool(const std::string& file_name)> claims) {
@@ -94,53 +106,22 @@ void OutputSet::commit() {
             fail(dir_ / relative, "a folder of that name is in the way" + untouched);
     }
 
-    struct Move {
-        fs::path from, to;
-    };
-    std::vector<Move> moves;
-    std::vector<fs::path> created;  // folders made for the moves, innermost last
-    const auto make_parents = [&](const fs::path& path) {
-        std::vector<fs::path> missing;
-        for (fs::path folder = path.parent_path(); !folder.empty() && !is_there(folder); folder = folder.parent_path())
-            missing.push_back(folder);
-        for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-            if (!fs::create_directory(*it, error) && error) return false;
-            created.push_back(*it);
+    pide::gains::CommitPlan plan;
+    for (const fs::path& name : stale) plan.removals.push_back(dir_ / name);
+    for (const fs::path& relative : written) plan.renames.push_back({staging_ / relative, dir_ / relative});
+    {
+        const pide::gains::DirectoryLock lock(dir_);
+        try {
+            pide::gains::commit_with_journal(dir_ / kJournalName, plan);
+        } catch (const pide::gains::IncompleteCommit&) {
+            keep_staging_ = true;  // its files are the journal's to move
+            pide::gains::release_scratch(staging_);
+            throw;
         }
-        return true;
-    };
-    const auto move = [&](const fs::path& from, const fs::path& to) {
-        if (!make_parents(to)) return false;
-        fs::rename(from, to, error);
-        if (error) return false;
-        moves.push_back({from, to});
-        return true;
-    };
-    const auto undo = [&](const fs::path& failed) {
-        const std::string reason = error.message();
-        std::size_t lost = 0;
-        for (auto it = moves.rbegin(); it != moves.rend(); ++it) {
-            std::error_code back;
-            fs::rename(it->to, it->from, back);
-            if (back) ++lost;
-        }
-        for (auto it = created.rbegin(); it != created.rend(); ++it) {
-            std::error_code ignored;
-            fs::remove(*it, ignored);  // only when empty
-        }
-        if (lost == 0) fail(failed, reason + untouched);
-        keep_aside_ = true;
-        fail(failed, reason + "; " + std::to_string(lost) + " earlier files could not be put back, they are in " +
-                         aside_.string());
-    };
-
-    for (const std::vector<fs::path>* names : {&written, &stale})
-        for (const fs::path& relative : *names)
-            if (is_there(dir_ / relative) && !move(dir_ / relative, aside_ / relative)) undo(dir_ / relative);
-    for (const fs::path& relative : written)
-        if (!move(staging_ / relative, dir_ / relative)) undo(dir_ / relative);
-    fs::remove_all(aside_, error);
-    fs::remove_all(staging_, error);
+    }
+    const pide::gains::ScratchGuard guard;
+    if (fs::remove_all(staging_, error) > 0) pide::gains::output_step();  // its empty folders
+    pide::gains::release_scratch(staging_);
 }
 
 }  // namespace pide::cli

@@ -66,7 +66,9 @@ int run_sweep(const Options& options, std::ostream& out) {
     }
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;
-    OutputSet files(options.out);
+    std::vector<std::string> notes;
+    OutputSet files(options.out, &notes);
+    print_notes(out, notes);
     files.claim(is_sweep_file);
     pide::gains::write_file_atomic(files.staging() / "sweep.csv", sweep_csv(result));
     const std::vector<SweepPlot> plots = sweep_plots(result, options.config.filename().string(), accept_below);

@@ -6,6 +6,7 @@
 //                                             max(60, 3 t_F, 8 windows); exit 4 inconclusive)
 //   sweep       --sweep --config --out      (offsets default: -0.2:0.2:5 on both delays,
 //                                            t_end = horizon per point, default as verify)
+//   repair      --repair --out              (finish an interrupted commit, remove scratch folders)
 #pragma once
 
 #include <iosfwd>
@@ -20,6 +21,9 @@
 
 namespace pide::cli {
 
+/// The lines "host_sim: recovered: ..." for what OutputSet's repair of DIR did.
+void print_notes(std::ostream& out, const std::vector<std::string>& notes);
+
 /// Default run length for a scenario when --t-end is not given.
 double default_t_end_s(pide::sim::Scenario scenario);
 
@@ -30,6 +34,7 @@ int run_single(const Options& options, std::ostream& out);
 int run_paper_mode(const Options& options, std::ostream& out);
 int run_verify(const Options& options, std::ostream& out);
 int run_sweep(const Options& options, std::ostream& out);
+int run_repair(const Options& options, std::ostream& out);
 
 /// The line --verify and --sweep print when the configuration's saturation was not applied
 /// ("saturation = not applied: the verdict is on the linear loop ...").

@@ -7,6 +7,7 @@
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
 //            [--d2-offsets a:b:n] [--periods p1,p2,...] [--t-end T] [--seed S]
+//   host_sim --repair --out DIR
 //   host_sim --help | --version
 //
 // Every option takes its value as the next argument or after '='
@@ -45,7 +46,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-enum class Mode { run, paper, verify, sweep, help, version };
+enum class Mode { run, paper, verify, sweep, repair, help, version };
 
 /// Largest --t-end [s].
 inline constexpr double kMaxTEnd = 1e5;

@@ -1,0 +1,17 @@
+// Durable writes for the output stage (POSIX): a file's bytes and a folder's entries
+// reach the disk before the step that relies on them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace pide::gains::detail {
+
+/// Creates path (which must not exist), writes contents and syncs it; the reason on failure, empty on success.
+std::string write_synced_new_file(const std::filesystem::path& path, std::string_view contents);
+
+/// Syncs a folder's entries (after a rename or removal in it); best effort.
+void sync_directory(const std::filesystem::path& dir);
+
+}  // namespace pide::gains::detail
