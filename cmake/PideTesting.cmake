@@ -1,6 +1,8 @@
 # Test registration shared by every part (doctest from Debian's doctest-dev).
-#   pide_add_test(<name> SOURCES <files...> LIBS <targets...> [PREFIX "<part>: "])
-# builds one doctest executable and registers each TEST_CASE with ctest.
+#   pide_add_test(<name> SOURCES <files...> LIBS <targets...> [PREFIX "<part>: "]
+#                 [PROPERTIES <ctest properties of every test case...>])
+# builds one doctest executable and registers each TEST_CASE with ctest. A test case
+# whose name holds ';' fails the build (PideCheckTestNames.cmake): ctest would cut it.
 find_package(doctest REQUIRED)
 include(doctest)
 
@@ -13,9 +15,13 @@ target_compile_definitions(pide_doctest_main PUBLIC DOCTEST_CONFIG_SUPER_FAST_AS
 target_compile_options(pide_doctest_main PRIVATE -Wall -Wextra ${PIDE_WERROR})
 
 function(pide_add_test name)
-  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pide_doctest_main ${ARG_LIBS})
   pide_host_options(${name})
-  doctest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" ADD_LABELS 0)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:${name}>
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/PideCheckTestNames.cmake
+    VERBATIM)
+  doctest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" ADD_LABELS 0 PROPERTIES ${ARG_PROPERTIES})
 endfunction()

@@ -187,3 +187,17 @@ add_test(NAME gains_gen_fuzz_compile
           -DHEADERS_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/headers -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.cmake)
 set_tests_properties(gains_gen_fuzz_compile PROPERTIES FIXTURES_REQUIRED gains_gen_fuzz_headers)
 set_property(TEST gains_gen_namespace_compile gains_gen_fuzz_compile APPEND PROPERTY LABELS compile)
+
+# gains_gen killed (SIGKILL) at every step of its output stage, and its repair killed at
+# every step, the sets checked file by file; SIGINT and SIGTERM at every step
+# (tests/support/kill_points.hpp). gains_gen_kill_compile compiles the sets it kept.
+pide_add_test(gains_gen_kill_test PREFIX "gains_gen: " SOURCES test_kill.cpp
+  PROPERTIES FIXTURES_SETUP gains_gen_kill_sets TIMEOUT 300)
+target_include_directories(gains_gen_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(gains_gen_kill_test PRIVATE PIDE_KILL_GAINS_GEN="$<TARGET_FILE:gains_gen>"
+  PIDE_KILL_SETS_DIR="${CMAKE_CURRENT_BINARY_DIR}/kill_sets")
+add_dependencies(gains_gen_kill_test gains_gen)
+add_test(NAME gains_gen_kill_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DKILL_SETS_DIR=${CMAKE_CURRENT_BINARY_DIR}/kill_sets -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kill_sets.cmake)
+set_tests_properties(gains_gen_kill_compile PROPERTIES FIXTURES_REQUIRED gains_gen_kill_sets LABELS compile)

@@ -73,7 +73,10 @@ ScratchGuard::ScratchGuard() {
 }
 
 ScratchGuard::~ScratchGuard() {
-    if (--guard_depth == 0) registry().sections.unlock_shared();
+    if (--guard_depth > 0) return;
+    Registry& r = registry();
+    r.sections.unlock_shared();
+    if (r.interrupted) wait_for_the_end();  // the cleanup thread stops the process by the signal
 }
 
 void register_scratch(const std::filesystem::path& path) {
@@ -93,6 +96,8 @@ bool is_registered_scratch(const std::filesystem::path& path) {
     std::lock_guard lock(r.paths_mutex);
     return r.paths.count(key_of(path)) != 0;
 }
+
+bool interrupt_received() { return registry().interrupted; }
 
 void install_interrupt_cleanup() {
     sigset_t signals;

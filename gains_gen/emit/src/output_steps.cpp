@@ -4,8 +4,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
+
+#include "pide/gains/interrupt_cleanup.hpp"
 
 namespace pide::gains {
 
@@ -36,7 +40,12 @@ std::atomic<long long> steps_taken{0};
 
 void output_step() {
     static const KillHook hook = read_kill_hook();
-    if (++steps_taken == hook.after_step) ::kill(::getpid(), hook.signal);
+    if (++steps_taken != hook.after_step) return;
+    ::kill(::getpid(), hook.signal);
+    // SIGINT, SIGTERM go to the cleanup thread: wait until it has them, so that the
+    // process stops at the end of this section, not some steps later.
+    for (int waited_ms = 0; waited_ms < 5000 && !interrupt_received(); ++waited_ms)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 }  // namespace pide::gains

@@ -53,6 +53,7 @@ std::vector<std::string> remove_abandoned_scratch(const std::filesystem::path& d
     for (std::filesystem::directory_iterator it(listed, error), end; !error && it != end; it.increment(error))
         names.push_back(it->path().filename().string());
     std::sort(names.begin(), names.end());
+    const ScratchGuard guard;
     for (const std::string& name : names)
         for (const std::string& prefix : prefixes)
             if (is_abandoned_scratch(dir, name, prefix)) {

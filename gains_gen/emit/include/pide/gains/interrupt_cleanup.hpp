@@ -5,7 +5,8 @@
 // waits for them. On a signal it
 //
 //     1. stops new ScratchGuard sections (they wait for the end of the process),
-//     2. waits for the running ones (a file being written, a whole commit),
+//     2. waits for the running ones (a file being written, a whole commit; a thread
+//        leaving one then waits too, so the process never exits normally instead),
 //     3. removes every registered scratch path (files, or folders with their contents),
 //     4. restores the default action and re-raises the signal (the exit status says so).
 //
@@ -35,5 +36,9 @@ void release_scratch(const std::filesystem::path& path);
 bool is_registered_scratch(const std::filesystem::path& path);
 
 void install_interrupt_cleanup();
+
+/// Whether the cleanup thread has received SIGINT or SIGTERM (it then waits for the
+/// running sections and stops the process).
+bool interrupt_received();
 
 }  // namespace pide::gains

@@ -7,7 +7,9 @@
 //     PIDE_TEST_KILL_AFTER_STEP=N     the process signals itself right after its N-th step
 //     PIDE_TEST_KILL_SIGNAL=KILL|INT|TERM   the signal (default KILL)
 //
-// and walk N = 1, 2, ... until a run finishes; nothing else sets them.
+// and walk N = 1, 2, ... until a run finishes; nothing else sets them. With INT or TERM
+// the step waits until the cleanup thread has the signal (interrupt_cleanup.hpp), so the
+// process stops at the end of the section that step is in.
 #pragma once
 
 namespace pide::gains {
