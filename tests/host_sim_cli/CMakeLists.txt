@@ -10,6 +10,16 @@ target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs"
   PIDE_CLI_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
+# host_sim killed (SIGKILL) at every step of its output stage, and its repair killed at
+# every step, DIR checked file by file; SIGINT and SIGTERM at every step of a run and on
+# --paper (tests/support/kill_points.hpp).
+pide_add_test(host_sim_kill_test PREFIX "host_sim: " SOURCES test_kill.cpp PROPERTIES TIMEOUT 300)
+target_include_directories(host_sim_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(host_sim_kill_test PRIVATE PIDE_KILL_HOST_SIM="$<TARGET_FILE:host_sim>"
+  PIDE_KILL_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_KILL_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs")
+add_dependencies(host_sim_kill_test host_sim)
+
 # The executable itself: exit code and a regular expression on its output.
 function(host_sim_expect name code regex)
   add_test(NAME "host_sim exe: ${name}"
