@@ -130,7 +130,7 @@ TEST_CASE("messages: echoed values are cut to about 80 characters") {
     CHECK(contains(config_error(kPaper + "grid = " + std::string(80, '9') + "\n"), "value '" + std::string(80, '9') + "': "));
 }
 
-TEST_CASE("messages: JSON strings are valid UTF-8; each byte that is not UTF-8 becomes \\u00XX") {
+TEST_CASE("messages: JSON strings are valid UTF-8, and each byte that is not UTF-8 becomes \\u00XX") {
     using pide::gains::json_string;
     CHECK(json_string("plain") == "\"plain\"");
     CHECK(json_string("caf\xC3\xA9 \xE2\x88\x92 \xF0\x9F\x98\x80") == "\"caf\xC3\xA9 \xE2\x88\x92 \xF0\x9F\x98\x80\"");

@@ -72,6 +72,9 @@ host_sim_expect("outlet feedback refuses the nominal law" 2
 host_sim_expect("outlet feedback with noise" 0 "wrote .*trace.csv"
                 --config ${outlet_cfg} --scenario compensated --t-end 2 --noise 1e-3 --seed 5 --out ${out}/outlet_noise)
 host_sim_expect("outlet feedback verified" 0 "accepted" --verify --config ${outlet_cfg})
+host_sim_expect("sweep period off the outlet observer grid" 2
+                "option --periods: value '0.03': .*paper_case_i_outlet.conf has feedback = outlet, and at this period .*the nearest usable periods are 0.03030303[0-9]* [(]1/33[)] and 0.02941176[0-9]* [(]1/34[)]"
+                --sweep --config ${outlet_cfg} --periods 0.03 --out ${out}/outlet_sweep_period)
 host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
                 --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)
 # Off the grid (T = 0.00903), a true input delay below half a plant step (h/2 = 1/900).

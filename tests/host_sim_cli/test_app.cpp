@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "pide/cli/app.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "xml_check.hpp"
@@ -38,6 +40,28 @@ std::filesystem::path fresh_dir(const std::string& name) {
     const auto dir = std::filesystem::path(PIDE_CLI_TEST_SCRATCH) / name;
     std::filesystem::remove_all(dir);
     return dir;
+}
+
+/// A fresh folder outside the source tree (and outside an in-tree build folder), as an
+/// out-of-tree build has it: links from it into the source tree climb out with "../".
+struct OutsideDir {
+    std::filesystem::path path;
+    explicit OutsideDir(const std::string& name)
+        : path(std::filesystem::temp_directory_path() / ("pide_cli_" + name + "_" + std::to_string(::getpid()))) {
+        std::filesystem::remove_all(path);
+    }
+    ~OutsideDir() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};
+
+/// Whether text prints the absolute path anywhere but as the tail of a relative link
+/// ("../../<path>" climbs to the root and down again: it holds the path as a substring).
+bool prints_absolute(const std::string& text, const std::string& path) {
+    for (std::size_t at = text.find(path); at != std::string::npos; at = text.find(path, at + 1))
+        if (at < 2 || text.compare(at - 2, 2, "..") != 0) return true;
+    return false;
 }
 
 std::string read(const std::filesystem::path& path) {
@@ -199,7 +223,8 @@ TEST_CASE("verify accepts the coarse paper case (i) and rejects case (ii) with S
 }
 
 TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a well-formed index") {
-    const auto dir = fresh_dir("paper");
+    const OutsideDir outside("paper");
+    const auto& dir = outside.path;
     // What the paper target's gains_gen writes first, in part: the page links what it finds.
     std::filesystem::create_directories(dir / "gains" / "case_i");
     std::ofstream(dir / "gains" / "case_i" / "J1.csv") << "y,value\n";
@@ -265,7 +290,9 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
         CHECK(std::filesystem::path(href).is_relative());
         CHECK(std::filesystem::exists(dir / href));
     }
-    CHECK(html.find(std::filesystem::absolute(PIDE_CLI_TEST_PAPER_CONFIGS).string()) == std::string::npos);
+    CHECK_FALSE(prints_absolute(html, std::filesystem::absolute(PIDE_CLI_TEST_PAPER_CONFIGS).string()));
+    CHECK(prints_absolute("see /a/b/c.conf", "/a/b"));  // the check itself
+    CHECK_FALSE(prints_absolute("href=\"../../a/b/c.conf\"", "/a/b"));
     // The mismatched runs were simulated with the shifted delays.
     CHECK(html.find("plant D1 = 1.1, D2 = 2.1") != std::string::npos);
     CHECK(html.find("plant D1 = 0.9, D2 = 1.9") != std::string::npos);
@@ -502,4 +529,21 @@ TEST_CASE("a run with --faults: the status column flags the faulty steps, summar
     CHECK(wrong.code == exit_usage);
     CHECK(wrong.err.find("option --faults: item 1 'nan:sensors=0-60,t=5,steps=10': sensor 60 is not one of the 51 "
                          "sensors (0 to 50, 50 = outlet)") != std::string::npos);
+}
+
+TEST_CASE("an output folder that is a dangling link is named as such, and nothing is written") {
+    const OutsideDir outside("dangling");
+    std::filesystem::create_directories(outside.path);
+    const auto link = outside.path / "dangling";
+    std::filesystem::create_symlink(outside.path / "missing", link);
+    for (const auto& out : {link, link / "sub"}) {
+        CAPTURE(out);
+        const Outcome run = app({"--config", (configs / "quick_case_i.conf").string(), "--scenario", "open", "--t-end",
+                                 "0.2", "--out", out.string()});
+        CHECK(run.code == exit_usage);
+        CHECK(run.err.find("cannot write '" + out.string() + "': '" + link.string() + "' is a symbolic link to '" +
+                           (outside.path / "missing").string() + "', which does not exist") != std::string::npos);
+        CHECK(run.err.find("File exists") == std::string::npos);
+    }
+    CHECK_FALSE(std::filesystem::exists(outside.path / "missing"));
 }

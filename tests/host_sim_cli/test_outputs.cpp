@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "pide/cli/csv_output.hpp"
 #include "pide/cli/index_page.hpp"
 #include "pide/cli/output_set.hpp"
@@ -141,7 +144,7 @@ TEST_CASE("the surface and the map cover the whole run and say so") {
     CHECK(elements_with_text(plots.field_surface_svg, "text", "30").size() == 1);
 }
 
-TEST_CASE("a field growing by decades gets a signed log colour map, labelled; a decaying one stays linear") {
+TEST_CASE("a field growing by decades gets a signed log colour map, labelled, and a decaying one stays linear") {
     const auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);  // |u| grows from 1 to 31
     const FieldColouring c = field_colouring(field_grid(growing.field));
     CHECK(c.mapping == pide::plot::ValueMapping::signed_log);
@@ -323,4 +326,43 @@ TEST_CASE("output set: claimed stale files of an earlier set go, other files sta
     set.commit();
     CHECK(entries(dir) == std::vector<std::string>{"notes.txt", "old.keep", "old_1.svg"});  // folders never claimed
     CHECK(file_text(dir / "old_1.svg") == "new");
+}
+
+TEST_CASE("output set: the next set finishes a commit a killed host_sim left and removes its scratch folders") {
+    const auto dir = scratch_dir("set_recovery");
+    std::filesystem::create_directories(dir / ".host_sim-new-1-0");
+    std::ofstream(dir / "a.txt") << "old a";
+    std::ofstream(dir / "b.txt") << "old b";
+    std::ofstream(dir / "stale.svg") << "old";
+    // A killed commit: a.txt already renamed into place, b.txt still in the scratch folder.
+    const auto staging = dir / ".host_sim-new-1-0";
+    std::ofstream(staging / "b.txt") << "new b";
+    std::ofstream(dir / "a.txt") << "new a";
+    std::ofstream(dir / ".host_sim-journal")
+        << "pide output journal 1\nremove\n" << (dir / "stale.svg").string() << "\nrename\n"
+        << (staging / "a.txt").string() << "\n" << (dir / "a.txt").string() << "\nrename\n"
+        << (staging / "b.txt").string() << "\n" << (dir / "b.txt").string() << "\nend\n";
+    // Scratch folders of processes that no longer run (a reaped child's id), one of an
+    // earlier version's move-aside, one of a process that runs (pid 1), kept.
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    const std::string dead = std::to_string(child);
+    std::filesystem::create_directories(dir / (".host_sim-new-" + dead + "-3") / "run");
+    std::filesystem::create_directories(dir / (".host_sim-old-" + dead + "-0"));
+    std::vector<std::string> notes;
+    {
+        OutputSet set(dir, &notes);
+        CHECK(entries(dir) == std::vector<std::string>{".host_sim-new-1-0", std::filesystem::relative(set.staging(), dir).string(),
+                                                      "a.txt", "b.txt"});
+    }
+    CHECK(file_text(dir / "a.txt") == "new a");
+    CHECK(file_text(dir / "b.txt") == "new b");
+    REQUIRE(notes.size() == 3);
+    CHECK(notes[0].find("completed the interrupted commit recorded in") != std::string::npos);
+    CHECK(notes[0].find("(1 files moved into place, 1 earlier files removed)") != std::string::npos);
+    CHECK(notes[1].find(".host_sim-new-" + dead + "-3', left by a killed run") != std::string::npos);
+    CHECK(notes[2].find(".host_sim-old-" + dead + "-0', left by a killed run") != std::string::npos);
+    CHECK(repair_output_dir(dir).empty());
 }

@@ -241,7 +241,7 @@ TEST_CASE("outlet FIR: equals the explicit observer and law for random outlet an
     }
 }
 
-TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T); tails as reported") {
+TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), tails as reported") {
     constexpr std::size_t kGrid = 100;
     for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         const Setup s = setup(d1, d2, kGrid);

@@ -104,6 +104,9 @@ std::string output_kind_problem(const cli::Options& options, const std::vector<O
             return "option '--csv': '" + *options.csv_directory + "' exists and is not a directory";
     }
     for (const Output& output : outputs)
+        if (const std::string dangling = gains::dangling_link_problem(output.path.parent_path()); !dangling.empty())
+            return "option '" + output.option + "': cannot write '" + output.path.string() + "': " + dangling;
+    for (const Output& output : outputs)
         if (const std::string kind = special_file_kind(output.path); !kind.empty())
             return "option '" + output.option + "': output '" + output.path.string() + "' exists and is " + kind +
                    ", not a regular file; refusing to replace it";

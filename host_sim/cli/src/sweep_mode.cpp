@@ -11,6 +11,7 @@
 #include "pide/cli/sweep_outputs.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
+#include "pide/gains/observer_grid.hpp"
 #include "pide/gains/table_budget.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/sweep.hpp"
@@ -47,6 +48,12 @@ int run_sweep(const Options& options, std::ostream& out) {
     pide::sim::VerifySettings horizon;
     horizon.horizon_s = options.t_end_s;
     for (double period : settings.periods_s.empty() ? std::vector<double>{config.period_s} : settings.periods_s) {
+        if (config.feedback == pide::Feedback::outlet && !settings.periods_s.empty())
+            if (const std::string problem =
+                    pide::gains::observer_grid_problem(period, config.input_delay_s, config.state_delay_s);
+                !problem.empty())
+                throw UsageError("option --periods: value '" + compact_number(period, 9) + "': " + config.source_path +
+                                 " has feedback = outlet, and at this period " + problem);
         pide::gains::Config at_period = config;
         at_period.period_s = period;
         check_verify_horizon(at_period, horizon, "--t-end");
