@@ -91,6 +91,10 @@ gains_gen_cli(c_prefix_trailing_underscore 2 "option '--c-prefix': value 'plant_
 gains_gen_cli(c_header_is_out 2 "option '--c-header': output '.*out.hpp' is also the output of option '--out'"
   --config ${data_dir}/cli_ok.conf --out @W@/out.hpp --c-header @W@/out.hpp --c-source @W@/plant.cpp)
 gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
+gains_gen_cli(usage_repair_with_config 2 "--repair takes the outputs only, not --config"
+  --repair --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp)
+add_test(NAME gains_gen_cli.repair_nothing COMMAND gains_gen --repair --out ${CMAKE_CURRENT_BINARY_DIR}/cli/repair/gains.hpp)
+set_tests_properties(gains_gen_cli.repair_nothing PROPERTIES PASS_REGULAR_EXPRESSION "^gains_gen: nothing to repair for .*gains.hpp\n$")
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
 gains_gen_cli(usage_option_without_value 2 "option '--out' needs a value" --config ${data_dir}/cli_ok.conf --out)
 gains_gen_cli(missing_config_file 2 "no_such.conf: cannot read" --config ${data_dir}/no_such.conf ${outputs})

@@ -29,6 +29,9 @@ endfunction()
 set(cfg ${CMAKE_CURRENT_SOURCE_DIR}/configs)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/exe_out)
 host_sim_expect("help" 0 "usage:" --help)
+host_sim_expect("repair of a folder with nothing to repair" 0 "host_sim: nothing to repair in .*exe_out" --repair --out ${out})
+host_sim_expect("repair takes --out only" 2 "option --config: not used by --repair"
+                --repair --config ${cfg}/quick_case_i.conf --out ${out})
 host_sim_expect("no arguments" 2 "no options given" )
 host_sim_expect("unknown option" 2 "unknown option '--frobnicate'" --frobnicate)
 host_sim_expect("bad number" 2 "option --t-end: value '1e': not a number"
