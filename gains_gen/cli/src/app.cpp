@@ -156,6 +156,8 @@ bool is_plain_file(const std::filesystem::path& path) {
 /// Replaces or removes outputs as one journaled commit, under the lock of the journal's folder.
 void commit_outputs(const cli::Options& options, const gains::CommitPlan& plan) {
     if (plan.removals.empty() && plan.renames.empty()) return;
+    // The journal's folder, also for a commit of removals elsewhere (a report beside no header).
+    gains::create_output_directories(journal_path(options).parent_path(), journal_path(options));
     const gains::DirectoryLock lock(journal_path(options).parent_path());
     gains::commit_with_journal(journal_path(options), plan);
 }

@@ -53,7 +53,7 @@ std::filesystem::path write_scratch_file(const std::filesystem::path& target, st
     const std::filesystem::path scratch = scratch_path_beside(target);
     const ScratchGuard guard;
     register_scratch(scratch);
-    const std::string reason = detail::write_synced_new_file(scratch, contents);
+    const std::string reason = detail::write_new_file(scratch, contents, false);
     if (!reason.empty()) {
         std::error_code ignored;
         std::filesystem::remove(scratch, ignored);

@@ -169,9 +169,10 @@ DirectoryLock::~DirectoryLock() { ::close(fd_); }
 
 void commit_with_journal(const fs::path& journal, const CommitPlan& plan) {
     const ScratchGuard guard;
+    for (const FileRename& rename : plan.renames) detail::sync_file(rename.scratch);
     const fs::path temporary = scratch_path_beside(journal);
     register_scratch(temporary);
-    const std::string reason = detail::write_synced_new_file(temporary, journal_text(plan));
+    const std::string reason = detail::write_new_file(temporary, journal_text(plan), true);
     std::error_code error;
     if (reason.empty()) {
         output_step();

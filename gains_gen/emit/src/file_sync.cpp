@@ -8,7 +8,7 @@
 
 namespace pide::gains::detail {
 
-std::string write_synced_new_file(const std::filesystem::path& path, std::string_view contents) {
+std::string write_new_file(const std::filesystem::path& path, std::string_view contents, bool sync) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) return std::strerror(errno);
     std::string reason;
@@ -17,9 +17,16 @@ std::string write_synced_new_file(const std::filesystem::path& path, std::string
         if (n < 0 && errno != EINTR) reason = std::strerror(errno);
         if (n > 0) done += static_cast<std::size_t>(n);
     }
-    if (reason.empty() && ::fsync(fd) != 0) reason = std::strerror(errno);
+    if (reason.empty() && sync && ::fsync(fd) != 0) reason = std::strerror(errno);
     if (::close(fd) != 0 && reason.empty()) reason = std::strerror(errno);
     return reason;
+}
+
+void sync_file(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
 }
 
 void sync_directory(const std::filesystem::path& dir) {

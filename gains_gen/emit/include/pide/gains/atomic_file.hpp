@@ -1,6 +1,6 @@
 // pide/gains/atomic_file.hpp - output files appear whole or not at all.
 //
-//     PATH.tmp-<pid>-<n>  written, synced, closed   then   rename -> PATH
+//     PATH.tmp-<pid>-<n>  written, closed   then   rename -> PATH
 //
 // The temporary sits in PATH's directory, so the rename never crosses file
 // systems; it is a registered scratch file (interrupt_cleanup.hpp) until renamed;
@@ -27,7 +27,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 std::filesystem::path scratch_path_beside(const std::filesystem::path& path);
 
 /// Writes contents into a new scratch file beside target (creating target's folders),
-/// synced, registered for the interrupt cleanup; returns its path. OutputError names target.
+/// registered for the interrupt cleanup; returns its path. OutputError names target.
+/// commit_with_journal syncs it before the journal relies on it.
 std::filesystem::path write_scratch_file(const std::filesystem::path& target, std::string_view contents);
 
 /// Why path cannot be a folder or have one in it because it, or a folder on the way to

@@ -1,9 +1,10 @@
 // pide/gains/commit_journal.hpp - a set of output files replaces the earlier set as
 // one change, also when the process is killed, in the manner of a database's redo log.
 //
-//     1. write   every new file as a scratch file beside its target (synced)
-//     2. journal JOURNAL.tmp-<pid>-<n> -> rename -> JOURNAL: the removals and the
-//                renames scratch -> target, in order (synced, folder synced)
+//     1. write   every new file as a scratch file beside its target
+//     2. journal sync the scratch files; JOURNAL.tmp-<pid>-<n> -> rename -> JOURNAL:
+//                the removals and the renames scratch -> target, in order (synced,
+//                its folder synced)
 //     3. apply   the removals, then the renames (creating the targets' folders)
 //     4. forget  sync the folders, remove JOURNAL
 //
