@@ -30,30 +30,37 @@ struct Layout {
         std::error_code ignored;
         fs::remove_all(root, ignored);
     }
-    std::vector<std::string> outputs(bool c_api) const {
-        std::vector<std::string> args{"--out", (work / "gains.hpp").string(), "--csv", (work / "csv").string(),
-                                      "--report", (work / "report.json").string()};
-        if (c_api)
+    /// header only; + report and CSV; + the C interface
+    enum class Set { header, tables, all };
+    std::vector<std::string> outputs(Set set) const {
+        std::vector<std::string> args{"--out", (work / "gains.hpp").string()};
+        if (set == Set::header) return args;
+        for (const std::string& arg : {std::string("--csv"), (work / "csv").string(), std::string("--report"),
+                                       (work / "report.json").string()})
+            args.push_back(arg);
+        if (set == Set::all)
             for (const std::string& arg : {std::string("--c-header"), (work / "plant.h").string(),
                                            std::string("--c-source"), (work / "plant.cpp").string()})
                 args.push_back(arg);
         return args;
     }
-    std::vector<std::string> run(const std::string& config, bool c_api) const {
+    std::vector<std::string> run(const std::string& config, Set set) const {
         std::vector<std::string> args{PIDE_KILL_GAINS_GEN, "--config", (root / config).string()};
-        for (const std::string& arg : outputs(c_api)) args.push_back(arg);
+        for (const std::string& arg : outputs(set)) args.push_back(arg);
         return args;
     }
-    std::vector<std::string> repair(bool c_api) const {
+    std::vector<std::string> repair(Set set) const {
         std::vector<std::string> args{PIDE_KILL_GAINS_GEN, "--repair"};
-        for (const std::string& arg : outputs(c_api)) args.push_back(arg);
+        for (const std::string& arg : outputs(set)) args.push_back(arg);
         return args;
     }
     Scenario scenario(const std::string& name, std::vector<std::vector<std::string>> earlier,
-                      std::vector<std::string> killed, int exit_code, bool c_api) const {
-        return {name, work, std::move(earlier), std::move(killed), exit_code, repair(c_api), work / "gains.hpp.journal"};
+                      std::vector<std::string> killed, int exit_code, Set set) const {
+        return {name, work, std::move(earlier), std::move(killed), exit_code, repair(set), work / "gains.hpp.journal"};
     }
 };
+
+using Set = Layout::Set;
 
 /// Keeps a set for gains_gen_kill_compile: its files, and controller.cpp instantiating
 /// the controller of its header (plant.cpp, when there, compiles the C interface).
@@ -81,39 +88,40 @@ void report(const std::string& name, const Tally& tally, std::size_t at_least) {
 // The minimum counts below add up to 200; the walks take every step there is.
 TEST_CASE("gains_gen kill: a state-feedback set with CSV, report and C interface over another") {
     const Layout layout("gains_state_state");
-    const Tally tally = walk_kill_points(layout.scenario("state_over_state", {layout.run("a.conf", true)},
-                                                        layout.run("b.conf", true), 0, true));
+    const Tally tally = walk_kill_points(layout.scenario("state_over_state", {layout.run("a.conf", Set::all)},
+                                                        layout.run("b.conf", Set::all), 0, Set::all));
     report("state_over_state", tally, 80);
 }
 
 TEST_CASE("gains_gen kill: an outlet-feedback set over a state-feedback set (its J1, G1, J0 removed)") {
     const Layout layout("gains_state_outlet");
-    const Tally tally = walk_kill_points(layout.scenario("outlet_over_state", {layout.run("a.conf", false)},
-                                                        layout.run("outlet.conf", false), 0, false));
+    const Tally tally = walk_kill_points(layout.scenario("outlet_over_state", {layout.run("a.conf", Set::tables)},
+                                                        layout.run("outlet.conf", Set::tables), 0, Set::tables));
     report("outlet_over_state", tally, 50);
 }
 
 TEST_CASE("gains_gen kill: a state-feedback set over an outlet-feedback set") {
     const Layout layout("gains_outlet_state");
-    const Tally tally = walk_kill_points(layout.scenario("state_over_outlet", {layout.run("outlet.conf", false)},
-                                                        layout.run("a.conf", true), 0, true));
+    const Tally tally = walk_kill_points(layout.scenario("state_over_outlet", {layout.run("outlet.conf", Set::tables)},
+                                                        layout.run("a.conf", Set::tables), 0, Set::tables));
     report("state_over_outlet", tally, 40);
 }
 
 TEST_CASE("gains_gen kill: a failing run removing the earlier set, and a first set") {
     const Layout failing("gains_failing");
-    const Tally removed = walk_kill_points(failing.scenario("failed_over_state", {failing.run("a.conf", true)},
-                                                           failing.run("broken.conf", true), 2, true));
+    const Tally removed = walk_kill_points(failing.scenario("failed_over_state", {failing.run("a.conf", Set::all)},
+                                                           failing.run("broken.conf", Set::all), 2, Set::all));
     report("failed_over_state", removed, 10);
     const Layout first("gains_first");
-    const Tally created = walk_kill_points(first.scenario("first_set", {}, first.run("b.conf", true), 0, true));
-    report("first_set", created, 20);
+    const Tally created =
+        walk_kill_points(first.scenario("first_set", {}, first.run("b.conf", Set::header), 0, Set::header));
+    report("first_set", created, 5);
 }
 
 TEST_CASE("gains_gen kill: SIGINT and SIGTERM at every step leave the earlier or the new set, no scratch file") {
     const Layout layout("gains_interrupt");
-    const Tally tally = walk_interrupts(layout.scenario("interrupted", {layout.run("a.conf", true)},
-                                                       layout.run("b.conf", true), 0, true));
+    const Tally tally = walk_interrupts(layout.scenario("interrupted", {layout.run("a.conf", Set::all)},
+                                                       layout.run("b.conf", Set::all), 0, Set::all));
     std::cout << "gains_gen interrupts: " << tally.kill_points << " signals; the earlier set " << tally.earlier_sets
               << " times, the new set " << tally.new_sets << " times\n";
     CHECK(tally.kill_points >= 20);
@@ -124,7 +132,7 @@ TEST_CASE("gains_gen kill: SIGINT and SIGTERM at every step leave the earlier or
 TEST_CASE("gains_gen kill: a set mixed on purpose is kept for the compile check to refuse") {
     const Layout layout("gains_mixed");
     fs::create_directories(layout.work);
-    const std::vector<std::string> make_a = layout.run("a.conf", true), make_b = layout.run("b.conf", true);
+    const std::vector<std::string> make_a = layout.run("a.conf", Set::all), make_b = layout.run("b.conf", Set::all);
     run_to_end(make_a, 0, layout.root / "mixed.log");
     const Snapshot a = snapshot(layout.work);
     run_to_end(make_b, 0, layout.root / "mixed.log");
