@@ -128,3 +128,28 @@ TEST_CASE("gains_gen output sets: a dangling link as the --csv folder or an outp
                                    scratch / "dangling" + "' is a symbolic link"));
     CHECK(entries(scratch.path) == std::set<std::string>{"state.conf", "dangling"});
 }
+
+TEST_CASE("gains_gen output sets: a rename that fails after the journal keeps the journal, and the next try finishes") {
+    Scratch scratch("pide_gains_incomplete_commit");
+    write_bytes(scratch / "first.tmp", "first");
+    write_bytes(scratch / "second.tmp", "second");
+    write_bytes(scratch / "blocker", "a file where the second target needs a folder");
+    pide::gains::CommitPlan plan;
+    plan.renames = {{scratch.path / "first.tmp", scratch.path / "first"},
+                    {scratch.path / "second.tmp", scratch.path / "blocker" / "second"}};
+    const fs::path journal = scratch.path / "j";
+    try {
+        pide::gains::commit_with_journal(journal, plan);
+        FAIL("no error");
+    } catch (const pide::gains::IncompleteCommit& error) {
+        CHECK(contains(error.what(), "cannot write '" + scratch / "blocker/second" + "'"));
+        CHECK(contains(error.what(), "the commit recorded in '" + journal.string() + "' is not finished"));
+    }
+    CHECK(entries(scratch.path) == std::set<std::string>{"blocker", "first", "j", "second.tmp"});
+    fs::remove(scratch.path / "blocker");
+    const auto completed = pide::gains::complete_interrupted_commit(journal);
+    REQUIRE(completed.has_value());
+    CHECK(contains(*completed, "(1 files moved into place, 0 earlier files removed)"));
+    CHECK(read_bytes(scratch.path / "blocker" / "second") == "second");
+    CHECK(entries(scratch.path) == std::set<std::string>{"blocker", "blocker/second", "first"});
+}
