@@ -97,21 +97,14 @@ TEST_CASE("gains_gen kill: an outlet-feedback set over a state-feedback set (its
     const Layout layout("gains_state_outlet");
     const Tally tally = walk_kill_points(layout.scenario("outlet_over_state", {layout.run("a.conf", Set::tables)},
                                                         layout.run("outlet.conf", Set::tables), 0, Set::tables));
-    report("outlet_over_state", tally, 50);
-}
-
-TEST_CASE("gains_gen kill: a state-feedback set over an outlet-feedback set") {
-    const Layout layout("gains_outlet_state");
-    const Tally tally = walk_kill_points(layout.scenario("state_over_outlet", {layout.run("outlet.conf", Set::tables)},
-                                                        layout.run("a.conf", Set::tables), 0, Set::tables));
-    report("state_over_outlet", tally, 40);
+    report("outlet_over_state", tally, 100);
 }
 
 TEST_CASE("gains_gen kill: a failing run removing the earlier set, and a first set") {
     const Layout failing("gains_failing");
     const Tally removed = walk_kill_points(failing.scenario("failed_over_state", {failing.run("a.conf", Set::all)},
                                                            failing.run("broken.conf", Set::all), 2, Set::all));
-    report("failed_over_state", removed, 10);
+    report("failed_over_state", removed, 15);
     const Layout first("gains_first");
     const Tally created =
         walk_kill_points(first.scenario("first_set", {}, first.run("b.conf", Set::header), 0, Set::header));

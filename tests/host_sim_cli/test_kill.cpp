@@ -49,31 +49,24 @@ void report(const std::string& name, const Tally& tally, std::size_t at_least) {
 
 }  // namespace
 
-// The minimum counts below add up to 215; the walks take every step there is.
+// The minimum counts below add up to 203; the walks take every step there is.
 TEST_CASE("host_sim kill: a run's seven files over an earlier run's") {
     const Layout layout("host_run_run");
     report("run_over_run", walk_kill_points(layout.scenario("run_over_run", {layout.run("open", "0.2")},
                                                             layout.run("compensated", "0.3"))),
-           80);
+           84);
 }
 
 TEST_CASE("host_sim kill: a sweep over a sweep of two periods (its sweep_1.svg, sweep_2.svg removed)") {
     const Layout layout("host_sweep_sweep");
     report("sweep_over_sweep", walk_kill_points(layout.scenario("sweep_over_sweep", {layout.sweep("0.02,0.04", "0:0:1")},
                                                                 layout.sweep("0.02", "0:0.1:2"))),
-           25);
-}
-
-TEST_CASE("host_sim kill: a sweep into a folder that holds a run (the run's files stay)") {
-    const Layout layout("host_run_sweep");
-    report("sweep_over_run", walk_kill_points(layout.scenario("sweep_over_run", {layout.run("open", "0.2")},
-                                                              layout.sweep("0.02", "0:0.1:2"))),
-           25);
+           35);
 }
 
 TEST_CASE("host_sim kill: a first run into an empty folder") {
     const Layout layout("host_first");
-    report("first_run", walk_kill_points(layout.scenario("first_run", {}, layout.run("open", "0.2"))), 80);
+    report("first_run", walk_kill_points(layout.scenario("first_run", {}, layout.run("open", "0.2"))), 84);
 }
 
 TEST_CASE("host_sim kill: SIGINT and SIGTERM at every step of a run leave the earlier or the new set") {

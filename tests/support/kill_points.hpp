@@ -67,8 +67,15 @@ struct ChildRun {
 inline ChildRun run_child(const std::vector<std::string>& argv, long long kill_after, const std::string& signal_name,
                           const fs::path& log) {
     std::vector<std::string> environment;
-    for (char** entry = environ; *entry != nullptr; ++entry)
-        if (std::strncmp(*entry, "PIDE_TEST_KILL_", 15) != 0) environment.emplace_back(*entry);
+    std::string asan_options = "ASAN_OPTIONS=detect_leaks=0";
+    for (char** entry = environ; *entry != nullptr; ++entry) {
+        if (std::strncmp(*entry, "ASAN_OPTIONS=", 13) == 0) asan_options = std::string(*entry) + ":detect_leaks=0";
+        else if (std::strncmp(*entry, "PIDE_TEST_KILL_", 15) != 0) environment.emplace_back(*entry);
+    }
+    // The sanitize preset runs these hundreds of children: the leak check at exit (which
+    // stops the process's threads to scan it) would dominate them; the same code paths are
+    // leak-checked in-process by the output-set tests.
+    environment.push_back(asan_options);
     if (kill_after > 0) {
         environment.push_back("PIDE_TEST_KILL_AFTER_STEP=" + std::to_string(kill_after));
         environment.push_back("PIDE_TEST_KILL_SIGNAL=" + signal_name);
