@@ -5,7 +5,7 @@ namespace pide::gains_cli {
 const char* usage_text() {
     return "usage: gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]\n"
            "                 [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]\n"
-           "       gains_gen --repair --out HEADER [the other outputs' options]\n"
+           "       gains_gen --repair --out HEADER [--csv DIR] [--report FILE.json] [--c-header FILE.h --c-source FILE.cpp]\n"
            "       gains_gen --help | --version\n"
            "  --config FILE    plant configuration (key = value lines)\n"
            "  --out HEADER     the constexpr gains header to write\n"
