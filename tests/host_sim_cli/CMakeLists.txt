@@ -10,6 +10,16 @@ target_compile_definitions(test_host_sim_cli PRIVATE
   PIDE_CLI_TEST_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs"
   PIDE_CLI_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
+# host_sim killed (SIGKILL) at every step of its output stage, and its repair killed at
+# every step, DIR checked file by file; SIGINT and SIGTERM at every step of a run and on
+# --paper (tests/support/kill_points.hpp).
+pide_add_test(host_sim_kill_test PREFIX "host_sim: " SOURCES test_kill.cpp PROPERTIES TIMEOUT 300)
+target_include_directories(host_sim_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(host_sim_kill_test PRIVATE PIDE_KILL_HOST_SIM="$<TARGET_FILE:host_sim>"
+  PIDE_KILL_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_KILL_PAPER_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/paper_configs")
+add_dependencies(host_sim_kill_test host_sim)
+
 # The executable itself: exit code and a regular expression on its output.
 function(host_sim_expect name code regex)
   add_test(NAME "host_sim exe: ${name}"
@@ -19,6 +29,9 @@ endfunction()
 set(cfg ${CMAKE_CURRENT_SOURCE_DIR}/configs)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/exe_out)
 host_sim_expect("help" 0 "usage:" --help)
+host_sim_expect("repair of a folder with nothing to repair" 0 "host_sim: nothing to repair in .*exe_out" --repair --out ${out})
+host_sim_expect("repair takes --out only" 2 "option --config: not used by --repair"
+                --repair --config ${cfg}/quick_case_i.conf --out ${out})
 host_sim_expect("no arguments" 2 "no options given" )
 host_sim_expect("unknown option" 2 "unknown option '--frobnicate'" --frobnicate)
 host_sim_expect("bad number" 2 "option --t-end: value '1e': not a number"
@@ -62,6 +75,9 @@ host_sim_expect("outlet feedback refuses the nominal law" 2
 host_sim_expect("outlet feedback with noise" 0 "wrote .*trace.csv"
                 --config ${outlet_cfg} --scenario compensated --t-end 2 --noise 1e-3 --seed 5 --out ${out}/outlet_noise)
 host_sim_expect("outlet feedback verified" 0 "accepted" --verify --config ${outlet_cfg})
+host_sim_expect("sweep period off the outlet observer grid" 2
+                "option --periods: value '0.03': .*paper_case_i_outlet.conf has feedback = outlet, and at this period .*the nearest usable periods are 0.03030303[0-9]* [(]1/33[)] and 0.02941176[0-9]* [(]1/34[)]"
+                --sweep --config ${outlet_cfg} --periods 0.03 --out ${out}/outlet_sweep_period)
 host_sim_expect("bad initial expression" 2 "option --v0: value 'sin\\(pi\\*s': column"
                 --config ${cfg}/quick_case_i.conf --scenario open --v0 "sin(pi*s" --out ${out}/bad_v0)
 # Off the grid (T = 0.00903), a true input delay below half a plant step (h/2 = 1/900).
