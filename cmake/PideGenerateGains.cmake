@@ -1,5 +1,5 @@
 # pide_generate_gains(<target> CONFIG <file> [HEADER_NAME <name.hpp>] [VERIFY]
-#                     [C_API [C_PREFIX <prefix>]])
+#                     [C_API [C_PREFIX <prefix>]] [PIL])
 #
 # Runs gains_gen at build time on the plant configuration <file> (relative to
 # the calling CMakeLists.txt) and creates the INTERFACE library <target>
@@ -30,6 +30,12 @@
 # The calling project needs CXX enabled (the source is C++17); a C program
 # that links pide::<target>_c is linked by the C++ driver. The C header's
 # path is returned in <target>_C_HEADER.
+#
+# PIL (Cortex-M4F cross builds of this source tree) also builds <target>_pil,
+# the processor-in-the-loop image of these gains for host_sim --pil
+# (pide_pil_image() in firmware/target/pide_pil.cmake; docs/porting.md).
+# The header's namespace (the configuration's `namespace` key, default
+# pide_gains) is the target property PIDE_GAINS_NAMESPACE.
 #
 # Which gains_gen runs, and which host_sim VERIFY runs: the first of
 #   1. the gains_gen / host_sim target of this build (host builds of this
@@ -151,7 +157,7 @@ function(_pide_gains_table_files config out_files)
 endfunction()
 
 function(pide_generate_gains target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API" "CONFIG;HEADER_NAME;C_PREFIX" "")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API;PIL" "CONFIG;HEADER_NAME;C_PREFIX" "")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "pide_generate_gains(${target}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}'")
   endif()
@@ -247,6 +253,23 @@ function(pide_generate_gains target)
   add_dependencies(${target} ${target}_generate)
   set_target_properties(${target} PROPERTIES PIDE_GAINS_HEADER "${header}")
   set(${target}_HEADER "${header}" PARENT_SCOPE)
+  file(STRINGS "${config}" namespace_lines REGEX "^[ \t]*namespace[ \t]*=")
+  set(namespace pide_gains)
+  foreach(line IN LISTS namespace_lines)
+    string(REGEX REPLACE "#.*$" "" line "${line}")
+    string(REGEX REPLACE "^[ \t]*namespace[ \t]*=" "" line "${line}")
+    string(STRIP "${line}" namespace)
+  endforeach()
+  set_target_properties(${target} PROPERTIES PIDE_GAINS_NAMESPACE "${namespace}")
+  if(ARG_PIL)
+    _pide_source_root(source_root)
+    if(NOT source_root)
+      message(FATAL_ERROR "pide_generate_gains(${target}): PIL needs this module in the pide source tree "
+                          "(firmware/target/pide_pil.cmake); include it from there")
+    endif()
+    include("${source_root}/firmware/target/pide_pil.cmake")
+    pide_pil_image(${target}_pil GAINS ${target})
+  endif()
 
   if(ARG_C_API)
     add_library(${target}_c STATIC "${c_source}" "${c_header}")

@@ -196,3 +196,8 @@ set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>
   DEPENDS bench_instructions USES_TERMINAL VERBATIM)
+
+# Processor-in-the-loop: the images of the two PIL test configurations (paper
+# case (i) at T = 0.01, state and outlet feedback), driven by host_sim --pil.
+pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
+pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)

@@ -12,6 +12,7 @@ add_library(pide_host_sim_cli
   src/output_set.cpp
   src/paper_experiments.cpp
   src/paper_figures.cpp
+  src/pil_load.cpp
   src/run_outputs.cpp
   src/run_plots.cpp
   src/run_summary.cpp

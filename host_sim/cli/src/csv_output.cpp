@@ -22,8 +22,10 @@ void append_row(std::string& out, std::initializer_list<double> values) {
 }  // namespace
 
 std::string trace_csv(const pide::sim::RunResult& result) {
-    std::string out = result.has_observer_error ? "t,u_norm,U,u_outlet,status,bad_samples,e_norm\n"
-                                                : "t,u_norm,U,u_outlet,status,bad_samples\n";
+    std::string out = result.has_observer_error ? "t,u_norm,U,u_outlet,status,bad_samples,e_norm"
+                                                : "t,u_norm,U,u_outlet,status,bad_samples";
+    const std::vector<std::uint32_t>* instructions = result.pil ? &result.pil->step_instructions : nullptr;
+    out += instructions ? ",instructions\n" : "\n";
     out.reserve(out.size() + result.trace.size() * 76);
     char e_norm[40];
     for (const pide::sim::TraceRow& row : result.trace) {
@@ -36,6 +38,11 @@ std::string trace_csv(const pide::sim::RunResult& result) {
         if (result.has_observer_error) {
             std::snprintf(e_norm, sizeof e_norm, ",%.9g", row.e_norm);
             out += e_norm;
+        }
+        if (instructions) {
+            const auto row_index = static_cast<std::size_t>(&row - result.trace.data());
+            out += ',';
+            out += std::to_string(row_index < instructions->size() ? (*instructions)[row_index] : 0u);
         }
         out += '\n';
     }

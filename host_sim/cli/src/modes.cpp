@@ -46,6 +46,7 @@ std::string given_run_settings(const Options& options) {
     if (options.faults) text += ", --faults '" + echoed(options.faults->text) + "'";
     if (options.noise_sigma) text.append(", --noise ").append(compact_number(*options.noise_sigma, 9));
     if (options.seed) text.append(", --seed ").append(std::to_string(*options.seed));
+    if (options.pil_command) text.append(", --pil '").append(echoed(*options.pil_command)).append("'");
     return text;
 }
 
@@ -98,13 +99,18 @@ int run_single(const Options& options, std::ostream& out) {
     settings.field_points = field_points;
     pide::sim::RunResult result;
     try {
-        result = pide::sim::run(config, options.scenario, settings);
+        if (options.pil_command)
+            result = pide::sim::run_pil(config, settings,
+                                        {*options.pil_command, options.pil_timeout_s.value_or(kDefaultPilTimeout),
+                                         options.cpu_hz.value_or(kDefaultCpuHz)});
+        else
+            result = pide::sim::run(config, options.scenario, settings);
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
     std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                           ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
-                          (options.faults ? ", with faults" : "");
+                          (options.faults ? ", with faults" : "") + (options.pil_command ? ", on the target (PIL)" : "");
     if (options.noise_sigma) caption.append(", outlet noise ").append(compact_number(*options.noise_sigma));
     OutputSet files(options.out);
     const RunSummary summary = write_run_outputs(files.staging(), result, config.period_s, caption, options.scenario,
@@ -116,6 +122,12 @@ int run_single(const Options& options, std::ostream& out) {
     out << "\n";
     if (!all_finite(result)) {
         out << "the run produced non-finite values\n";
+        return exit_rejected;
+    }
+    if (summary.pil && !summary.pil->deadline_met) {
+        out << "deadline missed: a step took " << compact_number(summary.pil->max_instructions, 9)
+            << " instructions, the period has " << compact_number(summary.pil->budget_cycles, 9) << " cycles at "
+            << compact_number(summary.pil->cpu_hz, 9) << " Hz\n";
         return exit_rejected;
     }
     return exit_ok;

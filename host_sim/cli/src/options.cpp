@@ -121,7 +121,7 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0, faults, noise };
+                  u0, v0, p0, faults, noise, pil, cpu_hz, pil_timeout };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -130,7 +130,8 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
         {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
-        {"--faults", Flag::faults},         {"--noise", Flag::noise}};
+        {"--faults", Flag::faults},         {"--noise", Flag::noise},
+        {"--pil", Flag::pil},               {"--cpu-hz", Flag::cpu_hz},         {"--pil-timeout", Flag::pil_timeout}};
     return table;
 }
 
@@ -307,8 +308,11 @@ Options parse_options(std::span<const std::string_view> args) {
                 options.noise_sigma = sigma;
                 break;
             }
+            case Flag::pil: options.pil_command = std::string(value); break;
+            case Flag::cpu_hz: options.cpu_hz = parse_in_range(name, value, 0.0, kMaxCpuHz); break;
+            case Flag::pil_timeout: options.pil_timeout_s = parse_in_range(name, value, 0.0, kMaxPilTimeout); break;
         }
-        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
+        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs || flag == Flag::pil) && value.empty()) {
             fail(name, value, "must not be empty");
         }
     }
@@ -330,6 +334,11 @@ Options parse_options(std::span<const std::string_view> args) {
                                  "the firmware controller sees)");
             if (options.seed && !options.noise_sigma)
                 throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
+            if (options.pil_command && options.scenario != pide::sim::Scenario::compensated)
+                throw UsageError("option --pil: needs --scenario compensated (the target runs the firmware controller)");
+            if ((options.cpu_hz || options.pil_timeout_s) && !options.pil_command)
+                throw UsageError(std::string("option ") + (options.cpu_hz ? "--cpu-hz" : "--pil-timeout") +
+                                 ": used with --pil COMMAND only");
             break;
         case Mode::paper: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
@@ -366,6 +375,13 @@ std::string usage_text() {
         gives the same noise on every platform
       a feedback = outlet configuration runs the outlet controller on y = u(1,t)
         alone, with an explicit observer beside it: trace.csv gains e_norm
+      --pil COMMAND (compensated only): processor-in-the-loop, the controller
+        on the target: COMMAND (run by /bin/sh -c, e.g. qemu-system-arm ...
+        -icount shift=7 -kernel IMAGE.elf) speaks firmware/include/pide/
+        pil_protocol.hpp on its stdin/stdout; trace.csv gains instructions,
+        summary.txt the counts and the CPU load at --cpu-hz HZ (default 168e6);
+        exit 3 when a step needs more instructions than period x HZ;
+        --pil-timeout S (default 10): the longest wait for one reply
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
       paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it

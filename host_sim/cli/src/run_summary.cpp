@@ -46,6 +46,7 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
             s.after_tf_norm = row.u_norm;
         }
     }
+    if (result.pil) s.pil = pil_load(*result.pil, period_s);
     if (!result.trace.empty()) {
         s.end_time_s = result.trace.back().t_s;
         s.end_norm = result.trace.back().u_norm;
@@ -72,6 +73,7 @@ std::string summary_text(const RunSummary& s) {
     text += "safe_output_steps = " + std::to_string(s.safe_output_steps) + "\n";
     text += "bad_samples = " + std::to_string(s.bad_samples) + "\n";
     if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
+    if (s.pil) text += pil_load_text(*s.pil);
     return text;
 }
 

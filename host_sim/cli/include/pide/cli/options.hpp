@@ -3,6 +3,7 @@
 //   host_sim --config FILE --scenario open|nominal|compensated --out DIR
 //            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
 //            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
+//            [--pil COMMAND [--cpu-hz HZ] [--pil-timeout S]]
 //   host_sim --paper --out DIR [--configs DIR]
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
@@ -49,6 +50,11 @@ enum class Mode { run, paper, verify, sweep, help, version };
 
 /// Largest --t-end [s].
 inline constexpr double kMaxTEnd = 1e5;
+/// --pil: default and largest --cpu-hz [Hz], default and largest --pil-timeout [s].
+inline constexpr double kDefaultCpuHz = 168e6;
+inline constexpr double kMaxCpuHz = 1e12;
+inline constexpr double kDefaultPilTimeout = 10.0;
+inline constexpr double kMaxPilTimeout = 3600.0;
 
 struct InitialExpression {
     std::string text;  ///< as given (for messages)
@@ -69,6 +75,9 @@ struct Options {
     std::optional<InitialExpression> u0, v0, p0;  ///< single run: initial data
     std::optional<FaultSpec> faults;              ///< single run: sensor faults
     std::optional<double> noise_sigma;            ///< single run: outlet noise (--noise)
+    std::optional<std::string> pil_command;       ///< single run: the controller on the target (--pil)
+    std::optional<double> cpu_hz;                 ///< --pil: the target's clock for the deadline check
+    std::optional<double> pil_timeout_s;          ///< --pil: longest wait for one reply
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;

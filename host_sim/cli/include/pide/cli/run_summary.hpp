@@ -8,11 +8,14 @@
 //   max |U|     = max_k |U(t_k)|
 //   the steps the controller flagged (status != 0), those that applied safe_output,
 //   and the samples it refused, summed over the trace
+//   a PIL run: the target's instructions per step and the CPU load (pil_load.hpp)
 // Ratios are relative to the peak (0 when the peak is 0).
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "pide/cli/pil_load.hpp"
 #include "pide/sim/run_types.hpp"
 
 namespace pide::cli {
@@ -32,6 +35,7 @@ struct RunSummary {
     std::size_t safe_output_steps = 0;
     std::size_t bad_samples = 0;
     std::string faults;  ///< the --faults value, if any (printed as given)
+    std::optional<PilLoad> pil;  ///< a processor-in-the-loop run's counts (pil_load.hpp)
 
     double after_tf_ratio() const;
     double end_ratio() const;

@@ -5,6 +5,9 @@
 //     run_generated<Gains>(config, s)   compensated with pide::Controller<Gains>, the
 //                                       constexpr tables of a generated header
 //                                       (host-in-the-loop); config gives the plant
+//     run_pil(config, settings, pil)    compensated with the controller on the target: a
+//                                       child process speaking pide/pil_protocol.hpp
+//                                       (pil_target.hpp); result.pil holds its counts
 //
 // Both controllers are preloaded with the initial input and outlet histories.
 // run() refuses a configuration over its max_table_bytes (pide::gains::ConfigError)
@@ -15,6 +18,7 @@
 #include "pide/gains/config.hpp"
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/loop_setup.hpp"
+#include "pide/sim/pil_target.hpp"
 #include "pide/sim/run_types.hpp"
 
 #include <cmath>
@@ -25,6 +29,9 @@
 namespace pide::sim {
 
 RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSettings& settings);
+
+/// Throws PilError (pil_target.hpp) when the target fails, times out or answers out of protocol.
+RunResult run_pil(const pide::gains::Config& config, const RunSettings& settings, const PilSettings& pil);
 
 template <class Gains>
 RunResult run_generated(const pide::gains::Config& config, const RunSettings& settings) {

@@ -72,6 +72,14 @@ struct Field {
     std::vector<double> u;  ///< t_s.size() x x.size(), row-major
 };
 
+/// What a processor-in-the-loop run (run_pil, pil_target.hpp) adds: the target's count per step.
+struct PilRecord {
+    std::vector<std::uint32_t> step_instructions;  ///< instructions of step() per trace row
+    double ticks_per_instruction = 0.0;            ///< the target's counter resolution (> 2: exact counts)
+    std::size_t scalar_bytes = 0;                  ///< 4 float, 8 double
+    double cpu_hz = 0.0;                           ///< the clock the deadline is checked against
+};
+
 struct RunResult {
     std::vector<TraceRow> trace;
     Field field;
@@ -80,6 +88,7 @@ struct RunResult {
     std::size_t plant_grid = 0;
     bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
     bool has_observer_error = false;  ///< the trace's e_norm is set (outlet feedback)
+    std::optional<PilRecord> pil;     ///< set by run_pil only
 
     /// When the compensated loop reaches zero: t_F, or 1 + t_F with outlet feedback
     /// (the observer's error vanishes one time unit after the start).
