@@ -171,9 +171,54 @@ pide_board_image_test(firmware_board_check_rejects_semihosting size_probe)
 set_tests_properties(firmware_board_check_rejects_semihosting PROPERTIES
   PASS_REGULAR_EXPRESSION "bkpt instructions in the code")
 
+# Processor-in-the-loop (pide_pil.cmake): the images of the two PIL test
+# configurations (paper case (i) at T = 0.01, state and outlet feedback), the
+# host's host_sim (built for the build machine, cmake/PideGenerateGains.cmake)
+# that drives them with --pil, and pil_compare, a host tool that checks each PIL
+# trace against the host run of the same configuration (pil_test.cmake).
+pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
+pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)
+_pide_tool(host_sim PIDE_HOST_SIM_EXECUTABLE pil_host_sim pil_host_sim_depends)
+set(pil_compare ${CMAKE_CURRENT_BINARY_DIR}/pil_compare)
+add_custom_command(
+  OUTPUT ${pil_compare}
+  COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra ${reference_werror}
+          ${CMAKE_CURRENT_SOURCE_DIR}/pil_compare.cpp -o ${pil_compare}
+  DEPENDS pil_compare.cpp
+  COMMENT "Building the host tool pil_compare"
+  VERBATIM)
+add_custom_target(pide_pil_host_tools ALL DEPENDS ${pil_compare})
+foreach(dependency IN LISTS pil_host_sim_depends)
+  if(TARGET ${dependency})
+    add_dependencies(pide_pil_host_tools ${dependency})
+  endif()
+endforeach()
+set(pil_tests case_i case_i_outlet)
+
 if(NOT qemu_command)
+  foreach(name IN LISTS pil_tests)
+    add_test(NAME firmware_target_pil_${name}
+             COMMAND ${CMAKE_COMMAND} -E echo "skipped: qemu-system-arm not found, the PIL test needs it")
+    set_tests_properties(firmware_target_pil_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endforeach()
   return()
 endif()
+# A 30 s run at T = 0.01 against the host run of the same configuration; the
+# forced failure compares the state-feedback PIL run with the outlet host run.
+foreach(name IN LISTS pil_tests)
+  get_target_property(pil_command pide_pil_${name}_pil PIDE_PIL_COMMAND)
+  add_test(NAME firmware_target_pil_${name}
+           COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
+                   -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/${name}.conf "-DCOMMAND=${pil_command}"
+                   -DCOMPARE=${pil_compare} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/${name} -DT_END=30
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_test.cmake)
+  set_tests_properties(firmware_target_pil_${name} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
+add_test(NAME firmware_target_pil_compare_forced_fail
+         COMMAND ${pil_compare} ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i_outlet/host/trace.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i/pil/trace.csv)
+set_tests_properties(firmware_target_pil_compare_forced_fail PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "FAIL: max [|]dU[|] above" DEPENDS "firmware_target_pil_case_i;firmware_target_pil_case_i_outlet")
 # add_test(COMMAND <target>) runs through the target's CROSSCOMPILING_EMULATOR (QEMU).
 add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
@@ -196,8 +241,3 @@ set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>
   DEPENDS bench_instructions USES_TERMINAL VERBATIM)
-
-# Processor-in-the-loop: the images of the two PIL test configurations (paper
-# case (i) at T = 0.01, state and outlet feedback), driven by host_sim --pil.
-pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
-pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)

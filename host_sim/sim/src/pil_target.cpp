@@ -263,10 +263,10 @@ void PilTarget::fail(const std::string& what, const unsigned char* received, std
         if (!exited_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     drain_stderr();
-    std::string message = "PIL target '" + settings_.command + "' (" + config_name_ + ", step " +
+    std::string message = "PIL target '" + settings_.command + "' (" + config_name_ + ", at step " +
                           std::to_string(next_step_) + "): " + what;
     if (received != nullptr) message += "; received " + hex_and_text(received, count);
-    message += "; " + (exited_ ? "the target ended with " + child_state() : std::string("the target is still running"));
+    message += "; " + (exited_ ? "the target ended with " + child_state() : std::string("the target was still running (now stopped)"));
     std::string tail = stderr_tail_;
     while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
     message += tail.empty() ? "; nothing on its stderr" : "; its stderr: " + tail;
