@@ -86,3 +86,62 @@ add_test(NAME "host_sim exe: paper page in a browser"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_check.cmake)
 set_tests_properties("host_sim exe: paper page in a browser" PROPERTIES
                      SKIP_REGULAR_EXPRESSION "no chromium found, skipped" TIMEOUT 400)
+
+# --pil with a target on the host (pil_host_target.cpp: the target's PIL session
+# on stdin/stdout) for quick_case_i.conf: the PIL run must give the host run's
+# trace (same float law, same compiler), and every failure of the target is an
+# error naming it that leaves the output folder as it was.
+pide_generate_gains(host_sim_pil_quick CONFIG configs/quick_case_i.conf)
+add_executable(pil_host_target pil_host_target.cpp)
+target_include_directories(pil_host_target PRIVATE ${PROJECT_SOURCE_DIR}/firmware/target)
+target_compile_definitions(pil_host_target PRIVATE "PIDE_PIL_GAINS_HEADER=\"host_sim_pil_quick.hpp\""
+                                                   PIDE_PIL_NAMESPACE=pide_gains)
+target_link_libraries(pil_host_target PRIVATE pide::host_sim_pil_quick)
+pide_host_options(pil_host_target)
+set(pil_target $<TARGET_FILE:pil_host_target>)
+set(quick ${cfg}/quick_case_i.conf)
+host_sim_expect("pil run on a host target" 0 "pil_steps = 101\n.*pil_cpu_load_percent = 0.05\n.*wrote .*trace.csv"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_ok
+                --pil "PIL_HOST_INSTRUCTIONS=1680 ${pil_target}" --cpu-hz 168e6)
+host_sim_expect("pil deadline missed" 3 "pil_deadline_met = 0\n.*deadline missed: a step took 5000 instructions, the period has 2000 cycles"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_late
+                --pil "PIL_HOST_INSTRUCTIONS=5000 ${pil_target}" --cpu-hz 1e5)
+host_sim_expect("pil target dies" 1 "at step 7\\): the target closed its output while the reply to step 7 was awaited.*exit status 9"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_ok
+                --pil "PIL_HOST_FAULT=die:7 ${pil_target}")
+host_sim_expect("pil malformed reply" 1 "the reply to step 3 is not a 'U' frame; received 1 byte: 58 \\('X'\\)"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_ok
+                --pil "PIL_HOST_FAULT=garble:3 ${pil_target}")
+host_sim_expect("pil reply for another step" 1 "the reply to step 5 names step 6"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_ok
+                --pil "PIL_HOST_FAULT=wrong-step:5 ${pil_target}")
+host_sim_expect("pil timeout" 1 "no frame within 0.5 s \\(the reply timeout\\) while awaiting the reply to step 2.*now stopped"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_ok
+                --pil "PIL_HOST_FAULT=hang:2 ${pil_target}" --pil-timeout 0.5)
+host_sim_expect("pil image of another configuration" 1 "the image was built for another configuration"
+                --config ${outlet_cfg} --scenario compensated --t-end 2 --out ${out}/pil_other --pil "${pil_target}")
+host_sim_expect("pil command not found" 1 "the target closed its output while the hello frame was awaited.*exit status 127"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_missing --pil "/nonexistent/pil_image")
+host_sim_expect("pil needs the compensated law" 2 "option --pil: needs --scenario compensated"
+                --config ${quick} --scenario open --out ${out}/pil_open --pil "${pil_target}")
+host_sim_expect("cpu-hz without pil" 2 "option --cpu-hz: used with --pil COMMAND only"
+                --config ${quick} --scenario compensated --out ${out}/pil_hz --cpu-hz 1e6)
+# After the failures above the folder of the good run still holds its files, whole.
+add_test(NAME "host_sim exe: pil failures leave the earlier run"
+         COMMAND ${CMAKE_COMMAND} -DTRACE=${out}/pil_ok/trace.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_trace_check.cmake)
+set_tests_properties("host_sim exe: pil run on a host target" PROPERTIES FIXTURES_SETUP pil_ok)
+set_tests_properties("host_sim exe: pil target dies" "host_sim exe: pil malformed reply"
+                     "host_sim exe: pil reply for another step" "host_sim exe: pil timeout"
+                     PROPERTIES FIXTURES_REQUIRED pil_ok RESOURCE_LOCK pil_ok_dir)
+set_tests_properties("host_sim exe: pil failures leave the earlier run" PROPERTIES FIXTURES_REQUIRED pil_ok
+  DEPENDS "host_sim exe: pil target dies;host_sim exe: pil malformed reply;host_sim exe: pil reply for another step;host_sim exe: pil timeout")
+# The PIL run against the host run of the same configuration (the check of the
+# Cortex-M4F PIL tests, firmware/target/pil_compare.cpp).
+add_executable(pil_compare_host ${PROJECT_SOURCE_DIR}/firmware/target/pil_compare.cpp)
+pide_host_options(pil_compare_host)
+host_sim_expect("pil reference host run" 0 "wrote .*trace.csv"
+                --config ${quick} --scenario compensated --t-end 2 --out ${out}/pil_host_ref)
+set_tests_properties("host_sim exe: pil reference host run" PROPERTIES FIXTURES_SETUP pil_host_ref)
+add_test(NAME "host_sim exe: pil run matches the host run"
+         COMMAND pil_compare_host ${out}/pil_host_ref/trace.csv ${out}/pil_ok/trace.csv)
+set_tests_properties("host_sim exe: pil run matches the host run" PROPERTIES FIXTURES_REQUIRED "pil_ok;pil_host_ref")
