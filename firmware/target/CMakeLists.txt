@@ -178,6 +178,9 @@ set_tests_properties(firmware_board_check_rejects_semihosting PROPERTIES
 # trace against the host run of the same configuration (pil_test.cmake).
 pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
 pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)
+# The paper's T = 0.001 configurations as PIL images too (docs/results.md, not tested: a 30 s run is 30000 steps).
+pide_pil_image(pide_paper_case_i_pil GAINS pide_example_case_i)
+pide_pil_image(pide_paper_case_i_outlet_pil GAINS pide_example_outlet_case_i)
 _pide_tool(host_sim PIDE_HOST_SIM_EXECUTABLE pil_host_sim pil_host_sim_depends)
 set(pil_compare ${CMAKE_CURRENT_BINARY_DIR}/pil_compare)
 add_custom_command(
