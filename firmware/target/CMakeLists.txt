@@ -207,6 +207,7 @@ if(NOT qemu_command)
   return()
 endif()
 # A 30 s run at T = 0.01 against the host run of the same configuration; the
+# counts of a run with other data and faults against the clean run's; the
 # forced failure compares the state-feedback PIL run with the outlet host run.
 foreach(name IN LISTS pil_tests)
   get_target_property(pil_command pide_pil_${name}_pil PIDE_PIL_COMMAND)
@@ -217,6 +218,15 @@ foreach(name IN LISTS pil_tests)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_test.cmake)
   set_tests_properties(firmware_target_pil_${name} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
 endforeach()
+get_target_property(pil_command pide_pil_case_i_pil PIDE_PIL_COMMAND)
+add_test(NAME firmware_target_pil_counts_data_independent
+         COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
+                 -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/case_i.conf "-DCOMMAND=${pil_command}"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i_faulted
+                 -DREFERENCE=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i/pil/trace.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_counts_test.cmake)
+set_tests_properties(firmware_target_pil_counts_data_independent PROPERTIES TIMEOUT 120
+  FAIL_REGULAR_EXPRESSION "FAIL" DEPENDS firmware_target_pil_case_i)
 add_test(NAME firmware_target_pil_compare_forced_fail
          COMMAND ${pil_compare} ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i_outlet/host/trace.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i/pil/trace.csv)
