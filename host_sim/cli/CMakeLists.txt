@@ -17,7 +17,8 @@ add_library(pide_host_sim_cli
   src/run_plots.cpp
   src/run_summary.cpp
   src/sweep_mode.cpp
-  src/sweep_outputs.cpp)
+  src/sweep_outputs.cpp
+  src/target_section.cpp)
 add_library(pide::host_sim_cli ALIAS pide_host_sim_cli)
 target_include_directories(pide_host_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_host_sim_cli PUBLIC cxx_std_20)
@@ -45,10 +46,38 @@ foreach(paper_case IN ITEMS i ii i_outlet ii_outlet)
     COMMAND gains_gen --config ${paper_config} --out ${paper_dir}/gains/paper_case_${paper_case}.hpp
             --csv ${paper_dir}/gains/case_${paper_case} --report ${paper_dir}/gains/case_${paper_case}.json)
 endforeach()
+# The section "On the target" (target_section.hpp) runs the PIL images built by
+# the cross project firmware/target/pil_paper into <dir>/paper_pil, when the
+# Cortex-M4F toolchain and qemu-system-arm are installed; without them the page
+# says the section was skipped.
+find_program(PIDE_PAPER_ARM_CXX arm-none-eabi-g++)
+find_program(PIDE_QEMU_SYSTEM_ARM qemu-system-arm)
+set(paper_pil_arguments "")
+if(PIDE_PAPER_ARM_CXX AND PIDE_QEMU_SYSTEM_ARM)
+  include(ExternalProject)
+  set(paper_pil_dir ${CMAKE_BINARY_DIR}/paper_pil)
+  ExternalProject_Add(pide_paper_pil_images
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware/target/pil_paper
+    BINARY_DIR ${paper_pil_dir}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi-cortex-m4f.cmake
+               -DCMAKE_BUILD_TYPE=Release -DPIDE_GAINS_GEN_EXECUTABLE=$<TARGET_FILE:gains_gen>
+               -DPIDE_WARNINGS_AS_ERRORS=${PIDE_WARNINGS_AS_ERRORS}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    EXCLUDE_FROM_ALL ON
+    DEPENDS gains_gen)
+  set(paper_pil_arguments --pil-images ${paper_pil_dir})
+else()
+  message(STATUS "paper page: the section \"On the target\" will be skipped (needs arm-none-eabi-g++ and "
+                 "qemu-system-arm)")
+endif()
 add_custom_target(paper
   COMMAND ${CMAKE_COMMAND} -E make_directory ${paper_dir}/gains
   ${paper_gains_commands}
-  COMMAND host_sim --paper --out ${paper_dir} --configs ${PROJECT_SOURCE_DIR}/configs
+  COMMAND host_sim --paper --out ${paper_dir} --configs ${PROJECT_SOURCE_DIR}/configs ${paper_pil_arguments}
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   COMMENT "host_sim --paper: writing ${CMAKE_BINARY_DIR}/paper/index.html")
+if(TARGET pide_paper_pil_images)
+  add_dependencies(paper pide_paper_pil_images)
+endif()

@@ -145,3 +145,9 @@ set_tests_properties("host_sim exe: pil reference host run" PROPERTIES FIXTURES_
 add_test(NAME "host_sim exe: pil run matches the host run"
          COMMAND pil_compare_host ${out}/pil_host_ref/trace.csv ${out}/pil_ok/trace.csv)
 set_tests_properties("host_sim exe: pil run matches the host run" PROPERTIES FIXTURES_REQUIRED "pil_ok;pil_host_ref")
+# --paper with a PIL images folder that lacks the images: the section says which is missing
+# (or that qemu-system-arm is not on PATH) and the page is still written.
+host_sim_expect("paper with a PIL images folder without images" 0
+                "on the target: Skipped: (the PIL image .*pide_paper_case_i_pil.elf is missing|qemu-system-arm is not on PATH).*wrote .*index.html"
+                --paper --configs ${CMAKE_CURRENT_SOURCE_DIR}/paper_configs --out ${out}/paper_no_images
+                --pil-images ${out}/no_images)

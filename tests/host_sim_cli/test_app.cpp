@@ -226,6 +226,11 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
         CHECK(xml_problem(text).empty());
         CHECK(html.find(std::string("src=\"") + svg + "\"") != std::string::npos);
     }
+    // Without PIL images the section "On the target" is there and says it was skipped; nothing ran.
+    CHECK(html.find("id=\"target\"") != std::string::npos);
+    CHECK(html.find("Skipped: no PIL images were given") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir / "case_i_compensated_pil"));
+    CHECK(!std::filesystem::exists(dir / "target_norms.svg"));
     // The mismatch runs' inputs: three series, each with its own dash pattern.
     const std::string mismatch_inputs = read(dir / "mismatch_inputs.svg");
     const auto polylines = find_elements(mismatch_inputs, "polyline");

@@ -136,7 +136,7 @@ int run_single(const Options& options, std::ostream& out) {
 int run_paper_mode(const Options& options, std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
     OutputSet files(options.out);
-    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out);
+    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out, 0, options.pil_images_dir);
     files.commit();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "

@@ -121,7 +121,7 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0, faults, noise, pil, cpu_hz, pil_timeout };
+                  u0, v0, p0, faults, noise, pil, cpu_hz, pil_timeout, pil_images };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -131,7 +131,8 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
         {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
         {"--faults", Flag::faults},         {"--noise", Flag::noise},
-        {"--pil", Flag::pil},               {"--cpu-hz", Flag::cpu_hz},         {"--pil-timeout", Flag::pil_timeout}};
+        {"--pil", Flag::pil},               {"--cpu-hz", Flag::cpu_hz},         {"--pil-timeout", Flag::pil_timeout},
+        {"--pil-images", Flag::pil_images}};
     return table;
 }
 
@@ -159,8 +160,8 @@ bool accepts(Mode mode, Flag flag) {
     switch (mode) {
         case Mode::run:
             return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
-                   flag != Flag::periods;
-        case Mode::paper: return flag == Flag::out || flag == Flag::configs;
+                   flag != Flag::periods && flag != Flag::pil_images;
+        case Mode::paper: return flag == Flag::out || flag == Flag::configs || flag == Flag::pil_images;
         case Mode::verify:
             return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
         case Mode::sweep:
@@ -311,8 +312,10 @@ Options parse_options(std::span<const std::string_view> args) {
             case Flag::pil: options.pil_command = std::string(value); break;
             case Flag::cpu_hz: options.cpu_hz = parse_in_range(name, value, 0.0, kMaxCpuHz); break;
             case Flag::pil_timeout: options.pil_timeout_s = parse_in_range(name, value, 0.0, kMaxPilTimeout); break;
+            case Flag::pil_images: options.pil_images_dir = std::string(value); break;
         }
-        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs || flag == Flag::pil) && value.empty()) {
+        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs || flag == Flag::pil ||
+             flag == Flag::pil_images) && value.empty()) {
             fail(name, value, "must not be empty");
         }
     }
@@ -357,6 +360,7 @@ std::string usage_text() {
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
+           [--pil COMMAND [--cpu-hz HZ] [--pil-timeout S]]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
       initial data (expressions as in configuration files; X, Y the true delays):
@@ -382,10 +386,13 @@ std::string usage_text() {
         summary.txt the counts and the CPU load at --cpu-hz HZ (default 168e6);
         exit 3 when a step needs more instructions than period x HZ;
         --pil-timeout S (default 10): the longest wait for one reply
-  host_sim --paper --out DIR [--configs DIR]
+  host_sim --paper --out DIR [--configs DIR] [--pil-images DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
       paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it
-      holds all four, else the source tree's), one folder per run and DIR/index.html
+      holds all four, else the source tree's), one folder per run and DIR/index.html;
+      --pil-images DIR: the section "On the target" runs case (i) in PIL with
+      DIR's pide_paper_case_i_pil.elf, pide_paper_case_i_outlet_pil.elf under
+      qemu-system-arm (skipped, with a note, without them)
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)
       growth per unit time of the sampled closed loop (power iteration over

@@ -12,6 +12,7 @@
 #include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/cli/run_plots.hpp"
+#include "pide/cli/target_section.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/plot/text_format.hpp"
@@ -89,7 +90,8 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 }
 
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers) {
+               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers,
+               const std::optional<std::filesystem::path>& pil_images) {
     std::map<std::string, pide::gains::Config> configs;
     for (const PaperRun& run : paper_runs())
         if (!configs.count(run.config_file))
@@ -154,6 +156,10 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     page.runs = std::move(index_runs);
     page.comparisons = write_comparison_figures(out_dir, results);
     page.sections.push_back(write_outlet_section(out_dir, results, kPaperOutletNoise));
+    page.sections.push_back(write_target_section(out_dir, results, configs, pil_images));
+    progress << "on the target: " << (page.sections.back().text.rfind("Skipped", 0) == 0 ? page.sections.back().text
+                                                                                         : std::string("PIL runs done"))
+             << "\n";
     page.sections.push_back(write_gains_section(
         out_dir, {{"case_i", "paper_case_i", "case (i) D1=1, D2=2", &configs.at(case_i)},
                   {"case_ii", "paper_case_ii", "case (ii) D1=2, D2=1", &configs.at(case_ii)}},

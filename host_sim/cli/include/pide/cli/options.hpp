@@ -4,7 +4,7 @@
 //            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
 //            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
 //            [--pil COMMAND [--cpu-hz HZ] [--pil-timeout S]]
-//   host_sim --paper --out DIR [--configs DIR]
+//   host_sim --paper --out DIR [--configs DIR] [--pil-images DIR]
 //   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
 //   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
 //            [--d2-offsets a:b:n] [--periods p1,p2,...] [--t-end T] [--seed S]
@@ -78,6 +78,7 @@ struct Options {
     std::optional<std::string> pil_command;       ///< single run: the controller on the target (--pil)
     std::optional<double> cpu_hz;                 ///< --pil: the target's clock for the deadline check
     std::optional<double> pil_timeout_s;          ///< --pil: longest wait for one reply
+    std::optional<std::filesystem::path> pil_images_dir;  ///< --paper: the PIL images (target_section.hpp)
     std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;

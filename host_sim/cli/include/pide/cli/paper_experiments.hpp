@@ -13,7 +13,8 @@
 //   case_ii_outlet                paper_case_ii_outlet.conf  compensated  30  design (outlet sensor only)
 //   case_i_outlet_noise           paper_case_i_outlet.conf   compensated  30  design, noise sigma 1e-3 on y
 // ("underestimated": the design delays are 0.1 below the true ones.) The runs are
-// independent of each other; the outlet runs feed the section of outlet_section.hpp.
+// independent of each other; the outlet runs feed the section of outlet_section.hpp,
+// case_i_compensated and case_i_outlet the PIL runs of target_section.hpp.
 // run_paper() writes one folder per run (run_outputs.hpp), the comparison and
 // gains figures in DIR (paper_figures.hpp) and DIR/index.html, which links
 // the configurations relative to DIR and the gain tables in DIR/gains/.
@@ -55,7 +56,10 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 /// page_dir is where index.html will be read (its links are relative to it):
 /// host_sim --paper writes into an OutputSet's staging folder and moves the set
 /// into page_dir.
+/// pil_images: the folder of the PIL images of the section "On the target"
+/// (target_section.hpp); without it the section says it was skipped.
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers = 0);
+               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers = 0,
+               const std::optional<std::filesystem::path>& pil_images = std::nullopt);
 
 }  // namespace pide::cli
