@@ -11,6 +11,11 @@
 #   bench_instructions      instructions per step with -icount shift=0
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
+#   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
+#                           pide_pil.cmake) of pil_configs/case_i*.conf, T = 0.01, driven by
+#                           host_sim --pil in the firmware_target_pil_* tests
+#   pide_paper_case_i_pil, pide_paper_case_i_outlet_pil   the same for the paper's T = 0.001
+#                           configurations (docs/results.md section 8)
 #
 # and the board example of docs/porting.md, linked and checked, never run:
 #
