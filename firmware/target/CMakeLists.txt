@@ -206,7 +206,8 @@ set(pil_tests case_i case_i_outlet)
 if(NOT qemu_command)
   foreach(name IN LISTS pil_tests)
     add_test(NAME firmware_target_pil_${name}
-             COMMAND ${CMAKE_COMMAND} -E echo "skipped: qemu-system-arm not found, the PIL test needs it")
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "skipped: the PIL test needs qemu-system-arm (PIDE_QEMU_TESTS=${PIDE_QEMU_TESTS}, none found or off)")
     set_tests_properties(firmware_target_pil_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
   endforeach()
   return()
