@@ -46,6 +46,7 @@ std::string given_run_settings(const Options& options) {
     if (options.faults) text += ", --faults '" + echoed(options.faults->text) + "'";
     if (options.noise_sigma) text.append(", --noise ").append(compact_number(*options.noise_sigma, 9));
     if (options.seed) text.append(", --seed ").append(std::to_string(*options.seed));
+    if (options.pil_command) text.append(", --pil '").append(echoed(*options.pil_command)).append("'");
     return text;
 }
 
@@ -98,14 +99,19 @@ int run_single(const Options& options, std::ostream& out) {
     settings.field_points = field_points;
     pide::sim::RunResult result;
     try {
-        result = pide::sim::run(config, options.scenario, settings);
+        if (options.pil_command)
+            result = pide::sim::run_pil(config, settings,
+                                        {*options.pil_command, options.pil_timeout_s.value_or(kDefaultPilTimeout),
+                                         options.cpu_hz.value_or(kDefaultCpuHz)});
+        else
+            result = pide::sim::run(config, options.scenario, settings);
     } catch (const std::invalid_argument& e) {
         throw UsageError("the simulator refused the run settings (" + given_run_settings(options) + "): " + e.what());
     }
     std::vector<std::string> notes;
     std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                           ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
-                          (options.faults ? ", with faults" : "");
+                          (options.faults ? ", with faults" : "") + (options.pil_command ? ", on the target (PIL)" : "");
     if (options.noise_sigma) caption.append(", outlet noise ").append(compact_number(*options.noise_sigma));
     OutputSet files(options.out, &notes);
     print_notes(out, notes);
@@ -120,6 +126,12 @@ int run_single(const Options& options, std::ostream& out) {
         out << "the run produced non-finite values\n";
         return exit_rejected;
     }
+    if (summary.pil && !summary.pil->deadline_met) {
+        out << "deadline missed: a step took " << compact_number(summary.pil->max_instructions, 9)
+            << " instructions, the period has " << compact_number(summary.pil->budget_cycles, 9) << " cycles at "
+            << compact_number(summary.pil->cpu_hz, 9) << " Hz\n";
+        return exit_rejected;
+    }
     return exit_ok;
 }
 
@@ -128,7 +140,7 @@ int run_paper_mode(const Options& options, std::ostream& out) {
     std::vector<std::string> notes;
     OutputSet files(options.out, &notes);
     print_notes(out, notes);
-    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out);
+    run_paper(resolve_configs_dir(options.configs_dir), files.staging(), out, options.out, 0, options.pil_images_dir);
     files.commit();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out << "wrote " << (options.out / "index.html").string() << " (" << paper_runs().size() << " runs, "
