@@ -41,13 +41,7 @@ pide::gains::Config plant_config(const std::string& name, double period_s, std::
 
 pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const Variant& v) {
     const pide::gains::Generated generated = pide::gains::generate(config);
-    pide::RuntimeParameters p;
-    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
-    p.j1 = generated.tables.j1;
-    p.g1 = generated.tables.g1;
-    p.j0 = generated.tables.j0;
-    p.spatial_correction = generated.correction.spatial;
-    p.outlet_correction = generated.correction.outlet;
+    pide::RuntimeParameters p = runtime_parameters(generated);
     const pide::gains::HoldMidpointParts all{};
     if (v.midpoint && (v.parts.shift != all.shift || v.parts.source != all.source)) {
         const pide::LawShape shape = pide::gains::law_shape(generated);

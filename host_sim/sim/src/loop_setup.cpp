@@ -49,11 +49,8 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config) {
     return controller_design(config).parameters;
 }
 
-ControllerDesign controller_design(const pide::gains::Config& config) {
-    pide::gains::check_table_budget(config);
-    const pide::gains::Generated generated = pide::gains::generate(config);
-    ControllerDesign design;
-    pide::RuntimeParameters& p = design.parameters;
+pide::RuntimeParameters runtime_parameters(const pide::gains::Generated& generated) {
+    pide::RuntimeParameters p;
     static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
     p.j1 = generated.tables.j1;
     p.g1 = generated.tables.g1;
@@ -62,6 +59,14 @@ ControllerDesign controller_design(const pide::gains::Config& config) {
     p.outlet_correction = generated.correction.outlet;
     p.k_y = generated.filter.k_y;
     p.k_u = generated.filter.k_u;
+    return p;
+}
+
+ControllerDesign controller_design(const pide::gains::Config& config) {
+    pide::gains::check_table_budget(config);
+    const pide::gains::Generated generated = pide::gains::generate(config);
+    ControllerDesign design;
+    design.parameters = runtime_parameters(generated);
     if (generated.outlet) {
         auto gain = std::make_shared<const pide::kernels::ObserverGain>(generated.outlet->gain);
         design.injection_gain = [gain](double x) { return gain->injection(x); };

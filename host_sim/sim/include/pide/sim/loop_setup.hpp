@@ -27,6 +27,10 @@
 #include <span>
 #include <vector>
 
+namespace pide::gains {
+struct Generated;
+}
+
 namespace pide::sim {
 
 inline constexpr double kMaxTrueDelay = 1e4;         ///< [s]
@@ -39,6 +43,8 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
 /// The controller's parameters with tables solved now (pide::gains::generate); throws
 /// pide::gains::ConfigError when they exceed config.max_table_bytes.
 pide::RuntimeParameters runtime_parameters(const pide::gains::Config& config);
+/// The controller's parameters of tables already generated.
+pide::RuntimeParameters runtime_parameters(const pide::gains::Generated& generated);
 
 /// The controller of a configuration and, for outlet feedback, the observer gain of the same solve.
 struct ControllerDesign {
