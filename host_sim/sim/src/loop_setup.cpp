@@ -80,6 +80,11 @@ ReferenceObserverSpec reference_observer_spec(const pide::gains::Config& config,
     return {{config.c, config.f, config.input_delay_s, config.state_delay_s}, design.injection_gain};
 }
 
+void set_design_times(RunResult& result, const pide::gains::Config& config) {
+    result.finite_time_s = finite_time_s(config);
+    result.state_delay_s = config.state_delay_s;
+}
+
 double finite_time_s(const pide::gains::Config& config) {
     return 1.0 + config.input_delay_s + config.state_delay_s;
 }

@@ -43,8 +43,7 @@ RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSet
             break;
         }
     }
-    result.finite_time_s = finite_time_s(config);
-    result.state_delay_s = config.state_delay_s;
+    set_design_times(result, config);
     return result;
 }
 

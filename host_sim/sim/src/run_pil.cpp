@@ -16,7 +16,7 @@ RunResult run_pil(const pide::gains::Config& config, const RunSettings& settings
     preload_loop(target, design.parameters, spec);
     RunResult result = simulate(spec, controller_law(target), {}, controller_status(target));
     target.finish();
-    result.finite_time_s = finite_time_s(config);
+    set_design_times(result, config);
     result.pil = PilRecord{target.step_instructions(), target.ticks_per_instruction(), target.scalar_bytes(), pil.cpu_hz};
     return result;
 }

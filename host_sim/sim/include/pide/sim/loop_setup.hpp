@@ -59,6 +59,9 @@ ReferenceObserverSpec reference_observer_spec(const pide::gains::Config& config,
 /// 1 + D1 + D2 of the configuration (the controller's delays).
 double finite_time_s(const pide::gains::Config& config);
 
+/// The run's finite time and the controller's D2 (RunResult::loop_input_quiet_s), from the configuration.
+void set_design_times(RunResult& result, const pide::gains::Config& config);
+
 /// Preloads any firmware controller with the run's initial histories.
 template <class Controller>
 void preload_histories(Controller& controller, const InitialState& initial, double period_s) {

@@ -44,8 +44,7 @@ RunResult run_generated(const pide::gains::Config& config, const RunSettings& se
     auto controller = std::make_unique<pide::Controller<Gains>>();
     preload_histories(*controller, spec.initial, spec.period_s);
     RunResult result = simulate(spec, controller_law(*controller), {}, controller_status(*controller));
-    result.finite_time_s = finite_time_s(config);
-    result.state_delay_s = config.state_delay_s;
+    set_design_times(result, config);
     return result;
 }
 
