@@ -12,11 +12,11 @@ set_tests_properties(cmake_integration.subproject_defaults PROPERTIES TIMEOUT 12
   PASS_REGULAR_EXPRESSION "subproject: defaults ok")
 set_property(TEST cmake_integration.subproject_defaults APPEND PROPERTY LABELS compile)
 
-# The synopses in README.md are the tools' --help.
+# The synopses in docs/reference.md are the tools' --help.
 foreach(tool IN ITEMS gains_gen host_sim)
   if(TARGET ${tool})
-    add_test(NAME readme.${tool}_usage
-      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DNAME=${tool} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+    add_test(NAME reference.${tool}_usage
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DNAME=${tool} -DDOC=${PROJECT_SOURCE_DIR}/docs/reference.md
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/usage -P ${CMAKE_CURRENT_SOURCE_DIR}/check_usage.cmake)
   endif()
 endforeach()

@@ -1,7 +1,7 @@
-# The command synopses of README.md against a tool's --help, run with cmake -P:
-#   -DTOOL=<executable> -DNAME=<gains_gen|host_sim> -DREADME=<README.md> -DWORK_DIR=<dir>
+# The command synopses of a document (docs/reference.md) against a tool's --help, run with cmake -P:
+#   -DTOOL=<executable> -DNAME=<gains_gen|host_sim> -DDOC=<reference.md> -DWORK_DIR=<dir>
 # A synopsis is a line that starts with NAME (after "usage:" in the help, or
-# in an indented README block), joined with the following lines that start
+# in an indented block of DOC), joined with the following lines that start
 # with '['. Both sides must list the same synopses, spaces aside.
 cmake_minimum_required(VERSION 3.25)
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -49,7 +49,7 @@ function(synopses file prefix_regex out)
 endfunction()
 
 synopses("${WORK_DIR}/${NAME}_help.txt" "^(usage:)? *" help)
-synopses("${README}" "^    " readme)
+synopses("${DOC}" "^    " readme)
 if(NOT help)
   message(FATAL_ERROR "no synopsis of ${NAME} in its --help")
 endif()
@@ -60,7 +60,7 @@ list(REMOVE_ITEM missing_in_help ${help})
 if(missing_in_readme OR missing_in_help)
   list(JOIN missing_in_readme "\n  " a)
   list(JOIN missing_in_help "\n  " b)
-  message(FATAL_ERROR "README.md and ${NAME} --help disagree.\nOnly in --help:\n  ${a}\nOnly in README.md:\n  ${b}")
+  message(FATAL_ERROR "${DOC} and ${NAME} --help disagree.\nOnly in --help:\n  ${a}\nOnly in ${DOC}:\n  ${b}")
 endif()
 list(LENGTH help count)
-message(STATUS "README.md and ${NAME} --help: the same ${count} synopses")
+message(STATUS "${DOC} and ${NAME} --help: the same ${count} synopses")
