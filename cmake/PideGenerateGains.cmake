@@ -19,12 +19,14 @@
 # exits non-zero (the header stays; the verification runs again on the next
 # build).
 #
-# C_API also writes a C interface of one static pide::Controller on these
-# gains (gains_gen --c-header/--c-source; <prefix>, a C identifier, defaults
-# to <target>) and creates the STATIC library <target>_c (alias
-# pide::<target>_c) that compiles its C++ source and carries the C header:
+# C_API also writes a C interface of the controller on these gains
+# (pide::Controller, or pide::OutletController for feedback = outlet; gains_gen
+# --c-header/--c-source; <prefix>, a C identifier, defaults to <target>) and
+# creates the STATIC library <target>_c (alias pide::<target>_c) that compiles
+# its C++ source and carries the C header:
 #
-#     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/include/<prefix>.h    <prefix>_init(), _step(), _reset(), _status()
+#     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/include/<prefix>.h    <prefix>_instance, <prefix>_init(&S), _step,
+#                                                                     _reset, _preload, _status, _set_fault_policy
 #     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/c_api/<prefix>.cpp
 #
 # The calling project needs CXX enabled (the source is C++17); a C program

@@ -8,6 +8,8 @@
 #                           against the host's double outputs, every step, and its RAM bound
 #   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
+#   c_api_state, c_api_outlet  tests/firmware/c_api_program.c: the C interface of case (i) and of an
+#                           outlet plant, two instances, bit for bit against the C++ controllers
 #   bench_instructions      instructions per step with -icount shift=0
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
@@ -151,6 +153,26 @@ target_compile_definitions(example_outlet_case_i_forced_fail PRIVATE PIDE_FORCE_
 pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
 target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
 set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+# The host's C interface test on the target, for both feedback kinds (tests/firmware).
+set(c_api_test_dir ${PROJECT_SOURCE_DIR}/tests/firmware)
+pide_generate_gains(pide_c_api_state CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
+                    HEADER_NAME pide_c_api_state.hpp C_API C_PREFIX plant)
+pide_generate_gains(pide_c_api_outlet CONFIG ${c_api_test_dir}/data/c_api_outlet.conf
+                    HEADER_NAME pide_c_api_outlet.hpp C_API C_PREFIX plant)
+foreach(kind state outlet)
+  pide_firmware_options(pide_c_api_${kind}_c)
+  pide_add_firmware_example(c_api_${kind} ${c_api_test_dir}/c_api_program.c ${c_api_test_dir}/c_api_reference.cpp)
+  target_link_libraries(c_api_${kind} PRIVATE pide::pide_c_api_${kind}_c)
+  target_include_directories(c_api_${kind} PRIVATE ${c_api_test_dir})
+  set_target_properties(c_api_${kind} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+endforeach()
+target_compile_definitions(c_api_state PRIVATE PIDE_REFERENCE_GAINS_HEADER="pide_c_api_state.hpp"
+  PIDE_REFERENCE_NAMESPACE=pide_case_i PIDE_REFERENCE_OUTLET=0
+  "PIDE_EXPECTED_FLAGS=PLANT_STATUS_SENSOR_SAMPLE_BAD|PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT")
+target_compile_definitions(c_api_outlet PRIVATE PIDE_REFERENCE_GAINS_HEADER="pide_c_api_outlet.hpp"
+  PIDE_REFERENCE_NAMESPACE=c_api_outlet PIDE_REFERENCE_OUTLET=1
+  "PIDE_EXPECTED_FLAGS=PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
+
 foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_outlet_case_i_forced_fail
                 example_c_api)
   add_dependencies(${example} pide_example_expected)
@@ -183,6 +205,11 @@ add_test(NAME firmware_target_outlet_forced_fail COMMAND example_outlet_case_i_f
 set_tests_properties(firmware_target_outlet_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_c_api COMMAND example_c_api)
 set_tests_properties(firmware_target_c_api PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+foreach(kind state outlet)
+  add_test(NAME firmware_target_c_api_${kind} COMMAND c_api_${kind})
+  set_tests_properties(firmware_target_c_api_${kind} PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS"
+                       FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
 add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)
 set_tests_properties(firmware_target_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_size_probe COMMAND size_probe)

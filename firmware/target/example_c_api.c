@@ -1,5 +1,5 @@
 /* Target example of the C interface: the paper's case (i) controller in float
- * through pide_case_i.h (gains_gen --c-header, one static pide::Controller),
+ * through pide_case_i.h (gains_gen --c-header; one pide_case_i_instance in static storage),
  * called from C11 over the sample sequence of example_case_i, every output
  * against the host's double computation (example_c_api_data.h). Exit status
  * 0 on success, 3 on any mismatch. */
@@ -9,6 +9,7 @@
 #include "pide_case_i.h"
 
 static float samples[PIDE_CASE_I_SENSOR_COUNT];
+static pide_case_i_instance controller;
 
 static double magnitude(double x) { return x < 0.0 ? -x : x; }
 
@@ -18,15 +19,15 @@ int main(void) {
     unsigned safe_steps = 0;
     double worst_error = 0.0;
     unsigned k;
-    pide_case_i_init();
+    pide_case_i_init(&controller);
     for (k = 0; k < steps; ++k) {
         unsigned j;
         double u;
         double expected;
         double error;
         for (j = 0; j < PIDE_CASE_I_SENSOR_COUNT; ++j) samples[j] = pide_example_sample(j, k);
-        u = (double)pide_case_i_step(samples);
-        if ((pide_case_i_status().flags & PIDE_CASE_I_STATUS_SAFE_OUTPUT) != 0) ++safe_steps;
+        u = (double)pide_case_i_step(&controller, samples);
+        if ((pide_case_i_status(&controller).flags & PIDE_CASE_I_STATUS_SAFE_OUTPUT) != 0) ++safe_steps;
         expected = pide_example_expected(k);
         error = magnitude(u - expected);
         if (error > worst_error) worst_error = error;

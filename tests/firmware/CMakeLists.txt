@@ -23,9 +23,9 @@ pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The paper's case (i) through the real generator (gains_gen at build time),
-# with its C interface (case_i.h, the library firmware_test_case_i_c).
+# with its C interface (plant.h, the library firmware_test_case_i_c).
 pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
-                    HEADER_NAME pide_test_case_i.hpp C_API C_PREFIX case_i)
+                    HEADER_NAME pide_test_case_i.hpp C_API C_PREFIX plant)
 pide_firmware_options(firmware_test_case_i_c)
 pide_add_test(firmware_generated_tests
   SOURCES test_generated_gains.cpp test_gains_contract.cpp
@@ -33,15 +33,30 @@ pide_add_test(firmware_generated_tests
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The C interface from a C11 program, against pide::Controller called directly.
-add_executable(firmware_c_api_program c_api_program.c c_api_reference.cpp)
-target_link_libraries(firmware_c_api_program PRIVATE pide::firmware_test_case_i_c)
-set_target_properties(firmware_c_api_program PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
-                                                        CXX_STANDARD 17 CXX_EXTENSIONS OFF)
-target_compile_options(firmware_c_api_program PRIVATE $<$<COMPILE_LANGUAGE:C>:-pedantic-errors>)
-pide_firmware_options(firmware_c_api_program)
-add_test(NAME firmware_c_api COMMAND firmware_c_api_program)
-set_tests_properties(firmware_c_api PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# An outlet-feedback plant with its C interface under the same prefix (plant.h).
+pide_generate_gains(firmware_test_outlet CONFIG data/c_api_outlet.conf HEADER_NAME c_api_outlet_gains.hpp
+                    C_API C_PREFIX plant)
+pide_firmware_options(firmware_test_outlet_c)
+
+# The C interface from a C11 program, against the C++ controller called directly, for each
+# feedback kind: c_api_program.c and c_api_reference.cpp built once per gains.
+function(pide_c_api_test name gains header name_space outlet expected_flags)
+  add_executable(${name}_program c_api_program.c c_api_reference.cpp)
+  target_link_libraries(${name}_program PRIVATE pide::${gains}_c)
+  target_compile_definitions(${name}_program PRIVATE PIDE_REFERENCE_GAINS_HEADER="${header}"
+    PIDE_REFERENCE_NAMESPACE=${name_space} PIDE_REFERENCE_OUTLET=${outlet} "PIDE_EXPECTED_FLAGS=${expected_flags}")
+  set_target_properties(${name}_program PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                   CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(${name}_program PRIVATE $<$<COMPILE_LANGUAGE:C>:-pedantic-errors>)
+  target_include_directories(${name}_program PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  pide_firmware_options(${name}_program)
+  add_test(NAME ${name} COMMAND ${name}_program)
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+endfunction()
+pide_c_api_test(firmware_c_api firmware_test_case_i pide_test_case_i.hpp pide_case_i 0
+  "PLANT_STATUS_SENSOR_SAMPLE_BAD|PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT")
+pide_c_api_test(firmware_c_api_outlet firmware_test_outlet c_api_outlet_gains.hpp c_api_outlet 1
+  "PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
 
 # Compile-time checks: the compiler is run on one file with a broken gains
 # header (a generated one with one rule broken); the test passes only when it

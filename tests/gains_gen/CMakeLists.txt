@@ -11,7 +11,8 @@ target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="$
 
 pide_add_test(gains_header_writer_test SOURCES test_header_writer.cpp test_c_api_writer.cpp
   LIBS pide::gains_emit pide::project_version)
-target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
+target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
+  PIDE_STATUS_HEADER="${PROJECT_SOURCE_DIR}/firmware/include/pide/status.hpp")
 
 # Headers generated at build time through the CMake function users call.
 pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)

@@ -106,19 +106,20 @@ static_assert(GAINS_TEST_SMALL_DOUBLE_SCALAR_IS_DOUBLE == 1 && GAINS_TEST_SMALL_
 
 TEST_CASE("generated header: the C interface of a double header steps as pide::Controller does") {
     pide::Controller<dbl::Gains> reference;
-    gains_test_small_double_init();
+    gains_test_small_double_instance instance;
+    gains_test_small_double_init(&instance);
     std::array<double, dbl::sensor_count> samples{};
     bool saturated = false;
     for (int k = 0; k < 300; ++k) {
         for (std::size_t j = 0; j < samples.size(); ++j) samples[j] = 100.0 * std::sin(0.05 * k + static_cast<double>(j));
         if (k == 100) samples[2] = std::numeric_limits<double>::quiet_NaN();
         const double expected = reference.step(samples);
-        CHECK(gains_test_small_double_step(samples.data()) == expected);
-        const gains_test_small_double_step_status status = gains_test_small_double_status();
+        CHECK(gains_test_small_double_step(&instance, samples.data()) == expected);
+        const gains_test_small_double_step_status status = gains_test_small_double_status(&instance);
         CHECK(status.flags == reference.last_status().flags);
         CHECK(status.total_bad_samples == reference.last_status().total_bad_samples);
         saturated = saturated || (status.flags & GAINS_TEST_SMALL_DOUBLE_STATUS_SATURATED) != 0;
     }
     CHECK(saturated);  // the limits -2, 3.5 were reached
-    CHECK(gains_test_small_double_status().total_bad_samples == 1);
+    CHECK(gains_test_small_double_status(&instance).total_bad_samples == 1);
 }

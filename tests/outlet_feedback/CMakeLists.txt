@@ -61,8 +61,6 @@ outlet_cli_error(sensors "with_sensors.conf:7: key 'sensors': value '11': feedba
 outlet_cli_error(period
   "off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
   off_grid_period.conf)
-outlet_cli_error(c_api "small.conf: feedback = outlet: the C interface \\(--c-header, --c-source\\) wraps the state-feedback controller only"
-  small.conf --c-header @W@/plant.h --c-source @W@/plant.cpp)
 outlet_cli_error(budget
   "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
   small_budget.conf)

@@ -23,9 +23,6 @@ std::string c_api_prefix(const Options& options, const pide::gains::Config& conf
 }
 
 std::string c_api_problem(const Options& options, const pide::gains::Config& config) {
-    if (config.feedback == pide::Feedback::outlet)
-        return options.config_path + ": feedback = outlet: the C interface (--c-header, --c-source) wraps the "
-                                     "state-feedback controller only; use pide::OutletController from C++";
     const std::string prefix = c_api_prefix(options, config);
     const std::string problem = pide::gains::c_prefix_problem(prefix);
     if (problem.empty()) return {};

@@ -17,9 +17,8 @@ namespace pide::gains_cli {
 /// The prefix of the C interface: --c-prefix, or the namespace's.
 std::string c_api_prefix(const Options& options, const pide::gains::Config& config);
 
-/// Why the C interface cannot be written for this configuration (empty: it can): it wraps
-/// pide::Controller, so `feedback = outlet` is refused, and a prefix that is not a usable C
-/// identifier prefix is refused naming where it came from.
+/// Why the C interface cannot be written for this configuration (empty: it can): a prefix
+/// that is not a usable C identifier prefix is refused, naming where it came from.
 std::string c_api_problem(const Options& options, const pide::gains::Config& config);
 
 /// The C header and the C++ source (path, text) for options.c_header_path and options.c_source_path.

@@ -3,6 +3,7 @@
 
 int main() {
     static float samples[PARENT_SENSOR_COUNT] = {};
-    parent_init();
-    return parent_step(samples) == 0.0f ? 0 : 1;
+    static parent_instance controller;
+    parent_init(&controller);
+    return parent_step(&controller, samples) == 0.0f ? 0 : 1;
 }

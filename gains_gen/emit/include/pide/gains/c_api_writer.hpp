@@ -1,29 +1,39 @@
-// pide/gains/c_api_writer.hpp - a C interface of pide::Controller for one
-// generated gains header: a C header (C99 or later, also valid C++) and a
-// C++17 source that holds one static pide::Controller<ns::Gains> (no heap).
+// pide/gains/c_api_writer.hpp - a C interface, CMSIS style, of the controller
+// of one generated gains header (pide::Controller for state feedback,
+// pide::OutletController for `feedback = outlet`): a C header (C99 or later,
+// also valid C++) and a C++17 source. Each <prefix>_instance holds one
+// controller (histories and state, no heap); the coefficient tables are the
+// gains header's constants (flash), shared by all instances.
 //
 //     <prefix>.h                                         (macros upper-case: <PREFIX>_...)
-//       <PREFIX>_SENSOR_COUNT, _SPATIAL_TAP_COUNT, _OUTLET_TAP_COUNT,
-//       _INPUT_TAP_COUNT, _TAP_COUNT                     unsigned integer constants
+//       <PREFIX>_SENSOR_COUNT                            samples per step (1 with outlet feedback: the outlet)
+//       <PREFIX>_SPATIAL_TAP_COUNT, _OUTLET_TAP_COUNT, _INPUT_TAP_COUNT, _TAP_COUNT
+//       <PREFIX>_PRELOAD_INPUT_LAGS, _PRELOAD_OUTLET_LAGS   the past a preload reads
 //       <PREFIX>_PERIOD_S, _INPUT_DELAY_S, _STATE_DELAY_S   T, D1, D2 [s]
-//       <PREFIX>_FORMAT_VERSION, _GENERATOR_VERSION, _CONFIG_DIGEST, _SCALAR_IS_DOUBLE
-//       <PREFIX>_STATUS_*                                the bits of pide::StatusFlag
-//       <prefix>_step_status                             pide::StepStatus as a plain struct
-//       void   <prefix>_init(void);                      reset() and the default fault policy
-//       Scalar <prefix>_step(const Scalar *samples);     samples[<PREFIX>_SENSOR_COUNT]; the input to apply
-//       void   <prefix>_reset(void);                     zero history and counters, keep the fault policy
-//       <prefix>_step_status <prefix>_status(void);      flags and counters of the last step
-//       void   <prefix>_set_fault_policy(uint32_t max_bad_outlet_steps, Scalar safe_output);
+//       <PREFIX>_FORMAT_VERSION, _GENERATOR_VERSION, _CONFIG_DIGEST, _SCALAR_IS_DOUBLE, _FEEDBACK_OUTLET
+//       <PREFIX>_INSTANCE_BYTES                          storage of one instance (an upper bound)
+//       <PREFIX>_STATUS_*                                every bit of pide::StatusFlag
+//       <prefix>_instance, <prefix>_step_status          the controller's storage; pide::StepStatus
+//       void   <prefix>_init(<prefix>_instance *S);      power-on state and the default fault policy
+//       Scalar <prefix>_step(S, const Scalar *samples);  samples[<PREFIX>_SENSOR_COUNT]; the input to apply
+//       void   <prefix>_reset(S);                        zero history and counters, keep the fault policy
+//       void   <prefix>_preload(S, input_past, n_input, outlet_past, n_outlet);   bumpless start
+//       <prefix>_step_status <prefix>_status(const <prefix>_instance *S);
+//       void   <prefix>_set_fault_policy(S, uint32_t max_bad_outlet_steps, Scalar safe_output);
 //     <prefix>.cpp
-//       includes the C header, the gains header and pide/controller.hpp; the
-//       definitions, and a static_assert per macro against the controller's constant
+//       includes the C header, the gains header and the controller's header;
+//       the definitions, and a static_assert per macro against the controller
+//       (the status bits against pide/status.hpp, the instance's size and
+//       alignment against the controller's)
 //
 // Scalar is float or double, the gains header's. Deterministic like the
 // gains header: the includes are the relative paths the caller gives.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pide/gains/generate.hpp"
 
@@ -39,6 +49,17 @@ struct CApiFiles {
     std::string header;  ///< the C header
     std::string source;  ///< the C++ source
 };
+
+/// One bit of pide::StatusFlag as the C header names it: <PREFIX>_STATUS_<macro>.
+struct CStatusFlag {
+    const char* macro;         ///< e.g. "COMMAND_OUT_OF_RANGE"
+    const char* constant;      ///< the C++ constant, e.g. "kCommandOutOfRange"
+    std::uint32_t bit;         ///< its value
+    const char* meaning;       ///< the comment beside the macro
+};
+
+/// Every flag of pide/status.hpp, in bit order.
+const std::vector<CStatusFlag>& c_status_flags();
 
 /// The prefix without --c-prefix: the configuration's namespace with "::" as "_".
 std::string default_c_prefix(const Config& config);
