@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pide_backstepping VERSION 0.1.0
+project(pide_backstepping VERSION 0.2.0
         DESCRIPTION "Delay-compensating backstepping control for hyperbolic PIDEs"
         LANGUAGES CXX)
 

@@ -40,8 +40,14 @@ install(EXPORT pideTargets NAMESPACE pide:: DESTINATION "${PIDE_INSTALL_CMAKEDIR
 # (ARCH_INDEPENDENT: no check of the pointer size).
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/pideConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/install/pideConfig.cmake" INSTALL_DESTINATION "${PIDE_INSTALL_CMAKEDIR}")
+# Below 1.0 a minor release may break the interface (SemVer 0.y): the same minor only.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(pide_version_compatibility SameMinorVersion)
+else()
+  set(pide_version_compatibility SameMajorVersion)
+endif()
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/install/pideConfigVersion.cmake"
-  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY ${pide_version_compatibility} ARCH_INDEPENDENT)
 install(FILES
   "${PROJECT_BINARY_DIR}/install/pideConfig.cmake"
   "${PROJECT_BINARY_DIR}/install/pideConfigVersion.cmake"

@@ -21,6 +21,13 @@ foreach(tool IN ITEMS gains_gen host_sim)
   endif()
 endforeach()
 
+# --version, the CMake project version and the CHANGELOG's top release agree.
+if(TARGET gains_gen AND TARGET host_sim)
+  add_test(NAME versions_agree
+    COMMAND ${CMAKE_COMMAND} -DVERSION=${PROJECT_VERSION} -DCHANGELOG=${PROJECT_SOURCE_DIR}/CHANGELOG.md
+            "-DTOOLS=$<TARGET_FILE:gains_gen>;$<TARGET_FILE:host_sim>" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_versions.cmake)
+endif()
+
 if(NOT TARGET host_sim)
   return()
 endif()

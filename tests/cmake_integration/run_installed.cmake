@@ -5,7 +5,8 @@
 # 1. cmake --install BUILD_DIR into WORK_DIR/staged, then the prefix is moved
 #    to WORK_DIR/prefix: nothing may depend on where it was installed;
 # 2. the installed gains_gen and host_sim print VERSION; pideConfigVersion.cmake
-#    accepts the same major version only, also for a 32-bit target;
+#    accepts the same major.minor version only (SameMinorVersion while below 1.0), also for a
+#    32-bit target;
 # 3. pide-firmware.pc (through pkg-config when there is one) gives the flags
 #    that compile pide/controller.hpp;
 # 4. the consumer (find_package(pide) only) builds with the installed gains_gen,
@@ -55,7 +56,9 @@ foreach(tool IN ITEMS gains_gen host_sim)
   endif()
 endforeach()
 function(version_accepts requested pointer_bytes out)
-  string(REGEX MATCH "^[0-9]+" PACKAGE_FIND_VERSION_MAJOR "${requested}")
+  string(REGEX MATCH "^([0-9]+)\\.([0-9]+)" _ "${requested}")
+  set(PACKAGE_FIND_VERSION_MAJOR ${CMAKE_MATCH_1})
+  set(PACKAGE_FIND_VERSION_MINOR ${CMAKE_MATCH_2})
   set(PACKAGE_FIND_VERSION "${requested}")
   set(CMAKE_SIZEOF_VOID_P ${pointer_bytes})
   include("${config_dir}/pideConfigVersion.cmake")
@@ -66,10 +69,17 @@ function(version_accepts requested pointer_bytes out)
   endif()
 endfunction()
 string(REGEX MATCH "^([0-9]+)\\.([0-9]+)" _ "${VERSION}")
-math(EXPR next_major "${CMAKE_MATCH_1} + 1")
-math(EXPR next_minor "${CMAKE_MATCH_2} + 1")
-foreach(case IN ITEMS "${CMAKE_MATCH_1}.0;8;ON" "${VERSION};4;ON" "${CMAKE_MATCH_1}.${next_minor};8;OFF"
-                      "${next_major}.0;8;OFF")
+set(major ${CMAKE_MATCH_1})
+set(minor ${CMAKE_MATCH_2})
+math(EXPR next_major "${major} + 1")
+math(EXPR next_minor "${minor} + 1")
+set(cases "${major}.${minor},8,ON" "${VERSION},4,ON" "${major}.${next_minor},8,OFF" "${next_major}.0,8,OFF")
+if(minor GREATER 0)
+  math(EXPR previous_minor "${minor} - 1")
+  list(APPEND cases "${major}.${previous_minor},8,OFF")  # 0.1 must not take a 0.2 package
+endif()
+foreach(case IN LISTS cases)
+  string(REPLACE "," ";" case "${case}")
   list(GET case 0 requested)
   list(GET case 1 pointer_bytes)
   list(GET case 2 expected)

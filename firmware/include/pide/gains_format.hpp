@@ -6,7 +6,7 @@
 // and defines, inside the configured namespace (default `pide_gains`):
 //
 //   format_version                             std::uint32_t, pide::kGainsFormatVersion of the writer
-//   generator_version                          const char*, the gains_gen release that wrote it ("0.1.0")
+//   generator_version                          const char*, the gains_gen release that wrote it (e.g. "0.2.0")
 //   config_digest                              std::uint64_t (FNV-1a 64 of the canonical config)
 //   using Scalar = float;                      or double (`scalar` key)
 //   input_delay_s, state_delay_s, period_s     D1, D2, T [s]

@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(pide_installed_consumer LANGUAGES C CXX)
 
-find_package(pide 0.1 REQUIRED)
+find_package(pide 0.2 REQUIRED)
 if(NOT EXISTS "${PIDE_CORTEX_M4F_TOOLCHAIN_FILE}")
   message(FATAL_ERROR "PIDE_CORTEX_M4F_TOOLCHAIN_FILE='${PIDE_CORTEX_M4F_TOOLCHAIN_FILE}' does not exist")
 endif()
