@@ -9,5 +9,6 @@ pide_add_bench(bench_plant bench_host_sim)
 # Run: cmake --build <dir> --target bench_paper_run
 add_executable(bench_paper bench_paper.cpp)
 target_link_libraries(bench_paper PRIVATE pide::host_sim_cli)
+target_compile_definitions(bench_paper PRIVATE PIDE_BENCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 pide_host_options(bench_paper)
 pide_add_bench(bench_paper bench_paper_run)

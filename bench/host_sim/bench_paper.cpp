@@ -69,7 +69,7 @@ double median(std::vector<double> values) {
 int main(int argc, char** argv) {
     const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
     const fs::path root = fs::temp_directory_path() / ("bench_paper_" + std::to_string(::getpid()));
-    const fs::path configs = pide::cli::resolve_configs_dir(std::nullopt);
+    const fs::path configs = pide::cli::resolve_configs_dir(fs::path(PIDE_BENCH_CONFIGS_DIR));
     const fs::path page = root / "page";
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
     std::printf("hardware_threads = %zu 1\n", cores);

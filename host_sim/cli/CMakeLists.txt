@@ -23,9 +23,6 @@ target_compile_features(pide_host_sim_cli PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(pide_host_sim_cli PUBLIC pide::sim pide::plot pide::gains_config pide::gains_text
   Threads::Threads PRIVATE pide::project_version)
-# Default for `host_sim --paper` without --configs and without ./configs.
-target_compile_definitions(pide_host_sim_cli PRIVATE
-  PIDE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 pide_host_options(pide_host_sim_cli)
 
 add_executable(host_sim src/main.cpp)

@@ -59,9 +59,13 @@ if(PIDE_INSTALL)
   add_test(NAME cmake_integration.installed_package
     COMMAND ${CMAKE_COMMAND}
             -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_package
             -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/installed
             -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/stable.conf
+            -DOUTLET_CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/outlet.conf
+            -DBOARD_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/board
+            -DCOMPONENTS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/components
             -DVERSION=${PROJECT_VERSION}
             -DGENERATOR=${CMAKE_GENERATOR}
             -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}

@@ -1,9 +1,12 @@
 # The installed package end to end, run with cmake -P:
-#   -DBUILD_DIR=<this build> -DWORK_DIR=<dir> -DCONSUMER_SOURCE_DIR=<dir> -DCONFIG=<plant.conf>
+#   -DBUILD_DIR=<this build> -DSOURCE_DIR=<this source tree> -DWORK_DIR=<dir> -DCONSUMER_SOURCE_DIR=<dir>
+#   -DCONFIG=<plant.conf> -DOUTLET_CONFIG=<outlet.conf>
 #   -DVERSION=<x.y.z> -DGENERATOR=<name> -DMAKE_PROGRAM=<path> -DC_COMPILER=<path> -DCXX_COMPILER=<path>
 #
 # 1. cmake --install BUILD_DIR into WORK_DIR/staged, then the prefix is moved
-#    to WORK_DIR/prefix: nothing may depend on where it was installed;
+#    to WORK_DIR/prefix: nothing may depend on where it was installed, and no
+#    installed file (`strings` of the binaries) names SOURCE_DIR, BUILD_DIR or
+#    WORK_DIR; host_sim finds its data in share/pide/configs or says where it looked;
 # 2. the installed gains_gen and host_sim print VERSION; pideConfigVersion.cmake
 #    accepts the same major.minor version only (SameMinorVersion while below 1.0), also for a
 #    32-bit target;
@@ -11,7 +14,11 @@
 #    that compile pide/controller.hpp;
 # 4. the consumer (find_package(pide) only) builds with the installed gains_gen,
 #    VERIFY runs the installed host_sim, and its C++ and C programs print the
-#    same inputs.
+#    same inputs, for state and for outlet feedback;
+# 5. COMPONENTS: a firmware-only install serves COMPONENTS firmware and refuses
+#    tools naming it; an unknown component is named;
+# 6. with arm-none-eabi-gcc: docs/porting.md's board project (BOARD_SOURCE_DIR)
+#    cross-builds from the moved prefix and its image passes the image check.
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
@@ -33,11 +40,54 @@ file(RENAME "${WORK_DIR}/staged" "${prefix}")
 file(GLOB_RECURSE config_file "${prefix}/*/pideConfig.cmake")
 file(GLOB_RECURSE pc_file "${prefix}/*/pide-firmware.pc")
 foreach(installed IN ITEMS bin/gains_gen bin/host_sim include/pide/controller.hpp include/pide/gains_format.hpp
-                           include/pide/runtime_controller.hpp)
+                           include/pide-host/pide/runtime_controller.hpp share/pide/configs/paper_case_i.conf
+                           share/pide/configs/paper_case_ii_outlet.conf share/pide/boards/pide_board.cmake
+                           share/pide/boards/cortex_m.ld share/pide/boards/cortex_m_startup.c
+                           share/pide/boards/stm32f407/main.cpp)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "not installed: ${installed}")
   endif()
 endforeach()
+# The MCU include folder holds MCU headers only.
+if(EXISTS "${prefix}/include/pide/runtime_controller.hpp")
+  message(FATAL_ERROR "the host-only runtime_controller.hpp is installed beside the MCU headers")
+endif()
+file(GLOB_RECURSE porting_doc "${prefix}/*/porting.md")
+file(GLOB_RECURSE reference_doc "${prefix}/*/reference.md")
+if(NOT porting_doc OR NOT reference_doc)
+  message(FATAL_ERROR "the docs are not installed (porting.md, reference.md)")
+endif()
+
+# No path of the build machine in any installed file (binaries read as `strings` reads them).
+# A literal may also be built from 16-byte immediates, so the first 16 characters are searched too.
+find_program(STRINGS_TOOL strings)
+set(build_paths "")
+foreach(path IN ITEMS "${SOURCE_DIR}" "${BUILD_DIR}" "${WORK_DIR}")
+  string(SUBSTRING "${path}" 0 16 head)
+  list(APPEND build_paths "${path}" "${head}")
+endforeach()
+list(REMOVE_DUPLICATES build_paths)
+file(GLOB_RECURSE installed_files "${prefix}/*")
+set(leaks "")
+foreach(file IN LISTS installed_files)
+  if(STRINGS_TOOL)
+    execute_process(COMMAND "${STRINGS_TOOL}" -a "${file}" OUTPUT_VARIABLE text)
+  else()
+    file(STRINGS "${file}" text)
+  endif()
+  foreach(path IN LISTS build_paths)
+    string(FIND "${text}" "${path}" at)
+    if(NOT at EQUAL -1)
+      list(APPEND leaks "${file}: ${path}")
+    endif()
+  endforeach()
+endforeach()
+if(leaks)
+  list(JOIN leaks "\n  " leaks)
+  message(FATAL_ERROR "installed files name paths of the build machine:\n  ${leaks}")
+endif()
+list(LENGTH installed_files installed_count)
+message(STATUS "${installed_count} installed files, none names ${SOURCE_DIR} or ${BUILD_DIR}")
 if(NOT config_file OR NOT pc_file)
   message(FATAL_ERROR "not installed: pideConfig.cmake ('${config_file}') or pide-firmware.pc ('${pc_file}')")
 endif()
@@ -132,7 +182,8 @@ run(WHAT "consumer configure" OUTPUT configure_out
     COMMAND "${CMAKE_COMMAND}" -S "${CONSUMER_SOURCE_DIR}" -B "${consumer}" -G "${GENERATOR}"
             "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_C_COMPILER=${C_COMPILER}"
             "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" -DCMAKE_BUILD_TYPE=Release
-            "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DCONSUMER_CONFIG=${CONFIG}")
+            "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DCONSUMER_CONFIG=${CONFIG}"
+            "-DOUTLET_CONFIG=${OUTLET_CONFIG}")
 file(STRINGS "${consumer}/CMakeCache.txt" found_dir REGEX "^pide_DIR:")
 if(NOT found_dir STREQUAL "pide_DIR:PATH=${config_dir}")
   message(FATAL_ERROR "the consumer found another pide: ${found_dir}")
@@ -153,4 +204,69 @@ message(STATUS "consumer_cpp:\n${cpp_out}")
 if(NOT cpp_out MATCHES "flags 0 taps [1-9]" OR NOT c_out STREQUAL cpp_out)
   message(FATAL_ERROR "the C interface printed\n${c_out}\nthe C++ controller\n${cpp_out}")
 endif()
-message(STATUS "installed package ${VERSION}: tools, pideConfig.cmake, pide-firmware.pc and the consumer are usable")
+run(WHAT "consumer_outlet_cpp" COMMAND "${consumer}/consumer_outlet_cpp" OUTPUT outlet_cpp_out)
+run(WHAT "consumer_outlet_c" COMMAND "${consumer}/consumer_outlet_c" OUTPUT outlet_c_out)
+if(NOT outlet_cpp_out MATCHES "flags 0 taps [1-9]" OR NOT outlet_c_out STREQUAL outlet_cpp_out)
+  message(FATAL_ERROR "the outlet C interface printed\n${outlet_c_out}\nthe C++ controller\n${outlet_cpp_out}")
+endif()
+
+# host_sim --paper from an empty folder reads the installed configurations; without them it
+# says where it looked (and never falls back to the source tree).
+set(empty "${WORK_DIR}/empty")
+file(MAKE_DIRECTORY "${empty}")
+file(RENAME "${prefix}/share/pide/configs" "${WORK_DIR}/configs_aside")
+execute_process(COMMAND "${prefix}/bin/host_sim" --paper --out "${empty}/paper" WORKING_DIRECTORY "${empty}"
+                RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(RENAME "${WORK_DIR}/configs_aside" "${prefix}/share/pide/configs")
+string(FIND "${err}" "'${prefix}/share/pide/configs'" at)
+if(NOT exit_code EQUAL 2 OR at EQUAL -1)
+  message(FATAL_ERROR "host_sim --paper without configurations: exit ${exit_code}, expected 2 and a message "
+                      "naming ${prefix}/share/pide/configs:\n${out}\n${err}")
+endif()
+
+# 5. Components.
+set(firmware_only "${WORK_DIR}/firmware_only")
+run(WHAT "cmake --install --component firmware"
+    COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${firmware_only}" --component firmware)
+if(EXISTS "${firmware_only}/bin" OR EXISTS "${firmware_only}/include/pide-host")
+  message(FATAL_ERROR "the firmware component installed tools or host headers")
+endif()
+function(components requested prefix_dir expect_exit expect_text)
+  string(REPLACE ";" "_" name "${requested}")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -S "${COMPONENTS_SOURCE_DIR}" -B "${WORK_DIR}/components_${name}"
+                          -G "${GENERATOR}" "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_PREFIX_PATH=${prefix_dir}"
+                          -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DREQUESTED=${requested}"
+                  RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REPLACE "\n" " " text "${out} ${err}")
+  string(REGEX REPLACE " +" " " text "${text}")
+  string(FIND "${text}" "${expect_text}" at)
+  if((expect_exit EQUAL 0) AND NOT (exit_code EQUAL 0) OR NOT (expect_exit EQUAL 0) AND (exit_code EQUAL 0)
+     OR at EQUAL -1)
+    message(FATAL_ERROR "find_package(pide COMPONENTS ${requested}) in ${prefix_dir}: exit ${exit_code}, "
+                        "expected ${expect_exit} and '${expect_text}':\n${out}\n${err}")
+  endif()
+endfunction()
+components("firmware;host;tools" "${prefix}" 0 "firmware TRUE, host TRUE, tools TRUE")
+components("firmware" "${firmware_only}" 0 "firmware TRUE, host FALSE, tools FALSE")
+components("firmware;tools" "${firmware_only}" 1
+           "Component 'tools' is not installed in ${firmware_only} (no ${firmware_only}/")
+components("firmware;tools" "${firmware_only}" 1 "cmake --install <build> --component tools")
+components("firmware;simulator" "${prefix}" 1 "'simulator' is not a component of pide (known: firmware, host, tools)")
+
+# 6. The board project of docs/porting.md, cross-built from the moved prefix.
+find_program(ARM_GCC arm-none-eabi-gcc)
+if(NOT ARM_GCC)
+  message(STATUS "no arm-none-eabi-gcc: the board project of docs/porting.md is not built")
+else()
+  set(board "${WORK_DIR}/board")
+  run(WHAT "board configure"
+      COMMAND "${CMAKE_COMMAND}" -S "${BOARD_SOURCE_DIR}" -B "${board}" -G "${GENERATOR}"
+              "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}" "-DCMAKE_TOOLCHAIN_FILE=${config_dir}/arm-none-eabi-cortex-m4f.cmake"
+              -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+              "-DPLANT_CONFIG=${CONFIG}" -DPLANT_NAMESPACE=pide_consumer)
+  run(WHAT "board build" COMMAND "${CMAKE_COMMAND}" --build "${board}")
+  run(WHAT "board image check" COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${board}" --output-on-failure)
+  message(STATUS "docs/porting.md's board project: ${board}/controller.elf built from the installed prefix")
+endif()
+message(STATUS "installed package ${VERSION}: tools, pideConfig.cmake, components, pide-firmware.pc, the consumer "
+               "and the board project are usable")

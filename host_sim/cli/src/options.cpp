@@ -369,7 +369,8 @@ std::string usage_text() {
   host_sim --paper --out DIR [--configs DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
       paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it
-      holds all four, else the source tree's), one folder per run and DIR/index.html
+      holds all four, else the installed share/pide/configs), one folder per run
+      and DIR/index.html
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)
       growth per unit time of the sampled closed loop (power iteration over

@@ -12,14 +12,11 @@
 #include "pide/cli/paper_figures.hpp"
 #include "pide/cli/run_outputs.hpp"
 #include "pide/cli/run_plots.hpp"
+#include "pide/cli/options.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
-
-#ifndef PIDE_SOURCE_CONFIGS_DIR
-#define PIDE_SOURCE_CONFIGS_DIR "configs"
-#endif
 
 namespace pide::cli {
 
@@ -80,12 +77,30 @@ const std::vector<PaperRun>& paper_runs() {
     return runs;
 }
 
+std::filesystem::path installed_configs_dir() {
+    std::error_code error;
+    const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error || executable.empty()) return {};
+    return (executable.parent_path().parent_path() / "share" / "pide" / "configs").lexically_normal();
+}
+
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given) {
     if (given) return *given;
+    const auto complete = [](const std::filesystem::path& dir) {
+        if (dir.empty()) return false;
+        for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
+            if (!std::filesystem::exists(dir / name)) return false;
+        return true;
+    };
     const std::filesystem::path local = "configs";
-    for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
-        if (!std::filesystem::exists(local / name)) return PIDE_SOURCE_CONFIGS_DIR;
-    return local;
+    if (complete(local)) return local;
+    const std::filesystem::path installed = installed_configs_dir();
+    if (complete(installed)) return installed;
+    throw UsageError(std::string("option '--paper': neither ./configs nor ") +
+                     (installed.empty() ? std::string("an installed share/pide/configs")
+                                        : "'" + installed.string() + "'") +
+                     " holds all of " + case_i + ", " + case_ii + ", " + case_i_outlet + ", " + case_ii_outlet +
+                     "; give the folder with --configs DIR");
 }
 
 void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,

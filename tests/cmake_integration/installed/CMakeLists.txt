@@ -1,8 +1,9 @@
 # A firmware project against an installed pide: find_package(pide) and
 # nothing else (no path into the repository, no tool variables). The gains
 # come from the installed gains_gen and are verified by the installed
-# host_sim; one program uses pide::Controller, one the C interface.
-#   -DCMAKE_PREFIX_PATH=<prefix> -DCONSUMER_CONFIG=<plant.conf>
+# host_sim; one program uses pide::Controller, one the C interface, and the
+# same for an outlet-feedback plant (pide::OutletController).
+#   -DCMAKE_PREFIX_PATH=<prefix> -DCONSUMER_CONFIG=<plant.conf> -DOUTLET_CONFIG=<outlet.conf>
 cmake_minimum_required(VERSION 3.25)
 project(pide_installed_consumer LANGUAGES C CXX)
 
@@ -21,3 +22,12 @@ add_executable(consumer_c main.c)
 target_link_libraries(consumer_c PRIVATE pide::plant_gains_c)
 set_target_properties(consumer_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(consumer_c PRIVATE -Wall -Wextra -pedantic -Wconversion)
+
+pide_generate_gains(outlet_gains CONFIG "${OUTLET_CONFIG}" C_API C_PREFIX outlet)
+add_executable(consumer_outlet_cpp main_outlet.cpp)
+target_link_libraries(consumer_outlet_cpp PRIVATE pide::outlet_gains)
+set_target_properties(consumer_outlet_cpp PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+add_executable(consumer_outlet_c main_outlet.c)
+target_link_libraries(consumer_outlet_c PRIVATE pide::outlet_gains_c)
+set_target_properties(consumer_outlet_c PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(consumer_outlet_c PRIVATE -Wall -Wextra -pedantic -Wconversion)

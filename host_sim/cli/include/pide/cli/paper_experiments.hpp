@@ -45,8 +45,13 @@ inline constexpr double kPaperOutletNoise = 1e-3;
 
 const std::vector<PaperRun>& paper_runs();
 
+/// <folder of the running executable>/../share/pide/configs (an installed
+/// host_sim's data), or empty where the executable's path is unknown.
+std::filesystem::path installed_configs_dir();
+
 /// --configs if given, else ./configs when it holds the paper configurations,
-/// else the source tree's configs/ (built in at compile time).
+/// else installed_configs_dir() when it does; else a UsageError (no path of
+/// the build machine is built in).
 std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::path>& given);
 
 /// Runs everything into out_dir on `workers` threads (0: one per core; the
