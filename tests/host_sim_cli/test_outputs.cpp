@@ -129,20 +129,43 @@ TEST_CASE("run plots are well formed and carry the caption, units and t_F (compe
     CHECK(nominal.norm_svg.find("t_F") == std::string::npos);
 }
 
-TEST_CASE("the surface and the map cover the whole run and say so") {
+TEST_CASE("the pictures show where ||u|| is above 1e-3 of its peak, and say which part of the run they show") {
     const auto run = synthetic_run(0.01, 30.0, 4.0, 601, 51);
+    // The synthetic ||u||: peak 5 at t = 1; exp(-t) >= exp(-4) > 5e-3 up to t_F = 4, then 1e-3 exp(-t):
+    // quiet from the first sample after t_F, 4.01; the window adds 1 s and rounds up: 6 s.
+    CHECK(quiet_from_s(run) == doctest::Approx(4.01));
+    CHECK(plot_window_end_s(run) == 6.0);
+    CHECK(plot_window_end_s(run, 7.5) == 8.0);   // at least to a marker
+    CHECK(plot_window_end_s(run, 99.0) == 30.0);  // never past the run
     const RunPlots plots = make_run_plots(run, "c", pide::sim::Scenario::compensated);
-    const std::string span = "0 \u2264 t \u2264 30 s";
-    CHECK(plots.field_surface_svg.find(span) != std::string::npos);
-    CHECK(plots.field_map_svg.find(span) != std::string::npos);
-    // 601 x 51 samples thinned to 301 x 26 nodes: 300 x 25 cells, plus floor and two walls.
-    CHECK(count_elements(plots.field_surface_svg, "polygon") == surface_max_columns * 25 + 3);
-    // The last time tick of the surface is the end of the run.
-    CHECK(elements_with_text(plots.field_surface_svg, "text", "30").size() == 1);
+    const std::string span = "0 \u2264 t \u2264 6 s of 30 s";
+    for (const std::string* svg : {&plots.field_map_svg, &plots.field_surface_svg, &plots.norm_svg, &plots.input_svg})
+        CHECK(svg->find(span) != std::string::npos);
+    CHECK(plots.field_map_svg.find("field.csv: the whole run") != std::string::npos);
+    // 601 x 51 samples every 0.05 s, cut at 6 s: 121 x 51, thinned to 121 x 26 nodes: 120 x 25 cells,
+    // plus floor and two walls.
+    CHECK(count_elements(plots.field_surface_svg, "polygon") == 120 * 25 + 3);
+    CHECK(elements_with_text(plots.field_surface_svg, "text", "6").size() == 1);
+    CHECK(elements_with_text(plots.field_surface_svg, "text", "30").empty());
+
+    // A plain exponential decay: below 1e-3 of the peak 1 from ln(1000) = 6.908 on.
+    auto decay = run;
+    for (auto& row : decay.trace) row.u_norm = std::exp(-row.t_s);
+    CHECK(quiet_from_s(decay) == doctest::Approx(6.91));
+    CHECK(plot_window_end_s(decay) == std::ceil(6.91 + 0.2 * 6.91));
+    // A norm that never settles (the open loop): the whole run.
+    auto growing = run;
+    for (auto& row : growing.trace) row.u_norm = std::exp(0.1 * row.t_s);
+    CHECK(plot_window_end_s(growing) == 30.0);
+    const RunPlots open = make_run_plots(growing, "c", pide::sim::Scenario::open);
+    CHECK(open.norm_svg.find("0 \u2264 t \u2264 30 s") != std::string::npos);
+    CHECK(open.norm_svg.find(" of 30 s") == std::string::npos);
+    CHECK(open.input_svg.find("U(t) = 0 for all t: open loop") != std::string::npos);
 }
 
 TEST_CASE("a field growing by decades gets a signed log colour map, labelled; a decaying one stays linear") {
-    const auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);  // |u| grows from 1 to 31
+    auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);  // |u| grows from 1 to 31
+    for (auto& row : growing.trace) row.u_norm = 1.0 + row.t_s;   // and never settles: the whole run is shown
     const FieldColouring c = field_colouring(field_grid(growing.field));
     CHECK(c.mapping == pide::plot::ValueMapping::signed_log);
     CHECK(c.linear_below == doctest::Approx(1.0 / 20.0).epsilon(1e-3));
@@ -235,8 +258,11 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     CHECK(plots[1].period_s == 0.01);
     for (const auto& p : plots) {
         CHECK(xml_problem(p.svg).empty());
-        CHECK(p.svg.find(">1.1<") != std::string::npos);
+        CHECK(p.svg.find(">1.1?<") != std::string::npos);  // the inconclusive point (0.1, 0.1), marked
         CHECK(p.svg.find("1 inconclusive") != std::string::npos);
+        std::size_t rings = 0;
+        for (const auto& circle : find_elements(p.svg, "circle")) rings += circle.attribute("stroke-dasharray") == "2 2";
+        CHECK(rings == 1);
     }
     auto saturated = result;
     saturated.saturation_removed = true;

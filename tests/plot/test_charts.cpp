@@ -316,3 +316,93 @@ TEST_CASE("surface of a kernel on a triangle: diagonal cells become triangles, c
     for (const char* label : {"x [-]", "y [-]"}) CHECK(elements_with_text(svg, "text", label).size() == 1);
     CHECK(elements_with_text(svg, "text", "K [-]").size() == 2);  // the z axis and the colour bar
 }
+
+TEST_CASE("line chart: a wide legend goes below the area, a narrow one beside it") {
+    LineChart chart;
+    chart.x_label = "t [s]";
+    for (const std::string label : {"case (i), state feedback with 101 sensors", "case (i), the outlet sensor only"}) {
+        Series s;
+        s.label = label;
+        s.x = {0.0, 1.0, 2.0};
+        s.y = {1.0, 2.0, 3.0};
+        chart.series.push_back(s);
+    }
+    const auto below = [](const LineChart& c) {
+        const std::string svg = render_line_chart(c);
+        REQUIRE(xml_problem(svg).empty());
+        const double axis_label_y = number_attribute(elements_with_text(svg, "text", "t [s]").at(0), "y");
+        const double legend_y = number_attribute(elements_with_text(svg, "text", c.series[0].label).at(0), "y");
+        return legend_y > axis_label_y;
+    };
+    CHECK(below(chart));
+    // The plot area keeps the chart's width but for the margins.
+    const std::string svg = render_line_chart(chart);
+    const auto frame = find_elements(svg, "rect");
+    CHECK(std::any_of(frame.begin(), frame.end(), [](const XmlElement& r) {
+        return r.has("width") && number_attribute(r, "width") > 0.85 * 820.0;
+    }));
+    chart.series[0].label = "a";
+    chart.series[1].label = "b";
+    CHECK_FALSE(below(chart));
+}
+
+TEST_CASE("line chart: values under a log axis' floor run along it, and the floor is marked") {
+    LineChart chart;
+    chart.y_scale = Scale::log10;
+    chart.max_log_decades = 4.0;
+    Series s;
+    for (int i = 0; i <= 100; ++i) {
+        s.x.push_back(0.1 * i);
+        s.y.push_back(i < 50 ? std::pow(10.0, -0.2 * i) : 0.0);  // 1 down to 1e-9.8, then exact zeros
+    }
+    chart.series.push_back(s);
+    const std::string svg = render_line_chart(chart);
+    CHECK(xml_problem(svg).empty());
+    const auto floor_labels = find_elements(svg, "text");
+    const auto floor = std::find_if(floor_labels.begin(), floor_labels.end(),
+                                    [](const XmlElement& t) { return t.text.find("floor ") == 0; });
+    REQUIRE(floor != floor_labels.end());
+    CHECK(std::stod(floor->text.substr(6)) == doctest::Approx(1e-4));  // 4 decades below the top, 1
+    std::size_t dotted = 0;
+    for (const auto& line : find_elements(svg, "line")) dotted += line.attribute("stroke-dasharray") == "1 3";
+    CHECK(dotted == 1);
+    // Without values below the range there is no floor mark.
+    chart.series[0].y.assign(chart.series[0].x.size(), 0.5);
+    CHECK(render_line_chart(chart).find("floor") == std::string::npos);
+}
+
+TEST_CASE("colour map and surface: one-signed values get a one-signed range and the sequential palette") {
+    ColourMapChart chart;
+    label_field_chart(chart);
+    chart.field.horizontal = {0.0, 1.0, 2.0};
+    chart.field.vertical = {0.0, 1.0};
+    chart.field.values = {0.5, 2.0, 1.0, 3.0, 0.25, 4.0};
+    CHECK(colour_map_value_range(chart).lo == 0.0);
+    CHECK(colour_map_value_range(chart).hi == 4.0);
+    CHECK(colour_map_palette(chart) == Palette::sequential);
+    for (double& v : chart.field.values) v = -v;
+    CHECK(colour_map_value_range(chart).lo == -4.0);
+    CHECK(colour_map_value_range(chart).hi == 0.0);
+    chart.field.values[0] = 1.0;  // both signs: symmetric and diverging
+    CHECK(colour_map_value_range(chart).lo == -4.0);
+    CHECK(colour_map_value_range(chart).hi == 4.0);
+    CHECK(colour_map_palette(chart) == Palette::diverging);
+}
+
+TEST_CASE("colour map: inconclusive cells are ringed and their value carries '?'") {
+    ColourMapChart chart;
+    chart.palette = Palette::sequential;
+    chart.symmetric_range = false;
+    chart.mark_at_or_above = 1.0;
+    chart.annotate_values = true;
+    chart.field.horizontal = {-0.2, 0.0, 0.2};
+    chart.field.vertical = {-0.1, 0.1};
+    chart.field.values = {0.5, 0.9, 0.7, 1.2, 1.0, 0.3};
+    chart.inconclusive = {false, false, false, true, false, true};
+    const std::string svg = render_colour_map(chart);
+    CHECK(xml_problem(svg).empty());
+    CHECK(count_elements(svg, "circle") == 2);
+    CHECK(svg.find(">1.2?<") != std::string::npos);
+    CHECK(svg.find(">0.3?<") != std::string::npos);
+    CHECK(svg.find(">0.5<") != std::string::npos);
+}

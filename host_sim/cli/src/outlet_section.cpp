@@ -1,5 +1,6 @@
 #include "pide/cli/outlet_section.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -65,7 +66,11 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     const double t_f = one.finite_time_s;
     const std::string sigma = compact_number(noise_sigma, 3);
 
-    LineChart norms = chart("||u(t)|| and the observer error ||e(t)||, outlet sensor only", Scale::log10, kNormLabel, t_f);
+    const double loop_end = std::max(plot_window_end_s(one, 2.0 + t_f), plot_window_end_s(two, 2.0 + t_f));
+    const std::string loop_span = window_text(one, loop_end);
+    LineChart norms = chart("||u(t)|| and the observer error ||e(t)||, outlet sensor only" + loop_span, Scale::log10,
+                            kNormLabel, t_f);
+    norms.x_range = pide::plot::Range{0.0, loop_end};
     add(norms, norm_series(one, "case (i): ||u||"));
     add(norms, observer_error_series(one, "case (i): ||e||"));
     add(norms, norm_series(two, "case (ii): ||u||"));
@@ -76,9 +81,8 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     add(noise, observer_error_series(noisy, "||e||, with noise"));
     add(noise, norm_series(one, "||u||, without noise"));
 
-    LineChart inputs = chart("U(t), outlet sensor only, 0 \u2264 t \u2264 " + compact_number(kComparisonInputWindowS, 3) + " s",
-                             Scale::linear, input_label, t_f);
-    inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
+    LineChart inputs = chart("U(t), outlet sensor only" + loop_span, Scale::linear, input_label, t_f);
+    inputs.x_range = pide::plot::Range{0.0, loop_end};
     add(inputs, input_series(one, "case (i)"));
     add(inputs, input_series(two, "case (ii)"));
     add(inputs, input_series(noisy, "case (i), noise sigma = " + sigma));
@@ -86,6 +90,8 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     LineChart versus = chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10,
                              norm_label, t_f);
     versus.markers.insert(versus.markers.begin() + 1, finite_time_marker(t_f));
+    versus.x_range = pide::plot::Range{0.0, loop_end};
+    versus.title += loop_span;
     add(versus, norm_series(results.at("case_i_compensated"), "case (i), state feedback"));
     add(versus, norm_series(one, "case (i), outlet only"));
     add(versus, norm_series(results.at("case_ii_compensated"), "case (ii), state feedback"));
@@ -122,7 +128,7 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
                               "settle at the noise level."},
          &noise},
         {{"outlet_inputs.svg", "The input U(t) from the outlet sensor only, both cases and the noisy run, first " +
-                                   compact_number(kComparisonInputWindowS, 3) + " s."},
+                                   compact_number(loop_end, 3) + " s."},
          &inputs},
         {{"state_vs_outlet.svg", "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
                                  "cases."},

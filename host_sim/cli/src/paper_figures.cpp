@@ -36,10 +36,13 @@ void add_series(LineChart& chart, const std::map<std::string, pide::sim::RunResu
     }
 }
 
-/// The run's last trace time, for titles ("30").
-std::string run_length_text(const std::map<std::string, pide::sim::RunResult>& results, const char* folder) {
-    const auto& trace = results.at(folder).trace;
-    return trace.empty() ? std::string() : compact_number(trace.back().t_s, 4);
+/// The time window of a comparison: the widest plot_window_end_s of its runs (each at least to
+/// at_least_s), the runs' windows in their titles.
+double comparison_window_s(const std::map<std::string, pide::sim::RunResult>& results, const RunList& runs,
+                           double at_least_s) {
+    double end = 0.0;
+    for (const auto& [folder, label] : runs) end = std::max(end, plot_window_end_s(results.at(folder), at_least_s));
+    return end;
 }
 
 pide::plot::Series table_series(const std::vector<double>& values, const std::string& label,
@@ -51,24 +54,18 @@ pide::plot::Series table_series(const std::vector<double>& values, const std::st
         s.x.push_back(position(m, config));
         s.y.push_back(values[m]);
     }
-    // Lag tables run from y or s = 1 downwards; the chart's symbols want increasing x.
-    if (s.x.size() > 1 && s.x.front() > s.x.back()) {
-        std::reverse(s.x.begin(), s.x.end());
-        std::reverse(s.y.begin(), s.y.end());
-    }
     return s;
 }
 
 double j1_position(std::size_t i, const pide::gains::Config& c) {
     return pide::layout::spatial_node_position(i, c.sensor_count, c.reconstruction_factor());
 }
-double g1_position(std::size_t m, const pide::gains::Config& c) {  // y = 1 - lag/D2
-    return 1.0 - pide::layout::lag_s(m, pide::layout::delay_grid(c.state_delay_s, c.period_s), c.period_s) /
-                     c.state_delay_s;
+// The lag tables by lag in seconds, as G1.csv and J0.csv (column lag): 0 ... D2 and 0 ... D1.
+double g1_lag_s(std::size_t m, const pide::gains::Config& c) {
+    return pide::layout::lag_s(m, pide::layout::delay_grid(c.state_delay_s, c.period_s), c.period_s);
 }
-double j0_position(std::size_t m, const pide::gains::Config& c) {  // s = lag/D1
-    return pide::layout::lag_s(m, pide::layout::delay_grid(c.input_delay_s, c.period_s), c.period_s) /
-           c.input_delay_s;
+double j0_lag_s(std::size_t m, const pide::gains::Config& c) {
+    return pide::layout::lag_s(m, pide::layout::delay_grid(c.input_delay_s, c.period_s), c.period_s);
 }
 
 pide::plot::SurfaceChart kernel_surface(const std::string& title, const std::string& h_label,
@@ -107,7 +104,7 @@ LineChart comparison_chart(const std::string& title, Scale scale, const std::str
 std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& out_dir,
                                                   const std::map<std::string, pide::sim::RunResult>& results) {
     const double t_f = results.at("case_i_compensated").finite_time_s;
-    const std::string window = compact_number(kComparisonInputWindowS, 3);
+    const pide::sim::RunResult& reference_run = results.at("case_i_compensated");
 
     LineChart open_nominal = comparison_chart("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, norm_label);
     add_series(open_nominal, results,
@@ -119,28 +116,35 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
 
     const RunList compensated_runs{{"case_i_compensated", "case (i) D1=1, D2=2"},
                                    {"case_ii_compensated", "case (ii) D1=2, D2=1"}};
-    LineChart compensated = comparison_chart("||u(t)|| with delay compensation", Scale::log10, norm_label);
+    const double compensated_end = comparison_window_s(results, compensated_runs, t_f + 1.0);
+    const std::string compensated_span = window_text(reference_run, compensated_end);
+    LineChart compensated =
+        comparison_chart("||u(t)|| with delay compensation" + compensated_span, Scale::log10, norm_label);
+    compensated.x_range = pide::plot::Range{0.0, compensated_end};
     add_series(compensated, results, compensated_runs, norm_series);
     compensated.markers.push_back(finite_time_marker(t_f));
-    LineChart inputs = comparison_chart("U(t) with delay compensation, 0 \u2264 t \u2264 " + window + " s of " +
-                                      run_length_text(results, "case_i_compensated") + " s",
-                                  Scale::linear, input_label);
-    inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
+    LineChart inputs = comparison_chart("U(t) with delay compensation" + compensated_span, Scale::linear, input_label);
+    inputs.x_range = pide::plot::Range{0.0, compensated_end};
     add_series(inputs, results, compensated_runs, input_series);
     inputs.markers.push_back(finite_time_marker(t_f));
 
     const RunList mismatch_runs{{"case_i_compensated", "exact delays"},
                                 {"case_i_delays_underestimated", "plant delays +0.1"},
                                 {"case_i_delays_overestimated", "plant delays -0.1"}};
-    LineChart mismatch = comparison_chart("||u(t)||, case (i) with delay mismatch", Scale::log10, norm_label);
+    const double mismatch_end = comparison_window_s(results, mismatch_runs, t_f + 1.0);
+    const std::string mismatch_span = window_text(reference_run, mismatch_end);
+    LineChart mismatch =
+        comparison_chart("||u(t)||, case (i) with delay mismatch" + mismatch_span, Scale::log10, norm_label);
+    mismatch.x_range = pide::plot::Range{0.0, mismatch_end};
     add_series(mismatch, results, mismatch_runs, norm_series);
     mismatch.markers.push_back(finite_time_marker(t_f));
-    LineChart mismatch_inputs = comparison_chart("U(t), case (i) with delay mismatch, 0 \u2264 t \u2264 " + window + " s of " +
-                                               run_length_text(results, "case_i_compensated") + " s",
-                                           Scale::linear, input_label);
-    mismatch_inputs.x_range = pide::plot::Range{0.0, kComparisonInputWindowS};
+    LineChart mismatch_inputs =
+        comparison_chart("U(t), case (i) with delay mismatch" + mismatch_span, Scale::linear, input_label);
+    mismatch_inputs.x_range = pide::plot::Range{0.0, mismatch_end};
     add_series(mismatch_inputs, results, mismatch_runs, input_series);
     mismatch_inputs.markers.push_back(finite_time_marker(t_f));
+    const std::string window = compact_number(compensated_end, 3);
+    const std::string mismatch_window = compact_number(mismatch_end, 3);
 
     const std::vector<std::pair<IndexFigure, const LineChart*>> figures{
         {{"open_vs_nominal.svg", "Open loop and the nominal law diverge; the nominal law faster (as in the paper)."},
@@ -152,7 +156,8 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
          &inputs},
         {{"mismatch_norms.svg", "Case (i): exact delays, and both delays under- or over-estimated by 0.1."},
          &mismatch},
-        {{"mismatch_inputs.svg", "Case (i): the input U(t) with exact and mismatched delays, first " + window + " s."},
+        {{"mismatch_inputs.svg",
+          "Case (i): the input U(t) with exact and mismatched delays, first " + mismatch_window + " s."},
          &mismatch_inputs},
     };
     std::vector<IndexFigure> out;
@@ -169,12 +174,13 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
     section.id = "gains";
     section.heading = "Gains";
     LineChart j1 = comparison_chart("J(1,y): weights of the sensor samples", Scale::linear, "J(1,y) [-]");
-    LineChart g1 = comparison_chart("G(1,y): weights of the outlet history u(1, t - (1-y) D2)", Scale::linear,
-                              "G(1,y) [-]");
-    LineChart j0 = comparison_chart("J(s,0): weights of the input history U(t - s D1)", Scale::linear, "J(s,0) [-]");
+    LineChart g1 = comparison_chart("G(1, 1 - lag/D2): weights of the outlet history u(1, t - lag), lag \u2264 D2",
+                                    Scale::linear, "G(1, 1 - lag/D2) [-]");
+    LineChart j0 = comparison_chart("J(lag/D1, 0): weights of the input history U(t - lag), lag \u2264 D1",
+                                    Scale::linear, "J(lag/D1, 0) [-]");
     j1.x_label = "y [-]";
-    g1.x_label = "y [-]";
-    j0.x_label = "s [-]";
+    g1.x_label = "lag [s]";
+    j0.x_label = "lag [s]";
     std::vector<std::string> grids;
     for (const GainsCase& c : cases) {
         const pide::gains::Generated generated = pide::gains::generate(*c.config);
@@ -201,8 +207,8 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
         section.figures.push_back({j_file, "J(s,y), " + c.caption + ": the input-delay kernel; J(0,y) = K(0,y)."});
 
         for (auto [chart, values, position] :
-             {std::tuple{&j1, &generated.tables.j1, &j1_position}, std::tuple{&g1, &generated.tables.g1, &g1_position},
-              std::tuple{&j0, &generated.tables.j0, &j0_position}}) {
+             {std::tuple{&j1, &generated.tables.j1, &j1_position}, std::tuple{&g1, &generated.tables.g1, &g1_lag_s},
+              std::tuple{&j0, &generated.tables.j0, &j0_lag_s}}) {
             pide::plot::Series s = table_series(*values, c.caption, position, *c.config);
             pide::plot::apply_series_style(s, chart->series.size());
             chart->series.push_back(std::move(s));
@@ -210,8 +216,8 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
     }
     for (const auto& [file, chart, caption] :
          {std::tuple{"gains_J1.svg", &j1, "J(1,y) at the table nodes (the header's j1), both cases."},
-          std::tuple{"gains_G1.svg", &g1, "G(1,y) at the outlet-history lags (g1), both cases."},
-          std::tuple{"gains_J0.svg", &j0, "J(s,0) at the input-history lags (j0), both cases."}}) {
+          std::tuple{"gains_G1.svg", &g1, "G(1, 1 - lag/D2) by lag in seconds (g1, as G1.csv), both cases."},
+          std::tuple{"gains_J0.svg", &j0, "J(lag/D1, 0) by lag in seconds (j0, as J0.csv), both cases."}}) {
         write_file_atomic(out_dir / file, pide::plot::render_line_chart(*chart));
         section.figures.push_back({file, caption});
     }

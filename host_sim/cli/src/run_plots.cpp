@@ -76,19 +76,63 @@ MarkerLine loop_finite_time_marker(const pide::sim::RunResult& result) {
     return {t_s, "1 + t_F = " + compact_number(t_s, 4), "#b03030"};
 }
 
-std::string time_span_text(const GridField& grid) {
-    if (grid.horizontal.empty()) return {};
-    return ", " + compact_number(grid.horizontal.front(), 4) + " \u2264 t \u2264 " + compact_number(grid.horizontal.back(), 4) +
-           " s";
+double quiet_from_s(const pide::sim::RunResult& result) {
+    const auto& trace = result.trace;
+    if (trace.empty()) return 0.0;
+    double peak = 0.0;
+    for (const auto& row : trace)
+        if (std::isfinite(row.u_norm)) peak = std::max(peak, row.u_norm);
+    std::size_t first_quiet = trace.size();
+    for (std::size_t i = trace.size(); i-- > 0;) {
+        if (!(trace[i].u_norm < kQuietFraction * peak)) break;
+        first_quiet = i;
+    }
+    return first_quiet < trace.size() ? trace[first_quiet].t_s : trace.back().t_s;
 }
+
+double plot_window_end_s(const pide::sim::RunResult& result, double at_least_s) {
+    if (result.trace.empty()) return at_least_s;
+    const double run_end = result.trace.back().t_s;
+    const double quiet = quiet_from_s(result);
+    const double end = std::ceil(std::max(quiet + std::max(1.0, 0.2 * quiet), at_least_s));
+    return std::min(end, run_end);
+}
+
+std::string window_text(const pide::sim::RunResult& result, double window_end_s) {
+    const double run_end = result.trace.empty() ? window_end_s : result.trace.back().t_s;
+    std::string text = ", 0 \u2264 t \u2264 " + compact_number(window_end_s, 4) + " s";
+    if (window_end_s < run_end) text += " of " + compact_number(run_end, 4) + " s";
+    return text;
+}
+
+namespace {
+
+/// The rows of grid with t <= end_s.
+GridField cropped(const GridField& grid, double end_s) {
+    GridField out;
+    out.vertical = grid.vertical;
+    const std::size_t nv = grid.vertical.size();
+    for (std::size_t h = 0; h < grid.horizontal.size(); ++h) {
+        if (grid.horizontal[h] > end_s + 1e-9 && out.horizontal.size() >= 2) break;
+        out.horizontal.push_back(grid.horizontal[h]);
+        out.values.insert(out.values.end(), grid.values.begin() + static_cast<std::ptrdiff_t>(h * nv),
+                          grid.values.begin() + static_cast<std::ptrdiff_t>((h + 1) * nv));
+    }
+    return out;
+}
+
+}  // namespace
 
 RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
                         pide::sim::Scenario scenario) {
     RunPlots plots;
-    const GridField grid = field_grid(result.field);
     const bool show_finite_time = scenario == pide::sim::Scenario::compensated;
     const MarkerLine t_f = loop_finite_time_marker(result);
-    const std::string span = time_span_text(grid);
+    const double window_end = plot_window_end_s(result, show_finite_time ? t_f.x + 1.0 : 0.0);
+    const GridField grid = cropped(field_grid(result.field), window_end);
+    const bool cut = !result.trace.empty() && window_end < result.trace.back().t_s;
+    const std::string span = window_text(result, window_end) + (cut ? " (field.csv: the whole run)" : "");
+    const pide::plot::Range window{0.0, window_end};
 
     ColourMapChart map;
     const FieldColouring colouring = field_colouring(grid);
@@ -116,13 +160,14 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     plots.field_surface_svg = render_surface(surface);
 
     LineChart norm;
-    norm.title = "||u(t)||, " + caption;
+    norm.title = "||u(t)||, " + caption + window_text(result, window_end);
+    norm.x_range = window;
     norm.x_label = time_label;
     norm.y_label = norm_label;
     norm.y_scale = Scale::log10;
     norm.max_log_decades = 20.0;
     if (result.has_observer_error) {
-        norm.title = "||u(t)|| and the observer error ||e(t)||, " + caption;
+        norm.title = "||u(t)|| and the observer error ||e(t)||, " + caption + window_text(result, window_end);
         norm.y_label = "||u(t)||, ||e(t)|| [-] (L2 over x)";
         norm.series.push_back(norm_series(result, "||u||"));
         Series error = observer_error_series(result, "||e|| = ||u - uh|| (reference observer)");
@@ -136,9 +181,15 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     plots.norm_svg = render_line_chart(norm);
 
     LineChart input;
-    input.title = "U(t), " + caption;
+    input.title = "U(t), " + caption + window_text(result, window_end);
+    input.x_range = window;
     input.x_label = time_label;
     input.y_label = input_label;
+    if (scenario == pide::sim::Scenario::open) {
+        input.title = "U(t) = 0 for all t: open loop (no input applied), " + caption;
+        input.y_label = "U(t) [-] (0: open loop)";
+        input.y_range = pide::plot::Range{-1.0, 1.0};
+    }
     input.series.push_back(input_series(result, {}));
     if (show_finite_time) input.markers.push_back(t_f);
     plots.input_svg = render_line_chart(input);

@@ -56,11 +56,13 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
         chart.field.vertical = distinct_sorted(d2);
         chart.field.values.assign(chart.field.horizontal.size() * chart.field.vertical.size(), 0.0);
         std::vector<bool> filled(chart.field.values.size(), false);
+        chart.inconclusive.assign(chart.field.values.size(), false);
         for (const auto& p : result.points) {
             if (p.period_s != periods[k]) continue;
             const std::size_t cell = index_of(chart.field.horizontal, p.d1_offset_s) * chart.field.vertical.size() +
                                      index_of(chart.field.vertical, p.d2_offset_s);
             chart.field.values[cell] = p.growth_per_unit_time;
+            chart.inconclusive[cell] = p.verdict == pide::sim::Verdict::inconclusive;
             filled[cell] = true;
         }
         if (std::find(filled.begin(), filled.end(), false) != filled.end()) {
@@ -68,7 +70,8 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
         }
         chart.title = "growth per unit time, " + config_name + ", T = " + pide::plot::compact_number(periods[k]) +
                       "; crossed: above " + pide::plot::compact_number(accept_below) + ", not accepted";
-        if (inconclusive > 0) chart.title += "; " + std::to_string(inconclusive) + " inconclusive (sweep.csv)";
+        if (inconclusive > 0)
+            chart.title += "; ringed (?): " + std::to_string(inconclusive) + " inconclusive (sweep.csv)";
         if (result.saturation_removed) chart.title += "; linear loop (saturation not applied)";
         chart.horizontal_label = "D1 offset (plant - design) [s]";
         chart.vertical_label = "D2 offset (plant - design) [s]";

@@ -18,12 +18,22 @@ Range colour_map_value_range(const ColourMapChart& chart) {
         hi = std::max(hi, v);
     }
     if (lo > hi) return {-1.0, 1.0};
-    if (chart.symmetric_range) {
+    if (chart.symmetric_range && lo < 0.0 && hi > 0.0) {
         const double m = std::max(std::fabs(lo), std::fabs(hi));
-        return m > 0.0 ? Range{-m, m} : Range{-1.0, 1.0};
+        return Range{-m, m};
+    }
+    if (chart.symmetric_range) {  // one-signed: from 0 to the extreme value, not symmetric
+        if (lo == 0.0 && hi == 0.0) return {-1.0, 1.0};
+        return lo >= 0.0 ? Range{0.0, hi} : Range{lo, 0.0};
     }
     if (hi == lo) return {lo - 0.5, hi + 0.5};
     return {lo, hi};
+}
+
+Palette colour_map_palette(const ColourMapChart& chart) {
+    const Range values = colour_map_value_range(chart);
+    const bool one_signed = values.lo >= 0.0 || values.hi <= 0.0;
+    return chart.palette == Palette::diverging && one_signed ? Palette::sequential : chart.palette;
 }
 
 std::string render_colour_map(const ColourMapChart& chart) {
@@ -41,8 +51,8 @@ std::string render_colour_map(const ColourMapChart& chart) {
     const std::vector<double> v_edges = cell_edges(chart.field.vertical);
     const Axis x{{h_edges.front(), h_edges.back()}, Scale::linear, area.left, area.right()};
     const Axis y{{v_edges.front(), v_edges.back()}, Scale::linear, area.bottom(), area.top};
-    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels, chart.mapping,
-                            chart.linear_below};
+    const Range values = colour_map_value_range(chart);
+    const ColourScale scale{colour_map_palette(chart), values, chart.levels, chart.mapping, chart.linear_below};
 
     doc.open_group({}, "shape-rendering=\"crispEdges\"");
     const std::size_t nv = chart.field.vertical.size();
@@ -72,18 +82,29 @@ std::string render_colour_map(const ColourMapChart& chart) {
             const Rgb fill = palette_colour(scale.palette, scale.fraction(value));
             const double luminance = 0.299 * fill.r + 0.587 * fill.g + 0.114 * fill.b;
             const std::string ink = luminance < 140.0 ? "#fff" : "#111";
-            if (chart.mark_at_or_above && value >= *chart.mark_at_or_above) {
-                const double r = 0.3 * std::min(cell_w, cell_h);
+            const bool crossed = chart.mark_at_or_above && value >= *chart.mark_at_or_above;
+            if (crossed) {
+                const double r = 0.36 * std::min(cell_w, cell_h);
                 doc.line({centre.x - r, centre.y - r}, {centre.x + r, centre.y + r}, {ink, 1.2, {}});
                 doc.line({centre.x - r, centre.y + r}, {centre.x + r, centre.y - r}, {ink, 1.2, {}});
+            }
+            const std::size_t cell = h * nv + v;
+            const bool inconclusive = cell < chart.inconclusive.size() && chart.inconclusive[cell];
+            if (inconclusive) {
+                const Stroke ring{ink, 1.4, "2 2"};
+                doc.circle(centre, 0.42 * std::min(cell_w, cell_h), "none", &ring);
             }
             if (chart.annotate_values && cell_w >= 38.0 && cell_h >= 16.0) {
                 TextStyle style;
                 style.size_px = 10.0;
                 style.anchor = Anchor::middle;
                 style.colour = ink;
-                doc.text({centre.x, centre.y + (chart.mark_at_or_above ? 0.5 * cell_h - 2.0 : 3.5)},
-                         compact_number(value, 3), style);
+                const std::string text = compact_number(value, 3) + (inconclusive ? "?" : "");
+                // Centred in the cell, on a patch of the cell's own colour over the cross.
+                const double text_w = text_width_px(text, style.size_px);
+                if (crossed || inconclusive)
+                    doc.rect(centre.x - 0.5 * text_w - 1.0, centre.y - 6.5, text_w + 2.0, 11.0, to_hex(fill));
+                doc.text({centre.x, centre.y + 3.5}, text, style);
             }
         }
     }

@@ -7,6 +7,7 @@
 
 #include "pide/plot/chart_frame.hpp"
 #include "pide/plot/decimate.hpp"
+#include "pide/plot/text_format.hpp"
 
 namespace pide::plot {
 
@@ -20,6 +21,39 @@ constexpr const char* comparison_dashes[] = {"", "9 4", "2 3", "11 3 2 3", "5 5"
 constexpr Symbol comparison_symbols[] = {Symbol::none, Symbol::circle, Symbol::triangle, Symbol::square,
                                          Symbol::diamond};
 constexpr double symbol_radius_px = 4.0;
+constexpr double kLegendRightMaxShare = 0.22;  ///< a wider legend goes below the area
+constexpr double kLegendRowPx = 18.0;
+constexpr const char* kFloorColour = "#707070";
+
+/// A value a log axis cannot show above its lower end (non-positive, or below it).
+bool below_log_floor(const Axis& y, double value) {
+    return y.scale == Scale::log10 && !std::isnan(value) && !(value >= y.data.lo);
+}
+
+/// Where a legend entry goes below the area: its row and its left edge from area.left.
+struct LegendSlot {
+    std::size_t series = 0;
+    std::size_t row = 0;
+    double x_px = 0.0;
+};
+
+/// The labelled series in rows as wide as the area (each entry: sample line, text, gap).
+std::vector<LegendSlot> legend_rows(const LineChart& chart, const PlotArea& area) {
+    std::vector<LegendSlot> slots;
+    std::size_t row = 0;
+    double x_px = 0.0;
+    for (std::size_t i = 0; i < chart.series.size(); ++i) {
+        if (chart.series[i].label.empty()) continue;
+        const double entry_px = 36.0 + text_width_px(chart.series[i].label, 12.0) + 18.0;
+        if (x_px > 0.0 && x_px + entry_px > area.width) {
+            ++row;
+            x_px = 0.0;
+        }
+        slots.push_back({i, row, x_px});
+        x_px += entry_px;
+    }
+    return slots;
+}
 
 Range default_x_range(const LineChart& chart) {
     std::vector<double> xs;
@@ -76,6 +110,15 @@ void draw_symbols(SvgDocument& doc, const std::vector<Point>& points, Symbol sym
     }
 }
 
+void draw_legend_entry(SvgDocument& doc, const Series& series, const std::string& colour, Point baseline_left) {
+    const double y = baseline_left.y - 4.0;
+    doc.line({baseline_left.x, y}, {baseline_left.x + 30.0, y}, {colour, 2.2, series.dash});
+    draw_symbol(doc, series.symbol, {baseline_left.x + 15.0, y}, colour);
+    TextStyle style;
+    style.size_px = 12.0;
+    doc.text({baseline_left.x + 36.0, baseline_left.y}, series.label, style);
+}
+
 }  // namespace
 
 void apply_series_style(Series& series, std::size_t k) {
@@ -95,14 +138,17 @@ std::string render_line_chart(const LineChart& chart) {
     area.left = 78.0;
     std::size_t longest_label = 0;
     for (const Series& s : chart.series) longest_label = std::max(longest_label, s.label.size());
-    // Legend: 30 px sample line, 6 px gap, about 0.6 em per character at 12 px.
-    const double legend_px = has_legend ? 16.0 + 36.0 + 7.2 * static_cast<double>(longest_label) + 12.0 : 28.0;
-    area.width = chart.width_px - area.left - legend_px;
+    // Legend beside the area when narrow (30 px sample line, 6 px gap, text), else in rows below it.
+    const double legend_right_px = 16.0 + 36.0 + 7.2 * static_cast<double>(longest_label) + 12.0;
+    const bool legend_below = has_legend && legend_right_px > kLegendRightMaxShare * chart.width_px;
+    area.width = chart.width_px - area.left - (has_legend && !legend_below ? legend_right_px : 28.0);
+    const std::vector<LegendSlot> legend = legend_below ? legend_rows(chart, area) : std::vector<LegendSlot>{};
+    const std::size_t legend_row_count = legend.empty() ? 0 : legend.back().row + 1;
     const double centre = area.left + 0.5 * area.width;
     const std::size_t extra_lines =
         std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
     area.top = 46.0 + title_line_px * static_cast<double>(extra_lines);
-    area.height = chart.height_px - area.top - 62.0;
+    area.height = chart.height_px - area.top - 62.0 - kLegendRowPx * static_cast<double>(legend_row_count);
 
     const Axis x{chart.x_range.value_or(default_x_range(chart)), Scale::linear, area.left, area.right()};
     const Axis y{chart.y_range.value_or(default_y_range(chart)), chart.y_scale, area.bottom(), area.top};
@@ -112,6 +158,7 @@ std::string render_line_chart(const LineChart& chart) {
     doc.open_group(clip);
     std::size_t colour_index = 0;
     std::vector<std::string> colours;
+    bool below_floor = false;
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
         const Series& s = chart.series[k];
         std::string colour = s.colour;
@@ -119,7 +166,18 @@ std::string render_line_chart(const LineChart& chart) {
         colours.push_back(colour);
         std::vector<Point> pixels;
         pixels.reserve(s.x.size());
-        for (std::size_t i = 0; i < s.x.size(); ++i) pixels.push_back({x.to_pixel(s.x[i]), y.to_pixel(s.y[i])});
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            // Points beyond the x range are clipped: keep only the one next to each end of it.
+            const bool before = i + 1 < s.x.size() && s.x[i + 1] < x.data.lo;
+            const bool after = i > 0 && s.x[i - 1] > x.data.hi;
+            if (before || after) continue;
+            double py = y.to_pixel(s.y[i]);
+            if (below_log_floor(y, s.y[i])) {  // drawn on the floor, which is marked below
+                py = area.bottom();
+                below_floor = true;
+            }
+            pixels.push_back({x.to_pixel(s.x[i]), py});
+        }
         const std::vector<Point> thin = decimate_by_column(pixels, 1.0);
         doc.polyline(thin, {colour, s.width_px, s.dash});
         double offset = std::fmod(0.5 * chart.marker_spacing_px + 23.0 * static_cast<double>(k),
@@ -132,6 +190,15 @@ std::string render_line_chart(const LineChart& chart) {
         doc.line({px, area.top}, {px, area.bottom()}, {m.colour, 1.2, "6 4"});
     }
     doc.close_group();
+    if (below_floor) {
+        doc.line({area.left, area.bottom() - 1.0}, {area.right(), area.bottom() - 1.0}, {kFloorColour, 1.4, "1 3"});
+        TextStyle style;
+        style.size_px = 10.5;
+        style.anchor = Anchor::end;
+        style.colour = kFloorColour;
+        doc.text({area.right() - 4.0, area.bottom() - 5.0},
+                 "floor " + compact_number(y.data.lo, 2) + ": smaller values are drawn on this line", style);
+    }
     // Labels left to right; one that would run into the previous label of its row drops a row.
     std::vector<const MarkerLine*> labelled;
     for (const MarkerLine& m : chart.markers)
@@ -150,17 +217,15 @@ std::string render_line_chart(const LineChart& chart) {
         doc.text({left, area.top + 14.0 + 14.0 * static_cast<double>(row)}, m->label, style);
     }
 
-    if (has_legend) {
+    if (legend_below) {
+        for (const LegendSlot& slot : legend)
+            draw_legend_entry(doc, chart.series[slot.series], colours[slot.series],
+                              {area.left + slot.x_px, area.bottom() + 62.0 + kLegendRowPx * static_cast<double>(slot.row)});
+    } else if (has_legend) {
         double row_y = area.top + 14.0;
-        const double legend_x = area.right() + 16.0;
         for (std::size_t i = 0; i < chart.series.size(); ++i) {
             if (chart.series[i].label.empty()) continue;
-            doc.line({legend_x, row_y - 4.0}, {legend_x + 30.0, row_y - 4.0},
-                     {colours[i], 2.2, chart.series[i].dash});
-            draw_symbol(doc, chart.series[i].symbol, {legend_x + 15.0, row_y - 4.0}, colours[i]);
-            TextStyle style;
-            style.size_px = 12.0;
-            doc.text({legend_x + 36.0, row_y}, chart.series[i].label, style);
+            draw_legend_entry(doc, chart.series[i], colours[i], {area.right() + 16.0, row_y});
             row_y += 20.0;
         }
     }

@@ -160,7 +160,12 @@ void draw_axis_labels(SvgDocument& doc, const Box& box, const SurfaceChart& char
     for (const double t : h_ticks) {
         doc.line(box.screen(t, box.v.lo, box.z.lo), box.screen(t, box.v.lo - 0.5 * dv, box.z.lo), axis);
         Point at = box.screen(t, box.v.lo - dv, box.z.lo);
-        doc.text({at.x, at.y + 10.0}, linear_tick_label(t, h_ticks.size() > 1 ? h_ticks[1] - h_ticks[0] : 1.0), tick);
+        // The label at the front corner starts right of it, clear of the value axis' lowest label.
+        TextStyle style = tick;
+        if (t == box.h.lo) style.anchor = Anchor::start;
+        if (t == box.h.lo) at.x = std::max(at.x, box.screen(t, box.v.lo, box.z.lo).x + 3.0);
+        doc.text({at.x, at.y + 10.0},
+                 linear_tick_label(t, h_ticks.size() > 1 ? h_ticks[1] - h_ticks[0] : 1.0), style);
     }
     const std::vector<double> v_ticks = linear_ticks(box.v.lo, box.v.hi, 6);
     tick.anchor = Anchor::start;
@@ -205,8 +210,18 @@ std::string render_surface(const SurfaceChart& chart) {
     const PlotArea area{70.0, top, chart.width_px - 230.0, chart.height_px - 62.0 - top};
     fit_box(box, area);
 
+    // Signed values: diverging and symmetric about 0; one-signed values: sequential over the box.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const double v : field.values) {
+        if (!std::isfinite(v)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    const bool signed_values = lo < 0.0 && hi > 0.0;
+    const bool diverging = chart.palette == Palette::diverging && signed_values;
     const double magnitude = std::max(std::fabs(box.z.lo), std::fabs(box.z.hi));
-    const ColourScale colours{chart.palette, chart.palette == Palette::diverging ? Range{-magnitude, magnitude} : box.z, 0};
+    const Palette palette = chart.palette == Palette::diverging && !diverging ? Palette::sequential : chart.palette;
+    const ColourScale colours{palette, diverging ? Range{-magnitude, magnitude} : box.z, 0};
     draw_walls(doc, box);
     draw_surface_cells(doc, box, field, colours);
     draw_axis_labels(doc, box, chart);

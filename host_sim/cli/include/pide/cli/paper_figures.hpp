@@ -28,9 +28,6 @@
 
 namespace pide::cli {
 
-/// U(t) comparisons show the first 12 s: the transient, t_F = 4 and after.
-inline constexpr double kComparisonInputWindowS = 12.0;
-
 /// An empty chart of the comparisons over t [s] (log axes span up to 20 decades).
 pide::plot::LineChart comparison_chart(const std::string& title, pide::plot::Scale scale, const std::string& y_label);
 

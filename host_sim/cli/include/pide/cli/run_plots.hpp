@@ -1,17 +1,22 @@
 // pide/cli/run_plots.hpp - the SVG pictures of one run.
 //
-//   field_map      u(x,t) as a colour map (t across, x up) over the whole run; at
+// Every picture shows the time window [0, plot_window_end_s]: up to where
+// ||u(t)|| stays below kQuietFraction of its peak (the whole run when it never
+// does, as in the open loop), which is where things happen; the CSV files hold
+// the whole run, and the titles say which part is shown.
+//
+//   field_map      u(x,t) as a colour map (t across, x up) over the window; at
 //                  most map_max_columns time columns (equal-colour runs merge, so
 //                  smooth fields stay far below the worst case of ~1 MB). A field
 //                  that grows by more than grows_by_decades is coloured on a signed
 //                  log scale (said in the title and on the colour bar), so its
 //                  early values are not washed out by the late ones
-//   field_surface  u(x,t) as a 3-D surface over the whole run, as in the paper's
+//   field_surface  u(x,t) as a 3-D surface over the window, as in the paper's
 //                  figures, at most surface_max_columns time cells (0.1 s per cell
 //                  at 30 s: the transport waves, period 1 s, stay smooth)
 //   norm           ||u(t)|| on a log10 axis; for outlet feedback also the reference
 //                  observer's error ||e(t)|| and t = 1 (from where e is zero)
-//   input          U(t)
+//   input          U(t) (for the open loop, U = 0: its axis says so)
 // t_F = 1 + D1 + D2 is marked (dashed) on the map, norm and input of the
 // compensated scenario only: it is the compensated loop's finite time.
 // `caption` (for example "case (i), compensated") goes into every title, with
@@ -31,6 +36,7 @@ namespace pide::cli {
 inline constexpr std::size_t map_max_columns = 320;      ///< time columns of the colour map (about 2 px each)
 inline constexpr std::size_t surface_max_columns = 300;  ///< time cells of the surface
 inline constexpr double grows_by_decades = 1.0;          ///< max |u| above 10^this x max |u(., 0)|: signed log map
+inline constexpr double kQuietFraction = 1e-3;           ///< ||u|| below this share of its peak: nothing happens
 
 /// Axis labels with units.
 inline constexpr const char* time_label = "t [s]";
@@ -45,6 +51,17 @@ struct RunPlots {
     std::string norm_svg;
     std::string input_svg;
 };
+
+/// The first trace time from which ||u(t)|| stays below kQuietFraction of its peak; the
+/// last trace time when it never settles (or the trace is empty: 0).
+double quiet_from_s(const pide::sim::RunResult& result);
+
+/// The end of the pictures' time window: quiet_from_s plus a fifth of it (at least 1 s),
+/// rounded up to a whole second, at least at_least_s, at most the run's last trace time.
+double plot_window_end_s(const pide::sim::RunResult& result, double at_least_s = 0.0);
+
+/// ", 0 <= t <= W s of T s" for titles (empty when the window is the whole run: ", 0 <= t <= T s").
+std::string window_text(const pide::sim::RunResult& result, double window_end_s);
 
 RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
                         pide::sim::Scenario scenario);

@@ -13,6 +13,8 @@
 // value is not finite is outside the domain: cells lose that corner (a cell
 // with three finite corners is drawn as a triangle, so a kernel on the
 // triangle x <= y gets a straight diagonal edge), cells with fewer are not drawn.
+// The diverging palette is symmetric about 0 for values of both signs; one-signed
+// values are coloured with the sequential palette over their own range.
 #pragma once
 
 #include <optional>
