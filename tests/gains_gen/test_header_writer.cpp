@@ -3,6 +3,7 @@
 #include "pide/gains/digest.hpp"
 #include "pide/gains/generate.hpp"
 #include "pide/gains/header_writer.hpp"
+#include "pide/gains/number_format.hpp"
 #include "pide/gains/report_writer.hpp"
 
 #include <doctest/doctest.h>
@@ -281,4 +282,19 @@ TEST_CASE("generate: a plant given by tables has the kernels of the same plant g
     for (std::size_t m = 0; m < tables.tables.j0.size(); ++m)
         CHECK(tables.tables.j0[m] == doctest::Approx(formulas.tables.j0[m]).epsilon(1e-10));
     CHECK(pide::gains::header_text(tables) != pide::gains::header_text(formulas));  // different digests
+}
+
+TEST_CASE("report: the plant and the law's settings as configured") {
+    const std::string report = pide::gains::report_json(generate_text(kPlant + "output_filter_tau = 0.02\n"));
+    const pide::gains::Config config = pide::gains::parse_config(kPlant, "p.conf");
+    const std::string plant = "\"plant\": {\"c\": {\"expression\": \"" + config.c_text + "\"}, \"f\": {\"expression\": \"" +
+                              config.f_text + "\"}, \"D1_s\": " + pide::gains::shortest_decimal(config.input_delay_s) +
+                              ", \"D2_s\": " + pide::gains::shortest_decimal(config.state_delay_s) + "},";
+    CAPTURE(report);
+    CHECK(contains(report, plant));
+    CHECK(contains(report, "\"law\": {\"period_s\": " + pide::gains::shortest_decimal(config.period_s) +
+                               ", \"sensors\": " + std::to_string(config.sensor_count) + ", \"finite_time_s\": " +
+                               pide::gains::shortest_decimal(1.0 + config.input_delay_s + config.state_delay_s)));
+    CHECK(contains(report, "\"quadrature\": \"simpson_alt\", \"scalar\": \"float\""));
+    CHECK(contains(report, "\"output_filter_tau_s\": 0.02}"));
 }

@@ -100,6 +100,63 @@ TEST_CASE("a single compensated run writes every file, and the loop settles afte
     const auto at = summary.find("after_tf_over_peak = ");
     REQUIRE(at != std::string::npos);
     CHECK(std::stod(summary.substr(at + 21)) < 1e-2);
+    // summary.json carries every numeric key of summary.txt with the same value.
+    const std::string json = read(dir / "summary.json");
+    CHECK(json.front() == '{');
+    std::istringstream summary_lines(summary);
+    std::size_t compared = 0;
+    for (std::string line; std::getline(summary_lines, line);) {
+        const auto eq = line.find(" = ");
+        if (line.empty() || line[0] == '#' || eq == std::string::npos) continue;
+        const std::string key = line.substr(0, eq);
+        const std::string value = line.substr(eq + 3);
+        const auto in_json = json.find("\"" + key + "\": ");
+        CAPTURE(key);
+        REQUIRE(in_json != std::string::npos);
+        const std::string json_value = json.substr(in_json + key.size() + 4);
+        if (key == "plant_period_on_grid") {
+            CHECK(json_value.rfind(value[0] == '1' ? "true" : "false", 0) == 0);
+        } else {
+            CHECK(std::stod(json_value) == doctest::Approx(std::stod(value)).epsilon(1e-5));
+        }
+        ++compared;
+    }
+    CHECK(compared >= 14);
+    // field_matrix.csv: the long field.csv as a matrix, x across and t down.
+    std::istringstream long_rows(field);
+    std::istringstream matrix_rows(read(dir / "field_matrix.csv"));
+    std::string header;
+    std::getline(long_rows, header);
+    std::getline(matrix_rows, header);
+    std::vector<double> xs;
+    {
+        std::istringstream cells(header);
+        std::string cell;
+        std::getline(cells, cell, ',');
+        CHECK(cell == "t");
+        while (std::getline(cells, cell, ',')) xs.push_back(std::stod(cell));
+    }
+    CHECK(xs.size() == field_points);
+    std::size_t rows = 0;
+    for (std::string row; std::getline(matrix_rows, row); ++rows) {
+        std::istringstream cells(row);
+        std::string t;
+        std::getline(cells, t, ',');
+        for (std::size_t q = 0; q < xs.size(); ++q) {
+            std::string u, long_row;
+            std::getline(cells, u, ',');
+            std::getline(long_rows, long_row);
+            std::istringstream long_cells(long_row);
+            std::string long_t, long_x, long_u;
+            std::getline(long_cells, long_t, ',');
+            std::getline(long_cells, long_x, ',');
+            std::getline(long_cells, long_u, ',');
+            CHECK(long_t == t);
+            CHECK(std::stod(long_x) == xs[q]);
+            CHECK(long_u == u);
+        }
+    }
+    CHECK(rows == field_times_for(6.0));
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
     }

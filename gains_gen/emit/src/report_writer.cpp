@@ -8,6 +8,7 @@
 #include "pide/gains/digest.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains/utf8.hpp"
+#include "pide/quadrature.hpp"
 #include "pide/gains/table_budget.hpp"
 
 namespace pide::gains {
@@ -82,6 +83,28 @@ std::string report_json(const Generated& generated) {
         pair += "]";
         return pair;
     };
+    // The plant and the law's settings, so that the report alone says what was solved.
+    const auto source = [](const std::string& text, const std::optional<std::uint64_t>& table_digest) {
+        std::string value = "{\"";
+        value += table_digest ? "table\": " : "expression\": ";
+        value += json_string(text);
+        if (table_digest) value += ", \"table_digest\": " + json_string(hex_digest(*table_digest));
+        return value + "}";
+    };
+    std::string plant = "{\"c\": " + source(config.c_text, config.c_table_digest);
+    plant += ", \"f\": " + source(config.f_text, config.f_table_digest);
+    plant += ", \"D1_s\": " + shortest_decimal(config.input_delay_s);
+    plant += ", \"D2_s\": " + shortest_decimal(config.state_delay_s) + "}";
+    field("plant", plant);
+    std::string law = "{\"period_s\": " + shortest_decimal(config.period_s);
+    law += ", \"sensors\": " + std::to_string(gains_settings(generated).sensor_count);
+    law += ", \"finite_time_s\": " + shortest_decimal(1.0 + config.input_delay_s + config.state_delay_s);
+    law += ", \"quadrature\": " + json_string(pide::quadrature_name(config.quadrature));
+    law += ", \"scalar\": " + json_string(config.scalar_is_double ? "double" : "float");
+    law += ", \"namespace\": " + json_string(config.name_space);
+    law += ", \"source_correction\": " + std::string(config.source_correction_active() ? "true" : "false");
+    law += ", \"output_filter_tau_s\": " + shortest_decimal(config.output_filter_tau_s) + "}";
+    field("law", law);
     field("saturation", pair_or_null(config.saturation));
     field("sensor_range", pair_or_null(config.sensor_range));
     field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");

@@ -58,4 +58,26 @@ std::string field_csv(const pide::sim::Field& field) {
     return out;
 }
 
+std::string field_matrix_csv(const pide::sim::Field& field) {
+    if (field.u.size() != field.t_s.size() * field.x.size()) return field_csv(field);  // names the mismatch
+    std::string out = "t";
+    char buffer[40];
+    for (const double x : field.x) {
+        std::snprintf(buffer, sizeof buffer, ",%.9g", x);
+        out += buffer;
+    }
+    out += '\n';
+    out.reserve(out.size() + field.u.size() * 17);
+    for (std::size_t r = 0; r < field.t_s.size(); ++r) {
+        std::snprintf(buffer, sizeof buffer, "%.9g", field.t_s[r]);
+        out += buffer;
+        for (std::size_t q = 0; q < field.x.size(); ++q) {
+            std::snprintf(buffer, sizeof buffer, ",%.9g", field.u[r * field.x.size() + q]);
+            out += buffer;
+        }
+        out += '\n';
+    }
+    return out;
+}
+
 }  // namespace pide::cli

@@ -10,7 +10,8 @@
 namespace pide::cli {
 
 const std::vector<std::string>& run_output_files() {
-    static const std::vector<std::string> names{"trace.csv",     "field.csv",         "summary.txt", "field_map.svg",
+    static const std::vector<std::string> names{"trace.csv",     "field.csv",         "field_matrix.csv",
+                                                "summary.txt",   "summary.json",      "field_map.svg",
                                                 "field_surface.svg", "norm.svg", "input.svg"};
     return names;
 }
@@ -24,7 +25,9 @@ RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::
     using pide::gains::write_file_atomic;
     write_file_atomic(dir / "trace.csv", trace_csv(result));
     write_file_atomic(dir / "field.csv", field_csv(result.field));
+    write_file_atomic(dir / "field_matrix.csv", field_matrix_csv(result.field));
     write_file_atomic(dir / "summary.txt", "# " + caption + "\n" + summary_text(summary));
+    write_file_atomic(dir / "summary.json", summary_json(summary, caption));
     write_file_atomic(dir / "field_map.svg", plots.field_map_svg);
     write_file_atomic(dir / "field_surface.svg", plots.field_surface_svg);
     write_file_atomic(dir / "norm.svg", plots.norm_svg);

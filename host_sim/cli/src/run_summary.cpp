@@ -53,6 +53,49 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     return s;
 }
 
+std::string summary_json(const RunSummary& s, const std::string& caption) {
+    std::string text = "{\n";
+    const auto add = [&text](const char* key, const std::string& value) {
+        if (text.size() > 2) text += ",\n";
+        text += "  \"";
+        text += key;
+        text += "\": " + value;
+    };
+    const auto number = [](double value) {
+        if (!std::isfinite(value)) return std::string("null");
+        char buffer[40];
+        std::snprintf(buffer, sizeof buffer, "%.9g", value);
+        return std::string(buffer);
+    };
+    const auto quoted = [](const std::string& value) {
+        std::string out = "\"";
+        for (const char ch : value) {
+            if (ch == '"' || ch == '\\') out += '\\';
+            if (static_cast<unsigned char>(ch) < 0x20) continue;
+            out += ch;
+        }
+        return out + "\"";
+    };
+    add("caption", quoted(caption));
+    add("finite_time_s", number(s.finite_time_s));
+    add("peak_norm", number(s.peak_norm));
+    add("peak_time_s", number(s.peak_time_s));
+    add("after_tf_time_s", number(s.after_tf_time_s));
+    add("after_tf_norm", number(s.after_tf_norm));
+    add("after_tf_over_peak", number(s.after_tf_ratio()));
+    add("end_time_s", number(s.end_time_s));
+    add("end_norm", number(s.end_norm));
+    add("end_over_peak", number(s.end_ratio()));
+    add("max_abs_input", number(s.max_abs_input));
+    add("plant_grid", std::to_string(s.plant_grid));
+    add("plant_period_on_grid", s.period_on_grid ? "true" : "false");
+    add("flagged_steps", std::to_string(s.flagged_steps));
+    add("safe_output_steps", std::to_string(s.safe_output_steps));
+    add("bad_samples", std::to_string(s.bad_samples));
+    add("faults", s.faults.empty() ? "null" : quoted(s.faults));
+    return text + "\n}\n";
+}
+
 std::string summary_text(const RunSummary& s) {
     std::string text;
     text += line("finite_time_s", s.finite_time_s);

@@ -9,6 +9,8 @@
 //             (pide/sim/reference_observer.hpp); other runs have no e_norm column
 // field.csv:  header "t,x,u", one row per (time, position) of the recorded
 //             field, time outermost (u(x,t) on the subsampled grid)
+// field_matrix.csv: the same field as a matrix: a header "t,x_0,...,x_{n-1}" (the
+//             positions), then one row per time "t,u(x_0,t),...,u(x_{n-1},t)"
 // Other numbers are printed with 9 significant digits.
 #pragma once
 
@@ -20,5 +22,6 @@ namespace pide::cli {
 
 std::string trace_csv(const pide::sim::RunResult& result);
 std::string field_csv(const pide::sim::Field& field);
+std::string field_matrix_csv(const pide::sim::Field& field);
 
 }  // namespace pide::cli

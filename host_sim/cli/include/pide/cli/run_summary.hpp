@@ -43,4 +43,8 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s);
 /// "key = value" lines (units in the key names), for summary.txt.
 std::string summary_text(const RunSummary& summary);
 
+/// The same keys as a JSON object, for summary.json (non-finite numbers as null,
+/// plant_period_on_grid as a boolean, faults null when none), with the run's caption.
+std::string summary_json(const RunSummary& summary, const std::string& caption);
+
 }  // namespace pide::cli
