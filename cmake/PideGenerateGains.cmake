@@ -1,5 +1,5 @@
 # pide_generate_gains(<target> CONFIG <file> [HEADER_NAME <name.hpp>] [VERIFY]
-#                     [C_API [C_PREFIX <prefix>]])
+#                     [C_API [C_PREFIX <prefix>] [SHARED]])
 #
 # Runs gains_gen at build time on the plant configuration <file> (relative to
 # the calling CMakeLists.txt) and creates the INTERFACE library <target>
@@ -31,7 +31,10 @@
 #
 # The calling project needs CXX enabled (the source is C++17); a C program
 # that links pide::<target>_c is linked by the C++ driver. The C header's
-# path is returned in <target>_C_HEADER.
+# path is returned in <target>_C_HEADER. With SHARED the library is a shared
+# one (lib<target>_c.so: position-independent, only the <prefix>_ functions
+# exported), for hosts that load it at run time, e.g. Python's ctypes
+# (examples/ctypes/step_controller.py).
 #
 # Which gains_gen runs, and which host_sim VERIFY runs: the first of
 #   1. the gains_gen / host_sim target of this build (host builds of this
@@ -153,7 +156,7 @@ function(_pide_gains_table_files config out_files)
 endfunction()
 
 function(pide_generate_gains target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API" "CONFIG;HEADER_NAME;C_PREFIX" "")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API;SHARED" "CONFIG;HEADER_NAME;C_PREFIX" "")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "pide_generate_gains(${target}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}'")
   endif()
@@ -169,6 +172,9 @@ function(pide_generate_gains target)
   endif()
   if(ARG_C_PREFIX AND NOT ARG_C_API)
     message(FATAL_ERROR "pide_generate_gains(${target}): C_PREFIX needs C_API")
+  endif()
+  if(ARG_SHARED AND NOT ARG_C_API)
+    message(FATAL_ERROR "pide_generate_gains(${target}): SHARED needs C_API (it builds the C interface as a shared library)")
   endif()
 
   set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_gains")
@@ -251,7 +257,13 @@ function(pide_generate_gains target)
   set(${target}_HEADER "${header}" PARENT_SCOPE)
 
   if(ARG_C_API)
-    add_library(${target}_c STATIC "${c_source}" "${c_header}")
+    if(ARG_SHARED)
+      add_library(${target}_c SHARED "${c_source}" "${c_header}")
+      # Only the C functions are exported (the source declares them with default visibility).
+      set_target_properties(${target}_c PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    else()
+      add_library(${target}_c STATIC "${c_source}" "${c_header}")
+    endif()
     add_library(pide::${target}_c ALIAS ${target}_c)
     target_link_libraries(${target}_c PUBLIC ${target})
     set_target_properties(${target}_c PROPERTIES PIDE_C_HEADER "${c_header}")

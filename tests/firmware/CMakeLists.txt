@@ -132,3 +132,17 @@ set_property(TEST firmware_compile_fail_format_version firmware_compile_fail_tab
              firmware_compile_fail_outlet_header_in_controller firmware_compile_fail_state_header_in_outlet_controller
              firmware_compile_fail_stale_format firmware_compile_fail_kind_control firmware_headers_mcu_only
              APPEND PROPERTY LABELS compile)
+
+# The C interface as a shared library (C_API SHARED), stepped from Python with ctypes
+# (examples/ctypes/step_controller.py) against the C++ controller; skipped without python3.
+pide_generate_gains(ctypes_plant CONFIG data/ctypes_plant.conf HEADER_NAME ctypes_plant_gains.hpp
+                    C_API C_PREFIX plant SHARED)
+add_executable(ctypes_reference ctypes_reference.cpp)
+target_link_libraries(ctypes_reference PRIVATE pide::ctypes_plant)
+pide_firmware_options(ctypes_reference)
+find_program(PIDE_PYTHON3 python3)
+add_test(NAME firmware_c_api_ctypes
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${PIDE_PYTHON3} -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/ctypes/step_controller.py
+          -DLIBRARY=$<TARGET_FILE:ctypes_plant_c> -DHEADER=${ctypes_plant_C_HEADER}
+          -DREFERENCE=$<TARGET_FILE:ctypes_reference> -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ctypes.cmake)
+set_tests_properties(firmware_c_api_ctypes PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
