@@ -6,6 +6,7 @@ add_library(pide_gains_config STATIC
   src/observer_grid.cpp
   src/expression.cpp
   src/namespace_name.cpp
+  src/nearest_name.cpp
   src/spline.cpp
   src/table_file.cpp)
 add_library(pide::gains_config ALIAS pide_gains_config)

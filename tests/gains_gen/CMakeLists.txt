@@ -4,7 +4,7 @@ set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
   SOURCES test_expression.cpp test_config.cpp test_table.cpp test_digest.cpp
-          test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp
+          test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp test_nearest_name.cpp
   LIBS pide::gains_emit)
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
@@ -93,6 +93,8 @@ gains_gen_cli(c_header_is_out 2 "option '--c-header': output '.*out.hpp' is also
   --config ${data_dir}/cli_ok.conf --out @W@/out.hpp --c-header @W@/out.hpp --c-source @W@/plant.cpp)
 gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
+gains_gen_cli(usage_option_suggestion 2 "unknown option '--confg' \\(did you mean '--config'\\?\\)"
+  --confg ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_option_without_value 2 "option '--out' needs a value" --config ${data_dir}/cli_ok.conf --out)
 gains_gen_cli(missing_config_file 2 "no_such.conf: cannot read" --config ${data_dir}/no_such.conf ${outputs})
 gains_gen_cli(missing_key 2 "missing_key.conf: key 'D2': missing"

@@ -174,6 +174,8 @@ TEST_CASE("config: missing keys") {
 
 TEST_CASE("config: unknown and duplicate keys, lines without '='") {
     CHECK(contains(error_of(kMinimal + "delay = 3\n"), "plant.conf:7: key 'delay': value '3': unknown key"));
+    CHECK(contains(error_of(kMinimal + "sensros = 3\n"),
+                   "plant.conf:7: key 'sensros': value '3': unknown key (did you mean 'sensors'?) (known keys: "));
     CHECK(contains(error_of(kMinimal + "D2 = 3\n"),
                    "plant.conf:7: key 'D2': value '3': duplicate key (first set on line 4)"));
     CHECK(error_of(kMinimal + "sensors 12\n") == "plant.conf:7: expected 'key = value', found 'sensors 12'");

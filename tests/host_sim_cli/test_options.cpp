@@ -72,6 +72,9 @@ TEST_CASE("paper, verify, sweep and help modes") {
 TEST_CASE("errors name the option and the value") {
     CHECK(contains(error_of({}), "no options"));
     CHECK(contains(error_of({"--bogus"}), "unknown option '--bogus'"));
+    CHECK(contains(error_of({"--bogus"}), "unknown option '--bogus' (see host_sim --help)"));
+    CHECK(contains(error_of({"--verfy"}), "unknown option '--verfy' (did you mean '--verify'?)"));
+    CHECK(contains(error_of({"--t-ned=3"}), "unknown option '--t-ned=3' (did you mean '--t-end'?)"));
     CHECK(contains(error_of({"--config"}), "option --config: missing value"));
     const std::string bad_number = error_of({"--config", "a", "--scenario", "open", "--out", "o", "--t-end", "12s"});
     CHECK(contains(bad_number, "--t-end"));

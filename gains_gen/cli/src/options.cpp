@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include "pide/gains/nearest_name.hpp"
+
 namespace pide::gains_cli {
 
 const char* usage_text() {
@@ -11,9 +13,10 @@ const char* usage_text() {
            "  --csv DIR        also write J1.csv, G1.csv, J0.csv, K.csv, J.csv into DIR\n"
            "                   (feedback = outlet: K.csv, J.csv, P1.csv, P.csv, KY.csv, KU.csv)\n"
            "  --report FILE    also write a JSON report (grid, error estimate, solve time)\n"
-           "  --c-header FILE  also write a C interface of one static pide::Controller: the C header\n"
-           "  --c-source FILE  and its C++ source (includes HEADER and pide/controller.hpp)\n"
-           "  --c-prefix NAME  prefix of its functions (NAME_step) and macros (NAME_SENSOR_COUNT, upper case);\n"
+           "  --c-header FILE  also write the C interface (CMSIS style, both feedback kinds): the C header\n"
+           "  --c-source FILE  and its C++ source (includes HEADER and the controller's header)\n"
+           "  --c-prefix NAME  prefix of its type, functions (NAME_instance, NAME_step) and macros\n"
+           "                   (NAME_SENSOR_COUNT, upper case);\n"
            "                   default: the configuration's namespace with '::' as '_'\n"
            "  --version        print gains_gen's version\n"
            "exit codes: 0 ok, 2 usage or configuration error, 3 numerical failure\n";
@@ -40,7 +43,12 @@ Options parse_options(const std::vector<std::string>& arguments) {
         else if (option == "--c-header") target = &options.c_header_path;
         else if (option == "--c-source") target = &options.c_source_path;
         else if (option == "--c-prefix") target = &options.c_prefix;
-        else throw UsageError("unknown option '" + option + "'");
+        else {
+            static constexpr std::string_view known[] = {"--config", "--out",      "--csv",      "--report",
+                                                         "--c-header", "--c-source", "--c-prefix", "--help",
+                                                         "--version"};
+            throw UsageError("unknown option '" + option + "'" + pide::gains::did_you_mean(option, known));
+        }
         if (i + 1 == arguments.size() || arguments[i + 1].empty())
             throw UsageError("option '" + option + "' needs a value");
         if (target->has_value()) throw UsageError("option '" + option + "' given twice");

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "pide/gains/config.hpp"
+#include "pide/gains/nearest_name.hpp"
 #include "pide/gains/fnv1a.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/gains/number_format.hpp"
@@ -133,7 +134,7 @@ private:
                 const bool bom = entry.key.find("\xEF\xBB\xBF") != std::string::npos;
                 fail(entry, std::string(bom ? "unknown key: it contains a UTF-8 byte order mark (EF BB BF), "
                                               "which is skipped only at the start of the file"
-                                            : "unknown key") +
+                                            : "unknown key" + did_you_mean(entry.key, kKnownKeys)) +
                                 " (known keys: " + list + ")");
             }
             if (const auto previous = entries_.find(entry.key); previous != entries_.end())

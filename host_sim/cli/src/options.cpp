@@ -8,6 +8,7 @@
 #include <set>
 
 #include "pide/gains/expression.hpp"
+#include "pide/gains/nearest_name.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/loop_setup.hpp"
 #include "pide/sim/plant_grid.hpp"
@@ -249,7 +250,11 @@ Options parse_options(std::span<const std::string_view> args) {
         }
         const auto v = valued_options().find(arg);
         if (v == valued_options().end()) {
-            throw UsageError("unknown option '" + echoed(args[i]) + "' (see host_sim --help)");
+            std::vector<std::string_view> known;
+            for (const auto& entry : valued_options()) known.push_back(entry.first);
+            for (const auto& entry : mode_options()) known.push_back(entry.first);
+            throw UsageError("unknown option '" + echoed(args[i]) + "'" + pide::gains::did_you_mean(arg, known) +
+                             " (see host_sim --help)");
         }
         if (!seen.insert(arg).second) throw UsageError("option " + std::string(arg) + ": given more than once");
         std::string_view value;
