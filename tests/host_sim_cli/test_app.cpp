@@ -116,12 +116,14 @@ TEST_CASE("a single compensated run writes every file, and the loop settles afte
         const std::string json_value = json.substr(in_json + key.size() + 4);
         if (key == "plant_period_on_grid") {
             CHECK(json_value.rfind(value[0] == '1' ? "true" : "false", 0) == 0);
+        } else if (value == "nan") {
+            CHECK(json_value.rfind("null", 0) == 0);
         } else {
             CHECK(std::stod(json_value) == doctest::Approx(std::stod(value)).epsilon(1e-5));
         }
         ++compared;
     }
-    CHECK(compared >= 14);
+    CHECK(compared >= 18);
     // field_matrix.csv: the long field.csv as a matrix, x across and t down.
     std::istringstream long_rows(field);
     std::istringstream matrix_rows(read(dir / "field_matrix.csv"));

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "pide/status.hpp"
 
@@ -22,6 +24,8 @@ std::string line(const char* key, double value) {
 
 double RunSummary::after_tf_ratio() const { return ratio(after_tf_norm, peak_norm); }
 double RunSummary::end_ratio() const { return ratio(end_norm, peak_norm); }
+double RunSummary::after_transit_ratio() const { return ratio(max_after_transit_norm, peak_norm); }
+double RunSummary::input_after_ratio() const { return ratio(max_input_after, max_abs_input); }
 
 RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     RunSummary s;
@@ -31,6 +35,12 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     s.after_tf_time_s = std::numeric_limits<double>::quiet_NaN();
     s.after_tf_norm = std::numeric_limits<double>::quiet_NaN();
     bool after_found = false;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double transit_from_s = result.loop_finite_time_s() + 1.0 - 0.5 * period_s;
+    const double quiet_from_s = result.loop_input_quiet_s() - 0.5 * period_s;
+    s.max_after_transit_norm = nan;
+    s.max_input_after = nan;
+    const auto raise = [](double& max, double value) { max = std::isnan(max) ? value : std::max(max, value); };
     for (const pide::sim::TraceRow& row : result.trace) {
         if (row.u_norm > s.peak_norm || &row == &result.trace.front()) {
             s.peak_norm = row.u_norm;
@@ -40,6 +50,8 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
         s.flagged_steps += row.status != pide::kStatusOk ? 1 : 0;
         s.safe_output_steps += (row.status & pide::kSafeOutput) != 0 ? 1 : 0;
         s.bad_samples += row.bad_samples;
+        if (row.t_s >= transit_from_s) raise(s.max_after_transit_norm, row.u_norm);
+        if (row.t_s >= quiet_from_s) raise(s.max_input_after, std::fabs(row.input));
         if (!after_found && row.t_s > s.finite_time_s + 0.5 * period_s) {
             after_found = true;
             s.after_tf_time_s = row.t_s;
@@ -53,67 +65,71 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     return s;
 }
 
+namespace {
+
+/// The measured numbers in the order of both files (summary.txt, summary.json).
+std::vector<std::pair<const char*, double>> measured_values(const RunSummary& s) {
+    return {{"finite_time_s", s.finite_time_s},
+            {"peak_norm", s.peak_norm},
+            {"peak_time_s", s.peak_time_s},
+            {"after_tf_time_s", s.after_tf_time_s},
+            {"after_tf_norm", s.after_tf_norm},
+            {"after_tf_over_peak", s.after_tf_ratio()},
+            {"max_after_transit_norm", s.max_after_transit_norm},
+            {"max_after_transit_over_peak", s.after_transit_ratio()},
+            {"max_input_after", s.max_input_after},
+            {"max_input_after_over_peak", s.input_after_ratio()},
+            {"end_time_s", s.end_time_s},
+            {"end_norm", s.end_norm},
+            {"end_over_peak", s.end_ratio()},
+            {"max_abs_input", s.max_abs_input}};
+}
+
+/// The counts after plant_grid and plant_period_on_grid, as integers in both files.
+std::vector<std::pair<const char*, std::size_t>> counted_values(const RunSummary& s) {
+    return {{"flagged_steps", s.flagged_steps},
+            {"safe_output_steps", s.safe_output_steps},
+            {"bad_samples", s.bad_samples}};
+}
+
+std::string json_quoted(const std::string& value) {
+    std::string out = "\"";
+    for (const char ch : value) {
+        if (static_cast<unsigned char>(ch) < 0x20) continue;
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += ch;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
 std::string summary_json(const RunSummary& s, const std::string& caption) {
-    std::string text = "{\n";
+    std::string text = "{\n  \"caption\": " + json_quoted(caption);
     const auto add = [&text](const char* key, const std::string& value) {
-        if (text.size() > 2) text += ",\n";
-        text += "  \"";
+        text += ",\n  \"";
         text += key;
         text += "\": " + value;
     };
-    const auto number = [](double value) {
-        if (!std::isfinite(value)) return std::string("null");
-        char buffer[40];
+    char buffer[40];
+    for (const auto& [key, value] : measured_values(s)) {
         std::snprintf(buffer, sizeof buffer, "%.9g", value);
-        return std::string(buffer);
-    };
-    const auto quoted = [](const std::string& value) {
-        std::string out = "\"";
-        for (const char ch : value) {
-            if (ch == '"' || ch == '\\') out += '\\';
-            if (static_cast<unsigned char>(ch) < 0x20) continue;
-            out += ch;
-        }
-        return out + "\"";
-    };
-    add("caption", quoted(caption));
-    add("finite_time_s", number(s.finite_time_s));
-    add("peak_norm", number(s.peak_norm));
-    add("peak_time_s", number(s.peak_time_s));
-    add("after_tf_time_s", number(s.after_tf_time_s));
-    add("after_tf_norm", number(s.after_tf_norm));
-    add("after_tf_over_peak", number(s.after_tf_ratio()));
-    add("end_time_s", number(s.end_time_s));
-    add("end_norm", number(s.end_norm));
-    add("end_over_peak", number(s.end_ratio()));
-    add("max_abs_input", number(s.max_abs_input));
+        add(key, std::isfinite(value) ? std::string(buffer) : std::string("null"));
+    }
     add("plant_grid", std::to_string(s.plant_grid));
     add("plant_period_on_grid", s.period_on_grid ? "true" : "false");
-    add("flagged_steps", std::to_string(s.flagged_steps));
-    add("safe_output_steps", std::to_string(s.safe_output_steps));
-    add("bad_samples", std::to_string(s.bad_samples));
-    add("faults", s.faults.empty() ? "null" : quoted(s.faults));
+    for (const auto& [key, value] : counted_values(s)) add(key, std::to_string(value));
+    add("faults", s.faults.empty() ? "null" : json_quoted(s.faults));
     return text + "\n}\n";
 }
 
 std::string summary_text(const RunSummary& s) {
     std::string text;
-    text += line("finite_time_s", s.finite_time_s);
-    text += line("peak_norm", s.peak_norm);
-    text += line("peak_time_s", s.peak_time_s);
-    text += line("after_tf_time_s", s.after_tf_time_s);
-    text += line("after_tf_norm", s.after_tf_norm);
-    text += line("after_tf_over_peak", s.after_tf_ratio());
-    text += line("end_time_s", s.end_time_s);
-    text += line("end_norm", s.end_norm);
-    text += line("end_over_peak", s.end_ratio());
-    text += line("max_abs_input", s.max_abs_input);
+    for (const auto& [key, value] : measured_values(s)) text += line(key, value);
     text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
     text += std::string("plant_period_on_grid = ") + (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") +
             "\n";
-    text += "flagged_steps = " + std::to_string(s.flagged_steps) + "\n";
-    text += "safe_output_steps = " + std::to_string(s.safe_output_steps) + "\n";
-    text += "bad_samples = " + std::to_string(s.bad_samples) + "\n";
+    for (const auto& [key, value] : counted_values(s)) text += std::string(key) + " = " + std::to_string(value) + "\n";
     if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
     return text;
 }
