@@ -103,7 +103,10 @@ TEST_CASE("colour map of a field is well formed, merges cells and has a colour b
     CHECK(svg.size() < 1500000);
 }
 
-TEST_CASE("sweep style colour map marks cells at or above a threshold") {
+namespace {
+
+/// A sweep heatmap's settings on 3 x 2 cells, two of them at or above the threshold 1.
+ColourMapChart sweep_style_chart() {
     ColourMapChart chart;
     chart.palette = Palette::sequential;
     chart.symmetric_range = false;
@@ -112,6 +115,13 @@ TEST_CASE("sweep style colour map marks cells at or above a threshold") {
     chart.field.horizontal = {-0.2, 0.0, 0.2};
     chart.field.vertical = {-0.1, 0.1};
     chart.field.values = {0.5, 0.9, 0.7, 1.2, 1.0, 0.3};
+    return chart;
+}
+
+}  // namespace
+
+TEST_CASE("sweep style colour map marks cells at or above a threshold") {
+    const ColourMapChart chart = sweep_style_chart();
     const std::string svg = render_colour_map(chart);
     CHECK(xml_problem(svg).empty());
     CHECK(count_elements(svg, "line") >= 4);  // two crosses of two strokes
@@ -390,14 +400,7 @@ TEST_CASE("colour map and surface: one-signed values get a one-signed range and 
 }
 
 TEST_CASE("colour map: inconclusive cells are ringed and their value carries '?'") {
-    ColourMapChart chart;
-    chart.palette = Palette::sequential;
-    chart.symmetric_range = false;
-    chart.mark_at_or_above = 1.0;
-    chart.annotate_values = true;
-    chart.field.horizontal = {-0.2, 0.0, 0.2};
-    chart.field.vertical = {-0.1, 0.1};
-    chart.field.values = {0.5, 0.9, 0.7, 1.2, 1.0, 0.3};
+    ColourMapChart chart = sweep_style_chart();
     chart.inconclusive = {false, false, false, true, false, true};
     const std::string svg = render_colour_map(chart);
     CHECK(xml_problem(svg).empty());
