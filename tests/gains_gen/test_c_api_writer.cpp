@@ -10,7 +10,6 @@
 #include <cctype>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -146,13 +145,17 @@ TEST_CASE("C interface: a status macro for every flag that firmware/include/pide
     std::stringstream text;
     text << in.rdbuf();
     const std::string status_hpp = text.str();
-    const std::regex flag(R"((k[A-Za-z]+) = 1u << (\d+),)");
     const pide::gains::CApiFiles c = files("");
     std::size_t declared = 0;
-    for (std::sregex_iterator it(status_hpp.begin(), status_hpp.end(), flag), end; it != end; ++it) {
+    std::istringstream lines(status_hpp);
+    for (std::string line; std::getline(lines, line);) {
+        // "    kName = 1u << N,   ///< ..." (no std::regex: GCC 12 warns inside it under the sanitizers)
+        const auto shift = line.find(" = 1u << ");
+        const auto name_at = line.find_first_not_of(' ');
+        if (shift == std::string::npos || name_at == std::string::npos || line[name_at] != 'k') continue;
         ++declared;
-        const std::string constant = (*it)[1];
-        const unsigned bit = 1u << std::stoul((*it)[2]);
+        const std::string constant = line.substr(name_at, shift - name_at);
+        const unsigned bit = 1u << std::stoul(line.substr(shift + 9));
         char value[16];
         std::snprintf(value, sizeof value, "0x%02xu", bit);
         const std::string define = "#define BOARD_PLANT_STATUS_" + macro_name(constant) + " " + value + "  /*";
