@@ -79,7 +79,7 @@ gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
 # The summary counts the header's table entries (j1 11 + g1 21 + j0 11) and the
 # controller's taps per step (10 spatial + 21 outlet + 10 input lags).
 gains_gen_cli_summary(summary
-  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 43 table entries, 41 taps per step, 172 of 262144 table bytes[)]"
+  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, 74 table entries, 41 taps per step, 296 of 262144 table bytes[)]"
   --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
 add_test(NAME gains_gen_cli.version COMMAND gains_gen --version)
@@ -92,6 +92,10 @@ gains_gen_cli(c_prefix_trailing_underscore 2 "option '--c-prefix': value 'plant_
 gains_gen_cli(c_header_is_out 2 "option '--c-header': output '.*out.hpp' is also the output of option '--out'"
   --config ${data_dir}/cli_ok.conf --out @W@/out.hpp --c-header @W@/out.hpp --c-source @W@/plant.cpp)
 gains_gen_cli(usage_missing_out 2 "missing --out HEADER" --config ${data_dir}/cli_ok.conf)
+gains_gen_cli(usage_repair_with_config 2 "--repair takes the outputs only, not --config"
+  --repair --config ${data_dir}/cli_ok.conf --out @W@/gains.hpp)
+add_test(NAME gains_gen_cli.repair_nothing COMMAND gains_gen --repair --out ${CMAKE_CURRENT_BINARY_DIR}/cli/repair/gains.hpp)
+set_tests_properties(gains_gen_cli.repair_nothing PROPERTIES PASS_REGULAR_EXPRESSION "^gains_gen: nothing to repair for .*gains.hpp\n$")
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
 gains_gen_cli(usage_option_suggestion 2 "unknown option '--confg' \\(did you mean '--config'\\?\\)"
   --confg ${data_dir}/cli_ok.conf ${outputs})
@@ -128,7 +132,7 @@ gains_gen_cli(over_budget 2
   "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28040012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"
   --config ${data_dir}/over_budget.conf ${outputs})
 gains_gen_cli(budget_one_byte_short 2
-  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 172 bytes .*more than max_table_bytes = 171 \\(line 9\\)"
+  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 296 bytes .*more than max_table_bytes = 295 \\(line 9\\)"
   --config ${data_dir}/budget_short.conf ${outputs})
 gains_gen_cli(budget_exact 0 "^$" --config ${data_dir}/budget_exact.conf ${outputs})
 # The header is written first, then the report fails: the header must be removed again.
@@ -162,7 +166,7 @@ gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directo
 # from the minimum, settings at the header's scalar, and messages; the command
 # runs in-process (pide::gains_cli).
 pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
-  SOURCES test_cli_inputs.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
+  SOURCES test_cli_inputs.cpp test_output_sets.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
   LIBS pide::gains_cli)
 
 # Every accepted namespace gives a header that compiles (C++17 and GNU C++17,
@@ -190,3 +194,17 @@ add_test(NAME gains_gen_fuzz_compile
           -DHEADERS_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/headers -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.cmake)
 set_tests_properties(gains_gen_fuzz_compile PROPERTIES FIXTURES_REQUIRED gains_gen_fuzz_headers)
 set_property(TEST gains_gen_namespace_compile gains_gen_fuzz_compile APPEND PROPERTY LABELS compile)
+
+# gains_gen killed (SIGKILL) at every step of its output stage, and its repair killed at
+# every step, the sets checked file by file; SIGINT and SIGTERM at every step
+# (tests/support/kill_points.hpp). gains_gen_kill_compile compiles the sets it kept.
+pide_add_test(gains_gen_kill_test PREFIX "gains_gen: " SOURCES test_kill.cpp
+  PROPERTIES FIXTURES_SETUP gains_gen_kill_sets TIMEOUT 300)
+target_include_directories(gains_gen_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(gains_gen_kill_test PRIVATE PIDE_KILL_GAINS_GEN="$<TARGET_FILE:gains_gen>"
+  PIDE_KILL_SETS_DIR="${CMAKE_CURRENT_BINARY_DIR}/kill_sets")
+add_dependencies(gains_gen_kill_test gains_gen)
+add_test(NAME gains_gen_kill_compile
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
+          -DKILL_SETS_DIR=${CMAKE_CURRENT_BINARY_DIR}/kill_sets -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kill_sets.cmake)
+set_tests_properties(gains_gen_kill_compile PROPERTIES FIXTURES_REQUIRED gains_gen_kill_sets LABELS compile)

@@ -58,6 +58,7 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
             s.after_tf_norm = row.u_norm;
         }
     }
+    if (result.pil) s.pil = pil_load(*result.pil, period_s);
     if (!result.trace.empty()) {
         s.end_time_s = result.trace.back().t_s;
         s.end_norm = result.trace.back().u_norm;
@@ -131,6 +132,7 @@ std::string summary_text(const RunSummary& s) {
             "\n";
     for (const auto& [key, value] : counted_values(s)) text += std::string(key) + " = " + std::to_string(value) + "\n";
     if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
+    if (s.pil) text += pil_load_text(*s.pil);
     return text;
 }
 
