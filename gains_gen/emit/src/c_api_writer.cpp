@@ -104,9 +104,12 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
     const std::string preload_input_check =
         outlet ? "std::max(Controller::kInputTapCount, Controller::kOutletTapCount + Controller::kOutletJumpLag)"
                : "Controller::kInputTapCount";
-    const std::size_t ring_words = pide::ring_storage_words(shape.spatial_tap_count()) +
-                                   pide::ring_storage_words(shape.outlet_tap_count()) +
-                                   pide::ring_storage_words(shape.input_tap_count());
+    // The controllers' rings (controller.hpp, outlet_controller.hpp): sensors, outlet, input, and
+    // the half jumps of the hold midpoint (one word when there are none).
+    const std::size_t ring_words =
+        pide::ring_storage_words(shape.spatial_tap_count()) + pide::ring_storage_words(shape.outlet_tap_count()) +
+        pide::ring_storage_words(shape.input_tap_count()) +
+        (shape.jump_slots > 0 ? pide::ring_storage_words(shape.jump_slots) : 1);
     const std::size_t instance_bytes = ring_words * scalar_bytes + kInstanceStateAllowanceBytes;
 
     std::vector<Macro> macros{
