@@ -1,5 +1,5 @@
 # pide_generate_gains(<target> CONFIG <file> [HEADER_NAME <name.hpp>] [VERIFY]
-#                     [C_API [C_PREFIX <prefix>]] [PIL])
+#                     [C_API [C_PREFIX <prefix>] [SHARED]] [PIL])
 #
 # Runs gains_gen at build time on the plant configuration <file> (relative to
 # the calling CMakeLists.txt) and creates the INTERFACE library <target>
@@ -19,17 +19,22 @@
 # exits non-zero (the header stays; the verification runs again on the next
 # build).
 #
-# C_API also writes a C interface of one static pide::Controller on these
-# gains (gains_gen --c-header/--c-source; <prefix>, a C identifier, defaults
-# to <target>) and creates the STATIC library <target>_c (alias
-# pide::<target>_c) that compiles its C++ source and carries the C header:
+# C_API also writes a C interface of the controller on these gains
+# (pide::Controller, or pide::OutletController for feedback = outlet; gains_gen
+# --c-header/--c-source; <prefix>, a C identifier, defaults to <target>) and
+# creates the STATIC library <target>_c (alias pide::<target>_c) that compiles
+# its C++ source and carries the C header:
 #
-#     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/include/<prefix>.h    <prefix>_init(), _step(), _reset(), _status()
+#     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/include/<prefix>.h    <prefix>_instance, <prefix>_init(&S), _step,
+#                                                                     _reset, _preload, _status, _set_fault_policy
 #     ${CMAKE_CURRENT_BINARY_DIR}/<target>_gains/c_api/<prefix>.cpp
 #
 # The calling project needs CXX enabled (the source is C++17); a C program
 # that links pide::<target>_c is linked by the C++ driver. The C header's
-# path is returned in <target>_C_HEADER.
+# path is returned in <target>_C_HEADER. With SHARED the library is a shared
+# one (lib<target>_c.so: position-independent, only the <prefix>_ functions
+# exported), for hosts that load it at run time, e.g. Python's ctypes
+# (examples/ctypes/step_controller.py).
 #
 # PIL (Cortex-M4F cross builds of this source tree) also builds <target>_pil,
 # the processor-in-the-loop image of these gains for host_sim --pil
@@ -157,7 +162,7 @@ function(_pide_gains_table_files config out_files)
 endfunction()
 
 function(pide_generate_gains target)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API;PIL" "CONFIG;HEADER_NAME;C_PREFIX" "")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "VERIFY;C_API;SHARED;PIL" "CONFIG;HEADER_NAME;C_PREFIX" "")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "pide_generate_gains(${target}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}'")
   endif()
@@ -173,6 +178,9 @@ function(pide_generate_gains target)
   endif()
   if(ARG_C_PREFIX AND NOT ARG_C_API)
     message(FATAL_ERROR "pide_generate_gains(${target}): C_PREFIX needs C_API")
+  endif()
+  if(ARG_SHARED AND NOT ARG_C_API)
+    message(FATAL_ERROR "pide_generate_gains(${target}): SHARED needs C_API (it builds the C interface as a shared library)")
   endif()
 
   set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_gains")
@@ -272,7 +280,13 @@ function(pide_generate_gains target)
   endif()
 
   if(ARG_C_API)
-    add_library(${target}_c STATIC "${c_source}" "${c_header}")
+    if(ARG_SHARED)
+      add_library(${target}_c SHARED "${c_source}" "${c_header}")
+      # Only the C functions are exported (the source declares them with default visibility).
+      set_target_properties(${target}_c PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    else()
+      add_library(${target}_c STATIC "${c_source}" "${c_header}")
+    endif()
     add_library(pide::${target}_c ALIAS ${target}_c)
     target_link_libraries(${target}_c PUBLIC ${target})
     set_target_properties(${target}_c PROPERTIES PIDE_C_HEADER "${c_header}")

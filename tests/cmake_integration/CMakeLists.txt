@@ -12,14 +12,21 @@ set_tests_properties(cmake_integration.subproject_defaults PROPERTIES TIMEOUT 12
   PASS_REGULAR_EXPRESSION "subproject: defaults ok")
 set_property(TEST cmake_integration.subproject_defaults APPEND PROPERTY LABELS compile)
 
-# The synopses in README.md are the tools' --help.
+# The synopses in docs/reference.md are the tools' --help.
 foreach(tool IN ITEMS gains_gen host_sim)
   if(TARGET ${tool})
-    add_test(NAME readme.${tool}_usage
-      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DNAME=${tool} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+    add_test(NAME reference.${tool}_usage
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:${tool}> -DNAME=${tool} -DDOC=${PROJECT_SOURCE_DIR}/docs/reference.md
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/usage -P ${CMAKE_CURRENT_SOURCE_DIR}/check_usage.cmake)
   endif()
 endforeach()
+
+# --version, the CMake project version and the CHANGELOG's top release agree.
+if(TARGET gains_gen AND TARGET host_sim)
+  add_test(NAME versions_agree
+    COMMAND ${CMAKE_COMMAND} -DVERSION=${PROJECT_VERSION} -DCHANGELOG=${PROJECT_SOURCE_DIR}/CHANGELOG.md
+            "-DTOOLS=$<TARGET_FILE:gains_gen>;$<TARGET_FILE:host_sim>" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_versions.cmake)
+endif()
 
 if(NOT TARGET host_sim)
   return()
@@ -52,9 +59,13 @@ if(PIDE_INSTALL)
   add_test(NAME cmake_integration.installed_package
     COMMAND ${CMAKE_COMMAND}
             -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_package
             -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/installed
             -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/stable.conf
+            -DOUTLET_CONFIG=${CMAKE_CURRENT_SOURCE_DIR}/outlet.conf
+            -DBOARD_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/board
+            -DCOMPONENTS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/components
             -DVERSION=${PROJECT_VERSION}
             -DGENERATOR=${CMAKE_GENERATOR}
             -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}

@@ -4,14 +4,15 @@ set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
   SOURCES test_expression.cpp test_config.cpp test_table.cpp test_digest.cpp
-          test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp
+          test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp test_nearest_name.cpp
   LIBS pide::gains_emit)
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 pide_add_test(gains_header_writer_test SOURCES test_header_writer.cpp test_c_api_writer.cpp
   LIBS pide::gains_emit pide::project_version)
-target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")
+target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
+  PIDE_STATUS_HEADER="${PROJECT_SOURCE_DIR}/firmware/include/pide/status.hpp")
 
 # Headers generated at build time through the CMake function users call.
 pide_generate_gains(gains_test_small_float CONFIG data/small_float.conf HEADER_NAME small_float_gains.hpp)
@@ -96,6 +97,8 @@ gains_gen_cli(usage_repair_with_config 2 "--repair takes the outputs only, not -
 add_test(NAME gains_gen_cli.repair_nothing COMMAND gains_gen --repair --out ${CMAKE_CURRENT_BINARY_DIR}/cli/repair/gains.hpp)
 set_tests_properties(gains_gen_cli.repair_nothing PROPERTIES PASS_REGULAR_EXPRESSION "^gains_gen: nothing to repair for .*gains.hpp\n$")
 gains_gen_cli(usage_unknown_option 2 "unknown option '--grid'" --config ${data_dir}/cli_ok.conf --grid 3 ${outputs})
+gains_gen_cli(usage_option_suggestion 2 "unknown option '--confg' \\(did you mean '--config'\\?\\)"
+  --confg ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_option_without_value 2 "option '--out' needs a value" --config ${data_dir}/cli_ok.conf --out)
 gains_gen_cli(missing_config_file 2 "no_such.conf: cannot read" --config ${data_dir}/no_such.conf ${outputs})
 gains_gen_cli(missing_key 2 "missing_key.conf: key 'D2': missing"

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "pide/gains/expression.hpp"
+#include "pide/gains/nearest_name.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/loop_setup.hpp"
 #include "pide/sim/plant_grid.hpp"
@@ -254,7 +255,11 @@ Options parse_options(std::span<const std::string_view> args) {
         }
         const auto v = valued_options().find(arg);
         if (v == valued_options().end()) {
-            throw UsageError("unknown option '" + echoed(args[i]) + "' (see host_sim --help)");
+            std::vector<std::string_view> known;
+            for (const auto& entry : valued_options()) known.push_back(entry.first);
+            for (const auto& entry : mode_options()) known.push_back(entry.first);
+            throw UsageError("unknown option '" + echoed(args[i]) + "'" + pide::gains::did_you_mean(arg, known) +
+                             " (see host_sim --help)");
         }
         if (!seen.insert(arg).second) throw UsageError("option " + std::string(arg) + ": given more than once");
         std::string_view value;
@@ -393,9 +398,9 @@ std::string usage_text() {
   host_sim --paper --out DIR [--configs DIR] [--pil-images DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
       paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it
-      holds all four, else the source tree's), one folder per run and DIR/index.html;
-      --pil-images DIR: the section "On the target" runs case (i) in PIL with
-      DIR's pide_paper_case_i_pil.elf, pide_paper_case_i_outlet_pil.elf under
+      holds all four, else the installed share/pide/configs), one folder per run
+      and DIR/index.html; --pil-images DIR: the section "On the target" runs case (i)
+      in PIL with DIR's pide_paper_case_i_pil.elf, pide_paper_case_i_outlet_pil.elf under
       qemu-system-arm (skipped, with a note, without them)
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "pide/status.hpp"
 
@@ -64,28 +66,71 @@ RunSummary summarize(const pide::sim::RunResult& result, double period_s) {
     return s;
 }
 
+namespace {
+
+/// The measured numbers in the order of both files (summary.txt, summary.json).
+std::vector<std::pair<const char*, double>> measured_values(const RunSummary& s) {
+    return {{"finite_time_s", s.finite_time_s},
+            {"peak_norm", s.peak_norm},
+            {"peak_time_s", s.peak_time_s},
+            {"after_tf_time_s", s.after_tf_time_s},
+            {"after_tf_norm", s.after_tf_norm},
+            {"after_tf_over_peak", s.after_tf_ratio()},
+            {"max_after_transit_norm", s.max_after_transit_norm},
+            {"max_after_transit_over_peak", s.after_transit_ratio()},
+            {"max_input_after", s.max_input_after},
+            {"max_input_after_over_peak", s.input_after_ratio()},
+            {"end_time_s", s.end_time_s},
+            {"end_norm", s.end_norm},
+            {"end_over_peak", s.end_ratio()},
+            {"max_abs_input", s.max_abs_input}};
+}
+
+/// The counts after plant_grid and plant_period_on_grid, as integers in both files.
+std::vector<std::pair<const char*, std::size_t>> counted_values(const RunSummary& s) {
+    return {{"flagged_steps", s.flagged_steps},
+            {"safe_output_steps", s.safe_output_steps},
+            {"bad_samples", s.bad_samples}};
+}
+
+std::string json_quoted(const std::string& value) {
+    std::string out = "\"";
+    for (const char ch : value) {
+        if (static_cast<unsigned char>(ch) < 0x20) continue;
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += ch;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& s, const std::string& caption) {
+    std::string text = "{\n  \"caption\": " + json_quoted(caption);
+    const auto add = [&text](const char* key, const std::string& value) {
+        text += ",\n  \"";
+        text += key;
+        text += "\": " + value;
+    };
+    char buffer[40];
+    for (const auto& [key, value] : measured_values(s)) {
+        std::snprintf(buffer, sizeof buffer, "%.9g", value);
+        add(key, std::isfinite(value) ? std::string(buffer) : std::string("null"));
+    }
+    add("plant_grid", std::to_string(s.plant_grid));
+    add("plant_period_on_grid", s.period_on_grid ? "true" : "false");
+    for (const auto& [key, value] : counted_values(s)) add(key, std::to_string(value));
+    add("faults", s.faults.empty() ? "null" : json_quoted(s.faults));
+    return text + "\n}\n";
+}
+
 std::string summary_text(const RunSummary& s) {
     std::string text;
-    text += line("finite_time_s", s.finite_time_s);
-    text += line("peak_norm", s.peak_norm);
-    text += line("peak_time_s", s.peak_time_s);
-    text += line("after_tf_time_s", s.after_tf_time_s);
-    text += line("after_tf_norm", s.after_tf_norm);
-    text += line("after_tf_over_peak", s.after_tf_ratio());
-    text += line("max_after_transit_norm", s.max_after_transit_norm);
-    text += line("max_after_transit_over_peak", s.after_transit_ratio());
-    text += line("max_input_after", s.max_input_after);
-    text += line("max_input_after_over_peak", s.input_after_ratio());
-    text += line("end_time_s", s.end_time_s);
-    text += line("end_norm", s.end_norm);
-    text += line("end_over_peak", s.end_ratio());
-    text += line("max_abs_input", s.max_abs_input);
+    for (const auto& [key, value] : measured_values(s)) text += line(key, value);
     text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
     text += std::string("plant_period_on_grid = ") + (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") +
             "\n";
-    text += "flagged_steps = " + std::to_string(s.flagged_steps) + "\n";
-    text += "safe_output_steps = " + std::to_string(s.safe_output_steps) + "\n";
-    text += "bad_samples = " + std::to_string(s.bad_samples) + "\n";
+    for (const auto& [key, value] : counted_values(s)) text += std::string(key) + " = " + std::to_string(value) + "\n";
     if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
     if (s.pil) text += pil_load_text(*s.pil);
     return text;
