@@ -22,6 +22,10 @@ pide_add_test(firmware_tests
 pide_firmware_options(firmware_tests)
 target_include_directories(firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The block recursion of exponential-sum history coefficients against direct sums.
+pide_add_test(firmware_exponential_tests SOURCES test_exponential_history.cpp LIBS pide::firmware)
+pide_firmware_options(firmware_exponential_tests)
+
 # The paper's case (i) through the real generator (gains_gen at build time),
 # with its C interface (case_i.h, the library firmware_test_case_i_c).
 pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf

@@ -1,0 +1,365 @@
+// pide/exponential_history.hpp - a history sum whose coefficients are sums of
+// exponentials, evaluated in O(modes) per step by a block recursion at
+// constant time (C++17, no libm, no allocation).
+//
+// The sum over a ring (history_ring.hpp; entry i = lag i, 0 the newest) is
+//
+//     H_k = sum_d c_d x[lag_d]                                  direct taps
+//         + sum_seg sum_{m<W} Re( sum_j a_j z_j^m ) x[lo + m]   segments lo..lo+W-1
+//
+// with real poles (a, z real) and complex pairs (one complex mode stands for
+// z and its conjugate; its stored residue is 2a). Per mode, y_t = x[lo] at
+// step t, and the window sum S_k = sum_{m<W} z^m y_{k-m}, so H = Re(a S).
+// A sliding update S <- z S + y_k - z^W y_{k-W} alone lets rounding errors
+// grow like |z|^k (some |z| > 1), so each segment is cut into blocks of B
+// steps, W = n B + e (n >= 1 whole blocks, 1 <= e <= B, n - 1 <= B; W > B):
+//
+//     P      <- z P + y_k, reset at each block start        partial block sum
+//     Q_q    =  P at the end of block q                     finished block sums (ring of n + 1)
+//     R      <- z^B R + Q_{q-n+1+i}, i = 0..n-2             Horner over the finished blocks, one
+//                                                           term per step at the block's last n-1 steps
+//     S_r    =  P + z^e Q_{q-1} + z^(e+B) R_latched         at block position e - 1 (rebuild)
+//     S      =  Z S_r + D,  Z <- z Z,  D <- z D + y_k - z^W y_{k-W}   (Z = 1, D = 0 at the rebuild)
+//
+// R_latched is R at the end of the previous block, Horner over Q_{q-n}..Q_{q-2}.
+// Keeping the rebuilt S_r apart from the small slide correction D keeps the
+// slide's rounding relative to D, not to S. A rounding error lives at most
+// W + B steps and grows at most |z|^B. Every step executes the same
+// instructions: all updates run at every position, and which one is kept is
+// an integer-mask select (finite.hpp), never a branch on the data or the
+// position. A select (not a multiplication by 0) drops the old values, so an
+// overflowed sum is flushed W + B steps after its cause.
+//
+// Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
+// powers z, z^B, z^W, z^e, z^(e+B) and the residue, rounded from double).
+// RAM (per mode, real: 1 word each; pair: 2):
+//
+//     [ S_r | P | R | R_latched | Z | D | Q slot 0 .. Q slot n ]   modes in segment order, real modes first
+//     phases[2 s] = block position p (0..B-1),  phases[2 s + 1] = slot of the current block
+//
+// y_{k-W} = x[lo + W] is read from the ring, which therefore holds lag lo + W.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "pide/finite.hpp"
+
+namespace pide {
+
+template <class Scalar>
+struct ComplexValue {
+    Scalar re = Scalar(0);
+    Scalar im = Scalar(0);
+};
+
+/// A real pole z with residue a (coefficient of lag lo + m: a z^m).
+template <class Scalar>
+struct RealMode {
+    Scalar z, z_block, z_window, z_lead, z_lead_block, residue;  ///< z, z^B, z^W, z^e, z^(e+B), a
+};
+
+/// A complex pair z, conj(z) with residue a, conj(a) (lag lo + m: 2 Re(a z^m)); residue = 2a.
+template <class Scalar>
+struct PairMode {
+    ComplexValue<Scalar> z, z_block, z_window, z_lead, z_lead_block, residue;
+};
+
+/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D.
+inline constexpr std::size_t kModeHeadWords = 6;
+
+struct ExponentialSegment {
+    std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
+    std::uint32_t tap_count = 0;     ///< W = n B + e
+    std::uint32_t block_length = 1;  ///< B
+    std::uint32_t real_mode_count = 0;
+    std::uint32_t pair_mode_count = 0;
+
+    constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }          ///< n
+    constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
+    constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
+    /// Words of RAM per real mode (a pair takes twice as many).
+    constexpr std::size_t real_mode_words() const { return kModeHeadWords + static_cast<std::size_t>(block_slots()); }
+    constexpr std::size_t state_words() const {
+        return real_mode_words() * (real_mode_count + 2 * static_cast<std::size_t>(pair_mode_count));
+    }
+    /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
+    constexpr bool valid() const {
+        return block_length >= 1 && tap_count > block_length && whole_blocks() <= block_length + 1 &&
+               real_mode_count + pair_mode_count >= 1;
+    }
+};
+
+/// The constant part (flash): segments, their modes in segment order, direct taps.
+template <class Scalar>
+struct ExponentialTables {
+    const ExponentialSegment* segments = nullptr;
+    std::size_t segment_count = 0;
+    const RealMode<Scalar>* real_modes = nullptr;  ///< sum of real_mode_count entries
+    const PairMode<Scalar>* pair_modes = nullptr;  ///< sum of pair_mode_count entries
+    const std::uint32_t* direct_lags = nullptr;    ///< ring entries of the direct taps
+    const Scalar* direct_coefficients = nullptr;
+    std::size_t direct_count = 0;
+};
+
+/// The mutable part (RAM).
+template <class Scalar>
+struct ExponentialBuffers {
+    Scalar* modes = nullptr;           ///< exponential_state_words(segments) words
+    std::uint32_t* phases = nullptr;   ///< 2 * segment_count words
+};
+
+constexpr std::size_t exponential_state_words(const ExponentialSegment* segments, std::size_t count) {
+    std::size_t words = 0;
+    for (std::size_t s = 0; s < count; ++s) words += segments[s].state_words();
+    return words;
+}
+
+/// The deepest ring entry read (lo + W of a segment, or a direct lag); the ring needs one more slot.
+constexpr std::size_t exponential_deepest_entry(const ExponentialSegment* segments, std::size_t segment_count,
+                                                const std::uint32_t* direct_lags, std::size_t direct_count) {
+    std::size_t deepest = 0;
+    for (std::size_t s = 0; s < segment_count; ++s) {
+        const std::size_t e = static_cast<std::size_t>(segments[s].first_lag) + segments[s].tap_count;
+        deepest = e > deepest ? e : deepest;
+    }
+    for (std::size_t d = 0; d < direct_count; ++d) deepest = direct_lags[d] > deepest ? direct_lags[d] : deepest;
+    return deepest;
+}
+
+/// z^k in double (k >= 0, by squaring).
+constexpr ComplexValue<double> complex_power(ComplexValue<double> z, std::uint64_t k) {
+    ComplexValue<double> r{1.0, 0.0};
+    while (k != 0) {
+        if (k & 1u) r = ComplexValue<double>{r.re * z.re - r.im * z.im, r.re * z.im + r.im * z.re};
+        z = ComplexValue<double>{z.re * z.re - z.im * z.im, 2.0 * z.re * z.im};
+        k >>= 1;
+    }
+    return r;
+}
+
+/// The constants of a complex pair with pole z and residue a (coefficient of lag lo + m:
+/// 2 Re(a z^m)): powers formed in double from z as given, then rounded to Scalar.
+template <class Scalar>
+constexpr PairMode<Scalar> make_pair_mode(ComplexValue<double> z, ComplexValue<double> a, const ExponentialSegment& g) {
+    auto rounded = [](ComplexValue<double> v) {
+        return ComplexValue<Scalar>{static_cast<Scalar>(v.re), static_cast<Scalar>(v.im)};
+    };
+    return PairMode<Scalar>{rounded(z),
+                            rounded(complex_power(z, g.block_length)),
+                            rounded(complex_power(z, g.tap_count)),
+                            rounded(complex_power(z, g.lead_length())),
+                            rounded(complex_power(z, static_cast<std::uint64_t>(g.lead_length()) + g.block_length)),
+                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im})};
+}
+
+/// The constants of a real pole z with residue a (lag lo + m: a z^m).
+template <class Scalar>
+constexpr RealMode<Scalar> make_real_mode(double z, double a, const ExponentialSegment& g) {
+    const PairMode<Scalar> c = make_pair_mode<Scalar>(ComplexValue<double>{z, 0.0}, ComplexValue<double>{0.5 * a, 0.0}, g);
+    return RealMode<Scalar>{c.z.re, c.z_block.re, c.z_window.re, c.z_lead.re, c.z_lead_block.re, c.residue.re};
+}
+
+namespace detail {
+
+/// take ? b : a on integers, without a branch (take is 0 or 1).
+constexpr std::uint32_t select_u32(std::uint32_t take, std::uint32_t a, std::uint32_t b) noexcept {
+    const std::uint32_t mask = 0u - take;
+    return (a & ~mask) | (b & mask);
+}
+/// 1 when a == b, else 0.
+constexpr std::uint32_t equal_bit(std::uint32_t a, std::uint32_t b) noexcept {
+    const std::uint32_t x = a ^ b;
+    return ((x | (0u - x)) >> 31) ^ 1u;
+}
+/// 1 when a < b, for a, b < 2^31.
+constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { return (a - b) >> 31; }
+
+/// Ring entry i (lag i) of a ring of n slots with head `head` (i < n).
+template <class Scalar>
+inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
+    const std::size_t slot = head + i;
+    return ring[slot >= n ? slot - n : slot];
+}
+
+/// What a segment does at this step (same for all its modes).
+struct SegmentStep {
+    std::uint32_t start;     ///< 1 at block position 0
+    std::uint32_t rebuild;   ///< 1 at block position e - 1
+    std::uint32_t horner;    ///< 1 when this position adds a finished block to R
+    std::uint32_t slot;      ///< slot of the current block
+    std::uint32_t previous;  ///< slot of the previous block
+    std::uint32_t term;      ///< slot Horner reads (any slot when horner is 0)
+};
+
+inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* phase) noexcept {
+    const std::uint32_t b = g.block_length;
+    const std::uint32_t slots = g.block_slots();
+    const std::uint32_t terms = g.whole_blocks() - 1;  // n - 1 Horner terms per block
+    std::uint32_t p = phase[0] + 1;
+    const std::uint32_t start = equal_bit(p, b);
+    p = select_u32(start, p, 0);
+    std::uint32_t slot = phase[1] + start;
+    slot = select_u32(equal_bit(slot, slots), slot, 0);
+    phase[0] = p;
+    phase[1] = slot;
+    SegmentStep s{};
+    s.start = start;
+    s.rebuild = equal_bit(p, g.lead_length() - 1);
+    s.horner = below_bit(p, b - terms) ^ 1u;
+    s.slot = slot;
+    s.previous = select_u32(equal_bit(slot, 0), slot - 1, slots - 1);
+    // Term i = p - (B - (n-1)) is block q-n+1+i, at slot (slot + 2 + i) mod (n + 1).
+    std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - (b - terms));
+    s.term = select_u32(below_bit(term, slots) ^ 1u, term, term - slots);
+    return s;
+}
+
+template <class Scalar>
+inline ComplexValue<Scalar> complex_mul(const ComplexValue<Scalar>& a, const ComplexValue<Scalar>& b) noexcept {
+    return ComplexValue<Scalar>{a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+}
+template <class Scalar>
+inline ComplexValue<Scalar> complex_add(const ComplexValue<Scalar>& a, const ComplexValue<Scalar>& b) noexcept {
+    return ComplexValue<Scalar>{a.re + b.re, a.im + b.im};
+}
+template <class Scalar>
+inline ComplexValue<Scalar> complex_select(std::uint32_t take, const ComplexValue<Scalar>& a,
+                                           const ComplexValue<Scalar>& b) noexcept {
+    return ComplexValue<Scalar>{select_fallback(take, a.re, b.re), select_fallback(take, a.im, b.im)};
+}
+
+/// One real mode's step; returns Re(a S).
+template <class Scalar>
+inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
+                             Scalar y_old) noexcept {
+    Scalar* q = st + kModeHeadWords;
+    const Scalar partial = select_fallback(s.start, m.z * st[1], Scalar(0)) + y;
+    q[s.slot] = partial;
+    st[1] = partial;
+    st[3] = select_fallback(s.start, st[3], st[2]);
+    st[2] = select_fallback(s.start, m.z_block * st[2], Scalar(0)) + select_fallback(s.horner, Scalar(0), q[s.term]);
+    const Scalar rebuilt = partial + m.z_lead * q[s.previous] + m.z_lead_block * st[3];
+    st[0] = select_fallback(s.rebuild, st[0], rebuilt);
+    st[4] = select_fallback(s.rebuild, m.z * st[4], Scalar(1));
+    st[5] = select_fallback(s.rebuild, m.z * st[5] + (y - m.z_window * y_old), Scalar(0));
+    return m.residue * (st[4] * st[0] + st[5]);
+}
+
+/// One complex pair's step (state words interleaved re, im); returns 2 Re(a S).
+template <class Scalar>
+inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
+                             Scalar y_old) noexcept {
+    ComplexValue<Scalar>* c = reinterpret_cast<ComplexValue<Scalar>*>(st);
+    ComplexValue<Scalar>* q = c + kModeHeadWords;
+    const ComplexValue<Scalar> zero{};
+    ComplexValue<Scalar> partial = complex_select(s.start, complex_mul(m.z, c[1]), zero);
+    partial.re += y;
+    q[s.slot] = partial;
+    c[1] = partial;
+    c[3] = complex_select(s.start, c[3], c[2]);
+    c[2] = complex_add(complex_select(s.start, complex_mul(m.z_block, c[2]), zero),
+                       complex_select(s.horner, zero, q[s.term]));
+    const ComplexValue<Scalar> rebuilt =
+        complex_add(partial, complex_add(complex_mul(m.z_lead, q[s.previous]), complex_mul(m.z_lead_block, c[3])));
+    c[0] = complex_select(s.rebuild, c[0], rebuilt);
+    c[4] = complex_select(s.rebuild, complex_mul(m.z, c[4]), ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    ComplexValue<Scalar> slide = complex_mul(m.z, c[5]);
+    slide.re += (y - m.z_window.re * y_old);
+    slide.im -= m.z_window.im * y_old;
+    c[5] = complex_select(s.rebuild, slide, zero);
+    const ComplexValue<Scalar> sum = complex_add(complex_mul(c[4], c[0]), c[5]);
+    return m.residue.re * sum.re - m.residue.im * sum.im;
+}
+
+}  // namespace detail
+
+/// All state 0, every segment just before a block start: the state of an all-zero ring.
+template <class Scalar>
+inline void exponential_reset(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b) noexcept {
+    const std::size_t words = exponential_state_words(t.segments, t.segment_count);
+    for (std::size_t i = 0; i < words; ++i) b.modes[i] = Scalar(0);
+    for (std::size_t s = 0; s < t.segment_count; ++s) {
+        b.phases[2 * s] = t.segments[s].block_length - 1;
+        b.phases[2 * s + 1] = 0;
+    }
+}
+
+/// The state that matches the ring's contents (after a preload), as if the
+/// ring had been pushed through the recursion; O(W) per mode, not constant time.
+/// The next step starts a block (p = B - 1 now, the current block in slot 0).
+template <class Scalar>
+inline void exponential_prime(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
+                              const Scalar* ring, std::size_t n, std::size_t head) noexcept {
+    exponential_reset(t, b);
+    Scalar* st = b.modes;
+    std::size_t real_index = 0;
+    std::size_t pair_index = 0;
+    for (std::size_t si = 0; si < t.segment_count; ++si) {
+        const ExponentialSegment& g = t.segments[si];
+        const std::size_t blocks = g.whole_blocks();
+        const std::size_t slots = g.block_slots();
+        // Window sum of entries from..from+count-1 with weights z^0..z^(count-1), Horner from the oldest.
+        auto window = [&](const ComplexValue<Scalar>& z, std::size_t from, std::size_t count) {
+            ComplexValue<Scalar> acc{};
+            for (std::size_t i = count; i-- > 0;) {
+                acc = detail::complex_mul(z, acc);
+                acc.re += detail::ring_entry(ring, n, head, from + i);
+            }
+            return acc;
+        };
+        // Mode state from its pole: S, P, R (R_latched stays 0) and the n finished blocks;
+        // block q-j (j = 1..n) sits at slot (1 - j) mod (n + 1) and covers entries lo + (j-1)B...
+        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block, auto&& store) {
+            store(0, window(z, g.first_lag, g.tap_count));
+            ComplexValue<Scalar> r{};
+            for (std::size_t j = blocks; j >= 1; --j) {
+                const ComplexValue<Scalar> block = window(z, g.first_lag + (j - 1) * g.block_length, g.block_length);
+                store(kModeHeadWords + (slots + 1 - j) % slots, block);
+                if (j == 1) store(1, block);
+                // R of the block just finished: Horner over blocks q-n .. q-2, oldest first.
+                if (j >= 2) r = detail::complex_add(detail::complex_mul(z_block, r), block);
+            }
+            store(2, r);
+            store(4, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+        };
+        for (std::size_t k = 0; k < g.real_mode_count; ++k, ++real_index, st += g.real_mode_words()) {
+            const RealMode<Scalar>& m = t.real_modes[real_index];
+            Scalar* words = st;
+            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)},
+                       [words](std::size_t i, const ComplexValue<Scalar>& v) { words[i] = v.re; });
+        }
+        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += 2 * g.real_mode_words()) {
+            const PairMode<Scalar>& m = t.pair_modes[pair_index];
+            ComplexValue<Scalar>* c = reinterpret_cast<ComplexValue<Scalar>*>(st);
+            prime_mode(m.z, m.z_block, [c](std::size_t i, const ComplexValue<Scalar>& v) { c[i] = v; });
+        }
+    }
+}
+
+/// One step, after the newest sample was pushed into the ring (entry 0):
+/// advances every segment and returns H_k (the direct taps included).
+template <class Scalar>
+inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
+                               const Scalar* ring, std::size_t n, std::size_t head) noexcept {
+    Scalar total = Scalar(0);
+    for (std::size_t d = 0; d < t.direct_count; ++d)
+        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    Scalar* st = b.modes;
+    const RealMode<Scalar>* real = t.real_modes;
+    const PairMode<Scalar>* pair = t.pair_modes;
+    for (std::size_t si = 0; si < t.segment_count; ++si) {
+        const ExponentialSegment& g = t.segments[si];
+        const detail::SegmentStep s = detail::advance_segment(g, b.phases + 2 * si);
+        const Scalar y = detail::ring_entry(ring, n, head, g.first_lag);
+        const Scalar y_old = detail::ring_entry(ring, n, head, static_cast<std::size_t>(g.first_lag) + g.tap_count);
+        const std::size_t words = g.real_mode_words();
+        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+            total += detail::real_mode_step(*real, st, s, y, y_old);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+            total += detail::pair_mode_step(*pair, st, s, y, y_old);
+    }
+    return total;
+}
+
+}  // namespace pide
