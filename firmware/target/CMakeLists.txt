@@ -9,6 +9,7 @@
 #   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   bench_instructions      instructions per step with -icount shift=0
+#   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #
@@ -156,6 +157,7 @@ foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i 
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
+pide_add_firmware_example(bench_exponential bench_exponential.cpp)
 pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(uses_new uses_new.cpp)
 set_target_properties(uses_new PROPERTIES EXCLUDE_FROM_ALL TRUE)
@@ -193,6 +195,9 @@ list(INSERT qemu_icount 1 -icount shift=0)
 add_test(NAME firmware_target_bench_instructions COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>)
 set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
   FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_bench_exponential COMMAND ${qemu_icount} $<TARGET_FILE:bench_exponential>)
+set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>
   DEPENDS bench_instructions USES_TERMINAL VERBATIM)
