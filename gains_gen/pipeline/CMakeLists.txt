@@ -1,6 +1,7 @@
 # pide::gains_pipeline - the generation stage of gains_gen: configuration ->
 # table budget -> kernels -> controller tables and the source-term correction.
 add_library(pide_gains_pipeline STATIC
+  src/exponential_fit.cpp
   src/generate.cpp
   src/table_budget.cpp)
 add_library(pide::gains_pipeline ALIAS pide_gains_pipeline)

@@ -9,6 +9,11 @@ pide_add_test(gains_config_test
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
+# The exponential-sum fit of history coefficients, on closed forms and on paper case (i).
+pide_add_test(gains_exponential_fit_test SOURCES test_exponential_fit.cpp
+  LIBS pide::gains_pipeline pide::firmware_host)
+target_compile_definitions(gains_exponential_fit_test PRIVATE PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+
 pide_add_test(gains_header_writer_test SOURCES test_header_writer.cpp test_c_api_writer.cpp
   LIBS pide::gains_emit pide::project_version)
 target_compile_definitions(gains_header_writer_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}")

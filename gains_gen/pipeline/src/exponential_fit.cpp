@@ -1,0 +1,373 @@
+#include "pide/gains/exponential_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pide::gains {
+
+namespace {
+
+using Real = long double;
+using Complex = std::complex<Real>;
+
+/// Least squares min |A x - b| (A: rows x cols, row-major), Householder QR with column scaling.
+/// Returns false when A is rank deficient to working precision.
+bool least_squares(std::vector<Real> a, std::size_t rows, std::size_t cols, std::vector<Real> b, std::vector<Real>& x) {
+    if (rows < cols) return false;
+    std::vector<Real> scale(cols, 0.0L);
+    for (std::size_t j = 0; j < cols; ++j) {
+        for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(a[i * cols + j]));
+        if (scale[j] == 0.0L) return false;
+        for (std::size_t i = 0; i < rows; ++i) a[i * cols + j] /= scale[j];
+    }
+    std::vector<Real> diagonal(cols);
+    for (std::size_t k = 0; k < cols; ++k) {
+        Real norm = 0;
+        for (std::size_t i = k; i < rows; ++i) norm += a[i * cols + k] * a[i * cols + k];
+        norm = std::sqrt(norm);
+        if (norm < 1e-15L) return false;
+        const Real alpha = a[k * cols + k] > 0 ? -norm : norm;
+        a[k * cols + k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
+        Real vnorm2 = 0;
+        for (std::size_t i = k; i < rows; ++i) vnorm2 += a[i * cols + k] * a[i * cols + k];
+        for (std::size_t j = k + 1; j < cols; ++j) {
+            Real s = 0;
+            for (std::size_t i = k; i < rows; ++i) s += a[i * cols + k] * a[i * cols + j];
+            s = 2 * s / vnorm2;
+            for (std::size_t i = k; i < rows; ++i) a[i * cols + j] -= s * a[i * cols + k];
+        }
+        Real s = 0;
+        for (std::size_t i = k; i < rows; ++i) s += a[i * cols + k] * b[i];
+        s = 2 * s / vnorm2;
+        for (std::size_t i = k; i < rows; ++i) b[i] -= s * a[i * cols + k];
+        diagonal[k] = alpha;
+    }
+    x.assign(cols, 0.0L);
+    for (std::size_t k = cols; k-- > 0;) {
+        Real s = b[k];
+        for (std::size_t j = k + 1; j < cols; ++j) s -= a[k * cols + j] * x[j];
+        x[k] = s / diagonal[k];
+    }
+    for (std::size_t j = 0; j < cols; ++j) x[j] /= scale[j];
+    return true;
+}
+
+/// Roots of x^p + q[p-1] x^(p-1) + ... + q[0] (Durand-Kerner, then Newton).
+std::vector<Complex> polynomial_roots(const std::vector<Real>& q) {
+    const std::size_t p = q.size();
+    auto value = [&](Complex x) {
+        Complex v(1.0L, 0.0L);
+        for (std::size_t k = p; k-- > 0;) v = v * x + q[k];
+        return v;
+    };
+    auto derivative = [&](Complex x) {
+        Complex v(static_cast<Real>(p), 0.0L);
+        for (std::size_t k = p; k-- > 1;) v = v * x + static_cast<Real>(k) * q[k];
+        return v;
+    };
+    Real radius = 1;
+    for (Real c : q) radius = std::max(radius, 1 + std::fabs(c));
+    std::vector<Complex> roots(p);
+    for (std::size_t k = 0; k < p; ++k) roots[k] = std::polar(0.9L * std::min<Real>(radius, 2.0L), 0.4L + 6.283185307179586L * static_cast<Real>(k) / static_cast<Real>(p));
+    for (int iteration = 0; iteration < 2000; ++iteration) {
+        Real change = 0;
+        for (std::size_t k = 0; k < p; ++k) {
+            Complex d(1.0L, 0.0L);
+            for (std::size_t j = 0; j < p; ++j)
+                if (j != k) d *= roots[k] - roots[j];
+            if (std::abs(d) == 0.0L) d = Complex(1e-30L, 0.0L);
+            const Complex step = value(roots[k]) / d;
+            roots[k] -= step;
+            change = std::max(change, std::abs(step) / std::max<Real>(1.0L, std::abs(roots[k])));
+        }
+        if (change < 1e-18L) break;
+    }
+    for (Complex& r : roots)
+        for (int i = 0; i < 3; ++i) {
+            const Complex d = derivative(r);
+            if (std::abs(d) != 0.0L) r -= value(r) / d;
+        }
+    return roots;
+}
+
+double round_to_scalar(double x, bool scalar_is_double) {
+    return scalar_is_double ? x : static_cast<double>(static_cast<float>(x));
+}
+
+/// Poles of order p from linear prediction on every d-th sample (empty when it fails).
+std::vector<Complex> prediction_poles(const std::vector<double>& v, std::size_t p, std::size_t d) {
+    std::vector<Real> u;
+    for (std::size_t i = 0; i < v.size(); i += d) u.push_back(v[i]);
+    if (u.size() < 2 * p + 1) return {};
+    const std::size_t rows = u.size() - p;
+    std::vector<Real> a(rows * p), b(rows), alpha;
+    for (std::size_t i = 0; i < rows; ++i) {
+        for (std::size_t k = 0; k < p; ++k) a[i * p + k] = u[i + k];
+        b[i] = u[i + p];
+    }
+    if (!least_squares(a, rows, p, b, alpha)) return {};
+    std::vector<Real> q(p);
+    for (std::size_t k = 0; k < p; ++k) q[k] = -alpha[k];
+    std::vector<Complex> roots = polynomial_roots(q);
+    for (Complex& r : roots) r = d == 1 ? r : std::pow(r, 1.0L / static_cast<Real>(d));
+    return roots;
+}
+
+/// Real poles first, then one pole (Im > 0) per conjugate pair (not rounded).
+std::vector<FittedPole> classify_poles(const std::vector<Complex>& roots) {
+    std::vector<FittedPole> real, pairs;
+    std::vector<bool> used(roots.size(), false);
+    for (std::size_t k = 0; k < roots.size(); ++k) {
+        if (used[k]) continue;
+        used[k] = true;
+        const Complex r = roots[k];
+        if (std::fabs(r.imag()) <= 1e-9L * std::abs(r)) {
+            real.push_back({{static_cast<double>(r.real()), 0.0}, {}, true});
+            continue;
+        }
+        // Its conjugate partner: the nearest unused root to conj(r).
+        std::size_t best = roots.size();
+        for (std::size_t j = k + 1; j < roots.size(); ++j)
+            if (!used[j] && (best == roots.size() || std::abs(roots[j] - std::conj(r)) < std::abs(roots[best] - std::conj(r))))
+                best = j;
+        if (best != roots.size()) used[best] = true;
+        const Complex upper = r.imag() > 0 ? r : std::conj(r);
+        pairs.push_back({{static_cast<double>(upper.real()), static_cast<double>(upper.imag())}, {}, false});
+    }
+    real.insert(real.end(), pairs.begin(), pairs.end());
+    return real;
+}
+
+/// x rounded to the scalar, and the neighbouring scalar on the other side of x.
+std::pair<double, double> scalar_bracket(double x, bool scalar_is_double) {
+    if (scalar_is_double) return {x, x};
+    const float r = static_cast<float>(x);
+    const float other = static_cast<double>(r) < x ? std::nextafter(r, HUGE_VALF) : std::nextafter(r, -HUGE_VALF);
+    return {static_cast<double>(r), static_cast<double>(other)};
+}
+
+/// The poles rounded to the scalar. With bracket, each pole also gets its neighbours across the
+/// rounding (a real pole: the other neighbour; a pair: the other neighbour in Re, and in Im), so
+/// that the residues can interpolate between them: one rounded pole z alone misses z^m by
+/// m |dz| relative, about 3e-5 at m = 1000 in float.
+std::vector<FittedPole> rounded_poles(const std::vector<FittedPole>& poles, bool bracket, bool scalar_is_double) {
+    std::vector<FittedPole> real, pairs;
+    for (const FittedPole& p : poles) {
+        const auto re = scalar_bracket(p.z.real(), scalar_is_double);
+        if (p.real) {
+            real.push_back({{re.first, 0.0}, {}, true});
+            if (bracket && re.second != re.first) real.push_back({{re.second, 0.0}, {}, true});
+            continue;
+        }
+        const auto im = scalar_bracket(p.z.imag(), scalar_is_double);
+        pairs.push_back({{re.first, im.first}, {}, false});
+        if (bracket && re.second != re.first) pairs.push_back({{re.second, im.first}, {}, false});
+        if (bracket && im.second != im.first) pairs.push_back({{re.first, im.second}, {}, false});
+    }
+    real.insert(real.end(), pairs.begin(), pairs.end());
+    return real;
+}
+
+/// Residues of the (rounded) poles by least squares over all taps, rounded; false when singular.
+bool fit_residues(const std::vector<double>& v, std::vector<FittedPole>& poles, bool scalar_is_double) {
+    std::size_t cols = 0;
+    for (const FittedPole& p : poles) cols += p.real ? 1 : 2;
+    const std::size_t rows = v.size();
+    std::vector<Real> a(rows * cols), b(v.begin(), v.end()), x;
+    std::size_t col = 0;
+    for (const FittedPole& p : poles) {
+        const Complex z(p.z.real(), p.z.imag());
+        Complex power(1.0L, 0.0L);
+        for (std::size_t m = 0; m < rows; ++m, power *= z) {
+            if (p.real) {
+                a[m * cols + col] = power.real();
+            } else {
+                a[m * cols + col] = 2 * power.real();       // a_re
+                a[m * cols + col + 1] = -2 * power.imag();  // a_im
+            }
+        }
+        col += p.real ? 1 : 2;
+    }
+    if (!least_squares(a, rows, cols, b, x)) return false;
+    col = 0;
+    for (FittedPole& p : poles) {
+        const double re = round_to_scalar(static_cast<double>(x[col]), scalar_is_double);
+        const double im = p.real ? 0.0 : round_to_scalar(static_cast<double>(x[col + 1]), scalar_is_double);
+        p.a = {re, im};
+        col += p.real ? 1 : 2;
+    }
+    return true;
+}
+
+/// The block length for these poles (0 when none fits the rules).
+std::size_t block_length(const FittedSegment& s, const ExponentialFitOptions& o, double& growth) {
+    double largest = 0.0;
+    for (const FittedPole& p : s.poles) largest = std::max(largest, std::abs(p.z));
+    std::size_t block = std::min(o.max_block, s.taps - 1);
+    if (largest > 1.0) block = std::min(block, static_cast<std::size_t>(std::floor(std::log(o.max_block_growth) / std::log(largest))));
+    growth = std::pow(std::max(largest, 1.0), static_cast<double>(block));
+    if (block < 1 || s.taps <= block || (s.taps - 1) / block > block + 1) return 0;
+    if (std::pow(std::max(largest, 1.0), static_cast<double>(s.taps + block)) > 1e30) return 0;
+    return block;
+}
+
+struct SegmentAttempt {
+    bool ok = false;
+    FittedSegment segment;
+    std::string reason;  ///< why the best order failed
+};
+
+SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::size_t taps, double scale,
+                           const ExponentialFitOptions& o) {
+    const std::vector<double> v(c.begin() + static_cast<std::ptrdiff_t>(lo), c.begin() + static_cast<std::ptrdiff_t>(lo + taps));
+    const double eps = o.scalar_is_double ? std::numeric_limits<double>::epsilon() : std::numeric_limits<float>::epsilon();
+    SegmentAttempt best;
+    best.reason = "no order up to max_order reaches the tolerance";
+    for (std::size_t p = 1; p <= o.max_order && 3 * p <= taps; ++p) {
+        for (std::size_t d : {std::max<std::size_t>(1, (taps - 1) / (4 * p)), std::size_t{1}}) {
+            FittedSegment s;
+            s.first_lag = lo;
+            s.taps = taps;
+            const std::vector<Complex> roots = prediction_poles(v, p, d);
+            if (roots.empty()) continue;
+            const std::vector<FittedPole> poles = classify_poles(roots);
+            for (bool bracket : {false, true}) {
+            s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
+            if (!fit_residues(v, s.poles, o.scalar_is_double)) continue;
+            double error = 0.0, magnitude = 0.0;
+            std::vector<Complex> power(s.poles.size(), Complex(1.0L, 0.0L));
+            for (std::size_t m = 0; m < taps; ++m) {
+                Real f = 0, terms = 0;
+                for (std::size_t j = 0; j < s.poles.size(); ++j) {
+                    const FittedPole& pole = s.poles[j];
+                    const Real term = (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
+                    f += term;
+                    terms += std::fabs(term);
+                    power[j] *= Complex(pole.z.real(), pole.z.imag());
+                }
+                error = std::max(error, static_cast<double>(std::fabs(f - v[m])) / scale);
+                magnitude = std::max(magnitude, static_cast<double>(terms) / scale);
+            }
+            s.max_error = error;
+            s.cancellation = magnitude;
+            if (error > o.tolerance) continue;
+            if (0.5 * eps * magnitude > 10.0 * o.tolerance) {
+                best.reason = "the terms cancel (sum |term| = " + std::to_string(magnitude) + " max|c|)";
+                continue;
+            }
+            s.block = block_length(s, o, s.block_growth);
+            if (s.block == 0) {
+                best.reason = "no block length keeps |z|^B <= 8 with (W - 1)/B <= B + 1";
+                continue;
+            }
+            best.ok = true;
+            best.segment = s;
+            return best;
+            }
+        }
+    }
+    return best;
+}
+
+/// Where a run that cannot be fitted is cut (that entry becomes direct): the
+/// largest jump of the second difference at least 16 entries from either end.
+std::size_t weakest_point(const std::vector<double>& c, std::size_t lo, std::size_t taps) {
+    std::size_t best = lo + taps / 2;
+    Real largest = -1;
+    for (std::size_t l = lo + 16; l + 16 < lo + taps; ++l) {
+        const Real d2 = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
+        const Real left = static_cast<Real>(c[l - 2]) - 2 * static_cast<Real>(c[l - 1]) + c[l];
+        const Real right = static_cast<Real>(c[l]) - 2 * static_cast<Real>(c[l + 1]) + c[l + 2];
+        const Real r = std::fabs(d2 - (left + right) / 2);
+        if (r > largest) {
+            largest = r;
+            best = l;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+std::size_t FittedSegment::order() const {
+    std::size_t n = 0;
+    for (const FittedPole& p : poles) n += p.real ? 1 : 2;
+    return n;
+}
+
+long double fitted_coefficient(const FittedSegment& segment, std::size_t m) {
+    Real f = 0;
+    for (const FittedPole& p : segment.poles)
+        f += (p.real ? 1 : 2) * (Complex(p.a.real(), p.a.imag()) * std::pow(Complex(p.z.real(), p.z.imag()), static_cast<Real>(m))).real();
+    return f;
+}
+
+std::vector<std::size_t> find_kinks(const std::vector<double>& c) {
+    const std::size_t n = c.size();
+    std::vector<std::size_t> kinks;
+    if (n < 12) return kinks;
+    double largest = 0.0;
+    for (double x : c) largest = std::max(largest, std::fabs(x));
+    std::vector<Real> d2(n, 0.0L), r(n, 0.0L);
+    for (std::size_t l = 1; l + 1 < n; ++l) d2[l] = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
+    for (std::size_t l = 2; l + 2 < n; ++l) r[l] = std::fabs(d2[l] - (d2[l - 1] + d2[l + 1]) / 2);
+    const Real floor = 1e-12L * largest;
+    for (std::size_t l = 2; l + 2 < n; ++l) {
+        const Real before = l >= 6 ? r[l - 4] : 0.0L;
+        const Real after = l + 6 < n ? r[l + 4] : 0.0L;
+        if (r[l] > floor && r[l] > 20 * std::max(before, after)) kinks.push_back(l);
+    }
+    return kinks;
+}
+
+ExponentialFit fit_exponential_history(const std::vector<double>& c, const ExponentialFitOptions& options) {
+    ExponentialFit fit;
+    const std::size_t n = c.size();
+    double scale = 0.0;
+    for (double x : c) scale = std::max(scale, std::fabs(x));
+    fit.kinks = find_kinks(c);
+    // Direct: entry 0, the last entry (the recursion reads lag lo + W) and the flagged entries (a
+    // kink flags itself and its two neighbours).
+    std::vector<bool> direct(n, false);
+    if (n > 0) direct[0] = direct[n - 1] = true;
+    for (std::size_t k : fit.kinks) direct[k] = true;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;  // smooth runs [lo, lo + taps)
+    for (std::size_t l = 0; l < n;) {
+        if (direct[l]) {
+            ++l;
+            continue;
+        }
+        std::size_t end = l;
+        while (end < n && !direct[end]) ++end;
+        runs.push_back({l, end - l});
+        l = end;
+    }
+    std::vector<bool> in_segment(n, false);
+    while (!runs.empty()) {
+        const auto [lo, taps] = runs.back();
+        runs.pop_back();
+        if (scale == 0.0 || taps < 16) continue;  // too short to pay: direct
+        SegmentAttempt attempt = fit_segment(c, lo, taps, scale, options);
+        if (attempt.ok) {
+            for (std::size_t l = lo; l < lo + taps; ++l) in_segment[l] = true;
+            fit.max_error = std::max(fit.max_error, attempt.segment.max_error);
+            fit.segments.push_back(attempt.segment);
+        } else if (taps >= 64) {
+            const std::size_t cut = weakest_point(c, lo, taps);
+            runs.push_back({lo, cut - lo});
+            runs.push_back({cut + 1, lo + taps - cut - 1});
+        } else {
+            fit.fallbacks.push_back({lo, taps, attempt.reason});
+        }
+    }
+    std::sort(fit.segments.begin(), fit.segments.end(),
+              [](const FittedSegment& a, const FittedSegment& b) { return a.first_lag < b.first_lag; });
+    std::sort(fit.fallbacks.begin(), fit.fallbacks.end(),
+              [](const DirectRun& a, const DirectRun& b) { return a.first_lag < b.first_lag; });
+    for (std::size_t l = 0; l < n; ++l)
+        if (!in_segment[l] && c[l] != 0.0) fit.direct_lags.push_back(l);
+    return fit;
+}
+
+}  // namespace pide::gains

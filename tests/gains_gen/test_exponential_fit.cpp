@@ -1,0 +1,160 @@
+// The exponential-sum fit of history coefficients (pide/gains/exponential_fit.hpp):
+// - a known sum of exponentials (growing and decaying, real and complex
+//   poles) is fitted to the tolerance on every tap, at no more than its order;
+// - a kink (a jump of the first derivative) is found where it was put, and
+//   each side is fitted;
+// - noise cannot be fitted: its taps stay direct and the fallback is reported;
+// - the paper's case (i) at T = 1 ms: the final outlet and input coefficient
+//   arrays the controller builds (pide::RuntimeController) are fitted to the
+//   tolerance, and the float recursion on the fitted tables follows the
+//   double direct FIR of the true coefficients.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "pide/exponential_history.hpp"
+#include "pide/gains/config.hpp"
+#include "pide/gains/exponential_fit.hpp"
+#include "pide/gains/generate.hpp"
+#include "pide/history_ring.hpp"
+#include "pide/runtime_controller.hpp"
+
+namespace {
+
+using pide::gains::ExponentialFit;
+using pide::gains::ExponentialFitOptions;
+
+// Every entry of c is either direct or in exactly one segment, and the segments meet the tolerance.
+void check_cover(const ExponentialFit& fit, const std::vector<double>& c, double tolerance) {
+    double scale = 0.0;
+    for (double x : c) scale = std::max(scale, std::fabs(x));
+    std::vector<int> covered(c.size(), 0);
+    for (std::size_t l : fit.direct_lags) covered[l] += 1;
+    for (const auto& s : fit.segments) {
+        REQUIRE(s.first_lag + s.taps < c.size());  // the recursion reads entry lo + W
+        for (std::size_t m = 0; m < s.taps; ++m) {
+            covered[s.first_lag + m] += 1;
+            const double f = static_cast<double>(pide::gains::fitted_coefficient(s, m));
+            CHECK(std::fabs(f - c[s.first_lag + m]) <= tolerance * scale);
+        }
+    }
+    for (std::size_t l = 0; l < c.size(); ++l) CHECK((covered[l] == 1 || (covered[l] == 0 && c[l] == 0.0)));
+}
+
+}  // namespace
+
+TEST_CASE("exponential fit: a known sum of exponentials is recovered on every tap") {
+    const std::size_t n = 1500;
+    std::vector<double> c(n);
+    for (std::size_t l = 0; l < n; ++l) {
+        const double m = static_cast<double>(l);
+        c[l] = 1e-3 * (std::exp(-m / 300.0) + 0.5 * std::exp(-m / 40.0) - 0.3) +
+               2e-4 * std::exp(-m / 500.0) * std::cos(0.01 * m + 0.3) + 1e-9 * std::pow(1.01, m - 1000.0);
+    }
+    ExponentialFitOptions options;
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    REQUIRE(fit.segments.size() == 1);
+    CHECK(fit.fallbacks.empty());
+    CHECK(fit.segments[0].order() <= 6);
+    CHECK(fit.segments[0].max_error <= options.tolerance);
+    CHECK(fit.direct_lags.size() <= 2);
+    check_cover(fit, c, options.tolerance);
+}
+
+TEST_CASE("exponential fit: a kink is found where it is, and both sides are fitted") {
+    const std::size_t n = 2000, kink = 700;
+    std::vector<double> c(n);
+    for (std::size_t l = 0; l < n; ++l) {
+        const double m = static_cast<double>(l);
+        c[l] = std::exp(-m / 400.0) + (l > kink ? 2e-3 * (m - kink) : 0.0);
+    }
+    const std::vector<std::size_t> kinks = pide::gains::find_kinks(c);
+    REQUIRE(!kinks.empty());
+    for (std::size_t k : kinks) CHECK((k + 1 >= kink && k <= kink + 1));
+    ExponentialFitOptions options;
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    CHECK(fit.segments.size() == 2);
+    CHECK(fit.fallbacks.empty());
+    check_cover(fit, c, options.tolerance);
+}
+
+TEST_CASE("exponential fit: noise stays direct and is reported") {
+    std::mt19937_64 rng(7);
+    std::vector<double> c(400);
+    for (double& x : c) x = static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5;
+    ExponentialFitOptions options;
+    options.max_order = 6;
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    CHECK(fit.segments.empty());
+    CHECK(fit.direct_lags.size() == c.size());
+    CHECK(!fit.fallbacks.empty());
+    check_cover(fit, c, options.tolerance);
+}
+
+TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, and the float recursion on them") {
+    const pide::gains::Config config = pide::gains::load_config(PIDE_GAINS_PAPER_CONFIG_DIR "/paper_case_i.conf");
+    const pide::gains::Generated generated = pide::gains::generate(config, false);
+    pide::RuntimeParameters p;
+    static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
+    p.j1 = generated.tables.j1;
+    p.g1 = generated.tables.g1;
+    p.j0 = generated.tables.j0;
+    p.spatial_correction = generated.correction.spatial;
+    p.outlet_correction = generated.correction.outlet;
+    const pide::RuntimeController<double> controller(p);
+    const pide::LawTables<double>& t = controller.tables();
+    const std::vector<double> outlet(t.outlet_coefficients, t.outlet_coefficients + t.outlet_tap_count);
+    const std::vector<double> input(t.input_coefficients, t.input_coefficients + t.input_tap_count);
+    ExponentialFitOptions options;
+    for (const std::vector<double>* c : {&outlet, &input}) {
+        const std::string name = c == &outlet ? "outlet" : "input";
+        const ExponentialFit fit = pide::gains::fit_exponential_history(*c, options);
+        std::size_t order = 0;
+        for (const auto& s : fit.segments) order += s.order();
+        MESSAGE(name << ": " << c->size() << " taps, " << fit.segments.size()
+                                                     << " segments, " << order << " poles, " << fit.direct_lags.size()
+                                                     << " direct taps, " << fit.fallbacks.size()
+                                                     << " fallbacks, max error " << fit.max_error);
+        check_cover(fit, *c, options.tolerance);
+        CHECK(fit.direct_lags.size() * 100 <= 3 * c->size());
+
+        // The float recursion on the fitted tables against the double FIR of the true
+        // coefficients, and the direct float FIR, over 2e5 steps of a random walk.
+        const pide::gains::ExponentialHistoryTables<float> tables(fit, *c);
+        std::vector<float> state(tables.state_words());
+        std::vector<std::uint32_t> phases(2 * tables.segments.size());
+        const pide::ExponentialBuffers<float> buffers{state.data(), phases.data()};
+        pide::exponential_reset(tables.view(), buffers);
+        const std::size_t n = c->size();
+        std::vector<float> ring(pide::ring_storage_words(n), 0.0f), fir(pide::ring_coefficient_words(n), 0.0f);
+        for (std::size_t i = 0; i < n; ++i) fir[i] = static_cast<float>((*c)[i]);
+        std::size_t head = 0;
+        std::mt19937_64 rng(3);
+        double walk = 0.0, worst_exponential = 0.0, worst_fir = 0.0, scale = 0.0;
+        for (std::size_t k = 0; k < 200000; ++k) {
+            walk = 0.9995 * walk + 0.02 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5);
+            head = pide::ring_previous_slot(head, n);
+            ring[head] = static_cast<float>(walk);
+            pide::ring_refresh_mirror(ring.data(), n);
+            const float h = pide::exponential_step(tables.view(), buffers, ring.data(), n, head);
+            if (k % 11 != 0) continue;
+            long double exact = 0;
+            for (std::size_t i = 0; i < n; ++i) exact += static_cast<long double>((*c)[i]) * ring[(head + i) % n];
+            pide::DotLanes<float> lanes;
+            pide::ring_accumulate(lanes, fir.data(), ring.data(), n, head);
+            const double r = static_cast<double>(exact);
+            worst_exponential = std::max(worst_exponential, std::fabs(static_cast<double>(h) - r));
+            worst_fir = std::max(worst_fir, std::fabs(static_cast<double>(pide::lanes_total(lanes)) - r));
+            scale = std::max(scale, std::fabs(r));
+        }
+        MESSAGE(name << " float error / max |H|: exponential " << worst_exponential / scale << ", direct FIR "
+                                                      << worst_fir / scale);
+        CHECK(worst_exponential <= 2e-6 * scale);
+    }
+}
