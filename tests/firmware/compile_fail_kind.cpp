@@ -34,7 +34,13 @@ struct SettingsOfBoth {
     static constexpr std::array<float, 0> spatial_correction{}, outlet_correction{};
 };
 
-struct OutletHeader : SettingsOfBoth {
+struct DirectHistorySums {
+    static constexpr pide::HistorySums history_sums = pide::HistorySums::direct;
+    static constexpr std::size_t outlet_history_words = 0, input_history_words = 0;
+    static constexpr std::array<float, 0> outlet_history_sums{}, input_history_sums{};
+};
+
+struct OutletHeader : SettingsOfBoth, DirectHistorySums {
     static constexpr double input_delay_s = 0.5;
     static constexpr double period_s = 0.5;
     static constexpr std::size_t outlet_jump_lag = 3;  // (1 + D1)/T
@@ -47,7 +53,7 @@ struct OutletHeader : SettingsOfBoth {
     static constexpr std::array<float, 5> k_u{0.1f, 0.05f, 0.02f, 0.01f, 0.005f};
 };
 
-struct StateHeader : SettingsOfBoth {
+struct StateHeader : SettingsOfBoth, DirectHistorySums {
     static constexpr std::size_t sensor_count = 2;
     static constexpr std::size_t spatial_node_count = 2, outlet_lag_count = 4, input_lag_count = 5;
     static constexpr std::array<float, 2> j1{-1.0f, -0.5f};
@@ -59,9 +65,10 @@ struct StateHeader : SettingsOfBoth {
     static constexpr std::array<float, 0> k_y{}, k_u{};
 };
 
-/// What a header of format 3 held: the feedback kind and filters, no outlet_jump_lag.
+/// What a header of format 4 held: the feedback kind, filters and outlet_jump_lag, no history sums.
 struct StaleHeader : SettingsOfBoth {
-    static constexpr std::uint32_t format_version = 3;
+    static constexpr std::uint32_t format_version = 4;
+    static constexpr std::size_t outlet_jump_lag = 0;
     static constexpr std::size_t sensor_count = 2;
     static constexpr std::size_t spatial_node_count = 2, outlet_lag_count = 4, input_lag_count = 5;
     static constexpr std::array<float, 2> j1{-1.0f, -0.5f};

@@ -91,7 +91,8 @@ TEST_CASE("contract: each rule is reported when it is broken") {
 
     for (const pide::GainsTableSpec& spec : pide::kGainsTables) {
         CAPTURE(spec.name);
-        if (spec.group == pide::TableGroup::filter) continue;  // empty for state feedback (below)
+        // Filters: empty for state feedback (below); history sums: empty for direct sums (below).
+        if (spec.group == pide::TableGroup::filter || spec.group == pide::TableGroup::history) continue;
         Tables tables(good);
         pide::TableLengths declared = tables.lengths;
         declared[spec.table] += 1;
@@ -119,7 +120,39 @@ TEST_CASE("contract: each rule is reported when it is broken") {
     singular.values[static_cast<std::size_t>(pide::GainsTable::j0)][0] = 1.9 / s.period_s;
     CHECK(singular.check(s).ok());
 
-    for (GainsRule rule = GainsRule::ok; rule <= GainsRule::implicit_factor_zero;
+    // History sums: direct has both tables empty; exponential needs a valid encoding per ring.
+    CHECK(broken_setting([](auto& h) { h.outlet_history_words = 2; }) == GainsRule::history_sums_invalid);
+    CHECK(broken_setting([](auto& h) { h.history_sums = static_cast<pide::HistorySums>(5); }) ==
+          GainsRule::history_sums_invalid);
+    {
+        pide::GainsSettings e = good;
+        e.history_sums = pide::HistorySums::exponential;
+        e.outlet_history_words = 3;  // [0 segments, 1 direct tap, lag 0]
+        e.input_history_words = 2;   // [0 segments, 0 direct taps]
+        Tables t(e);
+        t.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)] = {0.0, 1.0, 0.0};
+        t.values[static_cast<std::size_t>(pide::GainsTable::input_history_sums)] = {0.0, 0.0};
+        for (std::size_t i = 0; i < pide::kGainsTableCount; ++i) t.pointers[i] = t.values[i].data();
+        CHECK(t.check(e).ok());
+        // A direct lag past the ring (the outlet ring has outlet_tap_count entries).
+        t.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)][2] =
+            static_cast<double>(pide::law_shape(e).outlet_tap_count());
+        const pide::GainsCheck past = t.check(e);
+        CHECK(past.rule == GainsRule::history_sums_invalid);
+        CHECK(past.table == pide::GainsTable::outlet_history_sums);
+        // A segment that breaks its rules (W = B: no whole block).
+        e.outlet_history_words = 2 + 5 + 2;
+        Tables u(e);
+        u.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)] = {1.0, 0.0, 1.0, 4.0, 4.0,
+                                                                                     1.0, 0.0, 0.99, 0.1};
+        u.values[static_cast<std::size_t>(pide::GainsTable::input_history_sums)] = {0.0, 0.0};
+        for (std::size_t i = 0; i < pide::kGainsTableCount; ++i) u.pointers[i] = u.values[i].data();
+        CHECK(u.check(e).rule == GainsRule::history_sums_invalid);
+        u.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)][4] = 2.0;  // B = 2 < W = 4
+        CHECK(u.check(e).ok());
+    }
+
+    for (GainsRule rule = GainsRule::ok; rule <= GainsRule::history_sums_invalid;
          rule = static_cast<GainsRule>(static_cast<int>(rule) + 1))
         CHECK(std::strlen(pide::gains_rule_message(rule)) > 1);
 }
@@ -186,7 +219,10 @@ TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it")
     CHECK(stored.entries[0] == G::j1.size());
     const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
                                                          G::spatial_correction.data(), G::outlet_correction.data(),
-                                                         G::k_y.data(), G::k_u.data()};
+                                                         G::k_y.data(), G::k_u.data(),
+                                                         G::outlet_history_sums.data(), G::input_history_sums.data()};
     CHECK(pide::check_gains(s, stored, stored, tables).ok());
-    CHECK(stored.total() == 7013);  // 1001 + 2001 + 1001 + 1000 + 2010: the paper's case (i) at T = 1 ms
+    // 1001 + 2001 + 1001 + 1000 + 2010: the paper's case (i) at T = 1 ms, plus the history sums
+    CHECK(stored.total() == 7013 + G::outlet_history_words + G::input_history_words);
+    CHECK(s.history_sums == pide::HistorySums::exponential);
 }

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "exact_sum.hpp"
@@ -66,21 +67,36 @@ TEST_CASE("generated case (i) header: shape of the law") {
     CHECK(C::kTapCount == 4010);
 }
 
-TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes") {
+TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes, plus the history sums' state") {
     using C = pide::Controller<Gains, float>;
     const std::size_t history_bytes = C::kTapCount * sizeof(float);
-    CHECK(sizeof(C) >= history_bytes);
-    CHECK(static_cast<double>(sizeof(C)) <= 1.1 * static_cast<double>(history_bytes) + 64.0);
+    // The exponential sums' state: the recursion's words and two phase words per segment.
+    const std::size_t sum_bytes =
+        (C::kOutletSumCounts.state_words + C::kInputSumCounts.state_words) * sizeof(float) +
+        2 * (C::kOutletSumCounts.segments + C::kInputSumCounts.segments) * sizeof(std::uint32_t);
+    CHECK(sizeof(C) >= history_bytes + sum_bytes);
+    CHECK(static_cast<double>(sizeof(C)) <= 1.1 * static_cast<double>(history_bytes) + 64.0 + static_cast<double>(sum_bytes));
+    MESSAGE("case (i), float: " << sizeof(C) << " bytes, " << sum_bytes << " of them the history sums' state ("
+                                << static_cast<double>(sizeof(C)) / static_cast<double>(history_bytes)
+                                << " x the history words)");
 }
 
 TEST_CASE("generated case (i) header: step matches the long-double law over 2100 steps") {
-    // Longer than the 2010-sample outlet ring, so every ring wraps.
-    CHECK(max_error_against_reference<double>(2100) < 1e-12);
+    // Longer than the 2010-sample outlet ring, so every ring wraps. With exponential history
+    // sums the header's law is the fit, to history_tolerance (1e-7 of the largest coefficient).
+    CHECK(max_error_against_reference<double>(2100) < (Gains::history_sums == pide::HistorySums::exponential ? 1e-7 : 1e-12));
     CHECK(max_error_against_reference<float>(2100) < 1e-6);
 }
 
+/// The same header with direct history sums: the dot products over all 4010 taps.
+struct DirectGains : Gains {
+    static constexpr pide::HistorySums history_sums = pide::HistorySums::direct;
+    static constexpr std::size_t outlet_history_words = 0, input_history_words = 0;
+    static constexpr std::array<float, 0> outlet_history_sums{}, input_history_sums{};
+};
+
 TEST_CASE("generated case (i) header: float arithmetic within 8u of the sum of |terms| over 4010 taps") {
-    using C = pide::Controller<Gains, float>;
+    using C = pide::Controller<DirectGains, float>;
     static C controller;
     controller.reset();
     const exact_sum::Errors e = exact_sum::compare<float>(

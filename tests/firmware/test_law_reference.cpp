@@ -201,6 +201,11 @@ pide::RuntimeParameters parameters_of() {
     p.saturation_enabled = Gains::saturation_enabled;
     p.saturation_lo = Gains::saturation_lo;
     p.saturation_hi = Gains::saturation_hi;
+    p.history_sums = Gains::history_sums;
+    p.outlet_history_words = Gains::outlet_history_words;
+    p.input_history_words = Gains::input_history_words;
+    p.outlet_history_sums.assign(Gains::outlet_history_sums.begin(), Gains::outlet_history_sums.end());
+    p.input_history_sums.assign(Gains::input_history_sums.begin(), Gains::input_history_sums.end());
     return p;
 }
 

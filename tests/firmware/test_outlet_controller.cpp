@@ -75,7 +75,11 @@ struct OutletGains {
     static constexpr std::size_t outlet_filter_count = Ly;
     static constexpr std::size_t input_filter_count = Lu;
     static constexpr std::size_t outlet_jump_lag = M;
-    static constexpr std::array<double, 0> j1{}, g1{}, j0{}, spatial_correction{}, outlet_correction{};
+    static constexpr pide::HistorySums history_sums = pide::HistorySums::direct;
+    static constexpr std::size_t outlet_history_words = 0;
+    static constexpr std::size_t input_history_words = 0;
+    static constexpr std::array<double, 0> j1{}, g1{}, j0{}, spatial_correction{}, outlet_correction{},
+                                           outlet_history_sums{}, input_history_sums{};
     static constexpr std::array<double, Ly> k_y = filter_table<Ly>(-0.9, 0.97, -1.3);
     static constexpr std::array<double, Lu> k_u = filter_table<Lu>(0.05, 0.95, 0.21);
 };

@@ -40,7 +40,7 @@ TEST_CASE("C interface: float header, macros, declarations and includes") {
     for (const std::string& line : {
              std::string("#ifndef BOARD_PLANT_H"),
              std::string("#include <stdint.h>"),
-             std::string("#define BOARD_PLANT_FORMAT_VERSION 4u"),
+             std::string("#define BOARD_PLANT_FORMAT_VERSION 5u"),
              "#define BOARD_PLANT_GENERATOR_VERSION \"" + std::string(pide::kProjectVersion) + "\"",
              std::string("#define BOARD_PLANT_SCALAR_IS_DOUBLE 0"),
              std::string("#define BOARD_PLANT_SENSOR_COUNT 11u"),

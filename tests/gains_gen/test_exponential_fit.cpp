@@ -107,6 +107,8 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    p.outlet_history_sums = generated.history.outlet;
+    p.input_history_sums = generated.history.input;
     const pide::RuntimeController<double> controller(p);
     const pide::LawTables<double>& t = controller.tables();
     const std::vector<double> outlet(t.outlet_coefficients, t.outlet_coefficients + t.outlet_tap_count);

@@ -108,7 +108,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
     for (const std::string& line : {
              std::string("#include \"pide/gains_format.hpp\""),
              std::string("namespace board::gains {"),
-             std::string("inline constexpr std::uint32_t format_version = 4U;"),
+             std::string("inline constexpr std::uint32_t format_version = 5U;"),
              "inline constexpr const char* generator_version = \"" + std::string(pide::kProjectVersion) + "\";",
              "inline constexpr std::uint64_t config_digest = " + digest + "ULL;",
              std::string("using Scalar = float;"),
@@ -132,6 +132,9 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t outlet_filter_count = 0;"),
              std::string("inline constexpr std::size_t input_filter_count = 0;"),
              std::string("inline constexpr std::size_t outlet_jump_lag = 0;"),
+             std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::exponential;"),
+             "inline constexpr std::size_t outlet_history_words = " + std::to_string(generated.history.outlet.size()) + ";",
+             "inline constexpr std::size_t input_history_words = " + std::to_string(generated.history.input.size()) + ";",
              std::string("inline constexpr std::array<Scalar, outlet_filter_count> k_y = {\n}"),
              std::string("inline constexpr std::array<Scalar, spatial_correction_count> spatial_correction = {"),
              std::string("inline constexpr std::array<Scalar, outlet_correction_count> outlet_correction = {"),
@@ -231,11 +234,15 @@ TEST_CASE("csv and report: one row per table node") {
     CHECK(rows(files[4].second) == 1 + 41 * 41);
     const std::string report = pide::gains::report_json(generated);
     CHECK(contains(report, "\"grid\": 20,"));
+    const std::size_t history_words = generated.history.outlet.size() + generated.history.input.size();
+    CHECK(history_words > 0);  // history_sums = exponential by default
     CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
-                           "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0},"));
+                           "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0, \"outlet_history_sums\": " +
+                               std::to_string(generated.history.outlet.size()) + ", \"input_history_sums\": " +
+                               std::to_string(generated.history.input.size()) + "},"));
     CHECK(contains(report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) +
                                "\n"));
-    CHECK(contains(report, "\"table_bytes\": 340,"));  // 4 * (21 + 16 + 11 + 20 + 17)
+    CHECK(contains(report, "\"table_bytes\": " + std::to_string(340 + 4 * history_words) + ","));  // 4 * (21 + 16 + 11 + 20 + 17) + history
     CHECK(contains(report, "\"max_table_bytes\": 262144,"));
     CHECK(pide::gains::json_string("a\"b\\c\n") == "\"a\\\"b\\\\c\\u000a\"");
 }

@@ -115,6 +115,9 @@ pide::RuntimeParameters parameters(std::size_t input_taps) {
     p.k_y.assign(Gains::k_y.begin(), Gains::k_y.end());
     p.k_u.assign(Gains::k_u.begin(), Gains::k_u.begin() + static_cast<std::ptrdiff_t>(input_taps));
     p.input_filter_length = input_taps;
+    // Direct sums of the same filters (the header's exponential form is for the full k_u).
+    p.history_sums = pide::HistorySums::direct;
+    p.outlet_history_words = p.input_history_words = 0;
     return p;
 }
 

@@ -71,7 +71,8 @@ TEST_CASE("outlet generation: settings, the two filters at their bulk, the gain 
     CHECK(g.outlet->y_window.dropped_tail <= config.filter_tolerance);
     CHECK(g.outlet->u_window.dropped_tail <= config.filter_tolerance);
     for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-        if (spec.group != pide::TableGroup::filter) CHECK(g.table(spec.table).empty());
+        if (spec.group != pide::TableGroup::filter && spec.group != pide::TableGroup::history)
+            CHECK(g.table(spec.table).empty());
 
     const pide::GainsSettings s = pide::gains::gains_settings(g);
     CHECK(s.feedback == pide::Feedback::outlet);
@@ -161,15 +162,19 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
     CHECK(has("\"outlet_filter\": {\"taps\": 301, \"window_s\": 3, \"bulk_taps\": 301, \"dropped_tail\": "));
     CHECK(has("\"input_filter\": {\"taps\": 302, \"window_s\": 3.0100000000000002, \"bulk_taps\": 302, \"dropped_tail\": "));
     CHECK(has("\"outlet_jump_lag\": 200,\n"));
-    CHECK(has("\"k_y\": 301, \"k_u\": 302}"));
-    CHECK(has("\"table_bytes\": " + std::to_string((ly + lu) * sizeof(float)) + ",\n"));
+    const std::size_t hy = g.history.outlet.size(), hu = g.history.input.size();
+    CHECK(has("\"k_y\": 301, \"k_u\": 302, \"outlet_history_sums\": " + std::to_string(hy) +
+              ", \"input_history_sums\": " + std::to_string(hu) + "}"));
+    CHECK(has("\"table_bytes\": " + std::to_string((ly + lu + hy + hu) * sizeof(float)) + ",\n"));
+    CHECK(has("\"history_sums\": \"exponential\",\n"));
     CHECK(has("\"taps_per_step\": " + std::to_string(ly + lu - 1) + "\n}"));
     CHECK(has("\"reconstruction_factor\": 1,\n"));
 
     const std::string summary = pide::gains::generation_summary(g);
     MESSAGE(summary);
-    CHECK(summary.find(", outlet filters k_y 301 + k_u 302 taps (3 s + 3.01 s), 603 table entries, 602 taps per step, 2412 of "
-                       "262144 table bytes") != std::string::npos);
+    CHECK(summary.find(", outlet filters k_y 301 + k_u 302 taps (3 s + 3.01 s), " + std::to_string(603 + hy + hu) +
+                       " table entries, 602 taps per step, " + std::to_string(4 * (603 + hy + hu)) + " of 262144 table bytes") !=
+          std::string::npos);
 
     const std::string header = pide::gains::header_text(g);
     for (const std::string line :
@@ -188,7 +193,10 @@ TEST_CASE("outlet generation: the table budget refuses the bulk before the solve
     const std::size_t bulk_bytes = (bulk_y + bulk_u) * sizeof(float);
     REQUIRE(bulk_bytes == 316);
     const auto config = [&](std::size_t budget, const std::string& extra) {
-        return pide::gains::parse_config(kSmall + "max_table_bytes = " + std::to_string(budget) + "\n" + extra, "small.conf");
+        // The budget of the filters alone (the exponential history sums would add their own tables).
+        return pide::gains::parse_config(kSmall + "max_table_bytes = " + std::to_string(budget) + "\n" + extra +
+                                             "history_sums = direct\n",
+                                         "small.conf");
     };
     {
         const Config short_by_one = config(bulk_bytes - 1, "");

@@ -13,6 +13,10 @@
 //
 //     sensor_history_ [L_s (M-1) + 7]   outlet_history_ [L_o + 7]   input_history_ [L_i - 1 + 7]   core_
 //
+// With history_sums = exponential the outlet and input rings are summed by the
+// block recursion of exponential_history.hpp (its tables decoded at compile
+// time, compiled_history_sums.hpp, and its state beside the rings).
+//
 // A header that breaks a rule of the contract (pide::check_gains in
 // gains_format.hpp), or whose spatial grid exceeds kMaxCompileTimeSpatialNodes,
 // fails to compile with a static_assert; the instantiation it reports names
@@ -23,6 +27,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "pide/compiled_history_sums.hpp"
 #include "pide/controller_core.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/gains_header.hpp"
@@ -148,6 +153,29 @@ public:
     static constexpr Scalar kImplicitGain = static_cast<Scalar>(1.0 / detail::implicit_factor_of<Gains>());
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
 
+    /// history_sums = exponential: the outlet and input sums by the block recursion
+    /// (compiled_history_sums.hpp); the two coefficient tables above are then not in flash.
+    static constexpr bool kExponentialSums =
+        detail::header_usable<Gains>() && kSettings.history_sums == HistorySums::exponential;
+    static constexpr EncodedHistoryCounts kOutletSumCounts =
+        kExponentialSums ? encoded_history_counts(Gains::outlet_history_sums.data(), Gains::outlet_history_sums.size(),
+                                                  kOutletTapCount)
+                         : EncodedHistoryCounts{};
+    static constexpr EncodedHistoryCounts kInputSumCounts =
+        kExponentialSums ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(),
+                                                  kInputTapCount)
+                         : EncodedHistoryCounts{};
+    static constexpr auto kOutletSumTables =
+        compile_history_sums<Scalar, kOutletSumCounts.segments, kOutletSumCounts.real_modes,
+                             kOutletSumCounts.pair_modes, kOutletSumCounts.direct>(
+            Gains::outlet_history_sums, kOutletSumCounts, kOutletCoefficients.data());
+    static constexpr auto kInputSumTables =
+        compile_history_sums<Scalar, kInputSumCounts.segments, kInputSumCounts.real_modes, kInputSumCounts.pair_modes,
+                             kInputSumCounts.direct>(Gains::input_history_sums, kInputSumCounts,
+                                                     kInputCoefficients.data());
+    static constexpr ExponentialTables<Scalar> kOutletSums = history_sum_tables(kOutletSumTables, kOutletSumCounts);
+    static constexpr ExponentialTables<Scalar> kInputSums = history_sum_tables(kInputSumTables, kInputSumCounts);
+
     Controller() noexcept { reset(); }
 
     /// samples[j] = u(y_j, t_k), j = 0..sensor_count-1 (the last is the outlet u(1, t_k)).
@@ -174,18 +202,29 @@ public:
 
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
-        return make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
-                               kInputCoefficients.data(), kImplicitGain, kOutputStage,
-                               make_sample_range<Scalar>(kSettings));
+        if constexpr (kExponentialSums) {
+            LawTables<Scalar> t = make_law_tables<Scalar>(kShape, kSpatialCoefficients.data(), nullptr, nullptr,
+                                                          kImplicitGain, kOutputStage, make_sample_range<Scalar>(kSettings));
+            t.outlet_sums = &kOutletSums;
+            t.input_sums = &kInputSums;
+            return t;
+        } else {
+            return make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
+                                   kInputCoefficients.data(), kImplicitGain, kOutputStage,
+                                   make_sample_range<Scalar>(kSettings));
+        }
     }
 private:
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+                                  outlet_sum_state_.buffers(), input_sum_state_.buffers()};
     }
 
     std::array<Scalar, ring_storage_words(kSpatialTapCount)> sensor_history_{};
     std::array<Scalar, ring_storage_words(kOutletTapCount)> outlet_history_{};
     std::array<Scalar, ring_storage_words(kInputTapCount)> input_history_{};
+    HistorySumState<Scalar, kOutletSumCounts.state_words, kOutletSumCounts.segments> outlet_sum_state_{};
+    HistorySumState<Scalar, kInputSumCounts.state_words, kInputSumCounts.segments> input_sum_state_{};
     ControllerCore<Scalar> core_{};
 };
 

@@ -10,7 +10,9 @@
 //               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1;
 //                                                     y where z would overflow)
 //     A      = sum over the three rings of coefficients x history, two runs of
-//              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
+//              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...);
+//              with exponential history sums (LawTables::outlet_sums, input_sums) the outlet
+//              and input rings are summed by the block recursion of exponential_history.hpp
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
 //     U_f    = (1 - a) U_{k-1} + a U_cmd,  a = T/(tau + T)   (a = 1: no filter, U_f = U_cmd exactly)
 //     U_k    = clamp(U_f, lo, hi)  if saturation (not for NaN), or safe_output in the safe state
@@ -39,6 +41,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "pide/exponential_history.hpp"
 #include "pide/finite.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/history_ring.hpp"
@@ -80,6 +83,10 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     std::size_t outlet_jump_lag = 0;               ///< M > 0: the outlet ring holds y - (U_{k-M} - U_{k-M-1})/2
     OutputStage<Scalar> output{};
     SampleRange<Scalar> sample_range{};            ///< read by step<true> only
+    /// history_sums = exponential: the outlet and input sums by exponential_history.hpp
+    /// instead of the dot products (their coefficient tables are then not read).
+    const ExponentialTables<Scalar>* outlet_sums = nullptr;
+    const ExponentialTables<Scalar>* input_sums = nullptr;
 };
 
 template <class Scalar>
@@ -87,6 +94,8 @@ struct LawBuffers {  // each ring holds ring_storage_words(taps) words
     Scalar* sensor_history = nullptr;  ///< [sensor_row_count * sensor_row_width + 7]
     Scalar* outlet_history = nullptr;  ///< [outlet_tap_count + 7]
     Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
+    ExponentialBuffers<Scalar> outlet_sums{};  ///< with LawTables::outlet_sums
+    ExponentialBuffers<Scalar> input_sums{};   ///< with LawTables::input_sums
 };
 
 /// The output stage of a header's settings: a = T/(tau + T), the saturation
@@ -137,6 +146,9 @@ public:
         last_outlet_ = Scalar(0);
         primed_ = false;
         status_ = StepStatus{};
+        if (t.outlet_sums != nullptr) exponential_reset(*t.outlet_sums, b.outlet_sums);
+        if (t.input_sums != nullptr) exponential_reset(*t.input_sums, b.input_sums);
+        input_sum_ = Scalar(0);
     }
 
     /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
@@ -165,6 +177,11 @@ public:
                                                            finite_or_zero(input_at_lag(l + m + 1))));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
+        if (t.outlet_sums != nullptr) exponential_prime(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.input_sums != nullptr) {
+            exponential_prime(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
+            input_sum_ = exponential_sum(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
+        }
     }
 
     /// kCheckRange: samples outside t.sample_range are bad too (the header's sensor_range).
@@ -199,9 +216,16 @@ public:
 
         DotLanes<Scalar> acc;
         ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
-        ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
-        ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
-        const Scalar command = lanes_total(acc) * t.implicit_gain;
+        Scalar sums = Scalar(0);
+        if (t.outlet_sums != nullptr)
+            sums += exponential_step(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        else
+            ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.input_sums != nullptr)
+            sums += input_sum_;  // advanced when U_{k-1} entered the ring
+        else
+            ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
+        const Scalar command = (lanes_total(acc) + sums) * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;
         const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
@@ -221,6 +245,8 @@ public:
         input_head_ = ring_previous_slot(input_head_, t.input_tap_count);
         b.input_history[input_head_] = applied;
         ring_refresh_mirror(b.input_history, t.input_tap_count);
+        if (t.input_sums != nullptr)
+            input_sum_ = exponential_step(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
         applied_ = applied;
 
         st.flags = flags;
@@ -285,6 +311,7 @@ private:
     std::size_t input_head_ = 0;
     Scalar applied_ = Scalar(0);
     Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
+    Scalar input_sum_ = Scalar(0);    ///< exponential input sum over the ring as it is (next step's)
     bool primed_ = false;
     StepStatus status_{};
     FaultPolicy<Scalar> policy_{};

@@ -43,6 +43,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "pide/exponential_segment.hpp"
 #include "pide/finite.hpp"
 
 namespace pide {
@@ -63,31 +64,6 @@ struct RealMode {
 template <class Scalar>
 struct PairMode {
     ComplexValue<Scalar> z, z_block, z_window, z_lead, z_lead_block, residue;
-};
-
-/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D.
-inline constexpr std::size_t kModeHeadWords = 6;
-
-struct ExponentialSegment {
-    std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
-    std::uint32_t tap_count = 0;     ///< W = n B + e
-    std::uint32_t block_length = 1;  ///< B
-    std::uint32_t real_mode_count = 0;
-    std::uint32_t pair_mode_count = 0;
-
-    constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }          ///< n
-    constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
-    constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
-    /// Words of RAM per real mode (a pair takes twice as many).
-    constexpr std::size_t real_mode_words() const { return kModeHeadWords + static_cast<std::size_t>(block_slots()); }
-    constexpr std::size_t state_words() const {
-        return real_mode_words() * (real_mode_count + 2 * static_cast<std::size_t>(pair_mode_count));
-    }
-    /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
-    constexpr bool valid() const {
-        return block_length >= 1 && tap_count > block_length && whole_blocks() <= block_length + 1 &&
-               real_mode_count + pair_mode_count >= 1;
-    }
 };
 
 /// The constant part (flash): segments, their modes in segment order, direct taps.
@@ -274,6 +250,28 @@ inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const Segmen
 
 }  // namespace detail
 
+/// Decodes a valid encoded table (encoded_history_counts) into the arrays of
+/// its counts; direct coefficients from coefficients[lag].
+template <class Scalar, class Word>
+constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, const Scalar* coefficients,
+                              ExponentialSegment* segments, RealMode<Scalar>* real, PairMode<Scalar>* pair,
+                              std::uint32_t* lags, Scalar* direct) {
+    std::size_t at = 2 + 5 * c.segments;
+    for (std::size_t s = 0; s < c.segments; ++s) {
+        const ExponentialSegment g = encoded_segment(words, s);
+        segments[s] = g;
+        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, at += 2)
+            *real++ = make_real_mode<Scalar>(static_cast<double>(words[at]), static_cast<double>(words[at + 1]), g);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, at += 4)
+            *pair++ = make_pair_mode<Scalar>({static_cast<double>(words[at]), static_cast<double>(words[at + 1])},
+                                             {static_cast<double>(words[at + 2]), static_cast<double>(words[at + 3])}, g);
+    }
+    for (std::size_t d = 0; d < c.direct; ++d, ++at) {
+        lags[d] = static_cast<std::uint32_t>(encoded_integer(words, at));
+        direct[d] = coefficients[lags[d]];
+    }
+}
+
 /// All state 0, every segment just before a block start: the state of an all-zero ring.
 template <class Scalar>
 inline void exponential_reset(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b) noexcept {
@@ -335,6 +333,30 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
             prime_mode(m.z, m.z_block, [c](std::size_t i, const ComplexValue<Scalar>& v) { c[i] = v; });
         }
     }
+}
+
+/// H of the current state and ring, without advancing (after exponential_prime).
+template <class Scalar>
+inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
+                              const Scalar* ring, std::size_t n, std::size_t head) noexcept {
+    Scalar total = Scalar(0);
+    for (std::size_t d = 0; d < t.direct_count; ++d)
+        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    const Scalar* st = b.modes;
+    const RealMode<Scalar>* real = t.real_modes;
+    const PairMode<Scalar>* pair = t.pair_modes;
+    for (std::size_t si = 0; si < t.segment_count; ++si) {
+        const ExponentialSegment& g = t.segments[si];
+        const std::size_t words = g.real_mode_words();
+        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+            total += real->residue * (st[4] * st[0] + st[5]);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words) {
+            const ComplexValue<Scalar>* c = reinterpret_cast<const ComplexValue<Scalar>*>(st);
+            const ComplexValue<Scalar> sum = detail::complex_add(detail::complex_mul(c[4], c[0]), c[5]);
+            total += pair->residue.re * sum.re - pair->residue.im * sum.im;
+        }
+    }
+    return total;
 }
 
 /// One step, after the newest sample was pushed into the ring (entry 0):

@@ -64,6 +64,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "pide/exponential_segment.hpp"
 #include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
 #include "pide/quadrature.hpp"
@@ -73,8 +74,16 @@ namespace pide {
 /// Bumped whenever the names, meaning or order of the generated constants change
 /// (2: the source-correction tables; 3: generator_version, the feedback kind and
 /// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
-/// jump-corrected outlet samples).
-inline constexpr std::uint32_t kGainsFormatVersion = 4;
+/// jump-corrected outlet samples; 5: history_sums and the two history-sum tables).
+inline constexpr std::uint32_t kGainsFormatVersion = 5;
+
+/// How the outlet and input history sums are evaluated: dot products over the
+/// rings, or sums of exponentials by a block recursion (pide/exponential_history.hpp).
+enum class HistorySums : std::uint8_t { direct = 0, exponential = 1 };
+
+constexpr const char* history_sums_name(HistorySums h) {
+    return h == HistorySums::exponential ? "exponential" : "direct";
+}
 
 /// What the controller measures: the M point sensors along the plant (the
 /// paper's law), or the outlet y(t) = u(1, t) alone (an observer folded into
@@ -108,15 +117,22 @@ struct GainsSettings {
     std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
     std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
     std::size_t outlet_jump_lag = 0;       ///< M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet; else 0)
+    HistorySums history_sums = HistorySums::direct;
+    std::size_t outlet_history_words = 0;  ///< words of the encoded outlet history sums (exponential; else 0)
+    std::size_t input_history_words = 0;   ///< words of the encoded input history sums (exponential; else 0)
 };
 
-enum class GainsTable : std::uint8_t { j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u };
-inline constexpr std::size_t kGainsTableCount = 7;
+enum class GainsTable : std::uint8_t {
+    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums
+};
+inline constexpr std::size_t kGainsTableCount = 9;
 
 /// What a table is: a kernel sampled at the layout's nodes, a finished
-/// correction coefficient (state feedback with reconstruction), or a finished
-/// filter coefficient (outlet feedback). The groups a header does not use are empty.
-enum class TableGroup : std::uint8_t { kernel, correction, filter };
+/// correction coefficient (state feedback with reconstruction), a finished
+/// filter coefficient (outlet feedback), or the exponential-sum form of the
+/// outlet or input history coefficients (history_sums = exponential,
+/// pide/exponential_history.hpp's encoded form). The groups a header does not use are empty.
+enum class TableGroup : std::uint8_t { kernel, correction, filter, history };
 
 struct GainsTableSpec {
     GainsTable table;
@@ -144,6 +160,12 @@ inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
     {GainsTable::k_u, "k_u", "input_filter_count",
      "k_u[l], the weight of U(t - l T); k_u[0] is the implicit lag-0 term (outlet feedback)", "L_u, or 0",
      TableGroup::filter},
+    {GainsTable::outlet_history_sums, "outlet_history_sums", "outlet_history_words",
+     "the outlet ring's coefficients as exponential sums per segment (pide/exponential_history.hpp)",
+     "encoded words, or 0", TableGroup::history},
+    {GainsTable::input_history_sums, "input_history_sums", "input_history_words",
+     "the input ring's coefficients as exponential sums per segment (pide/exponential_history.hpp)",
+     "encoded words, or 0", TableGroup::history},
 };
 
 /// Entries of each table, indexed by GainsTable.
@@ -185,6 +207,8 @@ constexpr LawShape law_shape(const GainsSettings& s) {
 /// other feedback kind are empty).
 constexpr TableLengths table_lengths(const GainsSettings& s) {
     TableLengths n;
+    n[GainsTable::outlet_history_sums] = s.outlet_history_words;
+    n[GainsTable::input_history_sums] = s.input_history_words;
     if (s.feedback == Feedback::outlet) {
         n[GainsTable::k_y] = s.outlet_filter_length;
         n[GainsTable::k_u] = s.input_filter_length;
@@ -220,6 +244,7 @@ enum class GainsRule : std::uint8_t {
     table_length_mismatch,          ///< a table's size differs from its length constant
     table_value_not_finite,         ///< a table entry is NaN or infinite
     implicit_factor_zero,           ///< 1 - c_0 == 0 (c_0 = w_0 T J(0,0)): U_k (1 - c_0) = ... has no solution
+    history_sums_invalid,           ///< history_sums unknown, or its tables do not decode for the rings
 };
 
 /// The rule that check_gains() found broken, and the table it concerns (for the length and value rules).
@@ -264,6 +289,9 @@ constexpr const char* gains_rule_message(GainsRule rule) {
         return "a table length constant does not match the law shape of the header's settings";
     case GainsRule::table_length_mismatch: return "a table's size does not match its length constant";
     case GainsRule::table_value_not_finite: return "a table holds a non-finite value";
+    case GainsRule::history_sums_invalid:
+        return "history_sums must be direct (both history-sum tables empty) or exponential (each table a valid "
+               "encoding whose segments and direct lags lie inside its ring, pide/exponential_history.hpp)";
     case GainsRule::implicit_factor_zero:
         return "1 - c_0 == 0 (c_0 = w_0 T J(0,0), the lag-0 input coefficient, is 1): the implicit input term "
                "U_k (1 - c_0) = ... cannot be solved";
@@ -334,6 +362,9 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
         return broken(GainsRule::sensor_range_invalid);
     if (s.command_limit_enabled && !detail::finite_positive(s.command_limit))
         return broken(GainsRule::command_limit_invalid);
+    if (s.history_sums == HistorySums::direct ? s.outlet_history_words != 0 || s.input_history_words != 0
+                                              : s.history_sums != HistorySums::exponential)
+        return broken(GainsRule::history_sums_invalid);
     return GainsCheck{};
 }
 
@@ -355,6 +386,15 @@ constexpr GainsCheck check_gains(const GainsSettings& settings, const TableLengt
         const std::size_t t = static_cast<std::size_t>(spec.table);
         if (!detail::all_finite(tables[t], stored[spec.table]))
             return GainsCheck{GainsRule::table_value_not_finite, spec.table};
+    }
+    if (settings.history_sums == HistorySums::exponential) {
+        const GainsTable rings[2] = {GainsTable::outlet_history_sums, GainsTable::input_history_sums};
+        const std::size_t entries[2] = {shape.outlet_tap_count(), shape.input_tap_count()};
+        for (std::size_t r = 0; r < 2; ++r) {
+            const std::size_t t = static_cast<std::size_t>(rings[r]);
+            if (!encoded_history_counts(tables[t], stored[rings[r]], entries[r]).valid)
+                return GainsCheck{GainsRule::history_sums_invalid, rings[r]};
+        }
     }
     if (implicit_factor(settings, shape, tables) == 0.0)
         return GainsCheck{GainsRule::implicit_factor_zero,

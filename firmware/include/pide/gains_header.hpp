@@ -23,7 +23,8 @@ template <class Gains, class = void>
 struct has_current_format : std::false_type {};
 template <class Gains>
 struct has_current_format<Gains, std::void_t<decltype(Gains::feedback), decltype(Gains::k_y), decltype(Gains::k_u),
-                                             decltype(Gains::outlet_jump_lag)>>
+                                             decltype(Gains::outlet_jump_lag), decltype(Gains::history_sums),
+                                             decltype(Gains::outlet_history_sums), decltype(Gains::input_history_sums)>>
     : std::true_type {};
 
 template <class Gains>
@@ -51,6 +52,9 @@ constexpr GainsSettings header_settings() {
         s.outlet_filter_length = Gains::outlet_filter_count;
         s.input_filter_length = Gains::input_filter_count;
         s.outlet_jump_lag = Gains::outlet_jump_lag;
+        s.history_sums = Gains::history_sums;
+        s.outlet_history_words = Gains::outlet_history_words;
+        s.input_history_words = Gains::input_history_words;
     } else if (s.format_version == kGainsFormatVersion) {
         s.format_version = 0;  // claims the current version without its constants
     }
@@ -62,7 +66,8 @@ constexpr TableLengths header_declared_lengths() {
     if constexpr (has_current_format<Gains>::value)
         return TableLengths{{Gains::spatial_node_count, Gains::outlet_lag_count, Gains::input_lag_count,
                              Gains::spatial_correction_count, Gains::outlet_correction_count,
-                             Gains::outlet_filter_count, Gains::input_filter_count}};
+                             Gains::outlet_filter_count, Gains::input_filter_count, Gains::outlet_history_words,
+                             Gains::input_history_words}};
     return TableLengths{};
 }
 
@@ -70,7 +75,8 @@ template <class Gains>
 constexpr TableLengths header_stored_lengths() {
     if constexpr (has_current_format<Gains>::value)
         return TableLengths{{Gains::j1.size(), Gains::g1.size(), Gains::j0.size(), Gains::spatial_correction.size(),
-                             Gains::outlet_correction.size(), Gains::k_y.size(), Gains::k_u.size()}};
+                             Gains::outlet_correction.size(), Gains::k_y.size(), Gains::k_u.size(),
+                             Gains::outlet_history_sums.size(), Gains::input_history_sums.size()}};
     return TableLengths{};
 }
 
@@ -83,7 +89,8 @@ constexpr GainsCheck check_header() {
     if constexpr (has_current_format<Gains>::value) {
         const table_scalar_t<Gains>* const tables[kGainsTableCount] = {
             Gains::j1.data(), Gains::g1.data(), Gains::j0.data(), Gains::spatial_correction.data(),
-            Gains::outlet_correction.data(), Gains::k_y.data(), Gains::k_u.data()};
+            Gains::outlet_correction.data(), Gains::k_y.data(), Gains::k_u.data(),
+            Gains::outlet_history_sums.data(), Gains::input_history_sums.data()};
         return check_gains(settings, header_declared_lengths<Gains>(), header_stored_lengths<Gains>(), tables);
     } else {
         return check_gains_settings(settings);

@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "pide/compiled_history_sums.hpp"
 #include "pide/controller_core.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/gains_header.hpp"
@@ -107,6 +108,27 @@ public:
         static_cast<Scalar>(kUsable ? 1.0 / (1.0 - static_cast<double>(Gains::k_u[0])) : 1.0);
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
 
+    /// history_sums = exponential: the k_y and k_u sums by the block recursion (compiled_history_sums.hpp).
+    static constexpr bool kExponentialSums = kUsable && kSettings.history_sums == HistorySums::exponential;
+    static constexpr EncodedHistoryCounts kOutletSumCounts =
+        kExponentialSums ? encoded_history_counts(Gains::outlet_history_sums.data(), Gains::outlet_history_sums.size(),
+                                                  kOutletTapCount)
+                         : EncodedHistoryCounts{};
+    static constexpr EncodedHistoryCounts kInputSumCounts =
+        kExponentialSums ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(),
+                                                  kInputTapCount)
+                         : EncodedHistoryCounts{};
+    static constexpr auto kOutletSumTables =
+        compile_history_sums<Scalar, kOutletSumCounts.segments, kOutletSumCounts.real_modes,
+                             kOutletSumCounts.pair_modes, kOutletSumCounts.direct>(
+            Gains::outlet_history_sums, kOutletSumCounts, kOutletCoefficients.data());
+    static constexpr auto kInputSumTables =
+        compile_history_sums<Scalar, kInputSumCounts.segments, kInputSumCounts.real_modes, kInputSumCounts.pair_modes,
+                             kInputSumCounts.direct>(Gains::input_history_sums, kInputSumCounts,
+                                                     kInputCoefficients.data());
+    static constexpr ExponentialTables<Scalar> kOutletSums = history_sum_tables(kOutletSumTables, kOutletSumCounts);
+    static constexpr ExponentialTables<Scalar> kInputSums = history_sum_tables(kInputSumTables, kInputSumCounts);
+
     OutletController() noexcept { reset(); }
 
     /// y = u(1, t_k). Returns the input to apply for the next period.
@@ -136,21 +158,33 @@ public:
 
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
-        return make_law_tables(kShape, kNoSensorCoefficients.data(), kOutletCoefficients.data(),
-                               kInputCoefficients.data(), kImplicitGain, kOutputStage,
-                               make_sample_range<Scalar>(kSettings), kOutletJumpLag);
+        if constexpr (kExponentialSums) {
+            LawTables<Scalar> t = make_law_tables<Scalar>(kShape, kNoSensorCoefficients.data(), nullptr, nullptr,
+                                                          kImplicitGain, kOutputStage,
+                                                          make_sample_range<Scalar>(kSettings), kOutletJumpLag);
+            t.outlet_sums = &kOutletSums;
+            t.input_sums = &kInputSums;
+            return t;
+        } else {
+            return make_law_tables(kShape, kNoSensorCoefficients.data(), kOutletCoefficients.data(),
+                                   kInputCoefficients.data(), kImplicitGain, kOutputStage,
+                                   make_sample_range<Scalar>(kSettings), kOutletJumpLag);
+        }
     }
 
 private:
     static constexpr std::array<Scalar, 1> kNoSensorCoefficients{};
 
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+                                  outlet_sum_state_.buffers(), input_sum_state_.buffers()};
     }
 
     std::array<Scalar, ring_storage_words(0)> no_sensor_history_{};
     std::array<Scalar, ring_storage_words(kOutletTapCount)> outlet_history_{};
     std::array<Scalar, ring_storage_words(kInputTapCount)> input_history_{};
+    HistorySumState<Scalar, kOutletSumCounts.state_words, kOutletSumCounts.segments> outlet_sum_state_{};
+    HistorySumState<Scalar, kInputSumCounts.state_words, kInputSumCounts.segments> input_sum_state_{};
     ControllerCore<Scalar> core_{};
 };
 

@@ -32,11 +32,11 @@ constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
-constexpr std::array<std::string_view, 24> kKnownKeys{
+constexpr std::array<std::string_view, 26> kKnownKeys{
     "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
     "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
     "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance",
-    "sensor_range", "command_limit"};
+    "sensor_range", "command_limit", "history_sums", "history_tolerance"};
 
 struct Entry {
     std::size_t line = 0;
@@ -96,6 +96,17 @@ public:
                 fail(at("tolerance"), "must be > 0 and < 1");
         }
         parse_choices(config);
+        config.history_sums = choice<pide::HistorySums, 2>(
+            "history_sums", {{{"exponential", pide::HistorySums::exponential}, {"direct", pide::HistorySums::direct}}},
+            pide::HistorySums::exponential);
+        if (has("history_tolerance")) {
+            if (config.history_sums == pide::HistorySums::direct)
+                fail(at("history_tolerance"), "applies to history_sums = exponential only; remove it or set "
+                                              "history_sums = exponential");
+            config.history_tolerance = number("history_tolerance");
+            if (!(*config.history_tolerance > 0.0 && *config.history_tolerance < 1e-2))
+                fail(at("history_tolerance"), "must be > 0 and < 0.01");
+        }
         if (has("output_filter_tau")) {
             config.output_filter_tau_s = number("output_filter_tau");
             if (config.output_filter_tau_s < 0.0) fail(at("output_filter_tau"), "must be >= 0");

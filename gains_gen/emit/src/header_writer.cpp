@@ -80,6 +80,10 @@ std::string header_text(const Generated& generated) {
     constants.push_back({"std::size_t", "outlet_jump_lag", std::to_string(settings.outlet_jump_lag),
                          "M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet feedback), else 0"});
     length_constants(pide::TableGroup::filter);
+    constants.push_back({"::pide::HistorySums", "history_sums",
+                         std::string("::pide::HistorySums::") + pide::history_sums_name(settings.history_sums),
+                         "outlet and input history sums: dot products, or exponential sums"});
+    length_constants(pide::TableGroup::history);
     const std::string scalar = config.scalar_is_double ? "double" : "float";
 
     std::ostringstream out;

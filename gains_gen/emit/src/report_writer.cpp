@@ -41,6 +41,31 @@ std::string json_string(const std::string& s) {
     return text + "\"";
 }
 
+namespace {
+
+/// One ring's fit: its segments (lags, block length, poles, error), direct taps and fallbacks.
+std::string history_fit_json(const ExponentialFit& fit) {
+    std::string segments;
+    std::size_t poles = 0;
+    for (const FittedSegment& s : fit.segments) {
+        poles += s.order();
+        segments += (segments.empty() ? "" : ", ") + std::string("{\"first_lag\": ") + std::to_string(s.first_lag) +
+                    ", \"taps\": " + std::to_string(s.taps) + ", \"block\": " + std::to_string(s.block) +
+                    ", \"poles\": " + std::to_string(s.order()) + ", \"max_error\": " + shortest_decimal(s.max_error) +
+                    ", \"cancellation\": " + shortest_decimal(s.cancellation) +
+                    ", \"block_growth\": " + shortest_decimal(s.block_growth) + "}";
+    }
+    std::string fallbacks;
+    for (const DirectRun& f : fit.fallbacks)
+        fallbacks += (fallbacks.empty() ? "" : ", ") + std::string("{\"first_lag\": ") + std::to_string(f.first_lag) +
+                     ", \"taps\": " + std::to_string(f.taps) + ", \"reason\": " + json_string(f.reason) + "}";
+    return "{\"poles\": " + std::to_string(poles) + ", \"direct_taps\": " + std::to_string(fit.direct_lags.size()) +
+           ", \"max_error\": " + shortest_decimal(fit.max_error) + ", \"segments\": [" + segments +
+           "], \"fallbacks\": [" + fallbacks + "]}";
+}
+
+}  // namespace
+
 std::string report_json(const Generated& generated) {
     const auto& solve = generated.solve;
     std::string text = "{\n";
@@ -100,6 +125,13 @@ std::string report_json(const Generated& generated) {
         field("outlet_filter", window(design.y_window));
         field("input_filter", window(design.u_window));
         field("outlet_jump_lag", std::to_string(design.outlet_jump_lag));
+    }
+    field("history_sums", json_string(pide::history_sums_name(pide::gains::gains_settings(generated).history_sums)));
+    if (!generated.history.outlet.empty()) {
+        field("history_tolerance", shortest_decimal(generated.config.history_fit_tolerance()));
+        field("history_seconds", shortest_decimal(generated.history.seconds));
+        field("outlet_history", history_fit_json(generated.history.outlet_fit));
+        field("input_history", history_fit_json(generated.history.input_fit));
     }
     field("taps_per_step", std::to_string(law_shape(generated).tap_count()), true);
     return text + "}\n";

@@ -190,6 +190,8 @@ const std::vector<double>& Generated::table(pide::GainsTable t) const {
     case pide::GainsTable::outlet_correction: return correction.outlet;
     case pide::GainsTable::k_y: return filter.k_y;
     case pide::GainsTable::k_u: return filter.k_u;
+    case pide::GainsTable::outlet_history_sums: return history.outlet;
+    case pide::GainsTable::input_history_sums: return history.input;
     }
     throw std::logic_error("Generated::table: unknown table");
 }
@@ -223,6 +225,9 @@ pide::GainsSettings gains_settings(const Generated& generated) {
         s.input_filter_length = generated.filter.k_u.size();
         s.outlet_jump_lag = generated.outlet ? generated.outlet->outlet_jump_lag : 0;
     }
+    s.history_sums = generated.history.outlet.empty() ? pide::HistorySums::direct : pide::HistorySums::exponential;
+    s.outlet_history_words = generated.history.outlet.size();
+    s.input_history_words = generated.history.input.size();
     return s;
 }
 
@@ -279,7 +284,7 @@ Generated generate(const Config& config, bool surfaces) {
         kernel_failure(config, *watch, solve.max_abs, solve.error_estimate);
     if (!config.grid && !solve.reached_tolerance) throw unreachable_tolerance(config, solve);
     const bool outlet = config.feedback == pide::Feedback::outlet;
-    Generated generated{config, std::move(solve), {}, {}, {}, {}};
+    Generated generated{config, std::move(solve), {}, {}, {}, {}, {}};
     if (!outlet)
         generated.tables = pide::kernels::sample_tables(generated.solve.solution, config.period_s, config.sensor_count,
                                                         config.reconstruction_factor());
@@ -300,6 +305,7 @@ Generated generate(const Config& config, bool surfaces) {
         check_table_budget(generated);
     }
     check_tables(pide::TableGroup::filter);
+    if (config.history_sums == pide::HistorySums::exponential) generated.history = design_history_sums(generated);
     const pide::GainsSettings settings = gains_settings(generated);
     const pide::GainsCheck contract = config.scalar_is_double ? check_contract<double>(generated, settings)
                                                               : check_contract<float>(generated, settings);

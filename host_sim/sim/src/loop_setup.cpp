@@ -62,6 +62,8 @@ ControllerDesign controller_design(const pide::gains::Config& config) {
     p.outlet_correction = generated.correction.outlet;
     p.k_y = generated.filter.k_y;
     p.k_u = generated.filter.k_u;
+    p.outlet_history_sums = generated.history.outlet;
+    p.input_history_sums = generated.history.input;
     if (generated.outlet) {
         auto gain = std::make_shared<const pide::kernels::ObserverGain>(generated.outlet->gain);
         design.injection_gain = [gain](double x) { return gain->injection(x); };

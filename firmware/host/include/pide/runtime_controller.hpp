@@ -41,13 +41,16 @@ struct RuntimeParameters : GainsSettings {
     std::vector<double> outlet_correction;   ///< pide::gains::build_source_correction(...).outlet
     std::vector<double> k_y;  ///< outlet feedback: weights of y(t - l T), l = 0..L_y-1
     std::vector<double> k_u;  ///< outlet feedback: weights of U(t - l T), l = 0..L_u-1 (k_u[0] implicit)
+    std::vector<double> outlet_history_sums;  ///< history_sums = exponential: encoded (pide/exponential_history.hpp)
+    std::vector<double> input_history_sums;   ///< history_sums = exponential: encoded
     std::uint32_t max_bad_outlet_steps = FaultPolicy<double>{}.max_bad_outlet_steps;
     double safe_output = 0.0;
 
     /// The tables in kGainsTables order.
     const std::vector<double>& table(GainsTable t) const {
-        const std::vector<double>* const all[kGainsTableCount] = {&j1, &g1, &j0, &spatial_correction,
-                                                                  &outlet_correction, &k_y, &k_u};
+        const std::vector<double>* const all[kGainsTableCount] = {
+            &j1, &g1, &j0, &spatial_correction, &outlet_correction, &k_y, &k_u, &outlet_history_sums,
+            &input_history_sums};
         return *all[static_cast<std::size_t>(t)];
     }
 };
@@ -81,6 +84,12 @@ public:
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
+        if (p.history_sums == HistorySums::exponential) {
+            outlet_sums_.decode(p.outlet_history_sums, outlet_coefficients_, shape_.outlet_tap_count());
+            input_sums_.decode(p.input_history_sums, input_coefficients_, shape_.input_tap_count());
+            tables_.outlet_sums = &outlet_sums_.tables;
+            tables_.input_sums = &input_sums_.tables;
+        }
         sensor_history_.assign(ring_storage_words(shape_.spatial_tap_count()), Scalar(0));
         outlet_history_.assign(ring_storage_words(shape_.outlet_tap_count()), Scalar(0));
         input_history_.assign(ring_storage_words(shape_.input_tap_count()), Scalar(0));
@@ -159,14 +168,44 @@ private:
             if (!std::isfinite(x)) return false;
         return true;
     }
+    /// One ring's exponential sums: decoded tables and their state.
+    struct ExponentialRing {
+        std::vector<ExponentialSegment> segments;
+        std::vector<RealMode<Scalar>> real;
+        std::vector<PairMode<Scalar>> pair;
+        std::vector<std::uint32_t> lags;
+        std::vector<Scalar> direct;
+        std::vector<Scalar> state;
+        std::vector<std::uint32_t> phases;
+        ExponentialTables<Scalar> tables{};
+
+        void decode(const std::vector<double>& words, const std::vector<Scalar>& coefficients, std::size_t entries) {
+            const EncodedHistoryCounts c = encoded_history_counts(words.data(), words.size(), entries);
+            segments.resize(c.segments);
+            real.resize(c.real_modes);
+            pair.resize(c.pair_modes);
+            lags.resize(c.direct);
+            direct.resize(c.direct);
+            decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(),
+                           lags.data(), direct.data());
+            state.assign(c.state_words, Scalar(0));
+            phases.assign(2 * c.segments, 0);
+            tables = ExponentialTables<Scalar>{segments.data(), segments.size(), real.data(), pair.data(),
+                                               lags.data(),     direct.data(),   direct.size()};
+        }
+        ExponentialBuffers<Scalar> buffers() noexcept { return {state.data(), phases.data()}; }
+    };
+
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+                                  outlet_sums_.buffers(), input_sums_.buffers()};
     }
 
     LawShape shape_;
     std::vector<Scalar> spatial_coefficients_, outlet_coefficients_, input_coefficients_;
     std::vector<Scalar> sensor_history_, outlet_history_, input_history_;
     LawTables<Scalar> tables_{};
+    ExponentialRing outlet_sums_, input_sums_;
     ControllerCore<Scalar> core_{};
 };
 

@@ -35,6 +35,12 @@
 //     source_correction = on          on | off: source-term correction of the reconstruction
 //                                     (pide/source_correction.hpp); only acts when R > 1
 //     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
+//     history_sums = exponential      exponential | direct: the outlet and input history sums as
+//                                     sums of exponentials per smooth segment
+//                                     (pide/gains/exponential_fit.hpp), or dot products
+//     history_tolerance = 1e-7        exponential: max fit error on every tap, relative to the
+//                                     largest coefficient of its ring, > 0 and < 0.01 (default
+//                                     1e-7 for float, 1e-13 for double: the scalar's rounding)
 //     tolerance = 1e-5                relative table error of the automatic grid
 //     max_grid = 1280                 cap of the automatic grid, 8 .. kLargestGrid
 //     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
@@ -111,6 +117,10 @@ struct Config {
     std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
     pide::Feedback feedback = pide::Feedback::state;  ///< outlet: sensor_count 1, no reconstruction
     double filter_tolerance = pide::kernels::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
+    pide::HistorySums history_sums = pide::HistorySums::exponential;  ///< outlet and input history sums
+    std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
+    /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
+    double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }
 
     struct KeySite {
         std::size_t line = 0;

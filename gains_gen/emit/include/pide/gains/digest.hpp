@@ -11,7 +11,8 @@
 // gains_gen that does not change the header). Outlet feedback has no sensors,
 // reconstruction and source_correction lines and ends with feedback=outlet and
 // filter_tolerance=...; a state-feedback configuration has no such lines (its
-// digest is that of the format before outlet feedback).
+// digest is that of the format before outlet feedback). history_sums and
+// history_tolerance have lines only when they differ from the defaults.
 #pragma once
 
 #include <cstdint>

@@ -18,6 +18,11 @@
 //      "filter_tolerance": tol, "filter_seconds": t (gain and filters),
 //      "outlet_filter": {"taps": L_y, "window_s": (L_y - 1) T, "bulk_taps": B_y, "dropped_tail": d, "peak": max |k_y|},
 //      "input_filter":  {"taps": L_u, "window_s": (L_u - 1) T, "bulk_taps": B_u, "dropped_tail": d, "peak": max |k_u|},
+//      "history_sums": "exponential" | "direct", and with exponential sums
+//      "history_tolerance": tol, "history_seconds": t, "outlet_history" and "input_history":
+//          {"poles": P, "direct_taps": D, "max_error": e (relative to the ring's max |coefficient|),
+//           "segments": [{"first_lag", "taps", "block", "poles", "max_error", "cancellation", "block_growth"}],
+//           "fallbacks": [{"first_lag", "taps", "reason"}] (runs left direct, and why)},
 //      "taps_per_step": L (multiply-adds of the controller's law per step, pide::LawShape::tap_count)}
 //
 // generation_summary() is the summary line of the gains_gen command, e.g.

@@ -39,7 +39,7 @@ struct ExponentialFitOptions {
     double tolerance = 1e-7;        ///< max fit error relative to max|c| (history_tolerance)
     bool scalar_is_double = false;  ///< the header's scalar (poles and residues are rounded to it)
     std::size_t max_order = 16;     ///< poles per segment (a pair counts 2)
-    std::size_t max_block = 50;    ///< B at most
+    std::size_t max_block = 100;   ///< B at most
     double max_block_growth = 8.0;  ///< |z|^B at most
 };
 

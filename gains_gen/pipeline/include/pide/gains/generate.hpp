@@ -19,6 +19,10 @@
 //     fir    = pide::kernels::outlet_fir(solve.solution, gain, T, quadrature, {filter_tolerance})
 //     filter = {fir.k_y, fir.k_u}
 //
+// With history_sums = exponential (the default), history holds the fit of the
+// outlet and input coefficient arrays (pide/gains/history_sums.hpp), whose
+// encoded lengths gains_settings(generated) carries.
+//
 // The kernel and correction tables are then empty, and the filter lengths are
 // known only now: gains_settings(generated) carries them, gains_settings(config)
 // has them 0. generate() checks the filters against max_table_bytes
@@ -31,6 +35,7 @@
 #include <vector>
 
 #include "pide/gains/config.hpp"
+#include "pide/gains/history_sums.hpp"
 #include "pide/kernels.hpp"
 #include "pide/gains/source_correction.hpp"
 #include "pide/gains_format.hpp"
@@ -75,6 +80,7 @@ struct Generated {
     pide::gains::SourceCorrectionTables correction;
     OutletFilter filter;                 ///< outlet feedback only
     std::optional<OutletDesign> outlet;  ///< outlet feedback only
+    HistorySumsDesign history;           ///< history_sums = exponential only (else empty)
 
     /// The header's tables in pide::kGainsTables order.
     const std::vector<double>& table(pide::GainsTable t) const;

@@ -1,0 +1,42 @@
+// pide/gains/history_sums.hpp - the exponential-sum tables of a generation
+// (history_sums = exponential): the outlet and input coefficient arrays the
+// controller uses, fitted (pide/gains/exponential_fit.hpp) and encoded for
+// pide/exponential_history.hpp.
+//
+//     state feedback:  outlet = build_outlet_coefficients(shape, g1, j1, correction)
+//                      input  = build_input_coefficients(shape, j0)          (pide/law_tables.hpp)
+//     outlet feedback: outlet = k_y,  input = k_u[1..]
+//
+// each from the tables as the header stores them (rounded to its scalar), so
+// the fit sees exactly the coefficients the controller would sum directly.
+#pragma once
+
+#include <vector>
+
+#include "pide/gains/exponential_fit.hpp"
+
+namespace pide::gains {
+
+struct Generated;
+
+struct HistorySumsDesign {
+    std::vector<double> outlet;  ///< encoded words of the outlet ring (empty: direct)
+    std::vector<double> input;   ///< encoded words of the input ring
+    ExponentialFit outlet_fit, input_fit;
+    double seconds = 0.0;  ///< wall time of both fits
+};
+
+/// The coefficient arrays the controller sums over its outlet and input rings.
+struct HistoryCoefficients {
+    std::vector<double> outlet;  ///< entry l: lag l
+    std::vector<double> input;   ///< entry l: lag l + 1
+};
+HistoryCoefficients history_coefficients(const Generated& generated);
+
+/// The encoded form of a fit (values already rounded to the scalar).
+std::vector<double> encode_history_sums(const ExponentialFit& fit);
+
+/// Fits and encodes both rings of a generation whose configuration has history_sums = exponential.
+HistorySumsDesign design_history_sums(const Generated& generated);
+
+}  // namespace pide::gains

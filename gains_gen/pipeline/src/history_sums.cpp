@@ -1,0 +1,77 @@
+#include "pide/gains/history_sums.hpp"
+
+#include <chrono>
+
+#include "pide/gains/generate.hpp"
+#include "pide/law_tables.hpp"
+
+namespace pide::gains {
+
+namespace {
+
+std::vector<double> stored(const Config& config, const std::vector<double>& table) {
+    std::vector<double> out(table);
+    if (!config.scalar_is_double)
+        for (double& value : out) value = static_cast<double>(static_cast<float>(value));
+    return out;
+}
+
+}  // namespace
+
+HistoryCoefficients history_coefficients(const Generated& generated) {
+    const Config& config = generated.config;
+    HistoryCoefficients c;
+    if (config.feedback == pide::Feedback::outlet) {
+        c.outlet = stored(config, generated.filter.k_y);
+        const std::vector<double> k_u = stored(config, generated.filter.k_u);
+        c.input.assign(k_u.begin() + 1, k_u.end());
+        return c;
+    }
+    const pide::LawShape shape = law_shape(generated);
+    const std::vector<double> g1 = stored(config, generated.tables.g1);
+    const std::vector<double> j1 = stored(config, generated.tables.j1);
+    const std::vector<double> j0 = stored(config, generated.tables.j0);
+    const std::vector<double> correction = stored(config, generated.correction.outlet);
+    c.outlet.assign(shape.outlet_tap_count(), 0.0);
+    c.input.assign(shape.input_tap_count(), 0.0);
+    pide::build_outlet_coefficients(shape, g1.data(), j1.data(), c.outlet.data(), correction.data());
+    pide::build_input_coefficients(shape, j0.data(), c.input.data());
+    return c;
+}
+
+std::vector<double> encode_history_sums(const ExponentialFit& fit) {
+    std::vector<double> words{static_cast<double>(fit.segments.size()), static_cast<double>(fit.direct_lags.size())};
+    for (const FittedSegment& s : fit.segments) {
+        std::size_t real = 0;
+        for (const FittedPole& p : s.poles) real += p.real ? 1 : 0;
+        words.insert(words.end(), {static_cast<double>(s.first_lag), static_cast<double>(s.taps),
+                                   static_cast<double>(s.block), static_cast<double>(real),
+                                   static_cast<double>(s.poles.size() - real)});
+    }
+    for (const FittedSegment& s : fit.segments)
+        for (const FittedPole& p : s.poles) {
+            if (p.real)
+                words.insert(words.end(), {p.z.real(), p.a.real()});
+            else
+                words.insert(words.end(), {p.z.real(), p.z.imag(), p.a.real(), p.a.imag()});
+        }
+    for (std::size_t l : fit.direct_lags) words.push_back(static_cast<double>(l));
+    return words;
+}
+
+HistorySumsDesign design_history_sums(const Generated& generated) {
+    const auto start = std::chrono::steady_clock::now();
+    const HistoryCoefficients c = history_coefficients(generated);
+    ExponentialFitOptions options;
+    options.tolerance = generated.config.history_fit_tolerance();
+    options.scalar_is_double = generated.config.scalar_is_double;
+    HistorySumsDesign design;
+    design.outlet_fit = fit_exponential_history(c.outlet, options);
+    design.input_fit = fit_exponential_history(c.input, options);
+    design.outlet = encode_history_sums(design.outlet_fit);
+    design.input = encode_history_sums(design.input_fit);
+    design.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return design;
+}
+
+}  // namespace pide::gains
