@@ -7,35 +7,20 @@
 
 namespace pide::gains {
 
-namespace {
-
-std::vector<double> stored(const Config& config, const std::vector<double>& table) {
-    std::vector<double> out(table);
-    if (!config.scalar_is_double)
-        for (double& value : out) value = static_cast<double>(static_cast<float>(value));
-    return out;
-}
-
-}  // namespace
-
 HistoryCoefficients history_coefficients(const Generated& generated) {
     const Config& config = generated.config;
     HistoryCoefficients c;
     if (config.feedback == pide::Feedback::outlet) {
-        c.outlet = stored(config, generated.filter.k_y);
-        const std::vector<double> k_u = stored(config, generated.filter.k_u);
-        c.input.assign(k_u.begin() + 1, k_u.end());
+        c.outlet = generated.filter.k_y;
+        c.input.assign(generated.filter.k_u.begin() + 1, generated.filter.k_u.end());
         return c;
     }
     const pide::LawShape shape = law_shape(generated);
-    const std::vector<double> g1 = stored(config, generated.tables.g1);
-    const std::vector<double> j1 = stored(config, generated.tables.j1);
-    const std::vector<double> j0 = stored(config, generated.tables.j0);
-    const std::vector<double> correction = stored(config, generated.correction.outlet);
     c.outlet.assign(shape.outlet_tap_count(), 0.0);
     c.input.assign(shape.input_tap_count(), 0.0);
-    pide::build_outlet_coefficients(shape, g1.data(), j1.data(), c.outlet.data(), correction.data());
-    pide::build_input_coefficients(shape, j0.data(), c.input.data());
+    pide::build_outlet_coefficients(shape, generated.tables.g1.data(), generated.tables.j1.data(), c.outlet.data(),
+                                    generated.correction.outlet.data());
+    pide::build_input_coefficients(shape, generated.tables.j0.data(), c.input.data());
     return c;
 }
 

@@ -7,8 +7,10 @@
 //                      input  = build_input_coefficients(shape, j0)          (pide/law_tables.hpp)
 //     outlet feedback: outlet = k_y,  input = k_u[1..]
 //
-// each from the tables as the header stores them (rounded to its scalar), so
-// the fit sees exactly the coefficients the controller would sum directly.
+// each from the generator's double tables: the coefficients the controller
+// sums, before the rounding of the stored kernel samples (a float's rounding
+// noise is not smooth, and would cut the segments short; the direct FIR of
+// the rounded tables differs from these by that rounding as well).
 #pragma once
 
 #include <vector>
