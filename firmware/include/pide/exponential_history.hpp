@@ -222,29 +222,44 @@ inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const Segmen
     return m.residue * (st[4] * st[0] + st[5]);
 }
 
+/// Complex value i of state words interleaved re, im (no type punning of the Scalar array).
+template <class Scalar>
+inline ComplexValue<Scalar> complex_at(const Scalar* words, std::size_t i) noexcept {
+    return ComplexValue<Scalar>{words[2 * i], words[2 * i + 1]};
+}
+template <class Scalar>
+inline void set_complex_at(Scalar* words, std::size_t i, const ComplexValue<Scalar>& v) noexcept {
+    words[2 * i] = v.re;
+    words[2 * i + 1] = v.im;
+}
+
 /// One complex pair's step (state words interleaved re, im); returns 2 Re(a S).
 template <class Scalar>
 inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
                              Scalar y_old) noexcept {
-    ComplexValue<Scalar>* c = reinterpret_cast<ComplexValue<Scalar>*>(st);
-    ComplexValue<Scalar>* q = c + kModeHeadWords;
+    Scalar* q = st + 2 * kModeHeadWords;
     const ComplexValue<Scalar> zero{};
-    ComplexValue<Scalar> partial = complex_select(s.start, complex_mul(m.z, c[1]), zero);
+    ComplexValue<Scalar> partial = complex_select(s.start, complex_mul(m.z, complex_at(st, 1)), zero);
     partial.re += y;
-    q[s.slot] = partial;
-    c[1] = partial;
-    c[3] = complex_select(s.start, c[3], c[2]);
-    c[2] = complex_add(complex_select(s.start, complex_mul(m.z_block, c[2]), zero),
-                       complex_select(s.horner, zero, q[s.term]));
-    const ComplexValue<Scalar> rebuilt =
-        complex_add(partial, complex_add(complex_mul(m.z_lead, q[s.previous]), complex_mul(m.z_lead_block, c[3])));
-    c[0] = complex_select(s.rebuild, c[0], rebuilt);
-    c[4] = complex_select(s.rebuild, complex_mul(m.z, c[4]), ComplexValue<Scalar>{Scalar(1), Scalar(0)});
-    ComplexValue<Scalar> slide = complex_mul(m.z, c[5]);
+    set_complex_at(q, s.slot, partial);
+    set_complex_at(st, 1, partial);
+    const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
+    set_complex_at(st, 3, latched);
+    set_complex_at(st, 2, complex_add(complex_select(s.start, complex_mul(m.z_block, complex_at(st, 2)), zero),
+                                      complex_select(s.horner, zero, complex_at(q, s.term))));
+    const ComplexValue<Scalar> rebuilt = complex_add(
+        partial, complex_add(complex_mul(m.z_lead, complex_at(q, s.previous)), complex_mul(m.z_lead_block, latched)));
+    const ComplexValue<Scalar> rebuilt_sum = complex_select(s.rebuild, complex_at(st, 0), rebuilt);
+    set_complex_at(st, 0, rebuilt_sum);
+    const ComplexValue<Scalar> power =
+        complex_select(s.rebuild, complex_mul(m.z, complex_at(st, 4)), ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    set_complex_at(st, 4, power);
+    ComplexValue<Scalar> slide = complex_mul(m.z, complex_at(st, 5));
     slide.re += (y - m.z_window.re * y_old);
     slide.im -= m.z_window.im * y_old;
-    c[5] = complex_select(s.rebuild, slide, zero);
-    const ComplexValue<Scalar> sum = complex_add(complex_mul(c[4], c[0]), c[5]);
+    const ComplexValue<Scalar> correction = complex_select(s.rebuild, slide, zero);
+    set_complex_at(st, 5, correction);
+    const ComplexValue<Scalar> sum = complex_add(complex_mul(power, rebuilt_sum), correction);
     return m.residue.re * sum.re - m.residue.im * sum.im;
 }
 
@@ -329,8 +344,9 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         }
         for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += 2 * g.real_mode_words()) {
             const PairMode<Scalar>& m = t.pair_modes[pair_index];
-            ComplexValue<Scalar>* c = reinterpret_cast<ComplexValue<Scalar>*>(st);
-            prime_mode(m.z, m.z_block, [c](std::size_t i, const ComplexValue<Scalar>& v) { c[i] = v; });
+            Scalar* words = st;
+            prime_mode(m.z, m.z_block,
+                       [words](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(words, i, v); });
         }
     }
 }
@@ -351,8 +367,8 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
             total += real->residue * (st[4] * st[0] + st[5]);
         for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words) {
-            const ComplexValue<Scalar>* c = reinterpret_cast<const ComplexValue<Scalar>*>(st);
-            const ComplexValue<Scalar> sum = detail::complex_add(detail::complex_mul(c[4], c[0]), c[5]);
+            const ComplexValue<Scalar> sum = detail::complex_add(
+                detail::complex_mul(detail::complex_at(st, 4), detail::complex_at(st, 0)), detail::complex_at(st, 5));
             total += pair->residue.re * sum.re - pair->residue.im * sum.im;
         }
     }
