@@ -12,6 +12,11 @@
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
+#   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
+#                           pide_pil.cmake) of pil_configs/case_i*.conf, T = 0.01, driven by
+#                           host_sim --pil in the firmware_target_pil_* tests
+#   pide_paper_case_i_pil, pide_paper_case_i_outlet_pil   the same for the paper's T = 0.001
+#                           configurations (docs/results.md section 9)
 #
 # and the board example of docs/porting.md, linked and checked, never run:
 #
@@ -173,9 +178,68 @@ pide_board_image_test(firmware_board_check_rejects_semihosting size_probe)
 set_tests_properties(firmware_board_check_rejects_semihosting PROPERTIES
   PASS_REGULAR_EXPRESSION "bkpt instructions in the code")
 
+# Processor-in-the-loop (pide_pil.cmake): the images of the two PIL test
+# configurations (paper case (i) at T = 0.01, state and outlet feedback), the
+# host's host_sim (built for the build machine, cmake/PideGenerateGains.cmake)
+# that drives them with --pil, and pil_compare, a host tool that checks each PIL
+# trace against the host run of the same configuration (pil_test.cmake).
+pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
+pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)
+# The paper's T = 0.001 configurations as PIL images too (docs/results.md, not tested: a 30 s run is 30000 steps).
+pide_pil_image(pide_paper_case_i_pil GAINS pide_example_case_i)
+pide_pil_image(pide_paper_case_i_outlet_pil GAINS pide_example_outlet_case_i)
+_pide_tool(host_sim PIDE_HOST_SIM_EXECUTABLE pil_host_sim pil_host_sim_depends)
+set(pil_compare ${CMAKE_CURRENT_BINARY_DIR}/pil_compare)
+add_custom_command(
+  OUTPUT ${pil_compare}
+  COMMAND ${PIDE_HOST_CXX} -std=c++17 -O2 -Wall -Wextra ${reference_werror}
+          ${CMAKE_CURRENT_SOURCE_DIR}/pil_compare.cpp -o ${pil_compare}
+  DEPENDS pil_compare.cpp
+  COMMENT "Building the host tool pil_compare"
+  VERBATIM)
+add_custom_target(pide_pil_host_tools ALL DEPENDS ${pil_compare})
+foreach(dependency IN LISTS pil_host_sim_depends)
+  if(TARGET ${dependency})
+    add_dependencies(pide_pil_host_tools ${dependency})
+  endif()
+endforeach()
+set(pil_tests case_i case_i_outlet)
+
 if(NOT qemu_command)
+  foreach(name IN LISTS pil_tests)
+    add_test(NAME firmware_target_pil_${name}
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "skipped: the PIL test needs qemu-system-arm (PIDE_QEMU_TESTS=${PIDE_QEMU_TESTS}, none found or off)")
+    set_tests_properties(firmware_target_pil_${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endforeach()
   return()
 endif()
+# A 30 s run at T = 0.01 against the host run of the same configuration; the
+# counts of a run with other data and faults against the clean run's; the
+# forced failure compares the state-feedback PIL run with the outlet host run.
+foreach(name IN LISTS pil_tests)
+  get_target_property(pil_command pide_pil_${name}_pil PIDE_PIL_COMMAND)
+  add_test(NAME firmware_target_pil_${name}
+           COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
+                   -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/${name}.conf "-DCOMMAND=${pil_command}"
+                   -DCOMPARE=${pil_compare} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/${name} -DT_END=30
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_test.cmake)
+  set_tests_properties(firmware_target_pil_${name} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
+get_target_property(pil_command pide_pil_case_i_pil PIDE_PIL_COMMAND)
+add_test(NAME firmware_target_pil_counts_data_independent
+         COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
+                 -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/case_i.conf "-DCOMMAND=${pil_command}"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i_faulted
+                 -DREFERENCE=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i/pil/trace.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_counts_test.cmake)
+set_tests_properties(firmware_target_pil_counts_data_independent PROPERTIES TIMEOUT 120
+  FAIL_REGULAR_EXPRESSION "FAIL" DEPENDS firmware_target_pil_case_i)
+add_test(NAME firmware_target_pil_compare_forced_fail
+         COMMAND ${pil_compare} ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i_outlet/host/trace.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/pil_runs/case_i/pil/trace.csv)
+set_tests_properties(firmware_target_pil_compare_forced_fail PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "FAIL: max [|]dU[|] above" DEPENDS "firmware_target_pil_case_i;firmware_target_pil_case_i_outlet")
 # add_test(COMMAND <target>) runs through the target's CROSSCOMPILING_EMULATOR (QEMU).
 add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")

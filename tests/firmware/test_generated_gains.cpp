@@ -36,6 +36,7 @@ double max_error_against_reference(std::size_t steps) {
     c.sensor_count = Gains::sensor_count;
     c.reconstruction_factor = Gains::reconstruction_factor;
     c.rule = Gains::quadrature;
+    c.hold_midpoint = Gains::hold_midpoint;
     reference::Law law(c);
     std::array<Scalar, Gains::sensor_count> samples{};
     std::vector<reference::Real> exact(Gains::sensor_count);
@@ -69,7 +70,8 @@ TEST_CASE("generated case (i) header: shape of the law") {
 
 TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes, plus the history sums' state") {
     using C = pide::Controller<Gains, float>;
-    const std::size_t history_bytes = C::kTapCount * sizeof(float);
+    static_assert(Gains::hold_midpoint && C::kJumpSlots == 3001);  // (1 + D2)/T + 1 half jumps
+    const std::size_t history_bytes = (C::kTapCount + C::kJumpSlots) * sizeof(float);
     // The exponential sums' state: the recursion's words and two phase words per segment.
     const std::size_t sum_bytes =
         (C::kOutletSumCounts.state_words + C::kInputSumCounts.state_words) * sizeof(float) +

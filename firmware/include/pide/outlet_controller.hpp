@@ -176,7 +176,7 @@ private:
     static constexpr std::array<Scalar, 1> kNoSensorCoefficients{};
 
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data(),
+        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data(), nullptr,
                                   outlet_sum_state_.buffers(), input_sum_state_.buffers()};
     }
 

@@ -121,7 +121,7 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
 }
 
 enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0, faults, noise };
+                  u0, v0, p0, faults, noise, pil, cpu_hz, pil_timeout, pil_images };
 
 const std::map<std::string_view, Flag>& valued_options() {
     static const std::map<std::string_view, Flag> table{
@@ -130,13 +130,16 @@ const std::map<std::string_view, Flag>& valued_options() {
         {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
         {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
         {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
-        {"--faults", Flag::faults},         {"--noise", Flag::noise}};
+        {"--faults", Flag::faults},         {"--noise", Flag::noise},
+        {"--pil", Flag::pil},               {"--cpu-hz", Flag::cpu_hz},         {"--pil-timeout", Flag::pil_timeout},
+        {"--pil-images", Flag::pil_images}};
     return table;
 }
 
 const std::map<std::string_view, Mode>& mode_options() {
     static const std::map<std::string_view, Mode> table{
-        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--help", Mode::help},
+        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--repair", Mode::repair},
+        {"--help", Mode::help},
         {"-h", Mode::help}, {"--version", Mode::version}};
     return table;
 }
@@ -147,6 +150,7 @@ std::string_view mode_name(Mode mode) {
         case Mode::paper: return "--paper";
         case Mode::verify: return "--verify";
         case Mode::sweep: return "--sweep";
+        case Mode::repair: return "--repair";
         case Mode::help: return "--help";
         case Mode::version: return "--version";
     }
@@ -158,8 +162,9 @@ bool accepts(Mode mode, Flag flag) {
     switch (mode) {
         case Mode::run:
             return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
-                   flag != Flag::periods;
-        case Mode::paper: return flag == Flag::out || flag == Flag::configs;
+                   flag != Flag::periods && flag != Flag::pil_images;
+        case Mode::paper: return flag == Flag::out || flag == Flag::configs || flag == Flag::pil_images;
+        case Mode::repair: return flag == Flag::out;
         case Mode::verify:
             return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
         case Mode::sweep:
@@ -307,8 +312,13 @@ Options parse_options(std::span<const std::string_view> args) {
                 options.noise_sigma = sigma;
                 break;
             }
+            case Flag::pil: options.pil_command = std::string(value); break;
+            case Flag::cpu_hz: options.cpu_hz = parse_in_range(name, value, 0.0, kMaxCpuHz); break;
+            case Flag::pil_timeout: options.pil_timeout_s = parse_in_range(name, value, 0.0, kMaxPilTimeout); break;
+            case Flag::pil_images: options.pil_images_dir = std::string(value); break;
         }
-        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs) && value.empty()) {
+        if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs || flag == Flag::pil ||
+             flag == Flag::pil_images) && value.empty()) {
             fail(name, value, "must not be empty");
         }
     }
@@ -330,8 +340,14 @@ Options parse_options(std::span<const std::string_view> args) {
                                  "the firmware controller sees)");
             if (options.seed && !options.noise_sigma)
                 throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
+            if (options.pil_command && options.scenario != pide::sim::Scenario::compensated)
+                throw UsageError("option --pil: needs --scenario compensated (the target runs the firmware controller)");
+            if ((options.cpu_hz || options.pil_timeout_s) && !options.pil_command)
+                throw UsageError(std::string("option ") + (options.cpu_hz ? "--cpu-hz" : "--pil-timeout") +
+                                 ": used with --pil COMMAND only");
             break;
-        case Mode::paper: require(Flag::out, "--out"); break;
+        case Mode::paper:
+        case Mode::repair: require(Flag::out, "--out"); break;
         case Mode::verify: require(Flag::config, "--config"); break;
         case Mode::sweep:
             require(Flag::config, "--config");
@@ -348,6 +364,7 @@ std::string usage_text() {
   host_sim --config FILE --scenario open|nominal|compensated --out DIR
            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
+           [--pil COMMAND [--cpu-hz HZ] [--pil-timeout S]]
       one closed-loop run: DIR/trace.csv, field.csv, summary.txt and the plots
       field_map.svg, field_surface.svg, norm.svg, input.svg
       initial data (expressions as in configuration files; X, Y the true delays):
@@ -366,10 +383,20 @@ std::string usage_text() {
         gives the same noise on every platform
       a feedback = outlet configuration runs the outlet controller on y = u(1,t)
         alone, with an explicit observer beside it: trace.csv gains e_norm
-  host_sim --paper --out DIR [--configs DIR]
+      --pil COMMAND (compensated only): processor-in-the-loop, the controller
+        on the target: COMMAND (run by /bin/sh -c, e.g. qemu-system-arm ...
+        -icount shift=7 -kernel IMAGE.elf) speaks firmware/include/pide/
+        pil_protocol.hpp on its stdin/stdout; trace.csv gains instructions,
+        summary.txt the counts and the CPU load at --cpu-hz HZ (default 168e6);
+        exit 3 when a step needs more instructions than period x HZ;
+        --pil-timeout S (default 10): the longest wait for one reply
+  host_sim --paper --out DIR [--configs DIR] [--pil-images DIR]
       the paper's experiment set (configs paper_case_i.conf, paper_case_ii.conf,
       paper_case_i_outlet.conf, paper_case_ii_outlet.conf; default ./configs if it
-      holds all four, else the source tree's), one folder per run and DIR/index.html
+      holds all four, else the source tree's), one folder per run and DIR/index.html;
+      --pil-images DIR: the section "On the target" runs case (i) in PIL with
+      DIR's pide_paper_case_i_pil.elf, pide_paper_case_i_outlet_pil.elf under
+      qemu-system-arm (skipped, with a note, without them)
   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
       (--seed: the random initial data of the power iteration; default 1)
       growth per unit time of the sampled closed loop (power iteration over
@@ -379,6 +406,9 @@ std::string usage_text() {
   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n] [--d2-offsets a:b:n]
            [--periods p1,p2,...] [--t-end T] [--seed S]
       growth rate over true-delay offsets: DIR/sweep.csv and sweep*.svg
+  host_sim --repair --out DIR
+      only finish the commit of a killed host_sim in DIR (DIR/.host_sim-journal)
+      and remove its scratch folders; every mode that writes DIR does this first
   host_sim --help | --version
 exit status: 0 ok, 2 usage, configuration or output error, 3 verification
 rejected or numerical failure, 4 verification inconclusive, 1 any other failure
