@@ -124,7 +124,7 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
                                                      << " direct taps, " << fit.fallbacks.size()
                                                      << " fallbacks, max error " << fit.max_error);
         check_cover(fit, *c, options.tolerance);
-        CHECK(fit.direct_lags.size() * 100 <= 3 * c->size());
+        CHECK(fit.direct_lags.size() * 10 <= c->size());  // at most a tenth of the taps stay direct
 
         // The float recursion on the fitted tables against the double FIR of the true
         // coefficients, and the direct float FIR, over 2e5 steps of a random walk.

@@ -48,6 +48,9 @@ pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const V
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    // Direct history sums: the variants below change the tables the exponential form was fitted to.
+    p.history_sums = pide::HistorySums::direct;
+    p.outlet_history_words = p.input_history_words = 0;
     const pide::gains::HoldMidpointParts all{};
     if (v.midpoint && (v.parts.shift != all.shift || v.parts.source != all.source)) {
         const pide::LawShape shape = pide::gains::law_shape(generated);

@@ -114,10 +114,10 @@ inline ChildRun run_child(const std::vector<std::string>& argv, long long kill_a
 using Snapshot = std::map<std::string, std::string>;
 
 /// The bytes of a file as compared: gains_gen's report.json with its times
-/// ("solve_seconds", "filter_seconds") blanked, the values that differ between two runs.
+/// ("solve_seconds", "filter_seconds", "history_seconds") blanked, the values that differ between two runs.
 inline std::string compared_bytes(const fs::path& path, std::string bytes) {
     if (path.filename() != "report.json") return bytes;
-    for (const std::string key : {"\"solve_seconds\": ", "\"filter_seconds\": "}) {
+    for (const std::string key : {"\"solve_seconds\": ", "\"filter_seconds\": ", "\"history_seconds\": "}) {
         const std::size_t at = bytes.find(key);
         if (at == std::string::npos) continue;
         const std::size_t end = bytes.find_first_of(",\n}", at + key.size());
