@@ -42,6 +42,9 @@ pide::gains::Config plant_config(const std::string& name, double period_s, std::
 pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const Variant& v) {
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p = runtime_parameters(generated);
+    // Direct history sums: the variants below change the tables the exponential form was fitted to.
+    p.history_sums = pide::HistorySums::direct;
+    p.outlet_history_words = p.input_history_words = 0;
     const pide::gains::HoldMidpointParts all{};
     if (v.midpoint && (v.parts.shift != all.shift || v.parts.source != all.source)) {
         const pide::LawShape shape = pide::gains::law_shape(generated);

@@ -10,7 +10,9 @@
 //               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1;
 //                                                     y where z would overflow)
 //     A      = sum over the three rings of coefficients x history, two runs of
-//              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...)
+//              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...);
+//              with exponential history sums (LawTables::outlet_sums, input_sums) the outlet
+//              and input rings are summed by the block recursion of exponential_history.hpp
 //     U_cmd  = A / (1 - c_0)                             (law_tables.hpp)
 //     U_f    = (1 - a) U_{k-1} + a U_cmd,  a = T/(tau + T)   (a = 1: no filter, U_f = U_cmd exactly)
 //     U_k    = clamp(U_f, lo, hi)  if saturation (not for NaN), or safe_output in the safe state
@@ -39,6 +41,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "pide/exponential_history.hpp"
 #include "pide/finite.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/history_ring.hpp"
@@ -86,6 +89,10 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     Scalar end_jump_gain = Scalar(0);    ///< (T/2) G(1,0)/D2: weight of the one-sided outlet sample at lag D2/T
     OutputStage<Scalar> output{};
     SampleRange<Scalar> sample_range{};            ///< read by step<true> only
+    /// history_sums = exponential: the outlet and input sums by exponential_history.hpp
+    /// instead of the dot products (their coefficient tables are then not read).
+    const ExponentialTables<Scalar>* outlet_sums = nullptr;
+    const ExponentialTables<Scalar>* input_sums = nullptr;
 };
 
 template <class Scalar>
@@ -94,6 +101,8 @@ struct LawBuffers {  // each ring holds ring_storage_words(taps) words
     Scalar* outlet_history = nullptr;  ///< [outlet_tap_count + 7]
     Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
     Scalar* jump_history = nullptr;    ///< [jump_slots + 7], or none
+    ExponentialBuffers<Scalar> outlet_sums{};  ///< with LawTables::outlet_sums
+    ExponentialBuffers<Scalar> input_sums{};   ///< with LawTables::input_sums
 };
 
 /// The output stage of a header's settings: a = T/(tau + T), the saturation
@@ -163,6 +172,9 @@ public:
         last_outlet_ = Scalar(0);
         primed_ = false;
         status_ = StepStatus{};
+        if (t.outlet_sums != nullptr) exponential_reset(*t.outlet_sums, b.outlet_sums);
+        if (t.input_sums != nullptr) exponential_reset(*t.input_sums, b.input_sums);
+        input_sum_ = Scalar(0);
     }
 
     /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
@@ -192,6 +204,11 @@ public:
                                                            finite_or_zero(input_at_lag(l + m + 1))));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
+        if (t.outlet_sums != nullptr) exponential_prime(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.input_sums != nullptr) {
+            exponential_prime(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
+            input_sum_ = exponential_sum(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
+        }
         if (t.jump_slots == 0) return;
         // Jump lag l (after the first step's push) at slot l-1: h = (U(lag l + N) - U(lag l + N + 1))/2.
         jump_head_ = 0;
@@ -246,9 +263,16 @@ public:
 
         DotLanes<Scalar> acc;
         ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
-        ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
-        ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
-        Scalar sum = lanes_total(acc);
+        Scalar sums = Scalar(0);
+        if (t.outlet_sums != nullptr)
+            sums += exponential_step(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        else
+            ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.input_sums != nullptr)
+            sums += input_sum_;  // advanced when U_{k-1} entered the ring
+        else
+            ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
+        Scalar sum = lanes_total(acc) + sums;
         if (t.jump_slots > 0) sum += t.end_jump_gain * b.jump_history[jump_slot(jump_head_, t.jump_slots - 1, t.jump_slots)];
         const Scalar command = sum * t.implicit_gain;
 
@@ -270,6 +294,8 @@ public:
         input_head_ = ring_previous_slot(input_head_, t.input_tap_count);
         b.input_history[input_head_] = applied;
         ring_refresh_mirror(b.input_history, t.input_tap_count);
+        if (t.input_sums != nullptr)
+            input_sum_ = exponential_step(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
         applied_ = applied;
 
         st.flags = flags;
@@ -336,6 +362,7 @@ private:
     Scalar inlet_previous_ = Scalar(0);  ///< U_{k-1-N}: input lag N of the previous step (hold_midpoint)
     Scalar applied_ = Scalar(0);
     Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
+    Scalar input_sum_ = Scalar(0);    ///< exponential input sum over the ring as it is (next step's)
     bool primed_ = false;
     StepStatus status_{};
     FaultPolicy<Scalar> policy_{};

@@ -59,6 +59,8 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Generated& generat
     p.outlet_correction = generated.correction.outlet;
     p.k_y = generated.filter.k_y;
     p.k_u = generated.filter.k_u;
+    p.outlet_history_sums = generated.history.outlet;
+    p.input_history_sums = generated.history.input;
     return p;
 }
 
