@@ -134,7 +134,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t outlet_filter_count = 0;"),
              std::string("inline constexpr std::size_t input_filter_count = 0;"),
              std::string("inline constexpr std::size_t outlet_jump_lag = 0;"),
-             std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::exponential;"),
+             std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::direct;"),
              "inline constexpr std::size_t outlet_history_words = " + std::to_string(generated.history.outlet.size()) + ";",
              "inline constexpr std::size_t input_history_words = " + std::to_string(generated.history.input.size()) + ";",
              std::string("inline constexpr std::array<Scalar, outlet_filter_count> k_y = {\n}"),
@@ -216,7 +216,7 @@ TEST_CASE("header and report: sensor_range and command_limit reach the header's 
 }
 
 TEST_CASE("csv and report: one row per table node") {
-    const Generated generated = generate_text(kPlant);
+    const Generated generated = generate_text(kPlant + "history_sums = exponential\n");
     const auto files = pide::gains::csv_files(generated);
     REQUIRE(files.size() == 5);
     const auto rows = [](const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); };
@@ -237,7 +237,7 @@ TEST_CASE("csv and report: one row per table node") {
     const std::string report = pide::gains::report_json(generated);
     CHECK(contains(report, "\"grid\": 20,"));
     const std::size_t history_words = generated.history.outlet.size() + generated.history.input.size();
-    CHECK(history_words > 0);  // history_sums = exponential by default
+    CHECK(history_words > 0);  // history_sums = exponential
     CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
                            "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0, \"outlet_history_sums\": " +
                                std::to_string(generated.history.outlet.size()) + ", \"input_history_sums\": " +
