@@ -71,6 +71,7 @@ if(PIDE_INSTALL)
             -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
             -DC_COMPILER=${CMAKE_C_COMPILER}
             -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            "-DSANITIZERS=${PIDE_SANITIZERS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_installed.cmake)
   set_tests_properties(cmake_integration.installed_package PROPERTIES TIMEOUT 180)
 endif()

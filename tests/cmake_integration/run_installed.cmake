@@ -60,6 +60,8 @@ endif()
 
 # No path of the build machine in any installed file (binaries read as `strings` reads them).
 # A literal may also be built from 16-byte immediates, so the first 16 characters are searched too.
+# A sanitizer build's binaries carry their sources' paths for the sanitizers' reports (and are
+# no distribution build): there the executables are left out of the check, the rest is checked.
 find_program(STRINGS_TOOL strings)
 set(build_paths "")
 foreach(path IN ITEMS "${SOURCE_DIR}" "${BUILD_DIR}" "${WORK_DIR}")
@@ -69,7 +71,12 @@ endforeach()
 list(REMOVE_DUPLICATES build_paths)
 file(GLOB_RECURSE installed_files "${prefix}/*")
 set(leaks "")
+set(skipped_binaries 0)
 foreach(file IN LISTS installed_files)
+  if(SANITIZERS AND file MATCHES "/bin/[^/]+$")
+    math(EXPR skipped_binaries "${skipped_binaries} + 1")
+    continue()
+  endif()
   if(STRINGS_TOOL)
     execute_process(COMMAND "${STRINGS_TOOL}" -a "${file}" OUTPUT_VARIABLE text)
   else()
@@ -87,7 +94,8 @@ if(leaks)
   message(FATAL_ERROR "installed files name paths of the build machine:\n  ${leaks}")
 endif()
 list(LENGTH installed_files installed_count)
-message(STATUS "${installed_count} installed files, none names ${SOURCE_DIR} or ${BUILD_DIR}")
+message(STATUS "${installed_count} installed files, none names ${SOURCE_DIR} or ${BUILD_DIR}"
+               " (${skipped_binaries} executables of the sanitizer build ${SANITIZERS} not read)")
 if(NOT config_file OR NOT pc_file)
   message(FATAL_ERROR "not installed: pideConfig.cmake ('${config_file}') or pide-firmware.pc ('${pc_file}')")
 endif()
