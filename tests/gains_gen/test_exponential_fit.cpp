@@ -4,6 +4,8 @@
 // - a kink (a jump of the first derivative) is found where it was put, and
 //   each side is fitted;
 // - noise cannot be fitted: its taps stay direct and the fallback is reported;
+// - the midpoint law's outlet coefficients of paper case (i) at T = 1 ms are the
+//   shifted kernel T G(1, .)/D2 to double rounding, and fit in few segments;
 // - the paper's case (i) at T = 1 ms: the final outlet and input coefficient
 //   arrays the controller builds (pide::RuntimeController) are fitted to the
 //   tolerance, and the float recursion on the fitted tables follows the
@@ -22,6 +24,7 @@
 #include "pide/gains/config.hpp"
 #include "pide/gains/exponential_fit.hpp"
 #include "pide/gains/generate.hpp"
+#include "pide/gains/history_sums.hpp"
 #include "pide/history_ring.hpp"
 #include "pide/runtime_controller.hpp"
 
@@ -97,16 +100,59 @@ TEST_CASE("exponential fit: noise stays direct and is reported") {
     check_cover(fit, c, options.tolerance);
 }
 
-TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, and the float recursion on them") {
+TEST_CASE("exponential fit: the midpoint law's outlet coefficients are the smooth shifted kernel, in few segments") {
+    // Paper case (i) at T = 1 ms with the law at the middle of the hold (the default): away from
+    // the reconstruction's window at the newest lags, the outlet weight of lag l is
+    // T G(1, 1 - (l + 1/2) T / D2) / D2 (pide/gains/hold_midpoint.hpp), evaluated here from the
+    // kernel solution itself. The array the fit gets must be that to double rounding (a float's
+    // rounding noise of the stored tables would cut it into many short segments).
     const pide::gains::Config config = pide::gains::load_config(PIDE_GAINS_PAPER_CONFIG_DIR "/paper_case_i.conf");
     const pide::gains::Generated generated = pide::gains::generate(config, false);
+    REQUIRE(pide::gains::law_shape(generated).jump_slots > 0);
+    const pide::gains::HistoryCoefficients c = pide::gains::history_coefficients(generated);
+    double scale = 0.0;
+    for (double x : c.outlet) scale = std::max(scale, std::fabs(x));
+    const double period = config.period_s, d2 = config.state_delay_s;
+    const auto last = static_cast<std::size_t>(std::lround(d2 / period));  // lag D2/T weighs the source term
+    const std::size_t window = config.reconstruction_factor();             // lags the reconstruction corrects
+    double worst = 0.0;
+    for (std::size_t lag = window; lag < last; ++lag) {
+        const double y = 1.0 - (static_cast<double>(lag) + 0.5) * period / d2;
+        const double shifted = period * generated.solve.solution.g1(y) / d2;
+        worst = std::max(worst, std::fabs(c.outlet[lag] - shifted) / scale);
+    }
+    CHECK(worst <= 1e-12);
+    ExponentialFitOptions options;
+    const ExponentialFit outlet = pide::gains::fit_exponential_history(c.outlet, options);
+    const ExponentialFit input = pide::gains::fit_exponential_history(c.input, options);
+    std::size_t poles = 0;
+    for (const ExponentialFit* fit : {&outlet, &input})
+        for (const auto& s : fit->segments) poles += s.order();
+    MESSAGE("outlet: " << outlet.segments.size() << " segments, input: " << input.segments.size() << " segments, "
+                       << poles << " poles, " << outlet.direct_lags.size() + input.direct_lags.size()
+                       << " direct taps");
+    // The outlet kernel G(1, .) has one kink inside (y = D1/D2, lag 1000): two segments, and the
+    // study's size for the plain law's coefficients (about 24 poles in all).
+    CHECK(outlet.segments.size() <= 3);
+    CHECK(input.segments.size() <= 2);
+    CHECK(poles <= 24);
+    CHECK(outlet.direct_lags.size() + input.direct_lags.size() <= 60);
+    check_cover(outlet, c.outlet, options.tolerance);
+    check_cover(input, c.input, options.tolerance);
+}
+
+TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, and the float recursion on them") {
+    pide::gains::Config config = pide::gains::load_config(PIDE_GAINS_PAPER_CONFIG_DIR "/paper_case_i.conf");
+    config.history_sums = pide::HistorySums::exponential;
+    const pide::gains::Generated generated = pide::gains::generate(config, false);
+    // The controller of the header: its tables as stored (float).
     pide::RuntimeParameters p;
     static_cast<pide::GainsSettings&>(p) = pide::gains::gains_settings(generated);
-    p.j1 = generated.tables.j1;
-    p.g1 = generated.tables.g1;
-    p.j0 = generated.tables.j0;
-    p.spatial_correction = generated.correction.spatial;
-    p.outlet_correction = generated.correction.outlet;
+    p.j1 = pide::gains::as_stored(config, generated.tables.j1);
+    p.g1 = pide::gains::as_stored(config, generated.tables.g1);
+    p.j0 = pide::gains::as_stored(config, generated.tables.j0);
+    p.spatial_correction = pide::gains::as_stored(config, generated.correction.spatial);
+    p.outlet_correction = pide::gains::as_stored(config, generated.correction.outlet);
     p.outlet_history_sums = generated.history.outlet;
     p.input_history_sums = generated.history.input;
     const pide::RuntimeController<double> controller(p);
@@ -116,14 +162,16 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
     ExponentialFitOptions options;
     for (const std::vector<double>* c : {&outlet, &input}) {
         const std::string name = c == &outlet ? "outlet" : "input";
-        const ExponentialFit fit = pide::gains::fit_exponential_history(*c, options);
+        const ExponentialFit& fit = c == &outlet ? generated.history.outlet_fit : generated.history.input_fit;
         std::size_t order = 0;
         for (const auto& s : fit.segments) order += s.order();
         MESSAGE(name << ": " << c->size() << " taps, " << fit.segments.size()
                                                      << " segments, " << order << " poles, " << fit.direct_lags.size()
                                                      << " direct taps, " << fit.fallbacks.size()
                                                      << " fallbacks, max error " << fit.max_error);
-        check_cover(fit, *c, options.tolerance);
+        // The controller's coefficients carry the float rounding of the stored correction as
+        // well (at most 2^-24 of max |c|) besides the fit's tolerance.
+        check_cover(fit, *c, options.tolerance + 0x1.0p-24);
         CHECK(fit.direct_lags.size() * 10 <= c->size());  // at most a tenth of the taps stay direct
 
         // The float recursion on the fitted tables against the double FIR of the true

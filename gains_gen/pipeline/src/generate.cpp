@@ -172,14 +172,14 @@ NumericalError unreachable_tolerance(const Config& config, const pide::kernels::
                               .what());
 }
 
+}  // namespace
+
 std::vector<double> as_stored(const Config& config, const std::vector<double>& table) {
     std::vector<double> stored(table);
     if (!config.scalar_is_double)
         for (double& value : stored) value = static_cast<double>(static_cast<float>(value));
     return stored;
 }
-
-}  // namespace
 
 const std::vector<double>& Generated::table(pide::GainsTable t) const {
     switch (t) {

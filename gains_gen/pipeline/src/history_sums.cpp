@@ -18,8 +18,12 @@ HistoryCoefficients history_coefficients(const Generated& generated) {
     const pide::LawShape shape = law_shape(generated);
     c.outlet.assign(shape.outlet_tap_count(), 0.0);
     c.input.assign(shape.input_tap_count(), 0.0);
-    pide::build_outlet_coefficients(shape, generated.tables.g1.data(), generated.tables.j1.data(), c.outlet.data(),
-                                    generated.correction.outlet.data());
+    // The midpoint law's correction replaces the plain outlet weights of the stored tables: built
+    // on those, the plain part cancels exactly and leaves the smooth midpoint weights.
+    const bool replaced = shape.jump_slots > 0;
+    const std::vector<double> g1 = replaced ? as_stored(config, generated.tables.g1) : generated.tables.g1;
+    const std::vector<double> j1 = replaced ? as_stored(config, generated.tables.j1) : generated.tables.j1;
+    pide::build_outlet_coefficients(shape, g1.data(), j1.data(), c.outlet.data(), generated.correction.outlet.data());
     pide::build_input_coefficients(shape, generated.tables.j0.data(), c.input.data());
     return c;
 }

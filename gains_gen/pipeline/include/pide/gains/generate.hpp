@@ -99,6 +99,9 @@ pide::LawShape law_shape(const Config& config);
 /// The firmware's law shape of a generation (the one for outlet feedback).
 pide::LawShape law_shape(const Generated& generated);
 
+/// A table's values as the header stores them (rounded to the header's scalar).
+std::vector<double> as_stored(const Config& config, const std::vector<double>& table);
+
 /// Throws NumericalError; ConfigError (naming the key) when c or f is not
 /// finite at a point the kernel solver samples. Without surfaces the solution
 /// keeps only what the header needs (no K.csv, J.csv or surface plots).

@@ -7,10 +7,18 @@
 //                      input  = build_input_coefficients(shape, j0)          (pide/law_tables.hpp)
 //     outlet feedback: outlet = k_y,  input = k_u[1..]
 //
-// each from the generator's double tables: the coefficients the controller
-// sums, before the rounding of the stored kernel samples (a float's rounding
-// noise is not smooth, and would cut the segments short; the direct FIR of
-// the rounded tables differs from these by that rounding as well).
+// in double, before any rounding to the header's scalar: the coefficients
+// the controller sums, without the rounding noise of the stored tables (a
+// float's rounding noise is not smooth, and would cut the segments short; the
+// direct FIR of the rounded tables differs from these by that rounding as
+// well). The kernel samples g1, j1, j0 are the generator's double tables and
+// the correction is taken before its rounding, except under the law at the
+// middle of the hold: its correction replaces the plain outlet weights as the
+// header stores them (pide/gains/hold_midpoint.hpp), so there g1 and j1 are
+// taken as stored, the plain part cancels exactly and the smooth midpoint
+// weights are left (from the double tables, their rounding would stay in the
+// array as noise of 1e-8 of max |c|, and the fit would need 30 segments
+// instead of 2 for paper case (i) at T = 1 ms).
 #pragma once
 
 #include <vector>
