@@ -11,7 +11,8 @@
 // - a spike (1e30, and the largest float, which overflows the sums) is gone
 //   W + B steps after it entered the window;
 // - exponential_prime on a ring full of history gives the recursion's state
-//   (the first steps already agree).
+//   (the first steps already agree);
+// - the power carried in two floats (compensated_power) follows z^p to 2^-30.
 #include <doctest/doctest.h>
 
 #include <cfloat>
@@ -223,6 +224,27 @@ TEST_CASE("exponential history: float over 1e6 steps against the double FIR, at 
         if (kind != 1) CHECK(worst_exponential <= 1.5 * worst_fir);
         CHECK(worst_exponential <= 1e-6 * scale);
         CHECK(worst_exponential <= 2.0 * worst_first_half);  // no growth in the second half
+    }
+}
+
+TEST_CASE("exponential history: the power Z + Z_low follows z^p far below a float's rounding") {
+    // compensated_power() carries z^p as two floats: after 100 products the pair is within 2^-30
+    // of z^p (relative), where the product chain rounded to one float drifts by about
+    // sqrt(p) 2^-24.
+    for (const float z : {0.9996f, 1.0008f, 0.97f, 1.016f, -0.93f}) {
+        CAPTURE(z);
+        float high = 1.0f, low = 0.0f;
+        long double exact = 1.0L;
+        double worst = 0.0;
+        for (int p = 1; p <= 100; ++p) {
+            const pide::detail::CompensatedPower<float> next = pide::detail::compensated_power(z, high, low);
+            high = next.high;
+            low = next.low;
+            exact *= static_cast<long double>(z);
+            const long double sum = static_cast<long double>(high) + static_cast<long double>(low);
+            worst = std::fmax(worst, static_cast<double>(std::fabs(sum - exact) / std::fabs(exact)));
+        }
+        CHECK(worst <= 0x1.0p-30);
     }
 }
 

@@ -9,7 +9,9 @@
 // - the paper's case (i) at T = 1 ms: the final outlet and input coefficient
 //   arrays the controller builds (pide::RuntimeController) are fitted to the
 //   tolerance, and the float recursion on the fitted tables follows the
-//   double direct FIR of the true coefficients.
+//   double direct FIR of the true coefficients, within 1.5 (outlet ring) and
+//   3 (input ring) times the direct float FIR's error, for a random walk and
+//   a piecewise-constant input.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -175,36 +177,45 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
         CHECK(fit.direct_lags.size() * 10 <= c->size());  // at most a tenth of the taps stay direct
 
         // The float recursion on the fitted tables against the double FIR of the true
-        // coefficients, and the direct float FIR, over 2e5 steps of a random walk.
-        const pide::gains::ExponentialHistoryTables<float> tables(fit, *c);
-        std::vector<float> state(tables.state_words());
-        std::vector<std::uint32_t> phases(2 * tables.segments.size());
-        const pide::ExponentialBuffers<float> buffers{state.data(), phases.data()};
-        pide::exponential_reset(tables.view(), buffers);
-        const std::size_t n = c->size();
-        std::vector<float> ring(pide::ring_storage_words(n), 0.0f), fir(pide::ring_coefficient_words(n), 0.0f);
-        for (std::size_t i = 0; i < n; ++i) fir[i] = static_cast<float>((*c)[i]);
-        std::size_t head = 0;
-        std::mt19937_64 rng(3);
-        double walk = 0.0, worst_exponential = 0.0, worst_fir = 0.0, scale = 0.0;
-        for (std::size_t k = 0; k < 200000; ++k) {
-            walk = 0.9995 * walk + 0.02 * (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5);
-            head = pide::ring_previous_slot(head, n);
-            ring[head] = static_cast<float>(walk);
-            pide::ring_refresh_mirror(ring.data(), n);
-            const float h = pide::exponential_step(tables.view(), buffers, ring.data(), n, head);
-            if (k % 11 != 0) continue;
-            long double exact = 0;
-            for (std::size_t i = 0; i < n; ++i) exact += static_cast<long double>((*c)[i]) * ring[(head + i) % n];
-            pide::DotLanes<float> lanes;
-            pide::ring_accumulate(lanes, fir.data(), ring.data(), n, head);
-            const double r = static_cast<double>(exact);
-            worst_exponential = std::max(worst_exponential, std::fabs(static_cast<double>(h) - r));
-            worst_fir = std::max(worst_fir, std::fabs(static_cast<double>(pide::lanes_total(lanes)) - r));
-            scale = std::max(scale, std::fabs(r));
+        // coefficients, and the direct float FIR, over 2e5 steps of a random walk and of a
+        // piecewise-constant input (a new level in [-1, 1] every 1733 steps).
+        for (const bool steps : {false, true}) {
+            CAPTURE(steps);
+            const pide::gains::ExponentialHistoryTables<float> tables(fit, *c);
+            std::vector<float> state(tables.state_words());
+            std::vector<std::uint32_t> phases(2 * tables.segments.size());
+            const pide::ExponentialBuffers<float> buffers{state.data(), phases.data()};
+            pide::exponential_reset(tables.view(), buffers);
+            const std::size_t n = c->size();
+            std::vector<float> ring(pide::ring_storage_words(n), 0.0f), fir(pide::ring_coefficient_words(n), 0.0f);
+            for (std::size_t i = 0; i < n; ++i) fir[i] = static_cast<float>((*c)[i]);
+            std::size_t head = 0;
+            std::mt19937_64 rng(steps ? 4 : 3);
+            auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
+            double x = 0.0, worst_exponential = 0.0, worst_fir = 0.0, scale = 0.0;
+            for (std::size_t k = 0; k < 200000; ++k) {
+                if (!steps) x = 0.9995 * x + 0.02 * uniform();
+                else if (k % 1733 == 0) x = 2.0 * uniform();
+                head = pide::ring_previous_slot(head, n);
+                ring[head] = static_cast<float>(x);
+                pide::ring_refresh_mirror(ring.data(), n);
+                const float h = pide::exponential_step(tables.view(), buffers, ring.data(), n, head);
+                if (k % 11 != 0) continue;
+                long double exact = 0;
+                for (std::size_t i = 0; i < n; ++i) exact += static_cast<long double>((*c)[i]) * ring[(head + i) % n];
+                pide::DotLanes<float> lanes;
+                pide::ring_accumulate(lanes, fir.data(), ring.data(), n, head);
+                const double r = static_cast<double>(exact);
+                worst_exponential = std::max(worst_exponential, std::fabs(static_cast<double>(h) - r));
+                worst_fir = std::max(worst_fir, std::fabs(static_cast<double>(pide::lanes_total(lanes)) - r));
+                scale = std::max(scale, std::fabs(r));
+            }
+            MESSAGE(name << std::string(steps ? " steps" : " walk") << ", float error / max |H|: exponential "
+                         << worst_exponential / scale << ", direct FIR " << worst_fir / scale);
+            CHECK(worst_exponential <= 2e-6 * scale);
+            // The outlet ring within the goal of 1.5 times the direct float FIR's error; the input
+            // ring (7 real poles, blocks of 100) within 3 times (docs/results.md section 10).
+            CHECK(worst_exponential <= (c == &outlet ? 1.5 : 3.0) * worst_fir);
         }
-        MESSAGE(name << " float error / max |H|: exponential " << worst_exponential / scale << ", direct FIR "
-                                                      << worst_fir / scale);
-        CHECK(worst_exponential <= 2e-6 * scale);
     }
 }

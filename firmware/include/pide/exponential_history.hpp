@@ -1,6 +1,7 @@
 // pide/exponential_history.hpp - a history sum whose coefficients are sums of
 // exponentials, evaluated in O(modes) per step by a block recursion at
-// constant time (C++17, no libm, no allocation).
+// constant time (C++17, no libm, no allocation; the fused multiply-add is the
+// compiler's builtin, VFMA on the Cortex-M4F).
 //
 // The sum over a ring (history_ring.hpp; entry i = lag i, 0 the newest) is
 //
@@ -23,7 +24,16 @@
 //
 // R_latched is R at the end of the previous block, Horner over Q_{q-n}..Q_{q-2}.
 // Keeping the rebuilt S_r apart from the small slide correction D keeps the
-// slide's rounding relative to D, not to S. A rounding error lives at most
+// slide's rounding relative to D, not to S. Three roundings would otherwise
+// repeat identically in every block (the same positions, the same powers) and
+// add up over the window instead of averaging out, so in float:
+// - P <- z P + y is one fused multiply-add (one rounding, not two);
+// - z^B is kept as two words, z_block + z_block_low, in the Horner step;
+// - Z is carried as an unevaluated sum Z + Z_low, the rounding of each
+//   product z Z recovered by a fused multiply-add (compensated_power()).
+// On paper case (i)'s fitted tables they bring the float error from 1.4 to
+// 7.6 times the direct float FIR's down to 0.6 to 2.1 times
+// (docs/results.md section 10). A rounding error lives at most
 // W + B steps and grows at most |z|^B. Every step executes the same
 // instructions: all updates run at every position, and which one is kept is
 // an integer-mask select (finite.hpp), never a branch on the data or the
@@ -31,10 +41,10 @@
 // overflowed sum is flushed W + B steps after its cause.
 //
 // Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
-// powers z, z^B, z^W, z^e, z^(e+B) and the residue, rounded from double).
-// RAM (per mode, real: 1 word each; pair: 2):
+// powers z, z^B, z^W, z^e, z^(e+B), the residue and z^B's low word, rounded
+// from double). RAM (per mode, real: 1 word each; pair: 2):
 //
-//     [ S_r | P | R | R_latched | Z | D | Q slot 0 .. Q slot n ]   modes in segment order, real modes first
+//     [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]   modes in segment order, real modes first
 //     phases[2 s] = block position p (0..B-1),  phases[2 s + 1] = slot of the current block
 //
 // y_{k-W} = x[lo + W] is read from the ring, which therefore holds lag lo + W.
@@ -58,12 +68,14 @@ struct ComplexValue {
 template <class Scalar>
 struct RealMode {
     Scalar z, z_block, z_window, z_lead, z_lead_block, residue;  ///< z, z^B, z^W, z^e, z^(e+B), a
+    Scalar z_block_low;  ///< z^B - z_block, rounded (the Horner step's second word)
 };
 
 /// A complex pair z, conj(z) with residue a, conj(a) (lag lo + m: 2 Re(a z^m)); residue = 2a.
 template <class Scalar>
 struct PairMode {
     ComplexValue<Scalar> z, z_block, z_window, z_lead, z_lead_block, residue;
+    ComplexValue<Scalar> z_block_low;
 };
 
 /// The constant part (flash): segments, their modes in segment order, direct taps.
@@ -121,19 +133,24 @@ constexpr PairMode<Scalar> make_pair_mode(ComplexValue<double> z, ComplexValue<d
     auto rounded = [](ComplexValue<double> v) {
         return ComplexValue<Scalar>{static_cast<Scalar>(v.re), static_cast<Scalar>(v.im)};
     };
+    const ComplexValue<double> block = complex_power(z, g.block_length);
+    const ComplexValue<Scalar> block_high = rounded(block);
     return PairMode<Scalar>{rounded(z),
-                            rounded(complex_power(z, g.block_length)),
+                            block_high,
                             rounded(complex_power(z, g.tap_count)),
                             rounded(complex_power(z, g.lead_length())),
                             rounded(complex_power(z, static_cast<std::uint64_t>(g.lead_length()) + g.block_length)),
-                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im})};
+                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im}),
+                            rounded(ComplexValue<double>{block.re - static_cast<double>(block_high.re),
+                                                         block.im - static_cast<double>(block_high.im)})};
 }
 
 /// The constants of a real pole z with residue a (lag lo + m: a z^m).
 template <class Scalar>
 constexpr RealMode<Scalar> make_real_mode(double z, double a, const ExponentialSegment& g) {
     const PairMode<Scalar> c = make_pair_mode<Scalar>(ComplexValue<double>{z, 0.0}, ComplexValue<double>{0.5 * a, 0.0}, g);
-    return RealMode<Scalar>{c.z.re, c.z_block.re, c.z_window.re, c.z_lead.re, c.z_lead_block.re, c.residue.re};
+    return RealMode<Scalar>{c.z.re,           c.z_block.re, c.z_window.re,    c.z_lead.re,
+                            c.z_lead_block.re, c.residue.re, c.z_block_low.re};
 }
 
 namespace detail {
@@ -191,6 +208,23 @@ inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* p
     return s;
 }
 
+/// a b + c rounded once for float (the FPU's fused multiply-add, VFMA on the Cortex-M4F); for
+/// double plain a b + c (double's roundings are far below float's, and a double fma would be
+/// libm's on the Cortex-M4F), so that there the low words stay about 0.
+inline float fused_multiply_add(float a, float b, float c) noexcept { return __builtin_fmaf(a, b, c); }
+inline double fused_multiply_add(double a, double b, double c) noexcept { return a * b + c; }
+
+/// The next power z (Z + Z_low): Z <- fl(z Z), Z_low <- z Z_low + (z Z - fl(z Z)).
+template <class Scalar>
+struct CompensatedPower {
+    Scalar high, low;
+};
+template <class Scalar>
+inline CompensatedPower<Scalar> compensated_power(Scalar z, Scalar high, Scalar low) noexcept {
+    const Scalar next = z * high;
+    return {next, fused_multiply_add(z, low, fused_multiply_add(z, high, -next))};
+}
+
 template <class Scalar>
 inline ComplexValue<Scalar> complex_mul(const ComplexValue<Scalar>& a, const ComplexValue<Scalar>& b) noexcept {
     return ComplexValue<Scalar>{a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
@@ -210,16 +244,19 @@ template <class Scalar>
 inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
                              Scalar y_old) noexcept {
     Scalar* q = st + kModeHeadWords;
-    const Scalar partial = select_fallback(s.start, m.z * st[1], Scalar(0)) + y;
+    const Scalar partial = fused_multiply_add(m.z, select_fallback(s.start, st[1], Scalar(0)), y);
     q[s.slot] = partial;
     st[1] = partial;
     st[3] = select_fallback(s.start, st[3], st[2]);
-    st[2] = select_fallback(s.start, m.z_block * st[2], Scalar(0)) + select_fallback(s.horner, Scalar(0), q[s.term]);
+    const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term]);
+    st[2] = select_fallback(s.start, m.z_block * st[2] + (m.z_block_low * st[2] + term), term);
     const Scalar rebuilt = partial + m.z_lead * q[s.previous] + m.z_lead_block * st[3];
     st[0] = select_fallback(s.rebuild, st[0], rebuilt);
-    st[4] = select_fallback(s.rebuild, m.z * st[4], Scalar(1));
+    const CompensatedPower<Scalar> power = compensated_power(m.z, st[4], st[6]);
+    st[4] = select_fallback(s.rebuild, power.high, Scalar(1));
+    st[6] = select_fallback(s.rebuild, power.low, Scalar(0));
     st[5] = select_fallback(s.rebuild, m.z * st[5] + (y - m.z_window * y_old), Scalar(0));
-    return m.residue * (st[4] * st[0] + st[5]);
+    return m.residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
 }
 
 /// Complex value i of state words interleaved re, im (no type punning of the Scalar array).
@@ -239,27 +276,43 @@ inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const Segmen
                              Scalar y_old) noexcept {
     Scalar* q = st + 2 * kModeHeadWords;
     const ComplexValue<Scalar> zero{};
-    ComplexValue<Scalar> partial = complex_select(s.start, complex_mul(m.z, complex_at(st, 1)), zero);
-    partial.re += y;
+    const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
+    const ComplexValue<Scalar> partial{
+        fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
+        fused_multiply_add(m.z.re, kept.im, m.z.im * kept.re)};
     set_complex_at(q, s.slot, partial);
     set_complex_at(st, 1, partial);
     const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
     set_complex_at(st, 3, latched);
-    set_complex_at(st, 2, complex_add(complex_select(s.start, complex_mul(m.z_block, complex_at(st, 2)), zero),
-                                      complex_select(s.horner, zero, complex_at(q, s.term))));
+    const ComplexValue<Scalar> term = complex_select(s.horner, zero, complex_at(q, s.term));
+    const ComplexValue<Scalar> horner = complex_add(complex_mul(m.z_block, complex_at(st, 2)),
+                                                    complex_add(complex_mul(m.z_block_low, complex_at(st, 2)), term));
+    set_complex_at(st, 2, complex_select(s.start, horner, term));
     const ComplexValue<Scalar> rebuilt = complex_add(
         partial, complex_add(complex_mul(m.z_lead, complex_at(q, s.previous)), complex_mul(m.z_lead_block, latched)));
     const ComplexValue<Scalar> rebuilt_sum = complex_select(s.rebuild, complex_at(st, 0), rebuilt);
     set_complex_at(st, 0, rebuilt_sum);
-    const ComplexValue<Scalar> power =
-        complex_select(s.rebuild, complex_mul(m.z, complex_at(st, 4)), ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    const ComplexValue<Scalar> high = complex_at(st, 4);
+    const ComplexValue<Scalar> next = complex_mul(m.z, high);
+    // The rounding of next = z high, each part's products recovered by fused multiply-adds
+    // (to the rounding of the small cross terms Im z Im Z and Im z Re Z).
+    const Scalar t = m.z.im * high.im;
+    const Scalar u = m.z.im * high.re;
+    const ComplexValue<Scalar> rounding{
+        (fused_multiply_add(m.z.re, high.re, -next.re) - t) - fused_multiply_add(m.z.im, high.im, -t),
+        (fused_multiply_add(m.z.re, high.im, -next.im) + u) + fused_multiply_add(m.z.im, high.re, -u)};
+    const ComplexValue<Scalar> low = complex_add(complex_mul(m.z, complex_at(st, 6)), rounding);
+    const ComplexValue<Scalar> power = complex_select(s.rebuild, next, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    const ComplexValue<Scalar> power_low = complex_select(s.rebuild, low, zero);
     set_complex_at(st, 4, power);
+    set_complex_at(st, 6, power_low);
     ComplexValue<Scalar> slide = complex_mul(m.z, complex_at(st, 5));
     slide.re += (y - m.z_window.re * y_old);
     slide.im -= m.z_window.im * y_old;
     const ComplexValue<Scalar> correction = complex_select(s.rebuild, slide, zero);
     set_complex_at(st, 5, correction);
-    const ComplexValue<Scalar> sum = complex_add(complex_mul(power, rebuilt_sum), correction);
+    const ComplexValue<Scalar> sum =
+        complex_add(complex_mul(power, rebuilt_sum), complex_add(complex_mul(power_low, rebuilt_sum), correction));
     return m.residue.re * sum.re - m.residue.im * sum.im;
 }
 
@@ -365,10 +418,12 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
         const ExponentialSegment& g = t.segments[si];
         const std::size_t words = g.real_mode_words();
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total += real->residue * (st[4] * st[0] + st[5]);
+            total += real->residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
         for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words) {
             const ComplexValue<Scalar> sum = detail::complex_add(
-                detail::complex_mul(detail::complex_at(st, 4), detail::complex_at(st, 0)), detail::complex_at(st, 5));
+                detail::complex_mul(detail::complex_at(st, 4), detail::complex_at(st, 0)),
+                detail::complex_add(detail::complex_mul(detail::complex_at(st, 6), detail::complex_at(st, 0)),
+                                    detail::complex_at(st, 5)));
             total += pair->residue.re * sum.re - pair->residue.im * sum.im;
         }
     }

@@ -10,8 +10,8 @@
 
 namespace pide {
 
-/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D.
-inline constexpr std::size_t kModeHeadWords = 6;
+/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
+inline constexpr std::size_t kModeHeadWords = 7;
 
 struct ExponentialSegment {
     std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
