@@ -60,8 +60,10 @@ int run_pil_session(ControllerOf<Gains>& controller, Link& link, Counter& counte
         return lost ? Scalar(0) : static_cast<Scalar>(pil::get_f64(answer + 1));
     };
     controller.reset();
+    const pide::PastInput past =
+        ask(pil::kPastInput, 0) != Scalar(0) ? pide::PastInput::continuous : pide::PastInput::held;
     controller.preload([&](std::size_t lag) { return ask(pil::kInputHistory, lag); },
-                       [&](std::size_t lag) { return ask(pil::kOutletHistory, lag); });
+                       [&](std::size_t lag) { return ask(pil::kOutletHistory, lag); }, past);
     const unsigned char ready = pil::kReady;
     if (lost || !link.write(&ready, 1)) return kSessionLost;
 

@@ -8,7 +8,8 @@
 // hold_midpoint every sample is stored as the mean of the two sides of the held
 // input's jump on it, u - (U_{k-N-jq} - U_{k-N-jq-1})/2 from the record of
 // applied inputs (N = D1/T, q = dy/T), and the law adds (T/2) G(1,0)/D2 times the
-// half jump of the outlet sample at lag D2/T.
+// half jump of the outlet sample at lag D2/T; its input term integrates the held
+// staircase over the hold cells at t_k + T/2 (hold_cell_integral).
 #pragma once
 
 #include <cmath>
@@ -136,6 +137,31 @@ inline Real delay_integral(pide::Quadrature rule, Real delay, Real period, const
     return sum;
 }
 
+/// hold_midpoint's input integral at t_k + T/2: history(l) = U_{k-l} is held over lags
+/// [l - 1/2, l + 1/2] T (cut to [0, 1/2] at l = 0 and to [n - 1/2, n] at l = n = D1/T), and k
+/// over each cell is the quadratic through the three nearest nodes (the line through both
+/// when n = 1), integrated exactly by moment weights.
+inline Real hold_cell_integral(Real delay, Real period, const std::vector<Real>& k,
+                               const std::function<Real(std::size_t)>& history, Real* abs_sum) {
+    const auto n = static_cast<std::size_t>(std::lround(delay / period));
+    Real sum = 0;
+    for (std::size_t l = 0; l <= n; ++l) {
+        const Real a = l == 0 ? 0 : static_cast<Real>(l) - 0.5L;
+        const Real b = l == n ? static_cast<Real>(n) : static_cast<Real>(l) + 0.5L;
+        const std::size_t first = n == 1 ? 0 : l == 0 ? 0 : l == n ? n - 2 : l - 1;
+        const std::size_t count = n == 1 ? 2 : 3;
+        std::vector<Real> nodes;
+        for (std::size_t m = first; m < first + count; ++m) nodes.push_back(static_cast<Real>(m));
+        const std::vector<Real> w = moment_weights(nodes, a, b);
+        Real cell = 0;
+        for (std::size_t i = 0; i < count; ++i) cell += w[i] * k[first + i];
+        const Real term = period * cell * history(l);
+        sum += term;
+        if (abs_sum) *abs_sum += std::fabs(term);
+    }
+    return sum;
+}
+
 class Law {
 public:
     explicit Law(Config c) : c_(std::move(c)) {}
@@ -169,9 +195,9 @@ public:
         known += delay_integral(c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
                                 [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);
         auto input_integral = [&](Real u_now, Real* sum) {
-            return delay_integral(c_.rule, c_.input_delay_s, c_.period_s, c_.j0,
-                                  [&](std::size_t l) { return l == 0 ? u_now : applied(k - static_cast<long>(l)); },
-                                  sum);
+            const auto history = [&](std::size_t l) { return l == 0 ? u_now : applied(k - static_cast<long>(l)); };
+            return c_.hold_midpoint ? hold_cell_integral(c_.input_delay_s, c_.period_s, c_.j0, history, sum)
+                                    : delay_integral(c_.rule, c_.input_delay_s, c_.period_s, c_.j0, history, sum);
         };
         const Real i0 = input_integral(0, &abs_sum);
         const Real c0 = input_integral(1, nullptr) - i0;

@@ -39,3 +39,16 @@ pide_add_test(host_sim_reference_observer_test SOURCES reference_observer_test.c
 target_compile_definitions(host_sim_reference_observer_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
+
+# The state law's error budget: each term sampled or exact, at t_k or at t_k + T/2.
+add_library(pide_law_budget STATIC law_budget.cpp)
+target_link_libraries(pide_law_budget PUBLIC pide::sim)
+target_include_directories(pide_law_budget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+pide_host_options(pide_law_budget)
+add_executable(state_law_budget state_law_budget_main.cpp)
+target_link_libraries(state_law_budget PRIVATE pide_law_budget)
+pide_host_options(state_law_budget)
+pide_add_test(host_sim_law_budget_test SOURCES test_law_budget.cpp LIBS pide_law_budget)
+target_compile_definitions(host_sim_law_budget_test PRIVATE
+  PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")

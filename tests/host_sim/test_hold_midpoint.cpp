@@ -102,7 +102,7 @@ double m1(const pide::gains::Config& config, const Variant& v) {
 TEST_CASE("hold_midpoint: reverting any one part of the midpoint law raises m1 at least fivefold") {
     const pide::gains::Config config = plant_config("plant_p4_t010.conf", 0.01, 101, true);
     const double full = m1(config, {});
-    CHECK(full <= 3e-3);  // 1.7e-3 measured; the plain law 0.158
+    CHECK(full <= 1.5e-3);  // 9.7e-4 measured; the plain law 0.158
     Variant no_shift;
     no_shift.parts.shift = false;
     Variant no_source;
@@ -119,6 +119,6 @@ TEST_CASE("hold_midpoint: m1 falls at least threefold when T and the sensor spac
     // Paper case (i) at T = dy = 0.02 and 0.01; the plain law halves (first order).
     const double coarse = m1(plant_config("case_i_t010.conf", 0.02, 51, true), {});
     const double fine = m1(plant_config("case_i_t010.conf", 0.01, 101, true), {});
-    CHECK(coarse >= 3.0 * fine);  // 9.0e-4 / 2.9e-4 measured
-    CHECK(fine <= 3e-4);
+    CHECK(coarse >= 3.5 * fine);  // 6.1e-4 / 1.5e-4 measured
+    CHECK(fine <= 2e-4);
 }

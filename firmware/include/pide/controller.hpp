@@ -194,8 +194,8 @@ public:
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
     /// l = 1..kInputTapCount; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletTapCount-1.
     template <class InputAtLag, class OutletAtLag>
-    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
-        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
+        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag, past);
     }
 
     const StepStatus& last_status() const noexcept { return core_.last_status(); }

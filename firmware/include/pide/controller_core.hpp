@@ -59,6 +59,12 @@
 
 namespace pide {
 
+/// The input before t_0, as preload() is told: held by a zero-order hold of this period on the
+/// sampling instants (the past a controller of this period applied; its steps sit on the
+/// samples), or continuous (no steps: the half jumps of the past are 0, and the first one is
+/// U_0 against U(t_0 - T)).
+enum class PastInput : std::uint8_t { held, continuous };
+
 template <class Scalar>
 struct OutputStage {
     Scalar filter_gain = Scalar(1);  ///< a = T/(tau + T); 1 means no filter
@@ -175,6 +181,7 @@ public:
         if (t.outlet_sums != nullptr) exponential_reset(*t.outlet_sums, b.outlet_sums);
         if (t.input_sums != nullptr) exponential_reset(*t.input_sums, b.input_sums);
         input_sum_ = Scalar(0);
+        continuous_steps_ = 0;
     }
 
     /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
@@ -183,10 +190,17 @@ public:
     /// z at lag l from outlet_at_lag(l) and input_at_lag(l + M), input_at_lag(l + M + 1),
     /// lags past the input ring included (up to outlet_tap_count + M): the past is taken
     /// as the input the caller gives, 0 where it is unknown (no jump there). With the jump
-    /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J.
+    /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J. With
+    /// PastInput::continuous every half jump of the past is 0, the stored ones and those the
+    /// next N (jump ring) or M (outlet ring) steps would take from the preloaded input.
     template <class InputAtLag, class OutletAtLag>
     void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
-                 OutletAtLag&& outlet_at_lag) noexcept {
+                 OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
+        const bool held = past == PastInput::held;
+        const auto past_half_jump = [&](std::size_t newer_lag) {
+            return held ? half_difference(finite_or_zero(input_at_lag(newer_lag)), finite_or_zero(input_at_lag(newer_lag + 1)))
+                        : Scalar(0);
+        };
         input_head_ = 0;
         for (std::size_t l = 1; l <= t.input_tap_count; ++l) b.input_history[l - 1] = finite_or_zero(input_at_lag(l));
         ring_refresh_mirror(b.input_history, t.input_tap_count);
@@ -198,10 +212,7 @@ public:
             const Scalar y = finite_or_zero(outlet_at_lag(l));
             if (l == 1) last_outlet_ = y;
             // State feedback (m = 0) stores y and reads no input past its ring.
-            b.outlet_history[l - 1] =
-                m == 0 ? y
-                       : jump_corrected(y, half_difference(finite_or_zero(input_at_lag(l + m)),
-                                                           finite_or_zero(input_at_lag(l + m + 1))));
+            b.outlet_history[l - 1] = m == 0 ? y : jump_corrected(y, past_half_jump(l + m));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         if (t.outlet_sums != nullptr) exponential_prime(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
@@ -209,12 +220,13 @@ public:
             exponential_prime(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
             input_sum_ = exponential_sum(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
         }
+        continuous_steps_ = held ? 0 : t.jump_slots > 0 ? t.inlet_lag : m;
         if (t.jump_slots == 0) return;
         // Jump lag l (after the first step's push) at slot l-1: h = (U(lag l + N) - U(lag l + N + 1))/2.
         jump_head_ = 0;
         const std::size_t n = t.inlet_lag;
         for (std::size_t l = 1; l < t.jump_slots; ++l)
-            b.jump_history[l - 1] = half_difference(finite_or_zero(input_at_lag(l + n)), finite_or_zero(input_at_lag(l + n + 1)));
+            b.jump_history[l - 1] = past_half_jump(l + n);
         ring_refresh_mirror(b.jump_history, t.jump_slots);
         inlet_previous_ = finite_or_zero(input_at_lag(n + 1));
     }
@@ -256,7 +268,8 @@ public:
             b.outlet_history[outlet_head_] = jump_corrected(last_outlet_, outlet_half_jump_now);
         else
             b.outlet_history[outlet_head_] =
-                t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, outlet_half_jump(t, b));
+                t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, held_jump(outlet_half_jump(t, b)));
+        continuous_steps_ -= continuous_steps_ != 0 ? 1u : 0u;
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
@@ -338,9 +351,13 @@ private:
     void push_inlet_jump(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
         const Scalar entering = b.input_history[jump_slot(input_head_, t.inlet_lag - 1, t.input_tap_count)];
         jump_head_ = ring_previous_slot(jump_head_, t.jump_slots);
-        b.jump_history[jump_head_] = half_difference(entering, inlet_previous_);
+        b.jump_history[jump_head_] = held_jump(half_difference(entering, inlet_previous_));
         ring_refresh_mirror(b.jump_history, t.jump_slots);
         inlet_previous_ = entering;
+    }
+    /// h, or 0 while the newest half jump still lies in a continuous past (PastInput).
+    Scalar held_jump(Scalar h) const noexcept {
+        return select_fallback(static_cast<std::uint32_t>(continuous_steps_ != 0), h, Scalar(0));
     }
     static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) noexcept {
         const std::uint32_t sum = a + b;
@@ -363,6 +380,7 @@ private:
     Scalar applied_ = Scalar(0);
     Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
     Scalar input_sum_ = Scalar(0);    ///< exponential input sum over the ring as it is (next step's)
+    std::size_t continuous_steps_ = 0;  ///< steps whose newest half jump lies in a continuous past
     bool primed_ = false;
     StepStatus status_{};
     FaultPolicy<Scalar> policy_{};

@@ -79,8 +79,9 @@ namespace pide {
 /// (2: the source-correction tables; 3: generator_version, the feedback kind and
 /// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
 /// jump-corrected outlet samples; 5: hold_midpoint, correction tables without
-/// reconstruction; 6: history_sums and the two history-sum tables).
-inline constexpr std::uint32_t kGainsFormatVersion = 6;
+/// reconstruction; 6: history_sums and the two history-sum tables; 7: with
+/// hold_midpoint, the input term on the hold cells, law_tables.hpp input_coefficient).
+inline constexpr std::uint32_t kGainsFormatVersion = 7;
 
 /// How the outlet and input history sums are evaluated: dot products over the
 /// rings, or sums of exponentials by a block recursion (pide/exponential_history.hpp).

@@ -12,7 +12,8 @@
 // to s and o: the source-term correction of the reconstruction
 // (source_correction.hpp) and the hold-midpoint correction, which evaluates
 // the spatial and outlet terms on the state at t_k + T/2
-// (hold_midpoint.hpp). The outlet history is long enough for the lags they
+// (hold_midpoint.hpp), whose input term integrates the held staircase over its
+// cells at t_k + T/2 (input_coefficient). The outlet history is long enough for the lags they
 // read (L_o = max(outlet quadrature history, correction length)). The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
 // implicit_gain = 1/(1 - c_0) is stored, and the input table starts at lag 1.
 //
@@ -161,17 +162,36 @@ constexpr void build_outlet_coefficients(const LawShape& shape, const TableScala
     }
 }
 
+/// c_l of the input term. With hold_midpoint, the integral over the hold cells at t_k + T/2:
+/// U_{k-l} is held over lags [(l - 1/2) T, (l + 1/2) T], cut to [0, T/2] at l = 0 and to
+/// [D1 - T/2, D1] at l = N, each cell integrated from the samples K_m = J(m T/D1, 0) of J(., 0),
+///     T (K_{l-1} + 22 K_l + K_{l+1}) / 24,   T (8 K_0 + 5 K_1 - K_2) / 24 (and mirrored at l = N),
+/// exact for cubic (half cells: quadratic) K, so the staircase the hold makes is integrated with
+/// no end effect when a large step of it meets an end of the window (N = 1: linear, (3 K_0 + K_1) T/8).
+/// Else delay_coefficient with the configuration's rule.
+template <class TableScalar>
+constexpr double input_coefficient(const LawShape& shape, const TableScalar* j0, std::size_t lag) {
+    if (!shape.hold_midpoint) return delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag);
+    const std::size_t n = shape.input.grid.whole_lags;
+    const auto k = [&](std::size_t m) { return static_cast<double>(j0[m]); };
+    const double t = shape.period_s;
+    if (n == 1) return lag == 0 ? t * (3.0 * k(0) + k(1)) / 8.0 : t * (k(0) + 3.0 * k(1)) / 8.0;
+    if (lag == 0) return t * (8.0 * k(0) + 5.0 * k(1) - k(2)) / 24.0;
+    if (lag == n) return t * (8.0 * k(n) + 5.0 * k(n - 1) - k(n - 2)) / 24.0;
+    return t * (k(lag - 1) + 22.0 * k(lag) + k(lag + 1)) / 24.0;
+}
+
 /// out[l-1] = c_l, l = 1..input_tap_count(); j0 has input node_count entries.
 template <class Scalar, class TableScalar>
 constexpr void build_input_coefficients(const LawShape& shape, const TableScalar* j0, Scalar* out) {
     for (std::size_t lag = 1; lag <= shape.input_tap_count(); ++lag)
-        out[lag - 1] = static_cast<Scalar>(delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag));
+        out[lag - 1] = static_cast<Scalar>(input_coefficient(shape, j0, lag));
 }
 
 /// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution).
 template <class TableScalar>
 constexpr double implicit_input_factor(const LawShape& shape, const TableScalar* j0) {
-    return 1.0 - delay_coefficient(shape.input, shape.period_s, 1.0, j0, 0);
+    return 1.0 - input_coefficient(shape, j0, 0);
 }
 
 /// 1 / (1 - c_0): the exact solution of the implicit lag-0 input term.

@@ -147,8 +147,8 @@ public:
     /// the past is then taken as that input (an unknown stretch of zeros has no jumps), as
     /// the observer the filters stand for would take it.
     template <class InputAtLag, class OutletAtLag>
-    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
-        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag);
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
+        core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag, past);
     }
 
     const StepStatus& last_status() const noexcept { return core_.last_status(); }

@@ -9,6 +9,7 @@
 //   'H' u32 version, u64 config_digest, u32 sensors,
 //       u32 scalar bytes, f64 ticks per instruction   (hello, once)
 //   'Q' u8 history (0 input, 1 outlet), u32 lag        'A' f64 value        (preload, any number)
+//   'Q' u8 2 (the past input), u32 0                   'A' f64 0 held, 1 continuous (first)
 //   'R'                                                (preload done)
 //                                                      'S' u32 step, f64 sample[sensors]
 //   'U' u32 step, f64 U, u32 flags, u32 bad_samples,
@@ -26,7 +27,7 @@
 
 namespace pide::pil {
 
-inline constexpr std::uint32_t kProtocolVersion = 1;
+inline constexpr std::uint32_t kProtocolVersion = 2;
 
 enum Tag : std::uint8_t {
     kHello = 'H',
@@ -38,7 +39,11 @@ enum Tag : std::uint8_t {
     kEnd = 'E',
 };
 
-enum History : std::uint8_t { kInputHistory = 0, kOutletHistory = 1 };
+enum History : std::uint8_t {
+    kInputHistory = 0,
+    kOutletHistory = 1,
+    kPastInput = 2,  ///< lag 0; the answer is 0 for PastInput::held, 1 for continuous
+};
 
 /// Frame sizes in bytes, tag included.
 inline constexpr std::size_t kHelloBytes = 1 + 4 + 8 + 4 + 4 + 8;

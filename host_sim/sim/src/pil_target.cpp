@@ -118,7 +118,7 @@ PilTarget::~PilTarget() {
 }
 
 void PilTarget::preload(const std::function<double(std::size_t)>& input_at_lag,
-                        const std::function<double(std::size_t)>& outlet_at_lag) {
+                        const std::function<double(std::size_t)>& outlet_at_lag, pide::PastInput past) {
     unsigned char request[pil::kPreloadRequestBytes];
     unsigned char answer[pil::kPreloadAnswerBytes] = {pil::kPreloadAnswer};
     while (true) {
@@ -128,10 +128,13 @@ void PilTarget::preload(const std::function<double(std::size_t)>& input_at_lag,
             fail("expected a preload request ('Q') or the ready frame ('R')", request, 1);
         read_exact(request + 1, sizeof request - 1, "a preload request");
         const std::uint32_t lag = pil::get_u32(request + 2);
-        if (request[1] > pil::kOutletHistory || lag == 0)
+        const bool past_request = request[1] == pil::kPastInput;
+        if (request[1] > pil::kPastInput || past_request != (lag == 0))
             fail("a preload request for history " + std::to_string(request[1]) + " at lag " + std::to_string(lag) +
-                     " (history 0 or 1, lag >= 1 expected)", request, sizeof request);
-        const double value = request[1] == pil::kInputHistory ? input_at_lag(lag) : outlet_at_lag(lag);
+                     " (history 0 or 1 with lag >= 1, or 2 with lag 0, expected)", request, sizeof request);
+        const double value = past_request ? (past == pide::PastInput::continuous ? 1.0 : 0.0)
+                             : request[1] == pil::kInputHistory ? input_at_lag(lag)
+                                                                : outlet_at_lag(lag);
         pil::put_f64(answer + 1, value);
         write_all(answer, sizeof answer, "a preload answer");
     }

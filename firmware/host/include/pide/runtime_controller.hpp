@@ -113,8 +113,8 @@ public:
     Scalar step(const std::vector<Scalar>& samples) noexcept { return step(samples.data()); }
     void reset() noexcept { core_.reset(tables_, buffers()); }
     template <class InputAtLag, class OutletAtLag>
-    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag) noexcept {
-        core_.preload(tables_, buffers(), input_at_lag, outlet_at_lag);
+    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
+        core_.preload(tables_, buffers(), input_at_lag, outlet_at_lag, past);
     }
     const StepStatus& last_status() const noexcept { return core_.last_status(); }
     void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }

@@ -5,7 +5,8 @@
 //     D1_true = settings.d1_true_s or config D1,  D2_true likewise   (0 < D <= kMaxTrueDelay)
 //     N       = settings.plant_grid (check_plant_grid) or default_plant_grid(T, M, D2_true)
 //     t_end   <= kMaxSamples T,   D2_true N <= kMaxOutletSamples (the memory of a run)
-//     preload: U(-l T) = input_history(-l T),  u(1, -l T) = outlet_history(-l T)
+//     preload: U(-l T) = input_history(-l T),  u(1, -l T) = outlet_history(-l T), the input's
+//              past continuous (pide::PastInput::continuous: InputLine holds only from t = 0 on)
 // The controller's tables are solved within the configuration's max_table_bytes
 // (pide::gains::check_table_budget, the same limit gains_gen applies).
 //
@@ -72,7 +73,8 @@ void preload_histories(Controller& controller, const InitialState& initial, doub
         },
         [&](std::size_t lag) {
             return static_cast<Scalar>(initial.outlet_history(-static_cast<double>(lag) * period_s));
-        });
+        },
+        pide::PastInput::continuous);
 }
 
 /// Preloads with the known past only: lags beyond known_input_s (U) or known_outlet_s (y) get 0.
@@ -91,7 +93,8 @@ void preload_known_histories(Controller& controller, const InitialState& initial
         [&](std::size_t lag) {
             return static_cast<Scalar>(known(lag, known_outlet_s) ? initial.outlet_history(-static_cast<double>(lag) * period_s)
                                                                   : 0.0);
-        });
+        },
+        pide::PastInput::continuous);
 }
 
 /// preload_histories for state feedback, preload_known_histories (the spec's true delays) for outlet feedback.

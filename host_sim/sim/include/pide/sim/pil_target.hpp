@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "pide/controller_core.hpp"
 #include "pide/status.hpp"
 
 namespace pide::sim {
@@ -56,7 +57,8 @@ public:
     PilTarget& operator=(const PilTarget&) = delete;
 
     void preload(const std::function<double(std::size_t)>& input_at_lag,
-                 const std::function<double(std::size_t)>& outlet_at_lag);
+                 const std::function<double(std::size_t)>& outlet_at_lag,
+                 pide::PastInput past = pide::PastInput::held);
     double step(const double* samples);
     double last_applied() const { return last_applied_; }
     pide::StepStatus last_status() const { return last_status_; }

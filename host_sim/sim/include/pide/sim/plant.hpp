@@ -85,6 +85,10 @@ public:
     double time_s() const { return static_cast<double>(steps_) * step_s_; }
     std::span<const double> field() const { return u_; }
     double outlet() const { return u_[grid_]; }
+    /// J_i = u(x_i-) - u(x_i+) when the jump sits on node i (jump_offsets()[i] = -J_i/2), 0 if none.
+    std::span<const double> jumps() const { return jump_; }
+    /// o_i = (phi_i - 1/2) J_i: the jump sits at x_i + phi_i h.
+    std::span<const double> jump_offsets() const { return offset_; }
     /// u(x, t) by linear interpolation between nodes.
     double value_at(double x) const;
     /// L2 norm of u over [0, 1] (trapezoid on the nodes, each interval with the sides facing it).

@@ -1,0 +1,316 @@
+#include "law_budget.hpp"
+
+#include "pide/gains/generate.hpp"
+#include "pide/runtime_controller.hpp"
+#include "pide/sim/input_line.hpp"
+#include "pide/sim/loop_setup.hpp"
+#include "pide/sim/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pide::sim::budget {
+
+namespace {
+
+/// n when x/step is the whole number n (to 1e-9), else throws naming what.
+std::size_t whole_steps(double x, double step, const char* what) {
+    const double ratio = x / step;
+    const double rounded = std::round(ratio);
+    if (std::fabs(ratio - rounded) > 1e-9 * std::max(1.0, ratio))
+        throw std::invalid_argument(std::string("law budget: ") + what + " is not a whole number of plant steps");
+    return static_cast<std::size_t>(rounded);
+}
+
+constexpr double kGauss2 = 0.21132486540518713;  // (1 - 1/sqrt(3))/2
+constexpr double kGauss4Nodes[4] = {0.06943184420297371, 0.33000947820757187, 0.6699905217924281,
+                                    0.9305681557970262};
+constexpr double kGauss4Weights[4] = {0.17392742256872692, 0.32607257743127307, 0.32607257743127307,
+                                      0.17392742256872692};
+
+/// Weights of a 2-point Gauss rule for \int_a^{a+h} k(s) v(s) ds with v linear between v(a) and
+/// v(a+h): returns {weight of v(a), weight of v(a+h)}.
+template <class Kernel>
+std::pair<double, double> linear_cell_weights(Kernel&& k, double a, double h) {
+    const double k_low = k(a + kGauss2 * h), k_high = k(a + (1.0 - kGauss2) * h);
+    return {0.5 * h * ((1.0 - kGauss2) * k_low + kGauss2 * k_high), 0.5 * h * (kGauss2 * k_low + (1.0 - kGauss2) * k_high)};
+}
+
+/// The exact terms' fixed weights on the plant grid and the input's periods.
+struct ExactWeights {
+    std::vector<double> field_left, field_right;    // S: cell i from node i (right side) to node i+1
+    std::vector<double> outlet_newer, outlet_older;  // O: cell p = [p h, (p+1) h] in s, ends s = p h, (p+1) h
+    // I at t_k: period p covers s in [p T, (p+1) T] (U_{k-1-p}); at t_k + T/2: [0, T/2] is U_k,
+    // then [T/2 + p T, T/2 + (p+1) T] (U_{k-1-p}), the last one cut at D1.
+    std::vector<double> input_now, input_mid;
+    double input_mid_implicit = 0.0;
+};
+
+template <class Kernel>
+double gauss4(Kernel&& k, double a, double b) {
+    double sum = 0.0;
+    for (std::size_t g = 0; g < 4; ++g) sum += kGauss4Weights[g] * k(a + (b - a) * kGauss4Nodes[g]);
+    return (b - a) * sum;
+}
+
+ExactWeights exact_weights(const pide::kernels::KernelSolution& kernels, std::size_t grid, double period_s,
+                           double d1, double d2) {
+    ExactWeights w;
+    const double h = 1.0 / static_cast<double>(grid);
+    const auto j1 = [&](double y) { return kernels.j1(std::clamp(y, 0.0, 1.0)); };
+    const auto outlet_kernel = [&](double s) { return kernels.g1(std::clamp(1.0 - s / d2, 0.0, 1.0)) / d2; };
+    const auto input_kernel = [&](double s) { return kernels.j0(std::clamp(s / d1, 0.0, 1.0)); };
+    for (std::size_t i = 0; i < grid; ++i) {
+        const auto [left, right] = linear_cell_weights(j1, static_cast<double>(i) * h, h);
+        w.field_left.push_back(left);
+        w.field_right.push_back(right);
+    }
+    const std::size_t outlet_cells = whole_steps(d2, h, "D2");
+    for (std::size_t p = 0; p < outlet_cells; ++p) {
+        const auto [newer, older] = linear_cell_weights(outlet_kernel, static_cast<double>(p) * h, h);
+        w.outlet_newer.push_back(newer);
+        w.outlet_older.push_back(older);
+    }
+    const std::size_t periods = whole_steps(d1, period_s, "D1 over T");
+    for (std::size_t p = 0; p < periods; ++p) {
+        const double a = static_cast<double>(p) * period_s;
+        w.input_now.push_back(gauss4(input_kernel, a, a + period_s));
+        const double b = a + 0.5 * period_s;
+        w.input_mid.push_back(gauss4(input_kernel, b, std::min(b + period_s, d1)));
+    }
+    w.input_mid_implicit = gauss4(input_kernel, 0.0, 0.5 * period_s);
+    return w;
+}
+
+/// The plant's outlet at every plant step so far: u(1, t_n+) (the node's newer side) and u(1, t_n-).
+struct OutletRecord {
+    std::vector<double> right, left;
+    void add(const Plant& plant) {
+        right.push_back(plant.outlet());
+        left.push_back(plant.outlet() - plant.jumps().back());
+    }
+};
+
+void check_jumps_on_nodes(const Plant& plant) {
+    const auto jumps = plant.jumps();
+    const auto offsets = plant.jump_offsets();
+    for (std::size_t i = 0; i < jumps.size(); ++i)
+        if (std::fabs(offsets[i] + 0.5 * jumps[i]) > 1e-12 * (1.0 + std::fabs(jumps[i])))
+            throw std::invalid_argument("law budget: a jump of the field is not on a plant node");
+}
+
+double exact_field(const ExactWeights& w, const Plant& plant) {
+    check_jumps_on_nodes(plant);
+    const auto u = plant.field();
+    const auto jumps = plant.jumps();
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < u.size(); ++i) sum += w.field_left[i] * (u[i] - jumps[i]) + w.field_right[i] * u[i + 1];
+    return sum;
+}
+
+/// O at plant step n_end, from the record (steps 0..) and, ahead of it, extra (steps past the record).
+double exact_outlet(const ExactWeights& w, const OutletRecord& record, const OutletRecord& ahead, long n_end,
+                    const std::function<double(double)>& history, double h) {
+    const long recorded = static_cast<long>(record.right.size());
+    const auto right = [&](long n) {
+        if (n < 0) return history(static_cast<double>(n) * h);
+        return n < recorded ? record.right[static_cast<std::size_t>(n)] : ahead.right[static_cast<std::size_t>(n - recorded)];
+    };
+    const auto left = [&](long n) {
+        if (n <= 0) return history(static_cast<double>(n) * h);
+        return n < recorded ? record.left[static_cast<std::size_t>(n)] : ahead.left[static_cast<std::size_t>(n - recorded)];
+    };
+    double sum = 0.0;
+    for (std::size_t p = 0; p < w.outlet_newer.size(); ++p) {
+        const long n = n_end - static_cast<long>(p);  // the cell [t_{n-1}, t_n]
+        sum += w.outlet_newer[p] * left(n) + w.outlet_older[p] * right(n - 1);
+    }
+    return sum;
+}
+
+}  // namespace
+
+std::string term_name(Term term) {
+    switch (term) {
+        case Term::sampled: return "sampled";
+        case Term::exact_now: return "exact at t_k";
+        case Term::exact_mid: return "exact at t_k + T/2";
+    }
+    return "?";
+}
+
+BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, double t_end_s,
+                     std::optional<std::size_t> plant_grid, bool record_terms) {
+    pide::gains::Config config = given;
+    config.scalar_is_double = true;
+    const pide::gains::Generated generated = pide::gains::generate(config);
+    pide::RuntimeParameters parameters = runtime_parameters(generated);
+    parameters.history_sums = pide::HistorySums::direct;
+    parameters.outlet_history_words = parameters.input_history_words = 0;
+    pide::RuntimeController<double> controller(parameters);
+    const pide::LawTables<double>& tables = controller.tables();
+    if (tables.output.filter_gain != 1.0 || tables.output.saturation_enabled)
+        throw std::invalid_argument("law budget: the law needs no output filter and no saturation");
+
+    RunSettings settings;
+    settings.t_end_s = t_end_s;
+    settings.field_times = 2;
+    LoopSpec spec = make_loop_spec(config, settings);
+    const double period = config.period_s;
+    std::size_t grid = plant_grid ? *plant_grid : spec.plant_grid;
+    if (!plant_grid)
+        while (std::fabs(std::round(0.5 * period * static_cast<double>(grid)) - 0.5 * period * static_cast<double>(grid)) > 1e-9)
+            grid *= 2;
+    spec.plant_grid = grid;
+    const double h = 1.0 / static_cast<double>(grid);
+    const double d1 = spec.plant.input_delay_s, d2 = spec.plant.state_delay_s;
+    const std::size_t half_steps = whole_steps(0.5 * period, h, "T/2");
+    whole_steps(d1, h, "D1");
+    const ExactWeights weights = exact_weights(generated.solve.solution, grid, period, d1, d2);
+
+    Plant plant(spec.plant, grid, spec.initial.u0, spec.initial.outlet_history);
+    InputLine input(period, spec.initial.input_history);
+    const auto advance = [&](Plant& p) {
+        const double inlet_time = p.time_s() + h - d1;
+        const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
+        const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
+        p.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+    };
+    OutletRecord outlet;
+    outlet.add(plant);
+
+    // The controller's law in double, on its own histories (absolute step indices; the past before
+    // step 0 is the preload: U(-l T), u(1, -l T), sensor rows primed with step 0's).
+    preload_histories(controller, spec.initial, period);
+    const std::size_t sensors = config.sensor_count, width = tables.sensor_row_width;
+    std::vector<double> applied;
+    std::vector<std::vector<double>> rows;
+    std::vector<double> outlet_means;
+    const auto applied_at = [&](long m) {
+        return m >= 0 ? applied[static_cast<std::size_t>(m)] : spec.initial.input_history(static_cast<double>(m) * period);
+    };
+    const long n_lag = static_cast<long>(tables.inlet_lag), stride = static_cast<long>(tables.jump_stride);
+    const bool means = tables.jump_slots > 0;
+    // The past input is continuous (pide::PastInput::continuous): no half jumps before U_0.
+    const auto half_jump = [&](long m) {
+        return means && m - n_lag >= 0 ? 0.5 * (applied_at(m - n_lag) - applied_at(m - n_lag - 1)) : 0.0;
+    };
+    const auto outlet_mean_at = [&](long m) {
+        if (m >= 0) return outlet_means[static_cast<std::size_t>(m)];
+        return spec.initial.outlet_history(static_cast<double>(m) * period) - half_jump(m - static_cast<long>(sensors - 1) * stride);
+    };
+
+    BudgetRun run;
+    const std::size_t steps = static_cast<std::size_t>(std::floor(t_end_s / period + 1e-9)) + 1;
+    const std::size_t steps_per_period = whole_steps(period, h, "T");
+    const double t_quiet = 1.0 + d1 + d2 + 1.0, t_input_quiet = 1.0 + d2;
+    double peak = 0.0, late = 0.0, max_input = 0.0, late_input = 0.0, copy_error = 0.0;
+    std::vector<double> samples(sensors);
+    for (std::size_t k = 0; k < steps; ++k) {
+        const long kk = static_cast<long>(k);
+        const double t_k = static_cast<double>(k) * period;
+        read_sensors(plant, samples);
+        // Sampled terms.
+        std::vector<double> row(width);
+        for (std::size_t j = 0; j < width; ++j) row[j] = samples[j] - half_jump(kk - static_cast<long>(j) * stride);
+        rows.push_back(row);
+        outlet_means.push_back(samples.back() - half_jump(kk - static_cast<long>(sensors - 1) * stride));
+        double spatial = 0.0;
+        for (std::size_t l = 0; l < tables.sensor_row_count; ++l) {
+            const std::vector<double>& r = rows[l <= k ? k - l : 0];
+            for (std::size_t j = 0; j < width; ++j) spatial += tables.spatial_coefficients[l * width + j] * r[j];
+        }
+        double outlet_sum = 0.0;
+        for (std::size_t l = 0; l < tables.outlet_tap_count; ++l)
+            outlet_sum += tables.outlet_coefficients[l] * outlet_mean_at(kk - static_cast<long>(l));
+        if (means) outlet_sum += tables.end_jump_gain * half_jump(kk - static_cast<long>(tables.jump_slots - 1));
+        double input_sum = 0.0;
+        for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
+            input_sum += tables.input_coefficients[l - 1] * applied_at(kk - static_cast<long>(l));
+
+        // Exact terms.
+        const bool mid = record_terms || variant.spatial == Term::exact_mid || variant.outlet == Term::exact_mid;
+        std::optional<Plant> ahead_plant;
+        OutletRecord ahead;
+        if (mid) {
+            ahead_plant.emplace(plant);
+            for (std::size_t s = 0; s < half_steps; ++s) {
+                advance(*ahead_plant);
+                ahead.add(*ahead_plant);
+            }
+        }
+        const long n_now = static_cast<long>(plant.steps_done());
+        TermRow terms;
+        terms.t_s = t_k;
+        terms.spatial = spatial;
+        terms.outlet = outlet_sum;
+        if (record_terms || variant.spatial == Term::exact_now) terms.spatial_now = exact_field(weights, plant);
+        if (mid) terms.spatial_mid = exact_field(weights, *ahead_plant);
+        if (record_terms || variant.outlet == Term::exact_now)
+            terms.outlet_now = exact_outlet(weights, outlet, ahead, n_now, spec.initial.outlet_history, h);
+        if (mid)
+            terms.outlet_mid = exact_outlet(weights, outlet, ahead, n_now + static_cast<long>(half_steps),
+                                            spec.initial.outlet_history, h);
+        if (variant.spatial != Term::sampled)
+            spatial = variant.spatial == Term::exact_mid ? terms.spatial_mid : terms.spatial_now;
+        if (variant.outlet != Term::sampled)
+            outlet_sum = variant.outlet == Term::exact_mid ? terms.outlet_mid : terms.outlet_now;
+        const auto held_before = [&](std::size_t p) { return applied_at(kk - 1 - static_cast<long>(p)); };
+        // \int_from^to J(s/D1, 0) U(t_e - s) ds over a period before t = 0 (the history is not held).
+        const auto history_cell = [&](double t_e, double from_s, double to_s) {
+            return gauss4([&](double s) {
+                return generated.solve.solution.j0(std::clamp(s / d1, 0.0, 1.0)) * spec.initial.input_history(t_e - s);
+            }, from_s, to_s);
+        };
+        double input_now = 0.0, input_mid_rest = 0.0;
+        for (std::size_t p = 0; p < weights.input_now.size(); ++p) {
+            const bool held = kk - 1 - static_cast<long>(p) >= 0;
+            const double a = static_cast<double>(p) * period, b = a + 0.5 * period;
+            input_now += held ? weights.input_now[p] * held_before(p) : history_cell(t_k, a, a + period);
+            input_mid_rest +=
+                held ? weights.input_mid[p] * held_before(p) : history_cell(t_k + 0.5 * period, b, std::min(b + period, d1));
+        }
+        double u_k = 0.0;
+        if (variant.input == Term::sampled)
+            u_k = tables.implicit_gain * (spatial + outlet_sum + input_sum);
+        else if (variant.input == Term::exact_now)
+            u_k = spatial + outlet_sum + input_now;
+        else
+            u_k = (spatial + outlet_sum + input_mid_rest) / (1.0 - weights.input_mid_implicit);
+        if (variant.spatial == Term::sampled && variant.outlet == Term::sampled && variant.input == Term::sampled)
+        {  // the loop applies the controller's U, so that both keep the same input history
+            const double from_controller = controller.step(samples.data());
+            copy_error = std::max(copy_error, std::fabs(from_controller - u_k));
+            u_k = from_controller;
+        }
+        if (record_terms) {
+            terms.applied = u_k;
+            terms.input = input_sum + (1.0 - 1.0 / tables.implicit_gain) * u_k;
+            terms.input_now = input_now;
+            terms.input_mid = input_mid_rest + weights.input_mid_implicit * u_k;
+            run.terms.push_back(terms);
+        }
+        applied.push_back(u_k);
+        input.push(u_k);
+
+        const double norm = plant.l2_norm();
+        peak = std::max(peak, norm);
+        if (t_k >= t_quiet - 1e-12) late = std::max(late, norm);
+        max_input = std::max(max_input, std::fabs(u_k));
+        if (t_k >= t_input_quiet - 1e-12) late_input = std::max(late_input, std::fabs(u_k));
+        for (std::size_t s = 0; s < steps_per_period; ++s) {
+            advance(plant);
+            outlet.add(plant);
+        }
+    }
+    run.m1 = late / peak;
+    run.input_residual = late_input / max_input;
+    run.copy_error = copy_error / max_input;
+    run.plant_grid = grid;
+    return run;
+}
+
+}  // namespace pide::sim::budget
