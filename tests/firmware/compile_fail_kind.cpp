@@ -31,8 +31,8 @@ struct SettingsOfBoth {
     static constexpr std::size_t reconstruction_factor = 1;
     static constexpr bool source_correction = false;
     static constexpr bool hold_midpoint = false;
-    static constexpr std::size_t spatial_correction_count = 0, outlet_correction_count = 0;
-    static constexpr std::array<float, 0> spatial_correction{}, outlet_correction{};
+    static constexpr std::size_t spatial_correction_count = 0, outlet_correction_count = 0, jump_correction_count = 0;
+    static constexpr std::array<float, 0> spatial_correction{}, outlet_correction{}, jump_correction{};
 };
 
 struct DirectHistorySums {

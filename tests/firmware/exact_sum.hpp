@@ -8,8 +8,8 @@
 //
 // With the jump ring (hold_midpoint) every sample is read as z = u - h, the half
 // jump h = (U(k - N - j q) - U(k - N - j q - 1))/2 of the held input that passes it
-// (jump_history.hpp), and the sum adds end_jump_gain times the half jump of the
-// outlet sample at lag D2/T.
+// (jump_history.hpp), and the sum adds the jump coefficients times the half jumps of
+// the outlet samples at lags D2/T + m, m < R.
 //
 // With the coefficients fixed, what differs between this and the float step
 // is only the rounding of the multiply-adds and of the final scaling.
@@ -61,9 +61,9 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
     for (std::size_t l = 0; l < t.outlet_tap_count; ++l)
         add_exact(t.outlet_coefficients[l], l <= k ? stored(k - l, t.sensor_row_width) : Real(0));
     for (std::size_t l = 1; l <= t.input_tap_count; ++l) add(t.input_coefficients[l - 1], l <= k ? applied[k - l] : Scalar(0));
-    if (t.jump_slots > 0) {
-        const std::size_t end_lag = t.jump_slots - 1 - t.jump_stride * t.sensor_row_width;  // D2/T
-        if (end_lag <= k) add_exact(t.end_jump_gain, half_jump(k - end_lag, t.sensor_row_width));
+    for (std::size_t m = t.jump_end_lag; m < t.jump_slots; ++m) {
+        const std::size_t outlet_lag = m - t.jump_stride * t.sensor_row_width;  // D2/T + m
+        if (outlet_lag <= k) add_exact(t.jump_coefficients[m - t.jump_end_lag], half_jump(k - outlet_lag, t.sensor_row_width));
     }
     const Real gain = static_cast<Real>(t.implicit_gain);
     return {sum * gain, magnitude * (gain < 0 ? -gain : gain)};

@@ -66,6 +66,9 @@ inline pide::RuntimeParameters parameters(const Case& c) {
             p.spatial_correction[i] = 0.01 * std::sin(1.0 + 0.37 * static_cast<double>(i));
         for (std::size_t l = 0; l < p.outlet_correction.size(); ++l)
             p.outlet_correction[l] = 0.01 * std::cos(2.0 + 0.53 * static_cast<double>(l));
+        p.jump_correction.resize(shape.jump_correction_length());
+        for (std::size_t m = 0; m < p.jump_correction.size(); ++m)
+            p.jump_correction[m] = 0.02 * std::cos(0.7 + 1.1 * static_cast<double>(m));
     }
     return p;
 }
@@ -84,6 +87,7 @@ inline reference::Config reference_config(const pide::RuntimeParameters& p) {
     r.j0 = as_real(p.j0);
     r.spatial_correction = as_real(p.spatial_correction);
     r.outlet_correction = as_real(p.outlet_correction);
+    r.jump_correction = as_real(p.jump_correction);
     r.period_s = p.period_s;
     r.input_delay_s = p.input_delay_s;
     r.state_delay_s = p.state_delay_s;

@@ -7,8 +7,8 @@
 // sensor rows and the outlet history) are applied as given. With
 // hold_midpoint every sample is stored as the mean of the two sides of the held
 // input's jump on it, u - (U_{k-N-jq} - U_{k-N-jq-1})/2 from the record of
-// applied inputs (N = D1/T, q = dy/T), and the law adds (T/2) G(1,0)/D2 times the
-// half jump of the outlet sample at lag D2/T; its input term integrates the held
+// applied inputs (N = D1/T, q = dy/T), and the law adds the header's jump correction
+// times the half jumps of the outlet samples at lags D2/T + m; its input term integrates the held
 // staircase over the hold cells at t_k + T/2 (hold_cell_integral).
 #pragma once
 
@@ -28,6 +28,7 @@ struct Config {
     std::vector<Real> j1, g1, j0;
     std::vector<Real> spatial_correction;  ///< [lag][sensor < M-1], empty: none
     std::vector<Real> outlet_correction;   ///< [lag], empty: none
+    std::vector<Real> jump_correction;     ///< [m]: weights of the half jumps of outlet lags D2/T + m
     Real period_s = 0, input_delay_s = 0, state_delay_s = 0;
     std::size_t sensor_count = 0, reconstruction_factor = 1;
     pide::Quadrature rule = pide::Quadrature::simpson_alt;
@@ -188,9 +189,11 @@ public:
         Real known = spatial(k, &abs_sum) + correction(k, &abs_sum);
         if (c_.hold_midpoint) {
             const long last = static_cast<long>(std::lround(c_.state_delay_s / c_.period_s));
-            const Real end = c_.period_s / 2 * c_.g1.back() / c_.state_delay_s * half_jump(k - last, M - 1);
-            known += end;
-            abs_sum += std::fabs(end);
+            for (std::size_t m = 0; m < c_.jump_correction.size(); ++m) {
+                const Real end = c_.jump_correction[m] * half_jump(k - last - static_cast<long>(m), M - 1);
+                known += end;
+                abs_sum += std::fabs(end);
+            }
         }
         known += delay_integral(c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
                                 [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);

@@ -93,19 +93,23 @@ TEST_CASE("contract: each rule is reported when it is broken") {
         CAPTURE(spec.name);
         // Filters: empty for state feedback (below); history sums: empty for direct sums (below).
         if (spec.group == pide::TableGroup::filter || spec.group == pide::TableGroup::history) continue;
-        Tables tables(good);
+        // The jump correction: with hold_midpoint only (D1, D2 and dy whole multiples of T here).
+        pide::GainsSettings with_table = good;
+        with_table.hold_midpoint = spec.table == pide::GainsTable::jump_correction;
+        Tables tables(with_table);
+        REQUIRE(tables.lengths[spec.table] > 0);
         pide::TableLengths declared = tables.lengths;
         declared[spec.table] += 1;
-        const pide::GainsCheck declared_check = pide::check_gains(good, declared, tables.lengths, tables.pointers);
+        const pide::GainsCheck declared_check = pide::check_gains(with_table, declared, tables.lengths, tables.pointers);
         CHECK(declared_check.rule == GainsRule::declared_length_mismatch);
         CHECK(declared_check.table == spec.table);
         pide::TableLengths stored = tables.lengths;
         stored[spec.table] -= 1;
-        const pide::GainsCheck stored_check = pide::check_gains(good, tables.lengths, stored, tables.pointers);
+        const pide::GainsCheck stored_check = pide::check_gains(with_table, tables.lengths, stored, tables.pointers);
         CHECK(stored_check.rule == GainsRule::table_length_mismatch);
         CHECK(stored_check.table == spec.table);
         tables.values[static_cast<std::size_t>(spec.table)].back() = std::numeric_limits<double>::quiet_NaN();
-        const pide::GainsCheck value_check = tables.check(good);
+        const pide::GainsCheck value_check = tables.check(with_table);
         CHECK(value_check.rule == GainsRule::table_value_not_finite);
         CHECK(value_check.table == spec.table);
     }
@@ -220,9 +224,10 @@ TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it")
     const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
                                                          G::spatial_correction.data(), G::outlet_correction.data(),
                                                          G::k_y.data(), G::k_u.data(),
-                                                         G::outlet_history_sums.data(), G::input_history_sums.data()};
+                                                         G::outlet_history_sums.data(), G::input_history_sums.data(),
+                                                         G::jump_correction.data()};
     CHECK(pide::check_gains(s, stored, stored, tables).ok());
-    // 1001 + 2001 + 1001 + 1000 + 2010: the paper's case (i) at T = 1 ms, plus the history sums
-    CHECK(stored.total() == 7013 + G::outlet_history_words + G::input_history_words);
+    // 1001 + 2001 + 1001 + 1000 + 2010 + 10: the paper's case (i) at T = 1 ms, plus the history sums
+    CHECK(stored.total() == 7023 + G::outlet_history_words + G::input_history_words);
     CHECK(s.history_sums == pide::HistorySums::direct);  // the default
 }

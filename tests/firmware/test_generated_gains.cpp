@@ -30,6 +30,7 @@ double max_error_against_reference(std::size_t steps) {
     c.j0 = fixtures::as_real(Gains::j0);
     c.spatial_correction = fixtures::as_real(Gains::spatial_correction);
     c.outlet_correction = fixtures::as_real(Gains::outlet_correction);
+    c.jump_correction = fixtures::as_real(Gains::jump_correction);
     c.period_s = Gains::period_s;
     c.input_delay_s = Gains::input_delay_s;
     c.state_delay_s = Gains::state_delay_s;
@@ -70,7 +71,7 @@ TEST_CASE("generated case (i) header: shape of the law") {
 
 TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64 bytes, plus the history sums' state") {
     using C = pide::Controller<Gains, float>;
-    static_assert(Gains::hold_midpoint && C::kJumpSlots == 3001);  // (1 + D2)/T + 1 half jumps
+    static_assert(Gains::hold_midpoint && C::kJumpSlots == 3010);  // (1 + D2)/T + R half jumps
     const std::size_t history_bytes = (C::kTapCount + C::kJumpSlots) * sizeof(float);
     // The exponential sums' state: the recursion's words and two phase words per segment.
     const std::size_t sum_bytes =

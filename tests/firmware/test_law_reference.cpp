@@ -118,7 +118,8 @@ TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end agains
         c.hold_midpoint = true;
         const pide::RuntimeParameters p = fixtures::parameters(c);
         pide::RuntimeController<double> controller(p);
-        REQUIRE(controller.shape().jump_slots == pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + 1);
+        REQUIRE(controller.shape().jump_slots ==
+                pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.shape().spatial.factor);
         const auto past_input = [](std::size_t l) { return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3); };
         const auto past_outlet = [](std::size_t l) { return std::cos(0.4 * static_cast<double>(l)); };
         controller.preload(past_input, past_outlet);
@@ -237,6 +238,7 @@ pide::RuntimeParameters parameters_of() {
     p.source_correction = Gains::source_correction;
     p.spatial_correction.assign(Gains::spatial_correction.begin(), Gains::spatial_correction.end());
     p.outlet_correction.assign(Gains::outlet_correction.begin(), Gains::outlet_correction.end());
+    p.jump_correction.assign(Gains::jump_correction.begin(), Gains::jump_correction.end());
     p.period_s = Gains::period_s;
     p.input_delay_s = Gains::input_delay_s;
     p.state_delay_s = Gains::state_delay_s;

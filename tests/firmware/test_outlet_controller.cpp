@@ -72,6 +72,7 @@ struct OutletGains {
     static constexpr bool hold_midpoint = false;
     static constexpr std::size_t spatial_correction_count = 0;
     static constexpr std::size_t outlet_correction_count = 0;
+    static constexpr std::size_t jump_correction_count = 0;
     static constexpr pide::Feedback feedback = pide::Feedback::outlet;
     static constexpr std::size_t outlet_filter_count = Ly;
     static constexpr std::size_t input_filter_count = Lu;
@@ -80,7 +81,7 @@ struct OutletGains {
     static constexpr std::size_t outlet_history_words = 0;
     static constexpr std::size_t input_history_words = 0;
     static constexpr std::array<double, 0> j1{}, g1{}, j0{}, spatial_correction{}, outlet_correction{},
-                                           outlet_history_sums{}, input_history_sums{};
+                                           outlet_history_sums{}, input_history_sums{}, jump_correction{};
     static constexpr std::array<double, Ly> k_y = filter_table<Ly>(-0.9, 0.97, -1.3);
     static constexpr std::array<double, Lu> k_u = filter_table<Lu>(0.05, 0.95, 0.21);
 };

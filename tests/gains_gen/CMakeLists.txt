@@ -135,10 +135,10 @@ gains_gen_cli(no_outlet_lag 2
   --config ${data_dir}/no_outlet_lag.conf ${outputs})
 # Table budget: refused before the solve, with no output left; the exact size passes.
 gains_gen_cli(over_budget 2
-  "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28040012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"
+  "over_budget.conf:5: key 'period': value '1e-6': the gain tables would take 28080012 bytes .* more than the default max_table_bytes = 262144. .*sensors = 101 \\(line 8\\), D1 = 1 \\(line 6\\), D2 = 2 \\(line 7\\)"
   --config ${data_dir}/over_budget.conf ${outputs})
 gains_gen_cli(budget_one_byte_short 2
-  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 296 bytes .*more than max_table_bytes = 295 \\(line 9\\)"
+  "budget_short.conf:6: key 'period': value '0.1': the gain tables would take 300 bytes .*more than max_table_bytes = 299 \\(line 9\\)"
   --config ${data_dir}/budget_short.conf ${outputs})
 gains_gen_cli(budget_exact 0 "^$" --config ${data_dir}/budget_exact.conf ${outputs})
 # The header is written first, then the report fails: the header must be removed again.

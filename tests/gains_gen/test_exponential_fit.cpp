@@ -107,6 +107,7 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    p.jump_correction = generated.correction.jump;
     p.outlet_history_sums = generated.history.outlet;
     p.input_history_sums = generated.history.input;
     const pide::RuntimeController<double> controller(p);

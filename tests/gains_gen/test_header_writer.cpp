@@ -241,7 +241,8 @@ TEST_CASE("csv and report: one row per table node") {
     CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
                            "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0, \"outlet_history_sums\": " +
                                std::to_string(generated.history.outlet.size()) + ", \"input_history_sums\": " +
-                               std::to_string(generated.history.input.size()) + "},"));
+                               std::to_string(generated.history.input.size()) + ", \"jump_correction\": " +
+                               std::to_string(pide::gains::law_shape(generated.config).jump_correction_length()) + "},"));
     CHECK(contains(report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) +
                                "\n"));
     CHECK(contains(report, "\"table_bytes\": " + std::to_string(340 + 4 * history_words) + ","));  // 4 * (21 + 16 + 11 + 20 + 17) + history

@@ -78,8 +78,9 @@ TEST_CASE("table budget: the predicted bytes are the bytes of the generated head
         CHECK(predicted->lengths[pide::GainsTable::j0] == literal_count(header, "j0"));
         CHECK(predicted->lengths[pide::GainsTable::spatial_correction] == literal_count(header, "spatial_correction"));
         CHECK(predicted->lengths[pide::GainsTable::outlet_correction] == literal_count(header, "outlet_correction"));
+        CHECK(predicted->lengths[pide::GainsTable::jump_correction] == literal_count(header, "jump_correction"));
         std::size_t bytes = 0;
-        for (const char* table : {"j1", "g1", "j0", "spatial_correction", "outlet_correction"})
+        for (const char* table : {"j1", "g1", "j0", "spatial_correction", "outlet_correction", "jump_correction"})
             bytes += literal_count(header, table) * scalar_bytes(header);
         CHECK(predicted->bytes() == bytes);
         CHECK_NOTHROW(pide::gains::check_table_budget(config));
@@ -91,8 +92,8 @@ TEST_CASE("table budget: the paper's configurations against the default 256 KiB"
     const Config case_i = pide::gains::load_config(configs + "/paper_case_i.conf");
     const Config case_ii = pide::gains::load_config(configs + "/paper_case_ii.conf");
     CHECK(case_i.max_table_bytes == 262144);
-    CHECK(pide::gains::table_sizes(case_i)->bytes() == 4 * (1001 + 2001 + 1001 + 1000 + 2010));  // 28052
-    CHECK(pide::gains::table_sizes(case_ii)->bytes() == 4 * (1001 + 1001 + 2001 + 1000 + 1010));  // 24052
+    CHECK(pide::gains::table_sizes(case_i)->bytes() == 4 * (1001 + 2001 + 1001 + 1000 + 2010 + 10));  // 28092
+    CHECK(pide::gains::table_sizes(case_ii)->bytes() == 4 * (1001 + 1001 + 2001 + 1000 + 1010 + 10));  // 24092
     CHECK_NOTHROW(pide::gains::check_table_budget(case_i));
     CHECK_NOTHROW(pide::gains::check_table_budget(case_ii));
 }
@@ -100,14 +101,15 @@ TEST_CASE("table budget: the paper's configurations against the default 256 KiB"
 TEST_CASE("table budget: over budget is a configuration error naming the sizes, keys and budget") {
     const std::string plant = kKernels + "D1 = 1\nD2 = 2\nperiod = 1e-6\nsensors = 101\n";
     CHECK(budget_error(parse_config(plant, "p.conf")) ==
-          "p.conf:6: key 'period': value '1e-6': the gain tables would take 28040012 bytes (7010003 float values: "
-          "j1 1000001, g1 2000001, j0 1000001, spatial_correction 1000000, outlet_correction 2010000), more than "
+          "p.conf:6: key 'period': value '1e-6': the gain tables would take 28080012 bytes (7020003 float values: "
+          "j1 1000001, g1 2000001, j0 1000001, spatial_correction 1000000, outlet_correction 2010000, "
+          "jump_correction 10000), more than "
           "the default max_table_bytes = 262144; their lengths follow from period, sensors = 101 (line 7), "
           "D1 = 1 (line 4), D2 = 2 (line 5): use a longer period, fewer sensors or shorter delays, or raise "
           "max_table_bytes");
-    const std::string raised = budget_error(parse_config(plant + "max_table_bytes = 28040011\n", "p.conf"));
-    CHECK(contains(raised, "more than max_table_bytes = 28040011 (line 8);"));
-    CHECK_NOTHROW(pide::gains::check_table_budget(parse_config(plant + "max_table_bytes = 28040012\n", "p.conf")));
+    const std::string raised = budget_error(parse_config(plant + "max_table_bytes = 28080011\n", "p.conf"));
+    CHECK(contains(raised, "more than max_table_bytes = 28080011 (line 8);"));
+    CHECK_NOTHROW(pide::gains::check_table_budget(parse_config(plant + "max_table_bytes = 28080012\n", "p.conf")));
 }
 
 TEST_CASE("table budget: many point sensors are blamed on 'sensors', long delays on 'period'") {
@@ -118,8 +120,8 @@ TEST_CASE("table budget: many point sensors are blamed on 'sensors', long delays
     const std::string delays =
         budget_error(parse_config(kKernels + "D1 = 20000\nD2 = 40000\nperiod = 0.1\nsensors = 11\n", "p.conf"));
     // j1 11 + g1 400001 + j0 200001, and hold_midpoint's corrections (T = dy, D1/T and D2/T whole):
-    // spatial 10 + outlet 400001 floats.
-    CHECK(contains(delays, "p.conf:6: key 'period': value '0.1': the gain tables would take 4000096 bytes"));
+    // spatial 10 + outlet 400001 + jump 1 floats.
+    CHECK(contains(delays, "p.conf:6: key 'period': value '0.1': the gain tables would take 4000100 bytes"));
 }
 
 TEST_CASE("table budget: periods too small to count are refused without counting") {

@@ -226,7 +226,8 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         double outlet_sum = 0.0;
         for (std::size_t l = 0; l < tables.outlet_tap_count; ++l)
             outlet_sum += tables.outlet_coefficients[l] * outlet_mean_at(kk - static_cast<long>(l));
-        if (means) outlet_sum += tables.end_jump_gain * half_jump(kk - static_cast<long>(tables.jump_slots - 1));
+        for (std::size_t m = tables.jump_end_lag; m < tables.jump_slots; ++m)
+            outlet_sum += tables.jump_coefficients[m - tables.jump_end_lag] * half_jump(kk - static_cast<long>(m));
         double input_sum = 0.0;
         for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
             input_sum += tables.input_coefficients[l - 1] * applied_at(kk - static_cast<long>(l));

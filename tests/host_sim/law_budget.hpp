@@ -8,7 +8,7 @@
 //
 // sampled:   U_k = g (A_s + A_o + A_i + E), the controller's sums in double:
 //            A_s over the sensor rows of means z, A_o over the outlet means plus
-//            E = end_jump_gain h (the one-sided end term), A_i over U_{k-1}, U_{k-2}, ...,
+//            E = sum_m w_m h (the jump correction: one-sided ends), A_i over U_{k-1}, U_{k-2}, ...,
 //            g = 1/(1 - c_0) (controller_core.hpp; checked against it to 1e-12)
 // exact_now: the term at t_k (I: the held input over [t_k - D1, t_k), no lag 0)
 // exact_mid: the term at t_k + T/2, the middle of the hold (S, O: the plant advanced by

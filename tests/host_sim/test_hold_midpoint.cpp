@@ -57,6 +57,7 @@ pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const V
         pide::gains::add_hold_midpoint(shape, p.j1, p.g1, kernel, j1_at, g1_at, tables, v.parts);
         p.spatial_correction = tables.spatial;
         p.outlet_correction = tables.outlet;
+        p.jump_correction = tables.jump;
     }
     return p;
 }

@@ -102,6 +102,15 @@ constexpr std::array<Scalar, N> input_coefficients_of() {
     return out;
 }
 
+template <class Gains, class Scalar, std::size_t N>
+constexpr std::array<Scalar, N> jump_coefficients_of() {
+    std::array<Scalar, N> out{};
+    if constexpr (header_usable<Gains>())
+        for (std::size_t m = 0; m < Gains::jump_correction.size() && m < N; ++m)
+            out[m] = static_cast<Scalar>(Gains::jump_correction[m]);
+    return out;
+}
+
 template <class Gains>
 constexpr double implicit_factor_of() {
     if constexpr (header_usable<Gains>())
@@ -154,6 +163,9 @@ public:
     static constexpr std::array<Scalar, ring_coefficient_words(kInputTapCount)> kInputCoefficients =
         detail::input_coefficients_of<Gains, Scalar, ring_coefficient_words(kInputTapCount)>();
     static constexpr Scalar kImplicitGain = static_cast<Scalar>(1.0 / detail::implicit_factor_of<Gains>());
+    /// The jump correction's weights (hold_midpoint; one placeholder entry without it).
+    static constexpr std::array<Scalar, (kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1)>
+        kJumpCoefficients = detail::jump_coefficients_of<Gains, Scalar, (kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1)>();
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
 
     /// history_sums = exponential: the outlet and input sums by the block recursion
@@ -208,7 +220,7 @@ public:
         if constexpr (kExponentialSums) {
             LawTables<Scalar> t = make_law_tables<Scalar>(kShape, kSpatialCoefficients.data(), nullptr, nullptr,
                                                           kImplicitGain, kOutputStage, make_sample_range<Scalar>(kSettings));
-            t.end_jump_gain = static_cast<Scalar>(end_jump_gain(kShape, Gains::g1.data()));
+            t.jump_coefficients = kJumpCoefficients.data();
             t.outlet_sums = &kOutletSums;
             t.input_sums = &kInputSums;
             return t;
@@ -216,7 +228,7 @@ public:
             LawTables<Scalar> t = make_law_tables(kShape, kSpatialCoefficients.data(), kOutletCoefficients.data(),
                                                   kInputCoefficients.data(), kImplicitGain, kOutputStage,
                                                   make_sample_range<Scalar>(kSettings));
-            t.end_jump_gain = static_cast<Scalar>(end_jump_gain(kShape, Gains::g1.data()));
+            t.jump_coefficients = kJumpCoefficients.data();
             return t;
         }
     }

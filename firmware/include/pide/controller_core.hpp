@@ -92,7 +92,10 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     std::size_t inlet_lag = 0;           ///< N: input lag entering the plant (lags N, N+1 give the half jump)
     std::size_t jump_stride = 0;         ///< q: jump-ring lags from one sensor to the next
     std::size_t jump_slots = 0;          ///< J > 0: the jump ring is used (0: it is not)
-    Scalar end_jump_gain = Scalar(0);    ///< (T/2) G(1,0)/D2: weight of the one-sided outlet sample at lag D2/T
+    std::size_t jump_end_lag = 0;        ///< (1 + D2)/T: jump lag of the outlet sample at lag D2/T
+    /// [jump_slots - jump_end_lag] weights of the half jumps at jump lags jump_end_lag + m
+    /// (the header's jump_correction: one-sided outlet values at the windows' ends)
+    const Scalar* jump_coefficients = nullptr;
     OutputStage<Scalar> output{};
     SampleRange<Scalar> sample_range{};            ///< read by step<true> only
     /// history_sums = exponential: the outlet and input sums by exponential_history.hpp
@@ -149,15 +152,9 @@ constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar*
         t.inlet_lag = shape.inlet_lag;
         t.jump_stride = shape.jump_stride;
         t.jump_slots = shape.jump_slots;
+        t.jump_end_lag = shape.jump_end_lag();
     }
     return t;
-}
-
-/// (T/2) G(1,0)/D2 from the g1 table (its last node is lag D2), for a shape with hold_midpoint.
-template <class TableScalar>
-constexpr double end_jump_gain(const LawShape& shape, const TableScalar* g1) {
-    if (shape.jump_slots == 0) return 0.0;
-    return 0.5 * shape.period_s * static_cast<double>(g1[shape.outlet.grid.node_count - 1]) / shape.state_delay_s;
 }
 
 template <class Scalar>
@@ -286,7 +283,8 @@ public:
         else
             ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
         Scalar sum = lanes_total(acc) + sums;
-        if (t.jump_slots > 0) sum += t.end_jump_gain * b.jump_history[jump_slot(jump_head_, t.jump_slots - 1, t.jump_slots)];
+        for (std::size_t m = t.jump_end_lag; m < t.jump_slots; ++m)
+            sum += t.jump_coefficients[m - t.jump_end_lag] * b.jump_history[jump_slot(jump_head_, m, t.jump_slots)];
         const Scalar command = sum * t.implicit_gain;
 
         const OutputStage<Scalar>& o = t.output;

@@ -130,9 +130,10 @@ struct GainsSettings {
 };
 
 enum class GainsTable : std::uint8_t {
-    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums
+    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums,
+    jump_correction
 };
-inline constexpr std::size_t kGainsTableCount = 9;
+inline constexpr std::size_t kGainsTableCount = 10;
 
 /// What a table is: a kernel sampled at the layout's nodes, a finished
 /// correction coefficient (state feedback with reconstruction), a finished
@@ -173,6 +174,10 @@ inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
     {GainsTable::input_history_sums, "input_history_sums", "input_history_words",
      "the input ring's coefficients as exponential sums per segment (pide/exponential_history.hpp)",
      "encoded words, or 0", TableGroup::history},
+    {GainsTable::jump_correction, "jump_correction", "jump_correction_count",
+     "weights of the inlet's half jumps at jump lags (1 + D2)/T + m: the outlet samples' one-sided values "
+     "at the ends of the source windows (hold_midpoint.hpp, jump_history.hpp)",
+     "R with hold_midpoint, or 0", TableGroup::correction},
 };
 
 /// Entries of each table, indexed by GainsTable.
@@ -227,6 +232,7 @@ constexpr TableLengths table_lengths(const GainsSettings& s) {
     n[GainsTable::j0] = shape.input.grid.node_count;
     n[GainsTable::spatial_correction] = shape.spatial_correction_length();
     n[GainsTable::outlet_correction] = shape.outlet_correction_length;
+    n[GainsTable::jump_correction] = shape.jump_correction_length();
     return n;
 }
 

@@ -24,7 +24,8 @@ struct has_current_format : std::false_type {};
 template <class Gains>
 struct has_current_format<Gains, std::void_t<decltype(Gains::feedback), decltype(Gains::k_y), decltype(Gains::k_u),
                                              decltype(Gains::outlet_jump_lag), decltype(Gains::history_sums),
-                                             decltype(Gains::outlet_history_sums), decltype(Gains::input_history_sums)>>
+                                             decltype(Gains::outlet_history_sums), decltype(Gains::input_history_sums),
+                                             decltype(Gains::jump_correction)>>
     : std::true_type {};
 
 template <class Gains>
@@ -68,7 +69,7 @@ constexpr TableLengths header_declared_lengths() {
         return TableLengths{{Gains::spatial_node_count, Gains::outlet_lag_count, Gains::input_lag_count,
                              Gains::spatial_correction_count, Gains::outlet_correction_count,
                              Gains::outlet_filter_count, Gains::input_filter_count, Gains::outlet_history_words,
-                             Gains::input_history_words}};
+                             Gains::input_history_words, Gains::jump_correction_count}};
     return TableLengths{};
 }
 
@@ -77,7 +78,8 @@ constexpr TableLengths header_stored_lengths() {
     if constexpr (has_current_format<Gains>::value)
         return TableLengths{{Gains::j1.size(), Gains::g1.size(), Gains::j0.size(), Gains::spatial_correction.size(),
                              Gains::outlet_correction.size(), Gains::k_y.size(), Gains::k_u.size(),
-                             Gains::outlet_history_sums.size(), Gains::input_history_sums.size()}};
+                             Gains::outlet_history_sums.size(), Gains::input_history_sums.size(),
+                             Gains::jump_correction.size()}};
     return TableLengths{};
 }
 
@@ -91,7 +93,7 @@ constexpr GainsCheck check_header() {
         const table_scalar_t<Gains>* const tables[kGainsTableCount] = {
             Gains::j1.data(), Gains::g1.data(), Gains::j0.data(), Gains::spatial_correction.data(),
             Gains::outlet_correction.data(), Gains::k_y.data(), Gains::k_u.data(),
-            Gains::outlet_history_sums.data(), Gains::input_history_sums.data()};
+            Gains::outlet_history_sums.data(), Gains::input_history_sums.data(), Gains::jump_correction.data()};
         return check_gains(settings, header_declared_lengths<Gains>(), header_stored_lengths<Gains>(), tables);
     } else {
         return check_gains_settings(settings);

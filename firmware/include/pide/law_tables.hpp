@@ -41,7 +41,7 @@ struct LawShape {
     // input's jumps (jump_history.hpp):
     std::size_t inlet_lag = 0;    ///< N = D1/T: the input lag that enters the plant now
     std::size_t jump_stride = 0;  ///< q = dy/T: periods a jump takes from one sensor to the next
-    std::size_t jump_slots = 0;   ///< J = (1 + D2)/T + 1 half jumps kept; 0 without hold_midpoint
+    std::size_t jump_slots = 0;   ///< J = (1 + D2)/T + R half jumps kept; 0 without hold_midpoint
 
     /// The header carries correction tables (finished coefficients added to the spatial and outlet ones).
     constexpr bool has_correction() const { return outlet_correction_length > 0; }
@@ -56,6 +56,10 @@ struct LawShape {
     constexpr std::size_t tap_count() const { return spatial_tap_count() + outlet_tap_count() + input_tap_count(); }
     /// Jump-history lag of the outlet sample's jump: (1 + D1)/T - N = 1/T (0 without hold_midpoint).
     constexpr std::size_t outlet_jump_history_lag() const { return jump_slots > 0 ? jump_stride * (sensor_count() - 1) : 0; }
+    /// Entries of the jump correction: the half jumps at jump lags (1 + D2)/T + m, m < R.
+    constexpr std::size_t jump_correction_length() const { return jump_slots > 0 ? spatial.factor : 0; }
+    /// Jump lag of the outlet sample at lag D2/T, the first the jump correction weighs.
+    constexpr std::size_t jump_end_lag() const { return jump_slots > 0 ? jump_slots - spatial.factor : 0; }
 };
 
 /// The periods in a length of time, when it is a whole number of them (to layout::kWholeTolerance), else 0.
@@ -105,7 +109,7 @@ constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std
             shape.outlet_correction_length = shape.outlet.history_length;
         shape.inlet_lag = whole_periods(input_delay_s, period_s);
         shape.jump_stride = shape.spatial.factor;
-        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + 1;
+        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + shape.spatial.factor;
     }
     return shape;
 }

@@ -188,6 +188,7 @@ const std::vector<double>& Generated::table(pide::GainsTable t) const {
     case pide::GainsTable::j0: return tables.j0;
     case pide::GainsTable::spatial_correction: return correction.spatial;
     case pide::GainsTable::outlet_correction: return correction.outlet;
+    case pide::GainsTable::jump_correction: return correction.jump;
     case pide::GainsTable::k_y: return filter.k_y;
     case pide::GainsTable::k_u: return filter.k_u;
     case pide::GainsTable::outlet_history_sums: return history.outlet;

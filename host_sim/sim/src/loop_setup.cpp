@@ -57,6 +57,7 @@ pide::RuntimeParameters runtime_parameters(const pide::gains::Generated& generat
     p.j0 = generated.tables.j0;
     p.spatial_correction = generated.correction.spatial;
     p.outlet_correction = generated.correction.outlet;
+    p.jump_correction = generated.correction.jump;
     p.k_y = generated.filter.k_y;
     p.k_u = generated.filter.k_u;
     p.outlet_history_sums = generated.history.outlet;

@@ -43,6 +43,7 @@ struct RuntimeParameters : GainsSettings {
     std::vector<double> k_u;  ///< outlet feedback: weights of U(t - l T), l = 0..L_u-1 (k_u[0] implicit)
     std::vector<double> outlet_history_sums;  ///< history_sums = exponential: encoded (pide/exponential_history.hpp)
     std::vector<double> input_history_sums;   ///< history_sums = exponential: encoded
+    std::vector<double> jump_correction;      ///< hold_midpoint: R weights of the half jumps (one-sided ends)
     std::uint32_t max_bad_outlet_steps = FaultPolicy<double>{}.max_bad_outlet_steps;
     double safe_output = 0.0;
 
@@ -50,7 +51,7 @@ struct RuntimeParameters : GainsSettings {
     const std::vector<double>& table(GainsTable t) const {
         const std::vector<double>* const all[kGainsTableCount] = {
             &j1, &g1, &j0, &spatial_correction, &outlet_correction, &k_y, &k_u, &outlet_history_sums,
-            &input_history_sums};
+            &input_history_sums, &jump_correction};
         return *all[static_cast<std::size_t>(t)];
     }
 };
@@ -81,9 +82,11 @@ public:
                                   input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
                                   make_output_stage<Scalar>(p), make_sample_range<Scalar>(p),
                                   p.feedback == Feedback::outlet ? p.outlet_jump_lag : 0);
-        if (p.feedback == Feedback::state) tables_.end_jump_gain = static_cast<Scalar>(end_jump_gain(shape_, p.g1.data()));
+        for (double w : p.jump_correction) jump_coefficients_.push_back(static_cast<Scalar>(w));
+        tables_.jump_coefficients = jump_coefficients_.data();
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
-                    all_representable(input_coefficients_) && std::isfinite(tables_.implicit_gain),
+                    all_representable(input_coefficients_) && all_representable(jump_coefficients_) &&
+                    std::isfinite(tables_.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
         if (p.history_sums == HistorySums::exponential) {
             outlet_sums_.decode(p.outlet_history_sums, outlet_coefficients_, shape_.outlet_tap_count());
@@ -205,7 +208,7 @@ private:
     }
 
     LawShape shape_;
-    std::vector<Scalar> spatial_coefficients_, outlet_coefficients_, input_coefficients_;
+    std::vector<Scalar> spatial_coefficients_, outlet_coefficients_, input_coefficients_, jump_coefficients_;
     std::vector<Scalar> sensor_history_, outlet_history_, input_history_, jump_history_;
     LawTables<Scalar> tables_{};
     ExponentialRing outlet_sums_, input_sums_;

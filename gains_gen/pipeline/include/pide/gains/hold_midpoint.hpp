@@ -137,7 +137,12 @@ void add_hold_midpoint(const LawShape& shape, const std::vector<double>& j1, con
     for (std::size_t lag = 1; lag < last; ++lag)
         tables.outlet[lag] +=
             period * detail::kernel_line(shape, j1_at, g1_at, 1.0 + static_cast<double>(lag) * period + shift);
-    if (parts.source) tables.outlet[last] += 0.5 * period * static_cast<double>(g1_at(0.0)) / d2;
+    // (c) on the one-sided value z + h of the sample leaving the history: its weight on z here,
+    // on h in the jump correction (jump lag (1 + D2)/T).
+    if (parts.source) {
+        tables.outlet[last] += 0.5 * period * static_cast<double>(g1_at(0.0)) / d2;
+        tables.jump[0] += 0.5 * period * static_cast<double>(g1_at(0.0)) / d2;
+    }
     tables.outlet[0] += spatial_outlet_coefficient(s, node_kernel.data()) - spatial_outlet_coefficient(s, j1.data());
 }
 

@@ -45,6 +45,7 @@ namespace pide::gains {
 struct SourceCorrectionTables {
     std::vector<double> spatial;  ///< [L_s * (M-1)], lag-major like the spatial coefficients
     std::vector<double> outlet;   ///< [L_c], outlet-history lags 0..L_c-1
+    std::vector<double> jump;     ///< [R] with hold_midpoint: half jumps at jump lags (1 + D2)/T + m
 };
 
 namespace detail {
@@ -92,6 +93,7 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
     if (!shape.has_correction()) return out;
     out.spatial.assign(shape.spatial_correction_length(), 0.0);
     out.outlet.assign(shape.outlet_correction_length, 0.0);
+    out.jump.assign(shape.jump_correction_length(), 0.0);
     if (!shape.source_correction) return out;
     const std::size_t sensors = s.sensor_count;
     const std::size_t intervals = spatial_interval_count(s);
@@ -120,6 +122,10 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
                     detail::add_at_lag(out.outlet, lag, 0.5 * h * weight * c(y_j + static_cast<double>(p) * h));
                     detail::add_at_lag(out.outlet, lag - 1.0, 0.5 * h * weight * c(y_j + static_cast<double>(p + 1) * h));
                 }
+                // The window's ends on their one-sided values: the older side z - h at lag D2/T,
+                // the newer z + h at lag D2/T + m (jump lags (1 + D2)/T and (1 + D2)/T + m).
+                out.jump[0] -= 0.5 * h * weight * c(y_j + offset);
+                out.jump[m] += 0.5 * h * weight * c_j;
             } else {
                 detail::add_at_lag(out.outlet, state_delay_periods + node_lag, half * c_j);
             }
