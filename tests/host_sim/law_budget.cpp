@@ -196,8 +196,24 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     const bool means = tables.jump_slots > 0;
     // The past input is continuous (pide::PastInput::continuous): no half jumps before U_0.
     const auto half_jump = [&](long m) {
-        return means && m - n_lag >= 0 ? 0.5 * (applied_at(m - n_lag) - applied_at(m - n_lag - 1)) : 0.0;
+        return means && (variant.past_held || m - n_lag >= 0) ? 0.5 * (applied_at(m - n_lag) - applied_at(m - n_lag - 1))
+                                                              : 0.0;
     };
+    // The coefficients of the copy: the controller's, or with one part reverted.
+    const pide::LawShape shape = controller.shape();
+    std::vector<double> input_coefficients(tables.input_coefficients, tables.input_coefficients + tables.input_tap_count);
+    double implicit_gain = tables.implicit_gain;
+    if (variant.rule_input) {
+        for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
+            input_coefficients[l - 1] = pide::delay_coefficient(shape.input, period, 1.0, parameters.j0.data(), l);
+        implicit_gain = 1.0 / (1.0 - pide::delay_coefficient(shape.input, period, 1.0, parameters.j0.data(), 0));
+    }
+    std::vector<double> jump_coefficients(tables.jump_coefficients,
+                                          tables.jump_coefficients + (tables.jump_slots - tables.jump_end_lag));
+    if (variant.no_window_ends && !jump_coefficients.empty()) {
+        std::fill(jump_coefficients.begin(), jump_coefficients.end(), 0.0);
+        jump_coefficients[0] = 0.5 * period * generated.solve.solution.g1(0.0) / d2;  // the source increment's (c)
+    }
     const auto outlet_mean_at = [&](long m) {
         if (m >= 0) return outlet_means[static_cast<std::size_t>(m)];
         return spec.initial.outlet_history(static_cast<double>(m) * period) - half_jump(m - static_cast<long>(sensors - 1) * stride);
@@ -227,10 +243,10 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         for (std::size_t l = 0; l < tables.outlet_tap_count; ++l)
             outlet_sum += tables.outlet_coefficients[l] * outlet_mean_at(kk - static_cast<long>(l));
         for (std::size_t m = tables.jump_end_lag; m < tables.jump_slots; ++m)
-            outlet_sum += tables.jump_coefficients[m - tables.jump_end_lag] * half_jump(kk - static_cast<long>(m));
+            outlet_sum += jump_coefficients[m - tables.jump_end_lag] * half_jump(kk - static_cast<long>(m));
         double input_sum = 0.0;
         for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
-            input_sum += tables.input_coefficients[l - 1] * applied_at(kk - static_cast<long>(l));
+            input_sum += input_coefficients[l - 1] * applied_at(kk - static_cast<long>(l));
 
         // Exact terms.
         const bool mid = record_terms || variant.spatial == Term::exact_mid || variant.outlet == Term::exact_mid;
@@ -276,12 +292,13 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         }
         double u_k = 0.0;
         if (variant.input == Term::sampled)
-            u_k = tables.implicit_gain * (spatial + outlet_sum + input_sum);
+            u_k = implicit_gain * (spatial + outlet_sum + input_sum);
         else if (variant.input == Term::exact_now)
             u_k = spatial + outlet_sum + input_now;
         else
             u_k = (spatial + outlet_sum + input_mid_rest) / (1.0 - weights.input_mid_implicit);
-        if (variant.spatial == Term::sampled && variant.outlet == Term::sampled && variant.input == Term::sampled)
+        if (!variant.reverts_a_part() && variant.spatial == Term::sampled && variant.outlet == Term::sampled &&
+            variant.input == Term::sampled)
         {  // the loop applies the controller's U, so that both keep the same input history
             const double from_controller = controller.step(samples.data());
             copy_error = std::max(copy_error, std::fabs(from_controller - u_k));
@@ -289,7 +306,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         }
         if (record_terms) {
             terms.applied = u_k;
-            terms.input = input_sum + (1.0 - 1.0 / tables.implicit_gain) * u_k;
+            terms.input = input_sum + (1.0 - 1.0 / implicit_gain) * u_k;
             terms.input_now = input_now;
             terms.input_mid = input_mid_rest + weights.input_mid_implicit * u_k;
             run.terms.push_back(terms);

@@ -9,7 +9,8 @@
 // sampled:   U_k = g (A_s + A_o + A_i + E), the controller's sums in double:
 //            A_s over the sensor rows of means z, A_o over the outlet means plus
 //            E = sum_m w_m h (the jump correction: one-sided ends), A_i over U_{k-1}, U_{k-2}, ...,
-//            g = 1/(1 - c_0) (controller_core.hpp; checked against it to 1e-12)
+//            g = 1/(1 - c_0) (controller_core.hpp; checked against it to 1e-12), or with
+//            one part of the hold-midpoint law reverted (Variant's flags)
 // exact_now: the term at t_k (I: the held input over [t_k - D1, t_k), no lag 0)
 // exact_mid: the term at t_k + T/2, the middle of the hold (S, O: the plant advanced by
 //            T/2 with the inputs already applied, which is all it needs since D1 > T/2;
@@ -41,6 +42,12 @@ struct Variant {
     Term spatial = Term::sampled;
     Term outlet = Term::sampled;
     Term input = Term::sampled;
+    // Parts of the sampled law reverted in the copy (hold_midpoint, docs/numerics.md section 8):
+    bool past_held = false;         ///< the continuous past read as held (half differences of its samples)
+    bool rule_input = false;        ///< the input term on the configuration's rule instead of the hold's cells
+    bool no_window_ends = false;    ///< the source windows' ends on means (jump correction: (c) only)
+
+    bool reverts_a_part() const { return past_held || rule_input || no_window_ends; }
 };
 
 /// Every term of one step, sampled and exact (run_budget with record_terms).

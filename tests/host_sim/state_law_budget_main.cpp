@@ -37,6 +37,9 @@ const std::vector<Row>& rows() {
         {"I exact at t_k + T/2", {Term::sampled, Term::sampled, Term::exact_mid}},
         {"S + O exact at t_k + T/2", {Term::exact_mid, Term::exact_mid, Term::sampled}},
         {"S + O + I exact at t_k + T/2", {Term::exact_mid, Term::exact_mid, Term::exact_mid}},
+        {"the law, its continuous past read as held", {Term::sampled, Term::sampled, Term::sampled, true}},
+        {"the law, its input term on the rule", {Term::sampled, Term::sampled, Term::sampled, false, true}},
+        {"the law, the windows' ends on means", {Term::sampled, Term::sampled, Term::sampled, false, false, true}},
     };
     return all;
 }

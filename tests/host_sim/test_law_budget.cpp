@@ -25,7 +25,9 @@ double m1(const pide::gains::Config& config, const Variant& v) {
     const BudgetRun run = run_budget(config, v);
     MESSAGE(config.source_path << " T = " << config.period_s << ", M = " << config.sensor_count << ", S "
                                << term_name(v.spatial) << ", O " << term_name(v.outlet) << ", I "
-                               << term_name(v.input) << ": m1 = " << run.m1);
+                               << term_name(v.input) << (v.past_held ? ", past read as held" : "")
+                               << (v.rule_input ? ", input on the rule" : "")
+                               << (v.no_window_ends ? ", windows' ends on means" : "") << ": m1 = " << run.m1);
     return run.m1;
 }
 
@@ -57,4 +59,19 @@ TEST_CASE("law budget: exact terms at t_k + T/2 give a second-order loop, at t_k
     CHECK(mid_ratio >= 3.2);  // 3.5 measured
     CHECK(now_ratio >= 1.6);  // 2.0 measured
     CHECK(now_ratio <= 2.5);
+}
+
+TEST_CASE("law budget: reverting any one part of the hold-midpoint law raises m1 at least twofold") {
+    // T = 0.005: P4 with two fine nodes per sensor gap (M = 101) for the windows' ends, with one
+    // sensor per period (M = 201) for the past and the input's cells; P5 for the input's cells.
+    const pide::gains::Config recon = config_at("plant_p4_t010.conf", 0.005, 101);
+    const pide::gains::Config point = config_at("plant_p4_t010.conf", 0.005, 201);
+    const pide::gains::Config p5 = config_at("plant_p5_t010.conf", 0.005, 201);
+    Variant past, rule, ends;
+    past.past_held = true;
+    rule.rule_input = true;
+    ends.no_window_ends = true;
+    CHECK(m1(recon, ends) >= 2.0 * m1(recon, {}));  // 2.2e-3 / 2.9e-4 measured
+    CHECK(m1(point, past) >= 2.0 * m1(point, {}));  // 7.7e-4 / 2.9e-4 (with the rule's input 2.7e-4)
+    CHECK(m1(p5, rule) >= 2.0 * m1(p5, {}));        // 1.3e-3 / 5.2e-4
 }
