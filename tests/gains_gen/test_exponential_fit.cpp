@@ -155,6 +155,7 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
     p.j0 = pide::gains::as_stored(config, generated.tables.j0);
     p.spatial_correction = pide::gains::as_stored(config, generated.correction.spatial);
     p.outlet_correction = pide::gains::as_stored(config, generated.correction.outlet);
+    p.jump_correction = pide::gains::as_stored(config, generated.correction.jump);
     p.outlet_history_sums = generated.history.outlet;
     p.input_history_sums = generated.history.input;
     const pide::RuntimeController<double> controller(p);

@@ -79,8 +79,9 @@ namespace pide {
 /// (2: the source-correction tables; 3: generator_version, the feedback kind and
 /// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
 /// jump-corrected outlet samples; 5: hold_midpoint, correction tables without
-/// reconstruction; 6: history_sums and the two history-sum tables).
-inline constexpr std::uint32_t kGainsFormatVersion = 6;
+/// reconstruction; 6: history_sums and the two history-sum tables; 7: with
+/// hold_midpoint, the input term on the hold cells, law_tables.hpp input_coefficient).
+inline constexpr std::uint32_t kGainsFormatVersion = 7;
 
 /// How the outlet and input history sums are evaluated: dot products over the
 /// rings, or sums of exponentials by a block recursion (pide/exponential_history.hpp).
@@ -129,9 +130,10 @@ struct GainsSettings {
 };
 
 enum class GainsTable : std::uint8_t {
-    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums
+    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums,
+    jump_correction
 };
-inline constexpr std::size_t kGainsTableCount = 9;
+inline constexpr std::size_t kGainsTableCount = 10;
 
 /// What a table is: a kernel sampled at the layout's nodes, a finished
 /// correction coefficient (state feedback with reconstruction), a finished
@@ -172,6 +174,10 @@ inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
     {GainsTable::input_history_sums, "input_history_sums", "input_history_words",
      "the input ring's coefficients as exponential sums per segment (pide/exponential_history.hpp)",
      "encoded words, or 0", TableGroup::history},
+    {GainsTable::jump_correction, "jump_correction", "jump_correction_count",
+     "weights of the inlet's half jumps at jump lags (1 + D2)/T + m: the outlet samples' one-sided values "
+     "at the ends of the source windows (hold_midpoint.hpp, jump_history.hpp)",
+     "R with hold_midpoint, or 0", TableGroup::correction},
 };
 
 /// Entries of each table, indexed by GainsTable.
@@ -226,6 +232,7 @@ constexpr TableLengths table_lengths(const GainsSettings& s) {
     n[GainsTable::j0] = shape.input.grid.node_count;
     n[GainsTable::spatial_correction] = shape.spatial_correction_length();
     n[GainsTable::outlet_correction] = shape.outlet_correction_length;
+    n[GainsTable::jump_correction] = shape.jump_correction_length();
     return n;
 }
 

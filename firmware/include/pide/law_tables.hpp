@@ -12,7 +12,8 @@
 // to s and o: the source-term correction of the reconstruction
 // (source_correction.hpp) and the hold-midpoint correction, which evaluates
 // the spatial and outlet terms on the state at t_k + T/2
-// (hold_midpoint.hpp). The outlet history is long enough for the lags they
+// (hold_midpoint.hpp), whose input term integrates the held staircase over its
+// cells at t_k + T/2 (input_coefficient). The outlet history is long enough for the lags they
 // read (L_o = max(outlet quadrature history, correction length)). The lag-0 input term is solved exactly: U_k = A / (1 - c_0), so only
 // implicit_gain = 1/(1 - c_0) is stored, and the input table starts at lag 1.
 //
@@ -40,7 +41,7 @@ struct LawShape {
     // input's jumps (jump_history.hpp):
     std::size_t inlet_lag = 0;    ///< N = D1/T: the input lag that enters the plant now
     std::size_t jump_stride = 0;  ///< q = dy/T: periods a jump takes from one sensor to the next
-    std::size_t jump_slots = 0;   ///< J = (1 + D2)/T + 1 half jumps kept; 0 without hold_midpoint
+    std::size_t jump_slots = 0;   ///< J = (1 + D2)/T + R half jumps kept; 0 without hold_midpoint
 
     /// The header carries correction tables (finished coefficients added to the spatial and outlet ones).
     constexpr bool has_correction() const { return outlet_correction_length > 0; }
@@ -55,6 +56,10 @@ struct LawShape {
     constexpr std::size_t tap_count() const { return spatial_tap_count() + outlet_tap_count() + input_tap_count(); }
     /// Jump-history lag of the outlet sample's jump: (1 + D1)/T - N = 1/T (0 without hold_midpoint).
     constexpr std::size_t outlet_jump_history_lag() const { return jump_slots > 0 ? jump_stride * (sensor_count() - 1) : 0; }
+    /// Entries of the jump correction: the half jumps at jump lags (1 + D2)/T + m, m < R.
+    constexpr std::size_t jump_correction_length() const { return jump_slots > 0 ? spatial.factor : 0; }
+    /// Jump lag of the outlet sample at lag D2/T, the first the jump correction weighs.
+    constexpr std::size_t jump_end_lag() const { return jump_slots > 0 ? jump_slots - spatial.factor : 0; }
 };
 
 /// The periods in a length of time, when it is a whole number of them (to layout::kWholeTolerance), else 0.
@@ -104,7 +109,7 @@ constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std
             shape.outlet_correction_length = shape.outlet.history_length;
         shape.inlet_lag = whole_periods(input_delay_s, period_s);
         shape.jump_stride = shape.spatial.factor;
-        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + 1;
+        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + shape.spatial.factor;
     }
     return shape;
 }
@@ -161,17 +166,36 @@ constexpr void build_outlet_coefficients(const LawShape& shape, const TableScala
     }
 }
 
+/// c_l of the input term. With hold_midpoint, the integral over the hold cells at t_k + T/2:
+/// U_{k-l} is held over lags [(l - 1/2) T, (l + 1/2) T], cut to [0, T/2] at l = 0 and to
+/// [D1 - T/2, D1] at l = N, each cell integrated from the samples K_m = J(m T/D1, 0) of J(., 0),
+///     T (K_{l-1} + 22 K_l + K_{l+1}) / 24,   T (8 K_0 + 5 K_1 - K_2) / 24 (and mirrored at l = N),
+/// exact for cubic (half cells: quadratic) K, so the staircase the hold makes is integrated with
+/// no end effect when a large step of it meets an end of the window (N = 1: linear, (3 K_0 + K_1) T/8).
+/// Else delay_coefficient with the configuration's rule.
+template <class TableScalar>
+constexpr double input_coefficient(const LawShape& shape, const TableScalar* j0, std::size_t lag) {
+    if (!shape.hold_midpoint) return delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag);
+    const std::size_t n = shape.input.grid.whole_lags;
+    const auto k = [&](std::size_t m) { return static_cast<double>(j0[m]); };
+    const double t = shape.period_s;
+    if (n == 1) return lag == 0 ? t * (3.0 * k(0) + k(1)) / 8.0 : t * (k(0) + 3.0 * k(1)) / 8.0;
+    if (lag == 0) return t * (8.0 * k(0) + 5.0 * k(1) - k(2)) / 24.0;
+    if (lag == n) return t * (8.0 * k(n) + 5.0 * k(n - 1) - k(n - 2)) / 24.0;
+    return t * (k(lag - 1) + 22.0 * k(lag) + k(lag + 1)) / 24.0;
+}
+
 /// out[l-1] = c_l, l = 1..input_tap_count(); j0 has input node_count entries.
 template <class Scalar, class TableScalar>
 constexpr void build_input_coefficients(const LawShape& shape, const TableScalar* j0, Scalar* out) {
     for (std::size_t lag = 1; lag <= shape.input_tap_count(); ++lag)
-        out[lag - 1] = static_cast<Scalar>(delay_coefficient(shape.input, shape.period_s, 1.0, j0, lag));
+        out[lag - 1] = static_cast<Scalar>(input_coefficient(shape, j0, lag));
 }
 
 /// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution).
 template <class TableScalar>
 constexpr double implicit_input_factor(const LawShape& shape, const TableScalar* j0) {
-    return 1.0 - delay_coefficient(shape.input, shape.period_s, 1.0, j0, 0);
+    return 1.0 - input_coefficient(shape, j0, 0);
 }
 
 /// 1 / (1 - c_0): the exact solution of the implicit lag-0 input term.
