@@ -189,8 +189,12 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     std::vector<double> applied;
     std::vector<std::vector<double>> rows;
     std::vector<double> outlet_means;
+    // Before step 0 the controller holds each period's mean of the continuous past (PastInput::continuous).
     const auto applied_at = [&](long m) {
-        return m >= 0 ? applied[static_cast<std::size_t>(m)] : spec.initial.input_history(static_cast<double>(m) * period);
+        if (m >= 0) return applied[static_cast<std::size_t>(m)];
+        if (variant.past_held) return spec.initial.input_history(static_cast<double>(m) * period);
+        return 0.5 * (spec.initial.input_history(static_cast<double>(m) * period) +
+                      spec.initial.input_history(static_cast<double>(m + 1) * period));
     };
     const long n_lag = static_cast<long>(tables.inlet_lag), stride = static_cast<long>(tables.jump_stride);
     const bool means = tables.jump_slots > 0;

@@ -120,6 +120,6 @@ TEST_CASE("hold_midpoint: m1 falls at least threefold when T and the sensor spac
     // Paper case (i) at T = dy = 0.02 and 0.01; the plain law halves (first order).
     const double coarse = m1(plant_config("case_i_t010.conf", 0.02, 51, true), {});
     const double fine = m1(plant_config("case_i_t010.conf", 0.01, 101, true), {});
-    CHECK(coarse >= 3.5 * fine);  // 6.1e-4 / 1.5e-4 measured
-    CHECK(fine <= 2e-4);
+    CHECK(coarse >= 3.5 * fine);  // 2.3e-4 / 5.7e-5 measured
+    CHECK(fine <= 1e-4);
 }

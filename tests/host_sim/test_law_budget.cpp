@@ -25,9 +25,9 @@ double m1(const pide::gains::Config& config, const Variant& v) {
     const BudgetRun run = run_budget(config, v);
     MESSAGE(config.source_path << " T = " << config.period_s << ", M = " << config.sensor_count << ", S "
                                << term_name(v.spatial) << ", O " << term_name(v.outlet) << ", I "
-                               << term_name(v.input) << (v.past_held ? ", past read as held" : "")
-                               << (v.rule_input ? ", input on the rule" : "")
-                               << (v.no_window_ends ? ", windows' ends on means" : "") << ": m1 = " << run.m1);
+                               << term_name(v.input) << std::string(v.past_held ? ", past read as held" : "")
+                               << std::string(v.rule_input ? ", input on the rule" : "")
+                               << std::string(v.no_window_ends ? ", windows' ends on means" : "") << ": m1 = " << run.m1);
     return run.m1;
 }
 
@@ -72,6 +72,6 @@ TEST_CASE("law budget: reverting any one part of the hold-midpoint law raises m1
     rule.rule_input = true;
     ends.no_window_ends = true;
     CHECK(m1(recon, ends) >= 2.0 * m1(recon, {}));  // 2.2e-3 / 2.9e-4 measured
-    CHECK(m1(point, past) >= 2.0 * m1(point, {}));  // 7.7e-4 / 2.9e-4 (with the rule's input 2.7e-4)
-    CHECK(m1(p5, rule) >= 2.0 * m1(p5, {}));        // 1.3e-3 / 5.2e-4
+    CHECK(m1(point, past) >= 2.0 * m1(point, {}));  // 8.2e-4 / 2.8e-4
+    CHECK(m1(p5, rule) >= 2.0 * m1(p5, {}));        // 1.3e-3 / 2.0e-4
 }

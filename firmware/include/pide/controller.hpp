@@ -205,6 +205,8 @@ public:
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
     /// l = 1..kInputTapCount; outlet_at_lag(l) = u(1, t_0 - l T), l = 1..kOutletTapCount-1.
+    /// past: held (the default) or continuous (no held steps; input_at_lag(0) = U(t_0) is asked
+    /// too): ControllerCore::preload.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
         core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag, past);

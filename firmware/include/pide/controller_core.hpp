@@ -189,7 +189,9 @@ public:
     /// as the input the caller gives, 0 where it is unknown (no jump there). With the jump
     /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J. With
     /// PastInput::continuous every half jump of the past is 0, the stored ones and those the
-    /// next N (jump ring) or M (outlet ring) steps would take from the preloaded input.
+    /// next N (jump ring) or M (outlet ring) steps would take from the preloaded input; the input
+    /// ring holds the mean of each period of the past, the trapezoid of input_at_lag(l) and
+    /// input_at_lag(l - 1) (input_at_lag(0) = U(t_0), asked only then), and last_applied() is U(t_0).
     template <class InputAtLag, class OutletAtLag>
     void preload(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, InputAtLag&& input_at_lag,
                  OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
@@ -199,9 +201,16 @@ public:
                         : Scalar(0);
         };
         input_head_ = 0;
-        for (std::size_t l = 1; l <= t.input_tap_count; ++l) b.input_history[l - 1] = finite_or_zero(input_at_lag(l));
+        // A held past is its samples; a continuous one holds each period's mean, (U(lag l) + U(lag l - 1))/2.
+        Scalar newer = held ? Scalar(0) : finite_or_zero(input_at_lag(std::size_t{0}));
+        applied_ = newer;
+        for (std::size_t l = 1; l <= t.input_tap_count; ++l) {
+            const Scalar sample = finite_or_zero(input_at_lag(l));
+            b.input_history[l - 1] = held ? sample : Scalar(0.5) * sample + Scalar(0.5) * newer;
+            newer = sample;
+        }
         ring_refresh_mirror(b.input_history, t.input_tap_count);
-        applied_ = b.input_history[0];
+        if (held) applied_ = b.input_history[0];
         // The next push writes lag 0 at slot outlet_tap_count-1; lag l then sits at slot l-1.
         outlet_head_ = 0;
         const std::size_t m = t.outlet_jump_lag;

@@ -145,7 +145,8 @@ public:
     /// input at lags l + M and l + M + 1, so input_at_lag is also called past the input
     /// ring, up to lag kOutletTapCount + M. Lags whose past is unknown may be given as 0:
     /// the past is then taken as that input (an unknown stretch of zeros has no jumps), as
-    /// the observer the filters stand for would take it.
+    /// the observer the filters stand for would take it. past: held (the default) or continuous
+    /// (no held steps; input_at_lag(0) = U(t_0) is asked too): ControllerCore::preload.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
         core_.preload(law_tables(), buffers(), input_at_lag, outlet_at_lag, past);

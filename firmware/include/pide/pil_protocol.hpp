@@ -8,7 +8,8 @@
 //   target -> host                                     host -> target
 //   'H' u32 version, u64 config_digest, u32 sensors,
 //       u32 scalar bytes, f64 ticks per instruction   (hello, once)
-//   'Q' u8 history (0 input, 1 outlet), u32 lag        'A' f64 value        (preload, any number)
+//   'Q' u8 history (0 input, 1 outlet), u32 lag        'A' f64 value        (preload, any number;
+//                                                                            input lag 0 = U(t_0))
 //   'Q' u8 2 (the past input), u32 0                   'A' f64 0 held, 1 continuous (first)
 //   'R'                                                (preload done)
 //                                                      'S' u32 step, f64 sample[sensors]

@@ -129,9 +129,11 @@ void PilTarget::preload(const std::function<double(std::size_t)>& input_at_lag,
         read_exact(request + 1, sizeof request - 1, "a preload request");
         const std::uint32_t lag = pil::get_u32(request + 2);
         const bool past_request = request[1] == pil::kPastInput;
-        if (request[1] > pil::kPastInput || past_request != (lag == 0))
+        const bool valid = request[1] == pil::kInputHistory || (request[1] == pil::kOutletHistory && lag >= 1) ||
+                           (past_request && lag == 0);
+        if (!valid)
             fail("a preload request for history " + std::to_string(request[1]) + " at lag " + std::to_string(lag) +
-                     " (history 0 or 1 with lag >= 1, or 2 with lag 0, expected)", request, sizeof request);
+                     " (history 0 with any lag, 1 with lag >= 1, or 2 with lag 0, expected)", request, sizeof request);
         const double value = past_request ? (past == pide::PastInput::continuous ? 1.0 : 0.0)
                              : request[1] == pil::kInputHistory ? input_at_lag(lag)
                                                                 : outlet_at_lag(lag);
