@@ -18,10 +18,11 @@
 // and half a period later the cell upstream of node m has moved onto it, so
 //
 //     U_state(t_k + T/2) = T sum_{m < L_x} Jx(eta_m + T/2) z_m                  (a)
-//                        + (T/2) T sum_{m < 1/T} a(eta_m) z_m                    (b)
+//                        + (T/2) T sum'_{m <= 1/T} a(eta_m) z_m                  (b)
 //                        + (T/2) G(1,0)/D2 u(1, t_k - D2)                        (c)
 //                        + O(T^2),                          L_x = (1 + D2)/T,
 //
+// (sum': the trapezoid over the field, half weight at m = 0 and at the outlet sample m = 1/T),
 // with the source S(x, t) = c(x) u(1, t - D2) + \int_x^1 f(x, th) u(th, t) dth
 // integrated over the half period along the characteristics:
 // (T/2) \int J(1, y) S(y, t) dy, a(th) = \int_0^th J(1, y) f(y, th) dy and
