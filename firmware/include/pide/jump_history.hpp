@@ -10,8 +10,10 @@
 //
 // h_m being the half jump that entered the inlet at t_m. The outlet sample is
 // sensor M-1 (lag (M-1) q = 1/T). The ring keeps h over lags 0..J-1,
-// J = (1 + D2)/T + 1, so that the outlet sample leaving the law's outlet
-// history (lag D2/T) can be read on its one-sided value, z + h at lag J-1.
+// J = (1 + D2)/T + R, so that the outlet samples at lags D2/T .. D2/T + R - 1
+// (the end of the law's outlet history and of the reconstruction's source
+// windows) can be read on their one-sided values, z +- h at jump lags
+// (1 + D2)/T + m (the header's jump_correction weighs them).
 //
 //     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
 //
