@@ -131,6 +131,88 @@ double exact_outlet(const ExactWeights& w, const OutletRecord& record, const Out
     return sum;
 }
 
+/// The controller's law in double on its own records of samples and inputs (absolute step
+/// indices; before step 0: the preload, sensor rows primed with step 0's), or with one part
+/// of the hold-midpoint law reverted (Variant).
+class SampledLaw {
+public:
+    SampledLaw(const pide::LawTables<double>& t, const pide::LawShape& shape, const Variant& v,
+               const InitialState& initial, double period_s, const std::vector<double>& j0, double end_gain)
+        : t_(t), variant_(v), initial_(initial), period_s_(period_s), sensors_(shape.sensor_count()),
+          input_(t.input_coefficients, t.input_coefficients + t.input_tap_count), implicit_gain_(t.implicit_gain),
+          jumps_(t.jump_coefficients, t.jump_coefficients + (t.jump_slots - t.jump_end_lag)) {
+        if (v.rule_input) {
+            for (std::size_t l = 1; l <= t.input_tap_count; ++l)
+                input_[l - 1] = pide::delay_coefficient(shape.input, period_s, 1.0, j0.data(), l);
+            implicit_gain_ = 1.0 / (1.0 - pide::delay_coefficient(shape.input, period_s, 1.0, j0.data(), 0));
+        }
+        if (v.no_window_ends && !jumps_.empty()) {
+            std::fill(jumps_.begin(), jumps_.end(), 0.0);
+            jumps_[0] = end_gain;  // the source increment's (c) alone
+        }
+    }
+
+    struct Sums {
+        double spatial = 0.0, outlet = 0.0, input = 0.0;  ///< A_s, A_o + E, A_i
+    };
+
+    /// Records step k's samples (k = the steps recorded so far) and returns its sums.
+    Sums take(const std::vector<double>& samples) {
+        const long k = static_cast<long>(rows_.size());
+        const std::size_t width = t_.sensor_row_width;
+        std::vector<double> row(width);
+        for (std::size_t j = 0; j < width; ++j) row[j] = samples[j] - half_jump(k - static_cast<long>(j * t_.jump_stride));
+        rows_.push_back(row);
+        outlet_means_.push_back(samples.back() - half_jump(k - outlet_jump_lag()));
+        Sums sums;
+        for (std::size_t l = 0; l < t_.sensor_row_count; ++l) {
+            const std::vector<double>& r = rows_[static_cast<std::size_t>(std::max(k - static_cast<long>(l), 0L))];
+            for (std::size_t j = 0; j < width; ++j) sums.spatial += t_.spatial_coefficients[l * width + j] * r[j];
+        }
+        for (std::size_t l = 0; l < t_.outlet_tap_count; ++l)
+            sums.outlet += t_.outlet_coefficients[l] * outlet_mean_at(k - static_cast<long>(l));
+        for (std::size_t m = t_.jump_end_lag; m < t_.jump_slots; ++m)
+            sums.outlet += jumps_[m - t_.jump_end_lag] * half_jump(k - static_cast<long>(m));
+        for (std::size_t l = 1; l <= t_.input_tap_count; ++l)
+            sums.input += input_[l - 1] * applied_at(k - static_cast<long>(l));
+        return sums;
+    }
+    void push_applied(double u) { applied_.push_back(u); }
+    double implicit_gain() const { return implicit_gain_; }
+
+    /// U_m; before step 0 the mean of each period of the continuous past (PastInput::continuous),
+    /// or its samples when the past is read as held.
+    double applied_at(long m) const {
+        if (m >= 0) return applied_[static_cast<std::size_t>(m)];
+        const double at = initial_.input_history(static_cast<double>(m) * period_s_);
+        return variant_.past_held ? at : 0.5 * (at + initial_.input_history(static_cast<double>(m + 1) * period_s_));
+    }
+
+private:
+    long outlet_jump_lag() const { return static_cast<long>((sensors_ - 1) * t_.jump_stride); }
+    /// The half jump that entered the inlet at step m (none before U_0 from a continuous past).
+    double half_jump(long m) const {
+        const long n = static_cast<long>(t_.inlet_lag);
+        if (t_.jump_slots == 0 || (!variant_.past_held && m - n < 0)) return 0.0;
+        return 0.5 * (applied_at(m - n) - applied_at(m - n - 1));
+    }
+    double outlet_mean_at(long m) const {
+        if (m >= 0) return outlet_means_[static_cast<std::size_t>(m)];
+        return initial_.outlet_history(static_cast<double>(m) * period_s_) - half_jump(m - outlet_jump_lag());
+    }
+
+    const pide::LawTables<double>& t_;
+    Variant variant_;
+    InitialState initial_;
+    double period_s_;
+    std::size_t sensors_;
+    std::vector<double> input_;
+    double implicit_gain_;
+    std::vector<double> jumps_;
+    std::vector<std::vector<double>> rows_;
+    std::vector<double> outlet_means_, applied_;
+};
+
 }  // namespace
 
 std::string term_name(Term term) {
@@ -182,46 +264,10 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     OutletRecord outlet;
     outlet.add(plant);
 
-    // The controller's law in double, on its own histories (absolute step indices; the past before
-    // step 0 is the preload: U(-l T), u(1, -l T), sensor rows primed with step 0's).
     preload_histories(controller, spec.initial, period);
-    const std::size_t sensors = config.sensor_count, width = tables.sensor_row_width;
-    std::vector<double> applied;
-    std::vector<std::vector<double>> rows;
-    std::vector<double> outlet_means;
-    // Before step 0 the controller holds each period's mean of the continuous past (PastInput::continuous).
-    const auto applied_at = [&](long m) {
-        if (m >= 0) return applied[static_cast<std::size_t>(m)];
-        if (variant.past_held) return spec.initial.input_history(static_cast<double>(m) * period);
-        return 0.5 * (spec.initial.input_history(static_cast<double>(m) * period) +
-                      spec.initial.input_history(static_cast<double>(m + 1) * period));
-    };
-    const long n_lag = static_cast<long>(tables.inlet_lag), stride = static_cast<long>(tables.jump_stride);
-    const bool means = tables.jump_slots > 0;
-    // The past input is continuous (pide::PastInput::continuous): no half jumps before U_0.
-    const auto half_jump = [&](long m) {
-        return means && (variant.past_held || m - n_lag >= 0) ? 0.5 * (applied_at(m - n_lag) - applied_at(m - n_lag - 1))
-                                                              : 0.0;
-    };
-    // The coefficients of the copy: the controller's, or with one part reverted.
-    const pide::LawShape shape = controller.shape();
-    std::vector<double> input_coefficients(tables.input_coefficients, tables.input_coefficients + tables.input_tap_count);
-    double implicit_gain = tables.implicit_gain;
-    if (variant.rule_input) {
-        for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
-            input_coefficients[l - 1] = pide::delay_coefficient(shape.input, period, 1.0, parameters.j0.data(), l);
-        implicit_gain = 1.0 / (1.0 - pide::delay_coefficient(shape.input, period, 1.0, parameters.j0.data(), 0));
-    }
-    std::vector<double> jump_coefficients(tables.jump_coefficients,
-                                          tables.jump_coefficients + (tables.jump_slots - tables.jump_end_lag));
-    if (variant.no_window_ends && !jump_coefficients.empty()) {
-        std::fill(jump_coefficients.begin(), jump_coefficients.end(), 0.0);
-        jump_coefficients[0] = 0.5 * period * generated.solve.solution.g1(0.0) / d2;  // the source increment's (c)
-    }
-    const auto outlet_mean_at = [&](long m) {
-        if (m >= 0) return outlet_means[static_cast<std::size_t>(m)];
-        return spec.initial.outlet_history(static_cast<double>(m) * period) - half_jump(m - static_cast<long>(sensors - 1) * stride);
-    };
+    SampledLaw law(tables, controller.shape(), variant, spec.initial, period, parameters.j0,
+                   0.5 * period * generated.solve.solution.g1(0.0) / d2);
+    const std::size_t sensors = config.sensor_count;
 
     BudgetRun run;
     const std::size_t steps = static_cast<std::size_t>(std::floor(t_end_s / period + 1e-9)) + 1;
@@ -233,24 +279,9 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         const long kk = static_cast<long>(k);
         const double t_k = static_cast<double>(k) * period;
         read_sensors(plant, samples);
-        // Sampled terms.
-        std::vector<double> row(width);
-        for (std::size_t j = 0; j < width; ++j) row[j] = samples[j] - half_jump(kk - static_cast<long>(j) * stride);
-        rows.push_back(row);
-        outlet_means.push_back(samples.back() - half_jump(kk - static_cast<long>(sensors - 1) * stride));
-        double spatial = 0.0;
-        for (std::size_t l = 0; l < tables.sensor_row_count; ++l) {
-            const std::vector<double>& r = rows[l <= k ? k - l : 0];
-            for (std::size_t j = 0; j < width; ++j) spatial += tables.spatial_coefficients[l * width + j] * r[j];
-        }
-        double outlet_sum = 0.0;
-        for (std::size_t l = 0; l < tables.outlet_tap_count; ++l)
-            outlet_sum += tables.outlet_coefficients[l] * outlet_mean_at(kk - static_cast<long>(l));
-        for (std::size_t m = tables.jump_end_lag; m < tables.jump_slots; ++m)
-            outlet_sum += jump_coefficients[m - tables.jump_end_lag] * half_jump(kk - static_cast<long>(m));
-        double input_sum = 0.0;
-        for (std::size_t l = 1; l <= tables.input_tap_count; ++l)
-            input_sum += input_coefficients[l - 1] * applied_at(kk - static_cast<long>(l));
+        const SampledLaw::Sums sums = law.take(samples);
+        double spatial = sums.spatial, outlet_sum = sums.outlet;
+        const double input_sum = sums.input;
 
         // Exact terms.
         const bool mid = record_terms || variant.spatial == Term::exact_mid || variant.outlet == Term::exact_mid;
@@ -279,7 +310,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
             spatial = variant.spatial == Term::exact_mid ? terms.spatial_mid : terms.spatial_now;
         if (variant.outlet != Term::sampled)
             outlet_sum = variant.outlet == Term::exact_mid ? terms.outlet_mid : terms.outlet_now;
-        const auto held_before = [&](std::size_t p) { return applied_at(kk - 1 - static_cast<long>(p)); };
+        const auto held_before = [&](std::size_t p) { return law.applied_at(kk - 1 - static_cast<long>(p)); };
         // \int_from^to J(s/D1, 0) U(t_e - s) ds over a period before t = 0 (the history is not held).
         const auto history_cell = [&](double t_e, double from_s, double to_s) {
             return gauss4([&](double s) {
@@ -296,7 +327,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         }
         double u_k = 0.0;
         if (variant.input == Term::sampled)
-            u_k = implicit_gain * (spatial + outlet_sum + input_sum);
+            u_k = law.implicit_gain() * (spatial + outlet_sum + input_sum);
         else if (variant.input == Term::exact_now)
             u_k = spatial + outlet_sum + input_now;
         else
@@ -310,12 +341,12 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         }
         if (record_terms) {
             terms.applied = u_k;
-            terms.input = input_sum + (1.0 - 1.0 / implicit_gain) * u_k;
+            terms.input = input_sum + (1.0 - 1.0 / law.implicit_gain()) * u_k;
             terms.input_now = input_now;
             terms.input_mid = input_mid_rest + weights.input_mid_implicit * u_k;
             run.terms.push_back(terms);
         }
-        applied.push_back(u_k);
+        law.push_applied(u_k);
         input.push(u_k);
 
         const double norm = plant.l2_norm();
