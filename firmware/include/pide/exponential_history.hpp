@@ -32,7 +32,7 @@
 // - Z is carried as an unevaluated sum Z + Z_low, the rounding of each
 //   product z Z recovered by a fused multiply-add (compensated_power()).
 // On paper case (i)'s fitted tables they bring the worst float error from
-// 1.8 to 7.0 times the direct float FIR's down to 1.0 to 2.4 times
+// 1.8 to 7.0 times the direct float FIR's down to 0.95 to 2.4 times
 // (docs/results.md section 10). A rounding error lives at most
 // W + B steps and grows at most |z|^B. Every step executes the same
 // instructions: all updates run at every position, and which one is kept is
