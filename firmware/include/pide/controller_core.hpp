@@ -242,7 +242,8 @@ public:
         } else {
             bad_sensors = copy_finite(samples, previous_row, row, width);
         }
-        if (!primed_) prime_rows(t, b);
+        // Older rows to prime only with L_s > 1 rows of samples (no branch otherwise, outlet feedback included).
+        if (width != 0 && t.sensor_row_count > 1 && !primed_) prime_rows(t, b);
         ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
 

@@ -53,8 +53,11 @@ constexpr std::size_t ring_storage_words(std::size_t n) noexcept { return n + kR
 /// Entries of the zero-padded coefficient table of a ring of n slots.
 constexpr std::size_t ring_coefficient_words(std::size_t n) noexcept { return round_up_to_block(n); }
 
+/// (head - 1) mod slots, as (head + slots - 1) less slots unless that wraps below slots: the
+/// form compilers turn into a select (a branch on head == 0 would cost other instructions at the wrap).
 constexpr std::size_t ring_previous_slot(std::size_t head, std::size_t slots) noexcept {
-    return head == 0 ? slots - 1 : head - 1;
+    const std::size_t unwrapped = head + slots - 1;
+    return unwrapped >= slots ? unwrapped - slots : unwrapped;
 }
 
 /// Words n..n+6 <- words 0..6 (after any write to the first 7 slots).
@@ -81,8 +84,7 @@ inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar
         return;
     }
 #endif
-    accumulate_blocks(acc, c, ring + head, first / kDotBlock);
-    accumulate_blocks(acc, c + first, run_2, (padded - first) / kDotBlock);
+    accumulate_two_runs(acc, c, ring + head, first / kDotBlock, run_2, (padded - first) / kDotBlock);
 }
 
 }  // namespace pide

@@ -26,6 +26,15 @@
 
 namespace pide {
 
+/// count, hidden from the optimizer (an empty asm on GCC and Clang): a loop of that many
+/// trips stays one loop, not that many copies.
+inline std::size_t opaque_count(std::size_t count) noexcept {
+#if defined(__GNUC__)
+    __asm__("" : "+r"(count));
+#endif
+    return count;
+}
+
 /// (head + lag) mod slots, for lag < slots.
 constexpr std::size_t jump_slot(std::size_t head, std::size_t lag, std::size_t slots) noexcept {
     const std::size_t unwrapped = head + lag;
@@ -45,42 +54,41 @@ inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
     return select_fallback(not_finite(z), z, sample);
 }
 
-namespace detail {
-
-/// One run of copy_jump_corrected: the half jumps at jumps[0], jumps[stride], ...
-template <bool kCheckRange, class Scalar>
-inline std::uint32_t copy_jump_corrected_run(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
-                                             std::size_t n, const Scalar* jumps, std::size_t stride, Scalar lo,
-                                             Scalar hi) noexcept {
-    std::uint32_t bad_count = 0;
-    for (std::size_t j = 0; j < n; ++j, jumps += stride) {
-        const Scalar x = samples[j];
-        const Scalar z = x - *jumps;  // not finite when x is not (h is finite) or when it overflows
-        std::uint32_t bad = not_finite(z);
-        if constexpr (kCheckRange) bad |= out_of_range(x, lo, hi);
-        out[j] = select_fallback(bad, z, fallback[j]);
-        bad_count += bad;
-    }
-    return bad_count;
-}
-
-}  // namespace detail
-
 /// out[j] = samples[j] - h at lag j*stride of the jump ring (slots, head) when the sample is
 /// good, else fallback[j] (already a mean); returns the count of bad samples. A sample is bad
 /// when it is not finite, when its mean would overflow, or, with kCheckRange, when it is
-/// outside [lo, hi]. out may be fallback. Two runs, before and after the ring's wrap.
+/// outside [lo, hi]. out may be fallback. Lags j*stride < slots for j < n.
+///
+/// The sensors are read in two runs, [0, first) and [first, n), each with a pointer that
+/// advances by stride: the wrap of the ring falls between them when it falls among the
+/// sensors, and first is then the count before it; otherwise first = n - 1. Both runs are
+/// the same loop (the outer loop over them is not unrolled) and neither is empty (n >= 2),
+/// so the step's instruction count does not move with the head.
 template <bool kCheckRange, class Scalar>
-inline std::uint32_t copy_jump_corrected(const Scalar* samples, const Scalar* fallback, Scalar* out, std::size_t n,
-                                         const Scalar* jumps, std::size_t head, std::size_t slots, std::size_t stride,
-                                         Scalar lo, Scalar hi) noexcept {
+inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
+                                         std::size_t n, const Scalar* jumps, std::size_t head, std::size_t slots,
+                                         std::size_t stride, Scalar lo, Scalar hi) noexcept {
     const std::size_t before_wrap = (slots - head + stride - 1) / stride;
-    const std::size_t first = before_wrap < n ? before_wrap : n;
-    const std::uint32_t bad =
-        detail::copy_jump_corrected_run<kCheckRange>(samples, fallback, out, first, jumps + head, stride, lo, hi);
-    const std::size_t wrapped = first < n ? head + first * stride - slots : 0;
-    return bad + detail::copy_jump_corrected_run<kCheckRange>(samples + first, fallback + first, out + first,
-                                                              n - first, jumps + wrapped, stride, lo, hi);
+    const std::size_t last_split = n < 2 ? n : n - 1;
+    const std::size_t first = before_wrap < last_split ? before_wrap : last_split;
+    const std::size_t second = head + first * stride;
+    const Scalar* const run_jumps[2] = {jumps + head, jumps + (second - slots * (second >= slots))};
+    const std::size_t run_end[2] = {first, n};
+    std::uint32_t bad_count = 0;
+    std::size_t j = 0;
+    const std::size_t runs = opaque_count(2);
+    for (std::size_t run = 0; run < runs; ++run) {
+        const Scalar* h = run_jumps[run];
+        for (; j < run_end[run]; ++j, h += stride) {
+            const Scalar x = samples[j];
+            const Scalar z = x - *h;  // not finite when x is not (h is finite) or when it overflows
+            std::uint32_t bad = not_finite(z);
+            if constexpr (kCheckRange) bad |= out_of_range(x, lo, hi);
+            out[j] = select_fallback(bad, z, fallback[j]);
+            bad_count += bad;
+        }
+    }
+    return bad_count;
 }
 
 }  // namespace pide
