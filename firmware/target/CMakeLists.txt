@@ -10,7 +10,7 @@
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   c_api_state, c_api_outlet  tests/firmware/c_api_program.c: the C interface of case (i) and of an
 #                           outlet plant, two instances, bit for bit against the C++ controllers
-#   bench_instructions      instructions per step with -icount shift=0
+#   bench_instructions      exact instructions of every step with -icount shift=7
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
@@ -18,7 +18,7 @@
 #                           pide_pil.cmake) of pil_configs/case_i*.conf, T = 0.01, driven by
 #                           host_sim --pil in the firmware_target_pil_* tests
 #   pide_paper_case_i_pil, pide_paper_case_i_outlet_pil   the same for the paper's T = 0.001
-#                           configurations (docs/results.md section 9)
+#                           configurations (docs/results.md section 9; tested over 3.1 s)
 #
 # and the board example of docs/porting.md, linked and checked, never run:
 #
@@ -207,7 +207,7 @@ set_tests_properties(firmware_board_check_rejects_semihosting PROPERTIES
 # trace against the host run of the same configuration (pil_test.cmake).
 pide_generate_gains(pide_pil_case_i CONFIG pil_configs/case_i.conf PIL)
 pide_generate_gains(pide_pil_case_i_outlet CONFIG pil_configs/case_i_outlet.conf PIL)
-# The paper's T = 0.001 configurations as PIL images too (docs/results.md, not tested: a 30 s run is 30000 steps).
+# The paper's T = 0.001 configurations as PIL images too (docs/results.md: 30 s runs; the tests run 3.1 s).
 pide_pil_image(pide_paper_case_i_pil GAINS pide_example_case_i)
 pide_pil_image(pide_paper_case_i_outlet_pil GAINS pide_example_outlet_case_i)
 _pide_tool(host_sim PIDE_HOST_SIM_EXECUTABLE pil_host_sim pil_host_sim_depends)
@@ -236,18 +236,27 @@ if(NOT qemu_command)
   endforeach()
   return()
 endif()
-# A 30 s run at T = 0.01 against the host run of the same configuration; the
-# counts of a run with other data and faults against the clean run's; the
-# forced failure compares the state-feedback PIL run with the outlet host run.
-foreach(name IN LISTS pil_tests)
-  get_target_property(pil_command pide_pil_${name}_pil PIDE_PIL_COMMAND)
+# A 30 s run at T = 0.01 against the host run of the same configuration, every
+# step at the same instruction count; the paper's T = 0.001 images for 3.1 s
+# (every head of every ring, the jump ring's 3001 slots included), every step
+# but the state controller's first, which primes the 9 older sensor rows, at
+# the same count; the counts of a run with other data and faults against the
+# clean run's; the forced failure compares the state-feedback PIL run with the
+# outlet host run.
+function(pide_pil_test name image config t_end constant_from)
+  get_target_property(pil_command ${image} PIDE_PIL_COMMAND)
   add_test(NAME firmware_target_pil_${name}
-           COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
-                   -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/${name}.conf "-DCOMMAND=${pil_command}"
-                   -DCOMPARE=${pil_compare} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/${name} -DT_END=30
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_test.cmake)
+           COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim} -DCONFIG=${config} "-DCOMMAND=${pil_command}"
+                   -DCOMPARE=${pil_compare} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pil_runs/${name} -DT_END=${t_end}
+                   -DCONSTANT_FROM=${constant_from} -P ${CMAKE_CURRENT_SOURCE_DIR}/pil_test.cmake)
   set_tests_properties(firmware_target_pil_${name} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+endfunction()
+foreach(name IN LISTS pil_tests)
+  pide_pil_test(${name} pide_pil_${name}_pil ${CMAKE_CURRENT_SOURCE_DIR}/pil_configs/${name}.conf 30 0)
 endforeach()
+pide_pil_test(paper_case_i pide_paper_case_i_pil ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf 3.1 1)
+pide_pil_test(paper_case_i_outlet pide_paper_case_i_outlet_pil ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
+              3.1 0)
 get_target_property(pil_command pide_pil_case_i_pil PIDE_PIL_COMMAND)
 add_test(NAME firmware_target_pil_counts_data_independent
          COMMAND ${CMAKE_COMMAND} -DHOST_SIM=${pil_host_sim}
@@ -280,15 +289,18 @@ add_test(NAME firmware_target_forced_fail COMMAND example_case_i_forced_fail)
 set_tests_properties(firmware_target_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_size_probe COMMAND size_probe)
 set_tests_properties(firmware_target_size_probe PROPERTIES TIMEOUT 60)
-# Deterministic instruction counts: QEMU with -icount shift=0.
+# Deterministic instruction counts: QEMU with -icount shift=0; exact per-step
+# counts (bench_instructions, instruction_counter.hpp): -icount shift=7.
 set(qemu_icount ${qemu_command})
 list(INSERT qemu_icount 1 -icount shift=0)
-add_test(NAME firmware_target_bench_instructions COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>)
+set(qemu_exact_counts ${qemu_command})
+list(INSERT qemu_exact_counts 1 -icount shift=7)
+add_test(NAME firmware_target_bench_instructions COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>)
 set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
   FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_bench_exponential COMMAND ${qemu_icount} $<TARGET_FILE:bench_exponential>)
 set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_custom_target(bench_firmware_target
-  COMMAND ${qemu_icount} $<TARGET_FILE:bench_instructions>
+  COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>
   DEPENDS bench_instructions USES_TERMINAL VERBATIM)

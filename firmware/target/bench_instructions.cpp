@@ -1,20 +1,26 @@
 // Instructions per controller step on the target, under QEMU with
-// `-icount shift=0` (virtual time advances with each executed instruction).
-// SysTick counts virtual time; a calibration loop of a known instruction count
-// converts ticks to instructions. Prints `name = value unit` lines, and fails
-// (exit 3) when steps with bad samples take a different number of instructions,
-// or when, with saturation on (the same gains with lo/hi = -/+kClip), steps that
-// clip take a different number from steps that do not. The outlet-feedback
-// controller (pide::OutletController, configs/paper_case_i_outlet.conf at
-// T = 0.001) is measured the same way, its step per tap next to the state
-// controller's; it fails when that is above 2.0 instructions per tap or when its
-// steps with bad outlet samples take a different number.
+// `-icount shift=7`: every step is counted exactly on its own
+// (instruction_counter.hpp). Prints `name = value unit` lines.
+//
+// The state controller (paper case (i), T = 0.001, 101 sensors) runs from
+// reset() for more steps than its longest ring (the jump ring), so that every
+// ring head is passed: clean samples, samples with NaN/inf in sensors and
+// outlet (a safe-output run included), and, with saturation on (the same gains
+// with lo/hi = -/+kClip), samples that never clip and samples that clip. The
+// outlet-feedback controller (configs/paper_case_i_outlet.conf) runs the same
+// way, clean and with NaN/inf outlet samples. The bench fails (exit 3) when
+//   - two steps after the state controller's first take different counts
+//     (the first primes the older sensor rows), or two outlet steps do;
+//   - a run with bad samples, or a saturated run, differs from the clean run
+//     in any step's count;
+//   - the outlet step takes more than 2.0 instructions per tap.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
 
+#include "instruction_counter.hpp"
 #include "pide/controller.hpp"
 #include "pide/outlet_controller.hpp"
 #include "pide_example_gains.hpp"
@@ -40,11 +46,14 @@ using OutletGains = PIDE_EXAMPLE_OUTLET_NAMESPACE::Gains;
 using OutletController = pide::OutletController<OutletGains, float>;
 OutletController g_outlet_controller;
 constexpr double kOutletInstructionsPerTapGoal = 2.0;
-constexpr std::size_t kBatch = 1000;
-std::uint32_t g_flags[kBatch];  // status flags of each step of a timed saturation batch
-std::array<float, Gains::sensor_count> g_batch[kBatch];  // prepared samples of a timed batch
-float g_outlet_batch[kBatch];                            // prepared outlet samples of a timed batch
 std::array<float, Controller::kTapCount> g_plain_data{};  // RAM, like the histories
+
+constexpr std::size_t longest(std::size_t a, std::size_t b) { return a > b ? a : b; }
+/// Steps of a run: every head of every ring, and 100 more.
+constexpr std::size_t kStateSteps =
+    longest(longest(Controller::kShape.spatial.history_rows, Controller::kOutletTapCount),
+            longest(Controller::kInputTapCount, Controller::kJumpSlots)) + 100;
+constexpr std::size_t kOutletSteps = longest(OutletController::kOutletTapCount, OutletController::kInputTapCount) + 100;
 
 constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
     std::array<float, Controller::kTapCount> c{};
@@ -53,193 +62,169 @@ constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
 }
 constexpr std::array<float, Controller::kTapCount> kPlainCoefficients = plain_coefficients();  // flash, like the tables
 
-volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
-constexpr std::uintptr_t kSysTickControl = 0xE000E010u, kSysTickReload = 0xE000E014u, kSysTickValue = 0xE000E018u;
-
-void systick_start() {
-    reg(kSysTickReload) = 0x00FFFFFFu;
-    reg(kSysTickValue) = 0u;
-    reg(kSysTickControl) = 5u;  // enable, processor clock, no interrupt
-}
-std::uint32_t systick_now() { return reg(kSysTickValue); }
-std::uint32_t ticks_between(std::uint32_t start, std::uint32_t end) { return (start - end) & 0x00FFFFFFu; }
-
-// Exactly 2 instructions per iteration (subs, bne).
-[[gnu::noinline]] void spin(std::uint32_t iterations) {
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(iterations) : : "cc");
-}
-
 // The plain C loop, for comparison with the controller's kernel (pide/dot_product.hpp).
 [[gnu::noipa]] float plain_dot(const float* a, const float* b, std::size_t n) {
     float s = 0.0f;
     for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
     return s;
 }
+
+/// The counts of one run: step 0 apart, then min, max and sum over the later steps.
+struct StepCounts {
+    std::uint32_t first = 0, min = 0xFFFFFFFFu, max = 0;
+    std::uint64_t later_total = 0;
+    std::size_t later_steps = 0;
+    std::uint32_t clipped_steps = 0;
+    void add(std::size_t k, std::uint32_t count) {
+        if (k == 0) {
+            first = count;
+            return;
+        }
+        min = count < min ? count : min;
+        max = count > max ? count : max;
+        later_total += count;
+        ++later_steps;
+    }
+    double mean() const { return static_cast<double>(later_total) / static_cast<double>(later_steps); }
+    bool constant() const { return later_steps > 0 && min == max; }
+    bool same_as(const StepCounts& o) const { return first == o.first && min == o.min && max == o.max; }
+};
+
+float g_sink = 0.0f;
+
+std::size_t steps_per_gap() {
+    return static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
+}
+/// Sensor j's sample at step k, times scale; with bad samples, NaN on one sensor and inf on
+/// the outlet every third step.
+float state_sample(std::size_t k, std::size_t j, float scale, bool with_bad) {
+    if (with_bad && k % 3 == 1 && j == k % (Gains::sensor_count - 1)) return std::numeric_limits<float>::quiet_NaN();
+    if (with_bad && k % 3 == 1 && j == Gains::sensor_count - 1) return std::numeric_limits<float>::infinity();
+    return scale * pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap());
+}
+/// The outlet sample at step k; with bad samples, NaN every third step and from 500 to 519.
+float outlet_sample(std::size_t k, bool with_bad) {
+    if (with_bad && (k % 3 == 1 || (k >= 500 && k < 520))) return std::numeric_limits<float>::quiet_NaN();
+    return pide_example::outlet_sample<float>(k + 100);
+}
+
+/// Steps a state controller from reset(). One instantiation per controller type, so that
+/// the runs compared time the same code.
+template <class C>
+StepCounts state_run(C& controller, const pide_target::InstructionCounter& counter, float scale, bool with_bad) {
+    StepCounts counts;
+    std::array<float, Gains::sensor_count> row{};
+    controller.reset();
+    for (std::size_t k = 0; k < kStateSteps; ++k) {
+        for (std::size_t j = 0; j < Gains::sensor_count; ++j) row[j] = state_sample(k, j, scale, with_bad);
+        float u = 0.0f;
+        counts.add(k, counter.instructions([&] { u = controller.step(row); }));
+        counts.clipped_steps += (controller.last_status().flags & pide::kSaturated) != 0 ? 1u : 0u;
+        g_sink += u;
+    }
+    return counts;
+}
+
+StepCounts outlet_run(const pide_target::InstructionCounter& counter, bool with_bad) {
+    StepCounts counts;
+    g_outlet_controller.reset();
+    for (std::size_t k = 0; k < kOutletSteps; ++k) {
+        const float y = outlet_sample(k, with_bad);
+        float u = 0.0f;
+        counts.add(k, counter.instructions([&] { u = g_outlet_controller.step(y); }));
+        g_sink += u;
+    }
+    return counts;
+}
+
+void print_counts(const char* name, const StepCounts& c) {
+    std::printf("%s_first_step = %u insn\n", name, static_cast<unsigned>(c.first));
+    std::printf("%s_step_min = %u insn\n", name, static_cast<unsigned>(c.min));
+    std::printf("%s_step_max = %u insn\n", name, static_cast<unsigned>(c.max));
+    std::printf("%s_step_mean = %.1f insn (steps 1..%u)\n", name, c.mean(), static_cast<unsigned>(c.later_steps));
+}
 }  // namespace
 
 int main() {
-    systick_start();
-    constexpr std::uint32_t kSpin = 1000000u;
-    std::uint32_t t0 = systick_now();
-    spin(kSpin);
-    std::uint32_t t1 = systick_now();
-    const double instructions_per_tick = 2.0 * kSpin / static_cast<double>(ticks_between(t0, t1));
+    const pide_target::InstructionCounter counter;
+    const StepCounts state = state_run(g_controller, counter, 1.0f, false);
+    const StepCounts state_bad = state_run(g_controller, counter, 1.0f, true);
+    const StepCounts inside = state_run(g_saturating, counter, 1e-6f, false);
+    const StepCounts outside = state_run(g_saturating, counter, 1e3f, false);
 
-    std::array<float, Gains::sensor_count> samples{};
-    constexpr std::size_t kWarmup = 3100, kMeasured = 200;
-    const std::size_t steps_per_gap = static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
-    std::uint32_t ticks = 0;
-    float sink = 0.0f;
-    for (std::size_t k = 0; k < kWarmup + kMeasured; ++k) {
-        for (std::size_t j = 0; j < Gains::sensor_count; ++j)
-            samples[j] = pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
-        const std::uint32_t start = systick_now();
-        const float u = g_controller.step(samples);
-        __asm volatile("" : : "t"(u) : "memory");
-        const std::uint32_t end = systick_now();
-        sink += u;
-        if (k >= kWarmup) ticks += ticks_between(start, end);
-    }
-    std::uint32_t plain_ticks = 0;
-    for (std::size_t r = 0; r < kMeasured; ++r) {
-        const std::uint32_t start = systick_now();
-        const float d = plain_dot(kPlainCoefficients.data(), g_plain_data.data(), Controller::kTapCount);
-        __asm volatile("" : : "t"(d) : "memory");
-        const std::uint32_t end = systick_now();
-        sink += d;
-        plain_ticks += ticks_between(start, end);
-    }
-    // Constant time: the same steps after reset(), once with clean samples and
-    // once with NaN/inf in sensors and outlet (including a safe-output run),
-    // samples prepared beforehand and the whole batch timed as one interval.
-    auto batch_ticks = [&](bool with_bad_samples) {
-        for (std::size_t k = 0; k < kBatch; ++k) {
-            for (std::size_t j = 0; j < Gains::sensor_count; ++j)
-                g_batch[k][j] = pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
-            if (with_bad_samples && k % 3 == 1) {
-                g_batch[k][k % (Gains::sensor_count - 1)] = std::numeric_limits<float>::quiet_NaN();
-                g_batch[k][Gains::sensor_count - 1] = std::numeric_limits<float>::infinity();
-            }
-        }
-        g_controller.reset();
-        const std::uint32_t start = systick_now();
-        for (std::size_t k = 0; k < kBatch; ++k) {
-            const float u = g_controller.step(g_batch[k]);
-            __asm volatile("" : : "t"(u) : "memory");
-        }
-        const std::uint32_t end = systick_now();
-        sink += g_controller.last_applied();
-        return ticks_between(start, end);
-    };
-    // Saturating configuration: one batch that never clips, one that clips.
-    auto saturating_batch = [&](float scale, std::uint32_t& clipped_steps) {
-        for (std::size_t k = 0; k < kBatch; ++k)
-            for (std::size_t j = 0; j < Gains::sensor_count; ++j)
-                g_batch[k][j] = scale * pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap);
-        g_saturating.reset();
-        const std::uint32_t start = systick_now();
-        for (std::size_t k = 0; k < kBatch; ++k) {
-            const float u = g_saturating.step(g_batch[k]);
-            __asm volatile("" : : "t"(u) : "memory");
-            g_flags[k] = g_saturating.last_status().flags;
-        }
-        const std::uint32_t end = systick_now();
-        clipped_steps = 0;
-        for (std::uint32_t flags : g_flags) clipped_steps += (flags & pide::kSaturated) != 0 ? 1u : 0u;
-        sink += g_saturating.last_applied();
-        return ticks_between(start, end);
-    };
-    std::uint32_t inside_clipped = 0, outside_clipped = 0;
-    const std::uint32_t inside_ticks = saturating_batch(1e-6f, inside_clipped);
-    const std::uint32_t outside_ticks = saturating_batch(1e3f, outside_clipped);
-    const double saturation_delta =
-        instructions_per_tick * (static_cast<double>(outside_ticks) - static_cast<double>(inside_ticks)) / kBatch;
+    float dot_result = 0.0f;
+    const std::uint32_t plain = counter.instructions(
+        [&] { dot_result = plain_dot(kPlainCoefficients.data(), g_plain_data.data(), Controller::kTapCount); });
+    g_sink += dot_result;
 
-    const std::uint32_t clean_ticks = batch_ticks(false);
-    const std::uint32_t bad_ticks = batch_ticks(true);
-    const double bad_sample_delta =
-        instructions_per_tick * (static_cast<double>(bad_ticks) - static_cast<double>(clean_ticks)) / kBatch;
+    const StepCounts outlet = outlet_run(counter, false);
+    const StepCounts outlet_bad = outlet_run(counter, true);
 
-    // The outlet controller: steps past the length of its rings, then the same
-    // constant-time check with NaN/inf outlet samples (safe-output runs included).
-    std::uint32_t outlet_ticks = 0;
-    constexpr std::size_t kOutletWarmup = 2 * OutletController::kTapCount;
-    for (std::size_t k = 0; k < kOutletWarmup + kMeasured; ++k) {
-        const float y = pide_example::outlet_sample<float>(k + 100);
-        const std::uint32_t start = systick_now();
-        const float u = g_outlet_controller.step(y);
-        __asm volatile("" : : "t"(u) : "memory");
-        const std::uint32_t end = systick_now();
-        sink += u;
-        if (k >= kOutletWarmup) outlet_ticks += ticks_between(start, end);
-    }
-    auto outlet_batch_ticks = [&](bool with_bad_samples) {
-        for (std::size_t k = 0; k < kBatch; ++k) {
-            g_outlet_batch[k] = pide_example::outlet_sample<float>(k + 100);
-            if (with_bad_samples && k % 3 == 1) g_outlet_batch[k] = std::numeric_limits<float>::quiet_NaN();
-            if (with_bad_samples && k >= 500 && k < 520) g_outlet_batch[k] = std::numeric_limits<float>::infinity();
-        }
-        g_outlet_controller.reset();
-        const std::uint32_t start = systick_now();
-        for (std::size_t k = 0; k < kBatch; ++k) {
-            const float u = g_outlet_controller.step(g_outlet_batch[k]);
-            __asm volatile("" : : "t"(u) : "memory");
-        }
-        const std::uint32_t end = systick_now();
-        sink += g_outlet_controller.last_applied();
-        return ticks_between(start, end);
-    };
-    const std::uint32_t outlet_clean_ticks = outlet_batch_ticks(false);
-    const std::uint32_t outlet_bad_ticks = outlet_batch_ticks(true);
-    const double outlet_bad_sample_delta =
-        instructions_per_tick * (static_cast<double>(outlet_bad_ticks) - static_cast<double>(outlet_clean_ticks)) /
-        kBatch;
-    const double outlet_per_step = instructions_per_tick * outlet_ticks / kMeasured;
-    const double outlet_taps = static_cast<double>(OutletController::kTapCount);
-
-    const double per_step = instructions_per_tick * ticks / kMeasured;
-    const double per_dot = instructions_per_tick * plain_ticks / kMeasured;
     const double taps = static_cast<double>(Controller::kTapCount);
-    std::printf("target_instructions_per_tick = %.3f insn\n", instructions_per_tick);
+    const double outlet_taps = static_cast<double>(OutletController::kTapCount);
+    const double per_step = static_cast<double>(state.max);
+    const double outlet_per_step = static_cast<double>(outlet.max);
+    std::printf("target_ticks_per_instruction = %.3f ticks\n", counter.ticks_per_instruction());
     std::printf("target_taps_per_step = %u taps\n", static_cast<unsigned>(Controller::kTapCount));
     std::printf("target_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount));
-    std::printf("target_step = %.0f insn\n", per_step);
+    print_counts("target", state);
+    std::printf("target_step = %.0f insn (every step after the first)\n", per_step);
     std::printf("target_step_per_tap = %.3f insn/tap\n", per_step / taps);
-    std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", per_dot / taps);
-    std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / per_dot);
-    std::printf("target_bad_sample_step_delta = %.3f insn\n", bad_sample_delta);
-    std::printf("target_saturating_step = %.0f insn\n", instructions_per_tick * outside_ticks / kBatch);
-    std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside_clipped),
-                static_cast<unsigned>(kBatch), static_cast<unsigned>(inside_clipped));
-    std::printf("target_saturation_step_delta = %.3f insn\n", saturation_delta);
+    std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", static_cast<double>(plain) / taps);
+    std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / static_cast<double>(plain));
+    std::printf("target_bad_samples_same_counts = %d (first %u, later %u..%u)\n", state_bad.same_as(state) ? 1 : 0,
+                static_cast<unsigned>(state_bad.first), static_cast<unsigned>(state_bad.min),
+                static_cast<unsigned>(state_bad.max));
+    std::printf("target_saturating_step = %u insn (first %u)\n", static_cast<unsigned>(outside.max),
+                static_cast<unsigned>(outside.first));
+    std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside.clipped_steps),
+                static_cast<unsigned>(kStateSteps), static_cast<unsigned>(inside.clipped_steps));
+    std::printf("target_saturation_same_counts = %d (inside %u..%u, outside %u..%u)\n",
+                inside.same_as(outside) ? 1 : 0, static_cast<unsigned>(inside.min), static_cast<unsigned>(inside.max),
+                static_cast<unsigned>(outside.min), static_cast<unsigned>(outside.max));
     std::printf("target_outlet_taps_per_step = %u taps (k_y %u + k_u %u - 1)\n",
                 static_cast<unsigned>(OutletController::kTapCount),
                 static_cast<unsigned>(OutletGains::outlet_filter_count),
                 static_cast<unsigned>(OutletGains::input_filter_count));
     std::printf("target_outlet_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
                 static_cast<unsigned>(OutletController::kMultiplyAddCount));
-    std::printf("target_outlet_step = %.0f insn\n", outlet_per_step);
+    print_counts("target_outlet", outlet);
+    std::printf("target_outlet_step = %.0f insn (every step)\n", outlet_per_step);
     std::printf("target_outlet_step_per_tap = %.3f insn/tap (goal <= %.1f)\n", outlet_per_step / outlet_taps,
                 kOutletInstructionsPerTapGoal);
     std::printf("target_outlet_over_state_per_tap = %.3f ratio\n", (outlet_per_step / outlet_taps) / (per_step / taps));
-    std::printf("target_outlet_bad_sample_step_delta = %.3f insn\n", outlet_bad_sample_delta);
+    std::printf("target_outlet_bad_samples_same_counts = %d (first %u, later %u..%u)\n",
+                outlet_bad.same_as(outlet) ? 1 : 0, static_cast<unsigned>(outlet_bad.first),
+                static_cast<unsigned>(outlet_bad.min), static_cast<unsigned>(outlet_bad.max));
     std::printf("target_outlet_controller_ram = %u bytes (%u history words)\n",
                 static_cast<unsigned>(sizeof(OutletController)), static_cast<unsigned>(OutletController::kTapCount));
-    // One SysTick tick (~40 instructions) over the batch is 0.04 instructions per step.
-    if (bad_sample_delta > 0.1 || bad_sample_delta < -0.1) {
+    if (!(counter.ticks_per_instruction() > 2.0)) {
+        std::printf("FAIL: %.3f ticks per instruction: the counts are not exact (run with -icount shift=7)\n",
+                    counter.ticks_per_instruction());
+        return 3;
+    }
+    if (!state.constant()) {
+        std::printf("FAIL: the state steps after the first take different instruction counts\n");
+        return 3;
+    }
+    if (!outlet.constant() || outlet.first != outlet.min) {
+        std::printf("FAIL: the outlet steps take different instruction counts\n");
+        return 3;
+    }
+    if (!state_bad.same_as(state)) {
         std::printf("FAIL: steps with bad samples take a different instruction count\n");
         return 3;
     }
-    if (inside_clipped != 0 || outside_clipped < kBatch / 2) {
-        std::printf("FAIL: the saturation batches do not stay inside / go outside the limits\n");
+    if (inside.clipped_steps != 0 || outside.clipped_steps < kStateSteps / 2) {
+        std::printf("FAIL: the saturation runs do not stay inside / go outside the limits\n");
         return 3;
     }
-    if (saturation_delta > 0.1 || saturation_delta < -0.1) {
+    if (!inside.same_as(outside)) {
         std::printf("FAIL: saturating and non-saturating steps take a different instruction count\n");
         return 3;
     }
-    if (outlet_bad_sample_delta > 0.1 || outlet_bad_sample_delta < -0.1) {
+    if (!outlet_bad.same_as(outlet)) {
         std::printf("FAIL: outlet steps with bad samples take a different instruction count\n");
         return 3;
     }
@@ -247,5 +232,5 @@ int main() {
         std::printf("FAIL: the outlet step takes more than %.1f instructions per tap\n", kOutletInstructionsPerTapGoal);
         return 3;
     }
-    return sink == sink ? 0 : 1;
+    return g_sink == g_sink ? 0 : 1;
 }

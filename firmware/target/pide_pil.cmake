@@ -16,7 +16,7 @@
 #         -semihosting-config enable=on,target=native -icount shift=7 -kernel <image>
 #
 # (-icount shift=7: one instruction is 128 ns of virtual time, 3.2 SysTick ticks,
-# so the per-step instruction counts are exact; pil_main.cpp.)
+# so the per-step instruction counts are exact; instruction_counter.hpp.)
 include_guard(GLOBAL)
 set(PIDE_PIL_DIR "${CMAKE_CURRENT_LIST_DIR}" CACHE INTERNAL "firmware/target of pide (PIL sources)")
 include("${CMAKE_CURRENT_LIST_DIR}/../boards/pide_board.cmake")

@@ -9,16 +9,11 @@
 // QEMU -semihosting-config target=native). QEMU's own messages and the fault
 // report stay on its stderr.
 //
-// Instruction counts: with QEMU -icount shift=S each instruction advances the
-// virtual clock by 2^S ns; SysTick (processor clock, 25 MHz on mps2-an386)
-// counts it. A calibration loop of a known instruction count gives ticks per
-// instruction r, an empty interval the cost c of the two counter reads, and a
-// step of t ticks took round(t / r) - c instructions: exact when r > 2
-// (S >= 7: r = 3.2), to within 1 / r otherwise.
-#include <cmath>
+// Instruction counts: instruction_counter.hpp (exact with -icount shift=7).
 #include <cstddef>
 #include <cstdint>
 
+#include "instruction_counter.hpp"
 #include "pil_session.hpp"
 #include PIDE_PIL_GAINS_HEADER
 
@@ -79,53 +74,11 @@ private:
     HostFile out_{"/dev/stdout", 5};  // "wb"
 };
 
-volatile std::uint32_t& reg(std::uintptr_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
-constexpr std::uintptr_t kSysTickControl = 0xE000E010u, kSysTickReload = 0xE000E014u, kSysTickValue = 0xE000E018u;
-
-// Exactly 2 instructions per iteration (subs, bne).
-[[gnu::noinline]] void spin(std::uint32_t iterations) {
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(iterations) : : "cc");
-}
-
-class SysTickCounter {
-public:
-    SysTickCounter() {
-        reg(kSysTickReload) = 0x00FFFFFFu;
-        reg(kSysTickValue) = 0u;
-        reg(kSysTickControl) = 5u;  // enable, processor clock, no interrupt
-        constexpr std::uint32_t kSpin = 1000000u;
-        const std::uint32_t start = now();
-        spin(kSpin);
-        const std::uint32_t end = now();
-        ticks_per_instruction_ = static_cast<double>(between(start, end)) / (2.0 * kSpin);
-        overhead_ = 0;
-        overhead_ = instructions([] {});
-    }
-    double ticks_per_instruction() const { return ticks_per_instruction_; }
-    template <class F>
-    std::uint32_t instructions(F&& f) const {
-        const std::uint32_t start = now();
-        f();
-        __asm volatile("" : : : "memory");
-        const std::uint32_t end = now();
-        if (!(ticks_per_instruction_ > 0.0)) return 0;
-        const double count = std::round(static_cast<double>(between(start, end)) / ticks_per_instruction_);
-        const auto whole = static_cast<std::uint32_t>(count);
-        return whole > overhead_ ? whole - overhead_ : 0u;
-    }
-
-private:
-    static std::uint32_t now() { return reg(kSysTickValue); }
-    static std::uint32_t between(std::uint32_t start, std::uint32_t end) { return (start - end) & 0x00FFFFFFu; }
-    double ticks_per_instruction_ = 0.0;
-    std::uint32_t overhead_ = 0;
-};
-
 }  // namespace
 
 int main() {
     const Link link;
     if (!link.open()) return 4;
-    SysTickCounter counter;
+    pide_target::InstructionCounter counter;
     return pide_pil::run_pil_session<Gains>(g_controller, link, counter);
 }

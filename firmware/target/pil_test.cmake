@@ -1,8 +1,10 @@
 # ctest driver of one PIL test (cmake -P): the host run and the PIL run of one
 # configuration (host_sim, -DHOST_SIM), then pil_compare (-DCOMPARE) on the two
-# traces. -DCONFIG the configuration, -DCOMMAND the --pil command, -DOUT a
-# scratch folder, -DT_END the run length.
-foreach(var HOST_SIM CONFIG COMMAND COMPARE OUT T_END)
+# traces, then the constant-time check of the PIL trace: every step from
+# -DCONSTANT_FROM on takes the same instruction count (pil_counts.cmake).
+# -DCONFIG the configuration, -DCOMMAND the --pil command, -DOUT a scratch
+# folder, -DT_END the run length.
+foreach(var HOST_SIM CONFIG COMMAND COMPARE OUT T_END CONSTANT_FROM)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "pil_test.cmake: -D${var}=... is required")
   endif()
@@ -27,3 +29,5 @@ execute_process(COMMAND "${COMPARE}" "${OUT}/host/trace.csv" "${OUT}/pil/trace.c
 if(NOT compare_result EQUAL 0)
   message(FATAL_ERROR "FAIL: the PIL run does not match the host run (pil_compare exit ${compare_result})")
 endif()
+include("${CMAKE_CURRENT_LIST_DIR}/pil_counts.cmake")
+pil_require_constant_counts("${OUT}/pil/trace.csv" ${CONSTANT_FROM})

@@ -13,7 +13,7 @@ endforeach()
 pide_add_test(firmware_tests
   SOURCES test_law_reference.cpp test_quadrature.cpp
           test_faults.cpp test_no_heap.cpp test_source_correction.cpp
-          test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp test_outlet_controller.cpp
+          test_fine_period.cpp test_float_arithmetic.cpp test_history_ring.cpp test_jump_history.cpp test_outlet_controller.cpp
           test_plausible_range.cpp
   LIBS pide::firmware_host pide::gains_pipeline
        pide::firmware_gains_double_frac pide::firmware_gains_float_recon pide::firmware_gains_double_recon_frac

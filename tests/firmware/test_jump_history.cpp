@@ -1,0 +1,76 @@
+// copy_jump_corrected (jump_history.hpp) against a modulo-indexed reference:
+// for ring lengths, strides and sensor counts that put the ring's wrap before,
+// among and after the sensors, at every head, out[j] = sample - h at lag
+// j*stride (slot (head + j*stride) mod slots), the fallback where the sample is
+// bad, and the count of bad samples. The ring sits between NaN guards and its
+// mirror words are NaN, so a read of anything but its slots poisons a result.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "pide/history_ring.hpp"
+#include "pide/jump_history.hpp"
+
+namespace {
+
+double jump_value(std::size_t slot) { return 0.25 * std::sin(1.7 * static_cast<double>(slot) + 0.3); }
+double sample_value(std::size_t j, std::size_t head) {
+    return std::cos(0.31 * static_cast<double>(j) + 0.07 * static_cast<double>(head));
+}
+
+template <bool kCheckRange>
+void check_every_head(std::size_t slots, std::size_t stride, std::size_t n, bool in_place) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::size_t guard = 16;
+    std::vector<double> words(pide::ring_storage_words(slots) + 2 * guard, nan);
+    double* jumps = words.data() + guard;
+    for (std::size_t s = 0; s < slots; ++s) jumps[s] = jump_value(s);
+    const double lo = -0.9, hi = 0.9;
+    for (std::size_t head = 0; head < slots; ++head) {
+        CAPTURE(head);
+        std::vector<double> samples(n), fallback(n), out(n, nan);
+        std::uint32_t expected_bad = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            samples[j] = sample_value(j, head);
+            fallback[j] = 10.0 + static_cast<double>(j);
+            if ((j + head) % 5 == 2) samples[j] = nan;
+            if ((j + head) % 7 == 3) samples[j] = std::numeric_limits<double>::infinity();
+        }
+        double* target = in_place ? fallback.data() : out.data();
+        const std::vector<double> fallback_before = fallback;
+        const std::uint32_t bad = pide::copy_jump_corrected<kCheckRange>(samples.data(), fallback.data(), target, n,
+                                                                         jumps, head, slots, stride, lo, hi);
+        for (std::size_t j = 0; j < n; ++j) {
+            CAPTURE(j);
+            const double x = samples[j];
+            const bool good = std::isfinite(x) && (!kCheckRange || (x >= lo && x <= hi));
+            expected_bad += good ? 0u : 1u;
+            const double expected = good ? x - jump_value((head + j * stride) % slots) : fallback_before[j];
+            CHECK(target[j] == expected);
+        }
+        CHECK(bad == expected_bad);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("copy_jump_corrected: every head, the wrap before, among and after the sensors") {
+    struct Shape {
+        std::size_t slots, stride, n;
+    };
+    // (n - 1) * stride < slots; n = 1 and n = 2, the last sensor at the last slot, strides 1..10.
+    for (const Shape s : {Shape{1, 1, 1}, Shape{2, 1, 2}, Shape{5, 1, 1}, Shape{5, 1, 5}, Shape{7, 2, 4},
+                          Shape{9, 3, 3}, Shape{10, 3, 4}, Shape{31, 1, 10}, Shape{31, 10, 4}, Shape{301, 1, 100},
+                          Shape{301, 3, 100}, Shape{91, 10, 10}}) {
+        CAPTURE(s.slots);
+        CAPTURE(s.stride);
+        CAPTURE(s.n);
+        check_every_head<false>(s.slots, s.stride, s.n, false);
+        check_every_head<false>(s.slots, s.stride, s.n, true);
+        check_every_head<true>(s.slots, s.stride, s.n, false);
+    }
+}
