@@ -27,11 +27,13 @@
 //
 // Bad samples, the clamp and the safe state are handled with integer masks
 // (finite.hpp) and the bad-outlet run saturates at UINT32_MAX, so the
-// instruction path does not depend on the data. It depends on state only
-// through the ring heads (wrap-around, and whether a ring's second run is
-// empty; the slot of lag M is a select) and the one-time priming of the sensor rows on the first step after
-// reset() (rows are filled with that step's samples, the best guess of the
-// unseen upstream past).
+// instruction path does not depend on the data. Nor does it depend on the ring
+// heads: the slots of fixed lags are selects, each ring read and the jump-ring
+// copy cost the same instructions at every head (history_ring.hpp,
+// jump_history.hpp). The one exception is the first step after reset() of a
+// law with L_s > 1 sensor rows: it primes the older rows with its samples
+// (the best guess of the unseen upstream past); with L_s = 1, and in outlet
+// feedback, there is nothing to prime and no branch.
 //
 // PIDE_ALWAYS_INLINE makes the compiler inline the step into
 // pide::Controller::step, where the table sizes are compile-time constants.

@@ -30,7 +30,18 @@
 // chain, which costs more than those mispredictions in long rings; they and
 // the Cortex-M kernel in assembly (PIDE_DOT_BLOCKS_IN_ASM: no branch
 // predictor, 12 instructions per block) read the two runs as two loops.
-// Figures in docs/results.md (host time of the outlet step).
+//
+// Constant time: on the Cortex-M4F the two loops are one block of assembly
+// (accumulate_two_runs, dot_product.hpp) that enters each loop through a cbz,
+// so a read takes 12 P/8 instructions plus the same few at every head, an
+// empty run included (it costs its cbz, as a full one does). The alternative,
+// a fully mirrored ring (every sample stored twice, every window one run),
+// would be as constant but doubles the histories' RAM (paper case (i) at
+// T = 1 ms: 14022 words, 56 KB, against 28236 B for the whole controller)
+// and stores every sensor row twice per step (M-1 more stores, where the
+// 7-word mirror costs 7); the cbz entries cost 2 instructions per ring.
+// Figures in docs/results.md (host time of the outlet step, target
+// instructions per step).
 #pragma once
 
 #include <cstddef>

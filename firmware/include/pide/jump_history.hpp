@@ -15,8 +15,8 @@
 //
 //     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
 //
-// Slots along the sensors advance by q with one conditional wrap each (a
-// select on the index, not a branch on the data).
+// The sensors read the ring in two runs split at its wrap (copy_jump_corrected);
+// the single slots (outlet, lag J-1) are selects on the index, not branches.
 #pragma once
 
 #include <cstddef>
