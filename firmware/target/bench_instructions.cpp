@@ -102,9 +102,11 @@ float state_sample(std::size_t k, std::size_t j, float scale, bool with_bad) {
     if (with_bad && k % 3 == 1 && j == Gains::sensor_count - 1) return std::numeric_limits<float>::infinity();
     return scale * pide_example::sample<float>(j, k + 100, Gains::sensor_count, steps_per_gap());
 }
-/// The outlet sample at step k; with bad samples, NaN every third step and from 500 to 519.
+/// The outlet sample at step k; with bad samples, inf from step 500 to 519 (a safe-output
+/// run) and NaN every third step.
 float outlet_sample(std::size_t k, bool with_bad) {
-    if (with_bad && (k % 3 == 1 || (k >= 500 && k < 520))) return std::numeric_limits<float>::quiet_NaN();
+    if (with_bad && k >= 500 && k < 520) return std::numeric_limits<float>::infinity();
+    if (with_bad && k % 3 == 1) return std::numeric_limits<float>::quiet_NaN();
     return pide_example::outlet_sample<float>(k + 100);
 }
 
