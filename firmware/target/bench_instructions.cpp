@@ -5,14 +5,16 @@
 // The state controller (paper case (i), T = 0.001, 101 sensors) runs from
 // reset() for more steps than its longest ring (the jump ring), so that every
 // ring head is passed: clean samples, samples with NaN/inf in sensors and
-// outlet (a safe-output run included), and, with saturation on (the same gains
-// with lo/hi = -/+kClip), samples that never clip and samples that clip. The
-// outlet-feedback controller (configs/paper_case_i_outlet.conf) runs the same
-// way, clean and with NaN/inf outlet samples. The bench fails (exit 3) when
+// outlet (a safe-output run included), clean samples after a preload() with a
+// continuous past (PastInput::continuous: the first steps drop the past's half
+// jumps), and, with saturation on (the same gains with lo/hi = -/+kClip),
+// samples that never clip and samples that clip. The outlet-feedback
+// controller (configs/paper_case_i_outlet.conf) runs the same way, clean, with
+// NaN/inf outlet samples and after a continuous preload. The bench fails (exit 3) when
 //   - two steps after the state controller's first take different counts
 //     (the first primes the older sensor rows), or two outlet steps do;
-//   - a run with bad samples, or a saturated run, differs from the clean run
-//     in any step's count;
+//   - a run with bad samples, a preloaded run, or a saturated run differs
+//     from the clean run in any step's count;
 //   - the outlet step takes more than 2.0 instructions per tap.
 #include <array>
 #include <cstddef>
@@ -110,13 +112,19 @@ float outlet_sample(std::size_t k, bool with_bad) {
     return pide_example::outlet_sample<float>(k + 100);
 }
 
-/// Steps a state controller from reset(). One instantiation per controller type, so that
-/// the runs compared time the same code.
+/// A past input for preload(): U(t_0 - l T).
+float past_input(std::size_t lag) { return 1e-3f * static_cast<float>(lag % 7) - 3e-3f; }
+float no_past_outlet(std::size_t) { return 0.0f; }
+
+/// Steps a state controller from reset(), and a preload() with a continuous past when asked.
+/// One instantiation per controller type, so that the runs compared time the same code.
 template <class C>
-StepCounts state_run(C& controller, const pide_target::InstructionCounter& counter, float scale, bool with_bad) {
+StepCounts state_run(C& controller, const pide_target::InstructionCounter& counter, float scale, bool with_bad,
+                     bool continuous_past = false) {
     StepCounts counts;
     std::array<float, Gains::sensor_count> row{};
     controller.reset();
+    if (continuous_past) controller.preload(past_input, no_past_outlet, pide::PastInput::continuous);
     for (std::size_t k = 0; k < kStateSteps; ++k) {
         for (std::size_t j = 0; j < Gains::sensor_count; ++j) row[j] = state_sample(k, j, scale, with_bad);
         float u = 0.0f;
@@ -127,9 +135,10 @@ StepCounts state_run(C& controller, const pide_target::InstructionCounter& count
     return counts;
 }
 
-StepCounts outlet_run(const pide_target::InstructionCounter& counter, bool with_bad) {
+StepCounts outlet_run(const pide_target::InstructionCounter& counter, bool with_bad, bool continuous_past = false) {
     StepCounts counts;
     g_outlet_controller.reset();
+    if (continuous_past) g_outlet_controller.preload(past_input, no_past_outlet, pide::PastInput::continuous);
     for (std::size_t k = 0; k < kOutletSteps; ++k) {
         const float y = outlet_sample(k, with_bad);
         float u = 0.0f;
@@ -151,6 +160,7 @@ int main() {
     const pide_target::InstructionCounter counter;
     const StepCounts state = state_run(g_controller, counter, 1.0f, false);
     const StepCounts state_bad = state_run(g_controller, counter, 1.0f, true);
+    const StepCounts state_preloaded = state_run(g_controller, counter, 1.0f, false, true);
     const StepCounts inside = state_run(g_saturating, counter, 1e-6f, false);
     const StepCounts outside = state_run(g_saturating, counter, 1e3f, false);
 
@@ -161,6 +171,7 @@ int main() {
 
     const StepCounts outlet = outlet_run(counter, false);
     const StepCounts outlet_bad = outlet_run(counter, true);
+    const StepCounts outlet_preloaded = outlet_run(counter, false, true);
 
     const double taps = static_cast<double>(Controller::kTapCount);
     const double outlet_taps = static_cast<double>(OutletController::kTapCount);
@@ -178,6 +189,9 @@ int main() {
     std::printf("target_bad_samples_same_counts = %d (first %u, later %u..%u)\n", state_bad.same_as(state) ? 1 : 0,
                 static_cast<unsigned>(state_bad.first), static_cast<unsigned>(state_bad.min),
                 static_cast<unsigned>(state_bad.max));
+    std::printf("target_continuous_preload_same_counts = %d (first %u, later %u..%u)\n",
+                state_preloaded.same_as(state) ? 1 : 0, static_cast<unsigned>(state_preloaded.first),
+                static_cast<unsigned>(state_preloaded.min), static_cast<unsigned>(state_preloaded.max));
     std::printf("target_saturating_step = %u insn (first %u)\n", static_cast<unsigned>(outside.max),
                 static_cast<unsigned>(outside.first));
     std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside.clipped_steps),
@@ -199,6 +213,9 @@ int main() {
     std::printf("target_outlet_bad_samples_same_counts = %d (first %u, later %u..%u)\n",
                 outlet_bad.same_as(outlet) ? 1 : 0, static_cast<unsigned>(outlet_bad.first),
                 static_cast<unsigned>(outlet_bad.min), static_cast<unsigned>(outlet_bad.max));
+    std::printf("target_outlet_continuous_preload_same_counts = %d (first %u, later %u..%u)\n",
+                outlet_preloaded.same_as(outlet) ? 1 : 0, static_cast<unsigned>(outlet_preloaded.first),
+                static_cast<unsigned>(outlet_preloaded.min), static_cast<unsigned>(outlet_preloaded.max));
     std::printf("target_outlet_controller_ram = %u bytes (%u history words)\n",
                 static_cast<unsigned>(sizeof(OutletController)), static_cast<unsigned>(OutletController::kTapCount));
     if (!(counter.ticks_per_instruction() > 2.0)) {
@@ -216,6 +233,10 @@ int main() {
     }
     if (!state_bad.same_as(state)) {
         std::printf("FAIL: steps with bad samples take a different instruction count\n");
+        return 3;
+    }
+    if (!state_preloaded.same_as(state) || !outlet_preloaded.same_as(outlet)) {
+        std::printf("FAIL: steps after a preload with a continuous past take a different instruction count\n");
         return 3;
     }
     if (inside.clipped_steps != 0 || outside.clipped_steps < kStateSteps / 2) {

@@ -80,6 +80,17 @@ constexpr Bits saturating_increment_or_zero(Bits x, Bits take) noexcept {
 }
 }  // namespace detail
 
+/// x, hidden from the optimizer (an empty asm on GCC and Clang), so that code computed
+/// from it is not turned back into branches or copies: a 0/1 value subtracted from the
+/// value it was computed from would become a branch, a loop of two trips two loops.
+template <class Integer>
+inline Integer opaque(Integer x) noexcept {
+#if defined(__GNUC__)
+    __asm__("" : "+r"(x));
+#endif
+    return x;
+}
+
 /// 1 when x is inf or NaN, else 0.
 template <class Scalar>
 inline std::uint32_t not_finite(Scalar x) noexcept {

@@ -26,15 +26,6 @@
 
 namespace pide {
 
-/// count, hidden from the optimizer (an empty asm on GCC and Clang): a loop of that many
-/// trips stays one loop, not that many copies.
-inline std::size_t opaque_count(std::size_t count) noexcept {
-#if defined(__GNUC__)
-    __asm__("" : "+r"(count));
-#endif
-    return count;
-}
-
 /// (head + lag) mod slots, for lag < slots.
 constexpr std::size_t jump_slot(std::size_t head, std::size_t lag, std::size_t slots) noexcept {
     const std::size_t unwrapped = head + lag;
@@ -76,7 +67,7 @@ inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const
     const std::size_t run_end[2] = {first, n};
     std::uint32_t bad_count = 0;
     std::size_t j = 0;
-    const std::size_t runs = opaque_count(2);
+    const std::size_t runs = opaque(std::size_t{2});  // a loop of two trips, not two copies
     for (std::size_t run = 0; run < runs; ++run) {
         const Scalar* h = run_jumps[run];
         for (; j < run_end[run]; ++j, h += stride) {
