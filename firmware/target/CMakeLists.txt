@@ -238,7 +238,7 @@ if(NOT qemu_command)
 endif()
 # A 30 s run at T = 0.01 against the host run of the same configuration, every
 # step at the same instruction count; the paper's T = 0.001 images for 3.1 s
-# (every head of every ring, the jump ring's 3001 slots included), every step
+# (every head of every ring, the jump ring of (1 + D2)/T + R slots included), every step
 # but the state controller's first, which primes the 9 older sensor rows, at
 # the same count; the counts of a run with other data and faults against the
 # clean run's; the forced failure compares the state-feedback PIL run with the
