@@ -80,9 +80,9 @@ constexpr Bits saturating_increment_or_zero(Bits x, Bits take) noexcept {
 }
 }  // namespace detail
 
-/// x, hidden from the optimizer (an empty asm on GCC and Clang), so that code computed
-/// from it is not turned back into branches or copies: a 0/1 value subtracted from the
-/// value it was computed from would become a branch, a loop of two trips two loops.
+/// x, hidden from the optimizer (an empty asm on GCC and Clang), so that code that depends
+/// on it keeps the shape it is written in: a loop of opaque(2) trips stays one loop instead
+/// of two copies whose instruction counts may differ.
 template <class Integer>
 inline Integer opaque(Integer x) noexcept {
 #if defined(__GNUC__)

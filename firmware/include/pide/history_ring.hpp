@@ -37,7 +37,7 @@
 // empty run included (it costs its cbz, as a full one does). The alternative,
 // a fully mirrored ring (every sample stored twice, every window one run),
 // would be as constant but doubles the histories' RAM (paper case (i) at
-// T = 1 ms: 14022 words, 56 KB, against 28236 B for the whole controller)
+// T = 1 ms: about 14000 words, 56 KB, against 28 KB for the whole controller)
 // and stores every sensor row twice per step (M-1 more stores, where the
 // 7-word mirror costs 7); the cbz entries cost 2 instructions per ring.
 // Figures in docs/results.md (host time of the outlet step, target

@@ -16,7 +16,8 @@
 //     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
 //
 // The sensors read the ring in two runs split at its wrap (copy_jump_corrected);
-// the single slots (outlet, lag J-1) are selects on the index, not branches.
+// the single slots the step reads (the outlet sample's, the windows' ends) are
+// selects on the index, not branches.
 #pragma once
 
 #include <cstddef>
