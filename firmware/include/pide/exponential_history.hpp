@@ -171,8 +171,10 @@ constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { r
 /// Ring entry i (lag i) of a ring of n slots with head `head` (i < n).
 template <class Scalar>
 inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
-    const std::size_t slot = head + i;
-    return ring[slot >= n ? slot - n : slot];
+    // The wrap by an integer mask, not a branch: the same instructions at every head.
+    const auto slot = static_cast<std::uint32_t>(head + i);
+    const auto slots = static_cast<std::uint32_t>(n);
+    return ring[slot - select_u32(below_bit(opaque(slot), slots) ^ 1u, 0u, slots)];
 }
 
 /// What a segment does at this step (same for all its modes).
