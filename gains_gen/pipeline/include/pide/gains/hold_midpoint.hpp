@@ -18,10 +18,11 @@
 // and half a period later the cell upstream of node m has moved onto it, so
 //
 //     U_state(t_k + T/2) = T sum_{m < L_x} Jx(eta_m + T/2) z_m                  (a)
-//                        + (T/2) T sum_{m < 1/T} a(eta_m) z_m                    (b)
+//                        + (T/2) T sum'_{m <= 1/T} a(eta_m) z_m                  (b)
 //                        + (T/2) G(1,0)/D2 u(1, t_k - D2)                        (c)
 //                        + O(T^2),                          L_x = (1 + D2)/T,
 //
+// (sum': the trapezoid over the field, half weight at m = 0 and at the outlet sample m = 1/T),
 // with the source S(x, t) = c(x) u(1, t - D2) + \int_x^1 f(x, th) u(th, t) dth
 // integrated over the half period along the characteristics:
 // (T/2) \int J(1, y) S(y, t) dy, a(th) = \int_0^th J(1, y) f(y, th) dy and
@@ -103,8 +104,11 @@ std::vector<double> hold_midpoint_node_kernel(const LawShape& shape, KernelJ1&& 
     std::vector<double> node_kernel(intervals + 1);
     for (std::size_t i = 0; i <= intervals; ++i) {
         const double y = static_cast<double>(i) * h;
-        const double source =
-            parts.source ? detail::gauss_integral([&](double eta) { return j1_at(eta) * f(eta, y); }, 0.0, y) : 0.0;
+        // (b) by the trapezoid over the field's nodes: half weight at its ends (the outlet sample at i = intervals).
+        const double end_factor = i == 0 || i == intervals ? 0.5 : 1.0;
+        const double source = parts.source ? end_factor * detail::gauss_integral(
+                                                              [&](double eta) { return j1_at(eta) * f(eta, y); }, 0.0, y)
+                                           : 0.0;
         const double weight = h * (detail::kernel_line(shape, j1_at, g1_at, y + shift) + half * source);
         node_kernel[i] = weight / (h * quadrature::rule_weight(s.rule, intervals, i));
     }
