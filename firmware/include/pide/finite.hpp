@@ -80,6 +80,17 @@ constexpr Bits saturating_increment_or_zero(Bits x, Bits take) noexcept {
 }
 }  // namespace detail
 
+/// x, hidden from the optimizer (an empty asm on GCC and Clang), so that code that depends
+/// on it keeps the shape it is written in: a loop of opaque(2) trips stays one loop instead
+/// of two copies whose instruction counts may differ.
+template <class Integer>
+inline Integer opaque(Integer x) noexcept {
+#if defined(__GNUC__)
+    __asm__("" : "+r"(x));
+#endif
+    return x;
+}
+
 /// 1 when x is inf or NaN, else 0.
 template <class Scalar>
 inline std::uint32_t not_finite(Scalar x) noexcept {

@@ -30,7 +30,18 @@
 // chain, which costs more than those mispredictions in long rings; they and
 // the Cortex-M kernel in assembly (PIDE_DOT_BLOCKS_IN_ASM: no branch
 // predictor, 12 instructions per block) read the two runs as two loops.
-// Figures in docs/results.md (host time of the outlet step).
+//
+// Constant time: on the Cortex-M4F the two loops are one block of assembly
+// (accumulate_two_runs, dot_product.hpp) that enters each loop through a cbz,
+// so a read takes 12 P/8 instructions plus the same few at every head, an
+// empty run included (it costs its cbz, as a full one does). The alternative,
+// a fully mirrored ring (every sample stored twice, every window one run),
+// would be as constant but doubles the histories' RAM (paper case (i) at
+// T = 1 ms: about 14000 words, 56 KB, against 28 KB for the whole controller)
+// and stores every sensor row twice per step (M-1 more stores, where the
+// 7-word mirror costs 7); the cbz entries cost 2 instructions per ring.
+// Figures in docs/results.md (host time of the outlet step, target
+// instructions per step).
 #pragma once
 
 #include <cstddef>
@@ -53,8 +64,11 @@ constexpr std::size_t ring_storage_words(std::size_t n) noexcept { return n + kR
 /// Entries of the zero-padded coefficient table of a ring of n slots.
 constexpr std::size_t ring_coefficient_words(std::size_t n) noexcept { return round_up_to_block(n); }
 
+/// (head - 1) mod slots, as (head + slots - 1) less slots unless that wraps below slots: the
+/// form compilers turn into a select (a branch on head == 0 would cost other instructions at the wrap).
 constexpr std::size_t ring_previous_slot(std::size_t head, std::size_t slots) noexcept {
-    return head == 0 ? slots - 1 : head - 1;
+    const std::size_t unwrapped = head + slots - 1;
+    return unwrapped >= slots ? unwrapped - slots : unwrapped;
 }
 
 /// Words n..n+6 <- words 0..6 (after any write to the first 7 slots).
@@ -81,8 +95,7 @@ inline void ring_accumulate(DotLanes<Scalar>& acc, const Scalar* c, const Scalar
         return;
     }
 #endif
-    accumulate_blocks(acc, c, ring + head, first / kDotBlock);
-    accumulate_blocks(acc, c + first, run_2, (padded - first) / kDotBlock);
+    accumulate_two_runs(acc, c, ring + head, first / kDotBlock, run_2, (padded - first) / kDotBlock);
 }
 
 }  // namespace pide
