@@ -330,8 +330,6 @@ public:
 
     const StepStatus& last_status() const noexcept { return status_; }
     const FaultPolicy<Scalar>& fault_policy() const noexcept { return policy_; }
-    /// The last good outlet sample y (what a bad one is replaced with).
-    Scalar last_outlet() const noexcept { return last_outlet_; }
     void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept {
         policy_ = policy;
         if (policy_.max_bad_outlet_steps == 0) policy_.max_bad_outlet_steps = 1;

@@ -21,6 +21,16 @@
 #include <cstdint>
 #include <cstring>
 
+/// Before a loop whose iterations are independent (the compiler may vectorise it without
+/// checking for overlap): GCC's ivdep, clang's assume_safety.
+#if defined(__clang__)
+#define PIDE_LOOP_INDEPENDENT _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define PIDE_LOOP_INDEPENDENT _Pragma("GCC ivdep")
+#else
+#define PIDE_LOOP_INDEPENDENT
+#endif
+
 namespace pide {
 
 namespace detail {
@@ -153,11 +163,7 @@ inline std::uint32_t copy_finite(const Scalar* __restrict samples, const Scalar*
     Bits bad_count = 0;
     // Element i reads samples[i] and fallback[i] before writing out[i], so the
     // iterations are independent even when out == fallback.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC ivdep
-#elif defined(__clang__)
-#pragma clang loop vectorize(assume_safety)
-#endif
+    PIDE_LOOP_INDEPENDENT
     for (std::size_t i = 0; i < n; ++i) {
         const Bits x = detail::bits_of(samples[i]);
         const Bits bad = detail::bad_bit(x, exponent);
@@ -199,11 +205,7 @@ template <class Scalar>
 inline std::uint32_t copy_in_range(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
                                    std::size_t n, Scalar lo, Scalar hi) noexcept {
     std::uint32_t bad_count = 0;
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC ivdep
-#elif defined(__clang__)
-#pragma clang loop vectorize(assume_safety)
-#endif
+    PIDE_LOOP_INDEPENDENT
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t bad = out_of_range(samples[i], lo, hi);
         out[i] = select_fallback(bad, samples[i], fallback[i]);

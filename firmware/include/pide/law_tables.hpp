@@ -198,10 +198,4 @@ constexpr double implicit_input_factor(const LawShape& shape, const TableScalar*
     return 1.0 - input_coefficient(shape, j0, 0);
 }
 
-/// 1 / (1 - c_0): the exact solution of the implicit lag-0 input term.
-template <class TableScalar>
-constexpr double implicit_input_gain(const LawShape& shape, const TableScalar* j0) {
-    return 1.0 / implicit_input_factor(shape, j0);
-}
-
 }  // namespace pide

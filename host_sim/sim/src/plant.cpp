@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include "pide/dot_product.hpp"
+#include "pide/finite.hpp"
 #include "pide/sim/plant_grid.hpp"
 
 namespace pide::sim {
@@ -236,7 +237,7 @@ void Plant::sweep_rank_one(double inlet_value, const double* c, double delayed) 
     double* known = known_part_.data();
     double* drive = drive_.data();
     double* chain = chain_.data();
-#pragma GCC ivdep
+    PIDE_LOOP_INDEPENDENT
     for (std::size_t i = 1; i < last; ++i) {
         const double p =
             (u[i - 1] + 0.5 * h * (source[i - 1] + c[i] * delayed + h * f_diagonal[i] * offset[i])) * implicit_scale[i];
@@ -264,7 +265,7 @@ void Plant::sweep_rank_one(double inlet_value, const double* c, double delayed) 
     chain[0] = suffix;
     double* u_next = u_next_.data();
     double* source_next = source_next_.data();
-#pragma GCC ivdep
+    PIDE_LOOP_INDEPENDENT
     for (std::size_t k = 1; k < last; ++k) {
         const double value = known[k] + coupling[k] * chain[k];
         u_next[k] = value;
