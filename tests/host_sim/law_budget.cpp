@@ -255,12 +255,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
 
     Plant plant(spec.plant, grid, spec.initial.u0, spec.initial.outlet_history);
     InputLine input(period, spec.initial.input_history);
-    const auto advance = [&](Plant& p) {
-        const double inlet_time = p.time_s() + h - d1;
-        const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
-        const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
-        p.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
-    };
+    const auto advance = [&](Plant& p) { step_plant(p, input, d1); };
     OutletRecord outlet;
     outlet.add(plant);
 

@@ -164,8 +164,10 @@ public:
         detail::input_coefficients_of<Gains, Scalar, ring_coefficient_words(kInputTapCount)>();
     static constexpr Scalar kImplicitGain = static_cast<Scalar>(1.0 / detail::implicit_factor_of<Gains>());
     /// The jump correction's weights (hold_midpoint; one placeholder entry without it).
-    static constexpr std::array<Scalar, (kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1)>
-        kJumpCoefficients = detail::jump_coefficients_of<Gains, Scalar, (kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1)>();
+    static constexpr std::size_t kJumpCoefficientWords =
+        kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1;
+    static constexpr std::array<Scalar, kJumpCoefficientWords> kJumpCoefficients =
+        detail::jump_coefficients_of<Gains, Scalar, kJumpCoefficientWords>();
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
 
     /// history_sums = exponential: the outlet and input sums by the block recursion

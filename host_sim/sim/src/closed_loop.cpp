@@ -12,6 +12,14 @@
 
 namespace pide::sim {
 
+void step_plant(Plant& plant, const InputLine& input, double input_delay_s) {
+    const double h = plant.step_s();
+    const double inlet_time = plant.time_s() + h - input_delay_s;
+    const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
+    const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
+    plant.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+}
+
 void read_sensors(const Plant& plant, std::span<double> samples) {
     const std::size_t count = samples.size();
     if (count == 1) {
@@ -96,10 +104,7 @@ RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObse
     // The step into t + h reads the inlet at t + h - D1: known unless it needs an input not computed yet.
     const auto inlet_known = [&] { return input.known_at(plant.time_s() + h - d1); };
     const auto advance = [&] {
-        const double inlet_time = plant.time_s() + h - d1;
-        const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
-        const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
-        plant.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+        step_plant(plant, input, d1);
         recorder.offer(plant);
     };
     for (std::size_t k = 0; k < sample_count; ++k) {

@@ -59,6 +59,10 @@ struct LoopSpec {
 RunResult simulate(const LoopSpec& spec, const ControlLaw& law, const SampleObserver& observer = {},
                    const StatusReader& status = {});
 
+/// Advances the plant one step, t -> t + h, with the inlet u(0, t + h) = U(t + h - D1) of the held
+/// input and the step of the hold in (t, t + h] that the plant tracks.
+void step_plant(Plant& plant, const InputLine& input, double input_delay_s);
+
 /// Reads the M sensor samples from the plant (linear interpolation off the nodes); M = 1: the outlet.
 void read_sensors(const Plant& plant, std::span<double> samples);
 
