@@ -159,9 +159,9 @@ int main() {
                 sink = sink + plain_dot(a.data(), b.data(), kTaps);
             },
             calls));
-        plain_step.add(
-            ns_per_call([&](std::size_t i) { sink = sink + plain.step(samples[i % kSampleSets]); }, calls));
-        slow.add(ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
+        plain_step.add(ns_per_call([&](std::size_t i) { sink = sink + plain.step(samples[i % kSampleSets]); }, calls));
+        slow.add(
+            ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
         outlet_step.add(ns_per_call(
             [&](std::size_t i) { sink = sink + outlet.step(samples[i % kSampleSets][i % kSensors]); }, outlet_calls));
     }

@@ -131,7 +131,8 @@ int main() {
             std::printf("solve_%s_N%zu_cpu_median = %.6g s\n", path.name, grid, best.cpu_median_s);
         }
         std::printf("scaling_exponent_%s = %.3f 1\n", path.name, fitted_exponent(grids, seconds));
-        if (general_s.empty()) general_s = seconds;
+        if (general_s.empty())
+            general_s = seconds;
         else
             for (std::size_t k = 0; k < grids.size(); ++k)
                 std::printf("speedup_low_rank_over_general_N%zu = %.3g x\n", grids[k], general_s[k] / seconds[k]);

@@ -22,8 +22,9 @@ PlantModel paper_plant() {
 
 Plant make_plant(std::size_t grid, KernelPath path) {
     constexpr double pi = std::numbers::pi;
-    return Plant(paper_plant(), grid, [](double x) { return std::sin(2.0 * pi * x); },
-                 [](double tau) { return std::cos(1.5 * pi * (1.0 + tau / 2.0)); }, path);
+    return Plant(
+        paper_plant(), grid, [](double x) { return std::sin(2.0 * pi * x); },
+        [](double tau) { return std::cos(1.5 * pi * (1.0 + tau / 2.0)); }, path);
 }
 
 // Steps per second over at least min_seconds of stepping (after construction).

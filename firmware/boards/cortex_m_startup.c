@@ -76,16 +76,14 @@ __attribute__((weak, noreturn)) void pide_board_exit(int status) {
 
 __attribute__((weak)) void pide_board_unexpected_exception(uint32_t number) {
     (void)number;
-    for (;;) {
-    }
+    for (;;) {}
 }
 
 void pide_default_handler(void) {
     uint32_t ipsr;
     __asm volatile("mrs %0, ipsr" : "=r"(ipsr));
     pide_board_unexpected_exception(ipsr & 0x1FFu);
-    for (;;) {
-    }
+    for (;;) {}
 }
 
 static void enable_fpu(void) {

@@ -36,8 +36,8 @@ void pide_board_exit(int status) { exit(status); }
 
 static const char* exception_name(uint32_t number) {
     static const char* const names[16] = {
-        "thread-mode", "Reset",  "NMI",          "HardFault",  "MemManage", "BusFault", "UsageFault", "reserved",
-        "reserved",    "reserved", "reserved",   "SVCall",     "DebugMonitor", "reserved", "PendSV",   "SysTick",
+        "thread-mode", "Reset",    "NMI",      "HardFault", "MemManage",    "BusFault", "UsageFault", "reserved",
+        "reserved",    "reserved", "reserved", "SVCall",    "DebugMonitor", "reserved", "PendSV",     "SysTick",
     };
     return number < 16u ? names[number] : "device interrupt";
 }
@@ -61,6 +61,5 @@ void pide_board_unexpected_exception(uint32_t number) {
     *out = '\0';
     semihost(kSemihostWrite0, message);
     semihost(kSemihostExit, (const void*)(uintptr_t)kStoppedRunTimeError);
-    for (;;) {
-    }
+    for (;;) {}
 }

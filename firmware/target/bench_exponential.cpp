@@ -21,22 +21,20 @@ constexpr std::size_t kOutletSlots = 2004, kInputSlots = 1002;
 
 constexpr pide::ExponentialSegment kOutletSegments[] = {{2, 997, 50, 3, 2}, {1000, 1001, 48, 3, 2}};
 constexpr pide::ExponentialSegment kInputSegments[] = {{2, 997, 50, 3, 3}};
-constexpr pide::RealMode<float> kOutletReal[] = {
-    pide::make_real_mode<float>(1.0, 0.9e-3, kOutletSegments[0]),
-    pide::make_real_mode<float>(0.997, -0.4e-3, kOutletSegments[0]),
-    pide::make_real_mode<float>(0.97, 0.3e-3, kOutletSegments[0]),
-    pide::make_real_mode<float>(1.0, 1.2e-3, kOutletSegments[1]),
-    pide::make_real_mode<float>(1.008, -0.01e-6, kOutletSegments[1]),
-    pide::make_real_mode<float>(0.99, 0.5e-3, kOutletSegments[1])};
+constexpr pide::RealMode<float> kOutletReal[] = {pide::make_real_mode<float>(1.0, 0.9e-3, kOutletSegments[0]),
+                                                 pide::make_real_mode<float>(0.997, -0.4e-3, kOutletSegments[0]),
+                                                 pide::make_real_mode<float>(0.97, 0.3e-3, kOutletSegments[0]),
+                                                 pide::make_real_mode<float>(1.0, 1.2e-3, kOutletSegments[1]),
+                                                 pide::make_real_mode<float>(1.008, -0.01e-6, kOutletSegments[1]),
+                                                 pide::make_real_mode<float>(0.99, 0.5e-3, kOutletSegments[1])};
 constexpr pide::PairMode<float> kOutletPairs[] = {
     pide::make_pair_mode<float>({1.0159, 0.0041}, {1e-11, -2e-11}, kOutletSegments[0]),
     pide::make_pair_mode<float>({0.9949, 0.0119}, {0.2e-3, 0.1e-3}, kOutletSegments[0]),
     pide::make_pair_mode<float>({1.0119, 0.0061}, {3e-9, 1e-9}, kOutletSegments[1]),
     pide::make_pair_mode<float>({0.9978, 0.0200}, {-0.3e-3, 0.2e-3}, kOutletSegments[1])};
-constexpr pide::RealMode<float> kInputReal[] = {
-    pide::make_real_mode<float>(1.0, 0.7e-3, kInputSegments[0]),
-    pide::make_real_mode<float>(0.995, -0.2e-3, kInputSegments[0]),
-    pide::make_real_mode<float>(0.98, 0.1e-3, kInputSegments[0])};
+constexpr pide::RealMode<float> kInputReal[] = {pide::make_real_mode<float>(1.0, 0.7e-3, kInputSegments[0]),
+                                                pide::make_real_mode<float>(0.995, -0.2e-3, kInputSegments[0]),
+                                                pide::make_real_mode<float>(0.98, 0.1e-3, kInputSegments[0])};
 constexpr pide::PairMode<float> kInputPairs[] = {
     pide::make_pair_mode<float>({1.0099, 0.0050}, {1e-8, 1e-8}, kInputSegments[0]),
     pide::make_pair_mode<float>({0.9990, 0.0100}, {0.1e-3, -0.1e-3}, kInputSegments[0]),
@@ -46,10 +44,10 @@ constexpr float kOutletDirect[] = {0.4e-3f, 1.1e-3f, 0.2e-3f, -0.3e-3f, 0.1e-3f}
 constexpr std::uint32_t kInputDirectLags[] = {0, 1, 999, 1000};
 constexpr float kInputDirect[] = {0.3e-3f, 0.6e-3f, 0.2e-3f, 0.1e-3f};
 
-constexpr pide::ExponentialTables<float> kOutletTables{kOutletSegments, 2, kOutletReal, kOutletPairs,
-                                                       kOutletDirectLags, kOutletDirect, 5};
-constexpr pide::ExponentialTables<float> kInputTables{kInputSegments, 1, kInputReal, kInputPairs,
-                                                      kInputDirectLags, kInputDirect, 4};
+constexpr pide::ExponentialTables<float> kOutletTables{kOutletSegments, 2, kOutletReal, kOutletPairs, kOutletDirectLags,
+                                                       kOutletDirect,   5};
+constexpr pide::ExponentialTables<float> kInputTables{kInputSegments, 1, kInputReal, kInputPairs, kInputDirectLags,
+                                                      kInputDirect,   4};
 
 float g_outlet_state[pide::exponential_state_words(kOutletSegments, 2)];
 float g_input_state[pide::exponential_state_words(kInputSegments, 1)];
@@ -94,8 +92,8 @@ struct Stats {
 [[gnu::noinline]] float exponential_step(std::size_t outlet_head, std::size_t input_head) {
     const float a = pide::exponential_step(kOutletTables, {g_outlet_state, g_outlet_phases}, g_outlet_ring,
                                            kOutletSlots, outlet_head);
-    const float b = pide::exponential_step(kInputTables, {g_input_state, g_input_phases}, g_input_ring,
-                                           kInputSlots, input_head);
+    const float b =
+        pide::exponential_step(kInputTables, {g_input_state, g_input_phases}, g_input_ring, kInputSlots, input_head);
     return a + b;
 }
 [[gnu::noinline]] float direct_step(std::size_t outlet_head, std::size_t input_head) {
@@ -153,17 +151,18 @@ int main() {
     print("direct_history_step", direct);
     std::printf("exponential_state_words = %u words\n",
                 static_cast<unsigned>(sizeof g_outlet_state / 4 + sizeof g_input_state / 4 + 6));
-    std::printf("exponential_table_bytes = %u bytes\n",
-                static_cast<unsigned>(sizeof kOutletReal + sizeof kOutletPairs + sizeof kInputReal + sizeof kInputPairs +
-                                      sizeof kOutletSegments + sizeof kInputSegments + sizeof kOutletDirectLags +
-                                      sizeof kOutletDirect + sizeof kInputDirectLags + sizeof kInputDirect));
+    std::printf(
+        "exponential_table_bytes = %u bytes\n",
+        static_cast<unsigned>(sizeof kOutletReal + sizeof kOutletPairs + sizeof kInputReal + sizeof kInputPairs +
+                              sizeof kOutletSegments + sizeof kInputSegments + sizeof kOutletDirectLags +
+                              sizeof kOutletDirect + sizeof kInputDirectLags + sizeof kInputDirect));
     std::printf("direct_table_bytes = %u bytes\n", static_cast<unsigned>(sizeof kDirect));
     std::printf("sink = %g\n", static_cast<double>(sink));
     std::printf("timer_resolution = %.0f instructions\n", instructions_per_tick);
     // A step is timed to one SysTick tick: min and max may differ by that quantum only.
     if (exponential.max - exponential.min > 1u) {
-        std::printf("FAIL: exponential steps take %u to %u ticks (not constant)\n", static_cast<unsigned>(exponential.min),
-                    static_cast<unsigned>(exponential.max));
+        std::printf("FAIL: exponential steps take %u to %u ticks (not constant)\n",
+                    static_cast<unsigned>(exponential.min), static_cast<unsigned>(exponential.max));
         return 3;
     }
     std::printf("PASS\n");

@@ -54,7 +54,8 @@ constexpr std::size_t longest(std::size_t a, std::size_t b) { return a > b ? a :
 /// Steps of a run: every head of every ring, and 100 more.
 constexpr std::size_t kStateSteps =
     longest(longest(Controller::kShape.spatial.history_rows, Controller::kOutletTapCount),
-            longest(Controller::kInputTapCount, Controller::kJumpSlots)) + 100;
+            longest(Controller::kInputTapCount, Controller::kJumpSlots)) +
+    100;
 constexpr std::size_t kOutletSteps = longest(OutletController::kOutletTapCount, OutletController::kInputTapCount) + 100;
 
 constexpr std::array<float, Controller::kTapCount> plain_coefficients() {
@@ -194,10 +195,11 @@ int main() {
                 static_cast<unsigned>(state_preloaded.min), static_cast<unsigned>(state_preloaded.max));
     std::printf("target_saturating_step = %u insn (first %u)\n", static_cast<unsigned>(outside.max),
                 static_cast<unsigned>(outside.first));
-    std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n", static_cast<unsigned>(outside.clipped_steps),
-                static_cast<unsigned>(kStateSteps), static_cast<unsigned>(inside.clipped_steps));
-    std::printf("target_saturation_same_counts = %d (inside %u..%u, outside %u..%u)\n",
-                inside.same_as(outside) ? 1 : 0, static_cast<unsigned>(inside.min), static_cast<unsigned>(inside.max),
+    std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n",
+                static_cast<unsigned>(outside.clipped_steps), static_cast<unsigned>(kStateSteps),
+                static_cast<unsigned>(inside.clipped_steps));
+    std::printf("target_saturation_same_counts = %d (inside %u..%u, outside %u..%u)\n", inside.same_as(outside) ? 1 : 0,
+                static_cast<unsigned>(inside.min), static_cast<unsigned>(inside.max),
                 static_cast<unsigned>(outside.min), static_cast<unsigned>(outside.max));
     std::printf("target_outlet_taps_per_step = %u taps (k_y %u + k_u %u - 1)\n",
                 static_cast<unsigned>(OutletController::kTapCount),

@@ -22,7 +22,8 @@ float pide_example_sample(unsigned j, unsigned k) {
 double pide_example_expected(unsigned k) { return static_cast<double>(pide_example::kExpected[k]); }
 
 double pide_example_band(double expected) {
-    return pide_example::kAbsoluteTolerance + pide_example::kRelativeTolerance * (expected < 0.0 ? -expected : expected);
+    return pide_example::kAbsoluteTolerance +
+           pide_example::kRelativeTolerance * (expected < 0.0 ? -expected : expected);
 }
 
 unsigned pide_example_expected_safe_steps(void) { return static_cast<unsigned>(pide_example::kExpectedSafeSteps); }

@@ -21,7 +21,8 @@ Controller g_controller;  // .bss: histories and state
 }  // namespace
 
 int main() {
-    const std::size_t steps_per_gap = static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
+    const std::size_t steps_per_gap =
+        static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
     std::array<float, Gains::sensor_count> samples{};
     pide_example::OutputCheck check(pide_example::kAbsoluteTolerance, pide_example::kRelativeTolerance);
     for (std::size_t k = 0; k < pide_example::kSteps; ++k) {
@@ -35,12 +36,13 @@ int main() {
         check.add(k, u, expected, (g_controller.last_status().flags & pide::kSafeOutput) != 0);
     }
     std::printf("taps_per_step = %u\n", static_cast<unsigned>(Controller::kTapCount));
-    std::printf("controller_ram = %u bytes (histories %u bytes: %u history words, %u half jumps, mirror words of "
-                "%u each ring)\n",
-                static_cast<unsigned>(sizeof(Controller)),
-                static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
-                static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(Controller::kJumpSlots),
-                static_cast<unsigned>(pide::kRingMirrorWords));
+    std::printf(
+        "controller_ram = %u bytes (histories %u bytes: %u history words, %u half jumps, mirror words of "
+        "%u each ring)\n",
+        static_cast<unsigned>(sizeof(Controller)),
+        static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
+        static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(Controller::kJumpSlots),
+        static_cast<unsigned>(pide::kRingMirrorWords));
     std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
                 static_cast<unsigned>(Controller::kMultiplyAddCount));

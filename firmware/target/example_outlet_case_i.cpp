@@ -46,12 +46,12 @@ int main() {
     std::printf("outlet_taps_per_step = %u (k_y %u + k_u %u - 1)\n", static_cast<unsigned>(Controller::kTapCount),
                 static_cast<unsigned>(Gains::outlet_filter_count), static_cast<unsigned>(Gains::input_filter_count));
     std::printf("outlet_history_words = %u words\n", static_cast<unsigned>(Controller::kTapCount));
-    std::printf("outlet_controller_ram = %u bytes (bound 1.1 x %u + 64 + %u history-sum state = %u bytes; rings %u "
-                "words incl. 3 x %u mirror words)\n",
-                static_cast<unsigned>(sizeof(Controller)), static_cast<unsigned>(kHistoryBytes),
-                static_cast<unsigned>(kSumStateBytes), static_cast<unsigned>(kRamBound),
-                static_cast<unsigned>(Controller::kHistoryStorageWords),
-                static_cast<unsigned>(pide::kRingMirrorWords));
+    std::printf(
+        "outlet_controller_ram = %u bytes (bound 1.1 x %u + 64 + %u history-sum state = %u bytes; rings %u "
+        "words incl. 3 x %u mirror words)\n",
+        static_cast<unsigned>(sizeof(Controller)), static_cast<unsigned>(kHistoryBytes),
+        static_cast<unsigned>(kSumStateBytes), static_cast<unsigned>(kRamBound),
+        static_cast<unsigned>(Controller::kHistoryStorageWords), static_cast<unsigned>(pide::kRingMirrorWords));
     std::printf("outlet_controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
                 static_cast<unsigned>(Controller::kMultiplyAddCount));

@@ -30,7 +30,8 @@ double step(Controller& controller, std::size_t k) { return controller.step(pide
 using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
 using Controller = pide::Controller<Gains, double>;
 double step(Controller& controller, std::size_t k) {
-    const std::size_t steps_per_gap = static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
+    const std::size_t steps_per_gap =
+        static_cast<std::size_t>(1.0 / ((Gains::sensor_count - 1) * Gains::period_s) + 0.5);
     std::array<double, Gains::sensor_count> samples{};
     for (std::size_t j = 0; j < Gains::sensor_count; ++j)
         samples[j] = pide_example::sample<double>(j, k, Gains::sensor_count, steps_per_gap);
@@ -58,9 +59,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "pide_example_reference: cannot write '%s'\n", temporary.c_str());
         return 1;
     }
-    std::fprintf(out, "// Expected outputs of the target example, computed in double on the host by\n"
-                      "// pide_example_reference. Generated at build time; do not edit.\n#pragma once\n\n"
-                      "#include <cstddef>\n\nnamespace pide_example {\n");
+    std::fprintf(out,
+                 "// Expected outputs of the target example, computed in double on the host by\n"
+                 "// pide_example_reference. Generated at build time; do not edit.\n#pragma once\n\n"
+                 "#include <cstddef>\n\nnamespace pide_example {\n");
     std::fprintf(out, "inline constexpr std::size_t kExpectedSafeSteps = %zu;\n", safe_steps);
     std::fprintf(out, "inline constexpr float kExpected[%zu] = {\n", outputs.size());
     for (std::size_t k = 0; k < outputs.size(); ++k) std::fprintf(out, "    %.9ef,\n", outputs[k]);

@@ -37,7 +37,9 @@ constexpr std::int32_t hash_term(std::int64_t i) {
     return static_cast<std::int32_t>(h % 257u) - 128;
 }
 
-constexpr std::int32_t wave(std::int64_t i) { return triangle(i, 1730, 3000) + triangle(i + 311, 397, 700) + hash_term(i); }
+constexpr std::int32_t wave(std::int64_t i) {
+    return triangle(i, 1730, 3000) + triangle(i + 311, 397, 700) + hash_term(i);
+}
 
 /// Sample of sensor j (0..sensor_count-1, the last is the outlet) at step k.
 template <class Scalar>

@@ -20,7 +20,7 @@ static unsigned failures = 0;
 static uint32_t flags_seen = 0;
 static plant_instance instances[2];
 
-static void expect(int ok, const char *what, unsigned step) {
+static void expect(int ok, const char* what, unsigned step) {
     if (!ok) {
         if (failures < 10) printf("FAIL at step %u: %s\n", step, what);
         ++failures;
@@ -40,7 +40,7 @@ static float sample(int i, unsigned j, unsigned k, unsigned bad_outlet_from, uns
 }
 
 /* One step of instance i against its reference; returns 1 when it applied safe_output, the input in *applied. */
-static int step_and_compare(int i, unsigned k, unsigned bad_outlet_from, unsigned bad_outlet_to, float *applied) {
+static int step_and_compare(int i, unsigned k, unsigned bad_outlet_from, unsigned bad_outlet_to, float* applied) {
     float samples[PLANT_SENSOR_COUNT];
     float u;
     float r;

@@ -26,12 +26,12 @@ std::array<Controller, 2> controllers;
 
 size_t reference_constant(int which) {
     switch (which) {
-        case 0: return kSensorCount;
-        case 1: return Controller::kShape.spatial_tap_count();
-        case 2: return Controller::kOutletTapCount;
-        case 3: return Controller::kInputTapCount;
-        case 4: return Controller::kTapCount;
-        default: return 0;
+    case 0: return kSensorCount;
+    case 1: return Controller::kShape.spatial_tap_count();
+    case 2: return Controller::kOutletTapCount;
+    case 3: return Controller::kInputTapCount;
+    case 4: return Controller::kTapCount;
+    default: return 0;
     }
 }
 

@@ -25,8 +25,8 @@ namespace exact_sum {
 using Real = long double;
 
 struct Value {
-    Real u = 0;           ///< the exact U_k of the law with these coefficients
-    Real sum_of_terms = 0; ///< g sum |coefficient x history value|
+    Real u = 0;             ///< the exact U_k of the law with these coefficients
+    Real sum_of_terms = 0;  ///< g sum |coefficient x history value|
 };
 
 /// samples[k] = the M samples of step k; applied[k] = the value step k returned.
@@ -39,7 +39,9 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
         sum += term;
         magnitude += term < 0 ? -term : term;
     };
-    const auto input = [&](long step) { return step >= 0 ? static_cast<Real>(applied[static_cast<std::size_t>(step)]) : Real(0); };
+    const auto input = [&](long step) {
+        return step >= 0 ? static_cast<Real>(applied[static_cast<std::size_t>(step)]) : Real(0);
+    };
     // The half jump at sensor j (j = width: the outlet) during step s.
     const auto half_jump = [&](std::size_t s, std::size_t j) {
         if (t.jump_slots == 0) return Real(0);
@@ -47,7 +49,9 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
         const long at = static_cast<long>(s) - lag;
         return Real(0.5) * (input(at) - input(at - 1));
     };
-    const auto stored = [&](std::size_t s, std::size_t j) { return static_cast<Real>(samples[s][j]) - half_jump(s, j); };
+    const auto stored = [&](std::size_t s, std::size_t j) {
+        return static_cast<Real>(samples[s][j]) - half_jump(s, j);
+    };
     auto add_exact = [&](TableScalar c, Real x) {
         const Real term = static_cast<Real>(c) * x;
         sum += term;
@@ -60,18 +64,20 @@ Value law_value(const pide::LawTables<TableScalar>& t, const std::vector<std::ve
     }
     for (std::size_t l = 0; l < t.outlet_tap_count; ++l)
         add_exact(t.outlet_coefficients[l], l <= k ? stored(k - l, t.sensor_row_width) : Real(0));
-    for (std::size_t l = 1; l <= t.input_tap_count; ++l) add(t.input_coefficients[l - 1], l <= k ? applied[k - l] : Scalar(0));
+    for (std::size_t l = 1; l <= t.input_tap_count; ++l)
+        add(t.input_coefficients[l - 1], l <= k ? applied[k - l] : Scalar(0));
     for (std::size_t m = t.jump_end_lag; m < t.jump_slots; ++m) {
         const std::size_t outlet_lag = m - t.jump_stride * t.sensor_row_width;  // D2/T + m
-        if (outlet_lag <= k) add_exact(t.jump_coefficients[m - t.jump_end_lag], half_jump(k - outlet_lag, t.sensor_row_width));
+        if (outlet_lag <= k)
+            add_exact(t.jump_coefficients[m - t.jump_end_lag], half_jump(k - outlet_lag, t.sensor_row_width));
     }
     const Real gain = static_cast<Real>(t.implicit_gain);
     return {sum * gain, magnitude * (gain < 0 ? -gain : gain)};
 }
 
 struct Errors {
-    double of_value = 0;       ///< max |U - U_exact| / |U_exact| over steps with |U_exact| >= floor x sum |terms|
-    double of_terms = 0;       ///< max |U - U_exact| / sum |terms| over all steps
+    double of_value = 0;  ///< max |U - U_exact| / |U_exact| over steps with |U_exact| >= floor x sum |terms|
+    double of_terms = 0;  ///< max |U - U_exact| / sum |terms| over all steps
     std::size_t steps_compared = 0;
 };
 

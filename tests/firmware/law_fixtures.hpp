@@ -41,7 +41,8 @@ inline pide::RuntimeParameters parameters(const Case& c) {
     p.saturation_hi = c.hi;
     const std::size_t nodes = pide::layout::spatial_node_count(c.sensors, p.reconstruction_factor);
     for (std::size_t i = 0; i < nodes; ++i)
-        p.j1.push_back(synthetic::j1_kernel(pide::layout::spatial_node_position(i, c.sensors, p.reconstruction_factor)));
+        p.j1.push_back(
+            synthetic::j1_kernel(pide::layout::spatial_node_position(i, c.sensors, p.reconstruction_factor)));
     const auto outlet = pide::layout::delay_grid(c.state_delay_s, c.period_s);
     for (std::size_t m = 0; m < outlet.node_count; ++m)
         p.g1.push_back(synthetic::g1_kernel(pide::layout::lag_s(m, outlet, c.period_s) / c.state_delay_s));

@@ -195,8 +195,9 @@ public:
                 abs_sum += std::fabs(end);
             }
         }
-        known += delay_integral(c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
-                                [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);
+        known += delay_integral(
+            c_.rule, c_.state_delay_s, c_.period_s, scaled(c_.g1, 1 / c_.state_delay_s),
+            [&](std::size_t l) { return outlet(k - static_cast<long>(l)); }, &abs_sum);
         auto input_integral = [&](Real u_now, Real* sum) {
             const auto history = [&](std::size_t l) { return l == 0 ? u_now : applied(k - static_cast<long>(l)); };
             return c_.hold_midpoint ? hold_cell_integral(c_.input_delay_s, c_.period_s, c_.j0, history, sum)
@@ -229,9 +230,7 @@ private:
         for (Real& x : v) x *= s;
         return v;
     }
-    Real sensor(std::size_t j, long k) const {
-        return sensors_[static_cast<std::size_t>(k < 0 ? 0 : k)][j];
-    }
+    Real sensor(std::size_t j, long k) const { return sensors_[static_cast<std::size_t>(k < 0 ? 0 : k)][j]; }
     Real outlet(long k) const {
         return k >= 0 ? outlet_[static_cast<std::size_t>(k)]
                       : outlet_preload(static_cast<std::size_t>(-k)) - half_jump(k, c_.sensor_count - 1);

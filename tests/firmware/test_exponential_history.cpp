@@ -90,8 +90,9 @@ struct Fixture {
         phases.assign(2 * segments.size(), 0);
     }
     pide::ExponentialTables<Scalar> tables() const {
-        return {segments.data(), segments.size(), real_modes.data(), pair_modes.data(),
-                direct_lags.data(), direct_coefficients.data(), direct_lags.size()};
+        return {segments.data(),   segments.size(),    real_modes.data(),
+                pair_modes.data(), direct_lags.data(), direct_coefficients.data(),
+                direct_lags.size()};
     }
     pide::ExponentialBuffers<Scalar> buffers() { return {state.data(), phases.data()}; }
 };
@@ -140,18 +141,30 @@ struct Signal {
 std::vector<SegmentSpec> paper_like_segments() {
     const double s = 1e-3;
     return {
-        {2, 997, 50, {{1.0, 0.9 * s, true}, {0.997, -0.4 * s, true}, {1.003, 0.05 * s, true}, {0.97, 0.3 * s, true},
-                       {std::polar(1.016, 0.004), {0.01 * s, -0.02 * s}, false},
-                       {std::polar(0.995, 0.012), {0.2 * s, 0.1 * s}, false}}},
-        {1000, 1001, 48, {{1.0, 1.2 * s, true}, {1.008, -0.01 * s, true}, {0.99, 0.5 * s, true},
-                          {std::polar(1.012, 0.006), {0.03 * s, 0.01 * s}, false},
-                          {std::polar(0.998, 0.02), {-0.3 * s, 0.2 * s}, false}}},
+        {2,
+         997,
+         50,
+         {{1.0, 0.9 * s, true},
+          {0.997, -0.4 * s, true},
+          {1.003, 0.05 * s, true},
+          {0.97, 0.3 * s, true},
+          {std::polar(1.016, 0.004), {0.01 * s, -0.02 * s}, false},
+          {std::polar(0.995, 0.012), {0.2 * s, 0.1 * s}, false}}},
+        {1000,
+         1001,
+         48,
+         {{1.0, 1.2 * s, true},
+          {1.008, -0.01 * s, true},
+          {0.99, 0.5 * s, true},
+          {std::polar(1.012, 0.006), {0.03 * s, 0.01 * s}, false},
+          {std::polar(0.998, 0.02), {-0.3 * s, 0.2 * s}, false}}},
     };
 }
 
 template <class Scalar>
 Fixture<Scalar> paper_like_fixture() {
-    return Fixture<Scalar>(2004, paper_like_segments(), {0, 1, 999, 2001, 2002}, {0.4e-3, 1.1e-3, 0.2e-3, -0.3e-3, 0.1e-3});
+    return Fixture<Scalar>(2004, paper_like_segments(), {0, 1, 999, 2001, 2002},
+                           {0.4e-3, 1.1e-3, 0.2e-3, -0.3e-3, 0.1e-3});
 }
 
 }  // namespace
@@ -164,9 +177,10 @@ TEST_CASE("exponential history: double recursion equals the FIR for every window
             CAPTURE(block);
             CAPTURE(taps);
             const std::uint32_t lo = taps % 3;
-            Fixture<double> f(lo + taps + 2,
-                              {{lo, taps, block, {{1.05, 0.7, true}, {-0.9, 0.2, true}, {std::polar(1.1, 0.7), {0.3, -0.1}, false}}}},
-                              {static_cast<std::uint32_t>(lo + taps + 1)}, {0.25});
+            Fixture<double> f(
+                lo + taps + 2,
+                {{lo, taps, block, {{1.05, 0.7, true}, {-0.9, 0.2, true}, {std::polar(1.1, 0.7), {0.3, -0.1}, false}}}},
+                {static_cast<std::uint32_t>(lo + taps + 1)}, {0.25});
             Ring<double> ring(f.ring_slots);
             pide::exponential_reset(f.tables(), f.buffers());
             Signal signal;
@@ -175,7 +189,8 @@ TEST_CASE("exponential history: double recursion equals the FIR for every window
             for (std::size_t k = 0; k < 6 * (taps + block) + 20; ++k) {
                 record.push_back(signal.next(2));
                 ring.push(record.back());
-                const double h = pide::exponential_step(f.tables(), f.buffers(), ring.words.data(), ring.slots, ring.head);
+                const double h =
+                    pide::exponential_step(f.tables(), f.buffers(), ring.words.data(), ring.slots, ring.head);
                 const long double ref = exact_sum(f.coefficients, record, k);
                 worst = std::fmax(worst, std::fabs(h - static_cast<double>(ref)));
                 scale = std::fmax(scale, std::fabs(static_cast<double>(ref)));
@@ -269,9 +284,11 @@ TEST_CASE("exponential history: a spike is flushed W + B steps after it entered 
             ring.push(x);
             const float h = pide::exponential_step(f.tables(), f.buffers(), ring.words.data(), ring.slots, ring.head);
             const double r = static_cast<double>(exact_sum(f.coefficients, record, k));
-            if (k > spike_step && k < spike_step + 100) disturbed = disturbed || !(std::fabs(static_cast<double>(h) - r) < 1.0);
+            if (k > spike_step && k < spike_step + 100)
+                disturbed = disturbed || !(std::fabs(static_cast<double>(h) - r) < 1.0);
             if (k >= clean_from) {
-                worst_after = std::fmax(worst_after, std::isfinite(h) ? std::fabs(static_cast<double>(h) - r) : HUGE_VAL);
+                worst_after =
+                    std::fmax(worst_after, std::isfinite(h) ? std::fabs(static_cast<double>(h) - r) : HUGE_VAL);
                 scale = std::fmax(scale, std::fabs(r));
             }
         }

@@ -164,8 +164,12 @@ TEST_CASE("reset restores the initial state and preload gives a bumpless start")
         CHECK(controller.step(samples_at(c.sensors, k, c.period_s).data()) == first[k]);
 
     // Preloaded histories (the paper's v0, p0 shapes) against the reference fed the same past.
-    auto input_past = [&](std::size_t lag) { return 0.02 * std::sin(3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.21)); };
-    auto outlet_past = [&](std::size_t lag) { return std::cos(1.5 * 3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.33)); };
+    auto input_past = [&](std::size_t lag) {
+        return 0.02 * std::sin(3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.21));
+    };
+    auto outlet_past = [&](std::size_t lag) {
+        return std::cos(1.5 * 3.14159 * (1.0 - 0.05 * static_cast<double>(lag) / 0.33));
+    };
     controller.reset();
     std::size_t deepest_input_lag = 0, deepest_outlet_lag = 0;
     controller.preload(
@@ -246,8 +250,9 @@ TEST_CASE("bad-outlet run counter saturates instead of wrapping") {
 }
 
 TEST_CASE("branch-free clamp orders values as the reals and leaves NaN alone") {
-    const float values[] = {-std::numeric_limits<float>::infinity(), -3e38f, -2.5f, -1e-40f, -0.0f, 0.0f,
-                            1e-45f, 0.25f, 0.5f, 7.0f, 3e38f, std::numeric_limits<float>::infinity()};
+    const float values[] = {
+        -std::numeric_limits<float>::infinity(), -3e38f, -2.5f, -1e-40f, -0.0f, 0.0f, 1e-45f, 0.25f, 0.5f, 7.0f, 3e38f,
+        std::numeric_limits<float>::infinity()};
     for (float a : values)
         for (float b : values) {
             const std::uint32_t less = pide::detail::less_bit(pide::detail::order_key(pide::detail::bits_of(a)),

@@ -36,10 +36,10 @@ void check_one_pass_builder(std::size_t sensors, double period, pide::Quadrature
 }  // namespace
 
 TEST_CASE("one-pass spatial builder equals the per-coefficient sums") {
-    check_one_pass_builder(6, 0.05, pide::Quadrature::simpson_alt);     // dy/T = 4, whole
-    check_one_pass_builder(5, 0.1, pide::Quadrature::trapezoid);        // dy/T = 2.5, fractional
-    check_one_pass_builder(9, 0.0123, pide::Quadrature::simpson);       // dy/T ~ 10.16
-    check_one_pass_builder(11, 0.2, pide::Quadrature::simpson_alt);     // R = 1
+    check_one_pass_builder(6, 0.05, pide::Quadrature::simpson_alt);  // dy/T = 4, whole
+    check_one_pass_builder(5, 0.1, pide::Quadrature::trapezoid);     // dy/T = 2.5, fractional
+    check_one_pass_builder(9, 0.0123, pide::Quadrature::simpson);    // dy/T ~ 10.16
+    check_one_pass_builder(11, 0.2, pide::Quadrature::simpson_alt);  // R = 1
     check_one_pass_builder(101, 0.0001, pide::Quadrature::simpson_alt);
 }
 
@@ -55,9 +55,10 @@ TEST_CASE("period 0.0001 s with 101 sensors compiles and its rows integrate J(1,
         long double expected = 0.0L, magnitude = 0.0L, got = 0.0L;
         for (std::size_t m = 0; m < 100; ++m) {
             const std::size_t i = j * 100 + m;
-            const long double term = h * static_cast<long double>(pide::quadrature::rule_weight(
-                                             pide::Quadrature::simpson_alt, intervals, i)) *
-                                     static_cast<long double>(gains_fine_period::j1[i]);
+            const long double term =
+                h *
+                static_cast<long double>(pide::quadrature::rule_weight(pide::Quadrature::simpson_alt, intervals, i)) *
+                static_cast<long double>(gains_fine_period::j1[i]);
             expected += term;
             magnitude += std::fabs(term);
         }

@@ -62,8 +62,8 @@ TEST_CASE("float step: arithmetic error below 8u of the sum of |terms| over the 
         worst_terms = std::max(worst_terms, e.of_terms);
         worst_value = std::max(worst_value, e.of_value);
     }
-    MESSAGE("float arithmetic: max error " << worst_terms / kUnitRoundoff << " u of sum |terms|, "
-                                           << worst_value << " of |U| (|U| >= " << kFloor << " sum |terms|)");
+    MESSAGE("float arithmetic: max error " << worst_terms / kUnitRoundoff << " u of sum |terms|, " << worst_value
+                                           << " of |U| (|U| >= " << kFloor << " sum |terms|)");
 }
 
 TEST_CASE("float step: arithmetic error below 8u after a large transient, over the shape sweep") {

@@ -39,7 +39,9 @@ struct Tables {
             pointers[t] = values[t].data();
         }
     }
-    pide::GainsCheck check(const pide::GainsSettings& s) const { return pide::check_gains(s, lengths, lengths, pointers); }
+    pide::GainsCheck check(const pide::GainsSettings& s) const {
+        return pide::check_gains(s, lengths, lengths, pointers);
+    }
 };
 
 }  // namespace
@@ -54,7 +56,8 @@ TEST_CASE("contract: table lengths are those of pide::layout and the law shape")
     CHECK(n[pide::GainsTable::j0] == 11);
     CHECK(n[pide::GainsTable::spatial_correction] == shape.spatial.history_rows * 4);
     CHECK(n[pide::GainsTable::outlet_correction] > 26);  // lags over D2 + dy
-    CHECK(n.total() == 101 + 26 + 11 + n[pide::GainsTable::spatial_correction] + n[pide::GainsTable::outlet_correction]);
+    CHECK(n.total() ==
+          101 + 26 + 11 + n[pide::GainsTable::spatial_correction] + n[pide::GainsTable::outlet_correction]);
     for (std::size_t t = 0; t < pide::kGainsTableCount; ++t)
         CHECK(static_cast<std::size_t>(pide::kGainsTables[t].table) == t);
 }
@@ -100,7 +103,8 @@ TEST_CASE("contract: each rule is reported when it is broken") {
         REQUIRE(tables.lengths[spec.table] > 0);
         pide::TableLengths declared = tables.lengths;
         declared[spec.table] += 1;
-        const pide::GainsCheck declared_check = pide::check_gains(with_table, declared, tables.lengths, tables.pointers);
+        const pide::GainsCheck declared_check =
+            pide::check_gains(with_table, declared, tables.lengths, tables.pointers);
         CHECK(declared_check.rule == GainsRule::declared_length_mismatch);
         CHECK(declared_check.table == spec.table);
         pide::TableLengths stored = tables.lengths;
@@ -147,7 +151,7 @@ TEST_CASE("contract: each rule is reported when it is broken") {
         // A segment that breaks its rules (W = B: no whole block).
         e.outlet_history_words = 2 + 5 + 2;
         Tables u(e);
-        u.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)] = {1.0, 0.0, 1.0, 4.0, 4.0,
+        u.values[static_cast<std::size_t>(pide::GainsTable::outlet_history_sums)] = {1.0, 0.0, 1.0,  4.0, 4.0,
                                                                                      1.0, 0.0, 0.99, 0.1};
         u.values[static_cast<std::size_t>(pide::GainsTable::input_history_sums)] = {0.0, 0.0};
         for (std::size_t i = 0; i < pide::kGainsTableCount; ++i) u.pointers[i] = u.values[i].data();
@@ -221,10 +225,15 @@ TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it")
     CHECK(s.feedback == pide::Feedback::state);
     const pide::TableLengths stored = pide::detail::header_stored_lengths<G>();
     CHECK(stored.entries[0] == G::j1.size());
-    const float* const tables[pide::kGainsTableCount] = {G::j1.data(), G::g1.data(), G::j0.data(),
-                                                         G::spatial_correction.data(), G::outlet_correction.data(),
-                                                         G::k_y.data(), G::k_u.data(),
-                                                         G::outlet_history_sums.data(), G::input_history_sums.data(),
+    const float* const tables[pide::kGainsTableCount] = {G::j1.data(),
+                                                         G::g1.data(),
+                                                         G::j0.data(),
+                                                         G::spatial_correction.data(),
+                                                         G::outlet_correction.data(),
+                                                         G::k_y.data(),
+                                                         G::k_u.data(),
+                                                         G::outlet_history_sums.data(),
+                                                         G::input_history_sums.data(),
                                                          G::jump_correction.data()};
     CHECK(pide::check_gains(s, stored, stored, tables).ok());
     // 1001 + 2001 + 1001 + 1000 + 2010 + 10: the paper's case (i) at T = 1 ms, plus the history sums

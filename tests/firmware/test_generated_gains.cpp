@@ -78,7 +78,8 @@ TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64
         (C::kOutletSumCounts.state_words + C::kInputSumCounts.state_words) * sizeof(float) +
         2 * (C::kOutletSumCounts.segments + C::kInputSumCounts.segments) * sizeof(std::uint32_t);
     CHECK(sizeof(C) >= history_bytes + sum_bytes);
-    CHECK(static_cast<double>(sizeof(C)) <= 1.1 * static_cast<double>(history_bytes) + 64.0 + static_cast<double>(sum_bytes));
+    CHECK(static_cast<double>(sizeof(C)) <=
+          1.1 * static_cast<double>(history_bytes) + 64.0 + static_cast<double>(sum_bytes));
     MESSAGE("case (i), float: " << sizeof(C) << " bytes, " << sum_bytes << " of them the history sums' state ("
                                 << static_cast<double>(sizeof(C)) / static_cast<double>(history_bytes)
                                 << " x the history words)");
@@ -87,7 +88,8 @@ TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64
 TEST_CASE("generated case (i) header: step matches the long-double law over 2100 steps") {
     // Longer than the 2010-sample outlet ring, so every ring wraps. With exponential history
     // sums the header's law is the fit, to history_tolerance (1e-7 of the largest coefficient).
-    CHECK(max_error_against_reference<double>(2100) < (Gains::history_sums == pide::HistorySums::exponential ? 1e-7 : 1e-12));
+    CHECK(max_error_against_reference<double>(2100) <
+          (Gains::history_sums == pide::HistorySums::exponential ? 1e-7 : 1e-12));
     CHECK(max_error_against_reference<float>(2100) < 1e-6);
 }
 
@@ -104,8 +106,8 @@ TEST_CASE("generated case (i) header: float arithmetic within 8u of the sum of |
     controller.reset();
     const exact_sum::Errors e = exact_sum::compare<float>(
         C::law_tables(), [&](const float* s) { return controller.step(s); },
-        [](std::size_t j, std::size_t k) { return fixtures::sample(j, Gains::sensor_count, k, Gains::period_s); },
-        2100, 1e-2);
+        [](std::size_t j, std::size_t k) { return fixtures::sample(j, Gains::sensor_count, k, Gains::period_s); }, 2100,
+        1e-2);
     CHECK(e.of_terms < 8 * std::ldexp(1.0, -24));
     MESSAGE("case (i), float: arithmetic error " << e.of_terms / std::ldexp(1.0, -24) << " u of sum |terms|");
 }

@@ -70,9 +70,10 @@ template <class Scalar>
 Errors runtime_error(const Case& c) {
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<Scalar> controller(p);
-    const std::size_t longest = std::max({controller.outlet_tap_count(), controller.input_tap_count(),
-                                          controller.shape().spatial.history_rows});
-    return max_relative_error<Scalar>(p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
+    const std::size_t longest = std::max(
+        {controller.outlet_tap_count(), controller.input_tap_count(), controller.shape().spatial.history_rows});
+    return max_relative_error<Scalar>(
+        p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
 }
 
 }  // namespace
@@ -120,7 +121,9 @@ TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end agains
         pide::RuntimeController<double> controller(p);
         REQUIRE(controller.shape().jump_slots ==
                 pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.shape().spatial.factor);
-        const auto past_input = [](std::size_t l) { return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3); };
+        const auto past_input = [](std::size_t l) {
+            return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3);
+        };
         const auto past_outlet = [](std::size_t l) { return std::cos(0.4 * static_cast<double>(l)); };
         controller.preload(past_input, past_outlet);
         reference::Law law(fixtures::reference_config(p));
@@ -263,8 +266,8 @@ Errors compile_time_error() {
     static pide::Controller<Gains> controller;
     controller.reset();
     const std::size_t steps = 3 * (controller.kOutletTapCount + controller.kInputTapCount) + 13;
-    return max_relative_error<Scalar>(parameters_of<Gains>(), [&](const Scalar* s) { return controller.step(s); },
-                                      steps);
+    return max_relative_error<Scalar>(
+        parameters_of<Gains>(), [&](const Scalar* s) { return controller.step(s); }, steps);
 }
 
 }  // namespace

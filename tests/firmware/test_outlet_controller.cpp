@@ -81,7 +81,7 @@ struct OutletGains {
     static constexpr std::size_t outlet_history_words = 0;
     static constexpr std::size_t input_history_words = 0;
     static constexpr std::array<double, 0> j1{}, g1{}, j0{}, spatial_correction{}, outlet_correction{},
-                                           outlet_history_sums{}, input_history_sums{}, jump_correction{};
+        outlet_history_sums{}, input_history_sums{}, jump_correction{};
     static constexpr std::array<double, Ly> k_y = filter_table<Ly>(-0.9, 0.97, -1.3);
     static constexpr std::array<double, Lu> k_u = filter_table<Lu>(0.05, 0.95, 0.21);
 };
@@ -92,7 +92,7 @@ Real law_command(const std::vector<double>& y, const std::vector<double>& applie
                  const std::vector<double>& y_past = {}, const std::vector<double>& u_past = {}) {
     auto y_at = [&](std::size_t l) -> Real {  // y_{k-l}
         if (l <= k) return y[k - l];
-        const std::size_t back = l - k;      // lag before the first step
+        const std::size_t back = l - k;  // lag before the first step
         return back < y_past.size() ? y_past[back] : 0.0;
     };
     auto u_at = [&](std::size_t l) -> Real {
@@ -110,7 +110,9 @@ Real law_command(const std::vector<double>& y, const std::vector<double>& applie
     return sum / (1 - static_cast<Real>(Gains::k_u[0]));
 }
 
-double outlet_sample(std::size_t k) { return std::sin(0.37 * static_cast<double>(k)) + 0.3 * std::cos(0.011 * static_cast<double>(k * k)); }
+double outlet_sample(std::size_t k) {
+    return std::sin(0.37 * static_cast<double>(k)) + 0.3 * std::cos(0.011 * static_cast<double>(k * k));
+}
 
 template <class Gains>
 void check_against_law(std::size_t steps) {
@@ -223,7 +225,7 @@ TEST_CASE("outlet controller: preload gives the law with the known past, unknown
     pide::OutletController<G> controller;
     std::vector<double> y_past(40, 0.0), u_past(25, 0.0);  // [lag] before the first step
     for (std::size_t l = 1; l < 30; ++l) y_past[l] = std::cos(0.2 * static_cast<double>(l));  // known to lag 29
-    for (std::size_t l = 1; l < 12; ++l) u_past[l] = 0.01 * static_cast<double>(l);          // known to lag 11
+    for (std::size_t l = 1; l < 12; ++l) u_past[l] = 0.01 * static_cast<double>(l);           // known to lag 11
     std::size_t deepest_input_lag = 0;  // the ring's 24 lags, and l + M + 1 for the outlet ring's z
     controller.preload(
         [&](std::size_t l) {
@@ -269,9 +271,11 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
         pide::RuntimeParameters q = p;
         q.outlet_jump_lag = lag;
         if (lag == G::input_filter_count - 1) {
-            q.period_s = (1.0 + q.input_delay_s) / static_cast<double>(lag);  // M T = 1 + D1, but lag M + 1 is past the ring
+            q.period_s =
+                (1.0 + q.input_delay_s) / static_cast<double>(lag);  // M T = 1 + D1, but lag M + 1 is past the ring
         }
-        CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{q}, doctest::Contains("outlet_jump_lag"), std::invalid_argument);
+        CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{q}, doctest::Contains("outlet_jump_lag"),
+                             std::invalid_argument);
     }
     p.k_u[0] = 1.0;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("1 - c_0 == 0"), std::invalid_argument);

@@ -53,9 +53,13 @@ struct Injection {
 
 TEST_CASE("sensor_range from gains_gen: a sample outside is a fault like NaN and never enters the history") {
     constexpr std::size_t kSensors = StateGains::sensor_count;
-    const std::vector<Injection> injections{
-        {20, 1, 2.5f}, {40, 2, -1e30f}, {41, 2, 3e38f}, {60, kSensors - 1, 2.0002f}, {61, kSensors - 1, -7.0f},
-        {90, 0, std::numeric_limits<float>::infinity()}, {120, kSensors - 1, 1e30f}};
+    const std::vector<Injection> injections{{20, 1, 2.5f},
+                                            {40, 2, -1e30f},
+                                            {41, 2, 3e38f},
+                                            {60, kSensors - 1, 2.0002f},
+                                            {61, kSensors - 1, -7.0f},
+                                            {90, 0, std::numeric_limits<float>::infinity()},
+                                            {120, kSensors - 1, 1e30f}};
     for (const Fault kind : {Fault::implausible, Fault::nan}) {
         pide::Controller<StateGains> controller;
         pide::Controller<StateGains> twin;  // fed the last good value of each faulty channel

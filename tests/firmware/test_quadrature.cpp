@@ -27,7 +27,9 @@ double observed_order(double coarse_error, double fine_error) { return std::log2
 
 double smooth(double x) { return std::exp(0.8 * x) * std::cos(2.0 * x); }
 double smooth_integral() {  // \int_0^1 e^{0.8x} cos 2x dx
-    auto primitive = [](double x) { return std::exp(0.8 * x) * (0.8 * std::cos(2.0 * x) + 2.0 * std::sin(2.0 * x)) / 4.64; };
+    auto primitive = [](double x) {
+        return std::exp(0.8 * x) * (0.8 * std::cos(2.0 * x) + 2.0 * std::sin(2.0 * x)) / 4.64;
+    };
     return primitive(1.0) - primitive(0.0);
 }
 
@@ -157,10 +159,12 @@ TEST_CASE("input-history coefficients (with the implicit lag 0) integrate to the
     auto error = [](Quadrature rule, double delay, double period) {
         const pide::DelayQuadrature q = pide::make_delay_quadrature(rule, delay, period);
         std::vector<double> table;
-        for (std::size_t m = 0; m < q.grid.node_count; ++m) table.push_back(2.0 - pide::layout::lag_s(m, q.grid, period));
+        for (std::size_t m = 0; m < q.grid.node_count; ++m)
+            table.push_back(2.0 - pide::layout::lag_s(m, q.grid, period));
         double sum = 0.0;
         for (std::size_t l = 0; l < q.history_length; ++l)
-            sum += pide::delay_coefficient(q, period, 1.0, table.data(), l) * std::exp(-static_cast<double>(l) * period);
+            sum +=
+                pide::delay_coefficient(q, period, 1.0, table.data(), l) * std::exp(-static_cast<double>(l) * period);
         const double exact = 2.0 * (1.0 - std::exp(-delay)) - (1.0 - std::exp(-delay) * (1.0 + delay));
         return std::fabs(sum - exact);
     };

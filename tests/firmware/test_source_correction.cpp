@@ -43,13 +43,14 @@ double spatial_error(std::size_t sensors, double period_s, bool correction,
                      pide::Quadrature rule = pide::Quadrature::simpson_alt) {
     const std::size_t factor = pide::layout::reconstruction_factor(sensors, period_s, true);
     REQUIRE(factor > 1);
-    const pide::LawShape shape =
-        pide::make_law_shape(rule, sensors, factor, period_s, 1.0, kStateDelay, correction);
+    const pide::LawShape shape = pide::make_law_shape(rule, sensors, factor, period_s, 1.0, kStateDelay, correction);
     REQUIRE(shape.source_correction == correction);
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
-    for (std::size_t i = 0; i < j1.size(); ++i) j1[i] = kernel_j(pide::layout::spatial_node_position(i, sensors, factor));
+    for (std::size_t i = 0; i < j1.size(); ++i)
+        j1[i] = kernel_j(pide::layout::spatial_node_position(i, sensors, factor));
     const std::vector<double> g1(pide::layout::delay_grid(kStateDelay, period_s).node_count, 0.0);
-    const pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
+    const pide::gains::SourceCorrectionTables tables =
+        pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
     CHECK(tables.spatial.size() == shape.spatial_correction_length());
     CHECK(tables.outlet.size() == shape.outlet_correction_length);
     std::vector<double> spatial(shape.spatial_tap_count()), outlet(shape.outlet_tap_count());
@@ -59,9 +60,8 @@ double spatial_error(std::size_t sensors, double period_s, bool correction,
     double law = 0.0;
     for (std::size_t lag = 0; lag < shape.spatial.history_rows; ++lag)
         for (std::size_t k = 0; k < width; ++k)
-            law += spatial[lag * width + k] *
-                   solution(static_cast<double>(k) / static_cast<double>(sensors - 1),
-                            kTime - static_cast<double>(lag) * period_s);
+            law += spatial[lag * width + k] * solution(static_cast<double>(k) / static_cast<double>(sensors - 1),
+                                                       kTime - static_cast<double>(lag) * period_s);
     for (std::size_t lag = 0; lag < outlet.size(); ++lag)
         law += outlet[lag] * solution(1.0, kTime - static_cast<double>(lag) * period_s);
     return std::fabs(law - exact_integral(kTime));
@@ -107,7 +107,8 @@ TEST_CASE("source correction: nothing to correct without reconstruction") {
     CHECK_FALSE(shape.source_correction);
     CHECK(shape.outlet_tap_count() == shape.outlet.history_length);
     const std::vector<double> j1(11, 1.0);
-    const pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
+    const pide::gains::SourceCorrectionTables tables =
+        pide::gains::build_source_correction(shape, j1.data(), plant_c, plant_f);
     CHECK(tables.spatial.empty());
     CHECK(tables.outlet.empty());
 }

@@ -24,8 +24,7 @@ struct Scratch {
         static const unsigned long long token =
             (static_cast<unsigned long long>(std::random_device{}()) << 32) ^ std::random_device{}();
         static std::atomic<unsigned> counter{0};
-        path = fs::temp_directory_path() /
-               (name + "_" + std::to_string(token) + "_" + std::to_string(counter++));
+        path = fs::temp_directory_path() / (name + "_" + std::to_string(token) + "_" + std::to_string(counter++));
         fs::remove_all(path);
         fs::create_directories(path);
     }

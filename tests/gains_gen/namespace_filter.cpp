@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
         try {
             (void)pide::gains::parse_config(plant + name + "\n", "names.conf");
             std::cout << name << '\n';
-        } catch (const pide::gains::ConfigError&) {
-        }
+        } catch (const pide::gains::ConfigError&) {}
     }
     return 0;
 }

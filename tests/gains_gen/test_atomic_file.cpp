@@ -29,8 +29,8 @@ std::size_t entries(const fs::path& directory) {
 
 /// A scratch name no other test process uses at the same time: name + random token + counter.
 std::string unique_name(const std::string& name) {
-    static const unsigned long long token = (static_cast<unsigned long long>(std::random_device{}()) << 32) ^
-                                            std::random_device{}();
+    static const unsigned long long token =
+        (static_cast<unsigned long long>(std::random_device{}()) << 32) ^ std::random_device{}();
     static std::atomic<unsigned> counter{0};
     return name + "_" + std::to_string(token) + "_" + std::to_string(counter++);
 }

@@ -17,15 +17,16 @@
 
 namespace {
 
-const std::string kPlant = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.73\nperiod = 0.05\nsensors = 11\n"
-                           "grid = 20\n";
+const std::string kPlant =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.73\nperiod = 0.05\nsensors = 11\n"
+    "grid = 20\n";
 
-const std::string kOutletPlant = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
-                                 "feedback = outlet\nfilter_tolerance = 0.01\n";
+const std::string kOutletPlant =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
+    "feedback = outlet\nfilter_tolerance = 0.01\n";
 
 pide::gains::CApiFiles files_of(const std::string& config, const std::string& extra) {
-    const pide::gains::Generated generated =
-        pide::gains::generate(pide::gains::parse_config(config + extra, "p.conf"));
+    const pide::gains::Generated generated = pide::gains::generate(pide::gains::parse_config(config + extra, "p.conf"));
     return pide::gains::c_api_files(generated, {"board_plant", "../include/plant.h", "../include/plant.hpp"});
 }
 

@@ -89,7 +89,8 @@ TEST_CASE("gains_gen inputs: a byte order mark does not hide a table from the ou
     write_bytes(scratch / "it.conf", kBom + "c_table = c.csv\n" + kQuickPlant);
     const CliRun run = run_gains_gen({"--config", scratch / "it.conf", "--out", scratch / "c.csv"});
     CHECK(run.exit_code == 2);
-    CHECK(contains(run.err, "option '--out': output '" + scratch / "c.csv" + "' is a table file the configuration names"));
+    CHECK(contains(run.err,
+                   "option '--out': output '" + scratch / "c.csv" + "' is a table file the configuration names"));
     CHECK(read_bytes(scratch / "c.csv") == kCTable);
     CHECK(entries(scratch.path) == std::set<std::string>{"c.csv", "it.conf"});
 }
@@ -106,8 +107,8 @@ TEST_CASE("gains_gen inputs: ... nor when the configuration also has an error") 
     CHECK(read_bytes(scratch / "c.csv") == kCTable);
     // f_table on the first line, a report on it.
     write_bytes(scratch / "f.conf", kBom + "f_table = c.csv\nc = 0\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n");
-    const CliRun report = run_gains_gen(
-        {"--config", scratch / "f.conf", "--out", scratch / "out.hpp", "--report", scratch / "c.csv"});
+    const CliRun report =
+        run_gains_gen({"--config", scratch / "f.conf", "--out", scratch / "out.hpp", "--report", scratch / "c.csv"});
     CHECK(report.exit_code == 2);
     CHECK(contains(report.err, "option '--report': output '" + scratch / "c.csv" + "' is a table file"));
     CHECK(read_bytes(scratch / "c.csv") == kCTable);
@@ -154,10 +155,11 @@ TEST_CASE("gains_gen outputs: a device node is refused and left alone (a link to
     if (::mknod((scratch / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) {
         MESSAGE("mknod is not permitted here: the device-node case is skipped");
     } else {
-        const CliRun node = run_gains_gen(
-            {"--config", scratch / "ok.conf", "--out", scratch / "a.hpp", "--report", scratch / "null"});
+        const CliRun node =
+            run_gains_gen({"--config", scratch / "ok.conf", "--out", scratch / "a.hpp", "--report", scratch / "null"});
         CHECK(node.exit_code == 2);
-        CHECK(contains(node.err, "option '--report': output '" + scratch / "null" + "' exists and is a character device"));
+        CHECK(contains(node.err,
+                       "option '--report': output '" + scratch / "null" + "' exists and is a character device"));
         CHECK(fs::is_character_file(scratch.path / "null"));
     }
     std::set<std::string> expected{"ok.conf", "null_link"};
@@ -173,11 +175,13 @@ TEST_CASE("gains_gen outputs: a directory as --out is refused before anything is
     const CliRun run =
         run_gains_gen({"--config", scratch / "ok.conf", "--out", scratch / "dir", "--report", scratch / "r.json"});
     CHECK(run.exit_code == 2);
-    CHECK(contains(run.err, "option '--out': output '" + scratch / "dir" + "' exists and is a directory, not a regular file"));
+    CHECK(contains(run.err,
+                   "option '--out': output '" + scratch / "dir" + "' exists and is a directory, not a regular file"));
     CHECK(entries(scratch.path) == std::set<std::string>{"ok.conf", "dir"});
     // --csv names a directory; one that exists as a file is refused as well.
     write_bytes(scratch / "file", "a file\n");
-    const CliRun csv = run_gains_gen({"--config", scratch / "ok.conf", "--out", scratch / "a.hpp", "--csv", scratch / "file"});
+    const CliRun csv =
+        run_gains_gen({"--config", scratch / "ok.conf", "--out", scratch / "a.hpp", "--csv", scratch / "file"});
     CHECK(csv.exit_code == 2);
     CHECK(contains(csv.err, "option '--csv': '" + scratch / "file" + "' exists and is not a directory"));
     CHECK(entries(scratch.path) == std::set<std::string>{"ok.conf", "dir", "file"});
@@ -206,8 +210,9 @@ TEST_CASE("gains_gen inputs: a device named as a table is refused (/dev/null)") 
     write_bytes(scratch / "it.conf", "c_table = /dev/null\n" + kQuickPlant);
     const CliRun run = run_gains_gen({"--config", scratch / "it.conf", "--out", scratch / "a.hpp"});
     CHECK(run.exit_code == 2);
-    CHECK(contains(run.err, "key 'c_table': value '/dev/null': unreadable table file: cannot read '/dev/null': it is a "
-                            "character device, not a regular file"));
+    CHECK(contains(run.err,
+                   "key 'c_table': value '/dev/null': unreadable table file: cannot read '/dev/null': it is a "
+                   "character device, not a regular file"));
     CHECK(entries(scratch.path) == std::set<std::string>{"it.conf"});
 }
 
@@ -216,8 +221,9 @@ TEST_CASE("gains_gen inputs: an endless device named as a table is refused (/dev
     write_bytes(scratch / "it.conf", "c = 0\nf_table = /dev/zero\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n");
     const CliRun run = run_gains_gen({"--config", scratch / "it.conf", "--out", scratch / "a.hpp"});
     CHECK(run.exit_code == 2);
-    CHECK(contains(run.err, "key 'f_table': value '/dev/zero': unreadable table file: cannot read '/dev/zero': it is a "
-                            "character device, not a regular file"));
+    CHECK(contains(run.err,
+                   "key 'f_table': value '/dev/zero': unreadable table file: cannot read '/dev/zero': it is a "
+                   "character device, not a regular file"));
 }
 
 TEST_CASE("gains_gen inputs: tables and configurations larger than 64 MiB are refused, naming the limit") {
@@ -231,8 +237,9 @@ TEST_CASE("gains_gen inputs: tables and configurations larger than 64 MiB are re
     const CliRun run = run_gains_gen({"--config", scratch / "it.conf", "--out", scratch / "a.hpp"});
     CHECK(run.exit_code == 2);
     CHECK(contains(run.err, "it.conf:1: key 'c_table': value 'big.csv': unreadable table file: cannot read '" +
-                                scratch / "big.csv" + "': it is larger than 64 MiB (67108864 bytes), the limit of "
-                                                      "configuration and table files"));
+                                scratch / "big.csv" +
+                                "': it is larger than 64 MiB (67108864 bytes), the limit of "
+                                "configuration and table files"));
     fs::copy_file(scratch.path / "big.csv", scratch.path / "big.conf");
     const CliRun config = run_gains_gen({"--config", scratch / "big.conf", "--out", scratch / "a.hpp"});
     CHECK(config.exit_code == 2);

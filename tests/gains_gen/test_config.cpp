@@ -152,10 +152,12 @@ TEST_CASE("config: checks after parsing report the key's line and value (key_err
 TEST_CASE("config: max_table_bytes is a whole number of bytes from 1 to 2^40") {
     CHECK(parse_config(kMinimal + "max_table_bytes = 1\n", "p").max_table_bytes == 1);
     CHECK(parse_config(kMinimal + "max_table_bytes = 1099511627776\n", "p").max_table_bytes == 1099511627776U);
-    CHECK(error_of(kMinimal + "max_table_bytes = 0\n") == "plant.conf:7: key 'max_table_bytes': value '0': must be >= 1");
+    CHECK(error_of(kMinimal + "max_table_bytes = 0\n") ==
+          "plant.conf:7: key 'max_table_bytes': value '0': must be >= 1");
     CHECK(error_of(kMinimal + "max_table_bytes = -4096\n") ==
           "plant.conf:7: key 'max_table_bytes': value '-4096': malformed integer (a whole number is expected)");
-    CHECK(contains(error_of(kMinimal + "max_table_bytes = 256k\n"), "key 'max_table_bytes': value '256k': malformed integer"));
+    CHECK(contains(error_of(kMinimal + "max_table_bytes = 256k\n"),
+                   "key 'max_table_bytes': value '256k': malformed integer"));
     CHECK(contains(error_of(kMinimal + "max_table_bytes = 2.5e5\n"), "value '2.5e5': malformed integer"));
     CHECK(contains(error_of(kMinimal + "max_table_bytes =\n"), "key 'max_table_bytes': value '': malformed integer"));
     CHECK(error_of(kMinimal + "max_table_bytes = 1099511627777\n") ==
@@ -192,7 +194,8 @@ TEST_CASE("config: malformed numbers") {
     CHECK(contains(error_of(with_line("sensors", "sensors = -4")), "key 'sensors': value '-4': malformed integer"));
     CHECK(contains(error_of(kMinimal + "grid = 1e2\n"), "key 'grid': value '1e2': malformed integer"));
     CHECK(contains(error_of(kMinimal + "output_filter_tau = fast\n"), "value 'fast': malformed number"));
-    CHECK(contains(error_of(kMinimal + "saturation = -1; 1\n"), "key 'saturation': value '-1; 1': expected two numbers"));
+    CHECK(
+        contains(error_of(kMinimal + "saturation = -1; 1\n"), "key 'saturation': value '-1; 1': expected two numbers"));
     CHECK(contains(error_of(kMinimal + "saturation = -1, big\n"), "value '-1, big': malformed number"));
     CHECK(contains(error_of(kMinimal + "tolerance = small\n"), "key 'tolerance': value 'small': malformed number"));
     CHECK(parse_config(with_line("D1", "D1 = +1.5e0"), "p").input_delay_s == 1.5);
@@ -205,7 +208,8 @@ TEST_CASE("config: values out of range") {
     CHECK(contains(error_of(with_line("D2", "D2 = -0.5")), "key 'D2': value '-0.5': must be > 0"));
     CHECK(contains(error_of(with_line("period", "period = 0")), "plant.conf:5: key 'period': value '0': must be > 0"));
     CHECK(contains(error_of(with_line("period", "period = -0.01")), "key 'period': value '-0.01': must be > 0"));
-    CHECK(contains(error_of(with_line("sensors", "sensors = 2")), "plant.conf:6: key 'sensors': value '2': must be >= 3"));
+    CHECK(contains(error_of(with_line("sensors", "sensors = 2")),
+                   "plant.conf:6: key 'sensors': value '2': must be >= 3"));
     CHECK(parse_config(with_line("sensors", "sensors = 3"), "p").sensor_count == 3);
     CHECK(contains(error_of(kMinimal + "grid = 3\n"), "key 'grid': value '3': must be >= 4"));
     CHECK(contains(error_of(kMinimal + "max_grid = 2\n"), "key 'max_grid': value '2': must be >= 8"));
@@ -215,7 +219,8 @@ TEST_CASE("config: values out of range") {
 }
 
 TEST_CASE("config: grid and max_grid are bounded by the solver's memory, max_grid below by the automatic grid") {
-    CHECK(contains(error_of(kMinimal + "grid = 100000\n"), "key 'grid': value '100000': must be <= 10240: the solver needs"));
+    CHECK(contains(error_of(kMinimal + "grid = 100000\n"),
+                   "key 'grid': value '100000': must be <= 10240: the solver needs"));
     CHECK(contains(error_of(kMinimal + "grid = 18446744073709551615\n"),
                    "key 'grid': value '18446744073709551615': must be <= 10240"));
     CHECK(contains(error_of(kMinimal + "grid = 18446744073709551616\n"),
@@ -247,7 +252,8 @@ TEST_CASE("config: a delay within 1e-9 periods of 0 leaves the controller's hist
 TEST_CASE("config: choices") {
     CHECK(contains(error_of(kMinimal + "quadrature = gauss\n"),
                    "key 'quadrature': value 'gauss': must be one of: simpson_alt, simpson, trapezoid"));
-    CHECK(contains(error_of(kMinimal + "scalar = half\n"), "key 'scalar': value 'half': must be one of: float, double"));
+    CHECK(
+        contains(error_of(kMinimal + "scalar = half\n"), "key 'scalar': value 'half': must be one of: float, double"));
     CHECK(contains(error_of(kMinimal + "reconstruction = on\n"),
                    "key 'reconstruction': value 'on': must be one of: auto, off"));
     CHECK(contains(error_of(kMinimal + "allow_discontinuous_kernels = yes\n"),
@@ -255,14 +261,16 @@ TEST_CASE("config: choices") {
 }
 
 TEST_CASE("config: namespace names") {
-    CHECK(contains(error_of(kMinimal + "namespace = 9lives\n"), "key 'namespace': value '9lives': not a C++ namespace"));
+    CHECK(
+        contains(error_of(kMinimal + "namespace = 9lives\n"), "key 'namespace': value '9lives': not a C++ namespace"));
     CHECK(contains(error_of(kMinimal + "namespace = a::\n"), "value 'a::': not a C++ namespace"));
     CHECK(contains(error_of(kMinimal + "namespace = my-gains\n"), "not a C++ namespace"));
     CHECK(contains(error_of(kMinimal + "namespace = class\n"), "'class' is a C++ keyword"));
     CHECK(contains(error_of(kMinimal + "namespace = _Gains\n"), "reserved identifier"));
     CHECK(contains(error_of(kMinimal + "namespace = std\n"), "belongs to the library"));
     // Not only as the first component: inside x::std the header's std::uint32_t breaks.
-    CHECK(contains(error_of(kMinimal + "namespace = x::std\n"), "key 'namespace': value 'x::std': namespace 'std' belongs to the library"));
+    CHECK(contains(error_of(kMinimal + "namespace = x::std\n"),
+                   "key 'namespace': value 'x::std': namespace 'std' belongs to the library"));
     CHECK(contains(error_of(kMinimal + "namespace = a::std::b\n"), "value 'a::std::b': namespace 'std' belongs"));
     CHECK(parse_config(kMinimal + "namespace = a::stdx::pides\n", "p").name_space == "a::stdx::pides");
     CHECK(contains(error_of(kMinimal + "namespace = pide\n"), "belongs to the library"));
@@ -273,9 +281,12 @@ TEST_CASE("config: expression errors carry the column inside the value") {
     CHECK(error_of(with_line("c", "c = sin(pi * x")) ==
           "plant.conf:1: key 'c': value 'sin(pi * x': column 11: expected ')' to close the argument list of 'sin', "
           "found end of expression");
-    CHECK(contains(error_of(with_line("f", "f = exp(x +* y)")), "plant.conf:2: key 'f': value 'exp(x +* y)': column 8:"));
-    CHECK(contains(error_of(with_line("f", "f = erf(x)")), "key 'f': value 'erf(x)': column 1: unknown function 'erf'"));
-    CHECK(contains(error_of(with_line("c", "c = sin(pi * y)")), "key 'c': value 'sin(pi * y)': column 10: unknown variable 'y'"));
+    CHECK(
+        contains(error_of(with_line("f", "f = exp(x +* y)")), "plant.conf:2: key 'f': value 'exp(x +* y)': column 8:"));
+    CHECK(
+        contains(error_of(with_line("f", "f = erf(x)")), "key 'f': value 'erf(x)': column 1: unknown function 'erf'"));
+    CHECK(contains(error_of(with_line("c", "c = sin(pi * y)")),
+                   "key 'c': value 'sin(pi * y)': column 10: unknown variable 'y'"));
     CHECK(contains(error_of(with_line("f", "f = x * t")), "key 'f': value 'x * t': column 5: unknown variable 't'"));
 }
 
@@ -283,15 +294,17 @@ TEST_CASE("config: c and f must be finite on their domain") {
     CHECK(contains(error_of(with_line("c", "c = sin(pi * x) / (x - 0.5)")),
                    "key 'c': value 'sin(pi * x) / (x - 0.5)': c is not finite at x = 0.5"));
     CHECK(contains(error_of(with_line("c", "c = sqrt(x - 0.25) * sin(pi * x)")), "c is not finite at x = 0 "));
-    CHECK(contains(error_of(with_line("f", "f = 1 / (y - x)")), "key 'f': value '1 / (y - x)': f is not finite at x = 0, y = 0"));
+    CHECK(contains(error_of(with_line("f", "f = 1 / (y - x)")),
+                   "key 'f': value '1 / (y - x)': f is not finite at x = 0, y = 0"));
     CHECK(contains(error_of(with_line("f", "f = log(y - 0.5)")), "f is not finite at x = 0, y = 0 "));
     // only 0 <= x <= y <= 1 is the domain of f: a singularity below the diagonal is accepted
     CHECK(parse_config(with_line("f", "f = 1 / (1 + y - x)"), "p").f(0.5, 0.5) == 1.0);
 }
 
 TEST_CASE("config: c(0) = c(1) = 0 unless discontinuous kernels are allowed") {
-    CHECK(contains(error_of(with_line("c", "c = cos(pi * x / 2)")),
-                   "key 'c': value 'cos(pi * x / 2)': c(0) = 1, but the kernels are continuous only when c(0) = c(1) = 0"));
+    CHECK(contains(
+        error_of(with_line("c", "c = cos(pi * x / 2)")),
+        "key 'c': value 'cos(pi * x / 2)': c(0) = 1, but the kernels are continuous only when c(0) = c(1) = 0"));
     CHECK(contains(error_of(with_line("c", "c = x")), "c(1) = 1, but"));
     CHECK(contains(error_of(with_line("c", "c = x")), "allow_discontinuous_kernels = true"));
     const Config allowed = parse_config(with_line("c", "c = x") + "allow_discontinuous_kernels = true\n", "p");
@@ -330,9 +343,11 @@ TEST_CASE("config: a leading UTF-8 byte order mark is skipped") {
 }
 
 TEST_CASE("config: numbers out of the range of double say so") {
-    CHECK(contains(error_of(with_line("D1", "D1 = 1e-400")),
-                   "key 'D1': value '1e-400': out of range: underflows double (nonzero magnitudes below about 4.9e-324"));
-    CHECK(contains(error_of(with_line("period", "period = 1e400")), "key 'period': value '1e400': out of range: overflows double"));
+    CHECK(
+        contains(error_of(with_line("D1", "D1 = 1e-400")),
+                 "key 'D1': value '1e-400': out of range: underflows double (nonzero magnitudes below about 4.9e-324"));
+    CHECK(contains(error_of(with_line("period", "period = 1e400")),
+                   "key 'period': value '1e400': out of range: overflows double"));
     CHECK(contains(error_of(kMinimal + "tolerance = -1e999\n"), "value '-1e999': out of range: overflows double"));
 }
 
@@ -383,9 +398,10 @@ TEST_CASE("config: sensor_range errors name the file, line, key and value") {
                    "key 'sensor_range': value '0.5, 2': the range must contain 0 (lo <= 0 <= hi): the samples of the "
                    "plant at rest are 0"));
     CHECK(contains(error_of(kMinimal + "sensor_range = -2, -0.5\n"), "the range must contain 0"));
-    CHECK(contains(error_of(kMinimal + "sensor_range = -1e39, 1\n"),
-                   "key 'sensor_range': value '-1e39, 1': lo = -1e+39 is out of the range of float (magnitudes up to "
-                   "3.4028235e+38), the header's scalar (the default): pide::Controller stores the range as its Scalar"));
+    CHECK(
+        contains(error_of(kMinimal + "sensor_range = -1e39, 1\n"),
+                 "key 'sensor_range': value '-1e39, 1': lo = -1e+39 is out of the range of float (magnitudes up to "
+                 "3.4028235e+38), the header's scalar (the default): pide::Controller stores the range as its Scalar"));
     CHECK(contains(error_of(kMinimal + "sensor_range = -1, 1e-40\n"), "hi = 1e-40 is below the smallest normal float"));
     CHECK(parse_config(kMinimal + "scalar = double\nsensor_range = -1e39, 1e39\n", "p").sensor_range.has_value());
     CHECK(contains(error_of(kMinimal + "sensor_range = -1, 1\nsensor_range = -2, 2\n"),
@@ -397,13 +413,16 @@ TEST_CASE("config: command_limit errors name the file, line, key and value") {
                    "plant.conf:7: key 'command_limit': value '0': must be > 0 (the flag rises when |U_cmd| > "
                    "command_limit)"));
     CHECK(contains(error_of(kMinimal + "command_limit = -2\n"), "key 'command_limit': value '-2': must be > 0"));
-    CHECK(contains(error_of(kMinimal + "command_limit = large\n"), "key 'command_limit': value 'large': malformed number"));
+    CHECK(contains(error_of(kMinimal + "command_limit = large\n"),
+                   "key 'command_limit': value 'large': malformed number"));
     CHECK(contains(error_of(kMinimal + "command_limit = inf\n"), "key 'command_limit': value 'inf': malformed number"));
-    CHECK(contains(error_of(kMinimal + "command_limit = 1, 2\n"), "key 'command_limit': value '1, 2': malformed number"));
+    CHECK(
+        contains(error_of(kMinimal + "command_limit = 1, 2\n"), "key 'command_limit': value '1, 2': malformed number"));
     CHECK(contains(error_of(kMinimal + "command_limit = 1e39\n"),
                    "key 'command_limit': value '1e39': command_limit = 1e+39 is out of the range of float"));
-    CHECK(contains(error_of(kMinimal + "command_limit = 1e-40\n"),
-                   "command_limit = 1e-40 is below the smallest normal float (1.1754944e-38), the header's scalar (the "
-                   "default): it would be stored as 0 or a subnormal (pide::Controller stores the bound as its Scalar)"));
+    CHECK(
+        contains(error_of(kMinimal + "command_limit = 1e-40\n"),
+                 "command_limit = 1e-40 is below the smallest normal float (1.1754944e-38), the header's scalar (the "
+                 "default): it would be stored as 0 or a subnormal (pide::Controller stores the bound as its Scalar)"));
     CHECK(parse_config(kMinimal + "scalar = double\ncommand_limit = 1e39\n", "p").command_limit == 1e39);
 }

@@ -34,16 +34,17 @@ TEST_CASE("digest: comments, spacing, key order and the file name do not matter"
     CHECK(digest_of("# header\n" + kBase + "\n\n# trailer\n") == reference);
     CHECK(digest_of("sensors=101\nperiod = 0.01\nD2 = 2\nD1 = 1\nf = exp( x + y ^ 2 )\nc = sin(pi*x)\n") == reference);
     CHECK(digest_of(kBase + "quadrature = simpson_alt\nscalar = float\n") == reference);  // the defaults
-    CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1.0\nD2 = 2e0\nperiod = 1e-2\nsensors = 101\n") == reference);
+    CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1.0\nD2 = 2e0\nperiod = 1e-2\nsensors = 101\n") ==
+          reference);
     CHECK(config_digest(parse_config(kBase, "other/name.conf")) == reference);
 }
 
 TEST_CASE("digest: every key changes it") {
     const std::uint64_t reference = digest_of(kBase);
-    for (const char* extra : {"grid = 80", "quadrature = trapezoid", "scalar = double", "namespace = other",
-                              "output_filter_tau = 0.01", "saturation = -1, 1", "reconstruction = off",
-                              "allow_discontinuous_kernels = true", "tolerance = 1e-6", "max_grid = 640",
-                              "sensor_range = -1, 1", "command_limit = 2"}) {
+    for (const char* extra :
+         {"grid = 80", "quadrature = trapezoid", "scalar = double", "namespace = other", "output_filter_tau = 0.01",
+          "saturation = -1, 1", "reconstruction = off", "allow_discontinuous_kernels = true", "tolerance = 1e-6",
+          "max_grid = 640", "sensor_range = -1, 1", "command_limit = 2"}) {
         CAPTURE(extra);
         CHECK(digest_of(kBase + extra + "\n") != reference);
     }
@@ -51,7 +52,8 @@ TEST_CASE("digest: every key changes it") {
     CHECK(digest_of(kBase + "command_limit = 2\n") != digest_of(kBase + "command_limit = 3\n"));
     CHECK(digest_of(kBase + "sensor_range = -1,1\n") == digest_of(kBase + "sensor_range = -1.0, 1e0\n"));
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^3)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 101\n") != reference);
-    CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1.5\nD2 = 2\nperiod = 0.01\nsensors = 101\n") != reference);
+    CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1.5\nD2 = 2\nperiod = 0.01\nsensors = 101\n") !=
+          reference);
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 51\n") != reference);
 }
 
@@ -59,8 +61,8 @@ namespace {
 
 /// A scratch name no other test process uses at the same time: name + random token + counter.
 std::string unique_name(const std::string& name) {
-    static const unsigned long long token = (static_cast<unsigned long long>(std::random_device{}()) << 32) ^
-                                            std::random_device{}();
+    static const unsigned long long token =
+        (static_cast<unsigned long long>(std::random_device{}()) << 32) ^ std::random_device{}();
     static std::atomic<unsigned> counter{0};
     return name + "_" + std::to_string(token) + "_" + std::to_string(counter++);
 }
@@ -68,7 +70,8 @@ std::string unique_name(const std::string& name) {
 }  // namespace
 
 TEST_CASE("digest: a table's contents count, not its path") {
-    const std::filesystem::path directory = std::filesystem::temp_directory_path() / unique_name("pide_gains_digest_test");
+    const std::filesystem::path directory =
+        std::filesystem::temp_directory_path() / unique_name("pide_gains_digest_test");
     std::filesystem::create_directories(directory);
     const auto write = [&](const std::string& name, const std::string& contents) {
         std::ofstream(directory / name) << contents;
@@ -79,7 +82,8 @@ TEST_CASE("digest: a table's contents count, not its path") {
     write("c.csv", "0,0\n0.25,0.1875\n0.5,0.26\n0.75,0.1875\n1,0\n");
     const std::string rest = "f = 1\nD1 = 1\nD2 = 1\nperiod = 0.1\nsensors = 5\n";
     const auto digest = [&](const char* name) {
-        return config_digest(parse_config(std::string("c_table = ") + name + "\n" + rest, (directory / "p.conf").string()));
+        return config_digest(
+            parse_config(std::string("c_table = ") + name + "\n" + rest, (directory / "p.conf").string()));
     };
     CHECK(digest("a.csv") == digest("b.csv"));
     CHECK(digest("a.csv") != digest("c.csv"));

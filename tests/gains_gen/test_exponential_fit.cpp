@@ -168,10 +168,9 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
         const ExponentialFit& fit = c == &outlet ? generated.history.outlet_fit : generated.history.input_fit;
         std::size_t order = 0;
         for (const auto& s : fit.segments) order += s.order();
-        MESSAGE(name << ": " << c->size() << " taps, " << fit.segments.size()
-                                                     << " segments, " << order << " poles, " << fit.direct_lags.size()
-                                                     << " direct taps, " << fit.fallbacks.size()
-                                                     << " fallbacks, max error " << fit.max_error);
+        MESSAGE(name << ": " << c->size() << " taps, " << fit.segments.size() << " segments, " << order << " poles, "
+                     << fit.direct_lags.size() << " direct taps, " << fit.fallbacks.size() << " fallbacks, max error "
+                     << fit.max_error);
         // The controller's coefficients carry the float rounding of the stored correction as
         // well (at most 2^-24 of max |c|) besides the fit's tolerance.
         check_cover(fit, *c, options.tolerance + 0x1.0p-24);
@@ -195,8 +194,10 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
             auto uniform = [&rng]() { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
             double x = 0.0, worst_exponential = 0.0, worst_fir = 0.0, scale = 0.0;
             for (std::size_t k = 0; k < 200000; ++k) {
-                if (!steps) x = 0.9995 * x + 0.02 * uniform();
-                else if (k % 1733 == 0) x = 2.0 * uniform();
+                if (!steps)
+                    x = 0.9995 * x + 0.02 * uniform();
+                else if (k % 1733 == 0)
+                    x = 2.0 * uniform();
                 head = pide::ring_previous_slot(head, n);
                 ring[head] = static_cast<float>(x);
                 pide::ring_refresh_mirror(ring.data(), n);

@@ -97,7 +97,7 @@ TEST_CASE("expression: the paper's plant") {
 }
 
 TEST_CASE("expression: syntax errors carry the column") {
-    CHECK(error_column("sin(x") == 6);        // end of text, ')' missing
+    CHECK(error_column("sin(x") == 6);  // end of text, ')' missing
     CHECK(error_column("1 + * 2") == 5);
     CHECK(error_column("(x + 1") == 7);
     CHECK(error_column("x + 1)") == 6);

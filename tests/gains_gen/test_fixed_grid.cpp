@@ -17,7 +17,8 @@ using pide::gains::Generated;
 
 const std::string kZero = "c = 0\nf = 0\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n";
 const std::string kPaper = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n";
-const std::string kOddDelays = "c = sin(pi * x)\nf = (1 + x) * (2 - y)\nD1 = 0.37\nD2 = 0.73\nperiod = 0.01\nsensors = 11\n";
+const std::string kOddDelays =
+    "c = sin(pi * x)\nf = (1 + x) * (2 - y)\nD1 = 0.37\nD2 = 0.73\nperiod = 0.01\nsensors = 11\n";
 
 Generated generate_text(const std::string& text) {
     return pide::gains::generate(pide::gains::parse_config(text, "grid.conf"));
@@ -72,7 +73,8 @@ TEST_CASE("fixed grid: grid = 4 .. 9 has a finite estimate that bounds the true 
 TEST_CASE("fixed grid: gains_gen writes a header with grid = 4") {
     pide_test::Scratch scratch("pide_gains_grid4");
     pide_test::write_bytes(scratch / "g.conf", kZero + "grid = 4\n");
-    const pide_test::CliRun run = pide_test::run_gains_gen({"--config", scratch / "g.conf", "--out", scratch / "g.hpp"});
+    const pide_test::CliRun run =
+        pide_test::run_gains_gen({"--config", scratch / "g.conf", "--out", scratch / "g.hpp"});
     CHECK(run.exit_code == 0);
     CHECK(run.err.empty());
     CHECK(pide_test::contains(run.out, "(grid 4, relative error estimate 0,"));

@@ -62,31 +62,138 @@ public:
     std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
     bool chance(unsigned percent) { return below(100) < percent; }
     template <class T>
-    const T& pick(const std::vector<T>& items) { return items[below(items.size())]; }
+    const T& pick(const std::vector<T>& items) {
+        return items[below(items.size())];
+    }
 
 private:
     std::uint64_t state_;
 };
 
-const std::vector<std::string> kTokens = {
-    "0", "1", "-1", "4", "8", "1e308", "-1e308", "1e-320", "4e-46", "1e39", "nan", "inf", "-0", "+",
-    "0x10", "1e", ".", "..", "::", "_", "__", "=", "==", ",", ",,", "#", "(", ")", "((", "^", "*", "/",
-    "x", "y", "pi", "e", "sqrt(", "exp(", "log(", "pow(", "min(", "max(", "1/(x-0.5)", "\xEF\xBB\xBF",
-    "\xE2\x88\x92", "\xFF", "\xC3\xA9", "\t", "\r", "\n", " ", "std", "pide", "while", "NULL", "linux",
-    "size_t", "a::b", "c_table.csv", "f_table.csv", "J1.csv", "/dev/null", "..", "auto", "off", "on",
-    "double", "float", "trapezoid", "simpson", "true", "false", "99999999999999999999999",
-    std::string(300, '9'), std::string(100, 'x')};
+const std::vector<std::string> kTokens = {"0",
+                                          "1",
+                                          "-1",
+                                          "4",
+                                          "8",
+                                          "1e308",
+                                          "-1e308",
+                                          "1e-320",
+                                          "4e-46",
+                                          "1e39",
+                                          "nan",
+                                          "inf",
+                                          "-0",
+                                          "+",
+                                          "0x10",
+                                          "1e",
+                                          ".",
+                                          "..",
+                                          "::",
+                                          "_",
+                                          "__",
+                                          "=",
+                                          "==",
+                                          ",",
+                                          ",,",
+                                          "#",
+                                          "(",
+                                          ")",
+                                          "((",
+                                          "^",
+                                          "*",
+                                          "/",
+                                          "x",
+                                          "y",
+                                          "pi",
+                                          "e",
+                                          "sqrt(",
+                                          "exp(",
+                                          "log(",
+                                          "pow(",
+                                          "min(",
+                                          "max(",
+                                          "1/(x-0.5)",
+                                          "\xEF\xBB\xBF",
+                                          "\xE2\x88\x92",
+                                          "\xFF",
+                                          "\xC3\xA9",
+                                          "\t",
+                                          "\r",
+                                          "\n",
+                                          " ",
+                                          "std",
+                                          "pide",
+                                          "while",
+                                          "NULL",
+                                          "linux",
+                                          "size_t",
+                                          "a::b",
+                                          "c_table.csv",
+                                          "f_table.csv",
+                                          "J1.csv",
+                                          "/dev/null",
+                                          "..",
+                                          "auto",
+                                          "off",
+                                          "on",
+                                          "double",
+                                          "float",
+                                          "trapezoid",
+                                          "simpson",
+                                          "true",
+                                          "false",
+                                          "99999999999999999999999",
+                                          std::string(300, '9'),
+                                          std::string(100, 'x')};
 
-const std::vector<std::string> kLines = {
-    "grid = 4", "grid = 5", "grid = 7", "grid = 8", "grid = 3", "max_grid = 8", "max_grid = 7",
-    "tolerance = 1e-13", "tolerance = 0.5", "scalar = double", "scalar = float", "namespace = a::b",
-    "namespace = while", "namespace = NULL", "namespace = x::std", "namespace = pide", "saturation = -1, 1",
-    "saturation = -4e-46, 4e-46", "saturation = -1e39, 1e39", "saturation = 0, 0", "output_filter_tau = 1e40",
-    "output_filter_tau = 0.5", "reconstruction = off", "source_correction = off", "quadrature = trapezoid",
-    "allow_discontinuous_kernels = true", "max_table_bytes = 1", "max_table_bytes = 200", "c_table = c_table.csv",
-    "f_table = f_table.csv", "c_table = /dev/null", "c_table = .", "f = 0", "c = 0", "c = x", "f = 1/(x - y)",
-    "D1 = 1e-13", "D2 = 0.37", "period = 1e-9", "sensors = 3", "sensors = 100001", "\xEF\xBB\xBF" "c = 0",
-    "key without value", "= 1", "c =", "#", ""};
+const std::vector<std::string> kLines = {"grid = 4",
+                                         "grid = 5",
+                                         "grid = 7",
+                                         "grid = 8",
+                                         "grid = 3",
+                                         "max_grid = 8",
+                                         "max_grid = 7",
+                                         "tolerance = 1e-13",
+                                         "tolerance = 0.5",
+                                         "scalar = double",
+                                         "scalar = float",
+                                         "namespace = a::b",
+                                         "namespace = while",
+                                         "namespace = NULL",
+                                         "namespace = x::std",
+                                         "namespace = pide",
+                                         "saturation = -1, 1",
+                                         "saturation = -4e-46, 4e-46",
+                                         "saturation = -1e39, 1e39",
+                                         "saturation = 0, 0",
+                                         "output_filter_tau = 1e40",
+                                         "output_filter_tau = 0.5",
+                                         "reconstruction = off",
+                                         "source_correction = off",
+                                         "quadrature = trapezoid",
+                                         "allow_discontinuous_kernels = true",
+                                         "max_table_bytes = 1",
+                                         "max_table_bytes = 200",
+                                         "c_table = c_table.csv",
+                                         "f_table = f_table.csv",
+                                         "c_table = /dev/null",
+                                         "c_table = .",
+                                         "f = 0",
+                                         "c = 0",
+                                         "c = x",
+                                         "f = 1/(x - y)",
+                                         "D1 = 1e-13",
+                                         "D2 = 0.37",
+                                         "period = 1e-9",
+                                         "sensors = 3",
+                                         "sensors = 100001",
+                                         "\xEF\xBB\xBF"
+                                         "c = 0",
+                                         "key without value",
+                                         "= 1",
+                                         "c =",
+                                         "#",
+                                         ""};
 
 struct Seed {
     std::string name;
@@ -149,7 +256,8 @@ std::string mutate(std::string text, Random& random, const std::vector<Seed>& se
             const std::size_t where = random.below(lines.size() + 1);
             const unsigned what = static_cast<unsigned>(random.below(3));
             if (what == 0) lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(where), random.pick(kLines));
-            if (what == 1 && where < lines.size()) lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(where), lines[where]);
+            if (what == 1 && where < lines.size())
+                lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(where), lines[where]);
             if (what == 2 && where < lines.size()) lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(where));
             text = joined(lines);
             break;
@@ -261,9 +369,10 @@ TEST_CASE("fuzz: the configuration, expression and table parsers throw only thei
     std::vector<Seed> expressions;
     for (const Seed& seed : configs)
         for (const std::string& line : lines_of(seed.text))
-            if (line.rfind("c = ", 0) == 0 || line.rfind("f = ", 0) == 0) expressions.push_back({seed.name, line.substr(4)});
-    for (const char* text : {"sin(pi * x) * exp(-y)", "pow(x, y) + min(x, max(y, 0.5))", "-x^2^-y", "tanh(1e3 * (x - y))",
-                             "log(abs(x - 0.5) + 1e-300)", "sqrt(x) / (1 + y)"})
+            if (line.rfind("c = ", 0) == 0 || line.rfind("f = ", 0) == 0)
+                expressions.push_back({seed.name, line.substr(4)});
+    for (const char* text : {"sin(pi * x) * exp(-y)", "pow(x, y) + min(x, max(y, 0.5))", "-x^2^-y",
+                             "tanh(1e3 * (x - y))", "log(abs(x - 0.5) + 1e-300)", "sqrt(x) / (1 + y)"})
         expressions.push_back({"built-in", text});
     Random random(kSeed);
     std::size_t accepted[3] = {0, 0, 0};
@@ -273,8 +382,7 @@ TEST_CASE("fuzz: the configuration, expression and table parsers throw only thei
         try {
             (void)pide::gains::parse_config(config, data + "/fuzz.conf");
             ++accepted[0];
-        } catch (const pide::gains::ConfigError&) {
-        }
+        } catch (const pide::gains::ConfigError&) {}
         const std::string expression = mutate(random.pick(expressions).text, random, configs);
         try {
             const auto compiled = pide::gains::Expression::compile(expression, pide::gains::Variables::x_and_y);
@@ -290,14 +398,12 @@ TEST_CASE("fuzz: the configuration, expression and table parsers throw only thei
             const auto c = pide::gains::parse_c_table(table, "fuzz.csv");
             for (const double x : points) (void)c(x);
             ++accepted[2];
-        } catch (const pide::gains::TableError&) {
-        }
+        } catch (const pide::gains::TableError&) {}
         try {
             const auto f = pide::gains::parse_f_table(table, "fuzz.csv");
             for (const double x : points)
                 for (const double y : points) (void)f(x, y);
-        } catch (const pide::gains::TableError&) {
-        }
+        } catch (const pide::gains::TableError&) {}
     }
     std::cout << "fuzz: parsers: " << kParserRuns << " mutants each; accepted: configuration " << accepted[0]
               << ", expression " << accepted[1] << ", c table " << accepted[2] << "\n";
@@ -323,7 +429,8 @@ TEST_CASE("fuzz: the whole command on mutated configurations and tables") {
         const fs::path config = run_dir / "plant.conf";
         // The inputs: the configuration and every table file (mutated now and then).
         std::map<std::string, std::string> inputs;
-        for (const Seed& table : tables) inputs[table.name] = random.chance(10) ? mutate(table.text, random, tables) : table.text;
+        for (const Seed& table : tables)
+            inputs[table.name] = random.chance(10) ? mutate(table.text, random, tables) : table.text;
         std::string text = mutate(random.pick(configs).text, random, configs);
         const std::optional<std::string> affordable = cheap(text, config);
         if (!affordable) {
@@ -336,8 +443,10 @@ TEST_CASE("fuzz: the whole command on mutated configurations and tables") {
         for (const auto& [name, bytes] : inputs) write_bytes(run_dir / name, bytes);
 
         const fs::path out = run_dir / "out";
-        std::vector<std::string> arguments{"--config", config.string(), "--out", (out / "gains.hpp").string(),
-                                           "--report", (out / "report.json").string(), "--csv", (out / "csv").string()};
+        std::vector<std::string> arguments{"--config", config.string(),
+                                           "--out",    (out / "gains.hpp").string(),
+                                           "--report", (out / "report.json").string(),
+                                           "--csv",    (out / "csv").string()};
         switch (random.below(40)) {  // now and then a command line that is wrong or aims at an input
         case 0: arguments[3] = config.string(); break;
         case 1: arguments[5] = (run_dir / "c_table.csv").string(); break;
@@ -345,7 +454,10 @@ TEST_CASE("fuzz: the whole command on mutated configurations and tables") {
         case 3: arguments.resize(2); break;
         case 4: arguments.push_back("--out"); break;
         case 5: arguments.push_back("--frobnicate"); break;
-        case 6: arguments[7] = (out / "csv" / ".." / "csv").string(); arguments[5] = (out / "csv" / "K.csv").string(); break;
+        case 6:
+            arguments[7] = (out / "csv" / ".." / "csv").string();
+            arguments[5] = (out / "csv" / "K.csv").string();
+            break;
         default: break;
         }
         // A table file the command line names as an output is an input only when the
@@ -405,9 +517,14 @@ TEST_CASE("fuzz: the whole command on mutated configurations and tables") {
                 fs::copy_file(out / "gains.hpp", kept_dir / (name + ".hpp"));
                 write_bytes(kept_dir / (name + ".cpp"),
                             "#include <cerrno>\n#include <cstdint>\n#include <climits>\n#include <cstddef>\n"
-                            "#include \"" + name + ".hpp\"\n#include \"pide/controller.hpp\"\n"
-                            "extern ::pide::Controller<::" + parsed.name_space + "::Gains> " + name + "_controller;\n"
-                            "::pide::Controller<::" + parsed.name_space + "::Gains> " + name + "_controller;\n");
+                            "#include \"" +
+                                name +
+                                ".hpp\"\n#include \"pide/controller.hpp\"\n"
+                                "extern ::pide::Controller<::" +
+                                parsed.name_space + "::Gains> " + name +
+                                "_controller;\n"
+                                "::pide::Controller<::" +
+                                parsed.name_space + "::Gains> " + name + "_controller;\n");
                 write_bytes(kept_dir / (name + ".conf"), text);
                 ++tally.kept;
             }

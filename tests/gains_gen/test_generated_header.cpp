@@ -35,8 +35,9 @@ static_assert(flt::j1.size() == flt::spatial_node_count && flt::g1.size() == flt
               flt::j0.size() == flt::input_lag_count);
 static_assert(flt::source_correction && flt::spatial_correction.size() == flt::spatial_correction_count &&
               flt::outlet_correction.size() == flt::outlet_correction_count);
-static_assert(flt::spatial_correction_count == 2 * 10 && flt::outlet_correction_count == 17);  // lags to (0.73 + 0.05)/0.05
-static_assert(dbl::reconstruction_factor == 1);  // reconstruction = off
+static_assert(flt::spatial_correction_count == 2 * 10 &&
+              flt::outlet_correction_count == 17);  // lags to (0.73 + 0.05)/0.05
+static_assert(dbl::reconstruction_factor == 1);     // reconstruction = off
 static_assert(!dbl::source_correction && dbl::spatial_correction_count == 0 && dbl::outlet_correction_count == 0);
 static_assert(dbl::spatial_node_count == 7);
 static_assert(dbl::outlet_lag_count == layout::delay_grid(0.4, 0.03).node_count);
@@ -97,12 +98,13 @@ TEST_CASE("generated header: namespace constants and Gains members agree") {
 std::size_t strict_table_total();
 
 TEST_CASE("generated header: compiles as C++17 with the firmware warnings") {
-    CHECK(strict_table_total() == flt::j1.size() + flt::g1.size() + flt::j0.size() + dbl::j1.size() + dbl::g1.size() +
-                                      dbl::j0.size());
+    CHECK(strict_table_total() ==
+          flt::j1.size() + flt::g1.size() + flt::j0.size() + dbl::j1.size() + dbl::g1.size() + dbl::j0.size());
 }
 
 // The C interface of the double header (C_API; prefix: the target's name).
-static_assert(GAINS_TEST_SMALL_DOUBLE_SCALAR_IS_DOUBLE == 1 && GAINS_TEST_SMALL_DOUBLE_SENSOR_COUNT == dbl::sensor_count);
+static_assert(GAINS_TEST_SMALL_DOUBLE_SCALAR_IS_DOUBLE == 1 &&
+              GAINS_TEST_SMALL_DOUBLE_SENSOR_COUNT == dbl::sensor_count);
 
 TEST_CASE("generated header: the C interface of a double header steps as pide::Controller does") {
     pide::Controller<dbl::Gains> reference;
@@ -111,7 +113,8 @@ TEST_CASE("generated header: the C interface of a double header steps as pide::C
     std::array<double, dbl::sensor_count> samples{};
     bool saturated = false;
     for (int k = 0; k < 300; ++k) {
-        for (std::size_t j = 0; j < samples.size(); ++j) samples[j] = 100.0 * std::sin(0.05 * k + static_cast<double>(j));
+        for (std::size_t j = 0; j < samples.size(); ++j)
+            samples[j] = 100.0 * std::sin(0.05 * k + static_cast<double>(j));
         if (k == 100) samples[2] = std::numeric_limits<double>::quiet_NaN();
         const double expected = reference.step(samples);
         CHECK(gains_test_small_double_step(&instance, samples.data()) == expected);

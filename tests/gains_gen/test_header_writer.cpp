@@ -25,7 +25,9 @@ using pide::gains::Generated;
 const std::string kPlant =
     "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.73\nperiod = 0.05\nsensors = 11\ngrid = 20\n";
 
-Generated generate_text(const std::string& text) { return pide::gains::generate(pide::gains::parse_config(text, "p.conf")); }
+Generated generate_text(const std::string& text) {
+    return pide::gains::generate(pide::gains::parse_config(text, "p.conf"));
+}
 
 /// The comma-separated literals between "<name> = {" and "};" (the namespace-level table).
 std::vector<std::string> table_literals(const std::string& header, const std::string& name) {
@@ -67,8 +69,9 @@ TEST_CASE("header: the same input gives a byte-identical header") {
     const std::string second = pide::gains::header_text(generate_text(kPlant));
     CHECK(first == second);
     // the same configuration written differently
-    const std::string shuffled = "# comment\nsensors = 11\nperiod=0.05\ngrid = 20\nD2 = 0.73\nD1 = 0.5\n"
-                                 "f = exp( x + y^2 )\nc = sin(pi*x)\n";
+    const std::string shuffled =
+        "# comment\nsensors = 11\nperiod=0.05\ngrid = 20\nD2 = 0.73\nD1 = 0.5\n"
+        "f = exp( x + y^2 )\nc = sin(pi*x)\n";
     CHECK(pide::gains::header_text(generate_text(shuffled)) == first);
     CHECK(pide::gains::header_text(generate_text(kPlant + "namespace = other\n")) != first);
 }
@@ -102,8 +105,9 @@ TEST_CASE("header: double literals read back to the solver's doubles") {
 }
 
 TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
-    const Generated generated = generate_text(kPlant + "saturation = -4, 2.5\noutput_filter_tau = 0.02\n"
-                                                       "quadrature = simpson\nnamespace = board::gains\n");
+    const Generated generated = generate_text(kPlant +
+                                              "saturation = -4, 2.5\noutput_filter_tau = 0.02\n"
+                                              "quadrature = simpson\nnamespace = board::gains\n");
     const std::string header = pide::gains::header_text(generated);
     const std::string digest = pide::gains::hex_digest(pide::gains::config_digest(generated.config));
     for (const std::string& line : {
@@ -135,8 +139,10 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t input_filter_count = 0;"),
              std::string("inline constexpr std::size_t outlet_jump_lag = 0;"),
              std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::direct;"),
-             "inline constexpr std::size_t outlet_history_words = " + std::to_string(generated.history.outlet.size()) + ";",
-             "inline constexpr std::size_t input_history_words = " + std::to_string(generated.history.input.size()) + ";",
+             "inline constexpr std::size_t outlet_history_words = " + std::to_string(generated.history.outlet.size()) +
+                 ";",
+             "inline constexpr std::size_t input_history_words = " + std::to_string(generated.history.input.size()) +
+                 ";",
              std::string("inline constexpr std::array<Scalar, outlet_filter_count> k_y = {\n}"),
              std::string("inline constexpr std::array<Scalar, spatial_correction_count> spatial_correction = {"),
              std::string("inline constexpr std::array<Scalar, outlet_correction_count> outlet_correction = {"),
@@ -147,7 +153,7 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
         CHECK(contains(header, line));
     }
     CHECK(pide::layout::delay_grid(0.73, 0.05).node_count == 16);  // 14 whole lags + 0 + the end node
-    CHECK_FALSE(contains(header, "p.conf"));                      // no paths
+    CHECK_FALSE(contains(header, "p.conf"));                       // no paths
 }
 
 TEST_CASE("header: source-term correction tables read back, and source_correction = off removes them") {
@@ -194,11 +200,10 @@ TEST_CASE("header and report: sensor_range and command_limit reach the header's 
 
     const Generated checked = generate_text(kPlant + "sensor_range = -2.5, 4\ncommand_limit = 0.75\n");
     const std::string header = pide::gains::header_text(checked);
-    for (const char* line : {"inline constexpr bool sensor_range_enabled = true;",
-                             "inline constexpr double sensor_range_lo = -2.5;",
-                             "inline constexpr double sensor_range_hi = 4.0;",
-                             "inline constexpr bool command_limit_enabled = true;",
-                             "inline constexpr double command_limit = 0.75;"}) {
+    for (const char* line :
+         {"inline constexpr bool sensor_range_enabled = true;", "inline constexpr double sensor_range_lo = -2.5;",
+          "inline constexpr double sensor_range_hi = 4.0;", "inline constexpr bool command_limit_enabled = true;",
+          "inline constexpr double command_limit = 0.75;"}) {
         CAPTURE(line);
         CHECK(contains(header, line));
     }
@@ -219,7 +224,9 @@ TEST_CASE("csv and report: one row per table node") {
     const Generated generated = generate_text(kPlant + "history_sums = exponential\n");
     const auto files = pide::gains::csv_files(generated);
     REQUIRE(files.size() == 5);
-    const auto rows = [](const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); };
+    const auto rows = [](const std::string& text) {
+        return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    };
     CHECK(files[0].first == "J1.csv");
     CHECK(files[0].second.rfind("y,value\n0,", 0) == 0);
     CHECK(rows(files[0].second) == generated.tables.j1.size() + 1);
@@ -238,14 +245,16 @@ TEST_CASE("csv and report: one row per table node") {
     CHECK(contains(report, "\"grid\": 20,"));
     const std::size_t history_words = generated.history.outlet.size() + generated.history.input.size();
     CHECK(history_words > 0);  // history_sums = exponential
-    CHECK(contains(report, "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
-                           "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0, \"outlet_history_sums\": " +
-                               std::to_string(generated.history.outlet.size()) + ", \"input_history_sums\": " +
-                               std::to_string(generated.history.input.size()) + ", \"jump_correction\": " +
-                               std::to_string(pide::gains::law_shape(generated.config).jump_correction_length()) + "},"));
-    CHECK(contains(report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) +
-                               "\n"));
-    CHECK(contains(report, "\"table_bytes\": " + std::to_string(340 + 4 * history_words) + ","));  // 4 * (21 + 16 + 11 + 20 + 17) + history
+    CHECK(contains(report,
+                   "\"table_sizes\": {\"j1\": 21, \"g1\": 16, \"j0\": 11, \"spatial_correction\": 20, "
+                   "\"outlet_correction\": 17, \"k_y\": 0, \"k_u\": 0, \"outlet_history_sums\": " +
+                       std::to_string(generated.history.outlet.size()) + ", \"input_history_sums\": " +
+                       std::to_string(generated.history.input.size()) + ", \"jump_correction\": " +
+                       std::to_string(pide::gains::law_shape(generated.config).jump_correction_length()) + "},"));
+    CHECK(contains(
+        report, "\"taps_per_step\": " + std::to_string(pide::gains::law_shape(generated.config).tap_count()) + "\n"));
+    CHECK(contains(report, "\"table_bytes\": " + std::to_string(340 + 4 * history_words) +
+                               ","));  // 4 * (21 + 16 + 11 + 20 + 17) + history
     CHECK(contains(report, "\"max_table_bytes\": 262144,"));
     CHECK(pide::gains::json_string("a\"b\\c\n") == "\"a\\\"b\\\\c\\u000a\"");
 }
@@ -254,20 +263,21 @@ TEST_CASE("generate: non-finite kernels and unreachable tolerances are numerical
     const std::string explode =
         "c = sin(pi * x)\nf = exp(700 * y)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 20\n";
     CHECK_THROWS_AS(generate_text(explode), pide::gains::NumericalError);
-    const std::string strict = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n"
-                               "tolerance = 1e-13\nmax_grid = 80\n";
+    const std::string strict =
+        "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\n"
+        "tolerance = 1e-13\nmax_grid = 80\n";
     std::string message;
     try {
         (void)generate_text(strict);
     } catch (const pide::gains::NumericalError& error) {
         message = error.what();
     }
-    CHECK(contains(message, "numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80"));
+    CHECK(contains(message,
+                   "numerical failure: the automatic grid cannot reach relative error 1e-13 within max_grid = 80"));
 }
 
 TEST_CASE("generate: float overflow of a kernel value is a numerical error") {
-    const std::string large =
-        "c = 1e39 * sin(pi * x)\nf = 0\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 8\n";
+    const std::string large = "c = 1e39 * sin(pi * x)\nf = 0\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 8\n";
     std::string message;
     try {
         (void)generate_text(large);
@@ -296,8 +306,9 @@ TEST_CASE("generate: a plant given by tables has the kernels of the same plant g
 TEST_CASE("report: the plant and the law's settings as configured") {
     const std::string report = pide::gains::report_json(generate_text(kPlant + "output_filter_tau = 0.02\n"));
     const pide::gains::Config config = pide::gains::parse_config(kPlant, "p.conf");
-    const std::string plant = "\"plant\": {\"c\": {\"expression\": \"" + config.c_text + "\"}, \"f\": {\"expression\": \"" +
-                              config.f_text + "\"}, \"D1_s\": " + pide::gains::shortest_decimal(config.input_delay_s) +
+    const std::string plant = "\"plant\": {\"c\": {\"expression\": \"" + config.c_text +
+                              "\"}, \"f\": {\"expression\": \"" + config.f_text +
+                              "\"}, \"D1_s\": " + pide::gains::shortest_decimal(config.input_delay_s) +
                               ", \"D2_s\": " + pide::gains::shortest_decimal(config.state_delay_s) + "},";
     CAPTURE(report);
     CHECK(contains(report, plant));

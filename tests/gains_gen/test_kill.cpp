@@ -13,17 +13,20 @@ namespace {
 
 using namespace pide_test::kill;
 
-const char* const kStateA = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 40\n";
-const char* const kStateB = "c = sin(pi * x)\nf = 0.5 * exp(x * y)\nD1 = 0.5\nD2 = 1\nperiod = 0.1\nsensors = 6\ngrid = 40\n";
-const char* const kOutlet = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
-                            "feedback = outlet\nfilter_tolerance = 0.01\n";
+const char* const kStateA =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 11\ngrid = 40\n";
+const char* const kStateB =
+    "c = sin(pi * x)\nf = 0.5 * exp(x * y)\nD1 = 0.5\nD2 = 1\nperiod = 0.1\nsensors = 6\ngrid = 40\n";
+const char* const kOutlet =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
+    "feedback = outlet\nfilter_tolerance = 0.01\n";
 const char* const kBroken = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nperiod = 0.1\nsensors = 11\n";
 
 struct Layout {
     fs::path root, work;
     explicit Layout(const std::string& name) : root(scratch_root(name)), work(root / "out") {
-        for (const auto& [file, text] : {std::pair{"a.conf", kStateA}, {"b.conf", kStateB}, {"outlet.conf", kOutlet},
-                                         {"broken.conf", kBroken}})
+        for (const auto& [file, text] :
+             {std::pair{"a.conf", kStateA}, {"b.conf", kStateB}, {"outlet.conf", kOutlet}, {"broken.conf", kBroken}})
             std::ofstream(root / file) << text;
     }
     ~Layout() {
@@ -35,8 +38,8 @@ struct Layout {
     std::vector<std::string> outputs(Set set) const {
         std::vector<std::string> args{"--out", (work / "gains.hpp").string()};
         if (set == Set::header) return args;
-        for (const std::string& arg : {std::string("--csv"), (work / "csv").string(), std::string("--report"),
-                                       (work / "report.json").string()})
+        for (const std::string& arg :
+             {std::string("--csv"), (work / "csv").string(), std::string("--report"), (work / "report.json").string()})
             args.push_back(arg);
         if (set == Set::all)
             for (const std::string& arg : {std::string("--c-header"), (work / "plant.h").string(),
@@ -71,13 +74,15 @@ void keep_set(const std::string& name, const Snapshot& set) {
     const bool outlet = set.at("gains.hpp").find("feedback = ::pide::Feedback::outlet") != std::string::npos;
     std::ofstream(dir / "controller.cpp")
         << "#include \"gains.hpp\"\n"
-        << (outlet ? "#include \"pide/outlet_controller.hpp\"\ntemplate class pide::OutletController<pide_gains::Gains>;\n"
-                   : "#include \"pide/controller.hpp\"\ntemplate class pide::Controller<pide_gains::Gains>;\n");
+        << (outlet
+                ? "#include \"pide/outlet_controller.hpp\"\ntemplate class pide::OutletController<pide_gains::Gains>;\n"
+                : "#include \"pide/controller.hpp\"\ntemplate class pide::Controller<pide_gains::Gains>;\n");
 }
 
 void report(const std::string& name, const Tally& tally, std::size_t at_least) {
-    std::cout << "gains_gen kill points, " << name << ": " << tally.kill_points << " kills; checks left the earlier set "
-              << tally.earlier_sets << " times, the new set " << tally.new_sets << " times\n";
+    std::cout << "gains_gen kill points, " << name << ": " << tally.kill_points
+              << " kills; checks left the earlier set " << tally.earlier_sets << " times, the new set "
+              << tally.new_sets << " times\n";
     CHECK(tally.kill_points >= at_least);
     keep_set(name + "_earlier", tally.earlier);
     keep_set(name + "_new", tally.fresh);
@@ -89,21 +94,21 @@ void report(const std::string& name, const Tally& tally, std::size_t at_least) {
 TEST_CASE("gains_gen kill: a state-feedback set with CSV, report and C interface over another") {
     const Layout layout("gains_state_state");
     const Tally tally = walk_kill_points(layout.scenario("state_over_state", {layout.run("a.conf", Set::all)},
-                                                        layout.run("b.conf", Set::all), 0, Set::all));
+                                                         layout.run("b.conf", Set::all), 0, Set::all));
     report("state_over_state", tally, 80);
 }
 
 TEST_CASE("gains_gen kill: an outlet-feedback set over a state-feedback set (its J1, G1, J0 removed)") {
     const Layout layout("gains_state_outlet");
     const Tally tally = walk_kill_points(layout.scenario("outlet_over_state", {layout.run("a.conf", Set::tables)},
-                                                        layout.run("outlet.conf", Set::tables), 0, Set::tables));
+                                                         layout.run("outlet.conf", Set::tables), 0, Set::tables));
     report("outlet_over_state", tally, 100);
 }
 
 TEST_CASE("gains_gen kill: a failing run removing the earlier set, and a first set") {
     const Layout failing("gains_failing");
     const Tally removed = walk_kill_points(failing.scenario("failed_over_state", {failing.run("a.conf", Set::all)},
-                                                           failing.run("broken.conf", Set::all), 2, Set::all));
+                                                            failing.run("broken.conf", Set::all), 2, Set::all));
     report("failed_over_state", removed, 15);
     const Layout first("gains_first");
     const Tally created =
@@ -113,8 +118,8 @@ TEST_CASE("gains_gen kill: a failing run removing the earlier set, and a first s
 
 TEST_CASE("gains_gen kill: SIGINT and SIGTERM at every step leave the earlier or the new set, no scratch file") {
     const Layout layout("gains_interrupt");
-    const Tally tally = walk_interrupts(layout.scenario("interrupted", {layout.run("a.conf", Set::all)},
-                                                       layout.run("b.conf", Set::all), 0, Set::all));
+    const Tally tally = walk_interrupts(
+        layout.scenario("interrupted", {layout.run("a.conf", Set::all)}, layout.run("b.conf", Set::all), 0, Set::all));
     std::cout << "gains_gen interrupts: " << tally.kill_points << " signals; the earlier set " << tally.earlier_sets
               << " times, the new set " << tally.new_sets << " times\n";
     CHECK(tally.kill_points >= 20);

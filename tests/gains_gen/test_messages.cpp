@@ -60,19 +60,22 @@ bool valid_utf8(const std::string& bytes) {
 
 TEST_CASE("messages: an automatic grid that cannot reach the tolerance names tolerance and max_grid with their lines") {
     const std::string both = generate_error(kPaper + "tolerance = 1e-13\nmax_grid = 80\n");
-    CHECK(contains(both, "plant.conf:7: key 'tolerance': value '1e-13': numerical failure: the automatic grid cannot "
-                         "reach relative error 1e-13 within max_grid = 80 (estimate "));
+    CHECK(contains(both,
+                   "plant.conf:7: key 'tolerance': value '1e-13': numerical failure: the automatic grid cannot "
+                   "reach relative error 1e-13 within max_grid = 80 (estimate "));
     CHECK(contains(both, " at grid 80; max_grid on line 8); raise max_grid or tolerance"));
     const std::string cap_only = generate_error(kPaper + "max_grid = 8\n");
-    CHECK(contains(cap_only, "plant.conf:7: key 'max_grid': value '8': numerical failure: the automatic grid cannot "
-                             "reach relative error 1e-05 within max_grid = 8 (estimate "));
+    CHECK(contains(cap_only,
+                   "plant.conf:7: key 'max_grid': value '8': numerical failure: the automatic grid cannot "
+                   "reach relative error 1e-05 within max_grid = 8 (estimate "));
     CHECK(contains(cap_only, " at grid 8; tolerance not set: the default); raise max_grid or tolerance"));
 }
 
 TEST_CASE("messages: a character that is not ASCII is shown whole, with its code point") {
     const std::string minus = config_error(kPaper.substr(0, kPaper.find("f =")) + "f = x \xE2\x88\x92 y\n" +
                                            kPaper.substr(kPaper.find("D1")));
-    CHECK(minus == "plant.conf:2: key 'f': value 'x \xE2\x88\x92 y': column 3: unexpected character '\xE2\x88\x92' (U+2212)");
+    CHECK(minus ==
+          "plant.conf:2: key 'f': value 'x \xE2\x88\x92 y': column 3: unexpected character '\xE2\x88\x92' (U+2212)");
     CHECK(contains(config_error("c = \xC3\xA9\n" + kPaper.substr(kPaper.find("f ="))),
                    "column 1: unexpected character '\xC3\xA9' (U+00E9)"));
     CHECK(contains(config_error("c = x * \xF0\x9F\x98\x80\n" + kPaper.substr(kPaper.find("f ="))),
@@ -101,8 +104,8 @@ std::size_t known_keys_length() {
 TEST_CASE("messages: echoed values are cut to about 80 characters") {
     const std::string huge(5'000'000, '7');
     const std::string cut = std::string(80, '7') + "...' (5000001 bytes)";
-    const std::string number = config_error("D1 = " + huge + "x\n" + kPaper.substr(0, kPaper.find("D1")) +
-                                            kPaper.substr(kPaper.find("D2")));
+    const std::string number =
+        config_error("D1 = " + huge + "x\n" + kPaper.substr(0, kPaper.find("D1")) + kPaper.substr(kPaper.find("D2")));
     CAPTURE(number.substr(0, 400));
     CHECK(number.size() < 400);
     CHECK(contains(number, "key 'D1': value '" + cut + ": malformed number"));
@@ -124,25 +127,29 @@ TEST_CASE("messages: echoed values are cut to about 80 characters") {
                                             kPaper.substr(kPaper.find("f =")));
     CHECK(contains(accent, "value '" + std::string(79, 'x') + "\xC3\xA9...' (181 bytes)"));
     // Control characters and bytes that are not UTF-8 are shown as \xNN.
-    CHECK(contains(config_error("c = x\x01+ \xFF\n" + kPaper.substr(kPaper.find("f ="))),
-                   "plant.conf:1: key 'c': value 'x\\x01+ \\xFF': column 2: unexpected byte 0x01 (a control character)"));
+    CHECK(
+        contains(config_error("c = x\x01+ \xFF\n" + kPaper.substr(kPaper.find("f ="))),
+                 "plant.conf:1: key 'c': value 'x\\x01+ \\xFF': column 2: unexpected byte 0x01 (a control character)"));
     // Short values are echoed whole.
-    CHECK(contains(config_error(kPaper + "grid = " + std::string(80, '9') + "\n"), "value '" + std::string(80, '9') + "': "));
+    CHECK(contains(config_error(kPaper + "grid = " + std::string(80, '9') + "\n"),
+                   "value '" + std::string(80, '9') + "': "));
 }
 
 TEST_CASE("messages: JSON strings are valid UTF-8, and each byte that is not UTF-8 becomes \\u00XX") {
     using pide::gains::json_string;
     CHECK(json_string("plain") == "\"plain\"");
     CHECK(json_string("caf\xC3\xA9 \xE2\x88\x92 \xF0\x9F\x98\x80") == "\"caf\xC3\xA9 \xE2\x88\x92 \xF0\x9F\x98\x80\"");
-    CHECK(json_string("a\xFF" "b") == "\"a\\u00ffb\"");
-    CHECK(json_string("\xC0\xAF") == "\"\\u00c0\\u00af\"");                // overlong '/'
-    CHECK(json_string("\xED\xA0\x80") == "\"\\u00ed\\u00a0\\u0080\"");     // a surrogate
+    CHECK(json_string("a\xFF"
+                      "b") == "\"a\\u00ffb\"");
+    CHECK(json_string("\xC0\xAF") == "\"\\u00c0\\u00af\"");                        // overlong '/'
+    CHECK(json_string("\xED\xA0\x80") == "\"\\u00ed\\u00a0\\u0080\"");             // a surrogate
     CHECK(json_string("\xF4\x90\x80\x80") == "\"\\u00f4\\u0090\\u0080\\u0080\"");  // above U+10FFFF
-    CHECK(json_string("x\xE2\x88") == "\"x\\u00e2\\u0088\"");              // cut short
-    CHECK(json_string("\xE2\x88" "a") == "\"\\u00e2\\u0088a\"");
+    CHECK(json_string("x\xE2\x88") == "\"x\\u00e2\\u0088\"");                      // cut short
+    CHECK(json_string("\xE2\x88"
+                      "a") == "\"\\u00e2\\u0088a\"");
     CHECK(json_string("\x7F") == "\"\x7F\"");
-    for (const std::string& bytes : {std::string("\xFF\xFE"), std::string("\x80"), std::string("\xC3"),
-                                     std::string("ok\xC3\xA9\xE0\x80\x80")})
+    for (const std::string& bytes :
+         {std::string("\xFF\xFE"), std::string("\x80"), std::string("\xC3"), std::string("ok\xC3\xA9\xE0\x80\x80")})
         CHECK(valid_utf8(json_string(bytes)));
 }
 

@@ -30,17 +30,22 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 // C++20's keywords ([lex.key]) and alternative tokens ([lex.digraph]), and GNU's typeof.
 const char* const kKeywords[] = {
-    "alignas", "alignof", "asm", "auto", "bool", "break", "case", "catch", "char", "char8_t", "char16_t",
-    "char32_t", "class", "concept", "const", "consteval", "constexpr", "constinit", "const_cast", "continue",
-    "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast", "else",
-    "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int",
-    "long", "mutable", "namespace", "new", "noexcept", "nullptr", "operator", "private", "protected", "public",
-    "register", "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true",
-    "try", "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
-    "wchar_t", "while",
-    "and", "and_eq", "bitand", "bitor", "compl", "not", "not_eq", "or", "or_eq", "xor", "xor_eq",
-    "typeof"};
+    "alignas",       "alignof",     "asm",       "auto",      "bool",         "break",
+    "case",          "catch",       "char",      "char8_t",   "char16_t",     "char32_t",
+    "class",         "concept",     "const",     "consteval", "constexpr",    "constinit",
+    "const_cast",    "continue",    "co_await",  "co_return", "co_yield",     "decltype",
+    "default",       "delete",      "do",        "double",    "dynamic_cast", "else",
+    "enum",          "explicit",    "export",    "extern",    "false",        "float",
+    "for",           "friend",      "goto",      "if",        "inline",       "int",
+    "long",          "mutable",     "namespace", "new",       "noexcept",     "nullptr",
+    "operator",      "private",     "protected", "public",    "register",     "reinterpret_cast",
+    "requires",      "return",      "short",     "signed",    "sizeof",       "static",
+    "static_assert", "static_cast", "struct",    "switch",    "template",     "this",
+    "thread_local",  "throw",       "true",      "try",       "typedef",      "typeid",
+    "typename",      "union",       "unsigned",  "using",     "virtual",      "void",
+    "volatile",      "wchar_t",     "while",     "and",       "and_eq",       "bitand",
+    "bitor",         "compl",       "not",       "not_eq",    "or",           "or_eq",
+    "xor",           "xor_eq",      "typeof"};
 
 }  // namespace
 
@@ -66,8 +71,9 @@ TEST_CASE("namespace: macros of <cstdint>, <climits>, <cstddef> and <cerrno> are
     }
     for (const char* macro : {"errno", "offsetof"}) {
         CAPTURE(macro);
-        CHECK(error_of(macro) == "plant.conf:7: key 'namespace': value '" + std::string(macro) + "': '" + macro +
-                                     "' is a macro of the C++ standard library (<cerrno>, <cstddef>); choose another name");
+        CHECK(error_of(macro) ==
+              "plant.conf:7: key 'namespace': value '" + std::string(macro) + "': '" + macro +
+                  "' is a macro of the C++ standard library (<cerrno>, <cstddef>); choose another name");
         CHECK(contains(error_of("a::" + std::string(macro)), "is a macro of the C++ standard library"));
     }
 }
@@ -83,8 +89,8 @@ TEST_CASE("namespace: names that compilers predefine as macros in GNU modes are 
 }
 
 TEST_CASE("namespace: the types and objects the C headers declare at global scope are refused as the outer name") {
-    for (const char* type : {"size_t", "ptrdiff_t", "max_align_t", "nullptr_t", "uint32_t", "int_least8_t",
-                             "intptr_t", "uintmax_t", "error_t", "my_t"}) {
+    for (const char* type : {"size_t", "ptrdiff_t", "max_align_t", "nullptr_t", "uint32_t", "int_least8_t", "intptr_t",
+                             "uintmax_t", "error_t", "my_t"}) {
         CAPTURE(type);
         CHECK(error_of(type) == "plant.conf:7: key 'namespace': value '" + std::string(type) + "': '" + type +
                                     "' ends in _t, the names of types at global scope (size_t, uint32_t, ... of "
@@ -99,9 +105,10 @@ TEST_CASE("namespace: the types and objects the C headers declare at global scop
 }
 
 TEST_CASE("namespace: an outer name beginning with an underscore is reserved at global scope") {
-    CHECK(error_of("_gains") == "plant.conf:7: key 'namespace': value '_gains': '_gains' begins with an underscore, "
-                                "reserved at global scope ([lex.name]; GCC declares _exit built in there); choose "
-                                "another outer name");
+    CHECK(error_of("_gains") ==
+          "plant.conf:7: key 'namespace': value '_gains': '_gains' begins with an underscore, "
+          "reserved at global scope ([lex.name]; GCC declares _exit built in there); choose "
+          "another outer name");
     CHECK(contains(error_of("_exit"), "begins with an underscore"));
     CHECK(error_of("board::_gains").empty());
 }
@@ -109,7 +116,8 @@ TEST_CASE("namespace: an outer name beginning with an underscore is reserved at 
 TEST_CASE("namespace: C library functions that GCC declares built in are refused as the outer name") {
     for (const char* function : {"memcmp", "sin", "exp", "abs", "strlen", "printf", "malloc", "j1", "index", "isnan"}) {
         CAPTURE(function);
-        CHECK(error_of(function) == "plant.conf:7: key 'namespace': value '" + std::string(function) + "': '" + function +
+        CHECK(error_of(function) == "plant.conf:7: key 'namespace': value '" + std::string(function) + "': '" +
+                                        function +
                                         "' is a C library function that GCC declares built in at global scope "
                                         "(-Wbuiltin-declaration-mismatch; an error after <cmath> or <cstring>); choose "
                                         "another outer name");
@@ -118,11 +126,41 @@ TEST_CASE("namespace: C library functions that GCC declares built in are refused
 }
 
 TEST_CASE("namespace: odd but valid names are still accepted") {
-    for (const char* name :
-         {"a", "x1", "Gains", "Null", "null", "nul_", "errno_", "linux_gains", "unix2", "while_", "xor1", "wchar",
-          "size", "t", "gains_t2", "board::size_t", "board::error_t", "x::program_invocation_name",
-          "board::j1", "board::memcmp", "Scalar", "plant::Gains", "a::b::c::d", "board::pide", "std_", "stdx::pide_", "module", "import",
-          "final", "override", "Uint32_max", "int8", "i386_", "x::_y", "sun_"}) {
+    for (const char* name : {"a",
+                             "x1",
+                             "Gains",
+                             "Null",
+                             "null",
+                             "nul_",
+                             "errno_",
+                             "linux_gains",
+                             "unix2",
+                             "while_",
+                             "xor1",
+                             "wchar",
+                             "size",
+                             "t",
+                             "gains_t2",
+                             "board::size_t",
+                             "board::error_t",
+                             "x::program_invocation_name",
+                             "board::j1",
+                             "board::memcmp",
+                             "Scalar",
+                             "plant::Gains",
+                             "a::b::c::d",
+                             "board::pide",
+                             "std_",
+                             "stdx::pide_",
+                             "module",
+                             "import",
+                             "final",
+                             "override",
+                             "Uint32_max",
+                             "int8",
+                             "i386_",
+                             "x::_y",
+                             "sun_"}) {
         CAPTURE(name);
         CHECK(error_of(name).empty());
     }

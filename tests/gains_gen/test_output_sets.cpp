@@ -13,8 +13,9 @@ namespace {
 
 using namespace pide_test;
 
-const std::string kOutletPlant = "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
-                                 "feedback = outlet\nfilter_tolerance = 0.01\n";
+const std::string kOutletPlant =
+    "c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 0.5\nD2 = 0.3\nperiod = 0.05\ngrid = 40\n"
+    "feedback = outlet\nfilter_tolerance = 0.01\n";
 const std::string kStatePlant = "c = 0\n" + kQuickPlant;
 
 }  // namespace
@@ -37,9 +38,8 @@ TEST_CASE("gains_gen output sets: a --csv folder holds the files of the last run
     CHECK(run("state.conf") == state);
     CHECK(run("outlet.conf") == outlet);
     CHECK(run("state.conf") == state);
-    CHECK(entries(scratch.path) ==
-          std::set<std::string>{"state.conf", "outlet.conf", "g.hpp", "csv", "csv/G1.csv", "csv/J.csv", "csv/J0.csv",
-                                "csv/J1.csv", "csv/K.csv"});
+    CHECK(entries(scratch.path) == std::set<std::string>{"state.conf", "outlet.conf", "g.hpp", "csv", "csv/G1.csv",
+                                                         "csv/J.csv", "csv/J0.csv", "csv/J1.csv", "csv/K.csv"});
 }
 
 TEST_CASE("gains_gen output sets: the next run finishes a commit a killed run left, then writes its own") {
@@ -114,8 +114,8 @@ TEST_CASE("gains_gen output sets: a dangling link as the --csv folder or an outp
     Scratch scratch("pide_gains_dangling");
     write_bytes(scratch / "state.conf", kStatePlant);
     fs::create_symlink(scratch.path / "missing", scratch.path / "dangling");
-    const CliRun csv = run_gains_gen(
-        {"--config", scratch / "state.conf", "--out", scratch / "g.hpp", "--csv", scratch / "dangling"});
+    const CliRun csv =
+        run_gains_gen({"--config", scratch / "state.conf", "--out", scratch / "g.hpp", "--csv", scratch / "dangling"});
     CHECK(csv.exit_code == 2);
     CHECK(contains(csv.err, "option '--csv': cannot write '" + scratch / "dangling/J1.csv" + "': '" +
                                 scratch / "dangling" + "' is a symbolic link to '" + scratch / "missing" +

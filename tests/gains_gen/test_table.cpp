@@ -21,8 +21,10 @@ double cubic_y(double y) { return 1.0 + y - 2.0 * y * y * y; }
 
 std::string table_error(const std::string& contents, bool matrix) {
     try {
-        if (matrix) (void)pide::gains::parse_f_table(contents, "t.csv");
-        else (void)pide::gains::parse_c_table(contents, "t.csv");
+        if (matrix)
+            (void)pide::gains::parse_f_table(contents, "t.csv");
+        else
+            (void)pide::gains::parse_c_table(contents, "t.csv");
     } catch (const TableError& error) {
         return error.what();
     }
@@ -51,7 +53,8 @@ TEST_CASE("spline: fourth order on smooth data") {
         }
         const CubicSpline spline(knots, values);
         double error = 0.0;
-        for (int k = 0; k <= 1000; ++k) error = std::max(error, std::fabs(spline(k / 1000.0) - std::sin(3.0 * k / 1000.0)));
+        for (int k = 0; k <= 1000; ++k)
+            error = std::max(error, std::fabs(spline(k / 1000.0) - std::sin(3.0 * k / 1000.0)));
         return error;
     };
     const double e10 = max_error(10), e20 = max_error(20), e40 = max_error(40);
@@ -77,7 +80,8 @@ TEST_CASE("spline: too few or unordered knots are rejected") {
 }
 
 TEST_CASE("table files: c table with header row and comments") {
-    const CubicSpline c = pide::gains::parse_c_table("# c\nx, c\n0,0\n0.25, 0.1875\n\n0.5,0.25\n0.75,0.1875\n1,0\n", "t.csv");
+    const CubicSpline c =
+        pide::gains::parse_c_table("# c\nx, c\n0,0\n0.25, 0.1875\n\n0.5,0.25\n0.75,0.1875\n1,0\n", "t.csv");
     for (double x = 0.0; x <= 1.0; x += 0.1) CHECK(c(x) == doctest::Approx(x * (1 - x)).epsilon(1e-12));
 }
 
@@ -120,7 +124,8 @@ TEST_CASE("table files: plants given by tables through the configuration") {
     const pide::gains::Config config = pide::gains::load_config(data + "/tables.conf");
     for (double x = 0.0; x <= 1.0; x += 0.05) {
         CHECK(config.c(x) == doctest::Approx(x * (1 - x)).epsilon(1e-12));
-        for (double y = x; y <= 1.0; y += 0.05) CHECK(config.f(x, y) == doctest::Approx((1 + x) * (2 - y)).epsilon(1e-12));
+        for (double y = x; y <= 1.0; y += 0.05)
+            CHECK(config.f(x, y) == doctest::Approx((1 + x) * (2 - y)).epsilon(1e-12));
     }
     CHECK(config.c_text == "c_table.csv");
     CHECK(config.c_table_digest.has_value());
@@ -137,8 +142,9 @@ TEST_CASE("table files: unreadable or malformed table files are configuration er
     } catch (const pide::gains::ConfigError& error) {
         message = error.what();
     }
-    CHECK(contains(message, "/nonexistent_dir/plant.conf:1: key 'c_table': value 'missing.csv': unreadable table file: "
-                            "cannot read '/nonexistent_dir/missing.csv'"));
+    CHECK(contains(message,
+                   "/nonexistent_dir/plant.conf:1: key 'c_table': value 'missing.csv': unreadable table file: "
+                   "cannot read '/nonexistent_dir/missing.csv'"));
     const std::string data = PIDE_GAINS_TEST_DATA_DIR;
     try {
         (void)pide::gains::parse_config("c_table = small_float.conf\n" + base, data + "/plant.conf");
@@ -149,7 +155,8 @@ TEST_CASE("table files: unreadable or malformed table files are configuration er
                                 "/small_float.conf:4: expected 2 fields 'x,c', found 1"));
     message.clear();
     try {
-        (void)pide::gains::parse_config("f_table = .\nc = 0\nD1 = 1\nD2 = 1\nperiod = 0.1\nsensors = 5\n", data + "/plant.conf");
+        (void)pide::gains::parse_config("f_table = .\nc = 0\nD1 = 1\nD2 = 1\nperiod = 0.1\nsensors = 5\n",
+                                        data + "/plant.conf");
     } catch (const pide::gains::ConfigError& error) {
         message = error.what();
     }

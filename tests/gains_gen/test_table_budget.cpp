@@ -92,7 +92,7 @@ TEST_CASE("table budget: the paper's configurations against the default 256 KiB"
     const Config case_i = pide::gains::load_config(configs + "/paper_case_i.conf");
     const Config case_ii = pide::gains::load_config(configs + "/paper_case_ii.conf");
     CHECK(case_i.max_table_bytes == 262144);
-    CHECK(pide::gains::table_sizes(case_i)->bytes() == 4 * (1001 + 2001 + 1001 + 1000 + 2010 + 10));  // 28092
+    CHECK(pide::gains::table_sizes(case_i)->bytes() == 4 * (1001 + 2001 + 1001 + 1000 + 2010 + 10));   // 28092
     CHECK(pide::gains::table_sizes(case_ii)->bytes() == 4 * (1001 + 1001 + 2001 + 1000 + 1010 + 10));  // 24092
     CHECK_NOTHROW(pide::gains::check_table_budget(case_i));
     CHECK_NOTHROW(pide::gains::check_table_budget(case_ii));
@@ -113,8 +113,8 @@ TEST_CASE("table budget: over budget is a configuration error naming the sizes, 
 }
 
 TEST_CASE("table budget: many point sensors are blamed on 'sensors', long delays on 'period'") {
-    const std::string sensors = budget_error(
-        parse_config(kKernels + "D1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 100000\n", "p.conf"));
+    const std::string sensors =
+        budget_error(parse_config(kKernels + "D1 = 1\nD2 = 2\nperiod = 0.1\nsensors = 100000\n", "p.conf"));
     CHECK(contains(sensors, "p.conf:7: key 'sensors': value '100000': the gain tables would take 400128 bytes"));
     CHECK(contains(sensors, "follow from sensors, period = 0.1 (line 6), D1 = 1 (line 4), D2 = 2 (line 5)"));
     const std::string delays =

@@ -26,8 +26,7 @@ std::size_t whole_steps(double x, double step, const char* what) {
 }
 
 constexpr double kGauss2 = 0.21132486540518713;  // (1 - 1/sqrt(3))/2
-constexpr double kGauss4Nodes[4] = {0.06943184420297371, 0.33000947820757187, 0.6699905217924281,
-                                    0.9305681557970262};
+constexpr double kGauss4Nodes[4] = {0.06943184420297371, 0.33000947820757187, 0.6699905217924281, 0.9305681557970262};
 constexpr double kGauss4Weights[4] = {0.17392742256872692, 0.32607257743127307, 0.32607257743127307,
                                       0.17392742256872692};
 
@@ -36,12 +35,13 @@ constexpr double kGauss4Weights[4] = {0.17392742256872692, 0.32607257743127307, 
 template <class Kernel>
 std::pair<double, double> linear_cell_weights(Kernel&& k, double a, double h) {
     const double k_low = k(a + kGauss2 * h), k_high = k(a + (1.0 - kGauss2) * h);
-    return {0.5 * h * ((1.0 - kGauss2) * k_low + kGauss2 * k_high), 0.5 * h * (kGauss2 * k_low + (1.0 - kGauss2) * k_high)};
+    return {0.5 * h * ((1.0 - kGauss2) * k_low + kGauss2 * k_high),
+            0.5 * h * (kGauss2 * k_low + (1.0 - kGauss2) * k_high)};
 }
 
 /// The exact terms' fixed weights on the plant grid and the input's periods.
 struct ExactWeights {
-    std::vector<double> field_left, field_right;    // S: cell i from node i (right side) to node i+1
+    std::vector<double> field_left, field_right;     // S: cell i from node i (right side) to node i+1
     std::vector<double> outlet_newer, outlet_older;  // O: cell p = [p h, (p+1) h] in s, ends s = p h, (p+1) h
     // I at t_k: period p covers s in [p T, (p+1) T] (U_{k-1-p}); at t_k + T/2: [0, T/2] is U_k,
     // then [T/2 + p T, T/2 + (p+1) T] (U_{k-1-p}), the last one cut at D1.
@@ -56,8 +56,8 @@ double gauss4(Kernel&& k, double a, double b) {
     return (b - a) * sum;
 }
 
-ExactWeights exact_weights(const pide::kernels::KernelSolution& kernels, std::size_t grid, double period_s,
-                           double d1, double d2) {
+ExactWeights exact_weights(const pide::kernels::KernelSolution& kernels, std::size_t grid, double period_s, double d1,
+                           double d2) {
     ExactWeights w;
     const double h = 1.0 / static_cast<double>(grid);
     const auto j1 = [&](double y) { return kernels.j1(std::clamp(y, 0.0, 1.0)); };
@@ -107,7 +107,8 @@ double exact_field(const ExactWeights& w, const Plant& plant) {
     const auto u = plant.field();
     const auto jumps = plant.jumps();
     double sum = 0.0;
-    for (std::size_t i = 0; i + 1 < u.size(); ++i) sum += w.field_left[i] * (u[i] - jumps[i]) + w.field_right[i] * u[i + 1];
+    for (std::size_t i = 0; i + 1 < u.size(); ++i)
+        sum += w.field_left[i] * (u[i] - jumps[i]) + w.field_right[i] * u[i + 1];
     return sum;
 }
 
@@ -117,11 +118,13 @@ double exact_outlet(const ExactWeights& w, const OutletRecord& record, const Out
     const long recorded = static_cast<long>(record.right.size());
     const auto right = [&](long n) {
         if (n < 0) return history(static_cast<double>(n) * h);
-        return n < recorded ? record.right[static_cast<std::size_t>(n)] : ahead.right[static_cast<std::size_t>(n - recorded)];
+        return n < recorded ? record.right[static_cast<std::size_t>(n)]
+                            : ahead.right[static_cast<std::size_t>(n - recorded)];
     };
     const auto left = [&](long n) {
         if (n <= 0) return history(static_cast<double>(n) * h);
-        return n < recorded ? record.left[static_cast<std::size_t>(n)] : ahead.left[static_cast<std::size_t>(n - recorded)];
+        return n < recorded ? record.left[static_cast<std::size_t>(n)]
+                            : ahead.left[static_cast<std::size_t>(n - recorded)];
     };
     double sum = 0.0;
     for (std::size_t p = 0; p < w.outlet_newer.size(); ++p) {
@@ -138,8 +141,13 @@ class SampledLaw {
 public:
     SampledLaw(const pide::LawTables<double>& t, const pide::LawShape& shape, const Variant& v,
                const InitialState& initial, double period_s, const std::vector<double>& j0, double end_gain)
-        : t_(t), variant_(v), initial_(initial), period_s_(period_s), sensors_(shape.sensor_count()),
-          input_(t.input_coefficients, t.input_coefficients + t.input_tap_count), implicit_gain_(t.implicit_gain),
+        : t_(t),
+          variant_(v),
+          initial_(initial),
+          period_s_(period_s),
+          sensors_(shape.sensor_count()),
+          input_(t.input_coefficients, t.input_coefficients + t.input_tap_count),
+          implicit_gain_(t.implicit_gain),
           jumps_(t.jump_coefficients, t.jump_coefficients + (t.jump_slots - t.jump_end_lag)) {
         if (v.rule_input) {
             for (std::size_t l = 1; l <= t.input_tap_count; ++l)
@@ -161,7 +169,8 @@ public:
         const long k = static_cast<long>(rows_.size());
         const std::size_t width = t_.sensor_row_width;
         std::vector<double> row(width);
-        for (std::size_t j = 0; j < width; ++j) row[j] = samples[j] - half_jump(k - static_cast<long>(j * t_.jump_stride));
+        for (std::size_t j = 0; j < width; ++j)
+            row[j] = samples[j] - half_jump(k - static_cast<long>(j * t_.jump_stride));
         rows_.push_back(row);
         outlet_means_.push_back(samples.back() - half_jump(k - outlet_jump_lag()));
         Sums sums;
@@ -217,9 +226,9 @@ private:
 
 std::string term_name(Term term) {
     switch (term) {
-        case Term::sampled: return "sampled";
-        case Term::exact_now: return "exact at t_k";
-        case Term::exact_mid: return "exact at t_k + T/2";
+    case Term::sampled: return "sampled";
+    case Term::exact_now: return "exact at t_k";
+    case Term::exact_mid: return "exact at t_k + T/2";
     }
     return "?";
 }
@@ -244,7 +253,8 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     const double period = config.period_s;
     std::size_t grid = plant_grid ? *plant_grid : spec.plant_grid;
     if (!plant_grid)
-        while (std::fabs(std::round(0.5 * period * static_cast<double>(grid)) - 0.5 * period * static_cast<double>(grid)) > 1e-9)
+        while (std::fabs(std::round(0.5 * period * static_cast<double>(grid)) -
+                         0.5 * period * static_cast<double>(grid)) > 1e-9)
             grid *= 2;
     spec.plant_grid = grid;
     const double h = 1.0 / static_cast<double>(grid);
@@ -308,17 +318,20 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         const auto held_before = [&](std::size_t p) { return law.applied_at(kk - 1 - static_cast<long>(p)); };
         // \int_from^to J(s/D1, 0) U(t_e - s) ds over a period before t = 0 (the history is not held).
         const auto history_cell = [&](double t_e, double from_s, double to_s) {
-            return gauss4([&](double s) {
-                return generated.solve.solution.j0(std::clamp(s / d1, 0.0, 1.0)) * spec.initial.input_history(t_e - s);
-            }, from_s, to_s);
+            return gauss4(
+                [&](double s) {
+                    return generated.solve.solution.j0(std::clamp(s / d1, 0.0, 1.0)) *
+                           spec.initial.input_history(t_e - s);
+                },
+                from_s, to_s);
         };
         double input_now = 0.0, input_mid_rest = 0.0;
         for (std::size_t p = 0; p < weights.input_now.size(); ++p) {
             const bool held = kk - 1 - static_cast<long>(p) >= 0;
             const double a = static_cast<double>(p) * period, b = a + 0.5 * period;
             input_now += held ? weights.input_now[p] * held_before(p) : history_cell(t_k, a, a + period);
-            input_mid_rest +=
-                held ? weights.input_mid[p] * held_before(p) : history_cell(t_k + 0.5 * period, b, std::min(b + period, d1));
+            input_mid_rest += held ? weights.input_mid[p] * held_before(p)
+                                   : history_cell(t_k + 0.5 * period, b, std::min(b + period, d1));
         }
         double u_k = 0.0;
         if (variant.input == Term::sampled)
@@ -328,8 +341,8 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
         else
             u_k = (spatial + outlet_sum + input_mid_rest) / (1.0 - weights.input_mid_implicit);
         if (!variant.reverts_a_part() && variant.spatial == Term::sampled && variant.outlet == Term::sampled &&
-            variant.input == Term::sampled)
-        {  // the loop applies the controller's U, so that both keep the same input history
+            variant.input ==
+                Term::sampled) {  // the loop applies the controller's U, so that both keep the same input history
             const double from_controller = controller.step(samples.data());
             copy_error = std::max(copy_error, std::fabs(from_controller - u_k));
             u_k = from_controller;

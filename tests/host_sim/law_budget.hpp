@@ -43,9 +43,9 @@ struct Variant {
     Term outlet = Term::sampled;
     Term input = Term::sampled;
     // Parts of the sampled law reverted in the copy (hold_midpoint, docs/numerics.md section 8):
-    bool past_held = false;         ///< the continuous past read as held (its samples, their half differences)
-    bool rule_input = false;        ///< the input term on the configuration's rule instead of the hold's cells
-    bool no_window_ends = false;    ///< the source windows' ends on means (jump correction: (c) only)
+    bool past_held = false;       ///< the continuous past read as held (its samples, their half differences)
+    bool rule_input = false;      ///< the input term on the configuration's rule instead of the hold's cells
+    bool no_window_ends = false;  ///< the source windows' ends on means (jump correction: (c) only)
 
     bool reverts_a_part() const { return past_held || rule_input || no_window_ends; }
 };

@@ -76,11 +76,18 @@ public:
         observer_->update(y, input_, static_cast<double>(k) * period_s_);
         const Plant& uh = observer_->estimate();
         const std::size_t m = samples_.size();
-        for (std::size_t j = 0; j + 1 < m; ++j) samples_[j] = uh.value_at(static_cast<double>(j) / static_cast<double>(m - 1));
+        for (std::size_t j = 0; j + 1 < m; ++j)
+            samples_[j] = uh.value_at(static_cast<double>(j) / static_cast<double>(m - 1));
         samples_[m - 1] = y;  // the law's outlet sample and history: the measurement
         law_.reset();
-        law_.preload([&](std::size_t lag) { return lag <= k ? applied_[k - lag] : initial_.input_history(-static_cast<double>(lag - k) * period_s_); },
-                     [&](std::size_t lag) { return lag <= k ? measured_[k - lag] : initial_.outlet_history(-static_cast<double>(lag - k) * period_s_); });
+        law_.preload(
+            [&](std::size_t lag) {
+                return lag <= k ? applied_[k - lag] : initial_.input_history(-static_cast<double>(lag - k) * period_s_);
+            },
+            [&](std::size_t lag) {
+                return lag <= k ? measured_[k - lag]
+                                : initial_.outlet_history(-static_cast<double>(lag - k) * period_s_);
+            });
         explicit_inputs_.push_back(law_.step(samples_.data()));
         measured_.push_back(y);
         const double u = fir_.step(&y);
@@ -146,11 +153,12 @@ TEST_CASE("outlet feedback in the loop: the FIR law and the explicit-observer la
                                          << after.max_difference << " (max |U| " << after.max_input << "), RMS "
                                          << after.rms_difference << " (RMS U " << after.rms_input << ")");
         const double state_scale = max_norm_from(loop, kStartUp_s);
-        MESSAGE("  max ||u|| on [1, 12] " << state_scale << ": max difference / max ||u|| = "
-                                          << after.max_difference / state_scale);
+        MESSAGE("  max ||u|| on [1, 12] " << state_scale
+                                          << ": max difference / max ||u|| = " << after.max_difference / state_scale);
         CHECK(after.max_difference <= kAgreement * state_scale);
         // Once the loop has converged (t >= 1 + t_F + 4) the two inputs are equally small.
-        const InputAgreement late = compare_inputs(loop, laws->explicit_inputs(), 6.0 + outlet.input_delay_s + outlet.state_delay_s, 12.0);
+        const InputAgreement late =
+            compare_inputs(loop, laws->explicit_inputs(), 6.0 + outlet.input_delay_s + outlet.state_delay_s, 12.0);
         CHECK(late.max_difference <= 1e-4 * state_scale);
         // Before t = 1 the two estimates start from different pasts: the inputs differ by far more.
         CHECK(before.max_difference >= 10.0 * after.max_difference);
@@ -166,8 +174,8 @@ TEST_CASE("outlet feedback in run(): the reference observer's error falls by 1e3
         const RunResult r = run(config, Scenario::compensated, settings);
         REQUIRE(r.has_observer_error);
         const double start = e_norm_at(r, 0.0), at_1_1 = e_norm_at(r, 1.1);
-        MESSAGE(std::string(file) << " (plant grid " << r.plant_grid << "): e(0) = " << start << ", e(1.1) = " << at_1_1 << ", ratio "
-                     << at_1_1 / start);
+        MESSAGE(std::string(file) << " (plant grid " << r.plant_grid << "): e(0) = " << start << ", e(1.1) = " << at_1_1
+                                  << ", ratio " << at_1_1 / start);
         CHECK(start == doctest::Approx(std::sqrt(0.5)).epsilon(1e-6));
         CHECK(at_1_1 <= 1e-3 * start);
     }
@@ -203,8 +211,10 @@ TEST_CASE("outlet noise: reproducible per seed, zero sigma changes nothing, it r
     REQUIRE(quiet.trace.size() == noisy.trace.size());
     bool zero_same = true, repeated = true, seed_differs = false, input_differs = false;
     for (std::size_t k = 0; k < quiet.trace.size(); ++k) {
-        zero_same = zero_same && zero.trace[k].input == quiet.trace[k].input && zero.trace[k].e_norm == quiet.trace[k].e_norm;
-        repeated = repeated && again.trace[k].input == noisy.trace[k].input && again.trace[k].e_norm == noisy.trace[k].e_norm;
+        zero_same =
+            zero_same && zero.trace[k].input == quiet.trace[k].input && zero.trace[k].e_norm == quiet.trace[k].e_norm;
+        repeated =
+            repeated && again.trace[k].input == noisy.trace[k].input && again.trace[k].e_norm == noisy.trace[k].e_norm;
         seed_differs = seed_differs || other_seed.trace[k].input != noisy.trace[k].input;
         input_differs = input_differs || noisy.trace[k].input != quiet.trace[k].input;
         // The plant's outlet column stays the true one.
@@ -234,9 +244,9 @@ TEST_CASE("outlet noise: Box-Muller on mt19937_64, standard normal moments, the 
         fourth += z * z * z * z;
     }
     const double mean = sum / n, variance = squares / n - mean * mean;
-    CHECK(std::fabs(mean) <= 4.0 / std::sqrt(static_cast<double>(n)));     // 4 standard errors
-    CHECK(std::fabs(variance - 1.0) <= 4.0 * std::sqrt(2.0 / n));           // var of z^2 is 2
-    CHECK(std::fabs(fourth / n - 3.0) <= 4.0 * std::sqrt(96.0 / n));        // E z^4 = 3, var z^4 = 96
+    CHECK(std::fabs(mean) <= 4.0 / std::sqrt(static_cast<double>(n)));  // 4 standard errors
+    CHECK(std::fabs(variance - 1.0) <= 4.0 * std::sqrt(2.0 / n));       // var of z^2 is 2
+    CHECK(std::fabs(fourth / n - 3.0) <= 4.0 * std::sqrt(96.0 / n));    // E z^4 = 3, var z^4 = 96
     GaussianNoise scaled({0.5, 3});
     GaussianNoise unit({1.0, 3});
     CHECK(scaled.add_to(2.0) == doctest::Approx(2.0 + 0.5 * unit.next_standard()).epsilon(1e-15));
@@ -246,7 +256,8 @@ TEST_CASE("outlet noise: Box-Muller on mt19937_64, standard normal moments, the 
 
 TEST_CASE("outlet noise: sigma out of range is refused with the value") {
     for (double sigma : {-1e-3, std::nan(""), std::numeric_limits<double>::infinity(), 2e3}) {
-        CHECK_THROWS_WITH_AS(GaussianNoise({sigma, 1}), doctest::Contains("outlet noise: sigma must be a number in [0, 1000]"),
+        CHECK_THROWS_WITH_AS(GaussianNoise({sigma, 1}),
+                             doctest::Contains("outlet noise: sigma must be a number in [0, 1000]"),
                              std::invalid_argument);
     }
 }

@@ -59,8 +59,10 @@ public:
         const auto d2 = static_cast<std::size_t>(std::lround(c.d2 / kPeriod));
         // Before step 0, outlet_[l - 1] = y_{-l} (its z: the input older than D1 is 0, and
         // the jump lag M = 1 + D1 is older): the push of y_0 shifts it to lag l.
-        for (std::size_t l = 1; l <= d2 && l < outlet_.size(); ++l) outlet_[l - 1] = initial.outlet_history(-static_cast<double>(l) * kPeriod);
-        for (std::size_t l = 1; l <= d1 && l < input_.size(); ++l) input_[l] = initial.input_history(-static_cast<double>(l) * kPeriod);
+        for (std::size_t l = 1; l <= d2 && l < outlet_.size(); ++l)
+            outlet_[l - 1] = initial.outlet_history(-static_cast<double>(l) * kPeriod);
+        for (std::size_t l = 1; l <= d1 && l < input_.size(); ++l)
+            input_[l] = initial.input_history(-static_cast<double>(l) * kPeriod);
     }
 
     double operator()(std::span<const double> samples) {
@@ -83,7 +85,7 @@ struct LoopFigures {
     double after_finite_time = 0.0;  ///< ||u|| at 1 + t_F + 0.05, of the peak
     double at_end = 0.0;             ///< ||u||(t_end), of the peak
     double at_end_absolute = 0.0;
-    double observer_error = -1.0;    ///< max |u - uh| over the observer nodes at t = 1.05 (explicit observer only)
+    double observer_error = -1.0;  ///< max |u - uh| over the observer nodes at t = 1.05 (explicit observer only)
 };
 
 double norm_at(const pide::sim::RunResult& result, double t_s) {
@@ -115,7 +117,8 @@ Design design(const Case& c) {
 LoopFigures run_fir(const Case& c, const pide::kernels::OutletFir& fir, double t_end_s) {
     const pide::sim::LoopSpec spec = loop_spec(c, t_end_s);
     auto law = std::make_shared<FirLaw>(fir, spec.initial, c);
-    const pide::sim::RunResult result = pide::sim::simulate(spec, [law](std::span<const double> s) { return (*law)(s); });
+    const pide::sim::RunResult result =
+        pide::sim::simulate(spec, [law](std::span<const double> s) { return (*law)(s); });
     return figures(result, c, t_end_s);
 }
 
@@ -127,21 +130,24 @@ LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, 
     options.outlet = pide::kernels::OutletCoordinates::raw;  // the plant's y; the same observer as the FIR's
     auto observer = std::make_shared<pide::kernels::OutletObserver>(d.solution, d.gain, kPeriod, rule, options);
     const pide::sim::InitialState initial = spec.initial;
-    observer->preload([&](std::size_t lag) {
-                          const double tau = -static_cast<double>(lag) * kPeriod;
-                          return tau >= -c.d1 - 1e-12 ? initial.input_history(tau) : 0.0;
-                      },
-                      [&](std::size_t lag) {
-                          const double tau = -static_cast<double>(lag) * kPeriod;
-                          return tau >= -c.d2 - 1e-12 ? initial.outlet_history(tau) : 0.0;
-                      });
+    observer->preload(
+        [&](std::size_t lag) {
+            const double tau = -static_cast<double>(lag) * kPeriod;
+            return tau >= -c.d1 - 1e-12 ? initial.input_history(tau) : 0.0;
+        },
+        [&](std::size_t lag) {
+            const double tau = -static_cast<double>(lag) * kPeriod;
+            return tau >= -c.d2 - 1e-12 ? initial.outlet_history(tau) : 0.0;
+        });
     double observer_error = -1.0;
-    const pide::sim::SampleObserver watch = [&](double t_s, const pide::sim::Plant& plant, const pide::sim::InputLine&) {
+    const pide::sim::SampleObserver watch = [&](double t_s, const pide::sim::Plant& plant,
+                                                const pide::sim::InputLine&) {
         if (std::abs(t_s - 1.05) <= 0.5 * kPeriod) {
             const auto estimate = observer->estimate();
             observer_error = 0.0;
             for (std::size_t i = 0; i < estimate.size(); ++i)
-                observer_error = std::max(observer_error, std::abs(plant.value_at(static_cast<double>(i) * kPeriod) - estimate[i]));
+                observer_error =
+                    std::max(observer_error, std::abs(plant.value_at(static_cast<double>(i) * kPeriod) - estimate[i]));
         }
         return true;
     };
@@ -173,17 +179,18 @@ TEST_CASE("outlet feedback: FIR law in the host_sim loop, paper cases at T = 0.0
             for (OutletLawSampling law : {OutletLawSampling::hold, OutletLawSampling::firmware}) {
                 pide::kernels::FirOptions options;
                 options.observer.law = law;
-                const pide::kernels::OutletFir fir = pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, rule, options);
+                const pide::kernels::OutletFir fir =
+                    pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, rule, options);
                 const LoopFigures f = run_fir(c, fir, kEnd);
                 const LoopFigures e = run_explicit(c, d, rule, law, kEnd);
                 MESSAGE("D1 = " << c.d1 << ", D2 = " << c.d2 << ", rule " << static_cast<int>(rule) << ", "
-                                << std::string(law == OutletLawSampling::hold ? "hold" : "firmware") << " law: FIR " << fir.k_y.size()
-                                << " + " << fir.k_u.size() << " taps (" << fir.y_window.window_s << " s, "
-                                << fir.u_window.window_s << " s; dropped " << fir.y_window.dropped_tail << ", "
-                                << fir.u_window.dropped_tail << "): peak " << f.peak << ", at 1 + t_F + 0.05 "
-                                << f.after_finite_time << " of peak, at t = 30 " << f.at_end << " of peak; explicit observer: peak "
-                                << e.peak << ", " << e.after_finite_time << ", " << e.at_end << ", max |u - uh| at t = 1.05 "
-                                << e.observer_error);
+                                << std::string(law == OutletLawSampling::hold ? "hold" : "firmware") << " law: FIR "
+                                << fir.k_y.size() << " + " << fir.k_u.size() << " taps (" << fir.y_window.window_s
+                                << " s, " << fir.u_window.window_s << " s; dropped " << fir.y_window.dropped_tail
+                                << ", " << fir.u_window.dropped_tail << "): peak " << f.peak << ", at 1 + t_F + 0.05 "
+                                << f.after_finite_time << " of peak, at t = 30 " << f.at_end
+                                << " of peak; explicit observer: peak " << e.peak << ", " << e.after_finite_time << ", "
+                                << e.at_end << ", max |u - uh| at t = 1.05 " << e.observer_error);
                 // The firmware's sampling of the law (node values at t_k, U_k at lag 0) leaves a first-order
                 // residual the hold sampling mostly removes (5.0e-3 / 1.4e-2 against 2.2e-3 / 2.4e-3).
                 const double residual_bound = law == OutletLawSampling::hold ? 5e-3 : 2e-2;
@@ -202,7 +209,8 @@ TEST_CASE("outlet feedback: FIR windows cut at their bulk (1 + D2 and 2 + D1 + T
         const Design d = design(c);
         pide::kernels::FirOptions uncut;
         uncut.tail_tolerance = 0.0;
-        const pide::kernels::OutletFir full = pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, pide::Quadrature::trapezoid, uncut);
+        const pide::kernels::OutletFir full =
+            pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, pide::Quadrature::trapezoid, uncut);
         for (double extra : {0.0, 0.25, 1.0}) {
             const LoopFigures f = run_fir(c, truncated(full, c, extra), kEnd);
             MESSAGE("D1 = " << c.d1 << ", D2 = " << c.d2 << ", windows bulk + " << extra << ": at 1 + t_F + 0.05 "

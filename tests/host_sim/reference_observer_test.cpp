@@ -60,8 +60,8 @@ TEST_CASE("reference observer: the error at t = 1.1 is second order in the grid 
             const pide::sim::RunResult r = open_loop_with_observer(grid, d1, d2, 3.0);
             REQUIRE(r.has_observer_error);
             const double start = e_norm_at(r, 0.0), at_1_1 = e_norm_at(r, 1.1), at_3 = e_norm_at(r, 3.0);
-            MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", N = " << grid << ": e(0) = " << start << ", e(1.1) = " << at_1_1
-                            << ", e(3) = " << at_3);
+            MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", N = " << grid << ": e(0) = " << start
+                            << ", e(1.1) = " << at_1_1 << ", e(3) = " << at_3);
             CHECK(start == doctest::Approx(std::sqrt(0.5)).epsilon(1e-6));  // u0 = sin 2 pi x, uh(., 0) = 0
             CHECK(at_1_1 <= 1e-3 * start);
             if (previous > 0.0) {

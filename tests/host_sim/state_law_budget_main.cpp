@@ -66,7 +66,10 @@ void write_terms(const std::string& path, const std::vector<pide::sim::budget::T
 
 int main(int argc, char** argv) {
     try {
-        if (argc < 2) throw std::invalid_argument("usage: state_law_budget CONFIG [--period T] [--sensors M] [--t-end S] [--plant-grid N] [--terms CSV] [--rows K]");
+        if (argc < 2)
+            throw std::invalid_argument(
+                "usage: state_law_budget CONFIG [--period T] [--sensors M] [--t-end S] [--plant-grid N] [--terms CSV] "
+                "[--rows K]");
         pide::gains::Config config = pide::gains::load_config(argv[1]);
         double t_end_s = 30.0;
         std::optional<std::size_t> grid;
@@ -80,15 +83,21 @@ int main(int argc, char** argv) {
                 continue;
             }
             const double value = number(argv[a + 1], flag);
-            if (flag == "--period") config.period_s = value;
-            else if (flag == "--sensors") config.sensor_count = static_cast<std::size_t>(value);
-            else if (flag == "--t-end") t_end_s = value;
-            else if (flag == "--plant-grid") grid = static_cast<std::size_t>(value);
-            else if (flag == "--rows") row_count = static_cast<std::size_t>(value);
-            else throw std::invalid_argument("unknown option '" + flag + "'");
+            if (flag == "--period")
+                config.period_s = value;
+            else if (flag == "--sensors")
+                config.sensor_count = static_cast<std::size_t>(value);
+            else if (flag == "--t-end")
+                t_end_s = value;
+            else if (flag == "--plant-grid")
+                grid = static_cast<std::size_t>(value);
+            else if (flag == "--rows")
+                row_count = static_cast<std::size_t>(value);
+            else
+                throw std::invalid_argument("unknown option '" + flag + "'");
         }
-        std::printf("%s, T = %g, M = %zu\n\n| variant | m1 | input residual |\n|---|---|---|\n", argv[1], config.period_s,
-                    config.sensor_count);
+        std::printf("%s, T = %g, M = %zu\n\n| variant | m1 | input residual |\n|---|---|---|\n", argv[1],
+                    config.period_s, config.sensor_count);
         for (const Row& row : rows()) {
             if (static_cast<std::size_t>(&row - &rows().front()) >= row_count) break;
             const bool first = &row == &rows().front();
@@ -96,7 +105,8 @@ int main(int argc, char** argv) {
                 pide::sim::budget::run_budget(config, row.variant, t_end_s, grid, first && !terms_path.empty());
             std::printf("| %s | %.3g | %.3g |\n", row.label, run.m1, run.input_residual);
             if (first) {
-                std::fprintf(stderr, "the double copy of the law against the controller: %.3g of max |U| (plant grid %zu)\n",
+                std::fprintf(stderr,
+                             "the double copy of the law against the controller: %.3g of max |U| (plant grid %zu)\n",
                              run.copy_error, run.plant_grid);
                 if (!terms_path.empty()) write_terms(terms_path, run.terms);
             }

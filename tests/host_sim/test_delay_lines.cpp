@@ -14,12 +14,12 @@ TEST_CASE("sim: input line holds each value over its period and reads the histor
     for (int k = 0; k < 5; ++k) line.push(static_cast<double>(k));
     const double d1 = 0.537;  // not a multiple of the period
     CHECK(line.value_at(0.3 - d1) == doctest::Approx(10.0 + 0.3 - d1));
-    CHECK(line.value_at(0.8 - d1) == 2.0);   // 0.263 in [0.2, 0.3)
-    CHECK(line.value_at(0.2) == 2.0);        // right-continuous at the switching instant
+    CHECK(line.value_at(0.8 - d1) == 2.0);  // 0.263 in [0.2, 0.3)
+    CHECK(line.value_at(0.2) == 2.0);       // right-continuous at the switching instant
     CHECK(line.value_at(0.2 - 1e-6) == 1.0);
     CHECK(line.value_at(0.4999) == 4.0);
-    CHECK(line.value_at(0.5) == 4.0);        // the step to U_5 (not held yet) reads the older side
-    CHECK_THROWS(line.value_at(0.55));       // U_5 is not held yet
+    CHECK(line.value_at(0.5) == 4.0);   // the step to U_5 (not held yet) reads the older side
+    CHECK_THROWS(line.value_at(0.55));  // U_5 is not held yet
     CHECK(line.energy_over_window(0.2) == doctest::Approx(0.1 * (16.0 + 9.0)));
 }
 
@@ -30,12 +30,12 @@ TEST_CASE("sim: input line reports the steps of the hold, and its energy reaches
     REQUIRE(at_two);
     CHECK(at_two->jump == 2.0);
     CHECK(at_two->time_s == doctest::Approx(0.2));
-    CHECK_FALSE(line.step_between(0.2, 0.25));         // ... and not at the start
+    CHECK_FALSE(line.step_between(0.2, 0.25));  // ... and not at the start
     CHECK_FALSE(line.step_between(0.21, 0.29));
     const auto first = line.step_between(-0.05, 0.0);  // from the history's end, 10, to U_0 = 0
     REQUIRE(first);
     CHECK(first->jump == -10.0);
-    CHECK_FALSE(line.step_between(0.25, 0.3 + 0.01));   // the step to U_3: not held yet, no jump
+    CHECK_FALSE(line.step_between(0.25, 0.3 + 0.01));  // the step to U_3: not held yet, no jump
     InputLine fresh(0.1, [](double tau) { return 10.0 + tau; });
     fresh.push(1.0);
     // U_0 and the history at -0.1, -0.2: the window [t - 0.3, t] before any other push.

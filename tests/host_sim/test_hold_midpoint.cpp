@@ -51,7 +51,8 @@ pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const V
         const pide::kernels::KernelSolution& solution = generated.solve.solution;
         const auto j1_at = [&](double y) { return solution.j1(y); };
         const auto g1_at = [&](double y) { return solution.g1(y); };
-        const std::vector<double> kernel = pide::gains::hold_midpoint_node_kernel(shape, j1_at, g1_at, config.f, v.parts);
+        const std::vector<double> kernel =
+            pide::gains::hold_midpoint_node_kernel(shape, j1_at, g1_at, config.f, v.parts);
         pide::gains::SourceCorrectionTables tables =
             pide::gains::build_source_correction(shape, kernel.data(), config.c, config.f);
         pide::gains::add_hold_midpoint(shape, p.j1, p.g1, kernel, j1_at, g1_at, tables, v.parts);

@@ -33,8 +33,8 @@ FiniteTimeResidual finite_time_residual(const pide::gains::Config& config, RunSe
                                       norm_at(result, settings.t_end_s) / result.peak_norm, result.plant_grid};
     MESSAGE(config.source_path << " (plant grid " << result.plant_grid << ", true D1 " << std::setprecision(9)
                                << settings.d1_true_s.value_or(config.input_delay_s)
-                               << "): ||u||/peak one period after t_F = " << residual.after_t_f << ", at t = "
-                               << settings.t_end_s << ": " << residual.at_end);
+                               << "): ||u||/peak one period after t_F = " << residual.after_t_f
+                               << ", at t = " << settings.t_end_s << ": " << residual.at_end);
     return residual;
 }
 
@@ -107,8 +107,8 @@ TEST_CASE("sim: host-in-the-loop residual at the paper's period converges as the
     }
     const double first_change = std::fabs(residual[1] - residual[2]);   // 2.1e-5
     const double second_change = std::fabs(residual[2] - residual[3]);  // 5.9e-6: second order
-    MESSAGE("changes between successive grids: " << std::fabs(residual[0] - residual[1]) << ", " << first_change
-                                                 << ", " << second_change);
+    MESSAGE("changes between successive grids: " << std::fabs(residual[0] - residual[1]) << ", " << first_change << ", "
+                                                 << second_change);
     CHECK(second_change < 0.5 * first_change);
     CHECK(second_change < 0.05 * residual[3]);
     // No cancellation at one plant step per period (N = 1000): not below the refined residual.

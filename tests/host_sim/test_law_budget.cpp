@@ -24,10 +24,11 @@ pide::gains::Config config_at(const std::string& name, double period_s, std::siz
 double m1(const pide::gains::Config& config, const Variant& v) {
     const BudgetRun run = run_budget(config, v);
     MESSAGE(config.source_path << " T = " << config.period_s << ", M = " << config.sensor_count << ", S "
-                               << term_name(v.spatial) << ", O " << term_name(v.outlet) << ", I "
-                               << term_name(v.input) << std::string(v.past_held ? ", past read as held" : "")
+                               << term_name(v.spatial) << ", O " << term_name(v.outlet) << ", I " << term_name(v.input)
+                               << std::string(v.past_held ? ", past read as held" : "")
                                << std::string(v.rule_input ? ", input on the rule" : "")
-                               << std::string(v.no_window_ends ? ", windows' ends on means" : "") << ": m1 = " << run.m1);
+                               << std::string(v.no_window_ends ? ", windows' ends on means" : "")
+                               << ": m1 = " << run.m1);
     return run.m1;
 }
 

@@ -19,8 +19,8 @@ using pide::sim::test::norm_at;
 RunResult open_loop(double d1, double d2) {
     constexpr double pi = std::numbers::pi;
     LoopSpec spec;
-    spec.plant = {[](double x) { return std::sin(pi * x); }, [](double x, double y) { return std::exp(x + y * y); },
-                  d1, d2};
+    spec.plant = {[](double x) { return std::sin(pi * x); }, [](double x, double y) { return std::exp(x + y * y); }, d1,
+                  d2};
     spec.plant_grid = 400;
     spec.period_s = 0.01;
     spec.sensor_count = 101;
@@ -55,8 +55,8 @@ namespace {
 RunResult off_grid_loop(double d1, std::vector<double>& sample_times) {
     constexpr double pi = std::numbers::pi;
     LoopSpec spec;
-    spec.plant = {[](double x) { return std::sin(pi * x); }, [](double x, double y) { return std::exp(x + y * y); },
-                  d1, 2.0};
+    spec.plant = {[](double x) { return std::sin(pi * x); }, [](double x, double y) { return std::exp(x + y * y); }, d1,
+                  2.0};
     spec.plant_grid = 450;
     spec.period_s = 0.00903;
     spec.sensor_count = 11;
@@ -85,8 +85,8 @@ TEST_CASE("sim: off the grid, a true input delay below half a plant step never n
         REQUIRE(times.size() == result.trace.size());
         for (std::size_t k = 0; k < times.size(); ++k) {
             const double t_k = static_cast<double>(k) * period;
-            CHECK(times[k] <= t_k + d1 + 1e-12);   // sampled before U_k reaches the plant
-            CHECK(times[k] > t_k - h - 1e-12);     // and within one plant step of k T
+            CHECK(times[k] <= t_k + d1 + 1e-12);  // sampled before U_k reaches the plant
+            CHECK(times[k] > t_k - h - 1e-12);    // and within one plant step of k T
         }
         for (const TraceRow& row : result.trace) CHECK(std::isfinite(row.u_norm));
     }

@@ -52,7 +52,8 @@ struct DelayedOutletMode {
 double run_constant_kernel(std::size_t grid, KernelPath path) {
     const ConstantKernelMode mode;
     PlantModel model{[](double) { return 0.0; }, [&](double, double) { return mode.k; }, 1.0, 1.0};
-    Plant plant(model, grid, [&](double x) { return mode.u(x, 0.0); }, [](double) { return 0.0; }, path);
+    Plant plant(
+        model, grid, [&](double x) { return mode.u(x, 0.0); }, [](double) { return 0.0; }, path);
     while (plant.time_s() < 1.5 - 1e-12) plant.step(mode.u(0.0, plant.time_s() + plant.step_s()));
     return max_error(plant, [&](double x, double t) { return mode.u(x, t); });
 }
@@ -60,8 +61,8 @@ double run_constant_kernel(std::size_t grid, KernelPath path) {
 double run_delayed_outlet(std::size_t grid) {
     const DelayedOutletMode mode;
     PlantModel model{[&](double x) { return mode.c(x); }, [](double, double) { return 0.0; }, 1.0, mode.d2};
-    Plant plant(model, grid, [&](double x) { return mode.u(x, 0.0); },
-                [&](double tau) { return mode.u(1.0, tau); });
+    Plant plant(
+        model, grid, [&](double x) { return mode.u(x, 0.0); }, [&](double tau) { return mode.u(1.0, tau); });
     while (plant.time_s() < 2.0 - 1e-12) plant.step(mode.u(0.0, plant.time_s() + plant.step_s()));
     return max_error(plant, [&](double x, double t) { return mode.u(x, t); });
 }
@@ -87,7 +88,8 @@ TEST_CASE("sim: a held input's step is carried as a jump: the norm is exact on a
     // c = f = 0, the inlet steps from 0 to 1 at t = 0.25 (a node time of N = 64), and the
     // plant is told: ||u||^2 at t = 0.5 is the length of [0, 0.25] where u = 1, exactly.
     PlantModel model{[](double) { return 0.0; }, [](double, double) { return 0.0; }, 1.0, 1.0};
-    Plant plant(model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
+    Plant plant(
+        model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
     for (int n = 0; n < 32; ++n) {
         const double t = plant.time_s() + plant.step_s();
         plant.step(t >= 0.25 - 1e-12 ? 1.0 : 0.0, n == 15 ? 1.0 : 0.0);
@@ -95,7 +97,8 @@ TEST_CASE("sim: a held input's step is carried as a jump: the norm is exact on a
     CHECK(plant.value_at(0.25) == 1.0);  // the node on the jump holds the newer side
     CHECK(plant.l2_norm() * plant.l2_norm() == doctest::Approx(0.25).epsilon(1e-14));
     // Off the nodes: the step at t = 0.25 - 0.3 h, seen at the node time after it.
-    Plant off(model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
+    Plant off(
+        model, 64, [](double) { return 0.0; }, [](double) { return 0.0; });
     const double h = off.step_s();
     for (int n = 0; n < 32; ++n) off.step(n >= 15 ? 1.0 : 0.0, n == 15 ? 1.0 : 0.0, n == 15 ? 0.3 : 0.0);
     CHECK(off.l2_norm() * off.l2_norm() == doctest::Approx(0.25 + 0.3 * h).epsilon(1e-14));
@@ -150,17 +153,18 @@ TEST_CASE("sim: the plant samples f only where it is used (y >= x), and finds lo
     // Not finite below y = x - 0.5: the cross approximation gives up, the triangle is sampled.
     const PlantModel sqrt_kernel{[](double) { return 0.0; }, [](double x, double y) { return std::sqrt(y - x + 0.5); },
                                  1.0, 1.0};
-    Plant triangle(sqrt_kernel, 200, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; });
+    Plant triangle(
+        sqrt_kernel, 200, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; });
     CHECK(triangle.kernel_rank() == 0);
     for (int n = 0; n < 50; ++n) triangle.step(0.0);
     CHECK(std::isfinite(triangle.l2_norm()));
     // A rank-two kernel is found as such from evaluations, and agrees with the dense path.
     const PlantModel rank_two{[](double) { return 0.0; },
                               [](double x, double y) { return std::exp(x) * std::cos(y) + x * x * y; }, 1.0, 1.0};
-    Plant dense(rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; },
-                KernelPath::dense);
-    Plant low_rank(rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; },
-                   KernelPath::low_rank);
+    Plant dense(
+        rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; }, KernelPath::dense);
+    Plant low_rank(
+        rank_two, 300, [](double x) { return std::sin(pi * x); }, [](double) { return 0.0; }, KernelPath::low_rank);
     CHECK(low_rank.kernel_rank() == 2);
     for (int n = 0; n < 300; ++n) {
         dense.step(0.0);

@@ -20,8 +20,8 @@ TEST_CASE("sim: default plant grid puts sensors on nodes and the period on whole
     CHECK(default_plant_grid(0.003, 101, 1.0).grid == 2000);  // 6 steps (1400 would be 4.2)
     CHECK(default_plant_grid(0.005, 51, 2.0).grid == 800);
     CHECK(default_plant_grid(0.04, 26, 2.0).grid == 400);
-    CHECK(default_plant_grid(0.01, 101, 0.0015).grid == 700);  // h <= D2
-    CHECK(default_plant_grid(0.0007, 101, 1.0).grid == 10000); // 7 steps
+    CHECK(default_plant_grid(0.01, 101, 0.0015).grid == 700);   // h <= D2
+    CHECK(default_plant_grid(0.0007, 101, 1.0).grid == 10000);  // 7 steps
     struct Case {
         double period;
         std::size_t sensors;
@@ -51,9 +51,9 @@ TEST_CASE("sim: a plant grid off the sensors or the period is refused, naming th
         CHECK(message.find("usable grids: 1000, 2000, 3000, 4000, ... 16000 (every 1000), default 4000") !=
               std::string::npos);
     }
-    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 1500), std::invalid_argument);  // 1.5 steps per period
-    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 500), std::invalid_argument);   // step longer than T
-    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 20000), std::invalid_argument); // above kMaxPlantGrid
+    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 1500), std::invalid_argument);   // 1.5 steps per period
+    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 500), std::invalid_argument);    // step longer than T
+    CHECK_THROWS_AS(check_plant_grid(0.001, 101, 1.0, 20000), std::invalid_argument);  // above kMaxPlantGrid
     // No grid fits 0.00903: any grid with the sensors on nodes and h <= T is usable (samples jitter).
     CHECK_NOTHROW(check_plant_grid(0.00903, 101, 1.0, 500));
     CHECK_THROWS_AS(check_plant_grid(0.00903, 101, 1.0, 450), std::invalid_argument);

@@ -52,10 +52,10 @@ const TraceRow& row_at(const RunResult& result, double t_s) {
 TEST_CASE("sim: faults start at the first sample instant at or after t and last their samples") {
     CHECK(first_fault_sample(0.0, 0.01) == 0);
     CHECK(first_fault_sample(5.0, 0.01) == 500);
-    CHECK(first_fault_sample(0.07, 0.01) == 7);        // 7.000000000000001 periods: the tolerance
+    CHECK(first_fault_sample(0.07, 0.01) == 7);  // 7.000000000000001 periods: the tolerance
     CHECK(first_fault_sample(5.001, 0.01) == 501);
-    CHECK(samples_within(5.0, 0.2, 0.01) == 20);       // 5.00, 5.01, ..., 5.19
-    CHECK(samples_within(5.001, 0.005, 0.01) == 0);    // no instant in [5.001, 5.006)
+    CHECK(samples_within(5.0, 0.2, 0.01) == 20);     // 5.00, 5.01, ..., 5.19
+    CHECK(samples_within(5.001, 0.005, 0.01) == 0);  // no instant in [5.001, 5.006)
     FaultInjector injector({fault(SampleFaultKind::nan, {0, 2}, 0.02, 2), fault(SampleFaultKind::stuck, {1}, 0.01, 3),
                             fault(SampleFaultKind::spike, {3}, 0.03, 1, 1e3),
                             fault(SampleFaultKind::stuck, {2}, 0.03, SampleFault::kUntilTheEnd, -7.0)},
@@ -73,8 +73,8 @@ TEST_CASE("sim: faults start at the first sample instant at or after t and last 
     CHECK(std::isnan(seen[2][2]));
     CHECK(seen[3][1] == 11.0);
     CHECK(std::isnan(seen[3][0]));
-    CHECK(seen[3][2] == -7.0);    // the later stuck fault overrides the burst
-    CHECK(seen[3][3] == 1e3);     // the spike: one sample
+    CHECK(seen[3][2] == -7.0);  // the later stuck fault overrides the burst
+    CHECK(seen[3][3] == 1e3);   // the spike: one sample
     CHECK(seen[4] == std::vector<double>{40, 41, -7, 43});
     CHECK(seen[5] == std::vector<double>{50, 51, -7, 53});
 }
@@ -149,9 +149,9 @@ TEST_CASE("sim: a sensor stuck from t = 4 keeps the loop away from zero, and not
 TEST_CASE("sim: a 1e30 spike outside sensor_range is a flagged fault, and the loop converges as without it") {
     const std::string config = "case_i_t010_sensor_range.conf";  // sensor_range = -10, 10
     const RunResult clean = faulty_run({}, 30.0, config);
-    const RunResult spiked = faulty_run({fault(SampleFaultKind::spike, {0}, 8.0, 1, 1e30),
-                                         fault(SampleFaultKind::spike, {100}, 9.0, 1, -20.0)},
-                                        30.0, config);
+    const RunResult spiked = faulty_run(
+        {fault(SampleFaultKind::spike, {0}, 8.0, 1, 1e30), fault(SampleFaultKind::spike, {100}, 9.0, 1, -20.0)}, 30.0,
+        config);
     CHECK(row_at(spiked, 8.0).status == pide::kSensorSampleBad);
     CHECK(row_at(spiked, 9.0).status == pide::kOutletSampleBad);
     std::size_t flagged = 0;

@@ -84,8 +84,8 @@ TEST_CASE("sim: the residual after t_F falls when period and sensor spacing are 
             const RunResult result = run_to(config, Scenario::compensated, 5.0);
             residual[level] = norm_at(result, result.finite_time_s + config.period_s) / result.peak_norm;
         }
-        MESSAGE(name << " residual after t_F at T = 0.04, 0.02, 0.01: " << residual[0] << ", " << residual[1]
-                     << ", " << residual[2]);
+        MESSAGE(name << " residual after t_F at T = 0.04, 0.02, 0.01: " << residual[0] << ", " << residual[1] << ", "
+                     << residual[2]);
         CHECK(residual[1] < 0.7 * residual[0]);
         CHECK(residual[2] < 0.7 * residual[1]);
         const double observed_order = std::log2(residual[0] / residual[2]) / 2.0;

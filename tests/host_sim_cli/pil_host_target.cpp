@@ -83,7 +83,8 @@ int main() {
         fault.step = 0xffffffffu;
     }
     FixedCounter counter;
-    if (const char* n = std::getenv("PIL_HOST_INSTRUCTIONS")) counter.per_step = static_cast<std::uint32_t>(std::stoul(n));
+    if (const char* n = std::getenv("PIL_HOST_INSTRUCTIONS"))
+        counter.per_step = static_cast<std::uint32_t>(std::stoul(n));
     FdLink link(fault);
     return pide_pil::run_pil_session<Gains>(g_controller, link, counter);
 }

@@ -19,7 +19,8 @@ pide::sim::RunResult synthetic_run(double period_s, double t_end_s, double finit
         r.trace.push_back({t, norm, std::sin(t), std::cos(t)});
         r.peak_norm = std::max(r.peak_norm, norm);
     }
-    for (std::size_t i = 0; i < nt; ++i) r.field.t_s.push_back(t_end_s * static_cast<double>(i) / static_cast<double>(nt - 1));
+    for (std::size_t i = 0; i < nt; ++i)
+        r.field.t_s.push_back(t_end_s * static_cast<double>(i) / static_cast<double>(nt - 1));
     for (std::size_t j = 0; j < nx; ++j) r.field.x.push_back(static_cast<double>(j) / static_cast<double>(nx - 1));
     for (const double t : r.field.t_s) {
         for (const double x : r.field.x) r.field.u.push_back((1.0 + t) * std::sin(2.0 * std::numbers::pi * (x - t)));

@@ -71,7 +71,9 @@ std::string read(const std::filesystem::path& path) {
     return s.str();
 }
 
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 }  // namespace
 
@@ -87,8 +89,8 @@ TEST_CASE("help exits 0, usage errors exit 2 with the option named") {
 }
 
 TEST_CASE("configuration errors exit 2 with file, line, key and value") {
-    const Outcome bad = app({"--config", (configs / "bad_number.conf").string(), "--scenario", "open", "--out",
-                             fresh_dir("bad").string()});
+    const Outcome bad = app(
+        {"--config", (configs / "bad_number.conf").string(), "--scenario", "open", "--out", fresh_dir("bad").string()});
     CHECK(bad.code == exit_usage);
     CHECK(bad.err.find("bad_number.conf:3") != std::string::npos);
     CHECK(bad.err.find("D1") != std::string::npos);
@@ -225,7 +227,8 @@ TEST_CASE("a configuration over its table budget or with huge delays exits 2, be
     std::ofstream(dir / "huge_delay.conf") << "c = sin(pi*x)\nf = exp(x+y^2)\nD1 = 1e300\nD2 = 2\nperiod = 0.01\n"
                                               "sensors = 101\n";
     const auto out = (dir / "out").string();
-    const Outcome tiny = app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "compensated", "--out", out});
+    const Outcome tiny =
+        app({"--config", (dir / "tiny_period.conf").string(), "--scenario", "compensated", "--out", out});
     CHECK(tiny.code == exit_usage);
     CHECK(tiny.err.find("tiny_period.conf:5: key 'period'") != std::string::npos);
     CHECK(tiny.err.find("max_table_bytes") != std::string::npos);
@@ -293,18 +296,18 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
     REQUIRE(paper.code == exit_ok);
     const std::string html = read(dir / "index.html");
     CHECK(xml_problem(html).empty());
-    for (const char* folder : {"case_i_open", "case_ii_open", "case_i_nominal", "case_ii_nominal",
-                               "case_i_compensated", "case_ii_compensated", "case_i_delays_underestimated",
-                               "case_i_delays_overestimated", "case_i_outlet", "case_ii_outlet", "case_i_outlet_noise"}) {
+    for (const char* folder : {"case_i_open", "case_ii_open", "case_i_nominal", "case_ii_nominal", "case_i_compensated",
+                               "case_ii_compensated", "case_i_delays_underestimated", "case_i_delays_overestimated",
+                               "case_i_outlet", "case_ii_outlet", "case_i_outlet_noise"}) {
         CAPTURE(folder);
         CHECK(std::filesystem::exists(dir / folder / "trace.csv"));
         CHECK(std::filesystem::exists(dir / folder / "field_surface.svg"));
         CHECK(html.find(std::string(folder) + "/norm.svg") != std::string::npos);
     }
-    for (const char* svg : {"open_vs_nominal.svg", "compensated_norms.svg", "compensated_inputs.svg", "mismatch_norms.svg",
-                            "mismatch_inputs.svg", "gains_K_case_i.svg", "gains_K_case_ii.svg", "gains_J_case_i.svg",
-                            "gains_J_case_ii.svg", "gains_J1.svg", "gains_G1.svg", "gains_J0.svg", "outlet_norms.svg",
-                            "outlet_noise.svg", "outlet_inputs.svg", "state_vs_outlet.svg"}) {
+    for (const char* svg : {"open_vs_nominal.svg", "compensated_norms.svg", "compensated_inputs.svg",
+                            "mismatch_norms.svg", "mismatch_inputs.svg", "gains_K_case_i.svg", "gains_K_case_ii.svg",
+                            "gains_J_case_i.svg", "gains_J_case_ii.svg", "gains_J1.svg", "gains_G1.svg", "gains_J0.svg",
+                            "outlet_norms.svg", "outlet_noise.svg", "outlet_inputs.svg", "state_vs_outlet.svg"}) {
         CAPTURE(svg);
         const std::string text = read(dir / svg);
         CHECK(xml_problem(text).empty());
@@ -346,7 +349,8 @@ TEST_CASE("paper mode writes every run folder, the comparisons, the gains and a 
     CHECK(read(dir / "case_i_outlet" / "trace.csv").rfind("t,u_norm,U,u_outlet,status,bad_samples,e_norm\n", 0) == 0);
     CHECK(read(dir / "case_i_compensated" / "trace.csv").find("e_norm") == std::string::npos);
     CHECK(html.find("noise sigma = 0.001 on y") != std::string::npos);
-    for (const char* name : {"paper_case_i.conf", "paper_case_ii.conf", "paper_case_i_outlet.conf", "paper_case_ii_outlet.conf"}) {
+    for (const char* name :
+         {"paper_case_i.conf", "paper_case_ii.conf", "paper_case_i_outlet.conf", "paper_case_ii_outlet.conf"}) {
         CAPTURE(name);
         const auto links = elements_with_text(html, "a", name);
         REQUIRE(links.size() == 1);
@@ -457,14 +461,15 @@ TEST_CASE("initial data from expressions: zero data stays zero, the default expr
     CHECK(rows == 101);  // t = 0, 0.02, ..., 2
     const auto standard = fresh_dir("default_data");
     const auto given = fresh_dir("given_u0");
-    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", standard.string()}).code == exit_ok);
-    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--u0", "sin(2*pi*x)", "--out",
-                 given.string()})
-                .code == exit_ok);
+    REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", standard.string()}).code ==
+            exit_ok);
+    REQUIRE(
+        app({"--config", config, "--scenario", "open", "--t-end", "2", "--u0", "sin(2*pi*x)", "--out", given.string()})
+            .code == exit_ok);
     CHECK(read(given / "trace.csv") == read(standard / "trace.csv"));
     CHECK(read(given / "field.csv") == read(standard / "field.csv"));
-    const Outcome bad = app({"--config", config, "--scenario", "open", "--u0", "sin(2*pi*x", "--out",
-                             fresh_dir("bad_u0").string()});
+    const Outcome bad =
+        app({"--config", config, "--scenario", "open", "--u0", "sin(2*pi*x", "--out", fresh_dir("bad_u0").string()});
     CHECK(bad.code == exit_usage);
     CHECK(bad.err.find("option --u0: value 'sin(2*pi*x': column") != std::string::npos);
 }
@@ -501,7 +506,8 @@ TEST_CASE("a single run whose output cannot be written leaves the earlier run's 
     REQUIRE(app({"--config", config, "--scenario", "open", "--t-end", "2", "--out", dir.string()}).code == exit_ok);
     block_with_folder(dir, "norm.svg");
     const auto before = snapshot(dir);
-    const Outcome failed = app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()});
+    const Outcome failed =
+        app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()});
     CHECK(failed.code == exit_usage);
     CHECK(failed.err.find("norm.svg") != std::string::npos);
     CHECK(snapshot(dir) == before);
@@ -510,7 +516,8 @@ TEST_CASE("a single run whose output cannot be written leaves the earlier run's 
     CHECK(entries == run_output_files().size());  // no scratch folder left behind
     // Unblocked, the same run replaces the whole set.
     std::filesystem::remove_all(dir / "norm.svg");
-    REQUIRE(app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()}).code == exit_ok);
+    REQUIRE(app({"--config", config, "--scenario", "compensated", "--t-end", "3", "--out", dir.string()}).code ==
+            exit_ok);
     const auto after = snapshot(dir);
     CHECK(after.size() == run_output_files().size());
     CHECK(after.at("trace.csv") != before.at("trace.csv"));
@@ -520,14 +527,15 @@ TEST_CASE("a single run whose output cannot be written leaves the earlier run's 
 TEST_CASE("a sweep writes all its files or none, and drops the heatmaps of an earlier sweep") {
     const auto dir = fresh_dir("mixed_sweep");
     const std::string config = (configs / "quick_case_i.conf").string();
-    const std::vector<std::string> two_periods{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
-                                               "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40",
-                                               "--periods", "0.02,0.04"};
+    const std::vector<std::string> two_periods{"--sweep",      "--config",  config,         "--out", dir.string(),
+                                               "--d1-offsets", "0:0:1",     "--d2-offsets", "0:0:1", "--t-end",
+                                               "40",           "--periods", "0.02,0.04"};
     REQUIRE(app(two_periods).code == exit_ok);
     CHECK(std::filesystem::exists(dir / "sweep_1.svg"));
     CHECK(std::filesystem::exists(dir / "sweep_2.svg"));
-    const std::vector<std::string> one_period{"--sweep", "--config", config, "--out", dir.string(), "--d1-offsets",
-                                              "0:0:1", "--d2-offsets", "0:0:1", "--t-end", "40"};
+    const std::vector<std::string> one_period{"--sweep",    "--config",     config,  "--out",
+                                              dir.string(), "--d1-offsets", "0:0:1", "--d2-offsets",
+                                              "0:0:1",      "--t-end",      "40"};
     block_with_folder(dir, "sweep.svg");
     const auto before = snapshot(dir);
     const Outcome failed = app(one_period);

@@ -34,8 +34,8 @@ struct Layout {
     }
     Scenario scenario(const std::string& name, std::vector<std::vector<std::string>> earlier,
                       std::vector<std::string> killed) const {
-        return {name, work, std::move(earlier), std::move(killed), 0, host_sim({"--repair"}),
-                work / ".host_sim-journal"};
+        return {
+            name, work, std::move(earlier), std::move(killed), 0, host_sim({"--repair"}), work / ".host_sim-journal"};
     }
 };
 
@@ -52,15 +52,17 @@ void report(const std::string& name, const Tally& tally, std::size_t at_least) {
 // The minimum counts below add up to 203; the walks take every step there is.
 TEST_CASE("host_sim kill: a run's seven files over an earlier run's") {
     const Layout layout("host_run_run");
-    report("run_over_run", walk_kill_points(layout.scenario("run_over_run", {layout.run("open", "0.2")},
-                                                            layout.run("compensated", "0.3"))),
+    report("run_over_run",
+           walk_kill_points(
+               layout.scenario("run_over_run", {layout.run("open", "0.2")}, layout.run("compensated", "0.3"))),
            84);
 }
 
 TEST_CASE("host_sim kill: a sweep over a sweep of two periods (its sweep_1.svg, sweep_2.svg removed)") {
     const Layout layout("host_sweep_sweep");
-    report("sweep_over_sweep", walk_kill_points(layout.scenario("sweep_over_sweep", {layout.sweep("0.02,0.04", "0:0:1")},
-                                                                layout.sweep("0.02", "0:0.1:2"))),
+    report("sweep_over_sweep",
+           walk_kill_points(layout.scenario("sweep_over_sweep", {layout.sweep("0.02,0.04", "0:0:1")},
+                                            layout.sweep("0.02", "0:0.1:2"))),
            35);
 }
 

@@ -28,9 +28,9 @@ bool contains(const std::string& text, std::string_view part) { return text.find
 }  // namespace
 
 TEST_CASE("a single run with every option") {
-    const Options o = parse({"--config", "a.conf", "--scenario", "nominal", "--out", "dir", "--t-end=7.5",
-                             "--d1-true", "1.1", "--d2-true", "1.9", "--plant-grid", "800", "--u0", "1 - x",
-                             "--v0", "s^2", "--p0=2*s"});
+    const Options o =
+        parse({"--config", "a.conf", "--scenario", "nominal", "--out", "dir", "--t-end=7.5", "--d1-true", "1.1",
+               "--d2-true", "1.9", "--plant-grid", "800", "--u0", "1 - x", "--v0", "s^2", "--p0=2*s"});
     CHECK(o.mode == Mode::run);
     CHECK(o.config == "a.conf");
     CHECK(o.out == "dir");
@@ -111,7 +111,8 @@ TEST_CASE("errors name the option and the value") {
     CHECK(contains(error_of({"--verify", "--config", "a", "--u0", "0"}), "option --u0: not used by --verify"));
     CHECK(contains(error_of({"--config", "a", "--config", "b"}), "given more than once"));
     CHECK(contains(error_of({"--paper", "--verify"}), "cannot be combined"));
-    CHECK(contains(error_of({"--paper", "--out", "o", "--scenario", "open"}), "option --scenario: not used by --paper"));
+    CHECK(
+        contains(error_of({"--paper", "--out", "o", "--scenario", "open"}), "option --scenario: not used by --paper"));
     CHECK(contains(error_of({"--verify", "--config", "a", "--out", "o"}), "option --out: not used by --verify"));
     CHECK(contains(error_of({"--config", "a", "--scenario", "open", "--out", "o", "--periods", "0.1"}),
                    "option --periods: not used"));
@@ -163,9 +164,10 @@ TEST_CASE("ranges and lists") {
 
 TEST_CASE("usage text mentions every option") {
     const std::string usage = usage_text();
-    for (const char* option : {"--config", "--scenario", "--out", "--t-end", "--d1-true", "--d2-true", "--plant-grid",
-                               "--seed", "--paper", "--configs", "--verify", "--sweep", "--d1-offsets", "--d2-offsets",
-                               "--periods", "--help", "--u0", "--v0", "--p0", "--faults"}) {
+    for (const char* option :
+         {"--config",  "--scenario", "--out",     "--t-end",  "--d1-true", "--d2-true",    "--plant-grid",
+          "--seed",    "--paper",    "--configs", "--verify", "--sweep",   "--d1-offsets", "--d2-offsets",
+          "--periods", "--help",     "--u0",      "--v0",     "--p0",      "--faults"}) {
         CAPTURE(option);
         CHECK(contains(usage, option));
     }
@@ -203,7 +205,8 @@ TEST_CASE("echoed values are cut to about 80 characters") {
     const std::string cut_accents = echoed(accents);
     CHECK(cut_accents.size() <= 80);
     for (std::size_t i = 0; i + 1 < cut_accents.size(); ++i)
-        if (static_cast<unsigned char>(cut_accents[i]) == 0xc3) CHECK(static_cast<unsigned char>(cut_accents[i + 1]) == 0xa9);
+        if (static_cast<unsigned char>(cut_accents[i]) == 0xc3)
+            CHECK(static_cast<unsigned char>(cut_accents[i + 1]) == 0xa9);
     CHECK(static_cast<unsigned char>(cut_accents.back()) != 0xc3);
     const std::string huge(5000, '7');
     for (const std::string& message :
@@ -264,7 +267,8 @@ TEST_CASE("--faults: the four kinds, sensor lists and the outlet") {
     CHECK(faults[3].steps == 20);
     CHECK(faults[4].steps == 5);
     CHECK(faults[4].value == -2.0);
-    const Options o = parse({"--config", "a", "--scenario", "compensated", "--out", "o", "--faults", "dropout:t=1,duration=1"});
+    const Options o =
+        parse({"--config", "a", "--scenario", "compensated", "--out", "o", "--faults", "dropout:t=1,duration=1"});
     REQUIRE(o.faults);
     CHECK(o.faults->text == "dropout:t=1,duration=1");
 }
@@ -272,7 +276,8 @@ TEST_CASE("--faults: the four kinds, sensor lists and the outlet") {
 TEST_CASE("--faults: errors name the item and what is wrong with it") {
     CHECK(contains(fault_error(""), "option --faults: value '': no fault given"));
     CHECK(contains(fault_error("nan:sensors=1,t=1,steps=2;;spike:sensor=1,t=1,value=1"), "item 2 is empty"));
-    CHECK(contains(fault_error("drop:t=1"), "item 1 'drop:t=1': unknown kind 'drop' (expected nan, stuck, dropout or spike)"));
+    CHECK(contains(fault_error("drop:t=1"),
+                   "item 1 'drop:t=1': unknown kind 'drop' (expected nan, stuck, dropout or spike)"));
     CHECK(contains(fault_error("nan"), "item 1 'nan': nan needs sensors, t and steps"));
     CHECK(contains(fault_error("spike:sensor=outlet,t=8"), "item 1 'spike:sensor=outlet,t=8': spike needs value"));
     CHECK(contains(fault_error("nan:sensors=1,t=1,steps=2;spike:sensor=1,t=2,valu=3"),
@@ -291,13 +296,16 @@ TEST_CASE("--faults: errors name the item and what is wrong with it") {
     CHECK(contains(fault_error("nan:sensors=inlet,t=1,steps=1"), "sensors = 'inlet': not a non-negative integer"));
     CHECK(contains(fault_error("nan:sensors=1,t=1,steps=1;t=1"), "item 2 't=1': unknown kind 't=1'"));
     CHECK(contains(fault_error("nan:sensors=1,t"), "'t' is not key=value"));
-    CHECK(contains(resolve_error("nan:sensors=0-200,t=1,steps=1"),
-                   "item 1 'nan:sensors=0-200,t=1,steps=1': sensor 200 is not one of the 101 sensors (0 to 100, 100 = outlet)"));
+    CHECK(contains(
+        resolve_error("nan:sensors=0-200,t=1,steps=1"),
+        "item 1 'nan:sensors=0-200,t=1,steps=1': sensor 200 is not one of the 101 sensors (0 to 100, 100 = outlet)"));
     CHECK(contains(resolve_error("spike:sensor=outlet,t=40,value=1"),
                    "t = 40 is after the last sample instant of the run (t_end = 30)"));
-    CHECK(contains(resolve_error("dropout:t=1.001,duration=0.005"), "duration = 0.005 covers no sample instant (period 0.01)"));
-    CHECK(contains(error_of({"--config", "a", "--scenario", "nominal", "--out", "o", "--faults", "dropout:t=1,duration=1"}),
-                   "option --faults: needs --scenario compensated"));
+    CHECK(contains(resolve_error("dropout:t=1.001,duration=0.005"),
+                   "duration = 0.005 covers no sample instant (period 0.01)"));
+    CHECK(contains(
+        error_of({"--config", "a", "--scenario", "nominal", "--out", "o", "--faults", "dropout:t=1,duration=1"}),
+        "option --faults: needs --scenario compensated"));
     CHECK(contains(error_of({"--verify", "--config", "a", "--faults", "dropout:t=1,duration=1"}),
                    "option --faults: not used by --verify"));
     const std::string long_item = "nan:sensors=1,t=1,steps=1,comment=" + std::string(300, 'x');

@@ -163,7 +163,7 @@ TEST_CASE("the pictures show where ||u|| is above 1e-3 of its peak, and say whic
     // quiet from the first sample after t_F, 4.01; the window adds 1 s and rounds up: 6 s.
     CHECK(quiet_from_s(run) == doctest::Approx(4.01));
     CHECK(plot_window_end_s(run) == 6.0);
-    CHECK(plot_window_end_s(run, 7.5) == 8.0);   // at least to a marker
+    CHECK(plot_window_end_s(run, 7.5) == 8.0);    // at least to a marker
     CHECK(plot_window_end_s(run, 99.0) == 30.0);  // never past the run
     const RunPlots plots = make_run_plots(run, "c", pide::sim::Scenario::compensated);
     const std::string span = "0 \u2264 t \u2264 6 s of 30 s";
@@ -192,8 +192,8 @@ TEST_CASE("the pictures show where ||u|| is above 1e-3 of its peak, and say whic
 }
 
 TEST_CASE("a field growing by decades gets a signed log colour map, labelled, and a decaying one stays linear") {
-    auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);  // |u| grows from 1 to 31
-    for (auto& row : growing.trace) row.u_norm = 1.0 + row.t_s;   // and never settles: the whole run is shown
+    auto growing = synthetic_run(0.01, 30.0, 4.0, 601, 51);      // |u| grows from 1 to 31
+    for (auto& row : growing.trace) row.u_norm = 1.0 + row.t_s;  // and never settles: the whole run is shown
     const FieldColouring c = field_colouring(field_grid(growing.field));
     CHECK(c.mapping == pide::plot::ValueMapping::signed_log);
     CHECK(c.linear_below == doctest::Approx(1.0 / 20.0).epsilon(1e-3));
@@ -204,7 +204,8 @@ TEST_CASE("a field growing by decades gets a signed log colour map, labelled, an
     auto decaying = growing;
     for (std::size_t i = 0; i < decaying.field.t_s.size(); ++i) {
         for (std::size_t j = 0; j < decaying.field.x.size(); ++j)
-            decaying.field.u[i * decaying.field.x.size() + j] /= (1.0 + decaying.field.t_s[i]) * (1.0 + decaying.field.t_s[i]);
+            decaying.field.u[i * decaying.field.x.size() + j] /=
+                (1.0 + decaying.field.t_s[i]) * (1.0 + decaying.field.t_s[i]);
     }
     CHECK(field_colouring(field_grid(decaying.field)).mapping == pide::plot::ValueMapping::linear);
     const RunPlots linear = make_run_plots(decaying, "c", pide::sim::Scenario::compensated);
@@ -222,15 +223,18 @@ TEST_CASE("index page is well formed, escaped, and links every plot, the sources
                              std::string(folder) == "case_ii_compensated"});
     }
     page.comparisons = {{"cmp.svg", "a comparison"}};
-    page.sections.push_back({"gains", "Gains", "The kernels.", {{"case (i)", {{"gains/case_i/J1.csv", "J1.csv"}}}},
+    page.sections.push_back({"gains",
+                             "Gains",
+                             "The kernels.",
+                             {{"case (i)", {{"gains/case_i/J1.csv", "J1.csv"}}}},
                              {{"gains_K_case_i.svg", "K"}}});
     const std::string html = index_html(page);
     CHECK(xml_problem(html).empty());
     CHECK(html.find("intro with int_x^1 &amp; &lt;tags&gt;") != std::string::npos);
     CHECK(count_elements(html, "img") == 1 + 1 + 4 * 2);
-    for (const char* file : {"case_i_open/norm.svg", "case_i_open/input.svg", "case_i_open/field_map.svg",
-                             "case_i_open/field_surface.svg", "case_ii_compensated/trace.csv", "cmp.svg",
-                             "gains_K_case_i.svg"}) {
+    for (const char* file :
+         {"case_i_open/norm.svg", "case_i_open/input.svg", "case_i_open/field_map.svg", "case_i_open/field_surface.svg",
+          "case_ii_compensated/trace.csv", "cmp.svg", "gains_K_case_i.svg"}) {
         CAPTURE(file);
         CHECK(html.find(std::string("\"") + file + "\"") != std::string::npos);
     }
@@ -258,8 +262,8 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
             for (const double d2 : {-0.1, 0.1}) {
                 const double growth = 0.9 + d1 + d2;
                 const auto verdict = growth <= 0.95 ? pide::sim::Verdict::accepted
-                                     : d1 > 0.0    ? pide::sim::Verdict::inconclusive
-                                                   : pide::sim::Verdict::rejected;
+                                     : d1 > 0.0     ? pide::sim::Verdict::inconclusive
+                                                    : pide::sim::Verdict::rejected;
                 result.points.push_back({period, d1, d2, growth, verdict});
             }
         }
@@ -278,7 +282,8 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
     CHECK(rows[0][5] == 1.0);
     const auto plots = sweep_plots(result, "x.conf", 0.95);
     REQUIRE(plots.size() == 2);
-    for (const char* label : {"D1 offset (plant - design) [s]", "D2 offset (plant - design) [s]", "growth factor per s [-]"})
+    for (const char* label :
+         {"D1 offset (plant - design) [s]", "D2 offset (plant - design) [s]", "growth factor per s [-]"})
         CHECK(elements_with_text(plots[0].svg, "text", label).size() == 1);
     CHECK(plots[0].svg.find("saturation") == std::string::npos);
     CHECK(plots[0].file == "sweep_1.svg");
@@ -289,7 +294,8 @@ TEST_CASE("sweep outputs: csv rows and one heatmap per period") {
         CHECK(p.svg.find(">1.1?<") != std::string::npos);  // the inconclusive point (0.1, 0.1), marked
         CHECK(p.svg.find("1 inconclusive") != std::string::npos);
         std::size_t rings = 0;
-        for (const auto& circle : find_elements(p.svg, "circle")) rings += circle.attribute("stroke-dasharray") == "2 2";
+        for (const auto& circle : find_elements(p.svg, "circle"))
+            rings += circle.attribute("stroke-dasharray") == "2 2";
         CHECK(rings == 1);
     }
     auto saturated = result;
@@ -389,10 +395,12 @@ TEST_CASE("output set: the next set finishes a commit a killed host_sim left and
     const auto staging = dir / ".host_sim-new-1-0";
     std::ofstream(staging / "b.txt") << "new b";
     std::ofstream(dir / "a.txt") << "new a";
-    std::ofstream(dir / ".host_sim-journal")
-        << "pide output journal 1\nremove\n" << (dir / "stale.svg").string() << "\nrename\n"
-        << (staging / "a.txt").string() << "\n" << (dir / "a.txt").string() << "\nrename\n"
-        << (staging / "b.txt").string() << "\n" << (dir / "b.txt").string() << "\nend\n";
+    std::ofstream(dir / ".host_sim-journal") << "pide output journal 1\nremove\n"
+                                             << (dir / "stale.svg").string() << "\nrename\n"
+                                             << (staging / "a.txt").string() << "\n"
+                                             << (dir / "a.txt").string() << "\nrename\n"
+                                             << (staging / "b.txt").string() << "\n"
+                                             << (dir / "b.txt").string() << "\nend\n";
     // Scratch folders of processes that no longer run (a reaped child's id), one of an
     // earlier version's move-aside, one of a process that runs (pid 1), kept.
     const pid_t child = ::fork();
@@ -405,8 +413,9 @@ TEST_CASE("output set: the next set finishes a commit a killed host_sim left and
     std::vector<std::string> notes;
     {
         OutputSet set(dir, &notes);
-        CHECK(entries(dir) == std::vector<std::string>{".host_sim-new-1-0", std::filesystem::relative(set.staging(), dir).string(),
-                                                      "a.txt", "b.txt"});
+        CHECK(entries(dir) == std::vector<std::string>{".host_sim-new-1-0",
+                                                       std::filesystem::relative(set.staging(), dir).string(), "a.txt",
+                                                       "b.txt"});
     }
     CHECK(file_text(dir / "a.txt") == "new a");
     CHECK(file_text(dir / "b.txt") == "new b");

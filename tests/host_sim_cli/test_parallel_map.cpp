@@ -34,15 +34,21 @@ TEST_CASE("parallel_map returns results and reports them in task order") {
             CHECK(reported[k] == k);
         }
     }
-    CHECK(pide::cli::parallel_map<int>(0, 2, [](std::size_t) { return 1; }, [](std::size_t, const int&) {}).empty());
+    CHECK(pide::cli::parallel_map<int>(
+              0, 2, [](std::size_t) { return 1; }, [](std::size_t, const int&) {})
+              .empty());
 }
 
 TEST_CASE("parallel_map starts tasks in the given order and still returns them in task order") {
     std::vector<std::size_t> started;
     const std::vector<std::size_t> order{3, 0, 2, 1};
     const auto results = pide::cli::parallel_map<std::size_t>(
-        4, 1, [&](std::size_t k) { started.push_back(k); return k + 10; }, [](std::size_t, const std::size_t&) {},
-        order);
+        4, 1,
+        [&](std::size_t k) {
+            started.push_back(k);
+            return k + 10;
+        },
+        [](std::size_t, const std::size_t&) {}, order);
     CHECK(started == order);
     CHECK(results == std::vector<std::size_t>{10, 11, 12, 13});
 }
@@ -54,8 +60,9 @@ TEST_CASE("parallel_map rethrows the failure of the lowest task and reports only
         if (k == 5) throw std::logic_error("task 5");
         return static_cast<int>(k);
     };
-    CHECK_THROWS_WITH_AS(pide::cli::parallel_map<int>(8, 1, task, [&](std::size_t k, const int&) { reported.push_back(k); }),
-                         "task 3", std::runtime_error);
+    CHECK_THROWS_WITH_AS(
+        pide::cli::parallel_map<int>(8, 1, task, [&](std::size_t k, const int&) { reported.push_back(k); }), "task 3",
+        std::runtime_error);
     CHECK(reported == std::vector<std::size_t>{0, 1, 2});
     reported.clear();
     CHECK_THROWS_AS(pide::cli::parallel_map<int>(8, 2, task, [&](std::size_t k, const int&) { reported.push_back(k); }),

@@ -34,10 +34,14 @@ namespace {
 
 // The headers: outlet feedback, one sensor, the filters over 1 + D2 and 2 + D1 + T (the bulk).
 static_assert(outlet_case_i::feedback == pide::Feedback::outlet && outlet_case_ii::feedback == pide::Feedback::outlet);
-static_assert(outlet_case_i::sensor_count == 1 && outlet_case_i::reconstruction_factor == 1 && !outlet_case_i::source_correction);
-static_assert(outlet_case_i::spatial_node_count == 0 && outlet_case_i::outlet_lag_count == 0 && outlet_case_i::input_lag_count == 0);
-static_assert(outlet_case_i::outlet_filter_count == (1 + 2) * 100 + 1 && outlet_case_i::input_filter_count == (2 + 1) * 100 + 2);
-static_assert(outlet_case_ii::outlet_filter_count == (1 + 1) * 100 + 1 && outlet_case_ii::input_filter_count == (2 + 2) * 100 + 2);
+static_assert(outlet_case_i::sensor_count == 1 && outlet_case_i::reconstruction_factor == 1 &&
+              !outlet_case_i::source_correction);
+static_assert(outlet_case_i::spatial_node_count == 0 && outlet_case_i::outlet_lag_count == 0 &&
+              outlet_case_i::input_lag_count == 0);
+static_assert(outlet_case_i::outlet_filter_count == (1 + 2) * 100 + 1 &&
+              outlet_case_i::input_filter_count == (2 + 1) * 100 + 2);
+static_assert(outlet_case_ii::outlet_filter_count == (1 + 1) * 100 + 1 &&
+              outlet_case_ii::input_filter_count == (2 + 2) * 100 + 2);
 static_assert(outlet_case_i::outlet_jump_lag == (1 + 1) * 100 && outlet_case_ii::outlet_jump_lag == (1 + 2) * 100);
 static_assert(pide::OutletController<outlet_case_i::Gains>::kTapCount == 301 + 302 - 1);
 static_assert(pide::OutletController<outlet_case_ii::Gains>::kTapCount == 201 + 402 - 1);
@@ -161,8 +165,9 @@ void check_case(const char* name) {
     auto controller = std::make_unique<pide::OutletController<Gains>>();
     const Figures f = run(*controller, loop_case<Gains>());
     MESSAGE(std::string(name) << ": OutletController from the generated header (" << Gains::outlet_filter_count << " + "
-                 << Gains::input_filter_count << " taps): peak " << f.peak << ", at 1 + t_F + 0.05 "
-                 << f.after_finite_time << " of peak, max after it " << f.max_after << ", at t = 30 " << f.at_end);
+                              << Gains::input_filter_count << " taps): peak " << f.peak << ", at 1 + t_F + 0.05 "
+                              << f.after_finite_time << " of peak, max after it " << f.max_after << ", at t = 30 "
+                              << f.at_end);
     CHECK(f.after_finite_time <= 5e-3);
     CHECK(f.max_after <= 5e-3);
     CHECK(f.at_end <= 1e-6);
@@ -179,7 +184,7 @@ void check_case(const char* name) {
     RawOutletLaw<Gains> on_raw;
     const Figures c = run(on_raw, loop_case<Gains>());
     MESSAGE(std::string(name) << ": the same filters on raw y: at 1 + t_F + 0.05 " << c.after_finite_time
-                 << " of peak, max after it " << c.max_after << ", at t = 30 " << c.at_end);
+                              << " of peak, max after it " << c.max_after << ", at t = 30 " << c.at_end);
     CHECK(c.max_after >= 2.0 * f.max_after);
 }
 
@@ -215,8 +220,8 @@ TEST_CASE("outlet feedback: the paper's cases at T = 0.001, run-time tables of t
         const pide::gains::Config config = pide::gains::load_config(path);
         RuntimeLaw controller(pide::sim::runtime_parameters(config));
         const Figures f = run(controller, {config.input_delay_s, config.state_delay_s, config.period_s, 4000});
-        MESSAGE("D1 = " << config.input_delay_s << ", D2 = " << config.state_delay_s << ", T = 0.001: "
-                        << controller.outlet_tap_count() << " + " << controller.input_tap_count() + 1
+        MESSAGE("D1 = " << config.input_delay_s << ", D2 = " << config.state_delay_s
+                        << ", T = 0.001: " << controller.outlet_tap_count() << " + " << controller.input_tap_count() + 1
                         << " taps: peak " << f.peak << ", at 1 + t_F + 0.05 " << f.after_finite_time
                         << " of peak, max after it " << f.max_after << ", at t = 30 " << f.at_end);
         CHECK(f.max_after <= 5e-4);

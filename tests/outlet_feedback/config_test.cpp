@@ -23,9 +23,14 @@ using pide::gains::parse_config;
 std::string plant(const std::string& d1, const std::string& d2, const std::string& period) {
     return "c = sin(pi * x)\n"
            "f = exp(x + y^2)\n"
-           "D1 = " + d1 + "\n"
-           "D2 = " + d2 + "\n"
-           "period = " + period + "\n";
+           "D1 = " +
+           d1 +
+           "\n"
+           "D2 = " +
+           d2 +
+           "\n"
+           "period = " +
+           period + "\n";
 }
 
 const std::string kOutlet = plant("1", "2", "0.01") + "feedback = outlet\n";  // feedback on line 6
@@ -89,18 +94,21 @@ TEST_CASE("outlet config: keys without meaning for the outlet sensor alone are r
           "outlet.conf:7: key 'reconstruction': value 'off': feedback = outlet (line 6) has no sensors along the "
           "plant: the transport reconstruction between them and its source-term correction do not exist; remove "
           "'reconstruction' or set feedback = state");
-    CHECK(error_of(kOutlet + "source_correction = on\n").rfind(
-              "outlet.conf:7: key 'source_correction': value 'on': feedback = outlet (line 6) has no sensors", 0) == 0);
+    CHECK(error_of(kOutlet + "source_correction = on\n")
+              .rfind("outlet.conf:7: key 'source_correction': value 'on': feedback = outlet (line 6) has no sensors",
+                     0) == 0);
     // The key order in the file does not matter: sensors above feedback.
     CHECK(error_of(plant("1", "2", "0.01") + "sensors = 11\nfeedback = outlet\n")
               .rfind("outlet.conf:6: key 'sensors': value '11': feedback = outlet (line 7)", 0) == 0);
     CHECK(error_of(plant("1", "2", "0.01") + "sensors = 101\nfilter_tolerance = 1e-6\n") ==
           "outlet.conf:7: key 'filter_tolerance': value '1e-6': applies to feedback = outlet only (the cut of its two "
           "filters); remove it or set feedback = outlet");
-    CHECK(error_of(kOutlet + "filter_tolerance = 1\n") == "outlet.conf:7: key 'filter_tolerance': value '1': must be >= 0 and < 1");
+    CHECK(error_of(kOutlet + "filter_tolerance = 1\n") ==
+          "outlet.conf:7: key 'filter_tolerance': value '1': must be >= 0 and < 1");
     CHECK(error_of(kOutlet + "filter_tolerance = -1e-9\n") ==
           "outlet.conf:7: key 'filter_tolerance': value '-1e-9': must be >= 0 and < 1");
-    CHECK(error_of(kOutlet + "filter_tolerance = tiny\n") == "outlet.conf:7: key 'filter_tolerance': value 'tiny': malformed number");
+    CHECK(error_of(kOutlet + "filter_tolerance = tiny\n") ==
+          "outlet.conf:7: key 'filter_tolerance': value 'tiny': malformed number");
     CHECK(error_of(plant("1", "2", "0.01") + "feedback = observer\n") ==
           "outlet.conf:6: key 'feedback': value 'observer': must be one of: state, outlet");
     // State feedback still needs its sensors.
@@ -151,8 +159,10 @@ TEST_CASE("outlet config: a period off the observer grid is refused with the nea
         CHECK(message.find("no period 1/N with N in 2 .. 4096 puts D1 and D2 on whole periods") != std::string::npos);
     }
     // Usable periods parse: 1/N for the N the message named, and the paper's 0.001.
-    CHECK(parse_config(plant("1", "2", "0.0030030030030030030") + "feedback = outlet\n", "o.conf").period_s == 1.0 / 333);
-    CHECK(parse_config(plant("1.25", "2.1", "0.0125") + "feedback = outlet\n", "o.conf").feedback == pide::Feedback::outlet);
+    CHECK(parse_config(plant("1", "2", "0.0030030030030030030") + "feedback = outlet\n", "o.conf").period_s ==
+          1.0 / 333);
+    CHECK(parse_config(plant("1.25", "2.1", "0.0125") + "feedback = outlet\n", "o.conf").feedback ==
+          pide::Feedback::outlet);
     CHECK(parse_config(plant("1", "2", "0.001") + "feedback = outlet\n", "o.conf").feedback == pide::Feedback::outlet);
     CHECK(pide::gains::observer_grid(0.001, 1.0, 2.0) == 1000);
     CHECK(pide::gains::observer_grid(0.0125, 1.25, 2.1) == 80);
@@ -169,7 +179,8 @@ TEST_CASE("outlet config: the canonical form names the feedback and the toleranc
     const Config tighter = parse_config(kOutlet + "filter_tolerance = 1e-8\n", "outlet.conf");
     CHECK(pide::gains::config_digest(tighter) != pide::gains::config_digest(parse_config(kOutlet, "outlet.conf")));
     // State feedback: no new lines, with or without an explicit feedback = state.
-    const std::string state = pide::gains::canonical_form(parse_config(plant("1", "2", "0.01") + "sensors = 101\n", "s.conf"));
+    const std::string state =
+        pide::gains::canonical_form(parse_config(plant("1", "2", "0.01") + "sensors = 101\n", "s.conf"));
     CHECK(state.find("feedback") == std::string::npos);
     CHECK(state.find("filter_tolerance") == std::string::npos);
     CHECK(state == pide::gains::canonical_form(

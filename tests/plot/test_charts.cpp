@@ -19,17 +19,19 @@ using namespace pide::plot;
 using pide::plot::test::count_elements;
 using pide::plot::test::elements_with_text;
 using pide::plot::test::find_elements;
-using pide::plot::test::XmlElement;
 using pide::plot::test::xml_problem;
+using pide::plot::test::XmlElement;
 
 namespace {
 
 GridField travelling_wave(std::size_t nt, std::size_t nx, double t_end) {
     GridField f;
-    for (std::size_t i = 0; i < nt; ++i) f.horizontal.push_back(t_end * static_cast<double>(i) / static_cast<double>(nt - 1));
+    for (std::size_t i = 0; i < nt; ++i)
+        f.horizontal.push_back(t_end * static_cast<double>(i) / static_cast<double>(nt - 1));
     for (std::size_t j = 0; j < nx; ++j) f.vertical.push_back(static_cast<double>(j) / static_cast<double>(nx - 1));
     for (const double t : f.horizontal) {
-        for (const double x : f.vertical) f.values.push_back(std::exp(0.2 * t) * std::sin(2.0 * std::numbers::pi * (x - t)));
+        for (const double x : f.vertical)
+            f.values.push_back(std::exp(0.2 * t) * std::sin(2.0 * std::numbers::pi * (x - t)));
     }
     return f;
 }
@@ -98,8 +100,8 @@ TEST_CASE("colour map of a field is well formed, merges cells and has a colour b
     const std::string svg = render_colour_map(chart);
     CHECK(xml_problem(svg).empty());
     const std::size_t rects = count_elements(svg, "rect");
-    CHECK(rects > 241);             // every time column has at least one run
-    CHECK(rects < 241 * 101 / 2);   // runs of equal colour were merged
+    CHECK(rects > 241);            // every time column has at least one run
+    CHECK(rects < 241 * 101 / 2);  // runs of equal colour were merged
     CHECK(svg.size() < 1500000);
 }
 
@@ -217,7 +219,8 @@ TEST_CASE("series styles differ in dash, symbol and colour") {
 }
 
 TEST_CASE("titles wrap at spaces, preferring a semicolon, and keep every word") {
-    const std::string title = "growth per unit time, plant.conf, T = 0.001; crossed: above 0.95, not accepted; 2 inconclusive";
+    const std::string title =
+        "growth per unit time, plant.conf, T = 0.001; crossed: above 0.95, not accepted; 2 inconclusive";
     const auto lines = title_lines(title, 420.0);
     REQUIRE(lines.size() >= 2);
     std::string joined;
@@ -236,8 +239,9 @@ TEST_CASE("colour map layout: a long title wraps above the area, the colour-bar 
     ColourMapChart chart;
     chart.palette = Palette::sequential;
     chart.symmetric_range = false;
-    chart.title = "growth per unit time, a_long_configuration_name.conf, T = 0.001; crossed: above 0.95, not accepted; "
-                  "3 inconclusive (sweep.csv); linear loop (saturation not applied)";
+    chart.title =
+        "growth per unit time, a_long_configuration_name.conf, T = 0.001; crossed: above 0.95, not accepted; "
+        "3 inconclusive (sweep.csv); linear loop (saturation not applied)";
     chart.horizontal_label = "D1 offset (plant - design) [s]";
     chart.vertical_label = "D2 offset (plant - design) [s]";
     chart.value_label = "growth factor per s [-]";
@@ -289,11 +293,12 @@ TEST_CASE("colour map on a signed log scale: decade ticks on the bar, early smal
     for (const auto& t : find_elements(svg, "text")) {
         if (t.text.rfind("10", 0) == 0 || t.text.rfind("-10", 0) == 0) decade_labels.insert(t.text);
     }
-    CHECK(decade_labels.count("105") == 1);   // 10^5: base and superscript
+    CHECK(decade_labels.count("105") == 1);  // 10^5: base and superscript
     CHECK(decade_labels.count("-105") == 1);
     CHECK(decade_labels.size() >= 4);
     // The first time column (|u| <= 1) is not all the middle colour.
-    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels, chart.mapping, chart.linear_below};
+    const ColourScale scale{chart.palette, colour_map_value_range(chart), chart.levels, chart.mapping,
+                            chart.linear_below};
     const std::string middle = scale.colour(0.0);
     CHECK(scale.colour(1.0) != middle);
     CHECK(scale.colour(-1.0) != middle);

@@ -15,7 +15,8 @@ GridField ramp(std::size_t nh, std::size_t nv) {
     for (std::size_t h = 0; h < nh; ++h) f.horizontal.push_back(0.1 * static_cast<double>(h));
     for (std::size_t v = 0; v < nv; ++v) f.vertical.push_back(static_cast<double>(v) / static_cast<double>(nv - 1));
     for (std::size_t h = 0; h < nh; ++h) {
-        for (std::size_t v = 0; v < nv; ++v) f.values.push_back(1000.0 * static_cast<double>(h) + static_cast<double>(v));
+        for (std::size_t v = 0; v < nv; ++v)
+            f.values.push_back(1000.0 * static_cast<double>(h) + static_cast<double>(v));
     }
     return f;
 }
@@ -51,8 +52,7 @@ TEST_CASE("thinning keeps the ends and respects the limits") {
     CHECK(t.vertical.back() == f.vertical.back());
     for (std::size_t h = 0; h < t.horizontal.size(); ++h) {
         for (std::size_t v = 0; v < t.vertical.size(); ++v) {
-            const double expected = 1000.0 * std::round(t.horizontal[h] / 0.1) +
-                                    std::round(t.vertical[v] * 100.0);
+            const double expected = 1000.0 * std::round(t.horizontal[h] / 0.1) + std::round(t.vertical[v] * 100.0);
             CHECK(t.at(h, v) == doctest::Approx(expected));
         }
     }

@@ -28,7 +28,7 @@ TEST_CASE("linear ticks for the paper's time axes") {
 }
 
 TEST_CASE("linear ticks are nice, inside the range, evenly spaced and not too many") {
-    const double ranges[][2] = {{0.0, 1.0},   {-3.7, 41.2}, {0.013, 0.0171}, {-1e6, 2.5e6},
+    const double ranges[][2] = {{0.0, 1.0},    {-3.7, 41.2}, {0.013, 0.0171}, {-1e6, 2.5e6},
                                 {12.3, 12.31}, {-5.0, -1.0}, {0.0, 1e-9},     {3.0, 3.0}};
     for (const auto& r : ranges) {
         for (const std::size_t max_ticks : {3u, 5u, 8u, 12u}) {

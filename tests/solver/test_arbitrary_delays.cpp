@@ -53,7 +53,8 @@ Tables extrapolated(const Tables& fine, const Tables& coarse) {
 double max_difference(const Tables& a, const Tables& b) {
     double largest = 0.0;
     for (std::size_t k = 0; k <= kSamples; ++k)
-        largest = std::max({largest, std::abs(a.j1[k] - b.j1[k]), std::abs(a.j0[k] - b.j0[k]), std::abs(a.g1[k] - b.g1[k])});
+        largest =
+            std::max({largest, std::abs(a.j1[k] - b.j1[k]), std::abs(a.j0[k] - b.j0[k]), std::abs(a.g1[k] - b.g1[k])});
     return largest;
 }
 
@@ -66,11 +67,12 @@ void check_order(const pide::kernels::Plant& plant, std::size_t finest, bool low
     CAPTURE(plant.state_delay_s);
     std::vector<double> errors;
     for (std::size_t grid = 40; grid <= 320; grid *= 2)
-        errors.push_back(max_difference(sample(pide::kernels::solve(plant, grid, options)), reference) / fine.max_abs());
+        errors.push_back(max_difference(sample(pide::kernels::solve(plant, grid, options)), reference) /
+                         fine.max_abs());
     for (std::size_t k = 1; k < errors.size(); ++k) {
         const double order = std::log2(errors[k - 1] / errors[k]);
-        std::printf("D1 = %.7g, D2 = %.7g: N = %u, error %.3g, order %.3f\n", plant.input_delay_s,
-                    plant.state_delay_s, 40u << k, errors[k], order);
+        std::printf("D1 = %.7g, D2 = %.7g: N = %u, error %.3g, order %.3f\n", plant.input_delay_s, plant.state_delay_s,
+                    40u << k, errors[k], order);
         CAPTURE(k);
         CAPTURE(errors[k]);
         CHECK(order >= 1.9);
@@ -102,7 +104,7 @@ void check_auto(const pide::kernels::Plant& plant) {
 
 TEST_CASE("solver: second order for delays off every grid (paper plant, kinks inside cells)") {
     check_order(solver_test::paper_plant(std::sqrt(0.5), 1.2345678), 2560, true);
-    check_order(solver_test::paper_plant(1.37, 0.6180339), 2560, true);  // D2 < 1: K has a kink too
+    check_order(solver_test::paper_plant(1.37, 0.6180339), 2560, true);   // D2 < 1: K has a kink too
     check_order(solver_test::paper_plant(2.71828, 0.31415), 2560, true);  // several delay periods per unit length
     check_order(solver_test::wavy_plant(std::sqrt(0.5), 1.2345678), 640, false);  // general (dense) path
 }
@@ -110,7 +112,7 @@ TEST_CASE("solver: second order for delays off every grid (paper plant, kinks in
 TEST_CASE("solver: the automatic grid is honest for delays off every grid") {
     check_auto(solver_test::paper_plant(std::sqrt(0.5), 1.2345678));
     check_auto(solver_test::paper_plant(1.37, 0.6180339));
-    check_auto(solver_test::paper_plant(1.5, 0.999));  // two kinks of J(., 0) 7e-4 apart
+    check_auto(solver_test::paper_plant(1.5, 0.999));     // two kinks of J(., 0) 7e-4 apart
     check_auto(solver_test::paper_plant(0.7071, 0.001));  // D2 below one cell
 }
 

@@ -19,8 +19,8 @@ double table_error(const pide::kernels::KernelSolution& a, const pide::kernels::
     double largest = 0.0;
     for (std::size_t k = 0; k <= kSamples; ++k) {
         const double at = static_cast<double>(k) / static_cast<double>(kSamples);
-        largest = std::max({largest, std::abs(a.j1(at) - b.j1(at)), std::abs(a.g1(at) - b.g1(at)),
-                            std::abs(a.j0(at) - b.j0(at))});
+        largest = std::max(
+            {largest, std::abs(a.j1(at) - b.j1(at)), std::abs(a.g1(at) - b.g1(at)), std::abs(a.j0(at) - b.j0(at))});
     }
     return largest;
 }

@@ -18,9 +18,11 @@ void check_order(const pide::kernels::Plant& plant, bool low_rank) {
     pide::kernels::SolveOptions options;
     options.allow_low_rank = low_rank;
     std::vector<solver_test::TableSamples> samples;
-    for (std::size_t grid : kGrids) samples.push_back(solver_test::table_samples(pide::kernels::solve(plant, grid, options), 40));
+    for (std::size_t grid : kGrids)
+        samples.push_back(solver_test::table_samples(pide::kernels::solve(plant, grid, options), 40));
     std::vector<double> changes;
-    for (std::size_t k = 1; k < samples.size(); ++k) changes.push_back(solver_test::max_difference(samples[k], samples[k - 1]));
+    for (std::size_t k = 1; k < samples.size(); ++k)
+        changes.push_back(solver_test::max_difference(samples[k], samples[k - 1]));
     for (std::size_t k = 1; k < changes.size(); ++k) {
         const double order = std::log2(changes[k - 1] / changes[k]);
         CAPTURE(plant.input_delay_s);

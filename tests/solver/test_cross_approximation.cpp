@@ -50,8 +50,8 @@ double table_difference(const pide::kernels::KernelSolution& a, const pide::kern
     double difference = 0.0;
     for (std::size_t k = 0; k <= 400; ++k) {
         const double at = static_cast<double>(k) / 400.0;
-        difference = std::max({difference, std::abs(a.j1(at) - b.j1(at)), std::abs(a.j0(at) - b.j0(at)),
-                               std::abs(a.g1(at) - b.g1(at))});
+        difference = std::max(
+            {difference, std::abs(a.j1(at) - b.j1(at)), std::abs(a.j0(at) - b.j0(at)), std::abs(a.g1(at) - b.g1(at))});
     }
     return difference / a.max_abs();
 }

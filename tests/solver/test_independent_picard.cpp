@@ -27,7 +27,8 @@ namespace {
 
 class PicardSolver {
 public:
-    PicardSolver(const pide::kernels::Plant& plant, std::size_t n) : plant_(plant), n_(n), h_(1.0 / static_cast<double>(n)) {
+    PicardSolver(const pide::kernels::Plant& plant, std::size_t n)
+        : plant_(plant), n_(n), h_(1.0 / static_cast<double>(n)) {
         const std::size_t nodes = n + 1;
         k_.assign(nodes * nodes, 0.0);
         j_.assign(nodes * nodes, 0.0);
@@ -100,7 +101,8 @@ private:
                 k_new[i * nodes + j] = inflow - (j < n_ ? h_ * integral : 0.0);
             }
             double integral = 0.0;
-            for (std::size_t m = i; m <= n_; ++m) integral += (m == i || m == n_ ? 0.5 : 1.0) * k_[i * nodes + m] * c_[m];
+            for (std::size_t m = i; m <= n_; ++m)
+                integral += (m == i || m == n_ ? 0.5 : 1.0) * k_[i * nodes + m] * c_[m];
             fb_new[i] = d2 * (i < n_ ? h_ * integral : 0.0) - d2 * c_[i];
         }
 
@@ -108,7 +110,8 @@ private:
         for (std::size_t m = 0; m < nodes; ++m)
             for (std::size_t j = 1; j < nodes; ++j) {
                 double integral = 0.0;
-                for (std::size_t q = 0; q <= j; ++q) integral += (q == 0 || q == j ? 0.5 : 1.0) * j_[m * nodes + q] * f(q, j);
+                for (std::size_t q = 0; q <= j; ++q)
+                    integral += (q == 0 || q == j ? 0.5 : 1.0) * j_[m * nodes + q] * f(q, j);
                 volterra[m * nodes + j] = h_ * integral;
             }
         for (std::size_t m = 0; m < nodes; ++m) {
@@ -123,7 +126,8 @@ private:
                     length = (1.0 - y) / d1;
                     origin = g_top(s - length) / d2;
                 }
-                const auto pieces = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length * std::max(1.0, d1) / h_)));
+                const auto pieces =
+                    std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length * std::max(1.0, d1) / h_)));
                 double integral = 0.0;
                 for (std::size_t p = 0; p <= pieces; ++p) {
                     const double t = length * static_cast<double>(p) / static_cast<double>(pieces);
@@ -132,7 +136,8 @@ private:
                 j_new[m * nodes + j] = origin + d1 * integral * length / static_cast<double>(pieces);
             }
             double integral = 0.0;
-            for (std::size_t j = 0; j < nodes; ++j) integral += (j == 0 || j == n_ ? 0.5 : 1.0) * j_[m * nodes + j] * c_[j];
+            for (std::size_t j = 0; j < nodes; ++j)
+                integral += (j == 0 || j == n_ ? 0.5 : 1.0) * j_[m * nodes + j] * c_[j];
             gamma_new[m] = d2 * h_ * integral;
         }
 
@@ -141,7 +146,8 @@ private:
             change = std::max({change, std::abs(k_new[k] - k_[k]), std::abs(j_new[k] - j_[k])});
             scale = std::max({scale, std::abs(k_new[k]), std::abs(j_new[k])});
         }
-        for (std::size_t k = 0; k < nodes; ++k) change = std::max({change, std::abs(fb_new[k] - fb_[k]), std::abs(gamma_new[k] - gamma_[k])});
+        for (std::size_t k = 0; k < nodes; ++k)
+            change = std::max({change, std::abs(fb_new[k] - fb_[k]), std::abs(gamma_new[k] - gamma_[k])});
         k_ = std::move(k_new);
         j_ = std::move(j_new);
         fb_ = std::move(fb_new);

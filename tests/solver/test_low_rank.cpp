@@ -40,7 +40,8 @@ TEST_CASE("solver: low_rank_factor finds the rank of separable kernels and repro
     }
 }
 
-TEST_CASE("solver: low_rank_factor: zero kernel has rank 0, a non-separable kernel is refused, a loose tolerance truncates") {
+TEST_CASE(
+    "solver: low_rank_factor: zero kernel has rank 0, a non-separable kernel is refused, a loose tolerance truncates") {
     const auto zero = pide::kernels::low_rank_factor([](double, double) { return 0.0; }, 32, 1e-12);
     REQUIRE(zero.has_value());
     CHECK(zero->rank == 0);
@@ -82,12 +83,14 @@ TEST_CASE("solver: the low-rank path gives the general path's tables to 1e-12") 
         double table_difference = 0.0, surface_difference = 0.0;
         for (std::size_t k = 0; k <= 120; ++k) {
             const double at = static_cast<double>(k) / 120.0;
-            table_difference = std::max({table_difference, std::abs(general.j1(at) - separable.j1(at)),
-                                         std::abs(general.j0(at) - separable.j0(at)),
-                                         std::abs(general.g1(at) - separable.g1(at))});
+            table_difference =
+                std::max({table_difference, std::abs(general.j1(at) - separable.j1(at)),
+                          std::abs(general.j0(at) - separable.j0(at)), std::abs(general.g1(at) - separable.g1(at))});
             for (std::size_t i = 0; i <= k; ++i) {
-                surface_difference = std::max(surface_difference, std::abs(general.k_node(i, k) - separable.k_node(i, k)));
-                surface_difference = std::max(surface_difference, std::abs(general.j_node(i, k) - separable.j_node(i, k)));
+                surface_difference =
+                    std::max(surface_difference, std::abs(general.k_node(i, k) - separable.k_node(i, k)));
+                surface_difference =
+                    std::max(surface_difference, std::abs(general.j_node(i, k) - separable.j_node(i, k)));
             }
         }
         CAPTURE(table_difference);

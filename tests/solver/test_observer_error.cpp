@@ -17,8 +17,12 @@ namespace {
 class ErrorSimulation {
 public:
     ErrorSimulation(const pide::kernels::Plant& plant, std::vector<double> gain_at_nodes)
-        : n_(gain_at_nodes.size() - 1), h_(1.0 / static_cast<double>(n_)), p_(std::move(gain_at_nodes)),
-          f_((n_ + 1) * (n_ + 1)), e_(n_ + 1), source_(n_ + 1) {
+        : n_(gain_at_nodes.size() - 1),
+          h_(1.0 / static_cast<double>(n_)),
+          p_(std::move(gain_at_nodes)),
+          f_((n_ + 1) * (n_ + 1)),
+          e_(n_ + 1),
+          source_(n_ + 1) {
         for (std::size_t i = 0; i <= n_; ++i)
             for (std::size_t j = 0; j <= n_; ++j) f_[i * (n_ + 1) + j] = plant.f(x(i), x(j));
         for (std::size_t i = 0; i <= n_; ++i) e_[i] = std::sin(2.0 * std::numbers::pi * x(i)) + 0.5;
@@ -92,8 +96,8 @@ TEST_CASE("observer error dynamics: zero after t = 1 up to a second-order residu
     for (std::size_t grid : {50, 100, 200}) {
         const ErrorNorms norms = simulate(plant, grid, 1);
         const ErrorNorms fine_gain = simulate(plant, grid, 4);
-        MESSAGE("N = " << grid << ": ||e(0)|| = " << norms.start << ", ||e(1.1)|| = " << norms.at_1_1
-                       << ", ||e(3)|| = " << norms.at_3 << "; gain on 4N: " << fine_gain.at_1_1 << ", " << fine_gain.at_3);
+        MESSAGE("N = " << grid << ": ||e(0)|| = " << norms.start << ", ||e(1.1)|| = " << norms.at_1_1 << ", ||e(3)|| = "
+                       << norms.at_3 << "; gain on 4N: " << fine_gain.at_1_1 << ", " << fine_gain.at_3);
         // Gain and simulation errors are of the same size: the gain of grid 4N (error / 16) halves the residual.
         CHECK(fine_gain.at_1_1 <= 0.6 * norms.at_1_1);
         CHECK(fine_gain.at_1_1 >= 0.3 * norms.at_1_1);

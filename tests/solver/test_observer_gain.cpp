@@ -22,7 +22,8 @@ double max_node_difference(const ObserverGain& a, const ObserverGain& b, std::si
     double largest = 0.0;
     for (std::size_t j = 0; j <= intervals; ++j)
         for (std::size_t i = 0; i <= j; ++i)
-            largest = std::max(largest, std::abs(a.kernel_node(i * step_a, j * step_a) - b.kernel_node(i * step_b, j * step_b)));
+            largest = std::max(largest,
+                               std::abs(a.kernel_node(i * step_a, j * step_a) - b.kernel_node(i * step_b, j * step_b)));
     return largest;
 }
 
@@ -40,7 +41,8 @@ public:
         binomial_.assign(top + 1, std::vector<double>(top + 1, 0.0));
         for (std::size_t n = 0; n <= top; ++n) {
             binomial_[n][0] = 1.0;
-            for (std::size_t k = 1; k <= n; ++k) binomial_[n][k] = binomial_[n - 1][k - 1] + (k < n ? binomial_[n - 1][k] : 0.0);
+            for (std::size_t k = 1; k <= n; ++k)
+                binomial_[n][k] = binomial_[n - 1][k - 1] + (k < n ? binomial_[n - 1][k] : 0.0);
         }
         // fhat(x, s) = f(x, x + s) = sum alpha[a][b] x^a s^b
         std::vector<std::vector<double>> alpha(top, std::vector<double>(top, 0.0));
@@ -68,7 +70,8 @@ public:
                             const std::size_t s_power = b + m - p;
                             const std::size_t eta_power = s_power + n + 1;
                             if (x_power + eta_power > degree) continue;
-                            const double beta = 1.0 / (static_cast<double>(s_power + n + 1) * binomial_[s_power + n][n]);
+                            const double beta =
+                                1.0 / (static_cast<double>(s_power + n + 1) * binomial_[s_power + n][n]);
                             rhs[x_power][eta_power] += alpha[a][b] * c * binomial_[m][p] * beta;
                         }
                     }
@@ -81,7 +84,8 @@ public:
         double sum = 0.0;
         for (std::size_t m = 0; m <= degree_; ++m) {
             double term = 0.0;
-            for (std::size_t n = 0; m + n <= degree_; ++n) term += coefficient_[m][n] * std::pow(eta, static_cast<double>(n));
+            for (std::size_t n = 0; m + n <= degree_; ++n)
+                term += coefficient_[m][n] * std::pow(eta, static_cast<double>(n));
             sum += term * std::pow(x, static_cast<double>(m));
         }
         return sum;
@@ -159,13 +163,16 @@ TEST_CASE("observer gain: observed order from successive grids on the paper's f"
         ObserverGainOptions options;
         options.allow_low_rank = low_rank;
         std::vector<ObserverGain> gains;
-        for (std::size_t grid : {40, 80, 160, 320}) gains.push_back(pide::kernels::solve_observer_gain(plant, grid, options));
+        for (std::size_t grid : {40, 80, 160, 320})
+            gains.push_back(pide::kernels::solve_observer_gain(plant, grid, options));
         CHECK(gains.back().rank() == (low_rank ? 1u : 0u));
         std::vector<double> changes;
-        for (std::size_t k = 1; k < gains.size(); ++k) changes.push_back(max_node_difference(gains[k], gains[k - 1], 40));
+        for (std::size_t k = 1; k < gains.size(); ++k)
+            changes.push_back(max_node_difference(gains[k], gains[k - 1], 40));
         for (std::size_t k = 1; k < changes.size(); ++k) {
             const double order = std::log2(changes[k - 1] / changes[k]);
-            MESSAGE("low rank " << low_rank << ": changes " << changes[k - 1] << " -> " << changes[k] << ", order " << order);
+            MESSAGE("low rank " << low_rank << ": changes " << changes[k - 1] << " -> " << changes[k] << ", order "
+                                << order);
             CHECK(order >= 1.9);
             CHECK(order <= 2.1);
         }
@@ -183,7 +190,9 @@ TEST_CASE("observer gain: observed order from successive grids on the paper's f"
     }
 }
 
-TEST_CASE("observer gain: the reflection (x,y) -> (1-y,1-x) is the K equation with K(x,1) = 0, solved by pide::kernels::solve") {
+TEST_CASE(
+    "observer gain: the reflection (x,y) -> (1-y,1-x) is the K equation with K(x,1) = 0, solved by "
+    "pide::kernels::solve") {
     // P(x,y) = Kt(1-y, 1-x), where Kt solves Kt_x + Kt_y = ft - \int Kt ft with ft(x,y) = f(1-y, 1-x)
     // and Kt(x,1) = 0: the K equation of a plant with c = 0 and D2 > 1. Same trapezoid
     // discretisation, so the two agree to rounding on the same grid.

@@ -66,7 +66,8 @@ public:
         const auto d1 = static_cast<std::size_t>(d1_), d2 = static_cast<std::size_t>(d2_);
         for (std::size_t l = 0; l <= d2; ++l)
             outlet_.push_back(t_ * pide::quadrature::rule_weight(rule, d2, l) *
-                              solution.g1(1.0 - static_cast<double>(l) * t_ / plant.state_delay_s) / plant.state_delay_s);
+                              solution.g1(1.0 - static_cast<double>(l) * t_ / plant.state_delay_s) /
+                              plant.state_delay_s);
         for (std::size_t l = 0; l <= d1; ++l)
             input_.push_back(t_ * pide::quadrature::rule_weight(rule, d1, l) *
                              solution.j0(static_cast<double>(l) * t_ / plant.input_delay_s));
@@ -85,7 +86,8 @@ public:
             double value = 0.0;
             for (std::size_t i = 0; i <= n_; ++i) value += spatial_[i] * uh_[i];
             const double side = coordinates_.law_on_means ? 0.5 : 0.0;
-            for (long l = 0; l <= d2_; ++l) value += outlet_[static_cast<std::size_t>(l)] * (ys_(k - l) - side * jump(k - l, n_));
+            for (long l = 0; l <= d2_; ++l)
+                value += outlet_[static_cast<std::size_t>(l)] * (ys_(k - l) - side * jump(k - l, n_));
             for (long l = 0; l <= d1_; ++l) value += input_[static_cast<std::size_t>(l)] * us_(k - l);
             return value;
         }
@@ -109,9 +111,11 @@ private:
         std::vector<double> next = uh, next_source(n_ + 1, 0.0);
         next[0] = us_(m - d1_);
         auto source_at = [&](std::size_t i) {
-            double integral = 0.0;  // each cell with the sides facing it: uh_j - J_j right of x_j, uh_{j+1} left of x_{j+1}
+            double integral =
+                0.0;  // each cell with the sides facing it: uh_j - J_j right of x_j, uh_{j+1} left of x_{j+1}
             const double* row = f_.data() + i * (n_ + 1);
-            for (std::size_t j = i; j < n_; ++j) integral += 0.5 * (row[j] * (next[j] - jump(m, j)) + row[j + 1] * next[j + 1]);
+            for (std::size_t j = i; j < n_; ++j)
+                integral += 0.5 * (row[j] * (next[j] - jump(m, j)) + row[j + 1] * next[j + 1]);
             const double innovation = zero_innovation ? 0.0 : y - next[n_];
             return c_[i] * delayed + t_ * integral + p_[i] * innovation;
         };
@@ -207,20 +211,24 @@ void compare_with_explicit(double d1, double d2, pide::Quadrature rule, OutletLa
     }
     const std::size_t start_up = std::max(fir.k_y.size(), fir.k_u.size());
     // |dropped taps| times max |input| = 1, plus rounding.
-    const double bound = fir.y_window.dropped_tail * abs_sum(fir.k_y) + fir.u_window.dropped_tail * abs_sum(fir.k_u) + 1e-12;
+    const double bound =
+        fir.y_window.dropped_tail * abs_sum(fir.k_y) + fir.u_window.dropped_tail * abs_sum(fir.k_u) + 1e-12;
     double largest = 0.0, difference = 0.0, start_difference = 0.0;
     for (std::size_t k = 0; k < steps; ++k) {
         const double expected = reference.advance(y[k], u[k]);
         const double error = std::abs(fir_value(fir, y, u, k) - expected);
         largest = std::max(largest, std::abs(expected));
-        if (k >= start_up) difference = std::max(difference, error);
-        else start_difference = std::max(start_difference, error);
+        if (k >= start_up)
+            difference = std::max(difference, error);
+        else
+            start_difference = std::max(start_difference, error);
     }
-    MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", rule " << static_cast<int>(rule) << ", law " << static_cast<int>(law) << ", tail tolerance "
-                    << tail_tolerance << ": windows " << fir.y_window.window_s << " s (" << fir.k_y.size() << " taps), "
-                    << fir.u_window.window_s << " s (" << fir.k_u.size() << "), dropped " << fir.y_window.dropped_tail
-                    << ", " << fir.u_window.dropped_tail << "; max |R| " << largest << ", max |R_fir - R| "
-                    << difference << " after the start-up (bound " << bound << "), " << start_difference << " before");
+    MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", rule " << static_cast<int>(rule) << ", law " << static_cast<int>(law)
+                    << ", tail tolerance " << tail_tolerance << ": windows " << fir.y_window.window_s << " s ("
+                    << fir.k_y.size() << " taps), " << fir.u_window.window_s << " s (" << fir.k_u.size()
+                    << "), dropped " << fir.y_window.dropped_tail << ", " << fir.u_window.dropped_tail << "; max |R| "
+                    << largest << ", max |R_fir - R| " << difference << " after the start-up (bound " << bound << "), "
+                    << start_difference << " before");
     CHECK(largest > 0.5);
     CHECK(difference <= bound);
     CHECK(start_difference <= bound);
@@ -271,7 +279,8 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         // A tight tolerance keeps more, never less than the bulk, and at most the horizon.
         FirOptions tight;
         tight.tail_tolerance = 1e-8;
-        const OutletFir longer = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, tight);
+        const OutletFir longer =
+            pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, tight);
         CHECK(longer.k_y.size() > fir.k_y.size());
         CHECK(longer.k_y.size() <= bounds.y_max);
         CHECK(longer.k_u.size() >= fir.k_u.size());
@@ -281,7 +290,8 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         // Dropped: the tail beyond the cut, recomputed from the uncut response.
         FirOptions uncut;
         uncut.tail_tolerance = 0.0;
-        const OutletFir full = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, uncut);
+        const OutletFir full =
+            pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, uncut);
         REQUIRE(full.k_y.size() >= fir.k_y.size());
         double dropped = 0.0;
         for (std::size_t l = fir.k_y.size(); l < full.k_y.size(); ++l) dropped += std::abs(full.k_y[l]);
@@ -295,10 +305,12 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         // k_u[0]: the hold law's weight of U_k, half of its weight at t_{k+1}^- (trapezoid:
         // T J(0,0)/2 at lag 0 and T J(T/D1, 0) at lag 1, on the mean of U_k and U_{k-1}).
         const double t = 1.0 / kGrid;
-        CHECK(fir.k_u[0] == doctest::Approx(0.5 * (0.5 * t * s.solution.j0(0.0) + 0.5 * t * s.solution.j0(t / d1))).epsilon(1e-12));
+        CHECK(fir.k_u[0] ==
+              doctest::Approx(0.5 * (0.5 * t * s.solution.j0(0.0) + 0.5 * t * s.solution.j0(t / d1))).epsilon(1e-12));
         FirOptions firmware;
         firmware.observer.law = OutletLawSampling::firmware;
-        const OutletFir at_samples = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::trapezoid, firmware);
+        const OutletFir at_samples =
+            pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::trapezoid, firmware);
         CHECK(at_samples.k_u[0] == doctest::Approx(0.5 * t * s.solution.j0(0.0)).epsilon(1e-12));
     }
 }
@@ -324,15 +336,20 @@ TEST_CASE("outlet FIR: the library observer's advance() matches the explicit obs
 
 TEST_CASE("outlet FIR: refused grids and delays") {
     const Setup s = setup(1.0, 2.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.03, pide::Quadrature::trapezoid), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.0, pide::Quadrature::trapezoid), std::invalid_argument);
+    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.03, pide::Quadrature::trapezoid),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.0, pide::Quadrature::trapezoid),
+                    std::invalid_argument);
     const Setup off = setup(1.005, 2.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(off.solution, off.gain, 0.02, pide::Quadrature::trapezoid), std::invalid_argument);
+    CHECK_THROWS_AS(pide::kernels::outlet_fir(off.solution, off.gain, 0.02, pide::Quadrature::trapezoid),
+                    std::invalid_argument);
     const Setup other = setup(2.0, 1.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, other.gain, 0.02, pide::Quadrature::trapezoid), std::invalid_argument);
+    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, other.gain, 0.02, pide::Quadrature::trapezoid),
+                    std::invalid_argument);
     FirOptions negative;
     negative.tail_tolerance = -1.0;
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.02, pide::Quadrature::trapezoid, negative), std::invalid_argument);
+    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.02, pide::Quadrature::trapezoid, negative),
+                    std::invalid_argument);
 }
 
 // The same observer and law in the outlet coordinates z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
@@ -354,7 +371,8 @@ TEST_CASE("outlet FIR: the jump-corrected filter against the (y, U) filter on th
         FirOptions means = exact;
         means.observer.law_on_outlet_means = true;
         const OutletFir by_y = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, raw);
-        const OutletFir by_z_exact = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, exact);
+        const OutletFir by_z_exact =
+            pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, exact);
         const OutletFir by_z = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, means);
         REQUIRE(by_y.outlet_jump_lag == 0);
         const std::size_t m = by_z.outlet_jump_lag;
@@ -368,14 +386,17 @@ TEST_CASE("outlet FIR: the jump-corrected filter against the (y, U) filter on th
         const std::size_t steps = 2 * (by_y.k_y.size() + by_y.k_u.size());
         std::vector<double> y(steps), u(steps), z(steps);
         auto at = [](const std::vector<double>& v, long k) { return k >= 0 ? v[static_cast<std::size_t>(k)] : 0.0; };
-        auto outlet_jump = [&](long k) { return at(u, k - static_cast<long>(m)) - at(u, k - static_cast<long>(m) - 1); };
+        auto outlet_jump = [&](long k) {
+            return at(u, k - static_cast<long>(m)) - at(u, k - static_cast<long>(m) - 1);
+        };
         for (std::size_t k = 0; k < steps; ++k) {
             y[k] = uniform(engine);
             u[k] = uniform(engine);
             z[k] = y[k] - 0.5 * outlet_jump(static_cast<long>(k));
             // The filter's own z of the sample, from U_{k-l} at input[l].
             std::vector<double> input(m + 2, 0.0);
-            for (std::size_t l = 1; l < input.size(); ++l) input[l] = at(u, static_cast<long>(k) - static_cast<long>(l));
+            for (std::size_t l = 1; l < input.size(); ++l)
+                input[l] = at(u, static_cast<long>(k) - static_cast<long>(l));
             CHECK(by_z.outlet_coordinate(y[k], input.data()) == z[k]);
         }
         double exact_difference = 0.0, means_difference = 0.0, largest = 0.0, largest_term = 0.0;

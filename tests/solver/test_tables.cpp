@@ -33,7 +33,8 @@ TEST_CASE("solver: sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) wher
         CAPTURE(setting.input_delay_s);
         CAPTURE(setting.state_delay_s);
         CAPTURE(setting.period_s);
-        const auto solution = pide::kernels::solve(solver_test::wavy_plant(setting.input_delay_s, setting.state_delay_s), 80);
+        const auto solution =
+            pide::kernels::solve(solver_test::wavy_plant(setting.input_delay_s, setting.state_delay_s), 80);
         const pide::kernels::ControllerTables tables =
             pide::kernels::sample_tables(solution, setting.period_s, setting.sensors, setting.factor);
 
@@ -83,9 +84,12 @@ TEST_CASE("solver: tables sampled off the solver's nodes keep the accuracy the R
     const auto tables = pide::kernels::sample_tables(automatic.solution, 0.001, 101, 10);
     const auto reference = pide::kernels::sample_tables(fine, 0.001, 101, 10);
     double worst = 0.0;
-    for (std::size_t i = 0; i < tables.j1.size(); ++i) worst = std::max(worst, std::abs(tables.j1[i] - reference.j1[i]));
-    for (std::size_t i = 0; i < tables.g1.size(); ++i) worst = std::max(worst, std::abs(tables.g1[i] - reference.g1[i]));
-    for (std::size_t i = 0; i < tables.j0.size(); ++i) worst = std::max(worst, std::abs(tables.j0[i] - reference.j0[i]));
+    for (std::size_t i = 0; i < tables.j1.size(); ++i)
+        worst = std::max(worst, std::abs(tables.j1[i] - reference.j1[i]));
+    for (std::size_t i = 0; i < tables.g1.size(); ++i)
+        worst = std::max(worst, std::abs(tables.g1[i] - reference.g1[i]));
+    for (std::size_t i = 0; i < tables.j0.size(); ++i)
+        worst = std::max(worst, std::abs(tables.j0[i] - reference.j0[i]));
     const double estimate = automatic.error_estimate * automatic.max_abs;
     CAPTURE(worst);
     CAPTURE(estimate);

@@ -69,8 +69,10 @@ inline ChildRun run_child(const std::vector<std::string>& argv, long long kill_a
     std::vector<std::string> environment;
     std::string asan_options = "ASAN_OPTIONS=detect_leaks=0";
     for (char** entry = environ; *entry != nullptr; ++entry) {
-        if (std::strncmp(*entry, "ASAN_OPTIONS=", 13) == 0) asan_options = std::string(*entry) + ":detect_leaks=0";
-        else if (std::strncmp(*entry, "PIDE_TEST_KILL_", 15) != 0) environment.emplace_back(*entry);
+        if (std::strncmp(*entry, "ASAN_OPTIONS=", 13) == 0)
+            asan_options = std::string(*entry) + ":detect_leaks=0";
+        else if (std::strncmp(*entry, "PIDE_TEST_KILL_", 15) != 0)
+            environment.emplace_back(*entry);
     }
     // The sanitize preset runs these hundreds of children: the leak check at exit (which
     // stops the process's threads to scan it) would dominate them; the same code paths are
@@ -92,12 +94,12 @@ inline ChildRun run_child(const std::vector<std::string>& argv, long long kill_a
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     pid_t pid = 0;
-    const int spawned = ::posix_spawn(&pid, args[0].c_str(), &actions, nullptr, arg_pointers.data(), env_pointers.data());
+    const int spawned =
+        ::posix_spawn(&pid, args[0].c_str(), &actions, nullptr, arg_pointers.data(), env_pointers.data());
     posix_spawn_file_actions_destroy(&actions);
     REQUIRE_MESSAGE(spawned == 0, "cannot start " << args[0] << ": " << std::strerror(spawned));
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     ChildRun run;
     run.signalled = WIFSIGNALED(status);
     run.signal = run.signalled ? WTERMSIG(status) : 0;
@@ -153,8 +155,10 @@ inline void restore(const fs::path& dir, const Snapshot& contents) {
 inline std::string difference(const Snapshot& got, const Snapshot& want) {
     std::string text;
     for (const auto& [name, bytes] : got)
-        if (!want.count(name)) text += " +" + name;
-        else if (want.at(name) != bytes) text += " ~" + name;
+        if (!want.count(name))
+            text += " +" + name;
+        else if (want.at(name) != bytes)
+            text += " ~" + name;
     for (const auto& [name, bytes] : want)
         if (!got.count(name)) text += " -" + name;
     return text.empty() ? " (none)" : text;
@@ -162,12 +166,12 @@ inline std::string difference(const Snapshot& got, const Snapshot& want) {
 
 struct Scenario {
     std::string name;
-    fs::path work;                                   ///< the folder the outputs are in
+    fs::path work;                                  ///< the folder the outputs are in
     std::vector<std::vector<std::string>> earlier;  ///< the runs that make the earlier set
-    std::vector<std::string> run;                    ///< the run that is killed
-    int run_exit = 0;                                ///< its exit code when not killed
-    std::vector<std::string> repair;                 ///< the tool's --repair for these outputs
-    fs::path journal;                                ///< where the run's journal is
+    std::vector<std::string> run;                   ///< the run that is killed
+    int run_exit = 0;                               ///< its exit code when not killed
+    std::vector<std::string> repair;                ///< the tool's --repair for these outputs
+    fs::path journal;                               ///< where the run's journal is
 };
 
 struct Tally {
@@ -179,8 +183,9 @@ struct Tally {
 
 inline void run_to_end(const std::vector<std::string>& argv, int expected_exit, const fs::path& log) {
     const ChildRun run = run_child(argv, 0, "KILL", log);
-    REQUIRE_MESSAGE((!run.signalled && run.exit_code == expected_exit),
-                    argv[0] << " exited " << run.exit_code << " (signal " << run.signal << "):\n" << run.output);
+    REQUIRE_MESSAGE((!run.signalled && run.exit_code == expected_exit), argv[0] << " exited " << run.exit_code
+                                                                                << " (signal " << run.signal << "):\n"
+                                                                                << run.output);
 }
 
 /// The two sets of a scenario, made from a fresh work folder.
@@ -238,7 +243,8 @@ inline Tally walk_kill_points(const Scenario& scenario) {
         }
         restore(scenario.work, after_kill);
         const ChildRun again = run_child(scenario.run, 0, "KILL", log);
-        CHECK_MESSAGE((!again.signalled && again.exit_code == scenario.run_exit), scenario.name << ": " << again.output);
+        CHECK_MESSAGE((!again.signalled && again.exit_code == scenario.run_exit),
+                      scenario.name << ": " << again.output);
         check_set(scenario, at + ", run again", tally.fresh, tally);
     }
     return tally;

@@ -97,9 +97,12 @@ std::string strip_tags(std::string_view inner) {
     std::string text;
     bool in_tag = false;
     for (const char ch : inner) {
-        if (ch == '<') in_tag = true;
-        else if (ch == '>') in_tag = false;
-        else if (!in_tag) text += ch;
+        if (ch == '<')
+            in_tag = true;
+        else if (ch == '>')
+            in_tag = false;
+        else if (!in_tag)
+            text += ch;
     }
     return text;
 }
@@ -125,7 +128,8 @@ std::vector<XmlElement> find_elements(std::string_view doc, std::string_view nam
             const auto quote = tag.find('"', eq);
             const auto quote_end = quote == std::string_view::npos ? quote : tag.find('"', quote + 1);
             if (quote_end == std::string_view::npos) break;
-            element.attributes[std::string(tag.substr(i, eq - i))] = std::string(tag.substr(quote + 1, quote_end - quote - 1));
+            element.attributes[std::string(tag.substr(i, eq - i))] =
+                std::string(tag.substr(quote + 1, quote_end - quote - 1));
             i = quote_end + 1;
         }
         if (!self_closing) {
@@ -136,7 +140,8 @@ std::vector<XmlElement> find_elements(std::string_view doc, std::string_view nam
                 const auto next_open = doc.find(open, scan);
                 const auto next_close = doc.find(close, scan);
                 if (next_close == std::string_view::npos) break;
-                if (next_open != std::string_view::npos && next_open < next_close && is_tag_start(doc, next_open, name)) {
+                if (next_open != std::string_view::npos && next_open < next_close &&
+                    is_tag_start(doc, next_open, name)) {
                     const auto open_end = doc.find('>', next_open);
                     if (open_end != std::string_view::npos && doc[open_end - 1] != '/') ++depth;
                     scan = next_open + 1;

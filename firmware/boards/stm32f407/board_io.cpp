@@ -40,16 +40,13 @@ constexpr std::uint32_t kSystemClockPll = 2u, kSystemClockMask = 3u;
 
 void clock_init() {
     reg(kFlashAccessControl) = kFlashFiveWaitStates | kFlashPrefetch | kFlashCaches;
-    while ((reg(kFlashAccessControl) & 7u) != kFlashFiveWaitStates) {
-    }
+    while ((reg(kFlashAccessControl) & 7u) != kFlashFiveWaitStates) {}
     reg(kRccConfig) = kApb1Over4 | kApb2Over2;  // AHB /1, APB1 /4, APB2 /2, system clock still HSI
     reg(kRccPllConfig) = kPllConfig;
     reg(kRccControl) = reg(kRccControl) | kPllOn;
-    while ((reg(kRccControl) & kPllReady) == 0u) {
-    }
+    while ((reg(kRccControl) & kPllReady) == 0u) {}
     reg(kRccConfig) = (reg(kRccConfig) & ~kSystemClockMask) | kSystemClockPll;
-    while (((reg(kRccConfig) >> 2) & kSystemClockMask) != kSystemClockPll) {
-    }
+    while (((reg(kRccConfig) >> 2) & kSystemClockMask) != kSystemClockPll) {}
 }
 
 void actuator_init() {

@@ -23,8 +23,8 @@
 namespace {
 using Gains = PIDE_EXAMPLE_NAMESPACE::Gains;
 using Controller = pide::Controller<Gains, float>;
-Controller g_controller;                                // .bss: histories and state
-std::array<float, Gains::sensor_count> g_samples{};     // u(y_j, t_k); the last is u(1, t_k)
+Controller g_controller;                             // .bss: histories and state
+std::array<float, Gains::sensor_count> g_samples{};  // u(y_j, t_k); the last is u(1, t_k)
 
 // SysTick counts core clock cycles with a 24-bit reload: T must be a whole
 // number of cycles (the gains assume T exactly) and fit the counter.

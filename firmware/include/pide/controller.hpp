@@ -89,8 +89,8 @@ template <class Gains, class Scalar, std::size_t N>
 constexpr std::array<Scalar, N> outlet_coefficients_of() {
     std::array<Scalar, N> out{};
     if constexpr (header_usable<Gains>())
-        build_outlet_coefficients(law_shape(header_settings<Gains>()), Gains::g1.data(), Gains::j1.data(),
-                                  out.data(), Gains::outlet_correction.data());
+        build_outlet_coefficients(law_shape(header_settings<Gains>()), Gains::g1.data(), Gains::j1.data(), out.data(),
+                                  Gains::outlet_correction.data());
     return out;
 }
 
@@ -150,8 +150,8 @@ public:
     /// Words the rings store (histories plus three mirrors), and multiply-adds per step
     /// (each ring's taps rounded up to whole blocks of 8).
     static constexpr std::size_t kHistoryStorageWords =
-        ring_storage_words(kSpatialTapCount) + ring_storage_words(kOutletTapCount) + ring_storage_words(kInputTapCount) +
-        (kJumpSlots > 0 ? ring_storage_words(kJumpSlots) : 0);
+        ring_storage_words(kSpatialTapCount) + ring_storage_words(kOutletTapCount) +
+        ring_storage_words(kInputTapCount) + (kJumpSlots > 0 ? ring_storage_words(kJumpSlots) : 0);
     static constexpr std::size_t kMultiplyAddCount = ring_coefficient_words(kSpatialTapCount) +
                                                      ring_coefficient_words(kOutletTapCount) +
                                                      ring_coefficient_words(kInputTapCount);
@@ -164,8 +164,9 @@ public:
         detail::input_coefficients_of<Gains, Scalar, ring_coefficient_words(kInputTapCount)>();
     static constexpr Scalar kImplicitGain = static_cast<Scalar>(1.0 / detail::implicit_factor_of<Gains>());
     /// The jump correction's weights (hold_midpoint; one placeholder entry without it).
-    static constexpr std::size_t kJumpCoefficientWords =
-        kShape.jump_correction_length() > 0 ? kShape.jump_correction_length() : 1;
+    static constexpr std::size_t kJumpCoefficientWords = kShape.jump_correction_length() > 0
+                                                             ? kShape.jump_correction_length()
+                                                             : 1;
     static constexpr std::array<Scalar, kJumpCoefficientWords> kJumpCoefficients =
         detail::jump_coefficients_of<Gains, Scalar, kJumpCoefficientWords>();
     static constexpr OutputStage<Scalar> kOutputStage = make_output_stage<Scalar>(kSettings);
@@ -179,9 +180,9 @@ public:
                                                   kOutletTapCount)
                          : EncodedHistoryCounts{};
     static constexpr EncodedHistoryCounts kInputSumCounts =
-        kExponentialSums ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(),
-                                                  kInputTapCount)
-                         : EncodedHistoryCounts{};
+        kExponentialSums
+            ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(), kInputTapCount)
+            : EncodedHistoryCounts{};
     static constexpr auto kOutletSumTables =
         compile_history_sums<Scalar, kOutletSumCounts.segments, kOutletSumCounts.real_modes,
                              kOutletSumCounts.pair_modes, kOutletSumCounts.direct>(
@@ -222,8 +223,9 @@ public:
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
         if constexpr (kExponentialSums) {
-            LawTables<Scalar> t = make_law_tables<Scalar>(kShape, kSpatialCoefficients.data(), nullptr, nullptr,
-                                                          kImplicitGain, kOutputStage, make_sample_range<Scalar>(kSettings));
+            LawTables<Scalar> t =
+                make_law_tables<Scalar>(kShape, kSpatialCoefficients.data(), nullptr, nullptr, kImplicitGain,
+                                        kOutputStage, make_sample_range<Scalar>(kSettings));
             t.jump_coefficients = kJumpCoefficients.data();
             t.outlet_sums = &kOutletSums;
             t.input_sums = &kInputSums;
@@ -236,11 +238,12 @@ public:
             return t;
         }
     }
+
 private:
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
-                                  kJumpSlots > 0 ? jump_history_.data() : nullptr, outlet_sum_state_.buffers(),
-                                  input_sum_state_.buffers()};
+        return LawBuffers<Scalar>{sensor_history_.data(),      outlet_history_.data(),
+                                  input_history_.data(),       kJumpSlots > 0 ? jump_history_.data() : nullptr,
+                                  outlet_sum_state_.buffers(), input_sum_state_.buffers()};
     }
 
     std::array<Scalar, ring_storage_words(kSpatialTapCount)> sensor_history_{};

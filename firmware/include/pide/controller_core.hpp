@@ -80,7 +80,7 @@ struct OutputStage {
 };
 
 template <class Scalar>
-struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entries
+struct LawTables {                                 // coefficient tables hold ring_coefficient_words(taps) entries
     const Scalar* spatial_coefficients = nullptr;  ///< [ceil8(sensor_row_count * sensor_row_width)], lag-major
     std::size_t sensor_row_width = 0;              ///< M-1 sensors per row
     std::size_t sensor_row_count = 0;              ///< L_s >= 1 rows (lags 0..L_s-1)
@@ -91,15 +91,15 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
     Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
     std::size_t outlet_jump_lag = 0;               ///< M > 0: the outlet ring holds y - (U_{k-M} - U_{k-M-1})/2
     // hold_midpoint (jump_history.hpp): samples corrected by the half jumps of the jump ring
-    std::size_t inlet_lag = 0;           ///< N: input lag entering the plant (lags N, N+1 give the half jump)
-    std::size_t jump_stride = 0;         ///< q: jump-ring lags from one sensor to the next
-    std::size_t jump_slots = 0;          ///< J > 0: the jump ring is used (0: it is not)
-    std::size_t jump_end_lag = 0;        ///< (1 + D2)/T: jump lag of the outlet sample at lag D2/T
+    std::size_t inlet_lag = 0;     ///< N: input lag entering the plant (lags N, N+1 give the half jump)
+    std::size_t jump_stride = 0;   ///< q: jump-ring lags from one sensor to the next
+    std::size_t jump_slots = 0;    ///< J > 0: the jump ring is used (0: it is not)
+    std::size_t jump_end_lag = 0;  ///< (1 + D2)/T: jump lag of the outlet sample at lag D2/T
     /// [jump_slots - jump_end_lag] weights of the half jumps at jump lags jump_end_lag + m
     /// (the header's jump_correction: one-sided outlet values at the windows' ends)
     const Scalar* jump_coefficients = nullptr;
     OutputStage<Scalar> output{};
-    SampleRange<Scalar> sample_range{};            ///< read by step<true> only
+    SampleRange<Scalar> sample_range{};  ///< read by step<true> only
     /// history_sums = exponential: the outlet and input sums by exponential_history.hpp
     /// instead of the dot products (their coefficient tables are then not read).
     const ExponentialTables<Scalar>* outlet_sums = nullptr;
@@ -107,11 +107,11 @@ struct LawTables {  // coefficient tables hold ring_coefficient_words(taps) entr
 };
 
 template <class Scalar>
-struct LawBuffers {  // each ring holds ring_storage_words(taps) words
-    Scalar* sensor_history = nullptr;  ///< [sensor_row_count * sensor_row_width + 7]
-    Scalar* outlet_history = nullptr;  ///< [outlet_tap_count + 7]
-    Scalar* input_history = nullptr;   ///< [input_tap_count + 7]
-    Scalar* jump_history = nullptr;    ///< [jump_slots + 7], or none
+struct LawBuffers {                            // each ring holds ring_storage_words(taps) words
+    Scalar* sensor_history = nullptr;          ///< [sensor_row_count * sensor_row_width + 7]
+    Scalar* outlet_history = nullptr;          ///< [outlet_tap_count + 7]
+    Scalar* input_history = nullptr;           ///< [input_tap_count + 7]
+    Scalar* jump_history = nullptr;            ///< [jump_slots + 7], or none
     ExponentialBuffers<Scalar> outlet_sums{};  ///< with LawTables::outlet_sums
     ExponentialBuffers<Scalar> input_sums{};   ///< with LawTables::input_sums
 };
@@ -144,9 +144,15 @@ constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar*
                                             const Scalar* input, Scalar implicit_gain,
                                             const OutputStage<Scalar>& output, const SampleRange<Scalar>& range,
                                             std::size_t outlet_jump_lag = 0) {
-    LawTables<Scalar> t{spatial,         shape.spatial.row_width,  shape.spatial.history_rows,
-                        outlet,          shape.outlet_tap_count(), input,
-                        shape.input_tap_count(), implicit_gain,    outlet_jump_lag};
+    LawTables<Scalar> t{spatial,
+                        shape.spatial.row_width,
+                        shape.spatial.history_rows,
+                        outlet,
+                        shape.outlet_tap_count(),
+                        input,
+                        shape.input_tap_count(),
+                        implicit_gain,
+                        outlet_jump_lag};
     t.output = output;
     t.sample_range = range;
     if (shape.jump_slots > 0) {
@@ -163,7 +169,8 @@ template <class Scalar>
 class ControllerCore {
 public:
     void reset(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
-        for (std::size_t i = 0; i < ring_storage_words(t.sensor_row_count * t.sensor_row_width); ++i) b.sensor_history[i] = Scalar(0);
+        for (std::size_t i = 0; i < ring_storage_words(t.sensor_row_count * t.sensor_row_width); ++i)
+            b.sensor_history[i] = Scalar(0);
         for (std::size_t i = 0; i < ring_storage_words(t.outlet_tap_count); ++i) b.outlet_history[i] = Scalar(0);
         for (std::size_t i = 0; i < ring_storage_words(t.input_tap_count); ++i) b.input_history[i] = Scalar(0);
         if (t.jump_slots > 0)
@@ -199,7 +206,8 @@ public:
                  OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
         const bool held = past == PastInput::held;
         const auto past_half_jump = [&](std::size_t newer_lag) {
-            return held ? half_difference(finite_or_zero(input_at_lag(newer_lag)), finite_or_zero(input_at_lag(newer_lag + 1)))
+            return held ? half_difference(finite_or_zero(input_at_lag(newer_lag)),
+                                          finite_or_zero(input_at_lag(newer_lag + 1)))
                         : Scalar(0);
         };
         input_head_ = 0;
@@ -223,7 +231,8 @@ public:
             b.outlet_history[l - 1] = m == 0 ? y : jump_corrected(y, past_half_jump(l + m));
         }
         ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
-        if (t.outlet_sums != nullptr) exponential_prime(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.outlet_sums != nullptr)
+            exponential_prime(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
         if (t.input_sums != nullptr) {
             exponential_prime(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
             input_sum_ = exponential_sum(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
@@ -233,15 +242,15 @@ public:
         // Jump lag l (after the first step's push) at slot l-1: h = (U(lag l + N) - U(lag l + N + 1))/2.
         jump_head_ = 0;
         const std::size_t n = t.inlet_lag;
-        for (std::size_t l = 1; l < t.jump_slots; ++l)
-            b.jump_history[l - 1] = past_half_jump(l + n);
+        for (std::size_t l = 1; l < t.jump_slots; ++l) b.jump_history[l - 1] = past_half_jump(l + n);
         ring_refresh_mirror(b.jump_history, t.jump_slots);
         inlet_previous_ = finite_or_zero(input_at_lag(n + 1));
     }
 
     /// kCheckRange: samples outside t.sample_range are bad too (the header's sensor_range).
     template <bool kCheckRange = false>
-    PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b, const Scalar* samples) noexcept {
+    PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b,
+                                   const Scalar* samples) noexcept {
         StepStatus& st = status_;
         std::uint32_t flags = kStatusOk;
 
@@ -253,9 +262,9 @@ public:
         Scalar outlet_half_jump_now = Scalar(0);
         if (t.jump_slots > 0) {
             push_inlet_jump(t, b);
-            bad_sensors = copy_jump_corrected<kCheckRange>(samples, previous_row, row, width, b.jump_history, jump_head_,
-                                                           t.jump_slots, t.jump_stride, t.sample_range.lo,
-                                                           t.sample_range.hi);
+            bad_sensors =
+                copy_jump_corrected<kCheckRange>(samples, previous_row, row, width, b.jump_history, jump_head_,
+                                                 t.jump_slots, t.jump_stride, t.sample_range.lo, t.sample_range.hi);
             outlet_half_jump_now = b.jump_history[jump_slot(jump_head_, width * t.jump_stride, t.jump_slots)];
         } else if constexpr (kCheckRange) {
             bad_sensors = copy_in_range(samples, previous_row, row, width, t.sample_range.lo, t.sample_range.hi);
@@ -301,7 +310,8 @@ public:
 
         const OutputStage<Scalar>& o = t.output;
         const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
-                                          (is_nan_bit(command) ^ 1u) & out_of_range(command, o.command_lo, o.command_hi);
+                                          (is_nan_bit(command) ^ 1u) &
+                                          out_of_range(command, o.command_lo, o.command_hi);
         flags |= command_out * kCommandOutOfRange;
         std::uint32_t clipped = 0;
         Scalar applied = clamp_select(o.hold_gain * applied_ + o.filter_gain * command, o.saturation_lo,
@@ -386,8 +396,8 @@ private:
     std::size_t jump_head_ = 0;
     Scalar inlet_previous_ = Scalar(0);  ///< U_{k-1-N}: input lag N of the previous step (hold_midpoint)
     Scalar applied_ = Scalar(0);
-    Scalar last_outlet_ = Scalar(0);  ///< the last good outlet sample y
-    Scalar input_sum_ = Scalar(0);    ///< exponential input sum over the ring as it is (next step's)
+    Scalar last_outlet_ = Scalar(0);    ///< the last good outlet sample y
+    Scalar input_sum_ = Scalar(0);      ///< exponential input sum over the ring as it is (next step's)
     std::size_t continuous_steps_ = 0;  ///< steps whose newest half jump lies in a continuous past
     bool primed_ = false;
     StepStatus status_{};

@@ -30,10 +30,10 @@ struct DelayQuadrature {
     Quadrature rule = Quadrature::simpson_alt;
     layout::DelayGrid grid{};
     bool has_end_node = false;
-    std::size_t history_length = 0;      ///< history samples the integral reads (lags 0..L-1)
-    std::size_t end_first_node = 0;      ///< first whole node of the end interpolant
-    std::size_t interp_first_lag = 0;    ///< first history lag interpolated at lag D
-    std::size_t interp_count = 0;        ///< 0, 2 or 4
+    std::size_t history_length = 0;    ///< history samples the integral reads (lags 0..L-1)
+    std::size_t end_first_node = 0;    ///< first whole node of the end interpolant
+    std::size_t interp_first_lag = 0;  ///< first history lag interpolated at lag D
+    std::size_t interp_count = 0;      ///< 0, 2 or 4
     double interp_weight[4] = {0.0, 0.0, 0.0, 0.0};
 };
 
@@ -81,14 +81,14 @@ constexpr double delay_node_weight(const DelayQuadrature& q, std::size_t m) {
 
 /// Coefficient c_l of history lag l (see the header comment); table has node_count entries.
 template <class Scalar>
-constexpr double delay_coefficient(const DelayQuadrature& q, double period_s, double scale,
-                                   const Scalar* table, std::size_t lag) {
+constexpr double delay_coefficient(const DelayQuadrature& q, double period_s, double scale, const Scalar* table,
+                                   std::size_t lag) {
     const std::size_t n = q.grid.whole_lags;
     double c = 0.0;
     if (lag <= n) c += delay_node_weight(q, lag) * static_cast<double>(table[lag]);
     if (q.has_end_node && lag >= q.interp_first_lag && lag < q.interp_first_lag + q.interp_count) {
-        c += delay_node_weight(q, n + 1) * static_cast<double>(table[n + 1]) *
-             q.interp_weight[lag - q.interp_first_lag];
+        c +=
+            delay_node_weight(q, n + 1) * static_cast<double>(table[n + 1]) * q.interp_weight[lag - q.interp_first_lag];
     }
     return c * period_s * scale;
 }

@@ -32,8 +32,7 @@ inline constexpr std::size_t kDotBlock = 8;
 
 template <class Scalar>
 struct DotLanes {
-    Scalar lane[kDotBlock] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0),
-                              Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+    Scalar lane[kDotBlock] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
 };
 
 template <class Scalar>
@@ -59,9 +58,10 @@ inline void accumulate_two_runs(DotLanes<Scalar>& acc, const Scalar* a, const Sc
     !defined(PIDE_PORTABLE_DOT)
 #define PIDE_DOT_BLOCKS_IN_ASM 1
 // One block: 8 coefficients from a, 8 samples from `samples`, 8 vfma into lanes 0-3; loops to `label`.
-#define PIDE_DOT_BLOCK_ASM(samples, count, label)   \
+#define PIDE_DOT_BLOCK_ASM(samples, count, label) \
     "vldmia %[a]!, {s8-s15}\n\t"                  \
-    "vldmia %[" samples "]!, {s16-s23}\n\t"       \
+    "vldmia %[" samples                           \
+    "]!, {s16-s23}\n\t"                           \
     "vfma.f32 %[s0], s8, s16\n\t"                 \
     "vfma.f32 %[s1], s9, s17\n\t"                 \
     "vfma.f32 %[s2], s10, s18\n\t"                \
@@ -70,11 +70,12 @@ inline void accumulate_two_runs(DotLanes<Scalar>& acc, const Scalar* a, const Sc
     "vfma.f32 %[s1], s13, s21\n\t"                \
     "vfma.f32 %[s2], s14, s22\n\t"                \
     "vfma.f32 %[s3], s15, s23\n\t"                \
-    "subs %[" count "], %[" count "], #1\n\t"     \
+    "subs %[" count "], %[" count                 \
+    "], #1\n\t"                                   \
     "bne " label "\n\t"
-#define PIDE_DOT_LANES_ASM                                                                                   \
+#define PIDE_DOT_LANES_ASM \
     [s0] "+t"(acc.lane[0]), [s1] "+t"(acc.lane[1]), [s2] "+t"(acc.lane[2]), [s3] "+t"(acc.lane[3])
-#define PIDE_DOT_CLOBBERS_ASM                                                                                \
+#define PIDE_DOT_CLOBBERS_ASM                                                                                     \
     "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", \
         "cc", "memory"
 

@@ -93,8 +93,8 @@ struct ExponentialTables {
 /// The mutable part (RAM).
 template <class Scalar>
 struct ExponentialBuffers {
-    Scalar* modes = nullptr;           ///< exponential_state_words(segments) words
-    std::uint32_t* phases = nullptr;   ///< 2 * segment_count words
+    Scalar* modes = nullptr;          ///< exponential_state_words(segments) words
+    std::uint32_t* phases = nullptr;  ///< 2 * segment_count words
 };
 
 constexpr std::size_t exponential_state_words(const ExponentialSegment* segments, std::size_t count) {
@@ -148,9 +148,10 @@ constexpr PairMode<Scalar> make_pair_mode(ComplexValue<double> z, ComplexValue<d
 /// The constants of a real pole z with residue a (lag lo + m: a z^m).
 template <class Scalar>
 constexpr RealMode<Scalar> make_real_mode(double z, double a, const ExponentialSegment& g) {
-    const PairMode<Scalar> c = make_pair_mode<Scalar>(ComplexValue<double>{z, 0.0}, ComplexValue<double>{0.5 * a, 0.0}, g);
-    return RealMode<Scalar>{c.z.re,           c.z_block.re, c.z_window.re,    c.z_lead.re,
-                            c.z_lead_block.re, c.residue.re, c.z_block_low.re};
+    const PairMode<Scalar> c =
+        make_pair_mode<Scalar>(ComplexValue<double>{z, 0.0}, ComplexValue<double>{0.5 * a, 0.0}, g);
+    return RealMode<Scalar>{c.z.re,       c.z_block.re,    c.z_window.re, c.z_lead.re, c.z_lead_block.re,
+                            c.residue.re, c.z_block_low.re};
 }
 
 namespace detail {
@@ -279,9 +280,8 @@ inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const Segmen
     Scalar* q = st + 2 * kModeHeadWords;
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
-    const ComplexValue<Scalar> partial{
-        fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
-        fused_multiply_add(m.z.re, kept.im, m.z.im * kept.re)};
+    const ComplexValue<Scalar> partial{fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
+                                       fused_multiply_add(m.z.re, kept.im, m.z.im * kept.re)};
     set_complex_at(q, s.slot, partial);
     set_complex_at(st, 1, partial);
     const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
@@ -333,8 +333,9 @@ constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, 
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, at += 2)
             *real++ = make_real_mode<Scalar>(static_cast<double>(words[at]), static_cast<double>(words[at + 1]), g);
         for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, at += 4)
-            *pair++ = make_pair_mode<Scalar>({static_cast<double>(words[at]), static_cast<double>(words[at + 1])},
-                                             {static_cast<double>(words[at + 2]), static_cast<double>(words[at + 3])}, g);
+            *pair++ =
+                make_pair_mode<Scalar>({static_cast<double>(words[at]), static_cast<double>(words[at + 1])},
+                                       {static_cast<double>(words[at + 2]), static_cast<double>(words[at + 3])}, g);
     }
     for (std::size_t d = 0; d < c.direct; ++d, ++at) {
         lags[d] = static_cast<std::uint32_t>(encoded_integer(words, at));

@@ -20,7 +20,7 @@ struct ExponentialSegment {
     std::uint32_t real_mode_count = 0;
     std::uint32_t pair_mode_count = 0;
 
-    constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }          ///< n
+    constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }            ///< n
     constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
     constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
     /// Words of RAM per real mode (a pair takes twice as many).

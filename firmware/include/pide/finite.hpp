@@ -139,8 +139,10 @@ template <class Scalar>
 inline Scalar clamp_select(Scalar x, Scalar lo, Scalar hi, std::uint32_t enabled, std::uint32_t& clipped) noexcept {
     const auto kx = detail::order_key(detail::bits_of(x));
     const std::uint32_t active = enabled & (is_nan_bit(x) ^ 1u);
-    const std::uint32_t below = active & static_cast<std::uint32_t>(detail::less_bit(kx, detail::order_key(detail::bits_of(lo))));
-    const std::uint32_t above = active & static_cast<std::uint32_t>(detail::less_bit(detail::order_key(detail::bits_of(hi)), kx));
+    const std::uint32_t below =
+        active & static_cast<std::uint32_t>(detail::less_bit(kx, detail::order_key(detail::bits_of(lo))));
+    const std::uint32_t above =
+        active & static_cast<std::uint32_t>(detail::less_bit(detail::order_key(detail::bits_of(hi)), kx));
     clipped = below | above;
     return select_fallback(above, select_fallback(below, x, lo), hi);
 }
@@ -202,8 +204,8 @@ inline Scalar in_range_or(Scalar x, Scalar lo, Scalar hi, Scalar fallback, std::
 
 /// copy_finite with [lo, hi] as the good range (NaN, inf and values outside it are bad).
 template <class Scalar>
-inline std::uint32_t copy_in_range(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
-                                   std::size_t n, Scalar lo, Scalar hi) noexcept {
+inline std::uint32_t copy_in_range(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out, std::size_t n,
+                                   Scalar lo, Scalar hi) noexcept {
     std::uint32_t bad_count = 0;
     PIDE_LOOP_INDEPENDENT
     for (std::size_t i = 0; i < n; ++i) {

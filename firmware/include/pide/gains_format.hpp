@@ -96,9 +96,7 @@ constexpr const char* history_sums_name(HistorySums h) {
 /// two FIR filters, docs/numerics.md section 7).
 enum class Feedback : std::uint8_t { state = 0, outlet = 1 };
 
-constexpr const char* feedback_name(Feedback feedback) {
-    return feedback == Feedback::outlet ? "outlet" : "state";
-}
+constexpr const char* feedback_name(Feedback feedback) { return feedback == Feedback::outlet ? "outlet" : "state"; }
 
 /// The header's scalar constants.
 struct GainsSettings {
@@ -114,7 +112,7 @@ struct GainsSettings {
     double saturation_hi = 0.0;
     std::size_t reconstruction_factor = 1;  ///< R
     bool source_correction = false;
-    bool hold_midpoint = false;  ///< state feedback: spatial and outlet terms on the state at t_k + T/2
+    bool hold_midpoint = false;         ///< state feedback: spatial and outlet terms on the state at t_k + T/2
     bool sensor_range_enabled = false;  ///< samples outside [sensor_range_lo, sensor_range_hi] are faults
     double sensor_range_lo = 0.0;
     double sensor_range_hi = 0.0;
@@ -123,14 +121,22 @@ struct GainsSettings {
     Feedback feedback = Feedback::state;
     std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
     std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
-    std::size_t outlet_jump_lag = 0;       ///< M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet; else 0)
+    std::size_t outlet_jump_lag = 0;  ///< M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet; else 0)
     HistorySums history_sums = HistorySums::direct;
     std::size_t outlet_history_words = 0;  ///< words of the encoded outlet history sums (exponential; else 0)
     std::size_t input_history_words = 0;   ///< words of the encoded input history sums (exponential; else 0)
 };
 
 enum class GainsTable : std::uint8_t {
-    j1, g1, j0, spatial_correction, outlet_correction, k_y, k_u, outlet_history_sums, input_history_sums,
+    j1,
+    g1,
+    j0,
+    spatial_correction,
+    outlet_correction,
+    k_y,
+    k_u,
+    outlet_history_sums,
+    input_history_sums,
     jump_correction
 };
 inline constexpr std::size_t kGainsTableCount = 10;
@@ -153,8 +159,7 @@ struct GainsTableSpec {
 
 /// The tables of a header, in the order the header defines them.
 inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
-    {GainsTable::j1, "j1", "spatial_node_count", "J(1, y_i), y_i = i/((M-1)R)", "(M-1)R + 1, or 0",
-     TableGroup::kernel},
+    {GainsTable::j1, "j1", "spatial_node_count", "J(1, y_i), y_i = i/((M-1)R)", "(M-1)R + 1, or 0", TableGroup::kernel},
     {GainsTable::g1, "g1", "outlet_lag_count", "G(1, 1 - lag_m/D2)", "lags 0, T, ... over D2, or 0",
      TableGroup::kernel},
     {GainsTable::j0, "j0", "input_lag_count", "J(lag_m/D1, 0)", "lags 0, T, ... over D1, or 0", TableGroup::kernel},
@@ -162,9 +167,10 @@ inline constexpr GainsTableSpec kGainsTables[kGainsTableCount] = {
      "added to the spatial coefficients [L_s][M-1] (source_correction.hpp, hold_midpoint.hpp)", "L_s (M-1), or 0",
      TableGroup::correction},
     {GainsTable::outlet_correction, "outlet_correction", "outlet_correction_count",
-     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy (or D2 + T), or 0", TableGroup::correction},
-    {GainsTable::k_y, "k_y", "outlet_filter_count", "k_y[l], the weight of y(t - l T) (outlet feedback)",
-     "L_y, or 0", TableGroup::filter},
+     "added to the outlet coefficients, lags 0, T, ...", "outlet lags over D2 + dy (or D2 + T), or 0",
+     TableGroup::correction},
+    {GainsTable::k_y, "k_y", "outlet_filter_count", "k_y[l], the weight of y(t - l T) (outlet feedback)", "L_y, or 0",
+     TableGroup::filter},
     {GainsTable::k_u, "k_u", "input_filter_count",
      "k_u[l], the weight of U(t - l T); k_u[0] is the implicit lag-0 term (outlet feedback)", "L_u, or 0",
      TableGroup::filter},
@@ -239,26 +245,26 @@ constexpr TableLengths table_lengths(const GainsSettings& s) {
 /// The rules of a header. check_gains() returns the first one broken.
 enum class GainsRule : std::uint8_t {
     ok,
-    format_version_mismatch,        ///< format_version != kGainsFormatVersion: regenerate the header
-    feedback_unknown,               ///< feedback is neither state nor outlet
-    sensor_count_invalid,           ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
-    outlet_settings_invalid,        ///< outlet feedback: reconstruction_factor 1, no source_correction or hold_midpoint
-    filter_length_invalid,          ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
-    outlet_jump_lag_invalid,        ///< outlet feedback: M = (1 + D1)/T and M + 1 <= L_u - 1; state feedback: 0
-    delay_or_period_not_positive,   ///< period_s, input_delay_s and state_delay_s must be finite and > 0
-    reconstruction_factor_zero,     ///< reconstruction_factor must be >= 1
+    format_version_mismatch,       ///< format_version != kGainsFormatVersion: regenerate the header
+    feedback_unknown,              ///< feedback is neither state nor outlet
+    sensor_count_invalid,          ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
+    outlet_settings_invalid,       ///< outlet feedback: reconstruction_factor 1, no source_correction or hold_midpoint
+    filter_length_invalid,         ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
+    outlet_jump_lag_invalid,       ///< outlet feedback: M = (1 + D1)/T and M + 1 <= L_u - 1; state feedback: 0
+    delay_or_period_not_positive,  ///< period_s, input_delay_s and state_delay_s must be finite and > 0
+    reconstruction_factor_zero,    ///< reconstruction_factor must be >= 1
     source_correction_without_reconstruction,  ///< source_correction needs reconstruction_factor > 1
-    hold_midpoint_off_grid,         ///< hold_midpoint needs D1 = N T, D2 = L T (L >= 2) and dy = R T
-    input_delay_has_no_lag,         ///< D1 below 1e-9 T: the input history has no past lag
-    output_filter_tau_negative,     ///< output_filter_tau_s must be finite and >= 0
-    saturation_lo_above_hi,         ///< saturation_lo must not exceed saturation_hi
-    sensor_range_invalid,           ///< sensor_range_lo < sensor_range_hi, both finite
-    command_limit_invalid,          ///< command_limit must be finite and > 0
-    declared_length_mismatch,       ///< a length constant differs from table_lengths(settings)
-    table_length_mismatch,          ///< a table's size differs from its length constant
-    table_value_not_finite,         ///< a table entry is NaN or infinite
-    implicit_factor_zero,           ///< 1 - c_0 == 0 (c_0 = w_0 T J(0,0)): U_k (1 - c_0) = ... has no solution
-    history_sums_invalid,           ///< history_sums unknown, or its tables do not decode for the rings
+    hold_midpoint_off_grid,                    ///< hold_midpoint needs D1 = N T, D2 = L T (L >= 2) and dy = R T
+    input_delay_has_no_lag,                    ///< D1 below 1e-9 T: the input history has no past lag
+    output_filter_tau_negative,                ///< output_filter_tau_s must be finite and >= 0
+    saturation_lo_above_hi,                    ///< saturation_lo must not exceed saturation_hi
+    sensor_range_invalid,                      ///< sensor_range_lo < sensor_range_hi, both finite
+    command_limit_invalid,                     ///< command_limit must be finite and > 0
+    declared_length_mismatch,                  ///< a length constant differs from table_lengths(settings)
+    table_length_mismatch,                     ///< a table's size differs from its length constant
+    table_value_not_finite,                    ///< a table entry is NaN or infinite
+    implicit_factor_zero,  ///< 1 - c_0 == 0 (c_0 = w_0 T J(0,0)): U_k (1 - c_0) = ... has no solution
+    history_sums_invalid,  ///< history_sums unknown, or its tables do not decode for the rings
 };
 
 /// The rule that check_gains() found broken, and the table it concerns (for the length and value rules).
@@ -369,16 +375,16 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
         return broken(GainsRule::outlet_jump_lag_invalid);
     if (s.source_correction && s.reconstruction_factor < 2)
         return broken(GainsRule::source_correction_without_reconstruction);
-    if (s.hold_midpoint && !hold_midpoint_fits(s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
-                                                s.state_delay_s))
+    if (s.hold_midpoint &&
+        !hold_midpoint_fits(s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s, s.state_delay_s))
         return broken(GainsRule::hold_midpoint_off_grid);
     if (law_shape(s).input_tap_count() < 1) return broken(GainsRule::input_delay_has_no_lag);
     if (!(s.output_filter_tau_s >= 0.0 && s.output_filter_tau_s <= std::numeric_limits<double>::max()))
         return broken(GainsRule::output_filter_tau_negative);
     if (s.saturation_enabled && !(s.saturation_lo <= s.saturation_hi)) return broken(GainsRule::saturation_lo_above_hi);
     constexpr double largest = std::numeric_limits<double>::max();
-    if (s.sensor_range_enabled && !(s.sensor_range_lo < s.sensor_range_hi && s.sensor_range_lo >= -largest &&
-                                    s.sensor_range_hi <= largest))
+    if (s.sensor_range_enabled &&
+        !(s.sensor_range_lo < s.sensor_range_hi && s.sensor_range_lo >= -largest && s.sensor_range_hi <= largest))
         return broken(GainsRule::sensor_range_invalid);
     if (s.command_limit_enabled && !detail::finite_positive(s.command_limit))
         return broken(GainsRule::command_limit_invalid);
@@ -399,7 +405,8 @@ constexpr GainsCheck check_gains(const GainsSettings& settings, const TableLengt
     const LawShape shape = law_shape(settings);
     const TableLengths expected = table_lengths(settings);
     for (const GainsTableSpec& spec : kGainsTables)
-        if (declared[spec.table] != expected[spec.table]) return GainsCheck{GainsRule::declared_length_mismatch, spec.table};
+        if (declared[spec.table] != expected[spec.table])
+            return GainsCheck{GainsRule::declared_length_mismatch, spec.table};
     for (const GainsTableSpec& spec : kGainsTables)
         if (stored[spec.table] != declared[spec.table]) return GainsCheck{GainsRule::table_length_mismatch, spec.table};
     for (const GainsTableSpec& spec : kGainsTables) {

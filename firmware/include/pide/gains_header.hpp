@@ -25,8 +25,7 @@ template <class Gains>
 struct has_current_format<Gains, std::void_t<decltype(Gains::feedback), decltype(Gains::k_y), decltype(Gains::k_u),
                                              decltype(Gains::outlet_jump_lag), decltype(Gains::history_sums),
                                              decltype(Gains::outlet_history_sums), decltype(Gains::input_history_sums),
-                                             decltype(Gains::jump_correction)>>
-    : std::true_type {};
+                                             decltype(Gains::jump_correction)>> : std::true_type {};
 
 template <class Gains>
 constexpr GainsSettings header_settings() {
@@ -90,10 +89,16 @@ template <class Gains>
 constexpr GainsCheck check_header() {
     const GainsSettings settings = header_settings<Gains>();
     if constexpr (has_current_format<Gains>::value) {
-        const table_scalar_t<Gains>* const tables[kGainsTableCount] = {
-            Gains::j1.data(), Gains::g1.data(), Gains::j0.data(), Gains::spatial_correction.data(),
-            Gains::outlet_correction.data(), Gains::k_y.data(), Gains::k_u.data(),
-            Gains::outlet_history_sums.data(), Gains::input_history_sums.data(), Gains::jump_correction.data()};
+        const table_scalar_t<Gains>* const tables[kGainsTableCount] = {Gains::j1.data(),
+                                                                       Gains::g1.data(),
+                                                                       Gains::j0.data(),
+                                                                       Gains::spatial_correction.data(),
+                                                                       Gains::outlet_correction.data(),
+                                                                       Gains::k_y.data(),
+                                                                       Gains::k_u.data(),
+                                                                       Gains::outlet_history_sums.data(),
+                                                                       Gains::input_history_sums.data(),
+                                                                       Gains::jump_correction.data()};
         return check_gains(settings, header_declared_lengths<Gains>(), header_stored_lengths<Gains>(), tables);
     } else {
         return check_gains_settings(settings);

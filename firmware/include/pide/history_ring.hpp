@@ -56,9 +56,7 @@ inline constexpr std::size_t kSelectedRingBlocks = 64;
 /// Words past the n slots that mirror the first ones.
 inline constexpr std::size_t kRingMirrorWords = kDotBlock - 1;
 
-constexpr std::size_t round_up_to_block(std::size_t n) noexcept {
-    return (n + kDotBlock - 1) / kDotBlock * kDotBlock;
-}
+constexpr std::size_t round_up_to_block(std::size_t n) noexcept { return (n + kDotBlock - 1) / kDotBlock * kDotBlock; }
 /// Words of storage for a ring of n slots.
 constexpr std::size_t ring_storage_words(std::size_t n) noexcept { return n + kRingMirrorWords; }
 /// Entries of the zero-padded coefficient table of a ring of n slots.

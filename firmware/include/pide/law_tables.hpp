@@ -55,7 +55,9 @@ struct LawShape {
     constexpr std::size_t input_tap_count() const { return input.history_length - 1; }
     constexpr std::size_t tap_count() const { return spatial_tap_count() + outlet_tap_count() + input_tap_count(); }
     /// Jump-history lag of the outlet sample's jump: (1 + D1)/T - N = 1/T (0 without hold_midpoint).
-    constexpr std::size_t outlet_jump_history_lag() const { return jump_slots > 0 ? jump_stride * (sensor_count() - 1) : 0; }
+    constexpr std::size_t outlet_jump_history_lag() const {
+        return jump_slots > 0 ? jump_stride * (sensor_count() - 1) : 0;
+    }
     /// Entries of the jump correction: the half jumps at jump lags (1 + D2)/T + m, m < R.
     constexpr std::size_t jump_correction_length() const { return jump_slots > 0 ? spatial.factor : 0; }
     /// Jump lag of the outlet sample at lag D2/T, the first the jump correction weighs.
@@ -158,8 +160,8 @@ constexpr void build_outlet_coefficients(const LawShape& shape, const TableScala
                                          Scalar* out, const TableScalar* correction = nullptr) {
     const double scale = 1.0 / shape.state_delay_s;
     for (std::size_t lag = 0; lag < shape.outlet_tap_count(); ++lag) {
-        double c = lag < shape.outlet.history_length ? delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag)
-                                                      : 0.0;
+        double c =
+            lag < shape.outlet.history_length ? delay_coefficient(shape.outlet, shape.period_s, scale, g1, lag) : 0.0;
         if (lag < shape.outlet_correction_length) c += static_cast<double>(correction[lag]);
         if (lag == 0) c += spatial_outlet_coefficient(shape.spatial, j1);
         out[lag] = static_cast<Scalar>(c);

@@ -97,11 +97,11 @@ public:
         ring_coefficient_words(kOutletTapCount) + ring_coefficient_words(kInputTapCount);
 
     static constexpr std::array<Scalar, ring_coefficient_words(kOutletTapCount)> kOutletCoefficients =
-        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kOutletTapCount)>(Gains::k_y, 0,
-                                                                                        kOutletTapCount, kUsable);
+        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kOutletTapCount)>(Gains::k_y, 0, kOutletTapCount,
+                                                                                        kUsable);
     static constexpr std::array<Scalar, ring_coefficient_words(kInputTapCount)> kInputCoefficients =
-        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kInputTapCount)>(Gains::k_u, 1,
-                                                                                       kInputTapCount, kUsable);
+        detail::filter_coefficients_of<Scalar, ring_coefficient_words(kInputTapCount)>(Gains::k_u, 1, kInputTapCount,
+                                                                                       kUsable);
     /// M: the outlet ring holds y_k - (U_{k-M} - U_{k-M-1})/2.
     static constexpr std::size_t kOutletJumpLag = kUsable ? kSettings.outlet_jump_lag : 0;
     static constexpr Scalar kImplicitGain =
@@ -115,9 +115,9 @@ public:
                                                   kOutletTapCount)
                          : EncodedHistoryCounts{};
     static constexpr EncodedHistoryCounts kInputSumCounts =
-        kExponentialSums ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(),
-                                                  kInputTapCount)
-                         : EncodedHistoryCounts{};
+        kExponentialSums
+            ? encoded_history_counts(Gains::input_history_sums.data(), Gains::input_history_sums.size(), kInputTapCount)
+            : EncodedHistoryCounts{};
     static constexpr auto kOutletSumTables =
         compile_history_sums<Scalar, kOutletSumCounts.segments, kOutletSumCounts.real_modes,
                              kOutletSumCounts.pair_modes, kOutletSumCounts.direct>(
@@ -160,9 +160,9 @@ public:
     /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
     static constexpr LawTables<Scalar> law_tables() noexcept {
         if constexpr (kExponentialSums) {
-            LawTables<Scalar> t = make_law_tables<Scalar>(kShape, kNoSensorCoefficients.data(), nullptr, nullptr,
-                                                          kImplicitGain, kOutputStage,
-                                                          make_sample_range<Scalar>(kSettings), kOutletJumpLag);
+            LawTables<Scalar> t =
+                make_law_tables<Scalar>(kShape, kNoSensorCoefficients.data(), nullptr, nullptr, kImplicitGain,
+                                        kOutputStage, make_sample_range<Scalar>(kSettings), kOutletJumpLag);
             t.outlet_sums = &kOutletSums;
             t.input_sums = &kInputSums;
             return t;
@@ -177,7 +177,8 @@ private:
     static constexpr std::array<Scalar, 1> kNoSensorCoefficients{};
 
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{no_sensor_history_.data(), outlet_history_.data(), input_history_.data(), nullptr,
+        return LawBuffers<Scalar>{no_sensor_history_.data(),   outlet_history_.data(),
+                                  input_history_.data(),       nullptr,
                                   outlet_sum_state_.buffers(), input_sum_state_.buffers()};
     }
 

@@ -51,9 +51,7 @@ inline constexpr std::size_t kSimpsonAltMinIntervals = 8;
 
 /// Polynomial degree of the interpolant that closes a partial end interval
 /// so that the rule keeps its order (1 for trapezoid, 3 for the Simpson rules).
-constexpr std::size_t end_interpolant_degree(Quadrature rule) {
-    return rule == Quadrature::trapezoid ? 1 : 3;
-}
+constexpr std::size_t end_interpolant_degree(Quadrature rule) { return rule == Quadrature::trapezoid ? 1 : 3; }
 
 constexpr double trapezoid_weight(std::size_t intervals, std::size_t node) {
     return (node == 0 || node == intervals) ? 0.5 : 1.0;
@@ -84,9 +82,9 @@ constexpr double simpson_alt_weight(std::size_t intervals, std::size_t node) {
 
 constexpr double rule_weight(Quadrature rule, std::size_t intervals, std::size_t node) {
     switch (rule) {
-        case Quadrature::trapezoid: return intervals == 0 ? 0.0 : trapezoid_weight(intervals, node);
-        case Quadrature::simpson: return simpson_weight(intervals, node);
-        case Quadrature::simpson_alt: return simpson_alt_weight(intervals, node);
+    case Quadrature::trapezoid: return intervals == 0 ? 0.0 : trapezoid_weight(intervals, node);
+    case Quadrature::simpson: return simpson_weight(intervals, node);
+    case Quadrature::simpson_alt: return simpson_alt_weight(intervals, node);
     }
     return 0.0;
 }
@@ -101,8 +99,7 @@ constexpr double lagrange_value(const double* nodes, std::size_t count, std::siz
 }
 
 /// \int_a^b L_i(s) ds, exact: the basis polynomial is expanded (degree <= 3).
-constexpr double lagrange_integral(const double* nodes, std::size_t count, std::size_t i, double a,
-                                   double b) {
+constexpr double lagrange_integral(const double* nodes, std::size_t count, std::size_t i, double a, double b) {
     double coeff[4] = {1.0, 0.0, 0.0, 0.0};  // coeff[d] multiplies s^d
     std::size_t degree = 0;
     double denominator = 1.0;

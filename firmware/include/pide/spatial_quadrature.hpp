@@ -26,11 +26,11 @@ namespace pide {
 
 struct SpatialQuadrature {
     Quadrature rule = Quadrature::simpson_alt;
-    std::size_t sensor_count = 0;       ///< M, sensors y_j = j/(M-1)
-    std::size_t factor = 1;             ///< R, fine nodes per sensor gap
-    double lag_per_node = 0.0;          ///< rho = dy/(R T), in periods per fine node
-    std::size_t history_rows = 1;       ///< L, sensor history depth in periods (lags 0..L-1)
-    std::size_t row_width = 0;          ///< M-1 sensors that carry short histories
+    std::size_t sensor_count = 0;  ///< M, sensors y_j = j/(M-1)
+    std::size_t factor = 1;        ///< R, fine nodes per sensor gap
+    double lag_per_node = 0.0;     ///< rho = dy/(R T), in periods per fine node
+    std::size_t history_rows = 1;  ///< L, sensor history depth in periods (lags 0..L-1)
+    std::size_t row_width = 0;     ///< M-1 sensors that carry short histories
 };
 
 /// Time lag of fine node m of a gap, split into a whole part and a fraction.
@@ -54,8 +54,8 @@ constexpr NodeLag spatial_node_lag(double lag_per_node, std::size_t m) {
     return split_lag(lag_per_node * static_cast<double>(m));
 }
 
-constexpr SpatialQuadrature make_spatial_quadrature(Quadrature rule, std::size_t sensor_count,
-                                                    std::size_t factor, double period_s) {
+constexpr SpatialQuadrature make_spatial_quadrature(Quadrature rule, std::size_t sensor_count, std::size_t factor,
+                                                    double period_s) {
     SpatialQuadrature s;
     s.rule = rule;
     s.sensor_count = sensor_count;
@@ -69,9 +69,7 @@ constexpr SpatialQuadrature make_spatial_quadrature(Quadrature rule, std::size_t
     return s;
 }
 
-constexpr std::size_t spatial_interval_count(const SpatialQuadrature& s) {
-    return (s.sensor_count - 1) * s.factor;
-}
+constexpr std::size_t spatial_interval_count(const SpatialQuadrature& s) { return (s.sensor_count - 1) * s.factor; }
 
 /// s_{l,j}: coefficient of sensor j (< M-1) at history lag l (< history_rows).
 template <class Scalar>

@@ -195,8 +195,8 @@ void remove_outputs(const cli::Options& options, const std::vector<Output>& outp
     }
 }
 
-int fail(std::ostream& err, const cli::Options& options, const std::vector<Output>& outputs,
-         const std::string& message, int exit_code) {
+int fail(std::ostream& err, const cli::Options& options, const std::vector<Output>& outputs, const std::string& message,
+         int exit_code) {
     remove_outputs(options, outputs);
     err << "gains_gen: error: " << message << '\n';
     return exit_code;
@@ -255,7 +255,8 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
     }
     if (options.repair) return repair(options, outputs, out, err);
     try {
-        for (const std::string& note : recover_outputs(options, outputs)) out << "gains_gen: recovered: " << note << '\n';
+        for (const std::string& note : recover_outputs(options, outputs))
+            out << "gains_gen: recovered: " << note << '\n';
     } catch (const gains::OutputError& error) {
         err << "gains_gen: error: " << error.what() << '\n';
         return cli::kExitUsage;
@@ -268,8 +269,8 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
     } catch (const gains::ConfigError& error) {
         read_error = error.what();
     }
-    const auto tables = read_error ? std::vector<std::filesystem::path>{}
-                                   : gains::named_table_files(text, options.config_path);
+    const auto tables =
+        read_error ? std::vector<std::filesystem::path>{} : gains::named_table_files(text, options.config_path);
     if (const std::string collision = output_collision(options, outputs, tables); !collision.empty()) {
         err << "gains_gen: error: " << collision << '\n';
         return cli::kExitUsage;
@@ -306,7 +307,8 @@ int run_options(const cli::Options& options, std::ostream& out, std::ostream& er
     } catch (const gains::ConfigError& error) {
         return fail(err, options, outputs, error.what(), cli::kExitUsage);
     } catch (const std::exception& error) {
-        return fail(err, options, outputs, options.config_path + ": numerical failure: " + error.what(), cli::kExitNumerical);
+        return fail(err, options, outputs, options.config_path + ": numerical failure: " + error.what(),
+                    cli::kExitNumerical);
     }
     try {
         write_outputs(options, files, std::move(stale));

@@ -12,7 +12,8 @@ std::filesystem::path absolute_normal(const std::filesystem::path& path) {
 
 /// The #include path of target from a file at source.
 std::string include_path(const std::filesystem::path& source, const std::filesystem::path& target) {
-    const std::filesystem::path relative = absolute_normal(target).lexically_relative(absolute_normal(source).parent_path());
+    const std::filesystem::path relative =
+        absolute_normal(target).lexically_relative(absolute_normal(source).parent_path());
     return (relative.empty() ? absolute_normal(target) : relative).generic_string();
 }
 
@@ -32,12 +33,12 @@ std::string c_api_problem(const Options& options, const pide::gains::Config& con
 }
 
 std::vector<std::pair<std::filesystem::path, std::string>> c_api_outputs(const Options& options,
-                                                                          const pide::gains::Generated& generated) {
+                                                                         const pide::gains::Generated& generated) {
     const std::filesystem::path header = *options.c_header_path;
     const std::filesystem::path source = *options.c_source_path;
-    const pide::gains::CApiFiles files = pide::gains::c_api_files(
-        generated, {c_api_prefix(options, generated.config), include_path(source, header),
-                    include_path(source, options.header_path)});
+    const pide::gains::CApiFiles files =
+        pide::gains::c_api_files(generated, {c_api_prefix(options, generated.config), include_path(source, header),
+                                             include_path(source, options.header_path)});
     return {{header, files.header}, {source, files.source}};
 }
 

@@ -23,6 +23,6 @@ std::string c_api_problem(const Options& options, const pide::gains::Config& con
 
 /// The C header and the C++ source (path, text) for options.c_header_path and options.c_source_path.
 std::vector<std::pair<std::filesystem::path, std::string>> c_api_outputs(const Options& options,
-                                                                          const pide::gains::Generated& generated);
+                                                                         const pide::gains::Generated& generated);
 
 }  // namespace pide::gains_cli

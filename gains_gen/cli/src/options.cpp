@@ -7,7 +7,8 @@ namespace pide::gains_cli {
 const char* usage_text() {
     return "usage: gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]\n"
            "                 [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]\n"
-           "       gains_gen --repair --out HEADER [--csv DIR] [--report FILE.json] [--c-header FILE.h --c-source FILE.cpp]\n"
+           "       gains_gen --repair --out HEADER [--csv DIR] [--report FILE.json] [--c-header FILE.h --c-source "
+           "FILE.cpp]\n"
            "       gains_gen --help | --version\n"
            "  --config FILE    plant configuration (key = value lines)\n"
            "  --out HEADER     the constexpr gains header to write\n"
@@ -44,17 +45,23 @@ Options parse_options(const std::vector<std::string>& arguments) {
             continue;
         }
         std::optional<std::string>* target = nullptr;
-        if (option == "--config") target = &config;
-        else if (option == "--out") target = &header;
-        else if (option == "--csv") target = &options.csv_directory;
-        else if (option == "--report") target = &options.report_path;
-        else if (option == "--c-header") target = &options.c_header_path;
-        else if (option == "--c-source") target = &options.c_source_path;
-        else if (option == "--c-prefix") target = &options.c_prefix;
+        if (option == "--config")
+            target = &config;
+        else if (option == "--out")
+            target = &header;
+        else if (option == "--csv")
+            target = &options.csv_directory;
+        else if (option == "--report")
+            target = &options.report_path;
+        else if (option == "--c-header")
+            target = &options.c_header_path;
+        else if (option == "--c-source")
+            target = &options.c_source_path;
+        else if (option == "--c-prefix")
+            target = &options.c_prefix;
         else {
-            static constexpr std::string_view known[] = {"--config", "--out",      "--csv",      "--report",
-                                                         "--c-header", "--c-source", "--c-prefix", "--help",
-                                                         "--version"};
+            static constexpr std::string_view known[] = {"--config",   "--out",      "--csv",  "--report", "--c-header",
+                                                         "--c-source", "--c-prefix", "--help", "--version"};
             throw UsageError("unknown option '" + option + "'" + pide::gains::did_you_mean(option, known));
         }
         if (i + 1 == arguments.size() || arguments[i + 1].empty())
@@ -68,7 +75,8 @@ Options parse_options(const std::vector<std::string>& arguments) {
     if (options.repair && (config || options.c_prefix))
         throw UsageError(std::string("--repair takes the outputs only, not ") + (config ? "--config" : "--c-prefix"));
     if (options.c_header_path.has_value() != options.c_source_path.has_value())
-        throw UsageError(options.c_header_path ? "--c-header needs --c-source FILE" : "--c-source needs --c-header FILE");
+        throw UsageError(options.c_header_path ? "--c-header needs --c-source FILE"
+                                               : "--c-source needs --c-header FILE");
     if (options.c_prefix && !options.c_header_path)
         throw UsageError("--c-prefix needs --c-header FILE and --c-source FILE");
     options.config_path = config.value_or("");

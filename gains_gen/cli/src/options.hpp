@@ -24,8 +24,8 @@ struct Options {
     std::optional<std::string> report_path;
     std::optional<std::string> c_header_path;  ///< with c_source_path: the C interface
     std::optional<std::string> c_source_path;
-    std::optional<std::string> c_prefix;       ///< default: pide::gains::default_c_prefix
-    bool repair = false;  ///< only finish an interrupted commit and remove scratch files
+    std::optional<std::string> c_prefix;  ///< default: pide::gains::default_c_prefix
+    bool repair = false;                  ///< only finish an interrupted commit and remove scratch files
     bool help = false;
     bool version = false;
 };

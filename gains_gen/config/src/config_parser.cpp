@@ -33,11 +33,33 @@ constexpr std::size_t kDomainSamplesF = 256;   // per axis, on 0 <= x <= y <= 1
 constexpr double kEndValueTolerance = 1e-9;    // relative to max(1, max |c|)
 constexpr std::string_view kGridLimitReason = ": the solver needs about 16 N^2 bytes, 1.7 GB at the limit";
 
-constexpr std::array<std::string_view, 27> kKnownKeys{
-    "c", "f", "c_table", "f_table", "D1", "D2", "period", "sensors", "grid", "quadrature", "scalar",
-    "namespace", "output_filter_tau", "saturation", "reconstruction", "allow_discontinuous_kernels",
-    "tolerance", "max_grid", "source_correction", "max_table_bytes", "feedback", "filter_tolerance",
-    "sensor_range", "command_limit", "hold_midpoint", "history_sums", "history_tolerance"};
+constexpr std::array<std::string_view, 27> kKnownKeys{"c",
+                                                      "f",
+                                                      "c_table",
+                                                      "f_table",
+                                                      "D1",
+                                                      "D2",
+                                                      "period",
+                                                      "sensors",
+                                                      "grid",
+                                                      "quadrature",
+                                                      "scalar",
+                                                      "namespace",
+                                                      "output_filter_tau",
+                                                      "saturation",
+                                                      "reconstruction",
+                                                      "allow_discontinuous_kernels",
+                                                      "tolerance",
+                                                      "max_grid",
+                                                      "source_correction",
+                                                      "max_table_bytes",
+                                                      "feedback",
+                                                      "filter_tolerance",
+                                                      "sensor_range",
+                                                      "command_limit",
+                                                      "hold_midpoint",
+                                                      "history_sums",
+                                                      "history_tolerance"};
 
 struct Entry {
     std::size_t line = 0;
@@ -103,8 +125,9 @@ public:
             pide::HistorySums::direct);
         if (has("history_tolerance")) {
             if (config.history_sums == pide::HistorySums::direct)
-                fail(at("history_tolerance"), "applies to history_sums = exponential only; remove it or set "
-                                              "history_sums = exponential");
+                fail(at("history_tolerance"),
+                     "applies to history_sums = exponential only; remove it or set "
+                     "history_sums = exponential");
             config.history_tolerance = number("history_tolerance");
             if (!(*config.history_tolerance > 0.0 && *config.history_tolerance < 1e-2))
                 fail(at("history_tolerance"), "must be > 0 and < 0.01");
@@ -121,7 +144,8 @@ public:
             config.max_table_bytes = integer_in("max_table_bytes", 1, kLargestMaxTableBytes, " (1 TiB)");
         }
         validate_plant(config);
-        for (const auto& [key, entry] : entries_) config.key_sites.emplace(key, Config::KeySite{entry.line, entry.value});
+        for (const auto& [key, entry] : entries_)
+            config.key_sites.emplace(key, Config::KeySite{entry.line, entry.value});
         return config;
     }
 
@@ -159,8 +183,7 @@ private:
 
     const Entry& at(const std::string& key) const {
         const auto found = entries_.find(key);
-        if (found == entries_.end())
-            throw ConfigError(source_ + ": key '" + key + "': missing (this key is required)");
+        if (found == entries_.end()) throw ConfigError(source_ + ": key '" + key + "': missing (this key is required)");
         return found->second;
     }
 
@@ -214,26 +237,31 @@ private:
     /// with state feedback is refused likewise.
     void parse_feedback(Config& config) const {
         config.feedback = choice<pide::Feedback, 2>(
-            "feedback", {{{"state", pide::Feedback::state}, {"outlet", pide::Feedback::outlet}}}, pide::Feedback::state);
+            "feedback", {{{"state", pide::Feedback::state}, {"outlet", pide::Feedback::outlet}}},
+            pide::Feedback::state);
         if (config.feedback == pide::Feedback::state) {
             if (has("filter_tolerance"))
-                fail(at("filter_tolerance"), "applies to feedback = outlet only (the cut of its two filters); remove "
-                                             "it or set feedback = outlet");
+                fail(at("filter_tolerance"),
+                     "applies to feedback = outlet only (the cut of its two filters); remove "
+                     "it or set feedback = outlet");
             return;
         }
         const std::string outlet = "feedback = outlet (line " + std::to_string(at("feedback").line) + ")";
         if (has("sensors"))
-            fail(at("sensors"), outlet + " measures the outlet y = u(1, t) alone, so the controller has no sensors "
-                                         "along the plant: remove 'sensors' or set feedback = state");
+            fail(at("sensors"), outlet +
+                                    " measures the outlet y = u(1, t) alone, so the controller has no sensors "
+                                    "along the plant: remove 'sensors' or set feedback = state");
         for (const char* key : {"reconstruction", "source_correction"})
             if (has(key))
-                fail(at(key), outlet + " has no sensors along the plant: the transport reconstruction between them "
-                                       "and its source-term correction do not exist; remove '" + std::string(key) +
-                                  "' or set feedback = state");
+                fail(at(key), outlet +
+                                  " has no sensors along the plant: the transport reconstruction between them "
+                                  "and its source-term correction do not exist; remove '" +
+                                  std::string(key) + "' or set feedback = state");
         if (has("hold_midpoint"))
-            fail(at("hold_midpoint"), outlet + " derives its filters from a discrete model of the held loop; "
-                                               "hold_midpoint applies to the state-feedback law only: remove it or "
-                                               "set feedback = state");
+            fail(at("hold_midpoint"), outlet +
+                                          " derives its filters from a discrete model of the held loop; "
+                                          "hold_midpoint applies to the state-feedback law only: remove it or "
+                                          "set feedback = state");
         if (has("filter_tolerance")) {
             config.filter_tolerance = number("filter_tolerance");
             if (!(config.filter_tolerance >= 0.0 && config.filter_tolerance < 1.0))
@@ -248,7 +276,8 @@ private:
     }
 
     /// A whole number in minimum .. maximum; `why` explains the maximum.
-    std::size_t integer_in(const std::string& key, std::size_t minimum, std::size_t maximum, std::string_view why) const {
+    std::size_t integer_in(const std::string& key, std::size_t minimum, std::size_t maximum,
+                           std::string_view why) const {
         const Entry& entry = at(key);
         std::size_t value = 0;
         const std::string& text = entry.value;
@@ -281,12 +310,13 @@ private:
     void check_hold_midpoint(const Config& config) const {
         if (config.hold_midpoint != HoldMidpoint::on || config.hold_midpoint_active()) return;
         const double t = config.period_s;
-        const std::string periods = "D1/T = " + three_significant(config.input_delay_s / t) + ", D2/T = " +
-                                    three_significant(config.state_delay_s / t) + ", dy/T = " +
+        const std::string periods = "D1/T = " + three_significant(config.input_delay_s / t) +
+                                    ", D2/T = " + three_significant(config.state_delay_s / t) + ", dy/T = " +
                                     three_significant(1.0 / (static_cast<double>(config.sensor_count - 1) * t));
-        fail(at("hold_midpoint"), "needs D1, D2 (at least 2 periods) and the sensor spacing dy = 1/(sensors - 1) "
-                                  "whole multiples of the period, with reconstruction on when dy > T (here " +
-                                      periods + "); use hold_midpoint = auto or off, or such a period");
+        fail(at("hold_midpoint"),
+             "needs D1, D2 (at least 2 periods) and the sensor spacing dy = 1/(sensors - 1) "
+             "whole multiples of the period, with reconstruction on when dy > T (here " +
+                 periods + "); use hold_midpoint = auto or off, or such a period");
     }
 
     void parse_choices(Config& config) const {
@@ -329,13 +359,15 @@ private:
                     shortest_decimal(std::numeric_limits<double>::max()),
                     shortest_decimal(std::numeric_limits<double>::min())};
         return {"float", static_cast<double>(std::numeric_limits<float>::max()),
-                static_cast<double>(std::numeric_limits<float>::min()), shortest_decimal(std::numeric_limits<float>::max()),
+                static_cast<double>(std::numeric_limits<float>::min()),
+                shortest_decimal(std::numeric_limits<float>::max()),
                 shortest_decimal(std::numeric_limits<float>::min())};
     }
 
     /// "the header's scalar (line 7)" or "(the default)".
     std::string scalar_site() const {
-        return "the header's scalar (" + (has("scalar") ? "line " + std::to_string(at("scalar").line) : "the default") + ")";
+        return "the header's scalar (" + (has("scalar") ? "line " + std::to_string(at("scalar").line) : "the default") +
+               ")";
     }
 
     /// A saturation limit, sensor_range end or command_limit as the controller stores it (static_cast<Scalar>):
@@ -387,8 +419,10 @@ private:
         // The loop rests at U = 0 (u = 0 is the equilibrium the gains stabilize, and the
         // input history starts at 0): a range without 0 would clip the input at rest.
         if (lo > 0.0 || hi < 0.0)
-            fail(entry, "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
-                        "would clip to " + shortest_decimal(lo > 0.0 ? lo : hi));
+            fail(entry,
+                 "the range must contain 0 (lo <= 0 <= hi): the loop rests at U = 0, which this range "
+                 "would clip to " +
+                     shortest_decimal(lo > 0.0 ? lo : hi));
         const ScalarRange range = scalar_range(config);
         check_limit(entry, "lo", lo, range);
         check_limit(entry, "hi", hi, range);
@@ -402,8 +436,9 @@ private:
         const Entry& entry = at("sensor_range");
         const auto [lo, hi] = ordered_pair(entry);
         if (lo > 0.0 || hi < 0.0)
-            fail(entry, "the range must contain 0 (lo <= 0 <= hi): the samples of the plant at rest are 0, "
-                        "which this range would treat as faults");
+            fail(entry,
+                 "the range must contain 0 (lo <= 0 <= hi): the samples of the plant at rest are 0, "
+                 "which this range would treat as faults");
         const ScalarRange range = scalar_range(config);
         check_limit(entry, "lo", lo, range, "the range");
         check_limit(entry, "hi", hi, range, "the range");
@@ -432,13 +467,16 @@ private:
     }
 
     void parse_plant(Config& config) const {
-        if (has("c") && has("c_table")) fail(at("c_table"), "conflicts with key 'c' on line " + std::to_string(at("c").line));
-        if (has("f") && has("f_table")) fail(at("f_table"), "conflicts with key 'f' on line " + std::to_string(at("f").line));
+        if (has("c") && has("c_table"))
+            fail(at("c_table"), "conflicts with key 'c' on line " + std::to_string(at("c").line));
+        if (has("f") && has("f_table"))
+            fail(at("f_table"), "conflicts with key 'f' on line " + std::to_string(at("f").line));
         if (has("c_table")) {
             const Entry& entry = at("c_table");
             const std::string contents = table_contents(entry, config);
             try {
-                auto spline = std::make_shared<const CubicSpline>(parse_c_table(contents, resolve(entry.value).string()));
+                auto spline =
+                    std::make_shared<const CubicSpline>(parse_c_table(contents, resolve(entry.value).string()));
                 config.c = [spline](double x) { return (*spline)(x); };
             } catch (const TableError& error) {
                 fail(entry, error.what());
@@ -454,7 +492,8 @@ private:
             const Entry& entry = at("f_table");
             const std::string contents = table_contents(entry, config);
             try {
-                auto spline = std::make_shared<const BicubicSpline>(parse_f_table(contents, resolve(entry.value).string()));
+                auto spline =
+                    std::make_shared<const BicubicSpline>(parse_f_table(contents, resolve(entry.value).string()));
                 config.f = [spline](double x, double y) { return (*spline)(x, y); };
             } catch (const TableError& error) {
                 fail(entry, error.what());
@@ -485,7 +524,8 @@ private:
             const double x = static_cast<double>(i) / static_cast<double>(kDomainSamplesC);
             const double value = config.c(x);
             if (!std::isfinite(value))
-                fail(c_entry, "c is not finite at x = " + shortest_decimal(x) + " (value " + shortest_decimal(value) + ")");
+                fail(c_entry,
+                     "c is not finite at x = " + shortest_decimal(x) + " (value " + shortest_decimal(value) + ")");
             c_max = std::max(c_max, std::fabs(value));
         }
         for (std::size_t i = 0; i <= kDomainSamplesF; ++i) {

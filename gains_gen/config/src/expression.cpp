@@ -15,10 +15,28 @@ namespace {
 using text::quoted;
 
 enum class Op : unsigned char {
-    constant, var_x, var_y,
-    add, sub, mul, div, power, negate,
-    sin, cos, tan, exp, log, sqrt, abs, sinh, cosh, tanh,
-    pow, min, max,
+    constant,
+    var_x,
+    var_y,
+    add,
+    sub,
+    mul,
+    div,
+    power,
+    negate,
+    sin,
+    cos,
+    tan,
+    exp,
+    log,
+    sqrt,
+    abs,
+    sinh,
+    cosh,
+    tanh,
+    pow,
+    min,
+    max,
 };
 
 struct Instruction {
@@ -39,7 +57,8 @@ std::string unexpected_character(std::string_view text, std::size_t at) {
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", byte);
     if (length == 0) return std::string("unexpected byte ") + hex + " (not UTF-8)";
-    if (length == 1 && (byte < 0x20 || byte == 0x7F)) return std::string("unexpected byte ") + hex + " (a control character)";
+    if (length == 1 && (byte < 0x20 || byte == 0x7F))
+        return std::string("unexpected byte ") + hex + " (a control character)";
     if (length == 1) return "unexpected character '" + std::string(1, text[at]) + "'";
     return "unexpected character '" + std::string(text.substr(at, length)) + "' (" + utf8::code_point_name(code) + ")";
 }
@@ -51,9 +70,18 @@ struct FunctionName {
 };
 
 constexpr std::array<FunctionName, 13> kFunctions{{
-    {"sin", Op::sin, 1},   {"cos", Op::cos, 1},   {"tan", Op::tan, 1},   {"exp", Op::exp, 1},
-    {"log", Op::log, 1},   {"sqrt", Op::sqrt, 1}, {"abs", Op::abs, 1},   {"sinh", Op::sinh, 1},
-    {"cosh", Op::cosh, 1}, {"tanh", Op::tanh, 1}, {"pow", Op::pow, 2},   {"min", Op::min, 2},
+    {"sin", Op::sin, 1},
+    {"cos", Op::cos, 1},
+    {"tan", Op::tan, 1},
+    {"exp", Op::exp, 1},
+    {"log", Op::log, 1},
+    {"sqrt", Op::sqrt, 1},
+    {"abs", Op::abs, 1},
+    {"sinh", Op::sinh, 1},
+    {"cosh", Op::cosh, 1},
+    {"tanh", Op::tanh, 1},
+    {"pow", Op::pow, 2},
+    {"min", Op::min, 2},
     {"max", Op::max, 2},
 }};
 
@@ -83,8 +111,7 @@ private:
 
     void expect(char c, std::string_view context) {
         if (!is_symbol(c)) {
-            const std::string found =
-                current_.kind == TokenKind::end ? "end of expression" : quoted(current_.text);
+            const std::string found = current_.kind == TokenKind::end ? "end of expression" : quoted(current_.text);
             throw ExpressionError(current_.column,
                                   "expected '" + std::string(1, c) + "' " + std::string(context) + ", found " + found);
         }
@@ -104,8 +131,8 @@ private:
             std::size_t end = start;
             while (end < text_.size()) {
                 const char d = text_[end];
-                if (std::isdigit(static_cast<unsigned char>(d)) || d == '.' || std::isalpha(static_cast<unsigned char>(d)) ||
-                    d == '_') {
+                if (std::isdigit(static_cast<unsigned char>(d)) || d == '.' ||
+                    std::isalpha(static_cast<unsigned char>(d)) || d == '_') {
                     ++end;
                 } else if ((d == '+' || d == '-') && (text_[end - 1] == 'e' || text_[end - 1] == 'E')) {
                     ++end;
@@ -126,8 +153,7 @@ private:
         }
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             std::size_t end = start;
-            while (end < text_.size() &&
-                   (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_'))
+            while (end < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '_'))
                 ++end;
             current_ = {TokenKind::name, text_.substr(start, end - start), column};
             position_ = end;
@@ -212,8 +238,7 @@ private:
                 return;
             }
             throw ExpressionError(token.column, "unexpected " + quoted(token.text));
-        case TokenKind::end:
-            throw ExpressionError(token.column, "unexpected end of expression");
+        case TokenKind::end: throw ExpressionError(token.column, "unexpected end of expression");
         }
     }
 
@@ -224,7 +249,8 @@ private:
         if (token.text == "y" && allowed_ == Variables::x_and_y) return emit(Op::var_y);
         for (const FunctionName& function : kFunctions)
             if (function.name == token.text)
-                throw ExpressionError(token.column, "function " + quoted(token.text) + " needs arguments in parentheses");
+                throw ExpressionError(token.column,
+                                      "function " + quoted(token.text) + " needs arguments in parentheses");
         const std::string allowed = allowed_ == Variables::x ? "x" : "x and y";
         throw ExpressionError(token.column,
                               "unknown variable " + quoted(token.text) + " (allowed: " + allowed + ", pi, e)");
@@ -268,9 +294,17 @@ std::size_t stack_depth(const std::vector<Instruction>& program) {
     std::size_t deepest = 0;
     for (const Instruction& instruction : program) {
         switch (instruction.op) {
-        case Op::constant: case Op::var_x: case Op::var_y: ++depth; break;
-        case Op::add: case Op::sub: case Op::mul: case Op::div: case Op::power:
-        case Op::pow: case Op::min: case Op::max: --depth; break;
+        case Op::constant:
+        case Op::var_x:
+        case Op::var_y: ++depth; break;
+        case Op::add:
+        case Op::sub:
+        case Op::mul:
+        case Op::div:
+        case Op::power:
+        case Op::pow:
+        case Op::min:
+        case Op::max: --depth; break;
         default: break;
         }
         if (depth > deepest) deepest = depth;
@@ -293,7 +327,8 @@ Expression Expression::compile(std::string_view text, Variables allowed) {
     auto program = std::make_shared<ExpressionProgram>();
     program->code = Parser(text, allowed).parse();
     if (stack_depth(program->code) > kMaxStackDepth)
-        throw ExpressionError(1, "expression needs more than " + std::to_string(kMaxStackDepth) + " intermediate values");
+        throw ExpressionError(1,
+                              "expression needs more than " + std::to_string(kMaxStackDepth) + " intermediate values");
     return Expression(std::move(program));
 }
 
@@ -305,14 +340,35 @@ double Expression::operator()(double x, double y) const noexcept {
         case Op::constant: stack[top++] = instruction.value; break;
         case Op::var_x: stack[top++] = x; break;
         case Op::var_y: stack[top++] = y; break;
-        case Op::add: --top; stack[top - 1] += stack[top]; break;
-        case Op::sub: --top; stack[top - 1] -= stack[top]; break;
-        case Op::mul: --top; stack[top - 1] *= stack[top]; break;
-        case Op::div: --top; stack[top - 1] /= stack[top]; break;
+        case Op::add:
+            --top;
+            stack[top - 1] += stack[top];
+            break;
+        case Op::sub:
+            --top;
+            stack[top - 1] -= stack[top];
+            break;
+        case Op::mul:
+            --top;
+            stack[top - 1] *= stack[top];
+            break;
+        case Op::div:
+            --top;
+            stack[top - 1] /= stack[top];
+            break;
         case Op::power:
-        case Op::pow: --top; stack[top - 1] = std::pow(stack[top - 1], stack[top]); break;
-        case Op::min: --top; stack[top - 1] = std::fmin(stack[top - 1], stack[top]); break;
-        case Op::max: --top; stack[top - 1] = std::fmax(stack[top - 1], stack[top]); break;
+        case Op::pow:
+            --top;
+            stack[top - 1] = std::pow(stack[top - 1], stack[top]);
+            break;
+        case Op::min:
+            --top;
+            stack[top - 1] = std::fmin(stack[top - 1], stack[top]);
+            break;
+        case Op::max:
+            --top;
+            stack[top - 1] = std::fmax(stack[top - 1], stack[top]);
+            break;
         case Op::negate: stack[top - 1] = -stack[top - 1]; break;
         case Op::sin: stack[top - 1] = std::sin(stack[top - 1]); break;
         case Op::cos: stack[top - 1] = std::cos(stack[top - 1]); break;

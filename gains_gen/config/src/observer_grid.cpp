@@ -96,7 +96,8 @@ std::string observer_grid_problem(double period_s, double input_delay_s, double 
     }
     const NearestObserverGrids nearest = nearest_observer_grids(period_s, input_delay_s, state_delay_s);
     if (nearest.longer && nearest.shorter)
-        what += "; the nearest usable periods are " + period_of(*nearest.longer) + " and " + period_of(*nearest.shorter);
+        what +=
+            "; the nearest usable periods are " + period_of(*nearest.longer) + " and " + period_of(*nearest.shorter);
     else if (nearest.longer || nearest.shorter)
         what += "; the nearest usable period is " + period_of(nearest.longer ? *nearest.longer : *nearest.shorter);
     else

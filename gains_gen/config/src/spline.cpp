@@ -27,7 +27,8 @@ Hermite hermite_basis(double t) noexcept {
 
 std::vector<double> spline_slopes(const std::vector<double>& knots, const std::vector<double>& values) {
     const std::size_t n = knots.size();
-    if (n < 4 || values.size() != n) throw std::invalid_argument("a cubic spline needs at least 4 knots and one value per knot");
+    if (n < 4 || values.size() != n)
+        throw std::invalid_argument("a cubic spline needs at least 4 knots and one value per knot");
     std::vector<double> h(n - 1), d(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
         h[i] = knots[i + 1] - knots[i];
@@ -70,7 +71,8 @@ double CubicSpline::operator()(double x) const noexcept {
     return values_[i] * b.h00 + h * slopes_[i] * b.h10 + values_[i + 1] * b.h01 + h * slopes_[i + 1] * b.h11;
 }
 
-BicubicSpline::BicubicSpline(std::vector<double> x_knots, std::vector<double> y_knots, const std::vector<double>& values)
+BicubicSpline::BicubicSpline(std::vector<double> x_knots, std::vector<double> y_knots,
+                             const std::vector<double>& values)
     : x_knots_(std::move(x_knots)), y_knots_(std::move(y_knots)) {
     const std::size_t nx = x_knots_.size(), ny = y_knots_.size();
     if (values.size() != nx * ny) throw std::invalid_argument("bicubic spline: one value per grid node is needed");
@@ -105,7 +107,8 @@ double BicubicSpline::operator()(double x, double y) const noexcept {
     for (std::size_t a = 0; a < 2; ++a) {
         for (std::size_t b = 0; b < 2; ++b) {
             const NodeData& node = nodes_[(i + a) * ny + (j + b)];
-            sum += wx[a][0] * (wy[b][0] * node.v + wy[b][1] * node.vy) + wx[a][1] * (wy[b][0] * node.vx + wy[b][1] * node.vxy);
+            sum += wx[a][0] * (wy[b][0] * node.v + wy[b][1] * node.vy) +
+                   wx[a][1] * (wy[b][0] * node.vx + wy[b][1] * node.vxy);
         }
     }
     return sum;

@@ -97,15 +97,15 @@ double parse_number(std::string_view source, const Row& row, std::size_t column)
         fail(source, row.line, where + text::quoted(field) + " is " + text::range_problem(digits));
     if (whole && error == std::errc() && !std::isfinite(value))
         fail(source, row.line, where + text::quoted(field) + " is not a finite number");
-    if (!whole || error != std::errc())
-        fail(source, row.line, where + "malformed number " + text::quoted(field));
+    if (!whole || error != std::errc()) fail(source, row.line, where + "malformed number " + text::quoted(field));
     return value;
 }
 
 void check_knots(std::string_view source, std::size_t line, const std::vector<double>& knots, std::string_view what) {
     if (knots.size() < kMinKnots)
-        fail(source, line, std::string(what) + ": " + std::to_string(knots.size()) + " knots, at least " +
-                               std::to_string(kMinKnots) + " are needed");
+        fail(source, line,
+             std::string(what) + ": " + std::to_string(knots.size()) + " knots, at least " + std::to_string(kMinKnots) +
+                 " are needed");
     for (std::size_t i = 1; i < knots.size(); ++i)
         if (!(knots[i] > knots[i - 1]))
             fail(source, line, std::string(what) + " must be strictly increasing (knot " + std::to_string(i + 1) + ")");
@@ -117,7 +117,9 @@ void check_knots(std::string_view source, std::size_t line, const std::vector<do
 
 std::string read_text_file(const std::filesystem::path& path, FileKind kind) {
     const std::string name = path.string();
-    const auto failure = [&name](const std::string& reason) { return TableError("cannot read '" + name + "': " + reason); };
+    const auto failure = [&name](const std::string& reason) {
+        return TableError("cannot read '" + name + "': " + reason);
+    };
     // O_NONBLOCK: opening a FIFO does not wait for a writer, so it can be refused.
     const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC | (kind == FileKind::regular ? O_NONBLOCK : 0));
     if (fd < 0) throw failure(std::strerror(errno));
@@ -128,8 +130,10 @@ std::string read_text_file(const std::filesystem::path& path, FileKind kind) {
     if (kind == FileKind::regular && !S_ISREG(info.st_mode))
         throw failure("it is " + file_type_name(info.st_mode) + ", not a regular file");
     const std::string too_large = "it is larger than " + std::to_string(kMaxInputFileBytes >> 20) + " MiB (" +
-                                  std::to_string(kMaxInputFileBytes) + " bytes), the limit of configuration and table files";
-    if (S_ISREG(info.st_mode) && static_cast<std::uintmax_t>(info.st_size) > kMaxInputFileBytes) throw failure(too_large);
+                                  std::to_string(kMaxInputFileBytes) +
+                                  " bytes), the limit of configuration and table files";
+    if (S_ISREG(info.st_mode) && static_cast<std::uintmax_t>(info.st_size) > kMaxInputFileBytes)
+        throw failure(too_large);
     std::string bytes;
     char buffer[65536];
     for (;;) {
@@ -169,8 +173,9 @@ BicubicSpline parse_f_table(std::string_view contents, std::string_view source_n
     for (std::size_t r = 1; r < rows.size(); ++r) {
         const Row& row = rows[r];
         if (row.fields.size() != y_knots.size() + 1)
-            fail(source_name, row.line, "expected " + std::to_string(y_knots.size() + 1) + " fields (x and one value per y knot), found " +
-                                            std::to_string(row.fields.size()));
+            fail(source_name, row.line,
+                 "expected " + std::to_string(y_knots.size() + 1) + " fields (x and one value per y knot), found " +
+                     std::to_string(row.fields.size()));
         x_knots.push_back(parse_number(source_name, row, 0));
         for (std::size_t c = 1; c < row.fields.size(); ++c) values.push_back(parse_number(source_name, row, c));
     }

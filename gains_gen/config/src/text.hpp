@@ -40,8 +40,8 @@ inline std::string quoted(std::string_view text) {
 }
 
 /// "SOURCE:LINE: key 'k': value 'v': what", the form of every configuration error.
-inline std::string key_message(std::string_view source, std::size_t line, std::string_view key,
-                               std::string_view value, std::string_view what) {
+inline std::string key_message(std::string_view source, std::size_t line, std::string_view key, std::string_view value,
+                               std::string_view what) {
     std::string message(source);
     message += ':' + std::to_string(line) + ": key " + quoted(key) + ": value " + quoted(value) + ": ";
     message.append(what);

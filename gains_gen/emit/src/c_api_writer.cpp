@@ -22,7 +22,7 @@ namespace {
 constexpr std::size_t kInstanceStateAllowanceBytes = 256;
 
 struct Macro {
-    std::string name;   ///< after "<PREFIX>_"
+    std::string name;  ///< after "<PREFIX>_"
     std::string value;
     std::string comment;
     std::string check;  ///< the C++ expression the value must equal (empty: none)
@@ -106,10 +106,10 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
                : "Controller::kInputTapCount";
     // The controllers' rings (controller.hpp, outlet_controller.hpp): sensors, outlet, input, and
     // the half jumps of the hold midpoint (one word when there are none).
-    const std::size_t ring_words =
-        pide::ring_storage_words(shape.spatial_tap_count()) + pide::ring_storage_words(shape.outlet_tap_count()) +
-        pide::ring_storage_words(shape.input_tap_count()) +
-        (shape.jump_slots > 0 ? pide::ring_storage_words(shape.jump_slots) : 1);
+    const std::size_t ring_words = pide::ring_storage_words(shape.spatial_tap_count()) +
+                                   pide::ring_storage_words(shape.outlet_tap_count()) +
+                                   pide::ring_storage_words(shape.input_tap_count()) +
+                                   (shape.jump_slots > 0 ? pide::ring_storage_words(shape.jump_slots) : 1);
     const std::size_t instance_bytes = ring_words * scalar_bytes + kInstanceStateAllowanceBytes;
 
     std::vector<Macro> macros{
@@ -119,8 +119,7 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
         {"CONFIG_DIGEST", hex_digest(config_digest(config)) + "ull", "FNV-1a 64 of the canonical configuration",
          ns + "config_digest"},
         {"SCALAR_IS_DOUBLE", config.scalar_is_double ? "1" : "0", "1: the samples and the input are double", ""},
-        {"FEEDBACK_OUTLET", outlet ? "1" : "0", "1: outlet feedback (one sample per step, the outlet u(1, t_k))",
-         ""},
+        {"FEEDBACK_OUTLET", outlet ? "1" : "0", "1: outlet feedback (one sample per step, the outlet u(1, t_k))", ""},
         {"SENSOR_COUNT", unsigned_literal(settings.sensor_count),
          outlet ? "samples per step: the outlet u(1, t_k) alone"
                 : "samples per step, u(y_j), y_j = j/(M-1); the last is the outlet",
@@ -159,7 +158,8 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
       << " *     u = " << p << "_step(&S, samples);      every period T\n"
       << " *\n"
       << (outlet ? " * samples[0] = u(1, t_k), the outlet (" + P + "_SENSOR_COUNT is 1); the step returns\n *"
-                 : " * samples[j] = u(y_j, t_k), j < " + P + "_SENSOR_COUNT (the last is the outlet u(1, t_k)); the\n * step returns")
+                 : " * samples[j] = u(y_j, t_k), j < " + P +
+                       "_SENSOR_COUNT (the last is the outlet u(1, t_k)); the\n * step returns")
       << " the input to apply until the next step. A bad sample (not finite,\n"
       << " * or outside the configuration's sensor_range) is never stored: the channel's last\n"
       << " * good value is used and the status says so. An instance is used from one context\n"
@@ -226,7 +226,8 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
       << "static_assert(std::is_same_v<Scalar, " << scalar << ">);\n"
       << "static_assert(std::is_trivially_destructible_v<Controller>);\n"
       << "static_assert(sizeof(Controller) <= sizeof(" << p << "_instance::storage),\n"
-      << "              \"" << P << "_INSTANCE_BYTES is too small for the controller: regenerate with this gains_gen\");\n"
+      << "              \"" << P
+      << "_INSTANCE_BYTES is too small for the controller: regenerate with this gains_gen\");\n"
       << "static_assert(alignof(Controller) <= alignof(" << p << "_instance), \"the instance is under-aligned\");\n";
     for (const Macro& m : macros)
         if (!m.check.empty()) s << "static_assert(" << P << '_' << m.name << " == " << m.check << ");\n";
@@ -238,9 +239,10 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
       << "    return *std::launder(reinterpret_cast<const Controller*>(S->storage.bytes));\n"
       << "}\n\n"
       << "}  // namespace\n\n"
-      << "void " << p << "_init(" << p << "_instance* S) { ::new (static_cast<void*>(S->storage.bytes)) Controller(); }\n\n"
-      << scalar << ' ' << p << "_step(" << p << "_instance* S, const " << scalar << "* samples) { return "
-      << step_call << "; }\n\n"
+      << "void " << p << "_init(" << p
+      << "_instance* S) { ::new (static_cast<void*>(S->storage.bytes)) Controller(); }\n\n"
+      << scalar << ' ' << p << "_step(" << p << "_instance* S, const " << scalar << "* samples) { return " << step_call
+      << "; }\n\n"
       << "void " << p << "_reset(" << p << "_instance* S) { controller_of(S).reset(); }\n\n"
       << "void " << p << "_preload(" << p << "_instance* S, const " << scalar
       << "* input_past, std::uint32_t input_count, const " << scalar << "* outlet_past,\n"

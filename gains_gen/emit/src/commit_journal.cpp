@@ -26,9 +26,12 @@ constexpr const char* kJournalHeader = "pide output journal 1";
 std::string escaped(const fs::path& path) {
     std::string text;
     for (char c : path.string()) {
-        if (c == '\\') text += "\\\\";
-        else if (c == '\n') text += "\\n";
-        else text += c;
+        if (c == '\\')
+            text += "\\\\";
+        else if (c == '\n')
+            text += "\\n";
+        else
+            text += c;
     }
     return text;
 }
@@ -41,9 +44,12 @@ std::optional<fs::path> unescaped(const std::string& line) {
             continue;
         }
         if (++i == line.size()) return std::nullopt;
-        if (line[i] == '\\') text += '\\';
-        else if (line[i] == 'n') text += '\n';
-        else return std::nullopt;
+        if (line[i] == '\\')
+            text += '\\';
+        else if (line[i] == 'n')
+            text += '\n';
+        else
+            return std::nullopt;
     }
     if (text.empty()) return std::nullopt;
     return fs::path(text);
@@ -59,7 +65,8 @@ std::string journal_text(const CommitPlan& plan) {
     std::string text = std::string(kJournalHeader) + "\n";
     for (const fs::path& removal : plan.removals) text += "remove\n" + escaped(absolute_path(removal)) + "\n";
     for (const FileRename& rename : plan.renames)
-        text += "rename\n" + escaped(absolute_path(rename.scratch)) + "\n" + escaped(absolute_path(rename.target)) + "\n";
+        text +=
+            "rename\n" + escaped(absolute_path(rename.scratch)) + "\n" + escaped(absolute_path(rename.target)) + "\n";
     return text + "end\n";
 }
 

@@ -34,10 +34,14 @@ std::string canonical_form(const Config& config) {
         text += '\n';
     };
     line("format_version", std::to_string(pide::kGainsFormatVersion));
-    if (config.c_table_digest) line("c_table", hex_digest(*config.c_table_digest));
-    else line("c", without_spaces(config.c_text));
-    if (config.f_table_digest) line("f_table", hex_digest(*config.f_table_digest));
-    else line("f", without_spaces(config.f_text));
+    if (config.c_table_digest)
+        line("c_table", hex_digest(*config.c_table_digest));
+    else
+        line("c", without_spaces(config.c_text));
+    if (config.f_table_digest)
+        line("f_table", hex_digest(*config.f_table_digest));
+    else
+        line("f", without_spaces(config.f_text));
     line("D1", shortest_decimal(config.input_delay_s));
     line("D2", shortest_decimal(config.state_delay_s));
     line("period", shortest_decimal(config.period_s));
@@ -57,14 +61,14 @@ std::string canonical_form(const Config& config) {
         line("reconstruction", config.reconstruction == Reconstruction::automatic ? "auto" : "off");
         line("source_correction", config.source_correction ? "on" : "off");
         line("hold_midpoint", config.hold_midpoint == HoldMidpoint::automatic ? "auto"
-                              : config.hold_midpoint == HoldMidpoint::on  ? "on"
-                                                                          : "off");
+                              : config.hold_midpoint == HoldMidpoint::on      ? "on"
+                                                                              : "off");
     }
     line("allow_discontinuous_kernels", config.allow_discontinuous_kernels ? "true" : "false");
     // Only when set, so that the digests of configurations without them stay as they were.
     if (config.sensor_range)
-        line("sensor_range", shortest_decimal(config.sensor_range->first) + "," +
-                                 shortest_decimal(config.sensor_range->second));
+        line("sensor_range",
+             shortest_decimal(config.sensor_range->first) + "," + shortest_decimal(config.sensor_range->second));
     if (config.command_limit) line("command_limit", shortest_decimal(*config.command_limit));
     // Only when not the default (exponential, the scalar's tolerance), for the same reason.
     if (config.history_sums != pide::HistorySums::exponential)

@@ -54,17 +54,20 @@ std::string header_text(const Generated& generated) {
         {"double", "state_delay_s", double_literal(settings.state_delay_s), "D2 [s]"},
         {"double", "period_s", double_literal(settings.period_s), "controller sample period T [s]"},
         {"std::size_t", "sensor_count", std::to_string(settings.sensor_count), "point sensors y_j = j/(M-1)"},
-        {"::pide::Quadrature", "quadrature", std::string("::pide::Quadrature::") + pide::quadrature_name(settings.quadrature), ""},
+        {"::pide::Quadrature", "quadrature",
+         std::string("::pide::Quadrature::") + pide::quadrature_name(settings.quadrature), ""},
         {"double", "output_filter_tau_s", double_literal(settings.output_filter_tau_s), "0: no output filter"},
         {"bool", "saturation_enabled", settings.saturation_enabled ? "true" : "false", ""},
         {"double", "saturation_lo", double_literal(settings.saturation_lo), ""},
         {"double", "saturation_hi", double_literal(settings.saturation_hi), ""},
-        {"bool", "sensor_range_enabled", settings.sensor_range_enabled ? "true" : "false", "samples outside are faults"},
+        {"bool", "sensor_range_enabled", settings.sensor_range_enabled ? "true" : "false",
+         "samples outside are faults"},
         {"double", "sensor_range_lo", double_literal(settings.sensor_range_lo), ""},
         {"double", "sensor_range_hi", double_literal(settings.sensor_range_hi), ""},
         {"bool", "command_limit_enabled", settings.command_limit_enabled ? "true" : "false", ""},
         {"double", "command_limit", double_literal(settings.command_limit), "|U_cmd| above it is flagged"},
-        {"std::size_t", "reconstruction_factor", std::to_string(settings.reconstruction_factor), "fine nodes per sensor gap"},
+        {"std::size_t", "reconstruction_factor", std::to_string(settings.reconstruction_factor),
+         "fine nodes per sensor gap"},
     };
     auto length_constants = [&](pide::TableGroup group) {
         for (const pide::GainsTableSpec& spec : pide::kGainsTables)
@@ -98,14 +101,14 @@ std::string header_text(const Generated& generated) {
     for (std::string line; std::getline(canonical, line);) out << "//   " << line << '\n';
     out << "// Kernel solver: grid " << generated.solve.grid << ", estimated relative table error "
         << three_significant(generated.solve.error_estimate) << ", max |kernel| "
-        << three_significant(generated.solve.max_abs)
-        << ".\n";
+        << three_significant(generated.solve.max_abs) << ".\n";
     if (generated.outlet) {
         const OutletDesign& outlet = *generated.outlet;
-        out << "// Outlet filters: observer grid " << outlet.observer_grid << ", observer gain grid " << outlet.gain.grid()
-            << "; k_y " << outlet.y_window.length << " taps (" << three_significant(outlet.y_window.window_s)
-            << " s, dropped tail " << three_significant(outlet.y_window.dropped_tail) << "), k_u "
-            << outlet.u_window.length << " taps (" << three_significant(outlet.u_window.window_s) << " s, dropped tail "
+        out << "// Outlet filters: observer grid " << outlet.observer_grid << ", observer gain grid "
+            << outlet.gain.grid() << "; k_y " << outlet.y_window.length << " taps ("
+            << three_significant(outlet.y_window.window_s) << " s, dropped tail "
+            << three_significant(outlet.y_window.dropped_tail) << "), k_u " << outlet.u_window.length << " taps ("
+            << three_significant(outlet.u_window.window_s) << " s, dropped tail "
             << three_significant(outlet.u_window.dropped_tail) << ").\n";
     }
     out << "#pragma once\n\n"
@@ -127,8 +130,8 @@ std::string header_text(const Generated& generated) {
         out << "    static constexpr " << constant.type << ' ' << constant.name << " = " << qualified << constant.name
             << ";\n";
     for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-        out << "    static constexpr std::array<Scalar, " << qualified << spec.length_name << "> " << spec.name
-            << " = " << qualified << spec.name << ";\n";
+        out << "    static constexpr std::array<Scalar, " << qualified << spec.length_name << "> " << spec.name << " = "
+            << qualified << spec.name << ";\n";
     out << "};\n\n}  // namespace " << config.name_space << '\n';
     return std::move(out).str();
 }

@@ -42,8 +42,7 @@ std::filesystem::path key_of(const std::filesystem::path& path) {
 
 [[noreturn]] void clean_up_on_signal(sigset_t signals) {
     int signal_number = 0;
-    while (::sigwait(&signals, &signal_number) != 0) {
-    }
+    while (::sigwait(&signals, &signal_number) != 0) {}
     Registry& r = registry();
     r.interrupted = true;
     r.sections.lock();

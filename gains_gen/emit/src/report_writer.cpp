@@ -142,8 +142,9 @@ std::string report_json(const Generated& generated) {
         field("filter_seconds", shortest_decimal(design.seconds));
         const auto window = [](const pide::kernels::FirWindow& w) {
             return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
-                   ", \"bulk_taps\": " + std::to_string(w.bulk) + ", \"dropped_tail\": " +
-                   shortest_decimal(w.dropped_tail) + ", \"peak\": " + shortest_decimal(w.peak) + "}";
+                   ", \"bulk_taps\": " + std::to_string(w.bulk) +
+                   ", \"dropped_tail\": " + shortest_decimal(w.dropped_tail) +
+                   ", \"peak\": " + shortest_decimal(w.peak) + "}";
         };
         field("outlet_filter", window(design.y_window));
         field("input_filter", window(design.u_window));

@@ -29,9 +29,7 @@ bool process_runs(long long pid) {
 
 }  // namespace
 
-std::string scratch_tag() {
-    return std::to_string(::getpid()) + "-" + std::to_string(scratch_counter++);
-}
+std::string scratch_tag() { return std::to_string(::getpid()) + "-" + std::to_string(scratch_counter++); }
 
 bool is_abandoned_scratch(const std::filesystem::path& dir, const std::string& name, std::string_view prefix) {
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return false;

@@ -69,7 +69,9 @@ std::vector<Complex> polynomial_roots(const std::vector<Real>& q) {
     Real radius = 1;
     for (Real c : q) radius = std::max(radius, 1 + std::fabs(c));
     std::vector<Complex> roots(p);
-    for (std::size_t k = 0; k < p; ++k) roots[k] = std::polar(0.9L * std::min<Real>(radius, 2.0L), 0.4L + 6.283185307179586L * static_cast<Real>(k) / static_cast<Real>(p));
+    for (std::size_t k = 0; k < p; ++k)
+        roots[k] = std::polar(0.9L * std::min<Real>(radius, 2.0L),
+                              0.4L + 6.283185307179586L * static_cast<Real>(k) / static_cast<Real>(p));
     for (int iteration = 0; iteration < 2000; ++iteration) {
         Real change = 0;
         for (std::size_t k = 0; k < p; ++k) {
@@ -129,7 +131,8 @@ std::vector<FittedPole> classify_poles(const std::vector<Complex>& roots) {
         // Its conjugate partner: the nearest unused root to conj(r).
         std::size_t best = roots.size();
         for (std::size_t j = k + 1; j < roots.size(); ++j)
-            if (!used[j] && (best == roots.size() || std::abs(roots[j] - std::conj(r)) < std::abs(roots[best] - std::conj(r))))
+            if (!used[j] &&
+                (best == roots.size() || std::abs(roots[j] - std::conj(r)) < std::abs(roots[best] - std::conj(r))))
                 best = j;
         if (best != roots.size()) used[best] = true;
         const Complex upper = r.imag() > 0 ? r : std::conj(r);
@@ -205,7 +208,8 @@ std::size_t block_length(const FittedSegment& s, const ExponentialFitOptions& o,
     double largest = 0.0;
     for (const FittedPole& p : s.poles) largest = std::max(largest, std::abs(p.z));
     std::size_t block = std::min(o.max_block, s.taps - 1);
-    if (largest > 1.0) block = std::min(block, static_cast<std::size_t>(std::floor(std::log(o.max_block_growth) / std::log(largest))));
+    if (largest > 1.0)
+        block = std::min(block, static_cast<std::size_t>(std::floor(std::log(o.max_block_growth) / std::log(largest))));
     growth = std::pow(std::max(largest, 1.0), static_cast<double>(block));
     if (block < 1 || s.taps <= block || (s.taps - 1) / block > block + 1) return 0;
     if (std::pow(std::max(largest, 1.0), static_cast<double>(s.taps + block)) > 1e30) return 0;
@@ -220,8 +224,10 @@ struct SegmentAttempt {
 
 SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::size_t taps, double scale,
                            const ExponentialFitOptions& o) {
-    const std::vector<double> v(c.begin() + static_cast<std::ptrdiff_t>(lo), c.begin() + static_cast<std::ptrdiff_t>(lo + taps));
-    const double eps = o.scalar_is_double ? std::numeric_limits<double>::epsilon() : std::numeric_limits<float>::epsilon();
+    const std::vector<double> v(c.begin() + static_cast<std::ptrdiff_t>(lo),
+                                c.begin() + static_cast<std::ptrdiff_t>(lo + taps));
+    const double eps =
+        o.scalar_is_double ? std::numeric_limits<double>::epsilon() : std::numeric_limits<float>::epsilon();
     SegmentAttempt best;
     best.reason = "no order up to max_order reaches the tolerance";
     for (std::size_t p = 1; p <= o.max_order && 3 * p <= taps; ++p) {
@@ -233,37 +239,38 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
             if (roots.empty()) continue;
             const std::vector<FittedPole> poles = classify_poles(roots);
             for (bool bracket : {false, true}) {
-            s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
-            if (!fit_residues(v, s.poles, o.scalar_is_double)) continue;
-            double error = 0.0, magnitude = 0.0;
-            std::vector<Complex> power(s.poles.size(), Complex(1.0L, 0.0L));
-            for (std::size_t m = 0; m < taps; ++m) {
-                Real f = 0, terms = 0;
-                for (std::size_t j = 0; j < s.poles.size(); ++j) {
-                    const FittedPole& pole = s.poles[j];
-                    const Real term = (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
-                    f += term;
-                    terms += std::fabs(term);
-                    power[j] *= Complex(pole.z.real(), pole.z.imag());
+                s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
+                if (!fit_residues(v, s.poles, o.scalar_is_double)) continue;
+                double error = 0.0, magnitude = 0.0;
+                std::vector<Complex> power(s.poles.size(), Complex(1.0L, 0.0L));
+                for (std::size_t m = 0; m < taps; ++m) {
+                    Real f = 0, terms = 0;
+                    for (std::size_t j = 0; j < s.poles.size(); ++j) {
+                        const FittedPole& pole = s.poles[j];
+                        const Real term =
+                            (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
+                        f += term;
+                        terms += std::fabs(term);
+                        power[j] *= Complex(pole.z.real(), pole.z.imag());
+                    }
+                    error = std::max(error, static_cast<double>(std::fabs(f - v[m])) / scale);
+                    magnitude = std::max(magnitude, static_cast<double>(terms) / scale);
                 }
-                error = std::max(error, static_cast<double>(std::fabs(f - v[m])) / scale);
-                magnitude = std::max(magnitude, static_cast<double>(terms) / scale);
-            }
-            s.max_error = error;
-            s.cancellation = magnitude;
-            if (error > o.tolerance) continue;
-            if (0.5 * eps * magnitude > 10.0 * o.tolerance) {
-                best.reason = "the terms cancel (sum |term| = " + std::to_string(magnitude) + " max|c|)";
-                continue;
-            }
-            s.block = block_length(s, o, s.block_growth);
-            if (s.block == 0) {
-                best.reason = "no block length keeps |z|^B <= 8 with (W - 1)/B <= B + 1";
-                continue;
-            }
-            best.ok = true;
-            best.segment = s;
-            return best;
+                s.max_error = error;
+                s.cancellation = magnitude;
+                if (error > o.tolerance) continue;
+                if (0.5 * eps * magnitude > 10.0 * o.tolerance) {
+                    best.reason = "the terms cancel (sum |term| = " + std::to_string(magnitude) + " max|c|)";
+                    continue;
+                }
+                s.block = block_length(s, o, s.block_growth);
+                if (s.block == 0) {
+                    best.reason = "no block length keeps |z|^B <= 8 with (W - 1)/B <= B + 1";
+                    continue;
+                }
+                best.ok = true;
+                best.segment = s;
+                return best;
             }
         }
     }
@@ -299,7 +306,8 @@ std::size_t FittedSegment::order() const {
 long double fitted_coefficient(const FittedSegment& segment, std::size_t m) {
     Real f = 0;
     for (const FittedPole& p : segment.poles)
-        f += (p.real ? 1 : 2) * (Complex(p.a.real(), p.a.imag()) * std::pow(Complex(p.z.real(), p.z.imag()), static_cast<Real>(m))).real();
+        f += (p.real ? 1 : 2) *
+             (Complex(p.a.real(), p.a.imag()) * std::pow(Complex(p.z.real(), p.z.imag()), static_cast<Real>(m))).real();
     return f;
 }
 
@@ -310,7 +318,8 @@ std::vector<std::size_t> find_kinks(const std::vector<double>& c) {
     double largest = 0.0;
     for (double x : c) largest = std::max(largest, std::fabs(x));
     std::vector<Real> d2(n, 0.0L), r(n, 0.0L);
-    for (std::size_t l = 1; l + 1 < n; ++l) d2[l] = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
+    for (std::size_t l = 1; l + 1 < n; ++l)
+        d2[l] = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
     for (std::size_t l = 2; l + 2 < n; ++l) r[l] = std::fabs(d2[l] - (d2[l - 1] + d2[l + 1]) / 2);
     const Real floor = 1e-12L * largest;
     for (std::size_t l = 2; l + 2 < n; ++l) {

@@ -67,7 +67,7 @@ struct Blame {
     std::string name;  ///< "c" or "f"
     std::string key;   ///< "c", "c_table", "f" or "f_table"
     const SampleWatch* seen;
-    std::string at;    ///< "x = .." or "x = .., y = .."
+    std::string at;  ///< "x = .." or "x = .., y = .."
 };
 
 Blame blame_of(const Config& config, const PlantWatch& watch) {
@@ -104,8 +104,8 @@ Blame blame_of(const Config& config, const PlantWatch& watch) {
 /// Throws NumericalError when a table entry is not finite or overflows the
 /// scalar; with a watch (tables sampled from the kernels), the message names
 /// the key of c or f with the larger sample, as kernel_failure does.
-void check_table(const Config& config, const std::vector<double>& table, std::size_t expected_size,
-                 const char* name, const PlantWatch* watch = nullptr) {
+void check_table(const Config& config, const std::vector<double>& table, std::size_t expected_size, const char* name,
+                 const PlantWatch* watch = nullptr) {
     if (table.size() != expected_size)
         throw std::logic_error(std::string("table ") + name + " has " + std::to_string(table.size()) +
                                " entries, pide::table_lengths expects " + std::to_string(expected_size));
@@ -164,11 +164,10 @@ NumericalError unreachable_tolerance(const Config& config, const pide::kernels::
                                                               : site(lead == "tolerance" ? "max_grid" : "tolerance");
     return NumericalError(key_error(config, lead,
                                     "numerical failure: the automatic grid cannot reach relative error " +
-                                        shortest_decimal(config.relative_tolerance) + " within max_grid = " +
-                                        std::to_string(config.max_grid) + " (estimate " +
+                                        shortest_decimal(config.relative_tolerance) +
+                                        " within max_grid = " + std::to_string(config.max_grid) + " (estimate " +
                                         shortest_decimal(solve.error_estimate) + " at grid " +
-                                        std::to_string(solve.grid) + "; " + other +
-                                        "); raise max_grid or tolerance")
+                                        std::to_string(solve.grid) + "; " + other + "); raise max_grid or tolerance")
                               .what());
 }
 
@@ -239,7 +238,8 @@ pide::LawShape law_shape(const Generated& generated) { return pide::law_shape(ga
 std::size_t outlet_gain_grid(std::size_t observer_grid) {
     constexpr std::size_t kMultiple = 4;
     constexpr std::size_t kLargest = 4096;
-    const std::size_t multiple = std::max<std::size_t>(1, std::min(kMultiple, kLargest / std::max<std::size_t>(observer_grid, 1)));
+    const std::size_t multiple =
+        std::max<std::size_t>(1, std::min(kMultiple, kLargest / std::max<std::size_t>(observer_grid, 1)));
     return multiple * observer_grid;
 }
 
@@ -249,14 +249,17 @@ namespace {
 void design_outlet(Generated& generated) {
     const Config& config = generated.config;
     const std::optional<std::size_t> grid = observer_grid(config.period_s, config.input_delay_s, config.state_delay_s);
-    if (!grid) throw key_error(config, "period", observer_grid_problem(config.period_s, config.input_delay_s, config.state_delay_s));
+    if (!grid)
+        throw key_error(config, "period",
+                        observer_grid_problem(config.period_s, config.input_delay_s, config.state_delay_s));
     const auto start = std::chrono::steady_clock::now();
     pide::kernels::ObserverGain gain = pide::kernels::solve_observer_gain(config.plant(), outlet_gain_grid(*grid));
     if (!gain.all_finite()) {
         const std::string key = config.key_sites.count("f_table") != 0 ? "f_table" : "f";
-        throw NumericalError(key_error(config, key, "numerical failure: the observer gain P is not finite on grid " +
-                                                        std::to_string(gain.grid()) + " (max |p| " +
-                                                        shortest_decimal(gain.max_abs_injection()) + ")")
+        throw NumericalError(key_error(config, key,
+                                       "numerical failure: the observer gain P is not finite on grid " +
+                                           std::to_string(gain.grid()) + " (max |p| " +
+                                           shortest_decimal(gain.max_abs_injection()) + ")")
                                  .what());
     }
     pide::kernels::FirOptions options;
@@ -266,9 +269,8 @@ void design_outlet(Generated& generated) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     generated.filter.k_y = std::move(fir.k_y);
     generated.filter.k_u = std::move(fir.k_u);
-    generated.outlet = OutletDesign{std::move(gain),    fir.y_window,        fir.u_window,
-                                    fir.observer_grid,  fir.observer_rank,   fir.outlet_jump_lag,
-                                    seconds};
+    generated.outlet = OutletDesign{std::move(gain),   fir.y_window,        fir.u_window, fir.observer_grid,
+                                    fir.observer_rank, fir.outlet_jump_lag, seconds};
 }
 
 }  // namespace
@@ -326,8 +328,8 @@ Generated generate(const Config& config, bool surfaces) {
         throw NumericalError(key_error(config, "period",
                                        std::string("numerical failure: the header would break a rule of "
                                                    "pide/gains_format.hpp that pide::Controller checks (table ") +
-                                           pide::kGainsTables[static_cast<std::size_t>(contract.table)].name + "): " +
-                                           pide::gains_rule_message(contract.rule))
+                                           pide::kGainsTables[static_cast<std::size_t>(contract.table)].name +
+                                           "): " + pide::gains_rule_message(contract.rule))
                                  .what());
     return generated;
 }

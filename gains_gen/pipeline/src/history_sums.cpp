@@ -33,9 +33,9 @@ std::vector<double> encode_history_sums(const ExponentialFit& fit) {
     for (const FittedSegment& s : fit.segments) {
         std::size_t real = 0;
         for (const FittedPole& p : s.poles) real += p.real ? 1 : 0;
-        words.insert(words.end(), {static_cast<double>(s.first_lag), static_cast<double>(s.taps),
-                                   static_cast<double>(s.block), static_cast<double>(real),
-                                   static_cast<double>(s.poles.size() - real)});
+        words.insert(words.end(),
+                     {static_cast<double>(s.first_lag), static_cast<double>(s.taps), static_cast<double>(s.block),
+                      static_cast<double>(real), static_cast<double>(s.poles.size() - real)});
     }
     for (const FittedSegment& s : fit.segments)
         for (const FittedPole& p : s.poles) {

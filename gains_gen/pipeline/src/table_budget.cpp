@@ -88,10 +88,10 @@ void check_table_budget(const Generated& generated) {
     const bool tolerance_set = config.key_sites.count("filter_tolerance") != 0;
     throw key_error(config, tolerance_set ? "filter_tolerance" : "period",
                     "the outlet filters take " + std::to_string(sizes.bytes()) + " bytes (" + filter_text(sizes) +
-                        " of " + (config.scalar_is_double ? "double" : "float") + ", cut at filter_tolerance = " +
-                        shortest_decimal(config.filter_tolerance) + "), more than " + budget_text(config) +
-                        "; their bulk alone takes " + std::to_string(bulk.bytes()) + " bytes (" + filter_text(bulk) +
-                        "): raise filter_tolerance, use a longer period, or raise max_table_bytes");
+                        " of " + (config.scalar_is_double ? "double" : "float") +
+                        ", cut at filter_tolerance = " + shortest_decimal(config.filter_tolerance) + "), more than " +
+                        budget_text(config) + "; their bulk alone takes " + std::to_string(bulk.bytes()) + " bytes (" +
+                        filter_text(bulk) + "): raise filter_tolerance, use a longer period, or raise max_table_bytes");
 }
 
 void check_table_budget(const Config& config) {
@@ -104,7 +104,8 @@ void check_table_budget(const Config& config) {
                                 filter_text(bulk) + " of " + (config.scalar_is_double ? "double" : "float") +
                                 ": their bulk, 1 + D2 and 2 + D1 + D2 in periods), more than " + budget_text(config) +
                                 "; their lengths follow from period, " + site_of(config, "D1") + ", " +
-                                site_of(config, "D2") + ": use a longer period or shorter delays, or raise max_table_bytes");
+                                site_of(config, "D2") +
+                                ": use a longer period or shorter delays, or raise max_table_bytes");
         }
         throw key_error(config, "period",
                         "the outlet filters would need more than " + shortest_decimal(kCountableEntries) +
@@ -119,13 +120,14 @@ void check_table_budget(const Config& config) {
         using pide::GainsTable;
         const pide::TableLengths& n = sizes->lengths;
         const bool point_sensors_dominate =
-            config.reconstruction_factor() == 1 && n[GainsTable::j1] + n[GainsTable::spatial_correction] >
-                                                       n[GainsTable::g1] + n[GainsTable::j0] +
-                                                           n[GainsTable::outlet_correction];
+            config.reconstruction_factor() == 1 &&
+            n[GainsTable::j1] + n[GainsTable::spatial_correction] >
+                n[GainsTable::g1] + n[GainsTable::j0] + n[GainsTable::outlet_correction];
         if (point_sensors_dominate) key = "sensors";
         std::string listed;
         for (const pide::GainsTableSpec& spec : pide::kGainsTables)
-            if (n[spec.table] > 0) listed += (listed.empty() ? "" : ", ") + std::string(spec.name) + " " + std::to_string(n[spec.table]);
+            if (n[spec.table] > 0)
+                listed += (listed.empty() ? "" : ", ") + std::string(spec.name) + " " + std::to_string(n[spec.table]);
         what = "the gain tables would take " + std::to_string(sizes->bytes()) + " bytes (" +
                std::to_string(sizes->entries()) + " " + scalar + " values: " + listed + "), more than " +
                budget_text(config);

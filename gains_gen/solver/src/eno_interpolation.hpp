@@ -104,7 +104,8 @@ inline Weights piece_weights(const std::vector<double>& nodes, const double* val
         return result;
     }
     const auto above = static_cast<std::size_t>(std::upper_bound(nodes.begin(), nodes.end(), at) - nodes.begin());
-    const std::size_t interval = std::clamp<std::size_t>(above == 0 ? 0 : above - 1, 0, nodes.size() - 2);  // [x_i, x_{i+1}]
+    const std::size_t interval =
+        std::clamp<std::size_t>(above == 0 ? 0 : above - 1, 0, nodes.size() - 2);  // [x_i, x_{i+1}]
     std::size_t lowest = std::max(interval >= 2 ? interval - 2 : 0, piece.lo);
     std::size_t highest = std::min(interval, piece.hi - 3);
     if (lowest > highest) {
@@ -166,8 +167,10 @@ Weights kinked_weights(const std::vector<double>& nodes, const double* values, d
     std::size_t first = 0;
     std::size_t last = count;  // the four points nearest to `at`
     while (last - first > 4) {
-        if (std::abs(points[first].at - at) > std::abs(points[last - 1].at - at)) ++first;
-        else --last;
+        if (std::abs(points[first].at - at) > std::abs(points[last - 1].at - at))
+            ++first;
+        else
+            --last;
     }
     double position[4];
     double w[4];

@@ -91,11 +91,13 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
         node_at[count] = position;
         double sum = 0.0;
         for (std::size_t m = 0; m < count; ++m)
-            sum += pide::quadrature::lagrange_value(node_at, count + 1, m, t) * result.gamma_levels[known + 1 - count + m];
+            sum +=
+                pide::quadrature::lagrange_value(node_at, count + 1, m, t) * result.gamma_levels[known + 1 - count + m];
         const double own = pide::quadrature::lagrange_value(node_at, count + 1, count, t);
         return (sum + own * rest()) / (state_delay_s - own * gamma_top_weight);
     };
-    auto integrate_level = [&](const std::vector<double>& row, const KinkMasses& masses, std::vector<double>& integral_row) {
+    auto integrate_level = [&](const std::vector<double>& row, const KinkMasses& masses,
+                               std::vector<double>& integral_row) {
         Integral integral(plant, row.data(), 0);
         for (std::size_t j = 0; j < nodes; ++j) {
             auto f_column = [&](std::size_t m) { return integral.f_at(m, j); };
@@ -111,7 +113,8 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
         result.j0_levels.push_back(row[0]);
         result.gamma_levels.push_back(gamma_value);
         while (rows_written <= n && static_cast<double>(rows_written) * h <= s + kNodeSlack * level_step) {
-            const double weight = s > s_before ? (static_cast<double>(rows_written) * h - s_before) / (s - s_before) : 1.0;
+            const double weight =
+                s > s_before ? (static_cast<double>(rows_written) * h - s_before) / (s - s_before) : 1.0;
             if (!surfaces && rows_written < n) {
                 ++rows_written;
                 continue;
@@ -250,11 +253,11 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
             auto f_column = [&](std::size_t m) { return integral.f_at(m, j); };
             const double explicit_part = integral.explicit_part(j) + masses.sum_below(j, f_column);
             const double diagonal = integral.diagonal(j);
-            const Weights foot = kinked_weights(node_cells, j_below.data(), static_cast<double>(j) + offset, kinks_below);
+            const Weights foot =
+                kinked_weights(node_cells, j_below.data(), static_cast<double>(j) + offset, kinks_below);
             const double j_foot = foot.apply(j_below.data());
             const double i_foot = foot.apply(integral_below.data());
-            const double value =
-                (j_foot + partial_half * (i_foot + explicit_part)) / (1.0 - partial_half * diagonal);
+            const double value = (j_foot + partial_half * (i_foot + explicit_part)) / (1.0 - partial_half * diagonal);
             j_here[j] = value;
             integral.commit(j, value);
         }
@@ -268,8 +271,7 @@ JMarch march_j_path(const SampledPlant& plant, const KMarch& k, double input_del
 
 }  // namespace
 
-JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s,
-               bool surfaces) {
+JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s, double state_delay_s, bool surfaces) {
     return with_row_integral(plant, [&]<std::size_t Rank, bool Dense>() {
         return march_j_path<Rank, Dense>(plant, k, input_delay_s, state_delay_s, surfaces);
     });

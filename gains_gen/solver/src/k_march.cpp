@@ -24,12 +24,10 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
     KMarch result;
     // Without surfaces two rows of N+1 values take turns (row i at [(i % 2)(N+1)]).
     std::vector<double> table(surfaces ? packed_size(n) : 2 * nodes, 0.0);
-    auto row_at = [&](std::size_t i) {
-        return table.data() + (surfaces ? packed_row_offset(i, n) : (i % 2) * nodes);
-    };
+    auto row_at = [&](std::size_t i) { return table.data() + (surfaces ? packed_row_offset(i, n) : (i % 2) * nodes); };
     result.f_boundary.assign(nodes, 0.0);
     std::vector<double> source_below(nodes, 0.0);  // S(i+1, j)
-    std::vector<double> source_here(nodes, 0.0);    // S(i, j)
+    std::vector<double> source_here(nodes, 0.0);   // S(i, j)
 
     // Row x = 1: only the inflow node; the integrals have zero length.
     const double corner = inflow == KInflow::nominal ? -c[n] : 0.0;
@@ -64,7 +62,8 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
 
         // \int_{x_i}^1 K(x_i,y) c(y) dy without the node y = 1.
         auto c_at = [c](std::size_t m) { return c[m]; };
-        const double partial = h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1)) + masses.sum_below(n, c_at);
+        const double partial =
+            h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1)) + masses.sum_below(n, c_at);
         const double end_weight = 0.5 * h * c[n];
         double inflow_value = 0.0;
         if (inflow == KInflow::nominal) {
@@ -80,8 +79,10 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
                 double own_weight = 0.0;
                 for (std::size_t k = 0; k < stencil.count; ++k) {
                     const std::size_t node = stencil.first + k;
-                    if (node == i) own_weight = stencil.weight[k];
-                    else known += stencil.weight[k] * result.f_boundary[node];
+                    if (node == i)
+                        own_weight = stencil.weight[k];
+                    else
+                        known += stencil.weight[k] * result.f_boundary[node];
                 }
                 inflow_value = (known + own_weight * alpha) / (state_delay_s - own_weight * beta);
             }

@@ -35,9 +35,9 @@ double triangle_interpolation(NodeValue value, std::size_t grid, double x, doubl
 }  // namespace
 
 KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
-                               std::vector<double> k_table, std::vector<double> j_table,
-                               std::vector<double> f_boundary, std::vector<double> level_s,
-                               std::vector<double> j0_levels, std::vector<double> gamma_levels)
+                               std::vector<double> k_table, std::vector<double> j_table, std::vector<double> f_boundary,
+                               std::vector<double> level_s, std::vector<double> j0_levels,
+                               std::vector<double> gamma_levels)
     : grid_(grid),
       input_delay_s_(input_delay_s),
       state_delay_s_(state_delay_s),
@@ -72,7 +72,8 @@ double KernelSolution::j_node(std::size_t n, std::size_t j) const {
 }
 
 double KernelSolution::k(double x, double y) const {
-    return triangle_interpolation([this](std::size_t i, std::size_t j) { return k_node(i, j); }, grid_, std::min(x, y), y);
+    return triangle_interpolation([this](std::size_t i, std::size_t j) { return k_node(i, j); }, grid_, std::min(x, y),
+                                  y);
 }
 
 double KernelSolution::j(double s, double y) const {

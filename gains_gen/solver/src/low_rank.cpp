@@ -172,9 +172,7 @@ std::optional<LowRank> cross_approximation(const std::function<double(double, do
             i = index_of_largest(row, no_columns);
             if (!builder.residual_column(i, column)) return std::nullopt;
             const std::size_t best_row = index_of_largest(column, no_rows);
-            if (best_row == j || search + 1 == kRookSearches ||
-                !(std::abs(column[best_row]) > std::abs(row[i])))
-                break;
+            if (best_row == j || search + 1 == kRookSearches || !(std::abs(column[best_row]) > std::abs(row[i]))) break;
             j = best_row;
         }
         const double pivot = row[i];

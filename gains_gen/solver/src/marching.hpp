@@ -25,8 +25,9 @@ struct KMarch {
 KMarch march_k(const SampledPlant& plant, KInflow inflow, double state_delay_s, bool surfaces = true);
 
 struct JMarch {
-    std::vector<double> j_table;       ///< J(n/N, y_j) at [n*(N+1) + j]; rows between march levels interpolated linearly in s
-                                       ///< (without surfaces: J(1, y_j) only)
+    std::vector<double>
+        j_table;  ///< J(n/N, y_j) at [n*(N+1) + j]; rows between march levels interpolated linearly in s
+                  ///< (without surfaces: J(1, y_j) only)
     std::vector<double> level_s;       ///< march levels k h/D1, k = 0..floor(N D1), then s = 1
     std::vector<double> j0_levels;     ///< J(level_s[k], 0)
     std::vector<double> gamma_levels;  ///< Gam(level_s[k])

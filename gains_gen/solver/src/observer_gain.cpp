@@ -64,7 +64,7 @@ std::vector<double> march_observer(const ObserverKernel& kernel) {
     for (std::size_t i = 0; i <= n; ++i) diagonal_factor[i] = 1.0 / (1.0 - 0.25 * h * h * kernel.at(i, i));
 
     for (std::size_t j = 0; j <= n; ++j) {
-        double* level = table.data() + level_offset(j);          // level[i] = P_{i,j}
+        double* level = table.data() + level_offset(j);  // level[i] = P_{i,j}
         const double* below = j > 0 ? table.data() + level_offset(j - 1) : nullptr;
         std::array<double, kMaxLowRank> running{};
         for (std::size_t i = j + 1; i-- > 0;) {
@@ -72,7 +72,8 @@ std::vector<double> march_observer(const ObserverKernel& kernel) {
             if (i < j) {
                 if (rank == 0) {
                     const double* f_row = kernel.by_x.data() + i * (n + 1);
-                    explicit_part = h * (detail::dot(f_row + i + 1, level + i + 1, j - i - 1) + 0.5 * f_row[j] * level[j]);
+                    explicit_part =
+                        h * (detail::dot(f_row + i + 1, level + i + 1, j - i - 1) + 0.5 * f_row[j] * level[j]);
                 } else {
                     for (std::size_t r = 0; r < rank; ++r) explicit_part += kernel.low_rank->a[r][i] * running[r];
                 }

@@ -68,8 +68,10 @@ FirLengthBounds bounds_of(std::size_t n, std::size_t d1, std::size_t d2, std::si
     //           (0 .. N + d1 + d2 + 1 without the means when that is longer).
     std::size_t u_bulk = n + d1 + 1;
     if (observer.track_input_jumps) {
-        if (observer.outlet == OutletCoordinates::raw) u_bulk = 2 * n + d1 + d2 + 1;
-        else u_bulk = std::max(2 * n + d1 + 2, observer.law_on_outlet_means ? 0 : n + d1 + d2 + 2);
+        if (observer.outlet == OutletCoordinates::raw)
+            u_bulk = 2 * n + d1 + d2 + 1;
+        else
+            u_bulk = std::max(2 * n + d1 + 2, observer.law_on_outlet_means ? 0 : n + d1 + d2 + 2);
     }
     b.u_min = std::max(u_bulk, u_lags);
     b.y_max = b.y_min + extra;
@@ -145,7 +147,8 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     fir.u_window = cut(u_response.values, bounds.u_min, options.tail_tolerance, period_s, fir.k_u);
     fir.implicit_gain = 1.0 / (1.0 - fir.k_u[0]);
     fir.law = observer.law_sampling();
-    fir.outlet_jump_lag = observer.outlet_coordinates() == OutletCoordinates::jump_corrected ? observer.outlet_jump_lag() : 0;
+    fir.outlet_jump_lag =
+        observer.outlet_coordinates() == OutletCoordinates::jump_corrected ? observer.outlet_jump_lag() : 0;
     return fir;
 }
 

@@ -24,8 +24,8 @@ std::optional<std::size_t> whole_periods(double value, double period_s) {
 std::size_t require_whole(double value, double period_s, const char* what) {
     const std::optional<std::size_t> steps = whole_periods(value, period_s);
     if (!steps || *steps == 0)
-        throw std::invalid_argument(std::string("pide::kernels::OutletObserver: ") + what + " / T = " +
-                                    std::to_string(value / period_s) + " must be a whole number >= 1");
+        throw std::invalid_argument(std::string("pide::kernels::OutletObserver: ") + what +
+                                    " / T = " + std::to_string(value / period_s) + " must be a whole number >= 1");
     return *steps;
 }
 
@@ -153,8 +153,9 @@ void OutletObserver::sweep(const SweepInput& in, const double* old_estimate, con
 
     next[0] = in.inlet;
     const double outlet_known = old_estimate[n - 1] + half * (old_source[n - 1] + c_nodes_[n] * in.delayed);
-    next[n] = in.zero_innovation ? outlet_known
-                                 : (outlet_known + half * injection_[n] * in.outlet_sample) / (1.0 + half * injection_[n]);
+    next[n] = in.zero_innovation
+                  ? outlet_known
+                  : (outlet_known + half * injection_[n] * in.outlet_sample) / (1.0 + half * injection_[n]);
     mean[n] = next[n];
     const double innovation = in.zero_innovation ? 0.0 : in.outlet_sample - next[n];
     source[n] = c_nodes_[n] * in.delayed + injection_[n] * innovation;
@@ -168,7 +169,8 @@ void OutletObserver::sweep(const SweepInput& in, const double* old_estimate, con
         } else {
             for (std::size_t r = 0; r < rank; ++r) integral += low_rank_->a[r][i] * running[r];
         }
-        const double known = c_nodes_[i] * in.delayed + injection_[i] * innovation + integral - half * f_diagonal_[i] * jump[i];
+        const double known =
+            c_nodes_[i] * in.delayed + injection_[i] * innovation + integral - half * f_diagonal_[i] * jump[i];
         if (i > 0) next[i] = (old_estimate[i - 1] + half * (old_source[i - 1] + known)) * implicit_factor_[i];
         source[i] = known + half * f_diagonal_[i] * next[i];
         mean[i] = next[i] - 0.5 * jump[i];
@@ -206,7 +208,8 @@ void OutletObserver::step_estimate(double outlet_sample) {
 
 double OutletObserver::firmware_law_without_input_lag0() const {
     double sum = detail::dot(law_.spatial.data(), estimate_.data(), grid_ + 1);
-    for (std::size_t l = 0; l < law_.outlet.size(); ++l) sum += law_.outlet[l] * law_outlet(l, l + grid_ + input_steps_);
+    for (std::size_t l = 0; l < law_.outlet.size(); ++l)
+        sum += law_.outlet[l] * law_outlet(l, l + grid_ + input_steps_);
     for (std::size_t l = 1; l < law_.input.size(); ++l) sum += law_.input[l] * past_input(l);
     return sum;
 }
@@ -259,7 +262,8 @@ double OutletObserver::implicit_weight() const {
 }
 
 double OutletObserver::law_without_input_now() {
-    return law_sampling_ == OutletLawSampling::firmware ? firmware_law_without_input_lag0() : hold_law_without_input_now();
+    return law_sampling_ == OutletLawSampling::firmware ? firmware_law_without_input_lag0()
+                                                        : hold_law_without_input_now();
 }
 
 double OutletObserver::advance(double outlet_sample, double input) {

@@ -34,7 +34,8 @@ SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptio
         std::vector<double> f_by_y(nodes * nodes);
         for (std::size_t j = 0; j < nodes; ++j) {
             const double y = static_cast<double>(j) * sampled.step;
-            for (std::size_t i = 0; i < nodes; ++i) f_by_y[j * nodes + i] = plant.f(static_cast<double>(i) * sampled.step, y);
+            for (std::size_t i = 0; i < nodes; ++i)
+                f_by_y[j * nodes + i] = plant.f(static_cast<double>(i) * sampled.step, y);
         }
         for (std::size_t j = 0; j < nodes; ++j) sampled.f_diagonal[j] = f_by_y[j * nodes + j];
         sampled.f_by_y = std::move(f_by_y);

@@ -27,8 +27,8 @@
 namespace pide::kernels::detail {
 
 struct SampledPlant {
-    std::size_t grid = 0;   ///< N
-    double step = 0.0;      ///< h = 1/N
+    std::size_t grid = 0;  ///< N
+    double step = 0.0;     ///< h = 1/N
     std::vector<double> c_nodes;
     std::vector<double> f_by_y;  ///< empty on the separable path
     std::optional<LowRank> low_rank;
@@ -117,19 +117,19 @@ template <class Body>
 decltype(auto) with_row_integral(const SampledPlant& plant, Body&& body) {
     if (!plant.low_rank) return body.template operator()<0, true>();
     switch (padded_rank(plant.low_rank->rank)) {
-        case 0: return body.template operator()<0, false>();
-        case 1: return body.template operator()<1, false>();
-        case 2: return body.template operator()<2, false>();
-        case 3: return body.template operator()<3, false>();
-        case 4: return body.template operator()<4, false>();
-        case 5: return body.template operator()<5, false>();
-        case 6: return body.template operator()<6, false>();
-        case 7: return body.template operator()<7, false>();
-        case 8: return body.template operator()<8, false>();
-        case 12: return body.template operator()<12, false>();
-        case 16: return body.template operator()<16, false>();
-        case 24: return body.template operator()<24, false>();
-        default: return body.template operator()<32, false>();
+    case 0: return body.template operator()<0, false>();
+    case 1: return body.template operator()<1, false>();
+    case 2: return body.template operator()<2, false>();
+    case 3: return body.template operator()<3, false>();
+    case 4: return body.template operator()<4, false>();
+    case 5: return body.template operator()<5, false>();
+    case 6: return body.template operator()<6, false>();
+    case 7: return body.template operator()<7, false>();
+    case 8: return body.template operator()<8, false>();
+    case 12: return body.template operator()<12, false>();
+    case 16: return body.template operator()<16, false>();
+    case 24: return body.template operator()<24, false>();
+    default: return body.template operator()<32, false>();
     }
 }
 

@@ -14,9 +14,11 @@ void check_arguments(const Plant& plant, std::size_t grid, bool needs_delays) {
     if (!needs_delays) return;
     auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
     if (!positive(plant.input_delay_s))
-        throw std::invalid_argument("pide::kernels: input delay D1 must be > 0, got " + std::to_string(plant.input_delay_s));
+        throw std::invalid_argument("pide::kernels: input delay D1 must be > 0, got " +
+                                    std::to_string(plant.input_delay_s));
     if (!positive(plant.state_delay_s))
-        throw std::invalid_argument("pide::kernels: state delay D2 must be > 0, got " + std::to_string(plant.state_delay_s));
+        throw std::invalid_argument("pide::kernels: state delay D2 must be > 0, got " +
+                                    std::to_string(plant.state_delay_s));
 }
 
 }  // namespace
@@ -27,8 +29,8 @@ KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& o
     detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s, options.surfaces);
     detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, options.surfaces);
     KernelSolution solution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
-                            std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s),
-                            std::move(j.j0_levels), std::move(j.gamma_levels));
+                            std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s), std::move(j.j0_levels),
+                            std::move(j.gamma_levels));
     solution.set_approximation_error(sampled.approximation_error());
     return solution;
 }

@@ -11,9 +11,9 @@ namespace pide::kernels {
 namespace {
 
 constexpr std::size_t kFirstGrid = 40;
-constexpr std::size_t kSmallestGrid = 4;         // of solve()
-constexpr std::size_t kSmallestHalvedGrid = 8;   // the smallest fixed grid whose N/2 is a grid
-constexpr double kWholeSlack = 1e-9;  // relative, for N D whole
+constexpr std::size_t kSmallestGrid = 4;        // of solve()
+constexpr std::size_t kSmallestHalvedGrid = 8;  // the smallest fixed grid whose N/2 is a grid
+constexpr double kWholeSlack = 1e-9;            // relative, for N D whole
 
 /// max |fine - coarse| over the three tables j1(y), g1(y), j0(s) as read by the
 /// controller (interpolated), at the fine nodes and the fine cell midpoints
@@ -91,8 +91,8 @@ Estimate richardson_estimate(const KernelSolution& fine, const KernelSolution& c
 Estimate coarsest_estimate(const KernelSolution& coarsest, const KernelSolution& middle, const KernelSolution& finest) {
     Estimate estimate = richardson_estimate(finest, middle, &coarsest);
     const double ratio = static_cast<double>(middle.grid()) / static_cast<double>(coarsest.grid());
-    estimate.error = table_difference(middle, coarsest) / (1.0 - std::pow(ratio, -estimate.used_order)) /
-                     scale_of(coarsest);
+    estimate.error =
+        table_difference(middle, coarsest) / (1.0 - std::pow(ratio, -estimate.used_order)) / scale_of(coarsest);
     return estimate;
 }
 
@@ -110,9 +110,8 @@ constexpr double kNarrowWidening = 4.0;
 
 bool has_narrow_piece(std::size_t grid, const std::vector<double>& gaps) {
     const double cells = static_cast<double>(grid);
-    return std::any_of(gaps.begin(), gaps.end(), [cells](double gap) {
-        return gap * cells >= kNarrowLow && gap * cells < kNarrowHigh;
-    });
+    return std::any_of(gaps.begin(), gaps.end(),
+                       [cells](double gap) { return gap * cells >= kNarrowLow && gap * cells < kNarrowHigh; });
 }
 
 /// Smallest b <= limit with b D1 and b D2 whole (kinks of J and G from the

@@ -15,13 +15,13 @@ int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostr
     try {
         const Options options = parse_options(args);
         switch (options.mode) {
-            case Mode::help: out << usage_text(); return exit_ok;
-            case Mode::version: out << "host_sim " << pide::kProjectVersion << "\n"; return exit_ok;
-            case Mode::run: return run_single(options, out);
-            case Mode::paper: return run_paper_mode(options, out);
-            case Mode::verify: return run_verify(options, out);
-            case Mode::sweep: return run_sweep(options, out);
-            case Mode::repair: return run_repair(options, out);
+        case Mode::help: out << usage_text(); return exit_ok;
+        case Mode::version: out << "host_sim " << pide::kProjectVersion << "\n"; return exit_ok;
+        case Mode::run: return run_single(options, out);
+        case Mode::paper: return run_paper_mode(options, out);
+        case Mode::verify: return run_verify(options, out);
+        case Mode::sweep: return run_sweep(options, out);
+        case Mode::repair: return run_repair(options, out);
         }
         return exit_failure;
     } catch (const UsageError& e) {

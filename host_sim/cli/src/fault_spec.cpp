@@ -97,7 +97,8 @@ public:
             const std::string_view a = trim(part.substr(0, dash));
             const std::string_view b = dash == std::string_view::npos ? a : trim(part.substr(dash + 1));
             if (a.empty() || b.empty())
-                fail(std::string(key) + " = '" + echoed(value) + "': expected indices, A-B ranges or outlet joined by +");
+                fail(std::string(key) + " = '" + echoed(value) +
+                     "': expected indices, A-B ranges or outlet joined by +");
             const std::uint64_t first = count(key, a), last = count(key, b);
             if (last < first) fail(std::string(key) + ": range '" + echoed(part) + "' runs backwards");
             ranges.push_back({static_cast<std::size_t>(first), static_cast<std::size_t>(last), false});
@@ -113,15 +114,15 @@ public:
         const KindRule* rule = nullptr;
         for (const KindRule& candidate : kKinds)
             if (candidate.word == word) rule = &candidate;
-        if (rule == nullptr)
-            fail("unknown kind '" + echoed(word) + "' (expected nan, stuck, dropout or spike)");
+        if (rule == nullptr) fail("unknown kind '" + echoed(word) + "' (expected nan, stuck, dropout or spike)");
         item.kind = rule->kind;
         const auto takes = [rule](std::string_view key) {
             return std::find(rule->required.begin(), rule->required.end(), key) != rule->required.end() ||
                    std::find(rule->optional.begin(), rule->optional.end(), key) != rule->optional.end();
         };
-        const std::string keys = joined(rule->required, rule->optional.size() == 0 ? " and " : ", ") +
-                                 (rule->optional.size() == 0 ? "" : ", and optionally " + joined(rule->optional, " or "));
+        const std::string keys =
+            joined(rule->required, rule->optional.size() == 0 ? " and " : ", ") +
+            (rule->optional.size() == 0 ? "" : ", and optionally " + joined(rule->optional, " or "));
         std::vector<std::string_view> given;
         if (colon == std::string_view::npos || trim(text_.substr(colon + 1)).empty())
             fail(std::string(rule->word) + " needs " + keys);
@@ -140,14 +141,16 @@ public:
             } else if (key == "t") {
                 item.t_s = number(key, value);
                 if (item.t_s < 0.0 || item.t_s > kMaxTEnd)
-                    fail("t = " + compact_number(item.t_s, 9) + ": must be >= 0 and at most " + compact_number(kMaxTEnd));
+                    fail("t = " + compact_number(item.t_s, 9) + ": must be >= 0 and at most " +
+                         compact_number(kMaxTEnd));
             } else if (key == "steps") {
                 const std::uint64_t steps = count(key, value);
                 if (steps < 1 || steps > 1'000'000'000) fail("steps = " + std::string(value) + ": must be 1 to 1e9");
                 item.steps = static_cast<std::size_t>(steps);
             } else if (key == "duration") {
                 item.duration_s = number(key, value);
-                if (!(*item.duration_s > 0.0)) fail("duration = " + compact_number(*item.duration_s, 9) + ": must be > 0");
+                if (!(*item.duration_s > 0.0))
+                    fail("duration = " + compact_number(*item.duration_s, 9) + ": must be > 0");
             } else if (key == "value") {
                 item.value = number(key, value);
             }
@@ -174,7 +177,8 @@ FaultSpec parse_fault_spec(std::string_view text) {
         const std::string_view item = trim(items[n]);
         if (item.empty()) {
             if (n + 1 == items.size()) break;  // a trailing ';'
-            throw UsageError("option --faults: item " + std::to_string(n + 1) + " is empty (items are separated by ';')");
+            throw UsageError("option --faults: item " + std::to_string(n + 1) +
+                             " is empty (items are separated by ';')");
         }
         spec.items.push_back(ItemParser(n + 1, item).parse());
     }
@@ -199,15 +203,16 @@ std::vector<pide::sim::SampleFault> resolve_faults(const FaultSpec& spec, double
                 continue;
             }
             if (range.last > outlet)
-                report.fail("sensor " + std::to_string(range.last) + " is not one of the " + std::to_string(sensor_count) +
-                            " sensors (0 to " + std::to_string(outlet) + ", " + std::to_string(outlet) + " = outlet)");
+                report.fail("sensor " + std::to_string(range.last) + " is not one of the " +
+                            std::to_string(sensor_count) + " sensors (0 to " + std::to_string(outlet) + ", " +
+                            std::to_string(outlet) + " = outlet)");
             for (std::size_t j = range.first; j <= range.last; ++j) fault.sensors.push_back(j);
         }
         std::sort(fault.sensors.begin(), fault.sensors.end());
         fault.sensors.erase(std::unique(fault.sensors.begin(), fault.sensors.end()), fault.sensors.end());
         if (pide::sim::first_fault_sample(item.t_s, period_s) > last_sample)
-            report.fail("t = " + compact_number(item.t_s, 9) + " is after the last sample instant of the run (t_end = " +
-                        compact_number(t_end_s, 9) + ")");
+            report.fail("t = " + compact_number(item.t_s, 9) +
+                        " is after the last sample instant of the run (t_end = " + compact_number(t_end_s, 9) + ")");
         const auto covered = [&](double duration_s) {
             const std::size_t steps = pide::sim::samples_within(item.t_s, duration_s, period_s);
             if (steps == 0)
@@ -216,25 +221,25 @@ std::vector<pide::sim::SampleFault> resolve_faults(const FaultSpec& spec, double
             return steps;
         };
         switch (item.kind) {
-            case FaultItemKind::nan:
-                fault.kind = SampleFaultKind::nan;
-                fault.steps = *item.steps;
-                break;
-            case FaultItemKind::dropout:
-                fault.kind = SampleFaultKind::nan;
-                fault.sensors = {outlet};
-                fault.steps = covered(*item.duration_s);
-                break;
-            case FaultItemKind::stuck:
-                fault.kind = SampleFaultKind::stuck;
-                fault.steps = item.duration_s ? covered(*item.duration_s) : SampleFault::kUntilTheEnd;
-                fault.value = item.value.value_or(std::numeric_limits<double>::quiet_NaN());
-                break;
-            case FaultItemKind::spike:
-                fault.kind = SampleFaultKind::spike;
-                fault.steps = 1;
-                fault.value = *item.value;
-                break;
+        case FaultItemKind::nan:
+            fault.kind = SampleFaultKind::nan;
+            fault.steps = *item.steps;
+            break;
+        case FaultItemKind::dropout:
+            fault.kind = SampleFaultKind::nan;
+            fault.sensors = {outlet};
+            fault.steps = covered(*item.duration_s);
+            break;
+        case FaultItemKind::stuck:
+            fault.kind = SampleFaultKind::stuck;
+            fault.steps = item.duration_s ? covered(*item.duration_s) : SampleFault::kUntilTheEnd;
+            fault.value = item.value.value_or(std::numeric_limits<double>::quiet_NaN());
+            break;
+        case FaultItemKind::spike:
+            fault.kind = SampleFaultKind::spike;
+            fault.steps = 1;
+            fault.value = *item.value;
+            break;
         }
         faults.push_back(std::move(fault));
     }

@@ -19,9 +19,7 @@ std::string figure(const std::string& file, const std::string& caption) {
            escape_xml(caption) + "\"></a><figcaption>" + escape_xml(caption) + "</figcaption></figure>\n";
 }
 
-std::string link(const IndexLink& l) {
-    return "<a href=\"" + escape_xml(l.href) + "\">" + escape_xml(l.text) + "</a>";
-}
+std::string link(const IndexLink& l) { return "<a href=\"" + escape_xml(l.href) + "\">" + escape_xml(l.text) + "</a>"; }
 
 std::string link_list(const IndexLinkGroup& group) {
     std::string html = escape_xml(group.label) + ":";
@@ -59,15 +57,18 @@ std::string index_html(const IndexPage& page) {
     }
     html += "</p>\n<p>Contents: <a href=\"#key-numbers\">key numbers</a>";
     if (!page.comparisons.empty()) html += ", <a href=\"#comparisons\">comparisons</a>";
-    for (const IndexSection& s : page.sections) html += ", <a href=\"#" + escape_xml(s.id) + "\">" + escape_xml(s.heading) + "</a>";
+    for (const IndexSection& s : page.sections)
+        html += ", <a href=\"#" + escape_xml(s.id) + "\">" + escape_xml(s.heading) + "</a>";
     html += ", the runs:";
     for (std::size_t k = 0; k < page.runs.size(); ++k)
         html += std::string(k == 0 ? " " : ", ") + "<a href=\"#" + escape_xml(page.runs[k].folder) + "\">" +
                 escape_xml(page.runs[k].folder) + "</a>";
-    html += ".</p>\n<h2 id=\"key-numbers\">Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
-            "<th>peak at t [s]</th><th>||u|| one period after t_F (1 + t_F for outlet feedback)</th><th>/ peak</th><th>||u|| at the end</th>"
-            "<th>/ peak</th><th>max |U|</th><th>max ||u|| after t_F + 1 (2 + t_F), / peak</th>"
-            "<th>max |U| after 1 + D2 (2 + D2), / max |U|</th></tr>\n";
+    html +=
+        ".</p>\n<h2 id=\"key-numbers\">Key numbers</h2>\n<table>\n<tr><th>run</th><th>settings</th><th>peak ||u||</th>"
+        "<th>peak at t [s]</th><th>||u|| one period after t_F (1 + t_F for outlet feedback)</th><th>/ "
+        "peak</th><th>||u|| at the end</th>"
+        "<th>/ peak</th><th>max |U|</th><th>max ||u|| after t_F + 1 (2 + t_F), / peak</th>"
+        "<th>max |U| after 1 + D2 (2 + D2), / max |U|</th></tr>\n";
     for (const IndexRun& run : page.runs) {
         const RunSummary& s = run.summary;
         html += "<tr><td><a href=\"#" + escape_xml(run.folder) + "\">" + escape_xml(run.caption) + "</a></td><td>" +
@@ -98,10 +99,11 @@ std::string index_html(const IndexPage& page) {
                 "/trace.csv\">trace.csv</a>, <a href=\"" + escape_xml(run.folder) +
                 "/field.csv\">field.csv</a>, <a href=\"" + escape_xml(run.folder) +
                 "/summary.txt\">summary.txt</a>.</p>\n";
-        html += figure_grid({{run.folder + "/field_surface.svg", "u(x,t), " + run.caption + " (surface)"},
-                             {run.folder + "/field_map.svg", "u(x,t), " + run.caption + " (colour map" + marked + ")"},
-                             {run.folder + "/norm.svg", "||u(t)||, " + run.caption + " (log axis" + marked + ")"},
-                             {run.folder + "/input.svg", "U(t), " + run.caption + (run.marks_finite_time ? " (t_F dashed)" : "")}});
+        html += figure_grid(
+            {{run.folder + "/field_surface.svg", "u(x,t), " + run.caption + " (surface)"},
+             {run.folder + "/field_map.svg", "u(x,t), " + run.caption + " (colour map" + marked + ")"},
+             {run.folder + "/norm.svg", "||u(t)||, " + run.caption + " (log axis" + marked + ")"},
+             {run.folder + "/input.svg", "U(t), " + run.caption + (run.marks_finite_time ? " (t_F dashed)" : "")}});
     }
     html += "</body>\n</html>\n";
     return html;

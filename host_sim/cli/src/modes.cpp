@@ -76,9 +76,8 @@ int run_single(const Options& options, std::ostream& out) {
     settings.t_end_s = options.t_end_s.value_or(default_t_end_s(options.scenario));
     const double shortest = std::max(kShortestRun, 2.0 * config.period_s);
     if (settings.t_end_s < shortest)
-        throw UsageError("option --t-end: value '" + compact_number(settings.t_end_s, 9) +
-                         "': a run needs at least " + compact_number(shortest, 6) +
-                         " (two periods and two rows of field.csv)");
+        throw UsageError("option --t-end: value '" + compact_number(settings.t_end_s, 9) + "': a run needs at least " +
+                         compact_number(shortest, 6) + " (two periods and two rows of field.csv)");
     check_finite_on_unit_interval("--u0", options.u0, "x");
     check_finite_on_unit_interval("--v0", options.v0, "s");
     check_finite_on_unit_interval("--p0", options.p0, "s");
@@ -111,7 +110,8 @@ int run_single(const Options& options, std::ostream& out) {
     std::vector<std::string> notes;
     std::string caption = options.config.filename().string() + ", " + pide::sim::scenario_names(options.scenario).word +
                           ", plant D1 = " + compact_number(d1) + ", D2 = " + compact_number(d2) +
-                          (options.faults ? ", with faults" : "") + (options.pil_command ? ", on the target (PIL)" : "");
+                          (options.faults ? ", with faults" : "") +
+                          (options.pil_command ? ", on the target (PIL)" : "");
     if (options.noise_sigma) caption.append(", outlet noise ").append(compact_number(*options.noise_sigma));
     OutputSet files(options.out, &notes);
     print_notes(out, notes);
@@ -187,13 +187,13 @@ int run_verify(const Options& options, std::ostream& out) {
     if (!result.plant_period_on_grid) out << "plant_sampling = nearest plant step (the period is not on the grid)\n";
     out << "verdict_reason = " << result.reason << "\n";
     switch (result.verdict) {
-        case pide::sim::Verdict::accepted: out << "accepted\n"; return exit_ok;
-        case pide::sim::Verdict::rejected:
-            out << "rejected: the sampled closed loop is not stable with margin\n";
-            return exit_rejected;
-        case pide::sim::Verdict::inconclusive:
-            out << "inconclusive: the power iteration has not converged over the horizon\n";
-            return exit_inconclusive;
+    case pide::sim::Verdict::accepted: out << "accepted\n"; return exit_ok;
+    case pide::sim::Verdict::rejected:
+        out << "rejected: the sampled closed loop is not stable with margin\n";
+        return exit_rejected;
+    case pide::sim::Verdict::inconclusive:
+        out << "inconclusive: the power iteration has not converged over the horizon\n";
+        return exit_inconclusive;
     }
     return exit_failure;
 }
@@ -211,8 +211,8 @@ void check_verify_horizon(const pide::gains::Config& config, const pide::sim::Ve
     const double minimum = pide::sim::minimum_horizon_s(config, settings);
     if (*settings.horizon_s < minimum * (1.0 - 1e-12))
         throw UsageError("option " + std::string(option) + ": value '" + compact_number(*settings.horizon_s, 9) +
-                         "': below the verification's minimum horizon " + compact_number(minimum, 6) +
-                         " for " + config.source_path + " (3 t_F = 3 (1 + D1 + D2) and " +
+                         "': below the verification's minimum horizon " + compact_number(minimum, 6) + " for " +
+                         config.source_path + " (3 t_F = 3 (1 + D1 + D2) and " +
                          std::to_string(pide::sim::kMinWindows) + " windows of " + compact_number(settings.window_s) +
                          ")");
 }

@@ -42,8 +42,8 @@ double parse_positive(std::string_view option, std::string_view text) {
 double parse_in_range(std::string_view option, std::string_view text, double low, double high) {
     const double value = parse_number(option, text);
     if (!(value > low) || !(value <= high))
-        fail(option, text, "must be > " + pide::plot::compact_number(low) + " and at most " +
-                               pide::plot::compact_number(high));
+        fail(option, text,
+             "must be > " + pide::plot::compact_number(low) + " and at most " + pide::plot::compact_number(high));
     return value;
 }
 
@@ -66,7 +66,8 @@ std::string quotes_echoed(const std::string& message) {
         const auto open = message.find('\'', from);
         const auto close = open == std::string::npos ? open : message.find('\'', open + 1);
         if (close == std::string::npos) break;
-        out += message.substr(from, open + 1 - from) + echoed(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
+        out += message.substr(from, open + 1 - from) +
+               echoed(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
         from = close + 1;
     }
     return out + message.substr(from);
@@ -121,39 +122,71 @@ pide::gains::Expression parse_expression(std::string_view option, std::string_vi
     }
 }
 
-enum class Flag { config, scenario, out, t_end, d1_true, d2_true, plant_grid, seed, configs, d1_offsets, d2_offsets, periods,
-                  u0, v0, p0, faults, noise, pil, cpu_hz, pil_timeout, pil_images };
+enum class Flag {
+    config,
+    scenario,
+    out,
+    t_end,
+    d1_true,
+    d2_true,
+    plant_grid,
+    seed,
+    configs,
+    d1_offsets,
+    d2_offsets,
+    periods,
+    u0,
+    v0,
+    p0,
+    faults,
+    noise,
+    pil,
+    cpu_hz,
+    pil_timeout,
+    pil_images
+};
 
 const std::map<std::string_view, Flag>& valued_options() {
-    static const std::map<std::string_view, Flag> table{
-        {"--config", Flag::config},         {"--scenario", Flag::scenario},     {"--out", Flag::out},
-        {"--t-end", Flag::t_end},           {"--d1-true", Flag::d1_true},       {"--d2-true", Flag::d2_true},
-        {"--plant-grid", Flag::plant_grid}, {"--seed", Flag::seed},             {"--configs", Flag::configs},
-        {"--d1-offsets", Flag::d1_offsets}, {"--d2-offsets", Flag::d2_offsets}, {"--periods", Flag::periods},
-        {"--u0", Flag::u0},                 {"--v0", Flag::v0},                 {"--p0", Flag::p0},
-        {"--faults", Flag::faults},         {"--noise", Flag::noise},
-        {"--pil", Flag::pil},               {"--cpu-hz", Flag::cpu_hz},         {"--pil-timeout", Flag::pil_timeout},
-        {"--pil-images", Flag::pil_images}};
+    static const std::map<std::string_view, Flag> table{{"--config", Flag::config},
+                                                        {"--scenario", Flag::scenario},
+                                                        {"--out", Flag::out},
+                                                        {"--t-end", Flag::t_end},
+                                                        {"--d1-true", Flag::d1_true},
+                                                        {"--d2-true", Flag::d2_true},
+                                                        {"--plant-grid", Flag::plant_grid},
+                                                        {"--seed", Flag::seed},
+                                                        {"--configs", Flag::configs},
+                                                        {"--d1-offsets", Flag::d1_offsets},
+                                                        {"--d2-offsets", Flag::d2_offsets},
+                                                        {"--periods", Flag::periods},
+                                                        {"--u0", Flag::u0},
+                                                        {"--v0", Flag::v0},
+                                                        {"--p0", Flag::p0},
+                                                        {"--faults", Flag::faults},
+                                                        {"--noise", Flag::noise},
+                                                        {"--pil", Flag::pil},
+                                                        {"--cpu-hz", Flag::cpu_hz},
+                                                        {"--pil-timeout", Flag::pil_timeout},
+                                                        {"--pil-images", Flag::pil_images}};
     return table;
 }
 
 const std::map<std::string_view, Mode>& mode_options() {
     static const std::map<std::string_view, Mode> table{
-        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep}, {"--repair", Mode::repair},
-        {"--help", Mode::help},
-        {"-h", Mode::help}, {"--version", Mode::version}};
+        {"--paper", Mode::paper}, {"--verify", Mode::verify}, {"--sweep", Mode::sweep},    {"--repair", Mode::repair},
+        {"--help", Mode::help},   {"-h", Mode::help},         {"--version", Mode::version}};
     return table;
 }
 
 std::string_view mode_name(Mode mode) {
     switch (mode) {
-        case Mode::run: return "a single run (--scenario)";
-        case Mode::paper: return "--paper";
-        case Mode::verify: return "--verify";
-        case Mode::sweep: return "--sweep";
-        case Mode::repair: return "--repair";
-        case Mode::help: return "--help";
-        case Mode::version: return "--version";
+    case Mode::run: return "a single run (--scenario)";
+    case Mode::paper: return "--paper";
+    case Mode::verify: return "--verify";
+    case Mode::sweep: return "--sweep";
+    case Mode::repair: return "--repair";
+    case Mode::help: return "--help";
+    case Mode::version: return "--version";
     }
     return "?";
 }
@@ -161,18 +194,18 @@ std::string_view mode_name(Mode mode) {
 /// Which options each mode accepts.
 bool accepts(Mode mode, Flag flag) {
     switch (mode) {
-        case Mode::run:
-            return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets &&
-                   flag != Flag::periods && flag != Flag::pil_images;
-        case Mode::paper: return flag == Flag::out || flag == Flag::configs || flag == Flag::pil_images;
-        case Mode::repair: return flag == Flag::out;
-        case Mode::verify:
-            return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
-        case Mode::sweep:
-            return flag == Flag::config || flag == Flag::out || flag == Flag::d1_offsets ||
-                   flag == Flag::d2_offsets || flag == Flag::periods || flag == Flag::t_end || flag == Flag::seed;
-        case Mode::help:
-        case Mode::version: return false;
+    case Mode::run:
+        return flag != Flag::configs && flag != Flag::d1_offsets && flag != Flag::d2_offsets && flag != Flag::periods &&
+               flag != Flag::pil_images;
+    case Mode::paper: return flag == Flag::out || flag == Flag::configs || flag == Flag::pil_images;
+    case Mode::repair: return flag == Flag::out;
+    case Mode::verify:
+        return flag == Flag::config || flag == Flag::t_end || flag == Flag::plant_grid || flag == Flag::seed;
+    case Mode::sweep:
+        return flag == Flag::config || flag == Flag::out || flag == Flag::d1_offsets || flag == Flag::d2_offsets ||
+               flag == Flag::periods || flag == Flag::t_end || flag == Flag::seed;
+    case Mode::help:
+    case Mode::version: return false;
     }
     return false;
 }
@@ -275,55 +308,58 @@ Options parse_options(std::span<const std::string_view> args) {
     if (!mode_flag && given.empty()) throw UsageError("no options given (see host_sim --help)");
 
     for (const auto& [flag, value] : given) {
-        const auto name = std::find_if(valued_options().begin(), valued_options().end(),
-                                       [f = flag](const auto& entry) { return entry.second == f; })
-                              ->first;
+        const auto name = std::find_if(valued_options().begin(), valued_options().end(), [f = flag](const auto& entry) {
+                              return entry.second == f;
+                          })->first;
         if (!accepts(options.mode, flag)) {
             throw UsageError("option " + std::string(name) + ": not used by " + std::string(mode_name(options.mode)));
         }
         switch (flag) {
-            case Flag::config: options.config = std::string(value); break;
-            case Flag::out: options.out = std::string(value); break;
-            case Flag::configs: options.configs_dir = std::string(value); break;
-            case Flag::scenario: options.scenario = parse_scenario(value); break;
-            case Flag::t_end: options.t_end_s = parse_in_range(name, value, 0.0, kMaxTEnd); break;
-            case Flag::d1_true: options.d1_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay); break;
-            case Flag::d2_true:
-                options.d2_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay);
-                if (*options.d2_true_s * static_cast<double>(pide::sim::kMaxPlantGrid) < 1.0)
-                    fail(name, value, "must be at least 1/" + std::to_string(pide::sim::kMaxPlantGrid) +
-                                          " (one step of the finest plant grid)");
-                break;
-            case Flag::plant_grid: {
-                const std::uint64_t grid = parse_unsigned(name, value);
-                if (grid < 2 || grid > pide::sim::kMaxPlantGrid)
-                    fail(name, value, "must be between 2 and " + std::to_string(pide::sim::kMaxPlantGrid));
-                options.plant_grid = static_cast<std::size_t>(grid);
-                break;
-            }
-            case Flag::seed: options.seed = parse_unsigned(name, value); break;
-            case Flag::d1_offsets: options.d1_offsets_s = parse_range(name, value); break;
-            case Flag::d2_offsets: options.d2_offsets_s = parse_range(name, value); break;
-            case Flag::periods: options.periods_s = parse_positive_list(name, value); break;
-            case Flag::u0: options.u0 = {std::string(value), parse_expression(name, value, false)}; break;
-            case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
-            case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
-            case Flag::faults: options.faults = parse_fault_spec(value); break;
-            case Flag::noise: {
-                const double sigma = parse_number(name, value);
-                if (!(sigma >= 0.0) || !(sigma <= pide::sim::kMaxNoiseSigma))
-                    fail(name, value, "the standard deviation must be >= 0 and at most " +
-                                          pide::plot::compact_number(pide::sim::kMaxNoiseSigma));
-                options.noise_sigma = sigma;
-                break;
-            }
-            case Flag::pil: options.pil_command = std::string(value); break;
-            case Flag::cpu_hz: options.cpu_hz = parse_in_range(name, value, 0.0, kMaxCpuHz); break;
-            case Flag::pil_timeout: options.pil_timeout_s = parse_in_range(name, value, 0.0, kMaxPilTimeout); break;
-            case Flag::pil_images: options.pil_images_dir = std::string(value); break;
+        case Flag::config: options.config = std::string(value); break;
+        case Flag::out: options.out = std::string(value); break;
+        case Flag::configs: options.configs_dir = std::string(value); break;
+        case Flag::scenario: options.scenario = parse_scenario(value); break;
+        case Flag::t_end: options.t_end_s = parse_in_range(name, value, 0.0, kMaxTEnd); break;
+        case Flag::d1_true: options.d1_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay); break;
+        case Flag::d2_true:
+            options.d2_true_s = parse_in_range(name, value, 0.0, pide::sim::kMaxTrueDelay);
+            if (*options.d2_true_s * static_cast<double>(pide::sim::kMaxPlantGrid) < 1.0)
+                fail(name, value,
+                     "must be at least 1/" + std::to_string(pide::sim::kMaxPlantGrid) +
+                         " (one step of the finest plant grid)");
+            break;
+        case Flag::plant_grid: {
+            const std::uint64_t grid = parse_unsigned(name, value);
+            if (grid < 2 || grid > pide::sim::kMaxPlantGrid)
+                fail(name, value, "must be between 2 and " + std::to_string(pide::sim::kMaxPlantGrid));
+            options.plant_grid = static_cast<std::size_t>(grid);
+            break;
+        }
+        case Flag::seed: options.seed = parse_unsigned(name, value); break;
+        case Flag::d1_offsets: options.d1_offsets_s = parse_range(name, value); break;
+        case Flag::d2_offsets: options.d2_offsets_s = parse_range(name, value); break;
+        case Flag::periods: options.periods_s = parse_positive_list(name, value); break;
+        case Flag::u0: options.u0 = {std::string(value), parse_expression(name, value, false)}; break;
+        case Flag::v0: options.v0 = {std::string(value), parse_expression(name, value, true)}; break;
+        case Flag::p0: options.p0 = {std::string(value), parse_expression(name, value, true)}; break;
+        case Flag::faults: options.faults = parse_fault_spec(value); break;
+        case Flag::noise: {
+            const double sigma = parse_number(name, value);
+            if (!(sigma >= 0.0) || !(sigma <= pide::sim::kMaxNoiseSigma))
+                fail(name, value,
+                     "the standard deviation must be >= 0 and at most " +
+                         pide::plot::compact_number(pide::sim::kMaxNoiseSigma));
+            options.noise_sigma = sigma;
+            break;
+        }
+        case Flag::pil: options.pil_command = std::string(value); break;
+        case Flag::cpu_hz: options.cpu_hz = parse_in_range(name, value, 0.0, kMaxCpuHz); break;
+        case Flag::pil_timeout: options.pil_timeout_s = parse_in_range(name, value, 0.0, kMaxPilTimeout); break;
+        case Flag::pil_images: options.pil_images_dir = std::string(value); break;
         }
         if ((flag == Flag::config || flag == Flag::out || flag == Flag::configs || flag == Flag::pil ||
-             flag == Flag::pil_images) && value.empty()) {
+             flag == Flag::pil_images) &&
+            value.empty()) {
             fail(name, value, "must not be empty");
         }
     }
@@ -332,34 +368,36 @@ Options parse_options(std::span<const std::string_view> args) {
         if (!present) throw UsageError(std::string(mode_name(options.mode)) + " needs option " + std::string(name));
     };
     switch (options.mode) {
-        case Mode::run:
-            require(Flag::config, "--config");
-            require(Flag::scenario, "--scenario");
-            require(Flag::out, "--out");
-            if (options.faults && options.scenario != pide::sim::Scenario::compensated)
-                throw UsageError("option --faults: needs --scenario compensated (the firmware controller sees the "
-                                 "faults; the " + std::string(pide::sim::scenario_names(options.scenario).description) +
-                                 " has no fault handling)");
-            if (options.noise_sigma && options.scenario != pide::sim::Scenario::compensated)
-                throw UsageError("option --noise: needs --scenario compensated (the noise is on the outlet sample "
-                                 "the firmware controller sees)");
-            if (options.seed && !options.noise_sigma)
-                throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
-            if (options.pil_command && options.scenario != pide::sim::Scenario::compensated)
-                throw UsageError("option --pil: needs --scenario compensated (the target runs the firmware controller)");
-            if ((options.cpu_hz || options.pil_timeout_s) && !options.pil_command)
-                throw UsageError(std::string("option ") + (options.cpu_hz ? "--cpu-hz" : "--pil-timeout") +
-                                 ": used with --pil COMMAND only");
-            break;
-        case Mode::paper:
-        case Mode::repair: require(Flag::out, "--out"); break;
-        case Mode::verify: require(Flag::config, "--config"); break;
-        case Mode::sweep:
-            require(Flag::config, "--config");
-            require(Flag::out, "--out");
-            break;
-        case Mode::help:
-        case Mode::version: break;
+    case Mode::run:
+        require(Flag::config, "--config");
+        require(Flag::scenario, "--scenario");
+        require(Flag::out, "--out");
+        if (options.faults && options.scenario != pide::sim::Scenario::compensated)
+            throw UsageError(
+                "option --faults: needs --scenario compensated (the firmware controller sees the "
+                "faults; the " +
+                std::string(pide::sim::scenario_names(options.scenario).description) + " has no fault handling)");
+        if (options.noise_sigma && options.scenario != pide::sim::Scenario::compensated)
+            throw UsageError(
+                "option --noise: needs --scenario compensated (the noise is on the outlet sample "
+                "the firmware controller sees)");
+        if (options.seed && !options.noise_sigma)
+            throw UsageError("option --seed: a single run uses it for --noise only; give --noise SIGMA too");
+        if (options.pil_command && options.scenario != pide::sim::Scenario::compensated)
+            throw UsageError("option --pil: needs --scenario compensated (the target runs the firmware controller)");
+        if ((options.cpu_hz || options.pil_timeout_s) && !options.pil_command)
+            throw UsageError(std::string("option ") + (options.cpu_hz ? "--cpu-hz" : "--pil-timeout") +
+                             ": used with --pil COMMAND only");
+        break;
+    case Mode::paper:
+    case Mode::repair: require(Flag::out, "--out"); break;
+    case Mode::verify: require(Flag::config, "--config"); break;
+    case Mode::sweep:
+        require(Flag::config, "--config");
+        require(Flag::out, "--out");
+        break;
+    case Mode::help:
+    case Mode::version: break;
     }
     return options;
 }

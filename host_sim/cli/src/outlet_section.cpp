@@ -76,7 +76,8 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     add(norms, norm_series(two, "case (ii): ||u||"));
     add(norms, observer_error_series(two, "case (ii): ||e||"));
 
-    LineChart noise = chart("Case (i), outlet sensor only, noise sigma = " + sigma + " on y", Scale::log10, kNormLabel, t_f);
+    LineChart noise =
+        chart("Case (i), outlet sensor only, noise sigma = " + sigma + " on y", Scale::log10, kNormLabel, t_f);
     add(noise, norm_series(noisy, "||u||, with noise"));
     add(noise, observer_error_series(noisy, "||e||, with noise"));
     add(noise, norm_series(one, "||u||, without noise"));
@@ -87,8 +88,8 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     add(inputs, input_series(two, "case (ii)"));
     add(inputs, input_series(noisy, "case (i), noise sigma = " + sigma));
 
-    LineChart versus = chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10,
-                             norm_label, t_f);
+    LineChart versus =
+        chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10, norm_label, t_f);
     versus.markers.insert(versus.markers.begin() + 1, finite_time_marker(t_f));
     versus.x_range = pide::plot::Range{0.0, loop_end};
     versus.title += loop_span;
@@ -109,29 +110,33 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     section.text =
         "Output feedback (feedback = outlet): the firmware's outlet controller reads y(t) = u(1,t) alone; the observer "
         "uh_t = -uh_x + c(x) y(t-D2) + int_x^1 f uh dy + p(x) (y(t) - uh(1,t)), uh(0,t) = U(t-D1), p(x) = -P(x,1), "
-        "and the law on its estimate are folded into two FIR filters on the outlet (jump-corrected) and U histories (preloaded with the "
+        "and the law on its estimate are folded into two FIR filters on the outlet (jump-corrected) and U histories "
+        "(preloaded with the "
         "known past, zero before it). Beside the loop, host_sim runs the same observer explicitly on the plant's grid "
         "(uh(., 0) = 0) as an independent reference: ||e|| = ||u - uh||, zero from t = 1 on up to the discretisation, "
         "so the loop reaches zero at 1 + t_F = 2 + D1 + D2 instead of t_F. Here: ||e(1.1)|| / ||e(0)|| = " +
-        compact_number(e_ratio_i, 2) + " (case i), " +
-        compact_number(e_ratio_ii, 2) + " (case ii); ||u|| at 1 + t_F + 0.05 = " +
-        compact_number(after, 4) + " is " + compact_number(value_near(one, after, u) / one.peak_norm, 2) + " and " +
+        compact_number(e_ratio_i, 2) + " (case i), " + compact_number(e_ratio_ii, 2) +
+        " (case ii); ||u|| at 1 + t_F + 0.05 = " + compact_number(after, 4) + " is " +
+        compact_number(value_near(one, after, u) / one.peak_norm, 2) + " and " +
         compact_number(value_near(two, after, u) / two.peak_norm, 2) +
         " of the peak. With Gaussian noise of sigma = " + sigma + " on y (seed 1), the RMS of ||u|| over [1 + t_F, " +
         compact_number(noisy.trace.empty() ? 0.0 : noisy.trace.back().t_s, 4) + "] is " + compact_number(rms_gain, 3) +
         " sigma.";
     const std::vector<std::pair<IndexFigure, const LineChart*>> figures{
-        {{"outlet_norms.svg", "||u(t)|| and the reference observer's error ||e(t)||, both cases, outlet sensor only; "
-                              "t = 1 and 1 + t_F dashed."},
+        {{"outlet_norms.svg",
+          "||u(t)|| and the reference observer's error ||e(t)||, both cases, outlet sensor only; "
+          "t = 1 and 1 + t_F dashed."},
          &norms},
-        {{"outlet_noise.svg", "Case (i) with noise of sigma = " + sigma + " on the outlet measurement: ||u|| and ||e|| "
-                              "settle at the noise level."},
+        {{"outlet_noise.svg", "Case (i) with noise of sigma = " + sigma +
+                                  " on the outlet measurement: ||u|| and ||e|| "
+                                  "settle at the noise level."},
          &noise},
         {{"outlet_inputs.svg", "The input U(t) from the outlet sensor only, both cases and the noisy run, first " +
                                    compact_number(loop_end, 3) + " s."},
          &inputs},
-        {{"state_vs_outlet.svg", "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
-                                 "cases."},
+        {{"state_vs_outlet.svg",
+          "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
+          "cases."},
          &versus},
     };
     for (const auto& [figure, c] : figures) {

@@ -32,8 +32,8 @@ constexpr const char* case_i_outlet = "paper_case_i_outlet.conf";
 constexpr const char* case_ii_outlet = "paper_case_ii_outlet.conf";
 
 std::string settings_text(const pide::gains::Config& config, const PaperRun& run, std::size_t plant_grid) {
-    std::string text = "design D1 = " + compact_number(config.input_delay_s) +
-                       ", D2 = " + compact_number(config.state_delay_s);
+    std::string text =
+        "design D1 = " + compact_number(config.input_delay_s) + ", D2 = " + compact_number(config.state_delay_s);
     if (run.delay_offset_s != 0.0) {
         text += "; plant D1 = " + compact_number(config.input_delay_s + run.delay_offset_s) +
                 ", D2 = " + compact_number(config.state_delay_s + run.delay_offset_s);
@@ -42,7 +42,10 @@ std::string settings_text(const pide::gains::Config& config, const PaperRun& run
     text += config.feedback == pide::Feedback::outlet ? std::string("the outlet sensor only")
                                                       : std::to_string(config.sensor_count) + " sensors";
     if (run.noise_sigma > 0.0) text.append(", noise sigma = ").append(compact_number(run.noise_sigma)).append(" on y");
-    text.append(", plant grid ").append(std::to_string(plant_grid)).append(", t_end = ").append(compact_number(run.t_end_s));
+    text.append(", plant grid ")
+        .append(std::to_string(plant_grid))
+        .append(", t_end = ")
+        .append(compact_number(run.t_end_s));
     return text;
 }
 
@@ -71,7 +74,8 @@ const std::vector<PaperRun>& paper_runs() {
         {"case_i_delays_overestimated", case_i, Scenario::compensated, 30.0, -0.1,
          "case (i), delays overestimated by 0.1"},
         {"case_i_outlet", case_i_outlet, Scenario::compensated, 30.0, 0.0, "case (i) D1=1, D2=2, outlet sensor only"},
-        {"case_ii_outlet", case_ii_outlet, Scenario::compensated, 30.0, 0.0, "case (ii) D1=2, D2=1, outlet sensor only"},
+        {"case_ii_outlet", case_ii_outlet, Scenario::compensated, 30.0, 0.0,
+         "case (ii) D1=2, D2=1, outlet sensor only"},
         {"case_i_outlet_noise", case_i_outlet, Scenario::compensated, 30.0, 0.0,
          "case (i), outlet sensor only, noise sigma = 0.001 on y", kPaperOutletNoise},
     };
@@ -97,15 +101,15 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
     if (complete(local)) return local;
     const std::filesystem::path installed = installed_configs_dir();
     if (complete(installed)) return installed;
-    throw UsageError(std::string("option '--paper': neither ./configs nor ") +
-                     (installed.empty() ? std::string("an installed share/pide/configs")
-                                        : "'" + installed.string() + "'") +
-                     " holds all of " + case_i + ", " + case_ii + ", " + case_i_outlet + ", " + case_ii_outlet +
-                     "; give the folder with --configs DIR");
+    throw UsageError(
+        std::string("option '--paper': neither ./configs nor ") +
+        (installed.empty() ? std::string("an installed share/pide/configs") : "'" + installed.string() + "'") +
+        " holds all of " + case_i + ", " + case_ii + ", " + case_i_outlet + ", " + case_ii_outlet +
+        "; give the folder with --configs DIR");
 }
 
-void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers,
+void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir, std::ostream& progress,
+               const std::filesystem::path& page_dir, std::size_t workers,
                const std::optional<std::filesystem::path>& pil_images) {
     std::map<std::string, pide::gains::Config> configs;
     for (const PaperRun& run : paper_runs())
@@ -134,7 +138,8 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         settings.field_times = field_times_for(run.t_end_s);
         settings.field_points = field_points;
         pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
-        const RunSummary summary = write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
+        const RunSummary summary =
+            write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         IndexRun index{run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
                        run.scenario == Scenario::compensated};
@@ -146,8 +151,8 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
         progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": "
                  << pide::sim::scenario_names(run.scenario).description << ", t_end = " << run.t_end_s << " ... "
                  << compact_number(done.seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
-                 << ", after t_F " << compact_number(summary.after_tf_norm) << ", at t = "
-                 << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
+                 << ", after t_F " << compact_number(summary.after_tf_norm)
+                 << ", at t = " << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
                  << std::flush;
     };
     // Longest expected first: simulated time, three times for outlet feedback (its reference observer).
@@ -172,18 +177,22 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     page.comparisons = write_comparison_figures(out_dir, results);
     page.sections.push_back(write_outlet_section(out_dir, results, kPaperOutletNoise));
     page.sections.push_back(write_target_section(out_dir, results, configs, pil_images));
-    progress << "on the target: " << (page.sections.back().text.rfind("Skipped", 0) == 0 ? page.sections.back().text
-                                                                                         : std::string("PIL runs done"))
+    progress << "on the target: "
+             << (page.sections.back().text.rfind("Skipped", 0) == 0 ? page.sections.back().text
+                                                                    : std::string("PIL runs done"))
              << "\n";
-    page.sections.push_back(write_gains_section(
-        out_dir, {{"case_i", "paper_case_i", "case (i) D1=1, D2=2", &configs.at(case_i)},
-                  {"case_ii", "paper_case_ii", "case (ii) D1=2, D2=1", &configs.at(case_ii)}},
-        page_dir));
+    page.sections.push_back(
+        write_gains_section(out_dir,
+                            {{"case_i", "paper_case_i", "case (i) D1=1, D2=2", &configs.at(case_i)},
+                             {"case_ii", "paper_case_ii", "case (ii) D1=2, D2=1", &configs.at(case_ii)}},
+                            page_dir));
     const pide::gains::Config& c1 = configs.at(case_i);
     page.intro =
         "Plant u_t = -u_x + c(x) u(1,t-D2) + int_x^1 f(x,y) u(y,t) dy, u(0,t) = U(t-D1), with c(x) = " + c1.c_text +
-        ", f(x,y) = " + c1.f_text + ", u0 = sin(2 pi x), v0 = 0.02 sin(pi s), p0 = cos(3 pi s/2). Controller: "
-        "period T = " + compact_number(c1.period_s) + " s, " + std::to_string(c1.sensor_count) +
+        ", f(x,y) = " + c1.f_text +
+        ", u0 = sin(2 pi x), v0 = 0.02 sin(pi s), p0 = cos(3 pi s/2). Controller: "
+        "period T = " +
+        compact_number(c1.period_s) + " s, " + std::to_string(c1.sensor_count) +
         " point sensors, the firmware controller with tables solved from the case's configuration. With exact "
         "delays the compensated loop reaches zero at t_F = 1 + D1 + D2 up to the sampling residual. Units: t and "
         "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes). The section \"Outlet sensor "

@@ -106,7 +106,8 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
     const double t_f = results.at("case_i_compensated").finite_time_s;
     const pide::sim::RunResult& reference_run = results.at("case_i_compensated");
 
-    LineChart open_nominal = comparison_chart("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, norm_label);
+    LineChart open_nominal =
+        comparison_chart("||u(t)||: open loop and the nominal (delay-free) law", Scale::log10, norm_label);
     add_series(open_nominal, results,
                {{"case_i_open", "case (i), open loop"},
                 {"case_ii_open", "case (ii), open loop"},
@@ -151,11 +152,10 @@ std::vector<IndexFigure> write_comparison_figures(const std::filesystem::path& o
          &open_nominal},
         {{"compensated_norms.svg", "||u(t)|| with delay compensation, both delay cases (t_F = 4 for both)."},
          &compensated},
-        {{"compensated_inputs.svg", "The boundary input U(t) with delay compensation, both cases, first " + window +
-                                        " s."},
+        {{"compensated_inputs.svg",
+          "The boundary input U(t) with delay compensation, both cases, first " + window + " s."},
          &inputs},
-        {{"mismatch_norms.svg", "Case (i): exact delays, and both delays under- or over-estimated by 0.1."},
-         &mismatch},
+        {{"mismatch_norms.svg", "Case (i): exact delays, and both delays under- or over-estimated by 0.1."}, &mismatch},
         {{"mismatch_inputs.svg",
           "Case (i): the input U(t) with exact and mismatched delays, first " + mismatch_window + " s."},
          &mismatch_inputs},
@@ -201,9 +201,10 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
         const std::string j_file = "gains_J_" + c.name + ".svg";
         write_file_atomic(out_dir / k_file, pide::plot::render_surface(k));
         write_file_atomic(out_dir / j_file, pide::plot::render_surface(j));
-        section.figures.push_back({k_file, "K(x,y), " + c.caption +
-                                               ": the state-feedback kernel on 0 \u2264 x \u2264 y \u2264 1 (it does "
-                                               "not depend on D1, nor on D2 once D2 \u2265 1: the same in both cases)."});
+        section.figures.push_back(
+            {k_file, "K(x,y), " + c.caption +
+                         ": the state-feedback kernel on 0 \u2264 x \u2264 y \u2264 1 (it does "
+                         "not depend on D1, nor on D2 once D2 \u2265 1: the same in both cases)."});
         section.figures.push_back({j_file, "J(s,y), " + c.caption + ": the input-delay kernel; J(0,y) = K(0,y)."});
 
         for (auto [chart, values, position] :
@@ -233,16 +234,17 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
         section.links.push_back({"folder", {{"gains/", "gains/"}}});
         for (const GainsCase& c : cases) {
             IndexLinkGroup group{c.caption, {}};
-            for (const std::string& file : {c.header_name + ".hpp", c.name + ".json", c.name + "/J1.csv",
-                                            c.name + "/G1.csv", c.name + "/J0.csv", c.name + "/J.csv",
-                                            c.name + "/K.csv"}) {
+            for (const std::string& file :
+                 {c.header_name + ".hpp", c.name + ".json", c.name + "/J1.csv", c.name + "/G1.csv", c.name + "/J0.csv",
+                  c.name + "/J.csv", c.name + "/K.csv"}) {
                 if (std::filesystem::exists(gains_dir / file)) group.links.push_back({"gains/" + file, file});
             }
             if (!group.links.empty()) section.links.push_back(std::move(group));
         }
     } else {
-        section.text += " The table files (gains/: headers, J1.csv, G1.csv, J0.csv, J.csv, K.csv, reports) are "
-                        "written by the paper target's gains_gen runs; they are not in this folder.";
+        section.text +=
+            " The table files (gains/: headers, J1.csv, G1.csv, J0.csv, J.csv, K.csv, reports) are "
+            "written by the paper target's gains_gen runs; they are not in this folder.";
     }
     return section;
 }

@@ -10,15 +10,14 @@
 namespace pide::cli {
 
 const std::vector<std::string>& run_output_files() {
-    static const std::vector<std::string> names{"trace.csv",     "field.csv",         "field_matrix.csv",
-                                                "summary.txt",   "summary.json",      "field_map.svg",
-                                                "field_surface.svg", "norm.svg", "input.svg"};
+    static const std::vector<std::string> names{"trace.csv",         "field.csv",    "field_matrix.csv",
+                                                "summary.txt",       "summary.json", "field_map.svg",
+                                                "field_surface.svg", "norm.svg",     "input.svg"};
     return names;
 }
 
-RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption, pide::sim::Scenario scenario,
-                             const std::string& faults) {
+RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result, double period_s,
+                             const std::string& caption, pide::sim::Scenario scenario, const std::string& faults) {
     RunSummary summary = summarize(result, period_s);
     summary.faults = faults;
     const RunPlots plots = make_run_plots(result, caption, scenario);

@@ -123,8 +123,7 @@ GridField cropped(const GridField& grid, double end_s) {
 
 }  // namespace
 
-RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
-                        pide::sim::Scenario scenario) {
+RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption, pide::sim::Scenario scenario) {
     RunPlots plots;
     const bool show_finite_time = scenario == pide::sim::Scenario::compensated;
     const MarkerLine t_f = loop_finite_time_marker(result);
@@ -142,9 +141,9 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     map.title = "u(x,t), " + caption + span + (log_colours ? "; signed log colour scale" : "");
     map.horizontal_label = time_label;
     map.vertical_label = position_label;
-    map.value_label = std::string(state_label) + (log_colours ? ", signed log (linear below " +
-                                                                    compact_number(colouring.linear_below, 2) + ")"
-                                                              : "");
+    map.value_label =
+        std::string(state_label) +
+        (log_colours ? ", signed log (linear below " + compact_number(colouring.linear_below, 2) + ")" : "");
     map.field = grid.thinned(map_max_columns, grid.vertical.size());
     if (show_finite_time) map.markers.push_back(t_f);
     plots.field_map_svg = render_colour_map(map);

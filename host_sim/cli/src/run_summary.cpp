@@ -88,9 +88,8 @@ std::vector<std::pair<const char*, double>> measured_values(const RunSummary& s)
 
 /// The counts after plant_grid and plant_period_on_grid, as integers in both files.
 std::vector<std::pair<const char*, std::size_t>> counted_values(const RunSummary& s) {
-    return {{"flagged_steps", s.flagged_steps},
-            {"safe_output_steps", s.safe_output_steps},
-            {"bad_samples", s.bad_samples}};
+    return {
+        {"flagged_steps", s.flagged_steps}, {"safe_output_steps", s.safe_output_steps}, {"bad_samples", s.bad_samples}};
 }
 
 std::string json_quoted(const std::string& value) {
@@ -128,8 +127,8 @@ std::string summary_text(const RunSummary& s) {
     std::string text;
     for (const auto& [key, value] : measured_values(s)) text += line(key, value);
     text += "plant_grid = " + std::to_string(s.plant_grid) + "\n";
-    text += std::string("plant_period_on_grid = ") + (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") +
-            "\n";
+    text += std::string("plant_period_on_grid = ") +
+            (s.period_on_grid ? "1" : "0 (samples at the nearest plant step)") + "\n";
     for (const auto& [key, value] : counted_values(s)) text += std::string(key) + " = " + std::to_string(value) + "\n";
     if (!s.faults.empty()) text += "faults = " + s.faults + "\n";
     if (s.pil) text += pil_load_text(*s.pil);

@@ -29,7 +29,8 @@ bool is_sweep_file(const std::string& name) {
     constexpr std::string_view prefix = "sweep_", suffix = ".svg";
     if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix))
         return false;
-    const std::string_view number = std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const std::string_view number =
+        std::string_view(name).substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     return std::all_of(number.begin(), number.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
@@ -69,7 +70,8 @@ int run_sweep(const Options& options, std::ostream& out) {
     try {
         result = pide::sim::sweep(config, settings);
     } catch (const std::invalid_argument& e) {
-        throw UsageError("the simulator refused the sweep (--config " + echoed(options.config.string()) + "): " + e.what());
+        throw UsageError("the simulator refused the sweep (--config " + echoed(options.config.string()) +
+                         "): " + e.what());
     }
 
     const double accept_below = 1.0 - pide::sim::VerifySettings{}.margin;

@@ -97,8 +97,10 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
                                   const std::map<std::string, pide::sim::RunResult>& results,
                                   const std::map<std::string, pide::gains::Config>& configs,
                                   const std::optional<std::filesystem::path>& images_dir) {
-    if (!images_dir) return skipped("no PIL images were given (the default build gives them when the Cortex-M4F "
-                                    "cross toolchain and qemu-system-arm are installed)");
+    if (!images_dir)
+        return skipped(
+            "no PIL images were given (the default build gives them when the Cortex-M4F "
+            "cross toolchain and qemu-system-arm are installed)");
     const std::optional<std::filesystem::path> qemu = find_on_path("qemu-system-arm");
     if (!qemu) return skipped("qemu-system-arm is not on PATH");
     for (const TargetRun& run : kTargetRuns) {
@@ -113,7 +115,8 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
         "Cortex-M4F (QEMU mps2-an386, the generated header's controller in float, built for the target), host_sim's "
         "plant sending the samples over semihosting every period and applying the U that comes back (host_sim --pil). "
         "The target's instructions per step are counted exactly (QEMU -icount shift=7); the CPU load takes them as "
-        "cycles at " + compact_number(kDefaultCpuHz / 1e6, 4) + " MHz.";
+        "cycles at " +
+        compact_number(kDefaultCpuHz / 1e6, 4) + " MHz.";
     for (const TargetRun& run : kTargetRuns) {
         const pide::gains::Config& config = configs.at(run.config_file);
         const pide::sim::RunResult& host = results.at(run.host_folder);
@@ -121,16 +124,16 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
         settings.t_end_s = host.trace.empty() ? 30.0 : host.trace.back().t_s;
         settings.field_times = field_times_for(settings.t_end_s);
         settings.field_points = field_points;
-        const std::string command =
-            shell_quoted(qemu->string()) + kQemuArguments + shell_quoted((*images_dir / paper_pil_images().at(run.host_folder)).string());
+        const std::string command = shell_quoted(qemu->string()) + kQemuArguments +
+                                    shell_quoted((*images_dir / paper_pil_images().at(run.host_folder)).string());
         pide::sim::RunResult pil = pide::sim::run_pil(config, settings, {command, kDefaultPilTimeout, kDefaultCpuHz});
         const std::string folder = std::string(run.host_folder) + "_pil";
         write_run_outputs(out_dir / folder, pil, config.period_s, std::string(run.label) + ", on the target (PIL)",
                           pide::sim::Scenario::compensated);
         const PilLoad load = pil_load(*pil.pil, config.period_s);
         const double du = max_abs_input_difference(pil, host), u_max = max_abs_input(host);
-        text += " " + std::string(run.sentence) + ", T = " + compact_number(config.period_s) + ": max |dU| = " +
-                compact_number(du, 2) + " = " + compact_number(u_max > 0.0 ? du / u_max : 0.0, 2) +
+        text += " " + std::string(run.sentence) + ", T = " + compact_number(config.period_s) +
+                ": max |dU| = " + compact_number(du, 2) + " = " + compact_number(u_max > 0.0 ? du / u_max : 0.0, 2) +
                 " of max |U|; ||u|| at t = " + compact_number(settings.t_end_s, 3) + ": " +
                 compact_number(host.trace.back().u_norm, 3) + " (host), " + compact_number(pil.trace.back().u_norm, 3) +
                 " (target); instructions per step " + compact_number(load.min_instructions, 6) + " / " +
@@ -148,8 +151,9 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
     section.id = "target";
     section.heading = "On the target";
     section.text = text;
-    section.links.push_back({"Runs on the target", {{"case_i_compensated_pil/summary.txt", "case (i), 101 sensors"},
-                                                     {"case_i_outlet_pil/summary.txt", "case (i), outlet sensor only"}}});
+    section.links.push_back({"Runs on the target",
+                             {{"case_i_compensated_pil/summary.txt", "case (i), 101 sensors"},
+                              {"case_i_outlet_pil/summary.txt", "case (i), outlet sensor only"}}});
     const IndexFigure figure{"target_norms.svg",
                              "||u(t)|| with the controller on the host and on the emulated Cortex-M4F, case (i), "
                              "101 sensors and the outlet sensor only."};

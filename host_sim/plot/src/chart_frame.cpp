@@ -41,8 +41,7 @@ std::vector<double> minor_log_ticks(const Axis& axis) {
     std::vector<double> minor;
     const double decades = std::log10(axis.data.hi) - std::log10(axis.data.lo);
     if (decades > 6.0) return minor;
-    for (double decade = std::pow(10.0, std::floor(std::log10(axis.data.lo))); decade < axis.data.hi;
-         decade *= 10.0) {
+    for (double decade = std::pow(10.0, std::floor(std::log10(axis.data.lo))); decade < axis.data.hi; decade *= 10.0) {
         for (int m = 2; m <= 9; ++m) {
             const double v = m * decade;
             if (v > axis.data.lo && v < axis.data.hi) minor.push_back(v);
@@ -159,8 +158,8 @@ void draw_axes(SvgDocument& doc, const PlotArea& area, const Axis& x, const Axis
     for (const double v : x_ticks) {
         const double px = x.to_pixel(v);
         doc.line({px, area.bottom()}, {px, area.bottom() + tick_length_px}, tick_stroke);
-        draw_tick_label(doc, {px, area.bottom() + tick_length_px + label_size_px + 2.0}, v, x.scale,
-                        tick_step(x_ticks), Anchor::middle);
+        draw_tick_label(doc, {px, area.bottom() + tick_length_px + label_size_px + 2.0}, v, x.scale, tick_step(x_ticks),
+                        Anchor::middle);
     }
     double widest_y_label = 0.0;
     for (const double v : y_ticks) {
@@ -192,7 +191,8 @@ void draw_axes(SvgDocument& doc, const PlotArea& area, const Axis& x, const Axis
         TextStyle rotated = axis_label;
         rotated.rotate_deg = -90.0;
         // Left of the widest tick label (rotated text extends about one ascent to the left of x).
-        const double x_at = std::max(14.0, std::min(area.left - 52.0, area.left - tick_length_px - 3.0 - widest_y_label - 6.0));
+        const double x_at =
+            std::max(14.0, std::min(area.left - 52.0, area.left - tick_length_px - 3.0 - widest_y_label - 6.0));
         doc.text({x_at, area.top + 0.5 * area.height}, labels.y_label, rotated);
     }
     const double centre = area.left + 0.5 * area.width;

@@ -43,7 +43,8 @@ std::string render_colour_map(const ColourMapChart& chart) {
     area.left = 78.0;
     area.width = chart.width_px - area.left - 120.0;
     const double centre = area.left + 0.5 * area.width;
-    const std::size_t extra_lines = std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
+    const std::size_t extra_lines =
+        std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
     area.top = 46.0 + title_line_px * static_cast<double>(extra_lines);
     area.height = chart.height_px - area.top - 62.0;
 

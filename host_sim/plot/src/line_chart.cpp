@@ -15,8 +15,7 @@ namespace {
 
 // Okabe and Ito, "Color Universal Design" (2008): blue, vermillion, bluish green,
 // reddish purple, orange, sky blue, black.
-constexpr const char* default_colours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
-                                           "#e69f00", "#56b4e9", "#000000"};
+constexpr const char* default_colours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#000000"};
 constexpr const char* comparison_dashes[] = {"", "9 4", "2 3", "11 3 2 3", "5 5"};
 constexpr Symbol comparison_symbols[] = {Symbol::none, Symbol::circle, Symbol::triangle, Symbol::square,
                                          Symbol::diamond};
@@ -75,19 +74,21 @@ void draw_symbol(SvgDocument& doc, Symbol symbol, Point at, const std::string& c
     const Stroke outline{colour, 1.4, {}};
     const double r = symbol_radius_px;
     switch (symbol) {
-        case Symbol::none: return;
-        case Symbol::circle: doc.circle(at, r, "#fff", &outline); return;
-        case Symbol::square: doc.rect(at.x - 0.85 * r, at.y - 0.85 * r, 1.7 * r, 1.7 * r, "#fff", &outline); return;
-        case Symbol::triangle: {
-            const std::array<Point, 3> corners{{{at.x, at.y - 1.1 * r}, {at.x + r, at.y + 0.7 * r}, {at.x - r, at.y + 0.7 * r}}};
-            doc.polygon(corners, "#fff", &outline);
-            return;
-        }
-        case Symbol::diamond: {
-            const std::array<Point, 4> corners{{{at.x, at.y - 1.15 * r}, {at.x + r, at.y}, {at.x, at.y + 1.15 * r}, {at.x - r, at.y}}};
-            doc.polygon(corners, "#fff", &outline);
-            return;
-        }
+    case Symbol::none: return;
+    case Symbol::circle: doc.circle(at, r, "#fff", &outline); return;
+    case Symbol::square: doc.rect(at.x - 0.85 * r, at.y - 0.85 * r, 1.7 * r, 1.7 * r, "#fff", &outline); return;
+    case Symbol::triangle: {
+        const std::array<Point, 3> corners{
+            {{at.x, at.y - 1.1 * r}, {at.x + r, at.y + 0.7 * r}, {at.x - r, at.y + 0.7 * r}}};
+        doc.polygon(corners, "#fff", &outline);
+        return;
+    }
+    case Symbol::diamond: {
+        const std::array<Point, 4> corners{
+            {{at.x, at.y - 1.15 * r}, {at.x + r, at.y}, {at.x, at.y + 1.15 * r}, {at.x - r, at.y}}};
+        doc.polygon(corners, "#fff", &outline);
+        return;
+    }
     }
 }
 
@@ -180,8 +181,8 @@ std::string render_line_chart(const LineChart& chart) {
         }
         const std::vector<Point> thin = decimate_by_column(pixels, 1.0);
         doc.polyline(thin, {colour, s.width_px, s.dash});
-        double offset = std::fmod(0.5 * chart.marker_spacing_px + 23.0 * static_cast<double>(k),
-                                  chart.marker_spacing_px);
+        double offset =
+            std::fmod(0.5 * chart.marker_spacing_px + 23.0 * static_cast<double>(k), chart.marker_spacing_px);
         if (offset < 10.0) offset += chart.marker_spacing_px;  // not on the frame
         draw_symbols(doc, thin, s.symbol, colour, area, chart.marker_spacing_px, offset);
     }
@@ -219,8 +220,9 @@ std::string render_line_chart(const LineChart& chart) {
 
     if (legend_below) {
         for (const LegendSlot& slot : legend)
-            draw_legend_entry(doc, chart.series[slot.series], colours[slot.series],
-                              {area.left + slot.x_px, area.bottom() + 62.0 + kLegendRowPx * static_cast<double>(slot.row)});
+            draw_legend_entry(
+                doc, chart.series[slot.series], colours[slot.series],
+                {area.left + slot.x_px, area.bottom() + 62.0 + kLegendRowPx * static_cast<double>(slot.row)});
     } else if (has_legend) {
         double row_y = area.top + 14.0;
         for (std::size_t i = 0; i < chart.series.size(); ++i) {

@@ -17,7 +17,8 @@ Projected project(double x, double y, double z, double azimuth_deg, double eleva
     const double a = azimuth_deg * std::numbers::pi / 180.0;
     const double e = elevation_deg * std::numbers::pi / 180.0;
     const double away = -x * std::sin(a) + y * std::cos(a);
-    return {x * std::cos(a) + y * std::sin(a), z * std::cos(e) + away * std::sin(e), away * std::cos(e) - z * std::sin(e)};
+    return {x * std::cos(a) + y * std::sin(a), z * std::cos(e) + away * std::sin(e),
+            away * std::cos(e) - z * std::sin(e)};
 }
 
 namespace {
@@ -74,7 +75,8 @@ void draw_walls(SvgDocument& doc, const Box& box) {
     const Stroke edge{"#999", 0.8, {}};
     const Stroke grid{"#dcdcdc", 0.8, {}};
     const std::array<Point, 4> floor{box.screen(box.h.lo, box.v.lo, box.z.lo), box.screen(box.h.hi, box.v.lo, box.z.lo),
-                                     box.screen(box.h.hi, box.v.hi, box.z.lo), box.screen(box.h.lo, box.v.hi, box.z.lo)};
+                                     box.screen(box.h.hi, box.v.hi, box.z.lo),
+                                     box.screen(box.h.lo, box.v.hi, box.z.lo)};
     const std::array<Point, 4> back{box.screen(box.h.lo, box.v.hi, box.z.lo), box.screen(box.h.hi, box.v.hi, box.z.lo),
                                     box.screen(box.h.hi, box.v.hi, box.z.hi), box.screen(box.h.lo, box.v.hi, box.z.hi)};
     const std::array<Point, 4> side{box.screen(box.h.lo, box.v.lo, box.z.lo), box.screen(box.h.lo, box.v.hi, box.z.lo),
@@ -164,22 +166,23 @@ void draw_axis_labels(SvgDocument& doc, const Box& box, const SurfaceChart& char
         TextStyle style = tick;
         if (t == box.h.lo) style.anchor = Anchor::start;
         if (t == box.h.lo) at.x = std::max(at.x, box.screen(t, box.v.lo, box.z.lo).x + 3.0);
-        doc.text({at.x, at.y + 10.0},
-                 linear_tick_label(t, h_ticks.size() > 1 ? h_ticks[1] - h_ticks[0] : 1.0), style);
+        doc.text({at.x, at.y + 10.0}, linear_tick_label(t, h_ticks.size() > 1 ? h_ticks[1] - h_ticks[0] : 1.0), style);
     }
     const std::vector<double> v_ticks = linear_ticks(box.v.lo, box.v.hi, 6);
     tick.anchor = Anchor::start;
     for (const double y : v_ticks) {
         doc.line(box.screen(box.h.hi, y, box.z.lo), box.screen(box.h.hi + 0.5 * dh, y, box.z.lo), axis);
         Point at = box.screen(box.h.hi + dh, y, box.z.lo);
-        doc.text({at.x + 2.0, at.y + 8.0}, linear_tick_label(y, v_ticks.size() > 1 ? v_ticks[1] - v_ticks[0] : 1.0), tick);
+        doc.text({at.x + 2.0, at.y + 8.0}, linear_tick_label(y, v_ticks.size() > 1 ? v_ticks[1] - v_ticks[0] : 1.0),
+                 tick);
     }
     const std::vector<double> z_ticks = linear_ticks(box.z.lo, box.z.hi, 6);
     tick.anchor = Anchor::end;
     for (const double z : z_ticks) {
         const Point at = box.screen(box.h.lo, box.v.lo, z);
         doc.line(at, {at.x - 5.0, at.y}, axis);
-        doc.text({at.x - 7.0, at.y + 4.0}, linear_tick_label(z, z_ticks.size() > 1 ? z_ticks[1] - z_ticks[0] : 1.0), tick);
+        doc.text({at.x - 7.0, at.y + 4.0}, linear_tick_label(z, z_ticks.size() > 1 ? z_ticks[1] - z_ticks[0] : 1.0),
+                 tick);
     }
 
     TextStyle label;
@@ -225,7 +228,8 @@ std::string render_surface(const SurfaceChart& chart) {
     draw_walls(doc, box);
     draw_surface_cells(doc, box, field, colours);
     draw_axis_labels(doc, box, chart);
-    draw_colour_bar(doc, {chart.width_px - 110.0, area.top + 20.0, 16.0, area.height - 40.0}, colours, chart.value_label);
+    draw_colour_bar(doc, {chart.width_px - 110.0, area.top + 20.0, 16.0, area.height - 40.0}, colours,
+                    chart.value_label);
     draw_title(doc, chart.title, 0.5 * chart.width_px, 24.0 + title_line_px * static_cast<double>(extra_lines),
                title_width);
     return doc.finish();

@@ -9,8 +9,8 @@ namespace pide::plot {
 namespace {
 
 std::string stroke_attributes(const Stroke& stroke) {
-    std::string out = " stroke=\"" + escape_xml(stroke.colour) + "\" stroke-width=\"" +
-                      compact_number(stroke.width_px, 3) + "\"";
+    std::string out =
+        " stroke=\"" + escape_xml(stroke.colour) + "\" stroke-width=\"" + compact_number(stroke.width_px, 3) + "\"";
     if (!stroke.dash.empty()) out += " stroke-dasharray=\"" + escape_xml(stroke.dash) + "\"";
     return out;
 }
@@ -34,8 +34,8 @@ SvgDocument::SvgDocument(double width_px, double height_px) : width_px_(width_px
 }
 
 void SvgDocument::line(Point from, Point to, const Stroke& stroke) {
-    body_ += "<line x1=\"" + coordinate(from.x) + "\" y1=\"" + coordinate(from.y) + "\" x2=\"" +
-             coordinate(to.x) + "\" y2=\"" + coordinate(to.y) + "\"" + stroke_attributes(stroke) + "/>\n";
+    body_ += "<line x1=\"" + coordinate(from.x) + "\" y1=\"" + coordinate(from.y) + "\" x2=\"" + coordinate(to.x) +
+             "\" y2=\"" + coordinate(to.y) + "\"" + stroke_attributes(stroke) + "/>\n";
 }
 
 void SvgDocument::polyline(std::span<const Point> points, const Stroke& stroke) {
@@ -51,8 +51,7 @@ void SvgDocument::polygon(std::span<const Point> points, std::string_view fill, 
     body_ += " points=\"" + points_attribute(points) + "\"/>\n";
 }
 
-void SvgDocument::rect(double x, double y, double width, double height, std::string_view fill,
-                       const Stroke* outline) {
+void SvgDocument::rect(double x, double y, double width, double height, std::string_view fill, const Stroke* outline) {
     body_ += "<rect x=\"" + coordinate(x) + "\" y=\"" + coordinate(y) + "\" width=\"" + coordinate(width) +
              "\" height=\"" + coordinate(height) + "\" fill=\"" + escape_xml(fill) + "\"";
     if (outline != nullptr) body_ += stroke_attributes(*outline);
@@ -69,8 +68,8 @@ void SvgDocument::circle(Point centre, double radius, std::string_view fill, con
 std::string SvgDocument::text_open_tag(Point at, const TextStyle& style) const {
     static constexpr const char* anchors[] = {"start", "middle", "end"};
     std::string tag = "<text x=\"" + coordinate(at.x) + "\" y=\"" + coordinate(at.y) + "\" font-size=\"" +
-                      compact_number(style.size_px, 3) + "\" text-anchor=\"" +
-                      anchors[static_cast<int>(style.anchor)] + "\" fill=\"" + escape_xml(style.colour) + "\"";
+                      compact_number(style.size_px, 3) + "\" text-anchor=\"" + anchors[static_cast<int>(style.anchor)] +
+                      "\" fill=\"" + escape_xml(style.colour) + "\"";
     if (style.bold) tag += " font-weight=\"bold\"";
     if (style.rotate_deg != 0.0) {
         tag += " transform=\"rotate(" + compact_number(style.rotate_deg, 4) + " " + coordinate(at.x) + " " +
@@ -92,8 +91,8 @@ void SvgDocument::text_with_superscript(Point at, std::string_view base, std::st
 
 std::string SvgDocument::define_clip_rect(double x, double y, double width, double height) {
     const std::string id = "clip" + std::to_string(clip_count_++);
-    body_ += "<clipPath id=\"" + id + "\"><rect x=\"" + coordinate(x) + "\" y=\"" + coordinate(y) +
-             "\" width=\"" + coordinate(width) + "\" height=\"" + coordinate(height) + "\"/></clipPath>\n";
+    body_ += "<clipPath id=\"" + id + "\"><rect x=\"" + coordinate(x) + "\" y=\"" + coordinate(y) + "\" width=\"" +
+             coordinate(width) + "\" height=\"" + coordinate(height) + "\"/></clipPath>\n";
     return id;
 }
 
@@ -120,8 +119,8 @@ std::string SvgDocument::finish() {
     const std::string h = coordinate(height_px_);
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w +
            "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
-           "\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" +
-           h + "\" fill=\"#fff\"/>\n" + body_ + "</svg>\n";
+           "\" font-family=\"Helvetica, Arial, sans-serif\">\n<rect x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h +
+           "\" fill=\"#fff\"/>\n" + body_ + "</svg>\n";
 }
 
 }  // namespace pide::plot

@@ -48,7 +48,7 @@ Range nice_linear_range(double lo, double hi, std::size_t max_ticks) {
     const Range r = ordered_nonempty(lo, hi);
     const double limit = static_cast<double>(std::max<std::size_t>(max_ticks, 2));
     const double raw = (r.hi - r.lo) / (limit - 1.0);
-    for (double decade = std::pow(10.0, std::floor(std::log10(raw))); ; decade *= 10.0) {
+    for (double decade = std::pow(10.0, std::floor(std::log10(raw)));; decade *= 10.0) {
         for (const double mantissa : {1.0, 2.0, 2.5, 5.0}) {
             const double step = mantissa * decade;
             const double first = std::floor(r.lo / step + 1e-9);

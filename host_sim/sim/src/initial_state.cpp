@@ -22,8 +22,7 @@ InitialState complete_initial_state(const InitialState& given, double d1_s, doub
 namespace {
 
 // Piecewise-linear function through random values at s = origin + k step, k = 0..count-1.
-std::function<double(double)> random_polyline(std::mt19937_64& engine, double origin, double length,
-                                              double step) {
+std::function<double(double)> random_polyline(std::mt19937_64& engine, double origin, double length, double step) {
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     const auto count = static_cast<std::size_t>(std::ceil(length / step)) + 2;
     auto values = std::make_shared<std::vector<double>>(count);

@@ -17,10 +17,12 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
     const double d1 = settings.d1_true_s.value_or(config.input_delay_s);
     const double d2 = settings.d2_true_s.value_or(config.state_delay_s);
     if (!(d1 > 0.0) || !(d2 > 0.0) || !(d1 <= kMaxTrueDelay) || !(d2 <= kMaxTrueDelay))
-        throw std::invalid_argument("true delays must be > 0 and at most " + pide::gains::shortest_decimal(kMaxTrueDelay) +
-                                    ": d1_true = " + pide::gains::shortest_decimal(d1) + ", d2_true = " + pide::gains::shortest_decimal(d2));
+        throw std::invalid_argument(
+            "true delays must be > 0 and at most " + pide::gains::shortest_decimal(kMaxTrueDelay) +
+            ": d1_true = " + pide::gains::shortest_decimal(d1) + ", d2_true = " + pide::gains::shortest_decimal(d2));
     if (!(settings.t_end_s >= 0.0) || !(settings.t_end_s <= kMaxSamples * config.period_s))
-        throw std::invalid_argument("t_end = " + pide::gains::shortest_decimal(settings.t_end_s) + " must be >= 0 and at most " +
+        throw std::invalid_argument("t_end = " + pide::gains::shortest_decimal(settings.t_end_s) +
+                                    " must be >= 0 and at most " +
                                     std::to_string(static_cast<std::size_t>(kMaxSamples)) + " periods (" +
                                     pide::gains::shortest_decimal(kMaxSamples * config.period_s) + ")");
     LoopSpec spec;
@@ -34,8 +36,7 @@ LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& se
     if (!(d2 * static_cast<double>(spec.plant_grid) <= kMaxOutletSamples))
         throw std::invalid_argument("d2_true = " + pide::gains::shortest_decimal(d2) + " at plant grid " +
                                     std::to_string(spec.plant_grid) + " needs more than " +
-                                    std::to_string(static_cast<std::size_t>(kMaxOutletSamples)) +
-                                    " outlet samples");
+                                    std::to_string(static_cast<std::size_t>(kMaxOutletSamples)) + " outlet samples");
     spec.initial = complete_initial_state(settings.initial, d1, d2);
     spec.t_end_s = settings.t_end_s;
     spec.field_times = settings.field_times;
@@ -88,8 +89,6 @@ void set_design_times(RunResult& result, const pide::gains::Config& config) {
     result.state_delay_s = config.state_delay_s;
 }
 
-double finite_time_s(const pide::gains::Config& config) {
-    return 1.0 + config.input_delay_s + config.state_delay_s;
-}
+double finite_time_s(const pide::gains::Config& config) { return 1.0 + config.input_delay_s + config.state_delay_s; }
 
 }  // namespace pide::sim

@@ -84,17 +84,20 @@ PilTarget::PilTarget(const PilSettings& settings, const PilExpectation& expected
     const pil::Hello h = pil::decode_hello(hello);
     if (h.version != pil::kProtocolVersion)
         fail("protocol version " + std::to_string(h.version) + ", host_sim speaks " +
-                 std::to_string(pil::kProtocolVersion), hello, sizeof hello);
+                 std::to_string(pil::kProtocolVersion),
+             hello, sizeof hello);
     char digests[80];
     std::snprintf(digests, sizeof digests, "0x%016llx, the configuration's 0x%016llx",
                   static_cast<unsigned long long>(h.config_digest),
                   static_cast<unsigned long long>(expected.config_digest));
     if (h.config_digest != expected.config_digest)
-        fail("the image was built for another configuration than " + config_name_ + " (its config_digest " +
-                 digests + "; build the PIL image from this configuration)", nullptr, 0);
+        fail("the image was built for another configuration than " + config_name_ + " (its config_digest " + digests +
+                 "; build the PIL image from this configuration)",
+             nullptr, 0);
     if (h.sensor_count != expected.sensor_count)
         fail("the image reads " + std::to_string(h.sensor_count) + " samples per step, " + config_name_ + " has " +
-                 std::to_string(expected.sensor_count), hello, sizeof hello);
+                 std::to_string(expected.sensor_count),
+             hello, sizeof hello);
     if (h.scalar_bytes != 4 && h.scalar_bytes != 8)
         fail("scalar of " + std::to_string(h.scalar_bytes) + " bytes (4 or 8 expected)", hello, sizeof hello);
     if (!std::isfinite(h.ticks_per_instruction) || h.ticks_per_instruction < 0.0)
@@ -133,8 +136,9 @@ void PilTarget::preload(const std::function<double(std::size_t)>& input_at_lag,
                            (past_request && lag == 0);
         if (!valid)
             fail("a preload request for history " + std::to_string(request[1]) + " at lag " + std::to_string(lag) +
-                     " (history 0 with any lag, 1 with lag >= 1, or 2 with lag 0, expected)", request, sizeof request);
-        const double value = past_request ? (past == pide::PastInput::continuous ? 1.0 : 0.0)
+                     " (history 0 with any lag, 1 with lag >= 1, or 2 with lag 0, expected)",
+                 request, sizeof request);
+        const double value = past_request                       ? (past == pide::PastInput::continuous ? 1.0 : 0.0)
                              : request[1] == pil::kInputHistory ? input_at_lag(lag)
                                                                 : outlet_at_lag(lag);
         pil::put_f64(answer + 1, value);
@@ -201,8 +205,8 @@ void PilTarget::read_exact(unsigned char* data, std::size_t count, const std::st
         if (left <= 0) {
             char seconds[32];
             std::snprintf(seconds, sizeof seconds, "%g", settings_.reply_timeout_s);
-            fail(std::string("no frame within ") + seconds + " s (the reply timeout) while awaiting " + awaiting,
-                 data, have);
+            fail(std::string("no frame within ") + seconds + " s (the reply timeout) while awaiting " + awaiting, data,
+                 have);
         }
         pollfd fds[2] = {{from_child_, POLLIN, 0}, {child_stderr_, POLLIN, 0}};
         const int ready = ::poll(fds, child_stderr_ >= 0 ? 2 : 1, static_cast<int>(left));
@@ -225,7 +229,8 @@ void PilTarget::write_all(const unsigned char* data, std::size_t count, const st
         if (put < 0 && errno == EINTR) continue;
         if (put < 0)
             fail("cannot send " + sending + " (" + std::strerror(errno) +
-                     (errno == EPIPE ? ": the target stopped reading its input)" : ")"), nullptr, 0);
+                     (errno == EPIPE ? ": the target stopped reading its input)" : ")"),
+                 nullptr, 0);
         done += static_cast<std::size_t>(put);
     }
 }
@@ -271,7 +276,8 @@ void PilTarget::fail(const std::string& what, const unsigned char* received, std
     std::string message = "PIL target '" + settings_.command + "' (" + config_name_ + ", at step " +
                           std::to_string(next_step_) + "): " + what;
     if (received != nullptr) message += "; received " + hex_and_text(received, count);
-    message += "; " + (exited_ ? "the target ended with " + child_state() : std::string("the target was still running (now stopped)"));
+    message += "; " + (exited_ ? "the target ended with " + child_state()
+                               : std::string("the target was still running (now stopped)"));
     std::string tail = stderr_tail_;
     while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
     message += tail.empty() ? "; nothing on its stderr" : "; its stderr: " + tail;

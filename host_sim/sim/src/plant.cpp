@@ -24,8 +24,8 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
         throw std::invalid_argument("plant grid must be between 2 and " + std::to_string(kMaxPlantGrid) + ", got " +
                                     std::to_string(grid));
     if (!(model.input_delay_s > 0.0) || !(model.state_delay_s >= step_s_))
-        throw std::invalid_argument("plant delays must satisfy D1 > 0 and D2 >= plant step 1/" +
-                                    std::to_string(grid) + " (D1 = " + std::to_string(model.input_delay_s) +
+        throw std::invalid_argument("plant delays must satisfy D1 > 0 and D2 >= plant step 1/" + std::to_string(grid) +
+                                    " (D1 = " + std::to_string(model.input_delay_s) +
                                     ", D2 = " + std::to_string(model.state_delay_s) + ")");
     const std::size_t n = grid + 1;
     u_.resize(n);
@@ -93,7 +93,8 @@ Plant::Plant(const PlantModel& model, std::size_t grid, const std::function<doub
     : Plant(model, grid, initial_field, injection.measurement, path) {
     if (!injection.gain || !injection.measurement)
         throw std::invalid_argument("Plant: an outlet injection needs a gain and a measurement");
-    delayed_measurement_ = injection.delayed_measurement ? std::move(injection.delayed_measurement) : injection.measurement;
+    delayed_measurement_ =
+        injection.delayed_measurement ? std::move(injection.delayed_measurement) : injection.measurement;
     measurement_ = std::move(injection.measurement);
     injection_.resize(grid_ + 1);
     for (std::size_t i = 0; i <= grid_; ++i) {
@@ -186,10 +187,10 @@ void Plant::step(double inlet_value, double inlet_jump, double jump_age) {
 inline double Plant::update_node(std::size_t i, double rest, const double* c, double delayed, double inlet_value) {
     const double h = step_s_;
     const double offset = offset_next_[i];
-    const double value = i == 0 ? inlet_value
-                                : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c[i] * delayed +
-                                                          h * f_diagonal_[i] * offset + h * rest)) *
-                                      implicit_scale_[i];
+    const double value =
+        i == 0 ? inlet_value
+               : (u_[i - 1] + 0.5 * h * (source_[i - 1] + c[i] * delayed + h * f_diagonal_[i] * offset + h * rest)) *
+                     implicit_scale_[i];
     u_next_[i] = value;
     source_next_[i] = c[i] * delayed + h * (0.5 * f_diagonal_[i] * (value + 2.0 * offset) + rest);
     return value + offset;

@@ -41,12 +41,12 @@ bool period_on_grid(double period_s, std::size_t grid) {
 PlantGridChoice default_plant_grid(double period_s, std::size_t sensor_count, double state_delay_s) {
     check_inputs(period_s, sensor_count, state_delay_s);
     const std::size_t gaps = sensor_count - 1;
-    const double bound = std::max({static_cast<double>(kMinPlantGrid), 1.0 / state_delay_s,
-                                   static_cast<double>(kMinStepsPerPeriod) / period_s});
+    const double bound = std::max(
+        {static_cast<double>(kMinPlantGrid), 1.0 / state_delay_s, static_cast<double>(kMinStepsPerPeriod) / period_s});
     if (!(bound <= static_cast<double>(kMaxPlantGrid)))
         throw std::invalid_argument("plant grid: period " + pide::gains::shortest_decimal(period_s) + " and D2 " +
-                                    pide::gains::shortest_decimal(state_delay_s) + " need a plant grid above the largest, " +
-                                    std::to_string(kMaxPlantGrid));
+                                    pide::gains::shortest_decimal(state_delay_s) +
+                                    " need a plant grid above the largest, " + std::to_string(kMaxPlantGrid));
     const auto first = static_cast<std::size_t>(std::ceil(bound / static_cast<double>(gaps) - 1e-9)) * gaps;
     for (std::size_t grid = first; grid <= kMaxPlantGrid; grid += gaps)
         if (period_on_grid(period_s, grid)) return {grid, true};
@@ -88,8 +88,7 @@ void check_plant_grid(double period_s, std::size_t sensor_count, double state_de
     std::string usable = "; usable grids: " + usable_grids_text(period_s, sensor_count, state_delay_s);
     try {
         usable += ", default " + std::to_string(default_plant_grid(period_s, sensor_count, state_delay_s).grid);
-    } catch (const std::invalid_argument&) {
-    }
+    } catch (const std::invalid_argument&) {}
     throw std::invalid_argument("plant grid " + std::to_string(grid) + " " + why + usable);
 }
 

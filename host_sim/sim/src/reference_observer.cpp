@@ -13,9 +13,7 @@ namespace pide::sim {
 
 ReferenceObserver::ReferenceObserver(const ReferenceObserverSpec& spec, std::size_t grid, double period_s,
                                      std::function<double(double)> outlet_history)
-    : spec_(spec),
-      grid_(grid),
-      measured_(std::make_shared<MeasuredOutlet>(period_s, std::move(outlet_history))) {
+    : spec_(spec), grid_(grid), measured_(std::make_shared<MeasuredOutlet>(period_s, std::move(outlet_history))) {
     if (!spec.gain) throw std::invalid_argument("ReferenceObserver: needs the injection gain p(x)");
     // The estimate's initial source needs y(0): it is built at the first sample.
 }
@@ -31,7 +29,8 @@ void ReferenceObserver::update(double outlet_sample, const InputLine& input, dou
     if (!estimate_) {
         OutletInjection injection{spec_.gain, [measured = measured_](double t_s) { return measured->value_at(t_s); },
                                   [measured = measured_](double t_s) { return measured->mean_at(t_s); }};
-        estimate_ = std::make_unique<Plant>(spec_.model, grid_, [](double) { return 0.0; }, std::move(injection));
+        estimate_ = std::make_unique<Plant>(
+            spec_.model, grid_, [](double) { return 0.0; }, std::move(injection));
     }
     Plant& uh = *estimate_;
     const double h = uh.step_s();

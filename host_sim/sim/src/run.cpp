@@ -17,31 +17,30 @@ RunResult run(const pide::gains::Config& config, Scenario scenario, const RunSet
     LoopSpec spec = make_loop_spec(config, settings);
     RunResult result;
     switch (scenario) {
-        case Scenario::open:
-            result = simulate(spec, [](std::span<const double>) { return 0.0; });
-            break;
-        case Scenario::nominal: {
-            if (config.feedback == pide::Feedback::outlet)
-                throw std::invalid_argument(config.source_path + ": feedback = outlet: the nominal law reads sensors "
-                                            "along the plant; run it from a state-feedback configuration");
-            const NominalLaw law(config.plant(), config.sensor_count);
-            result = simulate(spec, [&law](std::span<const double> samples) { return law(samples); });
-            break;
+    case Scenario::open: result = simulate(spec, [](std::span<const double>) { return 0.0; }); break;
+    case Scenario::nominal: {
+        if (config.feedback == pide::Feedback::outlet)
+            throw std::invalid_argument(config.source_path +
+                                        ": feedback = outlet: the nominal law reads sensors "
+                                        "along the plant; run it from a state-feedback configuration");
+        const NominalLaw law(config.plant(), config.sensor_count);
+        result = simulate(spec, [&law](std::span<const double> samples) { return law(samples); });
+        break;
+    }
+    case Scenario::compensated: {
+        const pide::RuntimeParameters& parameters = design->parameters;
+        if (design->injection_gain) spec.reference = reference_observer_spec(config, *design);
+        if (config.scalar_is_double) {
+            pide::RuntimeController<double> controller(parameters);
+            preload_loop(controller, parameters, spec);
+            result = simulate(spec, controller_law(controller), {}, controller_status(controller));
+        } else {
+            pide::RuntimeController<float> controller(parameters);
+            preload_loop(controller, parameters, spec);
+            result = simulate(spec, controller_law(controller), {}, controller_status(controller));
         }
-        case Scenario::compensated: {
-            const pide::RuntimeParameters& parameters = design->parameters;
-            if (design->injection_gain) spec.reference = reference_observer_spec(config, *design);
-            if (config.scalar_is_double) {
-                pide::RuntimeController<double> controller(parameters);
-                preload_loop(controller, parameters, spec);
-                result = simulate(spec, controller_law(controller), {}, controller_status(controller));
-            } else {
-                pide::RuntimeController<float> controller(parameters);
-                preload_loop(controller, parameters, spec);
-                result = simulate(spec, controller_law(controller), {}, controller_status(controller));
-            }
-            break;
-        }
+        break;
+    }
     }
     set_design_times(result, config);
     return result;

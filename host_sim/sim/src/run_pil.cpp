@@ -17,7 +17,8 @@ RunResult run_pil(const pide::gains::Config& config, const RunSettings& settings
     RunResult result = simulate(spec, controller_law(target), {}, controller_status(target));
     target.finish();
     set_design_times(result, config);
-    result.pil = PilRecord{target.step_instructions(), target.ticks_per_instruction(), target.scalar_bytes(), pil.cpu_hz};
+    result.pil =
+        PilRecord{target.step_instructions(), target.ticks_per_instruction(), target.scalar_bytes(), pil.cpu_hz};
     return result;
 }
 

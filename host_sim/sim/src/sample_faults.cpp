@@ -55,9 +55,9 @@ void FaultInjector::apply(std::size_t k, std::span<double> samples) {
         for (std::size_t i = 0; i < f.sensors.size(); ++i) {
             double& sample = samples[f.sensors[i]];
             switch (f.kind) {
-                case SampleFaultKind::nan: sample = std::numeric_limits<double>::quiet_NaN(); break;
-                case SampleFaultKind::stuck: sample = s.held[i]; break;
-                case SampleFaultKind::spike: sample = f.value; break;
+            case SampleFaultKind::nan: sample = std::numeric_limits<double>::quiet_NaN(); break;
+            case SampleFaultKind::stuck: sample = s.held[i]; break;
+            case SampleFaultKind::spike: sample = f.value; break;
             }
         }
     }

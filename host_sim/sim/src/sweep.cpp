@@ -26,8 +26,8 @@ SweepResult sweep(const pide::gains::Config& config, const SweepSettings& settin
                 verify_settings.d1_true_s = config.input_delay_s + e1;
                 verify_settings.d2_true_s = config.state_delay_s + e2;
                 if (!(*verify_settings.d1_true_s > 0.0) || !(*verify_settings.d2_true_s > 0.0))
-                    throw std::invalid_argument("sweep: offsets d1 = " + std::to_string(e1) + ", d2 = " +
-                                                std::to_string(e2) + " make a true delay <= 0");
+                    throw std::invalid_argument("sweep: offsets d1 = " + std::to_string(e1) +
+                                                ", d2 = " + std::to_string(e2) + " make a true delay <= 0");
                 const VerifyResult point = verify(at_period, parameters, verify_settings);
                 result.points.push_back({period, e1, e2, point.growth_per_unit_time, point.verdict});
                 result.saturation_removed = result.saturation_removed || point.saturation_removed;

@@ -74,7 +74,8 @@ VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const Ve
     const double accept_below = 1.0 - settings.margin;
     if (stop == Stop::decayed) {
         result.verdict = Verdict::accepted;
-        result.reason = "the loop state fell by more than 1e30 (or to zero) by t = " + pide::gains::three_significant(last.t_s);
+        result.reason =
+            "the loop state fell by more than 1e30 (or to zero) by t = " + pide::gains::three_significant(last.t_s);
     } else if (stop == Stop::grew) {
         result.verdict = Verdict::rejected;
         result.reason = "the loop state grew by more than 1e30 by t = " + pide::gains::three_significant(last.t_s);
@@ -93,12 +94,14 @@ VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const Ve
             result.verdict = Verdict::accepted;
             result.reason = "the windows disagree by " + pide::gains::three_significant(disagreement) +
                             " but decay so fast that a mode at the limit would lead by " +
-                            pide::gains::three_significant(std::exp(lead)) + " by t = " + pide::gains::three_significant(tail_start.t_s);
+                            pide::gains::three_significant(std::exp(lead)) +
+                            " by t = " + pide::gains::three_significant(tail_start.t_s);
         } else {
             result.verdict = Verdict::inconclusive;
-            result.reason = "the last " + std::to_string(tail) + " windows (growth " + pide::gains::three_significant(tail_growth) +
-                            ") differ from the estimate by " + pide::gains::three_significant(disagreement) + ", more than " +
-                            pide::gains::three_significant(settings.tolerance) + ": the power iteration has not converged";
+            result.reason =
+                "the last " + std::to_string(tail) + " windows (growth " + pide::gains::three_significant(tail_growth) +
+                ") differ from the estimate by " + pide::gains::three_significant(disagreement) + ", more than " +
+                pide::gains::three_significant(settings.tolerance) + ": the power iteration has not converged";
         }
     }
     result.accepted = result.verdict == Verdict::accepted;
@@ -109,9 +112,9 @@ VerifyResult power_iteration(const pide::RuntimeParameters& parameters, const Ve
 
 std::string verdict_name(Verdict verdict) {
     switch (verdict) {
-        case Verdict::accepted: return "accepted";
-        case Verdict::rejected: return "rejected";
-        case Verdict::inconclusive: return "inconclusive";
+    case Verdict::accepted: return "accepted";
+    case Verdict::rejected: return "rejected";
+    case Verdict::inconclusive: return "inconclusive";
     }
     return "?";
 }
@@ -131,8 +134,9 @@ VerifyResult verify(const pide::gains::Config& config, const pide::RuntimeParame
     const double minimum = minimum_horizon_s(config, settings);
     const double horizon = settings.horizon_s.value_or(std::max(kDefaultHorizon, minimum));
     if (!(horizon >= minimum * (1.0 - 1e-12)))
-        throw std::invalid_argument("verify: horizon " + pide::gains::three_significant(horizon) + " is below the minimum " +
-                                    pide::gains::three_significant(minimum) + " (3 t_F = " + pide::gains::three_significant(3.0 * finite_time_s(config)) +
+        throw std::invalid_argument("verify: horizon " + pide::gains::three_significant(horizon) +
+                                    " is below the minimum " + pide::gains::three_significant(minimum) +
+                                    " (3 t_F = " + pide::gains::three_significant(3.0 * finite_time_s(config)) +
                                     " and " + std::to_string(kMinWindows) + " windows of " +
                                     pide::gains::three_significant(settings.window_s) + ")");
     const std::size_t window_periods = periods_per_window(settings.window_s, config.period_s);
@@ -149,9 +153,8 @@ VerifyResult verify(const pide::gains::Config& config, const pide::RuntimeParame
     spec.initial = random_initial_state(settings.seed, step_s, spec.plant.input_delay_s, spec.plant.state_delay_s);
     pide::RuntimeParameters linear = parameters;
     linear.saturation_enabled = false;
-    VerifyResult result = config.scalar_is_double
-                              ? power_iteration<double>(linear, settings, spec, window_periods)
-                              : power_iteration<float>(linear, settings, spec, window_periods);
+    VerifyResult result = config.scalar_is_double ? power_iteration<double>(linear, settings, spec, window_periods)
+                                                  : power_iteration<float>(linear, settings, spec, window_periods);
     result.saturation_removed = parameters.saturation_enabled;
     result.window_s = window;
     result.plant_grid = spec.plant_grid;

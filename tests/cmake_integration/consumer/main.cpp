@@ -16,8 +16,8 @@ int main() {
     samples.fill(0.01f);
     float input = 0.0f;
     for (int k = 0; k < 10; ++k) input = controller.step(samples);
-    std::printf("consumer: sensors %zu, taps %zu + %zu + %zu, input after 10 steps %.6g\n",
-                pide_consumer::sensor_count, pide_consumer::spatial_node_count, pide_consumer::outlet_lag_count,
-                pide_consumer::input_lag_count, static_cast<double>(input));
+    std::printf("consumer: sensors %zu, taps %zu + %zu + %zu, input after 10 steps %.6g\n", pide_consumer::sensor_count,
+                pide_consumer::spatial_node_count, pide_consumer::outlet_lag_count, pide_consumer::input_lag_count,
+                static_cast<double>(input));
     return std::isfinite(input) ? 0 : 1;
 }

@@ -34,13 +34,13 @@ namespace pide {
 /// settings (pide/gains_format.hpp) and the tables, each of its
 /// table_lengths(settings) length.
 struct RuntimeParameters : GainsSettings {
-    std::vector<double> j1;  ///< J(1, y_i) at the spatial nodes (pide/layout.hpp)
-    std::vector<double> g1;  ///< G(1, 1 - lag_m/D2) at the outlet history lags
-    std::vector<double> j0;  ///< J(lag_m/D1, 0) at the input history lags
+    std::vector<double> j1;                  ///< J(1, y_i) at the spatial nodes (pide/layout.hpp)
+    std::vector<double> g1;                  ///< G(1, 1 - lag_m/D2) at the outlet history lags
+    std::vector<double> j0;                  ///< J(lag_m/D1, 0) at the input history lags
     std::vector<double> spatial_correction;  ///< pide::gains::build_source_correction(...).spatial
     std::vector<double> outlet_correction;   ///< pide::gains::build_source_correction(...).outlet
-    std::vector<double> k_y;  ///< outlet feedback: weights of y(t - l T), l = 0..L_y-1
-    std::vector<double> k_u;  ///< outlet feedback: weights of U(t - l T), l = 0..L_u-1 (k_u[0] implicit)
+    std::vector<double> k_y;                 ///< outlet feedback: weights of y(t - l T), l = 0..L_y-1
+    std::vector<double> k_u;                 ///< outlet feedback: weights of U(t - l T), l = 0..L_u-1 (k_u[0] implicit)
     std::vector<double> outlet_history_sums;  ///< history_sums = exponential: encoded (pide/exponential_history.hpp)
     std::vector<double> input_history_sums;   ///< history_sums = exponential: encoded
     std::vector<double> jump_correction;      ///< hold_midpoint: R weights of the half jumps (one-sided ends)
@@ -49,9 +49,16 @@ struct RuntimeParameters : GainsSettings {
 
     /// The tables in kGainsTables order.
     const std::vector<double>& table(GainsTable t) const {
-        const std::vector<double>* const all[kGainsTableCount] = {
-            &j1, &g1, &j0, &spatial_correction, &outlet_correction, &k_y, &k_u, &outlet_history_sums,
-            &input_history_sums, &jump_correction};
+        const std::vector<double>* const all[kGainsTableCount] = {&j1,
+                                                                  &g1,
+                                                                  &j0,
+                                                                  &spatial_correction,
+                                                                  &outlet_correction,
+                                                                  &k_y,
+                                                                  &k_u,
+                                                                  &outlet_history_sums,
+                                                                  &input_history_sums,
+                                                                  &jump_correction};
         return *all[static_cast<std::size_t>(t)];
     }
 };
@@ -71,8 +78,7 @@ public:
                 input_coefficients_[l - 1] = static_cast<Scalar>(p.k_u[l]);
             implicit_factor = 1.0 - p.k_u[0];
         } else {
-            build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(),
-                                       p.spatial_correction.data());
+            build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(), p.spatial_correction.data());
             build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
                                       p.outlet_correction.data());
             build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
@@ -151,18 +157,21 @@ private:
         case GainsRule::declared_length_mismatch:
         case GainsRule::table_length_mismatch:
             what = std::string("table ") + spec.name + " has " + std::to_string(stored[check.table]) +
-                   " values, expected " + std::to_string(table_lengths(p)[check.table]) + " (" +
-                   spec.length_name + ": " + spec.length_meaning + ")";
+                   " values, expected " + std::to_string(table_lengths(p)[check.table]) + " (" + spec.length_name +
+                   ": " + spec.length_meaning + ")";
             break;
-        case GainsRule::table_value_not_finite: what = std::string("table ") + spec.name + " holds a non-finite value"; break;
+        case GainsRule::table_value_not_finite:
+            what = std::string("table ") + spec.name + " holds a non-finite value";
+            break;
         default:
-            what += " (period_s = " + std::to_string(p.period_s) + ", input_delay_s = " + std::to_string(p.input_delay_s) +
-                    ", state_delay_s = " + std::to_string(p.state_delay_s) + ", sensor_count = " +
-                    std::to_string(p.sensor_count) + ", reconstruction_factor = " +
-                    std::to_string(p.reconstruction_factor) + ", output_filter_tau_s = " +
-                    std::to_string(p.output_filter_tau_s) + ", input_filter_count = " +
-                    std::to_string(p.input_filter_length) + ", outlet_jump_lag = " +
-                    std::to_string(p.outlet_jump_lag) + ")";
+            what += " (period_s = " + std::to_string(p.period_s) +
+                    ", input_delay_s = " + std::to_string(p.input_delay_s) +
+                    ", state_delay_s = " + std::to_string(p.state_delay_s) +
+                    ", sensor_count = " + std::to_string(p.sensor_count) +
+                    ", reconstruction_factor = " + std::to_string(p.reconstruction_factor) +
+                    ", output_filter_tau_s = " + std::to_string(p.output_filter_tau_s) +
+                    ", input_filter_count = " + std::to_string(p.input_filter_length) +
+                    ", outlet_jump_lag = " + std::to_string(p.outlet_jump_lag) + ")";
             break;
         }
         require(false, what);
@@ -191,20 +200,20 @@ private:
             pair.resize(c.pair_modes);
             lags.resize(c.direct);
             direct.resize(c.direct);
-            decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(),
-                           lags.data(), direct.data());
+            decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(), lags.data(),
+                           direct.data());
             state.assign(c.state_words, Scalar(0));
             phases.assign(2 * c.segments, 0);
-            tables = ExponentialTables<Scalar>{segments.data(), segments.size(), real.data(), pair.data(),
+            tables = ExponentialTables<Scalar>{segments.data(), segments.size(), real.data(),  pair.data(),
                                                lags.data(),     direct.data(),   direct.size()};
         }
         ExponentialBuffers<Scalar> buffers() noexcept { return {state.data(), phases.data()}; }
     };
 
     LawBuffers<Scalar> buffers() noexcept {
-        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(), input_history_.data(),
-                                  jump_history_.empty() ? nullptr : jump_history_.data(), outlet_sums_.buffers(),
-                                  input_sums_.buffers()};
+        return LawBuffers<Scalar>{sensor_history_.data(), outlet_history_.data(),
+                                  input_history_.data(),  jump_history_.empty() ? nullptr : jump_history_.data(),
+                                  outlet_sums_.buffers(), input_sums_.buffers()};
     }
 
     LawShape shape_;

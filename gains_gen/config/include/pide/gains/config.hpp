@@ -84,7 +84,7 @@ enum class Reconstruction { automatic, off };
 /// hold_midpoint: where every jump of the held input meets a sample (auto), required (on), or never.
 enum class HoldMidpoint { automatic, on, off };
 
-inline constexpr std::size_t kDefaultMaxTableBytes = 262144;         ///< 256 KiB
+inline constexpr std::size_t kDefaultMaxTableBytes = 262144;                ///< 256 KiB
 inline constexpr std::size_t kLargestMaxTableBytes = std::size_t{1} << 40;  ///< 1 TiB
 
 /// Largest `grid` and `max_grid`. The solver holds about 2 (N+1)^2 doubles at
@@ -118,17 +118,17 @@ struct Config {
     bool scalar_is_double = false;
     std::string name_space = "pide_gains";
     double output_filter_tau_s = 0.0;
-    std::optional<std::pair<double, double>> saturation;  ///< (lo, hi)
+    std::optional<std::pair<double, double>> saturation;    ///< (lo, hi)
     std::optional<std::pair<double, double>> sensor_range;  ///< (lo, hi): plausible samples
     std::optional<double> command_limit;                    ///< B: flag |U_cmd| > B
     Reconstruction reconstruction = Reconstruction::automatic;
-    bool source_correction = true;  ///< as configured; see source_correction_active()
+    bool source_correction = true;                         ///< as configured; see source_correction_active()
     HoldMidpoint hold_midpoint = HoldMidpoint::automatic;  ///< as configured; see hold_midpoint_active()
     bool allow_discontinuous_kernels = false;
     std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
-    pide::Feedback feedback = pide::Feedback::state;  ///< outlet: sensor_count 1, no reconstruction
+    pide::Feedback feedback = pide::Feedback::state;      ///< outlet: sensor_count 1, no reconstruction
     double filter_tolerance = pide::kernels::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
-    pide::HistorySums history_sums = pide::HistorySums::direct;  ///< outlet and input history sums
+    pide::HistorySums history_sums = pide::HistorySums::direct;            ///< outlet and input history sums
     std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
     /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
     double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }

@@ -52,10 +52,10 @@ struct CApiFiles {
 
 /// One bit of pide::StatusFlag as the C header names it: <PREFIX>_STATUS_<macro>.
 struct CStatusFlag {
-    const char* macro;         ///< e.g. "COMMAND_OUT_OF_RANGE"
-    const char* constant;      ///< the C++ constant, e.g. "kCommandOutOfRange"
-    std::uint32_t bit;         ///< its value
-    const char* meaning;       ///< the comment beside the macro
+    const char* macro;     ///< e.g. "COMMAND_OUT_OF_RANGE"
+    const char* constant;  ///< the C++ constant, e.g. "kCommandOutOfRange"
+    std::uint32_t bit;     ///< its value
+    const char* meaning;   ///< the comment beside the macro
 };
 
 /// Every flag of pide/status.hpp, in bit order.

@@ -39,7 +39,7 @@ struct ExponentialFitOptions {
     double tolerance = 1e-7;        ///< max fit error relative to max|c| (history_tolerance)
     bool scalar_is_double = false;  ///< the header's scalar (poles and residues are rounded to it)
     std::size_t max_order = 16;     ///< poles per segment (a pair counts 2)
-    std::size_t max_block = 100;   ///< B at most
+    std::size_t max_block = 100;    ///< B at most
     double max_block_growth = 8.0;  ///< |z|^B at most
 };
 
@@ -50,14 +50,14 @@ struct FittedPole {
 };
 
 struct FittedSegment {
-    std::size_t first_lag = 0;  ///< lo, an entry of the array
-    std::size_t taps = 0;       ///< W
-    std::size_t block = 0;      ///< B
+    std::size_t first_lag = 0;      ///< lo, an entry of the array
+    std::size_t taps = 0;           ///< W
+    std::size_t block = 0;          ///< B
     std::vector<FittedPole> poles;  ///< real poles first
-    double max_error = 0.0;     ///< max |fit - c| / max|c|, every tap
-    double cancellation = 0.0;  ///< max_m sum_j |term_j(m)| / max|c|
-    double block_growth = 0.0;  ///< max |z|^B
-    std::size_t order() const;  ///< poles, a pair counting 2
+    double max_error = 0.0;         ///< max |fit - c| / max|c|, every tap
+    double cancellation = 0.0;      ///< max_m sum_j |term_j(m)| / max|c|
+    double block_growth = 0.0;      ///< max |z|^B
+    std::size_t order() const;      ///< poles, a pair counting 2
 };
 
 /// A run of taps left direct, and why.
@@ -114,8 +114,9 @@ struct ExponentialHistoryTables {
         }
     }
     pide::ExponentialTables<Scalar> view() const {
-        return {segments.data(),    segments.size(),        real_modes.data(), pair_modes.data(),
-                direct_lags.data(), direct_coefficients.data(), direct_lags.size()};
+        return {segments.data(),   segments.size(),    real_modes.data(),
+                pair_modes.data(), direct_lags.data(), direct_coefficients.data(),
+                direct_lags.size()};
     }
     std::size_t state_words() const { return pide::exponential_state_words(segments.data(), segments.size()); }
 };

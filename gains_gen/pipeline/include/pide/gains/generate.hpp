@@ -60,12 +60,12 @@ struct OutletFilter {
 
 /// How the outlet filters were made (outlet feedback only).
 struct OutletDesign {
-    pide::kernels::ObserverGain gain;            ///< P and p = -P(., 1) on gain.grid() intervals
+    pide::kernels::ObserverGain gain;             ///< P and p = -P(., 1) on gain.grid() intervals
     pide::kernels::FirWindow y_window, u_window;  ///< the cut of k_y and k_u
-    std::size_t observer_grid = 0;               ///< N = 1/T, the observer's intervals
-    std::size_t observer_rank = 0;               ///< rank of f on the observer grid, 0 = dense
-    std::size_t outlet_jump_lag = 0;             ///< M = N + D1/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2
-    double seconds = 0.0;                        ///< wall time of the gain and the filters
+    std::size_t observer_grid = 0;                ///< N = 1/T, the observer's intervals
+    std::size_t observer_rank = 0;                ///< rank of f on the observer grid, 0 = dense
+    std::size_t outlet_jump_lag = 0;              ///< M = N + D1/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2
+    double seconds = 0.0;                         ///< wall time of the gain and the filters
 };
 
 /// The grid of the observer gain P for observer grid N: 4N, or the largest multiple of N up to

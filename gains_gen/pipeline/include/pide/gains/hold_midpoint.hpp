@@ -106,9 +106,10 @@ std::vector<double> hold_midpoint_node_kernel(const LawShape& shape, KernelJ1&& 
         const double y = static_cast<double>(i) * h;
         // (b) by the trapezoid over the field's nodes: half weight at its ends (the outlet sample at i = intervals).
         const double end_factor = i == 0 || i == intervals ? 0.5 : 1.0;
-        const double source = parts.source ? end_factor * detail::gauss_integral(
-                                                              [&](double eta) { return j1_at(eta) * f(eta, y); }, 0.0, y)
-                                           : 0.0;
+        const double source =
+            parts.source
+                ? end_factor * detail::gauss_integral([&](double eta) { return j1_at(eta) * f(eta, y); }, 0.0, y)
+                : 0.0;
         const double weight = h * (detail::kernel_line(shape, j1_at, g1_at, y + shift) + half * source);
         node_kernel[i] = weight / (h * quadrature::rule_weight(s.rule, intervals, i));
     }

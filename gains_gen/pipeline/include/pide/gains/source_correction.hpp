@@ -86,8 +86,7 @@ inline void add_at_lag(std::vector<double>& table, double lag_periods, double va
 /// node kernel of hold_midpoint_node_kernel (the midpoint law's node weights);
 /// j1 holds (M-1)R + 1 values J(1, y_i); c(x) and f(x, eta) (x <= eta) the plant.
 template <class TableScalar, class KernelC, class KernelF>
-SourceCorrectionTables build_source_correction(const LawShape& shape, const TableScalar* j1, KernelC&& c,
-                                               KernelF&& f) {
+SourceCorrectionTables build_source_correction(const LawShape& shape, const TableScalar* j1, KernelC&& c, KernelF&& f) {
     SourceCorrectionTables out;
     const SpatialQuadrature& s = shape.spatial;
     if (!shape.has_correction()) return out;
@@ -108,8 +107,8 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
         for (std::size_t m = 1; m < s.factor; ++m) {
             const std::size_t i = j * s.factor + m;
             const double offset = static_cast<double>(m) * h;
-            const double half = 0.5 * offset * h * quadrature::rule_weight(s.rule, intervals, i) *
-                                static_cast<double>(j1[i]);
+            const double half =
+                0.5 * offset * h * quadrature::rule_weight(s.rule, intervals, i) * static_cast<double>(j1[i]);
             const double node_lag = s.lag_per_node * static_cast<double>(m);
             const NodeLag row_lag = spatial_node_lag(s.lag_per_node, m);
             // S(y_j, t - s): outlet at lag D2 + s, sensors at lag s. With hold_midpoint (whole node
@@ -120,7 +119,8 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
                 for (std::size_t p = 0; p < m; ++p) {
                     const double lag = state_delay_periods + static_cast<double>(m - p);
                     detail::add_at_lag(out.outlet, lag, 0.5 * h * weight * c(y_j + static_cast<double>(p) * h));
-                    detail::add_at_lag(out.outlet, lag - 1.0, 0.5 * h * weight * c(y_j + static_cast<double>(p + 1) * h));
+                    detail::add_at_lag(out.outlet, lag - 1.0,
+                                       0.5 * h * weight * c(y_j + static_cast<double>(p + 1) * h));
                 }
                 // The window's ends on their one-sided values: the older side z - h at lag D2/T,
                 // the newer z + h at lag D2/T + m (jump lags (1 + D2)/T and (1 + D2)/T + m).
@@ -132,7 +132,8 @@ SourceCorrectionTables build_source_correction(const LawShape& shape, const Tabl
             for (std::size_t k = 0; k + 1 < sensors; ++k) {
                 const double value = half * at_sensor[k];
                 out.spatial[row_lag.whole * s.row_width + k] += (1.0 - row_lag.fraction) * value;
-                if (row_lag.fraction > 0.0) out.spatial[(row_lag.whole + 1) * s.row_width + k] += row_lag.fraction * value;
+                if (row_lag.fraction > 0.0)
+                    out.spatial[(row_lag.whole + 1) * s.row_width + k] += row_lag.fraction * value;
             }
             detail::add_at_lag(out.outlet, node_lag, half * at_sensor[sensors - 1]);
             // S(y_j + s, t): outlet at lag D2, sensors now.

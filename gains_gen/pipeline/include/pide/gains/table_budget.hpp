@@ -31,9 +31,9 @@ namespace pide::gains {
 inline constexpr double kCountableEntries = 1e15;
 
 struct TableSizes {
-    pide::TableLengths lengths;     ///< entries of each table
+    pide::TableLengths lengths;    ///< entries of each table
     std::size_t scalar_bytes = 0;  ///< sizeof(float) or sizeof(double)
-    bool exact = true;              ///< false: outlet feedback before the filters, an upper bound
+    bool exact = true;             ///< false: outlet feedback before the filters, an upper bound
 
     std::size_t entries() const { return lengths.total(); }
     std::size_t bytes() const { return entries() * scalar_bytes; }

@@ -90,8 +90,8 @@ private:
     std::vector<double> gamma_levels_;
     std::vector<double> j1_kinks_;  ///< kinks of J(1, .) inside (0, 1), the y = c - D1 of kink_lines.hpp
     std::vector<double> j0_kinks_;  ///< kinks of J(., 0) inside (0, 1), the s = c/D1
-    std::vector<double> y_nodes_;  ///< i/N, i = 0..N
-    std::vector<double> j1_row_;   ///< J(1, y_i), copy of the last table row
+    std::vector<double> y_nodes_;   ///< i/N, i = 0..N
+    std::vector<double> j1_row_;    ///< J(1, y_i), copy of the last table row
     double max_abs_ = 0.0;
 };
 

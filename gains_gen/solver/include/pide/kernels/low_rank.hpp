@@ -37,7 +37,7 @@ inline constexpr std::size_t kMaxCrossRank = 32;
 
 struct LowRank {
     std::size_t rank = 0;
-    double relative_error = 0.0;  ///< max |f - sum a b| / max |f| on the nodes checked
+    double relative_error = 0.0;         ///< max |f - sum a b| / max |f| on the nodes checked
     std::vector<std::vector<double>> a;  ///< rank rows of N+1 values, a[r][i] at x_i
     std::vector<std::vector<double>> b;  ///< rank rows of N+1 values, b[r][j] at y_j
 };

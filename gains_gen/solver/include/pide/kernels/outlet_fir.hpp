@@ -77,18 +77,18 @@ struct FirWindow {
 };
 
 struct OutletFir {
-    std::vector<double> k_y;    ///< outlet filter, lags 0..L_y-1
-    std::vector<double> k_u;    ///< input filter, lags 0..L_u-1, k_u[0] = c_0
-    double implicit_gain = 1.0; ///< 1 / (1 - k_u[0])
+    std::vector<double> k_y;     ///< outlet filter, lags 0..L_y-1
+    std::vector<double> k_u;     ///< input filter, lags 0..L_u-1, k_u[0] = c_0
+    double implicit_gain = 1.0;  ///< 1 / (1 - k_u[0])
     FirWindow y_window;
     FirWindow u_window;
-    std::size_t observer_grid = 0;  ///< N = 1/T
-    double observer_step = 0.0;     ///< T = 1/N [s and unit length]
+    std::size_t observer_grid = 0;      ///< N = 1/T
+    double observer_step = 0.0;         ///< T = 1/N [s and unit length]
     std::size_t input_delay_steps = 0;  ///< D1/T
     std::size_t state_delay_steps = 0;  ///< D2/T
     std::size_t observer_rank = 0;      ///< rank of f on the observer grid, 0 = dense
     OutletLawSampling law = OutletLawSampling::hold;
-    std::size_t outlet_jump_lag = 0;    ///< M = N + d1 when k_y weighs z (jump-corrected), 0 when it weighs y
+    std::size_t outlet_jump_lag = 0;  ///< M = N + d1 when k_y weighs z (jump-corrected), 0 when it weighs y
 
     /// What the outlet history holds for the sample y_k: z_k = y_k - (input[M] - input[M+1])/2,
     /// input[l] = U_{k-l} (or y_k when outlet_jump_lag is 0).

@@ -102,7 +102,8 @@ struct ObserverOptions {
     bool track_input_jumps = true;      ///< the held input's steps: mean values in the integral and c term
     OutletLawSampling law = OutletLawSampling::hold;  ///< hold needs track_input_jumps
     OutletCoordinates outlet = OutletCoordinates::jump_corrected;
-    bool law_on_outlet_means = true;    ///< the law reads z where it would read the newer side y (needs track_input_jumps)
+    bool law_on_outlet_means =
+        true;  ///< the law reads z where it would read the newer side y (needs track_input_jumps)
 };
 
 /// The law's coefficients on the observer grid (the three sums above).
@@ -173,17 +174,18 @@ public:
 
 private:
     struct SweepInput {
-        double inlet = 0.0;         ///< uh_0 of the new level
+        double inlet = 0.0;            ///< uh_0 of the new level
         const double* jump = nullptr;  ///< J_i of the new level
-        double delayed = 0.0;       ///< the outlet's mean at t - D2
+        double delayed = 0.0;          ///< the outlet's mean at t - D2
         bool zero_innovation = false;
-        double outlet_sample = 0.0; ///< y of the new level (unless zero_innovation)
+        double outlet_sample = 0.0;  ///< y of the new level (unless zero_innovation)
     };
-    void sweep(const SweepInput& in, const double* old_estimate, const double* old_source, double* next,
-               double* mean, double* source) const;
+    void sweep(const SweepInput& in, const double* old_estimate, const double* old_source, double* next, double* mean,
+               double* source) const;
     double past_input(std::size_t lag) const;  ///< U_{k-lag}, lag >= 1, during step k
     double input_jump(std::size_t lag) const;  ///< U_{k-lag} - U_{k-lag-1} (0 without jump tracking)
-    double law_outlet(std::size_t history_lag, std::size_t jump_lag) const;  ///< y or z of the law (law_on_outlet_means)
+    double law_outlet(std::size_t history_lag,
+                      std::size_t jump_lag) const;  ///< y or z of the law (law_on_outlet_means)
     void step_estimate(double outlet_sample);
     double firmware_law_without_input_lag0() const;
     double hold_law_without_input_now();
@@ -196,10 +198,10 @@ private:
     OutletLawWeights law_;
     std::vector<double> c_nodes_;
     std::vector<double> injection_;
-    std::vector<double> f_rows_;               ///< dense path: f_rows_[i (N+1) + j] = f(x_i, y_j)
+    std::vector<double> f_rows_;  ///< dense path: f_rows_[i (N+1) + j] = f(x_i, y_j)
     std::optional<LowRank> low_rank_;
-    std::vector<double> f_diagonal_;           ///< f(x_i, x_i) as the integral sees it
-    std::vector<double> implicit_factor_;      ///< 1 / (1 - T^2 f_ii / 4)
+    std::vector<double> f_diagonal_;       ///< f(x_i, x_i) as the integral sees it
+    std::vector<double> implicit_factor_;  ///< 1 / (1 - T^2 f_ii / 4)
     std::vector<double> estimate_, estimate_next_, source_, source_next_;
     std::vector<double> mean_;  ///< uh_j - J_j/2 of the level being swept
     std::vector<double> jump_;  ///< J_j of the step
@@ -208,8 +210,9 @@ private:
     OutletLawSampling law_sampling_ = OutletLawSampling::firmware;
     OutletCoordinates coordinates_ = OutletCoordinates::raw;
     bool law_on_means_ = false;
-    SampleRing outlet_history_;  ///< y_{k-l} after the push of y_k (reconstructed from z_k in jump-corrected coordinates)
-    SampleRing input_history_;   ///< U_{k-1-l} during a step, U_{k-l} after it
+    SampleRing
+        outlet_history_;  ///< y_{k-l} after the push of y_k (reconstructed from z_k in jump-corrected coordinates)
+    SampleRing input_history_;  ///< U_{k-1-l} during a step, U_{k-l} after it
 };
 
 }  // namespace pide::kernels

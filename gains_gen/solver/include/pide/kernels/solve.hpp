@@ -60,10 +60,11 @@ struct AutoOptions {
 struct AutoSolve {
     KernelSolution solution;
     std::size_t grid = 0;
-    double error_estimate = 0.0;  ///< estimated max table error of `solution`, relative to max_abs (incl. the separable f's error)
-    double max_abs = 0.0;         ///< solution.max_abs()
-    double seconds = 0.0;         ///< wall time of all solves
-    std::size_t rank = 0;         ///< 0 = general path
+    double error_estimate =
+        0.0;  ///< estimated max table error of `solution`, relative to max_abs (incl. the separable f's error)
+    double max_abs = 0.0;  ///< solution.max_abs()
+    double seconds = 0.0;  ///< wall time of all solves
+    std::size_t rank = 0;  ///< 0 = general path
     bool reached_tolerance = false;
     double observed_order = 0.0;  ///< of the last three grids (solve_auto below; 0 without a third)
 };

@@ -44,9 +44,9 @@ struct FaultItem {
     FaultItemKind kind = FaultItemKind::nan;
     std::vector<SensorRange> sensors;  ///< empty for dropout
     double t_s = 0.0;
-    std::optional<std::size_t> steps;   ///< nan
-    std::optional<double> duration_s;   ///< dropout, stuck
-    std::optional<double> value;        ///< spike, stuck
+    std::optional<std::size_t> steps;  ///< nan
+    std::optional<double> duration_s;  ///< dropout, stuck
+    std::optional<double> value;       ///< spike, stuck
 };
 
 struct FaultSpec {

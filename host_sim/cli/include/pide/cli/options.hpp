@@ -72,15 +72,15 @@ struct Options {
     std::optional<double> d1_true_s;
     std::optional<double> d2_true_s;
     std::optional<std::size_t> plant_grid;
-    std::optional<std::uint64_t> seed;  ///< --verify, --sweep: random initial data; a run: the noise
-    std::optional<InitialExpression> u0, v0, p0;  ///< single run: initial data
-    std::optional<FaultSpec> faults;              ///< single run: sensor faults
-    std::optional<double> noise_sigma;            ///< single run: outlet noise (--noise)
-    std::optional<std::string> pil_command;       ///< single run: the controller on the target (--pil)
-    std::optional<double> cpu_hz;                 ///< --pil: the target's clock for the deadline check
-    std::optional<double> pil_timeout_s;          ///< --pil: longest wait for one reply
+    std::optional<std::uint64_t> seed;                    ///< --verify, --sweep: random initial data; a run: the noise
+    std::optional<InitialExpression> u0, v0, p0;          ///< single run: initial data
+    std::optional<FaultSpec> faults;                      ///< single run: sensor faults
+    std::optional<double> noise_sigma;                    ///< single run: outlet noise (--noise)
+    std::optional<std::string> pil_command;               ///< single run: the controller on the target (--pil)
+    std::optional<double> cpu_hz;                         ///< --pil: the target's clock for the deadline check
+    std::optional<double> pil_timeout_s;                  ///< --pil: longest wait for one reply
     std::optional<std::filesystem::path> pil_images_dir;  ///< --paper: the PIL images (target_section.hpp)
-    std::vector<double> d1_offsets_s;  ///< --sweep; empty: the sweep's default
+    std::vector<double> d1_offsets_s;                     ///< --sweep; empty: the sweep's default
     std::vector<double> d2_offsets_s;
     std::vector<double> periods_s;
 };

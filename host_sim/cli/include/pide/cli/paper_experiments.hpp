@@ -63,8 +63,8 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
 /// into page_dir.
 /// pil_images: the folder of the PIL images of the section "On the target"
 /// (target_section.hpp); without it the section says it was skipped.
-void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir,
-               std::ostream& progress, const std::filesystem::path& page_dir, std::size_t workers = 0,
+void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir, std::ostream& progress,
+               const std::filesystem::path& page_dir, std::size_t workers = 0,
                const std::optional<std::filesystem::path>& pil_images = std::nullopt);
 
 }  // namespace pide::cli

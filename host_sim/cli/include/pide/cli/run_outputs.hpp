@@ -21,9 +21,8 @@ const std::vector<std::string>& run_output_files();
 
 /// scenario: which plots mark t_F (run_plots.hpp); faults: the --faults value of
 /// the run, for summary.txt (empty: none).
-RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result,
-                             double period_s, const std::string& caption, pide::sim::Scenario scenario,
-                             const std::string& faults = {});
+RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::RunResult& result, double period_s,
+                             const std::string& caption, pide::sim::Scenario scenario, const std::string& faults = {});
 
 /// Field sampling for a run of length t_end_s: about every 0.05 time units, at most 601 times,
 /// at field_points positions (spacing 0.02).

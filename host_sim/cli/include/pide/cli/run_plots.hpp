@@ -63,8 +63,7 @@ double plot_window_end_s(const pide::sim::RunResult& result, double at_least_s =
 /// ", 0 <= t <= W s of T s" for titles (empty when the window is the whole run: ", 0 <= t <= T s").
 std::string window_text(const pide::sim::RunResult& result, double window_end_s);
 
-RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption,
-                        pide::sim::Scenario scenario);
+RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& caption, pide::sim::Scenario scenario);
 
 /// The recorded field as a plot grid (horizontal = t, vertical = x).
 pide::plot::GridField field_grid(const pide::sim::Field& field);

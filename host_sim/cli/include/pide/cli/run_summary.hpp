@@ -28,8 +28,8 @@ struct RunSummary {
     double finite_time_s = 0.0;
     double peak_norm = 0.0;
     double peak_time_s = 0.0;
-    double after_tf_time_s = 0.0;  ///< NaN when the run ends before t_F
-    double after_tf_norm = 0.0;    ///< NaN when the run ends before t_F
+    double after_tf_time_s = 0.0;         ///< NaN when the run ends before t_F
+    double after_tf_norm = 0.0;           ///< NaN when the run ends before t_F
     double max_after_transit_norm = 0.0;  ///< NaN when the run ends before t_fin + 1
     double max_input_after = 0.0;         ///< NaN when the run ends before the quiet time
     double end_time_s = 0.0;
@@ -40,7 +40,7 @@ struct RunSummary {
     std::size_t flagged_steps = 0;
     std::size_t safe_output_steps = 0;
     std::size_t bad_samples = 0;
-    std::string faults;  ///< the --faults value, if any (printed as given)
+    std::string faults;          ///< the --faults value, if any (printed as given)
     std::optional<PilLoad> pil;  ///< a processor-in-the-loop run's counts (pil_load.hpp)
 
     double after_tf_ratio() const;

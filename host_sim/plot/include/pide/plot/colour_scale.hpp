@@ -41,7 +41,7 @@ struct ColourScale {
     ValueMapping mapping = ValueMapping::linear;
     double linear_below = 1.0;  ///< c of signed_log, > 0
 
-    double position(double value) const;  ///< p(v), not clamped
+    double position(double value) const;     ///< p(v), not clamped
     double value_at(double position) const;  ///< inverse of position()
     double fraction(double value) const;
     std::string colour(double value) const;

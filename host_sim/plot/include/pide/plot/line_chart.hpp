@@ -28,7 +28,7 @@ struct Series {
     std::string label;
     std::string colour;  ///< empty: next colour of the default cycle
     double width_px = 1.6;
-    std::string dash;    ///< SVG stroke-dasharray, empty for solid
+    std::string dash;  ///< SVG stroke-dasharray, empty for solid
     Symbol symbol = Symbol::none;
 };
 

@@ -41,8 +41,7 @@ public:
     void line(Point from, Point to, const Stroke& stroke);
     void polyline(std::span<const Point> points, const Stroke& stroke);
     void polygon(std::span<const Point> points, std::string_view fill, const Stroke* outline = nullptr);
-    void rect(double x, double y, double width, double height, std::string_view fill,
-              const Stroke* outline = nullptr);
+    void rect(double x, double y, double width, double height, std::string_view fill, const Stroke* outline = nullptr);
     void circle(Point centre, double radius, std::string_view fill, const Stroke* outline = nullptr);
     void text(Point at, std::string_view content, const TextStyle& style = {});
     /// "base" followed by a raised, smaller "superscript" (10 with exponent -5).

@@ -42,15 +42,15 @@ class InputLine;
 using SampleObserver = std::function<bool(double t_s, const Plant& plant, const InputLine& input)>;
 
 struct LoopSpec {
-    PlantModel plant;          ///< with the TRUE delays
+    PlantModel plant;  ///< with the TRUE delays
     std::size_t plant_grid = 400;
     double period_s = 0.01;
     std::size_t sensor_count = 101;  ///< 1: the outlet alone
-    InitialState initial;      ///< complete (no empty function)
+    InitialState initial;            ///< complete (no empty function)
     double t_end_s = 12.0;
     std::size_t field_times = 300, field_points = 101;
-    std::vector<SampleFault> faults;  ///< on the samples the law sees
-    OutletNoise noise;                ///< on the outlet sample the law sees, before the faults
+    std::vector<SampleFault> faults;                 ///< on the samples the law sees
+    OutletNoise noise;                               ///< on the outlet sample the law sees, before the faults
     std::optional<ReferenceObserverSpec> reference;  ///< the explicit observer beside the loop
 };
 

@@ -34,9 +34,9 @@ struct Generated;
 
 namespace pide::sim {
 
-inline constexpr double kMaxTrueDelay = 1e4;         ///< [s]
-inline constexpr double kMaxSamples = 2e7;           ///< trace rows of a run (32 B each)
-inline constexpr double kMaxOutletSamples = 2e7;     ///< outlet delay line (8 B each)
+inline constexpr double kMaxTrueDelay = 1e4;      ///< [s]
+inline constexpr double kMaxSamples = 2e7;        ///< trace rows of a run (32 B each)
+inline constexpr double kMaxOutletSamples = 2e7;  ///< outlet delay line (8 B each)
 
 /// Throws std::invalid_argument on delays or t_end out of range, or a plant grid the loop cannot use.
 LoopSpec make_loop_spec(const pide::gains::Config& config, const RunSettings& settings);
@@ -79,20 +79,20 @@ void preload_histories(Controller& controller, const InitialState& initial, doub
 
 /// Preloads with the known past only: lags beyond known_input_s (U) or known_outlet_s (y) get 0.
 template <class Controller>
-void preload_known_histories(Controller& controller, const InitialState& initial, double period_s,
-                             double known_input_s, double known_outlet_s) {
+void preload_known_histories(Controller& controller, const InitialState& initial, double period_s, double known_input_s,
+                             double known_outlet_s) {
     using Scalar = decltype(controller.last_applied());
     const auto known = [period_s](std::size_t lag, double window_s) {
         return static_cast<double>(lag) * period_s <= window_s * (1.0 + 1e-12);
     };
     controller.preload(
         [&](std::size_t lag) {
-            return static_cast<Scalar>(known(lag, known_input_s) ? initial.input_history(-static_cast<double>(lag) * period_s)
-                                                                 : 0.0);
+            return static_cast<Scalar>(
+                known(lag, known_input_s) ? initial.input_history(-static_cast<double>(lag) * period_s) : 0.0);
         },
         [&](std::size_t lag) {
-            return static_cast<Scalar>(known(lag, known_outlet_s) ? initial.outlet_history(-static_cast<double>(lag) * period_s)
-                                                                  : 0.0);
+            return static_cast<Scalar>(
+                known(lag, known_outlet_s) ? initial.outlet_history(-static_cast<double>(lag) * period_s) : 0.0);
         },
         pide::PastInput::continuous);
 }

@@ -42,7 +42,7 @@ private:
     double history_scale_ = 1.0;
     std::vector<double> ring_;
     std::vector<double> jumps_;  ///< beside ring_
-    std::size_t count_ = 0;  ///< samples pushed so far (n of the newest is count_ - 1)
+    std::size_t count_ = 0;      ///< samples pushed so far (n of the newest is count_ - 1)
 };
 
 }  // namespace pide::sim

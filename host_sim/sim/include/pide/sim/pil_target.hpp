@@ -37,9 +37,9 @@ public:
 };
 
 struct PilSettings {
-    std::string command;           ///< run by /bin/sh -c
-    double reply_timeout_s = 10.0; ///< the longest wait for one frame (or for the exit)
-    double cpu_hz = 168e6;         ///< the target's clock, for the deadline check (not sent)
+    std::string command;            ///< run by /bin/sh -c
+    double reply_timeout_s = 10.0;  ///< the longest wait for one frame (or for the exit)
+    double cpu_hz = 168e6;          ///< the target's clock, for the deadline check (not sent)
 };
 
 /// What the image must have been built for.
@@ -57,8 +57,7 @@ public:
     PilTarget& operator=(const PilTarget&) = delete;
 
     void preload(const std::function<double(std::size_t)>& input_at_lag,
-                 const std::function<double(std::size_t)>& outlet_at_lag,
-                 pide::PastInput past = pide::PastInput::held);
+                 const std::function<double(std::size_t)>& outlet_at_lag, pide::PastInput past = pide::PastInput::held);
     double step(const double* samples);
     double last_applied() const { return last_applied_; }
     pide::StepStatus last_status() const { return last_status_; }

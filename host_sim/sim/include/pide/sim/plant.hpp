@@ -117,23 +117,23 @@ private:
     std::vector<double> jump_, jump_next_;      ///< J_i: a jump of u at x_i + phi_i h, 0 if none
     std::vector<double> offset_, offset_next_;  ///< o_i = (phi_i - 1/2) J_i
     std::vector<double> mean_next_;             ///< dense sweep: m_i = u_i + o_i at n+1
-    std::vector<double> c_;          ///< c(x_i)
-    std::vector<double> f_diagonal_; ///< f(x_i, x_i)
-    std::vector<double> implicit_scale_;  ///< 1 / (1 - h^2 f_ii / 4)
+    std::vector<double> c_;                     ///< c(x_i)
+    std::vector<double> f_diagonal_;            ///< f(x_i, x_i)
+    std::vector<double> implicit_scale_;        ///< 1 / (1 - h^2 f_ii / 4)
     bool low_rank_ = false;
-    KernelTriangle f_dense_;         ///< used when !low_rank_
-    KernelFactors factors_;          ///< used when low_rank_
-    std::vector<double> suffix_;     ///< per rank: sum_{j > i} w_j b_r(x_j) u_j^{n+1}
-    std::vector<double> known_part_; ///< rank one: P_i of the current sweep
-    std::vector<double> drive_;      ///< rank one: b_i (P_i + o_i)
-    std::vector<double> chain_;      ///< rank one: S(i) of the current sweep
-    std::vector<double> growth_;     ///< rank one: G_i
-    std::vector<double> coupling_;   ///< rank one: 2 h^2 a_i/(4 - h^2 f_ii), so u_i = P_i + coupling_i S(i)
+    KernelTriangle f_dense_;          ///< used when !low_rank_
+    KernelFactors factors_;           ///< used when low_rank_
+    std::vector<double> suffix_;      ///< per rank: sum_{j > i} w_j b_r(x_j) u_j^{n+1}
+    std::vector<double> known_part_;  ///< rank one: P_i of the current sweep
+    std::vector<double> drive_;       ///< rank one: b_i (P_i + o_i)
+    std::vector<double> chain_;       ///< rank one: S(i) of the current sweep
+    std::vector<double> growth_;      ///< rank one: G_i
+    std::vector<double> coupling_;    ///< rank one: 2 h^2 a_i/(4 - h^2 f_ii), so u_i = P_i + coupling_i S(i)
     OutletLine outlet_line_;
-    std::function<double(double)> measurement_;  ///< observer mode: y(t); empty for the plant
+    std::function<double(double)> measurement_;          ///< observer mode: y(t); empty for the plant
     std::function<double(double)> delayed_measurement_;  ///< observer mode: y(t) for the c term
-    std::vector<double> injection_;              ///< observer mode: p(x_i)
-    std::vector<double> known_;                  ///< observer mode: c_i y(t - D2) + p_i v of the step
+    std::vector<double> injection_;                      ///< observer mode: p(x_i)
+    std::vector<double> known_;                          ///< observer mode: c_i y(t - D2) + p_i v of the step
 };
 
 }  // namespace pide::sim

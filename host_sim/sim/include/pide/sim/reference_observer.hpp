@@ -38,8 +38,8 @@ class InputLine;
 
 /// What the reference observer needs besides the loop: the design model and the gain.
 struct ReferenceObserverSpec {
-    PlantModel model;                     ///< c, f and the controller's (design) delays
-    std::function<double(double)> gain;   ///< p(x) = -P(x, 1)
+    PlantModel model;                    ///< c, f and the controller's (design) delays
+    std::function<double(double)> gain;  ///< p(x) = -P(x, 1)
 };
 
 class ReferenceObserver {

@@ -45,22 +45,22 @@ struct InitialState {
 };
 
 struct RunSettings {
-    std::vector<SampleFault> faults;          ///< injected into the controller's samples (sample_faults.hpp)
-    OutletNoise noise;                        ///< added to the outlet sample before the faults (outlet_noise.hpp)
+    std::vector<SampleFault> faults;  ///< injected into the controller's samples (sample_faults.hpp)
+    OutletNoise noise;                ///< added to the outlet sample before the faults (outlet_noise.hpp)
     double t_end_s = 12.0;
-    std::optional<double> d1_true_s;          ///< plant input delay; default: the controller's D1
-    std::optional<double> d2_true_s;          ///< plant state delay; default: the controller's D2
-    std::optional<std::size_t> plant_grid;    ///< plant nodes - 1; default: default_plant_grid()
-    std::uint64_t seed = 1;                   ///< for random initial data (verify, sweep)
+    std::optional<double> d1_true_s;        ///< plant input delay; default: the controller's D1
+    std::optional<double> d2_true_s;        ///< plant state delay; default: the controller's D2
+    std::optional<std::size_t> plant_grid;  ///< plant nodes - 1; default: default_plant_grid()
+    std::uint64_t seed = 1;                 ///< for random initial data (verify, sweep)
     std::size_t field_times = 300, field_points = 101;
     InitialState initial;
 };
 
 struct TraceRow {
-    double t_s;     ///< sample instant k T
-    double u_norm;  ///< L2 norm of u(., t) over [0, 1]
-    double input;   ///< U applied on [t, t + T)
-    double outlet;  ///< u(1, t) of the plant (not what a fault made the controller see)
+    double t_s;                     ///< sample instant k T
+    double u_norm;                  ///< L2 norm of u(., t) over [0, 1]
+    double input;                   ///< U applied on [t, t + T)
+    double outlet;                  ///< u(1, t) of the plant (not what a fault made the controller see)
     std::uint32_t status = 0;       ///< the controller's pide::StepStatus flags of this step (0 without one)
     std::uint32_t bad_samples = 0;  ///< samples the controller refused in this step
     /// ||u - uh|| of the reference observer (reference_observer.hpp); NaN without one.
@@ -87,7 +87,7 @@ struct RunResult {
     double state_delay_s = 0.0;  ///< D2 of the controller
     double peak_norm = 0.0;      ///< max over the trace of u_norm
     std::size_t plant_grid = 0;
-    bool period_on_grid = true;  ///< false: samples at the plant step nearest to k T (no grid fits)
+    bool period_on_grid = true;       ///< false: samples at the plant step nearest to k T (no grid fits)
     bool has_observer_error = false;  ///< the trace's e_norm is set (outlet feedback)
     std::optional<PilRecord> pil;     ///< set by run_pil only
 

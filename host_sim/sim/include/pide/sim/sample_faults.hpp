@@ -25,9 +25,9 @@ enum class SampleFaultKind { nan, stuck, spike };
 
 struct SampleFault {
     SampleFaultKind kind = SampleFaultKind::nan;
-    std::vector<std::size_t> sensors;  ///< sample indices 0..M-1 (M-1: the outlet)
-    double t_s = 0.0;                  ///< starts at the first sample instant at or after t_s
-    std::size_t steps = 1;             ///< samples affected; kUntilTheEnd: all from the start on
+    std::vector<std::size_t> sensors;                         ///< sample indices 0..M-1 (M-1: the outlet)
+    double t_s = 0.0;                                         ///< starts at the first sample instant at or after t_s
+    std::size_t steps = 1;                                    ///< samples affected; kUntilTheEnd: all from the start on
     double value = std::numeric_limits<double>::quiet_NaN();  ///< stuck (NaN: the reading at the start), spike
 
     static constexpr std::size_t kUntilTheEnd = std::numeric_limits<std::size_t>::max();

@@ -47,12 +47,12 @@ inline constexpr std::size_t kMinWindows = 8;
 inline constexpr std::size_t kAgreeingWindows = 3;
 
 struct VerifySettings {
-    std::optional<double> horizon_s;        ///< default: max(60, minimum_horizon_s)
-    double window_s = 5.0;                  ///< W, rounded to whole periods
-    double tolerance = 0.03;                ///< agreement of g_tail with g (relative)
+    std::optional<double> horizon_s;  ///< default: max(60, minimum_horizon_s)
+    double window_s = 5.0;            ///< W, rounded to whole periods
+    double tolerance = 0.03;          ///< agreement of g_tail with g (relative)
     std::uint64_t seed = 1;
-    double margin = 0.05;                   ///< accept when growth <= 1 - margin
-    std::optional<std::size_t> plant_grid;  ///< default: default_plant_grid()
+    double margin = 0.05;                        ///< accept when growth <= 1 - margin
+    std::optional<std::size_t> plant_grid;       ///< default: default_plant_grid()
     std::optional<double> d1_true_s, d2_true_s;  ///< plant delays; default: the controller's
 };
 
@@ -67,8 +67,8 @@ struct VerifyResult {
     double window_s = 0.0;              ///< W actually used (whole periods)
     double simulated_s = 0.0;           ///< horizon actually run
     std::size_t plant_grid = 0;
-    bool plant_period_on_grid = true;   ///< false: samples at the nearest plant step
-    bool saturation_removed = false;    ///< the parameters had a saturation; the linear loop was verified
+    bool plant_period_on_grid = true;  ///< false: samples at the nearest plant step
+    bool saturation_removed = false;   ///< the parameters had a saturation; the linear loop was verified
 };
 
 /// max(3 t_F, kMinWindows W), t_F = 1 + D1 + D2 of config.
