@@ -32,7 +32,7 @@ pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/pa
                     HEADER_NAME pide_test_case_i.hpp C_API C_PREFIX plant)
 pide_firmware_options(firmware_test_case_i_c)
 pide_add_test(firmware_generated_tests
-  SOURCES test_generated_gains.cpp test_gains_contract.cpp
+  SOURCES test_generated_gains.cpp test_gains_contract.cpp test_c_status_flags.cpp
   LIBS pide::firmware_host pide::gains_pipeline pide::firmware_test_case_i)
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -110,17 +110,21 @@ set_tests_properties(firmware_compile_fail_stale_format PROPERTIES
 add_test(NAME firmware_compile_fail_kind_control COMMAND ${_fw_kind_check} -Wall -Wextra -Werror)
 
 # Every firmware header compiles on its own, in C++17 as the MCU build does
-# (no exceptions, no RTTI), with the firmware warnings ...
+# (no exceptions, no RTTI), with the firmware warnings and every libm name
+# poisoned (poison_libm.hpp); no_libm_step.cpp compiles both controllers' step
+# on generated headers under the same poison ...
 file(GLOB _fw_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/include/pide/*.hpp)
 set(_fw_header_sources "")
 foreach(_header IN LISTS _fw_public_headers)
   get_filename_component(_name ${_header} NAME_WE)
   set(_source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp)
-  file(CONFIGURE OUTPUT ${_source} CONTENT "#include \"pide/${_name}.hpp\"\n")
+  file(CONFIGURE OUTPUT ${_source} CONTENT "#include \"poison_libm.hpp\"\n#include \"pide/${_name}.hpp\"\n")
   list(APPEND _fw_header_sources ${_source})
 endforeach()
-add_library(firmware_header_check OBJECT ${_fw_header_sources})
-target_link_libraries(firmware_header_check PRIVATE pide::firmware)
+add_library(firmware_header_check OBJECT ${_fw_header_sources} no_libm_step.cpp)
+target_link_libraries(firmware_header_check PRIVATE pide::firmware pide::firmware_gains_no_heap
+                                                    pide::firmware_gains_plausible_outlet)
+target_include_directories(firmware_header_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(firmware_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(firmware_header_check PRIVATE -fno-exceptions -fno-rtti)
 pide_firmware_options(firmware_header_check)

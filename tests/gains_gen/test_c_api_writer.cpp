@@ -14,6 +14,7 @@
 #include <string>
 
 #include "pide/project_version.hpp"
+#include "pide/status.hpp"
 
 namespace {
 
@@ -150,11 +151,13 @@ TEST_CASE("C interface: a status macro for every flag that firmware/include/pide
     std::size_t declared = 0;
     std::istringstream lines(status_hpp);
     for (std::string line; std::getline(lines, line);) {
-        // "    kName = 1u << N,   ///< ..." (no std::regex: GCC 12 warns inside it under the sanitizers)
+        // "inline constexpr std::uint32_t kName = 1u << N;  ///< ..." (no std::regex: GCC 12 warns inside it
+        // under the sanitizers)
+        const std::string declaration = "inline constexpr std::uint32_t k";
         const auto shift = line.find(" = 1u << ");
-        const auto name_at = line.find_first_not_of(' ');
-        if (shift == std::string::npos || name_at == std::string::npos || line[name_at] != 'k') continue;
+        if (line.rfind(declaration, 0) != 0 || shift == std::string::npos) continue;
         ++declared;
+        const std::size_t name_at = declaration.size() - 1;
         const std::string constant = line.substr(name_at, shift - name_at);
         const unsigned bit = 1u << std::stoul(line.substr(shift + 9));
         char value[16];
@@ -165,7 +168,7 @@ TEST_CASE("C interface: a status macro for every flag that firmware/include/pide
         CHECK(contains(c.source, "== ::pide::" + constant + ");"));
     }
     CHECK(declared >= 6);
-    CHECK(declared == pide::gains::c_status_flags().size());
+    CHECK(declared == pide::kStatusFlagCount);
     std::size_t macros = 0;
     for (std::size_t at = c.header.find("#define BOARD_PLANT_STATUS_"); at != std::string::npos;
          at = c.header.find("#define BOARD_PLANT_STATUS_", at + 1))

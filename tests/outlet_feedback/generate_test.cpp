@@ -1,5 +1,5 @@
 // The outlet-feedback generation: settings and filter lengths against the bulk of the
-// continuous observer (1 + D2 and 2 + D1 + D2), k_u[0] against the kernel, the CSV files
+// continuous observer (1 + D2 and 2 + D1 + T), k_u[0] against the kernel, the CSV files
 // against closed forms of P (P(0, y) = 0, P(x, x) = -\int_0^x f(s, s) ds), the report and
 // the summary line, and the table budget before and after the filters.
 #include <doctest/doctest.h>
@@ -192,7 +192,7 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
 }
 
 TEST_CASE("outlet generation: the table budget refuses the bulk before the solve and the cut filters after it") {
-    // Bulk of the small plant: k_y over 1 + D2, k_u over 2 + D1 + D2, at T = 0.05, 4-byte floats.
+    // Bulk of the small plant: k_y over 1 + D2, k_u over 2 + D1 + T, at T = 0.05, 4-byte floats.
     const std::size_t bulk_y = lags(1.3, 0.05) + 1, bulk_u = lags(2.5, 0.05) + 2;
     const std::size_t bulk_bytes = (bulk_y + bulk_u) * sizeof(float);
     REQUIRE(bulk_bytes == 316);

@@ -76,11 +76,7 @@
 namespace pide {
 
 /// Bumped whenever the names, meaning or order of the generated constants change
-/// (2: the source-correction tables; 3: generator_version, the feedback kind and
-/// filters, the sensor range and the command limit; 4: outlet_jump_lag, k_y on the
-/// jump-corrected outlet samples; 5: hold_midpoint, correction tables without
-/// reconstruction; 6: history_sums and the two history-sum tables; 7: with
-/// hold_midpoint, the input term on the hold cells, law_tables.hpp input_coefficient).
+/// (the versions: CHANGELOG.md, "Gains header format").
 inline constexpr std::uint32_t kGainsFormatVersion = 7;
 
 /// How the outlet and input history sums are evaluated: dot products over the

@@ -44,22 +44,6 @@ std::string flag_literal(std::uint32_t bit) {
 
 }  // namespace
 
-const std::vector<CStatusFlag>& c_status_flags() {
-    static const std::vector<CStatusFlag> flags{
-        {"SENSOR_SAMPLE_BAD", "kSensorSampleBad", pide::kSensorSampleBad,
-         "a sensor y_j < 1 was bad (not finite, or outside sensor_range)"},
-        {"OUTLET_SAMPLE_BAD", "kOutletSampleBad", pide::kOutletSampleBad,
-         "the outlet sample was bad (not finite, or outside sensor_range)"},
-        {"SAFE_OUTPUT", "kSafeOutput", pide::kSafeOutput, "safe_output applied"},
-        {"SATURATED", "kSaturated", pide::kSaturated, "the command was clipped to the saturation limits"},
-        {"COMMAND_NOT_FINITE", "kCommandNotFinite", pide::kCommandNotFinite,
-         "the law produced a non-finite value (never applied)"},
-        {"COMMAND_OUT_OF_RANGE", "kCommandOutOfRange", pide::kCommandOutOfRange,
-         "the law's command is outside [-command_limit, command_limit] (or the saturation range); still applied"},
-    };
-    return flags;
-}
-
 std::string default_c_prefix(const Config& config) {
     std::string prefix;
     for (std::size_t i = 0; i < config.name_space.size(); ++i) {
@@ -143,9 +127,9 @@ CApiFiles c_api_files(const Generated& generated, const CApiNames& names) {
          "bytes of one instance: the histories and the controller's state", ""},
         {"STATUS_OK", flag_literal(pide::kStatusOk), "nothing to report", "::pide::kStatusOk"},
     };
-    for (const CStatusFlag& flag : c_status_flags())
-        macros.push_back({std::string("STATUS_") + flag.macro, flag_literal(flag.bit), flag.meaning,
-                          std::string("::pide::") + flag.constant});
+    for (const pide::StatusFlagSpec& flag : pide::kStatusFlags)
+        macros.push_back({std::string("STATUS_") + flag.c_name, flag_literal(flag.flag), flag.meaning,
+                          std::string("::pide::") + flag.name});
 
     std::ostringstream h;
     h << "/* " << p << ": C interface of pide::" << controller_class << "<" << config.name_space

@@ -47,7 +47,10 @@ TableSizes outlet_sizes(const Config& config, bool largest) {
     return sizes;
 }
 
-/// Outlet: an upper bound of y_max + u_max in double, (1 + D2 + 2 + D1 + D2 + 2 extra)/T + 2.
+/// Outlet: an upper bound of y_max + u_max in double. The filters' bulk spans 1 + D2 (k_y) and
+/// 2 + D1 + T (k_u, in the jump-corrected outlet coordinates z of pide/outlet_controller.hpp),
+/// each computed horizon_extra_s further; the bound also covers the 2 + D1 + D2 that k_u spans
+/// on the raw outlet y (pide::kernels::outlet_fir_length_bounds).
 double outlet_entry_bound(const Config& config) {
     const double extra_s = pide::kernels::FirOptions{}.horizon_extra_s;
     return (3.0 + config.input_delay_s + 2.0 * config.state_delay_s + 2.0 * extra_s) / config.period_s + 4.0;
@@ -102,7 +105,7 @@ void check_table_budget(const Config& config) {
             throw key_error(config, "period",
                             "the outlet filters would take at least " + std::to_string(bulk.bytes()) + " bytes (" +
                                 filter_text(bulk) + " of " + (config.scalar_is_double ? "double" : "float") +
-                                ": their bulk, 1 + D2 and 2 + D1 + D2 in periods), more than " + budget_text(config) +
+                                ": their bulk, 1 + D2 and 2 + D1 + T long), more than " + budget_text(config) +
                                 "; their lengths follow from period, " + site_of(config, "D1") + ", " +
                                 site_of(config, "D2") +
                                 ": use a longer period or shorter delays, or raise max_table_bytes");

@@ -50,17 +50,6 @@ struct CApiFiles {
     std::string source;  ///< the C++ source
 };
 
-/// One bit of pide::StatusFlag as the C header names it: <PREFIX>_STATUS_<macro>.
-struct CStatusFlag {
-    const char* macro;     ///< e.g. "COMMAND_OUT_OF_RANGE"
-    const char* constant;  ///< the C++ constant, e.g. "kCommandOutOfRange"
-    std::uint32_t bit;     ///< its value
-    const char* meaning;   ///< the comment beside the macro
-};
-
-/// Every flag of pide/status.hpp, in bit order.
-const std::vector<CStatusFlag>& c_status_flags();
-
 /// The prefix without --c-prefix: the configuration's namespace with "::" as "_".
 std::string default_c_prefix(const Config& config);
 
