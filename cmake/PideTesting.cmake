@@ -3,6 +3,11 @@
 #                 [PROPERTIES <ctest properties of every test case...>])
 # builds one doctest executable and registers each TEST_CASE with ctest. A test case
 # whose name holds ';' fails the build (PideCheckTestNames.cmake): ctest would cut it.
+#
+# PIDE_COMPILE_CHECKS (default ON; OFF in the sanitize preset) registers the
+# checks made by the compiler alone (ctest label compile) and builds the
+# targets only they use: a sanitizer build runs no code of theirs.
+option(PIDE_COMPILE_CHECKS "Register the compiler-only checks (label compile) and build their targets" ON)
 find_package(doctest REQUIRED)
 include(doctest)
 

@@ -4,6 +4,7 @@
 # it rejects fails the build. installed/ uses the installed package (below).
 
 # This repository as a subproject of another (subproject/): configure only.
+if(PIDE_COMPILE_CHECKS)
 add_test(NAME cmake_integration.subproject_defaults
   COMMAND ${CMAKE_COMMAND} --fresh -S ${CMAKE_CURRENT_SOURCE_DIR}/subproject -B ${CMAKE_CURRENT_BINARY_DIR}/subproject
           -G ${CMAKE_GENERATOR} -DCMAKE_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
@@ -11,6 +12,7 @@ add_test(NAME cmake_integration.subproject_defaults
 set_tests_properties(cmake_integration.subproject_defaults PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "subproject: defaults ok")
 set_property(TEST cmake_integration.subproject_defaults APPEND PROPERTY LABELS compile)
+endif()
 
 # The synopses in docs/reference.md are the tools' --help.
 foreach(tool IN ITEMS gains_gen host_sim)

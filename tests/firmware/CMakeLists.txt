@@ -62,6 +62,7 @@ pide_c_api_test(firmware_c_api firmware_test_case_i pide_test_case_i.hpp pide_ca
 pide_c_api_test(firmware_c_api_outlet firmware_test_outlet c_api_outlet_gains.hpp c_api_outlet 1
   "PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
 
+if(PIDE_COMPILE_CHECKS)
 # Compile-time checks: the compiler is run on one file with a broken gains
 # header (a generated one with one rule broken); the test passes only when it
 # fails with the static_assert's message. A control build of the same file
@@ -140,6 +141,7 @@ set_property(TEST firmware_compile_fail_format_version firmware_compile_fail_tab
              firmware_compile_fail_outlet_header_in_controller firmware_compile_fail_state_header_in_outlet_controller
              firmware_compile_fail_stale_format firmware_compile_fail_kind_control firmware_headers_mcu_only
              APPEND PROPERTY LABELS compile)
+endif()  # PIDE_COMPILE_CHECKS
 
 # The C interface as a shared library (C_API SHARED), stepped from Python with ctypes
 # (examples/ctypes/step_controller.py) against the C++ controller; skipped without python3.

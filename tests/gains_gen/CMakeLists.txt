@@ -177,6 +177,7 @@ pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
 
 # Every accepted namespace gives a header that compiles (C++17 and GNU C++17,
 # after <cerrno>, <cstdint>, <climits>, <cstddef>), with the host compiler.
+if(PIDE_COMPILE_CHECKS)
 add_executable(gains_namespace_filter namespace_filter.cpp)
 target_link_libraries(gains_namespace_filter PRIVATE pide::gains_config)
 pide_host_options(gains_namespace_filter)
@@ -184,6 +185,7 @@ add_test(NAME gains_gen_namespace_compile
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DGAINS_GEN=$<TARGET_FILE:gains_gen>
           -DFILTER=$<TARGET_FILE:gains_namespace_filter> -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/namespace_compile -P ${CMAKE_CURRENT_SOURCE_DIR}/check_namespaces.cmake)
+endif()
 
 # A deterministic mutation run of the parsers and of the whole command
 # (in-process); it keeps a few accepted headers, which gains_gen_fuzz_compile
@@ -195,11 +197,13 @@ target_compile_definitions(gains_gen_fuzz_test PRIVATE PIDE_FUZZ_TEST_DATA_DIR="
   PIDE_FUZZ_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_FUZZ_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/fuzz")
 add_test(NAME gains_gen_fuzz COMMAND gains_gen_fuzz_test)
 set_tests_properties(gains_gen_fuzz PROPERTIES FIXTURES_SETUP gains_gen_fuzz_headers TIMEOUT 300)
+if(PIDE_COMPILE_CHECKS)
 add_test(NAME gains_gen_fuzz_compile
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
           -DHEADERS_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/headers -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_headers.cmake)
 set_tests_properties(gains_gen_fuzz_compile PROPERTIES FIXTURES_REQUIRED gains_gen_fuzz_headers)
 set_property(TEST gains_gen_namespace_compile gains_gen_fuzz_compile APPEND PROPERTY LABELS compile)
+endif()
 
 # gains_gen killed (SIGKILL) at every step of its output stage, and its repair killed at
 # every step, the sets checked file by file; SIGINT and SIGTERM at every step
@@ -210,7 +214,9 @@ target_include_directories(gains_gen_kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_compile_definitions(gains_gen_kill_test PRIVATE PIDE_KILL_GAINS_GEN="$<TARGET_FILE:gains_gen>"
   PIDE_KILL_SETS_DIR="${CMAKE_CURRENT_BINARY_DIR}/kill_sets")
 add_dependencies(gains_gen_kill_test gains_gen)
+if(PIDE_COMPILE_CHECKS)
 add_test(NAME gains_gen_kill_compile
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFIRMWARE_INCLUDE=${PROJECT_SOURCE_DIR}/firmware/include
           -DKILL_SETS_DIR=${CMAKE_CURRENT_BINARY_DIR}/kill_sets -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kill_sets.cmake)
 set_tests_properties(gains_gen_kill_compile PROPERTIES FIXTURES_REQUIRED gains_gen_kill_sets LABELS compile)
+endif()

@@ -22,6 +22,7 @@ add_library(outlet_header_check OBJECT header_in_state_controller.cpp)
 target_link_libraries(outlet_header_check PRIVATE outlet_case_i)
 set_target_properties(outlet_header_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 pide_firmware_options(outlet_header_check)
+if(PIDE_COMPILE_CHECKS)
 get_filename_component(outlet_case_i_include "${outlet_case_i_HEADER}" DIRECTORY)
 set(_outlet_kind_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/firmware/include
     -I${outlet_case_i_include} ${CMAKE_CURRENT_SOURCE_DIR}/header_in_state_controller.cpp)
@@ -30,6 +31,7 @@ set_tests_properties(outlet_header_in_state_controller PROPERTIES
   PASS_REGULAR_EXPRESSION "the gains header is for outlet feedback \\(feedback = outlet\\): use pide::OutletController")
 add_test(NAME outlet_header_in_outlet_controller COMMAND ${_outlet_kind_check} -Wall -Wextra -Werror)
 set_property(TEST outlet_header_in_state_controller outlet_header_in_outlet_controller APPEND PROPERTY LABELS compile)
+endif()
 
 if(PIDE_BUILD_HOST_SIM)
   pide_add_test(outlet_closed_loop_test SOURCES closed_loop_test.cpp $<TARGET_OBJECTS:outlet_header_check>

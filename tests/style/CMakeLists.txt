@@ -1,7 +1,9 @@
 # The source layout of the whole repository (.clang-format), checked once, in
 # the host build (label compile: the sanitizer run leaves it out).
 find_program(PIDE_CLANG_FORMAT NAMES clang-format-14 clang-format)
-if(PIDE_CLANG_FORMAT)
+if(NOT PIDE_COMPILE_CHECKS)
+  return()
+elseif(PIDE_CLANG_FORMAT)
   add_test(NAME style.clang_format
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${PIDE_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/cmake/PideCheckFormat.cmake)
