@@ -32,8 +32,8 @@ pide_generate_gains(firmware_test_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/pa
                     HEADER_NAME pide_test_case_i.hpp C_API C_PREFIX plant)
 pide_firmware_options(firmware_test_case_i_c)
 pide_add_test(firmware_generated_tests
-  SOURCES test_generated_gains.cpp test_gains_contract.cpp
-  LIBS pide::firmware_host pide::gains_pipeline pide::firmware_test_case_i)
+  SOURCES test_generated_gains.cpp test_gains_contract.cpp test_controller_api.cpp
+  LIBS pide::firmware_host pide::gains_pipeline pide::firmware_test_case_i pide::firmware_gains_plausible_outlet)
 pide_firmware_options(firmware_generated_tests)
 target_include_directories(firmware_generated_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -35,7 +35,7 @@ constexpr double kFloor = 1e-2;
 
 std::size_t steps_for(const pide::RuntimeController<float>& controller) {
     return 3 * std::max({controller.outlet_tap_count(), controller.input_tap_count(),
-                         controller.shape().spatial.history_rows}) +
+                         controller.law_shape().spatial.history_rows}) +
            11;
 }
 
@@ -43,7 +43,7 @@ exact_sum::Errors arithmetic_errors(const fixtures::Case& c) {
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<float> controller(p);
     return exact_sum::compare<float>(
-        controller.tables(), [&](const float* s) { return controller.step(s); },
+        controller.law_tables(), [&](const float* s) { return controller.step(s); },
         [&](std::size_t j, std::size_t k) { return fixtures::sample(j, p.sensor_count, k, p.period_s); },
         steps_for(controller), kFloor);
 }
@@ -74,7 +74,7 @@ TEST_CASE("float step: arithmetic error below 8u after a large transient, over t
         const pide::RuntimeParameters p = fixtures::parameters(c);
         pide::RuntimeController<float> controller(p);
         const exact_sum::Errors e = exact_sum::compare<float>(
-            controller.tables(), [&](const float* s) { return controller.step(s); },
+            controller.law_tables(), [&](const float* s) { return controller.step(s); },
             [&](std::size_t j, std::size_t k) {
                 return (k < 30 ? 1e3 : 1e-3) * fixtures::sample(j, p.sensor_count, k, p.period_s);
             },
@@ -116,8 +116,8 @@ TEST_CASE("float coefficients: within 2u of the sum of |terms| of the double law
                 samples.back()[j] = static_cast<float>(fixtures::sample(j, p.sensor_count, k, p.period_s));
             applied.push_back(single.step(samples.back().data()));
             // Both sums exact, on the same record: only the coefficients differ.
-            const exact_sum::Value rounded = exact_sum::law_value(single.tables(), samples, applied, k);
-            const exact_sum::Value law = exact_sum::law_value(exact.tables(), samples, applied, k);
+            const exact_sum::Value rounded = exact_sum::law_value(single.law_tables(), samples, applied, k);
+            const exact_sum::Value law = exact_sum::law_value(exact.law_tables(), samples, applied, k);
             const double error = std::fabs(static_cast<double>(rounded.u - law.u));
             const double value = std::fabs(static_cast<double>(law.u));
             worst_terms = std::max(worst_terms, error / static_cast<double>(law.sum_of_terms));

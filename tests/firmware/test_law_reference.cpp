@@ -71,7 +71,7 @@ Errors runtime_error(const Case& c) {
     const pide::RuntimeParameters p = fixtures::parameters(c);
     pide::RuntimeController<Scalar> controller(p);
     const std::size_t longest = std::max(
-        {controller.outlet_tap_count(), controller.input_tap_count(), controller.shape().spatial.history_rows});
+        {controller.outlet_tap_count(), controller.input_tap_count(), controller.law_shape().spatial.history_rows});
     return max_relative_error<Scalar>(
         p, [&](const Scalar* s) { return controller.step(s); }, 3 * longest + 11);
 }
@@ -119,8 +119,8 @@ TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end agains
         c.hold_midpoint = true;
         const pide::RuntimeParameters p = fixtures::parameters(c);
         pide::RuntimeController<double> controller(p);
-        REQUIRE(controller.shape().jump_slots ==
-                pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.shape().spatial.factor);
+        REQUIRE(controller.law_shape().jump_slots ==
+                pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.law_shape().spatial.factor);
         const auto past_input = [](std::size_t l) {
             return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3);
         };
@@ -132,7 +132,7 @@ TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end agains
         std::vector<double> samples(p.sensor_count);
         std::vector<reference::Real> exact(p.sensor_count);
         double worst = 0.0;
-        const std::size_t steps = 3 * controller.shape().jump_slots + 17;
+        const std::size_t steps = 3 * controller.law_shape().jump_slots + 17;
         for (std::size_t k = 0; k < steps; ++k) {
             for (std::size_t j = 0; j < p.sensor_count; ++j) {
                 samples[j] = fixtures::sample(j, p.sensor_count, k, p.period_s);

@@ -159,7 +159,7 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
     p.outlet_history_sums = generated.history.outlet;
     p.input_history_sums = generated.history.input;
     const pide::RuntimeController<double> controller(p);
-    const pide::LawTables<double>& t = controller.tables();
+    const pide::LawTables<double>& t = controller.law_tables();
     const std::vector<double> outlet(t.outlet_coefficients, t.outlet_coefficients + t.outlet_tap_count);
     const std::vector<double> input(t.input_coefficients, t.input_coefficients + t.input_tap_count);
     ExponentialFitOptions options;

@@ -242,7 +242,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     parameters.history_sums = pide::HistorySums::direct;
     parameters.outlet_history_words = parameters.input_history_words = 0;
     pide::RuntimeController<double> controller(parameters);
-    const pide::LawTables<double>& tables = controller.tables();
+    const pide::LawTables<double>& tables = controller.law_tables();
     if (tables.output.filter_gain != 1.0 || tables.output.saturation_enabled)
         throw std::invalid_argument("law budget: the law needs no output filter and no saturation");
 
@@ -270,7 +270,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     outlet.add(plant);
 
     preload_histories(controller, spec.initial, period);
-    SampledLaw law(tables, controller.shape(), variant, spec.initial, period, parameters.j0,
+    SampledLaw law(tables, controller.law_shape(), variant, spec.initial, period, parameters.j0,
                    0.5 * period * generated.solve.solution.g1(0.0) / d2);
     const std::size_t sensors = config.sensor_count;
 

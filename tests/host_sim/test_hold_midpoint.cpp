@@ -72,7 +72,7 @@ double m1(const pide::gains::Config& config, const Variant& v) {
     pide::RuntimeController<double> controller(p);
     preload_loop(controller, p, spec);
     const ControlLaw law = controller_law(controller);
-    const pide::LawShape& shape = controller.shape();
+    const pide::LawShape& shape = controller.law_shape();
     std::vector<double> applied;
     const auto input = [&](long k) {
         return k >= 0 ? applied[static_cast<std::size_t>(k)]

@@ -138,33 +138,6 @@ constexpr SampleRange<Scalar> make_sample_range(const GainsSettings& s) {
                                static_cast<Scalar>(s.sensor_range_hi)};
 }
 
-/// The step's view of a law: shape, the three padded coefficient tables and the output stage.
-template <class Scalar>
-constexpr LawTables<Scalar> make_law_tables(const LawShape& shape, const Scalar* spatial, const Scalar* outlet,
-                                            const Scalar* input, Scalar implicit_gain,
-                                            const OutputStage<Scalar>& output, const SampleRange<Scalar>& range,
-                                            std::size_t outlet_jump_lag = 0) {
-    LawTables<Scalar> t{spatial,
-                        shape.spatial.row_width,
-                        shape.spatial.history_rows,
-                        outlet,
-                        shape.outlet_tap_count(),
-                        input,
-                        shape.input_tap_count(),
-                        implicit_gain,
-                        outlet_jump_lag};
-    t.output = output;
-    t.sample_range = range;
-    if (shape.jump_slots > 0) {
-        t.outlet_jump_lag = shape.inlet_lag + shape.outlet_jump_history_lag();
-        t.inlet_lag = shape.inlet_lag;
-        t.jump_stride = shape.jump_stride;
-        t.jump_slots = shape.jump_slots;
-        t.jump_end_lag = shape.jump_end_lag();
-    }
-    return t;
-}
-
 template <class Scalar>
 class ControllerCore {
 public:

@@ -346,13 +346,14 @@ constexpr bool all_finite(const TableScalar* values, std::size_t count) {
 
 }  // namespace detail
 
-/// 1 - c_0, the factor of U_k in the law: c_0 from J(0,0) (state feedback) or k_u[0] (outlet).
+/// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution): c_0 is the
+/// lag-0 input coefficient from J(., 0) (state feedback, input_coefficient) or k_u[0] (outlet).
 template <class TableScalar>
 constexpr double implicit_factor(const GainsSettings& settings, const LawShape& shape,
                                  const TableScalar* const (&tables)[kGainsTableCount]) {
     if (settings.feedback == Feedback::outlet)
         return 1.0 - static_cast<double>(tables[static_cast<std::size_t>(GainsTable::k_u)][0]);
-    return implicit_input_factor(shape, tables[static_cast<std::size_t>(GainsTable::j0)]);
+    return 1.0 - input_coefficient(shape, tables[static_cast<std::size_t>(GainsTable::j0)], 0);
 }
 
 /// The settings' own rules (no tables needed).

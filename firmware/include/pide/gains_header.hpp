@@ -5,6 +5,7 @@
 //     header_settings<Gains>()          the header's constants as GainsSettings
 //     header_declared_lengths<Gains>()  its length constants, in kGainsTables order
 //     header_stored_lengths<Gains>()    its arrays' sizes, in the same order
+//     HeaderTables<Gains>::kPointers    its arrays, in the same order
 //     check_header<Gains>()             pide::check_gains() of all three and the arrays' values
 //
 // A header of an older format may lack constants this version reads: it is
@@ -85,21 +86,27 @@ constexpr TableLengths header_stored_lengths() {
 template <class Gains>
 using table_scalar_t = typename Gains::Scalar;
 
+/// The header's arrays in kGainsTables order (a header of the current format).
+template <class Gains>
+struct HeaderTables {
+    static constexpr const table_scalar_t<Gains>* kPointers[kGainsTableCount] = {Gains::j1.data(),
+                                                                                 Gains::g1.data(),
+                                                                                 Gains::j0.data(),
+                                                                                 Gains::spatial_correction.data(),
+                                                                                 Gains::outlet_correction.data(),
+                                                                                 Gains::k_y.data(),
+                                                                                 Gains::k_u.data(),
+                                                                                 Gains::outlet_history_sums.data(),
+                                                                                 Gains::input_history_sums.data(),
+                                                                                 Gains::jump_correction.data()};
+};
+
 template <class Gains>
 constexpr GainsCheck check_header() {
     const GainsSettings settings = header_settings<Gains>();
     if constexpr (has_current_format<Gains>::value) {
-        const table_scalar_t<Gains>* const tables[kGainsTableCount] = {Gains::j1.data(),
-                                                                       Gains::g1.data(),
-                                                                       Gains::j0.data(),
-                                                                       Gains::spatial_correction.data(),
-                                                                       Gains::outlet_correction.data(),
-                                                                       Gains::k_y.data(),
-                                                                       Gains::k_u.data(),
-                                                                       Gains::outlet_history_sums.data(),
-                                                                       Gains::input_history_sums.data(),
-                                                                       Gains::jump_correction.data()};
-        return check_gains(settings, header_declared_lengths<Gains>(), header_stored_lengths<Gains>(), tables);
+        return check_gains(settings, header_declared_lengths<Gains>(), header_stored_lengths<Gains>(),
+                           HeaderTables<Gains>::kPointers);
     } else {
         return check_gains_settings(settings);
     }

@@ -194,10 +194,4 @@ constexpr void build_input_coefficients(const LawShape& shape, const TableScalar
         out[lag - 1] = static_cast<Scalar>(input_coefficient(shape, j0, lag));
 }
 
-/// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution).
-template <class TableScalar>
-constexpr double implicit_input_factor(const LawShape& shape, const TableScalar* j0) {
-    return 1.0 - input_coefficient(shape, j0, 0);
-}
-
 }  // namespace pide

@@ -1,7 +1,9 @@
 // pide/runtime_controller.hpp - the host-side controller for tables known at
-// run time (host_sim, tools; target pide::firmware_host). Same law builders and the same step code as
-// pide::Controller (controller_core.hpp); coefficients and histories live in
-// std::vector, allocated once in the constructor, never in step().
+// run time (host_sim, tools; target pide::firmware_host). The API of every
+// controller (controller_front_end.hpp), the same coefficient builder
+// (law_coefficients.hpp) and the same step (controller_core.hpp) as
+// pide::Controller; coefficients and histories live in std::vector,
+// allocated once in the constructor, never in step().
 //
 //     pide::RuntimeParameters p;                     // pide::GainsSettings plus the tables
 //     p.period_s = 0.01; p.input_delay_s = 1; p.state_delay_s = 2; p.sensor_count = 101;
@@ -15,6 +17,7 @@
 // of pide/outlet_controller.hpp); preload() takes raw y as well.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,9 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "pide/controller_core.hpp"
+#include "pide/controller_front_end.hpp"
 #include "pide/gains_format.hpp"
-#include "pide/law_tables.hpp"
+#include "pide/gains_header.hpp"
+#include "pide/law_coefficients.hpp"
 #include "pide/layout.hpp"
 #include "pide/status.hpp"
 
@@ -47,59 +51,82 @@ struct RuntimeParameters : GainsSettings {
     std::uint32_t max_bad_outlet_steps = FaultPolicy<double>{}.max_bad_outlet_steps;
     double safe_output = 0.0;
 
+    /// The table members in kGainsTables order (const or not, as p is).
+    template <class Self>
+    static auto in_order(Self& p) -> std::array<decltype(&p.j1), kGainsTableCount> {
+        return {&p.j1,
+                &p.g1,
+                &p.j0,
+                &p.spatial_correction,
+                &p.outlet_correction,
+                &p.k_y,
+                &p.k_u,
+                &p.outlet_history_sums,
+                &p.input_history_sums,
+                &p.jump_correction};
+    }
     /// The tables in kGainsTables order.
-    const std::vector<double>& table(GainsTable t) const {
-        const std::vector<double>* const all[kGainsTableCount] = {&j1,
-                                                                  &g1,
-                                                                  &j0,
-                                                                  &spatial_correction,
-                                                                  &outlet_correction,
-                                                                  &k_y,
-                                                                  &k_u,
-                                                                  &outlet_history_sums,
-                                                                  &input_history_sums,
-                                                                  &jump_correction};
-        return *all[static_cast<std::size_t>(t)];
+    const std::vector<double>& table(GainsTable t) const { return *in_order(*this)[static_cast<std::size_t>(t)]; }
+    std::vector<double>& table(GainsTable t) { return *in_order(*this)[static_cast<std::size_t>(t)]; }
+
+    /// The tables' data in kGainsTables order, as the contract and the law builder read them.
+    struct TablePointers {
+        const double* of[kGainsTableCount] = {};
+    };
+    TablePointers table_pointers() const {
+        TablePointers t;
+        for (const GainsTableSpec& spec : kGainsTables)
+            t.of[static_cast<std::size_t>(spec.table)] = table(spec.table).data();
+        return t;
     }
 };
 
+/// A generated header's settings and tables as run-time values (the same law, for tools and tests).
+template <class Gains>
+RuntimeParameters runtime_parameters_of() {
+    RuntimeParameters p;
+    static_cast<GainsSettings&>(p) = detail::header_settings<Gains>();
+    const TableLengths stored = detail::header_stored_lengths<Gains>();
+    for (const GainsTableSpec& spec : kGainsTables) {
+        const auto* values = detail::HeaderTables<Gains>::kPointers[static_cast<std::size_t>(spec.table)];
+        p.table(spec.table).assign(values, values + stored[spec.table]);
+    }
+    return p;
+}
+
 template <class Scalar>
-class RuntimeController {
+class RuntimeController : public ControllerFrontEnd<RuntimeController<Scalar>, Scalar> {
+    friend ControllerFrontEnd<RuntimeController<Scalar>, Scalar>;
+
 public:
+    static constexpr SampleRangeCheck kSampleRangeCheck = SampleRangeCheck::from_tables;
+
     explicit RuntimeController(const RuntimeParameters& p) : shape_(validated_shape(p)) {
         spatial_coefficients_.assign(ring_coefficient_words(shape_.spatial_tap_count()), Scalar(0));
         outlet_coefficients_.assign(ring_coefficient_words(shape_.outlet_tap_count()), Scalar(0));
         input_coefficients_.assign(ring_coefficient_words(shape_.input_tap_count()), Scalar(0));
-        double implicit_factor = 1.0;
-        if (p.feedback == Feedback::outlet) {
-            for (std::size_t l = 0; l < shape_.outlet_tap_count(); ++l)
-                outlet_coefficients_[l] = static_cast<Scalar>(p.k_y[l]);
-            for (std::size_t l = 1; l <= shape_.input_tap_count(); ++l)
-                input_coefficients_[l - 1] = static_cast<Scalar>(p.k_u[l]);
-            implicit_factor = 1.0 - p.k_u[0];
-        } else {
-            build_spatial_coefficients(shape_, p.j1.data(), spatial_coefficients_.data(), p.spatial_correction.data());
-            build_outlet_coefficients(shape_, p.g1.data(), p.j1.data(), outlet_coefficients_.data(),
-                                      p.outlet_correction.data());
-            build_input_coefficients(shape_, p.j0.data(), input_coefficients_.data());
-            implicit_factor = implicit_input_factor(shape_, p.j0.data());
-        }
-        tables_ = make_law_tables(shape_, spatial_coefficients_.data(), outlet_coefficients_.data(),
-                                  input_coefficients_.data(), static_cast<Scalar>(1.0 / implicit_factor),
-                                  make_output_stage<Scalar>(p), make_sample_range<Scalar>(p),
-                                  p.feedback == Feedback::outlet ? p.outlet_jump_lag : 0);
-        for (double w : p.jump_correction) jump_coefficients_.push_back(static_cast<Scalar>(w));
-        tables_.jump_coefficients = jump_coefficients_.data();
+        jump_coefficients_.assign(shape_.jump_correction_length(), Scalar(0));
+        const RuntimeParameters::TablePointers tables = p.table_pointers();
+        build_law_coefficients(p, shape_, tables.of,
+                               LawCoefficientBuffers<Scalar>{spatial_coefficients_.data(), outlet_coefficients_.data(),
+                                                             input_coefficients_.data(), jump_coefficients_.data()});
+        LawCoefficients<Scalar> c;
+        c.spatial = spatial_coefficients_.data();
+        c.outlet = outlet_coefficients_.data();
+        c.input = input_coefficients_.data();
+        c.jump = jump_coefficients_.data();
+        c.implicit_gain = implicit_gain<Scalar>(p, shape_, tables.of);
         require(all_representable(spatial_coefficients_) && all_representable(outlet_coefficients_) &&
                     all_representable(input_coefficients_) && all_representable(jump_coefficients_) &&
-                    std::isfinite(tables_.implicit_gain),
+                    std::isfinite(c.implicit_gain),
                 "a law coefficient or the implicit gain overflows the controller's scalar type");
         if (p.history_sums == HistorySums::exponential) {
             outlet_sums_.decode(p.outlet_history_sums, outlet_coefficients_, shape_.outlet_tap_count());
             input_sums_.decode(p.input_history_sums, input_coefficients_, shape_.input_tap_count());
-            tables_.outlet_sums = &outlet_sums_.tables;
-            tables_.input_sums = &input_sums_.tables;
+            c.outlet_sums = &outlet_sums_.tables;
+            c.input_sums = &input_sums_.tables;
         }
+        tables_ = make_law_tables(p, shape_, c);
         sensor_history_.assign(ring_storage_words(shape_.spatial_tap_count()), Scalar(0));
         outlet_history_.assign(ring_storage_words(shape_.outlet_tap_count()), Scalar(0));
         input_history_.assign(ring_storage_words(shape_.input_tap_count()), Scalar(0));
@@ -107,35 +134,21 @@ public:
         FaultPolicy<Scalar> policy;
         policy.max_bad_outlet_steps = p.max_bad_outlet_steps;
         policy.safe_output = static_cast<Scalar>(p.safe_output);
-        core_.set_fault_policy(policy);
-        reset();
+        this->set_fault_policy(policy);
+        this->reset();
     }
 
     // The tables point into this object's vectors.
     RuntimeController(const RuntimeController&) = delete;
     RuntimeController& operator=(const RuntimeController&) = delete;
 
-    Scalar step(const Scalar* samples) noexcept {
-        return tables_.sample_range.enabled ? core_.template step<true>(tables_, buffers(), samples)
-                                            : core_.template step<false>(tables_, buffers(), samples);
-    }
+    /// samples: sensor_count() values, the last u(1, t_k) (outlet feedback: the outlet sample alone).
+    Scalar step(const Scalar* samples) noexcept { return this->step_samples(samples); }
     Scalar step(const std::vector<Scalar>& samples) noexcept { return step(samples.data()); }
-    void reset() noexcept { core_.reset(tables_, buffers()); }
-    template <class InputAtLag, class OutletAtLag>
-    void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
-        core_.preload(tables_, buffers(), input_at_lag, outlet_at_lag, past);
-    }
-    const StepStatus& last_status() const noexcept { return core_.last_status(); }
-    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }
-    Scalar last_applied() const noexcept { return core_.last_applied(); }
 
-    std::size_t sensor_count() const noexcept { return shape_.sensor_count(); }
-    std::size_t input_tap_count() const noexcept { return shape_.input_tap_count(); }
-    std::size_t outlet_tap_count() const noexcept { return shape_.outlet_tap_count(); }
-    std::size_t tap_count() const noexcept { return shape_.tap_count(); }
-    const LawShape& shape() const noexcept { return shape_; }
-    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
-    const LawTables<Scalar>& tables() const noexcept { return tables_; }
+    /// The law's shape, and the coefficient tables the step reads (zero-padded, history_ring.hpp).
+    const LawShape& law_shape() const noexcept { return shape_; }
+    const LawTables<Scalar>& law_tables() const noexcept { return tables_; }
 
 private:
     static void require(bool ok, const std::string& what) {
@@ -144,13 +157,10 @@ private:
     /// The contract's check (pide::check_gains), with the values that break it.
     static LawShape validated_shape(const RuntimeParameters& p) {
         TableLengths stored;
-        const double* tables[kGainsTableCount] = {};
-        for (const GainsTableSpec& spec : kGainsTables) {
-            stored[spec.table] = p.table(spec.table).size();
-            tables[static_cast<std::size_t>(spec.table)] = p.table(spec.table).data();
-        }
-        const GainsCheck check = check_gains(static_cast<const GainsSettings&>(p), stored, stored, tables);
-        if (check.ok()) return law_shape(p);
+        for (const GainsTableSpec& spec : kGainsTables) stored[spec.table] = p.table(spec.table).size();
+        const GainsCheck check =
+            check_gains(static_cast<const GainsSettings&>(p), stored, stored, p.table_pointers().of);
+        if (check.ok()) return pide::law_shape(p);
         std::string what = gains_rule_message(check.rule);
         const GainsTableSpec& spec = kGainsTables[static_cast<std::size_t>(check.table)];
         switch (check.rule) {
@@ -221,7 +231,6 @@ private:
     std::vector<Scalar> sensor_history_, outlet_history_, input_history_, jump_history_;
     LawTables<Scalar> tables_{};
     ExponentialRing outlet_sums_, input_sums_;
-    ControllerCore<Scalar> core_{};
 };
 
 }  // namespace pide
