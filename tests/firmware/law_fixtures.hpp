@@ -51,8 +51,13 @@ inline pide::RuntimeParameters parameters(const Case& c) {
         p.j0.push_back(synthetic::j0_kernel(pide::layout::lag_s(m, input, c.period_s) / c.input_delay_s));
     if (c.source_correction) {
         p.source_correction = true;
-        const pide::LawShape shape = pide::make_law_shape(c.rule, c.sensors, p.reconstruction_factor, c.period_s,
-                                                          c.input_delay_s, c.state_delay_s, true);
+        const pide::LawShape shape = pide::make_law_shape({.rule = c.rule,
+                                                           .sensor_count = c.sensors,
+                                                           .reconstruction_factor = p.reconstruction_factor,
+                                                           .period_s = c.period_s,
+                                                           .input_delay_s = c.input_delay_s,
+                                                           .state_delay_s = c.state_delay_s,
+                                                           .source_correction = true});
         pide::gains::SourceCorrectionTables tables = pide::gains::build_source_correction(
             shape, p.j1.data(), [](double x) { return x * (1.0 - x); }, [](double x, double y) { return 1.0 + x * y; });
         p.spatial_correction = std::move(tables.spatial);

@@ -22,7 +22,12 @@ using Fine = pide::Controller<gains_fine_period::Gains>;
 // Both builders, every (lag, sensor), bit for bit.
 void check_one_pass_builder(std::size_t sensors, double period, pide::Quadrature rule) {
     const std::size_t factor = pide::layout::reconstruction_factor(sensors, period, true);
-    const pide::LawShape shape = pide::make_law_shape(rule, sensors, factor, period, 0.05, 0.07);
+    const pide::LawShape shape = pide::make_law_shape({.rule = rule,
+                                                       .sensor_count = sensors,
+                                                       .reconstruction_factor = factor,
+                                                       .period_s = period,
+                                                       .input_delay_s = 0.05,
+                                                       .state_delay_s = 0.07});
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
     for (std::size_t i = 0; i < j1.size(); ++i)
         j1[i] = synthetic::j1_kernel(pide::layout::spatial_node_position(i, sensors, factor));

@@ -43,7 +43,13 @@ double spatial_error(std::size_t sensors, double period_s, bool correction,
                      pide::Quadrature rule = pide::Quadrature::simpson_alt) {
     const std::size_t factor = pide::layout::reconstruction_factor(sensors, period_s, true);
     REQUIRE(factor > 1);
-    const pide::LawShape shape = pide::make_law_shape(rule, sensors, factor, period_s, 1.0, kStateDelay, correction);
+    const pide::LawShape shape = pide::make_law_shape({.rule = rule,
+                                                       .sensor_count = sensors,
+                                                       .reconstruction_factor = factor,
+                                                       .period_s = period_s,
+                                                       .input_delay_s = 1.0,
+                                                       .state_delay_s = kStateDelay,
+                                                       .source_correction = correction});
     REQUIRE(shape.source_correction == correction);
     std::vector<double> j1(pide::layout::spatial_node_count(sensors, factor));
     for (std::size_t i = 0; i < j1.size(); ++i)
@@ -103,7 +109,13 @@ TEST_CASE("source correction: fractional lag per node (dy/T not whole) and the t
 }
 
 TEST_CASE("source correction: nothing to correct without reconstruction") {
-    const pide::LawShape shape = pide::make_law_shape(pide::Quadrature::simpson_alt, 11, 1, 0.1, 1.0, 0.5, true);
+    const pide::LawShape shape = pide::make_law_shape({.rule = pide::Quadrature::simpson_alt,
+                                                       .sensor_count = 11,
+                                                       .reconstruction_factor = 1,
+                                                       .period_s = 0.1,
+                                                       .input_delay_s = 1.0,
+                                                       .state_delay_s = 0.5,
+                                                       .source_correction = true});
     CHECK_FALSE(shape.source_correction);
     CHECK(shape.outlet_tap_count() == shape.outlet.history_length);
     const std::vector<double> j1(11, 1.0);

@@ -221,88 +221,25 @@ public:
     }
 
     /// kCheckRange: samples outside t.sample_range are bad too (the header's sensor_range).
+    /// The stages in order: the sensor row, the outlet sample, the law's sum, the output
+    /// stage, the input ring.
     template <bool kCheckRange = false>
     PIDE_ALWAYS_INLINE Scalar step(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b,
                                    const Scalar* samples) noexcept {
         StepStatus& st = status_;
         std::uint32_t flags = kStatusOk;
-
-        const std::size_t width = t.sensor_row_width;
-        const Scalar* previous_row = b.sensor_history + row_head_ * width;
-        row_head_ = ring_previous_slot(row_head_, t.sensor_row_count);
-        Scalar* row = b.sensor_history + row_head_ * width;
-        std::uint32_t bad_sensors = 0;
         Scalar outlet_half_jump_now = Scalar(0);
-        if (t.jump_slots > 0) {
-            push_inlet_jump(t, b);
-            bad_sensors =
-                copy_jump_corrected<kCheckRange>(samples, previous_row, row, width, b.jump_history, jump_head_,
-                                                 t.jump_slots, t.jump_stride, t.sample_range.lo, t.sample_range.hi);
-            outlet_half_jump_now = b.jump_history[jump_slot(jump_head_, width * t.jump_stride, t.jump_slots)];
-        } else if constexpr (kCheckRange) {
-            bad_sensors = copy_in_range(samples, previous_row, row, width, t.sample_range.lo, t.sample_range.hi);
-        } else {
-            bad_sensors = copy_finite(samples, previous_row, row, width);
-        }
-        // Older rows to prime only with L_s > 1 rows of samples (no branch otherwise, outlet feedback included).
-        if (width != 0 && t.sensor_row_count > 1 && !primed_) prime_rows(t, b);
-        ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
+        const std::uint32_t bad_sensors = push_sensor_row<kCheckRange>(t, b, samples, outlet_half_jump_now);
         flags |= bad_sensors != 0 ? kSensorSampleBad : kStatusOk;
-
-        outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_tap_count);
-        std::uint32_t bad_outlet = 0;
-        if constexpr (kCheckRange)
-            last_outlet_ = in_range_or(samples[width], t.sample_range.lo, t.sample_range.hi, last_outlet_, bad_outlet);
-        else
-            last_outlet_ = finite_or(samples[width], last_outlet_, bad_outlet);
-        if (t.jump_slots > 0)
-            b.outlet_history[outlet_head_] = jump_corrected(last_outlet_, outlet_half_jump_now);
-        else
-            b.outlet_history[outlet_head_] =
-                t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, held_jump(outlet_half_jump(t, b)));
-        continuous_steps_ -= continuous_steps_ != 0 ? 1u : 0u;
-        ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
+        const std::uint32_t bad_outlet =
+            push_outlet_sample<kCheckRange>(t, b, samples[t.sensor_row_width], outlet_half_jump_now);
         flags |= bad_outlet != 0 ? kOutletSampleBad : kStatusOk;
         st.consecutive_bad_outlet = detail::saturating_increment_or_zero(st.consecutive_bad_outlet, bad_outlet);
 
-        DotLanes<Scalar> acc;
-        ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
-        Scalar sums = Scalar(0);
-        if (t.outlet_sums != nullptr)
-            sums += exponential_step(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
-        else
-            ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
-        if (t.input_sums != nullptr)
-            sums += input_sum_;  // advanced when U_{k-1} entered the ring
-        else
-            ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
-        Scalar sum = lanes_total(acc) + sums;
-        for (std::size_t m = t.jump_end_lag; m < t.jump_slots; ++m)
-            sum += t.jump_coefficients[m - t.jump_end_lag] * b.jump_history[jump_slot(jump_head_, m, t.jump_slots)];
-        const Scalar command = sum * t.implicit_gain;
-
-        const OutputStage<Scalar>& o = t.output;
-        const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
-                                          (is_nan_bit(command) ^ 1u) &
-                                          out_of_range(command, o.command_lo, o.command_hi);
-        flags |= command_out * kCommandOutOfRange;
-        std::uint32_t clipped = 0;
-        Scalar applied = clamp_select(o.hold_gain * applied_ + o.filter_gain * command, o.saturation_lo,
-                                      o.saturation_hi, static_cast<std::uint32_t>(o.saturation_enabled), clipped);
-        flags |= clipped * kSaturated;
-        const std::uint32_t command_bad = not_finite(applied);
-        const std::uint32_t safe =
-            command_bad | static_cast<std::uint32_t>(st.consecutive_bad_outlet >= policy_.max_bad_outlet_steps);
-        flags |= command_bad != 0 ? kCommandNotFinite : kStatusOk;
-        flags |= safe != 0 ? kSafeOutput : kStatusOk;
-        applied = select_fallback(safe, applied, policy_.safe_output);
-
-        input_head_ = ring_previous_slot(input_head_, t.input_tap_count);
-        b.input_history[input_head_] = applied;
-        ring_refresh_mirror(b.input_history, t.input_tap_count);
-        if (t.input_sums != nullptr)
-            input_sum_ = exponential_step(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
-        applied_ = applied;
+        const Scalar command = law_sum(t, b) * t.implicit_gain;
+        std::uint32_t safe = 0;
+        const Scalar applied = output_stage(t.output, command, flags, safe);
+        push_input(t, b, applied);
 
         st.flags = flags;
         st.bad_samples = bad_sensors + bad_outlet;
@@ -322,6 +259,105 @@ public:
     Scalar last_applied() const noexcept { return applied_; }
 
 private:
+    /// The M-1 sensor samples as the newest row (bad ones: the sensor's last good value), the
+    /// inlet's half jump with hold_midpoint (half_jump_now: that of the outlet sample now).
+    /// Returns the number of bad sensor samples.
+    template <bool kCheckRange>
+    PIDE_ALWAYS_INLINE std::uint32_t push_sensor_row(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b,
+                                                     const Scalar* samples, Scalar& half_jump_now) noexcept {
+        const std::size_t width = t.sensor_row_width;
+        const Scalar* previous_row = b.sensor_history + row_head_ * width;
+        row_head_ = ring_previous_slot(row_head_, t.sensor_row_count);
+        Scalar* row = b.sensor_history + row_head_ * width;
+        std::uint32_t bad_sensors = 0;
+        if (t.jump_slots > 0) {
+            push_inlet_jump(t, b);
+            bad_sensors =
+                copy_jump_corrected<kCheckRange>(samples, previous_row, row, width, b.jump_history, jump_head_,
+                                                 t.jump_slots, t.jump_stride, t.sample_range.lo, t.sample_range.hi);
+            half_jump_now = b.jump_history[jump_slot(jump_head_, width * t.jump_stride, t.jump_slots)];
+        } else if constexpr (kCheckRange) {
+            bad_sensors = copy_in_range(samples, previous_row, row, width, t.sample_range.lo, t.sample_range.hi);
+        } else {
+            bad_sensors = copy_finite(samples, previous_row, row, width);
+        }
+        // Older rows to prime only with L_s > 1 rows of samples (no branch otherwise, outlet feedback included).
+        if (width != 0 && t.sensor_row_count > 1 && !primed_) prime_rows(t, b);
+        ring_refresh_mirror(b.sensor_history, t.sensor_row_count * width);
+        return bad_sensors;
+    }
+
+    /// The outlet sample y (bad: the last good one) into the outlet ring, as the mean of the two
+    /// sides of the jump on it (hold_midpoint, or outlet feedback's z). Returns 1 when y is bad.
+    template <bool kCheckRange>
+    PIDE_ALWAYS_INLINE std::uint32_t push_outlet_sample(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b,
+                                                        Scalar y, Scalar half_jump_now) noexcept {
+        outlet_head_ = ring_previous_slot(outlet_head_, t.outlet_tap_count);
+        std::uint32_t bad_outlet = 0;
+        if constexpr (kCheckRange)
+            last_outlet_ = in_range_or(y, t.sample_range.lo, t.sample_range.hi, last_outlet_, bad_outlet);
+        else
+            last_outlet_ = finite_or(y, last_outlet_, bad_outlet);
+        if (t.jump_slots > 0)
+            b.outlet_history[outlet_head_] = jump_corrected(last_outlet_, half_jump_now);
+        else
+            b.outlet_history[outlet_head_] =
+                t.outlet_jump_lag == 0 ? last_outlet_ : jump_corrected(last_outlet_, held_jump(outlet_half_jump(t, b)));
+        continuous_steps_ -= continuous_steps_ != 0 ? 1u : 0u;
+        ring_refresh_mirror(b.outlet_history, t.outlet_tap_count);
+        return bad_outlet;
+    }
+
+    /// A = the three rings' dot products (or the exponential sums) plus the jump correction.
+    PIDE_ALWAYS_INLINE Scalar law_sum(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) noexcept {
+        const std::size_t width = t.sensor_row_width;
+        DotLanes<Scalar> acc;
+        ring_accumulate(acc, t.spatial_coefficients, b.sensor_history, t.sensor_row_count * width, row_head_ * width);
+        Scalar sums = Scalar(0);
+        if (t.outlet_sums != nullptr)
+            sums += exponential_step(*t.outlet_sums, b.outlet_sums, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        else
+            ring_accumulate(acc, t.outlet_coefficients, b.outlet_history, t.outlet_tap_count, outlet_head_);
+        if (t.input_sums != nullptr)
+            sums += input_sum_;  // advanced when U_{k-1} entered the ring
+        else
+            ring_accumulate(acc, t.input_coefficients, b.input_history, t.input_tap_count, input_head_);
+        Scalar sum = lanes_total(acc) + sums;
+        for (std::size_t m = t.jump_end_lag; m < t.jump_slots; ++m)
+            sum += t.jump_coefficients[m - t.jump_end_lag] * b.jump_history[jump_slot(jump_head_, m, t.jump_slots)];
+        return sum;
+    }
+
+    /// The command through the filter, the clamp and the safe state (safe = 1 when safe_output
+    /// is applied); adds the output flags.
+    PIDE_ALWAYS_INLINE Scalar output_stage(const OutputStage<Scalar>& o, Scalar command, std::uint32_t& flags,
+                                           std::uint32_t& safe) const noexcept {
+        const std::uint32_t command_out = static_cast<std::uint32_t>(o.command_check_enabled) &
+                                          (is_nan_bit(command) ^ 1u) &
+                                          out_of_range(command, o.command_lo, o.command_hi);
+        flags |= command_out * kCommandOutOfRange;
+        std::uint32_t clipped = 0;
+        Scalar applied = clamp_select(o.hold_gain * applied_ + o.filter_gain * command, o.saturation_lo,
+                                      o.saturation_hi, static_cast<std::uint32_t>(o.saturation_enabled), clipped);
+        flags |= clipped * kSaturated;
+        const std::uint32_t command_bad = not_finite(applied);
+        safe = command_bad | static_cast<std::uint32_t>(status_.consecutive_bad_outlet >= policy_.max_bad_outlet_steps);
+        flags |= command_bad != 0 ? kCommandNotFinite : kStatusOk;
+        flags |= safe != 0 ? kSafeOutput : kStatusOk;
+        return select_fallback(safe, applied, policy_.safe_output);
+    }
+
+    /// U_k into the input ring (and the exponential input sum advanced on it).
+    PIDE_ALWAYS_INLINE void push_input(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b,
+                                       Scalar applied) noexcept {
+        input_head_ = ring_previous_slot(input_head_, t.input_tap_count);
+        b.input_history[input_head_] = applied;
+        ring_refresh_mirror(b.input_history, t.input_tap_count);
+        if (t.input_sums != nullptr)
+            input_sum_ = exponential_step(*t.input_sums, b.input_sums, b.input_history, t.input_tap_count, input_head_);
+        applied_ = applied;
+    }
+
     /// x as Scalar when it is finite and in Scalar's range, else 0 (checked before the conversion).
     template <class Value>
     static Scalar finite_or_zero(Value x) noexcept {

@@ -217,8 +217,16 @@ constexpr LawShape law_shape(const GainsSettings& s) {
         shape.state_delay_s = s.state_delay_s;
         return shape;
     }
-    return make_law_shape(s.quadrature, s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
-                          s.state_delay_s, s.source_correction, s.hold_midpoint);
+    LawShapeSpec spec;
+    spec.rule = s.quadrature;
+    spec.sensor_count = s.sensor_count;
+    spec.reconstruction_factor = s.reconstruction_factor;
+    spec.period_s = s.period_s;
+    spec.input_delay_s = s.input_delay_s;
+    spec.state_delay_s = s.state_delay_s;
+    spec.source_correction = s.source_correction;
+    spec.hold_midpoint = s.hold_midpoint;
+    return make_law_shape(spec);
 }
 
 /// The length of every table for a header's settings (the tables of the

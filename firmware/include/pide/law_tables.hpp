@@ -29,9 +29,12 @@
 namespace pide {
 
 struct LawShape {
+    // Outlet feedback (pide::law_shape of its settings) has no sensor rows (spatial.row_width
+    // 0) and uses only history_length of outlet (L_y, the k_y taps) and input (L_u, the k_u
+    // taps); their rule, grid and end weights are unused.
     SpatialQuadrature spatial{};
-    DelayQuadrature outlet{};  ///< state delay D2, kernel G(1, 1 - lag/D2)/D2
-    DelayQuadrature input{};   ///< input delay D1, kernel J(lag/D1, 0)
+    DelayQuadrature outlet{};  ///< the state delay D2, kernel G(1, 1 - lag/D2)/D2
+    DelayQuadrature input{};   ///< the input delay D1, kernel J(lag/D1, 0)
     double period_s = 0.0;
     double state_delay_s = 0.0;
     bool source_correction = false;            ///< the reconstruction's source-term correction (R > 1)
@@ -91,27 +94,39 @@ constexpr std::size_t source_correction_outlet_length(const SpatialQuadrature& s
     return deepest.whole + (deepest.fraction > 0.0 ? 2 : 1);
 }
 
-constexpr LawShape make_law_shape(Quadrature rule, std::size_t sensor_count, std::size_t reconstruction_factor,
-                                  double period_s, double input_delay_s, double state_delay_s,
-                                  bool source_correction = false, bool hold_midpoint = false) {
+/// What a law's shape is made from (the header's settings that size the law).
+struct LawShapeSpec {
+    Quadrature rule = Quadrature::simpson_alt;
+    std::size_t sensor_count = 0;           ///< M >= 2
+    std::size_t reconstruction_factor = 1;  ///< R (1: point sensors only)
+    double period_s = 0.0;                  ///< T
+    double input_delay_s = 0.0;             ///< D1
+    double state_delay_s = 0.0;             ///< D2
+    bool source_correction = false;         ///< asked for: applies only with R > 1
+    bool hold_midpoint = false;             ///< asked for: applies only where hold_midpoint_fits
+};
+
+constexpr LawShape make_law_shape(const LawShapeSpec& spec) {
     LawShape shape;
-    shape.spatial = make_spatial_quadrature(rule, sensor_count, reconstruction_factor, period_s);
-    shape.outlet = make_delay_quadrature(rule, state_delay_s, period_s);
-    shape.input = make_delay_quadrature(rule, input_delay_s, period_s);
-    shape.period_s = period_s;
-    shape.state_delay_s = state_delay_s;
-    shape.source_correction = source_correction && shape.spatial.factor > 1;
+    shape.spatial = make_spatial_quadrature(spec.rule, spec.sensor_count, spec.reconstruction_factor, spec.period_s);
+    shape.outlet = make_delay_quadrature(spec.rule, spec.state_delay_s, spec.period_s);
+    shape.input = make_delay_quadrature(spec.rule, spec.input_delay_s, spec.period_s);
+    shape.period_s = spec.period_s;
+    shape.state_delay_s = spec.state_delay_s;
+    shape.source_correction = spec.source_correction && shape.spatial.factor > 1;
     shape.hold_midpoint =
-        hold_midpoint && hold_midpoint_fits(sensor_count, shape.spatial.factor, period_s, input_delay_s, state_delay_s);
+        spec.hold_midpoint && hold_midpoint_fits(spec.sensor_count, shape.spatial.factor, spec.period_s,
+                                                 spec.input_delay_s, spec.state_delay_s);
     if (shape.source_correction)
-        shape.outlet_correction_length = source_correction_outlet_length(shape.spatial, period_s, state_delay_s);
+        shape.outlet_correction_length =
+            source_correction_outlet_length(shape.spatial, spec.period_s, spec.state_delay_s);
     if (shape.hold_midpoint) {
         // The midpoint correction weighs outlet lags 0..D2/T, the plain outlet history.
         if (shape.outlet.history_length > shape.outlet_correction_length)
             shape.outlet_correction_length = shape.outlet.history_length;
-        shape.inlet_lag = whole_periods(input_delay_s, period_s);
+        shape.inlet_lag = whole_periods(spec.input_delay_s, spec.period_s);
         shape.jump_stride = shape.spatial.factor;
-        shape.jump_slots = whole_periods(1.0 + state_delay_s, period_s) + shape.spatial.factor;
+        shape.jump_slots = whole_periods(1.0 + spec.state_delay_s, spec.period_s) + shape.spatial.factor;
     }
     return shape;
 }

@@ -60,7 +60,12 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
     auto x = [h](std::size_t i) { return static_cast<double>(i) * h; };
 
     const ControllerTables tables = sample_tables(solution, period_s, nodes, 1);
-    const LawShape shape = make_law_shape(rule, nodes, 1, period_s, d1, d2);
+    const LawShape shape = make_law_shape({.rule = rule,
+                                           .sensor_count = nodes,
+                                           .reconstruction_factor = 1,
+                                           .period_s = period_s,
+                                           .input_delay_s = d1,
+                                           .state_delay_s = d2});
     law_.spatial.resize(nodes);
     for (std::size_t i = 0; i < n; ++i) law_.spatial[i] = spatial_coefficient(shape.spatial, tables.j1.data(), 0, i);
     law_.spatial[n] = spatial_outlet_coefficient(shape.spatial, tables.j1.data());
