@@ -173,8 +173,8 @@ public:
     /// history_sums = exponential: the outlet and input sums by the block recursion.
     static constexpr bool kExponentialSums = OutletSums::kEnabled;
 
-    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
-    static constexpr LawTables<Scalar> law_tables() noexcept {
+private:
+    static constexpr LawTables<Scalar> tables_of_header() noexcept {
         LawCoefficients<Scalar> c;
         c.spatial = kSpatialCoefficients.data();
         c.jump = kJumpCoefficients.data();
@@ -188,6 +188,11 @@ public:
         }
         return make_law_tables(detail::usable_settings<Gains>(), kShape, c);
     }
+
+public:
+    /// The coefficient tables the step reads (zero-padded, history_ring.hpp), for inspection.
+    static constexpr LawTables<Scalar> kLawTables = tables_of_header();
+    static constexpr const LawTables<Scalar>& law_tables() noexcept { return kLawTables; }
     static constexpr const LawShape& law_shape() noexcept { return kShape; }
 
 protected:
@@ -206,6 +211,7 @@ private:
     std::array<Scalar, (kJumpSlots > 0 ? ring_storage_words(kJumpSlots) : 1)> jump_history_{};
     typename OutletSums::State outlet_sum_state_{};
     typename InputSums::State input_sum_state_{};
+    ControllerCore<Scalar> core_{};
 };
 
 }  // namespace pide

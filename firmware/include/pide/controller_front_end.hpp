@@ -11,10 +11,12 @@
 //         const LawShape& law_shape() const;      // or static constexpr: the law's shape
 //         LawBuffers<Scalar> buffers();           // the rings
 //         static constexpr SampleRangeCheck kSampleRangeCheck = ...;
+//         ControllerCore<Scalar> core_;           // the step's state, after the rings
 //     };
 //
-// The front end holds the step's state (ControllerCore: ring heads, the last
-// applied input, the status and the fault policy), so each function below
+// The derived class holds the step's state (ControllerCore: ring heads, the
+// last applied input, the status and the fault policy) after its rings, as
+// its last member, so that the rings start the object; each function below
 // is one call into controller_core.hpp:
 //
 //     reset()            zero the rings, the counters and the status
@@ -43,7 +45,7 @@ public:
     using scalar_type = Scalar;
 
     /// Zero history, counters and status.
-    void reset() noexcept { core_.reset(derived().law_tables(), derived().buffers()); }
+    void reset() noexcept { core().reset(derived().law_tables(), derived().buffers()); }
 
     /// Bumpless start from a known past (after reset()): input_at_lag(l) = U(t_0 - l T),
     /// l = 1..input_tap_count() (outlet feedback: up to outlet_tap_count() + the outlet jump
@@ -52,13 +54,13 @@ public:
     /// asked too). The details are ControllerCore::preload's.
     template <class InputAtLag, class OutletAtLag>
     void preload(InputAtLag&& input_at_lag, OutletAtLag&& outlet_at_lag, PastInput past = PastInput::held) noexcept {
-        core_.preload(derived().law_tables(), derived().buffers(), input_at_lag, outlet_at_lag, past);
+        core().preload(derived().law_tables(), derived().buffers(), input_at_lag, outlet_at_lag, past);
     }
 
-    const StepStatus& last_status() const noexcept { return core_.last_status(); }
-    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core_.set_fault_policy(policy); }
-    const FaultPolicy<Scalar>& fault_policy() const noexcept { return core_.fault_policy(); }
-    Scalar last_applied() const noexcept { return core_.last_applied(); }
+    const StepStatus& last_status() const noexcept { return core().last_status(); }
+    void set_fault_policy(const FaultPolicy<Scalar>& policy) noexcept { core().set_fault_policy(policy); }
+    const FaultPolicy<Scalar>& fault_policy() const noexcept { return core().fault_policy(); }
+    Scalar last_applied() const noexcept { return core().last_applied(); }
 
     /// Samples step() reads: M (the last is the outlet u(1, t_k)), or 1 for outlet feedback.
     std::size_t sensor_count() const noexcept { return derived().law_shape().sensor_count(); }
@@ -75,19 +77,19 @@ protected:
         Derived& d = derived();
         if constexpr (Derived::kSampleRangeCheck == SampleRangeCheck::from_tables) {
             const LawTables<Scalar>& t = d.law_tables();
-            return t.sample_range.enabled ? core_.template step<true>(t, d.buffers(), samples)
-                                          : core_.template step<false>(t, d.buffers(), samples);
+            return t.sample_range.enabled ? core().template step<true>(t, d.buffers(), samples)
+                                          : core().template step<false>(t, d.buffers(), samples);
         } else {
-            return core_.template step<Derived::kSampleRangeCheck == SampleRangeCheck::on>(d.law_tables(), d.buffers(),
-                                                                                           samples);
+            return core().template step<Derived::kSampleRangeCheck == SampleRangeCheck::on>(d.law_tables(), d.buffers(),
+                                                                                            samples);
         }
     }
 
 private:
     Derived& derived() noexcept { return static_cast<Derived&>(*this); }
     const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
-
-    ControllerCore<Scalar> core_{};
+    ControllerCore<Scalar>& core() noexcept { return derived().core_; }
+    const ControllerCore<Scalar>& core() const noexcept { return derived().core_; }
 };
 
 }  // namespace pide

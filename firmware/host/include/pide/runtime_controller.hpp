@@ -231,6 +231,7 @@ private:
     std::vector<Scalar> sensor_history_, outlet_history_, input_history_, jump_history_;
     LawTables<Scalar> tables_{};
     ExponentialRing outlet_sums_, input_sums_;
+    ControllerCore<Scalar> core_{};
 };
 
 }  // namespace pide
