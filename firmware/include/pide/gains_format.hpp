@@ -213,8 +213,16 @@ constexpr LawShape law_shape(const GainsSettings& s) {
         shape.state_delay_s = s.state_delay_s;
         return shape;
     }
-    return make_law_shape(s.quadrature, s.sensor_count, s.reconstruction_factor, s.period_s, s.input_delay_s,
-                          s.state_delay_s, s.source_correction, s.hold_midpoint);
+    LawShapeSpec spec;
+    spec.rule = s.quadrature;
+    spec.sensor_count = s.sensor_count;
+    spec.reconstruction_factor = s.reconstruction_factor;
+    spec.period_s = s.period_s;
+    spec.input_delay_s = s.input_delay_s;
+    spec.state_delay_s = s.state_delay_s;
+    spec.source_correction = s.source_correction;
+    spec.hold_midpoint = s.hold_midpoint;
+    return make_law_shape(spec);
 }
 
 /// The length of every table for a header's settings (the tables of the
@@ -342,13 +350,14 @@ constexpr bool all_finite(const TableScalar* values, std::size_t count) {
 
 }  // namespace detail
 
-/// 1 - c_0, the factor of U_k in the law: c_0 from J(0,0) (state feedback) or k_u[0] (outlet).
+/// 1 - c_0, the factor of U_k in the law (0: the implicit term has no solution): c_0 is the
+/// lag-0 input coefficient from J(., 0) (state feedback, input_coefficient) or k_u[0] (outlet).
 template <class TableScalar>
 constexpr double implicit_factor(const GainsSettings& settings, const LawShape& shape,
                                  const TableScalar* const (&tables)[kGainsTableCount]) {
     if (settings.feedback == Feedback::outlet)
         return 1.0 - static_cast<double>(tables[static_cast<std::size_t>(GainsTable::k_u)][0]);
-    return implicit_input_factor(shape, tables[static_cast<std::size_t>(GainsTable::j0)]);
+    return 1.0 - input_coefficient(shape, tables[static_cast<std::size_t>(GainsTable::j0)], 0);
 }
 
 /// The settings' own rules (no tables needed).
