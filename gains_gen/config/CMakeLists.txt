@@ -3,7 +3,13 @@
 set(PIDE_HOST_CONVERSION_WARNINGS ON)
 add_library(pide_gains_config STATIC
   src/config.cpp
+  src/config_keys.cpp
   src/config_parser.cpp
+  src/key_reader.cpp
+  src/law_keys.cpp
+  src/limit_keys.cpp
+  src/plant_keys.cpp
+  src/solver_keys.cpp
   src/observer_grid.cpp
   src/expression.cpp
   src/namespace_name.cpp

@@ -4,11 +4,11 @@ set(PIDE_HOST_CONVERSION_WARNINGS ON)
 set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
-  SOURCES test_expression.cpp test_config.cpp test_table.cpp test_digest.cpp
+  SOURCES test_expression.cpp test_config.cpp test_config_keys.cpp test_table.cpp test_digest.cpp
           test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp test_nearest_name.cpp
   LIBS pide::gains_emit)
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
-  PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_REFERENCE_DOC="${PROJECT_SOURCE_DIR}/docs/reference.md")
 
 # The exponential-sum fit of history coefficients, on closed forms and on paper case (i).
 pide_add_test(gains_exponential_fit_test SOURCES test_exponential_fit.cpp

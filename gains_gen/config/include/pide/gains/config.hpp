@@ -1,58 +1,12 @@
 // pide/gains/config.hpp - the plant configuration file: `key = value` lines.
 //
 //     # comment                       blank lines and '#' comments are ignored
-//     c = sin(pi * x)                 (or c_table = FILE)     required, one of the two
-//     f = exp(x + y^2)                (or f_table = FILE)     required, one of the two
-//     D1 = 1                          input delay [s], >= 1e-9 period (a lag in the history)   required
-//     D2 = 2                          state delay [s], >= 1e-9 period                          required
-//     period = 0.001                  controller period T [s], > 0   required
-//     sensors = 101                   point sensors on [0, 1], ends included, >= 3   required
-//                                     for feedback = state; refused for outlet
-//     feedback = state                state (the sensors) | outlet (y = u(1, t) alone, an observer
-//                                     folded into two FIR filters; docs/numerics.md section 7):
-//                                     outlet needs 1/T, D1/T, D2/T whole (observer_grid.hpp) and
-//                                     refuses sensors, reconstruction, source_correction
-//                                     and hold_midpoint
-//     filter_tolerance = 1e-4         outlet: dropped tail of each filter past its bulk,
-//                                     0 <= tol < 1 (pide::kernels::FirOptions::tail_tolerance)
-//     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
-//     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
-//     scalar = float                  float | double
-//     namespace = pide_gains          C++ namespace of the header (a::b allowed; names that would
-//                                     not compile are refused: config/src/namespace_name.hpp)
-//     output_filter_tau = 0           first-order output filter [s], >= 0 (0: none); its gain
-//                                     T/(tau + T) a normal number of the header's scalar
-//     saturation = -5, 5              input limits lo <= 0 <= hi, lo < hi (default: none), each 0 or
-//                                     a normal number of the header's scalar
-//     sensor_range = -10, 10          plausible samples lo <= 0 <= hi, lo < hi (default: none): a
-//                                     sample outside (or NaN/inf) is a fault: held, flagged, never
-//                                     stored (pide/status.hpp); each end 0 or a normal number of the
-//                                     header's scalar
-//     command_limit = 20              B > 0 (default: none): the step flags |U_cmd| > B
-//                                     (kCommandOutOfRange); without it the flag uses the saturation
-//                                     range, with it [-B, B] (the clamp stays the saturation's); a
-//                                     normal number of the header's scalar
-//     reconstruction = auto           auto | off (transport reconstruction, docs/numerics.md 5)
-//     source_correction = on          on | off: source-term correction of the reconstruction
-//                                     (pide/source_correction.hpp); only acts when R > 1
-//     hold_midpoint = auto            auto | on | off: the spatial and outlet terms on the state at
-//                                     the middle of the hold, t_k + T/2, the samples read as the means
-//                                     at the held input's jumps (pide/gains/hold_midpoint.hpp,
-//                                     docs/numerics.md section 8). It needs D1, D2 (>= 2 T) and the
-//                                     sensor spacing whole multiples of T; auto uses it where they
-//                                     are, on refuses a configuration where they are not; state
-//                                     feedback only
-//     allow_discontinuous_kernels = false   accept c(0) != 0 or c(1) != 0
-//     history_sums = direct           direct | exponential: the outlet and input history sums as
-//                                     sums of exponentials per smooth segment
-//                                     (pide/gains/exponential_fit.hpp), or dot products
-//     history_tolerance = 1e-7        exponential: max fit error on every tap, relative to the
-//                                     largest coefficient of its ring, > 0 and < 0.01 (default
-//                                     1e-7 for float, 1e-13 for double: the scalar's rounding)
-//     tolerance = 1e-5                relative table error of the automatic grid
-//     max_grid = 1280                 cap of the automatic grid, 8 .. kLargestGrid
-//     max_table_bytes = 262144        budget of the header's tables [bytes at its scalar],
-//                                     1 .. 2^40; gains_gen refuses larger (pide/gains/table_budget.hpp)
+//     c = sin(pi * x)                 one key per line, each at most once
+//     period = 0.001
+//
+// The keys, what their values may be and their defaults are one table,
+// pide/gains/config_keys.hpp (src/config_keys.cpp), which parse_config reads
+// them by and docs/reference.md documents row by row (a test compares the two).
 //
 // Table paths are relative to the configuration file's directory; tables
 // must be regular files, and tables and the configuration at most 64 MiB
