@@ -174,6 +174,7 @@ gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directo
 # runs in-process (pide::gains_cli).
 pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
   SOURCES test_cli_inputs.cpp test_output_sets.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
+          test_options.cpp
   LIBS pide::gains_cli)
 
 # Every accepted namespace gives a header that compiles (C++17 and GNU C++17,

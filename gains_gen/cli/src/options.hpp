@@ -1,9 +1,7 @@
-// Command line of gains_gen (run by pide/gains_cli/app.hpp):
-//
-//     gains_gen --config FILE --out HEADER [--csv DIR] [--report FILE.json]
-//               [--c-header FILE.h --c-source FILE.cpp [--c-prefix NAME]]
-//     gains_gen --repair --out HEADER [--csv DIR] [--report FILE.json] [--c-header FILE.h --c-source FILE.cpp]
-//     gains_gen --help | --version
+// Command line of gains_gen (run by pide/gains_cli/app.hpp). The options are
+// one table (options.cpp) that the parser, the unknown-option message and
+// usage_text(), the --help, are made from; docs/reference.md repeats its
+// synopses (tests/cmake_integration/check_usage.cmake compares them).
 //
 // Exit codes: 0 success, 2 usage, configuration or output error, 3 numerical failure.
 #pragma once
