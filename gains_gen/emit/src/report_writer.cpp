@@ -65,26 +65,58 @@ std::string history_fit_json(const ExponentialFit& fit) {
            "], \"fallbacks\": [" + fallbacks + "]}";
 }
 
-}  // namespace
+/// A JSON object written one "key": value line at a time.
+class JsonFields {
+public:
+    void add(const char* key, const std::string& value) {
+        if (any_) text_ += ",\n";
+        any_ = true;
+        text_.append("  \"").append(key).append("\": ").append(value);
+    }
+    std::string close() && { return std::move(text_.append("\n}\n")); }
 
-std::string report_json(const Generated& generated) {
+private:
+    std::string text_ = "{\n";
+    bool any_ = false;
+};
+
+// Built by appending (GCC 12 -O3 raises -Wrestrict false positives on "literal" + std::string&&).
+std::string pair_or_null(const std::optional<std::pair<double, double>>& range) {
+    if (!range) return std::string("null");
+    std::string pair = "[";
+    pair += shortest_decimal(range->first);
+    pair += ", ";
+    pair += shortest_decimal(range->second);
+    pair += "]";
+    return pair;
+}
+
+/// c or f as written: {"expression": ...} or {"table": ..., "table_digest": ...}.
+std::string plant_function_json(const std::string& text, const std::optional<std::uint64_t>& table_digest) {
+    std::string value = "{\"";
+    value += table_digest ? "table\": " : "expression\": ";
+    value += json_string(text);
+    if (table_digest) value += ", \"table_digest\": " + json_string(hex_digest(*table_digest));
+    return value + "}";
+}
+
+/// The solve: the grid, its error estimate and order, the kernel's size, the time.
+void add_solve(JsonFields& fields, const Generated& generated) {
     const auto& solve = generated.solve;
-    std::string text = "{\n";
-    const auto field = [&text](const char* key, const std::string& value, bool last = false) {
-        text += "  \"";
-        text += key;
-        text += "\": " + value + (last ? "\n" : ",\n");
-    };
-    field("config", json_string(generated.config.source_path));
-    field("config_digest", json_string(hex_digest(config_digest(generated.config))));
-    field("grid", std::to_string(solve.grid));
-    field("relative_error_estimate", shortest_decimal(solve.error_estimate));
-    field("observed_order", shortest_decimal(solve.observed_order));
-    field("max_abs_kernel", shortest_decimal(solve.max_abs));
-    field("solve_seconds", shortest_decimal(solve.seconds));
-    field("rank", std::to_string(solve.rank));
-    field("reached_tolerance", solve.reached_tolerance ? "true" : "false");
-    field("reconstruction_factor", std::to_string(generated.config.reconstruction_factor()));
+    fields.add("config", json_string(generated.config.source_path));
+    fields.add("config_digest", json_string(hex_digest(config_digest(generated.config))));
+    fields.add("grid", std::to_string(solve.grid));
+    fields.add("relative_error_estimate", shortest_decimal(solve.error_estimate));
+    fields.add("observed_order", shortest_decimal(solve.observed_order));
+    fields.add("max_abs_kernel", shortest_decimal(solve.max_abs));
+    fields.add("solve_seconds", shortest_decimal(solve.seconds));
+    fields.add("rank", std::to_string(solve.rank));
+    fields.add("reached_tolerance", solve.reached_tolerance ? "true" : "false");
+    fields.add("reconstruction_factor", std::to_string(generated.config.reconstruction_factor()));
+}
+
+/// The header's tables: their bytes against the budget, and each table's length.
+void add_tables(JsonFields& fields, const Generated& generated) {
     const std::size_t scalar_bytes = generated.config.scalar_is_double ? sizeof(double) : sizeof(float);
     std::size_t values = 0;
     std::string sizes;
@@ -93,34 +125,19 @@ std::string report_json(const Generated& generated) {
         values += n;
         sizes += (sizes.empty() ? "{" : ", ") + json_string(spec.name) + ": " + std::to_string(n);
     }
-    field("table_bytes", std::to_string(values * scalar_bytes));
-    field("max_table_bytes", std::to_string(generated.config.max_table_bytes));
-    field("table_sizes", sizes + "}");
-    field("feedback", json_string(pide::feedback_name(generated.config.feedback)));
+    fields.add("table_bytes", std::to_string(values * scalar_bytes));
+    fields.add("max_table_bytes", std::to_string(generated.config.max_table_bytes));
+    fields.add("table_sizes", sizes + "}");
+}
+
+/// The plant and the law's settings, so that the report alone says what was solved.
+void add_plant_and_law(JsonFields& fields, const Generated& generated) {
     const Config& config = generated.config;
-    // Built by appending (GCC 12 -O3 raises -Wrestrict false positives on "literal" + std::string&&).
-    const auto pair_or_null = [](const std::optional<std::pair<double, double>>& range) {
-        if (!range) return std::string("null");
-        std::string pair = "[";
-        pair += shortest_decimal(range->first);
-        pair += ", ";
-        pair += shortest_decimal(range->second);
-        pair += "]";
-        return pair;
-    };
-    // The plant and the law's settings, so that the report alone says what was solved.
-    const auto source = [](const std::string& text, const std::optional<std::uint64_t>& table_digest) {
-        std::string value = "{\"";
-        value += table_digest ? "table\": " : "expression\": ";
-        value += json_string(text);
-        if (table_digest) value += ", \"table_digest\": " + json_string(hex_digest(*table_digest));
-        return value + "}";
-    };
-    std::string plant = "{\"c\": " + source(config.c_text, config.c_table_digest);
-    plant += ", \"f\": " + source(config.f_text, config.f_table_digest);
+    std::string plant = "{\"c\": " + plant_function_json(config.c_text, config.c_table_digest);
+    plant += ", \"f\": " + plant_function_json(config.f_text, config.f_table_digest);
     plant += ", \"D1_s\": " + shortest_decimal(config.input_delay_s);
     plant += ", \"D2_s\": " + shortest_decimal(config.state_delay_s) + "}";
-    field("plant", plant);
+    fields.add("plant", plant);
     std::string law = "{\"period_s\": " + shortest_decimal(config.period_s);
     law += ", \"sensors\": " + std::to_string(gains_settings(generated).sensor_count);
     law += ", \"finite_time_s\": " + shortest_decimal(1.0 + config.input_delay_s + config.state_delay_s);
@@ -129,36 +146,52 @@ std::string report_json(const Generated& generated) {
     law += ", \"namespace\": " + json_string(config.name_space);
     law += ", \"source_correction\": " + std::string(config.source_correction_active() ? "true" : "false");
     law += ", \"output_filter_tau_s\": " + shortest_decimal(config.output_filter_tau_s) + "}";
-    field("law", law);
-    field("saturation", pair_or_null(config.saturation));
-    field("sensor_range", pair_or_null(config.sensor_range));
-    field("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
-    if (generated.outlet) {
-        const OutletDesign& design = *generated.outlet;
-        field("observer_grid", std::to_string(design.observer_grid));
-        field("gain_grid", std::to_string(design.gain.grid()));
-        field("observer_rank", std::to_string(design.observer_rank));
-        field("filter_tolerance", shortest_decimal(generated.config.filter_tolerance));
-        field("filter_seconds", shortest_decimal(design.seconds));
-        const auto window = [](const pide::kernels::FirWindow& w) {
-            return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
-                   ", \"bulk_taps\": " + std::to_string(w.bulk) +
-                   ", \"dropped_tail\": " + shortest_decimal(w.dropped_tail) +
-                   ", \"peak\": " + shortest_decimal(w.peak) + "}";
-        };
-        field("outlet_filter", window(design.y_window));
-        field("input_filter", window(design.u_window));
-        field("outlet_jump_lag", std::to_string(design.outlet_jump_lag));
-    }
-    field("history_sums", json_string(pide::history_sums_name(pide::gains::gains_settings(generated).history_sums)));
-    if (!generated.history.outlet.empty()) {
-        field("history_tolerance", shortest_decimal(generated.config.history_fit_tolerance()));
-        field("history_seconds", shortest_decimal(generated.history.seconds));
-        field("outlet_history", history_fit_json(generated.history.outlet_fit));
-        field("input_history", history_fit_json(generated.history.input_fit));
-    }
-    field("taps_per_step", std::to_string(law_shape(generated).tap_count()), true);
-    return text + "}\n";
+    fields.add("law", law);
+    fields.add("saturation", pair_or_null(config.saturation));
+    fields.add("sensor_range", pair_or_null(config.sensor_range));
+    fields.add("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
+}
+
+std::string fir_window_json(const pide::kernels::FirWindow& w) {
+    return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
+           ", \"bulk_taps\": " + std::to_string(w.bulk) + ", \"dropped_tail\": " + shortest_decimal(w.dropped_tail) +
+           ", \"peak\": " + shortest_decimal(w.peak) + "}";
+}
+
+/// Outlet feedback: the observer's grids and rank, and the two filters.
+void add_outlet_design(JsonFields& fields, const OutletDesign& design, const Config& config) {
+    fields.add("observer_grid", std::to_string(design.observer_grid));
+    fields.add("gain_grid", std::to_string(design.gain.grid()));
+    fields.add("observer_rank", std::to_string(design.observer_rank));
+    fields.add("filter_tolerance", shortest_decimal(config.filter_tolerance));
+    fields.add("filter_seconds", shortest_decimal(design.seconds));
+    fields.add("outlet_filter", fir_window_json(design.y_window));
+    fields.add("input_filter", fir_window_json(design.u_window));
+    fields.add("outlet_jump_lag", std::to_string(design.outlet_jump_lag));
+}
+
+/// The history sums, and with exponential sums each ring's fit.
+void add_history_sums(JsonFields& fields, const Generated& generated) {
+    fields.add("history_sums", json_string(pide::history_sums_name(gains_settings(generated).history_sums)));
+    if (generated.history.outlet.empty()) return;
+    fields.add("history_tolerance", shortest_decimal(generated.config.history_fit_tolerance()));
+    fields.add("history_seconds", shortest_decimal(generated.history.seconds));
+    fields.add("outlet_history", history_fit_json(generated.history.outlet_fit));
+    fields.add("input_history", history_fit_json(generated.history.input_fit));
+}
+
+}  // namespace
+
+std::string report_json(const Generated& generated) {
+    JsonFields fields;
+    add_solve(fields, generated);
+    add_tables(fields, generated);
+    fields.add("feedback", json_string(pide::feedback_name(generated.config.feedback)));
+    add_plant_and_law(fields, generated);
+    if (generated.outlet) add_outlet_design(fields, *generated.outlet, generated.config);
+    add_history_sums(fields, generated);
+    fields.add("taps_per_step", std::to_string(law_shape(generated).tap_count()));
+    return std::move(fields).close();
 }
 
 std::string generation_summary(const Generated& generated) {
