@@ -47,6 +47,11 @@ void refuse_sensor_keys(const KeyReader& feedback) {
                                                 "set feedback = state");
 }
 
+/// A key that only `mode` reads ("feedback = outlet"), set without it; `what` says what it is.
+[[noreturn]] void refuse_outside(const KeyReader& key, const std::string& mode, const std::string& what) {
+    key.fail("applies to " + mode + " only" + what + "; remove it or set " + mode);
+}
+
 /// hold_midpoint = on needs every jump of the held input on a sample.
 void check_hold_midpoint_fits(const KeyReader& key, const Config& config) {
     if (config.hold_midpoint != HoldMidpoint::on || config.hold_midpoint_active()) return;
@@ -82,9 +87,7 @@ void produce_feedback(const KeyReader& key, Config& config) {
 void produce_filter_tolerance(const KeyReader& key, Config& config) {
     if (!key.set()) return;
     if (config.feedback == pide::Feedback::state)
-        key.fail(
-            "applies to feedback = outlet only (the cut of its two filters); remove "
-            "it or set feedback = outlet");
+        refuse_outside(key, "feedback = outlet", " (the cut of its two filters)");
     config.filter_tolerance = key.number();
     if (!(config.filter_tolerance >= 0.0 && config.filter_tolerance < 1.0)) key.fail("must be >= 0 and < 1");
 }
@@ -134,10 +137,7 @@ void produce_history_sums(const KeyReader& key, Config& config) {
 
 void produce_history_tolerance(const KeyReader& key, Config& config) {
     if (!key.set()) return;
-    if (config.history_sums == pide::HistorySums::direct)
-        key.fail(
-            "applies to history_sums = exponential only; remove it or set "
-            "history_sums = exponential");
+    if (config.history_sums == pide::HistorySums::direct) refuse_outside(key, "history_sums = exponential", "");
     config.history_tolerance = key.number();
     if (!(*config.history_tolerance > 0.0 && *config.history_tolerance < 1e-2)) key.fail("must be > 0 and < 0.01");
 }
