@@ -11,8 +11,10 @@
 //
 // So the table's order is the order of the reads: a producer may use what the
 // rows above it produced (saturation is checked at the `scalar` of the header).
-// Adding a key: its row and producer (src/config_keys.cpp, src/*_keys.cpp), its
-// field in Config, its row in docs/reference.md and a test.
+// Adding a key: its row (src/config_keys.cpp), its producer (declared in
+// src/key_producers.hpp, defined in the src/*_keys.cpp of its concern), its field
+// in Config, its row in docs/reference.md and a test of its values; a key that
+// changes the header also enters the canonical form of the digest (emit/src/digest.cpp).
 #pragma once
 
 #include <span>
