@@ -82,21 +82,35 @@ void ConfigEntries::fail(const ConfigEntry& entry, const std::string& what) cons
     throw ConfigError(text::key_message(source_, entry.line, entry.key, entry.value, what));
 }
 
-std::optional<double> parse_number(std::string_view text) {
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+namespace {
+
+/// from_chars of text after an optional leading '+': the value, whether the whole text was read, and the error.
+struct NumberScan {
     double value = 0.0;
-    const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || last != text.data() + text.size() || !std::isfinite(value))
-        return std::nullopt;
-    return value;
+    bool whole = false;
+    std::errc error = std::errc();
+};
+
+NumberScan scan_number(std::string_view text) {
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    NumberScan scan;
+    const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), scan.value);
+    scan.whole = !text.empty() && last == text.data() + text.size();
+    scan.error = error;
+    return scan;
+}
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view text) {
+    const NumberScan scan = scan_number(text);
+    if (!scan.whole || scan.error != std::errc() || !std::isfinite(scan.value)) return std::nullopt;
+    return scan.value;
 }
 
 std::string number_problem(std::string_view text) {
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    double value = 0.0;
-    const auto [last, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (!text.empty() && last == text.data() + text.size() && error == std::errc::result_out_of_range)
-        return text::range_problem(text);
+    if (const NumberScan scan = scan_number(text); scan.whole && scan.error == std::errc::result_out_of_range)
+        return text::range_problem(text.front() == '+' ? text.substr(1) : text);
     return "malformed number";
 }
 
