@@ -2,7 +2,6 @@
 // one the parser knows, and a mistyped one suggests it.
 #include <doctest/doctest.h>
 
-#include <regex>
 #include <set>
 #include <string>
 
@@ -13,12 +12,17 @@ namespace {
 using pide_test::contains;
 using pide_test::run_gains_gen;
 
-/// Every "--name" in the text.
+/// Every "--name" in the text (a name: lower-case letters and '-', starting with a letter).
 std::set<std::string> option_names(const std::string& text) {
     std::set<std::string> names;
-    const std::regex option("--[a-z][a-z-]*");
-    for (auto match = std::sregex_iterator(text.begin(), text.end(), option); match != std::sregex_iterator(); ++match)
-        names.insert(match->str());
+    const auto name_char = [](char ch) { return (ch >= 'a' && ch <= 'z') || ch == '-'; };
+    for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at + 2)) {
+        std::size_t end = at + 2;
+        if (end == text.size() || !(text[end] >= 'a' && text[end] <= 'z')) continue;
+        while (end < text.size() && name_char(text[end])) ++end;
+        names.insert(text.substr(at, end - at));
+        at = end - 2;
+    }
     return names;
 }
 
