@@ -64,13 +64,16 @@ const std::string kMinimal =
     "period = 0.1\n"
     "sensors = 11\n";
 
-/// kMinimal with `key = value` instead of its own line for key, or added.
+/// kMinimal with `key = value` instead of its own line for key, or added; a table key
+/// (c_table) replaces its expression key (c).
 std::string with_key(std::string_view key, const std::string& value) {
+    const std::string name(key);
+    const std::string replaced = name.size() > 6 && name.ends_with("_table") ? name.substr(0, name.size() - 6) : name;
     std::istringstream lines(kMinimal);
     std::string text, line;
     while (std::getline(lines, line))
-        if (line.rfind(std::string(key) + " =", 0) != 0) text += line + "\n";
-    return text + std::string(key) + " = " + value + "\n";
+        if (line.rfind(replaced + " =", 0) != 0) text += line + "\n";
+    return text + name + " = " + value + "\n";
 }
 
 std::string error_of(const std::string& text) {
@@ -135,7 +138,7 @@ TEST_CASE("config keys: docs/reference.md documents every key of the table, and 
 TEST_CASE("config keys: the parser reads every key of the table through its producer") {
     for (const std::string_view key : config_key_names()) {
         CAPTURE(key);
-        // Every producer refuses '@'; the keys above it in the table are valid.
+        // Every producer refuses '@' (a table key: no such file); the keys above it in the table are valid.
         const std::string message = error_of(with_key(key, "@"));
         CHECK_MESSAGE(message.find("key '" + std::string(key) + "': value '@': ") != std::string::npos, message);
         CHECK(message.find("unknown key") == std::string::npos);
