@@ -1,4 +1,4 @@
-// bench_solver - solve time of pide::kernels on the paper's case (ii)
+// bench_solver - solve time of pide::solver on the paper's case (ii)
 // (c = sin(pi x), f = exp(x + y^2), D1 = 2, D2 = 1), general and separable paths,
 // and at N = 1000 with delays off every grid (D1 = sqrt(0.5), D2 = 1.2345678:
 // kinks inside cells, the kink masses and the partial step of the J march).
@@ -22,12 +22,12 @@
 #include <numbers>
 #include <vector>
 
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 
 namespace {
 
-using pide::kernels::Plant;
-using pide::kernels::SolveOptions;
+using pide::solver::Plant;
+using pide::solver::SolveOptions;
 
 Plant paper_case_ii() {
     Plant plant;
@@ -53,7 +53,7 @@ double cpu_seconds() {
 Timing time_one_solve(const Plant& plant, std::size_t grid, const SolveOptions& options, double& checksum) {
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();
-    const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, grid, options);
+    const pide::solver::KernelSolution solution = pide::solver::solve(plant, grid, options);
     Timing timing;
     timing.cpu_s = cpu_seconds() - cpu_start;
     timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -167,7 +167,7 @@ int main() {
             smooth_plant.f = kernel.f;
             const Timing general = best_timing(smooth_plant, 1000, paths[0].options, checksum);
             const Timing low_rank = best_timing(smooth_plant, 1000, paths[1].options, checksum);
-            const pide::kernels::KernelSolution solution = pide::kernels::solve(smooth_plant, 1000, paths[1].options);
+            const pide::solver::KernelSolution solution = pide::solver::solve(smooth_plant, 1000, paths[1].options);
             std::printf("smooth_%s_rank_N1000 = %zu 1\n", kernel.name, solution.rank());
             std::printf("smooth_%s_f_relative_error_N1000 = %.3g 1\n", kernel.name, solution.approximation_error());
             std::printf("solve_smooth_%s_low_rank_N1000_wall = %.6g s\n", kernel.name, low_rank.wall_s);
@@ -179,7 +179,7 @@ int main() {
         }
     }
     std::printf("load_average_1min_end = %.2f 1\n", load_average());
-    const auto factors = pide::kernels::cross_approximation(plant.f, 1000, 1e-12);
+    const auto factors = pide::solver::cross_approximation(plant.f, 1000, 1e-12);
     std::printf("low_rank_rank_N1000 = %zu 1\n", factors ? factors->rank : 0);
     std::printf("checksum = %.6g 1\n", checksum);
     return 0;

@@ -13,5 +13,5 @@ add_library(pide::gains_config ALIAS pide_gains_config)
 target_include_directories(pide_gains_config PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(pide_gains_config PUBLIC cxx_std_20)
-target_link_libraries(pide_gains_config PUBLIC pide::kernels pide::firmware PRIVATE pide::gains_text)
+target_link_libraries(pide_gains_config PUBLIC pide::solver pide::firmware PRIVATE pide::gains_text)
 pide_host_options(pide_gains_config)

@@ -9,6 +9,6 @@ add_library(pide::gains_pipeline ALIAS pide_gains_pipeline)
 target_include_directories(pide_gains_pipeline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(pide_gains_pipeline PUBLIC cxx_std_20)
-target_link_libraries(pide_gains_pipeline PUBLIC pide::gains_config pide::kernels pide::firmware
+target_link_libraries(pide_gains_pipeline PUBLIC pide::gains_config pide::solver pide::firmware
                       PRIVATE pide::gains_text)
 pide_host_options(pide_gains_pipeline)

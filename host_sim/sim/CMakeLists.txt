@@ -22,7 +22,7 @@ add_library(pide_sim
 add_library(pide::sim ALIAS pide_sim)
 target_include_directories(pide_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(pide_sim PUBLIC cxx_std_20)
-target_link_libraries(pide_sim PUBLIC pide::firmware_host pide::kernels pide::gains_pipeline PRIVATE pide::gains_text pide::gains_emit)
+target_link_libraries(pide_sim PUBLIC pide::firmware_host pide::solver pide::gains_pipeline PRIVATE pide::gains_text pide::gains_emit)
 pide_host_options(pide_sim)
 # The dense plant step is a chain of dot products (plant.cpp, eight partial sums):
 # -O3 lets the compiler vectorise them in every build type (no -ffast-math).

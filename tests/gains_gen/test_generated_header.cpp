@@ -11,7 +11,7 @@
 #include "pide/controller.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/digest.hpp"
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 #include "pide/layout.hpp"
 #include "pide/project_version.hpp"
 #include "small_double_gains.hpp"
@@ -64,7 +64,7 @@ void check_against_solver(const char* config_path, std::size_t sensors, bool rec
     const pide::gains::Config config = pide::gains::load_config(config_path);
     CHECK(Gains::config_digest == pide::gains::config_digest(config));
     REQUIRE(config.grid.has_value());
-    const pide::kernels::KernelSolution solution = pide::kernels::solve(config.plant(), *config.grid);
+    const pide::solver::KernelSolution solution = pide::solver::solve(config.plant(), *config.grid);
     const double d1 = config.input_delay_s, d2 = config.state_delay_s, period = config.period_s;
     const std::size_t factor = layout::reconstruction_factor(sensors, period, reconstruction);
     for (std::size_t i = 0; i < Gains::spatial_node_count; ++i)

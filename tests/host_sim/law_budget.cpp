@@ -56,7 +56,7 @@ double gauss4(Kernel&& k, double a, double b) {
     return (b - a) * sum;
 }
 
-ExactWeights exact_weights(const pide::kernels::KernelSolution& kernels, std::size_t grid, double period_s, double d1,
+ExactWeights exact_weights(const pide::solver::KernelSolution& kernels, std::size_t grid, double period_s, double d1,
                            double d2) {
     ExactWeights w;
     const double h = 1.0 / static_cast<double>(grid);

@@ -1,10 +1,10 @@
 // Output feedback from the outlet sensor alone, closed through the host_sim plant
 // (exact transport, held input with jump tracking, plant grid 400): the FIR form of
-// observer + law (pide::kernels::outlet_fir) as a host ControlLaw, and the explicit
-// observer (pide::kernels::OutletObserver) for comparison. Paper cases at T = 0.01,
+// observer + law (pide::solver::outlet_fir) as a host ControlLaw, and the explicit
+// observer (pide::solver::OutletObserver) for comparison. Paper cases at T = 0.01,
 // controller histories preloaded with the known initial data (U over [-D1, 0),
 // y over [-D2, 0), older values 0).
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/initial_state.hpp"
 
@@ -26,8 +26,8 @@ struct Case {
     double d1, d2;
 };
 
-pide::kernels::Plant kernel_plant(const Case& c) {
-    pide::kernels::Plant plant;
+pide::solver::Plant kernel_plant(const Case& c) {
+    pide::solver::Plant plant;
     plant.c = [](double x) { return std::sin(std::numbers::pi * x); };
     plant.f = [](double x, double y) { return std::exp(x + y * y); };
     plant.input_delay_s = c.d1;
@@ -36,7 +36,7 @@ pide::kernels::Plant kernel_plant(const Case& c) {
 }
 
 pide::sim::LoopSpec loop_spec(const Case& c, double t_end_s) {
-    const pide::kernels::Plant k = kernel_plant(c);
+    const pide::solver::Plant k = kernel_plant(c);
     pide::sim::LoopSpec spec;
     spec.plant = {k.c, k.f, c.d1, c.d2};
     spec.plant_grid = kPlantGrid;
@@ -53,7 +53,7 @@ pide::sim::LoopSpec loop_spec(const Case& c, double t_end_s) {
 /// the filter's coordinates of the sample (jump-corrected z by default).
 class FirLaw {
 public:
-    FirLaw(pide::kernels::OutletFir fir, const pide::sim::InitialState& initial, const Case& c)
+    FirLaw(pide::solver::OutletFir fir, const pide::sim::InitialState& initial, const Case& c)
         : fir_(std::move(fir)), outlet_(fir_.k_y.size(), 0.0), input_(fir_.k_u.size(), 0.0) {
         const auto d1 = static_cast<std::size_t>(std::lround(c.d1 / kPeriod));
         const auto d2 = static_cast<std::size_t>(std::lround(c.d2 / kPeriod));
@@ -75,7 +75,7 @@ public:
     }
 
 private:
-    pide::kernels::OutletFir fir_;
+    pide::solver::OutletFir fir_;
     std::vector<double> outlet_;  ///< z_{k-l} after the push of z_k (before it: z_{k-1-l})
     std::vector<double> input_;   ///< [l] = U_{k-l}, l >= 1, during step k (slot 0 unused)
 };
@@ -104,17 +104,17 @@ LoopFigures figures(const pide::sim::RunResult& result, const Case& c, double t_
 }
 
 struct Design {
-    pide::kernels::KernelSolution solution;
-    pide::kernels::ObserverGain gain;
+    pide::solver::KernelSolution solution;
+    pide::solver::ObserverGain gain;
 };
 
 Design design(const Case& c) {
-    const pide::kernels::Plant plant = kernel_plant(c);
-    return {pide::kernels::solve_auto(plant).solution,
-            pide::kernels::solve_observer_gain(plant, 4 * static_cast<std::size_t>(std::lround(1.0 / kPeriod)))};
+    const pide::solver::Plant plant = kernel_plant(c);
+    return {pide::solver::solve_auto(plant).solution,
+            pide::solver::solve_observer_gain(plant, 4 * static_cast<std::size_t>(std::lround(1.0 / kPeriod)))};
 }
 
-LoopFigures run_fir(const Case& c, const pide::kernels::OutletFir& fir, double t_end_s) {
+LoopFigures run_fir(const Case& c, const pide::solver::OutletFir& fir, double t_end_s) {
     const pide::sim::LoopSpec spec = loop_spec(c, t_end_s);
     auto law = std::make_shared<FirLaw>(fir, spec.initial, c);
     const pide::sim::RunResult result =
@@ -122,13 +122,13 @@ LoopFigures run_fir(const Case& c, const pide::kernels::OutletFir& fir, double t
     return figures(result, c, t_end_s);
 }
 
-LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, pide::kernels::OutletLawSampling law,
+LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, pide::solver::OutletLawSampling law,
                          double t_end_s) {
     const pide::sim::LoopSpec spec = loop_spec(c, t_end_s);
-    pide::kernels::ObserverOptions options;
+    pide::solver::ObserverOptions options;
     options.law = law;
-    options.outlet = pide::kernels::OutletCoordinates::raw;  // the plant's y; the same observer as the FIR's
-    auto observer = std::make_shared<pide::kernels::OutletObserver>(d.solution, d.gain, kPeriod, rule, options);
+    options.outlet = pide::solver::OutletCoordinates::raw;  // the plant's y; the same observer as the FIR's
+    auto observer = std::make_shared<pide::solver::OutletObserver>(d.solution, d.gain, kPeriod, rule, options);
     const pide::sim::InitialState initial = spec.initial;
     observer->preload(
         [&](std::size_t lag) {
@@ -160,7 +160,7 @@ LoopFigures run_explicit(const Case& c, const Design& d, pide::Quadrature rule, 
 
 /// The FIR cut extra_s past the bulk of each response, 1 + D2 (z) and 2 + D1 + T (U, with the
 /// held input's jumps), for the comparison with shorter windows.
-pide::kernels::OutletFir truncated(pide::kernels::OutletFir fir, const Case& c, double extra_s) {
+pide::solver::OutletFir truncated(pide::solver::OutletFir fir, const Case& c, double extra_s) {
     const auto y_length = static_cast<std::size_t>(std::lround((1.0 + c.d2 + extra_s) / kPeriod)) + 1;
     const auto u_length = static_cast<std::size_t>(std::lround((2.0 + c.d1 + extra_s) / kPeriod)) + 2;
     if (fir.k_y.size() > y_length) fir.k_y.resize(y_length);
@@ -172,15 +172,15 @@ pide::kernels::OutletFir truncated(pide::kernels::OutletFir fir, const Case& c, 
 
 TEST_CASE("outlet feedback: FIR law in the host_sim loop, paper cases at T = 0.01 (plant grid 400)") {
     constexpr double kEnd = 30.0;
-    using pide::kernels::OutletLawSampling;
+    using pide::solver::OutletLawSampling;
     for (const Case c : {Case{1.0, 2.0}, Case{2.0, 1.0}}) {
         const Design d = design(c);
         for (pide::Quadrature rule : {pide::Quadrature::trapezoid, pide::Quadrature::simpson_alt})
             for (OutletLawSampling law : {OutletLawSampling::hold, OutletLawSampling::firmware}) {
-                pide::kernels::FirOptions options;
+                pide::solver::FirOptions options;
                 options.observer.law = law;
-                const pide::kernels::OutletFir fir =
-                    pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, rule, options);
+                const pide::solver::OutletFir fir =
+                    pide::solver::outlet_fir(d.solution, d.gain, kPeriod, rule, options);
                 const LoopFigures f = run_fir(c, fir, kEnd);
                 const LoopFigures e = run_explicit(c, d, rule, law, kEnd);
                 MESSAGE("D1 = " << c.d1 << ", D2 = " << c.d2 << ", rule " << static_cast<int>(rule) << ", "
@@ -207,10 +207,10 @@ TEST_CASE("outlet feedback: FIR windows cut at their bulk (1 + D2 and 2 + D1 + T
     constexpr double kEnd = 30.0;
     for (const Case c : {Case{1.0, 2.0}, Case{2.0, 1.0}}) {
         const Design d = design(c);
-        pide::kernels::FirOptions uncut;
+        pide::solver::FirOptions uncut;
         uncut.tail_tolerance = 0.0;
-        const pide::kernels::OutletFir full =
-            pide::kernels::outlet_fir(d.solution, d.gain, kPeriod, pide::Quadrature::trapezoid, uncut);
+        const pide::solver::OutletFir full =
+            pide::solver::outlet_fir(d.solution, d.gain, kPeriod, pide::Quadrature::trapezoid, uncut);
         for (double extra : {0.0, 0.25, 1.0}) {
             const LoopFigures f = run_fir(c, truncated(full, c, extra), kEnd);
             MESSAGE("D1 = " << c.d1 << ", D2 = " << c.d2 << ", windows bulk + " << extra << ": at 1 + t_F + 0.05 "

@@ -5,7 +5,7 @@
 // left at t = 1.1 is the discretisation alone, second order in the grid. The control
 // does not enter the error, so the open loop (U = 0) checks it; the gain is the
 // solver's P on the same grid.
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 #include "pide/sim/closed_loop.hpp"
 #include "pide/sim/initial_state.hpp"
 
@@ -19,8 +19,8 @@
 
 namespace {
 
-pide::kernels::Plant kernel_plant(double d1, double d2) {
-    pide::kernels::Plant plant;
+pide::solver::Plant kernel_plant(double d1, double d2) {
+    pide::solver::Plant plant;
     plant.c = [](double x) { return std::sin(std::numbers::pi * x); };
     plant.f = [](double x, double y) { return std::exp(x + y * y); };
     plant.input_delay_s = d1;
@@ -30,8 +30,8 @@ pide::kernels::Plant kernel_plant(double d1, double d2) {
 
 /// The open loop at T = 1/N on plant grid N with the reference observer; its e_norm trace.
 pide::sim::RunResult open_loop_with_observer(std::size_t grid, double d1, double d2, double t_end_s) {
-    const pide::kernels::Plant k = kernel_plant(d1, d2);
-    auto gain = std::make_shared<const pide::kernels::ObserverGain>(pide::kernels::solve_observer_gain(k, grid));
+    const pide::solver::Plant k = kernel_plant(d1, d2);
+    auto gain = std::make_shared<const pide::solver::ObserverGain>(pide::solver::solve_observer_gain(k, grid));
     pide::sim::LoopSpec spec;
     spec.plant = {k.c, k.f, d1, d2};
     spec.plant_grid = grid;

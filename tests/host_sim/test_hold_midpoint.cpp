@@ -48,7 +48,7 @@ pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const V
     const pide::gains::HoldMidpointParts all{};
     if (v.midpoint && (v.parts.shift != all.shift || v.parts.source != all.source)) {
         const pide::LawShape shape = pide::gains::law_shape(generated);
-        const pide::kernels::KernelSolution& solution = generated.solve.solution;
+        const pide::solver::KernelSolution& solution = generated.solve.solution;
         const auto j1_at = [&](double y) { return solution.j1(y); };
         const auto g1_at = [&](double y) { return solution.g1(y); };
         const std::vector<double> kernel =

@@ -76,7 +76,7 @@ TEST_CASE("outlet config: the feedback kind, one sensor (the outlet), no reconst
     CHECK(outlet.sensor_count == 1);
     CHECK(outlet.reconstruction_factor() == 1);
     CHECK_FALSE(outlet.source_correction_active());
-    CHECK(outlet.filter_tolerance == pide::kernels::FirOptions{}.tail_tolerance);
+    CHECK(outlet.filter_tolerance == pide::solver::FirOptions{}.tail_tolerance);
     CHECK(parse_config(kOutlet + "filter_tolerance = 0\n", "outlet.conf").filter_tolerance == 0.0);
     CHECK(parse_config(kOutlet + "filter_tolerance = 2.5e-7\n", "outlet.conf").filter_tolerance == 2.5e-7);
 

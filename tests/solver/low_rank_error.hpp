@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "pide/kernels/low_rank.hpp"
+#include "pide/solver/low_rank.hpp"
 
 namespace solver_test {
 
@@ -18,8 +18,8 @@ struct LowRankError {
     double relative() const { return max_f > 0.0 ? max_error / max_f : max_error; }
 };
 
-inline LowRankError low_rank_error(const std::function<double(double, double)>& f,
-                                   const pide::kernels::LowRank& factors, std::size_t grid) {
+inline LowRankError low_rank_error(const std::function<double(double, double)>& f, const pide::solver::LowRank& factors,
+                                   std::size_t grid) {
     LowRankError result;
     for (std::size_t i = 0; i <= grid; ++i)
         for (std::size_t j = 0; j <= grid; ++j) {

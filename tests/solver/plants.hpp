@@ -7,12 +7,12 @@
 #include <numbers>
 #include <vector>
 
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 
 namespace solver_test {
 
-inline pide::kernels::Plant paper_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant;
+inline pide::solver::Plant paper_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant;
     plant.c = [](double x) { return std::sin(std::numbers::pi * x); };
     plant.f = [](double x, double y) { return std::exp(x + y * y); };
     plant.input_delay_s = input_delay_s;
@@ -21,8 +21,8 @@ inline pide::kernels::Plant paper_plant(double input_delay_s, double state_delay
 }
 
 /// A smooth plant whose f is not separable (rank well above 8 at 1e-12).
-inline pide::kernels::Plant wavy_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant;
+inline pide::solver::Plant wavy_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant;
     plant.c = [](double x) { return 1.5 * x * (1.0 - x) * (1.0 + x); };
     plant.f = [](double x, double y) { return 0.8 / (1.0 + 2.0 * (x - y) * (x - y)) + 0.3 * std::sin(3.0 * x * y); };
     plant.input_delay_s = input_delay_s;
@@ -34,8 +34,8 @@ inline pide::kernels::Plant wavy_plant(double input_delay_s, double state_delay_
 /// f(0,y) = 0 make the boundary data of K and J compatible to first order at
 /// the corners and at the branch switch of G(s,1) at s = D2/D1 (otherwise kinks
 /// travel along characteristics and limit pointwise convergence).
-inline pide::kernels::Plant smooth_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant;
+inline pide::solver::Plant smooth_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant;
     plant.c = [](double x) {
         const double s = std::sin(std::numbers::pi * x);
         return 2.0 * s * s;
@@ -53,7 +53,7 @@ struct TableSamples {
     std::vector<double> j1, j0, g1;
 };
 
-inline TableSamples table_samples(const pide::kernels::KernelSolution& solution, std::size_t intervals) {
+inline TableSamples table_samples(const pide::solver::KernelSolution& solution, std::size_t intervals) {
     TableSamples samples;
     for (std::size_t k = 0; k <= intervals; ++k) {
         const double at = static_cast<double>(k) / static_cast<double>(intervals);

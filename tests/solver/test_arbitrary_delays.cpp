@@ -27,7 +27,7 @@ struct Tables {
     std::vector<double> j1, j0, g1;
 };
 
-Tables sample(const pide::kernels::KernelSolution& solution) {
+Tables sample(const pide::solver::KernelSolution& solution) {
     Tables tables;
     for (std::size_t k = 0; k <= kSamples; ++k) {
         const double at = static_cast<double>(k) / static_cast<double>(kSamples);
@@ -58,17 +58,16 @@ double max_difference(const Tables& a, const Tables& b) {
     return largest;
 }
 
-void check_order(const pide::kernels::Plant& plant, std::size_t finest, bool low_rank) {
-    pide::kernels::SolveOptions options;
+void check_order(const pide::solver::Plant& plant, std::size_t finest, bool low_rank) {
+    pide::solver::SolveOptions options;
     options.allow_low_rank = low_rank;
-    const pide::kernels::KernelSolution fine = pide::kernels::solve(plant, finest, options);
-    const Tables reference = extrapolated(sample(fine), sample(pide::kernels::solve(plant, finest / 2, options)));
+    const pide::solver::KernelSolution fine = pide::solver::solve(plant, finest, options);
+    const Tables reference = extrapolated(sample(fine), sample(pide::solver::solve(plant, finest / 2, options)));
     CAPTURE(plant.input_delay_s);
     CAPTURE(plant.state_delay_s);
     std::vector<double> errors;
     for (std::size_t grid = 40; grid <= 320; grid *= 2)
-        errors.push_back(max_difference(sample(pide::kernels::solve(plant, grid, options)), reference) /
-                         fine.max_abs());
+        errors.push_back(max_difference(sample(pide::solver::solve(plant, grid, options)), reference) / fine.max_abs());
     for (std::size_t k = 1; k < errors.size(); ++k) {
         const double order = std::log2(errors[k - 1] / errors[k]);
         std::printf("D1 = %.7g, D2 = %.7g: N = %u, error %.3g, order %.3f\n", plant.input_delay_s, plant.state_delay_s,
@@ -79,16 +78,16 @@ void check_order(const pide::kernels::Plant& plant, std::size_t finest, bool low
     }
 }
 
-double table_error(const pide::kernels::KernelSolution& a, const pide::kernels::KernelSolution& reference) {
+double table_error(const pide::solver::KernelSolution& a, const pide::solver::KernelSolution& reference) {
     return max_difference(sample(a), sample(reference)) / reference.max_abs();
 }
 
-void check_auto(const pide::kernels::Plant& plant) {
+void check_auto(const pide::solver::Plant& plant) {
     CAPTURE(plant.input_delay_s);
     CAPTURE(plant.state_delay_s);
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(plant);
     CHECK(result.reached_tolerance);
-    const double error = table_error(result.solution, pide::kernels::solve(plant, 4 * result.grid));
+    const double error = table_error(result.solution, pide::solver::solve(plant, 4 * result.grid));
     std::printf("auto D1 = %.7g, D2 = %.7g: N = %zu, estimate %.3g, error vs 4N %.3g, observed order %.3f\n",
                 plant.input_delay_s, plant.state_delay_s, result.grid, result.error_estimate, error,
                 result.observed_order);
@@ -120,13 +119,13 @@ TEST_CASE("solver: a table piece about one cell wide is refined past, or its est
     // J(1,.) has kinks at 1 - D1 and D2 - D1, 0.00293 apart: at N = 320 the
     // piece between them has one node, on a kink, and a chord through its ends
     // misses the piece's curvature (error 1.5e-5 while N = 160 and 320 agree).
-    const pide::kernels::Plant plant = solver_test::paper_plant(0.15537, 0.99707);
+    const pide::solver::Plant plant = solver_test::paper_plant(0.15537, 0.99707);
     check_auto(plant);
-    CHECK(pide::kernels::solve_auto(plant).grid > 320);
-    pide::kernels::AutoOptions fixed;
+    CHECK(pide::solver::solve_auto(plant).grid > 320);
+    pide::solver::AutoOptions fixed;
     fixed.grid = 320;
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant, fixed);
-    const double error = table_error(result.solution, pide::kernels::solve(plant, 1280));
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(plant, fixed);
+    const double error = table_error(result.solution, pide::solver::solve(plant, 1280));
     CAPTURE(error);
     CAPTURE(result.error_estimate);
     CHECK(result.error_estimate >= error);
@@ -136,11 +135,11 @@ TEST_CASE("solver: a state delay shorter than one cell (N D2 < 1)") {
     // J(s,1) = Gam(s - D2/D1)/D2 then reads Gam between the last finished level
     // and the level in progress, which enters the interpolation implicitly.
     for (double input_delay_s : {1.0, std::sqrt(0.5)}) {
-        const pide::kernels::Plant plant = solver_test::paper_plant(input_delay_s, 1e-3);
+        const pide::solver::Plant plant = solver_test::paper_plant(input_delay_s, 1e-3);
         CAPTURE(input_delay_s);
-        const pide::kernels::KernelSolution reference = pide::kernels::solve(plant, 3200);  // N D2 = 3.2
-        const pide::kernels::KernelSolution coarse = pide::kernels::solve(plant, 100);
-        const pide::kernels::KernelSolution fine = pide::kernels::solve(plant, 400);  // N D2 = 0.4
+        const pide::solver::KernelSolution reference = pide::solver::solve(plant, 3200);  // N D2 = 3.2
+        const pide::solver::KernelSolution coarse = pide::solver::solve(plant, 100);
+        const pide::solver::KernelSolution fine = pide::solver::solve(plant, 400);  // N D2 = 0.4
         REQUIRE(fine.all_finite());
         const double coarse_error = table_error(coarse, reference);
         const double fine_error = table_error(fine, reference);

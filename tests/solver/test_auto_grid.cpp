@@ -14,7 +14,7 @@
 
 namespace {
 
-double table_error(const pide::kernels::KernelSolution& a, const pide::kernels::KernelSolution& b) {
+double table_error(const pide::solver::KernelSolution& a, const pide::solver::KernelSolution& b) {
     constexpr std::size_t kSamples = 200;
     double largest = 0.0;
     for (std::size_t k = 0; k <= kSamples; ++k) {
@@ -26,13 +26,13 @@ double table_error(const pide::kernels::KernelSolution& a, const pide::kernels::
 }
 
 void check_auto(double input_delay_s, double state_delay_s, std::size_t base) {
-    const pide::kernels::Plant plant = solver_test::paper_plant(input_delay_s, state_delay_s);
+    const pide::solver::Plant plant = solver_test::paper_plant(input_delay_s, state_delay_s);
     CAPTURE(input_delay_s);
     CAPTURE(state_delay_s);
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(plant);
     CHECK(result.reached_tolerance);
     CHECK(result.grid % base == 0);
-    const pide::kernels::KernelSolution reference = pide::kernels::solve(plant, 4 * result.grid);
+    const pide::solver::KernelSolution reference = pide::solver::solve(plant, 4 * result.grid);
     const double error = table_error(result.solution, reference) / result.max_abs;
     std::printf("auto %.2f/%.2f: N = %zu, estimate %.3g, error %.3g, %.3f s\n", input_delay_s, state_delay_s,
                 result.grid, result.error_estimate, error, result.seconds);
@@ -40,9 +40,9 @@ void check_auto(double input_delay_s, double state_delay_s, std::size_t base) {
     CHECK(error <= 3.0 * result.error_estimate);
 
     std::vector<double> changes;
-    pide::kernels::KernelSolution previous = pide::kernels::solve(plant, base);
+    pide::solver::KernelSolution previous = pide::solver::solve(plant, base);
     for (std::size_t grid = 2 * base; grid <= 8 * base; grid *= 2) {
-        pide::kernels::KernelSolution next = pide::kernels::solve(plant, grid);
+        pide::solver::KernelSolution next = pide::solver::solve(plant, grid);
         changes.push_back(table_error(next, previous));
         previous = std::move(next);
     }

@@ -13,13 +13,13 @@
 
 namespace {
 
-void check_order(const pide::kernels::Plant& plant, bool low_rank) {
+void check_order(const pide::solver::Plant& plant, bool low_rank) {
     constexpr std::size_t kGrids[] = {40, 80, 160, 320};
-    pide::kernels::SolveOptions options;
+    pide::solver::SolveOptions options;
     options.allow_low_rank = low_rank;
     std::vector<solver_test::TableSamples> samples;
     for (std::size_t grid : kGrids)
-        samples.push_back(solver_test::table_samples(pide::kernels::solve(plant, grid, options), 40));
+        samples.push_back(solver_test::table_samples(pide::solver::solve(plant, grid, options), 40));
     std::vector<double> changes;
     for (std::size_t k = 1; k < samples.size(); ++k)
         changes.push_back(solver_test::max_difference(samples[k], samples[k - 1]));

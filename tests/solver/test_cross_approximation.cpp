@@ -1,4 +1,4 @@
-// The cross approximation of f (pide::kernels::cross_approximation): the rank
+// The cross approximation of f (pide::solver::cross_approximation): the rank
 // it chooses for kernels of known numerical rank above the old cap of 8, its
 // error against f evaluated independently on every node, and the solver's use
 // of it (tables against the general path, the error in the estimate). Also the
@@ -46,7 +46,7 @@ std::size_t full_pivot_rank(const Kernel& f, std::size_t grid, double tolerance)
     }
 }
 
-double table_difference(const pide::kernels::KernelSolution& a, const pide::kernels::KernelSolution& b) {
+double table_difference(const pide::solver::KernelSolution& a, const pide::solver::KernelSolution& b) {
     double difference = 0.0;
     for (std::size_t k = 0; k <= 400; ++k) {
         const double at = static_cast<double>(k) / 400.0;
@@ -56,8 +56,8 @@ double table_difference(const pide::kernels::KernelSolution& a, const pide::kern
     return difference / a.max_abs();
 }
 
-pide::kernels::Plant plant_with(const Kernel& f) {
-    pide::kernels::Plant plant = solver_test::paper_plant(2.0, 1.0);
+pide::solver::Plant plant_with(const Kernel& f) {
+    pide::solver::Plant plant = solver_test::paper_plant(2.0, 1.0);
     plant.f = f;
     return plant;
 }
@@ -81,7 +81,7 @@ TEST_CASE("solver: cross approximation finds the numerical rank above 8 of smoot
             const Kernel& f = kernels[k];
             CAPTURE(grid);
             CAPTURE(reference[k]);
-            const auto factors = pide::kernels::cross_approximation(f, grid, 1e-12);
+            const auto factors = pide::solver::cross_approximation(f, grid, 1e-12);
             REQUIRE(factors.has_value());
             CAPTURE(factors->rank);
             CHECK(factors->rank + 1 >= reference[k]);
@@ -99,33 +99,33 @@ TEST_CASE("solver: cross approximation finds the numerical rank above 8 of smoot
 
 TEST_CASE("solver: cross approximation of a separable kernel is exact in rank, refuses a non-finite or too high rank") {
     const Kernel rank_one = [](double x, double y) { return std::exp(x + y * y); };
-    const auto one = pide::kernels::cross_approximation(rank_one, 500, 1e-12);
+    const auto one = pide::solver::cross_approximation(rank_one, 500, 1e-12);
     REQUIRE(one.has_value());
     CHECK(one->rank == 1);
     CHECK(solver_test::low_rank_error(rank_one, *one, 500).relative() <= 1e-15);
-    const auto zero = pide::kernels::cross_approximation([](double, double) { return 0.0; }, 64, 1e-12);
+    const auto zero = pide::solver::cross_approximation([](double, double) { return 0.0; }, 64, 1e-12);
     REQUIRE(zero.has_value());
     CHECK(zero->rank == 0);
-    CHECK_FALSE(pide::kernels::cross_approximation([](double x, double y) { return 1.0 / (x - y); }, 64, 1e-12));
+    CHECK_FALSE(pide::solver::cross_approximation([](double x, double y) { return 1.0 / (x - y); }, 64, 1e-12));
     const Kernel peaked = [](double x, double y) { return 1.0 / (1.0 + 400.0 * (x - y) * (x - y)); };
-    CHECK_FALSE(pide::kernels::cross_approximation(peaked, 400, 1e-12, 16).has_value());
+    CHECK_FALSE(pide::solver::cross_approximation(peaked, 400, 1e-12, 16).has_value());
 }
 
 TEST_CASE("solver: the low-rank path above rank 8 gives the general path's tables, its error in the estimate") {
     const Kernel gaussian = [](double x, double y) { return std::exp(-4.0 * (y - x) * (y - x)); };
-    const pide::kernels::Plant plant = plant_with(gaussian);
-    pide::kernels::SolveOptions dense;
+    const pide::solver::Plant plant = plant_with(gaussian);
+    pide::solver::SolveOptions dense;
     dense.allow_low_rank = false;
-    const auto general = pide::kernels::solve(plant, 160, dense);
-    const auto separable = pide::kernels::solve(plant, 160);
+    const auto general = pide::solver::solve(plant, 160, dense);
+    const auto separable = pide::solver::solve(plant, 160);
     CHECK(general.rank() == 0);
     CHECK(separable.rank() > 8);
     CHECK(table_difference(general, separable) <= 1e-11);
 
     // A loose tolerance: the tables move by about the relative error of f, which the estimate carries.
-    pide::kernels::SolveOptions loose;
+    pide::solver::SolveOptions loose;
     loose.low_rank_tolerance = 1e-6;
-    const auto truncated = pide::kernels::solve(plant, 160, loose);
+    const auto truncated = pide::solver::solve(plant, 160, loose);
     CHECK(truncated.rank() >= 3);
     CHECK(truncated.rank() < separable.rank());
     const double f_error = truncated.approximation_error();
@@ -135,23 +135,23 @@ TEST_CASE("solver: the low-rank path above rank 8 gives the general path's table
     CHECK(f_error > 1e-9);
     CHECK(f_error <= 1e-6);
     CHECK(moved <= f_error);
-    pide::kernels::AutoOptions options;
+    pide::solver::AutoOptions options;
     options.grid = 160;
     options.solve = loose;
-    const pide::kernels::AutoSolve automatic = pide::kernels::solve_auto(plant, options);
+    const pide::solver::AutoSolve automatic = pide::solver::solve_auto(plant, options);
     CHECK(automatic.error_estimate >= f_error);
 }
 
 TEST_CASE("solver: a solve without surfaces has the same tables and refuses the surfaces") {
     for (const bool low_rank : {true, false}) {
         CAPTURE(low_rank);
-        pide::kernels::SolveOptions full;
+        pide::solver::SolveOptions full;
         full.allow_low_rank = low_rank;
-        pide::kernels::SolveOptions tables_only = full;
+        pide::solver::SolveOptions tables_only = full;
         tables_only.surfaces = false;
-        const pide::kernels::Plant plant = solver_test::paper_plant(2.0, 1.0);
-        const auto with = pide::kernels::solve(plant, 80, full);
-        const auto without = pide::kernels::solve(plant, 80, tables_only);
+        const pide::solver::Plant plant = solver_test::paper_plant(2.0, 1.0);
+        const auto with = pide::solver::solve(plant, 80, full);
+        const auto without = pide::solver::solve(plant, 80, tables_only);
         CHECK(with.has_surfaces());
         CHECK_FALSE(without.has_surfaces());
         CHECK(table_difference(with, without) == 0.0);

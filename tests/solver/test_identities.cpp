@@ -23,7 +23,7 @@ TEST_CASE("solver: J(0,1) = K(0,1) = F(0,1)/D2, G(0,0) = Gam(0) = F(0,0), J1(0) 
         for (bool wavy : {false, true}) {
             const auto plant = wavy ? solver_test::wavy_plant(delays.input_delay_s, delays.state_delay_s)
                                     : solver_test::paper_plant(delays.input_delay_s, delays.state_delay_s);
-            const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, 50);
+            const pide::solver::KernelSolution solution = pide::solver::solve(plant, 50);
             CAPTURE(delays.input_delay_s);
             CAPTURE(delays.state_delay_s);
             CAPTURE(wavy);
@@ -51,13 +51,13 @@ TEST_CASE("solver: J(0,1) = K(0,1) = F(0,1)/D2, G(0,0) = Gam(0) = F(0,0), J1(0) 
 }
 
 TEST_CASE("solver: solve rejects invalid arguments") {
-    CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(0.0, 1.0), 40), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(1.0, -1.0), 40), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(1.0, NAN), 40), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::solve(solver_test::paper_plant(1.0, 1.0), 3), std::invalid_argument);
-    pide::kernels::Plant no_f = solver_test::paper_plant(1.0, 1.0);
+    CHECK_THROWS_AS(pide::solver::solve(solver_test::paper_plant(0.0, 1.0), 40), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::solve(solver_test::paper_plant(1.0, -1.0), 40), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::solve(solver_test::paper_plant(1.0, NAN), 40), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::solve(solver_test::paper_plant(1.0, 1.0), 3), std::invalid_argument);
+    pide::solver::Plant no_f = solver_test::paper_plant(1.0, 1.0);
     no_f.f = nullptr;
-    CHECK_THROWS_AS(pide::kernels::solve(no_f, 40), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::solve(no_f, 40), std::invalid_argument);
 }
 
 TEST_CASE("solver: K(0,0) = Kn(0,0) = -\\int_0^1 f(t,t) dt (the diagonal characteristic from K(1,1) = 0)") {
@@ -81,8 +81,8 @@ TEST_CASE("solver: K(0,0) = Kn(0,0) = -\\int_0^1 f(t,t) dt (the diagonal charact
         const double h = 1.0 / static_cast<double>(grid);
         const double expected = -integral - h * h / 12.0 * (slope_end - slope_start);
 
-        const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, grid);
-        const std::vector<double> nominal = pide::kernels::nominal_gain(plant, grid);
+        const pide::solver::KernelSolution solution = pide::solver::solve(plant, grid);
+        const std::vector<double> nominal = pide::solver::nominal_gain(plant, grid);
         CAPTURE(wavy);
         CHECK(std::abs(solution.k_node(0, 0) - expected) <= 1e-7 * std::abs(integral));
         CHECK(std::abs(nominal.front() - expected) <= 1e-7 * std::abs(integral));
@@ -91,7 +91,7 @@ TEST_CASE("solver: K(0,0) = Kn(0,0) = -\\int_0^1 f(t,t) dt (the diagonal charact
 }
 
 TEST_CASE("solver: nominal gain of the paper's plant spans docs/numerics.md's range (-6.02 .. -2.74)") {
-    const std::vector<double> nominal = pide::kernels::nominal_gain(solver_test::paper_plant(1.0, 2.0), 200);
+    const std::vector<double> nominal = pide::solver::nominal_gain(solver_test::paper_plant(1.0, 2.0), 200);
     REQUIRE(nominal.size() == 201);
     const auto [lowest, highest] = std::minmax_element(nominal.begin(), nominal.end());
     CHECK(std::abs(*lowest - (-6.02)) <= 5e-3);

@@ -126,8 +126,8 @@ std::vector<double> nominal_reference(const std::function<double(double)>& c, st
     return gain;
 }
 
-pide::kernels::Plant no_f_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant;
+pide::solver::Plant no_f_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant;
     // c'(0) = c'(1) = 0: the kernels are C^1 (no kinks that interpolation would smear).
     plant.c = [](double x) {
         const double s = std::sin(std::numbers::pi * x);
@@ -150,9 +150,9 @@ TEST_CASE("solver: f = 0: tables equal the hand-derived delay equations, delays 
     for (const Delays& delays : cases) {
         const auto plant = no_f_plant(delays.input_delay_s, delays.state_delay_s);
         const FineReference reference(plant.c, delays.input_delay_s, delays.state_delay_s);
-        pide::kernels::AutoOptions options;
+        pide::solver::AutoOptions options;
         options.grid = 160;
-        const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant, options);
+        const pide::solver::AutoSolve result = pide::solver::solve_auto(plant, options);
         CAPTURE(delays.input_delay_s);
         CAPTURE(delays.state_delay_s);
         const double scale = result.max_abs;
@@ -175,7 +175,7 @@ TEST_CASE("solver: f = 0: tables equal the hand-derived delay equations, delays 
 
 TEST_CASE("solver: f = 0: the nominal gain Kn(0,y) equals the hand-derived Volterra equation") {
     const auto plant = no_f_plant(1.0, 1.0);
-    const std::vector<double> gain = pide::kernels::nominal_gain(plant, 200);
+    const std::vector<double> gain = pide::solver::nominal_gain(plant, 200);
     const std::vector<double> reference = nominal_reference(plant.c, 200);
     REQUIRE(gain.size() == 201);
     double worst = 0.0, scale = 0.0;

@@ -27,7 +27,7 @@ namespace {
 
 class PicardSolver {
 public:
-    PicardSolver(const pide::kernels::Plant& plant, std::size_t n)
+    PicardSolver(const pide::solver::Plant& plant, std::size_t n)
         : plant_(plant), n_(n), h_(1.0 / static_cast<double>(n)) {
         const std::size_t nodes = n + 1;
         k_.assign(nodes * nodes, 0.0);
@@ -162,7 +162,7 @@ private:
         return (1.0 - w) * k_[i] + w * k_[i + 1];
     }
 
-    const pide::kernels::Plant& plant_;
+    const pide::solver::Plant& plant_;
     std::size_t n_;
     double h_;
     std::size_t iterations_ = 0;
@@ -170,8 +170,8 @@ private:
 };
 
 /// A smooth, non-separable plant (C^1 kernels, see solver_test::smooth_plant).
-pide::kernels::Plant smooth_dense_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant = solver_test::smooth_plant(input_delay_s, state_delay_s);
+pide::solver::Plant smooth_dense_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant = solver_test::smooth_plant(input_delay_s, state_delay_s);
     plant.f = [](double x, double y) { return 1.5 * x * (1.0 - y) / (1.0 + 2.0 * (x - y) * (x - y)); };
     return plant;
 }
@@ -187,9 +187,9 @@ TEST_CASE("solver: f != 0, delays never seen: tables equal an independent succes
         const auto plant = smooth_dense_plant(delays.input_delay_s, delays.state_delay_s);
         CAPTURE(delays.input_delay_s);
         CAPTURE(delays.state_delay_s);
-        pide::kernels::SolveOptions dense;
+        pide::solver::SolveOptions dense;
         dense.allow_low_rank = false;
-        const pide::kernels::KernelSolution solution = pide::kernels::solve(plant, 320, dense);
+        const pide::solver::KernelSolution solution = pide::solver::solve(plant, 320, dense);
         REQUIRE(solution.rank() == 0);
         const double scale = solution.max_abs();
         REQUIRE(scale > 0.5);

@@ -10,8 +10,8 @@
 
 namespace {
 
-pide::kernels::Plant rank_three_plant(double input_delay_s, double state_delay_s) {
-    pide::kernels::Plant plant = solver_test::wavy_plant(input_delay_s, state_delay_s);
+pide::solver::Plant rank_three_plant(double input_delay_s, double state_delay_s) {
+    pide::solver::Plant plant = solver_test::wavy_plant(input_delay_s, state_delay_s);
     plant.f = [](double x, double y) { return 1.0 + 0.5 * x * y - 0.7 * x * x * std::cos(2.0 * y); };
     return plant;
 }
@@ -30,7 +30,7 @@ TEST_CASE("solver: low_rank_factor finds the rank of separable kernels and repro
         {[](double x, double y) { return std::sin(x + 2.0 * y); }, 2},
     };
     for (const Case& c : cases) {
-        const auto factors = pide::kernels::low_rank_factor(c.f, grid, 1e-12);
+        const auto factors = pide::solver::low_rank_factor(c.f, grid, 1e-12);
         REQUIRE(factors.has_value());
         CHECK(factors->rank == c.rank);
         REQUIRE(factors->a.size() == factors->rank);
@@ -42,18 +42,18 @@ TEST_CASE("solver: low_rank_factor finds the rank of separable kernels and repro
 
 TEST_CASE(
     "solver: low_rank_factor: zero kernel has rank 0, a non-separable kernel is refused, a loose tolerance truncates") {
-    const auto zero = pide::kernels::low_rank_factor([](double, double) { return 0.0; }, 32, 1e-12);
+    const auto zero = pide::solver::low_rank_factor([](double, double) { return 0.0; }, 32, 1e-12);
     REQUIRE(zero.has_value());
     CHECK(zero->rank == 0);
 
     const auto peaked = [](double x, double y) { return 1.0 / (1.0 + 25.0 * (x - y) * (x - y)); };
-    CHECK_FALSE(pide::kernels::low_rank_factor(peaked, 64, 1e-12).has_value());
+    CHECK_FALSE(pide::solver::low_rank_factor(peaked, 64, 1e-12).has_value());
     const auto growing = [](double x, double y) { return std::exp(3.0 * x * y); };  // rank ~10 at 1e-12
-    CHECK_FALSE(pide::kernels::low_rank_factor(growing, 64, 1e-12).has_value());
-    const auto truncated = pide::kernels::low_rank_factor(growing, 64, 1e-4);
+    CHECK_FALSE(pide::solver::low_rank_factor(growing, 64, 1e-12).has_value());
+    const auto truncated = pide::solver::low_rank_factor(growing, 64, 1e-4);
     REQUIRE(truncated.has_value());
     CHECK(truncated->rank >= 2);
-    CHECK(truncated->rank <= pide::kernels::kMaxLowRank);
+    CHECK(truncated->rank <= pide::solver::kMaxLowRank);
     const auto [error, largest] = solver_test::low_rank_error(growing, *truncated, 64);
     CHECK(error <= 1e-4 * largest);
     CHECK(error > 1e-12 * largest);
@@ -61,7 +61,7 @@ TEST_CASE(
 
 TEST_CASE("solver: the low-rank path gives the general path's tables to 1e-12") {
     struct Case {
-        pide::kernels::Plant plant;
+        pide::solver::Plant plant;
         std::size_t rank;
     };
     const Case cases[] = {
@@ -73,10 +73,10 @@ TEST_CASE("solver: the low-rank path gives the general path's tables to 1e-12") 
     for (const Case& c : cases) {
         CAPTURE(c.plant.input_delay_s);
         CAPTURE(c.plant.state_delay_s);
-        pide::kernels::SolveOptions dense;
+        pide::solver::SolveOptions dense;
         dense.allow_low_rank = false;
-        const pide::kernels::KernelSolution general = pide::kernels::solve(c.plant, 120, dense);
-        const pide::kernels::KernelSolution separable = pide::kernels::solve(c.plant, 120);
+        const pide::solver::KernelSolution general = pide::solver::solve(c.plant, 120, dense);
+        const pide::solver::KernelSolution separable = pide::solver::solve(c.plant, 120);
         CHECK(general.rank() == 0);
         CHECK(separable.rank() == c.rank);
         const double scale = general.max_abs();
@@ -100,9 +100,9 @@ TEST_CASE("solver: the low-rank path gives the general path's tables to 1e-12") 
 }
 
 TEST_CASE("solver: a kernel that is not separable takes the general path") {
-    pide::kernels::AutoOptions options;
+    pide::solver::AutoOptions options;
     options.grid = 60;
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(solver_test::wavy_plant(1.2, 0.8), options);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(solver_test::wavy_plant(1.2, 0.8), options);
     CHECK(result.rank == 0);
     CHECK(result.solution.rank() == 0);
 }

@@ -16,7 +16,7 @@ namespace {
 
 class ErrorSimulation {
 public:
-    ErrorSimulation(const pide::kernels::Plant& plant, std::vector<double> gain_at_nodes)
+    ErrorSimulation(const pide::solver::Plant& plant, std::vector<double> gain_at_nodes)
         : n_(gain_at_nodes.size() - 1),
           h_(1.0 / static_cast<double>(n_)),
           p_(std::move(gain_at_nodes)),
@@ -72,10 +72,10 @@ struct ErrorNorms {
 };
 
 /// gain_refinement: the gain is solved on grid * gain_refinement intervals (0: p = 0).
-ErrorNorms simulate(const pide::kernels::Plant& plant, std::size_t grid, std::size_t gain_refinement) {
+ErrorNorms simulate(const pide::solver::Plant& plant, std::size_t grid, std::size_t gain_refinement) {
     std::vector<double> p(grid + 1, 0.0);
     if (gain_refinement > 0) {
-        const pide::kernels::ObserverGain gain = pide::kernels::solve_observer_gain(plant, grid * gain_refinement);
+        const pide::solver::ObserverGain gain = pide::solver::solve_observer_gain(plant, grid * gain_refinement);
         for (std::size_t i = 0; i <= grid; ++i) p[i] = gain.injection_node(i * gain_refinement);
     }
     ErrorSimulation simulation(plant, p);
@@ -91,7 +91,7 @@ ErrorNorms simulate(const pide::kernels::Plant& plant, std::size_t grid, std::si
 }  // namespace
 
 TEST_CASE("observer error dynamics: zero after t = 1 up to a second-order residual (paper's f)") {
-    const pide::kernels::Plant plant = solver_test::paper_plant(1.0, 2.0);
+    const pide::solver::Plant plant = solver_test::paper_plant(1.0, 2.0);
     std::vector<double> residual;
     for (std::size_t grid : {50, 100, 200}) {
         const ErrorNorms norms = simulate(plant, grid, 1);

@@ -13,8 +13,8 @@
 
 namespace {
 
-using pide::kernels::ObserverGain;
-using pide::kernels::ObserverGainOptions;
+using pide::solver::ObserverGain;
+using pide::solver::ObserverGainOptions;
 
 /// max |P_a - P_b| over the nodes of a grid of `intervals` (a divisor of both grids).
 double max_node_difference(const ObserverGain& a, const ObserverGain& b, std::size_t intervals) {
@@ -136,14 +136,14 @@ TEST_CASE("observer gain: the power series of the polynomial-f reference has con
 
 TEST_CASE("observer gain: second order against the power series (polynomial f, dense and separable)") {
     const PolynomialObserverKernel exact(kPolynomialF, 44);
-    pide::kernels::Plant plant;
+    pide::solver::Plant plant;
     plant.f = polynomial_f;
     for (bool low_rank : {false, true}) {
         ObserverGainOptions options;
         options.allow_low_rank = low_rank;
         std::vector<double> errors;
         for (std::size_t grid : {40, 80, 160}) {
-            const ObserverGain gain = pide::kernels::solve_observer_gain(plant, grid, options);
+            const ObserverGain gain = pide::solver::solve_observer_gain(plant, grid, options);
             CHECK(gain.rank() == (low_rank ? 2u : 0u));
             errors.push_back(max_error_against(gain, exact));
         }
@@ -158,13 +158,13 @@ TEST_CASE("observer gain: second order against the power series (polynomial f, d
 }
 
 TEST_CASE("observer gain: observed order from successive grids on the paper's f") {
-    const pide::kernels::Plant plant = solver_test::paper_plant(1.0, 2.0);
+    const pide::solver::Plant plant = solver_test::paper_plant(1.0, 2.0);
     for (bool low_rank : {false, true}) {
         ObserverGainOptions options;
         options.allow_low_rank = low_rank;
         std::vector<ObserverGain> gains;
         for (std::size_t grid : {40, 80, 160, 320})
-            gains.push_back(pide::kernels::solve_observer_gain(plant, grid, options));
+            gains.push_back(pide::solver::solve_observer_gain(plant, grid, options));
         CHECK(gains.back().rank() == (low_rank ? 1u : 0u));
         std::vector<double> changes;
         for (std::size_t k = 1; k < gains.size(); ++k)
@@ -192,23 +192,23 @@ TEST_CASE("observer gain: observed order from successive grids on the paper's f"
 
 TEST_CASE(
     "observer gain: the reflection (x,y) -> (1-y,1-x) is the K equation with K(x,1) = 0, solved by "
-    "pide::kernels::solve") {
+    "pide::solver::solve") {
     // P(x,y) = Kt(1-y, 1-x), where Kt solves Kt_x + Kt_y = ft - \int Kt ft with ft(x,y) = f(1-y, 1-x)
     // and Kt(x,1) = 0: the K equation of a plant with c = 0 and D2 > 1. Same trapezoid
     // discretisation, so the two agree to rounding on the same grid.
-    const pide::kernels::Plant paper = solver_test::paper_plant(1.0, 2.0);
-    pide::kernels::Plant reflected;
+    const pide::solver::Plant paper = solver_test::paper_plant(1.0, 2.0);
+    pide::solver::Plant reflected;
     reflected.c = [](double) { return 0.0; };
     reflected.f = [f = paper.f](double x, double y) { return f(1.0 - y, 1.0 - x); };
     reflected.input_delay_s = 1.0;
     reflected.state_delay_s = 2.0;
     for (std::size_t grid : {17, 64}) {
-        pide::kernels::SolveOptions solve_options;
+        pide::solver::SolveOptions solve_options;
         solve_options.allow_low_rank = false;
         ObserverGainOptions options;
         options.allow_low_rank = false;
-        const pide::kernels::KernelSolution k = pide::kernels::solve(reflected, grid, solve_options);
-        const ObserverGain gain = pide::kernels::solve_observer_gain(paper, grid, options);
+        const pide::solver::KernelSolution k = pide::solver::solve(reflected, grid, solve_options);
+        const ObserverGain gain = pide::solver::solve_observer_gain(paper, grid, options);
         double largest = 0.0, difference = 0.0;
         for (std::size_t j = 0; j <= grid; ++j)
             for (std::size_t i = 0; i <= j; ++i) {
@@ -222,11 +222,11 @@ TEST_CASE(
 }
 
 TEST_CASE("observer gain: separable and dense paths agree (paper's f, rank 1)") {
-    const pide::kernels::Plant plant = solver_test::paper_plant(2.0, 1.0);
+    const pide::solver::Plant plant = solver_test::paper_plant(2.0, 1.0);
     ObserverGainOptions dense;
     dense.allow_low_rank = false;
-    const ObserverGain a = pide::kernels::solve_observer_gain(plant, 96);
-    const ObserverGain b = pide::kernels::solve_observer_gain(plant, 96, dense);
+    const ObserverGain a = pide::solver::solve_observer_gain(plant, 96);
+    const ObserverGain b = pide::solver::solve_observer_gain(plant, 96, dense);
     CHECK(a.rank() == 1);
     CHECK(b.rank() == 0);
     CHECK(a.all_finite());
@@ -234,9 +234,9 @@ TEST_CASE("observer gain: separable and dense paths agree (paper's f, rank 1)") 
 }
 
 TEST_CASE("observer gain: argument checks") {
-    pide::kernels::Plant plant;
-    CHECK_THROWS_AS(pide::kernels::solve_observer_gain(plant, 10), std::invalid_argument);
+    pide::solver::Plant plant;
+    CHECK_THROWS_AS(pide::solver::solve_observer_gain(plant, 10), std::invalid_argument);
     plant.f = [](double, double) { return 1.0; };
-    CHECK_THROWS_AS(pide::kernels::solve_observer_gain(plant, 1), std::invalid_argument);
-    CHECK_NOTHROW(pide::kernels::solve_observer_gain(plant, 2));
+    CHECK_THROWS_AS(pide::solver::solve_observer_gain(plant, 1), std::invalid_argument);
+    CHECK_NOTHROW(pide::solver::solve_observer_gain(plant, 2));
 }

@@ -20,13 +20,13 @@
 
 namespace {
 
-using pide::kernels::FirOptions;
-using pide::kernels::KernelSolution;
-using pide::kernels::ObserverGain;
-using pide::kernels::OutletFir;
+using pide::solver::FirOptions;
+using pide::solver::KernelSolution;
+using pide::solver::ObserverGain;
+using pide::solver::OutletFir;
 
-using pide::kernels::OutletCoordinates;
-using pide::kernels::OutletLawSampling;
+using pide::solver::OutletCoordinates;
+using pide::solver::OutletLawSampling;
 
 /// The reference's coordinates: what advance() takes, and what the law reads where the
 /// raw law reads the outlet's newer side.
@@ -50,7 +50,7 @@ private:
 
 class ExplicitObserverLaw {
 public:
-    ExplicitObserverLaw(const pide::kernels::Plant& plant, const KernelSolution& solution, const ObserverGain& gain,
+    ExplicitObserverLaw(const pide::solver::Plant& plant, const KernelSolution& solution, const ObserverGain& gain,
                         std::size_t grid, pide::Quadrature rule, OutletLawSampling law, Coordinates coordinates = {})
         : n_(grid), t_(1.0 / static_cast<double>(grid)), law_(law), coordinates_(coordinates) {
         d1_ = std::lround(plant.input_delay_s * static_cast<double>(n_));
@@ -176,15 +176,15 @@ double abs_sum(const std::vector<double>& values) {
 }
 
 struct Setup {
-    pide::kernels::Plant plant;
+    pide::solver::Plant plant;
     KernelSolution solution;
     ObserverGain gain;
 };
 
 Setup setup(double d1, double d2, std::size_t observer_grid) {
-    pide::kernels::Plant plant = solver_test::paper_plant(d1, d2);
-    KernelSolution solution = pide::kernels::solve(plant, 160);
-    ObserverGain gain = pide::kernels::solve_observer_gain(plant, 4 * observer_grid);
+    pide::solver::Plant plant = solver_test::paper_plant(d1, d2);
+    KernelSolution solution = pide::solver::solve(plant, 160);
+    ObserverGain gain = pide::solver::solve_observer_gain(plant, 4 * observer_grid);
     return {plant, solution, gain};
 }
 
@@ -197,7 +197,7 @@ void compare_with_explicit(double d1, double d2, pide::Quadrature rule, OutletLa
     options.observer.law = law;
     options.observer.outlet = coordinates.outlet;
     options.observer.law_on_outlet_means = coordinates.law_on_means;
-    const OutletFir fir = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, rule, options);
+    const OutletFir fir = pide::solver::outlet_fir(s.solution, s.gain, 1.0 / kGrid, rule, options);
     REQUIRE(fir.observer_grid == kGrid);
     ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, rule, law, coordinates);
 
@@ -253,7 +253,7 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
     constexpr std::size_t kGrid = 100;
     for (const auto& [d1, d2] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         const Setup s = setup(d1, d2, kGrid);
-        const OutletFir fir = pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid);
+        const OutletFir fir = pide::solver::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid);
         MESSAGE("D1 = " << d1 << ", D2 = " << d2 << ", T = 0.01: k_y " << fir.k_y.size() << " taps ("
                         << fir.y_window.window_s << " s, dropped " << fir.y_window.dropped_tail << "), k_u "
                         << fir.k_u.size() << " taps (" << fir.u_window.window_s << " s, dropped "
@@ -271,7 +271,7 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         CHECK(fir.u_window.window_s == doctest::Approx(2.0 + d1 + 1.0 / kGrid));
         CHECK(fir.y_window.dropped_tail <= 1e-4);
         CHECK(fir.u_window.dropped_tail <= 1e-4);
-        const pide::kernels::FirLengthBounds bounds = pide::kernels::outlet_fir_length_bounds(1.0 / kGrid, d1, d2);
+        const pide::solver::FirLengthBounds bounds = pide::solver::outlet_fir_length_bounds(1.0 / kGrid, d1, d2);
         CHECK(bounds.y_min == fir.k_y.size());
         CHECK(bounds.u_min == fir.k_u.size());
         CHECK(bounds.y_max == bounds.y_min + lags(FirOptions{}.horizon_extra_s));
@@ -280,7 +280,7 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         FirOptions tight;
         tight.tail_tolerance = 1e-8;
         const OutletFir longer =
-            pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, tight);
+            pide::solver::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, tight);
         CHECK(longer.k_y.size() > fir.k_y.size());
         CHECK(longer.k_y.size() <= bounds.y_max);
         CHECK(longer.k_u.size() >= fir.k_u.size());
@@ -291,7 +291,7 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         FirOptions uncut;
         uncut.tail_tolerance = 0.0;
         const OutletFir full =
-            pide::kernels::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, uncut);
+            pide::solver::outlet_fir(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::trapezoid, uncut);
         REQUIRE(full.k_y.size() >= fir.k_y.size());
         double dropped = 0.0;
         for (std::size_t l = fir.k_y.size(); l < full.k_y.size(); ++l) dropped += std::abs(full.k_y[l]);
@@ -310,7 +310,7 @@ TEST_CASE("outlet FIR: default windows are the bulk, 1 + D2 and 2 + D1 (+ T), ta
         FirOptions firmware;
         firmware.observer.law = OutletLawSampling::firmware;
         const OutletFir at_samples =
-            pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::trapezoid, firmware);
+            pide::solver::outlet_fir(s.solution, s.gain, t, pide::Quadrature::trapezoid, firmware);
         CHECK(at_samples.k_u[0] == doctest::Approx(0.5 * t * s.solution.j0(0.0)).epsilon(1e-12));
     }
 }
@@ -319,9 +319,9 @@ TEST_CASE("outlet FIR: the library observer's advance() matches the explicit obs
     constexpr std::size_t kGrid = 40;
     const Setup s = setup(2.0, 1.0, kGrid);
     for (OutletLawSampling law : {OutletLawSampling::hold, OutletLawSampling::firmware}) {
-        pide::kernels::ObserverOptions options;
+        pide::solver::ObserverOptions options;
         options.law = law;
-        pide::kernels::OutletObserver observer(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::simpson_alt, options);
+        pide::solver::OutletObserver observer(s.solution, s.gain, 1.0 / kGrid, pide::Quadrature::simpson_alt, options);
         ExplicitObserverLaw reference(s.plant, s.solution, s.gain, kGrid, pide::Quadrature::simpson_alt, law);
         std::mt19937_64 engine(11);
         std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -336,19 +336,19 @@ TEST_CASE("outlet FIR: the library observer's advance() matches the explicit obs
 
 TEST_CASE("outlet FIR: refused grids and delays") {
     const Setup s = setup(1.0, 2.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.03, pide::Quadrature::trapezoid),
+    CHECK_THROWS_AS(pide::solver::outlet_fir(s.solution, s.gain, 0.03, pide::Quadrature::trapezoid),
                     std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.0, pide::Quadrature::trapezoid),
+    CHECK_THROWS_AS(pide::solver::outlet_fir(s.solution, s.gain, 0.0, pide::Quadrature::trapezoid),
                     std::invalid_argument);
     const Setup off = setup(1.005, 2.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(off.solution, off.gain, 0.02, pide::Quadrature::trapezoid),
+    CHECK_THROWS_AS(pide::solver::outlet_fir(off.solution, off.gain, 0.02, pide::Quadrature::trapezoid),
                     std::invalid_argument);
     const Setup other = setup(2.0, 1.0, 50);
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, other.gain, 0.02, pide::Quadrature::trapezoid),
+    CHECK_THROWS_AS(pide::solver::outlet_fir(s.solution, other.gain, 0.02, pide::Quadrature::trapezoid),
                     std::invalid_argument);
     FirOptions negative;
     negative.tail_tolerance = -1.0;
-    CHECK_THROWS_AS(pide::kernels::outlet_fir(s.solution, s.gain, 0.02, pide::Quadrature::trapezoid, negative),
+    CHECK_THROWS_AS(pide::solver::outlet_fir(s.solution, s.gain, 0.02, pide::Quadrature::trapezoid, negative),
                     std::invalid_argument);
 }
 
@@ -370,14 +370,14 @@ TEST_CASE("outlet FIR: the jump-corrected filter against the (y, U) filter on th
         exact.observer.outlet = OutletCoordinates::jump_corrected;
         FirOptions means = exact;
         means.observer.law_on_outlet_means = true;
-        const OutletFir by_y = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, raw);
+        const OutletFir by_y = pide::solver::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, raw);
         const OutletFir by_z_exact =
-            pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, exact);
-        const OutletFir by_z = pide::kernels::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, means);
+            pide::solver::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, exact);
+        const OutletFir by_z = pide::solver::outlet_fir(s.solution, s.gain, t, pide::Quadrature::simpson_alt, means);
         REQUIRE(by_y.outlet_jump_lag == 0);
         const std::size_t m = by_z.outlet_jump_lag;
         REQUIRE(m == static_cast<std::size_t>(std::lround((1.0 + d1) * kGrid)));
-        const pide::kernels::OutletObserver observer(s.solution, s.gain, t, pide::Quadrature::simpson_alt);
+        const pide::solver::OutletObserver observer(s.solution, s.gain, t, pide::Quadrature::simpson_alt);
         const double oldest_outlet_weight = observer.law().outlet.back();
         const auto d2_steps = static_cast<long>(std::lround(d2 * kGrid));
 

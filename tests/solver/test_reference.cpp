@@ -39,7 +39,7 @@ constexpr double kTolerance = 1e-4;
 
 void check_case(const Reference& reference) {
     const auto plant = solver_test::paper_plant(reference.input_delay_s, reference.state_delay_s);
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(plant);
     CHECK(result.reached_tolerance);
     CHECK(result.error_estimate <= 1e-5);
     CHECK(result.grid <= 1280);
@@ -67,9 +67,9 @@ TEST_CASE("solver: the Richardson estimate of the automatic grid is close to the
     // discretisation error is well above that.
     for (std::size_t grid : {40u, 80u}) {
         const auto plant = solver_test::paper_plant(kCaseII.input_delay_s, kCaseII.state_delay_s);
-        pide::kernels::AutoOptions options;
+        pide::solver::AutoOptions options;
         options.grid = grid;
-        const pide::kernels::AutoSolve result = pide::kernels::solve_auto(plant, options);
+        const pide::solver::AutoSolve result = pide::solver::solve_auto(plant, options);
         REQUIRE(result.grid == grid);
         double true_error = 0.0;
         for (std::size_t k = 0; k < 11; ++k) {
@@ -88,28 +88,28 @@ TEST_CASE("solver: the Richardson estimate of the automatic grid is close to the
 }
 
 TEST_CASE("solver: a fixed grid that cannot reach the tolerance is reported as such") {
-    pide::kernels::AutoOptions options;
+    pide::solver::AutoOptions options;
     options.grid = 20;
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(solver_test::paper_plant(2.0, 1.0), options);
     CHECK(result.grid == 20);
     CHECK_FALSE(result.reached_tolerance);
     CHECK(result.error_estimate > 1e-5);
 }
 
 TEST_CASE("solver: the automatic grid respects max_grid and stops on non-finite kernels") {
-    pide::kernels::AutoOptions options;
+    pide::solver::AutoOptions options;
     options.max_grid = 60;
-    const pide::kernels::AutoSolve capped = pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options);
+    const pide::solver::AutoSolve capped = pide::solver::solve_auto(solver_test::paper_plant(2.0, 1.0), options);
     CHECK(capped.grid == 60);
     CHECK_FALSE(capped.reached_tolerance);
 
     options.max_grid = 24;
-    CHECK(pide::kernels::solve_auto(solver_test::paper_plant(2.0, 1.0), options).grid == 24);
+    CHECK(pide::solver::solve_auto(solver_test::paper_plant(2.0, 1.0), options).grid == 24);
 
-    pide::kernels::Plant broken = solver_test::paper_plant(1.0, 1.0);
+    pide::solver::Plant broken = solver_test::paper_plant(1.0, 1.0);
     broken.c = [](double x) { return x > 0.5 ? std::nan("") : 0.0; };
     options.max_grid = 1280;
-    const pide::kernels::AutoSolve result = pide::kernels::solve_auto(broken, options);
+    const pide::solver::AutoSolve result = pide::solver::solve_auto(broken, options);
     CHECK_FALSE(result.reached_tolerance);
     CHECK_FALSE(result.solution.all_finite());
     CHECK(result.grid == 40);

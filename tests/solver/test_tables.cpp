@@ -34,9 +34,9 @@ TEST_CASE("solver: sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) wher
         CAPTURE(setting.state_delay_s);
         CAPTURE(setting.period_s);
         const auto solution =
-            pide::kernels::solve(solver_test::wavy_plant(setting.input_delay_s, setting.state_delay_s), 80);
-        const pide::kernels::ControllerTables tables =
-            pide::kernels::sample_tables(solution, setting.period_s, setting.sensors, setting.factor);
+            pide::solver::solve(solver_test::wavy_plant(setting.input_delay_s, setting.state_delay_s), 80);
+        const pide::solver::ControllerTables tables =
+            pide::solver::sample_tables(solution, setting.period_s, setting.sensors, setting.factor);
 
         const std::size_t spatial = (setting.sensors - 1) * setting.factor + 1;
         REQUIRE(tables.j1.size() == spatial);
@@ -69,20 +69,20 @@ TEST_CASE("solver: sample_tables puts J(1,y), G(1,1-lag/D2) and J(lag/D1,0) wher
 }
 
 TEST_CASE("solver: sample_tables rejects a non-positive period, too few sensors, a zero factor") {
-    const auto solution = pide::kernels::solve(solver_test::paper_plant(1.0, 2.0), 20);
-    CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.0, 11, 1), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.01, 1, 1), std::invalid_argument);
-    CHECK_THROWS_AS(pide::kernels::sample_tables(solution, 0.01, 11, 0), std::invalid_argument);
+    const auto solution = pide::solver::solve(solver_test::paper_plant(1.0, 2.0), 20);
+    CHECK_THROWS_AS(pide::solver::sample_tables(solution, 0.0, 11, 1), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::sample_tables(solution, 0.01, 1, 1), std::invalid_argument);
+    CHECK_THROWS_AS(pide::solver::sample_tables(solution, 0.01, 11, 0), std::invalid_argument);
 }
 
 TEST_CASE("solver: tables sampled off the solver's nodes keep the accuracy the Richardson estimate reports") {
     // Paper case (ii): J(s,0) has a kink at s = 1/D1 = 0.5 (the corner characteristic),
     // and the input-delay lags (T = 0.001) sample it densely on both sides.
     const auto plant = solver_test::paper_plant(2.0, 1.0);
-    const pide::kernels::AutoSolve automatic = pide::kernels::solve_auto(plant);
-    const pide::kernels::KernelSolution fine = pide::kernels::solve(plant, 1280);
-    const auto tables = pide::kernels::sample_tables(automatic.solution, 0.001, 101, 10);
-    const auto reference = pide::kernels::sample_tables(fine, 0.001, 101, 10);
+    const pide::solver::AutoSolve automatic = pide::solver::solve_auto(plant);
+    const pide::solver::KernelSolution fine = pide::solver::solve(plant, 1280);
+    const auto tables = pide::solver::sample_tables(automatic.solution, 0.001, 101, 10);
+    const auto reference = pide::solver::sample_tables(fine, 0.001, 101, 10);
     double worst = 0.0;
     for (std::size_t i = 0; i < tables.j1.size(); ++i)
         worst = std::max(worst, std::abs(tables.j1[i] - reference.j1[i]));

@@ -24,8 +24,8 @@ ConfigError key_error(const Config& config, std::string_view key, std::string_vi
     return ConfigError(config.source_path + ": key " + text::quoted(key) + ": " + std::string(what));
 }
 
-pide::kernels::Plant Config::plant() const {
-    pide::kernels::Plant plant;
+pide::solver::Plant Config::plant() const {
+    pide::solver::Plant plant;
     plant.c = c;
     plant.f = f;
     plant.input_delay_s = input_delay_s;

@@ -140,7 +140,7 @@ std::string report_json(const Generated& generated) {
         field("observer_rank", std::to_string(design.observer_rank));
         field("filter_tolerance", shortest_decimal(generated.config.filter_tolerance));
         field("filter_seconds", shortest_decimal(design.seconds));
-        const auto window = [](const pide::kernels::FirWindow& w) {
+        const auto window = [](const pide::solver::FirWindow& w) {
             return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
                    ", \"bulk_taps\": " + std::to_string(w.bulk) +
                    ", \"dropped_tail\": " + shortest_decimal(w.dropped_tail) +

@@ -46,8 +46,8 @@ struct PlantWatch {
 /// used; the solver samples rows and columns of the whole square and a check
 /// lattice (separable f), or every node (general f, and whenever a sample of
 /// the cross approximation is not finite).
-pide::kernels::Plant watched_plant(const Config& config, const std::shared_ptr<PlantWatch>& watch) {
-    pide::kernels::Plant plant = config.plant();
+pide::solver::Plant watched_plant(const Config& config, const std::shared_ptr<PlantWatch>& watch) {
+    pide::solver::Plant plant = config.plant();
     plant.c = [c = config.c, watch](double x) {
         const double value = c(x);
         watch->c.see(value, x, 0.0);
@@ -151,7 +151,7 @@ pide::GainsCheck check_contract(const Generated& generated, const pide::GainsSet
 /// "FILE:LINE: key 'tolerance': value '1e-13': numerical failure: ... (estimate e at
 /// grid N; max_grid on line 9); raise max_grid or tolerance" (the first of the two
 /// keys the file sets leads; neither: "FILE: key 'tolerance': ...").
-NumericalError unreachable_tolerance(const Config& config, const pide::kernels::AutoSolve& solve) {
+NumericalError unreachable_tolerance(const Config& config, const pide::solver::AutoSolve& solve) {
     const auto site = [&config](const std::string& key) {
         const auto found = config.key_sites.find(key);
         return found == config.key_sites.end() ? key + " not set: the default"
@@ -253,7 +253,7 @@ void design_outlet(Generated& generated) {
         throw key_error(config, "period",
                         observer_grid_problem(config.period_s, config.input_delay_s, config.state_delay_s));
     const auto start = std::chrono::steady_clock::now();
-    pide::kernels::ObserverGain gain = pide::kernels::solve_observer_gain(config.plant(), outlet_gain_grid(*grid));
+    pide::solver::ObserverGain gain = pide::solver::solve_observer_gain(config.plant(), outlet_gain_grid(*grid));
     if (!gain.all_finite()) {
         const std::string key = config.key_sites.count("f_table") != 0 ? "f_table" : "f";
         throw NumericalError(key_error(config, key,
@@ -262,10 +262,10 @@ void design_outlet(Generated& generated) {
                                            shortest_decimal(gain.max_abs_injection()) + ")")
                                  .what());
     }
-    pide::kernels::FirOptions options;
+    pide::solver::FirOptions options;
     options.tail_tolerance = config.filter_tolerance;
-    pide::kernels::OutletFir fir =
-        pide::kernels::outlet_fir(generated.solve.solution, gain, config.period_s, config.quadrature, options);
+    pide::solver::OutletFir fir =
+        pide::solver::outlet_fir(generated.solve.solution, gain, config.period_s, config.quadrature, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     generated.filter.k_y = std::move(fir.k_y);
     generated.filter.k_u = std::move(fir.k_u);
@@ -276,13 +276,13 @@ void design_outlet(Generated& generated) {
 }  // namespace
 
 Generated generate(const Config& config, bool surfaces) {
-    pide::kernels::AutoOptions options;
+    pide::solver::AutoOptions options;
     options.solve.surfaces = surfaces;
     options.grid = config.grid;
     options.relative_tolerance = config.relative_tolerance;
     options.max_grid = config.max_grid;
     const auto watch = std::make_shared<PlantWatch>();
-    pide::kernels::AutoSolve solve = pide::kernels::solve_auto(watched_plant(config, watch), options);
+    pide::solver::AutoSolve solve = pide::solver::solve_auto(watched_plant(config, watch), options);
     if (watch->c.non_finite || watch->f.non_finite || !std::isfinite(solve.max_abs) ||
         !std::isfinite(solve.error_estimate))
         kernel_failure(config, *watch, solve.max_abs, solve.error_estimate);
@@ -290,8 +290,8 @@ Generated generate(const Config& config, bool surfaces) {
     const bool outlet = config.feedback == pide::Feedback::outlet;
     Generated generated{config, std::move(solve), {}, {}, {}, {}, {}};
     if (!outlet)
-        generated.tables = pide::kernels::sample_tables(generated.solve.solution, config.period_s, config.sensor_count,
-                                                        config.reconstruction_factor());
+        generated.tables = pide::solver::sample_tables(generated.solve.solution, config.period_s, config.sensor_count,
+                                                       config.reconstruction_factor());
     // The kernel samples first (the correction reads j1 as stored), then the coefficient tables.
     auto check_tables = [&](pide::TableGroup group) {
         const pide::TableLengths lengths = pide::table_lengths(gains_settings(generated));
@@ -304,7 +304,7 @@ Generated generate(const Config& config, bool surfaces) {
     const std::vector<double> j1 = as_stored(config, generated.tables.j1);
     const pide::LawShape shape = law_shape(config);
     if (shape.jump_slots > 0) {
-        const pide::kernels::KernelSolution& solution = generated.solve.solution;
+        const pide::solver::KernelSolution& solution = generated.solve.solution;
         const auto j1_at = [&](double y) { return solution.j1(y); };
         const auto g1_at = [&](double y) { return solution.g1(y); };
         const std::vector<double> node_kernel = pide::gains::hold_midpoint_node_kernel(shape, j1_at, g1_at, config.f);

@@ -35,10 +35,10 @@ std::size_t scalar_bytes(const Config& config) { return config.scalar_is_double 
 
 /// The filter lengths with k_y, k_u at the bounds' minimum (bulk) or maximum (horizon).
 TableSizes outlet_sizes(const Config& config, bool largest) {
-    pide::kernels::FirOptions options;
+    pide::solver::FirOptions options;
     options.tail_tolerance = config.filter_tolerance;
-    const pide::kernels::FirLengthBounds bounds =
-        pide::kernels::outlet_fir_length_bounds(config.period_s, config.input_delay_s, config.state_delay_s, options);
+    const pide::solver::FirLengthBounds bounds =
+        pide::solver::outlet_fir_length_bounds(config.period_s, config.input_delay_s, config.state_delay_s, options);
     TableSizes sizes;
     sizes.lengths[pide::GainsTable::k_y] = largest ? bounds.y_max : bounds.y_min;
     sizes.lengths[pide::GainsTable::k_u] = largest ? bounds.u_max : bounds.u_min;
@@ -49,7 +49,7 @@ TableSizes outlet_sizes(const Config& config, bool largest) {
 
 /// Outlet: an upper bound of y_max + u_max in double, (1 + D2 + 2 + D1 + D2 + 2 extra)/T + 2.
 double outlet_entry_bound(const Config& config) {
-    const double extra_s = pide::kernels::FirOptions{}.horizon_extra_s;
+    const double extra_s = pide::solver::FirOptions{}.horizon_extra_s;
     return (3.0 + config.input_delay_s + 2.0 * config.state_delay_s + 2.0 * extra_s) / config.period_s + 4.0;
 }
 

@@ -30,7 +30,7 @@
 #include "kink_lines.hpp"
 #include "pide/quadrature.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 struct Weights {
     std::array<std::size_t, 12> node{};
@@ -193,4 +193,4 @@ inline double interpolate_eno(const std::vector<double>& nodes, const std::vecto
     return interpolate_eno(nodes, values, at, std::array<double, 0>{});
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

@@ -11,7 +11,7 @@
 #include "pide/quadrature.hpp"
 #include "uniform_interpolation.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells or levels]
@@ -277,4 +277,4 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
     });
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

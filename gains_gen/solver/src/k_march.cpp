@@ -5,7 +5,7 @@
 #include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last node is on it
@@ -113,4 +113,4 @@ double trapezoid_with_c(const SampledPlant& plant, const double* row) {
     return plant.step * (0.5 * row[0] * c[0] + dot(row + 1, c + 1, n - 1) + 0.5 * row[n] * c[n]);
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

@@ -1,5 +1,5 @@
 #include <stdexcept>
-#include "pide/kernels/kernel_solution.hpp"
+#include "pide/solver/kernel_solution.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 constexpr double kDomainSlack = 1e-12;
@@ -62,12 +62,12 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
 }
 
 double KernelSolution::k_node(std::size_t i, std::size_t j) const {
-    if (!has_surfaces()) throw std::logic_error("pide::kernels::KernelSolution: solved without surfaces");
+    if (!has_surfaces()) throw std::logic_error("pide::solver::KernelSolution: solved without surfaces");
     return k_table_[detail::packed_row_offset(i, grid_) + (j - i)];
 }
 
 double KernelSolution::j_node(std::size_t n, std::size_t j) const {
-    if (!has_surfaces()) throw std::logic_error("pide::kernels::KernelSolution: solved without surfaces");
+    if (!has_surfaces()) throw std::logic_error("pide::solver::KernelSolution: solved without surfaces");
     return j_table_[n * (grid_ + 1) + j];
 }
 
@@ -117,4 +117,4 @@ bool KernelSolution::all_finite() const {
     return finite(k_table_) && finite(j_table_) && finite(f_boundary_) && finite(j0_levels_) && finite(gamma_levels_);
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

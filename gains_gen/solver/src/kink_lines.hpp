@@ -23,7 +23,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 constexpr double kKinkSlack = 1e-6;  // [cells] a kink this close to a node is on it
 
@@ -72,4 +72,4 @@ inline std::vector<double> kink_gaps(double input_delay_s, double state_delay_s)
     return gaps;
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

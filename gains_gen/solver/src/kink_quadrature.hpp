@@ -25,7 +25,7 @@
 
 #include "kink_lines.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 /// Up to three positions along a row [cells], ascending.
 struct KinkList {
@@ -103,4 +103,4 @@ inline KinkMasses kink_masses(const KinkList& targets, std::size_t target_lo, st
     return masses;
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

@@ -1,17 +1,17 @@
-#include "pide/kernels/low_rank.hpp"
+#include "pide/solver/low_rank.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
 
-namespace pide::kernels {
+namespace pide::solver {
 
 std::optional<LowRank> low_rank_factor_samples(const std::vector<double>& samples_by_y, std::size_t grid,
                                                double relative_tolerance) {
     const std::size_t nodes = grid + 1;
     if (samples_by_y.size() != nodes * nodes)
-        throw std::invalid_argument("pide::kernels::low_rank_factor_samples: expected (grid+1)^2 samples");
+        throw std::invalid_argument("pide::solver::low_rank_factor_samples: expected (grid+1)^2 samples");
     double largest = 0.0;
     for (double v : samples_by_y) {
         if (!std::isfinite(v)) return std::nullopt;
@@ -150,7 +150,7 @@ constexpr std::size_t kRookSearches = 6;
 
 std::optional<LowRank> cross_approximation(const std::function<double(double, double)>& f, std::size_t grid,
                                            double relative_tolerance, std::size_t max_rank) {
-    if (grid < 1) throw std::invalid_argument("pide::kernels::cross_approximation: grid must be >= 1");
+    if (grid < 1) throw std::invalid_argument("pide::solver::cross_approximation: grid must be >= 1");
     CrossBuilder builder(f, grid);
     const std::size_t nodes = builder.nodes();
     std::vector<char> used_rows(nodes, 0), no_columns(nodes, 0), no_rows(nodes, 0);
@@ -223,7 +223,7 @@ std::optional<LowRank> cross_approximation(const std::function<double(double, do
 
 std::optional<LowRank> low_rank_factor(const std::function<double(double, double)>& f, std::size_t grid,
                                        double relative_tolerance) {
-    if (grid < 1) throw std::invalid_argument("pide::kernels::low_rank_factor: grid must be >= 1");
+    if (grid < 1) throw std::invalid_argument("pide::solver::low_rank_factor: grid must be >= 1");
     const std::size_t nodes = grid + 1;
     const double step = 1.0 / static_cast<double>(grid);
     std::vector<double> samples(nodes * nodes);
@@ -233,4 +233,4 @@ std::optional<LowRank> low_rank_factor(const std::function<double(double, double
     return low_rank_factor_samples(samples, grid, relative_tolerance);
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

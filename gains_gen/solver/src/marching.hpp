@@ -1,5 +1,5 @@
 // The two marches of docs/numerics.md section 3 on a sampled plant (formulas in
-// pide/kernels/solve.hpp). Tables are (N+1) x (N+1), row-major.
+// pide/solver/solve.hpp). Tables are (N+1) x (N+1), row-major.
 #pragma once
 
 #include <cstddef>
@@ -8,7 +8,7 @@
 #include "kink_quadrature.hpp"
 #include "sampled_plant.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 enum class KInflow {
     delayed,  ///< K(x,1) = Fb(x + D2)/D2
@@ -39,4 +39,4 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
 /// Trapezoid rule h [v_0 c_0/2 + sum v_m c_m + v_N c_N/2] over a full row.
 double trapezoid_with_c(const SampledPlant& plant, const double* row);
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

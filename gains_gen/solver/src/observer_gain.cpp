@@ -1,4 +1,4 @@
-#include "pide/kernels/observer_gain.hpp"
+#include "pide/solver/observer_gain.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,11 +8,11 @@
 #include <string>
 #include <utility>
 
-#include "pide/kernels/low_rank.hpp"
+#include "pide/solver/low_rank.hpp"
 #include "sampled_plant.hpp"
 #include "uniform_interpolation.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 constexpr std::size_t level_offset(std::size_t j) { return j * (j + 1) / 2; }
@@ -102,7 +102,7 @@ std::vector<double> march_observer(const ObserverKernel& kernel) {
 ObserverGain::ObserverGain(Plant plant, std::size_t grid, std::size_t rank, std::vector<double> table)
     : plant_(std::move(plant)), grid_(grid), rank_(rank), table_(std::move(table)) {
     if (table_.size() != level_offset(grid_ + 1))
-        throw std::invalid_argument("pide::kernels::ObserverGain: expected (N+1)(N+2)/2 table values");
+        throw std::invalid_argument("pide::solver::ObserverGain: expected (N+1)(N+2)/2 table values");
 }
 
 double ObserverGain::injection(double x) const {
@@ -139,12 +139,12 @@ bool ObserverGain::all_finite() const {
 
 ObserverGain solve_observer_gain(const Plant& plant, std::size_t grid, const ObserverGainOptions& options) {
     if (grid < 2)
-        throw std::invalid_argument("pide::kernels::solve_observer_gain: grid must be at least 2, got " +
+        throw std::invalid_argument("pide::solver::solve_observer_gain: grid must be at least 2, got " +
                                     std::to_string(grid));
-    if (!plant.f) throw std::invalid_argument("pide::kernels::solve_observer_gain: plant needs f");
+    if (!plant.f) throw std::invalid_argument("pide::solver::solve_observer_gain: plant needs f");
     const ObserverKernel kernel = sample_kernel(plant, grid, options);
     const std::size_t rank = kernel.low_rank ? kernel.low_rank->rank : 0;
     return ObserverGain(plant, grid, rank, march_observer(kernel));
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

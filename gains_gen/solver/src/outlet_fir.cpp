@@ -1,4 +1,4 @@
-#include "pide/kernels/outlet_fir.hpp"
+#include "pide/solver/outlet_fir.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "pide/layout.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 constexpr double kRestLevel = 1e-17;  // estimate this far below its peak: the rest of the response is rounding
@@ -85,9 +85,9 @@ std::size_t extra_steps(double horizon_extra_s, double period_s) {
 
 void check_options(const FirOptions& options) {
     if (!(options.tail_tolerance >= 0.0))
-        throw std::invalid_argument("pide::kernels::outlet_fir: tail_tolerance must be >= 0");
+        throw std::invalid_argument("pide::solver::outlet_fir: tail_tolerance must be >= 0");
     if (!(options.horizon_extra_s >= 0.0) || !std::isfinite(options.horizon_extra_s))
-        throw std::invalid_argument("pide::kernels::outlet_fir: horizon_extra_s must be finite and >= 0");
+        throw std::invalid_argument("pide::solver::outlet_fir: horizon_extra_s must be finite and >= 0");
 }
 
 /// n when value / period_s is a whole number >= 1 (pide::layout's tolerance), else throws.
@@ -95,7 +95,7 @@ std::size_t whole_steps(double value, double period_s, const char* what) {
     const bool countable = period_s > 0.0 && std::isfinite(period_s) && value / period_s <= 1e15;
     const layout::DelayGrid grid = countable ? layout::delay_grid(value, period_s) : layout::DelayGrid{};
     if (!countable || grid.end_fraction > 0.0 || grid.whole_lags == 0)
-        throw std::invalid_argument(std::string("pide::kernels::outlet_fir_length_bounds: ") + what +
+        throw std::invalid_argument(std::string("pide::solver::outlet_fir_length_bounds: ") + what +
                                     " / T must be a whole number >= 1");
     return grid.whole_lags;
 }
@@ -152,4 +152,4 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     return fir;
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -1,4 +1,4 @@
-#include "pide/kernels/outlet_observer.hpp"
+#include "pide/solver/outlet_observer.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,12 +6,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "pide/kernels/tables.hpp"
+#include "pide/solver/tables.hpp"
 #include "pide/law_tables.hpp"
 #include "pide/layout.hpp"
 #include "sampled_plant.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 /// n when value/period_s = n is whole (pide::layout's tolerance); nullopt otherwise.
@@ -24,7 +24,7 @@ std::optional<std::size_t> whole_periods(double value, double period_s) {
 std::size_t require_whole(double value, double period_s, const char* what) {
     const std::optional<std::size_t> steps = whole_periods(value, period_s);
     if (!steps || *steps == 0)
-        throw std::invalid_argument(std::string("pide::kernels::OutletObserver: ") + what +
+        throw std::invalid_argument(std::string("pide::solver::OutletObserver: ") + what +
                                     " / T = " + std::to_string(value / period_s) + " must be a whole number >= 1");
     return *steps;
 }
@@ -42,15 +42,15 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
                                Quadrature rule, const ObserverOptions& options)
     : period_s_(period_s) {
     if (!(period_s > 0.0) || !std::isfinite(period_s))
-        throw std::invalid_argument("pide::kernels::OutletObserver: period must be > 0");
+        throw std::invalid_argument("pide::solver::OutletObserver: period must be > 0");
     const double d1 = solution.input_delay_s();
     const double d2 = solution.state_delay_s();
     if (!same_delay(gain.plant().input_delay_s, d1) || !same_delay(gain.plant().state_delay_s, d2))
-        throw std::invalid_argument("pide::kernels::OutletObserver: the observer gain was solved for other delays");
+        throw std::invalid_argument("pide::solver::OutletObserver: the observer gain was solved for other delays");
     if (!gain.plant().c || !gain.plant().f)
-        throw std::invalid_argument("pide::kernels::OutletObserver: the gain's plant needs c and f");
+        throw std::invalid_argument("pide::solver::OutletObserver: the gain's plant needs c and f");
     grid_ = require_whole(1.0, period_s, "1");
-    if (grid_ < 2) throw std::invalid_argument("pide::kernels::OutletObserver: 1/T must be at least 2");
+    if (grid_ < 2) throw std::invalid_argument("pide::solver::OutletObserver: 1/T must be at least 2");
     input_steps_ = require_whole(d1, period_s, "D1");
     state_steps_ = require_whole(d2, period_s, "D2");
 
@@ -112,12 +112,12 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
     track_jumps_ = options.track_input_jumps;
     law_sampling_ = options.law;
     if (law_sampling_ == OutletLawSampling::hold && !track_jumps_)
-        throw std::invalid_argument("pide::kernels::OutletObserver: the hold law needs track_input_jumps");
+        throw std::invalid_argument("pide::solver::OutletObserver: the hold law needs track_input_jumps");
     coordinates_ = options.outlet;
     law_on_means_ = options.law_on_outlet_means;
     if ((coordinates_ == OutletCoordinates::jump_corrected || law_on_means_) && !track_jumps_)
         throw std::invalid_argument(
-            "pide::kernels::OutletObserver: jump-corrected outlet samples and the law on the outlet's means need "
+            "pide::solver::OutletObserver: jump-corrected outlet samples and the law on the outlet's means need "
             "track_input_jumps");
     outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
     const std::size_t jump_lags = track_jumps_ ? state_steps_ + n + input_steps_ + 2 : input_steps_ + 1;
@@ -280,4 +280,4 @@ double OutletObserver::control(double outlet_sample) {
     return value;
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -7,7 +7,7 @@
 
 #include <cstddef>
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 constexpr std::size_t packed_row_offset(std::size_t i, std::size_t grid) {
     return i * (grid + 1) - (i * (i == 0 ? 0 : i - 1)) / 2;
@@ -15,4 +15,4 @@ constexpr std::size_t packed_row_offset(std::size_t i, std::size_t grid) {
 
 constexpr std::size_t packed_size(std::size_t grid) { return (grid + 1) * (grid + 2) / 2; }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

@@ -4,10 +4,10 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 SampledPlant sample_plant(const Plant& plant, std::size_t grid, const SolveOptions& options) {
-    if (!plant.c || !plant.f) throw std::invalid_argument("pide::kernels: plant needs both c and f");
+    if (!plant.c || !plant.f) throw std::invalid_argument("pide::solver: plant needs both c and f");
     SampledPlant sampled;
     sampled.grid = grid;
     sampled.step = 1.0 / static_cast<double>(grid);
@@ -114,4 +114,4 @@ double dot(const double* a, const double* b, std::size_t count) {
 
 double dot_portable(const double* a, const double* b, std::size_t count) { return dot_sse2(a, b, count); }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

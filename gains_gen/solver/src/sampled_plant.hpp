@@ -20,11 +20,11 @@
 #include <optional>
 #include <vector>
 
-#include "pide/kernels/low_rank.hpp"
-#include "pide/kernels/plant.hpp"
-#include "pide/kernels/solve.hpp"
+#include "pide/solver/low_rank.hpp"
+#include "pide/solver/plant.hpp"
+#include "pide/solver/solve.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 struct SampledPlant {
     std::size_t grid = 0;  ///< N
@@ -133,4 +133,4 @@ decltype(auto) with_row_integral(const SampledPlant& plant, Body&& body) {
     }
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

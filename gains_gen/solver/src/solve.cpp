@@ -1,4 +1,4 @@
-#include "pide/kernels/solve.hpp"
+#include "pide/solver/solve.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,18 +6,18 @@
 
 #include "marching.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 void check_arguments(const Plant& plant, std::size_t grid, bool needs_delays) {
-    if (grid < 4) throw std::invalid_argument("pide::kernels: grid must be at least 4, got " + std::to_string(grid));
+    if (grid < 4) throw std::invalid_argument("pide::solver: grid must be at least 4, got " + std::to_string(grid));
     if (!needs_delays) return;
     auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
     if (!positive(plant.input_delay_s))
-        throw std::invalid_argument("pide::kernels: input delay D1 must be > 0, got " +
+        throw std::invalid_argument("pide::solver: input delay D1 must be > 0, got " +
                                     std::to_string(plant.input_delay_s));
     if (!positive(plant.state_delay_s))
-        throw std::invalid_argument("pide::kernels: state delay D2 must be > 0, got " +
+        throw std::invalid_argument("pide::solver: state delay D2 must be > 0, got " +
                                     std::to_string(plant.state_delay_s));
 }
 
@@ -42,4 +42,4 @@ std::vector<double> nominal_gain(const Plant& plant, std::size_t grid, const Sol
     return std::vector<double>(k.k_table.begin(), k.k_table.begin() + static_cast<std::ptrdiff_t>(grid + 1));
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "kink_lines.hpp"
-#include "pide/kernels/solve.hpp"
+#include "pide/solver/solve.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 constexpr std::size_t kFirstGrid = 40;
@@ -197,4 +197,4 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options) {
     return make_result(std::move(fine), estimate, gaps, options.relative_tolerance, elapsed());
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -1,18 +1,18 @@
-#include "pide/kernels/tables.hpp"
+#include "pide/solver/tables.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
 #include "pide/layout.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 ControllerTables sample_tables(const KernelSolution& solution, double period_s, std::size_t sensor_count,
                                std::size_t reconstruction_factor) {
-    if (!(period_s > 0.0)) throw std::invalid_argument("pide::kernels::sample_tables: period must be > 0");
-    if (sensor_count < 2) throw std::invalid_argument("pide::kernels::sample_tables: need at least 2 sensors");
+    if (!(period_s > 0.0)) throw std::invalid_argument("pide::solver::sample_tables: period must be > 0");
+    if (sensor_count < 2) throw std::invalid_argument("pide::solver::sample_tables: need at least 2 sensors");
     if (reconstruction_factor < 1)
-        throw std::invalid_argument("pide::kernels::sample_tables: reconstruction factor must be >= 1");
+        throw std::invalid_argument("pide::solver::sample_tables: reconstruction factor must be >= 1");
 
     ControllerTables tables;
     const std::size_t spatial_nodes = layout::spatial_node_count(sensor_count, reconstruction_factor);
@@ -34,4 +34,4 @@ ControllerTables sample_tables(const KernelSolution& solution, double period_s, 
     return tables;
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -14,7 +14,7 @@
 
 #include "pide/quadrature.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 struct Stencil {
     std::size_t first = 0;
@@ -45,4 +45,4 @@ inline double interpolate(const double* values, std::size_t lo, std::size_t hi, 
     return apply(lagrange_stencil(t, lo, hi), values);
 }
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

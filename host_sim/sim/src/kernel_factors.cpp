@@ -1,6 +1,6 @@
 #include "pide/sim/kernel_factors.hpp"
 
-#include "pide/kernels/low_rank.hpp"
+#include "pide/solver/low_rank.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -117,7 +117,7 @@ std::optional<KernelFactors> factor_kernel(const KernelFunction& f, std::size_t 
     std::vector<bool> used_rows(n, false), used_columns(n, false);
     double scale = 0.0;  // largest |f| seen on the crosses
     std::size_t i = 0;
-    while (builder.rank() < pide::kernels::kMaxLowRank) {
+    while (builder.rank() < pide::solver::kMaxLowRank) {
         if (!builder.residual_row(i, row)) return std::nullopt;
         used_rows[i] = true;
         const std::size_t j = index_of_largest(row, used_columns);
@@ -133,7 +133,7 @@ std::optional<KernelFactors> factor_kernel(const KernelFunction& f, std::size_t 
         const CrossBuilder::Check check = builder.check_triangle();
         if (!check.finite) return std::nullopt;
         if (check.largest_residual <= tol * check.largest_f) return builder.take();
-        if (builder.rank() >= pide::kernels::kMaxLowRank) return std::nullopt;
+        if (builder.rank() >= pide::solver::kMaxLowRank) return std::nullopt;
         if (!builder.residual_row(check.i, row) || !builder.residual_column(check.j, column)) return std::nullopt;
         builder.add_cross(column, row, row[check.j]);
     }

@@ -72,7 +72,7 @@ ControllerDesign controller_design(const pide::gains::Config& config) {
     ControllerDesign design;
     design.parameters = runtime_parameters(generated);
     if (generated.outlet) {
-        auto gain = std::make_shared<const pide::kernels::ObserverGain>(generated.outlet->gain);
+        auto gain = std::make_shared<const pide::solver::ObserverGain>(generated.outlet->gain);
         design.injection_gain = [gain](double x) { return gain->injection(x); };
     }
     return design;

@@ -14,7 +14,7 @@
 //                                     refuses sensors, reconstruction, source_correction
 //                                     and hold_midpoint
 //     filter_tolerance = 1e-4         outlet: dropped tail of each filter past its bulk,
-//                                     0 <= tol < 1 (pide::kernels::FirOptions::tail_tolerance)
+//                                     0 <= tol < 1 (pide::solver::FirOptions::tail_tolerance)
 //     grid = 320                      solver N, 4 .. kLargestGrid (default: automatic)
 //     quadrature = simpson_alt        simpson_alt | simpson | trapezoid
 //     scalar = float                  float | double
@@ -75,7 +75,7 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 #include "pide/quadrature.hpp"
 
 namespace pide::gains {
@@ -125,10 +125,10 @@ struct Config {
     bool source_correction = true;                         ///< as configured; see source_correction_active()
     HoldMidpoint hold_midpoint = HoldMidpoint::automatic;  ///< as configured; see hold_midpoint_active()
     bool allow_discontinuous_kernels = false;
-    std::size_t max_table_bytes = kDefaultMaxTableBytes;  ///< budget of the header's tables [bytes]
-    pide::Feedback feedback = pide::Feedback::state;      ///< outlet: sensor_count 1, no reconstruction
-    double filter_tolerance = pide::kernels::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
-    pide::HistorySums history_sums = pide::HistorySums::direct;            ///< outlet and input history sums
+    std::size_t max_table_bytes = kDefaultMaxTableBytes;                  ///< budget of the header's tables [bytes]
+    pide::Feedback feedback = pide::Feedback::state;                      ///< outlet: sensor_count 1, no reconstruction
+    double filter_tolerance = pide::solver::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
+    pide::HistorySums history_sums = pide::HistorySums::direct;           ///< outlet and input history sums
     std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
     /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
     double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }
@@ -143,7 +143,7 @@ struct Config {
     bool source_correction_active() const;      ///< source_correction and reconstruction_factor() > 1
     /// State feedback, hold_midpoint not off, and pide::hold_midpoint_fits (D1, D2 and dy whole periods).
     bool hold_midpoint_active() const;
-    pide::kernels::Plant plant() const;
+    pide::solver::Plant plant() const;
 };
 
 class ConfigError : public std::runtime_error {

@@ -1,6 +1,6 @@
 // pide/gains/observer_grid.hpp - the periods outlet feedback can use.
 //
-// The outlet observer (pide/kernels/outlet_observer.hpp) runs on the grid x_i = i T,
+// The outlet observer (pide/solver/outlet_observer.hpp) runs on the grid x_i = i T,
 // i = 0..N, with exact transport (one cell per period), and its histories hold the
 // delays as whole numbers of periods. So the period must be T = 1/N with
 //

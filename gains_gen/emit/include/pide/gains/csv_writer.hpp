@@ -10,7 +10,7 @@
 //
 //     P1.csv  x,p         p(x) = -P(x, 1), the observer's injection, at the gain's nodes x_i = i/M
 //     P.csv   x,y,value   P(x, y) on 0 <= x <= y <= 1, step 1/kSurfaceIntervals
-//                         (pide::kernels::ObserverGain::kernel, linear on the grid's triangles)
+//                         (pide::solver::ObserverGain::kernel, linear on the grid's triangles)
 //     KY.csv  lag,value   k_y[l] at lag l T [s]
 //     KU.csv  lag,value   k_u[l] at lag l T [s] (k_u[0] the implicit term)
 //

@@ -1,7 +1,7 @@
 // pide/gains/generate.hpp - configuration -> kernels -> controller tables.
 //
-//     solve = pide::kernels::solve_auto(config.plant(), {grid, tolerance, max_grid})
-//     tables = pide::kernels::sample_tables(solve.solution, T, M, R)
+//     solve = pide::solver::solve_auto(config.plant(), {grid, tolerance, max_grid})
+//     tables = pide::solver::sample_tables(solve.solution, T, M, R)
 //
 // with R = config.reconstruction_factor(). The header's settings and every
 // table length come from the contract (pide/gains_format.hpp):
@@ -14,10 +14,10 @@
 //
 // Outlet feedback (config.feedback == outlet) solves the same kernels, then the
 // observer gain P on outlet_gain_grid(N) (N = 1/T) and the two filters of
-// pide::kernels::outlet_fir with the law's quadrature and config.filter_tolerance:
+// pide::solver::outlet_fir with the law's quadrature and config.filter_tolerance:
 //
-//     gain   = pide::kernels::solve_observer_gain(config.plant(), outlet_gain_grid(N))
-//     fir    = pide::kernels::outlet_fir(solve.solution, gain, T, quadrature, {filter_tolerance})
+//     gain   = pide::solver::solve_observer_gain(config.plant(), outlet_gain_grid(N))
+//     fir    = pide::solver::outlet_fir(solve.solution, gain, T, quadrature, {filter_tolerance})
 //     filter = {fir.k_y, fir.k_u}
 //
 // With history_sums = exponential (the default), history holds the fit of the
@@ -37,7 +37,7 @@
 
 #include "pide/gains/config.hpp"
 #include "pide/gains/history_sums.hpp"
-#include "pide/kernels.hpp"
+#include "pide/solver.hpp"
 #include "pide/gains/hold_midpoint.hpp"
 #include "pide/gains/source_correction.hpp"
 #include "pide/gains_format.hpp"
@@ -60,12 +60,12 @@ struct OutletFilter {
 
 /// How the outlet filters were made (outlet feedback only).
 struct OutletDesign {
-    pide::kernels::ObserverGain gain;             ///< P and p = -P(., 1) on gain.grid() intervals
-    pide::kernels::FirWindow y_window, u_window;  ///< the cut of k_y and k_u
-    std::size_t observer_grid = 0;                ///< N = 1/T, the observer's intervals
-    std::size_t observer_rank = 0;                ///< rank of f on the observer grid, 0 = dense
-    std::size_t outlet_jump_lag = 0;              ///< M = N + D1/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2
-    double seconds = 0.0;                         ///< wall time of the gain and the filters
+    pide::solver::ObserverGain gain;             ///< P and p = -P(., 1) on gain.grid() intervals
+    pide::solver::FirWindow y_window, u_window;  ///< the cut of k_y and k_u
+    std::size_t observer_grid = 0;               ///< N = 1/T, the observer's intervals
+    std::size_t observer_rank = 0;               ///< rank of f on the observer grid, 0 = dense
+    std::size_t outlet_jump_lag = 0;             ///< M = N + D1/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2
+    double seconds = 0.0;                        ///< wall time of the gain and the filters
 };
 
 /// The grid of the observer gain P for observer grid N: 4N, or the largest multiple of N up to
@@ -77,8 +77,8 @@ std::size_t outlet_gain_grid(std::size_t observer_grid);
 
 struct Generated {
     Config config;
-    pide::kernels::AutoSolve solve;
-    pide::kernels::ControllerTables tables;
+    pide::solver::AutoSolve solve;
+    pide::solver::ControllerTables tables;
     pide::gains::SourceCorrectionTables correction;
     OutletFilter filter;                 ///< outlet feedback only
     std::optional<OutletDesign> outlet;  ///< outlet feedback only

@@ -11,8 +11,8 @@
 // tables are far above the largest accepted budget (kLargestMaxTableBytes).
 //
 // Outlet feedback: the filter lengths are known only after the filters are
-// computed (pide/kernels/outlet_fir.hpp). Before, they are bounded by
-// pide::kernels::outlet_fir_length_bounds: at least the bulk (N + d2 + 1 taps of
+// computed (pide/solver/outlet_fir.hpp). Before, they are bounded by
+// pide::solver::outlet_fir_length_bounds: at least the bulk (N + d2 + 1 taps of
 // k_y, 2N + d1 + d2 + 1 of k_u) and at most the computed horizon (the bulk plus
 // FirOptions::horizon_extra_s). check_table_budget(config) refuses when even the
 // bulk is over the budget (nothing is solved); generate() then checks the actual

@@ -41,7 +41,7 @@ struct KernelFactors {
 KernelTriangle sample_kernel_triangle(const KernelFunction& f, std::size_t grid);
 
 /// Low-rank factors with residual at most tol max |f| on the triangle, or nothing
-/// (rank above pide::kernels::kMaxLowRank, or f not finite on a row or column a cross needs).
+/// (rank above pide::solver::kMaxLowRank, or f not finite on a row or column a cross needs).
 std::optional<KernelFactors> factor_kernel(const KernelFunction& f, std::size_t grid, double tol = 1e-12);
 
 }  // namespace pide::sim

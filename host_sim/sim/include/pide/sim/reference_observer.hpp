@@ -5,14 +5,14 @@
 //     uh(0,t) = U(t - D1),   uh(x,0) = 0
 //
 // c, f, D1, D2 the controller's (design) model; p(x) = -P(x,1) from the solver's observer
-// gain (pide::kernels::ObserverGain, with its own tests); y the outlet samples the controller
+// gain (pide::solver::ObserverGain, with its own tests); y the outlet samples the controller
 // received (noise and faults included, a non-finite one holds the last finite one), read
 // between samples by linear interpolation (measured_outlet.hpp) and before t = 0 from the
 // known outlet history; U the applied input of the loop (input_line.hpp, its jumps tracked).
 // It is integrated by the plant simulator's own scheme in observer mode (plant.hpp: exact
 // transport, trapezoid along the characteristics, implicit sweep from x = 1) on the plant's
 // grid, and after each sample stepped to the plant's time. It shares nothing with the
-// discrete observer of gains_gen (pide::kernels::OutletObserver, whose impulse responses
+// discrete observer of gains_gen (pide::solver::OutletObserver, whose impulse responses
 // are the controller's filters) but the gain P.
 //
 // With exact delays e = u - uh obeys e_t = -e_x + \int_x^1 f e dy - p(x) e(1,t), e(0,t) = 0,

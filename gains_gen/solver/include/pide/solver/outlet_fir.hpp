@@ -1,6 +1,6 @@
-// pide/kernels/outlet_fir.hpp - the observer-based law as two FIR filters.
+// pide/solver/outlet_fir.hpp - the observer-based law as two FIR filters.
 //
-// The discrete observer and law of pide/kernels/outlet_observer.hpp are linear and time
+// The discrete observer and law of pide/solver/outlet_observer.hpp are linear and time
 // invariant in (z, U), z_k = y_k - (U_{k-M} - U_{k-M-1})/2 the jump-corrected outlet sample
 // (M = N + d1, the mean of the two sides of the outlet's jump at t_k; raw y_k with
 // ObserverOptions::outlet = raw), and the observer forgets its state in about one time unit
@@ -55,11 +55,11 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
-#include "pide/kernels/kernel_solution.hpp"
-#include "pide/kernels/observer_gain.hpp"
-#include "pide/kernels/outlet_observer.hpp"
+#include "pide/solver/kernel_solution.hpp"
+#include "pide/solver/observer_gain.hpp"
+#include "pide/solver/outlet_observer.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 struct FirOptions {
     double tail_tolerance = 1e-4;  ///< past the bulk: sum |dropped| / sum |kept| allowed per filter
@@ -115,4 +115,4 @@ FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, 
 OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, double period_s, Quadrature rule,
                      const FirOptions& options = {});
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

@@ -1,4 +1,4 @@
-// pide/kernels/plant.hpp - the plant the kernels are solved for.
+// pide/solver/plant.hpp - the plant the kernels are solved for.
 //
 //     u_t(x,t) = -u_x(x,t) + c(x) u(1, t - D2) + \int_x^1 f(x,y) u(y,t) dy,  x in [0,1]
 //     u(0,t)   = U(t - D1)
@@ -9,7 +9,7 @@
 
 #include <functional>
 
-namespace pide::kernels {
+namespace pide::solver {
 
 struct Plant {
     std::function<double(double)> c;          ///< in-domain coefficient of the delayed outlet u(1, t - D2)
@@ -18,4 +18,4 @@ struct Plant {
     double state_delay_s = 2.0;               ///< D2 > 0 [s]
 };
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

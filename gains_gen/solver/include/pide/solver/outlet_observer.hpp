@@ -1,8 +1,8 @@
-// pide/kernels/outlet_observer.hpp - the discrete outlet observer and the control law on its estimate.
+// pide/solver/outlet_observer.hpp - the discrete outlet observer and the control law on its estimate.
 //
 // Grid x_i = i T, i = 0..N, N = 1/T (whole), time t_k = k T: transport is exact (CFL 1).
 // Both delays must be whole numbers of periods, d1 = D1/T, d2 = D2/T. The observer
-// (pide/kernels/observer_gain.hpp) is integrated with the trapezoid rule along the
+// (pide/solver/observer_gain.hpp) is integrated with the trapezoid rule along the
 // characteristics, implicit in the new time level:
 //
 //     uh_0^k = U_{k-d1}
@@ -46,7 +46,7 @@
 //     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2))
 //     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0))
 //
-// with the tables of pide::kernels::sample_tables (M = N + 1 nodes, no reconstruction),
+// with the tables of pide::solver::sample_tables (M = N + 1 nodes, no reconstruction),
 // v the field (the estimate), z the outlet history (measured), w the input history.
 // Two samplings (ObserverOptions::law):
 //
@@ -78,11 +78,11 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
-#include "pide/kernels/kernel_solution.hpp"
-#include "pide/kernels/low_rank.hpp"
-#include "pide/kernels/observer_gain.hpp"
+#include "pide/solver/kernel_solution.hpp"
+#include "pide/solver/low_rank.hpp"
+#include "pide/solver/observer_gain.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 /// How the law is sampled (see the header comment).
 enum class OutletLawSampling {
@@ -215,4 +215,4 @@ private:
     SampleRing input_history_;  ///< U_{k-1-l} during a step, U_{k-l} after it
 };
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

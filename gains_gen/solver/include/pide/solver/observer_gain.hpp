@@ -1,4 +1,4 @@
-// pide/kernels/observer_gain.hpp - the output-injection gain of the outlet observer.
+// pide/solver/observer_gain.hpp - the output-injection gain of the outlet observer.
 //
 // The observer driven by y(t) = u(1,t) alone,
 //
@@ -19,7 +19,7 @@
 // with the trapezoid rule in th, implicit in P_{i,j} only through its own weight h f_ii/2
 // (a scalar factor 1/(1 - h^2 f_ii/4)); P_{0,j} = 0 and S_{0,j} is kept for the next level.
 // Second order. Cost O(N^3/6) multiply-adds on the dense path (contiguous dot products
-// along th); when f = sum_r a_r(x) b_r(y) (pide/kernels/low_rank.hpp) the th-integral
+// along th); when f = sum_r a_r(x) b_r(y) (pide/solver/low_rank.hpp) the th-integral
 // of a level is a running sum from th = y down, O(r N^2).
 //
 // Storage, packed by level (the integral reads a level contiguously in th):
@@ -27,15 +27,15 @@
 //     table[j (j+1)/2 + i] = P(x_i, y_j),   0 <= i <= j <= N      ((N+1)(N+2)/2 values)
 //
 // The last level (j = N) is -p at the nodes. The gain keeps a copy of the plant it was
-// solved for: the discrete observer (pide/kernels/outlet_fir.hpp) needs c and f as well.
+// solved for: the discrete observer (pide/solver/outlet_fir.hpp) needs c and f as well.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
-#include "pide/kernels/plant.hpp"
+#include "pide/solver/plant.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 class ObserverGain {
 public:
@@ -76,4 +76,4 @@ struct ObserverGainOptions {
 /// std::invalid_argument for grid < 2 or a plant without f.
 ObserverGain solve_observer_gain(const Plant& plant, std::size_t grid, const ObserverGainOptions& options = {});
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

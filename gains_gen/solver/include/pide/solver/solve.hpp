@@ -1,4 +1,4 @@
-// pide/kernels/solve.hpp - solving the kernel equations of docs/numerics.md section 2.
+// pide/solver/solve.hpp - solving the kernel equations of docs/numerics.md section 2.
 //
 // Marching order (no iteration, every value depends on values already known):
 //   1. K rows from x = 1 down to x = 0; along each characteristic (x+s, y+s)
@@ -35,10 +35,10 @@
 #include <optional>
 #include <vector>
 
-#include "pide/kernels/kernel_solution.hpp"
-#include "pide/kernels/plant.hpp"
+#include "pide/solver/kernel_solution.hpp"
+#include "pide/solver/plant.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 struct SolveOptions {
     bool allow_low_rank = true;         ///< use the separable path when f factors to low_rank_tolerance
@@ -87,4 +87,4 @@ AutoSolve solve_auto(const Plant& plant, const AutoOptions& options = {});
 /// the K equation with Kn(x,1) = \int_x^1 Kn(x,y) c(y) dy - c(x).
 std::vector<double> nominal_gain(const Plant& plant, std::size_t grid, const SolveOptions& options = {});
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

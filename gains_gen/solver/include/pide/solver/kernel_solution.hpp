@@ -1,4 +1,4 @@
-// pide/kernels/kernel_solution.hpp - the solved kernels K, F, J, G on a grid of N intervals.
+// pide/solver/kernel_solution.hpp - the solved kernels K, F, J, G on a grid of N intervals.
 //
 // Storage (h = 1/N, tables row-major; J (N+1) x (N+1), K its upper triangle):
 //
@@ -34,7 +34,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace pide::kernels {
+namespace pide::solver {
 
 class KernelSolution {
 public:
@@ -95,4 +95,4 @@ private:
     double max_abs_ = 0.0;
 };
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

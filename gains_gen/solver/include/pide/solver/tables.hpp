@@ -1,4 +1,4 @@
-// pide/kernels/tables.hpp - the three controller tables at the nodes of pide::layout.
+// pide/solver/tables.hpp - the three controller tables at the nodes of pide::layout.
 //
 //     j1[i] = J(1, y_i)                y_i = layout::spatial_node_position(i, M, R), i = 0..(M-1)R
 //     g1[m] = G(1, 1 - lag_m/D2)       lag_m = layout::lag_s(m, delay_grid(D2, T), T)
@@ -10,9 +10,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "pide/kernels/kernel_solution.hpp"
+#include "pide/solver/kernel_solution.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 struct ControllerTables {
     std::vector<double> j1;  ///< spatial_node_count(M, R) values
@@ -24,4 +24,4 @@ struct ControllerTables {
 ControllerTables sample_tables(const KernelSolution& solution, double period_s, std::size_t sensor_count,
                                std::size_t reconstruction_factor);
 
-}  // namespace pide::kernels
+}  // namespace pide::solver

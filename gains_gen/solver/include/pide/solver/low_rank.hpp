@@ -1,4 +1,4 @@
-// pide/kernels/low_rank.hpp - separable approximation of the plant kernel f.
+// pide/solver/low_rank.hpp - separable approximation of the plant kernel f.
 //
 //     f(x_i, y_j) ~ sum_{r < rank} a[r][i] b[r][j],   x_i = y_i = i/N, i, j = 0..N
 //
@@ -25,7 +25,7 @@
 #include <optional>
 #include <vector>
 
-namespace pide::kernels {
+namespace pide::solver {
 
 /// Largest rank of low_rank_factor() (the observer's separable paths); the
 /// kernel solver's cross approximation allows kMaxCrossRank (at least this
@@ -57,4 +57,4 @@ std::optional<LowRank> cross_approximation(const std::function<double(double, do
 std::optional<LowRank> low_rank_factor_samples(const std::vector<double>& samples_by_y, std::size_t grid,
                                                double relative_tolerance);
 
-}  // namespace pide::kernels
+}  // namespace pide::solver
