@@ -10,6 +10,34 @@ namespace {
 
 constexpr double kNodeSlack = 1e-9;  // [cells] a point this close past the last node is on it
 
+// K(x_i, 1) = Fb(x_i + D2)/D2 from rows >= i, with Fb(x_i) = alpha + beta K(x_i, 1)
+// (stored into f_boundary[i]); `partial` = \int_{x_i}^1 K(x_i,y) c(y) dy without y = 1.
+double delayed_inflow(const SampledPlant& plant, std::size_t i, double partial, double state_delay_s,
+                      std::vector<double>& f_boundary) {
+    const std::size_t n = plant.grid;
+    const double* c = plant.c_nodes.data();
+    const double end_weight = 0.5 * plant.step * c[n];
+    const double alpha = state_delay_s * (partial - c[i]);
+    const double beta = state_delay_s * end_weight;
+    const double target = static_cast<double>(i) + state_delay_s * static_cast<double>(n);
+    double inflow_value = 0.0;
+    if (target <= static_cast<double>(n) + kNodeSlack) {
+        const Stencil stencil = lagrange_stencil(target, i, n);
+        double known = 0.0;
+        double own_weight = 0.0;
+        for (std::size_t k = 0; k < stencil.count; ++k) {
+            const std::size_t node = stencil.first + k;
+            if (node == i)
+                own_weight = stencil.weight[k];
+            else
+                known += stencil.weight[k] * f_boundary[node];
+        }
+        inflow_value = (known + own_weight * alpha) / (state_delay_s - own_weight * beta);
+    }
+    f_boundary[i] = alpha + beta * inflow_value;
+    return inflow_value;
+}
+
 // K(x,1) = Fb(x + D2)/D2 vanishes beyond x = 1 - D2, so for D2 < 1 row x_i has a
 // kink at y = x_i + D2 (kink_lines.hpp): its integrals carry the kink mass of
 // kink_quadrature.hpp, with [K_y] from row i+1 (kink one cell further right).
@@ -46,7 +74,9 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
             kink_here.add(static_cast<double>(i) + delay_cells);
             kink_below.add(static_cast<double>(i + 1) + delay_cells);
         }
-        const KinkMasses masses = kink_masses(kink_here, i, n, row_below, i + 1, n, kink_below, 1.0, h);
+        const KinkMasses masses = kink_masses(
+            KinkedRow{.kinks = kink_here, .lo = i, .hi = n},
+            SlopeSource{.values = row_below, .row = {.kinks = kink_below, .lo = i + 1, .hi = n}, .shift = 1.0}, h);
         if (i == 0) result.row0_masses = masses;
         for (std::size_t j = i; j < n; ++j) {
             auto f_column = [&](std::size_t m) { return integral.f_at(m, j); };
@@ -64,30 +94,9 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
         auto c_at = [c](std::size_t m) { return c[m]; };
         const double partial =
             h * (0.5 * row[0] * c[i] + dot(row + 1, c + i + 1, n - i - 1)) + masses.sum_below(n, c_at);
-        const double end_weight = 0.5 * h * c[n];
-        double inflow_value = 0.0;
-        if (inflow == KInflow::nominal) {
-            inflow_value = (partial - c[i]) / (1.0 - end_weight);
-        } else {
-            // Fb(x_i) = alpha + beta K(x_i,1); K(x_i,1) = Fb(x_i + D2)/D2 from rows >= i.
-            const double alpha = state_delay_s * (partial - c[i]);
-            const double beta = state_delay_s * end_weight;
-            const double target = static_cast<double>(i) + delay_cells;
-            if (target <= static_cast<double>(n) + kNodeSlack) {
-                const Stencil stencil = lagrange_stencil(target, i, n);
-                double known = 0.0;
-                double own_weight = 0.0;
-                for (std::size_t k = 0; k < stencil.count; ++k) {
-                    const std::size_t node = stencil.first + k;
-                    if (node == i)
-                        own_weight = stencil.weight[k];
-                    else
-                        known += stencil.weight[k] * result.f_boundary[node];
-                }
-                inflow_value = (known + own_weight * alpha) / (state_delay_s - own_weight * beta);
-            }
-            result.f_boundary[i] = alpha + beta * inflow_value;
-        }
+        const double inflow_value = inflow == KInflow::nominal
+                                        ? (partial - c[i]) / (1.0 - 0.5 * h * c[n])
+                                        : delayed_inflow(plant, i, partial, state_delay_s, result.f_boundary);
         auto f_end = [&](std::size_t m) { return integral.f_at(m, n); };
         const double explicit_end = integral.explicit_part(n) + masses.sum_below(n, f_end);
         row[n - i] = inflow_value;

@@ -65,18 +65,33 @@ struct KinkMasses {
     }
 };
 
-/// [v'] at t [cells] of the row source[j - lo] = v_j, j = lo..hi; false when the
-/// six nodes around t are not all in [lo, hi] or a kink of `kinks` other than t lies among them.
-inline bool slope_jump(const double* source, std::size_t lo, std::size_t hi, double t, const KinkList& kinks,
-                       double step, double& jump) {
+/// A row that carries kinks: nodes lo..hi, kinks at the positions `kinks` [cells].
+struct KinkedRow {
+    KinkList kinks;
+    std::size_t lo = 0;
+    std::size_t hi = 0;
+};
+
+/// The row [v'] is measured on: values[j - row.lo] = v_j, and the shift [cells] from a
+/// kink of the row the masses are for to the same kink on this one.
+struct SlopeSource {
+    const double* values = nullptr;
+    KinkedRow row;
+    double shift = 0.0;
+};
+
+/// [v'] at t [cells] of the source row; false when the six nodes around t are not
+/// all in [lo, hi] or a kink of the source row other than t lies among them.
+inline bool slope_jump(const SlopeSource& source, double t, double step, double& jump) {
+    const std::size_t lo = source.row.lo;
     const double left = std::floor(t);
-    if (left < static_cast<double>(lo) + 2.0 || left + 3.0 > static_cast<double>(hi)) return false;
-    for (double other : kinks)
+    if (left < static_cast<double>(lo) + 2.0 || left + 3.0 > static_cast<double>(source.row.hi)) return false;
+    for (double other : source.row.kinks)
         if (std::abs(other - t) > kKinkSlack && other > left - 2.0 - kKinkSlack && other < left + 3.0 + kKinkSlack)
             return false;
     const auto m = static_cast<std::size_t>(left) - lo;
     const double u = t - left;  // in (0, 1)
-    const double* v = source + m;
+    const double* v = source.values + m;
     // Newton forms on nodes m-2, m-1, m and m+1, m+2, m+3, differentiated at t.
     const double slope_left = (v[0] - v[-1]) + (v[0] - 2.0 * v[-1] + v[-2]) * (u + 0.5);
     const double slope_right = (v[2] - v[1]) + (v[3] - 2.0 * v[2] + v[1]) * (u - 1.5);
@@ -84,19 +99,17 @@ inline bool slope_jump(const double* source, std::size_t lo, std::size_t hi, dou
     return true;
 }
 
-/// The masses of the kinks `targets` [cells] of a row on [target_lo, target_hi],
-/// with [v'] measured on the row `source` (nodes lo..hi, kinks source_kinks) at target + shift.
-inline KinkMasses kink_masses(const KinkList& targets, std::size_t target_lo, std::size_t target_hi,
-                              const double* source, std::size_t lo, std::size_t hi, const KinkList& source_kinks,
-                              double shift, double step) {
+/// The masses of the kinks of `target` (h = step), with [v'] measured on `source` at
+/// each kink + source.shift.
+inline KinkMasses kink_masses(const KinkedRow& target, const SlopeSource& source, double step) {
     KinkMasses masses;
-    for (double t : targets) {
+    for (double t : target.kinks) {
         const double left = std::floor(t);
         const double fraction = t - left;
         if (fraction < kKinkSlack || fraction > 1.0 - kKinkSlack) continue;
-        if (left < static_cast<double>(target_lo) || left + 1.0 > static_cast<double>(target_hi)) continue;
+        if (left < static_cast<double>(target.lo) || left + 1.0 > static_cast<double>(target.hi)) continue;
         double jump = 0.0;
-        if (!slope_jump(source, lo, hi, t + shift, source_kinks, step, jump)) continue;
+        if (!slope_jump(source, t + source.shift, step, jump)) continue;
         masses.mass[masses.count++] =
             KinkMass{static_cast<std::size_t>(left), fraction, -0.5 * step * step * fraction * (1.0 - fraction) * jump};
     }
