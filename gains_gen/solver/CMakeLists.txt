@@ -1,3 +1,4 @@
+set(PIDE_HOST_CONVERSION_WARNINGS ON)
 # pide::solver - the kernel solver (K, F, J, G by marching; docs/numerics.md sections 2-3),
 # the Richardson-controlled automatic grid, the nominal kernel and the
 # controller table sampling at the nodes of pide/layout.hpp.
@@ -5,6 +6,7 @@ add_library(pide_solver STATIC
   src/j_march.cpp
   src/k_march.cpp
   src/kernel_solution.cpp
+  src/cross_builder.cpp
   src/low_rank.cpp
   src/observer_gain.cpp
   src/outlet_fir.cpp

@@ -150,3 +150,7 @@ add_test(NAME firmware_c_api_ctypes
           -DLIBRARY=$<TARGET_FILE:ctypes_plant_c> -DHEADER=${ctypes_plant_C_HEADER}
           -DREFERENCE=$<TARGET_FILE:ctypes_reference> -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ctypes.cmake)
 set_tests_properties(firmware_c_api_ctypes PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+
+# pide::layout::whole_periods against closed-form cases.
+pide_add_test(firmware_layout_tests SOURCES test_layout.cpp LIBS pide::firmware)
+pide_firmware_options(firmware_layout_tests)

@@ -42,6 +42,21 @@ constexpr DelayGrid delay_grid(double delay_s, double period_s) {
     return grid;
 }
 
+/// Largest count whole_periods() reports: there the band kWholeTolerance (1 + n) is
+/// 0.1 period; towards 5e8 it reaches half a period, and every ratio would pass as whole.
+inline constexpr double kLargestWholePeriods = 1e8;
+
+/// n when value_s / period_s is a whole number n >= 1 (within kWholeTolerance, as
+/// delay_grid() decides it) and at most kLargestWholePeriods; 0 otherwise: not whole,
+/// below one period, a period that is not > 0, or a NaN.
+constexpr std::size_t whole_periods(double value_s, double period_s) {
+    if (!(period_s > 0.0)) return 0;
+    const double ratio = value_s / period_s;
+    if (!(ratio > 0.0 && ratio <= kLargestWholePeriods)) return 0;
+    const DelayGrid grid = delay_grid(value_s, period_s);
+    return grid.end_fraction == 0.0 ? grid.whole_lags : 0;
+}
+
 /// Lag of table node m [s].
 constexpr double lag_s(std::size_t m, const DelayGrid& grid, double period_s) {
     return m <= grid.whole_lags ? static_cast<double>(m) * period_s

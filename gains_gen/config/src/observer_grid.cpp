@@ -11,13 +11,7 @@ namespace pide::gains {
 
 namespace {
 
-constexpr double kLargestRatio = 1e15;  // larger ratios have no whole count the layout can hold
-
-bool whole_and_positive(double value, double period_s) {
-    if (!(value / period_s <= kLargestRatio)) return false;
-    const pide::layout::DelayGrid grid = pide::layout::delay_grid(value, period_s);
-    return grid.end_fraction == 0.0 && grid.whole_lags >= 1;
-}
+bool whole_and_positive(double value, double period_s) { return pide::layout::whole_periods(value, period_s) >= 1; }
 
 bool fits(double period_s, double input_delay_s, double state_delay_s) {
     return whole_and_positive(1.0, period_s) && whole_and_positive(input_delay_s, period_s) &&

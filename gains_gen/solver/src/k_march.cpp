@@ -2,7 +2,7 @@
 
 #include "kink_quadrature.hpp"
 #include "marching.hpp"
-#include "packed_triangle.hpp"
+#include "pide/solver/packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
 namespace pide::solver::detail {
@@ -51,8 +51,9 @@ KMarch march_k_path(const SampledPlant& plant, KInflow inflow, double state_dela
     const double* c = plant.c_nodes.data();
     KMarch result;
     // Without surfaces two rows of N+1 values take turns (row i at [(i % 2)(N+1)]).
-    std::vector<double> table(surfaces ? packed_size(n) : 2 * nodes, 0.0);
-    auto row_at = [&](std::size_t i) { return table.data() + (surfaces ? packed_row_offset(i, n) : (i % 2) * nodes); };
+    const PackedTriangle triangle{n};
+    std::vector<double> table(surfaces ? triangle.size() : 2 * nodes, 0.0);
+    auto row_at = [&](std::size_t i) { return table.data() + (surfaces ? triangle.row_offset(i) : (i % 2) * nodes); };
     result.f_boundary.assign(nodes, 0.0);
     std::vector<double> source_below(nodes, 0.0);  // S(i+1, j)
     std::vector<double> source_here(nodes, 0.0);   // S(i, j)

@@ -1,5 +1,6 @@
 #include <stdexcept>
 #include "pide/solver/kernel_solution.hpp"
+#include "pide/solver/packed_triangle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,6 @@
 
 #include "eno_interpolation.hpp"
 #include "kink_lines.hpp"
-#include "packed_triangle.hpp"
 #include "uniform_interpolation.hpp"
 
 namespace pide::solver {
@@ -34,22 +34,20 @@ double triangle_interpolation(NodeValue value, std::size_t grid, double x, doubl
 
 }  // namespace
 
-KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
-                               std::vector<double> k_table, std::vector<double> j_table, std::vector<double> f_boundary,
-                               std::vector<double> level_s, std::vector<double> j0_levels,
-                               std::vector<double> gamma_levels)
-    : grid_(grid),
-      input_delay_s_(input_delay_s),
-      state_delay_s_(state_delay_s),
-      rank_(rank),
-      k_table_(std::move(k_table)),
-      j_table_(std::move(j_table)),
-      f_boundary_(std::move(f_boundary)),
-      level_s_(std::move(level_s)),
-      j0_levels_(std::move(j0_levels)),
-      gamma_levels_(std::move(gamma_levels)),
-      j1_kinks_(detail::j_row_kinks(input_delay_s, state_delay_s, 1.0)),
-      j0_kinks_(detail::j0_kinks(input_delay_s, state_delay_s)) {
+KernelSolution::KernelSolution(MarchedKernels kernels)
+    : grid_(kernels.grid),
+      input_delay_s_(kernels.input_delay_s),
+      state_delay_s_(kernels.state_delay_s),
+      rank_(kernels.rank),
+      approximation_error_(kernels.approximation_error),
+      k_table_(std::move(kernels.k_table)),
+      j_table_(std::move(kernels.j_table)),
+      f_boundary_(std::move(kernels.f_boundary)),
+      level_s_(std::move(kernels.level_s)),
+      j0_levels_(std::move(kernels.j0_levels)),
+      gamma_levels_(std::move(kernels.gamma_levels)),
+      j1_kinks_(detail::j_row_kinks(input_delay_s_, state_delay_s_, 1.0)),
+      j0_kinks_(detail::j0_kinks(input_delay_s_, state_delay_s_)) {
     const std::size_t nodes = grid_ + 1;
     y_nodes_.resize(nodes);
     for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(grid_);
@@ -63,7 +61,7 @@ KernelSolution::KernelSolution(std::size_t grid, double input_delay_s, double st
 
 double KernelSolution::k_node(std::size_t i, std::size_t j) const {
     if (!has_surfaces()) throw std::logic_error("pide::solver::KernelSolution: solved without surfaces");
-    return k_table_[detail::packed_row_offset(i, grid_) + (j - i)];
+    return k_table_[PackedTriangle{grid_}.row_offset(i) + (j - i)];
 }
 
 double KernelSolution::j_node(std::size_t n, std::size_t j) const {

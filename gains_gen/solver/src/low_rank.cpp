@@ -1,5 +1,7 @@
 #include "pide/solver/low_rank.hpp"
 
+#include "pide/solver/cross_builder.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -64,85 +66,6 @@ std::optional<LowRank> low_rank_factor_samples(const std::vector<double>& sample
 
 namespace {
 
-/// Rows and columns of the residual f - sum_r a_r b_r, sampled on demand.
-class CrossBuilder {
-public:
-    CrossBuilder(const std::function<double(double, double)>& f, std::size_t grid)
-        : f_(f), nodes_(grid + 1), step_(1.0 / static_cast<double>(grid)) {}
-
-    std::size_t nodes() const { return nodes_; }
-    double node(std::size_t k) const { return static_cast<double>(k) * step_; }
-    double largest() const { return largest_; }
-    const LowRank& factors() const { return factors_; }
-    LowRank take() { return std::move(factors_); }
-
-    /// f(x_i, y_j) - sum_r a_r(i) b_r(j); false when f is not finite there.
-    bool residual_at(std::size_t i, std::size_t j, double& value) {
-        if (!sample(i, j, value)) return false;
-        for (std::size_t r = 0; r < factors_.rank; ++r) value -= factors_.b[r][j] * factors_.a[r][i];
-        return true;
-    }
-    /// The residual row y = y_j, as a function of x_i.
-    bool residual_row(std::size_t j, std::vector<double>& row) {
-        row.resize(nodes_);
-        for (std::size_t i = 0; i < nodes_; ++i)
-            if (!sample(i, j, row[i])) return false;
-        for (std::size_t r = 0; r < factors_.rank; ++r) {
-            const double scale = factors_.b[r][j];
-            const double* a = factors_.a[r].data();
-            for (std::size_t i = 0; i < nodes_; ++i) row[i] -= scale * a[i];
-        }
-        return true;
-    }
-    /// The residual column x = x_i, as a function of y_j.
-    bool residual_column(std::size_t i, std::vector<double>& column) {
-        column.resize(nodes_);
-        for (std::size_t j = 0; j < nodes_; ++j) {
-            double value = 0.0;
-            if (!sample(i, j, value)) return false;
-            for (std::size_t r = 0; r < factors_.rank; ++r) value -= factors_.b[r][j] * factors_.a[r][i];
-            column[j] = value;
-        }
-        return true;
-    }
-    /// Adds a_r = row, b_r = column / pivot.
-    void add_cross(std::vector<double> row, std::vector<double> column, double pivot) {
-        for (double& value : column) value /= pivot;
-        factors_.a.push_back(std::move(row));
-        factors_.b.push_back(std::move(column));
-        ++factors_.rank;
-    }
-
-private:
-    bool sample(std::size_t i, std::size_t j, double& value) {
-        value = f_(node(i), node(j));
-        if (!std::isfinite(value)) return false;
-        largest_ = std::max(largest_, std::abs(value));
-        return true;
-    }
-
-    const std::function<double(double, double)>& f_;
-    std::size_t nodes_;
-    double step_;
-    double largest_ = 0.0;
-    LowRank factors_;
-};
-
-/// Index of the largest |values[k]| (the first of equals) over k with !excluded[k].
-std::size_t index_of_largest(const std::vector<double>& values, const std::vector<char>& excluded) {
-    std::size_t best = values.size();
-    double best_abs = -1.0;
-    for (std::size_t k = 0; k < values.size(); ++k) {
-        if (excluded[k]) continue;
-        const double magnitude = std::abs(values[k]);
-        if (magnitude > best_abs) {
-            best_abs = magnitude;
-            best = k;
-        }
-    }
-    return best;
-}
-
 constexpr std::size_t kLatticeCells = 64;
 constexpr std::size_t kRookSearches = 6;
 
@@ -198,10 +121,10 @@ std::optional<LowRank> cross_approximation(const std::function<double(double, do
         std::size_t worst_row = nodes;
         for (std::size_t j : lattice) {
             for (std::size_t i : lattice) {
-                double value = 0.0;
-                if (!builder.residual_at(i, j, value)) return std::nullopt;
-                if (std::abs(value) > worst) {
-                    worst = std::abs(value);
+                const std::optional<CrossBuilder::Entry> entry = builder.residual_at(i, j);
+                if (!entry) return std::nullopt;
+                if (std::abs(entry->residual) > worst) {
+                    worst = std::abs(entry->residual);
                     worst_row = j;
                 }
             }

@@ -16,8 +16,9 @@ enum class KInflow {
 };
 
 struct KMarch {
-    std::vector<double> k_table;     ///< K(x_i, y_j), j >= i, packed (packed_triangle.hpp); row 0 = K(0, y_j) first
-                                     ///< (without surfaces: row 0 only)
+    std::vector<double>
+        k_table;  ///< K(x_i, y_j), j >= i, packed by rows (pide/solver/packed_triangle.hpp); row 0 = K(0, y_j) first
+                  ///< (without surfaces: row 0 only)
     std::vector<double> f_boundary;  ///< Fb(x_i) (delayed inflow only; zeros for nominal)
     KinkMasses row0_masses;          ///< kink masses of row 0's integrals, so J's level 0 = K(0,.) uses the same rule
 };

@@ -15,8 +15,6 @@
 namespace pide::solver {
 namespace {
 
-constexpr std::size_t level_offset(std::size_t j) { return j * (j + 1) / 2; }
-
 /// f on the nodes as the march sees it: dense rows f(x_i, .) contiguous in the
 /// second argument, or the separable factors.
 struct ObserverKernel {
@@ -57,15 +55,16 @@ std::vector<double> march_observer(const ObserverKernel& kernel) {
     const std::size_t n = kernel.grid;
     const double h = 1.0 / static_cast<double>(n);
     const std::size_t rank = kernel.low_rank ? kernel.low_rank->rank : 0;
-    std::vector<double> table(level_offset(n + 1), 0.0);
+    const PackedTriangle triangle{n};
+    std::vector<double> table(triangle.size(), 0.0);
     std::vector<double> source_below(n + 1, 0.0);  // S_{i, j-1}
     std::vector<double> source_here(n + 1, 0.0);   // S_{i, j}
     std::vector<double> diagonal_factor(n + 1);
     for (std::size_t i = 0; i <= n; ++i) diagonal_factor[i] = 1.0 / (1.0 - 0.25 * h * h * kernel.at(i, i));
 
     for (std::size_t j = 0; j <= n; ++j) {
-        double* level = table.data() + level_offset(j);  // level[i] = P_{i,j}
-        const double* below = j > 0 ? table.data() + level_offset(j - 1) : nullptr;
+        double* level = table.data() + triangle.column_offset(j);  // level[i] = P_{i,j}
+        const double* below = j > 0 ? table.data() + triangle.column_offset(j - 1) : nullptr;
         std::array<double, kMaxLowRank> running{};
         for (std::size_t i = j + 1; i-- > 0;) {
             double explicit_part = 0.0;
@@ -101,12 +100,12 @@ std::vector<double> march_observer(const ObserverKernel& kernel) {
 
 ObserverGain::ObserverGain(Plant plant, std::size_t grid, std::size_t rank, std::vector<double> table)
     : plant_(std::move(plant)), grid_(grid), rank_(rank), table_(std::move(table)) {
-    if (table_.size() != level_offset(grid_ + 1))
+    if (table_.size() != PackedTriangle{grid_}.size())
         throw std::invalid_argument("pide::solver::ObserverGain: expected (N+1)(N+2)/2 table values");
 }
 
 double ObserverGain::injection(double x) const {
-    const double* last_level = table_.data() + level_offset(grid_);
+    const double* last_level = table_.data() + PackedTriangle{grid_}.column_offset(grid_);
     const double t = std::clamp(x, 0.0, 1.0) * static_cast<double>(grid_);
     return -detail::interpolate(last_level, 0, grid_, t);
 }

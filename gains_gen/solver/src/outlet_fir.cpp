@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pide/layout.hpp"
+#include "whole_steps.hpp"
 
 namespace pide::solver {
 namespace {
@@ -90,24 +90,15 @@ void check_options(const FirOptions& options) {
         throw std::invalid_argument("pide::solver::outlet_fir: horizon_extra_s must be finite and >= 0");
 }
 
-/// n when value / period_s is a whole number >= 1 (pide::layout's tolerance), else throws.
-std::size_t whole_steps(double value, double period_s, const char* what) {
-    const bool countable = period_s > 0.0 && std::isfinite(period_s) && value / period_s <= 1e15;
-    const layout::DelayGrid grid = countable ? layout::delay_grid(value, period_s) : layout::DelayGrid{};
-    if (!countable || grid.end_fraction > 0.0 || grid.whole_lags == 0)
-        throw std::invalid_argument(std::string("pide::solver::outlet_fir_length_bounds: ") + what +
-                                    " / T must be a whole number >= 1");
-    return grid.whole_lags;
-}
-
 }  // namespace
 
 FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, double state_delay_s,
                                          const FirOptions& options) {
     check_options(options);
-    const std::size_t n = whole_steps(1.0, period_s, "1");
-    const std::size_t d1 = whole_steps(input_delay_s, period_s, "D1");
-    const std::size_t d2 = whole_steps(state_delay_s, period_s, "D2");
+    constexpr const char* who = "pide::solver::outlet_fir_length_bounds";
+    const std::size_t n = detail::require_whole_steps(1.0, period_s, who, "1");
+    const std::size_t d1 = detail::require_whole_steps(input_delay_s, period_s, who, "D1");
+    const std::size_t d2 = detail::require_whole_steps(state_delay_s, period_s, who, "D2");
     return bounds_of(n, d1, d2, extra_steps(options.horizon_extra_s, period_s), d2 + 1, d1 + 1, options.observer);
 }
 

@@ -8,26 +8,11 @@
 
 #include "pide/solver/tables.hpp"
 #include "pide/law_tables.hpp"
-#include "pide/layout.hpp"
 #include "sampled_plant.hpp"
+#include "whole_steps.hpp"
 
 namespace pide::solver {
 namespace {
-
-/// n when value/period_s = n is whole (pide::layout's tolerance); nullopt otherwise.
-std::optional<std::size_t> whole_periods(double value, double period_s) {
-    const layout::DelayGrid grid = layout::delay_grid(value, period_s);
-    if (grid.end_fraction > 0.0) return std::nullopt;
-    return grid.whole_lags;
-}
-
-std::size_t require_whole(double value, double period_s, const char* what) {
-    const std::optional<std::size_t> steps = whole_periods(value, period_s);
-    if (!steps || *steps == 0)
-        throw std::invalid_argument(std::string("pide::solver::OutletObserver: ") + what +
-                                    " / T = " + std::to_string(value / period_s) + " must be a whole number >= 1");
-    return *steps;
-}
 
 bool same_delay(double a, double b) { return std::abs(a - b) <= 1e-12 * (1.0 + std::abs(b)); }
 
@@ -41,6 +26,7 @@ void SampleRing::clear() {
 OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGain& gain, double period_s,
                                Quadrature rule, const ObserverOptions& options)
     : period_s_(period_s) {
+    constexpr const char* who = "pide::solver::OutletObserver";
     if (!(period_s > 0.0) || !std::isfinite(period_s))
         throw std::invalid_argument("pide::solver::OutletObserver: period must be > 0");
     const double d1 = solution.input_delay_s();
@@ -49,28 +35,62 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
         throw std::invalid_argument("pide::solver::OutletObserver: the observer gain was solved for other delays");
     if (!gain.plant().c || !gain.plant().f)
         throw std::invalid_argument("pide::solver::OutletObserver: the gain's plant needs c and f");
-    grid_ = require_whole(1.0, period_s, "1");
+    grid_ = detail::require_whole_steps(1.0, period_s, who, "1");
     if (grid_ < 2) throw std::invalid_argument("pide::solver::OutletObserver: 1/T must be at least 2");
-    input_steps_ = require_whole(d1, period_s, "D1");
-    state_steps_ = require_whole(d2, period_s, "D2");
+    input_steps_ = detail::require_whole_steps(d1, period_s, who, "D1");
+    state_steps_ = detail::require_whole_steps(d2, period_s, who, "D2");
 
+    sample_law(solution, rule);
+    sample_plant(gain, options);
+    const std::size_t nodes = grid_ + 1;
+    estimate_.assign(nodes, 0.0);
+    estimate_next_.assign(nodes, 0.0);
+    source_.assign(nodes, 0.0);
+    source_next_.assign(nodes, 0.0);
+    mean_.assign(nodes, 0.0);
+    jump_.assign(nodes, 0.0);
+    jump_next_.assign(nodes, 0.0);
+    predicted_.assign(nodes, 0.0);
+    predicted_mean_.assign(nodes, 0.0);
+    predicted_source_.assign(nodes, 0.0);
+    track_jumps_ = options.track_input_jumps;
+    law_sampling_ = options.law;
+    if (law_sampling_ == OutletLawSampling::hold && !track_jumps_)
+        throw std::invalid_argument("pide::solver::OutletObserver: the hold law needs track_input_jumps");
+    coordinates_ = options.outlet;
+    law_on_means_ = options.law_on_outlet_means;
+    if ((coordinates_ == OutletCoordinates::jump_corrected || law_on_means_) && !track_jumps_)
+        throw std::invalid_argument(
+            "pide::solver::OutletObserver: jump-corrected outlet samples and the law on the outlet's means need "
+            "track_input_jumps");
+    outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
+    const std::size_t jump_lags = track_jumps_ ? state_steps_ + grid_ + input_steps_ + 2 : input_steps_ + 1;
+    input_history_ = SampleRing(std::max(law_.input.size(), jump_lags));
+}
+
+void OutletObserver::sample_law(const KernelSolution& solution, Quadrature rule) {
     const std::size_t n = grid_;
     const std::size_t nodes = n + 1;
-    const double h = 1.0 / static_cast<double>(n);  // = T
-    auto x = [h](std::size_t i) { return static_cast<double>(i) * h; };
-
-    const ControllerTables tables = sample_tables(solution, period_s, nodes, 1);
-    const LawShape shape = make_law_shape(rule, nodes, 1, period_s, d1, d2);
+    const double d1 = solution.input_delay_s();
+    const double d2 = solution.state_delay_s();
+    const ControllerTables tables = sample_tables(solution, period_s_, nodes, 1);
+    const LawShape shape = make_law_shape(rule, nodes, 1, period_s_, d1, d2);
     law_.spatial.resize(nodes);
     for (std::size_t i = 0; i < n; ++i) law_.spatial[i] = spatial_coefficient(shape.spatial, tables.j1.data(), 0, i);
     law_.spatial[n] = spatial_outlet_coefficient(shape.spatial, tables.j1.data());
     law_.outlet.resize(shape.outlet.history_length);
     for (std::size_t l = 0; l < law_.outlet.size(); ++l)
-        law_.outlet[l] = delay_coefficient(shape.outlet, period_s, 1.0 / d2, tables.g1.data(), l);
+        law_.outlet[l] = delay_coefficient(shape.outlet, period_s_, 1.0 / d2, tables.g1.data(), l);
     law_.input.resize(shape.input.history_length);
     for (std::size_t l = 0; l < law_.input.size(); ++l)
-        law_.input[l] = delay_coefficient(shape.input, period_s, 1.0, tables.j0.data(), l);
+        law_.input[l] = delay_coefficient(shape.input, period_s_, 1.0, tables.j0.data(), l);
+}
 
+void OutletObserver::sample_plant(const ObserverGain& gain, const ObserverOptions& options) {
+    const std::size_t n = grid_;
+    const std::size_t nodes = n + 1;
+    const double h = 1.0 / static_cast<double>(n);  // = T
+    auto x = [h](std::size_t i) { return static_cast<double>(i) * h; };
     c_nodes_.resize(nodes);
     injection_.resize(nodes);
     const bool gain_on_nodes = gain.grid() % n == 0;
@@ -98,30 +118,6 @@ OutletObserver::OutletObserver(const KernelSolution& solution, const ObserverGai
     }
     implicit_factor_.resize(nodes);
     for (std::size_t i = 0; i < nodes; ++i) implicit_factor_[i] = 1.0 / (1.0 - 0.25 * h * h * f_diagonal_[i]);
-
-    estimate_.assign(nodes, 0.0);
-    estimate_next_.assign(nodes, 0.0);
-    source_.assign(nodes, 0.0);
-    source_next_.assign(nodes, 0.0);
-    mean_.assign(nodes, 0.0);
-    jump_.assign(nodes, 0.0);
-    jump_next_.assign(nodes, 0.0);
-    predicted_.assign(nodes, 0.0);
-    predicted_mean_.assign(nodes, 0.0);
-    predicted_source_.assign(nodes, 0.0);
-    track_jumps_ = options.track_input_jumps;
-    law_sampling_ = options.law;
-    if (law_sampling_ == OutletLawSampling::hold && !track_jumps_)
-        throw std::invalid_argument("pide::solver::OutletObserver: the hold law needs track_input_jumps");
-    coordinates_ = options.outlet;
-    law_on_means_ = options.law_on_outlet_means;
-    if ((coordinates_ == OutletCoordinates::jump_corrected || law_on_means_) && !track_jumps_)
-        throw std::invalid_argument(
-            "pide::solver::OutletObserver: jump-corrected outlet samples and the law on the outlet's means need "
-            "track_input_jumps");
-    outlet_history_ = SampleRing(std::max(law_.outlet.size(), state_steps_ + 1));
-    const std::size_t jump_lags = track_jumps_ ? state_steps_ + n + input_steps_ + 2 : input_steps_ + 1;
-    input_history_ = SampleRing(std::max(law_.input.size(), jump_lags));
 }
 
 void OutletObserver::reset() {

@@ -28,11 +28,17 @@ KernelSolution solve(const Plant& plant, std::size_t grid, const SolveOptions& o
     detail::SampledPlant sampled = detail::sample_plant(plant, grid, options);
     detail::KMarch k = detail::march_k(sampled, detail::KInflow::delayed, plant.state_delay_s, options.surfaces);
     detail::JMarch j = detail::march_j(sampled, k, plant.input_delay_s, plant.state_delay_s, options.surfaces);
-    KernelSolution solution(grid, plant.input_delay_s, plant.state_delay_s, sampled.rank(), std::move(k.k_table),
-                            std::move(j.j_table), std::move(k.f_boundary), std::move(j.level_s), std::move(j.j0_levels),
-                            std::move(j.gamma_levels));
-    solution.set_approximation_error(sampled.approximation_error());
-    return solution;
+    return KernelSolution(MarchedKernels{.grid = grid,
+                                         .input_delay_s = plant.input_delay_s,
+                                         .state_delay_s = plant.state_delay_s,
+                                         .rank = sampled.rank(),
+                                         .approximation_error = sampled.approximation_error(),
+                                         .k_table = std::move(k.k_table),
+                                         .j_table = std::move(j.j_table),
+                                         .f_boundary = std::move(k.f_boundary),
+                                         .level_s = std::move(j.level_s),
+                                         .j0_levels = std::move(j.j0_levels),
+                                         .gamma_levels = std::move(j.gamma_levels)});
 }
 
 std::vector<double> nominal_gain(const Plant& plant, std::size_t grid, const SolveOptions& options) {

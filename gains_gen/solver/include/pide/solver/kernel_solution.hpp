@@ -36,11 +36,24 @@
 
 namespace pide::solver {
 
+/// What the two marches leave (storage above), handed to KernelSolution as a whole.
+struct MarchedKernels {
+    std::size_t grid = 0;  ///< N
+    double input_delay_s = 0.0;
+    double state_delay_s = 0.0;
+    std::size_t rank = 0;              ///< of the separable f used; 0 = general (dense) path
+    double approximation_error = 0.0;  ///< of that separable f (cross approximation); 0 on the general path
+    std::vector<double> k_table;
+    std::vector<double> j_table;
+    std::vector<double> f_boundary;
+    std::vector<double> level_s;
+    std::vector<double> j0_levels;
+    std::vector<double> gamma_levels;
+};
+
 class KernelSolution {
 public:
-    KernelSolution(std::size_t grid, double input_delay_s, double state_delay_s, std::size_t rank,
-                   std::vector<double> k_table, std::vector<double> j_table, std::vector<double> f_boundary,
-                   std::vector<double> level_s, std::vector<double> j0_levels, std::vector<double> gamma_levels);
+    explicit KernelSolution(MarchedKernels kernels);
 
     std::size_t grid() const { return grid_; }
     double input_delay_s() const { return input_delay_s_; }
@@ -49,7 +62,6 @@ public:
     std::size_t rank() const { return rank_; }
     /// max |f - separable f| / max |f| on the nodes the cross approximation checked; 0 on the general path.
     double approximation_error() const { return approximation_error_; }
-    void set_approximation_error(double relative_error) { approximation_error_ = relative_error; }
 
     double k(double x, double y) const;         ///< K on 0 <= x <= y <= 1
     double f_kernel(double x, double y) const;  ///< F on [0,1]^2
@@ -81,7 +93,7 @@ private:
     double input_delay_s_;
     double state_delay_s_;
     std::size_t rank_;
-    double approximation_error_ = 0.0;
+    double approximation_error_;
     std::vector<double> k_table_;
     std::vector<double> j_table_;
     std::vector<double> f_boundary_;

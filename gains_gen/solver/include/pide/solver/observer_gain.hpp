@@ -24,7 +24,7 @@
 //
 // Storage, packed by level (the integral reads a level contiguously in th):
 //
-//     table[j (j+1)/2 + i] = P(x_i, y_j),   0 <= i <= j <= N      ((N+1)(N+2)/2 values)
+//     table[j (j+1)/2 + i] = P(x_i, y_j),   0 <= i <= j <= N      (PackedTriangle by columns)
 //
 // The last level (j = N) is -p at the nodes. The gain keeps a copy of the plant it was
 // solved for: the discrete observer (pide/solver/outlet_fir.hpp) needs c and f as well.
@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "pide/solver/packed_triangle.hpp"
 #include "pide/solver/plant.hpp"
 
 namespace pide::solver {
@@ -47,7 +48,9 @@ public:
     std::size_t rank() const { return rank_; }
 
     /// P(x_i, y_j), i <= j.
-    double kernel_node(std::size_t i, std::size_t j) const { return table_[j * (j + 1) / 2 + i]; }
+    double kernel_node(std::size_t i, std::size_t j) const {
+        return table_[PackedTriangle{grid_}.column_offset(j) + i];
+    }
     /// p(x_i) = -P(x_i, 1), i = 0..N.
     double injection_node(std::size_t i) const { return -kernel_node(i, grid_); }
     /// p(x) by cubic Lagrange interpolation on the nodes (exact on nodes), x in [0, 1].

@@ -185,7 +185,9 @@ private:
     double past_input(std::size_t lag) const;  ///< U_{k-lag}, lag >= 1, during step k
     double input_jump(std::size_t lag) const;  ///< U_{k-lag} - U_{k-lag-1} (0 without jump tracking)
     double law_outlet(std::size_t history_lag,
-                      std::size_t jump_lag) const;  ///< y or z of the law (law_on_outlet_means)
+                      std::size_t jump_lag) const;                     ///< y or z of the law (law_on_outlet_means)
+    void sample_law(const KernelSolution& solution, Quadrature rule);  ///< law_ from the tables at T
+    void sample_plant(const ObserverGain& gain, const ObserverOptions& options);  ///< c, p and f on the nodes
     void step_estimate(double outlet_sample);
     double firmware_law_without_input_lag0() const;
     double hold_law_without_input_now();
