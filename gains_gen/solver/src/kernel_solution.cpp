@@ -35,47 +35,37 @@ double triangle_interpolation(NodeValue value, std::size_t grid, double x, doubl
 }  // namespace
 
 KernelSolution::KernelSolution(MarchedKernels kernels)
-    : grid_(kernels.grid),
-      input_delay_s_(kernels.input_delay_s),
-      state_delay_s_(kernels.state_delay_s),
-      rank_(kernels.rank),
-      approximation_error_(kernels.approximation_error),
-      k_table_(std::move(kernels.k_table)),
-      j_table_(std::move(kernels.j_table)),
-      f_boundary_(std::move(kernels.f_boundary)),
-      level_s_(std::move(kernels.level_s)),
-      j0_levels_(std::move(kernels.j0_levels)),
-      gamma_levels_(std::move(kernels.gamma_levels)),
-      j1_kinks_(detail::j_row_kinks(input_delay_s_, state_delay_s_, 1.0)),
-      j0_kinks_(detail::j0_kinks(input_delay_s_, state_delay_s_)) {
-    const std::size_t nodes = grid_ + 1;
+    : kernels_(std::move(kernels)),
+      j1_kinks_(detail::j_row_kinks(kernels_.input_delay_s, kernels_.state_delay_s, 1.0)),
+      j0_kinks_(detail::j0_kinks(kernels_.input_delay_s, kernels_.state_delay_s)) {
+    const std::size_t nodes = kernels_.grid + 1;
     y_nodes_.resize(nodes);
-    for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(grid_);
-    j1_row_.assign(j_table_.end() - static_cast<std::ptrdiff_t>(nodes), j_table_.end());
+    for (std::size_t i = 0; i < nodes; ++i) y_nodes_[i] = static_cast<double>(i) / static_cast<double>(kernels_.grid);
+    j1_row_.assign(kernels_.j_table.end() - static_cast<std::ptrdiff_t>(nodes), kernels_.j_table.end());
     for (std::size_t i = 0; i < nodes; ++i) {
-        const double y = static_cast<double>(i) / static_cast<double>(grid_);
+        const double y = static_cast<double>(i) / static_cast<double>(kernels_.grid);
         max_abs_ = std::max({max_abs_, std::abs(j1_row_[i]), std::abs(g1(y))});
     }
-    for (double value : j0_levels_) max_abs_ = std::max(max_abs_, std::abs(value));
+    for (double value : kernels_.j0_levels) max_abs_ = std::max(max_abs_, std::abs(value));
 }
 
 double KernelSolution::k_node(std::size_t i, std::size_t j) const {
     if (!has_surfaces()) throw std::logic_error("pide::solver::KernelSolution: solved without surfaces");
-    return k_table_[PackedTriangle{grid_}.row_offset(i) + (j - i)];
+    return kernels_.k_table[PackedTriangle{kernels_.grid}.row_offset(i) + (j - i)];
 }
 
 double KernelSolution::j_node(std::size_t n, std::size_t j) const {
     if (!has_surfaces()) throw std::logic_error("pide::solver::KernelSolution: solved without surfaces");
-    return j_table_[n * (grid_ + 1) + j];
+    return kernels_.j_table[n * (kernels_.grid + 1) + j];
 }
 
 double KernelSolution::k(double x, double y) const {
-    return triangle_interpolation([this](std::size_t i, std::size_t j) { return k_node(i, j); }, grid_, std::min(x, y),
-                                  y);
+    return triangle_interpolation([this](std::size_t i, std::size_t j) { return k_node(i, j); }, kernels_.grid,
+                                  std::min(x, y), y);
 }
 
 double KernelSolution::j(double s, double y) const {
-    return triangle_interpolation([this](std::size_t n, std::size_t j) { return j_node(n, j); }, grid_, s, y);
+    return triangle_interpolation([this](std::size_t n, std::size_t j) { return j_node(n, j); }, kernels_.grid, s, y);
 }
 
 double KernelSolution::j1(double y) const {
@@ -83,27 +73,27 @@ double KernelSolution::j1(double y) const {
 }
 
 double KernelSolution::j0(double s) const {
-    return detail::interpolate_eno(level_s_, j0_levels_, std::clamp(s, 0.0, 1.0), j0_kinks_);
+    return detail::interpolate_eno(kernels_.level_s, kernels_.j0_levels, std::clamp(s, 0.0, 1.0), j0_kinks_);
 }
 
 double KernelSolution::f_boundary(double x) const {
     // The centred stencil of the K march's inflow, so K(x,1) = F(x,1)/D2 holds exactly.
     if (x > 1.0 + kDomainSlack) return 0.0;
-    const double t = std::clamp(x, 0.0, 1.0) * static_cast<double>(grid_);
-    return detail::interpolate(f_boundary_.data(), 0, grid_, t);
+    const double t = std::clamp(x, 0.0, 1.0) * static_cast<double>(kernels_.grid);
+    return detail::interpolate(kernels_.f_boundary.data(), 0, kernels_.grid, t);
 }
 
-double KernelSolution::f_kernel(double x, double y) const { return f_boundary(x + state_delay_s_ * y); }
+double KernelSolution::f_kernel(double x, double y) const { return f_boundary(x + kernels_.state_delay_s * y); }
 
 double KernelSolution::gamma(double s) const {
-    return detail::interpolate_eno(level_s_, gamma_levels_, std::clamp(s, 0.0, 1.0));
+    return detail::interpolate_eno(kernels_.level_s, kernels_.gamma_levels, std::clamp(s, 0.0, 1.0));
 }
 
 double KernelSolution::g(double s, double y) const {
     // y >= r s  <=>  D2 y >= D1 s:  F(0, y - r s) = Fb(D2 y - D1 s); else Gam(s - y/r).
-    const double f_argument = state_delay_s_ * y - input_delay_s_ * s;
+    const double f_argument = kernels_.state_delay_s * y - kernels_.input_delay_s * s;
     if (f_argument >= 0.0) return f_boundary(f_argument);
-    return gamma(s - state_delay_s_ * y / input_delay_s_);
+    return gamma(s - kernels_.state_delay_s * y / kernels_.input_delay_s);
 }
 
 double KernelSolution::g1(double y) const { return g(1.0, y); }
@@ -112,7 +102,8 @@ bool KernelSolution::all_finite() const {
     auto finite = [](const std::vector<double>& values) {
         return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
     };
-    return finite(k_table_) && finite(j_table_) && finite(f_boundary_) && finite(j0_levels_) && finite(gamma_levels_);
+    return finite(kernels_.k_table) && finite(kernels_.j_table) && finite(kernels_.f_boundary) &&
+           finite(kernels_.j0_levels) && finite(kernels_.gamma_levels);
 }
 
 }  // namespace pide::solver

@@ -55,13 +55,13 @@ class KernelSolution {
 public:
     explicit KernelSolution(MarchedKernels kernels);
 
-    std::size_t grid() const { return grid_; }
-    double input_delay_s() const { return input_delay_s_; }
-    double state_delay_s() const { return state_delay_s_; }
+    std::size_t grid() const { return kernels_.grid; }
+    double input_delay_s() const { return kernels_.input_delay_s; }
+    double state_delay_s() const { return kernels_.state_delay_s; }
     /// Rank of the separable f used by the solve; 0 = general (dense) path.
-    std::size_t rank() const { return rank_; }
+    std::size_t rank() const { return kernels_.rank; }
     /// max |f - separable f| / max |f| on the nodes the cross approximation checked; 0 on the general path.
-    double approximation_error() const { return approximation_error_; }
+    double approximation_error() const { return kernels_.approximation_error; }
 
     double k(double x, double y) const;         ///< K on 0 <= x <= y <= 1
     double f_kernel(double x, double y) const;  ///< F on [0,1]^2
@@ -74,14 +74,14 @@ public:
     double gamma(double s) const;               ///< Gam(s) = G(s, 0)
 
     /// False after a solve without surfaces: k(), j(), k_node() and j_node() throw std::logic_error.
-    bool has_surfaces() const { return j_table_.size() > grid_ + 1; }
+    bool has_surfaces() const { return kernels_.j_table.size() > kernels_.grid + 1; }
     double k_node(std::size_t i, std::size_t j) const;  ///< K(x_i, y_j), j >= i
     double j_node(std::size_t n, std::size_t j) const;
 
     /// The J march levels in s and J, Gam there (see the storage above).
-    const std::vector<double>& level_s() const { return level_s_; }
-    const std::vector<double>& j0_levels() const { return j0_levels_; }
-    const std::vector<double>& gamma_levels() const { return gamma_levels_; }
+    const std::vector<double>& level_s() const { return kernels_.level_s; }
+    const std::vector<double>& j0_levels() const { return kernels_.j0_levels; }
+    const std::vector<double>& gamma_levels() const { return kernels_.gamma_levels; }
 
     /// Largest |value| over the nodes of J(1,.), J(.,0) (levels) and G(1,.) (y nodes).
     double max_abs() const { return max_abs_; }
@@ -89,17 +89,7 @@ public:
     bool all_finite() const;
 
 private:
-    std::size_t grid_;
-    double input_delay_s_;
-    double state_delay_s_;
-    std::size_t rank_;
-    double approximation_error_;
-    std::vector<double> k_table_;
-    std::vector<double> j_table_;
-    std::vector<double> f_boundary_;
-    std::vector<double> level_s_;
-    std::vector<double> j0_levels_;
-    std::vector<double> gamma_levels_;
+    MarchedKernels kernels_;
     std::vector<double> j1_kinks_;  ///< kinks of J(1, .) inside (0, 1), the y = c - D1 of kink_lines.hpp
     std::vector<double> j0_kinks_;  ///< kinks of J(., 0) inside (0, 1), the s = c/D1
     std::vector<double> y_nodes_;   ///< i/N, i = 0..N
