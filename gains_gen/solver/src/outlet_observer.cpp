@@ -74,7 +74,12 @@ void OutletObserver::sample_law(const KernelSolution& solution, Quadrature rule)
     const double d1 = solution.input_delay_s();
     const double d2 = solution.state_delay_s();
     const ControllerTables tables = sample_tables(solution, period_s_, nodes, 1);
-    const LawShape shape = make_law_shape(rule, nodes, 1, period_s_, d1, d2);
+    const LawShape shape = make_law_shape({.rule = rule,
+                                           .sensor_count = nodes,
+                                           .reconstruction_factor = 1,
+                                           .period_s = period_s_,
+                                           .input_delay_s = d1,
+                                           .state_delay_s = d2});
     law_.spatial.resize(nodes);
     for (std::size_t i = 0; i < n; ++i) law_.spatial[i] = spatial_coefficient(shape.spatial, tables.j1.data(), 0, i);
     law_.spatial[n] = spatial_outlet_coefficient(shape.spatial, tables.j1.data());
