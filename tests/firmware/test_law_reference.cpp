@@ -120,7 +120,7 @@ TEST_CASE("hold_midpoint: the sample means and the outlet's one-sided end agains
         const pide::RuntimeParameters p = fixtures::parameters(c);
         pide::RuntimeController<double> controller(p);
         REQUIRE(controller.law_shape().jump_slots ==
-                pide::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.law_shape().spatial.factor);
+                pide::layout::whole_periods(1.0 + c.state_delay_s, c.period_s) + controller.law_shape().spatial.factor);
         const auto past_input = [](std::size_t l) {
             return 0.3 * std::sin(0.7 * static_cast<double>(l)) + 0.01 * static_cast<double>(l % 3);
         };

@@ -67,20 +67,14 @@ struct LawShape {
     constexpr std::size_t jump_end_lag() const { return jump_slots > 0 ? jump_slots - spatial.factor : 0; }
 };
 
-/// The periods in a length of time, when it is a whole number of them (to layout::kWholeTolerance), else 0.
-constexpr std::size_t whole_periods(double length_s, double period_s) {
-    const NodeLag lag = split_lag(length_s / period_s);
-    return lag.fraction > 0.0 ? 0 : lag.whole;
-}
-
 /// hold_midpoint needs every jump of the held input on a sample: D1 = N T, D2 = L T (L >= 2)
 /// and the sensor spacing dy = q T with the reconstruction on the grid of spacing T (R = q).
 constexpr bool hold_midpoint_fits(std::size_t sensor_count, std::size_t reconstruction_factor, double period_s,
                                   double input_delay_s, double state_delay_s) {
     if (sensor_count < 2 || !(period_s > 0.0)) return false;
     const double spacing_s = 1.0 / static_cast<double>(sensor_count - 1);
-    return whole_periods(input_delay_s, period_s) >= 1 && whole_periods(state_delay_s, period_s) >= 2 &&
-           whole_periods(spacing_s, period_s) == reconstruction_factor;
+    return layout::whole_periods(input_delay_s, period_s) >= 1 && layout::whole_periods(state_delay_s, period_s) >= 2 &&
+           layout::whole_periods(spacing_s, period_s) == reconstruction_factor;
 }
 
 /// Outlet-history lags the source-term correction reads: u(1, t - D2 - s) for
@@ -124,9 +118,9 @@ constexpr LawShape make_law_shape(const LawShapeSpec& spec) {
         // The midpoint correction weighs outlet lags 0..D2/T, the plain outlet history.
         if (shape.outlet.history_length > shape.outlet_correction_length)
             shape.outlet_correction_length = shape.outlet.history_length;
-        shape.inlet_lag = whole_periods(spec.input_delay_s, spec.period_s);
+        shape.inlet_lag = layout::whole_periods(spec.input_delay_s, spec.period_s);
         shape.jump_stride = shape.spatial.factor;
-        shape.jump_slots = whole_periods(1.0 + spec.state_delay_s, spec.period_s) + shape.spatial.factor;
+        shape.jump_slots = layout::whole_periods(1.0 + spec.state_delay_s, spec.period_s) + shape.spatial.factor;
     }
     return shape;
 }
