@@ -152,7 +152,7 @@ void add_plant_and_law(JsonFields& fields, const Generated& generated) {
     fields.add("command_limit", config.command_limit ? shortest_decimal(*config.command_limit) : "null");
 }
 
-std::string fir_window_json(const pide::kernels::FirWindow& w) {
+std::string fir_window_json(const pide::solver::FirWindow& w) {
     return "{\"taps\": " + std::to_string(w.length) + ", \"window_s\": " + shortest_decimal(w.window_s) +
            ", \"bulk_taps\": " + std::to_string(w.bulk) + ", \"dropped_tail\": " + shortest_decimal(w.dropped_tail) +
            ", \"peak\": " + shortest_decimal(w.peak) + "}";

@@ -1,8 +1,8 @@
-// pide/kernels/outlet_observer.hpp - the discrete outlet observer and the control law on its estimate.
+// pide/solver/outlet_observer.hpp - the discrete outlet observer and the control law on its estimate.
 //
 // Grid x_i = i T, i = 0..N, N = 1/T (whole), time t_k = k T: transport is exact (CFL 1).
 // Both delays must be whole numbers of periods, d1 = D1/T, d2 = D2/T. The observer
-// (pide/kernels/observer_gain.hpp) is integrated with the trapezoid rule along the
+// (pide/solver/observer_gain.hpp) is integrated with the trapezoid rule along the
 // characteristics, implicit in the new time level:
 //
 //     uh_0^k = U_{k-d1}
@@ -46,7 +46,7 @@
 //     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2))
 //     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0))
 //
-// with the tables of pide::kernels::sample_tables (M = N + 1 nodes, no reconstruction),
+// with the tables of pide::solver::sample_tables (M = N + 1 nodes, no reconstruction),
 // v the field (the estimate), z the outlet history (measured), w the input history.
 // Two samplings (ObserverOptions::law):
 //
@@ -78,11 +78,11 @@
 #include <vector>
 
 #include "pide/gains_format.hpp"
-#include "pide/kernels/kernel_solution.hpp"
-#include "pide/kernels/low_rank.hpp"
-#include "pide/kernels/observer_gain.hpp"
+#include "pide/solver/kernel_solution.hpp"
+#include "pide/solver/low_rank.hpp"
+#include "pide/solver/observer_gain.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 
 /// How the law is sampled (see the header comment).
 enum class OutletLawSampling {
@@ -185,7 +185,9 @@ private:
     double past_input(std::size_t lag) const;  ///< U_{k-lag}, lag >= 1, during step k
     double input_jump(std::size_t lag) const;  ///< U_{k-lag} - U_{k-lag-1} (0 without jump tracking)
     double law_outlet(std::size_t history_lag,
-                      std::size_t jump_lag) const;  ///< y or z of the law (law_on_outlet_means)
+                      std::size_t jump_lag) const;                     ///< y or z of the law (law_on_outlet_means)
+    void sample_law(const KernelSolution& solution, Quadrature rule);  ///< law_ from the tables at T
+    void sample_plant(const ObserverGain& gain, const ObserverOptions& options);  ///< c, p and f on the nodes
     void step_estimate(double outlet_sample);
     double firmware_law_without_input_lag0() const;
     double hold_law_without_input_now();
@@ -215,4 +217,4 @@ private:
     SampleRing input_history_;  ///< U_{k-1-l} during a step, U_{k-l} after it
 };
 
-}  // namespace pide::kernels
+}  // namespace pide::solver
