@@ -1,13 +1,14 @@
 # gains_gen tests: configuration, expressions, tables, digest, number printing,
 # output files, the header writer, headers generated at build time, and the CLI.
+set(PIDE_HOST_CONVERSION_WARNINGS ON)
 set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test
-  SOURCES test_expression.cpp test_config.cpp test_table.cpp test_digest.cpp
+  SOURCES test_expression.cpp test_config.cpp test_config_keys.cpp test_table.cpp test_digest.cpp
           test_number_format.cpp test_atomic_file.cpp test_table_budget.cpp test_nearest_name.cpp
   LIBS pide::gains_emit)
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
-  PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_REFERENCE_DOC="${PROJECT_SOURCE_DIR}/docs/reference.md")
 
 # The exponential-sum fit of history coefficients, on closed forms and on paper case (i).
 pide_add_test(gains_exponential_fit_test SOURCES test_exponential_fit.cpp
@@ -173,6 +174,7 @@ gains_gen_cli(config_is_directory 2 "data: cannot read '.*data': it is a directo
 # runs in-process (pide::gains_cli).
 pide_add_test(gains_gen_reliability_test PREFIX "gains_gen: "
   SOURCES test_cli_inputs.cpp test_output_sets.cpp test_namespace_names.cpp test_fixed_grid.cpp test_scalar_range.cpp test_messages.cpp
+          test_options.cpp
   LIBS pide::gains_cli)
 
 # Every accepted namespace gives a header that compiles (C++17 and GNU C++17,
