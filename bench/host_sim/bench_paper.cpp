@@ -1,4 +1,4 @@
-// bench_paper: the wall time of the paper's experiment set (pide::cli::run_paper,
+// bench_paper: the wall time of the paper's experiment set (pide::host_sim::run_paper,
 // the work of `host_sim --paper`) on one worker thread and on one per core, in
 // the same run, and whether the two output folders are byte-for-byte identical.
 // `bench_paper [PAIRS]` repeats the pair (one thread, then every core) PAIRS
@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "pide/cli/paper_experiments.hpp"
+#include "pide/host_sim/paper_experiments.hpp"
 
 namespace {
 
@@ -44,7 +44,7 @@ Timing time_paper(const fs::path& configs, const fs::path& out, const fs::path& 
     std::ostringstream progress;
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();
-    pide::cli::run_paper(configs, out, progress, page, workers);
+    pide::host_sim::run_paper(configs, out, progress, page, workers);
     return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_seconds() - cpu_start};
 }
 
@@ -69,11 +69,11 @@ double median(std::vector<double> values) {
 int main(int argc, char** argv) {
     const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
     const fs::path root = fs::temp_directory_path() / ("bench_paper_" + std::to_string(::getpid()));
-    const fs::path configs = pide::cli::resolve_configs_dir(fs::path(PIDE_BENCH_CONFIGS_DIR));
+    const fs::path configs = pide::host_sim::resolve_configs_dir(fs::path(PIDE_BENCH_CONFIGS_DIR));
     const fs::path page = root / "page";
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
     std::printf("hardware_threads = %zu 1\n", cores);
-    std::printf("paper_runs = %zu 1\n", pide::cli::paper_runs().size());
+    std::printf("paper_runs = %zu 1\n", pide::host_sim::paper_runs().size());
     std::vector<double> serial_wall, serial_cpu, parallel_wall, parallel_cpu;
     for (int pair = 0; pair < pairs; ++pair) {
         const Timing serial = time_paper(configs, root / "serial", page, 1);

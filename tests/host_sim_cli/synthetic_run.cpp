@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace pide::cli::test {
+namespace pide::host_sim::test {
 
 pide::sim::RunResult synthetic_run(double period_s, double t_end_s, double finite_time_s, std::size_t nt,
                                    std::size_t nx) {
@@ -28,4 +28,4 @@ pide::sim::RunResult synthetic_run(double period_s, double t_end_s, double finit
     return r;
 }
 
-}  // namespace pide::cli::test
+}  // namespace pide::host_sim::test

@@ -11,11 +11,11 @@
 
 #include <unistd.h>
 
-#include "pide/cli/app.hpp"
-#include "pide/cli/run_outputs.hpp"
+#include "pide/host_sim/app.hpp"
+#include "pide/host_sim/run_outputs.hpp"
 #include "xml_check.hpp"
 
-using namespace pide::cli;
+using namespace pide::host_sim;
 using pide::plot::test::elements_with_text;
 using pide::plot::test::find_elements;
 using pide::plot::test::xml_problem;

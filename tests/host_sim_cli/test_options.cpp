@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
-#include "pide/cli/fault_spec.hpp"
-#include "pide/cli/options.hpp"
+#include "pide/host_sim/fault_spec.hpp"
+#include "pide/host_sim/options.hpp"
 
-using namespace pide::cli;
+using namespace pide::host_sim;
 
 namespace {
 

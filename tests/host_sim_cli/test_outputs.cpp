@@ -12,18 +12,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "pide/cli/csv_output.hpp"
-#include "pide/cli/index_page.hpp"
-#include "pide/cli/output_set.hpp"
-#include "pide/cli/run_plots.hpp"
-#include "pide/cli/run_summary.hpp"
-#include "pide/cli/sweep_outputs.hpp"
+#include "pide/host_sim/csv_output.hpp"
+#include "pide/host_sim/index_page.hpp"
+#include "pide/host_sim/output_set.hpp"
+#include "pide/host_sim/run_plots.hpp"
+#include "pide/host_sim/run_summary.hpp"
+#include "pide/host_sim/sweep_outputs.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "synthetic_run.hpp"
 #include "xml_check.hpp"
 
-using namespace pide::cli;
-using pide::cli::test::synthetic_run;
+using namespace pide::host_sim;
+using pide::host_sim::test::synthetic_run;
 using pide::plot::test::count_elements;
 using pide::plot::test::elements_with_text;
 using pide::plot::test::find_elements;

@@ -1,4 +1,4 @@
-// pide::cli::parallel_map: results in task order whatever the finishing order,
+// pide::host_sim::parallel_map: results in task order whatever the finishing order,
 // in_order called in order, every task run once, the first failure rethrown.
 #include <doctest/doctest.h>
 
@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "pide/cli/parallel_map.hpp"
+#include "pide/host_sim/parallel_map.hpp"
 
 TEST_CASE("parallel_map returns results and reports them in task order") {
     for (const std::size_t workers : {1, 2, 3, 0}) {
@@ -16,7 +16,7 @@ TEST_CASE("parallel_map returns results and reports them in task order") {
         std::atomic<int> calls{0};
         std::vector<std::size_t> reported;
         // Early tasks sleep longest, so later ones finish first on several workers.
-        const auto results = pide::cli::parallel_map<std::size_t>(
+        const auto results = pide::host_sim::parallel_map<std::size_t>(
             7, workers,
             [&](std::size_t k) {
                 ++calls;
@@ -34,7 +34,7 @@ TEST_CASE("parallel_map returns results and reports them in task order") {
             CHECK(reported[k] == k);
         }
     }
-    CHECK(pide::cli::parallel_map<int>(
+    CHECK(pide::host_sim::parallel_map<int>(
               0, 2, [](std::size_t) { return 1; }, [](std::size_t, const int&) {})
               .empty());
 }
@@ -42,7 +42,7 @@ TEST_CASE("parallel_map returns results and reports them in task order") {
 TEST_CASE("parallel_map starts tasks in the given order and still returns them in task order") {
     std::vector<std::size_t> started;
     const std::vector<std::size_t> order{3, 0, 2, 1};
-    const auto results = pide::cli::parallel_map<std::size_t>(
+    const auto results = pide::host_sim::parallel_map<std::size_t>(
         4, 1,
         [&](std::size_t k) {
             started.push_back(k);
@@ -61,11 +61,12 @@ TEST_CASE("parallel_map rethrows the failure of the lowest task and reports only
         return static_cast<int>(k);
     };
     CHECK_THROWS_WITH_AS(
-        pide::cli::parallel_map<int>(8, 1, task, [&](std::size_t k, const int&) { reported.push_back(k); }), "task 3",
-        std::runtime_error);
+        pide::host_sim::parallel_map<int>(8, 1, task, [&](std::size_t k, const int&) { reported.push_back(k); }),
+        "task 3", std::runtime_error);
     CHECK(reported == std::vector<std::size_t>{0, 1, 2});
     reported.clear();
-    CHECK_THROWS_AS(pide::cli::parallel_map<int>(8, 2, task, [&](std::size_t k, const int&) { reported.push_back(k); }),
-                    std::runtime_error);
+    CHECK_THROWS_AS(
+        pide::host_sim::parallel_map<int>(8, 2, task, [&](std::size_t k, const int&) { reported.push_back(k); }),
+        std::runtime_error);
     CHECK(reported.size() <= 3);
 }

@@ -1,15 +1,15 @@
-#include "pide/cli/app.hpp"
+#include "pide/host_sim/app.hpp"
 
 #include <ostream>
 
-#include "pide/cli/modes.hpp"
-#include "pide/cli/options.hpp"
+#include "pide/host_sim/modes.hpp"
+#include "pide/host_sim/options.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/generate.hpp"
 #include "pide/project_version.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     try {
@@ -45,4 +45,4 @@ int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostr
     }
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,9 +1,9 @@
-#include "pide/cli/csv_output.hpp"
+#include "pide/host_sim/csv_output.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -87,4 +87,4 @@ std::string field_matrix_csv(const pide::sim::Field& field) {
     return out;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/fault_spec.hpp"
+#include "pide/host_sim/fault_spec.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,10 +7,10 @@
 #include <initializer_list>
 #include <limits>
 
-#include "pide/cli/options.hpp"
+#include "pide/host_sim/options.hpp"
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -246,4 +246,4 @@ std::vector<pide::sim::SampleFault> resolve_faults(const FaultSpec& spec, double
     return faults;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

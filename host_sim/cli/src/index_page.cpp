@@ -1,10 +1,10 @@
-#include "pide/cli/index_page.hpp"
+#include "pide/host_sim/index_page.hpp"
 
 #include <cmath>
 
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -109,4 +109,4 @@ std::string index_html(const IndexPage& page) {
     return html;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

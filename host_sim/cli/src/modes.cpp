@@ -1,4 +1,4 @@
-#include "pide/cli/modes.hpp"
+#include "pide/host_sim/modes.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,17 +9,17 @@
 #include <stdexcept>
 #include <utility>
 
-#include "pide/cli/app.hpp"
-#include "pide/cli/output_set.hpp"
-#include "pide/cli/paper_experiments.hpp"
-#include "pide/cli/run_outputs.hpp"
+#include "pide/host_sim/app.hpp"
+#include "pide/host_sim/output_set.hpp"
+#include "pide/host_sim/paper_experiments.hpp"
+#include "pide/host_sim/run_outputs.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/table_budget.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
 #include "pide/sim/verify.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -217,4 +217,4 @@ void check_verify_horizon(const pide::gains::Config& config, const pide::sim::Ve
                          ")");
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/options.hpp"
+#include "pide/host_sim/options.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,7 +13,7 @@
 #include "pide/sim/loop_setup.hpp"
 #include "pide/sim/plant_grid.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -458,4 +458,4 @@ rejected or numerical failure, 4 verification inconclusive, 1 any other failure
 )";
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,17 +1,17 @@
-#include "pide/cli/outlet_section.hpp"
+#include "pide/host_sim/outlet_section.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
-#include "pide/cli/paper_figures.hpp"
-#include "pide/cli/run_plots.hpp"
+#include "pide/host_sim/paper_figures.hpp"
+#include "pide/host_sim/run_plots.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -146,4 +146,4 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
     return section;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

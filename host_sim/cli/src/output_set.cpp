@@ -1,4 +1,4 @@
-#include "pide/cli/output_set.hpp"
+#include "pide/host_sim/output_set.hpp"
 
 #include <algorithm>
 #include <set>
@@ -11,7 +11,7 @@
 #include "pide/gains/output_steps.hpp"
 #include "pide/gains/scratch_files.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace fs = std::filesystem;
 
@@ -124,4 +124,4 @@ void OutputSet::commit() {
     pide::gains::release_scratch(staging_);
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/paper_experiments.hpp"
+#include "pide/host_sim/paper_experiments.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,20 +6,20 @@
 #include <utility>
 #include <ostream>
 
-#include "pide/cli/index_page.hpp"
-#include "pide/cli/outlet_section.hpp"
-#include "pide/cli/parallel_map.hpp"
-#include "pide/cli/paper_figures.hpp"
-#include "pide/cli/run_outputs.hpp"
-#include "pide/cli/run_plots.hpp"
-#include "pide/cli/options.hpp"
-#include "pide/cli/target_section.hpp"
+#include "pide/host_sim/index_page.hpp"
+#include "pide/host_sim/outlet_section.hpp"
+#include "pide/host_sim/parallel_map.hpp"
+#include "pide/host_sim/paper_figures.hpp"
+#include "pide/host_sim/run_outputs.hpp"
+#include "pide/host_sim/run_plots.hpp"
+#include "pide/host_sim/options.hpp"
+#include "pide/host_sim/target_section.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -208,4 +208,4 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     pide::gains::write_file_atomic(out_dir / "index.html", index_html(page));
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

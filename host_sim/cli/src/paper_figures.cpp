@@ -1,4 +1,4 @@
-#include "pide/cli/paper_figures.hpp"
+#include "pide/host_sim/paper_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <tuple>
 #include <utility>
 
-#include "pide/cli/run_plots.hpp"
+#include "pide/host_sim/run_plots.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/generate.hpp"
 #include "pide/layout.hpp"
@@ -14,7 +14,7 @@
 #include "pide/plot/surface_chart.hpp"
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -249,4 +249,4 @@ IndexSection write_gains_section(const std::filesystem::path& out_dir, const std
     return section;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

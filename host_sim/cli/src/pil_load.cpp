@@ -1,9 +1,9 @@
-#include "pide/cli/pil_load.hpp"
+#include "pide/host_sim/pil_load.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 PilLoad pil_load(const pide::sim::PilRecord& record, double period_s) {
     PilLoad load;
@@ -52,4 +52,4 @@ std::string pil_load_text(const PilLoad& load) {
     return text;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,13 +1,13 @@
-#include "pide/cli/run_outputs.hpp"
+#include "pide/host_sim/run_outputs.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "pide/cli/csv_output.hpp"
-#include "pide/cli/run_plots.hpp"
+#include "pide/host_sim/csv_output.hpp"
+#include "pide/host_sim/run_plots.hpp"
 #include "pide/gains/atomic_file.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 const std::vector<std::string>& run_output_files() {
     static const std::vector<std::string> names{"trace.csv",         "field.csv",    "field_matrix.csv",
@@ -39,4 +39,4 @@ std::size_t field_times_for(double t_end_s) {
     return static_cast<std::size_t>(std::clamp(samples, 2.0, 600.0)) + 1;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/run_plots.hpp"
+#include "pide/host_sim/run_plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "pide/plot/surface_chart.hpp"
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 using namespace pide::plot;
 
@@ -195,4 +195,4 @@ RunPlots make_run_plots(const pide::sim::RunResult& result, const std::string& c
     return plots;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/run_summary.hpp"
+#include "pide/host_sim/run_summary.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "pide/status.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -135,4 +135,4 @@ std::string summary_text(const RunSummary& s) {
     return text;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
-#include "pide/cli/app.hpp"
-#include "pide/cli/modes.hpp"
-#include "pide/cli/output_set.hpp"
-#include "pide/cli/sweep_outputs.hpp"
+#include "pide/host_sim/app.hpp"
+#include "pide/host_sim/modes.hpp"
+#include "pide/host_sim/output_set.hpp"
+#include "pide/host_sim/sweep_outputs.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/gains/observer_grid.hpp"
@@ -17,7 +17,7 @@
 #include "pide/sim/sweep.hpp"
 #include "pide/sim/verify.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 using pide::plot::compact_number;
 
@@ -96,4 +96,4 @@ int run_sweep(const Options& options, std::ostream& out) {
     return exit_ok;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/sweep_outputs.hpp"
+#include "pide/host_sim/sweep_outputs.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include "pide/plot/colour_map_chart.hpp"
 #include "pide/plot/text_format.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -87,4 +87,4 @@ std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const s
     return plots;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-#include "pide/cli/target_section.hpp"
+#include "pide/host_sim/target_section.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,17 +6,17 @@
 #include <unistd.h>
 #include <vector>
 
-#include "pide/cli/options.hpp"
-#include "pide/cli/paper_figures.hpp"
-#include "pide/cli/pil_load.hpp"
-#include "pide/cli/run_outputs.hpp"
-#include "pide/cli/run_plots.hpp"
+#include "pide/host_sim/options.hpp"
+#include "pide/host_sim/paper_figures.hpp"
+#include "pide/host_sim/pil_load.hpp"
+#include "pide/host_sim/run_outputs.hpp"
+#include "pide/host_sim/run_plots.hpp"
 #include "pide/gains/atomic_file.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/plot/text_format.hpp"
 #include "pide/sim/run.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 namespace {
 
@@ -162,4 +162,4 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
     return section;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

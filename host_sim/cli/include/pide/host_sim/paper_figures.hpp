@@ -1,4 +1,4 @@
-// pide/cli/paper_figures.hpp - the figures of the paper page beyond the single runs.
+// pide/host_sim/paper_figures.hpp - the figures of the paper page beyond the single runs.
 //
 // Comparisons (DIR/*.svg, one series per run, each with its own colour, dash
 // pattern and symbol; t_F dashed only where the compensated law runs):
@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "pide/cli/index_page.hpp"
+#include "pide/host_sim/index_page.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/plot/line_chart.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// An empty chart of the comparisons over t [s] (log axes span up to 20 decades).
 pide::plot::LineChart comparison_chart(const std::string& title, pide::plot::Scale scale, const std::string& y_label);
@@ -47,4 +47,4 @@ struct GainsCase {
 IndexSection write_gains_section(const std::filesystem::path& out_dir, const std::vector<GainsCase>& cases,
                                  const std::filesystem::path& page_dir);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/options.hpp - the host_sim command line, parsed and checked.
+// pide/host_sim/options.hpp - the host_sim command line, parsed and checked.
 //
 //   host_sim --config FILE --scenario open|nominal|compensated --out DIR
 //            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
@@ -36,11 +36,11 @@
 #include <string_view>
 #include <vector>
 
-#include "pide/cli/fault_spec.hpp"
+#include "pide/host_sim/fault_spec.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 class UsageError : public std::runtime_error {
 public:
@@ -102,4 +102,4 @@ std::vector<double> parse_range(std::string_view option, std::string_view text);
 /// "p1,p2,..." -> the values, each > 0.
 std::vector<double> parse_positive_list(std::string_view option, std::string_view text);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/parallel_map.hpp - independent tasks on worker threads, results in task order.
+// pide/host_sim/parallel_map.hpp - independent tasks on worker threads, results in task order.
 //
 //     results[k] = task(k),  k = 0..count-1
 //
@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 inline std::size_t worker_count(std::size_t requested, std::size_t count) {
     const std::size_t available = std::max<std::size_t>(1, std::thread::hardware_concurrency());
@@ -107,4 +107,4 @@ std::vector<Result> parallel_map(std::size_t count, std::size_t workers, Task ta
     return results;
 }
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/target_section.hpp - the paper page's section "On the target": the
+// pide/host_sim/target_section.hpp - the paper page's section "On the target": the
 // compensated case (i) runs, state and outlet feedback, once more with the
 // controller on the emulated Cortex-M4F (processor-in-the-loop, pil_target.hpp).
 //
@@ -24,11 +24,11 @@
 #include <optional>
 #include <string>
 
-#include "pide/cli/index_page.hpp"
+#include "pide/host_sim/index_page.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// Image file names the section runs, by host run folder.
 const std::map<std::string, std::string>& paper_pil_images();
@@ -42,4 +42,4 @@ IndexSection write_target_section(const std::filesystem::path& out_dir,
 /// The executable `name` in a directory of $PATH, if any.
 std::optional<std::filesystem::path> find_on_path(const std::string& name);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

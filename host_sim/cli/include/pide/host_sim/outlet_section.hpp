@@ -1,4 +1,4 @@
-// pide/cli/outlet_section.hpp - the paper page's section "Outlet sensor only".
+// pide/host_sim/outlet_section.hpp - the paper page's section "Outlet sensor only".
 //
 // Runs (paper_experiments.hpp): case_i_outlet, case_ii_outlet (feedback = outlet, the
 // outlet controller on y = u(1,t) alone, the reference observer beside it) and
@@ -18,10 +18,10 @@
 #include <map>
 #include <string>
 
-#include "pide/cli/index_page.hpp"
+#include "pide/host_sim/index_page.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// Writes the figures into out_dir; results by run folder; noise_sigma of case_i_outlet_noise.
 IndexSection write_outlet_section(const std::filesystem::path& out_dir,
@@ -30,4 +30,4 @@ IndexSection write_outlet_section(const std::filesystem::path& out_dir,
 /// RMS of ||u(t_k)|| over the trace rows with from_s <= t_k.
 double rms_norm_from(const pide::sim::RunResult& result, double from_s);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

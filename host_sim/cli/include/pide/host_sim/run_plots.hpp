@@ -1,4 +1,4 @@
-// pide/cli/run_plots.hpp - the SVG pictures of one run.
+// pide/host_sim/run_plots.hpp - the SVG pictures of one run.
 //
 // Every picture shows the time window [0, plot_window_end_s]: up to where
 // ||u(t)|| stays below kQuietFraction of its peak (the whole run when it never
@@ -31,7 +31,7 @@
 #include "pide/plot/line_chart.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 inline constexpr std::size_t map_max_columns = 320;      ///< time columns of the colour map (about 2 px each)
 inline constexpr std::size_t surface_max_columns = 300;  ///< time cells of the surface
@@ -90,4 +90,4 @@ pide::plot::MarkerLine loop_finite_time_marker(const pide::sim::RunResult& resul
 /// ", 0 <= t <= 30 s" (with the sign U+2264): the time span of a grid, for titles.
 std::string time_span_text(const pide::plot::GridField& grid);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/app.hpp - host_sim's entry point, testable without a process.
+// pide/host_sim/app.hpp - host_sim's entry point, testable without a process.
 //
 // run_app(args, out, err) parses the options, runs the mode and maps errors to
 // exit codes:
@@ -17,7 +17,7 @@
 #include <span>
 #include <string_view>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;
@@ -27,4 +27,4 @@ inline constexpr int exit_inconclusive = 4;
 
 int run_app(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/run_summary.hpp - the key numbers of one run, from its trace.
+// pide/host_sim/run_summary.hpp - the key numbers of one run, from its trace.
 //
 //   peak        = max_k ||u(t_k)||                (and the t_k where it occurs)
 //   after t_F   = ||u|| at the first sample t_k > t_F + T/2 (one period after t_F), where
@@ -19,10 +19,10 @@
 #include <optional>
 #include <string>
 
-#include "pide/cli/pil_load.hpp"
+#include "pide/host_sim/pil_load.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 struct RunSummary {
     double finite_time_s = 0.0;
@@ -59,4 +59,4 @@ std::string summary_text(const RunSummary& summary);
 /// plant_period_on_grid as a boolean, faults null when none), with the run's caption.
 std::string summary_json(const RunSummary& summary, const std::string& caption);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

@@ -1,4 +1,4 @@
-// pide/cli/sweep_outputs.hpp - what --sweep writes.
+// pide/host_sim/sweep_outputs.hpp - what --sweep writes.
 //
 // sweep.csv: header "period,d1_offset,d2_offset,growth_per_unit_time,accepted,conclusive",
 //            one row per point in the sweep's order (period slowest); accepted and
@@ -15,7 +15,7 @@
 
 #include "pide/sim/sweep.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 std::string sweep_csv(const pide::sim::SweepResult& result);
 
@@ -29,4 +29,4 @@ struct SweepPlot {
 std::vector<SweepPlot> sweep_plots(const pide::sim::SweepResult& result, const std::string& config_name,
                                    double accept_below);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

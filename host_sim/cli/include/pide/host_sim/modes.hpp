@@ -1,4 +1,4 @@
-// pide/cli/modes.hpp - one function per host_sim mode; each returns the exit code.
+// pide/host_sim/modes.hpp - one function per host_sim mode; each returns the exit code.
 //
 //   single run  --config --scenario --out   (t_end default: 12 open/nominal, 30 compensated)
 //   paper       --paper --out [--configs]
@@ -12,14 +12,14 @@
 #include <iosfwd>
 #include <vector>
 
-#include "pide/cli/options.hpp"
+#include "pide/host_sim/options.hpp"
 #include "pide/gains/config.hpp"
 #include "pide/sim/verify.hpp"
 
 #include <string>
 #include <string_view>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// The lines "host_sim: recovered: ..." for what OutputSet's repair of DIR did.
 void print_notes(std::ostream& out, const std::vector<std::string>& notes);
@@ -44,4 +44,4 @@ std::string saturation_note(const pide::gains::Config& config);
 void check_verify_horizon(const pide::gains::Config& config, const pide::sim::VerifySettings& settings,
                           std::string_view option);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

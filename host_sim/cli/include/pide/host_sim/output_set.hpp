@@ -1,4 +1,4 @@
-// pide/cli/output_set.hpp - the files of one result set (a run, a sweep, the paper's
+// pide/host_sim/output_set.hpp - the files of one result set (a run, a sweep, the paper's
 // experiments) replace the earlier set in DIR together, also when host_sim is killed.
 //
 //     DIR/.host_sim-new-<pid>-<n>/   the new set, written there first (same relative names)
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// Finishes an interrupted commit in dir and removes abandoned scratch folders; returns
 /// a line for each thing done. pide::gains::OutputError when the commit cannot be finished.
@@ -54,4 +54,4 @@ private:
     bool keep_staging_ = false;  ///< a commit stopped after its journal: the next run finishes it
 };
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

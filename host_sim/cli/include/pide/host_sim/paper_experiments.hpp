@@ -1,4 +1,4 @@
-// pide/cli/paper_experiments.hpp - the paper's experiment set.
+// pide/host_sim/paper_experiments.hpp - the paper's experiment set.
 //
 //   folder                        config               scenario     t_end  true delays
 //   case_i_open                   paper_case_i.conf    open         12     design
@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "pide/cli/run_summary.hpp"
+#include "pide/host_sim/run_summary.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 struct PaperRun {
     std::string folder;
@@ -67,4 +67,4 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
                const std::filesystem::path& page_dir, std::size_t workers = 0,
                const std::optional<std::filesystem::path>& pil_images = std::nullopt);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

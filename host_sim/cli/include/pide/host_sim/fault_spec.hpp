@@ -1,4 +1,4 @@
-// pide/cli/fault_spec.hpp - the --faults option: sensor faults of a single run.
+// pide/host_sim/fault_spec.hpp - the --faults option: sensor faults of a single run.
 //
 //     SPEC  := ITEM (';' ITEM)*
 //     ITEM  := KIND ':' KEY '=' VALUE (',' KEY '=' VALUE)*
@@ -29,7 +29,7 @@
 
 #include "pide/sim/sample_faults.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 enum class FaultItemKind { nan, stuck, dropout, spike };
 
@@ -63,4 +63,4 @@ FaultSpec parse_fault_spec(std::string_view text);
 std::vector<pide::sim::SampleFault> resolve_faults(const FaultSpec& spec, double period_s, std::size_t sensor_count,
                                                    double t_end_s);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

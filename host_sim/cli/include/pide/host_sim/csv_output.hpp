@@ -1,4 +1,4 @@
-// pide/cli/csv_output.hpp - the CSV files of one run.
+// pide/host_sim/csv_output.hpp - the CSV files of one run.
 //
 // trace.csv:  header "t,u_norm,U,u_outlet,status,bad_samples[,e_norm]", one row per controller period:
 //             t_k = k T, ||u(., t_k)||_L2, U applied on [t_k, t_k + T), u(1, t_k) of the plant,
@@ -18,10 +18,10 @@
 
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 std::string trace_csv(const pide::sim::RunResult& result);
 std::string field_csv(const pide::sim::Field& field);
 std::string field_matrix_csv(const pide::sim::Field& field);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

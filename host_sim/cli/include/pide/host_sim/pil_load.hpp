@@ -1,4 +1,4 @@
-// pide/cli/pil_load.hpp - the per-step instruction counts of a processor-in-the-loop
+// pide/host_sim/pil_load.hpp - the per-step instruction counts of a processor-in-the-loop
 // run, against the period's budget at the target's clock.
 //
 //     budget       = T * cpu_hz                       (cycles of one period)
@@ -13,7 +13,7 @@
 
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 struct PilLoad {
     std::size_t steps = 0;
@@ -33,4 +33,4 @@ PilLoad pil_load(const pide::sim::PilRecord& record, double period_s);
 /// "pil_... = value" lines for summary.txt.
 std::string pil_load_text(const PilLoad& load);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

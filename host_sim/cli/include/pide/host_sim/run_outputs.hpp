@@ -1,4 +1,4 @@
-// pide/cli/run_outputs.hpp - one run's folder: CSV files, summary and plots.
+// pide/host_sim/run_outputs.hpp - one run's folder: CSV files, summary and plots.
 //
 //   DIR/trace.csv  DIR/field.csv  DIR/summary.txt
 //   DIR/field_map.svg  DIR/field_surface.svg  DIR/norm.svg  DIR/input.svg
@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "pide/cli/run_summary.hpp"
+#include "pide/host_sim/run_summary.hpp"
 #include "pide/sim/run_types.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 /// The names written by write_run_outputs, in order.
 const std::vector<std::string>& run_output_files();
@@ -29,4 +29,4 @@ RunSummary write_run_outputs(const std::filesystem::path& dir, const pide::sim::
 std::size_t field_times_for(double t_end_s);
 inline constexpr std::size_t field_points = 51;
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim

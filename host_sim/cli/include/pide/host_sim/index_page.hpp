@@ -1,4 +1,4 @@
-// pide/cli/index_page.hpp - DIR/index.html of the paper experiment set.
+// pide/host_sim/index_page.hpp - DIR/index.html of the paper experiment set.
 //
 // A self-contained HTML page: a short description of the plant and settings
 // with links (the configurations relative to the page, the gain tables), a contents line, a
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "pide/cli/run_summary.hpp"
+#include "pide/host_sim/run_summary.hpp"
 
-namespace pide::cli {
+namespace pide::host_sim {
 
 struct IndexRun {
     std::string folder;
@@ -58,4 +58,4 @@ struct IndexPage {
 
 std::string index_html(const IndexPage& page);
 
-}  // namespace pide::cli
+}  // namespace pide::host_sim
