@@ -150,3 +150,34 @@ add_test(NAME firmware_c_api_ctypes
           -DLIBRARY=$<TARGET_FILE:ctypes_plant_c> -DHEADER=${ctypes_plant_C_HEADER}
           -DREFERENCE=$<TARGET_FILE:ctypes_reference> -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ctypes.cmake)
 set_tests_properties(firmware_c_api_ctypes PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+
+# Outlet-feedback headers of the paper's cases at T = 0.01 (outlet_case_i, outlet_case_ii)
+# and T = 0.001 (..._t001), from data/<name>.conf (namespace <name>, header <name>.hpp);
+# host_sim's outlet_header_loop_test runs the first two in the loop.
+foreach(name IN ITEMS outlet_case_i outlet_case_ii outlet_case_i_t001 outlet_case_ii_t001)
+  pide_generate_gains(firmware_${name} CONFIG data/${name}.conf HEADER_NAME ${name}.hpp)
+endforeach()
+
+# Taps per step of those headers against (2 + D2)/T + (2 + D1)/T.
+pide_add_test(firmware_outlet_taps_tests SOURCES test_outlet_taps.cpp
+              LIBS pide::firmware pide::firmware_outlet_case_i pide::firmware_outlet_case_ii
+                   pide::firmware_outlet_case_i_t001 pide::firmware_outlet_case_ii_t001)
+
+# A generated outlet header compiles against pide::OutletController (firmware warnings,
+# C++17) and pide::Controller refuses it.
+add_library(firmware_outlet_header_kind_check OBJECT outlet_header_kind.cpp)
+target_link_libraries(firmware_outlet_header_kind_check PRIVATE pide::firmware_outlet_case_i)
+set_target_properties(firmware_outlet_header_kind_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                                                                   CXX_EXTENSIONS OFF)
+pide_firmware_options(firmware_outlet_header_kind_check)
+get_filename_component(_fw_outlet_case_i_include "${firmware_outlet_case_i_HEADER}" DIRECTORY)
+set(_fw_outlet_kind_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/firmware/include
+    -I${_fw_outlet_case_i_include} ${CMAKE_CURRENT_SOURCE_DIR}/outlet_header_kind.cpp)
+add_test(NAME firmware_generated_outlet_header_in_state_controller COMMAND ${_fw_outlet_kind_check}
+                                                                          -DPIDE_STATE_CONTROLLER)
+set_tests_properties(firmware_generated_outlet_header_in_state_controller PROPERTIES
+  PASS_REGULAR_EXPRESSION "the gains header is for outlet feedback \\(feedback = outlet\\): use pide::OutletController")
+add_test(NAME firmware_generated_outlet_header_in_outlet_controller COMMAND ${_fw_outlet_kind_check}
+                                                                           -Wall -Wextra -Werror)
+set_property(TEST firmware_generated_outlet_header_in_state_controller
+                  firmware_generated_outlet_header_in_outlet_controller APPEND PROPERTY LABELS compile)

@@ -52,3 +52,14 @@ pide_add_test(host_sim_law_budget_test SOURCES test_law_budget.cpp LIBS pide_law
 target_compile_definitions(host_sim_law_budget_test PRIVATE
   PIDE_SIM_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PIDE_SIM_PAPER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../configs")
+
+# Output feedback through a generated header: pide::OutletController with the paper's
+# cases at T = 0.01 (headers of tests/firmware, from its data/) in the host_sim loop, and
+# the run-time parameters of the same configurations.
+set(outlet_header_configs "${PROJECT_SOURCE_DIR}/tests/firmware/data")
+pide_add_test(host_sim_outlet_header_test SOURCES outlet_header_loop_test.cpp
+              LIBS pide::sim pide::firmware_host pide::firmware_outlet_case_i pide::firmware_outlet_case_ii)
+target_compile_definitions(host_sim_outlet_header_test PRIVATE
+  PIDE_OUTLET_CASE_I_CONFIG="${outlet_header_configs}/outlet_case_i.conf"
+  PIDE_OUTLET_CASE_I_T001_CONFIG="${outlet_header_configs}/outlet_case_i_t001.conf"
+  PIDE_OUTLET_CASE_II_T001_CONFIG="${outlet_header_configs}/outlet_case_ii_t001.conf")

@@ -214,7 +214,7 @@ TEST_CASE("outlet feedback in host_sim: the run-time parameters carry the filter
 }
 
 // The paper's period, T = 0.001 (plant grid 4000): about a minute, so run on request with
-// `outlet_closed_loop_test --no-skip -tc="*T = 0.001*"`.
+// `host_sim_outlet_header_test --no-skip -tc="*T = 0.001*"`.
 TEST_CASE("outlet feedback: the paper's cases at T = 0.001, run-time tables of the same generation" * doctest::skip()) {
     for (const char* path : {PIDE_OUTLET_CASE_I_T001_CONFIG, PIDE_OUTLET_CASE_II_T001_CONFIG}) {
         const pide::gains::Config config = pide::gains::load_config(path);
