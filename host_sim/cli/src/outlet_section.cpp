@@ -58,86 +58,124 @@ double rms_norm_from(const pide::sim::RunResult& result, double from_s) {
     return count == 0 ? NAN : std::sqrt(sum / static_cast<double>(count));
 }
 
-IndexSection write_outlet_section(const std::filesystem::path& out_dir,
-                                  const std::map<std::string, pide::sim::RunResult>& results, double noise_sigma) {
+namespace {
+
+/// The three outlet runs of the paper set and what their charts share.
+struct OutletRuns {
+    const pide::sim::RunResult& one;    ///< case (i)
+    const pide::sim::RunResult& two;    ///< case (ii)
+    const pide::sim::RunResult& noisy;  ///< case (i) with outlet noise
+    double t_f;
+    std::string sigma;
+    double loop_end;
+    std::string loop_span;
+};
+
+OutletRuns outlet_runs(const std::map<std::string, pide::sim::RunResult>& results, double noise_sigma) {
     const pide::sim::RunResult& one = results.at("case_i_outlet");
     const pide::sim::RunResult& two = results.at("case_ii_outlet");
-    const pide::sim::RunResult& noisy = results.at("case_i_outlet_noise");
     const double t_f = one.finite_time_s;
-    const std::string sigma = compact_number(noise_sigma, 3);
-
     const double loop_end = std::max(plot_window_end_s(one, 2.0 + t_f), plot_window_end_s(two, 2.0 + t_f));
-    const std::string loop_span = window_text(one, loop_end);
-    LineChart norms = chart("||u(t)|| and the observer error ||e(t)||, outlet sensor only" + loop_span, Scale::log10,
-                            kNormLabel, t_f);
-    norms.x_range = pide::plot::Range{0.0, loop_end};
-    add(norms, norm_series(one, "case (i): ||u||"));
-    add(norms, observer_error_series(one, "case (i): ||e||"));
-    add(norms, norm_series(two, "case (ii): ||u||"));
-    add(norms, observer_error_series(two, "case (ii): ||e||"));
+    return {one,
+            two,
+            results.at("case_i_outlet_noise"),
+            t_f,
+            compact_number(noise_sigma, 3),
+            loop_end,
+            window_text(one, loop_end)};
+}
+
+struct OutletCharts {
+    LineChart norms, noise, inputs, versus;
+};
+
+OutletCharts outlet_charts(const OutletRuns& r, const std::map<std::string, pide::sim::RunResult>& results) {
+    LineChart norms = chart("||u(t)|| and the observer error ||e(t)||, outlet sensor only" + r.loop_span, Scale::log10,
+                            kNormLabel, r.t_f);
+    norms.x_range = pide::plot::Range{0.0, r.loop_end};
+    add(norms, norm_series(r.one, "case (i): ||u||"));
+    add(norms, observer_error_series(r.one, "case (i): ||e||"));
+    add(norms, norm_series(r.two, "case (ii): ||u||"));
+    add(norms, observer_error_series(r.two, "case (ii): ||e||"));
 
     LineChart noise =
-        chart("Case (i), outlet sensor only, noise sigma = " + sigma + " on y", Scale::log10, kNormLabel, t_f);
-    add(noise, norm_series(noisy, "||u||, with noise"));
-    add(noise, observer_error_series(noisy, "||e||, with noise"));
-    add(noise, norm_series(one, "||u||, without noise"));
+        chart("Case (i), outlet sensor only, noise sigma = " + r.sigma + " on y", Scale::log10, kNormLabel, r.t_f);
+    add(noise, norm_series(r.noisy, "||u||, with noise"));
+    add(noise, observer_error_series(r.noisy, "||e||, with noise"));
+    add(noise, norm_series(r.one, "||u||, without noise"));
 
-    LineChart inputs = chart("U(t), outlet sensor only" + loop_span, Scale::linear, input_label, t_f);
-    inputs.x_range = pide::plot::Range{0.0, loop_end};
-    add(inputs, input_series(one, "case (i)"));
-    add(inputs, input_series(two, "case (ii)"));
-    add(inputs, input_series(noisy, "case (i), noise sigma = " + sigma));
+    LineChart inputs = chart("U(t), outlet sensor only" + r.loop_span, Scale::linear, input_label, r.t_f);
+    inputs.x_range = pide::plot::Range{0.0, r.loop_end};
+    add(inputs, input_series(r.one, "case (i)"));
+    add(inputs, input_series(r.two, "case (ii)"));
+    add(inputs, input_series(r.noisy, "case (i), noise sigma = " + r.sigma));
 
     LineChart versus =
-        chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10, norm_label, t_f);
-    versus.markers.insert(versus.markers.begin() + 1, finite_time_marker(t_f));
-    versus.x_range = pide::plot::Range{0.0, loop_end};
-    versus.title += loop_span;
+        chart("||u(t)||: state feedback (101 sensors) against the outlet sensor only", Scale::log10, norm_label, r.t_f);
+    versus.markers.insert(versus.markers.begin() + 1, finite_time_marker(r.t_f));
+    versus.x_range = pide::plot::Range{0.0, r.loop_end};
+    versus.title += r.loop_span;
     add(versus, norm_series(results.at("case_i_compensated"), "case (i), state feedback"));
-    add(versus, norm_series(one, "case (i), outlet only"));
+    add(versus, norm_series(r.one, "case (i), outlet only"));
     add(versus, norm_series(results.at("case_ii_compensated"), "case (ii), state feedback"));
-    add(versus, norm_series(two, "case (ii), outlet only"));
+    add(versus, norm_series(r.two, "case (ii), outlet only"));
+    return {std::move(norms), std::move(noise), std::move(inputs), std::move(versus)};
+}
 
+/// The section's paragraph: the law, the observer, and the figures read off the runs.
+std::string outlet_text(const OutletRuns& r, double noise_sigma) {
+    const double after = 1.0 + r.t_f + 0.05;
+    const double rms_gain = rms_norm_from(r.noisy, 1.0 + r.t_f) / noise_sigma;
+    constexpr auto e = &pide::sim::TraceRow::e_norm;
+    constexpr auto u = &pide::sim::TraceRow::u_norm;
+    const double e_ratio_i = value_near(r.one, 1.1, e) / value_near(r.one, 0.0, e);
+    const double e_ratio_ii = value_near(r.two, 1.1, e) / value_near(r.two, 0.0, e);
+    return "Output feedback (feedback = outlet): the firmware's outlet controller reads y(t) = u(1,t) alone; the "
+           "observer "
+           "uh_t = -uh_x + c(x) y(t-D2) + int_x^1 f uh dy + p(x) (y(t) - uh(1,t)), uh(0,t) = U(t-D1), p(x) = -P(x,1), "
+           "and the law on its estimate are folded into two FIR filters on the outlet (jump-corrected) and U histories "
+           "(preloaded with the "
+           "known past, zero before it). Beside the loop, host_sim runs the same observer explicitly on the plant's "
+           "grid "
+           "(uh(., 0) = 0) as an independent reference: ||e|| = ||u - uh||, zero from t = 1 on up to the "
+           "discretisation, "
+           "so the loop reaches zero at 1 + t_F = 2 + D1 + D2 instead of t_F. Here: ||e(1.1)|| / ||e(0)|| = " +
+           compact_number(e_ratio_i, 2) + " (case i), " + compact_number(e_ratio_ii, 2) +
+           " (case ii); ||u|| at 1 + t_F + 0.05 = " + compact_number(after, 4) + " is " +
+           compact_number(value_near(r.one, after, u) / r.one.peak_norm, 2) + " and " +
+           compact_number(value_near(r.two, after, u) / r.two.peak_norm, 2) +
+           " of the peak. With Gaussian noise of sigma = " + r.sigma +
+           " on y (seed 1), the RMS of ||u|| over [1 + t_F, " +
+           compact_number(r.noisy.trace.empty() ? 0.0 : r.noisy.trace.back().t_s, 4) + "] is " +
+           compact_number(rms_gain, 3) + " sigma.";
+}
+
+}  // namespace
+
+IndexSection write_outlet_section(const std::filesystem::path& out_dir,
+                                  const std::map<std::string, pide::sim::RunResult>& results, double noise_sigma) {
+    const OutletRuns r = outlet_runs(results, noise_sigma);
+    const OutletCharts charts = outlet_charts(r, results);
     IndexSection section;
     section.id = "outlet";
     section.heading = "Outlet sensor only";
-    const double after = 1.0 + t_f + 0.05;
-    const double rms_gain = rms_norm_from(noisy, 1.0 + t_f) / noise_sigma;
-    constexpr auto e = &pide::sim::TraceRow::e_norm;
-    constexpr auto u = &pide::sim::TraceRow::u_norm;
-    const double e_ratio_i = value_near(one, 1.1, e) / value_near(one, 0.0, e);
-    const double e_ratio_ii = value_near(two, 1.1, e) / value_near(two, 0.0, e);
-    section.text =
-        "Output feedback (feedback = outlet): the firmware's outlet controller reads y(t) = u(1,t) alone; the observer "
-        "uh_t = -uh_x + c(x) y(t-D2) + int_x^1 f uh dy + p(x) (y(t) - uh(1,t)), uh(0,t) = U(t-D1), p(x) = -P(x,1), "
-        "and the law on its estimate are folded into two FIR filters on the outlet (jump-corrected) and U histories "
-        "(preloaded with the "
-        "known past, zero before it). Beside the loop, host_sim runs the same observer explicitly on the plant's grid "
-        "(uh(., 0) = 0) as an independent reference: ||e|| = ||u - uh||, zero from t = 1 on up to the discretisation, "
-        "so the loop reaches zero at 1 + t_F = 2 + D1 + D2 instead of t_F. Here: ||e(1.1)|| / ||e(0)|| = " +
-        compact_number(e_ratio_i, 2) + " (case i), " + compact_number(e_ratio_ii, 2) +
-        " (case ii); ||u|| at 1 + t_F + 0.05 = " + compact_number(after, 4) + " is " +
-        compact_number(value_near(one, after, u) / one.peak_norm, 2) + " and " +
-        compact_number(value_near(two, after, u) / two.peak_norm, 2) +
-        " of the peak. With Gaussian noise of sigma = " + sigma + " on y (seed 1), the RMS of ||u|| over [1 + t_F, " +
-        compact_number(noisy.trace.empty() ? 0.0 : noisy.trace.back().t_s, 4) + "] is " + compact_number(rms_gain, 3) +
-        " sigma.";
+    section.text = outlet_text(r, noise_sigma);
     const std::vector<std::pair<IndexFigure, const LineChart*>> figures{
         {{"outlet_norms.svg",
           "||u(t)|| and the reference observer's error ||e(t)||, both cases, outlet sensor only; "
           "t = 1 and 1 + t_F dashed."},
-         &norms},
-        {{"outlet_noise.svg", "Case (i) with noise of sigma = " + sigma +
+         &charts.norms},
+        {{"outlet_noise.svg", "Case (i) with noise of sigma = " + r.sigma +
                                   " on the outlet measurement: ||u|| and ||e|| "
                                   "settle at the noise level."},
-         &noise},
+         &charts.noise},
         {{"outlet_inputs.svg", "The input U(t) from the outlet sensor only, both cases and the noisy run, first " +
-                                   compact_number(loop_end, 3) + " s."},
-         &inputs},
+                                   compact_number(r.loop_end, 3) + " s."},
+         &charts.inputs},
         {{"state_vs_outlet.svg",
           "State feedback (zero at t_F) against the outlet sensor only (zero at 1 + t_F), both "
           "cases."},
-         &versus},
+         &charts.versus},
     };
     for (const auto& [figure, c] : figures) {
         pide::gains::write_file_atomic(out_dir / figure.file, pide::plot::render_line_chart(*c));

@@ -108,54 +108,61 @@ std::filesystem::path resolve_configs_dir(const std::optional<std::filesystem::p
         "; give the folder with --configs DIR");
 }
 
-void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir, std::ostream& progress,
-               const std::filesystem::path& page_dir, std::size_t workers,
-               const std::optional<std::filesystem::path>& pil_images) {
-    std::map<std::string, pide::gains::Config> configs;
+namespace {
+
+using ConfigsByFile = std::map<std::string, pide::gains::Config>;
+
+ConfigsByFile load_paper_configs(const std::filesystem::path& configs_dir) {
+    ConfigsByFile configs;
     for (const PaperRun& run : paper_runs())
         if (!configs.count(run.config_file))
             configs.emplace(run.config_file, pide::gains::load_config(configs_dir / run.config_file));
+    return configs;
+}
 
-    // Each run is independent (its own folder); they run in parallel and are
-    // collected, reported and indexed in the list's order.
-    struct Finished {
-        IndexRun index;
-        pide::sim::RunResult result;
-        double seconds;
-    };
+struct FinishedRun {
+    IndexRun index;
+    pide::sim::RunResult result;
+    double seconds;
+};
+
+/// One run of the set into out_dir/run.folder, timed.
+FinishedRun simulate_paper_run(const PaperRun& run, const pide::gains::Config& config,
+                               const std::filesystem::path& out_dir) {
+    const auto start = std::chrono::steady_clock::now();
+    pide::sim::RunSettings settings;
+    settings.t_end_s = run.t_end_s;
+    if (run.delay_offset_s != 0.0) {
+        settings.d1_true_s = config.input_delay_s + run.delay_offset_s;
+        settings.d2_true_s = config.state_delay_s + run.delay_offset_s;
+    }
+    settings.noise = {run.noise_sigma, 1};
+    settings.field_times = field_times_for(run.t_end_s);
+    settings.field_points = field_points;
+    pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
+    const RunSummary summary =
+        write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    IndexRun index{run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
+                   run.scenario == Scenario::compensated};
+    return FinishedRun{std::move(index), std::move(result), seconds};
+}
+
+void report_paper_run(std::ostream& progress, std::size_t k, const FinishedRun& done) {
+    const PaperRun& run = paper_runs()[k];
+    const RunSummary& summary = done.index.summary;
+    progress << "[" << k + 1 << "/" << paper_runs().size() << "] " << run.folder << ": "
+             << pide::sim::scenario_names(run.scenario).description << ", t_end = " << run.t_end_s << " ... "
+             << compact_number(done.seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
+             << ", after t_F " << compact_number(summary.after_tf_norm)
+             << ", at t = " << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
+             << std::flush;
+}
+
+/// The runs' indices, longest expected first: simulated time, three times for outlet
+/// feedback (its reference observer).
+std::vector<std::size_t> longest_first(const ConfigsByFile& configs) {
     const auto& runs = paper_runs();
-    auto one_run = [&](std::size_t k) {
-        const PaperRun& run = runs[k];
-        const pide::gains::Config& config = configs.at(run.config_file);
-        const auto start = std::chrono::steady_clock::now();
-        pide::sim::RunSettings settings;
-        settings.t_end_s = run.t_end_s;
-        if (run.delay_offset_s != 0.0) {
-            settings.d1_true_s = config.input_delay_s + run.delay_offset_s;
-            settings.d2_true_s = config.state_delay_s + run.delay_offset_s;
-        }
-        settings.noise = {run.noise_sigma, 1};
-        settings.field_times = field_times_for(run.t_end_s);
-        settings.field_points = field_points;
-        pide::sim::RunResult result = pide::sim::run(config, run.scenario, settings);
-        const RunSummary summary =
-            write_run_outputs(out_dir / run.folder, result, config.period_s, run.caption, run.scenario);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        IndexRun index{run.folder, run.caption, settings_text(config, run, result.plant_grid), summary,
-                       run.scenario == Scenario::compensated};
-        return Finished{std::move(index), std::move(result), seconds};
-    };
-    auto report = [&](std::size_t k, const Finished& done) {
-        const PaperRun& run = runs[k];
-        const RunSummary& summary = done.index.summary;
-        progress << "[" << k + 1 << "/" << runs.size() << "] " << run.folder << ": "
-                 << pide::sim::scenario_names(run.scenario).description << ", t_end = " << run.t_end_s << " ... "
-                 << compact_number(done.seconds, 3) << " s; peak ||u|| = " << compact_number(summary.peak_norm)
-                 << ", after t_F " << compact_number(summary.after_tf_norm)
-                 << ", at t = " << compact_number(summary.end_time_s) << " " << compact_number(summary.end_norm) << "\n"
-                 << std::flush;
-    };
-    // Longest expected first: simulated time, three times for outlet feedback (its reference observer).
     auto expected_cost = [&](std::size_t k) {
         const bool outlet = configs.at(runs[k].config_file).feedback == pide::Feedback::outlet;
         return runs[k].t_end_s * (outlet ? 3.0 : 1.0);
@@ -164,16 +171,55 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
     for (std::size_t k = 0; k < runs.size(); ++k) start_order[k] = k;
     std::stable_sort(start_order.begin(), start_order.end(),
                      [&](std::size_t a, std::size_t b) { return expected_cost(a) > expected_cost(b); });
-    std::vector<Finished> finished = parallel_map<Finished>(runs.size(), workers, one_run, report, start_order);
-    std::vector<IndexRun> index_runs;
+    return start_order;
+}
+
+std::string paper_intro(const pide::gains::Config& c1) {
+    return "Plant u_t = -u_x + c(x) u(1,t-D2) + int_x^1 f(x,y) u(y,t) dy, u(0,t) = U(t-D1), with c(x) = " + c1.c_text +
+           ", f(x,y) = " + c1.f_text +
+           ", u0 = sin(2 pi x), v0 = 0.02 sin(pi s), p0 = cos(3 pi s/2). Controller: "
+           "period T = " +
+           compact_number(c1.period_s) + " s, " + std::to_string(c1.sensor_count) +
+           " point sensors, the firmware controller with tables solved from the case's configuration. With exact "
+           "delays the compensated loop reaches zero at t_F = 1 + D1 + D2 up to the sampling residual. Units: t and "
+           "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes). The section \"Outlet "
+           "sensor only\" closes the loop from y = u(1,t) alone (feedback = outlet).";
+}
+
+std::vector<IndexLinkGroup> paper_sources(const std::filesystem::path& configs_dir,
+                                          const std::filesystem::path& page_dir) {
+    std::vector<IndexLinkGroup> groups;
+    IndexLinkGroup sources{"Configurations", {}};
+    for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
+        sources.links.push_back({page_relative(configs_dir / name, page_dir), name});
+    groups.push_back(std::move(sources));
+    if (std::filesystem::is_directory(page_dir / "gains"))
+        groups.push_back({"Gain tables", {{"gains/", "gains/"}, {"#gains", "their plots"}}});
+    else
+        groups.push_back({"Gain plots", {{"#gains", "gains"}}});
+    return groups;
+}
+
+}  // namespace
+
+void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::path& out_dir, std::ostream& progress,
+               const std::filesystem::path& page_dir, std::size_t workers,
+               const std::optional<std::filesystem::path>& pil_images) {
+    const ConfigsByFile configs = load_paper_configs(configs_dir);
+    // Each run is independent (its own folder); they run in parallel and are
+    // collected, reported and indexed in the list's order.
+    const auto& runs = paper_runs();
+    std::vector<FinishedRun> finished = parallel_map<FinishedRun>(
+        runs.size(), workers,
+        [&](std::size_t k) { return simulate_paper_run(runs[k], configs.at(runs[k].config_file), out_dir); },
+        [&](std::size_t k, const FinishedRun& done) { report_paper_run(progress, k, done); }, longest_first(configs));
+    IndexPage page;
     std::map<std::string, pide::sim::RunResult> results;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-        index_runs.push_back(std::move(finished[k].index));
+        page.runs.push_back(std::move(finished[k].index));
         results.emplace(runs[k].folder, std::move(finished[k].result));
     }
 
-    IndexPage page;
-    page.runs = std::move(index_runs);
     page.comparisons = write_comparison_figures(out_dir, results);
     page.sections.push_back(write_outlet_section(out_dir, results, kPaperOutletNoise));
     page.sections.push_back(write_target_section(out_dir, results, configs, pil_images));
@@ -186,25 +232,8 @@ void run_paper(const std::filesystem::path& configs_dir, const std::filesystem::
                             {{"case_i", "paper_case_i", "case (i) D1=1, D2=2", &configs.at(case_i)},
                              {"case_ii", "paper_case_ii", "case (ii) D1=2, D2=1", &configs.at(case_ii)}},
                             page_dir));
-    const pide::gains::Config& c1 = configs.at(case_i);
-    page.intro =
-        "Plant u_t = -u_x + c(x) u(1,t-D2) + int_x^1 f(x,y) u(y,t) dy, u(0,t) = U(t-D1), with c(x) = " + c1.c_text +
-        ", f(x,y) = " + c1.f_text +
-        ", u0 = sin(2 pi x), v0 = 0.02 sin(pi s), p0 = cos(3 pi s/2). Controller: "
-        "period T = " +
-        compact_number(c1.period_s) + " s, " + std::to_string(c1.sensor_count) +
-        " point sensors, the firmware controller with tables solved from the case's configuration. With exact "
-        "delays the compensated loop reaches zero at t_F = 1 + D1 + D2 up to the sampling residual. Units: t and "
-        "the delays in s; x, u, U and the kernels are dimensionless ([-] on the axes). The section \"Outlet sensor "
-        "only\" closes the loop from y = u(1,t) alone (feedback = outlet).";
-    IndexLinkGroup sources{"Configurations", {}};
-    for (const char* name : {case_i, case_ii, case_i_outlet, case_ii_outlet})
-        sources.links.push_back({page_relative(configs_dir / name, page_dir), name});
-    page.sources.push_back(std::move(sources));
-    if (std::filesystem::is_directory(page_dir / "gains"))
-        page.sources.push_back({"Gain tables", {{"gains/", "gains/"}, {"#gains", "their plots"}}});
-    else
-        page.sources.push_back({"Gain plots", {{"#gains", "gains"}}});
+    page.intro = paper_intro(configs.at(case_i));
+    page.sources = paper_sources(configs_dir, page_dir);
     pide::gains::write_file_atomic(out_dir / "index.html", index_html(page));
 }
 

@@ -36,9 +36,10 @@ Palette colour_map_palette(const ColourMapChart& chart) {
     return chart.palette == Palette::diverging && one_signed ? Palette::sequential : chart.palette;
 }
 
-std::string render_colour_map(const ColourMapChart& chart) {
-    chart.field.validate();
-    SvgDocument doc(chart.width_px, chart.height_px);
+namespace {
+
+/// The plot area: the colour bar on the right, the title's extra lines above.
+PlotArea colour_map_area(const ColourMapChart& chart, const SvgDocument& doc) {
     PlotArea area;
     area.left = 78.0;
     area.width = chart.width_px - area.left - 120.0;
@@ -47,14 +48,12 @@ std::string render_colour_map(const ColourMapChart& chart) {
         std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
     area.top = 46.0 + title_line_px * static_cast<double>(extra_lines);
     area.height = chart.height_px - area.top - 62.0;
+    return area;
+}
 
-    const std::vector<double> h_edges = cell_edges(chart.field.horizontal);
-    const std::vector<double> v_edges = cell_edges(chart.field.vertical);
-    const Axis x{{h_edges.front(), h_edges.back()}, Scale::linear, area.left, area.right()};
-    const Axis y{{v_edges.front(), v_edges.back()}, Scale::linear, area.bottom(), area.top};
-    const Range values = colour_map_value_range(chart);
-    const ColourScale scale{colour_map_palette(chart), values, chart.levels, chart.mapping, chart.linear_below};
-
+/// The cells, one rectangle per run of equal colour along each column.
+void draw_cells(SvgDocument& doc, const ColourMapChart& chart, const Axis& x, const Axis& y,
+                const std::vector<double>& h_edges, const std::vector<double>& v_edges, const ColourScale& scale) {
     doc.open_group({}, "shape-rendering=\"crispEdges\"");
     const std::size_t nv = chart.field.vertical.size();
     for (std::size_t h = 0; h < chart.field.horizontal.size(); ++h) {
@@ -73,7 +72,13 @@ std::string render_colour_map(const ColourMapChart& chart) {
         }
     }
     doc.close_group();
+}
 
+/// Over each cell: a cross at or above mark_at_or_above, a dashed ring when inconclusive,
+/// and the value when the cells are large enough, in an ink that reads on the cell.
+void draw_cell_marks(SvgDocument& doc, const ColourMapChart& chart, const PlotArea& area, const Axis& x, const Axis& y,
+                     const ColourScale& scale) {
+    const std::size_t nv = chart.field.vertical.size();
     const double cell_w = area.width / static_cast<double>(chart.field.horizontal.size());
     const double cell_h = area.height / static_cast<double>(nv);
     for (std::size_t h = 0; h < chart.field.horizontal.size(); ++h) {
@@ -109,6 +114,9 @@ std::string render_colour_map(const ColourMapChart& chart) {
             }
         }
     }
+}
+
+void draw_marker_lines(SvgDocument& doc, const ColourMapChart& chart, const PlotArea& area, const Axis& x) {
     for (const MarkerLine& m : chart.markers) {
         const double px = x.to_pixel(m.x);
         doc.line({px, area.top}, {px, area.bottom()}, {m.colour, 1.2, "6 4"});
@@ -119,6 +127,23 @@ std::string render_colour_map(const ColourMapChart& chart) {
             doc.text({px + 4.0, area.top + 14.0}, m.label, style);
         }
     }
+}
+
+}  // namespace
+
+std::string render_colour_map(const ColourMapChart& chart) {
+    chart.field.validate();
+    SvgDocument doc(chart.width_px, chart.height_px);
+    const PlotArea area = colour_map_area(chart, doc);
+    const std::vector<double> h_edges = cell_edges(chart.field.horizontal);
+    const std::vector<double> v_edges = cell_edges(chart.field.vertical);
+    const Axis x{{h_edges.front(), h_edges.back()}, Scale::linear, area.left, area.right()};
+    const Axis y{{v_edges.front(), v_edges.back()}, Scale::linear, area.bottom(), area.top};
+    const Range values = colour_map_value_range(chart);
+    const ColourScale scale{colour_map_palette(chart), values, chart.levels, chart.mapping, chart.linear_below};
+    draw_cells(doc, chart, x, y, h_edges, v_edges, scale);
+    draw_cell_marks(doc, chart, area, x, y, scale);
+    draw_marker_lines(doc, chart, area, x);
     draw_axes(doc, area, x, y, {chart.title, chart.horizontal_label, chart.vertical_label}, false);
     draw_colour_bar(doc, {area.right() + 22.0, area.top, 18.0, area.height}, scale, chart.value_label);
     return doc.finish();

@@ -128,43 +128,55 @@ void apply_series_style(Series& series, std::size_t k) {
     series.symbol = comparison_symbols[k % std::size(comparison_symbols)];
 }
 
-std::string render_line_chart(const LineChart& chart) {
-    for (const Series& s : chart.series) {
-        if (s.x.size() != s.y.size()) throw std::invalid_argument("series '" + s.label + "': x and y sizes differ");
-    }
-    SvgDocument doc(chart.width_px, chart.height_px);
-    const bool has_legend =
-        std::any_of(chart.series.begin(), chart.series.end(), [](const Series& s) { return !s.label.empty(); });
+namespace {
+
+/// Where the plot area and the legend go.
+struct LineChartLayout {
     PlotArea area;
+    bool has_legend = false;
+    bool legend_below = false;
+    std::vector<LegendSlot> legend;  ///< legend_below: the entries' rows
+};
+
+LineChartLayout line_chart_layout(const LineChart& chart, const SvgDocument& doc) {
+    LineChartLayout layout;
+    PlotArea& area = layout.area;
+    layout.has_legend =
+        std::any_of(chart.series.begin(), chart.series.end(), [](const Series& s) { return !s.label.empty(); });
     area.left = 78.0;
     std::size_t longest_label = 0;
     for (const Series& s : chart.series) longest_label = std::max(longest_label, s.label.size());
     // Legend beside the area when narrow (30 px sample line, 6 px gap, text), else in rows below it.
     const double legend_right_px = 16.0 + 36.0 + 7.2 * static_cast<double>(longest_label) + 12.0;
-    const bool legend_below = has_legend && legend_right_px > kLegendRightMaxShare * chart.width_px;
-    area.width = chart.width_px - area.left - (has_legend && !legend_below ? legend_right_px : 28.0);
-    const std::vector<LegendSlot> legend = legend_below ? legend_rows(chart, area) : std::vector<LegendSlot>{};
-    const std::size_t legend_row_count = legend.empty() ? 0 : legend.back().row + 1;
+    layout.legend_below = layout.has_legend && legend_right_px > kLegendRightMaxShare * chart.width_px;
+    area.width = chart.width_px - area.left - (layout.has_legend && !layout.legend_below ? legend_right_px : 28.0);
+    if (layout.legend_below) layout.legend = legend_rows(chart, area);
+    const std::size_t legend_row_count = layout.legend.empty() ? 0 : layout.legend.back().row + 1;
     const double centre = area.left + 0.5 * area.width;
     const std::size_t extra_lines =
         std::max<std::size_t>(1, title_lines(chart.title, title_width_for(doc, centre)).size()) - 1;
     area.top = 46.0 + title_line_px * static_cast<double>(extra_lines);
     area.height = chart.height_px - area.top - 62.0 - kLegendRowPx * static_cast<double>(legend_row_count);
+    return layout;
+}
 
-    const Axis x{chart.x_range.value_or(default_x_range(chart)), Scale::linear, area.left, area.right()};
-    const Axis y{chart.y_range.value_or(default_y_range(chart)), chart.y_scale, area.bottom(), area.top};
-    draw_axes(doc, area, x, y, {chart.title, chart.x_label, chart.y_label});
+/// What drawing the series decided: each series' colour, and whether a value fell below the log floor.
+struct DrawnSeries {
+    std::vector<std::string> colours;
+    bool below_floor = false;
+};
 
+/// The series (clipped to the area, decimated per pixel column, with their symbols) and the marker lines.
+DrawnSeries draw_series(SvgDocument& doc, const LineChart& chart, const PlotArea& area, const Axis& x, const Axis& y) {
+    DrawnSeries drawn;
     const std::string clip = doc.define_clip_rect(area.left, area.top, area.width, area.height);
     doc.open_group(clip);
     std::size_t colour_index = 0;
-    std::vector<std::string> colours;
-    bool below_floor = false;
     for (std::size_t k = 0; k < chart.series.size(); ++k) {
         const Series& s = chart.series[k];
         std::string colour = s.colour;
         if (colour.empty()) colour = default_colours[colour_index++ % std::size(default_colours)];
-        colours.push_back(colour);
+        drawn.colours.push_back(colour);
         std::vector<Point> pixels;
         pixels.reserve(s.x.size());
         for (std::size_t i = 0; i < s.x.size(); ++i) {
@@ -175,7 +187,7 @@ std::string render_line_chart(const LineChart& chart) {
             double py = y.to_pixel(s.y[i]);
             if (below_log_floor(y, s.y[i])) {  // drawn on the floor, which is marked below
                 py = area.bottom();
-                below_floor = true;
+                drawn.below_floor = true;
             }
             pixels.push_back({x.to_pixel(s.x[i]), py});
         }
@@ -191,16 +203,21 @@ std::string render_line_chart(const LineChart& chart) {
         doc.line({px, area.top}, {px, area.bottom()}, {m.colour, 1.2, "6 4"});
     }
     doc.close_group();
-    if (below_floor) {
-        doc.line({area.left, area.bottom() - 1.0}, {area.right(), area.bottom() - 1.0}, {kFloorColour, 1.4, "1 3"});
-        TextStyle style;
-        style.size_px = 10.5;
-        style.anchor = Anchor::end;
-        style.colour = kFloorColour;
-        doc.text({area.right() - 4.0, area.bottom() - 5.0},
-                 "floor " + compact_number(y.data.lo, 2) + ": smaller values are drawn on this line", style);
-    }
-    // Labels left to right; one that would run into the previous label of its row drops a row.
+    return drawn;
+}
+
+void draw_floor_note(SvgDocument& doc, const PlotArea& area, const Axis& y) {
+    doc.line({area.left, area.bottom() - 1.0}, {area.right(), area.bottom() - 1.0}, {kFloorColour, 1.4, "1 3"});
+    TextStyle style;
+    style.size_px = 10.5;
+    style.anchor = Anchor::end;
+    style.colour = kFloorColour;
+    doc.text({area.right() - 4.0, area.bottom() - 5.0},
+             "floor " + compact_number(y.data.lo, 2) + ": smaller values are drawn on this line", style);
+}
+
+/// Marker labels left to right; one that would run into the previous label of its row drops a row.
+void draw_marker_labels(SvgDocument& doc, const LineChart& chart, const PlotArea& area, const Axis& x) {
     std::vector<const MarkerLine*> labelled;
     for (const MarkerLine& m : chart.markers)
         if (!m.label.empty()) labelled.push_back(&m);
@@ -217,13 +234,17 @@ std::string render_line_chart(const LineChart& chart) {
         row_end[row] = left + text_width_px(m->label, style.size_px);
         doc.text({left, area.top + 14.0 + 14.0 * static_cast<double>(row)}, m->label, style);
     }
+}
 
-    if (legend_below) {
-        for (const LegendSlot& slot : legend)
+void draw_legend(SvgDocument& doc, const LineChart& chart, const LineChartLayout& layout,
+                 const std::vector<std::string>& colours) {
+    const PlotArea& area = layout.area;
+    if (layout.legend_below) {
+        for (const LegendSlot& slot : layout.legend)
             draw_legend_entry(
                 doc, chart.series[slot.series], colours[slot.series],
                 {area.left + slot.x_px, area.bottom() + 62.0 + kLegendRowPx * static_cast<double>(slot.row)});
-    } else if (has_legend) {
+    } else if (layout.has_legend) {
         double row_y = area.top + 14.0;
         for (std::size_t i = 0; i < chart.series.size(); ++i) {
             if (chart.series[i].label.empty()) continue;
@@ -231,6 +252,24 @@ std::string render_line_chart(const LineChart& chart) {
             row_y += 20.0;
         }
     }
+}
+
+}  // namespace
+
+std::string render_line_chart(const LineChart& chart) {
+    for (const Series& s : chart.series) {
+        if (s.x.size() != s.y.size()) throw std::invalid_argument("series '" + s.label + "': x and y sizes differ");
+    }
+    SvgDocument doc(chart.width_px, chart.height_px);
+    const LineChartLayout layout = line_chart_layout(chart, doc);
+    const PlotArea& area = layout.area;
+    const Axis x{chart.x_range.value_or(default_x_range(chart)), Scale::linear, area.left, area.right()};
+    const Axis y{chart.y_range.value_or(default_y_range(chart)), chart.y_scale, area.bottom(), area.top};
+    draw_axes(doc, area, x, y, {chart.title, chart.x_label, chart.y_label});
+    const DrawnSeries drawn = draw_series(doc, chart, area, x, y);
+    if (drawn.below_floor) draw_floor_note(doc, area, y);
+    draw_marker_labels(doc, chart, area, x);
+    draw_legend(doc, chart, layout, drawn.colours);
     return doc.finish();
 }
 

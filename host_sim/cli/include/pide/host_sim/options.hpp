@@ -1,15 +1,13 @@
 // pide/host_sim/options.hpp - the host_sim command line, parsed and checked.
 //
-//   host_sim --config FILE --scenario open|nominal|compensated --out DIR
-//            [--t-end T] [--d1-true X] [--d2-true Y] [--plant-grid N]
-//            [--u0 EXPR] [--v0 EXPR] [--p0 EXPR] [--faults SPEC] [--noise SIGMA [--seed S]]
-//            [--pil COMMAND [--cpu-hz HZ] [--pil-timeout S]]
-//   host_sim --paper --out DIR [--configs DIR] [--pil-images DIR]
-//   host_sim --verify --config FILE [--t-end T] [--plant-grid N] [--seed S]
-//   host_sim --sweep --config FILE --out DIR [--d1-offsets a:b:n]
-//            [--d2-offsets a:b:n] [--periods p1,p2,...] [--t-end T] [--seed S]
-//   host_sim --repair --out DIR
-//   host_sim --help | --version
+// One table (options.cpp) lists each valued option once: its flag, the name of its
+// value, the function that checks and stores the value, how each mode uses it
+// (required, optional, optional within another's brackets, or not at all) and its
+// help text. The parser, the "not used by" and "needs option" errors and the
+// synopses and option list of usage_text() all read that table, so an option is
+// added in one place (and in docs/reference.md, whose synopses a test compares
+// with --help). Modes: a single run, --paper, --verify, --sweep, --repair, --help,
+// --version (usage_text() gives the synopses).
 //
 // Every option takes its value as the next argument or after '='
 // ("--t-end 12" or "--t-end=12"). Any problem is a UsageError whose message
