@@ -62,7 +62,8 @@ TEST_CASE("sim: faults start at the first sample instant at or after t and last 
                            0.01, 4);
     std::vector<std::vector<double>> seen;
     for (std::size_t k = 0; k < 6; ++k) {
-        std::vector<double> samples{10.0 * k, 10.0 * k + 1, 10.0 * k + 2, 10.0 * k + 3};
+        const double first = 10.0 * static_cast<double>(k);
+        std::vector<double> samples{first, first + 1, first + 2, first + 3};
         injector.apply(k, samples);
         seen.push_back(samples);
     }
