@@ -7,6 +7,7 @@ add_library(pide_host_sim_cli
   src/fault_spec.cpp
   src/index_page.cpp
   src/modes.cpp
+  src/option_values.cpp
   src/options.cpp
   src/outlet_section.cpp
   src/output_set.cpp

@@ -29,21 +29,16 @@
 #include <filesystem>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "pide/host_sim/fault_spec.hpp"
+#include "pide/host_sim/option_values.hpp"
 #include "pide/gains/expression.hpp"
 #include "pide/sim/run_types.hpp"
 
 namespace pide::host_sim {
-
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 enum class Mode { run, paper, verify, sweep, repair, help, version };
 
@@ -86,18 +81,6 @@ struct Options {
 /// args excludes the program name.
 Options parse_options(std::span<const std::string_view> args);
 
-/// Longest value echoed in a message.
-inline constexpr std::size_t kEchoLength = 80;
-
-/// value as messages echo it: at most kEchoLength bytes, a longer one as its
-/// beginning, "..." and its end (no UTF-8 sequence split).
-std::string echoed(std::string_view value);
-
 std::string usage_text();
-
-/// "a:b:n" -> n equally spaced values from a to b (n >= 1; n == 1 needs a == b).
-std::vector<double> parse_range(std::string_view option, std::string_view text);
-/// "p1,p2,..." -> the values, each > 0.
-std::vector<double> parse_positive_list(std::string_view option, std::string_view text);
 
 }  // namespace pide::host_sim
