@@ -222,14 +222,14 @@ target_compile_definitions(gains_outlet_test PRIVATE
   PIDE_OUTLET_CASE_I_CONFIG="${PROJECT_SOURCE_DIR}/tests/firmware/data/outlet_case_i.conf")
 add_test(NAME gains_gen_cli.outlet_ok
   COMMAND ${CMAKE_COMMAND} -DGAINS_GEN=$<TARGET_FILE:gains_gen> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/outlet_ok
-          -DCONFIG=${data_dir}/outlet_small.conf -DTAPS_Y=27 -DTAPS_U=52 -DPERIOD=0.05
+          -DCONFIG=${data_dir}/outlet/small.conf -DTAPS_Y=27 -DTAPS_U=52 -DPERIOD=0.05
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_outlet_cli.cmake)
 gains_gen_cli(outlet_sensors 2
-  "outlet_with_sensors.conf:7: key 'sensors': value '11': feedback = outlet \\(line 6\\) measures the outlet"
-  --config ${data_dir}/outlet_with_sensors.conf ${outputs})
+  "with_sensors.conf:7: key 'sensors': value '11': feedback = outlet \\(line 6\\) measures the outlet"
+  --config ${data_dir}/outlet/with_sensors.conf ${outputs})
 gains_gen_cli(outlet_period 2
-  "outlet_off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
-  --config ${data_dir}/outlet_off_grid_period.conf ${outputs})
+  "off_grid_period.conf:5: key 'period': value '0.003': .* not whole numbers.*the nearest usable periods are 0.003003003003003003 \\(1/333\\) and 0.0029940119760479044 \\(1/334\\)"
+  --config ${data_dir}/outlet/off_grid_period.conf ${outputs})
 gains_gen_cli(outlet_budget 2
-  "outlet_small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
-  --config ${data_dir}/outlet_small_budget.conf ${outputs})
+  "small_budget.conf:6: key 'period': value '0.05': the outlet filters would take at least 316 bytes \\(k_y 27 and k_u 52 taps of float"
+  --config ${data_dir}/outlet/small_budget.conf ${outputs})
