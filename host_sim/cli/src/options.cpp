@@ -39,55 +39,55 @@ std::string non_empty(std::string_view name, std::string_view value) {
     return std::string(value);
 }
 
-constexpr Use kNone = Use::none, kRequired = Use::required, kOptional = Use::optional, kNested = Use::nested;
+constexpr Use kRequired = Use::required, kOptional = Use::optional, kNested = Use::nested;
 
 // In synopsis order; the required options of a mode come before its optional ones.
 constexpr OptionRow kOptionRows[] = {
     {"--config",
      "FILE",
      [](Options& o, std::string_view n, std::string_view v) { o.config = non_empty(n, v); },
-     {kRequired, kNone, kRequired, kRequired, kNone},
+     {.run = kRequired, .verify = kRequired, .sweep = kRequired},
      "the plant and controller configuration"},
     {"--scenario",
      "open|nominal|compensated",
      [](Options& o, std::string_view, std::string_view v) { o.scenario = parse_scenario(v); },
-     {kRequired, kNone, kNone, kNone, kNone},
+     {.run = kRequired},
      "open: U = 0; nominal: the delay-free backstepping law; compensated: the\n"
      "delay-compensated law (the firmware controller)"},
     {"--out",
      "DIR",
      [](Options& o, std::string_view n, std::string_view v) { o.out = non_empty(n, v); },
-     {kRequired, kRequired, kNone, kRequired, kRequired},
+     {.run = kRequired, .paper = kRequired, .sweep = kRequired, .repair = kRequired},
      "the output folder"},
     {"--configs",
      "DIR",
      [](Options& o, std::string_view n, std::string_view v) { o.configs_dir = non_empty(n, v); },
-     {kNone, kOptional, kNone, kNone, kNone},
+     {.paper = kOptional},
      "where --paper finds its four configurations"},
     {"--pil-images",
      "DIR",
      [](Options& o, std::string_view n, std::string_view v) { o.pil_images_dir = non_empty(n, v); },
-     {kNone, kOptional, kNone, kNone, kNone},
+     {.paper = kOptional},
      "the folder of the PIL images of the section \"On the target\""},
     {"--d1-offsets",
      "a:b:n",
      [](Options& o, std::string_view n, std::string_view v) { o.d1_offsets_s = parse_range(n, v); },
-     {kNone, kNone, kNone, kOptional, kNone},
+     {.sweep = kOptional},
      "n (1 .. 1000) offsets of the true D1 from a to b (default -0.2:0.2:5)"},
     {"--d2-offsets",
      "a:b:n",
      [](Options& o, std::string_view n, std::string_view v) { o.d2_offsets_s = parse_range(n, v); },
-     {kNone, kNone, kNone, kOptional, kNone},
+     {.sweep = kOptional},
      "the same for D2"},
     {"--periods",
      "p1,p2,...",
      [](Options& o, std::string_view n, std::string_view v) { o.periods_s = parse_positive_list(n, v); },
-     {kNone, kNone, kNone, kOptional, kNone},
+     {.sweep = kOptional},
      "the controller periods of the sweep (default the configuration's)"},
     {"--t-end",
      "T",
      [](Options& o, std::string_view n, std::string_view v) { o.t_end_s = parse_in_range(n, v, 0.0, kMaxTEnd); },
-     {kOptional, kNone, kOptional, kOptional, kNone},
+     {.run = kOptional, .verify = kOptional, .sweep = kOptional},
      "simulated time [s], at most 1e5; a run: default 12 open or nominal, 30\n"
      "compensated, at least max(0.1, 2 T)"},
     {"--d1-true",
@@ -95,45 +95,45 @@ constexpr OptionRow kOptionRows[] = {
      [](Options& o, std::string_view n, std::string_view v) {
          o.d1_true_s = parse_in_range(n, v, 0.0, pide::sim::kMaxTrueDelay);
      },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "the plant's input delay, (0, 1e4]; default the configuration's, which the\n"
      "controller keeps"},
     {"--d2-true",
      "Y",
      [](Options& o, std::string_view n, std::string_view v) { o.d2_true_s = parse_true_d2(n, v); },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "the plant's state delay, [1/16000, 1e4]; default the configuration's"},
     {"--plant-grid",
      "N",
      [](Options& o, std::string_view n, std::string_view v) { o.plant_grid = parse_plant_grid(n, v); },
-     {kOptional, kNone, kOptional, kNone, kNone},
+     {.run = kOptional, .verify = kOptional},
      "plant intervals (2 .. 16000; default the smallest usable grid of 400 or more)"},
     {"--u0",
      "EXPR",
      [](Options& o, std::string_view n, std::string_view v) {
          o.u0 = {std::string(v), parse_expression(n, v, false)};
      },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "u(x, 0) in x                         default sin(2*pi*x)"},
     {"--v0",
      "EXPR",
      [](Options& o, std::string_view n, std::string_view v) {
          o.v0 = {std::string(v), parse_expression(n, v, true)};
      },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "U(tau) = v0(1 + tau/X), v0 in s      default 0.02*sin(pi*s)"},
     {"--p0",
      "EXPR",
      [](Options& o, std::string_view n, std::string_view v) {
          o.p0 = {std::string(v), parse_expression(n, v, true)};
      },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "u(1, tau) = p0(1 + tau/Y), p0 in s   default cos(3*pi*s/2)\n"
      "(initial data: expressions as in configuration files; X, Y the true delays)"},
     {"--faults",
      "SPEC",
      [](Options& o, std::string_view, std::string_view v) { o.faults = parse_fault_spec(v); },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "compensated only: faults on the samples the controller sees, items\n"
      "separated by ';' (sensors: 0 .. M-1 or outlet; lists 0-9+outlet):\n"
      "  nan:sensors=LIST,t=T,steps=N              NaN for N samples\n"
@@ -143,20 +143,20 @@ constexpr OptionRow kOptionRows[] = {
     {"--noise",
      "SIGMA",
      [](Options& o, std::string_view n, std::string_view v) { o.noise_sigma = parse_noise_sigma(n, v); },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "compensated only: Gaussian noise of standard deviation SIGMA (0 .. 1000)\n"
      "on the outlet sample the controller sees (and the reference observer of\n"
      "outlet feedback), before any fault"},
     {"--seed",
      "S",
      [](Options& o, std::string_view n, std::string_view v) { o.seed = parse_unsigned(n, v); },
-     {kNested, kNone, kOptional, kOptional, kNone},
+     {.run = kNested, .verify = kOptional, .sweep = kOptional},
      "default 1; a run: the seed of --noise (needs it), the same noise on every\n"
      "platform; --verify, --sweep: the random initial data of the power iteration"},
     {"--pil",
      "COMMAND",
      [](Options& o, std::string_view n, std::string_view v) { o.pil_command = non_empty(n, v); },
-     {kOptional, kNone, kNone, kNone, kNone},
+     {.run = kOptional},
      "compensated only: processor-in-the-loop, the controller on the target:\n"
      "COMMAND (run by /bin/sh -c, e.g. qemu-system-arm ... -icount shift=7\n"
      "-kernel IMAGE.elf) speaks firmware/include/pide/pil_protocol.hpp on its\n"
@@ -165,14 +165,14 @@ constexpr OptionRow kOptionRows[] = {
     {"--cpu-hz",
      "HZ",
      [](Options& o, std::string_view n, std::string_view v) { o.cpu_hz = parse_in_range(n, v, 0.0, kMaxCpuHz); },
-     {kNested, kNone, kNone, kNone, kNone},
+     {.run = kNested},
      "the target's clock (default 168e6)"},
     {"--pil-timeout",
      "S",
      [](Options& o, std::string_view n, std::string_view v) {
          o.pil_timeout_s = parse_in_range(n, v, 0.0, kMaxPilTimeout);
      },
-     {kNested, kNone, kNone, kNone, kNone},
+     {.run = kNested},
      "the longest wait for one reply [s] (default 10)"},
 };
 
