@@ -313,3 +313,49 @@ TEST_CASE("--faults: errors name the item and what is wrong with it") {
     CHECK(cut.size() < 250);
     CHECK(contains(cut, "..."));
 }
+
+TEST_CASE("each mode refuses exactly the options its --help synopsis does not name") {
+    // The synopses as --help prints them: a line starting "  host_sim " and its
+    // continuation lines starting with '['.
+    const std::string usage = usage_text();
+    std::vector<std::string> synopses;
+    std::size_t begin = 0;
+    while (begin < usage.size()) {
+        const std::size_t end = std::min(usage.find('\n', begin), usage.size());
+        const std::string line = usage.substr(begin, end - begin);
+        const std::size_t text = line.find_first_not_of(' ');
+        if (line.rfind("  host_sim ", 0) == 0)
+            synopses.push_back(line);
+        else if (!synopses.empty() && text != std::string::npos && line[text] == '[' && text > 2)
+            synopses.back().append(" ").append(line, text);
+        begin = end + 1;
+    }
+    const auto synopsis_of = [&](std::string_view mode_flag) {
+        for (const std::string& s : synopses) {
+            const bool single_run = mode_flag.empty() && contains(s, "--scenario");
+            if (single_run ||
+                (!mode_flag.empty() && s.rfind(std::string("  host_sim ").append(mode_flag).append(" "), 0) == 0))
+                return s;
+        }
+        FAIL("no synopsis for mode '" << mode_flag << "'");
+        return std::string();
+    };
+    const std::vector<std::string_view> valued{
+        "--config",  "--scenario", "--out",     "--configs", "--pil-images", "--d1-offsets", "--d2-offsets",
+        "--periods", "--t-end",    "--d1-true", "--d2-true", "--plant-grid", "--u0",         "--v0",
+        "--p0",      "--faults",   "--noise",   "--seed",    "--pil",        "--cpu-hz",     "--pil-timeout"};
+    for (std::string_view mode : {"", "--paper", "--verify", "--sweep", "--repair"}) {
+        const std::string synopsis = synopsis_of(mode);
+        for (std::string_view option : valued) {
+            CAPTURE(mode);
+            CAPTURE(option);
+            const bool named = contains(synopsis, std::string(option).append(" "));
+            std::vector<std::string_view> args;
+            if (!mode.empty()) args.push_back(mode);
+            args.push_back(option);
+            args.push_back("1");
+            const std::string error = error_of(args);
+            CHECK(contains(error, std::string("option ").append(option).append(": not used by")) == !named);
+        }
+    }
+}
