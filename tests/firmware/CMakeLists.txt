@@ -181,3 +181,7 @@ add_test(NAME firmware_generated_outlet_header_in_outlet_controller COMMAND ${_f
                                                                            -Wall -Wextra -Werror)
 set_property(TEST firmware_generated_outlet_header_in_state_controller
                   firmware_generated_outlet_header_in_outlet_controller APPEND PROPERTY LABELS compile)
+
+# pide::layout::whole_periods against closed-form cases.
+pide_add_test(firmware_layout_tests SOURCES test_layout.cpp LIBS pide::firmware)
+pide_firmware_options(firmware_layout_tests)

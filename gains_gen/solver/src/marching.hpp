@@ -1,5 +1,5 @@
 // The two marches of docs/numerics.md section 3 on a sampled plant (formulas in
-// pide/kernels/solve.hpp). Tables are (N+1) x (N+1), row-major.
+// pide/solver/solve.hpp). Tables are (N+1) x (N+1), row-major.
 #pragma once
 
 #include <cstddef>
@@ -8,7 +8,7 @@
 #include "kink_quadrature.hpp"
 #include "sampled_plant.hpp"
 
-namespace pide::kernels::detail {
+namespace pide::solver::detail {
 
 enum class KInflow {
     delayed,  ///< K(x,1) = Fb(x + D2)/D2
@@ -16,8 +16,9 @@ enum class KInflow {
 };
 
 struct KMarch {
-    std::vector<double> k_table;     ///< K(x_i, y_j), j >= i, packed (packed_triangle.hpp); row 0 = K(0, y_j) first
-                                     ///< (without surfaces: row 0 only)
+    std::vector<double>
+        k_table;  ///< K(x_i, y_j), j >= i, packed by rows (pide/solver/packed_triangle.hpp); row 0 = K(0, y_j) first
+                  ///< (without surfaces: row 0 only)
     std::vector<double> f_boundary;  ///< Fb(x_i) (delayed inflow only; zeros for nominal)
     KinkMasses row0_masses;          ///< kink masses of row 0's integrals, so J's level 0 = K(0,.) uses the same rule
 };
@@ -39,4 +40,4 @@ JMarch march_j(const SampledPlant& plant, const KMarch& k, double input_delay_s,
 /// Trapezoid rule h [v_0 c_0/2 + sum v_m c_m + v_N c_N/2] over a full row.
 double trapezoid_with_c(const SampledPlant& plant, const double* row);
 
-}  // namespace pide::kernels::detail
+}  // namespace pide::solver::detail

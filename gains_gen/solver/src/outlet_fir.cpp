@@ -1,13 +1,13 @@
-#include "pide/kernels/outlet_fir.hpp"
+#include "pide/solver/outlet_fir.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "pide/layout.hpp"
+#include "whole_steps.hpp"
 
-namespace pide::kernels {
+namespace pide::solver {
 namespace {
 
 constexpr double kRestLevel = 1e-17;  // estimate this far below its peak: the rest of the response is rounding
@@ -85,19 +85,9 @@ std::size_t extra_steps(double horizon_extra_s, double period_s) {
 
 void check_options(const FirOptions& options) {
     if (!(options.tail_tolerance >= 0.0))
-        throw std::invalid_argument("pide::kernels::outlet_fir: tail_tolerance must be >= 0");
+        throw std::invalid_argument("pide::solver::outlet_fir: tail_tolerance must be >= 0");
     if (!(options.horizon_extra_s >= 0.0) || !std::isfinite(options.horizon_extra_s))
-        throw std::invalid_argument("pide::kernels::outlet_fir: horizon_extra_s must be finite and >= 0");
-}
-
-/// n when value / period_s is a whole number >= 1 (pide::layout's tolerance), else throws.
-std::size_t whole_steps(double value, double period_s, const char* what) {
-    const bool countable = period_s > 0.0 && std::isfinite(period_s) && value / period_s <= 1e15;
-    const layout::DelayGrid grid = countable ? layout::delay_grid(value, period_s) : layout::DelayGrid{};
-    if (!countable || grid.end_fraction > 0.0 || grid.whole_lags == 0)
-        throw std::invalid_argument(std::string("pide::kernels::outlet_fir_length_bounds: ") + what +
-                                    " / T must be a whole number >= 1");
-    return grid.whole_lags;
+        throw std::invalid_argument("pide::solver::outlet_fir: horizon_extra_s must be finite and >= 0");
 }
 
 }  // namespace
@@ -105,9 +95,10 @@ std::size_t whole_steps(double value, double period_s, const char* what) {
 FirLengthBounds outlet_fir_length_bounds(double period_s, double input_delay_s, double state_delay_s,
                                          const FirOptions& options) {
     check_options(options);
-    const std::size_t n = whole_steps(1.0, period_s, "1");
-    const std::size_t d1 = whole_steps(input_delay_s, period_s, "D1");
-    const std::size_t d2 = whole_steps(state_delay_s, period_s, "D2");
+    constexpr const char* who = "pide::solver::outlet_fir_length_bounds";
+    const std::size_t n = detail::require_whole_steps(1.0, period_s, who, "1");
+    const std::size_t d1 = detail::require_whole_steps(input_delay_s, period_s, who, "D1");
+    const std::size_t d2 = detail::require_whole_steps(state_delay_s, period_s, who, "D2");
     return bounds_of(n, d1, d2, extra_steps(options.horizon_extra_s, period_s), d2 + 1, d1 + 1, options.observer);
 }
 
@@ -152,4 +143,4 @@ OutletFir outlet_fir(const KernelSolution& solution, const ObserverGain& gain, d
     return fir;
 }
 
-}  // namespace pide::kernels
+}  // namespace pide::solver
