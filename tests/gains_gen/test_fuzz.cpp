@@ -500,31 +500,35 @@ TEST_CASE("fuzz: the whole command on mutated configurations and tables") {
         const std::set<std::string> after = files_under(run_dir);
         if (exit_code == 0) {
             CHECK(err.empty());
+            const pide::gains::Config parsed = pide::gains::parse_config(text, config.string());
+            const bool outlet = parsed.feedback == pide::Feedback::outlet;
             std::set<std::string> expected = before;
             for (std::size_t i = 1; i < arguments.size(); i += 2) {
                 const fs::path value(arguments[i]);
                 if (arguments[i - 1] == "--out" || arguments[i - 1] == "--report")
                     expected.insert(value.lexically_relative(run_dir).lexically_normal().string());
                 if (arguments[i - 1] == "--csv")
-                    for (const char* name : {"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
+                    for (const char* name :
+                         outlet ? std::vector<const char*>{"K.csv", "J.csv", "P1.csv", "P.csv", "KY.csv", "KU.csv"}
+                                : std::vector<const char*>{"J1.csv", "G1.csv", "J0.csv", "K.csv", "J.csv"})
                         expected.insert((value / name).lexically_relative(run_dir).lexically_normal().string());
             }
             CHECK(after == expected);
             const bool keep = tally.kept < kKeptHeaders && (run % 7 == 0 || tally.kept == 0);
             if (keep) {
-                const pide::gains::Config parsed = pide::gains::parse_config(text, config.string());
                 const std::string name = "sample_" + std::to_string(tally.kept);
+                const std::string controller = outlet ? "OutletController" : "Controller";
                 fs::copy_file(out / "gains.hpp", kept_dir / (name + ".hpp"));
                 write_bytes(kept_dir / (name + ".cpp"),
                             "#include <cerrno>\n#include <cstdint>\n#include <climits>\n#include <cstddef>\n"
                             "#include \"" +
                                 name +
-                                ".hpp\"\n#include \"pide/controller.hpp\"\n"
-                                "extern ::pide::Controller<::" +
-                                parsed.name_space + "::Gains> " + name +
+                                ".hpp\"\n#include \"pide/controller.hpp\"\n#include \"pide/outlet_controller.hpp\"\n"
+                                "extern ::pide::" +
+                                controller + "<::" + parsed.name_space + "::Gains> " + name +
                                 "_controller;\n"
-                                "::pide::Controller<::" +
-                                parsed.name_space + "::Gains> " + name + "_controller;\n");
+                                "::pide::" +
+                                controller + "<::" + parsed.name_space + "::Gains> " + name + "_controller;\n");
                 write_bytes(kept_dir / (name + ".conf"), text);
                 ++tally.kept;
             }
