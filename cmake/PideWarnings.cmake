@@ -1,9 +1,6 @@
 # Per-target compile settings (no global flags).
-#   pide_host_options(<target>)      host code (C++20 allowed): warnings, sanitizers
+#   pide_host_options(<target>)      host code (C++20 allowed): warnings (-Wconversion too), sanitizers
 #   pide_firmware_options(<target>)  code that runs on the controller (C++17): strict warnings
-#
-# PIDE_HOST_CONVERSION_WARNINGS (a directory-scope variable) adds -Wconversion
-# to the host targets below the folders that set it.
 #
 # PIDE_WARNINGS_AS_ERRORS (default OFF; ON in this project's presets and CI)
 # adds -Werror to both. PIDE_SANITIZERS (cache, e.g. "address,undefined", set
@@ -16,10 +13,7 @@ set(PIDE_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for host t
 set(PIDE_WERROR "$<$<BOOL:${PIDE_WARNINGS_AS_ERRORS}>:-Werror>")
 
 function(pide_host_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra ${PIDE_WERROR})
-  if(PIDE_HOST_CONVERSION_WARNINGS)
-    target_compile_options(${target} PRIVATE -Wconversion)
-  endif()
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wconversion ${PIDE_WERROR})
   if(PIDE_SANITIZERS)
     target_compile_options(${target} PRIVATE
       -fsanitize=${PIDE_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -155,106 +155,112 @@ void print_counts(const char* name, const StepCounts& c) {
     std::printf("%s_step_max = %u insn\n", name, static_cast<unsigned>(c.max));
     std::printf("%s_step_mean = %.1f insn (steps 1..%u)\n", name, c.mean(), static_cast<unsigned>(c.later_steps));
 }
-}  // namespace
 
-int main() {
-    const pide_target::InstructionCounter counter;
-    const StepCounts state = state_run(g_controller, counter, 1.0f, false);
-    const StepCounts state_bad = state_run(g_controller, counter, 1.0f, true);
-    const StepCounts state_preloaded = state_run(g_controller, counter, 1.0f, false, true);
-    const StepCounts inside = state_run(g_saturating, counter, 1e-6f, false);
-    const StepCounts outside = state_run(g_saturating, counter, 1e3f, false);
+/// Every run the bench reports, and the plain dot product over the same taps.
+struct Runs {
+    StepCounts state, state_bad, state_preloaded, inside, outside;
+    StepCounts outlet, outlet_bad, outlet_preloaded;
+    std::uint32_t plain = 0;
+    double state_step() const { return static_cast<double>(state.max); }
+    double outlet_step() const { return static_cast<double>(outlet.max); }
+};
 
+Runs measure(const pide_target::InstructionCounter& counter) {
+    Runs r;
+    r.state = state_run(g_controller, counter, 1.0f, false);
+    r.state_bad = state_run(g_controller, counter, 1.0f, true);
+    r.state_preloaded = state_run(g_controller, counter, 1.0f, false, true);
+    r.inside = state_run(g_saturating, counter, 1e-6f, false);
+    r.outside = state_run(g_saturating, counter, 1e3f, false);
     float dot_result = 0.0f;
-    const std::uint32_t plain = counter.instructions(
+    r.plain = counter.instructions(
         [&] { dot_result = plain_dot(kPlainCoefficients.data(), g_plain_data.data(), Controller::kTapCount); });
     g_sink += dot_result;
+    r.outlet = outlet_run(counter, false);
+    r.outlet_bad = outlet_run(counter, true);
+    r.outlet_preloaded = outlet_run(counter, false, true);
+    return r;
+}
 
-    const StepCounts outlet = outlet_run(counter, false);
-    const StepCounts outlet_bad = outlet_run(counter, true);
-    const StepCounts outlet_preloaded = outlet_run(counter, false, true);
+void print_same_counts(const char* name, const StepCounts& run, const StepCounts& reference) {
+    std::printf("%s_same_counts = %d (first %u, later %u..%u)\n", name, run.same_as(reference) ? 1 : 0,
+                static_cast<unsigned>(run.first), static_cast<unsigned>(run.min), static_cast<unsigned>(run.max));
+}
 
+void print_state(const Runs& r) {
     const double taps = static_cast<double>(Controller::kTapCount);
-    const double outlet_taps = static_cast<double>(OutletController::kTapCount);
-    const double per_step = static_cast<double>(state.max);
-    const double outlet_per_step = static_cast<double>(outlet.max);
-    std::printf("target_ticks_per_instruction = %.3f ticks\n", counter.ticks_per_instruction());
     std::printf("target_taps_per_step = %u taps\n", static_cast<unsigned>(Controller::kTapCount));
     std::printf("target_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
                 static_cast<unsigned>(Controller::kMultiplyAddCount));
-    print_counts("target", state);
-    std::printf("target_step = %.0f insn (every step after the first)\n", per_step);
-    std::printf("target_step_per_tap = %.3f insn/tap\n", per_step / taps);
-    std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", static_cast<double>(plain) / taps);
-    std::printf("target_step_over_plain_dot = %.3f ratio\n", per_step / static_cast<double>(plain));
-    std::printf("target_bad_samples_same_counts = %d (first %u, later %u..%u)\n", state_bad.same_as(state) ? 1 : 0,
-                static_cast<unsigned>(state_bad.first), static_cast<unsigned>(state_bad.min),
-                static_cast<unsigned>(state_bad.max));
-    std::printf("target_continuous_preload_same_counts = %d (first %u, later %u..%u)\n",
-                state_preloaded.same_as(state) ? 1 : 0, static_cast<unsigned>(state_preloaded.first),
-                static_cast<unsigned>(state_preloaded.min), static_cast<unsigned>(state_preloaded.max));
-    std::printf("target_saturating_step = %u insn (first %u)\n", static_cast<unsigned>(outside.max),
-                static_cast<unsigned>(outside.first));
+    print_counts("target", r.state);
+    std::printf("target_step = %.0f insn (every step after the first)\n", r.state_step());
+    std::printf("target_step_per_tap = %.3f insn/tap\n", r.state_step() / taps);
+    std::printf("target_plain_dot_per_tap = %.3f insn/tap\n", static_cast<double>(r.plain) / taps);
+    std::printf("target_step_over_plain_dot = %.3f ratio\n", r.state_step() / static_cast<double>(r.plain));
+    print_same_counts("target_bad_samples", r.state_bad, r.state);
+    print_same_counts("target_continuous_preload", r.state_preloaded, r.state);
+    std::printf("target_saturating_step = %u insn (first %u)\n", static_cast<unsigned>(r.outside.max),
+                static_cast<unsigned>(r.outside.first));
     std::printf("target_saturation_clipped_steps = %u of %u (inside: %u)\n",
-                static_cast<unsigned>(outside.clipped_steps), static_cast<unsigned>(kStateSteps),
-                static_cast<unsigned>(inside.clipped_steps));
-    std::printf("target_saturation_same_counts = %d (inside %u..%u, outside %u..%u)\n", inside.same_as(outside) ? 1 : 0,
-                static_cast<unsigned>(inside.min), static_cast<unsigned>(inside.max),
-                static_cast<unsigned>(outside.min), static_cast<unsigned>(outside.max));
+                static_cast<unsigned>(r.outside.clipped_steps), static_cast<unsigned>(kStateSteps),
+                static_cast<unsigned>(r.inside.clipped_steps));
+    std::printf("target_saturation_same_counts = %d (inside %u..%u, outside %u..%u)\n",
+                r.inside.same_as(r.outside) ? 1 : 0, static_cast<unsigned>(r.inside.min),
+                static_cast<unsigned>(r.inside.max), static_cast<unsigned>(r.outside.min),
+                static_cast<unsigned>(r.outside.max));
+}
+
+void print_outlet(const Runs& r) {
+    const double outlet_taps = static_cast<double>(OutletController::kTapCount);
     std::printf("target_outlet_taps_per_step = %u taps (k_y %u + k_u %u - 1)\n",
                 static_cast<unsigned>(OutletController::kTapCount),
                 static_cast<unsigned>(OutletGains::outlet_filter_count),
                 static_cast<unsigned>(OutletGains::input_filter_count));
     std::printf("target_outlet_multiply_adds_per_step = %u taps (each ring rounded up to blocks of 8)\n",
                 static_cast<unsigned>(OutletController::kMultiplyAddCount));
-    print_counts("target_outlet", outlet);
-    std::printf("target_outlet_step = %.0f insn (every step)\n", outlet_per_step);
-    std::printf("target_outlet_step_per_tap = %.3f insn/tap (goal <= %.1f)\n", outlet_per_step / outlet_taps,
+    print_counts("target_outlet", r.outlet);
+    std::printf("target_outlet_step = %.0f insn (every step)\n", r.outlet_step());
+    std::printf("target_outlet_step_per_tap = %.3f insn/tap (goal <= %.1f)\n", r.outlet_step() / outlet_taps,
                 kOutletInstructionsPerTapGoal);
-    std::printf("target_outlet_over_state_per_tap = %.3f ratio\n", (outlet_per_step / outlet_taps) / (per_step / taps));
-    std::printf("target_outlet_bad_samples_same_counts = %d (first %u, later %u..%u)\n",
-                outlet_bad.same_as(outlet) ? 1 : 0, static_cast<unsigned>(outlet_bad.first),
-                static_cast<unsigned>(outlet_bad.min), static_cast<unsigned>(outlet_bad.max));
-    std::printf("target_outlet_continuous_preload_same_counts = %d (first %u, later %u..%u)\n",
-                outlet_preloaded.same_as(outlet) ? 1 : 0, static_cast<unsigned>(outlet_preloaded.first),
-                static_cast<unsigned>(outlet_preloaded.min), static_cast<unsigned>(outlet_preloaded.max));
+    std::printf("target_outlet_over_state_per_tap = %.3f ratio\n",
+                (r.outlet_step() / outlet_taps) / (r.state_step() / static_cast<double>(Controller::kTapCount)));
+    print_same_counts("target_outlet_bad_samples", r.outlet_bad, r.outlet);
+    print_same_counts("target_outlet_continuous_preload", r.outlet_preloaded, r.outlet);
     std::printf("target_outlet_controller_ram = %u bytes (%u history words)\n",
                 static_cast<unsigned>(sizeof(OutletController)), static_cast<unsigned>(OutletController::kTapCount));
+}
+
+/// The first broken promise, or nullptr.
+const char* failure(const Runs& r) {
+    if (!r.state.constant()) return "the state steps after the first take different instruction counts";
+    if (!r.outlet.constant() || r.outlet.first != r.outlet.min)
+        return "the outlet steps take different instruction counts";
+    if (!r.state_bad.same_as(r.state)) return "steps with bad samples take a different instruction count";
+    if (!r.state_preloaded.same_as(r.state) || !r.outlet_preloaded.same_as(r.outlet))
+        return "steps after a preload with a continuous past take a different instruction count";
+    if (r.inside.clipped_steps != 0 || r.outside.clipped_steps < kStateSteps / 2)
+        return "the saturation runs do not stay inside / go outside the limits";
+    if (!r.inside.same_as(r.outside)) return "saturating and non-saturating steps take a different instruction count";
+    if (!r.outlet_bad.same_as(r.outlet)) return "outlet steps with bad samples take a different instruction count";
+    if (r.outlet_step() / static_cast<double>(OutletController::kTapCount) > kOutletInstructionsPerTapGoal)
+        return "the outlet step takes more instructions per tap than its goal";
+    return nullptr;
+}
+}  // namespace
+
+int main() {
+    const pide_target::InstructionCounter counter;
+    const Runs runs = measure(counter);
+    std::printf("target_ticks_per_instruction = %.3f ticks\n", counter.ticks_per_instruction());
+    print_state(runs);
+    print_outlet(runs);
     if (!(counter.ticks_per_instruction() > 2.0)) {
         std::printf("FAIL: %.3f ticks per instruction: the counts are not exact (run with -icount shift=7)\n",
                     counter.ticks_per_instruction());
         return 3;
     }
-    if (!state.constant()) {
-        std::printf("FAIL: the state steps after the first take different instruction counts\n");
-        return 3;
-    }
-    if (!outlet.constant() || outlet.first != outlet.min) {
-        std::printf("FAIL: the outlet steps take different instruction counts\n");
-        return 3;
-    }
-    if (!state_bad.same_as(state)) {
-        std::printf("FAIL: steps with bad samples take a different instruction count\n");
-        return 3;
-    }
-    if (!state_preloaded.same_as(state) || !outlet_preloaded.same_as(outlet)) {
-        std::printf("FAIL: steps after a preload with a continuous past take a different instruction count\n");
-        return 3;
-    }
-    if (inside.clipped_steps != 0 || outside.clipped_steps < kStateSteps / 2) {
-        std::printf("FAIL: the saturation runs do not stay inside / go outside the limits\n");
-        return 3;
-    }
-    if (!inside.same_as(outside)) {
-        std::printf("FAIL: saturating and non-saturating steps take a different instruction count\n");
-        return 3;
-    }
-    if (!outlet_bad.same_as(outlet)) {
-        std::printf("FAIL: outlet steps with bad samples take a different instruction count\n");
-        return 3;
-    }
-    if (outlet_per_step / outlet_taps > kOutletInstructionsPerTapGoal) {
-        std::printf("FAIL: the outlet step takes more than %.1f instructions per tap\n", kOutletInstructionsPerTapGoal);
+    if (const char* broken = failure(runs)) {
+        std::printf("FAIL: %s\n", broken);
         return 3;
     }
     return g_sink == g_sink ? 0 : 1;

@@ -1,6 +1,5 @@
 # pide::gains_config - the configuration stage of gains_gen: the `key = value`
 # file, the expression language, splines and table files (host, C++20).
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 add_library(pide_gains_config STATIC
   src/config.cpp
   src/config_keys.cpp

@@ -4,7 +4,6 @@
 #                     dependencies; the configuration's messages and host_sim's
 #                     outputs use them)
 #   pide::gains_emit  the header, C interface, CSV and JSON writers and the configuration digest
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 add_library(pide_gains_text STATIC
   src/atomic_file.cpp
   src/commit_journal.cpp

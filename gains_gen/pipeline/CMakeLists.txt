@@ -1,6 +1,5 @@
 # pide::gains_pipeline - the generation stage of gains_gen: configuration ->
 # table budget -> kernels -> controller tables and the source-term correction.
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 add_library(pide_gains_pipeline STATIC
   src/exponential_fit.cpp
   src/generate.cpp

@@ -1,4 +1,3 @@
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 # pide::solver - the kernel solver (K, F, J, G by marching; docs/numerics.md sections 2-3),
 # the Richardson-controlled automatic grid, the nominal kernel and the
 # controller table sampling at the nodes of pide/layout.hpp.

@@ -75,7 +75,7 @@ TEST_CASE("contract: each rule is reported when it is broken") {
     CHECK(broken_setting([](auto& s) { s.format_version = 1; }) == GainsRule::format_version_mismatch);
     CHECK(broken_setting([](auto& s) { s.sensor_count = 1; }) == GainsRule::sensor_count_invalid);
     CHECK(broken_setting([](auto& s) { s.feedback = static_cast<pide::Feedback>(7); }) == GainsRule::feedback_unknown);
-    CHECK(broken_setting([](auto& s) { s.outlet_filter_length = 3; }) == GainsRule::filter_length_invalid);
+    CHECK(broken_setting([](auto& s) { s.outlet_filter_count = 3; }) == GainsRule::filter_length_invalid);
     CHECK(broken_setting([](auto& s) { s.outlet_jump_lag = 110; }) == GainsRule::outlet_jump_lag_invalid);
     CHECK(broken_setting([](auto& s) { s.period_s = 0.0; }) == GainsRule::delay_or_period_not_positive);
     CHECK(broken_setting([](auto& s) { s.state_delay_s = std::numeric_limits<double>::infinity(); }) ==
@@ -175,8 +175,8 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     s.period_s = 0.25;
     s.input_delay_s = 0.25;
     s.outlet_jump_lag = 5;  // (1 + D1)/T
-    s.outlet_filter_length = 9;
-    s.input_filter_length = 7;
+    s.outlet_filter_count = 9;
+    s.input_filter_count = 7;
     const pide::TableLengths n = pide::table_lengths(s);
     CHECK(n.total() == 16);
     CHECK(n[pide::GainsTable::k_y] == 9);
@@ -184,7 +184,7 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     const pide::LawShape shape = pide::law_shape(s);
     CHECK(shape.spatial_tap_count() == 0);
     CHECK(shape.outlet_tap_count() == 9);
-    CHECK(shape.input_tap_count() == 6);  // lags 1..6 (M + 1 = 6 the last); k_u[0] is the implicit term
+    CHECK(shape.input_tap_count() == 6);  // lags 1..6 (N_o + 1 = 6 the last); k_u[0] is the implicit term
     Tables tables(s);
     CHECK(tables.check(s).ok());
     tables.values[static_cast<std::size_t>(pide::GainsTable::k_u)][0] = 1.0;
@@ -200,12 +200,12 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     CHECK(broken([](auto& b) { b.sensor_count = 2; }) == GainsRule::sensor_count_invalid);
     CHECK(broken([](auto& b) { b.reconstruction_factor = 2; }) == GainsRule::outlet_settings_invalid);
     CHECK(broken([](auto& b) { b.source_correction = true; }) == GainsRule::outlet_settings_invalid);
-    CHECK(broken([](auto& b) { b.outlet_filter_length = 0; }) == GainsRule::filter_length_invalid);
-    CHECK(broken([](auto& b) { b.input_filter_length = 1; }) == GainsRule::filter_length_invalid);
-    // The jump lag: M T = 1 + D1, lags M and M + 1 in the input ring (1..L_u-1).
+    CHECK(broken([](auto& b) { b.outlet_filter_count = 0; }) == GainsRule::filter_length_invalid);
+    CHECK(broken([](auto& b) { b.input_filter_count = 1; }) == GainsRule::filter_length_invalid);
+    // The jump lag: N_o T = 1 + D1, lags N_o and N_o + 1 in the input ring (1..L_u-1).
     CHECK(broken([](auto& b) { b.outlet_jump_lag = 0; }) == GainsRule::outlet_jump_lag_invalid);
     CHECK(broken([](auto& b) { b.outlet_jump_lag = 4; }) == GainsRule::outlet_jump_lag_invalid);
-    CHECK(broken([](auto& b) { b.input_filter_length = 6; }) == GainsRule::outlet_jump_lag_invalid);
+    CHECK(broken([](auto& b) { b.input_filter_count = 6; }) == GainsRule::outlet_jump_lag_invalid);
     CHECK(broken([](auto& b) {
               b.period_s = 0.125;
               b.outlet_jump_lag = 10;
@@ -213,7 +213,7 @@ TEST_CASE("contract: outlet feedback has only the two filters, and its own rules
     CHECK(broken([](auto& b) {
               b.period_s = 0.125;
               b.outlet_jump_lag = 10;
-              b.input_filter_length = 12;
+              b.input_filter_count = 12;
           }) == GainsRule::ok);
 }
 

@@ -1,7 +1,7 @@
 // pide::OutletController (outlet feedback) against the law written out
-// directly from the header's k_y, k_u and outlet_jump_lag M in long double:
+// directly from the header's k_y, k_u and outlet_jump_lag N_o in long double:
 //
-//     z_k = y_k - (U_{k-M} - U_{k-M-1})/2
+//     z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2
 //     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] z_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
 //
 // with y and U zero before the first step (reset) or the preloaded past, and
@@ -42,8 +42,8 @@ constexpr std::array<double, N> filter_table(double scale, double rate, double f
 }
 
 /// A header as gains_gen writes it for `feedback = outlet`, written out by
-/// hand (named members) with chosen filter lengths and jump lag M: T = 1/(M-1) and
-/// D1 = T, so that M T = 1 + D1 (the contract's rule), D2 = 2 T.
+/// hand (named members) with chosen filter lengths and jump lag N_o: T = 1/(N_o-1) and
+/// D1 = T, so that N_o T = 1 + D1 (the contract's rule), D2 = 2 T.
 template <std::size_t Ly, std::size_t Lu, bool Saturate = false, int FilterTauPeriods = 0, bool Plausible = false,
           std::size_t M = 3>
 struct OutletGains {
@@ -130,12 +130,13 @@ void check_against_law(std::size_t steps) {
 }  // namespace
 
 TEST_CASE("outlet controller: the step is the two-filter law, over filter lengths around the 8-tap blocks") {
-    check_against_law<OutletGains<1, 5>>(60);  // lag M + 1 = 4 is the input ring's last slot
+    check_against_law<OutletGains<1, 5>>(60);  // lag N_o + 1 = 4 is the input ring's last slot
     check_against_law<OutletGains<7, 9>>(80);
     check_against_law<OutletGains<8, 8>>(80);
     check_against_law<OutletGains<17, 5>>(80);
     check_against_law<OutletGains<17, 12, false, 0, false, 10>>(120);
-    check_against_law<OutletGains<301, 131, false, 0, false, 129>>(900);  // several ring wraps; lag M + 1 the last slot
+    check_against_law<OutletGains<301, 131, false, 0, false, 129>>(
+        900);  // several ring wraps; lag N_o + 1 the last slot
     check_against_law<OutletGains<301, 131, false, 0, false, 40>>(900);
     using G = OutletGains<301, 131, false, 0, false, 129>;
     using C = pide::OutletController<G>;
@@ -226,7 +227,7 @@ TEST_CASE("outlet controller: preload gives the law with the known past, unknown
     std::vector<double> y_past(40, 0.0), u_past(25, 0.0);  // [lag] before the first step
     for (std::size_t l = 1; l < 30; ++l) y_past[l] = std::cos(0.2 * static_cast<double>(l));  // known to lag 29
     for (std::size_t l = 1; l < 12; ++l) u_past[l] = 0.01 * static_cast<double>(l);           // known to lag 11
-    std::size_t deepest_input_lag = 0;  // the ring's 24 lags, and l + M + 1 for the outlet ring's z
+    std::size_t deepest_input_lag = 0;  // the ring's 24 lags, and l + N_o + 1 for the outlet ring's z
     controller.preload(
         [&](std::size_t l) {
             deepest_input_lag = std::max(deepest_input_lag, l);
@@ -255,8 +256,8 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
     p.sensor_count = 1;
     p.quadrature = G::quadrature;
     p.feedback = pide::Feedback::outlet;
-    p.outlet_filter_length = G::outlet_filter_count;
-    p.input_filter_length = G::input_filter_count;
+    p.outlet_filter_count = G::outlet_filter_count;
+    p.input_filter_count = G::input_filter_count;
     p.outlet_jump_lag = G::outlet_jump_lag;
     p.k_y.assign(G::k_y.begin(), G::k_y.end());
     p.k_u.assign(G::k_u.begin(), G::k_u.end());
@@ -266,13 +267,13 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
         double y = outlet_sample(k);
         CHECK(runtime.step(&y) == fixed.step(y));
     }
-    // The jump lag must be (1 + D1)/T and leave lag M + 1 in the input ring.
+    // The jump lag must be (1 + D1)/T and leave lag N_o + 1 in the input ring.
     for (std::size_t lag : {std::size_t{0}, std::size_t{4}, G::input_filter_count - 1}) {
         pide::RuntimeParameters q = p;
         q.outlet_jump_lag = lag;
         if (lag == G::input_filter_count - 1) {
             q.period_s =
-                (1.0 + q.input_delay_s) / static_cast<double>(lag);  // M T = 1 + D1, but lag M + 1 is past the ring
+                (1.0 + q.input_delay_s) / static_cast<double>(lag);  // N_o T = 1 + D1, but lag N_o + 1 is past the ring
         }
         CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{q}, doctest::Contains("outlet_jump_lag"),
                              std::invalid_argument);
@@ -280,7 +281,7 @@ TEST_CASE("outlet controller: the run-time controller of the outlet kind gives t
     p.k_u[0] = 1.0;
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("1 - c_0 == 0"), std::invalid_argument);
     p.k_u[0] = 0.2;
-    p.input_filter_length = 1;
+    p.input_filter_count = 1;
     p.k_u.resize(1);
     CHECK_THROWS_WITH_AS(pide::RuntimeController<double>{p}, doctest::Contains("input_filter_count >= 2"),
                          std::invalid_argument);

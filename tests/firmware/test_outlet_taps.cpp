@@ -1,7 +1,7 @@
 // Taps per step of the generated outlet headers for the paper's cases at T = 0.01 and
 // T = 0.001, against (2 + D2)/T + (2 + D1)/T: the outlet filter spans 1 + D2, the input
-// filter 2 + D1 + T on the jump-corrected outlet z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
-// M = (1 + D1)/T, and the input ring holds the two lags of the jump.
+// filter 2 + D1 + T on the jump-corrected outlet z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2,
+// N_o = (1 + D1)/T, and the input ring holds the two lags of the jump.
 #include <doctest/doctest.h>
 
 #include <cmath>

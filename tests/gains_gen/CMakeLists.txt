@@ -1,6 +1,5 @@
 # gains_gen tests: configuration, expressions, tables, digest, number printing,
 # output files, the header writer, headers generated at build time, and the CLI.
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 set(data_dir "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 pide_add_test(gains_config_test

@@ -114,7 +114,7 @@ TEST_CASE("C interface: outlet feedback wraps pide::OutletController through the
              // 1 + D2 over T = 0.05 is 26 lags; with the lag 0, 27 taps (small.conf's filter cut).
              std::string("#define BOARD_PLANT_OUTLET_TAP_COUNT 27u"),
              std::string("#define BOARD_PLANT_PRELOAD_OUTLET_LAGS 26u"),
-             // the outlet lags up to 26, each with the input at lags l + M and l + M + 1, M = (1 + D1)/T = 30
+             // the outlet lags up to 26, each with the input at lags l + N_o and l + N_o + 1, N_o = (1 + D1)/T = 30
              std::string("#define BOARD_PLANT_PRELOAD_INPUT_LAGS 57u"),
              std::string("float board_plant_step(board_plant_instance *S, const float *samples);"),
          }) {

@@ -79,8 +79,8 @@ TEST_CASE("outlet generation: settings, the two filters at their bulk, the gain 
     CHECK(s.sensor_count == 1);
     CHECK(s.reconstruction_factor == 1);
     CHECK_FALSE(s.source_correction);
-    CHECK(s.outlet_filter_length == g.filter.k_y.size());
-    CHECK(s.input_filter_length == g.filter.k_u.size());
+    CHECK(s.outlet_filter_count == g.filter.k_y.size());
+    CHECK(s.input_filter_count == g.filter.k_u.size());
     CHECK(s.outlet_jump_lag == lags(1.0 + d1, t));
     CHECK(pide::check_gains_settings(s).ok());
     CHECK(pide::gains::law_shape(g).tap_count() == g.filter.k_y.size() + g.filter.k_u.size() - 1);

@@ -1,5 +1,4 @@
 # host_sim tests: the plant against closed forms, the loop against the paper and docs/numerics.md.
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 pide_add_test(host_sim_plant_test SOURCES test_plant_closed_form.cpp test_open_loop.cpp test_delay_lines.cpp
               test_plant_grid.cpp
               LIBS pide::sim)

@@ -5,8 +5,8 @@
 // [-D2, 0), older values 0). The state reaches zero at 1 + t_F = 2 + D1 + D2 up to the
 // sampling residual, and decays after it.
 //
-// The filters weigh the jump-corrected outlet z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
-// M = (1 + D1)/T, which the controller forms from the raw sample: k_u then spans
+// The filters weigh the jump-corrected outlet z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2,
+// N_o = (1 + D1)/T, which the controller forms from the raw sample: k_u then spans
 // 2 + D1 + T (the held input's step that reaches the outlet 1 + D1 later is taken out of
 // the outlet history instead of being tracked by the input filter for D2 more). The same
 // tables in pide::RuntimeController (raw y in, z formed inside) give the same loop; the
@@ -118,7 +118,7 @@ pide::RuntimeParameters parameters(std::size_t input_taps) {
     static_cast<pide::GainsSettings&>(p) = pide::detail::header_settings<Gains>();
     p.k_y.assign(Gains::k_y.begin(), Gains::k_y.end());
     p.k_u.assign(Gains::k_u.begin(), Gains::k_u.begin() + static_cast<std::ptrdiff_t>(input_taps));
-    p.input_filter_length = input_taps;
+    p.input_filter_count = input_taps;
     // Direct sums of the same filters (the header's exponential form is for the full k_u).
     p.history_sums = pide::HistorySums::direct;
     p.outlet_history_words = p.input_history_words = 0;

@@ -58,7 +58,7 @@ public:
         const auto d1 = static_cast<std::size_t>(std::lround(c.d1 / kPeriod));
         const auto d2 = static_cast<std::size_t>(std::lround(c.d2 / kPeriod));
         // Before step 0, outlet_[l - 1] = y_{-l} (its z: the input older than D1 is 0, and
-        // the jump lag M = 1 + D1 is older): the push of y_0 shifts it to lag l.
+        // the jump lag N_o = 1 + D1 is older): the push of y_0 shifts it to lag l.
         for (std::size_t l = 1; l <= d2 && l < outlet_.size(); ++l)
             outlet_[l - 1] = initial.outlet_history(-static_cast<double>(l) * kPeriod);
         for (std::size_t l = 1; l <= d1 && l < input_.size(); ++l)

@@ -1,7 +1,6 @@
 # Tests of the host_sim command line: the library in-process (test_host_sim_cli),
 # the executable's exit codes and messages (support/expect_exit.cmake) and the
 # paper page in a headless browser (browser_check.cmake, page_check.html).
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 
 pide_add_test(test_host_sim_cli PREFIX "host_sim cli: "
   SOURCES synthetic_run.cpp test_options.cpp test_outputs.cpp test_app.cpp test_parallel_map.cpp

@@ -1,5 +1,4 @@
 # Tests of pide::plot.
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 pide_add_test(test_host_sim_plot PREFIX "plot: "
   SOURCES test_text_format.cpp test_ticks.cpp test_axis.cpp
           test_decimate.cpp test_colour_scale.cpp test_grid_field.cpp test_svg_document.cpp

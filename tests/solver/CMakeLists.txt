@@ -1,4 +1,3 @@
-set(PIDE_HOST_CONVERSION_WARNINGS ON)
 # Tests of pide::solver: reference values, identities, convergence order,
 # independent solutions, the low-rank path and the table sampling.
 pide_add_test(test_solver

@@ -352,8 +352,8 @@ TEST_CASE("outlet FIR: refused grids and delays") {
                     std::invalid_argument);
 }
 
-// The same observer and law in the outlet coordinates z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
-// M = N + d1: with the law on the outlet's newer side it is the (y, U) filter exactly
+// The same observer and law in the outlet coordinates z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2,
+// N_o = N + d1: with the law on the outlet's newer side it is the (y, U) filter exactly
 // (a change of variables); with the law on the means (the default) the two differ by the
 // law's oldest outlet term alone, -(o_{d2}/4) (J_out(k-d2) + J_out(k+1-d2)) (the hold law's
 // two samplings of the lag-d2 value, each by half the jump).

@@ -71,8 +71,8 @@ constexpr GainsSettings usable_settings() {
     if (header_settings<Gains>().feedback == Feedback::outlet) {
         placeholder.feedback = Feedback::outlet;
         placeholder.sensor_count = 1;
-        placeholder.outlet_filter_length = 1;
-        placeholder.input_filter_length = 2;
+        placeholder.outlet_filter_count = 1;
+        placeholder.input_filter_count = 2;
     } else {
         placeholder.sensor_count = 2;
     }

@@ -6,8 +6,8 @@
 //
 //     rows   <- push the M-1 sensor samples     (bad sample: sensor's last good value)
 //     y      = u(1, t_k)                        (bad sample: last good outlet value)
-//     outlet <- push y, or with outlet_jump_lag M > 0 (outlet feedback)
-//               z = y - (U_{k-M} - U_{k-M-1})/2    (from the input ring, lags M, M+1 <= L_i - 1;
+//     outlet <- push y, or with outlet_jump_lag N_o > 0 (outlet feedback)
+//               z = y - (U_{k-N_o} - U_{k-N_o-1})/2    (from the input ring, lags N_o, N_o+1 <= L_i - 1;
 //                                                     y where z would overflow)
 //     A      = sum over the three rings of coefficients x history, two runs of
 //              whole dot blocks per ring, one set of lanes  (input holds U_{k-1}, U_{k-2}, ...);
@@ -89,7 +89,7 @@ struct LawTables {                                 // coefficient tables hold ri
     const Scalar* input_coefficients = nullptr;    ///< [ceil8(input_tap_count)], lags 1..
     std::size_t input_tap_count = 0;               ///< L_i - 1 >= 1
     Scalar implicit_gain = Scalar(1);              ///< 1 / (1 - c_0)
-    std::size_t outlet_jump_lag = 0;               ///< M > 0: the outlet ring holds y - (U_{k-M} - U_{k-M-1})/2
+    std::size_t outlet_jump_lag = 0;               ///< N_o > 0: the outlet ring holds y - (U_{k-N_o} - U_{k-N_o-1})/2
     // hold_midpoint (jump_history.hpp): samples corrected by the half jumps of the jump ring
     std::size_t inlet_lag = 0;     ///< N: input lag entering the plant (lags N, N+1 give the half jump)
     std::size_t jump_stride = 0;   ///< q: jump-ring lags from one sensor to the next
@@ -165,8 +165,8 @@ public:
 
     /// input_at_lag(l) = U(t_0 - l T), l = 1..input_tap_count; outlet_at_lag(l) =
     /// u(1, t_0 - l T), l = 1..outlet_tap_count-1 (lag 0 is the first step's sample).
-    /// Non-finite values are stored as 0. With outlet_jump_lag M > 0 the outlet ring gets
-    /// z at lag l from outlet_at_lag(l) and input_at_lag(l + M), input_at_lag(l + M + 1),
+    /// Non-finite values are stored as 0. With outlet_jump_lag N_o > 0 the outlet ring gets
+    /// z at lag l from outlet_at_lag(l) and input_at_lag(l + N_o), input_at_lag(l + N_o + 1),
     /// lags past the input ring included (up to outlet_tap_count + M): the past is taken
     /// as the input the caller gives, 0 where it is unknown (no jump there). With the jump
     /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J. With
@@ -365,8 +365,8 @@ private:
         const double largest = static_cast<double>(std::numeric_limits<Scalar>::max());
         return v >= -largest && v <= largest ? static_cast<Scalar>(v) : Scalar(0);
     }
-    /// (U_{k-M} - U_{k-M-1})/2 during step k (the input ring holds U_{k-l} at slot head + l - 1,
-    /// mod its length; lag M + 1 may be the first mirror word).
+    /// (U_{k-N_o} - U_{k-N_o-1})/2 during step k (the input ring holds U_{k-l} at slot head + l - 1,
+    /// mod its length; lag N_o + 1 may be the first mirror word).
     Scalar outlet_half_jump(const LawTables<Scalar>& t, const LawBuffers<Scalar>& b) const noexcept {
         const std::size_t n = t.input_tap_count;
         const std::size_t unwrapped = input_head_ + t.outlet_jump_lag - 1;

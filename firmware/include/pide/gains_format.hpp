@@ -22,8 +22,8 @@
 //                                              samples as the means at the held input's jumps
 //                                              (hold_midpoint.hpp, jump_history.hpp)
 //   feedback                                   pide::Feedback: state (M sensors) or outlet (y = u(1, t) alone)
-//   outlet_jump_lag                            M = (1 + D1)/T for outlet feedback (the outlet ring holds
-//                                              z_k = y_k - (U_{k-M} - U_{k-M-1})/2), 0 for state feedback
+//   outlet_jump_lag                            N_o = (1 + D1)/T for outlet feedback (the outlet ring holds
+//                                              z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2), 0 for state feedback
 //   <length_name> and <name> of each table of kGainsTables, in its order:
 //       inline constexpr std::size_t <length_name> = n;
 //       inline constexpr std::array<Scalar, <length_name>> <name> = {...};
@@ -53,10 +53,10 @@
 // plus the discrete law (docs/numerics.md section 7), whose lengths the
 // generator chooses (outlet_filter_count, input_filter_count); the kernel and
 // correction tables are then empty, as k_y and k_u are for state feedback.
-// k_y weighs the jump-corrected outlet samples z_k = y_k - (U_{k-M} - U_{k-M-1})/2,
-// the mean of the two sides of the outlet's jump (M = outlet_jump_lag = (1 + D1)/T,
+// k_y weighs the jump-corrected outlet samples z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2,
+// the mean of the two sides of the outlet's jump (N_o = outlet_jump_lag = (1 + D1)/T,
 // the lag at which an input step reaches the outlet), which the controller forms
-// from the sample and its input ring (lags 1..L_u-1, so M + 1 <= L_u - 1).
+// from the sample and its input ring (lags 1..L_u-1, so N_o + 1 <= L_u - 1).
 //
 // Adding a table: one entry in GainsTable and kGainsTables and its length in
 // table_lengths() here, its producer in gains_gen (pipeline/src/generate.cpp)
@@ -115,9 +115,10 @@ struct GainsSettings {
     bool command_limit_enabled = false;  ///< flag a command with |U| > command_limit
     double command_limit = 0.0;
     Feedback feedback = Feedback::state;
-    std::size_t outlet_filter_length = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
-    std::size_t input_filter_length = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
-    std::size_t outlet_jump_lag = 0;  ///< M = (1 + D1)/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2 (outlet; else 0)
+    std::size_t outlet_filter_count = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
+    std::size_t input_filter_count = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
+    std::size_t outlet_jump_lag =
+        0;  ///< N_o = (1 + D1)/T: k_y weighs y_k - (U_{k-N_o} - U_{k-N_o-1})/2 (outlet; else 0)
     HistorySums history_sums = HistorySums::direct;
     std::size_t outlet_history_words = 0;  ///< words of the encoded outlet history sums (exponential; else 0)
     std::size_t input_history_words = 0;   ///< words of the encoded input history sums (exponential; else 0)
@@ -206,9 +207,9 @@ constexpr LawShape law_shape(const GainsSettings& s) {
         shape.spatial.row_width = 0;
         shape.spatial.history_rows = 1;
         shape.outlet.rule = s.quadrature;
-        shape.outlet.history_length = s.outlet_filter_length;
+        shape.outlet.history_length = s.outlet_filter_count;
         shape.input.rule = s.quadrature;
-        shape.input.history_length = s.input_filter_length;
+        shape.input.history_length = s.input_filter_count;
         shape.period_s = s.period_s;
         shape.state_delay_s = s.state_delay_s;
         return shape;
@@ -232,8 +233,8 @@ constexpr TableLengths table_lengths(const GainsSettings& s) {
     n[GainsTable::outlet_history_sums] = s.outlet_history_words;
     n[GainsTable::input_history_sums] = s.input_history_words;
     if (s.feedback == Feedback::outlet) {
-        n[GainsTable::k_y] = s.outlet_filter_length;
-        n[GainsTable::k_u] = s.input_filter_length;
+        n[GainsTable::k_y] = s.outlet_filter_count;
+        n[GainsTable::k_u] = s.input_filter_count;
         return n;
     }
     const LawShape shape = law_shape(s);
@@ -254,7 +255,7 @@ enum class GainsRule : std::uint8_t {
     sensor_count_invalid,          ///< state feedback needs >= 2 sensors (one at each end), outlet feedback 1
     outlet_settings_invalid,       ///< outlet feedback: reconstruction_factor 1, no source_correction or hold_midpoint
     filter_length_invalid,         ///< outlet feedback: L_y >= 1 and L_u >= 2; state feedback: both 0
-    outlet_jump_lag_invalid,       ///< outlet feedback: M = (1 + D1)/T and M + 1 <= L_u - 1; state feedback: 0
+    outlet_jump_lag_invalid,       ///< outlet feedback: N_o = (1 + D1)/T and N_o + 1 <= L_u - 1; state feedback: 0
     delay_or_period_not_positive,  ///< period_s, input_delay_s and state_delay_s must be finite and > 0
     reconstruction_factor_zero,    ///< reconstruction_factor must be >= 1
     source_correction_without_reconstruction,  ///< source_correction needs reconstruction_factor > 1
@@ -330,12 +331,12 @@ namespace detail {
 
 constexpr bool finite_positive(double x) { return x > 0.0 && x <= std::numeric_limits<double>::max(); }
 
-/// Outlet feedback: M T = 1 + D1 (to 1e-9 relative) and lags M, M + 1 in the input ring (1..L_u-1).
+/// Outlet feedback: N_o T = 1 + D1 (to 1e-9 relative) and lags N_o, N_o + 1 in the input ring (1..L_u-1).
 constexpr bool outlet_jump_lag_fits(const GainsSettings& s) {
     const double travel_s = 1.0 + s.input_delay_s;
     const double lag_s = static_cast<double>(s.outlet_jump_lag) * s.period_s;
     const double off = lag_s > travel_s ? lag_s - travel_s : travel_s - lag_s;
-    return s.outlet_jump_lag >= 1 && s.outlet_jump_lag + 2 <= s.input_filter_length && off <= 1e-9 * travel_s;
+    return s.outlet_jump_lag >= 1 && s.outlet_jump_lag + 2 <= s.input_filter_count && off <= 1e-9 * travel_s;
 }
 
 template <class TableScalar>
@@ -373,8 +374,8 @@ constexpr GainsCheck check_gains_settings(const GainsSettings& s) {
     if (s.reconstruction_factor < 1) return broken(GainsRule::reconstruction_factor_zero);
     if (outlet && (s.reconstruction_factor != 1 || s.source_correction || s.hold_midpoint))
         return broken(GainsRule::outlet_settings_invalid);
-    if (outlet ? s.outlet_filter_length < 1 || s.input_filter_length < 2
-               : s.outlet_filter_length != 0 || s.input_filter_length != 0)
+    if (outlet ? s.outlet_filter_count < 1 || s.input_filter_count < 2
+               : s.outlet_filter_count != 0 || s.input_filter_count != 0)
         return broken(GainsRule::filter_length_invalid);
     if (outlet ? !detail::outlet_jump_lag_fits(s) : s.outlet_jump_lag != 0)
         return broken(GainsRule::outlet_jump_lag_invalid);

@@ -51,8 +51,8 @@ constexpr GainsSettings header_settings() {
         s.command_limit_enabled = Gains::command_limit_enabled;
         s.command_limit = Gains::command_limit;
         s.feedback = Gains::feedback;
-        s.outlet_filter_length = Gains::outlet_filter_count;
-        s.input_filter_length = Gains::input_filter_count;
+        s.outlet_filter_count = Gains::outlet_filter_count;
+        s.input_filter_count = Gains::input_filter_count;
         s.outlet_jump_lag = Gains::outlet_jump_lag;
         s.history_sums = Gains::history_sums;
         s.outlet_history_words = Gains::outlet_history_words;

@@ -8,7 +8,7 @@
 // The observer plus the law is two FIR filters (docs/numerics.md section 7),
 // with the implicit lag-0 input term solved exactly:
 //
-//     z_k = y_k - (U_{k-M} - U_{k-M-1}) / 2,      M = outlet_jump_lag = (1 + D1)/T
+//     z_k = y_k - (U_{k-N_o} - U_{k-N_o-1}) / 2,      N_o = outlet_jump_lag = (1 + D1)/T
 //     U_k (1 - k_u[0]) = sum_{l<L_y} k_y[l] z_{k-l} + sum_{1<=l<L_u} k_u[l] U_{k-l}
 //
 // z_k is the outlet sample with half the held input's jump that reaches the
@@ -16,7 +16,7 @@
 // input filter spans 2 + D1 (+ T) instead of 2 + D1 + D2. It is the
 // state-feedback step of controller_core.hpp with no sensor rows: the outlet
 // ring holds z (k_y), formed from the held sample and the input ring, which
-// holds the applied U (k_u[1..], lags 1..L_u-1 >= M + 1), so the fault
+// holds the applied U (k_u[1..], lags 1..L_u-1 >= N_o + 1), so the fault
 // handling (a bad y holds the last good one and never enters the history;
 // safe_output after max_bad_outlet_steps), the output filter, the saturation,
 // reset(), preload() and the status are the same code. The storage is that of
@@ -48,7 +48,7 @@ class OutletController : public CompiledController<Gains, Scalar> {
                   "pide::OutletController: Scalar must be float or double");
 
 public:
-    /// M: the outlet ring holds y_k - (U_{k-M} - U_{k-M-1})/2.
+    /// N_o: the outlet ring holds y_k - (U_{k-N_o} - U_{k-N_o-1})/2.
     static constexpr std::size_t kOutletJumpLag = OutletController::law_tables().outlet_jump_lag;
 
     OutletController() noexcept = default;

@@ -97,7 +97,7 @@ CApiContext c_api_context(const Generated& generated, const CApiNames& names) {
 }
 
 /// The lags a preload reads (controller.hpp, outlet_controller.hpp): the input ring, and with
-/// outlet feedback also the input at lags l + M, l + M + 1 of each outlet lag l.
+/// outlet feedback also the input at lags l + N_o, l + N_o + 1 of each outlet lag l.
 std::size_t preload_input_lags(const CApiContext& c) {
     return c.outlet ? std::max(c.shape.input_tap_count(), c.shape.outlet_tap_count() + c.settings.outlet_jump_lag)
                     : c.shape.input_tap_count();

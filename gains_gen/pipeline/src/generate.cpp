@@ -222,8 +222,8 @@ pide::GainsSettings gains_settings(const Config& config) {
 pide::GainsSettings gains_settings(const Generated& generated) {
     pide::GainsSettings s = gains_settings(generated.config);
     if (s.feedback == pide::Feedback::outlet) {
-        s.outlet_filter_length = generated.filter.k_y.size();
-        s.input_filter_length = generated.filter.k_u.size();
+        s.outlet_filter_count = generated.filter.k_y.size();
+        s.input_filter_count = generated.filter.k_u.size();
         s.outlet_jump_lag = generated.outlet ? generated.outlet->outlet_jump_lag : 0;
     }
     s.history_sums = generated.history.outlet.empty() ? pide::HistorySums::direct : pide::HistorySums::exponential;

@@ -180,7 +180,7 @@ private:
                     ", sensor_count = " + std::to_string(p.sensor_count) +
                     ", reconstruction_factor = " + std::to_string(p.reconstruction_factor) +
                     ", output_filter_tau_s = " + std::to_string(p.output_filter_tau_s) +
-                    ", input_filter_count = " + std::to_string(p.input_filter_length) +
+                    ", input_filter_count = " + std::to_string(p.input_filter_count) +
                     ", outlet_jump_lag = " + std::to_string(p.outlet_jump_lag) + ")";
             break;
         }

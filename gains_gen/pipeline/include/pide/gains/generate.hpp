@@ -64,7 +64,7 @@ struct OutletDesign {
     pide::solver::FirWindow y_window, u_window;  ///< the cut of k_y and k_u
     std::size_t observer_grid = 0;               ///< N = 1/T, the observer's intervals
     std::size_t observer_rank = 0;               ///< rank of f on the observer grid, 0 = dense
-    std::size_t outlet_jump_lag = 0;             ///< M = N + D1/T: k_y weighs y_k - (U_{k-M} - U_{k-M-1})/2
+    std::size_t outlet_jump_lag = 0;             ///< N_o = N + D1/T: k_y weighs y_k - (U_{k-N_o} - U_{k-N_o-1})/2
     double seconds = 0.0;                        ///< wall time of the gain and the filters
 };
 

@@ -1,8 +1,8 @@
 // pide/solver/outlet_fir.hpp - the observer-based law as two FIR filters.
 //
 // The discrete observer and law of pide/solver/outlet_observer.hpp are linear and time
-// invariant in (z, U), z_k = y_k - (U_{k-M} - U_{k-M-1})/2 the jump-corrected outlet sample
-// (M = N + d1, the mean of the two sides of the outlet's jump at t_k; raw y_k with
+// invariant in (z, U), z_k = y_k - (U_{k-N_o} - U_{k-N_o-1})/2 the jump-corrected outlet sample
+// (N_o = N + d1, the mean of the two sides of the outlet's jump at t_k; raw y_k with
 // ObserverOptions::outlet = raw), and the observer forgets its state in about one time unit
 // (its homogeneous part is the discrete error dynamics, nilpotent up to the discretisation
 // error). So the law is, to a tolerance,
@@ -24,7 +24,7 @@
 //     k_u   lags 0 .. 2N + d1 + 1       (z, U), jumps tracked (the default): the inlet at d1,
 //                                       the jump along its characteristic (a source at every
 //                                       node, until d1 + N + 1), and the injection's
-//                                       y_k = z_k + (U_{k-M} - U_{k-M-1})/2 (until M + 1 + N)
+//                                       y_k = z_k + (U_{k-N_o} - U_{k-N_o-1})/2 (until N_o + 1 + N)
 //           lags 0 .. 2N + d1 + d2      (y, U): also the outlet's jump, which the observer's
 //                                       delayed outlet reads at lag d1 + N + d2 (remembered N
 //                                       steps) and the law's outlet history up to it
@@ -88,7 +88,7 @@ struct OutletFir {
     std::size_t state_delay_steps = 0;  ///< D2/T
     std::size_t observer_rank = 0;      ///< rank of f on the observer grid, 0 = dense
     OutletLawSampling law = OutletLawSampling::hold;
-    std::size_t outlet_jump_lag = 0;  ///< M = N + d1 when k_y weighs z (jump-corrected), 0 when it weighs y
+    std::size_t outlet_jump_lag = 0;  ///< N_o = N + d1 when k_y weighs z (jump-corrected), 0 when it weighs y
 
     /// What the outlet history holds for the sample y_k: z_k = y_k - (input[M] - input[M+1])/2,
     /// input[l] = U_{k-l} (or y_k when outlet_jump_lag is 0).

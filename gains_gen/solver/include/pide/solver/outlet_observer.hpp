@@ -46,7 +46,7 @@
 //     o_l = delay_coefficient(D2 quadrature, scale 1/D2, G(1, 1 - lT/D2))
 //     c_l = delay_coefficient(D1 quadrature, scale 1,    J(lT/D1, 0))
 //
-// with the tables of pide::solver::sample_tables (M = N + 1 nodes, no reconstruction),
+// with the tables of pide::solver::sample_tables (N_o = N + 1 nodes, no reconstruction),
 // v the field (the estimate), z the outlet history (measured), w the input history.
 // Two samplings (ObserverOptions::law):
 //
@@ -148,7 +148,7 @@ public:
     bool tracks_input_jumps() const { return track_jumps_; }
     OutletCoordinates outlet_coordinates() const { return coordinates_; }
     bool law_on_outlet_means() const { return law_on_means_; }
-    /// M = N + d1: the outlet sample at t_k carries the jump U_{k-M} - U_{k-M-1}.
+    /// N_o = N + d1: the outlet sample at t_k carries the jump U_{k-N_o} - U_{k-N_o-1}.
     std::size_t outlet_jump_lag() const { return grid_ + input_steps_; }
     /// The weight of U_k in the value advance() returns (firmware: c_0).
     double implicit_weight() const;
