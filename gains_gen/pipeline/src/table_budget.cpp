@@ -50,7 +50,7 @@ TableSizes outlet_sizes(const Config& config, bool largest) {
 /// Outlet: an upper bound of y_max + u_max in double. The filters' bulk spans 1 + D2 (k_y) and
 /// 2 + D1 + T (k_u, in the jump-corrected outlet coordinates z of pide/outlet_controller.hpp),
 /// each computed horizon_extra_s further; the bound also covers the 2 + D1 + D2 that k_u spans
-/// on the raw outlet y (pide::kernels::outlet_fir_length_bounds).
+/// on the raw outlet y (pide::solver::outlet_fir_length_bounds).
 double outlet_entry_bound(const Config& config) {
     const double extra_s = pide::solver::FirOptions{}.horizon_extra_s;
     return (3.0 + config.input_delay_s + 2.0 * config.state_delay_s + 2.0 * extra_s) / config.period_s + 4.0;

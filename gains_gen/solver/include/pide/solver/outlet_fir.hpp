@@ -45,7 +45,7 @@
 // T = 0.01; the step's taps L_y + L_u - 1 = (1 + D2)/T + (2 + D1)/T + 2 stay within
 // (2 + D2)/T + (2 + D1)/T when T <= 1/2. In (y, U) the part of k_u past 2 + D1 (the outlet's jumps) is small but not a
 // tail: cut there, the sampled loop's residual after t_F grows again, to 4.9e-3 (i) and
-// 1.8e-2 (ii) of the peak (tests/outlet_feedback); in (z, U) it is not there.
+// 1.8e-2 (ii) of the peak (tests/host_sim/outlet_header_loop_test.cpp); in (z, U) it is not there.
 //
 // Memory: k_y[L_y] (lags 0..L_y-1 of z), k_u[L_u] (lags 0..L_u-1 of U, k_u[0] implicit);
 // a firmware filter keeps rings of L_y outlet values z and L_u - 1 past inputs.
