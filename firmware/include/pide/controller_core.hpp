@@ -167,7 +167,7 @@ public:
     /// u(1, t_0 - l T), l = 1..outlet_tap_count-1 (lag 0 is the first step's sample).
     /// Non-finite values are stored as 0. With outlet_jump_lag N_o > 0 the outlet ring gets
     /// z at lag l from outlet_at_lag(l) and input_at_lag(l + N_o), input_at_lag(l + N_o + 1),
-    /// lags past the input ring included (up to outlet_tap_count + M): the past is taken
+    /// lags past the input ring included (up to outlet_tap_count + N_o): the past is taken
     /// as the input the caller gives, 0 where it is unknown (no jump there). With the jump
     /// ring (hold_midpoint) it gets the half jumps of input lags N + 1 .. N + J. With
     /// PastInput::continuous every half jump of the past is 0, the stored ones and those the

@@ -7,7 +7,7 @@
 //
 //     class X : public ControllerFrontEnd<X, Scalar> {
 //         friend ControllerFrontEnd<X, Scalar>;
-//         LawTables<Scalar> law_tables() const;   // or static constexpr: the coefficient tables
+//         const LawTables<Scalar>& law_tables() const;  // or static constexpr: the coefficient tables
 //         const LawShape& law_shape() const;      // or static constexpr: the law's shape
 //         LawBuffers<Scalar> buffers();           // the rings
 //         static constexpr SampleRangeCheck kSampleRangeCheck = ...;

@@ -117,8 +117,7 @@ struct GainsSettings {
     Feedback feedback = Feedback::state;
     std::size_t outlet_filter_count = 0;  ///< L_y, taps of k_y (outlet feedback; 0 for state feedback)
     std::size_t input_filter_count = 0;   ///< L_u, taps of k_u with the implicit lag 0 (outlet; else 0)
-    std::size_t outlet_jump_lag =
-        0;  ///< N_o = (1 + D1)/T: k_y weighs y_k - (U_{k-N_o} - U_{k-N_o-1})/2 (outlet; else 0)
+    std::size_t outlet_jump_lag = 0;      ///< N_o = (1 + D1)/T, the jump lag of k_y's z_k (outlet; else 0)
     HistorySums history_sums = HistorySums::direct;
     std::size_t outlet_history_words = 0;  ///< words of the encoded outlet history sums (exponential; else 0)
     std::size_t input_history_words = 0;   ///< words of the encoded input history sums (exponential; else 0)

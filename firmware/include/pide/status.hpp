@@ -11,8 +11,7 @@
 // StepStatus::flags is a std::uint32_t of the bits below. kStatusFlags lists
 // each bit with its C name: gains_gen writes the C interface's
 // <PREFIX>_STATUS_<c_name> macros from it (pide/gains/c_api_writer.hpp).
-// Adding a flag: its constant (the next bit), its entry in kStatusFlags and
-// kStatusFlagCount.
+// Adding a flag: its constant (the next bit) and its entry in kStatusFlags.
 #pragma once
 
 #include <cstddef>
@@ -31,8 +30,6 @@ inline constexpr std::uint32_t kSaturated = 1u << 3;          ///< the filtered 
 inline constexpr std::uint32_t kCommandNotFinite = 1u << 4;   ///< the law's value was not finite (never applied)
 inline constexpr std::uint32_t kCommandOutOfRange = 1u << 5;  ///< the law's command was out of range
 
-inline constexpr std::size_t kStatusFlagCount = 6;
-
 /// One flag of StepStatus::flags as the C interface names it.
 struct StatusFlagSpec {
     std::uint32_t flag;
@@ -42,7 +39,7 @@ struct StatusFlagSpec {
 };
 
 /// Every flag, in bit order.
-inline constexpr StatusFlagSpec kStatusFlags[kStatusFlagCount] = {
+inline constexpr StatusFlagSpec kStatusFlags[] = {
     {kSensorSampleBad, "kSensorSampleBad", "SENSOR_SAMPLE_BAD",
      "a sensor y_j < 1 was bad (not finite, or outside sensor_range)"},
     {kOutletSampleBad, "kOutletSampleBad", "OUTLET_SAMPLE_BAD",
@@ -54,6 +51,8 @@ inline constexpr StatusFlagSpec kStatusFlags[kStatusFlagCount] = {
     {kCommandOutOfRange, "kCommandOutOfRange", "COMMAND_OUT_OF_RANGE",
      "the law's command is outside [-command_limit, command_limit] (or the saturation range); still applied"},
 };
+
+inline constexpr std::size_t kStatusFlagCount = sizeof(kStatusFlags) / sizeof(kStatusFlags[0]);
 
 namespace detail {
 
