@@ -43,6 +43,28 @@ TEST_CASE("sim: input line reports the steps of the hold, and its energy reaches
     CHECK(fresh.energy_over_window(0.3) == doctest::Approx(expected));
 }
 
+TEST_CASE("sim: a step of the hold on a plant node enters the inlet at age 0, whatever the rounding of the time") {
+    // T = 0.0025 on the grid 1/1600 and D1 = 1.5: every step of the hold is on a node, but
+    // (n + 1) h - D1 is rounded; a jump left 1e-13 of a step off its node stays off the outlet
+    // node, and the plant then reads its delayed outlet across it as a ramp.
+    const double period = 0.0025, h = 1.0 / 1600.0, d1 = 1.5;
+    InputLine line(period, [](double) { return 0.0; });
+    for (int k = 0; k < 800; ++k) line.push(static_cast<double>(k % 7) - 3.0);
+    int jumps = 0;
+    for (int n = 0; n < 3100; ++n) {
+        const double to = static_cast<double>(n + 1) * h - d1;
+        const pide::sim::InletStep in = line.inlet_step(to, h);
+        CHECK(in.value == line.value_at(to));
+        if (in.jump == 0.0) continue;
+        ++jumps;
+        CHECK_MESSAGE(in.age == 0.0, "plant step " << n << ": age " << in.age);
+    }
+    CHECK(jumps == 176);  // the steps k T in (-h - D1, 3100 h - D1] = (.., 0.4375]: k = 0..175
+    const pide::sim::InletStep off = line.inlet_step(0.3 + 0.4 * h, h);  // off the node: its age
+    CHECK(off.jump == 1.0);
+    CHECK(off.age == doctest::Approx(0.4));
+}
+
 TEST_CASE("sim: outlet line interpolates linearly between plant steps and keeps D2 of samples") {
     const double h = 0.01, d2 = 0.05;
     OutletLine line(h, d2, [](double tau) { return -1.0 + tau; });

@@ -14,10 +14,8 @@ namespace pide::sim {
 
 void step_plant(Plant& plant, const InputLine& input, double input_delay_s) {
     const double h = plant.step_s();
-    const double inlet_time = plant.time_s() + h - input_delay_s;
-    const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
-    const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
-    plant.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+    const InletStep in = input.inlet_step(plant.time_s() + h - input_delay_s, h);
+    plant.step(in.value, in.jump, in.age);
 }
 
 void read_sensors(const Plant& plant, std::span<double> samples) {

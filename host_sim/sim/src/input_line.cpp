@@ -1,5 +1,6 @@
 #include "pide/sim/input_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,19 @@ std::optional<HoldStep> InputLine::step_between(double from_s, double to_s) cons
     const auto k = static_cast<std::size_t>(last);
     if (k >= values_.size()) return std::nullopt;
     return HoldStep{values_[k] - older_side(k), last * period_s_};
+}
+
+InletStep InputLine::inlet_step(double to_s, double step_s) const {
+    InletStep in;
+    in.value = value_at(to_s);
+    const std::optional<HoldStep> held_step = step_between(to_s - step_s, to_s);
+    if (!held_step) return in;
+    in.jump = held_step->jump;
+    // A tie is the node itself: rounding of to_s must not move the jump off it (the plant
+    // keeps a jump that sits exactly on its outlet node as a jump of the delayed outlet).
+    const double since_s = to_s - held_step->time_s;
+    in.age = since_s <= kTieTolerance * period_s_ ? 0.0 : std::min(since_s / step_s, 1.0 - 1e-12);
+    return in;
 }
 
 double InputLine::older_side(std::size_t k) const { return k == 0 ? history_scale_ * history_(-0.0) : held(k - 1); }

@@ -36,10 +36,8 @@ void ReferenceObserver::update(double outlet_sample, const InputLine& input, dou
     const double h = uh.step_s();
     const double d1 = spec_.model.input_delay_s;
     while (uh.time_s() < plant_time_s - 0.5 * h && input.known_at(uh.time_s() + h - d1)) {
-        const double inlet_time = uh.time_s() + h - d1;
-        const std::optional<HoldStep> held_step = input.step_between(inlet_time - h, inlet_time);
-        const double age = held_step ? std::clamp((inlet_time - held_step->time_s) / h, 0.0, 1.0 - 1e-12) : 0.0;
-        uh.step(input.value_at(inlet_time), held_step ? held_step->jump : 0.0, age);
+        const InletStep in = input.inlet_step(uh.time_s() + h - d1, h);
+        uh.step(in.value, in.jump, in.age);
     }
 }
 

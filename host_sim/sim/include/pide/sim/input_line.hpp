@@ -24,6 +24,14 @@ struct HoldStep {
     double time_s = 0.0;  ///< k T
 };
 
+/// What a plant step (to - step, to] lets into the inlet: U(to), and the hold's jump in it with
+/// its age in plant steps (0: at to, which a step within kTieTolerance periods of to is).
+struct InletStep {
+    double value = 0.0;
+    double jump = 0.0;
+    double age = 0.0;
+};
+
 class InputLine {
 public:
     InputLine(double period_s, std::function<double(double)> history);
@@ -36,6 +44,8 @@ public:
     bool known_at(double t_s) const;
     /// The step of the hold in (from, to] (to within the tolerance), if any; the plant tracks it.
     std::optional<HoldStep> step_between(double from_s, double to_s) const;
+    /// The inlet over the plant step (to_s - step_s, to_s] (Plant::step's arguments).
+    InletStep inlet_step(double to_s, double step_s) const;
     void scale(double factor);
     /// \int_{t_now - window}^{t_now} U^2 dt, t_now = count T: the held values, then the
     /// history at tau = -T, -2T, ... (ceil(window/T) periods of T in all).
