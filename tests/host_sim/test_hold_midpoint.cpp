@@ -16,6 +16,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,9 +64,10 @@ pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const V
     return p;
 }
 
-double m1(const pide::gains::Config& config, const Variant& v) {
+double m1(const pide::gains::Config& config, const Variant& v, std::optional<std::size_t> plant_grid = {}) {
     const pide::RuntimeParameters p = parameters_of(config, v);
     RunSettings settings;
+    settings.plant_grid = plant_grid;
     settings.t_end_s = 30.0;
     settings.field_times = 2;
     const LoopSpec spec = make_loop_spec(config, settings);
@@ -95,7 +97,8 @@ double m1(const pide::gains::Config& config, const Variant& v) {
     const double value = max_norm_from(result, t_f + 1.0) / result.peak_norm;
     MESSAGE(config.source_path << " T = " << config.period_s << ", M = " << config.sensor_count << ", shift "
                                << v.parts.shift << ", source " << v.parts.source << ", means " << v.means
-                               << ", midpoint " << v.midpoint << ": m1 = " << value);
+                               << ", midpoint " << v.midpoint << ", plant grid " << result.plant_grid
+                               << ": m1 = " << value);
     return value;
 }
 
@@ -104,7 +107,7 @@ double m1(const pide::gains::Config& config, const Variant& v) {
 TEST_CASE("hold_midpoint: reverting any one part of the midpoint law raises m1 at least fivefold") {
     const pide::gains::Config config = plant_config("plant_p4_t010.conf", 0.01, 101, true);
     const double full = m1(config, {});
-    CHECK(full <= 1.5e-3);  // 9.7e-4 measured; the plain law 0.158
+    CHECK(full <= 1.5e-3);  // 8.8e-4 measured; the plain law 0.158
     Variant no_shift;
     no_shift.parts.shift = false;
     Variant no_source;
@@ -123,4 +126,17 @@ TEST_CASE("hold_midpoint: m1 falls at least threefold when T and the sensor spac
     const double fine = m1(plant_config("case_i_t010.conf", 0.01, 101, true), {});
     CHECK(coarse >= 3.5 * fine);  // 2.3e-4 / 5.7e-5 measured
     CHECK(fine <= 1e-4);
+}
+
+TEST_CASE("hold_midpoint: on P4 m1 is second order in T, and the plant grid moves it by second-order amounts") {
+    // M = 101: one sensor per period at T = 0.01, two fine nodes per gap at T = 0.005 (R = 2).
+    // The plant's own error must fall with its grid (h^2) for m1 to be the law's: a held jump
+    // left a rounding off its node once made the plant read its delayed outlet across it as a
+    // ramp, and m1 rose with the grid (9.7e-4, 1.0e-3, 1.1e-3 at 400, 800, 1600).
+    const pide::gains::Config coarse = plant_config("plant_p4_t010.conf", 0.01, 101, true);
+    const double at_400 = m1(coarse, {}, 400), at_800 = m1(coarse, {}, 800), at_1600 = m1(coarse, {}, 1600);
+    CHECK(std::fabs(at_800 - at_400) >= 3.0 * std::fabs(at_1600 - at_800));
+    CHECK(std::fabs(at_1600 - at_400) <= 0.05 * at_1600);
+    const double fine = m1(plant_config("plant_p4_t010.conf", 0.005, 101, true), {}, 1600);
+    CHECK(at_1600 >= 3.5 * fine);  // 8.98e-4 / 2.32e-4 measured
 }
