@@ -184,9 +184,16 @@ public:
             sums.outlet += jumps_[m - t_.jump_end_lag] * half_jump(k - static_cast<long>(m));
         for (std::size_t l = 1; l <= t_.input_tap_count; ++l)
             sums.input += input_[l - 1] * applied_at(k - static_cast<long>(l));
+        for (std::size_t m = 0; m < first_moment_.size(); ++m)
+            (m < field_nodes_ ? sums.spatial : sums.outlet) += first_moment_[m] * half_jump(k - static_cast<long>(m));
         return sums;
     }
     void push_applied(double u) { applied_.push_back(u); }
+    /// Adds weights[m] h_m on line node m (the field's first field_nodes, then the outlet's lags).
+    void add_first_moment(std::vector<double> weights, std::size_t field_nodes) {
+        first_moment_ = std::move(weights);
+        field_nodes_ = field_nodes;
+    }
     double implicit_gain() const { return implicit_gain_; }
 
     /// U_m; before step 0 the mean of each period of the continuous past (PastInput::continuous),
@@ -220,7 +227,24 @@ private:
     std::vector<double> jumps_;
     std::vector<std::vector<double>> rows_;
     std::vector<double> outlet_means_, applied_;
+    std::vector<double> first_moment_;
+    std::size_t field_nodes_ = 0;
 };
+
+/// A_m - B_m on the line's nodes m T, m < (1 + D2)/T - 1 (law_budget.hpp).
+std::vector<double> first_moment_weights(const pide::solver::KernelSolution& kernels, double period_s, double d2) {
+    const auto line_kernel = [&](double eta) {
+        return eta <= 1.0 ? kernels.j1(std::clamp(eta, 0.0, 1.0))
+                          : kernels.g1(std::clamp(1.0 - (eta - 1.0) / d2, 0.0, 1.0)) / d2;
+    };
+    const std::size_t nodes = whole_steps(1.0 + d2, period_s, "1 + D2 over T") - 1;
+    std::vector<double> weights(nodes);
+    for (std::size_t m = 0; m < nodes; ++m) {
+        const double eta = static_cast<double>(m) * period_s, mid = eta + 0.5 * period_s;
+        weights[m] = gauss4(line_kernel, eta, mid) - gauss4(line_kernel, mid, eta + period_s);
+    }
+    return weights;
+}
 
 }  // namespace
 
@@ -272,6 +296,9 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
     preload_histories(controller, spec.initial, period);
     SampledLaw law(tables, controller.law_shape(), variant, spec.initial, period, parameters.j0,
                    0.5 * period * generated.solve.solution.g1(0.0) / d2);
+    if (variant.first_moment)
+        law.add_first_moment(first_moment_weights(generated.solve.solution, period, d2),
+                             whole_steps(1.0, period, "1 over T"));
     const std::size_t sensors = config.sensor_count;
 
     BudgetRun run;
@@ -340,7 +367,7 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
             u_k = spatial + outlet_sum + input_now;
         else
             u_k = (spatial + outlet_sum + input_mid_rest) / (1.0 - weights.input_mid_implicit);
-        if (!variant.reverts_a_part() && variant.spatial == Term::sampled && variant.outlet == Term::sampled &&
+        if (!variant.changes_the_law() && variant.spatial == Term::sampled && variant.outlet == Term::sampled &&
             variant.input ==
                 Term::sampled) {  // the loop applies the controller's U, so that both keep the same input history
             const double from_controller = controller.step(samples.data());

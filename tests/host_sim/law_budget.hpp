@@ -10,7 +10,10 @@
 //            A_s over the sensor rows of means z, A_o over the outlet means plus
 //            E = sum_m w_m h (the jump correction: one-sided ends), A_i over U_{k-1}, U_{k-2}, ...,
 //            g = 1/(1 - c_0) (controller_core.hpp; checked against it to 1e-12), or with
-//            one part of the hold-midpoint law reverted (Variant's flags)
+//            one part of the hold-midpoint law reverted (Variant's flags), or with the
+//            jumps' first moment added: sum_m (A_m - B_m) h_m over the line's nodes eta_m = m T,
+//            A_m, B_m = \int Jx over [eta_m, eta_m + T/2], [eta_m + T/2, eta_m + T] (the
+//            staircase's two sides in the cell the rule weighs as T Jx(eta_m + T/2) z_m)
 // exact_now: the term at t_k (I: the held input over [t_k - D1, t_k), no lag 0)
 // exact_mid: the term at t_k + T/2, the middle of the hold (S, O: the plant advanced by
 //            T/2 with the inputs already applied, which is all it needs since D1 > T/2;
@@ -46,8 +49,10 @@ struct Variant {
     bool past_held = false;       ///< the continuous past read as held (its samples, their half differences)
     bool rule_input = false;      ///< the input term on the configuration's rule instead of the hold's cells
     bool no_window_ends = false;  ///< the source windows' ends on means (jump correction: (c) only)
+    // An addition the firmware does not make ((1 + D2)/T more taps per step):
+    bool first_moment = false;  ///< the jumps' first moment on the line (header comment)
 
-    bool reverts_a_part() const { return past_held || rule_input || no_window_ends; }
+    bool changes_the_law() const { return past_held || rule_input || no_window_ends || first_moment; }
 };
 
 /// Every term of one step, sampled and exact (run_budget with record_terms).

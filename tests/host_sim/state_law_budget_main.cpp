@@ -40,6 +40,8 @@ const std::vector<Row>& rows() {
         {"the law, its continuous past read as held", {Term::sampled, Term::sampled, Term::sampled, true}},
         {"the law, its input term on the rule", {Term::sampled, Term::sampled, Term::sampled, false, true}},
         {"the law, the windows' ends on means", {Term::sampled, Term::sampled, Term::sampled, false, false, true}},
+        {"the law plus the jumps' first moment (not in the firmware)",
+         {Term::sampled, Term::sampled, Term::sampled, false, false, false, true}},
     };
     return all;
 }
