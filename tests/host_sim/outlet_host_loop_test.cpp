@@ -42,7 +42,7 @@ constexpr double kStartUp_s = 1.0;  ///< both estimates exact from here on
 // are each about ten times ||u|| and cancel to a much smaller U, so the two first-order (in T)
 // samplings of the law (the state controller's node values at t_k; the filters' mean over the
 // hold) differ by a fraction of ||u||, most where the input's initial jump U_0 - U(0-) reaches
-// the outlet (t = 1 + D1). Measured at T = 0.01: 0.021 (case i) and 0.064 (case ii).
+// the outlet (t = 1 + D1). Measured at T = 0.01: 0.0011 (case i) and 0.0032 (case ii).
 constexpr double kAgreement = 0.08;
 
 double e_norm_at(const RunResult& result, double t_s) {

@@ -73,7 +73,7 @@ TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), c
     const FiniteTimeResidual r =
         finite_time_residual<pide_case_i::Gains>(paper_config("paper_case_i.conf"), kJustAfterTf);
     CHECK(r.plant_grid == 4000);
-    CHECK(r.after_t_f >= 1.2e-4);  // 1.43e-4 measured (4.22e-4 without hold_midpoint)
+    CHECK(r.after_t_f >= 1.2e-4);  // 1.42e-4 measured (4.25e-4 without hold_midpoint)
     CHECK(r.after_t_f <= 1.7e-4);
 }
 
@@ -83,7 +83,7 @@ TEST_CASE("sim: host-in-the-loop at the paper's period 0.001 (reconstruction), c
     const FiniteTimeResidual r =
         finite_time_residual<pide_case_ii::Gains>(paper_config("paper_case_ii.conf"), kJustAfterTf);
     CHECK(r.plant_grid == 4000);
-    CHECK(r.after_t_f >= 0.85e-4);  // 1.04e-4 measured (1.99e-4 without hold_midpoint)
+    CHECK(r.after_t_f >= 0.85e-4);  // 1.03e-4 measured (2.48e-4 without hold_midpoint)
     CHECK(r.after_t_f <= 1.25e-4);
 }
 
@@ -129,7 +129,7 @@ TEST_CASE("sim: host-in-the-loop with a true input delay just off the design val
     settings.d1_true_s = 1.0 - 1e-7;
     const double shorter = finite_time_residual<pide_case_i::Gains>(config, settings).after_t_f;
     // hold_midpoint reads the tie as the mean of both sides; off the tie it subtracts a half jump
-    // the samples did not see: 1.54e-3 measured (1.21e-3 without hold_midpoint).
+    // the samples did not see: 1.56e-3 measured (1.21e-3 without hold_midpoint).
     CHECK(longer >= 1.0e-3);
     CHECK(longer <= 2.0e-3);
     CHECK(shorter == doctest::Approx(design).epsilon(0.01));
