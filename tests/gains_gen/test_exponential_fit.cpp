@@ -79,13 +79,46 @@ TEST_CASE("exponential fit: a kink is found where it is, and both sides are fitt
         const double m = static_cast<double>(l);
         c[l] = std::exp(-m / 400.0) + (l > kink ? 2e-3 * (m - kink) : 0.0);
     }
-    const std::vector<std::size_t> kinks = pide::gains::find_kinks(c);
+    ExponentialFitOptions options;
+    const std::vector<std::size_t> kinks = pide::gains::find_kinks(c, options.tolerance);
     REQUIRE(!kinks.empty());
     for (std::size_t k : kinks) CHECK((k + 1 >= kink && k <= kink + 1));
-    ExponentialFitOptions options;
     const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
     CHECK(fit.segments.size() == 2);
     CHECK(fit.fallbacks.empty());
+    check_cover(fit, c, options.tolerance);
+}
+
+TEST_CASE("exponential fit: a kink spread over a few entries costs a few direct taps, not a split run") {
+    // A kink at 1000 with an alternating footprint over +-5 entries (as the end weights of a
+    // quadrature leave it): no entry stands out of its neighbourhood, so find_kinks does not
+    // flag it, and the run is cut where the fit fails. Keeping the footprint at the end of each
+    // half split the run into dozens of short pieces.
+    std::vector<double> c(2000);
+    for (std::size_t l = 0; l < c.size(); ++l) {
+        const double m = static_cast<double>(l), d = m - 1000.0;
+        const double footprint = std::fabs(d) < 6.0 ? 1e-3 * (1.0 - std::fabs(d) / 6.0) * (l % 2 ? 1.0 : -1.0) : 0.0;
+        c[l] = std::exp(-m / 400.0) + (l > 1000 ? 2e-3 * d : 0.0) + footprint;
+    }
+    ExponentialFitOptions options;
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    CHECK(fit.segments.size() == 2);
+    CHECK(fit.direct_lags.size() <= 16);
+    CHECK(fit.fallbacks.empty());
+    check_cover(fit, c, options.tolerance);
+}
+
+TEST_CASE("exponential fit: a kink far below the tolerance is no kink") {
+    // exp(-m/20000) with three spikes of 2e-11: they change the array a ten-thousandth of the
+    // tolerance, but stand out of its very smooth second difference.
+    std::vector<double> c(1000);
+    for (std::size_t l = 0; l < c.size(); ++l) c[l] = std::exp(-static_cast<double>(l) / 20000.0);
+    for (std::size_t l : {300u, 550u, 800u}) c[l] += 2e-11;
+    ExponentialFitOptions options;
+    CHECK(pide::gains::find_kinks(c, options.tolerance).empty());
+    CHECK_FALSE(pide::gains::find_kinks(c, 1e-10).empty());  // a tolerance they do matter to
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    CHECK(fit.segments.size() == 1);
     check_cover(fit, c, options.tolerance);
 }
 

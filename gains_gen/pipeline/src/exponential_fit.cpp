@@ -277,12 +277,14 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
     return best;
 }
 
-/// Where a run that cannot be fitted is cut (that entry becomes direct): the
-/// largest jump of the second difference at least 16 entries from either end.
+/// Where a run that cannot be fitted is cut (that entry becomes direct): the largest jump of
+/// the second difference, wherever it is. A kink whose footprint (a few entries: the end
+/// weights of a quadrature) lies at the run's end is trimmed off, never kept at the end of
+/// every half the run would be split into.
 std::size_t weakest_point(const std::vector<double>& c, std::size_t lo, std::size_t taps) {
     std::size_t best = lo + taps / 2;
     Real largest = -1;
-    for (std::size_t l = lo + 16; l + 16 < lo + taps; ++l) {
+    for (std::size_t l = lo + 2; l + 2 < lo + taps; ++l) {
         const Real d2 = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
         const Real left = static_cast<Real>(c[l - 2]) - 2 * static_cast<Real>(c[l - 1]) + c[l];
         const Real right = static_cast<Real>(c[l]) - 2 * static_cast<Real>(c[l + 1]) + c[l + 2];
@@ -311,7 +313,7 @@ long double fitted_coefficient(const FittedSegment& segment, std::size_t m) {
     return f;
 }
 
-std::vector<std::size_t> find_kinks(const std::vector<double>& c) {
+std::vector<std::size_t> find_kinks(const std::vector<double>& c, double tolerance) {
     const std::size_t n = c.size();
     std::vector<std::size_t> kinks;
     if (n < 12) return kinks;
@@ -321,7 +323,7 @@ std::vector<std::size_t> find_kinks(const std::vector<double>& c) {
     for (std::size_t l = 1; l + 1 < n; ++l)
         d2[l] = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
     for (std::size_t l = 2; l + 2 < n; ++l) r[l] = std::fabs(d2[l] - (d2[l - 1] + d2[l + 1]) / 2);
-    const Real floor = 1e-12L * largest;
+    const Real floor = static_cast<Real>(kKinkFloor * tolerance) * largest;
     for (std::size_t l = 2; l + 2 < n; ++l) {
         const Real before = l >= 6 ? r[l - 4] : 0.0L;
         const Real after = l + 6 < n ? r[l + 4] : 0.0L;
@@ -335,7 +337,7 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
     const std::size_t n = c.size();
     double scale = 0.0;
     for (double x : c) scale = std::max(scale, std::fabs(x));
-    fit.kinks = find_kinks(c);
+    fit.kinks = find_kinks(c, options.tolerance);
     // Direct: entry 0, the last entry (the recursion reads lag lo + W) and the flagged entries (a
     // kink flags itself and its two neighbours).
     std::vector<bool> direct(n, false);
@@ -364,8 +366,8 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
             fit.segments.push_back(attempt.segment);
         } else if (taps >= 64) {
             const std::size_t cut = weakest_point(c, lo, taps);
-            runs.push_back({lo, cut - lo});
-            runs.push_back({cut + 1, lo + taps - cut - 1});
+            if (cut - lo >= 16) runs.push_back({lo, cut - lo});
+            if (lo + taps - cut - 1 >= 16) runs.push_back({cut + 1, lo + taps - cut - 1});
         } else {
             fit.fallbacks.push_back({lo, taps, attempt.reason});
         }

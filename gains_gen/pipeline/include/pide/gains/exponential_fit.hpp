@@ -5,10 +5,13 @@
 //
 // 1. Kinks: find_kinks() flags entry l where the jump of the second
 //    difference, r_l = |d2_l - (d2_{l-1} + d2_{l+1})/2|, stands out of its
-//    neighbourhood (r_l > 20 max(r_{l-4}, r_{l+4}) and above 1e-12 max|c|);
-//    that catches a jump of the first derivative and the quadrature's end
-//    weights alike. The flagged entries, and the first and last entry, stay
-//    direct taps; the runs between them are the segments.
+//    neighbourhood (r_l > 20 max(r_{l-4}, r_{l+4}) and above
+//    kKinkFloor tolerance max|c|: a smaller kink changes the array by less
+//    than the tolerance over a segment, and the noise of a computed array,
+//    1e-12 for the outlet filters, would otherwise cut it every few dozen
+//    taps); that catches a jump of the first derivative and the quadrature's
+//    end weights alike. The flagged entries, and the first and last entry,
+//    stay direct taps; the runs between them are the segments.
 // 2. Poles per segment, for order p = 1, 2, ...: linear prediction of order p
 //    on every d-th sample (d = floor((W - 1) / (4 p)), at least 1, so that the
 //    p poles near 1 are spread apart), least squares by Householder QR in long
@@ -19,10 +22,12 @@
 // 4. Checks, on every tap of the segment, with the rounded values:
 //    max |fit - c| <= tolerance max|c| (max over the whole array);
 //    cancellation: (scalar eps / 2) max_m sum_j |term_j(m)| <= 10 tolerance max|c|;
-//    a block length B <= 100 with max |z|^B <= 8 and (W - 1)/B <= B + 1 (else the
-//    segment is halved and each half fitted); |z|^(W + B) below 1e30.
-//    The lowest order that passes is kept; none up to max_order: the
-//    segment's taps stay direct, with the reason in the report.
+//    a block length B <= 100 with max |z|^B <= 8 and (W - 1)/B <= B + 1;
+//    |z|^(W + B) below 1e30. The lowest order that passes is kept. None up
+//    to max_order: a run of 64 taps or more is cut at its largest jump of
+//    the second difference (that entry direct; a piece under 16 taps
+//    direct too, so a kink's footprint at a run's end is trimmed off), a
+//    shorter one stays direct, with the reason in the report.
 #pragma once
 
 #include <complex>
@@ -75,8 +80,11 @@ struct ExponentialFit {
     double max_error = 0.0;                ///< over the segments, relative to max|c|
 };
 
-/// Entries of c where the smoothness breaks (above).
-std::vector<std::size_t> find_kinks(const std::vector<double>& c);
+/// r_l of a kink at least this times the tolerance (relative to max|c|), step 1.
+inline constexpr double kKinkFloor = 1e-3;
+
+/// Entries of c where the smoothness breaks by more than the fit's tolerance allows (above).
+std::vector<std::size_t> find_kinks(const std::vector<double>& c, double tolerance);
 
 /// The fit of one coefficient array (all of it: entry i is ring entry i).
 ExponentialFit fit_exponential_history(const std::vector<double>& c, const ExponentialFitOptions& options);
