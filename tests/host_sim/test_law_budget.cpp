@@ -57,7 +57,7 @@ TEST_CASE("law budget: exact terms at t_k + T/2 give a second-order loop, at t_k
         m1(config_at("case_i_t010.conf", 0.02, 51), mid) / m1(config_at("case_i_t010.conf", 0.01, 101), mid);
     const double now_ratio =
         m1(config_at("case_i_t010.conf", 0.02, 51), now) / m1(config_at("case_i_t010.conf", 0.01, 101), now);
-    CHECK(mid_ratio >= 3.2);  // 3.5 measured
+    CHECK(mid_ratio >= 3.2);  // 4.2 measured
     CHECK(now_ratio >= 1.6);  // 2.0 measured
     CHECK(now_ratio <= 2.5);
 }
@@ -72,7 +72,7 @@ TEST_CASE("law budget: reverting any one part of the hold-midpoint law raises m1
     past.past_held = true;
     rule.rule_input = true;
     ends.no_window_ends = true;
-    CHECK(m1(recon, ends) >= 2.0 * m1(recon, {}));  // 2.2e-3 / 2.9e-4 measured
-    CHECK(m1(point, past) >= 2.0 * m1(point, {}));  // 8.2e-4 / 2.8e-4
+    CHECK(m1(recon, ends) >= 2.0 * m1(recon, {}));  // 2.2e-3 / 2.3e-4 measured
+    CHECK(m1(point, past) >= 2.0 * m1(point, {}));  // 8.2e-4 / 2.3e-4
     CHECK(m1(p5, rule) >= 2.0 * m1(p5, {}));        // 1.3e-3 / 2.0e-4
 }
