@@ -278,13 +278,13 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
 }
 
 /// Where a run that cannot be fitted is cut (that entry becomes direct): the largest jump of
-/// the second difference, wherever it is. A kink whose footprint (a few entries: the end
-/// weights of a quadrature) lies at the run's end is trimmed off, never kept at the end of
-/// every half the run would be split into.
-std::size_t weakest_point(const std::vector<double>& c, std::size_t lo, std::size_t taps) {
+/// the second difference at least margin entries from either end. With a margin of 2, a kink
+/// whose footprint (a few entries: the end weights of a quadrature) lies at the run's end is
+/// trimmed off, instead of staying at the end of every half the run is split into.
+std::size_t weakest_point(const std::vector<double>& c, std::size_t lo, std::size_t taps, std::size_t margin) {
     std::size_t best = lo + taps / 2;
     Real largest = -1;
-    for (std::size_t l = lo + 2; l + 2 < lo + taps; ++l) {
+    for (std::size_t l = lo + margin; l + margin < lo + taps; ++l) {
         const Real d2 = static_cast<Real>(c[l - 1]) - 2 * static_cast<Real>(c[l]) + c[l + 1];
         const Real left = static_cast<Real>(c[l - 2]) - 2 * static_cast<Real>(c[l - 1]) + c[l];
         const Real right = static_cast<Real>(c[l]) - 2 * static_cast<Real>(c[l + 1]) + c[l + 2];
@@ -343,7 +343,11 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
     std::vector<bool> direct(n, false);
     if (n > 0) direct[0] = direct[n - 1] = true;
     for (std::size_t k : fit.kinks) direct[k] = true;
-    std::vector<std::pair<std::size_t, std::size_t>> runs;  // smooth runs [lo, lo + taps)
+    struct Run {
+        std::size_t lo, taps;
+        std::size_t trims;  ///< ends cut off in a row to get it (at most kTrims, then cut inside)
+    };
+    std::vector<Run> runs;  // smooth runs [lo, lo + taps)
     for (std::size_t l = 0; l < n;) {
         if (direct[l]) {
             ++l;
@@ -351,12 +355,12 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
         }
         std::size_t end = l;
         while (end < n && !direct[end]) ++end;
-        runs.push_back({l, end - l});
+        runs.push_back({l, end - l, 0});
         l = end;
     }
     std::vector<bool> in_segment(n, false);
     while (!runs.empty()) {
-        const auto [lo, taps] = runs.back();
+        const auto [lo, taps, trims] = runs.back();
         runs.pop_back();
         if (scale == 0.0 || taps < 16) continue;  // too short to pay: direct
         SegmentAttempt attempt = fit_segment(c, lo, taps, scale, options);
@@ -365,9 +369,15 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
             fit.max_error = std::max(fit.max_error, attempt.segment.max_error);
             fit.segments.push_back(attempt.segment);
         } else if (taps >= 64) {
-            const std::size_t cut = weakest_point(c, lo, taps);
-            if (cut - lo >= 16) runs.push_back({lo, cut - lo});
-            if (lo + taps - cut - 1 >= 16) runs.push_back({cut + 1, lo + taps - cut - 1});
+            // A piece under 16 taps is direct. A run is trimmed at most kTrims times in a row (a
+            // kink's footprint takes a few), so that a failure not due to an end halves it, in a
+            // bounded number of fits.
+            constexpr std::size_t kTrims = 4;
+            const std::size_t cut = weakest_point(c, lo, taps, trims < kTrims ? 2 : 16);
+            const std::size_t before = cut - lo, after = lo + taps - cut - 1;
+            const std::size_t next = before < 16 || after < 16 ? trims + 1 : 0;
+            if (before >= 16) runs.push_back({lo, before, next});
+            if (after >= 16) runs.push_back({cut + 1, after, next});
         } else {
             fit.fallbacks.push_back({lo, taps, attempt.reason});
         }

@@ -26,8 +26,9 @@
 //    |z|^(W + B) below 1e30. The lowest order that passes is kept. None up
 //    to max_order: a run of 64 taps or more is cut at its largest jump of
 //    the second difference (that entry direct; a piece under 16 taps
-//    direct too, so a kink's footprint at a run's end is trimmed off), a
-//    shorter one stays direct, with the reason in the report.
+//    direct too, so a kink's footprint at a run's end is trimmed off; after
+//    4 such trims in a row, at the largest jump 16 entries or more inside),
+//    a shorter one stays direct, with the reason in the report.
 #pragma once
 
 #include <complex>
