@@ -277,6 +277,9 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
     return best;
 }
 
+/// Runs shorter than this stay direct taps.
+constexpr std::size_t kShortestRun = 16;
+
 /// Where a run that cannot be fitted is cut (that entry becomes direct): the largest jump of
 /// the second difference at least margin entries from either end. With a margin of 2, a kink
 /// whose footprint (a few entries: the end weights of a quadrature) lies at the run's end is
@@ -362,22 +365,22 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
     while (!runs.empty()) {
         const auto [lo, taps, trims] = runs.back();
         runs.pop_back();
-        if (scale == 0.0 || taps < 16) continue;  // too short to pay: direct
+        if (scale == 0.0 || taps < kShortestRun) continue;  // too short to pay: direct
         SegmentAttempt attempt = fit_segment(c, lo, taps, scale, options);
         if (attempt.ok) {
             for (std::size_t l = lo; l < lo + taps; ++l) in_segment[l] = true;
             fit.max_error = std::max(fit.max_error, attempt.segment.max_error);
             fit.segments.push_back(attempt.segment);
         } else if (taps >= 64) {
-            // A piece under 16 taps is direct. A run is trimmed at most kTrims times in a row (a
-            // kink's footprint takes a few), so that a failure not due to an end halves it, in a
-            // bounded number of fits.
+            // A piece shorter than kShortestRun stays direct. A run is trimmed at most kTrims times
+            // in a row (a kink's footprint takes a few), so that a failure not due to an end
+            // halves it, in a bounded number of fits.
             constexpr std::size_t kTrims = 4;
-            const std::size_t cut = weakest_point(c, lo, taps, trims < kTrims ? 2 : 16);
+            const std::size_t cut = weakest_point(c, lo, taps, trims < kTrims ? 2 : kShortestRun);
             const std::size_t before = cut - lo, after = lo + taps - cut - 1;
-            const std::size_t next = before < 16 || after < 16 ? trims + 1 : 0;
-            if (before >= 16) runs.push_back({lo, before, next});
-            if (after >= 16) runs.push_back({cut + 1, after, next});
+            const std::size_t next = before < kShortestRun || after < kShortestRun ? trims + 1 : 0;
+            runs.push_back({lo, before, next});
+            runs.push_back({cut + 1, after, next});
         } else {
             fit.fallbacks.push_back({lo, taps, attempt.reason});
         }
