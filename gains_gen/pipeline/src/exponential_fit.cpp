@@ -11,49 +11,52 @@ namespace {
 using Real = long double;
 using Complex = std::complex<Real>;
 
-/// Least squares min |A x - b| (A: rows x cols, row-major), Householder QR with column scaling.
-/// Returns false when A is rank deficient to working precision.
+/// Least squares min |A x - b| (A: rows x cols, column-major: column j at a[j * rows]), Householder
+/// QR with column scaling. Returns false when A is rank deficient to working precision.
 bool least_squares(std::vector<Real> a, std::size_t rows, std::size_t cols, std::vector<Real> b, std::vector<Real>& x) {
     if (rows < cols) return false;
+    auto column = [&](std::size_t j) { return a.data() + j * rows; };
     std::vector<Real> scale(cols, 0.0L);
     for (std::size_t j = 0; j < cols; ++j) {
-        for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(a[i * cols + j]));
+        Real* aj = column(j);
+        for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(aj[i]));
         if (scale[j] == 0.0L) return false;
-        for (std::size_t i = 0; i < rows; ++i) a[i * cols + j] /= scale[j];
+        for (std::size_t i = 0; i < rows; ++i) aj[i] /= scale[j];
     }
     std::vector<Real> diagonal(cols);
     for (std::size_t k = 0; k < cols; ++k) {
+        Real* v = column(k);
         Real norm = 0;
-        for (std::size_t i = k; i < rows; ++i) norm += a[i * cols + k] * a[i * cols + k];
+        for (std::size_t i = k; i < rows; ++i) norm += v[i] * v[i];
         norm = std::sqrt(norm);
         if (norm < 1e-15L) return false;
-        const Real alpha = a[k * cols + k] > 0 ? -norm : norm;
-        a[k * cols + k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
+        const Real alpha = v[k] > 0 ? -norm : norm;
+        v[k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
         Real vnorm2 = 0;
-        for (std::size_t i = k; i < rows; ++i) vnorm2 += a[i * cols + k] * a[i * cols + k];
-        for (std::size_t j = k + 1; j < cols; ++j) {
+        for (std::size_t i = k; i < rows; ++i) vnorm2 += v[i] * v[i];
+        auto reflect = [&](Real* y) {
             Real s = 0;
-            for (std::size_t i = k; i < rows; ++i) s += a[i * cols + k] * a[i * cols + j];
+            for (std::size_t i = k; i < rows; ++i) s += v[i] * y[i];
             s = 2 * s / vnorm2;
-            for (std::size_t i = k; i < rows; ++i) a[i * cols + j] -= s * a[i * cols + k];
-        }
-        Real s = 0;
-        for (std::size_t i = k; i < rows; ++i) s += a[i * cols + k] * b[i];
-        s = 2 * s / vnorm2;
-        for (std::size_t i = k; i < rows; ++i) b[i] -= s * a[i * cols + k];
+            for (std::size_t i = k; i < rows; ++i) y[i] -= s * v[i];
+        };
+        for (std::size_t j = k + 1; j < cols; ++j) reflect(column(j));
+        reflect(b.data());
         diagonal[k] = alpha;
     }
     x.assign(cols, 0.0L);
     for (std::size_t k = cols; k-- > 0;) {
         Real s = b[k];
-        for (std::size_t j = k + 1; j < cols; ++j) s -= a[k * cols + j] * x[j];
+        for (std::size_t j = k + 1; j < cols; ++j) s -= column(j)[k] * x[j];
         x[k] = s / diagonal[k];
     }
     for (std::size_t j = 0; j < cols; ++j) x[j] /= scale[j];
     return true;
 }
 
-/// Roots of x^p + q[p-1] x^(p-1) + ... + q[0] (Durand-Kerner, then Newton).
+/// Roots of x^p + q[p-1] x^(p-1) + ... + q[0]: Durand-Kerner until every root's |value| is at
+/// the rounding level of its evaluation, 8 p eps sum_k |q_k| |x|^k (further sweeps only move the
+/// roots by rounding noise), then Newton.
 std::vector<Complex> polynomial_roots(const std::vector<Real>& q) {
     const std::size_t p = q.size();
     auto value = [&](Complex x) {
@@ -66,6 +69,12 @@ std::vector<Complex> polynomial_roots(const std::vector<Real>& q) {
         for (std::size_t k = p; k-- > 1;) v = v * x + static_cast<Real>(k) * q[k];
         return v;
     };
+    const Real rounding = 8 * static_cast<Real>(p) * std::numeric_limits<Real>::epsilon();
+    auto rounding_level = [&](Real magnitude) {
+        Real h = 1;
+        for (std::size_t k = p; k-- > 0;) h = h * magnitude + std::fabs(q[k]);
+        return rounding * h;
+    };
     Real radius = 1;
     for (Real c : q) radius = std::max(radius, 1 + std::fabs(c));
     std::vector<Complex> roots(p);
@@ -74,16 +83,19 @@ std::vector<Complex> polynomial_roots(const std::vector<Real>& q) {
                               0.4L + 6.283185307179586L * static_cast<Real>(k) / static_cast<Real>(p));
     for (int iteration = 0; iteration < 2000; ++iteration) {
         Real change = 0;
+        bool at_rounding_level = true;
         for (std::size_t k = 0; k < p; ++k) {
             Complex d(1.0L, 0.0L);
             for (std::size_t j = 0; j < p; ++j)
                 if (j != k) d *= roots[k] - roots[j];
             if (std::abs(d) == 0.0L) d = Complex(1e-30L, 0.0L);
-            const Complex step = value(roots[k]) / d;
+            const Complex v = value(roots[k]);
+            at_rounding_level = at_rounding_level && std::abs(v) <= rounding_level(std::abs(roots[k]));
+            const Complex step = v / d;
             roots[k] -= step;
             change = std::max(change, std::abs(step) / std::max<Real>(1.0L, std::abs(roots[k])));
         }
-        if (change < 1e-18L) break;
+        if (change < 1e-18L || at_rounding_level) break;
     }
     for (Complex& r : roots)
         for (int i = 0; i < 3; ++i) {
@@ -105,7 +117,7 @@ std::vector<Complex> prediction_poles(const std::vector<double>& v, std::size_t 
     const std::size_t rows = u.size() - p;
     std::vector<Real> a(rows * p), b(rows), alpha;
     for (std::size_t i = 0; i < rows; ++i) {
-        for (std::size_t k = 0; k < p; ++k) a[i * p + k] = u[i + k];
+        for (std::size_t k = 0; k < p; ++k) a[k * rows + i] = u[i + k];
         b[i] = u[i + p];
     }
     if (!least_squares(a, rows, p, b, alpha)) return {};
@@ -184,10 +196,10 @@ bool fit_residues(const std::vector<double>& v, std::vector<FittedPole>& poles, 
         Complex power(1.0L, 0.0L);
         for (std::size_t m = 0; m < rows; ++m, power *= z) {
             if (p.real) {
-                a[m * cols + col] = power.real();
+                a[col * rows + m] = power.real();
             } else {
-                a[m * cols + col] = 2 * power.real();       // a_re
-                a[m * cols + col + 1] = -2 * power.imag();  // a_im
+                a[col * rows + m] = 2 * power.real();         // a_re
+                a[(col + 1) * rows + m] = -2 * power.imag();  // a_im
             }
         }
         col += p.real ? 1 : 2;
