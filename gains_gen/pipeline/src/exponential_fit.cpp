@@ -11,31 +11,35 @@ namespace {
 using Real = long double;
 using Complex = std::complex<Real>;
 
-/// Least squares min |A x - b| (A: rows x cols, column-major: column j at a[j * rows]), Householder
-/// QR with column scaling. Returns false when A is rank deficient to working precision.
-bool least_squares(std::vector<Real> a, std::size_t rows, std::size_t cols, std::vector<Real> b, std::vector<Real>& x) {
+/// Least squares min |A x - b| (A: rows x cols, column-major: column j at matrix[j * rows]): the
+/// columns scaled by their largest entry in long double, then Householder QR in T. Returns false
+/// when A is rank deficient to T's working precision.
+template <class T>
+bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_t cols, const std::vector<Real>& rhs,
+                   std::vector<Real>& x) {
     if (rows < cols) return false;
+    std::vector<T> a(rows * cols), b(rhs.begin(), rhs.end());
     auto column = [&](std::size_t j) { return a.data() + j * rows; };
     std::vector<Real> scale(cols, 0.0L);
     for (std::size_t j = 0; j < cols; ++j) {
-        Real* aj = column(j);
-        for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(aj[i]));
+        const Real* mj = matrix.data() + j * rows;
+        for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(mj[i]));
         if (scale[j] == 0.0L) return false;
-        for (std::size_t i = 0; i < rows; ++i) aj[i] /= scale[j];
+        for (std::size_t i = 0; i < rows; ++i) column(j)[i] = static_cast<T>(mj[i] / scale[j]);
     }
-    std::vector<Real> diagonal(cols);
+    std::vector<T> diagonal(cols);
     for (std::size_t k = 0; k < cols; ++k) {
-        Real* v = column(k);
-        Real norm = 0;
+        T* v = column(k);
+        T norm = 0;
         for (std::size_t i = k; i < rows; ++i) norm += v[i] * v[i];
         norm = std::sqrt(norm);
-        if (norm < 1e-15L) return false;
-        const Real alpha = v[k] > 0 ? -norm : norm;
+        if (norm < static_cast<T>(1e-15L)) return false;
+        const T alpha = v[k] > 0 ? -norm : norm;
         v[k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
-        Real vnorm2 = 0;
+        T vnorm2 = 0;
         for (std::size_t i = k; i < rows; ++i) vnorm2 += v[i] * v[i];
-        auto reflect = [&](Real* y) {
-            Real s = 0;
+        auto reflect = [&](T* y) {
+            T s = 0;
             for (std::size_t i = k; i < rows; ++i) s += v[i] * y[i];
             s = 2 * s / vnorm2;
             for (std::size_t i = k; i < rows; ++i) y[i] -= s * v[i];
@@ -44,13 +48,14 @@ bool least_squares(std::vector<Real> a, std::size_t rows, std::size_t cols, std:
         reflect(b.data());
         diagonal[k] = alpha;
     }
-    x.assign(cols, 0.0L);
+    std::vector<T> y(cols, T(0));
     for (std::size_t k = cols; k-- > 0;) {
-        Real s = b[k];
-        for (std::size_t j = k + 1; j < cols; ++j) s -= column(j)[k] * x[j];
-        x[k] = s / diagonal[k];
+        T s = b[k];
+        for (std::size_t j = k + 1; j < cols; ++j) s -= column(j)[k] * y[j];
+        y[k] = s / diagonal[k];
     }
-    for (std::size_t j = 0; j < cols; ++j) x[j] /= scale[j];
+    x.resize(cols);
+    for (std::size_t j = 0; j < cols; ++j) x[j] = static_cast<Real>(y[j]) / scale[j];
     return true;
 }
 
@@ -120,7 +125,7 @@ std::vector<Complex> prediction_poles(const std::vector<double>& v, std::size_t 
         for (std::size_t k = 0; k < p; ++k) a[k * rows + i] = u[i + k];
         b[i] = u[i + p];
     }
-    if (!least_squares(a, rows, p, b, alpha)) return {};
+    if (!least_squares<Real>(a, rows, p, b, alpha)) return {};
     std::vector<Real> q(p);
     for (std::size_t k = 0; k < p; ++k) q[k] = -alpha[k];
     std::vector<Complex> roots = polynomial_roots(q);
@@ -184,12 +189,12 @@ std::vector<FittedPole> rounded_poles(const std::vector<FittedPole>& poles, bool
     return real;
 }
 
-/// Residues of the (rounded) poles by least squares over all taps, rounded; false when singular.
-bool fit_residues(const std::vector<double>& v, std::vector<FittedPole>& poles, bool scalar_is_double) {
-    std::size_t cols = 0;
+/// The residue fit's matrix (column-major, rows = taps; cols set): z^m for a real pole, 2 Re z^m
+/// and -2 Im z^m (a_re, a_im) for a pair.
+std::vector<Real> residue_columns(const std::vector<FittedPole>& poles, std::size_t rows, std::size_t& cols) {
+    cols = 0;
     for (const FittedPole& p : poles) cols += p.real ? 1 : 2;
-    const std::size_t rows = v.size();
-    std::vector<Real> a(rows * cols), b(v.begin(), v.end()), x;
+    std::vector<Real> a(rows * cols);
     std::size_t col = 0;
     for (const FittedPole& p : poles) {
         const Complex z(p.z.real(), p.z.imag());
@@ -204,8 +209,17 @@ bool fit_residues(const std::vector<double>& v, std::vector<FittedPole>& poles, 
         }
         col += p.real ? 1 : 2;
     }
-    if (!least_squares(a, rows, cols, b, x)) return false;
-    col = 0;
+    return a;
+}
+
+/// Residues of the (rounded) poles by least squares in T over all taps (columns from
+/// residue_columns()), rounded; false when singular.
+template <class T>
+bool fit_residues(const std::vector<Real>& columns, std::size_t cols, const std::vector<double>& v,
+                  std::vector<FittedPole>& poles, bool scalar_is_double) {
+    std::vector<Real> x;
+    if (!least_squares<T>(columns, v.size(), cols, std::vector<Real>(v.begin(), v.end()), x)) return false;
+    std::size_t col = 0;
     for (FittedPole& p : poles) {
         const double re = round_to_scalar(static_cast<double>(x[col]), scalar_is_double);
         const double im = p.real ? 0.0 : round_to_scalar(static_cast<double>(x[col + 1]), scalar_is_double);
@@ -213,6 +227,47 @@ bool fit_residues(const std::vector<double>& v, std::vector<FittedPole>& poles, 
         col += p.real ? 1 : 2;
     }
     return true;
+}
+
+struct FitQuality {
+    double error = 0.0;      ///< max_m |fit - c| / max|c|
+    double magnitude = 0.0;  ///< max_m sum_j |term_j(m)| / max|c|
+};
+
+/// The fit of the rounded poles and residues against every tap v[m], in long double.
+FitQuality fit_quality(const std::vector<FittedPole>& poles, const std::vector<double>& v, double scale) {
+    FitQuality q;
+    std::vector<Complex> power(poles.size(), Complex(1.0L, 0.0L));
+    for (std::size_t m = 0; m < v.size(); ++m) {
+        Real f = 0, terms = 0;
+        for (std::size_t j = 0; j < poles.size(); ++j) {
+            const FittedPole& pole = poles[j];
+            const Real term = (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
+            f += term;
+            terms += std::fabs(term);
+            power[j] *= Complex(pole.z.real(), pole.z.imag());
+        }
+        q.error = std::max(q.error, static_cast<double>(std::fabs(f - v[m])) / scale);
+        q.magnitude = std::max(q.magnitude, static_cast<double>(terms) / scale);
+    }
+    return q;
+}
+
+/// Whether the residues fitted in double already miss the tolerance by more than the long-double
+/// fit can differ from them (the long-double QR takes 5 times as long). Both solutions are
+/// backward stable, so their fits agree to about 1e-16 |x|, and rounding the terms to the
+/// scalar moves a fit by at most eps/2 sum_j |term_j|: a miss by more than twice both fails in
+/// long double too. So does a fit whose terms are so large (eps sum_j |term_j| above 1000
+/// tolerance) that their rounding alone misses the tolerance: the two solutions are equally
+/// large unless the condition number were near 1e16 |x|.
+bool misses_in_double(const std::vector<Real>& columns, std::size_t cols, const std::vector<double>& v,
+                      std::vector<FittedPole> poles, double scale, double eps, const ExponentialFitOptions& o) {
+    if (!fit_residues<double>(columns, cols, v, poles, o.scalar_is_double)) return false;
+    for (const FittedPole& p : poles)
+        if (!std::isfinite(p.a.real()) || !std::isfinite(p.a.imag())) return false;
+    const FitQuality q = fit_quality(poles, v, scale);
+    if (q.error <= o.tolerance) return false;
+    return q.error > 2 * o.tolerance + 2 * eps * q.magnitude || eps * q.magnitude > 1000 * o.tolerance;
 }
 
 /// The block length for these poles (0 when none fits the rules).
@@ -252,22 +307,12 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
             const std::vector<FittedPole> poles = classify_poles(roots);
             for (bool bracket : {false, true}) {
                 s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
-                if (!fit_residues(v, s.poles, o.scalar_is_double)) continue;
-                double error = 0.0, magnitude = 0.0;
-                std::vector<Complex> power(s.poles.size(), Complex(1.0L, 0.0L));
-                for (std::size_t m = 0; m < taps; ++m) {
-                    Real f = 0, terms = 0;
-                    for (std::size_t j = 0; j < s.poles.size(); ++j) {
-                        const FittedPole& pole = s.poles[j];
-                        const Real term =
-                            (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
-                        f += term;
-                        terms += std::fabs(term);
-                        power[j] *= Complex(pole.z.real(), pole.z.imag());
-                    }
-                    error = std::max(error, static_cast<double>(std::fabs(f - v[m])) / scale);
-                    magnitude = std::max(magnitude, static_cast<double>(terms) / scale);
-                }
+                std::size_t cols = 0;
+                const std::vector<Real> columns = residue_columns(s.poles, taps, cols);
+                if (misses_in_double(columns, cols, v, s.poles, scale, eps, o)) continue;
+                if (!fit_residues<Real>(columns, cols, v, s.poles, o.scalar_is_double)) continue;
+                const FitQuality q = fit_quality(s.poles, v, scale);
+                const double error = q.error, magnitude = q.magnitude;
                 s.max_error = error;
                 s.cancellation = magnitude;
                 if (error > o.tolerance) continue;
