@@ -15,3 +15,12 @@ target_compile_definitions(bench_generate PRIVATE PIDE_SOURCE_DIR="${PROJECT_SOU
 add_dependencies(bench_generate gains_gen)
 pide_host_options(bench_generate)
 pide_add_bench(bench_generate bench_gains_gen_process)
+
+# bench_history_fit: gains_gen with history_sums = exponential against direct, the four paper
+# configurations. Run: cmake --build <dir> --target bench_gains_gen_history_fit
+add_executable(bench_history_fit bench_history_fit.cpp)
+target_compile_definitions(bench_history_fit PRIVATE PIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PIDE_GAINS_GEN="$<TARGET_FILE:gains_gen>")
+add_dependencies(bench_history_fit gains_gen)
+pide_host_options(bench_history_fit)
+pide_add_bench(bench_history_fit bench_gains_gen_history_fit)

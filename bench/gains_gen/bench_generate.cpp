@@ -9,10 +9,6 @@
 //                    waiting for it: wall time, and its user + system CPU time.
 // Minimum and median of 9 runs each; the ratio of the minima is taken in the
 // same run. Output: `name = value unit` lines.
-#include <spawn.h>
-#include <sys/resource.h>
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,8 +22,7 @@
 
 #include "pide/gains/config.hpp"
 #include "pide/gains/generate.hpp"
-
-extern char** environ;
+#include "process_run.hpp"
 
 namespace {
 
@@ -46,29 +41,6 @@ struct Stats {
 Stats stats_of(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     return {values.front(), values[values.size() / 2]};
-}
-
-/// Runs the generator once; wall and child CPU seconds, false when it failed.
-bool run_process(const std::string& exe, const fs::path& config, const fs::path& out, double& wall, double& cpu) {
-    std::vector<std::string> args{exe, "--config", config.string(), "--out", out.string()};
-    std::vector<char*> argv;
-    for (std::string& arg : args) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) return false;
-    int status = 0;
-    rusage usage{};
-    if (wait4(pid, &status, 0, &usage) != pid) return false;
-    wall = seconds_since(start);
-    cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
@@ -101,13 +73,14 @@ int main() {
 
     std::vector<double> walls, cpus;
     for (int run = 0; run < kRuns; ++run) {
-        double wall = 0.0, cpu = 0.0;
-        if (!run_process(PIDE_GAINS_GEN, config_file, root / "gains.hpp", wall, cpu)) {
+        pide::bench::ProcessTime time;
+        if (!pide::bench::run_process(
+                {PIDE_GAINS_GEN, "--config", config_file.string(), "--out", (root / "gains.hpp").string()}, time)) {
             std::fprintf(stderr, "bench_generate: %s failed\n", PIDE_GAINS_GEN);
             return 1;
         }
-        walls.push_back(wall);
-        cpus.push_back(cpu);
+        walls.push_back(time.wall_seconds);
+        cpus.push_back(time.cpu_seconds);
     }
     const Stats wall_stats = stats_of(walls);
     const Stats cpu_stats = stats_of(cpus);
