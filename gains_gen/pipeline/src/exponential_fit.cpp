@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace pide::gains {
 
@@ -10,6 +11,32 @@ namespace {
 
 using Real = long double;
 using Complex = std::complex<Real>;
+
+/// y -= (2 v.y / vnorm2) v over entries from..rows-1, for each of count targets y: four at a
+/// time, their sums side by side in one pass over v (each sum in the order of i, as alone).
+template <class T>
+void reflect(const T* v, T vnorm2, std::size_t from, std::size_t rows, T* const* targets, std::size_t count) {
+    constexpr std::size_t kWidth = 4;
+    for (std::size_t t = 0; t < count; t += kWidth) {
+        const std::size_t width = std::min(kWidth, count - t);
+        T* const* y = targets + t;
+        T s[kWidth] = {};
+        if (width == kWidth) {
+            for (std::size_t i = from; i < rows; ++i) {
+                const T vi = v[i];
+                for (std::size_t c = 0; c < kWidth; ++c) s[c] += vi * y[c][i];
+            }
+        } else {
+            for (std::size_t c = 0; c < width; ++c)
+                for (std::size_t i = from; i < rows; ++i) s[c] += v[i] * y[c][i];
+        }
+        for (std::size_t c = 0; c < width; ++c) s[c] = 2 * s[c] / vnorm2;
+        for (std::size_t i = from; i < rows; ++i) {
+            const T vi = v[i];
+            for (std::size_t c = 0; c < width; ++c) y[c][i] -= s[c] * vi;
+        }
+    }
+}
 
 /// Least squares min |A x - b| (A: rows x cols, column-major: column j at matrix[j * rows]): the
 /// columns scaled by their largest entry in long double, then Householder QR in T. Returns false
@@ -25,7 +52,12 @@ bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_
         const Real* mj = matrix.data() + j * rows;
         for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(mj[i]));
         if (scale[j] == 0.0L) return false;
-        for (std::size_t i = 0; i < rows; ++i) column(j)[i] = static_cast<T>(mj[i] / scale[j]);
+        if constexpr (std::is_same_v<T, Real>) {
+            for (std::size_t i = 0; i < rows; ++i) column(j)[i] = mj[i] / scale[j];  // the largest exactly 1
+        } else {
+            const Real inverse = 1 / scale[j];  // a long-double division takes 20 multiplications' time
+            for (std::size_t i = 0; i < rows; ++i) column(j)[i] = static_cast<T>(mj[i] * inverse);
+        }
     }
     std::vector<T> diagonal(cols);
     for (std::size_t k = 0; k < cols; ++k) {
@@ -38,14 +70,10 @@ bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_
         v[k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
         T vnorm2 = 0;
         for (std::size_t i = k; i < rows; ++i) vnorm2 += v[i] * v[i];
-        auto reflect = [&](T* y) {
-            T s = 0;
-            for (std::size_t i = k; i < rows; ++i) s += v[i] * y[i];
-            s = 2 * s / vnorm2;
-            for (std::size_t i = k; i < rows; ++i) y[i] -= s * v[i];
-        };
-        for (std::size_t j = k + 1; j < cols; ++j) reflect(column(j));
-        reflect(b.data());
+        std::vector<T*> targets;
+        for (std::size_t j = k + 1; j < cols; ++j) targets.push_back(column(j));
+        targets.push_back(b.data());
+        reflect(v, vnorm2, k, rows, targets.data(), targets.size());
         diagonal[k] = alpha;
     }
     std::vector<T> y(cols, T(0));
@@ -189,17 +217,27 @@ std::vector<FittedPole> rounded_poles(const std::vector<FittedPole>& poles, bool
     return real;
 }
 
-/// The residue fit's matrix (column-major, rows = taps; cols set): z^m for a real pole, 2 Re z^m
-/// and -2 Im z^m (a_re, a_im) for a pair.
-std::vector<Real> residue_columns(const std::vector<FittedPole>& poles, std::size_t rows, std::size_t& cols) {
+double largest_modulus(const std::vector<FittedPole>& poles) {
+    double largest = 0.0;
+    for (const FittedPole& p : poles) largest = std::max(largest, std::abs(p.z));
+    return largest;
+}
+
+/// The residue fit's matrix on the taps m = 0, stride, 2 stride, ... < taps (column-major, rows
+/// of them; cols set): z^m for a real pole, 2 Re z^m and -2 Im z^m (a_re, a_im) for a pair.
+std::vector<Real> residue_columns(const std::vector<FittedPole>& poles, std::size_t taps, std::size_t stride,
+                                  std::size_t& cols) {
     cols = 0;
     for (const FittedPole& p : poles) cols += p.real ? 1 : 2;
+    const std::size_t rows = (taps + stride - 1) / stride;
     std::vector<Real> a(rows * cols);
     std::size_t col = 0;
     for (const FittedPole& p : poles) {
         const Complex z(p.z.real(), p.z.imag());
+        Complex step(1.0L, 0.0L);
+        for (std::size_t k = 0; k < stride; ++k) step *= z;
         Complex power(1.0L, 0.0L);
-        for (std::size_t m = 0; m < rows; ++m, power *= z) {
+        for (std::size_t m = 0; m < rows; ++m, power *= step) {
             if (p.real) {
                 a[col * rows + m] = power.real();
             } else {
@@ -234,18 +272,20 @@ struct FitQuality {
     double magnitude = 0.0;  ///< max_m sum_j |term_j(m)| / max|c|
 };
 
-/// The fit of the rounded poles and residues against every tap v[m], in long double.
+/// The fit of the rounded poles and residues against every tap v[m], evaluated in T.
+template <class T>
 FitQuality fit_quality(const std::vector<FittedPole>& poles, const std::vector<double>& v, double scale) {
+    using C = std::complex<T>;
     FitQuality q;
-    std::vector<Complex> power(poles.size(), Complex(1.0L, 0.0L));
+    std::vector<C> power(poles.size(), C(1, 0));
     for (std::size_t m = 0; m < v.size(); ++m) {
-        Real f = 0, terms = 0;
+        T f = 0, terms = 0;
         for (std::size_t j = 0; j < poles.size(); ++j) {
             const FittedPole& pole = poles[j];
-            const Real term = (pole.real ? 1 : 2) * (Complex(pole.a.real(), pole.a.imag()) * power[j]).real();
+            const T term = (pole.real ? 1 : 2) * (C(pole.a.real(), pole.a.imag()) * power[j]).real();
             f += term;
             terms += std::fabs(term);
-            power[j] *= Complex(pole.z.real(), pole.z.imag());
+            power[j] *= C(pole.z.real(), pole.z.imag());
         }
         q.error = std::max(q.error, static_cast<double>(std::fabs(f - v[m])) / scale);
         q.magnitude = std::max(q.magnitude, static_cast<double>(terms) / scale);
@@ -265,15 +305,41 @@ bool misses_in_double(const std::vector<Real>& columns, std::size_t cols, const 
     if (!fit_residues<double>(columns, cols, v, poles, o.scalar_is_double)) return false;
     for (const FittedPole& p : poles)
         if (!std::isfinite(p.a.real()) || !std::isfinite(p.a.imag())) return false;
-    const FitQuality q = fit_quality(poles, v, scale);
+    if (std::pow(largest_modulus(poles), static_cast<double>(v.size())) > 1e300) return false;  // z^m in double
+    const FitQuality q = fit_quality<double>(poles, v, scale);
     if (q.error <= o.tolerance) return false;
     return q.error > 2 * o.tolerance + 2 * eps * q.magnitude || eps * q.magnitude > 1000 * o.tolerance;
 }
 
+/// Whether no residues at all reach the tolerance with these poles, from a least-squares fit on
+/// every stride-th tap alone: max_m |fit - c| over all taps is at least the RMS over those taps,
+/// and that at least their least-squares RMS (less the fit's rounding, 1e-12 sum_j |term_j|).
+/// It takes a fraction of the fit to all taps and rules out most orders below the one that fits.
+bool misses_on_subsample(const std::vector<FittedPole>& poles, const std::vector<double>& v, std::size_t stride,
+                         double scale, const ExponentialFitOptions& o) {
+    std::size_t cols = 0;
+    const std::vector<Real> columns = residue_columns(poles, v.size(), stride, cols);
+    const std::size_t rows = columns.size() / cols;
+    std::vector<Real> b(rows), x;
+    for (std::size_t i = 0; i < rows; ++i) b[i] = v[i * stride];
+    if (!least_squares<double>(columns, rows, cols, b, x)) return false;
+    Real squares = 0, magnitude = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+        Real fit = 0, terms = 0;
+        for (std::size_t j = 0; j < cols; ++j) {
+            fit += columns[j * rows + i] * x[j];
+            terms += std::fabs(columns[j * rows + i] * x[j]);
+        }
+        squares += (fit - b[i]) * (fit - b[i]);
+        magnitude = std::max(magnitude, terms);
+    }
+    const Real rms = std::sqrt(squares / static_cast<Real>(rows));
+    return std::isfinite(static_cast<double>(rms)) && rms - 1e-12L * magnitude > o.tolerance * scale;
+}
+
 /// The block length for these poles (0 when none fits the rules).
 std::size_t block_length(const FittedSegment& s, const ExponentialFitOptions& o, double& growth) {
-    double largest = 0.0;
-    for (const FittedPole& p : s.poles) largest = std::max(largest, std::abs(p.z));
+    const double largest = largest_modulus(s.poles);
     std::size_t block = std::min(o.max_block, s.taps - 1);
     if (largest > 1.0)
         block = std::min(block, static_cast<std::size_t>(std::floor(std::log(o.max_block_growth) / std::log(largest))));
@@ -307,11 +373,15 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
             const std::vector<FittedPole> poles = classify_poles(roots);
             for (bool bracket : {false, true}) {
                 s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
+                // No block length keeps |z|^(W + B) below 1e30 (block_length()), whatever the residues.
+                if (std::pow(largest_modulus(s.poles), static_cast<double>(taps + 1)) > 1e30) continue;
                 std::size_t cols = 0;
-                const std::vector<Real> columns = residue_columns(s.poles, taps, cols);
+                const std::size_t stride = std::max<std::size_t>(1, taps / std::max<std::size_t>(64, 8 * s.order()));
+                if (stride > 1 && misses_on_subsample(s.poles, v, stride, scale, o)) continue;
+                const std::vector<Real> columns = residue_columns(s.poles, taps, 1, cols);
                 if (misses_in_double(columns, cols, v, s.poles, scale, eps, o)) continue;
                 if (!fit_residues<Real>(columns, cols, v, s.poles, o.scalar_is_double)) continue;
-                const FitQuality q = fit_quality(s.poles, v, scale);
+                const FitQuality q = fit_quality<Real>(s.poles, v, scale);
                 const double error = q.error, magnitude = q.magnitude;
                 s.max_error = error;
                 s.cancellation = magnitude;
