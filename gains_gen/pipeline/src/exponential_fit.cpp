@@ -45,7 +45,11 @@ template <class T>
 bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_t cols, const std::vector<Real>& rhs,
                    std::vector<Real>& x) {
     if (rows < cols) return false;
-    std::vector<T> a(rows * cols), b(rhs.begin(), rhs.end());
+    // Kept from call to call: a fit tries hundreds of systems of up to 0.5 MB, and fresh memory
+    // costs a page fault per 4 KiB.
+    thread_local std::vector<T> a, b;
+    a.resize(rows * cols);
+    b.assign(rhs.begin(), rhs.end());
     auto column = [&](std::size_t j) { return a.data() + j * rows; };
     std::vector<Real> scale(cols, 0.0L);
     for (std::size_t j = 0; j < cols; ++j) {
@@ -148,7 +152,10 @@ std::vector<Complex> prediction_poles(const std::vector<double>& v, std::size_t 
     for (std::size_t i = 0; i < v.size(); i += d) u.push_back(v[i]);
     if (u.size() < 2 * p + 1) return {};
     const std::size_t rows = u.size() - p;
-    std::vector<Real> a(rows * p), b(rows), alpha;
+    thread_local std::vector<Real> a, b;  // kept from call to call, as in least_squares()
+    a.resize(rows * p);
+    b.resize(rows);
+    std::vector<Real> alpha;
     for (std::size_t i = 0; i < rows; ++i) {
         for (std::size_t k = 0; k < p; ++k) a[k * rows + i] = u[i + k];
         b[i] = u[i + p];
@@ -217,37 +224,46 @@ std::vector<FittedPole> rounded_poles(const std::vector<FittedPole>& poles, bool
     return real;
 }
 
+/// a b as std::complex computes it when the result is a number (without its check for NaN, a
+/// library call in long double).
+template <class T>
+std::complex<T> times(const std::complex<T>& a, const std::complex<T>& b) {
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
 double largest_modulus(const std::vector<FittedPole>& poles) {
     double largest = 0.0;
     for (const FittedPole& p : poles) largest = std::max(largest, std::abs(p.z));
     return largest;
 }
 
-/// The residue fit's matrix on the taps m = 0, stride, 2 stride, ... < taps (column-major, rows
-/// of them; cols set): z^m for a real pole, 2 Re z^m and -2 Im z^m (a_re, a_im) for a pair.
-std::vector<Real> residue_columns(const std::vector<FittedPole>& poles, std::size_t taps, std::size_t stride,
-                                  std::size_t& cols) {
+/// The residue fit's matrix on the given taps m (increasing; column-major, a row per tap; cols
+/// set): z^m for a real pole, 2 Re z^m and -2 Im z^m (a_re, a_im) for a pair. z^m by repeated
+/// multiplication by z, and by z^stride across a gap of stride taps.
+void residue_columns(const std::vector<FittedPole>& poles, const std::vector<std::size_t>& taps, std::size_t stride,
+                     std::size_t& cols, std::vector<Real>& a) {
     cols = 0;
     for (const FittedPole& p : poles) cols += p.real ? 1 : 2;
-    const std::size_t rows = (taps + stride - 1) / stride;
-    std::vector<Real> a(rows * cols);
+    const std::size_t rows = taps.size();
+    a.resize(rows * cols);
     std::size_t col = 0;
     for (const FittedPole& p : poles) {
         const Complex z(p.z.real(), p.z.imag());
         Complex step(1.0L, 0.0L);
-        for (std::size_t k = 0; k < stride; ++k) step *= z;
+        for (std::size_t k = 0; k < stride; ++k) step = times(step, z);
         Complex power(1.0L, 0.0L);
-        for (std::size_t m = 0; m < rows; ++m, power *= step) {
+        for (std::size_t row = 0, m = 0; row < rows; ++row) {
+            for (; m + stride <= taps[row]; m += stride) power = times(power, step);
+            for (; m < taps[row]; ++m) power = times(power, z);
             if (p.real) {
-                a[col * rows + m] = power.real();
+                a[col * rows + row] = power.real();
             } else {
-                a[col * rows + m] = 2 * power.real();         // a_re
-                a[(col + 1) * rows + m] = -2 * power.imag();  // a_im
+                a[col * rows + row] = 2 * power.real();         // a_re
+                a[(col + 1) * rows + row] = -2 * power.imag();  // a_im
             }
         }
         col += p.real ? 1 : 2;
     }
-    return a;
 }
 
 /// Residues of the (rounded) poles by least squares in T over all taps (columns from
@@ -282,10 +298,10 @@ FitQuality fit_quality(const std::vector<FittedPole>& poles, const std::vector<d
         T f = 0, terms = 0;
         for (std::size_t j = 0; j < poles.size(); ++j) {
             const FittedPole& pole = poles[j];
-            const T term = (pole.real ? 1 : 2) * (C(pole.a.real(), pole.a.imag()) * power[j]).real();
+            const T term = (pole.real ? 1 : 2) * times(C(pole.a.real(), pole.a.imag()), power[j]).real();
             f += term;
             terms += std::fabs(term);
-            power[j] *= C(pole.z.real(), pole.z.imag());
+            power[j] = times(power[j], C(pole.z.real(), pole.z.imag()));
         }
         q.error = std::max(q.error, static_cast<double>(std::fabs(f - v[m])) / scale);
         q.magnitude = std::max(q.magnitude, static_cast<double>(terms) / scale);
@@ -312,16 +328,23 @@ bool misses_in_double(const std::vector<Real>& columns, std::size_t cols, const 
 }
 
 /// Whether no residues at all reach the tolerance with these poles, from a least-squares fit on
-/// every stride-th tap alone: max_m |fit - c| over all taps is at least the RMS over those taps,
-/// and that at least their least-squares RMS (less the fit's rounding, 1e-12 sum_j |term_j|).
-/// It takes a fraction of the fit to all taps and rules out most orders below the one that fits.
+/// a subset of the taps alone: max_m |fit - c| over all taps is at least the RMS over the subset,
+/// and that at least its least-squares RMS (less the fit's rounding, 1e-12 sum_j |term_j|). The
+/// subset: every stride-th tap, and the first and last kEndTaps (where a kink's footprint
+/// spoils a fit). It takes a fraction of the fit to all taps and rules out most orders below
+/// the one that fits.
 bool misses_on_subsample(const std::vector<FittedPole>& poles, const std::vector<double>& v, std::size_t stride,
                          double scale, const ExponentialFitOptions& o) {
+    constexpr std::size_t kEndTaps = 16;
+    std::vector<std::size_t> taps;
+    for (std::size_t m = 0; m < v.size(); ++m)
+        if (m % stride == 0 || m < kEndTaps || m + kEndTaps >= v.size()) taps.push_back(m);
     std::size_t cols = 0;
-    const std::vector<Real> columns = residue_columns(poles, v.size(), stride, cols);
-    const std::size_t rows = columns.size() / cols;
+    std::vector<Real> columns;
+    residue_columns(poles, taps, stride, cols, columns);
+    const std::size_t rows = taps.size();
     std::vector<Real> b(rows), x;
-    for (std::size_t i = 0; i < rows; ++i) b[i] = v[i * stride];
+    for (std::size_t i = 0; i < rows; ++i) b[i] = v[taps[i]];
     if (!least_squares<double>(columns, rows, cols, b, x)) return false;
     Real squares = 0, magnitude = 0;
     for (std::size_t i = 0; i < rows; ++i) {
@@ -361,6 +384,9 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
                                 c.begin() + static_cast<std::ptrdiff_t>(lo + taps));
     const double eps =
         o.scalar_is_double ? std::numeric_limits<double>::epsilon() : std::numeric_limits<float>::epsilon();
+    std::vector<Real> columns;  // of the residue fit, kept from order to order
+    std::vector<std::size_t> every_tap(taps);
+    for (std::size_t m = 0; m < taps; ++m) every_tap[m] = m;
     SegmentAttempt best;
     best.reason = "no order up to max_order reaches the tolerance";
     for (std::size_t p = 1; p <= o.max_order && 3 * p <= taps; ++p) {
@@ -378,7 +404,7 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
                 std::size_t cols = 0;
                 const std::size_t stride = std::max<std::size_t>(1, taps / std::max<std::size_t>(64, 8 * s.order()));
                 if (stride > 1 && misses_on_subsample(s.poles, v, stride, scale, o)) continue;
-                const std::vector<Real> columns = residue_columns(s.poles, taps, 1, cols);
+                residue_columns(s.poles, every_tap, 1, cols, columns);
                 if (misses_in_double(columns, cols, v, s.poles, scale, eps, o)) continue;
                 if (!fit_residues<Real>(columns, cols, v, s.poles, o.scalar_is_double)) continue;
                 const FitQuality q = fit_quality<Real>(s.poles, v, scale);
