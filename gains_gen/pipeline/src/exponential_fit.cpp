@@ -38,12 +38,12 @@ void reflect(const T* v, T vnorm2, std::size_t from, std::size_t rows, T* const*
     }
 }
 
-/// Least squares min |A x - b| (A: rows x cols, column-major: column j at matrix[j * rows]): the
-/// columns scaled by their largest entry in long double, then Householder QR in T. Returns false
-/// when A is rank deficient to T's working precision.
+/// Least squares min |A x - b| in T (A: rows x cols, column-major: column j at matrix[j * rows]),
+/// Householder QR with the columns scaled by their largest entry. Returns false when A is rank
+/// deficient to working precision.
 template <class T>
-bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_t cols, const std::vector<Real>& rhs,
-                   std::vector<Real>& x) {
+bool least_squares(const std::vector<T>& matrix, std::size_t rows, std::size_t cols, const std::vector<T>& rhs,
+                   std::vector<T>& x) {
     if (rows < cols) return false;
     // Kept from call to call: a fit tries hundreds of systems of up to 0.5 MB, and fresh memory
     // costs a page fault per 4 KiB.
@@ -51,16 +51,16 @@ bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_
     a.resize(rows * cols);
     b.assign(rhs.begin(), rhs.end());
     auto column = [&](std::size_t j) { return a.data() + j * rows; };
-    std::vector<Real> scale(cols, 0.0L);
+    std::vector<T> scale(cols, T(0));
     for (std::size_t j = 0; j < cols; ++j) {
-        const Real* mj = matrix.data() + j * rows;
+        const T* mj = matrix.data() + j * rows;
         for (std::size_t i = 0; i < rows; ++i) scale[j] = std::max(scale[j], std::fabs(mj[i]));
-        if (scale[j] == 0.0L) return false;
+        if (scale[j] == T(0)) return false;
         if constexpr (std::is_same_v<T, Real>) {
             for (std::size_t i = 0; i < rows; ++i) column(j)[i] = mj[i] / scale[j];  // the largest exactly 1
         } else {
-            const Real inverse = 1 / scale[j];  // a long-double division takes 20 multiplications' time
-            for (std::size_t i = 0; i < rows; ++i) column(j)[i] = static_cast<T>(mj[i] * inverse);
+            const T inverse = 1 / scale[j];
+            for (std::size_t i = 0; i < rows; ++i) column(j)[i] = mj[i] * inverse;
         }
     }
     std::vector<T> diagonal(cols);
@@ -87,7 +87,7 @@ bool least_squares(const std::vector<Real>& matrix, std::size_t rows, std::size_
         y[k] = s / diagonal[k];
     }
     x.resize(cols);
-    for (std::size_t j = 0; j < cols; ++j) x[j] = static_cast<Real>(y[j]) / scale[j];
+    for (std::size_t j = 0; j < cols; ++j) x[j] = y[j] / scale[j];
     return true;
 }
 
@@ -237,21 +237,22 @@ double largest_modulus(const std::vector<FittedPole>& poles) {
     return largest;
 }
 
-/// The residue fit's matrix on the given taps m (increasing; column-major, a row per tap; cols
-/// set): z^m for a real pole, 2 Re z^m and -2 Im z^m (a_re, a_im) for a pair. z^m by repeated
-/// multiplication by z, and by z^stride across a gap of stride taps.
+/// The residue fit's matrix in T on the given taps m (increasing; column-major, a row per tap;
+/// cols set): z^m for a real pole, 2 Re z^m and -2 Im z^m (a_re, a_im) for a pair. z^m by
+/// repeated multiplication by z, and by z^stride across a gap of stride taps.
+template <class T>
 void residue_columns(const std::vector<FittedPole>& poles, const std::vector<std::size_t>& taps, std::size_t stride,
-                     std::size_t& cols, std::vector<Real>& a) {
+                     std::size_t& cols, std::vector<T>& a) {
     cols = 0;
     for (const FittedPole& p : poles) cols += p.real ? 1 : 2;
     const std::size_t rows = taps.size();
     a.resize(rows * cols);
     std::size_t col = 0;
     for (const FittedPole& p : poles) {
-        const Complex z(p.z.real(), p.z.imag());
-        Complex step(1.0L, 0.0L);
+        const std::complex<T> z(static_cast<T>(p.z.real()), static_cast<T>(p.z.imag()));
+        std::complex<T> step(1, 0);
         for (std::size_t k = 0; k < stride; ++k) step = times(step, z);
-        Complex power(1.0L, 0.0L);
+        std::complex<T> power(1, 0);
         for (std::size_t row = 0, m = 0; row < rows; ++row) {
             for (; m + stride <= taps[row]; m += stride) power = times(power, step);
             for (; m < taps[row]; ++m) power = times(power, z);
@@ -269,10 +270,10 @@ void residue_columns(const std::vector<FittedPole>& poles, const std::vector<std
 /// Residues of the (rounded) poles by least squares in T over all taps (columns from
 /// residue_columns()), rounded; false when singular.
 template <class T>
-bool fit_residues(const std::vector<Real>& columns, std::size_t cols, const std::vector<double>& v,
+bool fit_residues(const std::vector<T>& columns, std::size_t cols, const std::vector<double>& v,
                   std::vector<FittedPole>& poles, bool scalar_is_double) {
-    std::vector<Real> x;
-    if (!least_squares<T>(columns, v.size(), cols, std::vector<Real>(v.begin(), v.end()), x)) return false;
+    std::vector<T> x;
+    if (!least_squares<T>(columns, v.size(), cols, std::vector<T>(v.begin(), v.end()), x)) return false;
     std::size_t col = 0;
     for (FittedPole& p : poles) {
         const double re = round_to_scalar(static_cast<double>(x[col]), scalar_is_double);
@@ -316,8 +317,12 @@ FitQuality fit_quality(const std::vector<FittedPole>& poles, const std::vector<d
 /// long double too. So does a fit whose terms are so large (eps sum_j |term_j| above 1000
 /// tolerance) that their rounding alone misses the tolerance: the two solutions are equally
 /// large unless the condition number were near 1e16 |x|.
-bool misses_in_double(const std::vector<Real>& columns, std::size_t cols, const std::vector<double>& v,
-                      std::vector<FittedPole> poles, double scale, double eps, const ExponentialFitOptions& o) {
+bool misses_in_double(std::vector<FittedPole> poles, const std::vector<double>& v,
+                      const std::vector<std::size_t>& every_tap, double scale, double eps,
+                      const ExponentialFitOptions& o) {
+    thread_local std::vector<double> columns;  // kept from call to call, as in least_squares()
+    std::size_t cols = 0;
+    residue_columns(poles, every_tap, 1, cols, columns);
     if (!fit_residues<double>(columns, cols, v, poles, o.scalar_is_double)) return false;
     for (const FittedPole& p : poles)
         if (!std::isfinite(p.a.real()) || !std::isfinite(p.a.imag())) return false;
@@ -340,15 +345,15 @@ bool misses_on_subsample(const std::vector<FittedPole>& poles, const std::vector
     for (std::size_t m = 0; m < v.size(); ++m)
         if (m % stride == 0 || m < kEndTaps || m + kEndTaps >= v.size()) taps.push_back(m);
     std::size_t cols = 0;
-    std::vector<Real> columns;
+    std::vector<double> columns;
     residue_columns(poles, taps, stride, cols, columns);
     const std::size_t rows = taps.size();
-    std::vector<Real> b(rows), x;
+    std::vector<double> b(rows), x;
     for (std::size_t i = 0; i < rows; ++i) b[i] = v[taps[i]];
     if (!least_squares<double>(columns, rows, cols, b, x)) return false;
-    Real squares = 0, magnitude = 0;
+    double squares = 0, magnitude = 0;
     for (std::size_t i = 0; i < rows; ++i) {
-        Real fit = 0, terms = 0;
+        double fit = 0, terms = 0;
         for (std::size_t j = 0; j < cols; ++j) {
             fit += columns[j * rows + i] * x[j];
             terms += std::fabs(columns[j * rows + i] * x[j]);
@@ -356,8 +361,8 @@ bool misses_on_subsample(const std::vector<FittedPole>& poles, const std::vector
         squares += (fit - b[i]) * (fit - b[i]);
         magnitude = std::max(magnitude, terms);
     }
-    const Real rms = std::sqrt(squares / static_cast<Real>(rows));
-    return std::isfinite(static_cast<double>(rms)) && rms - 1e-12L * magnitude > o.tolerance * scale;
+    const double rms = std::sqrt(squares / static_cast<double>(rows));
+    return std::isfinite(rms) && rms - 1e-12 * magnitude > o.tolerance * scale;
 }
 
 /// The block length for these poles (0 when none fits the rules).
@@ -404,8 +409,8 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
                 std::size_t cols = 0;
                 const std::size_t stride = std::max<std::size_t>(1, taps / std::max<std::size_t>(64, 8 * s.order()));
                 if (stride > 1 && misses_on_subsample(s.poles, v, stride, scale, o)) continue;
+                if (misses_in_double(s.poles, v, every_tap, scale, eps, o)) continue;
                 residue_columns(s.poles, every_tap, 1, cols, columns);
-                if (misses_in_double(columns, cols, v, s.poles, scale, eps, o)) continue;
                 if (!fit_residues<Real>(columns, cols, v, s.poles, o.scalar_is_double)) continue;
                 const FitQuality q = fit_quality<Real>(s.poles, v, scale);
                 const double error = q.error, magnitude = q.magnitude;
