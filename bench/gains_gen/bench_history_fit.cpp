@@ -6,9 +6,10 @@
 //   <case>_direct_cpu_min, <case>_exponential_cpu_min     its user + system CPU time;
 //   <case>_history_fit_min        the history fit's share (history_seconds of --report);
 //   <case>_exponential_over_direct_wall, ..._cpu          the ratios of the minima.
-// Minimum of N runs each (first argument, default 5), the two settings alternating, so that
-// the load of other processes falls on both; a second argument names another gains_gen build
-// to measure. Output: `name = value unit` lines.
+// Minimum over N runs each (first argument, default 5) and at least kBusySeconds of runs (the
+// fast state-feedback configurations run a few dozen times), the two settings alternating, so
+// that the load of other processes falls on both; a second argument names another gains_gen
+// build to measure. Output: `name = value unit` lines.
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+constexpr double kBusySeconds = 2.0;  ///< wall time of each setting's runs, at least
+constexpr int kMaxRuns = 200;
 
 /// The configuration file with one line appended, written to path.
 void write_variant(const fs::path& source, const std::string& line, const fs::path& path) {
@@ -47,6 +50,8 @@ double history_seconds(const fs::path& report) {
 }
 
 struct Minima {
+    int runs = 0;
+    double total_wall = 0.0;
     double wall = std::numeric_limits<double>::infinity();
     double cpu = std::numeric_limits<double>::infinity();
     double fit = std::numeric_limits<double>::infinity();
@@ -60,6 +65,8 @@ bool run_once(const std::string& gains_gen, const fs::path& config, const fs::pa
                                    "--report", report.string()},
                                   time))
         return false;
+    ++minima.runs;
+    minima.total_wall += time.wall_seconds;
     minima.wall = std::min(minima.wall, time.wall_seconds);
     minima.cpu = std::min(minima.cpu, time.cpu_seconds);
     minima.fit = std::min(minima.fit, history_seconds(report));
@@ -79,7 +86,8 @@ int main(int argc, char** argv) {
         write_variant(source, "history_sums = direct", direct_config);
         write_variant(source, "history_sums = exponential", exponential_config);
         Minima direct, exponential;
-        for (int run = 0; run < runs; ++run) {
+        while (direct.runs < kMaxRuns &&
+               (direct.runs < runs || std::min(direct.total_wall, exponential.total_wall) < kBusySeconds)) {
             if (!run_once(gains_gen, direct_config, root, direct) ||
                 !run_once(gains_gen, exponential_config, root, exponential)) {
                 std::fprintf(stderr, "bench_history_fit: %s failed on %s\n", gains_gen.c_str(), source.c_str());
@@ -87,6 +95,7 @@ int main(int argc, char** argv) {
                 return 1;
             }
         }
+        std::printf("%s_runs = %d 1\n", name, direct.runs);
         std::printf("%s_direct_wall_min = %.4f s\n", name, direct.wall);
         std::printf("%s_exponential_wall_min = %.4f s\n", name, exponential.wall);
         std::printf("%s_direct_cpu_min = %.4f s\n", name, direct.cpu);
