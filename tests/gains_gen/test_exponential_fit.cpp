@@ -72,6 +72,28 @@ TEST_CASE("exponential fit: a known sum of exponentials is recovered on every ta
     check_cover(fit, c, options.tolerance);
 }
 
+TEST_CASE("exponential fit: with double poles and residues, the same sum to 1e-11, at the order that fits") {
+    // The screens that spare the long-double residue fit (a subsample's RMS, the fit in double)
+    // must not rule out the lowest order that fits: five poles (a pair counts 2) fit, four
+    // cannot (the smallest of the five terms is 1e4 times the tolerance).
+    const std::size_t n = 1200;
+    std::vector<double> c(n);
+    for (std::size_t l = 0; l < n; ++l) {
+        const double m = static_cast<double>(l);
+        c[l] = std::exp(-m / 300.0) + 0.5 * std::exp(-m / 40.0) - 0.3 * std::exp(-m / 2000.0) +
+               0.2 * std::exp(-m / 500.0) * std::cos(0.01 * m + 0.3);
+    }
+    ExponentialFitOptions options;
+    options.tolerance = 1e-11;
+    options.scalar_is_double = true;
+    const ExponentialFit fit = pide::gains::fit_exponential_history(c, options);
+    REQUIRE(fit.segments.size() == 1);
+    CHECK(fit.fallbacks.empty());
+    CHECK(fit.segments[0].order() == 5);
+    CHECK(fit.segments[0].max_error <= options.tolerance);
+    check_cover(fit, c, options.tolerance);
+}
+
 TEST_CASE("exponential fit: a kink is found where it is, and both sides are fitted") {
     const std::size_t n = 2000, kink = 700;
     std::vector<double> c(n);

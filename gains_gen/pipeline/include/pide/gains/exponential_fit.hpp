@@ -15,15 +15,22 @@
 // 2. Poles per segment, for order p = 1, 2, ...: linear prediction of order p
 //    on every d-th sample (d = floor((W - 1) / (4 p)), at least 1, so that the
 //    p poles near 1 are spread apart), least squares by Householder QR in long
-//    double; the roots of its polynomial (Durand-Kerner, Newton polish) are
-//    z^d, and z their principal d-th roots.
+//    double; the roots of its polynomial (Durand-Kerner until the values are
+//    at the rounding level of their evaluation, Newton polish) are z^d, and z
+//    their principal d-th roots.
 // 3. The poles are rounded to the header's scalar, the residues fitted to all
 //    W taps by least squares with the rounded poles, then rounded too.
 // 4. Checks, on every tap of the segment, with the rounded values:
 //    max |fit - c| <= tolerance max|c| (max over the whole array);
 //    cancellation: (scalar eps / 2) max_m sum_j |term_j(m)| <= 10 tolerance max|c|;
 //    a block length B <= 100 with max |z|^B <= 8 and (W - 1)/B <= B + 1;
-//    |z|^(W + B) below 1e30. The lowest order that passes is kept. None up
+//    |z|^(W + B) below 1e30. The lowest order that passes is kept. The
+//    long-double residue fit runs only for the candidates that may pass:
+//    poles with |z|^(W + 1) above 1e30 are dropped first, then those whose
+//    least-squares fit on a subsample of the taps (every stride-th and the
+//    first and last 16) already misses the tolerance in RMS (a lower bound of
+//    the error of any residues), then those whose fit in double misses it by
+//    more than the rounding of the terms. None up
 //    to max_order: a run of 64 taps or more is cut at its largest jump of
 //    the second difference (that entry direct; a piece under 16 taps
 //    direct too, so a kink's footprint at a run's end is trimmed off; after
