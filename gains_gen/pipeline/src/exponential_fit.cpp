@@ -64,6 +64,7 @@ bool least_squares(const std::vector<T>& matrix, std::size_t rows, std::size_t c
         }
     }
     std::vector<T> diagonal(cols);
+    std::vector<T*> targets;  // the columns right of k, then b
     for (std::size_t k = 0; k < cols; ++k) {
         T* v = column(k);
         T norm = 0;
@@ -74,7 +75,7 @@ bool least_squares(const std::vector<T>& matrix, std::size_t rows, std::size_t c
         v[k] -= alpha;  // v = column k below the diagonal, v_k = a_kk - alpha
         T vnorm2 = 0;
         for (std::size_t i = k; i < rows; ++i) vnorm2 += v[i] * v[i];
-        std::vector<T*> targets;
+        targets.clear();
         for (std::size_t j = k + 1; j < cols; ++j) targets.push_back(column(j));
         targets.push_back(b.data());
         reflect(v, vnorm2, k, rows, targets.data(), targets.size());
@@ -311,12 +312,14 @@ FitQuality fit_quality(const std::vector<FittedPole>& poles, const std::vector<d
 }
 
 /// Whether the residues fitted in double already miss the tolerance by more than the long-double
-/// fit can differ from them (the long-double QR takes 5 times as long). Both solutions are
-/// backward stable, so their fits agree to about 1e-16 |x|, and rounding the terms to the
-/// scalar moves a fit by at most eps/2 sum_j |term_j|: a miss by more than twice both fails in
-/// long double too. So does a fit whose terms are so large (eps sum_j |term_j| above 1000
-/// tolerance) that their rounding alone misses the tolerance: the two solutions are equally
-/// large unless the condition number were near 1e16 |x|.
+/// fit can differ from them (the long-double QR takes 5 times as long; poles with |z|^W below
+/// 1e30, as fit_segment() leaves them). Both solutions are backward stable, so their fits agree
+/// to about 1e-16 sum_j |term_j| (1e-12 allowed), and rounding the terms to the scalar moves a
+/// fit by at most eps/2 sum_j |term_j|: a miss by more than twice that and the tolerance fails
+/// in long double too. So, in practice, does a fit whose terms are so large (eps sum_j |term_j|
+/// above 1000 tolerance) that their rounding alone misses the tolerance: a long-double solution
+/// much smaller takes a system singular to double precision (on every configuration in
+/// configs/ and tests/, each candidate ruled out here also misses in long double).
 bool misses_in_double(std::vector<FittedPole> poles, const std::vector<double>& v,
                       const std::vector<std::size_t>& every_tap, double scale, double eps,
                       const ExponentialFitOptions& o) {
@@ -326,10 +329,9 @@ bool misses_in_double(std::vector<FittedPole> poles, const std::vector<double>& 
     if (!fit_residues<double>(columns, cols, v, poles, o.scalar_is_double)) return false;
     for (const FittedPole& p : poles)
         if (!std::isfinite(p.a.real()) || !std::isfinite(p.a.imag())) return false;
-    if (std::pow(largest_modulus(poles), static_cast<double>(v.size())) > 1e300) return false;  // z^m in double
     const FitQuality q = fit_quality<double>(poles, v, scale);
     if (q.error <= o.tolerance) return false;
-    return q.error > 2 * o.tolerance + 2 * eps * q.magnitude || eps * q.magnitude > 1000 * o.tolerance;
+    return q.error > 2 * o.tolerance + (2 * eps + 1e-12) * q.magnitude || eps * q.magnitude > 1000 * o.tolerance;
 }
 
 /// Whether no residues at all reach the tolerance with these poles, from a least-squares fit on
@@ -406,7 +408,7 @@ SegmentAttempt fit_segment(const std::vector<double>& c, std::size_t lo, std::si
                 s.poles = rounded_poles(poles, bracket, o.scalar_is_double);
                 // No block length keeps |z|^(W + B) below 1e30 (block_length()), whatever the residues.
                 if (std::pow(largest_modulus(s.poles), static_cast<double>(taps + 1)) > 1e30) continue;
-                std::size_t cols = 0;
+                std::size_t cols = 0;  // 64 taps, or 8 per column of the fit, and the ends
                 const std::size_t stride = std::max<std::size_t>(1, taps / std::max<std::size_t>(64, 8 * s.order()));
                 if (stride > 1 && misses_on_subsample(s.poles, v, stride, scale, o)) continue;
                 if (misses_in_double(s.poles, v, every_tap, scale, eps, o)) continue;
