@@ -12,6 +12,7 @@
 #                           outlet plant, two instances, bit for bit against the C++ controllers
 #   bench_instructions      exact instructions of every step with -icount shift=7
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
+#   exponential_kernels_check  the assembly mode kernels against the portable mode steps, bit for bit
 #   size_probe              the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
@@ -185,6 +186,9 @@ foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i 
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
 pide_add_firmware_example(bench_exponential bench_exponential.cpp)
+pide_add_firmware_example(exponential_kernels_check exponential_kernels_check.cpp)
+# Without contraction the portable mode steps round as on the host (the kernels' reference).
+target_compile_options(exponential_kernels_check PRIVATE -ffp-contract=off)
 pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(uses_new uses_new.cpp)
 set_target_properties(uses_new PROPERTIES EXCLUDE_FROM_ALL TRUE)
@@ -300,6 +304,9 @@ set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
   FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_bench_exponential COMMAND ${qemu_icount} $<TARGET_FILE:bench_exponential>)
 set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_exponential_kernels COMMAND exponential_kernels_check)
+set_tests_properties(firmware_target_exponential_kernels PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>

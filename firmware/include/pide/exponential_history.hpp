@@ -53,6 +53,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "pide/exponential_mode_kernels.hpp"
 #include "pide/exponential_segment.hpp"
 #include "pide/finite.hpp"
 
@@ -72,10 +73,10 @@ struct RealMode {
 };
 
 /// A complex pair z, conj(z) with residue a, conj(a) (lag lo + m: 2 Re(a z^m)); residue = 2a.
+/// (The order is the one the assembly kernel reads, exponential_mode_kernels.hpp.)
 template <class Scalar>
 struct PairMode {
-    ComplexValue<Scalar> z, z_block, z_window, z_lead, z_lead_block, residue;
-    ComplexValue<Scalar> z_block_low;
+    ComplexValue<Scalar> z, z_block, z_block_low, z_lead, z_lead_block, z_window, residue;
 };
 
 /// The constant part (flash): segments, their modes in segment order, direct taps.
@@ -137,12 +138,12 @@ constexpr PairMode<Scalar> make_pair_mode(ComplexValue<double> z, ComplexValue<d
     const ComplexValue<Scalar> block_high = rounded(block);
     return PairMode<Scalar>{rounded(z),
                             block_high,
-                            rounded(complex_power(z, g.tap_count)),
+                            rounded(ComplexValue<double>{block.re - static_cast<double>(block_high.re),
+                                                         block.im - static_cast<double>(block_high.im)}),
                             rounded(complex_power(z, g.lead_length())),
                             rounded(complex_power(z, static_cast<std::uint64_t>(g.lead_length()) + g.block_length)),
-                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im}),
-                            rounded(ComplexValue<double>{block.re - static_cast<double>(block_high.re),
-                                                         block.im - static_cast<double>(block_high.im)})};
+                            rounded(complex_power(z, g.tap_count)),
+                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im})};
 }
 
 /// The constants of a real pole z with residue a (lag lo + m: a z^m).
@@ -173,9 +174,17 @@ constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { r
 template <class Scalar>
 inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
     // The wrap by an integer mask, not a branch: the same instructions at every head.
-    const auto slot = static_cast<std::uint32_t>(head + i);
+    auto slot = static_cast<std::uint32_t>(head + i);
     const auto slots = static_cast<std::uint32_t>(n);
+#if defined(__arm__) && defined(__thumb2__)
+    __asm__("cmp %[slot], %[slots]\n\tit hs\n\tsubhs %[slot], %[slot], %[slots]"
+            : [slot] "+r"(slot)
+            : [slots] "r"(slots)
+            : "cc");
+    return ring[slot];
+#else
     return ring[slot - select_u32(below_bit(opaque(slot), slots) ^ 1u, 0u, slots)];
+#endif
 }
 
 /// What a segment does at this step (same for all its modes).
@@ -244,8 +253,8 @@ inline ComplexValue<Scalar> complex_select(std::uint32_t take, const ComplexValu
 
 /// One real mode's step; returns Re(a S).
 template <class Scalar>
-inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
-                             Scalar y_old) noexcept {
+[[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s,
+                                                    Scalar y, Scalar y_old) noexcept {
     Scalar* q = st + kModeHeadWords;
     const Scalar partial = fused_multiply_add(m.z, select_fallback(s.start, st[1], Scalar(0)), y);
     q[s.slot] = partial;
@@ -275,8 +284,8 @@ inline void set_complex_at(Scalar* words, std::size_t i, const ComplexValue<Scal
 
 /// One complex pair's step (state words interleaved re, im); returns 2 Re(a S).
 template <class Scalar>
-inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
-                             Scalar y_old) noexcept {
+[[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s,
+                                                    Scalar y, Scalar y_old) noexcept {
     Scalar* q = st + 2 * kModeHeadWords;
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
@@ -433,9 +442,50 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
     return total;
 }
 
+namespace detail {
+
+/// The modes of one segment: the portable steps, or the assembly kernels
+/// (exponential_mode_kernels.hpp) with kKernels on a target that has them.
+template <bool kKernels, class Scalar>
+[[gnu::always_inline]] inline Scalar segment_modes_step(const ExponentialSegment& g, const SegmentStep& s,
+                                                        const RealMode<Scalar>*& real, const PairMode<Scalar>*& pair,
+                                                        Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
+    const std::size_t words = g.real_mode_words();
+#if PIDE_EXPONENTIAL_MODES_IN_ASM
+    if constexpr (kKernels && sizeof(Scalar) == sizeof(float)) {
+        constexpr std::uint32_t kWord = sizeof(float);
+        const auto offset = [](std::uint32_t slot) {
+            return kWord * (static_cast<std::uint32_t>(kModeHeadWords) + slot);
+        };
+        const ModeKernelStep real_step{s.start,        s.horner,       s.rebuild,
+                                       offset(s.slot), offset(s.term), offset(s.previous)};
+        const ModeKernelStep pair_step{s.start,
+                                       s.horner,
+                                       s.rebuild,
+                                       2 * real_step.slot_offset,
+                                       2 * real_step.term_offset,
+                                       2 * real_step.previous_offset};
+        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+            real_mode_kernel(&real->z, st, real_step, y, y_old, total);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+            pair_mode_kernel(&pair->z.re, st, pair_step, y, y_old, total);
+        return total;
+    }
+#endif
+    for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+        total += real_mode_step(*real, st, s, y, y_old);
+    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+        total += pair_mode_step(*pair, st, s, y, y_old);
+    return total;
+}
+
+}  // namespace detail
+
 /// One step, after the newest sample was pushed into the ring (entry 0):
 /// advances every segment and returns H_k (the direct taps included).
-template <class Scalar>
+/// kKernels = false keeps the portable mode steps on a target with the
+/// assembly kernels (for the test that compares the two).
+template <class Scalar, bool kKernels = true>
 inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                                const Scalar* ring, std::size_t n, std::size_t head) noexcept {
     Scalar total = Scalar(0);
@@ -449,11 +499,7 @@ inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const Exponen
         const detail::SegmentStep s = detail::advance_segment(g, b.phases + 2 * si);
         const Scalar y = detail::ring_entry(ring, n, head, g.first_lag);
         const Scalar y_old = detail::ring_entry(ring, n, head, static_cast<std::size_t>(g.first_lag) + g.tap_count);
-        const std::size_t words = g.real_mode_words();
-        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total += detail::real_mode_step(*real, st, s, y, y_old);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
-            total += detail::pair_mode_step(*pair, st, s, y, y_old);
+        total = detail::segment_modes_step<kKernels>(g, s, real, pair, st, y, y_old, total);
     }
     return total;
 }

@@ -121,6 +121,18 @@ inline Scalar select_fallback(std::uint32_t take_fallback, Scalar x, Scalar fall
     const Bits keep = detail::bits_of(x);
     return detail::from_bits<Scalar>(static_cast<Bits>(keep ^ ((keep ^ detail::bits_of(fallback)) & mask)));
 }
+#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(PIDE_PORTABLE_SELECT)
+/// Thumb-2 with a single-precision FPU: a conditional register move in an IT block (executed
+/// or not, the same instructions), 3 instructions instead of the round trip through the core registers.
+template <>
+inline float select_fallback<float>(std::uint32_t take_fallback, float x, float fallback) noexcept {
+    __asm__("cmp %[take], #0\n\tit ne\n\tvmovne.f32 %[x], %[fallback]"
+            : [x] "+t"(x)
+            : [take] "r"(take_fallback), [fallback] "t"(fallback)
+            : "cc");
+    return x;
+}
+#endif
 
 /// 1 when x is NaN, else 0.
 template <class Scalar>
