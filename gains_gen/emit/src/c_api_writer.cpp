@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pide/gains/digest.hpp"
+#include "pide/gains/generate.hpp"
 #include "pide/gains/number_format.hpp"
 #include "pide/gains_format.hpp"
 #include "pide/history_ring.hpp"
@@ -72,6 +73,7 @@ namespace {
 
 /// What every part of the two files names: the controller, the prefix, the scalar.
 struct CApiContext {
+    const Generated& generated;
     const Config& config;
     pide::GainsSettings settings;
     pide::LawShape shape;
@@ -85,7 +87,8 @@ CApiContext c_api_context(const Generated& generated, const CApiNames& names) {
     const Config& config = generated.config;
     const pide::GainsSettings settings = gains_settings(generated);
     const bool outlet = settings.feedback == pide::Feedback::outlet;
-    return {config,
+    return {generated,
+            config,
             settings,
             law_shape(generated),
             outlet,
@@ -103,6 +106,20 @@ std::size_t preload_input_lags(const CApiContext& c) {
                     : c.shape.input_tap_count();
 }
 
+/// RAM of one ring's exponential history sums (pide::HistorySumState): the modes' words, two
+/// phase words per segment, and a word of alignment each; 0 for direct sums (within the allowance).
+std::size_t history_sum_bytes(const ExponentialFit& fit, std::size_t scalar_bytes) {
+    if (fit.segments.empty()) return 0;
+    std::size_t words = 0;
+    for (const FittedSegment& s : fit.segments) {
+        pide::ExponentialSegment g{static_cast<std::uint32_t>(s.first_lag), static_cast<std::uint32_t>(s.taps),
+                                   static_cast<std::uint32_t>(s.block), 0, 0};
+        for (const FittedPole& pole : s.poles) (pole.real ? g.real_mode_count : g.pair_mode_count) += 1;
+        words += g.state_words();
+    }
+    return (words + 1) * scalar_bytes + (2 * fit.segments.size() + 1) * sizeof(std::uint32_t);
+}
+
 /// The controllers' rings (controller.hpp, outlet_controller.hpp): sensors, outlet, input, and
 /// the half jumps of the hold midpoint (one word when there are none), and the state beside them.
 std::size_t instance_bytes(const CApiContext& c) {
@@ -112,7 +129,8 @@ std::size_t instance_bytes(const CApiContext& c) {
                                    pide::ring_storage_words(shape.outlet_tap_count()) +
                                    pide::ring_storage_words(shape.input_tap_count()) +
                                    (shape.jump_slots > 0 ? pide::ring_storage_words(shape.jump_slots) : 1);
-    return ring_words * scalar_bytes + kInstanceStateAllowanceBytes;
+    return ring_words * scalar_bytes + history_sum_bytes(c.generated.history.outlet_fit, scalar_bytes) +
+           history_sum_bytes(c.generated.history.input_fit, scalar_bytes) + kInstanceStateAllowanceBytes;
 }
 
 /// The C header's macros, each with the C++ expression the source checks it against.
