@@ -11,6 +11,9 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <iterator>
+
+#include "direct_blocks.hpp"
 #include "pide/dot_product.hpp"
 #include "pide/exponential_history.hpp"
 #include "pide/history_ring.hpp"
@@ -44,10 +47,23 @@ constexpr float kOutletDirect[] = {0.4e-3f, 1.1e-3f, 0.2e-3f, -0.3e-3f, 0.1e-3f}
 constexpr std::uint32_t kInputDirectLags[] = {0, 1, 999, 1000};
 constexpr float kInputDirect[] = {0.3e-3f, 0.6e-3f, 0.2e-3f, 0.1e-3f};
 
-constexpr pide::ExponentialTables<float> kOutletTables{kOutletSegments, 2, kOutletReal, kOutletPairs, kOutletDirectLags,
-                                                       kOutletDirect,   5};
-constexpr pide::ExponentialTables<float> kInputTables{kInputSegments, 1, kInputReal, kInputPairs, kInputDirectLags,
-                                                      kInputDirect,   4};
+constexpr auto kOutletBlocks = direct_blocks<direct_block_count(kOutletDirectLags)>(kOutletDirectLags, kOutletDirect);
+constexpr auto kInputBlocks = direct_blocks<direct_block_count(kInputDirectLags)>(kInputDirectLags, kInputDirect);
+
+constexpr pide::ExponentialTables<float> kOutletTables{kOutletSegments,
+                                                       2,
+                                                       kOutletReal,
+                                                       kOutletPairs,
+                                                       kOutletBlocks.lags,
+                                                       kOutletBlocks.coefficients,
+                                                       std::size(kOutletBlocks.lags)};
+constexpr pide::ExponentialTables<float> kInputTables{kInputSegments,
+                                                      1,
+                                                      kInputReal,
+                                                      kInputPairs,
+                                                      kInputBlocks.lags,
+                                                      kInputBlocks.coefficients,
+                                                      std::size(kInputBlocks.lags)};
 
 float g_outlet_state[pide::exponential_state_words(kOutletSegments, 2)];
 float g_input_state[pide::exponential_state_words(kInputSegments, 1)];
@@ -151,11 +167,10 @@ int main() {
     print("direct_history_step", direct);
     std::printf("exponential_state_words = %u words\n",
                 static_cast<unsigned>(sizeof g_outlet_state / 4 + sizeof g_input_state / 4 + 6));
-    std::printf(
-        "exponential_table_bytes = %u bytes\n",
-        static_cast<unsigned>(sizeof kOutletReal + sizeof kOutletPairs + sizeof kInputReal + sizeof kInputPairs +
-                              sizeof kOutletSegments + sizeof kInputSegments + sizeof kOutletDirectLags +
-                              sizeof kOutletDirect + sizeof kInputDirectLags + sizeof kInputDirect));
+    std::printf("exponential_table_bytes = %u bytes\n",
+                static_cast<unsigned>(sizeof kOutletReal + sizeof kOutletPairs + sizeof kInputReal +
+                                      sizeof kInputPairs + sizeof kOutletSegments + sizeof kInputSegments +
+                                      sizeof kOutletBlocks + sizeof kInputBlocks));
     std::printf("direct_table_bytes = %u bytes\n", static_cast<unsigned>(sizeof kDirect));
     std::printf("sink = %g\n", static_cast<double>(sink));
     std::printf("timer_resolution = %.0f instructions\n", instructions_per_tick);

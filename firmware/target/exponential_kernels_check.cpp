@@ -15,7 +15,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 
+#include "direct_blocks.hpp"
 #include "pide/exponential_history.hpp"
 #include "pide/history_ring.hpp"
 
@@ -40,7 +42,9 @@ constexpr pide::PairMode<float> kPairs[] = {
     pide::make_pair_mode<float>({0.9900, 0.1300}, {0.05e-3, 0.02e-3}, kSegments[2])};
 constexpr std::uint32_t kDirectLags[] = {0, 2, 396};
 constexpr float kDirect[] = {0.4e-3f, -1.1e-3f, 0.2e-3f};
-constexpr pide::ExponentialTables<float> kTables{kSegments, 3, kReal, kPairs, kDirectLags, kDirect, 3};
+constexpr auto kBlocks = direct_blocks<direct_block_count(kDirectLags)>(kDirectLags, kDirect);
+constexpr pide::ExponentialTables<float> kTables{
+    kSegments, 3, kReal, kPairs, kBlocks.lags, kBlocks.coefficients, std::size(kBlocks.lags)};
 constexpr std::size_t kStateWords = pide::exponential_state_words(kSegments, 3);
 
 float g_kernel_state[kStateWords], g_portable_state[kStateWords];

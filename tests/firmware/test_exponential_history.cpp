@@ -48,15 +48,15 @@ struct Fixture {
     std::vector<pide::ExponentialSegment> segments;
     std::vector<pide::RealMode<Scalar>> real_modes;
     std::vector<pide::PairMode<Scalar>> pair_modes;
-    std::vector<std::uint32_t> direct_lags;
-    std::vector<Scalar> direct_coefficients;
+    std::vector<std::uint32_t> direct_block_lags;  // blocks of direct taps (pide::ExponentialTables)
+    std::vector<Scalar> direct_block_coefficients;
     std::vector<long double> coefficients;  // per ring entry, exact for the rounded poles and residues
     std::vector<Scalar> state;
     std::vector<std::uint32_t> phases;
 
     Fixture(std::size_t slots, const std::vector<SegmentSpec>& specs, const std::vector<std::uint32_t>& lags,
             const std::vector<double>& direct)
-        : ring_slots(slots), direct_lags(lags), coefficients(slots, 0.0L) {
+        : ring_slots(slots), coefficients(slots, 0.0L) {
         for (const SegmentSpec& spec : specs) {
             pide::ExponentialSegment g{spec.first_lag, spec.taps, spec.block, 0, 0};
             for (const Pole& p : spec.poles) (p.real ? g.real_mode_count : g.pair_mode_count) += 1;
@@ -82,17 +82,21 @@ struct Fixture {
                     coefficients[spec.first_lag + m] += (p.real ? 1.0L : 2.0L) * (al * power).real();
             }
         }
-        for (std::size_t d = 0; d < lags.size(); ++d) {
-            direct_coefficients.push_back(static_cast<Scalar>(direct[d]));
+        for (std::size_t d = 0; d < lags.size(); ++d)
             coefficients[lags[d]] += static_cast<long double>(static_cast<Scalar>(direct[d]));
-        }
+        const auto lag_at = [&](std::size_t d) { return lags[d]; };
+        const auto coefficient_at = [&](std::size_t d) { return direct[d]; };
+        direct_block_lags.resize(pide::direct_block_count(lag_at, lags.size()));
+        direct_block_coefficients.resize(pide::kDirectBlockLags * direct_block_lags.size());
+        pide::fill_direct_blocks(lags.size(), lag_at, coefficient_at, direct_block_lags.data(),
+                                 direct_block_coefficients.data());
         state.assign(pide::exponential_state_words(segments.data(), segments.size()), Scalar(0));
         phases.assign(2 * segments.size(), 0);
     }
     pide::ExponentialTables<Scalar> tables() const {
-        return {segments.data(),   segments.size(),    real_modes.data(),
-                pair_modes.data(), direct_lags.data(), direct_coefficients.data(),
-                direct_lags.size()};
+        return {segments.data(),         segments.size(),          real_modes.data(),
+                pair_modes.data(),       direct_block_lags.data(), direct_block_coefficients.data(),
+                direct_block_lags.size()};
     }
     pide::ExponentialBuffers<Scalar> buffers() { return {state.data(), phases.data()}; }
 };

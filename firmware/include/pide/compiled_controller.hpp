@@ -116,7 +116,7 @@ struct CompiledRingSums {
     static constexpr EncodedHistoryCounts kCounts =
         kEnabled ? encoded_history_counts(kEncoded.data(), kEncoded.size(), kTaps) : EncodedHistoryCounts{};
     static constexpr auto kStorage =
-        compile_history_sums<Scalar, kCounts.segments, kCounts.real_modes, kCounts.pair_modes, kCounts.direct>(
+        compile_history_sums<Scalar, kCounts.segments, kCounts.real_modes, kCounts.pair_modes, kCounts.direct_blocks>(
             kEncoded, kCounts, kCoefficients.data());
     static constexpr ExponentialTables<Scalar> kTables = history_sum_tables(kStorage, kCounts);
     using State = HistorySumState<Scalar, kCounts.state_words, kCounts.segments>;

@@ -53,6 +53,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "pide/dot_product.hpp"
 #include "pide/exponential_mode_kernels.hpp"
 #include "pide/exponential_segment.hpp"
 #include "pide/finite.hpp"
@@ -86,10 +87,33 @@ struct ExponentialTables {
     std::size_t segment_count = 0;
     const RealMode<Scalar>* real_modes = nullptr;  ///< sum of real_mode_count entries
     const PairMode<Scalar>* pair_modes = nullptr;  ///< sum of pair_mode_count entries
-    const std::uint32_t* direct_lags = nullptr;    ///< ring entries of the direct taps
-    const Scalar* direct_coefficients = nullptr;
-    std::size_t direct_count = 0;
+    /// Direct taps in blocks of kDirectBlockLags consecutive ring entries: block b covers entries
+    /// direct_block_lags[b] + i with coefficients direct_block_coefficients[8 b + i] (0 where
+    /// an entry is no direct tap).
+    const std::uint32_t* direct_block_lags = nullptr;
+    const Scalar* direct_block_coefficients = nullptr;
+    std::size_t direct_block_count = 0;
 };
+
+/// The blocks of direct taps at increasing lags lag_at(d) with coefficients coefficient_at(d),
+/// d < count: block_lags holds direct_block_count(lag_at, count) entries, block_coefficients
+/// kDirectBlockLags times as many.
+template <class Scalar, class LagAt, class CoefficientAt>
+constexpr void fill_direct_blocks(std::size_t count, const LagAt& lag_at, const CoefficientAt& coefficient_at,
+                                  std::uint32_t* block_lags, Scalar* block_coefficients) {
+    std::size_t block = 0;
+    for (std::size_t d = 0; d < count; ++d) {
+        const auto lag = static_cast<std::uint32_t>(lag_at(d));
+        if (block == 0 || lag >= block_lags[block - 1] + kDirectBlockLags) {
+            block_lags[block] = lag;
+            for (std::size_t i = 0; i < kDirectBlockLags; ++i)
+                block_coefficients[kDirectBlockLags * block + i] = Scalar(0);
+            ++block;
+        }
+        block_coefficients[kDirectBlockLags * (block - 1) + (lag - block_lags[block - 1])] =
+            static_cast<Scalar>(coefficient_at(d));
+    }
+}
 
 /// The mutable part (RAM).
 template <class Scalar>
@@ -102,18 +126,6 @@ constexpr std::size_t exponential_state_words(const ExponentialSegment* segments
     std::size_t words = 0;
     for (std::size_t s = 0; s < count; ++s) words += segments[s].state_words();
     return words;
-}
-
-/// The deepest ring entry read (lo + W of a segment, or a direct lag); the ring needs one more slot.
-constexpr std::size_t exponential_deepest_entry(const ExponentialSegment* segments, std::size_t segment_count,
-                                                const std::uint32_t* direct_lags, std::size_t direct_count) {
-    std::size_t deepest = 0;
-    for (std::size_t s = 0; s < segment_count; ++s) {
-        const std::size_t e = static_cast<std::size_t>(segments[s].first_lag) + segments[s].tap_count;
-        deepest = e > deepest ? e : deepest;
-    }
-    for (std::size_t d = 0; d < direct_count; ++d) deepest = direct_lags[d] > deepest ? direct_lags[d] : deepest;
-    return deepest;
 }
 
 /// z^k in double (k >= 0, by squaring).
@@ -172,7 +184,7 @@ constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { r
 
 /// Ring entry i (lag i) of a ring of n slots with head `head` (i < n).
 template <class Scalar>
-inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
+inline const Scalar& ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
     // The wrap by an integer mask, not a branch: the same instructions at every head.
     auto slot = static_cast<std::uint32_t>(head + i);
     const auto slots = static_cast<std::uint32_t>(n);
@@ -185,6 +197,18 @@ inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, st
 #else
     return ring[slot - select_u32(below_bit(opaque(slot), slots) ^ 1u, 0u, slots)];
 #endif
+}
+
+/// The direct taps, block by block (one wrap per block; the ring's mirror words hold the
+/// entries past its end, and the zero coefficients of a block meet finite entries only).
+template <class Scalar>
+inline Scalar direct_sum(const ExponentialTables<Scalar>& t, const Scalar* ring, std::size_t n,
+                         std::size_t head) noexcept {
+    DotLanes<Scalar> lanes;
+    for (std::size_t b = 0; b < t.direct_block_count; ++b)
+        accumulate_blocks(lanes, t.direct_block_coefficients + kDirectBlockLags * b,
+                          &ring_entry(ring, n, head, t.direct_block_lags[b]), 1);
+    return lanes_total(lanes);
 }
 
 /// What a segment does at this step (same for all its modes).
@@ -330,11 +354,11 @@ template <class Scalar>
 }  // namespace detail
 
 /// Decodes a valid encoded table (encoded_history_counts) into the arrays of
-/// its counts; direct coefficients from coefficients[lag].
+/// its counts (c.direct_blocks blocks of direct taps); direct coefficients from coefficients[lag].
 template <class Scalar, class Word>
 constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, const Scalar* coefficients,
                               ExponentialSegment* segments, RealMode<Scalar>* real, PairMode<Scalar>* pair,
-                              std::uint32_t* lags, Scalar* direct) {
+                              std::uint32_t* block_lags, Scalar* block_coefficients) {
     std::size_t at = 2 + 5 * c.segments;
     for (std::size_t s = 0; s < c.segments; ++s) {
         const ExponentialSegment g = encoded_segment(words, s);
@@ -346,10 +370,9 @@ constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, 
                 make_pair_mode<Scalar>({static_cast<double>(words[at]), static_cast<double>(words[at + 1])},
                                        {static_cast<double>(words[at + 2]), static_cast<double>(words[at + 3])}, g);
     }
-    for (std::size_t d = 0; d < c.direct; ++d, ++at) {
-        lags[d] = static_cast<std::uint32_t>(encoded_integer(words, at));
-        direct[d] = coefficients[lags[d]];
-    }
+    const auto lag_at = [&](std::size_t d) { return encoded_integer(words, at + d); };
+    const auto coefficient_at = [&](std::size_t d) { return coefficients[lag_at(d)]; };
+    fill_direct_blocks(c.direct, lag_at, coefficient_at, block_lags, block_coefficients);
 }
 
 /// All state 0, every segment just before a block start: the state of an all-zero ring.
@@ -420,9 +443,7 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
 template <class Scalar>
 inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                               const Scalar* ring, std::size_t n, std::size_t head) noexcept {
-    Scalar total = Scalar(0);
-    for (std::size_t d = 0; d < t.direct_count; ++d)
-        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    Scalar total = detail::direct_sum(t, ring, n, head);
     const Scalar* st = b.modes;
     const RealMode<Scalar>* real = t.real_modes;
     const PairMode<Scalar>* pair = t.pair_modes;
@@ -488,9 +509,7 @@ template <bool kKernels, class Scalar>
 template <class Scalar, bool kKernels = true>
 inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                                const Scalar* ring, std::size_t n, std::size_t head) noexcept {
-    Scalar total = Scalar(0);
-    for (std::size_t d = 0; d < t.direct_count; ++d)
-        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    Scalar total = detail::direct_sum(t, ring, n, head);
     Scalar* st = b.modes;
     const RealMode<Scalar>* real = t.real_modes;
     const PairMode<Scalar>* pair = t.pair_modes;

@@ -41,12 +41,32 @@ struct ExponentialSegment {
 //     [ S | D | S x (lo, W, B, real count, pair count) | modes | D direct lags ]
 //     modes, segment by segment: real (z, a), then pair (Re z, Im z, Re a, Im a)
 //
-// (a pair's a as in 2 Re(a z^m)). The direct taps take their coefficients
-// from the law's full coefficient table.
+// (a pair's a as in 2 Re(a z^m)), the direct lags increasing. The direct taps
+// take their coefficients from the law's full coefficient table.
 struct EncodedHistoryCounts {
     std::size_t segments = 0, real_modes = 0, pair_modes = 0, direct = 0, words = 0, state_words = 0;
-    bool valid = false;  ///< the layout fits the words, every segment obeys its rules and reads below ring_entries
+    std::size_t direct_blocks = 0;  ///< blocks of kDirectBlockLags lags the direct taps fall into
+    bool valid = false;  ///< the layout fits the words, every segment obeys its rules and reads below ring_entries,
+                         ///< the direct lags increase
 };
+
+/// Consecutive lags per block of direct taps (the dot kernel's block, pide/dot_product.hpp).
+inline constexpr std::size_t kDirectBlockLags = 8;
+
+/// The blocks that increasing lags fall into: a block starts at the first lag the previous
+/// block does not cover and covers kDirectBlockLags lags from it.
+template <class Lag>
+constexpr std::size_t direct_block_count(const Lag& lag_at, std::size_t count) {
+    std::size_t blocks = 0;
+    std::size_t end = 0;  // one past the last lag of the current block
+    for (std::size_t d = 0; d < count; ++d) {
+        const std::size_t lag = lag_at(d);
+        if (blocks != 0 && lag < end) continue;
+        ++blocks;
+        end = lag + kDirectBlockLags;
+    }
+    return blocks;
+}
 
 template <class Scalar>
 constexpr std::size_t encoded_integer(const Scalar* words, std::size_t i) {
@@ -82,8 +102,10 @@ constexpr EncodedHistoryCounts encoded_history_counts(const Scalar* words, std::
     }
     c.words = 2 + 5 * c.segments + 2 * c.real_modes + 4 * c.pair_modes + c.direct;
     if (c.words != count) return c;
+    const auto lag_at = [&](std::size_t d) { return encoded_integer(words, count - c.direct + d); };
     for (std::size_t d = 0; d < c.direct; ++d)
-        if (encoded_integer(words, count - c.direct + d) >= ring_entries) return c;
+        if (lag_at(d) >= ring_entries || (d > 0 && lag_at(d) <= lag_at(d - 1))) return c;
+    c.direct_blocks = direct_block_count(lag_at, c.direct);
     c.valid = true;
     return c;
 }

@@ -48,6 +48,58 @@ inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
     return select_fallback(not_finite(z), z, sample);
 }
 
+namespace detail {
+
+/// One run of copy_jump_corrected (count >= 1 sensors, h advancing by stride): out[j] =
+/// samples[j] - h, or fallback[j] when that is not finite; returns the bad samples.
+template <class Scalar>
+inline std::uint32_t jump_corrected_run(const Scalar* samples, const Scalar* fallback, Scalar* out, const Scalar* h,
+                                        std::size_t stride, std::size_t count) noexcept {
+    std::uint32_t bad_count = 0;
+    for (std::size_t j = 0; j < count; ++j, h += stride) {
+        const Scalar z = samples[j] - *h;  // not finite when x is not (h is finite) or when it overflows
+        const std::uint32_t bad = not_finite(z);
+        out[j] = select_fallback(bad, z, fallback[j]);
+        bad_count += bad;
+    }
+    return bad_count;
+}
+
+#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(PIDE_PORTABLE_SELECT)
+/// Thumb-2 with a single-precision FPU: the exponent test on the core register and the
+/// replacement as a conditional move, 14 instructions per sensor at any data.
+template <>
+inline std::uint32_t jump_corrected_run<float>(const float* samples, const float* fallback, float* out, const float* h,
+                                               std::size_t stride, std::size_t count) noexcept {
+    std::uint32_t bad_count = 0;
+    std::uint32_t bits;
+    const std::size_t stride_bytes = stride * sizeof(float);
+    __asm__ volatile(
+        "1:\n\t"
+        "vldmia %[x]!, {s14}\n\t"
+        "vldr s15, [%[h]]\n\t"
+        "add %[h], %[h], %[stride]\n\t"
+        "vsub.f32 s14, s14, s15\n\t"
+        "vmov %[bits], s14\n\t"
+        "vldmia %[fallback]!, {s15}\n\t"
+        "and %[bits], %[bits], #0x7f800000\n\t"
+        "cmp %[bits], #0x7f800000\n\t"
+        "itt eq\n\t"
+        "vmoveq.f32 s14, s15\n\t"
+        "addeq %[bad], %[bad], #1\n\t"
+        "vstmia %[out]!, {s14}\n\t"
+        "subs %[count], %[count], #1\n\t"
+        "bne 1b"
+        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [h] "+r"(h), [count] "+r"(count),
+          [bad] "+r"(bad_count), [bits] "=&r"(bits)
+        : [stride] "r"(stride_bytes)
+        : "cc", "memory", "s14", "s15");
+    return bad_count;
+}
+#endif
+
+}  // namespace detail
+
 /// out[j] = samples[j] - h at lag j*stride of the jump ring (slots, head) when the sample is
 /// good, else fallback[j] (already a mean); returns the count of bad samples. A sample is bad
 /// when it is not finite, when its mean would overflow, or, with kCheckRange, when it is
@@ -73,11 +125,15 @@ inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const
     const std::size_t runs = opaque(std::size_t{2});  // a loop of two trips, not two copies
     for (std::size_t run = 0; run < runs; ++run) {
         const Scalar* h = run_jumps[run];
+        if constexpr (!kCheckRange) {
+            bad_count += detail::jump_corrected_run(samples + j, fallback + j, out + j, h, stride, run_end[run] - j);
+            j = run_end[run];
+            continue;
+        }
         for (; j < run_end[run]; ++j, h += stride) {
             const Scalar x = samples[j];
             const Scalar z = x - *h;  // not finite when x is not (h is finite) or when it overflows
-            std::uint32_t bad = not_finite(z);
-            if constexpr (kCheckRange) bad |= out_of_range(x, lo, hi);
+            const std::uint32_t bad = not_finite(z) | out_of_range(x, lo, hi);
             out[j] = select_fallback(bad, z, fallback[j]);
             bad_count += bad;
         }

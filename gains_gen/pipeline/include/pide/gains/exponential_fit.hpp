@@ -100,8 +100,8 @@ struct ExponentialHistoryTables {
     std::vector<pide::ExponentialSegment> segments;
     std::vector<pide::RealMode<Scalar>> real_modes;
     std::vector<pide::PairMode<Scalar>> pair_modes;
-    std::vector<std::uint32_t> direct_lags;
-    std::vector<Scalar> direct_coefficients;
+    std::vector<std::uint32_t> direct_block_lags;  ///< blocks of direct taps (pide::ExponentialTables)
+    std::vector<Scalar> direct_block_coefficients;
 
     ExponentialHistoryTables(const ExponentialFit& fit, const std::vector<double>& c) {
         for (const FittedSegment& s : fit.segments) {
@@ -117,15 +117,17 @@ struct ExponentialHistoryTables {
                         pide::make_pair_mode<Scalar>({p.z.real(), p.z.imag()}, {p.a.real(), p.a.imag()}, g));
             }
         }
-        for (std::size_t l : fit.direct_lags) {
-            direct_lags.push_back(static_cast<std::uint32_t>(l));
-            direct_coefficients.push_back(static_cast<Scalar>(c[l]));
-        }
+        const auto lag_at = [&](std::size_t d) { return fit.direct_lags[d]; };
+        const auto coefficient_at = [&](std::size_t d) { return c[fit.direct_lags[d]]; };
+        direct_block_lags.resize(pide::direct_block_count(lag_at, fit.direct_lags.size()));
+        direct_block_coefficients.resize(pide::kDirectBlockLags * direct_block_lags.size());
+        pide::fill_direct_blocks(fit.direct_lags.size(), lag_at, coefficient_at, direct_block_lags.data(),
+                                 direct_block_coefficients.data());
     }
     pide::ExponentialTables<Scalar> view() const {
-        return {segments.data(),   segments.size(),    real_modes.data(),
-                pair_modes.data(), direct_lags.data(), direct_coefficients.data(),
-                direct_lags.size()};
+        return {segments.data(),         segments.size(),          real_modes.data(),
+                pair_modes.data(),       direct_block_lags.data(), direct_block_coefficients.data(),
+                direct_block_lags.size()};
     }
     std::size_t state_words() const { return pide::exponential_state_words(segments.data(), segments.size()); }
 };
