@@ -275,24 +275,43 @@ inline ComplexValue<Scalar> complex_select(std::uint32_t take, const ComplexValu
     return ComplexValue<Scalar>{select_fallback(take, a.re, b.re), select_fallback(take, a.im, b.im)};
 }
 
-/// One real mode's step; returns Re(a S).
+/// a b + c for complex values, as four fused multiply-adds: Re = Re a Re b + (-Im a Im b + Re c),
+/// Im = Re a Im b + (Im a Re b + Im c).
+template <class Scalar>
+inline ComplexValue<Scalar> complex_fma(const ComplexValue<Scalar>& a, const ComplexValue<Scalar>& b,
+                                        const ComplexValue<Scalar>& c) noexcept {
+    return ComplexValue<Scalar>{fused_multiply_add(a.re, b.re, fused_multiply_add(-a.im, b.im, c.re)),
+                                fused_multiply_add(a.re, b.im, fused_multiply_add(a.im, b.re, c.im))};
+}
+
+/// total + Re(a S) of a real mode, S = Z S_r + (Z_low S_r + D).
+template <class Scalar>
+inline Scalar real_mode_output(const RealMode<Scalar>& m, const Scalar* st, Scalar total) noexcept {
+    return fused_multiply_add(m.residue, fused_multiply_add(st[4], st[0], fused_multiply_add(st[6], st[0], st[5])),
+                              total);
+}
+
+/// One real mode's step; returns total + Re(a S).
 template <class Scalar>
 [[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s,
-                                                    Scalar y, Scalar y_old) noexcept {
+                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
     Scalar* q = st + kModeHeadWords;
     const Scalar partial = fused_multiply_add(m.z, select_fallback(s.start, st[1], Scalar(0)), y);
     q[s.slot] = partial;
     st[1] = partial;
     st[3] = select_fallback(s.start, st[3], st[2]);
     const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term]);
-    st[2] = select_fallback(s.start, m.z_block * st[2] + (m.z_block_low * st[2] + term), term);
-    const Scalar rebuilt = partial + m.z_lead * q[s.previous] + m.z_lead_block * st[3];
+    const Scalar horner = fused_multiply_add(m.z_block, st[2], fused_multiply_add(m.z_block_low, st[2], term));
+    st[2] = select_fallback(s.start, horner, term);
+    const Scalar rebuilt =
+        fused_multiply_add(m.z_lead_block, st[3], fused_multiply_add(m.z_lead, q[s.previous], partial));
     st[0] = select_fallback(s.rebuild, st[0], rebuilt);
     const CompensatedPower<Scalar> power = compensated_power(m.z, st[4], st[6]);
     st[4] = select_fallback(s.rebuild, power.high, Scalar(1));
     st[6] = select_fallback(s.rebuild, power.low, Scalar(0));
-    st[5] = select_fallback(s.rebuild, m.z * st[5] + (y - m.z_window * y_old), Scalar(0));
-    return m.residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
+    const Scalar slide = fused_multiply_add(m.z, st[5], fused_multiply_add(-m.z_window, y_old, y));
+    st[5] = select_fallback(s.rebuild, slide, Scalar(0));
+    return real_mode_output(m, st, total);
 }
 
 /// Complex value i of state words interleaved re, im (no type punning of the Scalar array).
@@ -306,10 +325,35 @@ inline void set_complex_at(Scalar* words, std::size_t i, const ComplexValue<Scal
     words[2 * i + 1] = v.im;
 }
 
-/// One complex pair's step (state words interleaved re, im); returns 2 Re(a S).
+/// The next power z (Z + Z_low) of a pair: Z <- fl(z Z) (Re: fma(Re z, Re Z, -fl(Im z Im Z)),
+/// Im: fma(Re z, Im Z, fl(Im z Re Z))), Z_low <- z Z_low + its rounding, recovered by fused
+/// multiply-adds to the rounding of the small cross terms Im z Im Z and Im z Re Z.
+template <class Scalar>
+inline CompensatedPower<ComplexValue<Scalar>> compensated_power(const ComplexValue<Scalar>& z,
+                                                                const ComplexValue<Scalar>& high,
+                                                                const ComplexValue<Scalar>& low) noexcept {
+    const Scalar t = z.im * high.im;
+    const Scalar u = z.im * high.re;
+    const ComplexValue<Scalar> next{fused_multiply_add(z.re, high.re, -t), fused_multiply_add(z.re, high.im, u)};
+    const ComplexValue<Scalar> rounding{
+        (fused_multiply_add(z.re, high.re, -next.re) - t) - fused_multiply_add(z.im, high.im, -t),
+        (fused_multiply_add(z.re, high.im, -next.im) + u) + fused_multiply_add(z.im, high.re, -u)};
+    return {next, complex_fma(z, low, rounding)};
+}
+
+/// total + Re(2a S) of a complex pair, S = Z S_r + (Z_low S_r + D).
+template <class Scalar>
+inline Scalar pair_mode_output(const PairMode<Scalar>& m, const Scalar* st, Scalar total) noexcept {
+    const ComplexValue<Scalar> rebuilt_sum = complex_at(st, 0);
+    const ComplexValue<Scalar> sum =
+        complex_fma(complex_at(st, 4), rebuilt_sum, complex_fma(complex_at(st, 6), rebuilt_sum, complex_at(st, 5)));
+    return fused_multiply_add(m.residue.re, sum.re, fused_multiply_add(-m.residue.im, sum.im, total));
+}
+
+/// One complex pair's step (state words interleaved re, im); returns total + 2 Re(a S).
 template <class Scalar>
 [[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s,
-                                                    Scalar y, Scalar y_old) noexcept {
+                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
     Scalar* q = st + 2 * kModeHeadWords;
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
@@ -320,35 +364,23 @@ template <class Scalar>
     const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
     set_complex_at(st, 3, latched);
     const ComplexValue<Scalar> term = complex_select(s.horner, zero, complex_at(q, s.term));
-    const ComplexValue<Scalar> horner = complex_add(complex_mul(m.z_block, complex_at(st, 2)),
-                                                    complex_add(complex_mul(m.z_block_low, complex_at(st, 2)), term));
+    const ComplexValue<Scalar> horner =
+        complex_fma(m.z_block, complex_at(st, 2), complex_fma(m.z_block_low, complex_at(st, 2), term));
     set_complex_at(st, 2, complex_select(s.start, horner, term));
-    const ComplexValue<Scalar> rebuilt = complex_add(
-        partial, complex_add(complex_mul(m.z_lead, complex_at(q, s.previous)), complex_mul(m.z_lead_block, latched)));
+    const ComplexValue<Scalar> rebuilt =
+        complex_fma(m.z_lead_block, latched, complex_fma(m.z_lead, complex_at(q, s.previous), partial));
     const ComplexValue<Scalar> rebuilt_sum = complex_select(s.rebuild, complex_at(st, 0), rebuilt);
     set_complex_at(st, 0, rebuilt_sum);
-    const ComplexValue<Scalar> high = complex_at(st, 4);
-    const ComplexValue<Scalar> next = complex_mul(m.z, high);
-    // The rounding of next = z high, each part's products recovered by fused multiply-adds
-    // (to the rounding of the small cross terms Im z Im Z and Im z Re Z).
-    const Scalar t = m.z.im * high.im;
-    const Scalar u = m.z.im * high.re;
-    const ComplexValue<Scalar> rounding{
-        (fused_multiply_add(m.z.re, high.re, -next.re) - t) - fused_multiply_add(m.z.im, high.im, -t),
-        (fused_multiply_add(m.z.re, high.im, -next.im) + u) + fused_multiply_add(m.z.im, high.re, -u)};
-    const ComplexValue<Scalar> low = complex_add(complex_mul(m.z, complex_at(st, 6)), rounding);
-    const ComplexValue<Scalar> power = complex_select(s.rebuild, next, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
-    const ComplexValue<Scalar> power_low = complex_select(s.rebuild, low, zero);
+    const CompensatedPower<ComplexValue<Scalar>> next = compensated_power(m.z, complex_at(st, 4), complex_at(st, 6));
+    const ComplexValue<Scalar> power = complex_select(s.rebuild, next.high, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    const ComplexValue<Scalar> power_low = complex_select(s.rebuild, next.low, zero);
     set_complex_at(st, 4, power);
     set_complex_at(st, 6, power_low);
-    ComplexValue<Scalar> slide = complex_mul(m.z, complex_at(st, 5));
-    slide.re += (y - m.z_window.re * y_old);
-    slide.im -= m.z_window.im * y_old;
-    const ComplexValue<Scalar> correction = complex_select(s.rebuild, slide, zero);
+    const ComplexValue<Scalar> entering{fused_multiply_add(-m.z_window.re, y_old, y), -(m.z_window.im * y_old)};
+    const ComplexValue<Scalar> correction =
+        complex_select(s.rebuild, complex_fma(m.z, complex_at(st, 5), entering), zero);
     set_complex_at(st, 5, correction);
-    const ComplexValue<Scalar> sum =
-        complex_add(complex_mul(power, rebuilt_sum), complex_add(complex_mul(power_low, rebuilt_sum), correction));
-    return m.residue.re * sum.re - m.residue.im * sum.im;
+    return pair_mode_output(m, st, total);
 }
 
 }  // namespace detail
@@ -451,14 +483,9 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
         const ExponentialSegment& g = t.segments[si];
         const std::size_t words = g.real_mode_words();
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total += real->residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words) {
-            const ComplexValue<Scalar> sum = detail::complex_add(
-                detail::complex_mul(detail::complex_at(st, 4), detail::complex_at(st, 0)),
-                detail::complex_add(detail::complex_mul(detail::complex_at(st, 6), detail::complex_at(st, 0)),
-                                    detail::complex_at(st, 5)));
-            total += pair->residue.re * sum.re - pair->residue.im * sum.im;
-        }
+            total = detail::real_mode_output(*real, st, total);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+            total = detail::pair_mode_output(*pair, st, total);
     }
     return total;
 }
@@ -478,13 +505,9 @@ template <bool kKernels, class Scalar>
         const auto offset = [](std::uint32_t slot) {
             return kWord * (static_cast<std::uint32_t>(kModeHeadWords) + slot);
         };
-        const ModeKernelStep real_step{s.start,        s.horner,       s.rebuild,
-                                       offset(s.slot), offset(s.term), offset(s.previous)};
-        const ModeKernelStep pair_step{s.start,
-                                       s.horner,
-                                       s.rebuild,
-                                       2 * real_step.slot_offset,
-                                       2 * real_step.term_offset,
+        const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
+        const ModeKernelStep real_step{flags, offset(s.slot), offset(s.term), offset(s.previous)};
+        const ModeKernelStep pair_step{flags, 2 * real_step.slot_offset, 2 * real_step.term_offset,
                                        2 * real_step.previous_offset};
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
             real_mode_kernel(&real->z, st, real_step, y, y_old, total);
@@ -494,9 +517,9 @@ template <bool kKernels, class Scalar>
     }
 #endif
     for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-        total += real_mode_step(*real, st, s, y, y_old);
+        total = real_mode_step(*real, st, s, y, y_old, total);
     for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
-        total += pair_mode_step(*pair, st, s, y, y_old);
+        total = pair_mode_step(*pair, st, s, y, y_old, total);
     return total;
 }
 
