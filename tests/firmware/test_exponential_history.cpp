@@ -238,9 +238,7 @@ TEST_CASE("exponential history: float over 1e6 steps against the double FIR, at 
         }
         MESSAGE("signal " << kind << ": exponential " << worst_exponential / scale << ", direct float FIR "
                           << worst_fir / scale << " of max |H| = " << scale);
-        // Piecewise-constant input (kind 1) adds the rounding of the slide coherently over a
-        // block: there the recursion is held to the absolute bound only (docs/results.md).
-        if (kind != 1) CHECK(worst_exponential <= 1.5 * worst_fir);
+        CHECK(worst_exponential <= 1.5 * worst_fir);
         CHECK(worst_exponential <= 1e-6 * scale);
         CHECK(worst_exponential <= 2.0 * worst_first_half);  // no growth in the second half
     }

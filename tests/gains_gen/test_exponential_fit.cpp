@@ -248,9 +248,8 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
             MESSAGE(name << std::string(steps ? " steps" : " walk") << ", float error / max |H|: exponential "
                          << worst_exponential / scale << ", direct FIR " << worst_fir / scale);
             CHECK(worst_exponential <= 2e-6 * scale);
-            // The outlet ring within the goal of 1.5 times the direct float FIR's error; the input
-            // ring (7 real poles, blocks of 100) within 3 times (docs/results.md section 10).
-            CHECK(worst_exponential <= (c == &outlet ? 1.5 : 3.0) * worst_fir);
+            // Both rings within 1.5 times the direct float FIR's error (docs/results.md section 10).
+            CHECK(worst_exponential <= 1.5 * worst_fir);
         }
     }
 }

@@ -284,6 +284,22 @@ inline ComplexValue<Scalar> complex_fma(const ComplexValue<Scalar>& a, const Com
                                 fused_multiply_add(a.re, b.im, fused_multiply_add(a.im, b.re, c.im))};
 }
 
+/// P <- z P + y in two words, P + P_low: the rounding of the product (a fused multiply-add)
+/// and of the sum (TwoSum) go to P_low, which carries them on as z P_low + (both). Returns
+/// P + P_low rounded, the block sum as stored.
+template <class Scalar>
+inline Scalar compensated_partial_sum(Scalar z, Scalar kept, Scalar kept_low, Scalar y, Scalar& high,
+                                      Scalar& low) noexcept {
+    const Scalar product = z * kept;
+    const Scalar product_error = fused_multiply_add(z, kept, -product);
+    const Scalar sum = product + y;
+    const Scalar y_virtual = sum - product;
+    const Scalar sum_error = (product - (sum - y_virtual)) + (y - y_virtual);
+    high = sum;
+    low = fused_multiply_add(z, kept_low, product_error + sum_error);
+    return sum + low;
+}
+
 /// total + Re(a S) of a real mode, S = Z S_r + (Z_low S_r + D).
 template <class Scalar>
 inline Scalar real_mode_output(const RealMode<Scalar>& m, const Scalar* st, Scalar total) noexcept {
@@ -295,10 +311,10 @@ inline Scalar real_mode_output(const RealMode<Scalar>& m, const Scalar* st, Scal
 template <class Scalar>
 [[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s,
                                                     Scalar y, Scalar y_old, Scalar total) noexcept {
-    Scalar* q = st + kModeHeadWords;
-    const Scalar partial = fused_multiply_add(m.z, select_fallback(s.start, st[1], Scalar(0)), y);
+    Scalar* q = st + kRealHeadWords;
+    const Scalar partial = compensated_partial_sum(m.z, select_fallback(s.start, st[1], Scalar(0)),
+                                                   select_fallback(s.start, st[7], Scalar(0)), y, st[1], st[7]);
     q[s.slot] = partial;
-    st[1] = partial;
     st[3] = select_fallback(s.start, st[3], st[2]);
     const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term]);
     const Scalar horner = fused_multiply_add(m.z_block, st[2], fused_multiply_add(m.z_block_low, st[2], term));
@@ -354,7 +370,7 @@ inline Scalar pair_mode_output(const PairMode<Scalar>& m, const Scalar* st, Scal
 template <class Scalar>
 [[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s,
                                                     Scalar y, Scalar y_old, Scalar total) noexcept {
-    Scalar* q = st + 2 * kModeHeadWords;
+    Scalar* q = st + 2 * kPairHeadWords;
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
     const ComplexValue<Scalar> partial{fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
@@ -443,12 +459,13 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         };
         // Mode state from its pole: S, P, R (R_latched stays 0) and the n finished blocks;
         // block q-j (j = 1..n) sits at slot (1 - j) mod (n + 1) and covers entries lo + (j-1)B...
-        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block, auto&& store) {
+        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block,
+                              std::size_t head_words, auto&& store) {
             store(0, window(z, g.first_lag, g.tap_count));
             ComplexValue<Scalar> r{};
             for (std::size_t j = blocks; j >= 1; --j) {
                 const ComplexValue<Scalar> block = window(z, g.first_lag + (j - 1) * g.block_length, g.block_length);
-                store(kModeHeadWords + (slots + 1 - j) % slots, block);
+                store(head_words + (slots + 1 - j) % slots, block);
                 if (j == 1) store(1, block);
                 // R of the block just finished: Horner over blocks q-n .. q-2, oldest first.
                 if (j >= 2) r = detail::complex_add(detail::complex_mul(z_block, r), block);
@@ -459,13 +476,13 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         for (std::size_t k = 0; k < g.real_mode_count; ++k, ++real_index, st += g.real_mode_words()) {
             const RealMode<Scalar>& m = t.real_modes[real_index];
             Scalar* words = st;
-            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)},
+            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)}, kRealHeadWords,
                        [words](std::size_t i, const ComplexValue<Scalar>& v) { words[i] = v.re; });
         }
-        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += 2 * g.real_mode_words()) {
+        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += g.pair_mode_words()) {
             const PairMode<Scalar>& m = t.pair_modes[pair_index];
             Scalar* words = st;
-            prime_mode(m.z, m.z_block,
+            prime_mode(m.z, m.z_block, kPairHeadWords,
                        [words](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(words, i, v); });
         }
     }
@@ -484,7 +501,7 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
         const std::size_t words = g.real_mode_words();
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
             total = detail::real_mode_output(*real, st, total);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
             total = detail::pair_mode_output(*pair, st, total);
     }
     return total;
@@ -502,23 +519,25 @@ template <bool kKernels, class Scalar>
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
     if constexpr (kKernels && sizeof(Scalar) == sizeof(float)) {
         constexpr std::uint32_t kWord = sizeof(float);
-        const auto offset = [](std::uint32_t slot) {
-            return kWord * (static_cast<std::uint32_t>(kModeHeadWords) + slot);
+        const auto real_offset = [](std::uint32_t slot) {
+            return kWord * (static_cast<std::uint32_t>(kRealHeadWords) + slot);
+        };
+        const auto pair_offset = [](std::uint32_t slot) {
+            return 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + slot);
         };
         const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
-        const ModeKernelStep real_step{flags, offset(s.slot), offset(s.term), offset(s.previous)};
-        const ModeKernelStep pair_step{flags, 2 * real_step.slot_offset, 2 * real_step.term_offset,
-                                       2 * real_step.previous_offset};
+        const ModeKernelStep real_step{flags, real_offset(s.slot), real_offset(s.term), real_offset(s.previous)};
+        const ModeKernelStep pair_step{flags, pair_offset(s.slot), pair_offset(s.term), pair_offset(s.previous)};
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
             real_mode_kernel(&real->z, st, real_step, y, y_old, total);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
             pair_mode_kernel(&pair->z.re, st, pair_step, y, y_old, total);
         return total;
     }
 #endif
     for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
         total = real_mode_step(*real, st, s, y, y_old, total);
-    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
+    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
         total = pair_mode_step(*pair, st, s, y, y_old, total);
     return total;
 }

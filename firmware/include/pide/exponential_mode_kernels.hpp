@@ -66,7 +66,7 @@ inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s,
     std::uint32_t address;
     __asm__ volatile(
         "vldmia %[m], {s16-s22}\n\t"  // z zB zW ze zeB a zBlow
-        "vldmia %[st], {s8-s14}\n\t"  // Sr P R Rl Z D Zl
+        "vldmia %[st], {s8-s15}\n\t"  // Sr P R Rl Z D Zl P_low
         "add %[address], %[st], %[term_offset]\n\t"
         "vldr s24, [%[address]]\n\t"
         "add %[address], %[st], %[previous_offset]\n\t"
@@ -77,17 +77,27 @@ inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s,
         "vmov.f32 s25, s24\n\t"
         "vfma.f32 s25, s22, s10\n\t"
         "vfma.f32 s25, s17, s10\n\t"  // zB R + (zBlow R + term)
-        "ittt mi\n\t"
+        "itttt mi\n\t"
         "vmovmi s9, %[zero]\n\t"   // P kept: 0 at a block start
+        "vmovmi s15, %[zero]\n\t"  // and P_low
         "vmovmi.f32 s11, s10\n\t"  // R latched
         "vmovmi.f32 s25, s24\n\t"  // R restarts with the term
         "vmov.f32 s10, s25\n\t"
-        "vmov.f32 s15, %[y]\n\t"
-        "vfma.f32 s15, s16, s9\n\t"
-        "vmov.f32 s9, s15\n\t"  // P = z P + y
+        "vmul.f32 s26, s16, s9\n\t"  // product
+        "vmov.f32 s27, s26\n\t"
+        "vfnms.f32 s27, s16, s9\n\t"  // its rounding
+        "vadd.f32 s9, s26, %[y]\n\t"  // P = product + y
+        "vsub.f32 s28, s9, s26\n\t"   // y virtual
+        "vsub.f32 s29, s9, s28\n\t"
+        "vsub.f32 s29, s26, s29\n\t"
+        "vsub.f32 s28, %[y], s28\n\t"
+        "vadd.f32 s29, s29, s28\n\t"  // the sum's rounding
+        "vadd.f32 s27, s27, s29\n\t"
+        "vfma.f32 s27, s16, s15\n\t"
+        "vmov.f32 s31, s27\n\t"      // P_low
+        "vadd.f32 s27, s9, s31\n\t"  // P + P_low, the block sum
         "add %[address], %[st], %[slot_offset]\n\t"
-        "vstr s9, [%[address]]\n\t"
-        "vmov.f32 s27, s9\n\t"
+        "vstr s27, [%[address]]\n\t"
         "vfma.f32 s27, s19, s23\n\t"
         "vfma.f32 s27, s20, s11\n\t"  // rebuilt S_r
         "vmul.f32 s28, s16, s12\n\t"  // next = z Z
@@ -102,13 +112,13 @@ inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s,
         "vmoveq s28, %[one]\n\t"
         "vmoveq s29, %[zero]\n\t"
         "vmoveq s30, %[zero]\n\t"
-        "vmov.f32 s31, s29\n\t"
-        "vfma.f32 s31, s30, s8\n\t"
-        "vfma.f32 s31, s28, s8\n\t"
-        "vfma.f32 %[total], s21, s31\n\t"
+        "vmov.f32 s26, s29\n\t"
+        "vfma.f32 s26, s30, s8\n\t"
+        "vfma.f32 s26, s28, s8\n\t"
+        "vfma.f32 %[total], s21, s26\n\t"
         "vstmia %[st], {s8-s11}\n\t"
         "add %[address], %[st], #16\n\t"
-        "vstmia %[address], {s28-s30}" PIDE_MODE_KERNEL_OPERANDS);
+        "vstmia %[address], {s28-s31}" PIDE_MODE_KERNEL_OPERANDS);
 }
 
 /// Phase A of a complex pair: Horner, the block start, P, the Q slot and the rebuild of S_r.

@@ -10,8 +10,10 @@
 
 namespace pide {
 
-/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
-inline constexpr std::size_t kModeHeadWords = 7;
+/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low, P_low.
+inline constexpr std::size_t kRealHeadWords = 8;
+/// Complex words of a pair's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
+inline constexpr std::size_t kPairHeadWords = 7;
 
 struct ExponentialSegment {
     std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
@@ -23,10 +25,13 @@ struct ExponentialSegment {
     constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }            ///< n
     constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
     constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
-    /// Words of RAM per real mode (a pair takes twice as many).
-    constexpr std::size_t real_mode_words() const { return kModeHeadWords + static_cast<std::size_t>(block_slots()); }
+    /// Words of RAM per real mode and per complex pair.
+    constexpr std::size_t real_mode_words() const { return kRealHeadWords + static_cast<std::size_t>(block_slots()); }
+    constexpr std::size_t pair_mode_words() const {
+        return 2 * (kPairHeadWords + static_cast<std::size_t>(block_slots()));
+    }
     constexpr std::size_t state_words() const {
-        return real_mode_words() * (real_mode_count + 2 * static_cast<std::size_t>(pair_mode_count));
+        return real_mode_words() * real_mode_count + pair_mode_words() * pair_mode_count;
     }
     /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
     constexpr bool valid() const {
