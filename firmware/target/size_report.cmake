@@ -2,7 +2,8 @@
 #   cmake -DELF=<file.elf> -DNM=<arm-none-eabi-nm> -DSIZE=<arm-none-eabi-size> -P size_report.cmake
 # Flash = text + data (init values), RAM = data + bss (arm-none-eabi-size), and
 # the controller's share from the symbol table: its coefficient tables
-# (flash), its code where it is out of line (the pide:: functions,
+# (flash; the history tables are the outlet and input rings' coefficients, or
+# their exponential sums with history_sums = exponential), its code where it is out of line (the pide:: functions,
 # size_probe's pide_probe_ wrappers, the C interface's pide_case_i_ functions)
 # and the controller object (RAM: histories and state).
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
@@ -16,6 +17,7 @@ set(bss ${CMAKE_MATCH_3})
 execute_process(COMMAND ${NM} -S -C ${ELF} OUTPUT_VARIABLE nm_out)
 string(REPLACE "\n" ";" nm_lines "${nm_out}")
 set(tables 0)
+set(history_tables 0)
 set(code 0)
 set(controller 0)
 set(test_data 0)
@@ -26,8 +28,12 @@ foreach(line IN LISTS nm_lines)
     math(EXPR bytes "0x${CMAKE_MATCH_1}")
     set(kind ${CMAKE_MATCH_2})
     set(name "${CMAKE_MATCH_3}")
-    if(name MATCHES "pide::(Outlet)?Controller<.*>::k(Spatial|Outlet|Input)Coefficients")
+    if(name MATCHES "pide::Compiled(Outlet)?Controller<.*>::kSpatialCoefficients")
       math(EXPR tables "${tables} + ${bytes}")
+    elseif(name MATCHES "pide::Compiled(Outlet)?Controller<.*>::k(Outlet|Input)Coefficients"
+           OR name MATCHES "pide::detail::CompiledRingSums<.*>::kStorage")
+      math(EXPR tables "${tables} + ${bytes}")
+      math(EXPR history_tables "${history_tables} + ${bytes}")
     elseif(name MATCHES "g_controller|g_outlet_controller|[(]anonymous namespace[)]::controller$")
       math(EXPR controller "${controller} + ${bytes}")
     elseif(name MATCHES "pide_example::kExpected|kPlainCoefficients")
@@ -49,6 +55,7 @@ set(controller_code_note "")
 if(controller_code GREATER 0)
   set(controller_code_note " of which controller code ${controller_code} B")
 endif()
-message("size ${name}: flash ${flash} B (controller tables ${tables} B, test data ${test_data} B, "
+message("size ${name}: flash ${flash} B (controller tables ${tables} B of which history tables ${history_tables} B, "
+        "test data ${test_data} B, "
         "code ${code} B${controller_code_note}), static RAM ${ram} B (controller ${controller} B: histories and state; "
         "test buffers ${test_buffers} B)")

@@ -5,7 +5,7 @@
 //
 // The sum over a ring (history_ring.hpp; entry i = lag i, 0 the newest) is
 //
-//     H_k = sum_d c_d x[lag_d]                                  direct taps
+//     H_k = sum_d c_d x[lag_d]                                  direct taps (in blocks of 8 lags)
 //         + sum_seg sum_{m<W} Re( sum_j a_j z_j^m ) x[lo + m]   segments lo..lo+W-1
 //
 // with real poles (a, z real) and complex pairs (one complex mode stands for
@@ -24,27 +24,42 @@
 //
 // R_latched is R at the end of the previous block, Horner over Q_{q-n}..Q_{q-2}.
 // Keeping the rebuilt S_r apart from the small slide correction D keeps the
-// slide's rounding relative to D, not to S. Three roundings would otherwise
-// repeat identically in every block (the same positions, the same powers) and
-// add up over the window instead of averaging out, so in float:
-// - P <- z P + y is one fused multiply-add (one rounding, not two);
+// slide's rounding relative to D, not to S. Roundings that repeat identically
+// in every block (the same positions, the same powers) add up over the window
+// instead of averaging out, so in float:
+// - a real mode's P is carried in two words, P + P_low: the rounding of the
+//   product z P (a fused multiply-add recovers it) and of the sum (TwoSum) go
+//   to P_low, and Q_q = P + P_low (compensated_partial_sum());
 // - z^B is kept as two words, z_block + z_block_low, in the Horner step;
 // - Z is carried as an unevaluated sum Z + Z_low, the rounding of each
-//   product z Z recovered by a fused multiply-add (compensated_power()).
-// On paper case (i)'s fitted tables they bring the worst float error from
-// 1.8 to 7.0 times the direct float FIR's down to 0.95 to 2.4 times
-// (docs/results.md section 10). A rounding error lives at most
-// W + B steps and grows at most |z|^B. Every step executes the same
-// instructions: all updates run at every position, and which one is kept is
-// an integer-mask select (finite.hpp), never a branch on the data or the
-// position. A select (not a multiplication by 0) drops the old values, so an
-// overflowed sum is flushed W + B steps after its cause.
+//   product z Z recovered by fused multiply-adds (compensated_power());
+// - every product that feeds a sum is a fused multiply-add (the Horner step,
+//   the rebuild, the slide, the output a S added to H).
+// On paper case (i)'s fitted tables the worst float error is then 0.79 to
+// 1.12 times the direct float FIR's (docs/results.md section 10). A rounding
+// error lives at most W + B steps and grows at most |z|^B. Every step
+// executes the same instructions: all updates run at every position, and
+// which one is kept is a select (finite.hpp), never a branch on the data or
+// the position. A select (not a multiplication by 0) drops the old values,
+// so an overflowed sum is flushed W + B steps after its cause. On the
+// Cortex-M4F the mode steps are the assembly kernels of
+// exponential_mode_kernels.hpp, bit-identical to the portable ones here.
+//
+// The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
+// ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
+// ring's mirror words holding the entries past its end, zero coefficients
+// where an entry of a block is no direct tap (the rings hold finite values
+// only: the controller stores no inf or NaN).
 //
 // Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
 // powers z, z^B, z^W, z^e, z^(e+B), the residue and z^B's low word, rounded
-// from double). RAM (per mode, real: 1 word each; pair: 2):
+// from double); per block of direct taps its first lag and 8 coefficients.
+// RAM, per real mode (one word each) and per pair (one complex word each:
+// re, im):
 //
-//     [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]   modes in segment order, real modes first
+//     real: [ S_r | P | R | R_latched | Z | D | Z_low | P_low | Q slot 0 .. Q slot n ]
+//     pair: [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]
+//     modes in segment order, real modes first;
 //     phases[2 s] = block position p (0..B-1),  phases[2 s + 1] = slot of the current block
 //
 // y_{k-W} = x[lo + W] is read from the ring, which therefore holds lag lo + W.
