@@ -7,6 +7,8 @@
 #   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.001, float>
 #                           against the host's double outputs, every step, and its RAM bound
 #   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
+#   example_case_i_exponential, example_outlet_case_i_exponential  the same two with
+#                           history_sums = exponential (the block recursion) against the same outputs
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   c_api_state, c_api_outlet  tests/firmware/c_api_program.c: the C interface of case (i) and of an
 #                           outlet plant, two instances, bit for bit against the C++ controllers
@@ -131,8 +133,15 @@ foreach(kind w a)
   endforeach()
 endforeach()
 
+# pide_add_firmware_example(<name> <sources>... [GAINS <state gains> <outlet gains>]): an image
+# linked against the examples' gains (pide_example_case_i, pide_example_outlet_case_i) or others.
 function(pide_add_firmware_example name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "GAINS")
+  set(gains pide::pide_example_case_i pide::pide_example_outlet_case_i)
+  if(ARG_GAINS)
+    set(gains ${ARG_GAINS})
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   pide_board_image(${name} ${mps2_an386_memory} SEMIHOSTING)
   pide_firmware_options(${name})
   target_compile_features(${name} PRIVATE cxx_std_17)
@@ -140,7 +149,7 @@ function(pide_add_firmware_example name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${expected_dir})
   target_compile_definitions(${name} PRIVATE PIDE_EXAMPLE_NAMESPACE=${example_namespace}
                                              PIDE_EXAMPLE_OUTLET_NAMESPACE=${example_outlet_namespace})
-  target_link_libraries(${name} PRIVATE pide::firmware pide::pide_example_case_i pide::pide_example_outlet_case_i)
+  target_link_libraries(${name} PRIVATE pide::firmware ${gains})
   target_link_options(${name} PRIVATE -Wl,-u,_printf_float ${no_operator_new})
   if(qemu_command)
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${qemu_command}")
@@ -158,6 +167,26 @@ pide_add_firmware_example(example_outlet_case_i example_outlet_case_i.cpp)
 pide_add_firmware_example(example_outlet_case_i_forced_fail example_outlet_case_i.cpp)
 target_compile_definitions(example_outlet_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
 pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
+
+# The two examples again with history_sums = exponential (the paper configurations plus that
+# line): the block recursion in float on the target against the same double outputs (the
+# kernels, hence the law, are those of the direct examples).
+foreach(kind case_i case_i_outlet)
+  set(source ${PROJECT_SOURCE_DIR}/configs/paper_${kind}.conf)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} config_text)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_${kind}_exponential.conf
+       "${config_text}\n# added for the exponential examples\nhistory_sums = exponential\n")
+endforeach()
+pide_generate_gains(pide_example_case_i_exponential CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_exponential.conf
+                    HEADER_NAME pide_example_gains.hpp)
+pide_generate_gains(pide_example_outlet_case_i_exponential
+                    CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_outlet_exponential.conf
+                    HEADER_NAME pide_example_outlet_gains.hpp)
+pide_add_firmware_example(example_case_i_exponential example_case_i.cpp
+                          GAINS pide::pide_example_case_i_exponential pide::pide_example_outlet_case_i)
+pide_add_firmware_example(example_outlet_case_i_exponential example_outlet_case_i.cpp
+                          GAINS pide::pide_example_case_i pide::pide_example_outlet_case_i_exponential)
 target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
 set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 # The host's C interface test on the target, for both feedback kinds (tests/firmware).
@@ -280,6 +309,10 @@ add_test(NAME firmware_target_case_i COMMAND example_case_i)
 set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_outlet_case_i COMMAND example_outlet_case_i)
 set_tests_properties(firmware_target_outlet_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+foreach(example case_i outlet_case_i)
+  add_test(NAME firmware_target_${example}_exponential COMMAND example_${example}_exponential)
+  set_tests_properties(firmware_target_${example}_exponential PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
 add_test(NAME firmware_target_outlet_forced_fail COMMAND example_outlet_case_i_forced_fail)
 set_tests_properties(firmware_target_outlet_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
 add_test(NAME firmware_target_c_api COMMAND example_c_api)
