@@ -67,7 +67,7 @@ constexpr pide::ExponentialTables<float> kInputTables{kInputSegments,
 
 float g_outlet_state[pide::exponential_state_words(kOutletSegments, 2)];
 float g_input_state[pide::exponential_state_words(kInputSegments, 1)];
-std::uint32_t g_outlet_phases[4], g_input_phases[2];
+std::uint32_t g_outlet_phases[2 * pide::kSegmentPhaseWords], g_input_phases[pide::kSegmentPhaseWords];
 float g_outlet_ring[pide::ring_storage_words(kOutletSlots)];
 float g_input_ring[pide::ring_storage_words(kInputSlots)];
 

@@ -29,7 +29,8 @@ Controller g_controller;  // .bss: histories and state
 constexpr std::size_t kHistoryBytes = Controller::kTapCount * sizeof(float);
 constexpr std::size_t kSumStateBytes =
     (Controller::OutletSums::kCounts.state_words + Controller::InputSums::kCounts.state_words) * sizeof(float) +
-    2 * (Controller::OutletSums::kCounts.segments + Controller::InputSums::kCounts.segments) * sizeof(std::uint32_t);
+    pide::kSegmentPhaseWords * (Controller::OutletSums::kCounts.segments + Controller::InputSums::kCounts.segments) *
+        sizeof(std::uint32_t);
 constexpr std::size_t kRamBound = kHistoryBytes + kHistoryBytes / 10 + 64 + kSumStateBytes;
 }  // namespace
 

@@ -48,7 +48,7 @@ constexpr pide::ExponentialTables<float> kTables{
 constexpr std::size_t kStateWords = pide::exponential_state_words(kSegments, 3);
 
 float g_kernel_state[kStateWords], g_portable_state[kStateWords];
-std::uint32_t g_kernel_phases[6], g_portable_phases[6];
+std::uint32_t g_kernel_phases[3 * pide::kSegmentPhaseWords], g_portable_phases[3 * pide::kSegmentPhaseWords];
 float g_ring[pide::ring_storage_words(kSlots)];
 
 std::uint32_t bits(float x) {

@@ -91,7 +91,7 @@ struct Fixture {
         pide::fill_direct_blocks(lags.size(), lag_at, coefficient_at, direct_block_lags.data(),
                                  direct_block_coefficients.data());
         state.assign(pide::exponential_state_words(segments.data(), segments.size()), Scalar(0));
-        phases.assign(2 * segments.size(), 0);
+        phases.assign(pide::kSegmentPhaseWords * segments.size(), 0);
     }
     pide::ExponentialTables<Scalar> tables() const {
         return {segments.data(),         segments.size(),          real_modes.data(),

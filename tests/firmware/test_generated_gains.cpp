@@ -76,7 +76,8 @@ TEST_CASE("generated case (i) header: RAM within 1.1 x the history words plus 64
     // The exponential sums' state: the recursion's words and two phase words per segment.
     const std::size_t sum_bytes =
         (C::OutletSums::kCounts.state_words + C::InputSums::kCounts.state_words) * sizeof(float) +
-        2 * (C::OutletSums::kCounts.segments + C::InputSums::kCounts.segments) * sizeof(std::uint32_t);
+        pide::kSegmentPhaseWords * (C::OutletSums::kCounts.segments + C::InputSums::kCounts.segments) *
+            sizeof(std::uint32_t);
     CHECK(sizeof(C) >= history_bytes + sum_bytes);
     CHECK(static_cast<double>(sizeof(C)) <=
           1.1 * static_cast<double>(history_bytes) + 64.0 + static_cast<double>(sum_bytes));

@@ -216,7 +216,7 @@ TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, a
             CAPTURE(steps);
             const pide::gains::ExponentialHistoryTables<float> tables(fit, *c);
             std::vector<float> state(tables.state_words());
-            std::vector<std::uint32_t> phases(2 * tables.segments.size());
+            std::vector<std::uint32_t> phases(pide::kSegmentPhaseWords * tables.segments.size());
             const pide::ExponentialBuffers<float> buffers{state.data(), phases.data()};
             pide::exponential_reset(tables.view(), buffers);
             const std::size_t n = c->size();

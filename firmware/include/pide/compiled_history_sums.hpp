@@ -5,7 +5,7 @@
 //
 //     CompiledHistorySums<Scalar, counts>   segments, real modes, complex pairs, and the direct taps
 //                                           in blocks of 8 lags (coefficients from the full table)
-//     HistorySumState<Scalar, counts>       the recursion's RAM: counts.state_words + 2 per segment
+//     HistorySumState<Scalar, counts>       the recursion's RAM: counts.state_words, and kSegmentPhaseWords per segment
 //
 // Direct history sums give counts of zero: empty arrays, never read.
 #pragma once
@@ -54,7 +54,7 @@ constexpr auto history_sum_tables(const Compiled& c, const EncodedHistoryCounts&
 template <class Scalar, std::size_t kStateWords, std::size_t kSegments>
 struct HistorySumState {
     std::array<Scalar, history_extent(kStateWords)> modes{};
-    std::array<std::uint32_t, history_extent(2 * kSegments)> phases{};
+    std::array<std::uint32_t, history_extent(kSegmentPhaseWords* kSegments)> phases{};
     ExponentialBuffers<Scalar> buffers() noexcept { return {modes.data(), phases.data()}; }
 };
 

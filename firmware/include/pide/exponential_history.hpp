@@ -60,7 +60,8 @@
 //     real: [ S_r | P | R | R_latched | Z | D | Z_low | P_low | Q slot 0 .. Q slot n ]
 //     pair: [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]
 //     modes in segment order, real modes first;
-//     phases[2 s] = block position p (0..B-1),  phases[2 s + 1] = slot of the current block
+//     phases[6 s ..]: block position p (0..B-1), slot of the current block, B, e - 1,
+//                     B - (n - 1), n + 1 (kSegmentPhaseWords; the constants set by reset)
 //
 // y_{k-W} = x[lo + W] is read from the ring, which therefore holds lag lo + W.
 #pragma once
@@ -234,12 +235,60 @@ struct SegmentStep {
     std::uint32_t slot;      ///< slot of the current block
     std::uint32_t previous;  ///< slot of the previous block
     std::uint32_t term;      ///< slot Horner reads (any slot when horner is 0)
+    std::uint32_t slots;     ///< n + 1
 };
 
-inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* phase) noexcept {
-    const std::uint32_t b = g.block_length;
-    const std::uint32_t slots = g.block_slots();
-    const std::uint32_t terms = g.whole_blocks() - 1;  // n - 1 Horner terms per block
+/// The next step's position and flags from the schedule words of a segment (kSegmentPhaseWords).
+inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
+#if defined(__arm__) && defined(__thumb2__)
+    // Thumb-2: the selects as conditional instructions in IT blocks (the same instructions at
+    // every position); the portable integer masks below give the same values.
+    std::uint32_t p = phase[0], slot = phase[1];
+    const std::uint32_t b = phase[2], rebuild_position = phase[3], horner_from = phase[4], slots = phase[5];
+    SegmentStep s{};
+    __asm__(
+        "adds %[p], %[p], #1\n\t"
+        "movs %[start], #0\n\t"
+        "cmp %[p], %[b]\n\t"
+        "ittt eq\n\t"
+        "moveq %[p], #0\n\t"
+        "addeq %[slot], %[slot], #1\n\t"
+        "moveq %[start], #1\n\t"
+        "cmp %[slot], %[slots]\n\t"
+        "it eq\n\t"
+        "moveq %[slot], #0\n\t"
+        "movs %[rebuild], #0\n\t"
+        "cmp %[p], %[rebuild_position]\n\t"
+        "it eq\n\t"
+        "moveq %[rebuild], #1\n\t"
+        "subs %[previous], %[slot], #1\n\t"
+        "it mi\n\t"
+        "addmi %[previous], %[previous], %[slots]\n\t"
+        "mov %[term], %[slot]\n\t"
+        "movs %[horner], #0\n\t"
+        "cmp %[p], %[horner_from]\n\t"
+        "itttt hs\n\t"
+        "movhs %[horner], #1\n\t"
+        "addhs %[term], %[term], #2\n\t"
+        "addhs %[term], %[term], %[p]\n\t"
+        "subhs %[term], %[term], %[horner_from]\n\t"
+        "cmp %[term], %[slots]\n\t"
+        "it hs\n\t"
+        "subhs %[term], %[term], %[slots]"
+        : [p] "+r"(p), [slot] "+r"(slot), [start] "=&r"(s.start), [rebuild] "=&r"(s.rebuild), [horner] "=&r"(s.horner),
+          [previous] "=&r"(s.previous), [term] "=&r"(s.term)
+        : [b] "r"(b), [rebuild_position] "r"(rebuild_position), [horner_from] "r"(horner_from), [slots] "r"(slots)
+        : "cc");
+    phase[0] = p;
+    phase[1] = slot;
+    s.slot = slot;
+    s.slots = slots;
+    return s;
+#else
+    const std::uint32_t b = phase[2];
+    const std::uint32_t rebuild_position = phase[3];
+    const std::uint32_t horner_from = phase[4];
+    const std::uint32_t slots = phase[5];
     std::uint32_t p = phase[0] + 1;
     const std::uint32_t start = equal_bit(p, b);
     p = select_u32(start, p, 0);
@@ -249,14 +298,16 @@ inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* p
     phase[1] = slot;
     SegmentStep s{};
     s.start = start;
-    s.rebuild = equal_bit(p, g.lead_length() - 1);
-    s.horner = below_bit(p, b - terms) ^ 1u;
+    s.rebuild = equal_bit(p, rebuild_position);
+    s.horner = below_bit(p, horner_from) ^ 1u;
     s.slot = slot;
     s.previous = select_u32(equal_bit(slot, 0), slot - 1, slots - 1);
     // Term i = p - (B - (n-1)) is block q-n+1+i, at slot (slot + 2 + i) mod (n + 1).
-    std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - (b - terms));
+    std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - horner_from);
     s.term = select_u32(below_bit(term, slots) ^ 1u, term, term - slots);
+    s.slots = slots;
     return s;
+#endif
 }
 
 /// a b + c rounded once for float (the FPU's fused multiply-add, VFMA on the Cortex-M4F); for
@@ -444,8 +495,14 @@ inline void exponential_reset(const ExponentialTables<Scalar>& t, const Exponent
     const std::size_t words = exponential_state_words(t.segments, t.segment_count);
     for (std::size_t i = 0; i < words; ++i) b.modes[i] = Scalar(0);
     for (std::size_t s = 0; s < t.segment_count; ++s) {
-        b.phases[2 * s] = t.segments[s].block_length - 1;
-        b.phases[2 * s + 1] = 0;
+        const ExponentialSegment& g = t.segments[s];
+        std::uint32_t* phase = b.phases + kSegmentPhaseWords * s;
+        phase[0] = g.block_length - 1;
+        phase[1] = 0;
+        phase[2] = g.block_length;
+        phase[3] = g.lead_length() - 1;
+        phase[4] = g.block_length - (g.whole_blocks() - 1);
+        phase[5] = g.block_slots();
     }
 }
 
@@ -530,7 +587,7 @@ template <bool kKernels, class Scalar>
 [[gnu::always_inline]] inline Scalar segment_modes_step(const ExponentialSegment& g, const SegmentStep& s,
                                                         const RealMode<Scalar>*& real, const PairMode<Scalar>*& pair,
                                                         Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
-    const std::size_t words = g.real_mode_words();
+    const std::size_t words = kRealHeadWords + s.slots;
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
     if constexpr (kKernels && sizeof(Scalar) == sizeof(float)) {
         constexpr std::uint32_t kWord = sizeof(float);
@@ -543,9 +600,12 @@ template <bool kKernels, class Scalar>
         const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
         const ModeKernelStep real_step{flags, real_offset(s.slot), real_offset(s.term), real_offset(s.previous)};
         const ModeKernelStep pair_step{flags, pair_offset(s.slot), pair_offset(s.term), pair_offset(s.previous)};
-        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+        // Counts and strides in registers: the kernels' memory clobber would reload them from g.
+        const std::uint32_t real_count = g.real_mode_count, pair_count = g.pair_mode_count;
+        const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
+        for (std::uint32_t k = 0; k < real_count; ++k, ++real, st += words)
             real_mode_kernel(&real->z, st, real_step, y, y_old, total);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
+        for (std::uint32_t k = 0; k < pair_count; ++k, ++pair, st += pair_words)
             pair_mode_kernel(&pair->z.re, st, pair_step, y, y_old, total);
         return total;
     }
@@ -572,7 +632,7 @@ inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const Exponen
     const PairMode<Scalar>* pair = t.pair_modes;
     for (std::size_t si = 0; si < t.segment_count; ++si) {
         const ExponentialSegment& g = t.segments[si];
-        const detail::SegmentStep s = detail::advance_segment(g, b.phases + 2 * si);
+        const detail::SegmentStep s = detail::advance_segment(b.phases + kSegmentPhaseWords * si);
         const Scalar y = detail::ring_entry(ring, n, head, g.first_lag);
         const Scalar y_old = detail::ring_entry(ring, n, head, static_cast<std::size_t>(g.first_lag) + g.tap_count);
         total = detail::segment_modes_step<kKernels>(g, s, real, pair, st, y, y_old, total);

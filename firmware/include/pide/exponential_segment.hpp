@@ -15,6 +15,11 @@ inline constexpr std::size_t kRealHeadWords = 8;
 /// Complex words of a pair's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
 inline constexpr std::size_t kPairHeadWords = 7;
 
+/// RAM words per segment of the recursion's schedule (ExponentialBuffers::phases): the block
+/// position p and the current block's slot, then the segment's constants B, e - 1 (the rebuild's
+/// position), B - (n - 1) (the first Horner position) and n + 1 (the slots), set by reset.
+inline constexpr std::size_t kSegmentPhaseWords = 6;
+
 struct ExponentialSegment {
     std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
     std::uint32_t tap_count = 0;     ///< W = n B + e

@@ -106,8 +106,8 @@ std::size_t preload_input_lags(const CApiContext& c) {
                     : c.shape.input_tap_count();
 }
 
-/// RAM of one ring's exponential history sums (pide::HistorySumState): the modes' words, two
-/// phase words per segment, and a word of alignment each; 0 for direct sums (within the allowance).
+/// RAM of one ring's exponential history sums (pide::HistorySumState): the modes' words, the schedule
+/// words per segment (pide::kSegmentPhaseWords), and a word of alignment each; 0 for direct sums (within the allowance).
 std::size_t history_sum_bytes(const ExponentialFit& fit, std::size_t scalar_bytes) {
     if (fit.segments.empty()) return 0;
     std::size_t words = 0;
@@ -117,7 +117,7 @@ std::size_t history_sum_bytes(const ExponentialFit& fit, std::size_t scalar_byte
         for (const FittedPole& pole : s.poles) (pole.real ? g.real_mode_count : g.pair_mode_count) += 1;
         words += g.state_words();
     }
-    return (words + 1) * scalar_bytes + (2 * fit.segments.size() + 1) * sizeof(std::uint32_t);
+    return (words + 1) * scalar_bytes + (pide::kSegmentPhaseWords * fit.segments.size() + 1) * sizeof(std::uint32_t);
 }
 
 /// The controllers' rings (controller.hpp, outlet_controller.hpp): sensors, outlet, input, and

@@ -213,7 +213,7 @@ private:
             decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(), lags.data(),
                            direct.data());
             state.assign(c.state_words, Scalar(0));
-            phases.assign(2 * c.segments, 0);
+            phases.assign(kSegmentPhaseWords * c.segments, 0);
             tables = ExponentialTables<Scalar>{segments.data(), segments.size(), real.data(), pair.data(),
                                                lags.data(),     direct.data(),   lags.size()};
         }
