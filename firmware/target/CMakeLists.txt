@@ -210,7 +210,7 @@ target_compile_definitions(c_api_outlet PRIVATE PIDE_REFERENCE_GAINS_HEADER="pid
   "PIDE_EXPECTED_FLAGS=PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
 
 foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_outlet_case_i_forced_fail
-                example_c_api)
+                example_case_i_exponential example_outlet_case_i_exponential example_c_api)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)

@@ -5,11 +5,13 @@
 // and bit-identical state words at the end. This file is compiled without
 // floating-point contraction, so the portable steps round as the host's do.
 //
-// Segments: block lengths 20, 40 and 30 with one to twelve whole blocks (every
-// block position, Horner term and rebuild is visited), real poles and pairs up
-// to |z| = 1.02 per step; the ring gets a random walk with level steps and
-// spikes of 1e30, whose overflow (inf, then NaN in the products) the selects
-// must drop the same way (a NaN matches any NaN). Prints PASS, or FAIL and the first difference
+// Segments: block lengths 20, 40, 30, 20 and 4 with 11, 2, 12, 1 and 5 whole
+// blocks (every block position, Horner term and rebuild is visited; e = 1,
+// n = 1 and a Horner term at the block start among them), real poles and
+// pairs up to |z| = 1.02 per step; the ring gets a random walk with level
+// steps, spikes of 1e30 and spikes of the largest float, whose overflow (inf,
+// then NaN in the products) the selects must drop the same way (a NaN matches
+// any NaN). Prints PASS, or FAIL and the first difference
 // (exit 3).
 #include <cstddef>
 #include <cstdint>
@@ -28,27 +30,34 @@
 namespace {
 
 constexpr std::size_t kSlots = 400;
-constexpr pide::ExponentialSegment kSegments[] = {{1, 233, 20, 2, 2}, {3, 97, 40, 1, 1}, {0, 361, 30, 2, 3}};
+// n = 11, 2, 12 whole blocks; e = 1 (the rebuild at the block start); n = 1 (no Horner term); n - 1 = B
+// (a Horner term at every position, the block start included).
+constexpr pide::ExponentialSegment kSegments[] = {
+    {1, 233, 20, 2, 2}, {3, 97, 40, 1, 1}, {0, 361, 30, 2, 3}, {5, 35, 20, 1, 1}, {7, 22, 4, 1, 1}};
 constexpr pide::RealMode<float> kReal[] = {
     pide::make_real_mode<float>(1.013, 0.7e-3, kSegments[0]), pide::make_real_mode<float>(0.985, -0.2e-3, kSegments[0]),
-    pide::make_real_mode<float>(1.0, 1.1e-3, kSegments[1]), pide::make_real_mode<float>(1.02, 3e-6, kSegments[2]),
-    pide::make_real_mode<float>(0.9, 0.5e-3, kSegments[2])};
+    pide::make_real_mode<float>(1.0, 1.1e-3, kSegments[1]),   pide::make_real_mode<float>(1.02, 3e-6, kSegments[2]),
+    pide::make_real_mode<float>(0.9, 0.5e-3, kSegments[2]),   pide::make_real_mode<float>(1.01, 2e-4, kSegments[3]),
+    pide::make_real_mode<float>(0.97, -3e-4, kSegments[4])};
 constexpr pide::PairMode<float> kPairs[] = {
     pide::make_pair_mode<float>({1.0159, 0.0041}, {1e-5, -2e-5}, kSegments[0]),
     pide::make_pair_mode<float>({0.9949, 0.0519}, {0.2e-3, 0.1e-3}, kSegments[0]),
     pide::make_pair_mode<float>({1.0019, 0.0161}, {3e-4, 1e-4}, kSegments[1]),
     pide::make_pair_mode<float>({0.9978, 0.0200}, {-0.3e-3, 0.2e-3}, kSegments[2]),
     pide::make_pair_mode<float>({1.0099, 0.0050}, {1e-6, 1e-6}, kSegments[2]),
-    pide::make_pair_mode<float>({0.9900, 0.1300}, {0.05e-3, 0.02e-3}, kSegments[2])};
+    pide::make_pair_mode<float>({0.9900, 0.1300}, {0.05e-3, 0.02e-3}, kSegments[2]),
+    pide::make_pair_mode<float>({1.0120, 0.0300}, {1e-4, -2e-4}, kSegments[3]),
+    pide::make_pair_mode<float>({0.9500, 0.2000}, {2e-4, 1e-4}, kSegments[4])};
 constexpr std::uint32_t kDirectLags[] = {0, 2, 396};
 constexpr float kDirect[] = {0.4e-3f, -1.1e-3f, 0.2e-3f};
 constexpr auto kBlocks = direct_blocks<direct_block_count(kDirectLags)>(kDirectLags, kDirect);
 constexpr pide::ExponentialTables<float> kTables{
-    kSegments, 3, kReal, kPairs, kBlocks.lags, kBlocks.coefficients, std::size(kBlocks.lags)};
-constexpr std::size_t kStateWords = pide::exponential_state_words(kSegments, 3);
+    kSegments, std::size(kSegments), kReal, kPairs, kBlocks.lags, kBlocks.coefficients, std::size(kBlocks.lags)};
+constexpr std::size_t kStateWords = pide::exponential_state_words(kSegments, std::size(kSegments));
 
 float g_kernel_state[kStateWords], g_portable_state[kStateWords];
-std::uint32_t g_kernel_phases[3 * pide::kSegmentPhaseWords], g_portable_phases[3 * pide::kSegmentPhaseWords];
+std::uint32_t g_kernel_phases[std::size(kSegments) * pide::kSegmentPhaseWords];
+std::uint32_t g_portable_phases[std::size(kSegments) * pide::kSegmentPhaseWords];
 float g_ring[pide::ring_storage_words(kSlots)];
 
 std::uint32_t bits(float x) {
@@ -74,7 +83,8 @@ int main() {
         walk = 0.999f * walk + 0.01f * static_cast<float>(static_cast<int>(hash >> 28) - 8);
         if (k % 173 == 0) level = static_cast<float>(static_cast<int>((hash >> 20) & 15u) - 7);
         head = pide::ring_previous_slot(head, kSlots);
-        g_ring[head] = k % 1999 == 11 ? 1e30f : walk + level;
+        // Spikes of 1e30 and of the largest float (whose sums overflow to inf, then NaN).
+        g_ring[head] = k % 1999 == 11 ? 1e30f : k % 2333 == 1500 ? 3.4028235e38f : walk + level;
         pide::ring_refresh_mirror(g_ring, kSlots);
         const float a = pide::exponential_step<float, true>(kTables, kernel, g_ring, kSlots, head);
         const float b = pide::exponential_step<float, false>(kTables, portable, g_ring, kSlots, head);

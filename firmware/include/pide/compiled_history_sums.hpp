@@ -27,7 +27,7 @@ struct CompiledHistorySums {
     std::array<RealMode<Scalar>, history_extent(kReal)> real{};
     std::array<PairMode<Scalar>, history_extent(kPairs)> pairs{};
     std::array<std::uint32_t, history_extent(kDirectBlocks)> block_lags{};
-    std::array<Scalar, history_extent(kDirectBlockLags* kDirectBlocks)> block_coefficients{};
+    std::array<Scalar, history_extent((kDirectBlockLags * kDirectBlocks))> block_coefficients{};
 };
 
 /// Decodes words (a valid encoding with these counts) against the full coefficient table.

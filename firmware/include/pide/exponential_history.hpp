@@ -33,17 +33,22 @@
 // - z^B is kept as two words, z_block + z_block_low, in the Horner step;
 // - Z is carried as an unevaluated sum Z + Z_low, the rounding of each
 //   product z Z recovered by fused multiply-adds (compensated_power());
-// - every product that feeds a sum is a fused multiply-add (the Horner step,
-//   the rebuild, the slide, the output a S added to H).
+// - the Horner step, the rebuild, the slide, the pair's partial sum and the
+//   output a S added to H are chains of fused multiply-adds.
 // On paper case (i)'s fitted tables the worst float error is then 0.79 to
 // 1.12 times the direct float FIR's (docs/results.md section 10). A rounding
 // error lives at most W + B steps and grows at most |z|^B. Every step
 // executes the same instructions: all updates run at every position, and
-// which one is kept is a select (finite.hpp), never a branch on the data or
-// the position. A select (not a multiplication by 0) drops the old values,
+// which one is kept is a select (finite.hpp; on Thumb-2 a conditional move in
+// an IT block), never a branch on the data or the position. A select (not a multiplication by 0) drops the old values,
 // so an overflowed sum is flushed W + B steps after its cause. On the
 // Cortex-M4F the mode steps are the assembly kernels of
 // exponential_mode_kernels.hpp, bit-identical to the portable ones here.
+//
+// fused_multiply_add is the compiler's builtin: one instruction where the
+// target has a fused multiply-add (VFMA on the Cortex-M4F), else a library
+// call (host builds without FMA instructions), which gives the same values
+// but is not constant time; a port to a core without one keeps the direct sums.
 //
 // The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
 // ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
@@ -68,6 +73,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "pide/dot_product.hpp"
 #include "pide/exponential_mode_kernels.hpp"
@@ -120,6 +126,7 @@ constexpr void fill_direct_blocks(std::size_t count, const LagAt& lag_at, const 
     std::size_t block = 0;
     for (std::size_t d = 0; d < count; ++d) {
         const auto lag = static_cast<std::uint32_t>(lag_at(d));
+        if (block != 0 && lag < block_lags[block - 1]) return;  // not increasing: a broken table, left incomplete
         if (block == 0 || lag >= block_lags[block - 1] + kDirectBlockLags) {
             block_lags[block] = lag;
             for (std::size_t i = 0; i < kDirectBlockLags; ++i)
@@ -201,7 +208,8 @@ constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { r
 /// Ring entry i (lag i) of a ring of n slots with head `head` (i < n).
 template <class Scalar>
 inline const Scalar& ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
-    // The wrap by an integer mask, not a branch: the same instructions at every head.
+    // The wrap by an integer mask (on Thumb-2 a conditional subtraction), not a branch: the same
+    // instructions at every head.
     auto slot = static_cast<std::uint32_t>(head + i);
     const auto slots = static_cast<std::uint32_t>(n);
 #if defined(__arm__) && defined(__thumb2__)
@@ -560,7 +568,8 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
     }
 }
 
-/// H of the current state and ring, without advancing (after exponential_prime).
+/// H of the current state and ring, without advancing (after exponential_prime); the ring as
+/// for exponential_step.
 template <class Scalar>
 inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                               const Scalar* ring, std::size_t n, std::size_t head) noexcept {
@@ -589,7 +598,7 @@ template <bool kKernels, class Scalar>
                                                         Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
     const std::size_t words = kRealHeadWords + s.slots;
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
-    if constexpr (kKernels && sizeof(Scalar) == sizeof(float)) {
+    if constexpr (kKernels && std::is_same_v<Scalar, float>) {
         constexpr std::uint32_t kWord = sizeof(float);
         const auto real_offset = [](std::uint32_t slot) {
             return kWord * (static_cast<std::uint32_t>(kRealHeadWords) + slot);
@@ -610,9 +619,10 @@ template <bool kKernels, class Scalar>
         return total;
     }
 #endif
+    const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
     for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
         total = real_mode_step(*real, st, s, y, y_old, total);
-    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
+    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += pair_words)
         total = pair_mode_step(*pair, st, s, y, y_old, total);
     return total;
 }
@@ -620,7 +630,10 @@ template <bool kKernels, class Scalar>
 }  // namespace detail
 
 /// One step, after the newest sample was pushed into the ring (entry 0):
-/// advances every segment and returns H_k (the direct taps included).
+/// advances every segment and returns H_k (the direct taps included). The
+/// ring: ring_storage_words(n) words with a refreshed mirror and finite
+/// entries (history_ring.hpp; the blocks of direct taps read the mirror and
+/// multiply entries by their zero coefficients), as the controller keeps it.
 /// kKernels = false keeps the portable mode steps on a target with the
 /// assembly kernels (for the test that compares the two).
 template <class Scalar, bool kKernels = true>

@@ -46,12 +46,15 @@ struct ModeKernelStep {
 };
 
 /// The flags word of ModeKernelStep from the 0/1 flags.
+/// (msr APSR_nzcvq also clears the sticky Q flag, which nothing here reads.)
 constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild, std::uint32_t horner) noexcept {
-    return (start << 31) | (rebuild << 30) | (horner << 29);
+    return ((start & 1u) << 31) | ((rebuild & 1u) << 30) | ((horner & 1u) << 29);
 }
 
 inline constexpr std::uint32_t kFloatOneBits = 0x3F800000u;
 
+// The operand list of both kernels: it names their parameters and locals (m, st, s, y, y_old,
+// total, address).
 #define PIDE_MODE_KERNEL_OPERANDS                                                                                   \
     : [total] "+t"(total), [address] "=&r"(address)                                                                \
     : [m] "r"(m), [st] "r"(st), [term_offset] "r"(s.term_offset), [previous_offset] "r"(s.previous_offset),        \
@@ -61,8 +64,8 @@ inline constexpr std::uint32_t kFloatOneBits = 0x3F800000u;
       "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
 
 /// A real mode: constants at m (7 words), state at st; total += Re(a S).
-inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y, float y_old,
-                             float& total) noexcept {
+[[gnu::always_inline]] inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y,
+                                                    float y_old, float& total) noexcept {
     std::uint32_t address;
     __asm__ volatile(
         "vldmia %[m], {s16-s22}\n\t"  // z zB zW ze zeB a zBlow
@@ -92,10 +95,9 @@ inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s,
         "vsub.f32 s29, s26, s29\n\t"
         "vsub.f32 s28, %[y], s28\n\t"
         "vadd.f32 s29, s29, s28\n\t"  // the sum's rounding
-        "vadd.f32 s27, s27, s29\n\t"
-        "vfma.f32 s27, s16, s15\n\t"
-        "vmov.f32 s31, s27\n\t"      // P_low
-        "vadd.f32 s27, s9, s31\n\t"  // P + P_low, the block sum
+        "vadd.f32 s31, s27, s29\n\t"
+        "vfma.f32 s31, s16, s15\n\t"  // P_low
+        "vadd.f32 s27, s9, s31\n\t"   // P + P_low, the block sum
         "add %[address], %[st], %[slot_offset]\n\t"
         "vstr s27, [%[address]]\n\t"
         "vfma.f32 s27, s19, s23\n\t"
@@ -238,8 +240,8 @@ inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s,
     "vfma.f32 %[total], s20, s3"
 
 /// A complex pair: constants at m (14 words), state at st; total += 2 Re(a S) (the stored residue is 2a).
-inline void pair_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y, float y_old,
-                             float& total) noexcept {
+[[gnu::always_inline]] inline void pair_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y,
+                                                    float y_old, float& total) noexcept {
     std::uint32_t address;
     __asm__ volatile(PIDE_PAIR_PHASE_A PIDE_PAIR_PHASE_B PIDE_MODE_KERNEL_OPERANDS);
 }

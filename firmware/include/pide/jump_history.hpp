@@ -50,7 +50,7 @@ inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
 
 namespace detail {
 
-/// One run of copy_jump_corrected (count >= 1 sensors, h advancing by stride): out[j] =
+/// One run of copy_jump_corrected (count sensors, h advancing by stride): out[j] =
 /// samples[j] - h, or fallback[j] when that is not finite; returns the bad samples.
 template <class Scalar>
 inline std::uint32_t jump_corrected_run(const Scalar* samples, const Scalar* fallback, Scalar* out, const Scalar* h,
@@ -75,6 +75,7 @@ inline std::uint32_t jump_corrected_run<float>(const float* samples, const float
     std::uint32_t bits;
     const std::size_t stride_bytes = stride * sizeof(float);
     __asm__ volatile(
+        "cbz %[count], 2f\n\t"
         "1:\n\t"
         "vldmia %[x]!, {s14}\n\t"
         "vldr s15, [%[h]]\n\t"
@@ -89,8 +90,9 @@ inline std::uint32_t jump_corrected_run<float>(const float* samples, const float
         "addeq %[bad], %[bad], #1\n\t"
         "vstmia %[out]!, {s14}\n\t"
         "subs %[count], %[count], #1\n\t"
-        "bne 1b"
-        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [h] "+r"(h), [count] "+r"(count),
+        "bne 1b\n\t"
+        "2:"
+        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [h] "+r"(h), [count] "+l"(count),
           [bad] "+r"(bad_count), [bits] "=&r"(bits)
         : [stride] "r"(stride_bytes)
         : "cc", "memory", "s14", "s15");
@@ -128,14 +130,14 @@ inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const
         if constexpr (!kCheckRange) {
             bad_count += detail::jump_corrected_run(samples + j, fallback + j, out + j, h, stride, run_end[run] - j);
             j = run_end[run];
-            continue;
-        }
-        for (; j < run_end[run]; ++j, h += stride) {
-            const Scalar x = samples[j];
-            const Scalar z = x - *h;  // not finite when x is not (h is finite) or when it overflows
-            const std::uint32_t bad = not_finite(z) | out_of_range(x, lo, hi);
-            out[j] = select_fallback(bad, z, fallback[j]);
-            bad_count += bad;
+        } else {
+            for (; j < run_end[run]; ++j, h += stride) {
+                const Scalar x = samples[j];
+                const Scalar z = x - *h;  // not finite when x is not (h is finite) or when it overflows
+                const std::uint32_t bad = not_finite(z) | out_of_range(x, lo, hi);
+                out[j] = select_fallback(bad, z, fallback[j]);
+                bad_count += bad;
+            }
         }
     }
     return bad_count;

@@ -197,8 +197,8 @@ private:
         std::vector<ExponentialSegment> segments;
         std::vector<RealMode<Scalar>> real;
         std::vector<PairMode<Scalar>> pair;
-        std::vector<std::uint32_t> lags;  ///< the first lag of each block of direct taps
-        std::vector<Scalar> direct;       ///< their coefficients, kDirectBlockLags per block
+        std::vector<std::uint32_t> block_lags;   ///< the first lag of each block of direct taps
+        std::vector<Scalar> block_coefficients;  ///< their coefficients, kDirectBlockLags per block
         std::vector<Scalar> state;
         std::vector<std::uint32_t> phases;
         ExponentialTables<Scalar> tables{};
@@ -208,14 +208,15 @@ private:
             segments.resize(c.segments);
             real.resize(c.real_modes);
             pair.resize(c.pair_modes);
-            lags.resize(c.direct_blocks);
-            direct.resize(kDirectBlockLags * c.direct_blocks);
-            decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(), lags.data(),
-                           direct.data());
+            block_lags.resize(c.direct_blocks);
+            block_coefficients.resize(kDirectBlockLags * c.direct_blocks);
+            decode_history(words.data(), c, coefficients.data(), segments.data(), real.data(), pair.data(),
+                           block_lags.data(), block_coefficients.data());
             state.assign(c.state_words, Scalar(0));
             phases.assign(kSegmentPhaseWords * c.segments, 0);
-            tables = ExponentialTables<Scalar>{segments.data(), segments.size(), real.data(), pair.data(),
-                                               lags.data(),     direct.data(),   lags.size()};
+            tables =
+                ExponentialTables<Scalar>{segments.data(),   segments.size(),           real.data(),      pair.data(),
+                                          block_lags.data(), block_coefficients.data(), block_lags.size()};
         }
         ExponentialBuffers<Scalar> buffers() noexcept { return {state.data(), phases.data()}; }
     };
