@@ -5,7 +5,7 @@
 //
 // The sum over a ring (history_ring.hpp; entry i = lag i, 0 the newest) is
 //
-//     H_k = sum_d c_d x[lag_d]                                  direct taps
+//     H_k = sum_d c_d x[lag_d]                                  direct taps (in blocks of 8 lags)
 //         + sum_seg sum_{m<W} Re( sum_j a_j z_j^m ) x[lo + m]   segments lo..lo+W-1
 //
 // with real poles (a, z real) and complex pairs (one complex mode stands for
@@ -24,35 +24,59 @@
 //
 // R_latched is R at the end of the previous block, Horner over Q_{q-n}..Q_{q-2}.
 // Keeping the rebuilt S_r apart from the small slide correction D keeps the
-// slide's rounding relative to D, not to S. Three roundings would otherwise
-// repeat identically in every block (the same positions, the same powers) and
-// add up over the window instead of averaging out, so in float:
-// - P <- z P + y is one fused multiply-add (one rounding, not two);
+// slide's rounding relative to D, not to S. Roundings that repeat identically
+// in every block (the same positions, the same powers) add up over the window
+// instead of averaging out, so in float:
+// - a real mode's P is carried in two words, P + P_low: the rounding of the
+//   product z P (a fused multiply-add recovers it) and of the sum (TwoSum) go
+//   to P_low, and Q_q = P + P_low (compensated_partial_sum());
 // - z^B is kept as two words, z_block + z_block_low, in the Horner step;
 // - Z is carried as an unevaluated sum Z + Z_low, the rounding of each
-//   product z Z recovered by a fused multiply-add (compensated_power()).
-// On paper case (i)'s fitted tables they bring the worst float error from
-// 1.8 to 7.0 times the direct float FIR's down to 0.95 to 2.4 times
-// (docs/results.md section 10). A rounding error lives at most
-// W + B steps and grows at most |z|^B. Every step executes the same
-// instructions: all updates run at every position, and which one is kept is
-// an integer-mask select (finite.hpp), never a branch on the data or the
-// position. A select (not a multiplication by 0) drops the old values, so an
-// overflowed sum is flushed W + B steps after its cause.
+//   product z Z recovered by fused multiply-adds (compensated_power());
+// - the Horner step, the rebuild, the slide, the pair's partial sum and the
+//   output a S added to H are chains of fused multiply-adds.
+// On paper case (i)'s fitted tables the worst float error is then 0.79 to
+// 1.12 times the direct float FIR's (docs/results.md section 10). A rounding
+// error lives at most W + B steps and grows at most |z|^B. Every step
+// executes the same instructions: all updates run at every position, and
+// which one is kept is a select (finite.hpp; on Thumb-2 a conditional move in
+// an IT block), never a branch on the data or the position. A select (not a multiplication by 0) drops the old values,
+// so an overflowed sum is flushed W + B steps after its cause. On the
+// Cortex-M4F the mode steps are the assembly kernels of
+// exponential_mode_kernels.hpp, bit-identical to the portable ones here.
+//
+// fused_multiply_add is the compiler's builtin: one instruction where the
+// target has a fused multiply-add (VFMA on the Cortex-M4F), else a library
+// call (host builds without FMA instructions), which gives the same values
+// but is not constant time; a port to a core without one keeps the direct sums.
+//
+// The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
+// ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
+// ring's mirror words holding the entries past its end, zero coefficients
+// where an entry of a block is no direct tap (the rings hold finite values
+// only: the controller stores no inf or NaN).
 //
 // Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
 // powers z, z^B, z^W, z^e, z^(e+B), the residue and z^B's low word, rounded
-// from double). RAM (per mode, real: 1 word each; pair: 2):
+// from double); per block of direct taps its first lag and 8 coefficients.
+// RAM, per real mode (one word each) and per pair (one complex word each:
+// re, im):
 //
-//     [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]   modes in segment order, real modes first
-//     phases[2 s] = block position p (0..B-1),  phases[2 s + 1] = slot of the current block
+//     real: [ S_r | P | R | R_latched | Z | D | Z_low | P_low | Q slot 0 .. Q slot n ]
+//     pair: [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]
+//     modes in segment order, real modes first;
+//     phases[6 s ..]: block position p (0..B-1), slot of the current block, B, e - 1,
+//                     B - (n - 1), n + 1 (kSegmentPhaseWords; the constants set by reset)
 //
 // y_{k-W} = x[lo + W] is read from the ring, which therefore holds lag lo + W.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
+#include "pide/dot_product.hpp"
+#include "pide/exponential_mode_kernels.hpp"
 #include "pide/exponential_segment.hpp"
 #include "pide/finite.hpp"
 
@@ -72,10 +96,10 @@ struct RealMode {
 };
 
 /// A complex pair z, conj(z) with residue a, conj(a) (lag lo + m: 2 Re(a z^m)); residue = 2a.
+/// (The order is the one the assembly kernel reads, exponential_mode_kernels.hpp.)
 template <class Scalar>
 struct PairMode {
-    ComplexValue<Scalar> z, z_block, z_window, z_lead, z_lead_block, residue;
-    ComplexValue<Scalar> z_block_low;
+    ComplexValue<Scalar> z, z_block, z_block_low, z_lead, z_lead_block, z_window, residue;
 };
 
 /// The constant part (flash): segments, their modes in segment order, direct taps.
@@ -85,10 +109,34 @@ struct ExponentialTables {
     std::size_t segment_count = 0;
     const RealMode<Scalar>* real_modes = nullptr;  ///< sum of real_mode_count entries
     const PairMode<Scalar>* pair_modes = nullptr;  ///< sum of pair_mode_count entries
-    const std::uint32_t* direct_lags = nullptr;    ///< ring entries of the direct taps
-    const Scalar* direct_coefficients = nullptr;
-    std::size_t direct_count = 0;
+    /// Direct taps in blocks of kDirectBlockLags consecutive ring entries: block b covers entries
+    /// direct_block_lags[b] + i with coefficients direct_block_coefficients[8 b + i] (0 where
+    /// an entry is no direct tap).
+    const std::uint32_t* direct_block_lags = nullptr;
+    const Scalar* direct_block_coefficients = nullptr;
+    std::size_t direct_block_count = 0;
 };
+
+/// The blocks of direct taps at increasing lags lag_at(d) with coefficients coefficient_at(d),
+/// d < count: block_lags holds direct_block_count(lag_at, count) entries, block_coefficients
+/// kDirectBlockLags times as many.
+template <class Scalar, class LagAt, class CoefficientAt>
+constexpr void fill_direct_blocks(std::size_t count, const LagAt& lag_at, const CoefficientAt& coefficient_at,
+                                  std::uint32_t* block_lags, Scalar* block_coefficients) {
+    std::size_t block = 0;
+    for (std::size_t d = 0; d < count; ++d) {
+        const auto lag = static_cast<std::uint32_t>(lag_at(d));
+        if (block != 0 && lag < block_lags[block - 1]) return;  // not increasing: a broken table, left incomplete
+        if (block == 0 || lag >= block_lags[block - 1] + kDirectBlockLags) {
+            block_lags[block] = lag;
+            for (std::size_t i = 0; i < kDirectBlockLags; ++i)
+                block_coefficients[kDirectBlockLags * block + i] = Scalar(0);
+            ++block;
+        }
+        block_coefficients[kDirectBlockLags * (block - 1) + (lag - block_lags[block - 1])] =
+            static_cast<Scalar>(coefficient_at(d));
+    }
+}
 
 /// The mutable part (RAM).
 template <class Scalar>
@@ -101,18 +149,6 @@ constexpr std::size_t exponential_state_words(const ExponentialSegment* segments
     std::size_t words = 0;
     for (std::size_t s = 0; s < count; ++s) words += segments[s].state_words();
     return words;
-}
-
-/// The deepest ring entry read (lo + W of a segment, or a direct lag); the ring needs one more slot.
-constexpr std::size_t exponential_deepest_entry(const ExponentialSegment* segments, std::size_t segment_count,
-                                                const std::uint32_t* direct_lags, std::size_t direct_count) {
-    std::size_t deepest = 0;
-    for (std::size_t s = 0; s < segment_count; ++s) {
-        const std::size_t e = static_cast<std::size_t>(segments[s].first_lag) + segments[s].tap_count;
-        deepest = e > deepest ? e : deepest;
-    }
-    for (std::size_t d = 0; d < direct_count; ++d) deepest = direct_lags[d] > deepest ? direct_lags[d] : deepest;
-    return deepest;
 }
 
 /// z^k in double (k >= 0, by squaring).
@@ -137,12 +173,12 @@ constexpr PairMode<Scalar> make_pair_mode(ComplexValue<double> z, ComplexValue<d
     const ComplexValue<Scalar> block_high = rounded(block);
     return PairMode<Scalar>{rounded(z),
                             block_high,
-                            rounded(complex_power(z, g.tap_count)),
+                            rounded(ComplexValue<double>{block.re - static_cast<double>(block_high.re),
+                                                         block.im - static_cast<double>(block_high.im)}),
                             rounded(complex_power(z, g.lead_length())),
                             rounded(complex_power(z, static_cast<std::uint64_t>(g.lead_length()) + g.block_length)),
-                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im}),
-                            rounded(ComplexValue<double>{block.re - static_cast<double>(block_high.re),
-                                                         block.im - static_cast<double>(block_high.im)})};
+                            rounded(complex_power(z, g.tap_count)),
+                            rounded(ComplexValue<double>{2.0 * a.re, 2.0 * a.im})};
 }
 
 /// The constants of a real pole z with residue a (lag lo + m: a z^m).
@@ -171,11 +207,32 @@ constexpr std::uint32_t below_bit(std::uint32_t a, std::uint32_t b) noexcept { r
 
 /// Ring entry i (lag i) of a ring of n slots with head `head` (i < n).
 template <class Scalar>
-inline Scalar ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
-    // The wrap by an integer mask, not a branch: the same instructions at every head.
-    const auto slot = static_cast<std::uint32_t>(head + i);
+inline const Scalar& ring_entry(const Scalar* ring, std::size_t n, std::size_t head, std::size_t i) noexcept {
+    // The wrap by an integer mask (on Thumb-2 a conditional subtraction), not a branch: the same
+    // instructions at every head.
+    auto slot = static_cast<std::uint32_t>(head + i);
     const auto slots = static_cast<std::uint32_t>(n);
+#if defined(__arm__) && defined(__thumb2__)
+    __asm__("cmp %[slot], %[slots]\n\tit hs\n\tsubhs %[slot], %[slot], %[slots]"
+            : [slot] "+r"(slot)
+            : [slots] "r"(slots)
+            : "cc");
+    return ring[slot];
+#else
     return ring[slot - select_u32(below_bit(opaque(slot), slots) ^ 1u, 0u, slots)];
+#endif
+}
+
+/// The direct taps, block by block (one wrap per block; the ring's mirror words hold the
+/// entries past its end, and the zero coefficients of a block meet finite entries only).
+template <class Scalar>
+inline Scalar direct_sum(const ExponentialTables<Scalar>& t, const Scalar* ring, std::size_t n,
+                         std::size_t head) noexcept {
+    DotLanes<Scalar> lanes;
+    for (std::size_t b = 0; b < t.direct_block_count; ++b)
+        accumulate_blocks(lanes, t.direct_block_coefficients + kDirectBlockLags * b,
+                          &ring_entry(ring, n, head, t.direct_block_lags[b]), 1);
+    return lanes_total(lanes);
 }
 
 /// What a segment does at this step (same for all its modes).
@@ -186,12 +243,60 @@ struct SegmentStep {
     std::uint32_t slot;      ///< slot of the current block
     std::uint32_t previous;  ///< slot of the previous block
     std::uint32_t term;      ///< slot Horner reads (any slot when horner is 0)
+    std::uint32_t slots;     ///< n + 1
 };
 
-inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* phase) noexcept {
-    const std::uint32_t b = g.block_length;
-    const std::uint32_t slots = g.block_slots();
-    const std::uint32_t terms = g.whole_blocks() - 1;  // n - 1 Horner terms per block
+/// The next step's position and flags from the schedule words of a segment (kSegmentPhaseWords).
+inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
+#if defined(__arm__) && defined(__thumb2__)
+    // Thumb-2: the selects as conditional instructions in IT blocks (the same instructions at
+    // every position); the portable integer masks below give the same values.
+    std::uint32_t p = phase[0], slot = phase[1];
+    const std::uint32_t b = phase[2], rebuild_position = phase[3], horner_from = phase[4], slots = phase[5];
+    SegmentStep s{};
+    __asm__(
+        "adds %[p], %[p], #1\n\t"
+        "movs %[start], #0\n\t"
+        "cmp %[p], %[b]\n\t"
+        "ittt eq\n\t"
+        "moveq %[p], #0\n\t"
+        "addeq %[slot], %[slot], #1\n\t"
+        "moveq %[start], #1\n\t"
+        "cmp %[slot], %[slots]\n\t"
+        "it eq\n\t"
+        "moveq %[slot], #0\n\t"
+        "movs %[rebuild], #0\n\t"
+        "cmp %[p], %[rebuild_position]\n\t"
+        "it eq\n\t"
+        "moveq %[rebuild], #1\n\t"
+        "subs %[previous], %[slot], #1\n\t"
+        "it mi\n\t"
+        "addmi %[previous], %[previous], %[slots]\n\t"
+        "mov %[term], %[slot]\n\t"
+        "movs %[horner], #0\n\t"
+        "cmp %[p], %[horner_from]\n\t"
+        "itttt hs\n\t"
+        "movhs %[horner], #1\n\t"
+        "addhs %[term], %[term], #2\n\t"
+        "addhs %[term], %[term], %[p]\n\t"
+        "subhs %[term], %[term], %[horner_from]\n\t"
+        "cmp %[term], %[slots]\n\t"
+        "it hs\n\t"
+        "subhs %[term], %[term], %[slots]"
+        : [p] "+r"(p), [slot] "+r"(slot), [start] "=&r"(s.start), [rebuild] "=&r"(s.rebuild), [horner] "=&r"(s.horner),
+          [previous] "=&r"(s.previous), [term] "=&r"(s.term)
+        : [b] "r"(b), [rebuild_position] "r"(rebuild_position), [horner_from] "r"(horner_from), [slots] "r"(slots)
+        : "cc");
+    phase[0] = p;
+    phase[1] = slot;
+    s.slot = slot;
+    s.slots = slots;
+    return s;
+#else
+    const std::uint32_t b = phase[2];
+    const std::uint32_t rebuild_position = phase[3];
+    const std::uint32_t horner_from = phase[4];
+    const std::uint32_t slots = phase[5];
     std::uint32_t p = phase[0] + 1;
     const std::uint32_t start = equal_bit(p, b);
     p = select_u32(start, p, 0);
@@ -201,14 +306,16 @@ inline SegmentStep advance_segment(const ExponentialSegment& g, std::uint32_t* p
     phase[1] = slot;
     SegmentStep s{};
     s.start = start;
-    s.rebuild = equal_bit(p, g.lead_length() - 1);
-    s.horner = below_bit(p, b - terms) ^ 1u;
+    s.rebuild = equal_bit(p, rebuild_position);
+    s.horner = below_bit(p, horner_from) ^ 1u;
     s.slot = slot;
     s.previous = select_u32(equal_bit(slot, 0), slot - 1, slots - 1);
     // Term i = p - (B - (n-1)) is block q-n+1+i, at slot (slot + 2 + i) mod (n + 1).
-    std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - (b - terms));
+    std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - horner_from);
     s.term = select_u32(below_bit(term, slots) ^ 1u, term, term - slots);
+    s.slots = slots;
     return s;
+#endif
 }
 
 /// a b + c rounded once for float (the FPU's fused multiply-add, VFMA on the Cortex-M4F); for
@@ -242,24 +349,59 @@ inline ComplexValue<Scalar> complex_select(std::uint32_t take, const ComplexValu
     return ComplexValue<Scalar>{select_fallback(take, a.re, b.re), select_fallback(take, a.im, b.im)};
 }
 
-/// One real mode's step; returns Re(a S).
+/// a b + c for complex values, as four fused multiply-adds: Re = Re a Re b + (-Im a Im b + Re c),
+/// Im = Re a Im b + (Im a Re b + Im c).
 template <class Scalar>
-inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
-                             Scalar y_old) noexcept {
-    Scalar* q = st + kModeHeadWords;
-    const Scalar partial = fused_multiply_add(m.z, select_fallback(s.start, st[1], Scalar(0)), y);
+inline ComplexValue<Scalar> complex_fma(const ComplexValue<Scalar>& a, const ComplexValue<Scalar>& b,
+                                        const ComplexValue<Scalar>& c) noexcept {
+    return ComplexValue<Scalar>{fused_multiply_add(a.re, b.re, fused_multiply_add(-a.im, b.im, c.re)),
+                                fused_multiply_add(a.re, b.im, fused_multiply_add(a.im, b.re, c.im))};
+}
+
+/// P <- z P + y in two words, P + P_low: the rounding of the product (a fused multiply-add)
+/// and of the sum (TwoSum) go to P_low, which carries them on as z P_low + (both). Returns
+/// P + P_low rounded, the block sum as stored.
+template <class Scalar>
+inline Scalar compensated_partial_sum(Scalar z, Scalar kept, Scalar kept_low, Scalar y, Scalar& high,
+                                      Scalar& low) noexcept {
+    const Scalar product = z * kept;
+    const Scalar product_error = fused_multiply_add(z, kept, -product);
+    const Scalar sum = product + y;
+    const Scalar y_virtual = sum - product;
+    const Scalar sum_error = (product - (sum - y_virtual)) + (y - y_virtual);
+    high = sum;
+    low = fused_multiply_add(z, kept_low, product_error + sum_error);
+    return sum + low;
+}
+
+/// total + Re(a S) of a real mode, S = Z S_r + (Z_low S_r + D).
+template <class Scalar>
+inline Scalar real_mode_output(const RealMode<Scalar>& m, const Scalar* st, Scalar total) noexcept {
+    return fused_multiply_add(m.residue, fused_multiply_add(st[4], st[0], fused_multiply_add(st[6], st[0], st[5])),
+                              total);
+}
+
+/// One real mode's step; returns total + Re(a S).
+template <class Scalar>
+[[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s,
+                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
+    Scalar* q = st + kRealHeadWords;
+    const Scalar partial = compensated_partial_sum(m.z, select_fallback(s.start, st[1], Scalar(0)),
+                                                   select_fallback(s.start, st[7], Scalar(0)), y, st[1], st[7]);
     q[s.slot] = partial;
-    st[1] = partial;
     st[3] = select_fallback(s.start, st[3], st[2]);
     const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term]);
-    st[2] = select_fallback(s.start, m.z_block * st[2] + (m.z_block_low * st[2] + term), term);
-    const Scalar rebuilt = partial + m.z_lead * q[s.previous] + m.z_lead_block * st[3];
+    const Scalar horner = fused_multiply_add(m.z_block, st[2], fused_multiply_add(m.z_block_low, st[2], term));
+    st[2] = select_fallback(s.start, horner, term);
+    const Scalar rebuilt =
+        fused_multiply_add(m.z_lead_block, st[3], fused_multiply_add(m.z_lead, q[s.previous], partial));
     st[0] = select_fallback(s.rebuild, st[0], rebuilt);
     const CompensatedPower<Scalar> power = compensated_power(m.z, st[4], st[6]);
     st[4] = select_fallback(s.rebuild, power.high, Scalar(1));
     st[6] = select_fallback(s.rebuild, power.low, Scalar(0));
-    st[5] = select_fallback(s.rebuild, m.z * st[5] + (y - m.z_window * y_old), Scalar(0));
-    return m.residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
+    const Scalar slide = fused_multiply_add(m.z, st[5], fused_multiply_add(-m.z_window, y_old, y));
+    st[5] = select_fallback(s.rebuild, slide, Scalar(0));
+    return real_mode_output(m, st, total);
 }
 
 /// Complex value i of state words interleaved re, im (no type punning of the Scalar array).
@@ -273,11 +415,36 @@ inline void set_complex_at(Scalar* words, std::size_t i, const ComplexValue<Scal
     words[2 * i + 1] = v.im;
 }
 
-/// One complex pair's step (state words interleaved re, im); returns 2 Re(a S).
+/// The next power z (Z + Z_low) of a pair: Z <- fl(z Z) (Re: fma(Re z, Re Z, -fl(Im z Im Z)),
+/// Im: fma(Re z, Im Z, fl(Im z Re Z))), Z_low <- z Z_low + its rounding, recovered by fused
+/// multiply-adds to the rounding of the small cross terms Im z Im Z and Im z Re Z.
 template <class Scalar>
-inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s, Scalar y,
-                             Scalar y_old) noexcept {
-    Scalar* q = st + 2 * kModeHeadWords;
+inline CompensatedPower<ComplexValue<Scalar>> compensated_power(const ComplexValue<Scalar>& z,
+                                                                const ComplexValue<Scalar>& high,
+                                                                const ComplexValue<Scalar>& low) noexcept {
+    const Scalar t = z.im * high.im;
+    const Scalar u = z.im * high.re;
+    const ComplexValue<Scalar> next{fused_multiply_add(z.re, high.re, -t), fused_multiply_add(z.re, high.im, u)};
+    const ComplexValue<Scalar> rounding{
+        (fused_multiply_add(z.re, high.re, -next.re) - t) - fused_multiply_add(z.im, high.im, -t),
+        (fused_multiply_add(z.re, high.im, -next.im) + u) + fused_multiply_add(z.im, high.re, -u)};
+    return {next, complex_fma(z, low, rounding)};
+}
+
+/// total + Re(2a S) of a complex pair, S = Z S_r + (Z_low S_r + D).
+template <class Scalar>
+inline Scalar pair_mode_output(const PairMode<Scalar>& m, const Scalar* st, Scalar total) noexcept {
+    const ComplexValue<Scalar> rebuilt_sum = complex_at(st, 0);
+    const ComplexValue<Scalar> sum =
+        complex_fma(complex_at(st, 4), rebuilt_sum, complex_fma(complex_at(st, 6), rebuilt_sum, complex_at(st, 5)));
+    return fused_multiply_add(m.residue.re, sum.re, fused_multiply_add(-m.residue.im, sum.im, total));
+}
+
+/// One complex pair's step (state words interleaved re, im); returns total + 2 Re(a S).
+template <class Scalar>
+[[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s,
+                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
+    Scalar* q = st + 2 * kPairHeadWords;
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
     const ComplexValue<Scalar> partial{fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
@@ -287,45 +454,33 @@ inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const Segmen
     const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
     set_complex_at(st, 3, latched);
     const ComplexValue<Scalar> term = complex_select(s.horner, zero, complex_at(q, s.term));
-    const ComplexValue<Scalar> horner = complex_add(complex_mul(m.z_block, complex_at(st, 2)),
-                                                    complex_add(complex_mul(m.z_block_low, complex_at(st, 2)), term));
+    const ComplexValue<Scalar> horner =
+        complex_fma(m.z_block, complex_at(st, 2), complex_fma(m.z_block_low, complex_at(st, 2), term));
     set_complex_at(st, 2, complex_select(s.start, horner, term));
-    const ComplexValue<Scalar> rebuilt = complex_add(
-        partial, complex_add(complex_mul(m.z_lead, complex_at(q, s.previous)), complex_mul(m.z_lead_block, latched)));
+    const ComplexValue<Scalar> rebuilt =
+        complex_fma(m.z_lead_block, latched, complex_fma(m.z_lead, complex_at(q, s.previous), partial));
     const ComplexValue<Scalar> rebuilt_sum = complex_select(s.rebuild, complex_at(st, 0), rebuilt);
     set_complex_at(st, 0, rebuilt_sum);
-    const ComplexValue<Scalar> high = complex_at(st, 4);
-    const ComplexValue<Scalar> next = complex_mul(m.z, high);
-    // The rounding of next = z high, each part's products recovered by fused multiply-adds
-    // (to the rounding of the small cross terms Im z Im Z and Im z Re Z).
-    const Scalar t = m.z.im * high.im;
-    const Scalar u = m.z.im * high.re;
-    const ComplexValue<Scalar> rounding{
-        (fused_multiply_add(m.z.re, high.re, -next.re) - t) - fused_multiply_add(m.z.im, high.im, -t),
-        (fused_multiply_add(m.z.re, high.im, -next.im) + u) + fused_multiply_add(m.z.im, high.re, -u)};
-    const ComplexValue<Scalar> low = complex_add(complex_mul(m.z, complex_at(st, 6)), rounding);
-    const ComplexValue<Scalar> power = complex_select(s.rebuild, next, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
-    const ComplexValue<Scalar> power_low = complex_select(s.rebuild, low, zero);
+    const CompensatedPower<ComplexValue<Scalar>> next = compensated_power(m.z, complex_at(st, 4), complex_at(st, 6));
+    const ComplexValue<Scalar> power = complex_select(s.rebuild, next.high, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+    const ComplexValue<Scalar> power_low = complex_select(s.rebuild, next.low, zero);
     set_complex_at(st, 4, power);
     set_complex_at(st, 6, power_low);
-    ComplexValue<Scalar> slide = complex_mul(m.z, complex_at(st, 5));
-    slide.re += (y - m.z_window.re * y_old);
-    slide.im -= m.z_window.im * y_old;
-    const ComplexValue<Scalar> correction = complex_select(s.rebuild, slide, zero);
+    const ComplexValue<Scalar> entering{fused_multiply_add(-m.z_window.re, y_old, y), -(m.z_window.im * y_old)};
+    const ComplexValue<Scalar> correction =
+        complex_select(s.rebuild, complex_fma(m.z, complex_at(st, 5), entering), zero);
     set_complex_at(st, 5, correction);
-    const ComplexValue<Scalar> sum =
-        complex_add(complex_mul(power, rebuilt_sum), complex_add(complex_mul(power_low, rebuilt_sum), correction));
-    return m.residue.re * sum.re - m.residue.im * sum.im;
+    return pair_mode_output(m, st, total);
 }
 
 }  // namespace detail
 
 /// Decodes a valid encoded table (encoded_history_counts) into the arrays of
-/// its counts; direct coefficients from coefficients[lag].
+/// its counts (c.direct_blocks blocks of direct taps); direct coefficients from coefficients[lag].
 template <class Scalar, class Word>
 constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, const Scalar* coefficients,
                               ExponentialSegment* segments, RealMode<Scalar>* real, PairMode<Scalar>* pair,
-                              std::uint32_t* lags, Scalar* direct) {
+                              std::uint32_t* block_lags, Scalar* block_coefficients) {
     std::size_t at = 2 + 5 * c.segments;
     for (std::size_t s = 0; s < c.segments; ++s) {
         const ExponentialSegment g = encoded_segment(words, s);
@@ -337,10 +492,9 @@ constexpr void decode_history(const Word* words, const EncodedHistoryCounts& c, 
                 make_pair_mode<Scalar>({static_cast<double>(words[at]), static_cast<double>(words[at + 1])},
                                        {static_cast<double>(words[at + 2]), static_cast<double>(words[at + 3])}, g);
     }
-    for (std::size_t d = 0; d < c.direct; ++d, ++at) {
-        lags[d] = static_cast<std::uint32_t>(encoded_integer(words, at));
-        direct[d] = coefficients[lags[d]];
-    }
+    const auto lag_at = [&](std::size_t d) { return encoded_integer(words, at + d); };
+    const auto coefficient_at = [&](std::size_t d) { return coefficients[lag_at(d)]; };
+    fill_direct_blocks(c.direct, lag_at, coefficient_at, block_lags, block_coefficients);
 }
 
 /// All state 0, every segment just before a block start: the state of an all-zero ring.
@@ -349,8 +503,14 @@ inline void exponential_reset(const ExponentialTables<Scalar>& t, const Exponent
     const std::size_t words = exponential_state_words(t.segments, t.segment_count);
     for (std::size_t i = 0; i < words; ++i) b.modes[i] = Scalar(0);
     for (std::size_t s = 0; s < t.segment_count; ++s) {
-        b.phases[2 * s] = t.segments[s].block_length - 1;
-        b.phases[2 * s + 1] = 0;
+        const ExponentialSegment& g = t.segments[s];
+        std::uint32_t* phase = b.phases + kSegmentPhaseWords * s;
+        phase[0] = g.block_length - 1;
+        phase[1] = 0;
+        phase[2] = g.block_length;
+        phase[3] = g.lead_length() - 1;
+        phase[4] = g.block_length - (g.whole_blocks() - 1);
+        phase[5] = g.block_slots();
     }
 }
 
@@ -379,12 +539,13 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         };
         // Mode state from its pole: S, P, R (R_latched stays 0) and the n finished blocks;
         // block q-j (j = 1..n) sits at slot (1 - j) mod (n + 1) and covers entries lo + (j-1)B...
-        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block, auto&& store) {
+        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block,
+                              std::size_t head_words, auto&& store) {
             store(0, window(z, g.first_lag, g.tap_count));
             ComplexValue<Scalar> r{};
             for (std::size_t j = blocks; j >= 1; --j) {
                 const ComplexValue<Scalar> block = window(z, g.first_lag + (j - 1) * g.block_length, g.block_length);
-                store(kModeHeadWords + (slots + 1 - j) % slots, block);
+                store(head_words + (slots + 1 - j) % slots, block);
                 if (j == 1) store(1, block);
                 // R of the block just finished: Horner over blocks q-n .. q-2, oldest first.
                 if (j >= 2) r = detail::complex_add(detail::complex_mul(z_block, r), block);
@@ -395,25 +556,24 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         for (std::size_t k = 0; k < g.real_mode_count; ++k, ++real_index, st += g.real_mode_words()) {
             const RealMode<Scalar>& m = t.real_modes[real_index];
             Scalar* words = st;
-            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)},
+            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)}, kRealHeadWords,
                        [words](std::size_t i, const ComplexValue<Scalar>& v) { words[i] = v.re; });
         }
-        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += 2 * g.real_mode_words()) {
+        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += g.pair_mode_words()) {
             const PairMode<Scalar>& m = t.pair_modes[pair_index];
             Scalar* words = st;
-            prime_mode(m.z, m.z_block,
+            prime_mode(m.z, m.z_block, kPairHeadWords,
                        [words](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(words, i, v); });
         }
     }
 }
 
-/// H of the current state and ring, without advancing (after exponential_prime).
+/// H of the current state and ring, without advancing (after exponential_prime); the ring as
+/// for exponential_step.
 template <class Scalar>
 inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                               const Scalar* ring, std::size_t n, std::size_t head) noexcept {
-    Scalar total = Scalar(0);
-    for (std::size_t d = 0; d < t.direct_count; ++d)
-        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    Scalar total = detail::direct_sum(t, ring, n, head);
     const Scalar* st = b.modes;
     const RealMode<Scalar>* real = t.real_modes;
     const PairMode<Scalar>* pair = t.pair_modes;
@@ -421,39 +581,74 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
         const ExponentialSegment& g = t.segments[si];
         const std::size_t words = g.real_mode_words();
         for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total += real->residue * (st[4] * st[0] + (st[6] * st[0] + st[5]));
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words) {
-            const ComplexValue<Scalar> sum = detail::complex_add(
-                detail::complex_mul(detail::complex_at(st, 4), detail::complex_at(st, 0)),
-                detail::complex_add(detail::complex_mul(detail::complex_at(st, 6), detail::complex_at(st, 0)),
-                                    detail::complex_at(st, 5)));
-            total += pair->residue.re * sum.re - pair->residue.im * sum.im;
-        }
+            total = detail::real_mode_output(*real, st, total);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
+            total = detail::pair_mode_output(*pair, st, total);
     }
     return total;
 }
 
+namespace detail {
+
+/// The modes of one segment: the portable steps, or the assembly kernels
+/// (exponential_mode_kernels.hpp) with kKernels on a target that has them.
+template <bool kKernels, class Scalar>
+[[gnu::always_inline]] inline Scalar segment_modes_step(const ExponentialSegment& g, const SegmentStep& s,
+                                                        const RealMode<Scalar>*& real, const PairMode<Scalar>*& pair,
+                                                        Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
+    const std::size_t words = kRealHeadWords + s.slots;
+#if PIDE_EXPONENTIAL_MODES_IN_ASM
+    if constexpr (kKernels && std::is_same_v<Scalar, float>) {
+        constexpr std::uint32_t kWord = sizeof(float);
+        const auto real_offset = [](std::uint32_t slot) {
+            return kWord * (static_cast<std::uint32_t>(kRealHeadWords) + slot);
+        };
+        const auto pair_offset = [](std::uint32_t slot) {
+            return 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + slot);
+        };
+        const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
+        const ModeKernelStep real_step{flags, real_offset(s.slot), real_offset(s.term), real_offset(s.previous)};
+        const ModeKernelStep pair_step{flags, pair_offset(s.slot), pair_offset(s.term), pair_offset(s.previous)};
+        // Counts and strides in registers: the kernels' memory clobber would reload them from g.
+        const std::uint32_t real_count = g.real_mode_count, pair_count = g.pair_mode_count;
+        const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
+        for (std::uint32_t k = 0; k < real_count; ++k, ++real, st += words)
+            real_mode_kernel(&real->z, st, real_step, y, y_old, total);
+        for (std::uint32_t k = 0; k < pair_count; ++k, ++pair, st += pair_words)
+            pair_mode_kernel(&pair->z.re, st, pair_step, y, y_old, total);
+        return total;
+    }
+#endif
+    const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
+    for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
+        total = real_mode_step(*real, st, s, y, y_old, total);
+    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += pair_words)
+        total = pair_mode_step(*pair, st, s, y, y_old, total);
+    return total;
+}
+
+}  // namespace detail
+
 /// One step, after the newest sample was pushed into the ring (entry 0):
-/// advances every segment and returns H_k (the direct taps included).
-template <class Scalar>
+/// advances every segment and returns H_k (the direct taps included). The
+/// ring: ring_storage_words(n) words with a refreshed mirror and finite
+/// entries (history_ring.hpp; the blocks of direct taps read the mirror and
+/// multiply entries by their zero coefficients), as the controller keeps it.
+/// kKernels = false keeps the portable mode steps on a target with the
+/// assembly kernels (for the test that compares the two).
+template <class Scalar, bool kKernels = true>
 inline Scalar exponential_step(const ExponentialTables<Scalar>& t, const ExponentialBuffers<Scalar>& b,
                                const Scalar* ring, std::size_t n, std::size_t head) noexcept {
-    Scalar total = Scalar(0);
-    for (std::size_t d = 0; d < t.direct_count; ++d)
-        total += t.direct_coefficients[d] * detail::ring_entry(ring, n, head, t.direct_lags[d]);
+    Scalar total = detail::direct_sum(t, ring, n, head);
     Scalar* st = b.modes;
     const RealMode<Scalar>* real = t.real_modes;
     const PairMode<Scalar>* pair = t.pair_modes;
     for (std::size_t si = 0; si < t.segment_count; ++si) {
         const ExponentialSegment& g = t.segments[si];
-        const detail::SegmentStep s = detail::advance_segment(g, b.phases + 2 * si);
+        const detail::SegmentStep s = detail::advance_segment(b.phases + kSegmentPhaseWords * si);
         const Scalar y = detail::ring_entry(ring, n, head, g.first_lag);
         const Scalar y_old = detail::ring_entry(ring, n, head, static_cast<std::size_t>(g.first_lag) + g.tap_count);
-        const std::size_t words = g.real_mode_words();
-        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total += detail::real_mode_step(*real, st, s, y, y_old);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += 2 * words)
-            total += detail::pair_mode_step(*pair, st, s, y, y_old);
+        total = detail::segment_modes_step<kKernels>(g, s, real, pair, st, y, y_old, total);
     }
     return total;
 }

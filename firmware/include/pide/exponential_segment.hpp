@@ -10,8 +10,15 @@
 
 namespace pide {
 
-/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
-inline constexpr std::size_t kModeHeadWords = 7;
+/// Words of a real mode's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low, P_low.
+inline constexpr std::size_t kRealHeadWords = 8;
+/// Complex words of a pair's state before its block sums: S_r, P, R, R_latched, Z, D, Z_low.
+inline constexpr std::size_t kPairHeadWords = 7;
+
+/// RAM words per segment of the recursion's schedule (ExponentialBuffers::phases): the block
+/// position p and the current block's slot, then the segment's constants B, e - 1 (the rebuild's
+/// position), B - (n - 1) (the first Horner position) and n + 1 (the slots), set by reset.
+inline constexpr std::size_t kSegmentPhaseWords = 6;
 
 struct ExponentialSegment {
     std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
@@ -23,10 +30,13 @@ struct ExponentialSegment {
     constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }            ///< n
     constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
     constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
-    /// Words of RAM per real mode (a pair takes twice as many).
-    constexpr std::size_t real_mode_words() const { return kModeHeadWords + static_cast<std::size_t>(block_slots()); }
+    /// Words of RAM per real mode and per complex pair.
+    constexpr std::size_t real_mode_words() const { return kRealHeadWords + static_cast<std::size_t>(block_slots()); }
+    constexpr std::size_t pair_mode_words() const {
+        return 2 * (kPairHeadWords + static_cast<std::size_t>(block_slots()));
+    }
     constexpr std::size_t state_words() const {
-        return real_mode_words() * (real_mode_count + 2 * static_cast<std::size_t>(pair_mode_count));
+        return real_mode_words() * real_mode_count + pair_mode_words() * pair_mode_count;
     }
     /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
     constexpr bool valid() const {
@@ -41,12 +51,32 @@ struct ExponentialSegment {
 //     [ S | D | S x (lo, W, B, real count, pair count) | modes | D direct lags ]
 //     modes, segment by segment: real (z, a), then pair (Re z, Im z, Re a, Im a)
 //
-// (a pair's a as in 2 Re(a z^m)). The direct taps take their coefficients
-// from the law's full coefficient table.
+// (a pair's a as in 2 Re(a z^m)), the direct lags increasing. The direct taps
+// take their coefficients from the law's full coefficient table.
 struct EncodedHistoryCounts {
     std::size_t segments = 0, real_modes = 0, pair_modes = 0, direct = 0, words = 0, state_words = 0;
-    bool valid = false;  ///< the layout fits the words, every segment obeys its rules and reads below ring_entries
+    std::size_t direct_blocks = 0;  ///< blocks of kDirectBlockLags lags the direct taps fall into
+    bool valid = false;  ///< the layout fits the words, every segment obeys its rules and reads below ring_entries,
+                         ///< the direct lags increase
 };
+
+/// Consecutive lags per block of direct taps (the dot kernel's block, pide/dot_product.hpp).
+inline constexpr std::size_t kDirectBlockLags = 8;
+
+/// The blocks that increasing lags fall into: a block starts at the first lag the previous
+/// block does not cover and covers kDirectBlockLags lags from it.
+template <class Lag>
+constexpr std::size_t direct_block_count(const Lag& lag_at, std::size_t count) {
+    std::size_t blocks = 0;
+    std::size_t end = 0;  // one past the last lag of the current block
+    for (std::size_t d = 0; d < count; ++d) {
+        const std::size_t lag = lag_at(d);
+        if (blocks != 0 && lag < end) continue;
+        ++blocks;
+        end = lag + kDirectBlockLags;
+    }
+    return blocks;
+}
 
 template <class Scalar>
 constexpr std::size_t encoded_integer(const Scalar* words, std::size_t i) {
@@ -82,8 +112,10 @@ constexpr EncodedHistoryCounts encoded_history_counts(const Scalar* words, std::
     }
     c.words = 2 + 5 * c.segments + 2 * c.real_modes + 4 * c.pair_modes + c.direct;
     if (c.words != count) return c;
+    const auto lag_at = [&](std::size_t d) { return encoded_integer(words, count - c.direct + d); };
     for (std::size_t d = 0; d < c.direct; ++d)
-        if (encoded_integer(words, count - c.direct + d) >= ring_entries) return c;
+        if (lag_at(d) >= ring_entries || (d > 0 && lag_at(d) <= lag_at(d - 1))) return c;
+    c.direct_blocks = direct_block_count(lag_at, c.direct);
     c.valid = true;
     return c;
 }
