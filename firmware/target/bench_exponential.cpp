@@ -165,8 +165,10 @@ int main() {
     };
     print("exponential_history_step", exponential);
     print("direct_history_step", direct);
-    std::printf("exponential_state_words = %u words\n",
-                static_cast<unsigned>(sizeof g_outlet_state / 4 + sizeof g_input_state / 4 + 6));
+    std::printf(
+        "exponential_state_words = %u words\n",
+        static_cast<unsigned>(
+            (sizeof g_outlet_state + sizeof g_input_state + sizeof g_outlet_phases + sizeof g_input_phases) / 4));
     std::printf("exponential_table_bytes = %u bytes\n",
                 static_cast<unsigned>(sizeof kOutletReal + sizeof kOutletPairs + sizeof kInputReal +
                                       sizeof kInputPairs + sizeof kOutletSegments + sizeof kInputSegments +
