@@ -212,7 +212,7 @@ inline const Scalar& ring_entry(const Scalar* ring, std::size_t n, std::size_t h
     // instructions at every head.
     auto slot = static_cast<std::uint32_t>(head + i);
     const auto slots = static_cast<std::uint32_t>(n);
-#if defined(__arm__) && defined(__thumb2__)
+#if PIDE_THUMB2_SELECTS
     __asm__("cmp %[slot], %[slots]\n\tit hs\n\tsubhs %[slot], %[slot], %[slots]"
             : [slot] "+r"(slot)
             : [slots] "r"(slots)
@@ -248,7 +248,7 @@ struct SegmentStep {
 
 /// The next step's position and flags from the schedule words of a segment (kSegmentPhaseWords).
 inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
-#if defined(__arm__) && defined(__thumb2__)
+#if PIDE_THUMB2_SELECTS
     // Thumb-2: the selects as conditional instructions in IT blocks (the same instructions at
     // every position); the portable integer masks below give the same values.
     std::uint32_t p = phase[0], slot = phase[1];

@@ -2,7 +2,7 @@
 // (pide/exponential_history.hpp) in Thumb-2 assembly for a single-precision
 // FPv4 FPU (Cortex-M4F), float only. Included by exponential_history.hpp;
 // PIDE_EXPONENTIAL_MODES_IN_ASM is 1 where these kernels replace the portable
-// real_mode_step/pair_mode_step (PIDE_PORTABLE_EXPONENTIAL disables them).
+// real_mode_step/pair_mode_step (PIDE_PORTABLE_EXPONENTIAL, or PIDE_PORTABLE_SELECT, disables them).
 //
 // Each kernel performs the portable step's operations in its order and with
 // its roundings (a fused multiply-add exactly where the portable code calls
@@ -27,8 +27,9 @@
 
 #include <cstdint>
 
-#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA) && \
-    !defined(PIDE_PORTABLE_EXPONENTIAL)
+#include "pide/finite.hpp"
+
+#if PIDE_THUMB2_SELECTS && defined(__ARM_FEATURE_FMA) && !defined(PIDE_PORTABLE_EXPONENTIAL)
 #define PIDE_EXPONENTIAL_MODES_IN_ASM 1
 #else
 #define PIDE_EXPONENTIAL_MODES_IN_ASM 0

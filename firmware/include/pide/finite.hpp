@@ -31,6 +31,15 @@
 #define PIDE_LOOP_INDEPENDENT
 #endif
 
+/// 1 on Thumb-2 with a single-precision FPU (Cortex-M4F, M7): the selects and ring wraps of the
+/// step are conditional instructions in IT blocks there (the same instructions whether taken or
+/// not). PIDE_PORTABLE_SELECT keeps the portable integer masks, which give the same values.
+#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(PIDE_PORTABLE_SELECT)
+#define PIDE_THUMB2_SELECTS 1
+#else
+#define PIDE_THUMB2_SELECTS 0
+#endif
+
 namespace pide {
 
 namespace detail {
@@ -121,7 +130,7 @@ inline Scalar select_fallback(std::uint32_t take_fallback, Scalar x, Scalar fall
     const Bits keep = detail::bits_of(x);
     return detail::from_bits<Scalar>(static_cast<Bits>(keep ^ ((keep ^ detail::bits_of(fallback)) & mask)));
 }
-#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(PIDE_PORTABLE_SELECT)
+#if PIDE_THUMB2_SELECTS
 /// Thumb-2 with a single-precision FPU: a conditional register move in an IT block (executed
 /// or not, the same instructions), 3 instructions instead of the round trip through the core registers.
 template <>

@@ -65,7 +65,7 @@ inline std::uint32_t jump_corrected_run(const Scalar* samples, const Scalar* fal
     return bad_count;
 }
 
-#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 4) && !defined(PIDE_PORTABLE_SELECT)
+#if PIDE_THUMB2_SELECTS
 /// Thumb-2 with a single-precision FPU: the exponent test on the core register and the
 /// replacement as a conditional move, 14 instructions per sensor at any data.
 template <>
