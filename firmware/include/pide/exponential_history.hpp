@@ -609,13 +609,15 @@ template <bool kKernels, class Scalar>
         const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
         const ModeKernelStep real_step{flags, real_offset(s.slot), real_offset(s.term), real_offset(s.previous)};
         const ModeKernelStep pair_step{flags, pair_offset(s.slot), pair_offset(s.term), pair_offset(s.previous)};
-        // Counts and strides in registers: the kernels' memory clobber would reload them from g.
         const std::uint32_t real_count = g.real_mode_count, pair_count = g.pair_mode_count;
-        const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
-        for (std::uint32_t k = 0; k < real_count; ++k, ++real, st += words)
-            real_mode_kernel(&real->z, st, real_step, y, y_old, total);
-        for (std::uint32_t k = 0; k < pair_count; ++k, ++pair, st += pair_words)
-            pair_mode_kernel(&pair->z.re, st, pair_step, y, y_old, total);
+        const float* constants = &real->z;
+        real_modes_kernel(constants, st, real_count, static_cast<std::uint32_t>(kWord * words), real_step, y, y_old,
+                          total);
+        constants = &pair->z.re;
+        pair_modes_kernel(constants, st, pair_count, 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + s.slots),
+                          pair_step, y, y_old, total);
+        real += real_count;
+        pair += pair_count;
         return total;
     }
 #endif

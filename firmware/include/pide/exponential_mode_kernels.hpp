@@ -52,77 +52,62 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
     return ((start & 1u) << 31) | ((rebuild & 1u) << 30) | ((horner & 1u) << 29);
 }
 
-inline constexpr std::uint32_t kFloatOneBits = 0x3F800000u;
-
-// The operand list of both kernels: it names their parameters and locals (m, st, s, y, y_old,
-// total, address).
-#define PIDE_MODE_KERNEL_OPERANDS                                                                                   \
-    : [total] "+t"(total), [address] "=&r"(address)                                                                \
-    : [m] "r"(m), [st] "r"(st), [term_offset] "r"(s.term_offset), [previous_offset] "r"(s.previous_offset),        \
-      [slot_offset] "r"(s.slot_offset), [flags] "r"(s.flags), [zero] "r"(0u), [one] "r"(kFloatOneBits), [y] "t"(y), \
-      [y_old] "t"(y_old)                                                                                           \
-    : "cc", "memory", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16",    \
-      "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
-
-/// A real mode: constants at m (7 words), state at st; total += Re(a S).
-[[gnu::always_inline]] inline void real_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y,
-                                                    float y_old, float& total) noexcept {
-    std::uint32_t address;
-    __asm__ volatile(
-        "vldmia %[m], {s16-s22}\n\t"  // z zB zW ze zeB a zBlow
-        "vldmia %[st], {s8-s15}\n\t"  // Sr P R Rl Z D Zl P_low
-        "add %[address], %[st], %[term_offset]\n\t"
-        "vldr s24, [%[address]]\n\t"
-        "add %[address], %[st], %[previous_offset]\n\t"
-        "vldr s23, [%[address]]\n\t"
-        "msr APSR_nzcvq, %[flags]\n\t"
-        "it cc\n\t"
-        "vmovcc s24, %[zero]\n\t"  // term: 0 off the Horner positions
-        "vmov.f32 s25, s24\n\t"
-        "vfma.f32 s25, s22, s10\n\t"
-        "vfma.f32 s25, s17, s10\n\t"  // zB R + (zBlow R + term)
-        "itttt mi\n\t"
-        "vmovmi s9, %[zero]\n\t"   // P kept: 0 at a block start
-        "vmovmi s15, %[zero]\n\t"  // and P_low
-        "vmovmi.f32 s11, s10\n\t"  // R latched
-        "vmovmi.f32 s25, s24\n\t"  // R restarts with the term
-        "vmov.f32 s10, s25\n\t"
-        "vmul.f32 s26, s16, s9\n\t"  // product
-        "vmov.f32 s27, s26\n\t"
-        "vfnms.f32 s27, s16, s9\n\t"  // its rounding
-        "vadd.f32 s9, s26, %[y]\n\t"  // P = product + y
-        "vsub.f32 s28, s9, s26\n\t"   // y virtual
-        "vsub.f32 s29, s9, s28\n\t"
-        "vsub.f32 s29, s26, s29\n\t"
-        "vsub.f32 s28, %[y], s28\n\t"
-        "vadd.f32 s29, s29, s28\n\t"  // the sum's rounding
-        "vadd.f32 s31, s27, s29\n\t"
-        "vfma.f32 s31, s16, s15\n\t"  // P_low
-        "vadd.f32 s27, s9, s31\n\t"   // P + P_low, the block sum
-        "add %[address], %[st], %[slot_offset]\n\t"
-        "vstr s27, [%[address]]\n\t"
-        "vfma.f32 s27, s19, s23\n\t"
-        "vfma.f32 s27, s20, s11\n\t"  // rebuilt S_r
-        "vmul.f32 s28, s16, s12\n\t"  // next = z Z
-        "vmov.f32 s30, s28\n\t"
-        "vfnms.f32 s30, s16, s12\n\t"
-        "vfma.f32 s30, s16, s14\n\t"  // Z_low
-        "vmov.f32 s29, %[y]\n\t"
-        "vfms.f32 s29, s18, %[y_old]\n\t"
-        "vfma.f32 s29, s16, s13\n\t"  // D
-        "itttt eq\n\t"
-        "vmoveq.f32 s8, s27\n\t"
-        "vmoveq s28, %[one]\n\t"
-        "vmoveq s29, %[zero]\n\t"
-        "vmoveq s30, %[zero]\n\t"
-        "vmov.f32 s26, s29\n\t"
-        "vfma.f32 s26, s30, s8\n\t"
-        "vfma.f32 s26, s28, s8\n\t"
-        "vfma.f32 %[total], s21, s26\n\t"
-        "vstmia %[st], {s8-s11}\n\t"
-        "add %[address], %[st], #16\n\t"
-        "vstmia %[address], {s28-s31}" PIDE_MODE_KERNEL_OPERANDS);
-}
+/// A real mode's step: constants at %[m] (7 words: z zB zW ze zeB a zBlow), state at %[st]
+/// (Sr P R Rl Z D Zl P_low, then the Q slots); adds Re(a S) to %[total].
+#define PIDE_REAL_MODE_BODY                                          \
+    "vldmia %[m], {s16-s22}\n\t" /* z zB zW ze zeB a zBlow */        \
+    "vldmia %[st], {s8-s15}\n\t" /* Sr P R Rl Z D Zl P_low */        \
+    "add %[address], %[st], %[term_offset]\n\t"                      \
+    "vldr s24, [%[address]]\n\t"                                     \
+    "add %[address], %[st], %[previous_offset]\n\t"                  \
+    "vldr s23, [%[address]]\n\t"                                     \
+    "msr APSR_nzcvq, %[flags]\n\t"                                   \
+    "it cc\n\t"                                                      \
+    "vmovcc s24, %[zero]\n\t" /* term: 0 off the Horner positions */ \
+    "vmov.f32 s25, s24\n\t"                                          \
+    "vfma.f32 s25, s22, s10\n\t"                                     \
+    "vfma.f32 s25, s17, s10\n\t" /* zB R + (zBlow R + term) */       \
+    "itttt mi\n\t"                                                   \
+    "vmovmi s9, %[zero]\n\t"  /* P kept: 0 at a block start */       \
+    "vmovmi s15, %[zero]\n\t" /* and P_low */                        \
+    "vmovmi.f32 s11, s10\n\t" /* R latched */                        \
+    "vmovmi.f32 s25, s24\n\t" /* R restarts with the term */         \
+    "vmov.f32 s10, s25\n\t"                                          \
+    "vmul.f32 s26, s16, s9\n\t" /* product */                        \
+    "vmov.f32 s27, s26\n\t"                                          \
+    "vfnms.f32 s27, s16, s9\n\t" /* its rounding */                  \
+    "vadd.f32 s9, s26, %[y]\n\t" /* P = product + y */               \
+    "vsub.f32 s28, s9, s26\n\t"  /* y virtual */                     \
+    "vsub.f32 s29, s9, s28\n\t"                                      \
+    "vsub.f32 s29, s26, s29\n\t"                                     \
+    "vsub.f32 s28, %[y], s28\n\t"                                    \
+    "vadd.f32 s29, s29, s28\n\t" /* the sum's rounding */            \
+    "vadd.f32 s31, s27, s29\n\t"                                     \
+    "vfma.f32 s31, s16, s15\n\t" /* P_low */                         \
+    "vadd.f32 s27, s9, s31\n\t"  /* P + P_low, the block sum */      \
+    "add %[address], %[st], %[slot_offset]\n\t"                      \
+    "vstr s27, [%[address]]\n\t"                                     \
+    "vfma.f32 s27, s19, s23\n\t"                                     \
+    "vfma.f32 s27, s20, s11\n\t" /* rebuilt S_r */                   \
+    "vmul.f32 s28, s16, s12\n\t" /* next = z Z */                    \
+    "vmov.f32 s30, s28\n\t"                                          \
+    "vfnms.f32 s30, s16, s12\n\t"                                    \
+    "vfma.f32 s30, s16, s14\n\t" /* Z_low */                         \
+    "vmov.f32 s29, %[y]\n\t"                                         \
+    "vfms.f32 s29, s18, %[y_old]\n\t"                                \
+    "vfma.f32 s29, s16, s13\n\t" /* D */                             \
+    "itttt eq\n\t"                                                   \
+    "vmoveq.f32 s8, s27\n\t"                                         \
+    "vmoveq.f32 s28, #1.0\n\t"                                       \
+    "vmoveq s29, %[zero]\n\t"                                        \
+    "vmoveq s30, %[zero]\n\t"                                        \
+    "vmov.f32 s26, s29\n\t"                                          \
+    "vfma.f32 s26, s30, s8\n\t"                                      \
+    "vfma.f32 s26, s28, s8\n\t"                                      \
+    "vfma.f32 %[total], s21, s26\n\t"                                \
+    "vstmia %[st], {s8-s11}\n\t"                                     \
+    "add %[address], %[st], #16\n\t"                                 \
+    "vstmia %[address], {s28-s31}\n\t"
 
 /// Phase A of a complex pair: Horner, the block start, P, the Q slot and the rebuild of S_r.
 /// Constants z zB zBlow ze zeB at m (10 words), state words 0..7 (Sr P R Rl); leaves S_r in
@@ -219,7 +204,7 @@ inline constexpr std::uint32_t kFloatOneBits = 0x3F800000u;
     "vfma.f32 s13, s17, s24\n\t"                                         \
     "vfma.f32 s13, s16, s25\n\t" /* D */                                 \
     "itttt eq\n\t"                                                       \
-    "vmoveq s10, %[one]\n\t"                                             \
+    "vmoveq.f32 s10, #1.0\n\t"                                           \
     "vmoveq s11, %[zero]\n\t"                                            \
     "vmoveq s12, %[zero]\n\t"                                            \
     "vmoveq s13, %[zero]\n\t"                                            \
@@ -240,16 +225,52 @@ inline constexpr std::uint32_t kFloatOneBits = 0x3F800000u;
     "vfms.f32 %[total], s21, s4\n\t"                                     \
     "vfma.f32 %[total], s20, s3"
 
-/// A complex pair: constants at m (14 words), state at st; total += 2 Re(a S) (the stored residue is 2a).
-[[gnu::always_inline]] inline void pair_mode_kernel(const float* m, float* st, const ModeKernelStep& s, float y,
-                                                    float y_old, float& total) noexcept {
+// The operands of both loops: a segment's modes of one kind, count of them from m on (stride:
+// the bytes of one mode's state), every one with the step s.
+#define PIDE_MODE_LOOP_OPERANDS                                                                                     \
+    : [total] "+t"(total), [address] "=&r"(address), [m] "+r"(m), [st] "+r"(st), [count] "+r"(count)             \
+    : [term_offset] "r"(s.term_offset), [previous_offset] "r"(s.previous_offset), [slot_offset] "r"(s.slot_offset), \
+      [flags] "r"(s.flags), [zero] "r"(0u), [stride] "r"(stride), [y] "t"(y), [y_old] "t"(y_old)                  \
+    : "cc", "memory", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16",     \
+      "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
+
+/// count real modes from m on (7 words each) with their states from st on (stride bytes each):
+/// total += Re(a S) of each; m and st end past them.
+[[gnu::always_inline]] inline void real_modes_kernel(const float*& m, float*& st, std::uint32_t count,
+                                                     std::uint32_t stride, const ModeKernelStep& s, float y,
+                                                     float y_old, float& total) noexcept {
     std::uint32_t address;
-    __asm__ volatile(PIDE_PAIR_PHASE_A PIDE_PAIR_PHASE_B PIDE_MODE_KERNEL_OPERANDS);
+    __asm__ volatile(
+        "cmp %[count], #0\n\tbeq 2f\n\t"
+        "1:\n\t" PIDE_REAL_MODE_BODY
+        "add %[m], %[m], #28\n\t"
+        "add %[st], %[st], %[stride]\n\t"
+        "subs %[count], %[count], #1\n\t"
+        "bne 1b\n\t"
+        "2:" PIDE_MODE_LOOP_OPERANDS);
+}
+
+/// The same for count complex pairs (14 words of constants each); total += 2 Re(a S) of each
+/// (the stored residue is 2a).
+[[gnu::always_inline]] inline void pair_modes_kernel(const float*& m, float*& st, std::uint32_t count,
+                                                     std::uint32_t stride, const ModeKernelStep& s, float y,
+                                                     float y_old, float& total) noexcept {
+    std::uint32_t address;
+    __asm__ volatile(
+        "cmp %[count], #0\n\tbeq 2f\n\t"
+        "1:\n\t" PIDE_PAIR_PHASE_A PIDE_PAIR_PHASE_B
+        "\n\t"
+        "add %[m], %[m], #56\n\t"
+        "add %[st], %[st], %[stride]\n\t"
+        "subs %[count], %[count], #1\n\t"
+        "bne 1b\n\t"
+        "2:" PIDE_MODE_LOOP_OPERANDS);
 }
 
 #undef PIDE_PAIR_PHASE_A
 #undef PIDE_PAIR_PHASE_B
-#undef PIDE_MODE_KERNEL_OPERANDS
+#undef PIDE_MODE_LOOP_OPERANDS
+#undef PIDE_REAL_MODE_BODY
 
 }  // namespace pide::detail
 #endif
