@@ -40,10 +40,11 @@
 // error lives at most W + B steps and grows at most |z|^B. Every step
 // executes the same instructions: all updates run at every position, and
 // which one is kept is a select (finite.hpp; on Thumb-2 a conditional move in
-// an IT block), never a branch on the data or the position. A select (not a multiplication by 0) drops the old values,
-// so an overflowed sum is flushed W + B steps after its cause. On the
-// Cortex-M4F the mode steps are the assembly kernels of
-// exponential_mode_kernels.hpp, bit-identical to the portable ones here.
+// an IT block), never a branch on the data or the position. A select (not a
+// multiplication by 0) drops the old values, so an overflowed sum is flushed
+// W + B steps after its cause. On the Cortex-M4F the mode steps are the
+// assembly kernels of exponential_mode_kernels.hpp, bit-identical to the
+// portable ones here.
 //
 // fused_multiply_add is the compiler's builtin: one instruction where the
 // target has a fused multiply-add (VFMA on the Cortex-M4F), else a library

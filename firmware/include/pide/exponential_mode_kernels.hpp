@@ -46,10 +46,10 @@ struct ModeKernelStep {
     std::uint32_t slot_offset, term_offset, previous_offset;
 };
 
-/// The flags word of ModeKernelStep from the 0/1 flags.
+/// The flags word of ModeKernelStep from the flags, each 0 or 1 (SegmentStep's).
 /// (msr APSR_nzcvq also clears the sticky Q flag, which nothing here reads.)
 constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild, std::uint32_t horner) noexcept {
-    return ((start & 1u) << 31) | ((rebuild & 1u) << 30) | ((horner & 1u) << 29);
+    return (start << 31) | (rebuild << 30) | (horner << 29);
 }
 
 /// A real mode's step: constants at %[m] (7 words: z zB zW ze zeB a zBlow), state at %[st]
@@ -234,20 +234,24 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
     : "cc", "memory", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16",     \
       "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
 
+// One loop over count modes: the body, then m past the mode's constants (constant_bytes) and st
+// past its state (the stride operand).
+#define PIDE_MODE_LOOP(body, constant_bytes)         \
+    "cmp %[count], #0\n\tbeq 2f\n\t"                 \
+    "1:\n\t" body "add %[m], %[m], #" constant_bytes \
+    "\n\t"                                           \
+    "add %[st], %[st], %[stride]\n\t"                \
+    "subs %[count], %[count], #1\n\t"                \
+    "bne 1b\n\t"                                     \
+    "2:"
+
 /// count real modes from m on (7 words each) with their states from st on (stride bytes each):
 /// total += Re(a S) of each; m and st end past them.
 [[gnu::always_inline]] inline void real_modes_kernel(const float*& m, float*& st, std::uint32_t count,
                                                      std::uint32_t stride, const ModeKernelStep& s, float y,
                                                      float y_old, float& total) noexcept {
     std::uint32_t address;
-    __asm__ volatile(
-        "cmp %[count], #0\n\tbeq 2f\n\t"
-        "1:\n\t" PIDE_REAL_MODE_BODY
-        "add %[m], %[m], #28\n\t"
-        "add %[st], %[st], %[stride]\n\t"
-        "subs %[count], %[count], #1\n\t"
-        "bne 1b\n\t"
-        "2:" PIDE_MODE_LOOP_OPERANDS);
+    __asm__ volatile(PIDE_MODE_LOOP(PIDE_REAL_MODE_BODY, "28") PIDE_MODE_LOOP_OPERANDS);
 }
 
 /// The same for count complex pairs (14 words of constants each); total += 2 Re(a S) of each
@@ -256,19 +260,12 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
                                                      std::uint32_t stride, const ModeKernelStep& s, float y,
                                                      float y_old, float& total) noexcept {
     std::uint32_t address;
-    __asm__ volatile(
-        "cmp %[count], #0\n\tbeq 2f\n\t"
-        "1:\n\t" PIDE_PAIR_PHASE_A PIDE_PAIR_PHASE_B
-        "\n\t"
-        "add %[m], %[m], #56\n\t"
-        "add %[st], %[st], %[stride]\n\t"
-        "subs %[count], %[count], #1\n\t"
-        "bne 1b\n\t"
-        "2:" PIDE_MODE_LOOP_OPERANDS);
+    __asm__ volatile(PIDE_MODE_LOOP(PIDE_PAIR_PHASE_A PIDE_PAIR_PHASE_B "\n\t", "56") PIDE_MODE_LOOP_OPERANDS);
 }
 
 #undef PIDE_PAIR_PHASE_A
 #undef PIDE_PAIR_PHASE_B
+#undef PIDE_MODE_LOOP
 #undef PIDE_MODE_LOOP_OPERANDS
 #undef PIDE_REAL_MODE_BODY
 

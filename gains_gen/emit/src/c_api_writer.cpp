@@ -111,12 +111,7 @@ std::size_t preload_input_lags(const CApiContext& c) {
 std::size_t history_sum_bytes(const ExponentialFit& fit, std::size_t scalar_bytes) {
     if (fit.segments.empty()) return 0;
     std::size_t words = 0;
-    for (const FittedSegment& s : fit.segments) {
-        pide::ExponentialSegment g{static_cast<std::uint32_t>(s.first_lag), static_cast<std::uint32_t>(s.taps),
-                                   static_cast<std::uint32_t>(s.block), 0, 0};
-        for (const FittedPole& pole : s.poles) (pole.real ? g.real_mode_count : g.pair_mode_count) += 1;
-        words += g.state_words();
-    }
+    for (const FittedSegment& s : fit.segments) words += firmware_segment(s).state_words();
     return (words + 1) * scalar_bytes + (pide::kSegmentPhaseWords * fit.segments.size() + 1) * sizeof(std::uint32_t);
 }
 

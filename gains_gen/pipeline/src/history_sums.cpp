@@ -31,11 +31,10 @@ HistoryCoefficients history_coefficients(const Generated& generated) {
 std::vector<double> encode_history_sums(const ExponentialFit& fit) {
     std::vector<double> words{static_cast<double>(fit.segments.size()), static_cast<double>(fit.direct_lags.size())};
     for (const FittedSegment& s : fit.segments) {
-        std::size_t real = 0;
-        for (const FittedPole& p : s.poles) real += p.real ? 1 : 0;
-        words.insert(words.end(),
-                     {static_cast<double>(s.first_lag), static_cast<double>(s.taps), static_cast<double>(s.block),
-                      static_cast<double>(real), static_cast<double>(s.poles.size() - real)});
+        const pide::ExponentialSegment g = firmware_segment(s);
+        words.insert(words.end(), {static_cast<double>(g.first_lag), static_cast<double>(g.tap_count),
+                                   static_cast<double>(g.block_length), static_cast<double>(g.real_mode_count),
+                                   static_cast<double>(g.pair_mode_count)});
     }
     for (const FittedSegment& s : fit.segments)
         for (const FittedPole& p : s.poles) {

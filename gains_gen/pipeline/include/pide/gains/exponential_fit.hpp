@@ -100,6 +100,14 @@ ExponentialFit fit_exponential_history(const std::vector<double>& c, const Expon
 /// sum over the poles of a segment at tap m (long double, from the rounded values).
 long double fitted_coefficient(const FittedSegment& segment, std::size_t m);
 
+/// A fitted segment as the firmware describes it: its lags, block length and mode counts.
+inline pide::ExponentialSegment firmware_segment(const FittedSegment& s) {
+    pide::ExponentialSegment g{static_cast<std::uint32_t>(s.first_lag), static_cast<std::uint32_t>(s.taps),
+                               static_cast<std::uint32_t>(s.block), 0, 0};
+    for (const FittedPole& p : s.poles) (p.real ? g.real_mode_count : g.pair_mode_count) += 1;
+    return g;
+}
+
 /// The fit as the firmware's tables (pide/exponential_history.hpp), direct
 /// taps taking their coefficients from c; view() points into this object.
 template <class Scalar>
@@ -112,9 +120,7 @@ struct ExponentialHistoryTables {
 
     ExponentialHistoryTables(const ExponentialFit& fit, const std::vector<double>& c) {
         for (const FittedSegment& s : fit.segments) {
-            pide::ExponentialSegment g{static_cast<std::uint32_t>(s.first_lag), static_cast<std::uint32_t>(s.taps),
-                                       static_cast<std::uint32_t>(s.block), 0, 0};
-            for (const FittedPole& p : s.poles) (p.real ? g.real_mode_count : g.pair_mode_count) += 1;
+            const pide::ExponentialSegment g = firmware_segment(s);
             segments.push_back(g);
             for (const FittedPole& p : s.poles) {
                 if (p.real)
