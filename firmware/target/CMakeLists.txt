@@ -7,15 +7,16 @@
 #   example_outlet_case_i   pide::OutletController<case (i) outlet gains at T = 0.001, float>
 #                           against the host's double outputs, every step, and its RAM bound
 #   example_outlet_case_i_forced_fail  the same with one expected value off by 1e-3 of it (must fail)
-#   example_case_i_exponential, example_outlet_case_i_exponential  the same two with
-#                           history_sums = exponential (the block recursion) against the same outputs
+#   example_case_i_direct, example_outlet_case_i_direct  the same two with
+#                           history_sums = direct (the dot products) against the same outputs
 #   example_c_api           the same controller through its C interface (pide_case_i.h), from C11
 #   c_api_state, c_api_outlet  tests/firmware/c_api_program.c: the C interface of case (i) and of an
 #                           outlet plant, two instances, bit for bit against the C++ controllers
-#   bench_instructions      exact instructions of every step with -icount shift=7
+#   bench_instructions, bench_instructions_direct  exact instructions of every step with
+#                           -icount shift=7 (the examples' gains; the direct ones)
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   exponential_kernels_check  the assembly mode kernels against the portable mode steps, bit for bit
-#   size_probe              the controller alone (no stdio), for the size report
+#   size_probe, size_probe_direct  the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
 #                           pide_pil.cmake) of pil_configs/case_i*.conf, T = 0.01, driven by
@@ -37,7 +38,8 @@
 # and on configs/paper_case_i_outlet.conf. The expected outputs:
 # pide_example_reference and pide_example_outlet_reference, small host programs
 # compiled here with the host C++ compiler (PIDE_HOST_CXX), run the same law in
-# double and write expected_outputs.hpp / expected_outlet_outputs.hpp into the build tree.
+# double with direct sums (the paper configurations plus history_sums = direct) and
+# write expected_outputs.hpp / expected_outlet_outputs.hpp into the build tree.
 enable_language(C)
 include(${PROJECT_SOURCE_DIR}/firmware/boards/pide_board.cmake)
 
@@ -48,6 +50,19 @@ set(example_namespace pide_case_i)
 pide_generate_gains(pide_example_outlet_case_i CONFIG ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
                     HEADER_NAME pide_example_outlet_gains.hpp)
 set(example_outlet_namespace pide_case_i_outlet)
+# The same two configurations with history_sums = direct (the configuration plus that line):
+# the direct examples, benches and size probe, and the double reference outputs of all examples.
+foreach(kind case_i case_i_outlet)
+  set(source ${PROJECT_SOURCE_DIR}/configs/paper_${kind}.conf)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} config_text)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_${kind}_direct.conf
+       "${config_text}\n# added for the direct examples\nhistory_sums = direct\n")
+endforeach()
+pide_generate_gains(pide_example_case_i_direct CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_direct.conf
+                    HEADER_NAME pide_example_gains.hpp)
+pide_generate_gains(pide_example_outlet_case_i_direct CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_outlet_direct.conf
+                    HEADER_NAME pide_example_outlet_gains.hpp)
 
 find_program(PIDE_HOST_CXX NAMES g++ c++ clang++ REQUIRED)
 find_program(PIDE_ARM_SIZE arm-none-eabi-size REQUIRED)
@@ -82,10 +97,12 @@ function(pide_example_reference_outputs tool expected gains_header)
     COMMENT "Computing the expected outputs of ${tool} on the host"
     VERBATIM)
 endfunction()
-pide_example_reference_outputs(pide_example_reference expected_outputs.hpp ${pide_example_case_i_HEADER}
+# The reference is the law with direct sums in double (the exponential sums' poles are fitted
+# to the scalar's rounding, and the reference should not carry that).
+pide_example_reference_outputs(pide_example_reference expected_outputs.hpp ${pide_example_case_i_direct_HEADER}
                                -DPIDE_EXAMPLE_NAMESPACE=${example_namespace})
 pide_example_reference_outputs(pide_example_outlet_reference expected_outlet_outputs.hpp
-                               ${pide_example_outlet_case_i_HEADER} -DPIDE_EXAMPLE_OUTLET
+                               ${pide_example_outlet_case_i_direct_HEADER} -DPIDE_EXAMPLE_OUTLET
                                -DPIDE_EXAMPLE_OUTLET_NAMESPACE=${example_outlet_namespace})
 add_custom_target(pide_example_expected
                   DEPENDS ${expected_dir}/expected_outputs.hpp ${expected_dir}/expected_outlet_outputs.hpp)
@@ -168,25 +185,12 @@ pide_add_firmware_example(example_outlet_case_i_forced_fail example_outlet_case_
 target_compile_definitions(example_outlet_case_i_forced_fail PRIVATE PIDE_FORCE_FAIL)
 pide_add_firmware_example(example_c_api example_c_api.c example_c_api_data.cpp)
 
-# The two examples again with history_sums = exponential (the paper configurations plus that
-# line): the block recursion in float on the target against the same double outputs (the
-# kernels, hence the law, are those of the direct examples).
-foreach(kind case_i case_i_outlet)
-  set(source ${PROJECT_SOURCE_DIR}/configs/paper_${kind}.conf)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-  file(READ ${source} config_text)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_${kind}_exponential.conf
-       "${config_text}\n# added for the exponential examples\nhistory_sums = exponential\n")
-endforeach()
-pide_generate_gains(pide_example_case_i_exponential CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_exponential.conf
-                    HEADER_NAME pide_example_gains.hpp)
-pide_generate_gains(pide_example_outlet_case_i_exponential
-                    CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_outlet_exponential.conf
-                    HEADER_NAME pide_example_outlet_gains.hpp)
-pide_add_firmware_example(example_case_i_exponential example_case_i.cpp
-                          GAINS pide::pide_example_case_i_exponential pide::pide_example_outlet_case_i)
-pide_add_firmware_example(example_outlet_case_i_exponential example_outlet_case_i.cpp
-                          GAINS pide::pide_example_case_i pide::pide_example_outlet_case_i_exponential)
+# The two examples again with history_sums = direct: the dot products in float on the target
+# against the same double outputs.
+pide_add_firmware_example(example_case_i_direct example_case_i.cpp
+                          GAINS pide::pide_example_case_i_direct pide::pide_example_outlet_case_i)
+pide_add_firmware_example(example_outlet_case_i_direct example_outlet_case_i.cpp
+                          GAINS pide::pide_example_case_i pide::pide_example_outlet_case_i_direct)
 target_link_libraries(example_c_api PRIVATE pide::pide_example_case_i_c)
 set_target_properties(example_c_api PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 # The host's C interface test on the target, for both feedback kinds (tests/firmware).
@@ -210,15 +214,19 @@ target_compile_definitions(c_api_outlet PRIVATE PIDE_REFERENCE_GAINS_HEADER="pid
   "PIDE_EXPECTED_FLAGS=PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
 
 foreach(example example_case_i example_case_i_forced_fail example_outlet_case_i example_outlet_case_i_forced_fail
-                example_case_i_exponential example_outlet_case_i_exponential example_c_api)
+                example_case_i_direct example_outlet_case_i_direct example_c_api)
   add_dependencies(${example} pide_example_expected)
 endforeach()
 pide_add_firmware_example(bench_instructions bench_instructions.cpp)
+pide_add_firmware_example(bench_instructions_direct bench_instructions.cpp
+                          GAINS pide::pide_example_case_i_direct pide::pide_example_outlet_case_i_direct)
 pide_add_firmware_example(bench_exponential bench_exponential.cpp)
 pide_add_firmware_example(exponential_kernels_check exponential_kernels_check.cpp)
 # Without contraction the portable mode steps round as on the host (the kernels' reference).
 target_compile_options(exponential_kernels_check PRIVATE -ffp-contract=off)
 pide_add_firmware_example(size_probe size_probe.cpp)
+pide_add_firmware_example(size_probe_direct size_probe.cpp
+                          GAINS pide::pide_example_case_i_direct pide::pide_example_outlet_case_i_direct)
 pide_add_firmware_example(uses_new uses_new.cpp)
 set_target_properties(uses_new PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
@@ -310,8 +318,8 @@ set_tests_properties(firmware_target_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_E
 add_test(NAME firmware_target_outlet_case_i COMMAND example_outlet_case_i)
 set_tests_properties(firmware_target_outlet_case_i PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 foreach(example case_i outlet_case_i)
-  add_test(NAME firmware_target_${example}_exponential COMMAND example_${example}_exponential)
-  set_tests_properties(firmware_target_${example}_exponential PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME firmware_target_${example}_direct COMMAND example_${example}_direct)
+  set_tests_properties(firmware_target_${example}_direct PROPERTIES TIMEOUT 60 FAIL_REGULAR_EXPRESSION "FAIL")
 endforeach()
 add_test(NAME firmware_target_outlet_forced_fail COMMAND example_outlet_case_i_forced_fail)
 set_tests_properties(firmware_target_outlet_forced_fail PROPERTIES TIMEOUT 60 WILL_FAIL TRUE)
@@ -332,9 +340,10 @@ set(qemu_icount ${qemu_command})
 list(INSERT qemu_icount 1 -icount shift=0)
 set(qemu_exact_counts ${qemu_command})
 list(INSERT qemu_exact_counts 1 -icount shift=7)
-add_test(NAME firmware_target_bench_instructions COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>)
-set_tests_properties(firmware_target_bench_instructions PROPERTIES TIMEOUT 120
-  FAIL_REGULAR_EXPRESSION "FAIL")
+foreach(bench bench_instructions bench_instructions_direct)
+  add_test(NAME firmware_target_${bench} COMMAND ${qemu_exact_counts} $<TARGET_FILE:${bench}>)
+  set_tests_properties(firmware_target_${bench} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
 add_test(NAME firmware_target_bench_exponential COMMAND ${qemu_icount} $<TARGET_FILE:bench_exponential>)
 set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
@@ -343,4 +352,5 @@ set_tests_properties(firmware_target_exponential_kernels PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>
-  DEPENDS bench_instructions USES_TERMINAL VERBATIM)
+  COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions_direct>
+  DEPENDS bench_instructions bench_instructions_direct USES_TERMINAL VERBATIM)

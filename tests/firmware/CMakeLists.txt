@@ -42,10 +42,10 @@ pide_generate_gains(firmware_test_outlet CONFIG data/c_api_outlet.conf HEADER_NA
                     C_API C_PREFIX plant)
 pide_firmware_options(firmware_test_outlet_c)
 
-# Paper case (i) with exponential history sums, through the same C interface test.
-pide_generate_gains(firmware_test_exponential CONFIG data/c_api_exponential.conf
-                    HEADER_NAME c_api_exponential_gains.hpp C_API C_PREFIX plant)
-pide_firmware_options(firmware_test_exponential_c)
+# Paper case (i) with direct history sums, through the same C interface test.
+pide_generate_gains(firmware_test_direct CONFIG data/c_api_direct.conf
+                    HEADER_NAME c_api_direct_gains.hpp C_API C_PREFIX plant)
+pide_firmware_options(firmware_test_direct_c)
 
 # The C interface from a C11 program, against the C++ controller called directly, for each
 # feedback kind: c_api_program.c and c_api_reference.cpp built once per gains.
@@ -66,7 +66,7 @@ pide_c_api_test(firmware_c_api firmware_test_case_i pide_test_case_i.hpp pide_ca
   "PLANT_STATUS_SENSOR_SAMPLE_BAD|PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT")
 pide_c_api_test(firmware_c_api_outlet firmware_test_outlet c_api_outlet_gains.hpp c_api_outlet 1
   "PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT|PLANT_STATUS_COMMAND_OUT_OF_RANGE")
-pide_c_api_test(firmware_c_api_exponential firmware_test_exponential c_api_exponential_gains.hpp c_api_exponential 0
+pide_c_api_test(firmware_c_api_direct firmware_test_direct c_api_direct_gains.hpp c_api_direct 0
   "PLANT_STATUS_SENSOR_SAMPLE_BAD|PLANT_STATUS_OUTLET_SAMPLE_BAD|PLANT_STATUS_SAFE_OUTPUT")
 
 if(PIDE_COMPILE_CHECKS)

@@ -36,23 +36,45 @@ bool same_status(const pide::StepStatus& a, const pide::StepStatus& b) {
     return std::memcmp(&a, &b, sizeof(pide::StepStatus)) == 0;
 }
 
+/// n entries of x and y alike byte for byte (a null pointer only where the other is null, or n = 0).
+template <class T>
+bool same_run(const T* x, const T* y, std::size_t n) {
+    if (n == 0) return true;
+    if (x == nullptr || y == nullptr) return x == y;
+    return std::memcmp(x, y, n * sizeof(T)) == 0;
+}
+
+/// The exponential sums of one ring alike: segments, modes and direct blocks (or both none).
+template <class Scalar>
+bool same_sums(const pide::ExponentialTables<Scalar>* a, const pide::ExponentialTables<Scalar>* b) {
+    if (a == nullptr || b == nullptr) return a == b;
+    std::size_t real = 0, pairs = 0;
+    for (std::size_t s = 0; s < a->segment_count; ++s) {
+        real += a->segments[s].real_mode_count;
+        pairs += a->segments[s].pair_mode_count;
+    }
+    return a->segment_count == b->segment_count && a->direct_block_count == b->direct_block_count &&
+           same_run(a->segments, b->segments, a->segment_count) && same_run(a->real_modes, b->real_modes, real) &&
+           same_run(a->pair_modes, b->pair_modes, pairs) &&
+           same_run(a->direct_block_lags, b->direct_block_lags, a->direct_block_count) &&
+           same_run(a->direct_block_coefficients, b->direct_block_coefficients,
+                    pide::kDirectBlockLags * a->direct_block_count);
+}
+
+/// The tables the steps read alike (with exponential sums a ring's dot-product coefficients are
+/// not read; the compiled controllers do not store them).
 template <class Scalar>
 bool same_tables(const pide::LawTables<Scalar>& a, const pide::LawTables<Scalar>& b) {
-    const auto same_run = [](const Scalar* x, const Scalar* y, std::size_t n) {
-        if ((x == nullptr) != (y == nullptr)) return false;
-        for (std::size_t i = 0; x != nullptr && i < n; ++i)
-            if (!same_bits(x[i], y[i])) return false;
-        return true;
-    };
     return a.sensor_row_width == b.sensor_row_width && a.sensor_row_count == b.sensor_row_count &&
            a.outlet_tap_count == b.outlet_tap_count && a.input_tap_count == b.input_tap_count &&
            a.outlet_jump_lag == b.outlet_jump_lag && a.inlet_lag == b.inlet_lag && a.jump_stride == b.jump_stride &&
            a.jump_slots == b.jump_slots && a.jump_end_lag == b.jump_end_lag &&
            same_bits(a.implicit_gain, b.implicit_gain) &&
            same_run(a.spatial_coefficients, b.spatial_coefficients, a.sensor_row_count * a.sensor_row_width) &&
-           same_run(a.outlet_coefficients, b.outlet_coefficients, a.outlet_tap_count) &&
-           same_run(a.input_coefficients, b.input_coefficients, a.input_tap_count) &&
-           same_run(a.jump_coefficients, b.jump_coefficients, a.jump_slots - a.jump_end_lag);
+           (a.outlet_sums != nullptr || same_run(a.outlet_coefficients, b.outlet_coefficients, a.outlet_tap_count)) &&
+           (a.input_sums != nullptr || same_run(a.input_coefficients, b.input_coefficients, a.input_tap_count)) &&
+           same_run(a.jump_coefficients, b.jump_coefficients, a.jump_slots - a.jump_end_lag) &&
+           same_sums(a.outlet_sums, b.outlet_sums) && same_sums(a.input_sums, b.input_sums);
 }
 
 /// Every member of the API on a compiled controller and the run-time one of the same header.

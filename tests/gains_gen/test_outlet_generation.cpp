@@ -169,7 +169,7 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
     CHECK(has("\"k_y\": 301, \"k_u\": 302, \"outlet_history_sums\": " + std::to_string(hy) +
               ", \"input_history_sums\": " + std::to_string(hu) + ", \"jump_correction\": 0}"));
     CHECK(has("\"table_bytes\": " + std::to_string((ly + lu + hy + hu) * sizeof(float)) + ",\n"));
-    CHECK(has("\"history_sums\": \"direct\",\n"));  // the default
+    CHECK(has("\"history_sums\": \"exponential\",\n"));  // the default
     CHECK(has("\"taps_per_step\": " + std::to_string(ly + lu - 1) + "\n}"));
     CHECK(has("\"reconstruction_factor\": 1,\n"));
 

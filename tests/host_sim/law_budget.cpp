@@ -261,10 +261,9 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
                      std::optional<std::size_t> plant_grid, bool record_terms) {
     pide::gains::Config config = given;
     config.scalar_is_double = true;
+    config.history_sums = pide::HistorySums::direct;  // the budget's copy of the law reads the dot products
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters parameters = runtime_parameters(generated);
-    parameters.history_sums = pide::HistorySums::direct;
-    parameters.outlet_history_words = parameters.input_history_words = 0;
     pide::RuntimeController<double> controller(parameters);
     const pide::LawTables<double>& tables = controller.law_tables();
     if (tables.output.filter_gain != 1.0 || tables.output.saturation_enabled)

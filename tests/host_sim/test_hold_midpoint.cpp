@@ -37,15 +37,14 @@ pide::gains::Config plant_config(const std::string& name, double period_s, std::
     config.sensor_count = sensors;
     config.scalar_is_double = true;
     config.hold_midpoint = midpoint ? pide::gains::HoldMidpoint::on : pide::gains::HoldMidpoint::off;
+    // Direct history sums: the variants below change the tables an exponential form would be fitted to.
+    config.history_sums = pide::HistorySums::direct;
     return config;
 }
 
 pide::RuntimeParameters parameters_of(const pide::gains::Config& config, const Variant& v) {
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters p = runtime_parameters(generated);
-    // Direct history sums: the variants below change the tables the exponential form was fitted to.
-    p.history_sums = pide::HistorySums::direct;
-    p.outlet_history_words = p.input_history_words = 0;
     const pide::gains::HoldMidpointParts all{};
     if (v.midpoint && (v.parts.shift != all.shift || v.parts.source != all.source)) {
         const pide::LawShape shape = pide::gains::law_shape(generated);

@@ -132,7 +132,7 @@ void produce_namespace(const KeyReader& key, Config& config) {
 void produce_history_sums(const KeyReader& key, Config& config) {
     config.history_sums = key.choice<pide::HistorySums, 2>(
         {{{"exponential", pide::HistorySums::exponential}, {"direct", pide::HistorySums::direct}}},
-        pide::HistorySums::direct);
+        pide::HistorySums::exponential);
 }
 
 void produce_history_tolerance(const KeyReader& key, Config& config) {

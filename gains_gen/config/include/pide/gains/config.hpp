@@ -82,7 +82,7 @@ struct Config {
     std::size_t max_table_bytes = kDefaultMaxTableBytes;                  ///< budget of the header's tables [bytes]
     pide::Feedback feedback = pide::Feedback::state;                      ///< outlet: sensor_count 1, no reconstruction
     double filter_tolerance = pide::solver::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
-    pide::HistorySums history_sums = pide::HistorySums::direct;           ///< outlet and input history sums
+    pide::HistorySums history_sums = pide::HistorySums::exponential;      ///< outlet and input history sums
     std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
     /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
     double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }
