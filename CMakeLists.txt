@@ -5,6 +5,7 @@ project(pide_backstepping VERSION 0.2.0
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PideWarnings)
+include(PideConfigVariant)
 
 # Tests, benchmarks and install rules are on when this is the top-level
 # project, off under a parent's add_subdirectory() or FetchContent.

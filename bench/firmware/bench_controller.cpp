@@ -12,7 +12,11 @@
 //                      over the state step's ns per tap; goal <= 1.1;
 //   plain:             the same case with the plain state law (hold_midpoint = off,
 //                      bench/firmware/case_i_plain.conf): the state step's ns per tap
-//                      over the plain step's; goal <= 1.1.
+//                      over the plain step's; goal <= 1.1;
+//   exponential:       both controllers on the paper configurations as they are
+//                      (history_sums = exponential, the default): ns per step over the
+//                      direct step's. The controller above and its baselines use
+//                      history_sums = direct (dot products over every tap).
 // Best of 41 interleaved rounds; prints `name = value unit` lines.
 #include <array>
 #include <chrono>
@@ -25,7 +29,9 @@
 #include "pide/delay_quadrature.hpp"
 #include "pide/dot_product.hpp"
 #include "pide/quadrature.hpp"
+#include "pide_bench_exponential_gains.hpp"
 #include "pide_bench_gains.hpp"
+#include "pide_bench_outlet_exponential_gains.hpp"
 #include "pide_bench_outlet_gains.hpp"
 #include "pide_bench_plain_gains.hpp"
 
@@ -40,6 +46,10 @@ using OutletController = pide::OutletController<pide_case_i_outlet::Gains, float
 constexpr std::size_t kOutletTaps = OutletController::kTapCount;
 using PlainController = pide::Controller<pide_case_i_plain::Gains, float>;
 static_assert(!pide_case_i_plain::Gains::hold_midpoint && Gains::hold_midpoint);
+using ExponentialController = pide::Controller<pide_case_i_exponential::Gains, float>;
+using ExponentialOutletController = pide::OutletController<pide_case_i_outlet_exponential::Gains, float>;
+static_assert(!Controller::kExponentialSums && !OutletController::kExponentialSums &&
+              ExponentialController::kExponentialSums && ExponentialOutletController::kExponentialSums);
 
 // Best of several rounds; the kernels are interleaved round by round so that
 // a busy machine slows all of them alike.
@@ -135,16 +145,22 @@ int main() {
     static NaiveController naive;
     static OutletController outlet;
     static PlainController plain;
+    static ExponentialController exponential;
+    static ExponentialOutletController exponential_outlet;
     volatile float sink = 0.0f;
     const std::size_t calls = 5000;
     // Warm the rings past their length so that every split position occurs.
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + controller.step(samples[i % kSampleSets]);
     for (std::size_t i = 0; i < 4000; ++i) sink = sink + plain.step(samples[i % kSampleSets]);
-    for (std::size_t i = 0; i < 2 * kOutletTaps; ++i) sink = sink + outlet.step(samples[i % kSampleSets][kSensors - 1]);
+    for (std::size_t i = 0; i < 4000; ++i) sink = sink + exponential.step(samples[i % kSampleSets]);
+    for (std::size_t i = 0; i < 2 * kOutletTaps; ++i) {
+        sink = sink + outlet.step(samples[i % kSampleSets][kSensors - 1]);
+        sink = sink + exponential_outlet.step(samples[i % kSampleSets][kSensors - 1]);
+    }
     // Same work per call as the state step: its step costs kTaps / kOutletTaps outlet steps.
     const std::size_t outlet_calls = calls * kTaps / kOutletTaps;
 
-    Timing step, limit, serial, slow, outlet_step, plain_step;
+    Timing step, limit, serial, slow, outlet_step, plain_step, exponential_step, exponential_outlet_step;
     for (int round = 0; round < 41; ++round) {
         step.add(ns_per_call([&](std::size_t i) { sink = sink + controller.step(samples[i % kSampleSets]); }, calls));
         limit.add(ns_per_call(
@@ -164,6 +180,11 @@ int main() {
             ns_per_call([&](std::size_t i) { sink = sink + naive.step(samples[i % kSampleSets].data()); }, calls / 20));
         outlet_step.add(ns_per_call(
             [&](std::size_t i) { sink = sink + outlet.step(samples[i % kSampleSets][i % kSensors]); }, outlet_calls));
+        exponential_step.add(
+            ns_per_call([&](std::size_t i) { sink = sink + exponential.step(samples[i % kSampleSets]); }, calls));
+        exponential_outlet_step.add(ns_per_call(
+            [&](std::size_t i) { sink = sink + exponential_outlet.step(samples[i % kSampleSets][i % kSensors]); },
+            calls));
     }
     const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
     const double outlet_ns = outlet_step.best_ns;
@@ -192,5 +213,9 @@ int main() {
     std::printf("plain_step = %.1f ns\n", plain_step.best_ns);
     std::printf("plain_step_per_tap = %.4f ns/tap\n", plain_per_tap);
     std::printf("state_over_plain_per_tap = %.3f ratio (goal <= 1.1)\n", step_per_tap / plain_per_tap);
+    std::printf("exponential_step = %.1f ns\n", exponential_step.best_ns);
+    std::printf("exponential_over_direct_step = %.3f ratio\n", exponential_step.best_ns / step_ns);
+    std::printf("exponential_outlet_step = %.1f ns\n", exponential_outlet_step.best_ns);
+    std::printf("exponential_over_direct_outlet_step = %.3f ratio\n", exponential_outlet_step.best_ns / outlet_ns);
     return 0;
 }

@@ -52,16 +52,12 @@ pide_generate_gains(pide_example_outlet_case_i CONFIG ${PROJECT_SOURCE_DIR}/conf
 set(example_outlet_namespace pide_case_i_outlet)
 # The same two configurations with history_sums = direct (the configuration plus that line):
 # the direct examples, benches and size probe, and the double reference outputs of all examples.
-foreach(kind case_i case_i_outlet)
-  set(source ${PROJECT_SOURCE_DIR}/configs/paper_${kind}.conf)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
-  file(READ ${source} config_text)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_${kind}_direct.conf
-       "${config_text}\n# added for the direct examples\nhistory_sums = direct\n")
-endforeach()
-pide_generate_gains(pide_example_case_i_direct CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_direct.conf
-                    HEADER_NAME pide_example_gains.hpp)
-pide_generate_gains(pide_example_outlet_case_i_direct CONFIG ${CMAKE_CURRENT_BINARY_DIR}/paper_case_i_outlet_direct.conf
+pide_config_variant(case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf paper_case_i_direct
+                    "history_sums = direct")
+pide_config_variant(outlet_case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
+                    paper_case_i_outlet_direct "history_sums = direct")
+pide_generate_gains(pide_example_case_i_direct CONFIG ${case_i_direct} HEADER_NAME pide_example_gains.hpp)
+pide_generate_gains(pide_example_outlet_case_i_direct CONFIG ${outlet_case_i_direct}
                     HEADER_NAME pide_example_outlet_gains.hpp)
 
 find_program(PIDE_HOST_CXX NAMES g++ c++ clang++ REQUIRED)

@@ -1,0 +1,24 @@
+# pide_config_variant(<out_var> <source.conf> <name> <key = value>...): writes
+# ${CMAKE_CURRENT_BINARY_DIR}/<name>.conf, the configuration <source.conf> with
+# each given key set to the given value (its line in the source, if any, is
+# dropped), rewritten whenever the source changes (a configure dependency), and
+# sets <out_var> to its path. For builds that run one configuration of the
+# repository in two variants, e.g. "history_sums = direct".
+function(pide_config_variant out_var source name)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  file(READ ${source} text)
+  set(text "\n${text}")
+  set(added "")
+  foreach(line IN LISTS ARGN)
+    string(REGEX MATCH "^[ \t]*([A-Za-z_0-9]+)[ \t]*=" key_match "${line}")
+    if(NOT key_match)
+      message(FATAL_ERROR "pide_config_variant: '${line}' is no 'key = value' line")
+    endif()
+    string(REGEX REPLACE "\n[ \t]*${CMAKE_MATCH_1}[ \t]*=[^\n]*" "" text "${text}")
+    string(APPEND added "${line}\n")
+  endforeach()
+  string(SUBSTRING "${text}" 1 -1 text)
+  set(path ${CMAKE_CURRENT_BINARY_DIR}/${name}.conf)
+  file(WRITE ${path} "${text}\n# set by the build (pide_config_variant)\n${added}")
+  set(${out_var} ${path} PARENT_SCOPE)
+endfunction()
