@@ -178,6 +178,17 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
     CHECK(summary.find(", outlet filters k_y 301 + k_u 302 taps (3 s + 3.01 s), " + std::to_string(603 + hy + hu) +
                        " table entries, 602 taps per step, " + std::to_string(4 * (603 + hy + hu)) +
                        " of 262144 table bytes") != std::string::npos);
+    std::size_t poles = 0, segments = 0;
+    for (const auto* fit : {&g.history.outlet_fit, &g.history.input_fit}) {
+        for (const auto& s : fit->segments) poles += s.order();
+        segments += fit->segments.size();
+    }
+    CHECK(poles >= 1);
+    CHECK(
+        summary.find(" table bytes, exponential history sums: " + std::to_string(poles) + " poles in " +
+                     std::to_string(segments) + " segments, " +
+                     std::to_string(g.history.outlet_fit.direct_lags.size() + g.history.input_fit.direct_lags.size()) +
+                     " direct taps") != std::string::npos);
 
     const std::string header = pide::gains::header_text(g);
     for (const std::string line :

@@ -180,6 +180,22 @@ void add_history_sums(JsonFields& fields, const Generated& generated) {
     fields.add("input_history", history_fit_json(generated.history.input_fit));
 }
 
+/// ", exponential history sums: P poles in S segments, D direct taps[, R runs left direct]" of
+/// both rings, or "" with direct sums.
+std::string history_summary(const Generated& generated) {
+    if (generated.history.outlet.empty()) return "";
+    std::size_t poles = 0, segments = 0, direct = 0, fallbacks = 0;
+    for (const ExponentialFit* fit : {&generated.history.outlet_fit, &generated.history.input_fit}) {
+        for (const FittedSegment& s : fit->segments) poles += s.order();
+        segments += fit->segments.size();
+        direct += fit->direct_lags.size();
+        fallbacks += fit->fallbacks.size();
+    }
+    return ", exponential history sums: " + std::to_string(poles) + " poles in " + std::to_string(segments) +
+           " segments, " + std::to_string(direct) + " direct taps" +
+           (fallbacks == 0 ? std::string() : ", " + std::to_string(fallbacks) + " runs left direct (see the report)");
+}
+
 }  // namespace
 
 std::string report_json(const Generated& generated) {
@@ -206,7 +222,8 @@ std::string generation_summary(const Generated& generated) {
     return "grid " + std::to_string(generated.solve.grid) + ", relative error estimate " +
            shortest_decimal(generated.solve.error_estimate) + ", " + filters + std::to_string(sizes.entries()) +
            " table entries, " + std::to_string(law_shape(generated).tap_count()) + " taps per step, " +
-           std::to_string(sizes.bytes()) + " of " + std::to_string(generated.config.max_table_bytes) + " table bytes";
+           std::to_string(sizes.bytes()) + " of " + std::to_string(generated.config.max_table_bytes) + " table bytes" +
+           history_summary(generated);
 }
 
 }  // namespace pide::gains
