@@ -69,8 +69,9 @@ constexpr ConfigKey kConfigKeys[] = {
       "sums of exponentials per smooth segment, evaluated by a block recursion in O(poles) per step at constant time "
       "([numerics.md](numerics.md) section 9, `pide/exponential_history.hpp`), or as dot products over the rings. "
       "gains_gen fits the controller's own coefficient arrays, splits them at kinks, checks every tap, and leaves a "
-      "segment's taps direct when a check fails (listed in the report)",
-      "`direct`"}},
+      "segment's taps direct when a check fails (listed in the report). `direct` for a core without a fused "
+      "multiply-add instruction (the recursion's `__builtin_fmaf` is then a library call)",
+      "`exponential`"}},
     {"history_tolerance",
      produce_history_tolerance,
      {"`exponential` only: largest fit error on any tap, relative to the largest coefficient of its ring, 0 < tol < "
