@@ -3,6 +3,7 @@
 add_library(pide_gains_pipeline STATIC
   src/exponential_fit.cpp
   src/generate.cpp
+  src/history_cost.cpp
   src/history_sums.cpp
   src/table_budget.cpp)
 add_library(pide::gains_pipeline ALIAS pide_gains_pipeline)

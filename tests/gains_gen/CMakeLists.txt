@@ -9,8 +9,9 @@ pide_add_test(gains_config_test
 target_compile_definitions(gains_config_test PRIVATE PIDE_GAINS_TEST_DATA_DIR="${data_dir}"
   PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs" PIDE_REFERENCE_DOC="${PROJECT_SOURCE_DIR}/docs/reference.md")
 
-# The exponential-sum fit of history coefficients, on closed forms and on paper case (i).
-pide_add_test(gains_exponential_fit_test SOURCES test_exponential_fit.cpp
+# The exponential-sum fit of history coefficients, on closed forms and on paper case (i), and
+# history_sums = auto's choice by the instruction model.
+pide_add_test(gains_exponential_fit_test SOURCES test_exponential_fit.cpp test_history_cost.cpp
   LIBS pide::gains_pipeline pide::firmware_host)
 target_compile_definitions(gains_exponential_fit_test PRIVATE PIDE_GAINS_PAPER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
@@ -81,11 +82,11 @@ endfunction()
 
 set(outputs --out @W@/gains.hpp --report @W@/report.json --csv @W@/csv)
 gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
-# The summary counts the header's table entries (j1 11 + g1 21 + j0 11, plus the
-# exponential history sums' words) and the controller's taps per step (10 spatial +
-# 21 outlet + 10 input lags).
+# The summary counts the header's table entries (j1 11 + g1 21 + j0 11 and the
+# corrections; history_sums = auto finds the dot products cheaper on windows this
+# short) and the controller's taps per step (10 spatial + 21 outlet + 10 input lags).
 gains_gen_cli_summary(summary
-  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, [0-9]+ table entries, 41 taps per step, [0-9]+ of 262144 table bytes[)]"
+  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, [0-9]+ table entries, 41 taps per step, [0-9]+ of 262144 table bytes, history sums as dot products [(]no fitted segment takes fewer instructions, see the report[)][)]"
   --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
 add_test(NAME gains_gen_cli.version COMMAND gains_gen --version)

@@ -16,7 +16,7 @@ if(NOT exit_code EQUAL 0)
 endif()
 math(EXPR taps "${TAPS_Y} + ${TAPS_U} - 1")
 # The entries and bytes include the exponential history sums' words beyond the filters.
-if(NOT out MATCHES "outlet filters k_y ${TAPS_Y} [+] k_u ${TAPS_U} taps [(][0-9.]+ s [+] [0-9.]+ s[)], [0-9]+ table entries, ${taps} taps per step, [0-9]+ of [0-9]+ table bytes(, exponential history sums: [0-9]+ poles in [0-9]+ segments, [0-9]+ direct taps)?[)]")
+if(NOT out MATCHES "outlet filters k_y ${TAPS_Y} [+] k_u ${TAPS_U} taps [(][0-9.]+ s [+] [0-9.]+ s[)], [0-9]+ table entries, ${taps} taps per step, [0-9]+ of [0-9]+ table bytes(, exponential history sums: [0-9]+ poles in [0-9]+ segments, [0-9]+ direct taps|, history sums as dot products [(][^)]*[)])?[)]")
   message(FATAL_ERROR "the summary does not name the filters: ${out}")
 endif()
 file(GLOB written RELATIVE "${WORK_DIR}/csv" "${WORK_DIR}/csv/*")

@@ -200,7 +200,7 @@ TEST_CASE("exponential fit: the midpoint law's outlet coefficients are the smoot
 
 TEST_CASE("exponential fit: paper case (i), the controller's own coefficients, and the float recursion on them") {
     pide::gains::Config config = pide::gains::load_config(PIDE_GAINS_PAPER_CONFIG_DIR "/paper_case_i.conf");
-    config.history_sums = pide::HistorySums::exponential;
+    config.history_sums = pide::gains::HistorySumsSetting::exponential;
     const pide::gains::Generated generated = pide::gains::generate(config, false);
     // The controller of the header: its tables as stored (float).
     pide::RuntimeParameters p;

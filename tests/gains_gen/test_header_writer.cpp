@@ -138,7 +138,8 @@ TEST_CASE("header: every constant of pide/gains_format.hpp, with its value") {
              std::string("inline constexpr std::size_t outlet_filter_count = 0;"),
              std::string("inline constexpr std::size_t input_filter_count = 0;"),
              std::string("inline constexpr std::size_t outlet_jump_lag = 0;"),
-             std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::exponential;"),
+             // history_sums = auto: windows of 6 to 16 lags are cheaper as dot products
+             std::string("inline constexpr ::pide::HistorySums history_sums = ::pide::HistorySums::direct;"),
              "inline constexpr std::size_t outlet_history_words = " + std::to_string(generated.history.outlet.size()) +
                  ";",
              "inline constexpr std::size_t input_history_words = " + std::to_string(generated.history.input.size()) +

@@ -147,7 +147,12 @@ TEST_CASE("outlet generation: CSV files P1, P (closed forms of P), KY, KU") {
 }
 
 TEST_CASE("outlet generation: report fields, summary line and header constants") {
-    const Generated& g = case_i();
+    // history_sums = exponential: with the default, auto, windows of 300 taps are cheaper as dot products.
+    static const Generated g = [] {
+        pide::gains::Config config = pide::gains::load_config(PIDE_OUTLET_CASE_I_CONFIG);
+        config.history_sums = pide::gains::HistorySumsSetting::exponential;
+        return pide::gains::generate(config);
+    }();
     const std::size_t ly = g.filter.k_y.size(), lu = g.filter.k_u.size();
     const std::string report = pide::gains::report_json(g);
     MESSAGE(report);
@@ -169,7 +174,8 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
     CHECK(has("\"k_y\": 301, \"k_u\": 302, \"outlet_history_sums\": " + std::to_string(hy) +
               ", \"input_history_sums\": " + std::to_string(hu) + ", \"jump_correction\": 0}"));
     CHECK(has("\"table_bytes\": " + std::to_string((ly + lu + hy + hu) * sizeof(float)) + ",\n"));
-    CHECK(has("\"history_sums\": \"exponential\",\n"));  // the default
+    CHECK(has("\"history_sums\": \"exponential\",\n"));
+    CHECK(has("\"history_sums_setting\": \"exponential\",\n"));
     CHECK(has("\"taps_per_step\": " + std::to_string(ly + lu - 1) + "\n}"));
     CHECK(has("\"reconstruction_factor\": 1,\n"));
 
@@ -189,6 +195,12 @@ TEST_CASE("outlet generation: report fields, summary line and header constants")
                      std::to_string(segments) + " segments, " +
                      std::to_string(g.history.outlet_fit.direct_lags.size() + g.history.input_fit.direct_lags.size()) +
                      " direct taps") != std::string::npos);
+    // The default, auto, on the same plant: no fitted segment beats its dot product.
+    const std::string automatic = pide::gains::report_json(case_i());
+    CHECK(automatic.find("\"history_sums\": \"direct\",\n") != std::string::npos);
+    CHECK(automatic.find("\"history_sums_setting\": \"auto\",\n") != std::string::npos);
+    CHECK(automatic.find("cheaper as a dot product") != std::string::npos);
+    CHECK(pide::gains::generation_summary(case_i()).find(", history sums as dot products (") != std::string::npos);
 
     const std::string header = pide::gains::header_text(g);
     for (const std::string line :

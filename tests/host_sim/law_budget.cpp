@@ -261,7 +261,8 @@ BudgetRun run_budget(const pide::gains::Config& given, const Variant& variant, d
                      std::optional<std::size_t> plant_grid, bool record_terms) {
     pide::gains::Config config = given;
     config.scalar_is_double = true;
-    config.history_sums = pide::HistorySums::direct;  // the budget's copy of the law reads the dot products
+    config.history_sums =
+        pide::gains::HistorySumsSetting::direct;  // the budget's copy of the law reads the dot products
     const pide::gains::Generated generated = pide::gains::generate(config);
     pide::RuntimeParameters parameters = runtime_parameters(generated);
     pide::RuntimeController<double> controller(parameters);

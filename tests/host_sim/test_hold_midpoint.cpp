@@ -38,7 +38,7 @@ pide::gains::Config plant_config(const std::string& name, double period_s, std::
     config.scalar_is_double = true;
     config.hold_midpoint = midpoint ? pide::gains::HoldMidpoint::on : pide::gains::HoldMidpoint::off;
     // Direct history sums: the variants below change the tables an exponential form would be fitted to.
-    config.history_sums = pide::HistorySums::direct;
+    config.history_sums = pide::gains::HistorySumsSetting::direct;
     return config;
 }
 

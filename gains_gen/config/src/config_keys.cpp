@@ -65,16 +65,19 @@ constexpr ConfigKey kConfigKeys[] = {
       "`pide_gains`"}},
     {"history_sums",
      produce_history_sums,
-     {"`exponential` or `direct`: the outlet and input history sums (the J(., 0), G(1, .) terms, or k_y and k_u) as "
-      "sums of exponentials per smooth segment, evaluated by a block recursion in O(poles) per step at constant time "
-      "([numerics.md](numerics.md) section 9, `pide/exponential_history.hpp`), or as dot products over the rings. "
-      "gains_gen fits the controller's own coefficient arrays, splits them at kinks, checks every tap, and leaves a "
-      "segment's taps direct when a check fails (listed in the report). `direct` for a core without a fused "
-      "multiply-add instruction (the recursion's `__builtin_fmaf` is then a library call)",
-      "`exponential`"}},
+     {"`auto`, `exponential` or `direct`: the outlet and input history sums (the J(., 0), G(1, .) terms, or k_y "
+      "and k_u) as sums of exponentials per smooth segment, evaluated by a block recursion in O(poles) per step at "
+      "constant time ([numerics.md](numerics.md) section 9, `pide/exponential_history.hpp`), or as dot products over "
+      "the rings. gains_gen fits the controller's own coefficient arrays, splits them at kinks, checks every tap, and "
+      "leaves a segment's taps direct when a check fails (listed in the report); `auto` keeps a segment only where "
+      "it takes fewer Cortex-M4F instructions than its taps as a dot product (`pide/gains/history_cost.hpp`), "
+      "`exponential` wherever its fit passes. `direct` for a core without a fused multiply-add instruction (the "
+      "recursion's `__builtin_fmaf` is then a library call)",
+      "`auto`"}},
     {"history_tolerance",
      produce_history_tolerance,
-     {"`exponential` only: largest fit error on any tap, relative to the largest coefficient of its ring, 0 < tol < "
+     {"`auto` and `exponential` only: largest fit error on any tap, relative to the largest coefficient of its ring, 0 "
+      "< tol < "
       "0.01",
       "`1e-7` (`float`), `1e-13` (`double`)"}},
     {"output_filter_tau",

@@ -130,14 +130,16 @@ void produce_namespace(const KeyReader& key, Config& config) {
 }
 
 void produce_history_sums(const KeyReader& key, Config& config) {
-    config.history_sums = key.choice<pide::HistorySums, 2>(
-        {{{"exponential", pide::HistorySums::exponential}, {"direct", pide::HistorySums::direct}}},
-        pide::HistorySums::exponential);
+    config.history_sums = key.choice<HistorySumsSetting, 3>({{{"auto", HistorySumsSetting::automatic},
+                                                              {"exponential", HistorySumsSetting::exponential},
+                                                              {"direct", HistorySumsSetting::direct}}},
+                                                            HistorySumsSetting::automatic);
 }
 
 void produce_history_tolerance(const KeyReader& key, Config& config) {
     if (!key.set()) return;
-    if (config.history_sums == pide::HistorySums::direct) refuse_outside(key, "history_sums = exponential", "");
+    if (config.history_sums == HistorySumsSetting::direct)
+        refuse_outside(key, "history_sums = auto or exponential", "");
     config.history_tolerance = key.number();
     if (!(*config.history_tolerance > 0.0 && *config.history_tolerance < 1e-2)) key.fail("must be > 0 and < 0.01");
 }

@@ -70,9 +70,9 @@ std::string canonical_form(const Config& config) {
         line("sensor_range",
              shortest_decimal(config.sensor_range->first) + "," + shortest_decimal(config.sensor_range->second));
     if (config.command_limit) line("command_limit", shortest_decimal(*config.command_limit));
-    // Only when not the default (exponential, the scalar's tolerance), for the same reason.
-    if (config.history_sums != pide::HistorySums::exponential)
-        line("history_sums", pide::history_sums_name(config.history_sums));
+    // Only when not the default (auto, the scalar's tolerance), for the same reason.
+    if (config.history_sums != HistorySumsSetting::automatic)
+        line("history_sums", history_sums_setting_name(config.history_sums));
     if (config.history_tolerance) line("history_tolerance", shortest_decimal(*config.history_tolerance));
     // Outlet feedback only, so that the digests of state-feedback configurations stay as they were.
     if (outlet) {

@@ -173,7 +173,8 @@ void add_outlet_design(JsonFields& fields, const OutletDesign& design, const Con
 /// The history sums, and with exponential sums each ring's fit.
 void add_history_sums(JsonFields& fields, const Generated& generated) {
     fields.add("history_sums", json_string(pide::history_sums_name(gains_settings(generated).history_sums)));
-    if (generated.history.outlet.empty()) return;
+    fields.add("history_sums_setting", json_string(history_sums_setting_name(generated.config.history_sums)));
+    if (!generated.history.fitted) return;
     fields.add("history_tolerance", shortest_decimal(generated.config.history_fit_tolerance()));
     fields.add("history_seconds", shortest_decimal(generated.history.seconds));
     fields.add("outlet_history", history_fit_json(generated.history.outlet_fit));
@@ -181,9 +182,12 @@ void add_history_sums(JsonFields& fields, const Generated& generated) {
 }
 
 /// ", exponential history sums: P poles in S segments, D direct taps[, R runs left direct]" of
-/// both rings, or "" with direct sums.
+/// both rings, ", history sums as dot products (...)" when auto kept no segment, or "" with
+/// direct sums configured.
 std::string history_summary(const Generated& generated) {
-    if (generated.history.outlet.empty()) return "";
+    if (!generated.history.fitted) return "";
+    if (generated.history.outlet.empty())
+        return ", history sums as dot products (no fitted segment takes fewer instructions, see the report)";
     std::size_t poles = 0, segments = 0, direct = 0, fallbacks = 0;
     for (const ExponentialFit* fit : {&generated.history.outlet_fit, &generated.history.input_fit}) {
         for (const FittedSegment& s : fit->segments) poles += s.order();

@@ -320,7 +320,7 @@ Generated generate(const Config& config, bool surfaces) {
         check_table_budget(generated);
     }
     check_tables(pide::TableGroup::filter);
-    if (config.history_sums == pide::HistorySums::exponential) generated.history = design_history_sums(generated);
+    if (config.history_sums != HistorySumsSetting::direct) generated.history = design_history_sums(generated);
     const pide::GainsSettings settings = gains_settings(generated);
     const pide::GainsCheck contract = config.scalar_is_double ? check_contract<double>(generated, settings)
                                                               : check_contract<float>(generated, settings);

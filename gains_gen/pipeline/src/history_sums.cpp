@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "pide/gains/generate.hpp"
+#include "pide/gains/history_cost.hpp"
 #include "pide/law_tables.hpp"
 
 namespace pide::gains {
@@ -56,8 +57,17 @@ HistorySumsDesign design_history_sums(const Generated& generated) {
     HistorySumsDesign design;
     design.outlet_fit = fit_exponential_history(c.outlet, options);
     design.input_fit = fit_exponential_history(c.input, options);
-    design.outlet = encode_history_sums(design.outlet_fit);
-    design.input = encode_history_sums(design.input_fit);
+    design.fitted = true;
+    const bool automatic = generated.config.history_sums == HistorySumsSetting::automatic;
+    if (automatic) {
+        keep_cheaper_segments(design.outlet_fit);
+        keep_cheaper_segments(design.input_fit);
+    }
+    // auto with no segment kept in either ring: the dot products (the header's history_sums = direct).
+    if (!automatic || !design.outlet_fit.segments.empty() || !design.input_fit.segments.empty()) {
+        design.outlet = encode_history_sums(design.outlet_fit);
+        design.input = encode_history_sums(design.input_fit);
+    }
     design.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return design;
 }

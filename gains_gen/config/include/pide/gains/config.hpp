@@ -37,6 +37,15 @@ namespace pide::gains {
 enum class Reconstruction { automatic, off };
 /// hold_midpoint: where every jump of the held input meets a sample (auto), required (on), or never.
 enum class HoldMidpoint { automatic, on, off };
+/// history_sums: exponential sums per segment where they take fewer instructions than the
+/// segment's dot product (auto), wherever a fit passes (exponential), or dot products (direct).
+/// The header records the outcome, pide::HistorySums (exponential when a segment is kept).
+enum class HistorySumsSetting { automatic, exponential, direct };
+constexpr const char* history_sums_setting_name(HistorySumsSetting s) {
+    return s == HistorySumsSetting::automatic     ? "auto"
+           : s == HistorySumsSetting::exponential ? "exponential"
+                                                  : "direct";
+}
 
 inline constexpr std::size_t kDefaultMaxTableBytes = 262144;                ///< 256 KiB
 inline constexpr std::size_t kLargestMaxTableBytes = std::size_t{1} << 40;  ///< 1 TiB
@@ -82,7 +91,7 @@ struct Config {
     std::size_t max_table_bytes = kDefaultMaxTableBytes;                  ///< budget of the header's tables [bytes]
     pide::Feedback feedback = pide::Feedback::state;                      ///< outlet: sensor_count 1, no reconstruction
     double filter_tolerance = pide::solver::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
-    pide::HistorySums history_sums = pide::HistorySums::exponential;      ///< outlet and input history sums
+    HistorySumsSetting history_sums = HistorySumsSetting::automatic;      ///< outlet and input history sums
     std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
     /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
     double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }

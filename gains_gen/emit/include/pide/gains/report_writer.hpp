@@ -18,16 +18,20 @@
 //      "filter_tolerance": tol, "filter_seconds": t (gain and filters),
 //      "outlet_filter": {"taps": L_y, "window_s": (L_y - 1) T, "bulk_taps": B_y, "dropped_tail": d, "peak": max |k_y|},
 //      "input_filter":  {"taps": L_u, "window_s": (L_u - 1) T, "bulk_taps": B_u, "dropped_tail": d, "peak": max |k_u|},
-//      "history_sums": "exponential" | "direct", and with exponential sums
+//      "history_sums": "exponential" | "direct" (the header's), "history_sums_setting": "auto" |
+//      "exponential" | "direct" (the configuration's), and when the fits ran (auto, exponential)
 //      "history_tolerance": tol, "history_seconds": t, "outlet_history" and "input_history":
 //          {"poles": P, "direct_taps": D, "max_error": e (relative to the ring's max |coefficient|),
 //           "segments": [{"first_lag", "taps", "block", "poles", "max_error", "cancellation", "block_growth"}],
-//           "fallbacks": [{"first_lag", "taps", "reason"}] (runs left direct, and why)},
+//           "fallbacks": [{"first_lag", "taps", "reason"}] (runs left direct, and why: no fit, or
+//           with auto the dot product's fewer instructions, pide/gains/history_cost.hpp)},
 //      "taps_per_step": L (multiply-adds of the controller's law per step, pide::LawShape::tap_count)}
 //
 // generation_summary() is the summary line of the gains_gen command, e.g.
 //     grid 40, relative error estimate 1e-06, 43 table entries, 41 taps per step, 172 of 262144 table bytes
-// and for outlet feedback "..., outlet filters k_y 301 + k_u 501 taps (3 s + 5 s), 802 table entries, ...".
+// and for outlet feedback "..., outlet filters k_y 301 + k_u 501 taps (3 s + 5 s), 802 table entries, ...",
+// followed, when the fits ran, by ", exponential history sums: P poles in S segments, D direct
+// taps" (and the runs left direct) or ", history sums as dot products (...)".
 #pragma once
 
 #include <string>

@@ -1,7 +1,9 @@
 // pide/gains/history_sums.hpp - the exponential-sum tables of a generation
-// (history_sums = exponential): the outlet and input coefficient arrays the
+// (history_sums = auto or exponential): the outlet and input coefficient arrays the
 // controller uses, fitted (pide/gains/exponential_fit.hpp) and encoded for
-// pide/exponential_history.hpp.
+// pide/exponential_history.hpp. With auto, a segment that takes no fewer
+// instructions than its dot product is summed directly (pide/gains/history_cost.hpp),
+// and with no segment kept in either ring the header has direct sums.
 //
 //     state feedback:  outlet = build_outlet_coefficients(shape, g1, j1, correction)
 //                      input  = build_input_coefficients(shape, j0)          (pide/law_tables.hpp)
@@ -33,6 +35,7 @@ struct HistorySumsDesign {
     std::vector<double> outlet;  ///< encoded words of the outlet ring (empty: direct)
     std::vector<double> input;   ///< encoded words of the input ring
     ExponentialFit outlet_fit, input_fit;
+    bool fitted = false;   ///< the fits ran (history_sums = auto or exponential)
     double seconds = 0.0;  ///< wall time of both fits
 };
 
@@ -46,7 +49,8 @@ HistoryCoefficients history_coefficients(const Generated& generated);
 /// The encoded form of a fit (values already rounded to the scalar).
 std::vector<double> encode_history_sums(const ExponentialFit& fit);
 
-/// Fits and encodes both rings of a generation whose configuration has history_sums = exponential.
+/// Fits and encodes both rings of a generation whose configuration has history_sums = auto or
+/// exponential (auto: only the segments cheaper than their dot product; none: no words).
 HistorySumsDesign design_history_sums(const Generated& generated);
 
 }  // namespace pide::gains

@@ -1,0 +1,105 @@
+// history_sums = auto (pide/gains/history_cost.hpp): a fitted segment stays
+// exponential only where the model counts fewer instructions per step than
+// its taps as a dot product; the other segments become direct taps with the
+// reason reported, and a generation with no segment kept writes direct sums.
+// Checked on a hand-made fit against the model's formula, and on paper case
+// (i) at T = 1 ms (long windows: exponential) and T = 10 ms (a few hundred
+// taps per window: direct), where history_sums = exponential keeps the fits.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "pide/gains/config.hpp"
+#include "pide/gains/generate.hpp"
+#include "pide/gains/history_cost.hpp"
+
+namespace {
+
+using pide::gains::ExponentialFit;
+using pide::gains::FittedSegment;
+
+FittedSegment segment(std::size_t first_lag, std::size_t taps, std::size_t real_poles, std::size_t pairs) {
+    FittedSegment s;
+    s.first_lag = first_lag;
+    s.taps = taps;
+    s.block = 50;
+    for (std::size_t i = 0; i < real_poles; ++i) s.poles.push_back({{0.99, 0.0}, {1.0, 0.0}, true});
+    for (std::size_t i = 0; i < pairs; ++i) s.poles.push_back({{0.99, 0.01}, {1.0, 0.5}, false});
+    return s;
+}
+
+bool reason_names_cost(const std::string& reason) {
+    return reason.find("cheaper as a dot product") != std::string::npos &&
+           reason.find("instructions") != std::string::npos;
+}
+
+pide::gains::Generated paper_case_i(double period_s, pide::gains::HistorySumsSetting setting) {
+    pide::gains::Config config = pide::gains::load_config(PIDE_GAINS_PAPER_CONFIG_DIR "/paper_case_i.conf");
+    config.period_s = period_s;
+    config.history_sums = setting;
+    return pide::gains::generate(config, false);
+}
+
+}  // namespace
+
+TEST_CASE("history cost: a segment stays exponential only where its model count is below its dot product's") {
+    // 3 real poles and a pair: 155 + 3 * 57 + 111 = 437 instructions, the break-even at 437 / 1.5 = 291.3 taps.
+    CHECK(pide::gains::exponential_instructions(segment(0, 10, 3, 1)) == doctest::Approx(437.0));
+    CHECK(pide::gains::direct_instructions(292) == doctest::Approx(438.0));
+    ExponentialFit fit;
+    fit.direct_lags = {0, 292, 584};
+    // Lags 1..291 and 293..583 (291 taps each: 436.5 instructions as a dot product), then 585..1584.
+    fit.segments = {segment(1, 291, 3, 1), segment(293, 291, 3, 1), segment(585, 1000, 3, 1)};
+    fit.segments[1].max_error = 5e-8;
+    fit.segments[2].max_error = 2e-8;
+    fit.max_error = 5e-8;
+    pide::gains::keep_cheaper_segments(fit);
+    REQUIRE(fit.segments.size() == 1);
+    CHECK(fit.segments[0].first_lag == 585);
+    CHECK(fit.max_error == 2e-8);  // over the kept segment only
+    // Lags 0..584 are now all direct, in increasing order, each once.
+    REQUIRE(fit.direct_lags.size() == 585);
+    for (std::size_t l = 0; l < fit.direct_lags.size(); ++l) CHECK(fit.direct_lags[l] == l);
+    REQUIRE(fit.fallbacks.size() == 2);
+    CHECK(fit.fallbacks[0].first_lag == 1);
+    CHECK(fit.fallbacks[1].first_lag == 293);
+    for (const auto& f : fit.fallbacks) {
+        CAPTURE(f.reason);
+        CHECK(f.taps == 291);
+        CHECK(reason_names_cost(f.reason));
+        CHECK(f.reason.find("437") != std::string::npos);
+    }
+}
+
+TEST_CASE("history cost: auto gives paper case (i) exponential sums at T = 1 ms and dot products at T = 10 ms") {
+    using pide::gains::HistorySumsSetting;
+    const pide::gains::Generated fine = paper_case_i(0.001, HistorySumsSetting::automatic);
+    CHECK(pide::gains::gains_settings(fine).history_sums == pide::HistorySums::exponential);
+    CHECK_FALSE(fine.history.outlet.empty());
+    for (const ExponentialFit* fit : {&fine.history.outlet_fit, &fine.history.input_fit}) {
+        CHECK_FALSE(fit->segments.empty());
+        for (const FittedSegment& s : fit->segments)
+            CHECK(pide::gains::exponential_instructions(s) < pide::gains::direct_instructions(s.taps));
+    }
+
+    const pide::gains::Generated coarse = paper_case_i(0.01, HistorySumsSetting::automatic);
+    CHECK(pide::gains::gains_settings(coarse).history_sums == pide::HistorySums::direct);
+    CHECK(coarse.history.fitted);
+    CHECK(coarse.history.outlet.empty());
+    CHECK(coarse.history.input.empty());
+    std::size_t dropped = 0;
+    for (const ExponentialFit* fit : {&coarse.history.outlet_fit, &coarse.history.input_fit}) {
+        CHECK(fit->segments.empty());
+        for (const auto& f : fit->fallbacks) dropped += reason_names_cost(f.reason) ? 1 : 0;
+    }
+    CHECK(dropped >= 2);  // at least one segment per ring was fitted and then judged dearer
+
+    const pide::gains::Generated forced = paper_case_i(0.01, HistorySumsSetting::exponential);
+    CHECK(pide::gains::gains_settings(forced).history_sums == pide::HistorySums::exponential);
+    CHECK_FALSE(forced.history.outlet_fit.segments.empty());
+    CHECK(std::none_of(forced.history.outlet_fit.fallbacks.begin(), forced.history.outlet_fit.fallbacks.end(),
+                       [](const auto& f) { return reason_names_cost(f.reason); }));
+}
