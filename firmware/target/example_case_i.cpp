@@ -43,8 +43,8 @@ int main() {
         static_cast<unsigned>(Controller::kHistoryStorageWords * sizeof(float)),
         static_cast<unsigned>(Controller::kTapCount), static_cast<unsigned>(Controller::kJumpSlots),
         static_cast<unsigned>(pide::kRingMirrorWords));
-    std::printf("controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
-                static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
-                static_cast<unsigned>(Controller::kMultiplyAddCount));
+    std::printf("controller_flash_tables = %u bytes (%s history sums)\n",
+                static_cast<unsigned>(Controller::kTableBytes),
+                Controller::kExponentialSums ? "exponential" : "direct");
     return check.finish(pide_example::kSteps, pide_example::kExpectedSafeSteps);
 }

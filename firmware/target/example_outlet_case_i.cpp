@@ -53,9 +53,9 @@ int main() {
         static_cast<unsigned>(sizeof(Controller)), static_cast<unsigned>(kHistoryBytes),
         static_cast<unsigned>(kSumStateBytes), static_cast<unsigned>(kRamBound),
         static_cast<unsigned>(Controller::kHistoryStorageWords), static_cast<unsigned>(pide::kRingMirrorWords));
-    std::printf("outlet_controller_flash_tables = %u bytes (%u coefficients, zero-padded to blocks of 8)\n",
-                static_cast<unsigned>(Controller::kMultiplyAddCount * sizeof(float)),
-                static_cast<unsigned>(Controller::kMultiplyAddCount));
+    std::printf("outlet_controller_flash_tables = %u bytes (%s history sums)\n",
+                static_cast<unsigned>(Controller::kTableBytes),
+                Controller::kExponentialSums ? "exponential" : "direct");
     if (sizeof(Controller) > kRamBound)
         check.fail("the controller object is larger than 1.1 x its history bytes + 64 + the history sums' state");
     return check.finish(pide_example::kSteps, pide_example::kExpectedSafeSteps);

@@ -172,6 +172,13 @@ public:
         detail::CompiledRingSums<Gains, Scalar, Gains::input_history_sums, kInputTapCount, kInputCoefficients>;
     /// history_sums = exponential: the outlet and input sums by the block recursion.
     static constexpr bool kExponentialSums = OutletSums::kEnabled;
+    /// Flash bytes of the tables step() reads: the spatial and jump weights (where the law has
+    /// them), and the outlet and input coefficients or, with exponential sums, their tables.
+    static constexpr std::size_t kTableBytes =
+        (kSpatialTapCount > 0 ? sizeof(kSpatialCoefficients) : 0) +
+        (kShape.jump_correction_length() > 0 ? sizeof(kJumpCoefficients) : 0) +
+        (kExponentialSums ? sizeof(OutletSums::kStorage) + sizeof(InputSums::kStorage)
+                          : sizeof(kOutletCoefficients) + sizeof(kInputCoefficients));
 
 private:
     static constexpr LawTables<Scalar> tables_of_header() noexcept {
