@@ -46,10 +46,13 @@
 // assembly kernels of exponential_mode_kernels.hpp, bit-identical to the
 // portable ones here.
 //
-// fused_multiply_add is the compiler's builtin: one instruction where the
-// target has a fused multiply-add (VFMA on the Cortex-M4F), else a library
-// call (host builds without FMA instructions), which gives the same values
-// but is not constant time; a port to a core without one keeps the direct sums.
+// fused_multiply_add is the compiler's builtin where the target has a fused
+// multiply-add (VFMA on the Cortex-M4F, FMA3 on x86-64 built with -mfma), one
+// instruction. Elsewhere (a plain x86-64 host build) it forms a b + c in
+// double: the product is exact, so the roundings it recovers are exact as
+// well, and the value differs from the fused one only where the double sum
+// falls on a float halfway point; no library call either way. A core without
+// a double FPU would emulate that: there the direct sums are the better choice.
 //
 // The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
 // ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
@@ -319,10 +322,17 @@ inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
 #endif
 }
 
-/// a b + c rounded once for float (the FPU's fused multiply-add, VFMA on the Cortex-M4F); for
-/// double plain a b + c (double's roundings are far below float's, and a double fma would be
-/// libm's on the Cortex-M4F), so that there the low words stay about 0.
-inline float fused_multiply_add(float a, float b, float c) noexcept { return __builtin_fmaf(a, b, c); }
+/// a b + c rounded once for float (the FPU's fused multiply-add: VFMA on the Cortex-M4F), or
+/// without one formed in double (the header comment); for double plain a b + c (double's
+/// roundings are far below float's, and a double fma would be libm's on the Cortex-M4F), so
+/// that there the low words stay about 0.
+inline float fused_multiply_add(float a, float b, float c) noexcept {
+#if defined(__ARM_FEATURE_FMA) || defined(__FMA__)
+    return __builtin_fmaf(a, b, c);
+#else
+    return static_cast<float>(static_cast<double>(a) * static_cast<double>(b) + static_cast<double>(c));
+#endif
+}
 inline double fused_multiply_add(double a, double b, double c) noexcept { return a * b + c; }
 
 /// The next power z (Z + Z_low): Z <- fl(z Z), Z_low <- z Z_low + (z Z - fl(z Z)).

@@ -72,7 +72,7 @@ constexpr ConfigKey kConfigKeys[] = {
       "leaves a segment's taps direct when a check fails (listed in the report); `auto` keeps a segment only where "
       "it takes fewer Cortex-M4F instructions than its taps as a dot product (`pide/gains/history_cost.hpp`), "
       "`exponential` wherever its fit passes. `direct` for a core without a fused multiply-add instruction (the "
-      "recursion's `__builtin_fmaf` is then a library call)",
+      "recursion then forms its products in double)",
       "`auto`"}},
     {"history_tolerance",
      produce_history_tolerance,
