@@ -128,6 +128,49 @@ private:
     std::size_t k_ = 0;
 };
 
+/// The best times of the rounds, one per kernel.
+struct Timings {
+    Timing step, limit, serial, slow, outlet_step, plain_step, exponential_step, exponential_outlet_step;
+};
+
+/// Prints the `name = value unit` lines of the timings and their ratios.
+void print_results(const Timings& t) {
+    const Timing &step = t.step, &limit = t.limit, &serial = t.serial, &slow = t.slow;
+    const Timing &outlet_step = t.outlet_step, &plain_step = t.plain_step;
+    const Timing &exponential_step = t.exponential_step, &exponential_outlet_step = t.exponential_outlet_step;
+    const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
+    const double outlet_ns = outlet_step.best_ns;
+    const double step_per_tap = step_ns / static_cast<double>(kTaps);
+    const double outlet_per_tap = outlet_ns / static_cast<double>(kOutletTaps);
+
+    std::printf("controller_taps = %zu taps\n", kTaps);
+    std::printf("controller_history_words = %zu words\n", Controller::kTapCount);
+    std::printf("controller_history_storage_words = %zu words\n", Controller::kHistoryStorageWords);
+    std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
+    std::printf("controller_step = %.1f ns\n", step_ns);
+    std::printf("limit_contiguous_dot = %.1f ns\n", limit_ns);
+    std::printf("serial_plain_dot = %.1f ns\n", serial_ns);
+    std::printf("naive_modulo_step = %.1f ns\n", naive_ns);
+    std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
+    std::printf("step_over_serial_plain_dot = %.3f ratio\n", step_ns / serial_ns);
+    std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
+    std::printf("outlet_taps = %zu taps\n", kOutletTaps);
+    std::printf("outlet_controller_object_size = %zu bytes\n", sizeof(OutletController));
+    std::printf("outlet_step = %.1f ns\n", outlet_ns);
+    std::printf("controller_step_per_tap = %.4f ns/tap\n", step_per_tap);
+    std::printf("outlet_step_per_tap = %.4f ns/tap\n", outlet_per_tap);
+    std::printf("outlet_over_state_per_tap = %.3f ratio (goal <= 1.1)\n", outlet_per_tap / step_per_tap);
+    const double plain_per_tap = plain_step.best_ns / static_cast<double>(PlainController::kTapCount);
+    std::printf("plain_taps = %zu taps\n", PlainController::kTapCount);
+    std::printf("plain_step = %.1f ns\n", plain_step.best_ns);
+    std::printf("plain_step_per_tap = %.4f ns/tap\n", plain_per_tap);
+    std::printf("state_over_plain_per_tap = %.3f ratio (goal <= 1.1)\n", step_per_tap / plain_per_tap);
+    std::printf("exponential_step = %.1f ns\n", exponential_step.best_ns);
+    std::printf("exponential_over_direct_step = %.3f ratio\n", exponential_step.best_ns / step_ns);
+    std::printf("exponential_outlet_step = %.1f ns\n", exponential_outlet_step.best_ns);
+    std::printf("exponential_over_direct_outlet_step = %.3f ratio\n", exponential_outlet_step.best_ns / outlet_ns);
+}
+
 }  // namespace
 
 int main() {
@@ -186,36 +229,7 @@ int main() {
             [&](std::size_t i) { sink = sink + exponential_outlet.step(samples[i % kSampleSets][i % kSensors]); },
             calls));
     }
-    const double step_ns = step.best_ns, limit_ns = limit.best_ns, serial_ns = serial.best_ns, naive_ns = slow.best_ns;
-    const double outlet_ns = outlet_step.best_ns;
-    const double step_per_tap = step_ns / static_cast<double>(kTaps);
-    const double outlet_per_tap = outlet_ns / static_cast<double>(kOutletTaps);
-
-    std::printf("controller_taps = %zu taps\n", kTaps);
-    std::printf("controller_history_words = %zu words\n", Controller::kTapCount);
-    std::printf("controller_history_storage_words = %zu words\n", Controller::kHistoryStorageWords);
-    std::printf("controller_object_size = %zu bytes\n", sizeof(Controller));
-    std::printf("controller_step = %.1f ns\n", step_ns);
-    std::printf("limit_contiguous_dot = %.1f ns\n", limit_ns);
-    std::printf("serial_plain_dot = %.1f ns\n", serial_ns);
-    std::printf("naive_modulo_step = %.1f ns\n", naive_ns);
-    std::printf("step_over_limit = %.3f ratio\n", step_ns / limit_ns);
-    std::printf("step_over_serial_plain_dot = %.3f ratio\n", step_ns / serial_ns);
-    std::printf("naive_over_step = %.1f ratio\n", naive_ns / step_ns);
-    std::printf("outlet_taps = %zu taps\n", kOutletTaps);
-    std::printf("outlet_controller_object_size = %zu bytes\n", sizeof(OutletController));
-    std::printf("outlet_step = %.1f ns\n", outlet_ns);
-    std::printf("controller_step_per_tap = %.4f ns/tap\n", step_per_tap);
-    std::printf("outlet_step_per_tap = %.4f ns/tap\n", outlet_per_tap);
-    std::printf("outlet_over_state_per_tap = %.3f ratio (goal <= 1.1)\n", outlet_per_tap / step_per_tap);
-    const double plain_per_tap = plain_step.best_ns / static_cast<double>(PlainController::kTapCount);
-    std::printf("plain_taps = %zu taps\n", PlainController::kTapCount);
-    std::printf("plain_step = %.1f ns\n", plain_step.best_ns);
-    std::printf("plain_step_per_tap = %.4f ns/tap\n", plain_per_tap);
-    std::printf("state_over_plain_per_tap = %.3f ratio (goal <= 1.1)\n", step_per_tap / plain_per_tap);
-    std::printf("exponential_step = %.1f ns\n", exponential_step.best_ns);
-    std::printf("exponential_over_direct_step = %.3f ratio\n", exponential_step.best_ns / step_ns);
-    std::printf("exponential_outlet_step = %.1f ns\n", exponential_outlet_step.best_ns);
-    std::printf("exponential_over_direct_outlet_step = %.3f ratio\n", exponential_outlet_step.best_ns / outlet_ns);
+    print_results(
+        Timings{step, limit, serial, slow, outlet_step, plain_step, exponential_step, exponential_outlet_step});
     return 0;
 }
