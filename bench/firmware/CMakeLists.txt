@@ -3,7 +3,7 @@
 # a naive modulo-ring implementation, ns per tap of the outlet controller (case
 # (i) outlet gains, T = 0.001) against the state controller's, the state
 # controller's ns per tap against the plain law's (hold_midpoint = off), and
-# both controllers with the default exponential sums against the direct ones.
+# both controllers with the default sums (auto: exponential at T = 0.001) against the direct ones.
 # Run: cmake --build <dir> --target bench_firmware
 pide_config_variant(bench_case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf bench_case_i_direct
                     "history_sums = direct")

@@ -14,7 +14,7 @@
 //                      bench/firmware/case_i_plain.conf): the state step's ns per tap
 //                      over the plain step's; goal <= 1.1;
 //   exponential:       both controllers on the paper configurations as they are
-//                      (history_sums = exponential, the default): ns per step over the
+//                      (the default history_sums = auto: exponential sums at T = 0.001): ns per step over the
 //                      direct step's. The controller above and its baselines use
 //                      history_sums = direct (dot products over every tap).
 // Best of 41 interleaved rounds; prints `name = value unit` lines.

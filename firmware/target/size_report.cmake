@@ -3,7 +3,7 @@
 # Flash = text + data (init values), RAM = data + bss (arm-none-eabi-size), and
 # the controller's share from the symbol table: its coefficient tables
 # (flash; the history tables are the outlet and input rings' coefficients, or
-# their exponential sums with history_sums = exponential), its code where it is out of line (the pide:: functions,
+# their exponential sums' tables where the header has them), its code where it is out of line (the pide:: functions,
 # size_probe's pide_probe_ wrappers, the C interface's pide_case_i_ functions)
 # and the controller object (RAM: histories and state).
 execute_process(COMMAND ${SIZE} ${ELF} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)

@@ -238,5 +238,5 @@ TEST_CASE("contract: the paper's case (i) header written by gains_gen obeys it")
     CHECK(pide::check_gains(s, stored, stored, tables).ok());
     // 1001 + 2001 + 1001 + 1000 + 2010 + 10: the paper's case (i) at T = 1 ms, plus the history sums
     CHECK(stored.total() == 7023 + G::outlet_history_words + G::input_history_words);
-    CHECK(s.history_sums == pide::HistorySums::exponential);  // the default
+    CHECK(s.history_sums == pide::HistorySums::exponential);  // what the default, auto, chooses at T = 1 ms
 }

@@ -229,6 +229,11 @@ static_assert(gains_double_recon_frac::source_correction && gains_double_recon_f
               gains_double_recon_frac::saturation_enabled);
 static_assert(gains_float_recon::reconstruction_factor > 1 && gains_double_frac::reconstruction_factor == 1);
 static_assert(gains_float_trap::quadrature == Quadrature::trapezoid);
+// Both sums against the reference: two headers with exponential sums, two with dot products.
+static_assert(gains_double_frac::history_sums == pide::HistorySums::exponential &&
+              gains_float_recon::history_sums == pide::HistorySums::exponential &&
+              gains_double_recon_frac::history_sums == pide::HistorySums::direct &&
+              gains_float_trap::history_sums == pide::HistorySums::direct);
 
 namespace {
 

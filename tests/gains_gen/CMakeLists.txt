@@ -86,7 +86,7 @@ gains_gen_cli(ok 0 "^$" --config ${data_dir}/cli_ok.conf ${outputs})
 # corrections; history_sums = auto finds the dot products cheaper on windows this
 # short) and the controller's taps per step (10 spatial + 21 outlet + 10 input lags).
 gains_gen_cli_summary(summary
-  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, [0-9]+ table entries, 41 taps per step, [0-9]+ of 262144 table bytes, history sums as dot products [(]no fitted segment takes fewer instructions, see the report[)][)]"
+  "^gains_gen: wrote .*gains.hpp [(]grid 40, relative error estimate [0-9.e-]+, [0-9]+ table entries, 41 taps per step, [0-9]+ of 262144 table bytes, history sums as dot products [(]no segment kept, see the report[)][)]"
   --config ${data_dir}/cli_ok.conf ${outputs})
 gains_gen_cli(usage_no_arguments 2 "missing --config FILE")
 add_test(NAME gains_gen_cli.version COMMAND gains_gen --version)

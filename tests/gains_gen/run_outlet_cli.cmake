@@ -15,8 +15,9 @@ if(NOT exit_code EQUAL 0)
   message(FATAL_ERROR "expected exit 0, got ${exit_code}")
 endif()
 math(EXPR taps "${TAPS_Y} + ${TAPS_U} - 1")
-# The entries and bytes include the exponential history sums' words beyond the filters.
-if(NOT out MATCHES "outlet filters k_y ${TAPS_Y} [+] k_u ${TAPS_U} taps [(][0-9.]+ s [+] [0-9.]+ s[)], [0-9]+ table entries, ${taps} taps per step, [0-9]+ of [0-9]+ table bytes(, exponential history sums: [0-9]+ poles in [0-9]+ segments, [0-9]+ direct taps|, history sums as dot products [(][^)]*[)])?[)]")
+# The entries and bytes include the exponential history sums' words beyond the filters, when
+# there are any; the small test plant's windows are cheaper as dot products (history_sums = auto).
+if(NOT out MATCHES "outlet filters k_y ${TAPS_Y} [+] k_u ${TAPS_U} taps [(][0-9.]+ s [+] [0-9.]+ s[)], [0-9]+ table entries, ${taps} taps per step, [0-9]+ of [0-9]+ table bytes, history sums as dot products [(]no segment kept, see the report[)][)]")
   message(FATAL_ERROR "the summary does not name the filters: ${out}")
 endif()
 file(GLOB written RELATIVE "${WORK_DIR}/csv" "${WORK_DIR}/csv/*")

@@ -57,6 +57,28 @@ TEST_CASE("digest: every key changes it") {
     CHECK(digest_of("c = sin(pi * x)\nf = exp(x + y^2)\nD1 = 1\nD2 = 2\nperiod = 0.01\nsensors = 51\n") != reference);
 }
 
+TEST_CASE("digest: history_sums has a line only when it is not the default, auto") {
+    using pide::gains::HistorySumsSetting;
+    const auto setting = [](const std::string& extra) { return parse_config(kBase + extra, "p.conf").history_sums; };
+    CHECK(setting("") == HistorySumsSetting::automatic);
+    CHECK(setting("history_sums = auto\n") == HistorySumsSetting::automatic);
+    CHECK(setting("history_sums = exponential\n") == HistorySumsSetting::exponential);
+    CHECK(setting("history_sums = direct\n") == HistorySumsSetting::direct);
+    CHECK(digest_of(kBase + "history_sums = auto\n") == digest_of(kBase));
+    const std::string exponential = canonical_form(parse_config(kBase + "history_sums = exponential\n", "p.conf"));
+    const std::string direct = canonical_form(parse_config(kBase + "history_sums = direct\n", "p.conf"));
+    CHECK(exponential.find("\nhistory_sums=exponential\n") != std::string::npos);
+    CHECK(direct.find("\nhistory_sums=direct\n") != std::string::npos);
+    CHECK(canonical_form(parse_config(kBase, "p.conf")).find("history_sums") == std::string::npos);
+    CHECK(digest_of(kBase + "history_sums = exponential\n") != digest_of(kBase + "history_sums = direct\n"));
+    // history_tolerance needs the fits: refused with direct, taken with auto and exponential.
+    CHECK_THROWS_WITH_AS(parse_config(kBase + "history_sums = direct\nhistory_tolerance = 1e-8\n", "p.conf"),
+                         doctest::Contains("history_tolerance"), std::exception);
+    CHECK(parse_config(kBase + "history_tolerance = 1e-8\n", "p.conf").history_tolerance == 1e-8);
+    CHECK_THROWS_WITH_AS(parse_config(kBase + "history_sums = some\n", "p.conf"), doctest::Contains("history_sums"),
+                         std::exception);
+}
+
 namespace {
 
 /// A scratch name no other test process uses at the same time: name + random token + counter.

@@ -51,6 +51,9 @@ TEST_CASE("history cost: a segment stays exponential only where its model count 
     CHECK(pide::gains::direct_instructions(292) == doctest::Approx(438.0));
     ExponentialFit fit;
     fit.direct_lags = {0, 292, 584};
+    // A run the fit left direct before (lags 1585..1648), after the segments.
+    for (std::size_t l = 1585; l < 1649; ++l) fit.direct_lags.push_back(l);
+    fit.fallbacks = {{1585, 64, "no fit up to the largest order"}};
     // Lags 1..291 and 293..583 (291 taps each: 436.5 instructions as a dot product), then 585..1584.
     fit.segments = {segment(1, 291, 3, 1), segment(293, 291, 3, 1), segment(585, 1000, 3, 1)};
     fit.segments[1].max_error = 5e-8;
@@ -60,17 +63,22 @@ TEST_CASE("history cost: a segment stays exponential only where its model count 
     REQUIRE(fit.segments.size() == 1);
     CHECK(fit.segments[0].first_lag == 585);
     CHECK(fit.max_error == 2e-8);  // over the kept segment only
-    // Lags 0..584 are now all direct, in increasing order, each once.
-    REQUIRE(fit.direct_lags.size() == 585);
-    for (std::size_t l = 0; l < fit.direct_lags.size(); ++l) CHECK(fit.direct_lags[l] == l);
-    REQUIRE(fit.fallbacks.size() == 2);
+    // Lags 0..584 are now all direct, then the earlier run, in increasing order, each once.
+    REQUIRE(fit.direct_lags.size() == 585 + 64);
+    for (std::size_t l = 0; l < 585; ++l) CHECK(fit.direct_lags[l] == l);
+    for (std::size_t l = 0; l < 64; ++l) CHECK(fit.direct_lags[585 + l] == 1585 + l);
+    REQUIRE(fit.fallbacks.size() == 3);
     CHECK(fit.fallbacks[0].first_lag == 1);
     CHECK(fit.fallbacks[1].first_lag == 293);
-    for (const auto& f : fit.fallbacks) {
+    CHECK(fit.fallbacks[2].first_lag == 1585);
+    CHECK_FALSE(reason_names_cost(fit.fallbacks[2].reason));
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto& f = fit.fallbacks[i];
         CAPTURE(f.reason);
         CHECK(f.taps == 291);
-        CHECK(reason_names_cost(f.reason));
-        CHECK(f.reason.find("437") != std::string::npos);
+        CHECK(f.reason ==
+              "cheaper as a dot product: 436.5 instructions per step on the Cortex-M4F against 437.0 for its 5 "
+              "poles (history_sums = auto)");
     }
 }
 
@@ -90,16 +98,18 @@ TEST_CASE("history cost: auto gives paper case (i) exponential sums at T = 1 ms 
     CHECK(coarse.history.fitted);
     CHECK(coarse.history.outlet.empty());
     CHECK(coarse.history.input.empty());
-    std::size_t dropped = 0;
     for (const ExponentialFit* fit : {&coarse.history.outlet_fit, &coarse.history.input_fit}) {
         CHECK(fit->segments.empty());
-        for (const auto& f : fit->fallbacks) dropped += reason_names_cost(f.reason) ? 1 : 0;
+        // At least one segment of each ring was fitted and then judged dearer.
+        CHECK(std::any_of(fit->fallbacks.begin(), fit->fallbacks.end(),
+                          [](const auto& f) { return reason_names_cost(f.reason); }));
     }
-    CHECK(dropped >= 2);  // at least one segment per ring was fitted and then judged dearer
 
     const pide::gains::Generated forced = paper_case_i(0.01, HistorySumsSetting::exponential);
     CHECK(pide::gains::gains_settings(forced).history_sums == pide::HistorySums::exponential);
-    CHECK_FALSE(forced.history.outlet_fit.segments.empty());
-    CHECK(std::none_of(forced.history.outlet_fit.fallbacks.begin(), forced.history.outlet_fit.fallbacks.end(),
-                       [](const auto& f) { return reason_names_cost(f.reason); }));
+    for (const ExponentialFit* fit : {&forced.history.outlet_fit, &forced.history.input_fit}) {
+        CHECK_FALSE(fit->segments.empty());
+        CHECK(std::none_of(fit->fallbacks.begin(), fit->fallbacks.end(),
+                           [](const auto& f) { return reason_names_cost(f.reason); }));
+    }
 }

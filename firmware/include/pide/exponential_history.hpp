@@ -1,7 +1,7 @@
 // pide/exponential_history.hpp - a history sum whose coefficients are sums of
 // exponentials, evaluated in O(modes) per step by a block recursion at
 // constant time (C++17, no libm, no allocation; the fused multiply-add is the
-// compiler's builtin, VFMA on the Cortex-M4F).
+// compiler's builtin where the target has one, VFMA on the Cortex-M4F).
 //
 // The sum over a ring (history_ring.hpp; entry i = lag i, 0 the newest) is
 //
@@ -46,13 +46,15 @@
 // assembly kernels of exponential_mode_kernels.hpp, bit-identical to the
 // portable ones here.
 //
-// fused_multiply_add is the compiler's builtin where the target has a fused
-// multiply-add (VFMA on the Cortex-M4F, FMA3 on x86-64 built with -mfma), one
-// instruction. Elsewhere (a plain x86-64 host build) it forms a b + c in
-// double: the product is exact, so the roundings it recovers are exact as
-// well, and the value differs from the fused one only where the double sum
-// falls on a float halfway point; no library call either way. A core without
-// a double FPU would emulate that: there the direct sums are the better choice.
+// fused_multiply_add is the compiler's builtin where the target has a fast
+// fused multiply-add (__FP_FAST_FMAF; VFMA on the Cortex-M4F, FMA3 on x86-64
+// built with -mfma), one instruction. Elsewhere (a plain x86-64 host build)
+// it forms a b + c in double: the product is exact, so the roundings it
+// recovers are exact as well, and the value differs from the fused one only
+// where the double sum falls on a float halfway point. With a double FPU that
+// is a few instructions and no library call; a core without one would call
+// the compiler's double helpers (slow, and not of constant time): there the
+// direct sums are the choice (history_sums = direct).
 //
 // The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
 // ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
@@ -327,7 +329,7 @@ inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
 /// roundings are far below float's, and a double fma would be libm's on the Cortex-M4F), so
 /// that there the low words stay about 0.
 inline float fused_multiply_add(float a, float b, float c) noexcept {
-#if defined(__ARM_FEATURE_FMA) || defined(__FMA__)
+#if defined(__FP_FAST_FMAF) || defined(__ARM_FEATURE_FMA) || defined(__FMA__)
     return __builtin_fmaf(a, b, c);
 #else
     return static_cast<float>(static_cast<double>(a) * static_cast<double>(b) + static_cast<double>(c));

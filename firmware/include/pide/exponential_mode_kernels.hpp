@@ -7,7 +7,9 @@
 // Each kernel performs the portable step's operations in its order and with
 // its roundings (a fused multiply-add exactly where the portable code calls
 // fused_multiply_add, every other product and sum rounded on its own), so its
-// results are bit-identical to the portable code's on the host; a target test
+// results are bit-identical to the portable code's with a hardware fused
+// multiply-add (on a host without one, the portable code's products in double
+// may differ in the last bit at float halfway points); a target test
 // checks that against the portable steps compiled without floating-point
 // contraction (firmware/target/exponential_kernels_check.cpp). What it saves
 // is the compiler's shape of the same work: one vldmia for a mode's constants

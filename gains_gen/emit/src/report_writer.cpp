@@ -182,12 +182,12 @@ void add_history_sums(JsonFields& fields, const Generated& generated) {
 }
 
 /// ", exponential history sums: P poles in S segments, D direct taps[, R runs left direct]" of
-/// both rings, ", history sums as dot products (...)" when auto kept no segment, or "" with
+/// both rings, ", history sums as dot products (...)" when auto kept no segment (none fitted, or
+/// none cheaper), or "" with
 /// direct sums configured.
 std::string history_summary(const Generated& generated) {
     if (!generated.history.fitted) return "";
-    if (generated.history.outlet.empty())
-        return ", history sums as dot products (no fitted segment takes fewer instructions, see the report)";
+    if (generated.history.outlet.empty()) return ", history sums as dot products (no segment kept, see the report)";
     std::size_t poles = 0, segments = 0, direct = 0, fallbacks = 0;
     for (const ExponentialFit* fit : {&generated.history.outlet_fit, &generated.history.input_fit}) {
         for (const FittedSegment& s : fit->segments) poles += s.order();

@@ -1,11 +1,21 @@
 #include "pide/gains/history_cost.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
 namespace pide::gains {
+
+namespace {
+
+std::string one_decimal(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", x);
+    return text;
+}
+
+}  // namespace
 
 double exponential_instructions(const FittedSegment& segment) {
     double instructions = kSegmentInstructions;
@@ -27,10 +37,9 @@ void keep_cheaper_segments(ExponentialFit& fit) {
         }
         for (std::size_t l = s.first_lag; l < s.first_lag + s.taps; ++l) fit.direct_lags.push_back(l);
         fit.fallbacks.push_back({s.first_lag, s.taps,
-                                 "cheaper as a dot product: about " + std::to_string(std::lround(direct)) +
-                                     " instructions per step on the Cortex-M4F against " +
-                                     std::to_string(std::lround(exponential)) + " for its " +
-                                     std::to_string(s.order()) + " poles (history_sums = auto)"});
+                                 "cheaper as a dot product: " + one_decimal(direct) +
+                                     " instructions per step on the Cortex-M4F against " + one_decimal(exponential) +
+                                     " for its " + std::to_string(s.order()) + " poles (history_sums = auto)"});
     }
     fit.segments = std::move(kept);
     fit.max_error = max_error;

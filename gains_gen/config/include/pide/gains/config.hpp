@@ -92,7 +92,7 @@ struct Config {
     pide::Feedback feedback = pide::Feedback::state;                      ///< outlet: sensor_count 1, no reconstruction
     double filter_tolerance = pide::solver::FirOptions{}.tail_tolerance;  ///< outlet FIR cut past the bulk
     HistorySumsSetting history_sums = HistorySumsSetting::automatic;      ///< outlet and input history sums
-    std::optional<double> history_tolerance;  ///< exponential: max fit error relative to max |coefficient|
+    std::optional<double> history_tolerance;  ///< auto, exponential: max fit error relative to max |coefficient|
     /// history_tolerance, or the default of the scalar's rounding: 1e-7 (float), 1e-13 (double).
     double history_fit_tolerance() const { return history_tolerance.value_or(scalar_is_double ? 1e-13 : 1e-7); }
 

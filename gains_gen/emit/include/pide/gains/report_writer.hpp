@@ -31,7 +31,8 @@
 //     grid 40, relative error estimate 1e-06, 43 table entries, 41 taps per step, 172 of 262144 table bytes
 // and for outlet feedback "..., outlet filters k_y 301 + k_u 501 taps (3 s + 5 s), 802 table entries, ...",
 // followed, when the fits ran, by ", exponential history sums: P poles in S segments, D direct
-// taps" (and the runs left direct) or ", history sums as dot products (...)".
+// taps" (and the runs left direct) or ", history sums as dot products (no segment kept, see the
+// report)".
 #pragma once
 
 #include <string>

@@ -83,7 +83,7 @@ struct DirectRun {
 struct ExponentialFit {
     std::vector<FittedSegment> segments;   ///< by first_lag
     std::vector<std::size_t> direct_lags;  ///< increasing; every entry not in a segment
-    std::vector<DirectRun> fallbacks;      ///< runs of W > B taps that could not be fitted
+    std::vector<DirectRun> fallbacks;      ///< runs of W > B taps not fitted, or (auto) cheaper as dot products
     std::vector<std::size_t> kinks;        ///< the entries find_kinks() flagged
     double max_error = 0.0;                ///< over the segments, relative to max|c|
 };

@@ -20,9 +20,10 @@
 //     fir    = pide::solver::outlet_fir(solve.solution, gain, T, quadrature, {filter_tolerance})
 //     filter = {fir.k_y, fir.k_u}
 //
-// With history_sums = exponential (the default), history holds the fit of the
-// outlet and input coefficient arrays (pide/gains/history_sums.hpp), whose
-// encoded lengths gains_settings(generated) carries.
+// With history_sums = auto (the default) or exponential, history holds the fit
+// of the outlet and input coefficient arrays and their encoded words (none when
+// auto keeps no segment; pide/gains/history_sums.hpp), whose lengths
+// gains_settings(generated) carries.
 //
 // The kernel and correction tables are then empty, and the filter lengths are
 // known only now: gains_settings(generated) carries them, gains_settings(config)
@@ -82,7 +83,7 @@ struct Generated {
     pide::gains::SourceCorrectionTables correction;
     OutletFilter filter;                 ///< outlet feedback only
     std::optional<OutletDesign> outlet;  ///< outlet feedback only
-    HistorySumsDesign history;           ///< history_sums = exponential only (else empty)
+    HistorySumsDesign history;           ///< history_sums = auto or exponential (else empty)
 
     /// The header's tables in pide::kGainsTables order.
     const std::vector<double>& table(pide::GainsTable t) const;

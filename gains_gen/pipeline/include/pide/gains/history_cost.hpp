@@ -11,7 +11,11 @@
 // a pair 111, a segment's schedule, samples and loop set-up about 155, the
 // dot product 12 instructions per block of 8 taps plus the ring's runs. A
 // segment stays exponential only where its count is the smaller one: at
-// coarse sampling (windows of a few hundred taps) the dot product wins.
+// coarse sampling (windows of a few hundred taps) the dot product wins. The
+// constants are the float kernels' on the Cortex-M4F, used as the model for
+// every target and scalar (a port to another core may want its own counts),
+// and leave out the few instructions per ring that the recursion's blocks of
+// direct taps add over a dot product.
 #pragma once
 
 #include <cstddef>
