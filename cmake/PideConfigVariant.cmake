@@ -31,3 +31,16 @@ function(pide_config_variant out_var source name)
   file(REMOVE ${path}.new)
   set(${out_var} ${path} PARENT_SCOPE)
 endfunction()
+
+# pide_generate_gains_variant(<target> <source.conf> <name> HEADER_NAME <header> SET <key = value>...):
+# pide_generate_gains(<target>) on the variant pide_config_variant() writes as <name>.conf;
+# sets <target>_HEADER as pide_generate_gains() does.
+function(pide_generate_gains_variant target source name)
+  cmake_parse_arguments(PARSE_ARGV 3 ARG "" "HEADER_NAME" "SET")
+  if(NOT ARG_HEADER_NAME OR NOT ARG_SET OR ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "pide_generate_gains_variant(${target}): HEADER_NAME <header> SET <key = value>... expected")
+  endif()
+  pide_config_variant(config ${source} ${name} ${ARG_SET})
+  pide_generate_gains(${target} CONFIG ${config} HEADER_NAME ${ARG_HEADER_NAME})
+  set(${target}_HEADER "${${target}_HEADER}" PARENT_SCOPE)
+endfunction()

@@ -52,13 +52,11 @@ pide_generate_gains(pide_example_outlet_case_i CONFIG ${PROJECT_SOURCE_DIR}/conf
 set(example_outlet_namespace pide_case_i_outlet)
 # The same two configurations with history_sums = direct (the configuration plus that line):
 # the direct examples, benches and size probe, and the double reference outputs of all examples.
-pide_config_variant(case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf paper_case_i_direct
-                    "history_sums = direct")
-pide_config_variant(outlet_case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
-                    paper_case_i_outlet_direct "history_sums = direct")
-pide_generate_gains(pide_example_case_i_direct CONFIG ${case_i_direct} HEADER_NAME pide_example_gains.hpp)
-pide_generate_gains(pide_example_outlet_case_i_direct CONFIG ${outlet_case_i_direct}
-                    HEADER_NAME pide_example_outlet_gains.hpp)
+pide_generate_gains_variant(pide_example_case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i.conf
+                            paper_case_i_direct HEADER_NAME pide_example_gains.hpp SET "history_sums = direct")
+pide_generate_gains_variant(pide_example_outlet_case_i_direct ${PROJECT_SOURCE_DIR}/configs/paper_case_i_outlet.conf
+                            paper_case_i_outlet_direct HEADER_NAME pide_example_outlet_gains.hpp
+                            SET "history_sums = direct")
 
 find_program(PIDE_HOST_CXX NAMES g++ c++ clang++ REQUIRED)
 find_program(PIDE_ARM_SIZE arm-none-eabi-size REQUIRED)
