@@ -16,6 +16,7 @@
 #                           -icount shift=7 (the examples' gains; the direct ones)
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   exponential_kernels_check  the assembly mode kernels against the portable mode steps, bit for bit
+#   jump_copy_check         the sensor row's jump-corrected copy (its assembly pairs) at every ring head
 #   size_probe, size_probe_direct  the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
@@ -218,6 +219,7 @@ pide_add_firmware_example(bench_exponential bench_exponential.cpp)
 pide_add_firmware_example(exponential_kernels_check exponential_kernels_check.cpp)
 # Without contraction the portable mode steps round as on the host (the kernels' reference).
 target_compile_options(exponential_kernels_check PRIVATE -ffp-contract=off)
+pide_add_firmware_example(jump_copy_check jump_copy_check.cpp)
 pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(size_probe_direct size_probe.cpp
                           GAINS pide::pide_example_case_i_direct pide::pide_example_outlet_case_i_direct)
@@ -343,6 +345,9 @@ set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME firmware_target_exponential_kernels COMMAND exponential_kernels_check)
 set_tests_properties(firmware_target_exponential_kernels PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+add_test(NAME firmware_target_jump_copy COMMAND jump_copy_check)
+set_tests_properties(firmware_target_jump_copy PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>

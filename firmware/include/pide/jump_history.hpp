@@ -17,7 +17,8 @@
 //
 //     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
 //
-// The sensors read the ring in two runs split at its wrap (copy_jump_corrected);
+// The sensors read the ring in pairs, in three runs split where they pass its
+// wrap (copy_jump_corrected);
 // the single slots the step reads (the outlet sample's, the windows' ends) are
 // selects on the index, not branches.
 #pragma once
@@ -50,52 +51,75 @@ inline Scalar jump_corrected(Scalar sample, Scalar half_jump) noexcept {
 
 namespace detail {
 
-/// One run of copy_jump_corrected (count sensors, h advancing by stride): out[j] =
-/// samples[j] - h, or fallback[j] when that is not finite; returns the bad samples.
-template <class Scalar>
-inline std::uint32_t jump_corrected_run(const Scalar* samples, const Scalar* fallback, Scalar* out, const Scalar* h,
-                                        std::size_t stride, std::size_t count) noexcept {
+/// One sensor of copy_jump_corrected: out = sample - h, or fallback when the sample is bad;
+/// returns 1 for a bad sample.
+template <bool kCheckRange, class Scalar>
+inline std::uint32_t jump_corrected_one(Scalar sample, Scalar fallback, Scalar h, Scalar& out, Scalar lo,
+                                        Scalar hi) noexcept {
+    const Scalar z = sample - h;  // not finite when the sample is not (h is finite) or when it overflows
+    std::uint32_t bad = not_finite(z);
+    if constexpr (kCheckRange) bad |= out_of_range(sample, lo, hi);
+    out = select_fallback(bad, z, fallback);
+    return bad;
+}
+
+/// One run of copy_jump_corrected: pairs of sensors 2i, 2i + 1 (i < pairs), their half jumps at
+/// even_h and odd_h, both pointers advancing by 2 stride; samples, fallback and out advance past
+/// the run. Returns the bad samples.
+template <bool kCheckRange, class Scalar>
+inline std::uint32_t jump_corrected_pairs(const Scalar*& samples, const Scalar*& fallback, Scalar*& out,
+                                          const Scalar* even_h, const Scalar* odd_h, std::size_t stride,
+                                          std::size_t pairs, Scalar lo, Scalar hi) noexcept {
     std::uint32_t bad_count = 0;
-    for (std::size_t j = 0; j < count; ++j, h += stride) {
-        const Scalar z = samples[j] - *h;  // not finite when x is not (h is finite) or when it overflows
-        const std::uint32_t bad = not_finite(z);
-        out[j] = select_fallback(bad, z, fallback[j]);
-        bad_count += bad;
+    for (; pairs != 0; --pairs, samples += 2, fallback += 2, out += 2, even_h += 2 * stride, odd_h += 2 * stride) {
+        const Scalar first_fallback = fallback[0], second_fallback = fallback[1];  // out may be fallback
+        bad_count += jump_corrected_one<kCheckRange>(samples[0], first_fallback, *even_h, out[0], lo, hi);
+        bad_count += jump_corrected_one<kCheckRange>(samples[1], second_fallback, *odd_h, out[1], lo, hi);
     }
     return bad_count;
 }
 
 #if PIDE_THUMB2_SELECTS
-/// Thumb-2 with a single-precision FPU: the exponent test on the core register and the
-/// replacement as a conditional move, 14 instructions per sensor at any data.
+/// Thumb-2 with a single-precision FPU, no range check: the two samples, fallbacks and outputs
+/// each moved by one vldmia/vstmia, both exponents moved by one vmov, the replacements as
+/// conditional moves; 22 instructions per pair at any data.
 template <>
-inline std::uint32_t jump_corrected_run<float>(const float* samples, const float* fallback, float* out, const float* h,
-                                               std::size_t stride, std::size_t count) noexcept {
+inline std::uint32_t jump_corrected_pairs<false, float>(const float*& samples, const float*& fallback, float*& out,
+                                                        const float* even_h, const float* odd_h, std::size_t stride,
+                                                        std::size_t pairs, float, float) noexcept {
     std::uint32_t bad_count = 0;
-    std::uint32_t bits;
-    const std::size_t stride_bytes = stride * sizeof(float);
+    std::uint32_t even_bits, odd_bits;
+    const std::size_t step_bytes = 2 * stride * sizeof(float);
     __asm__ volatile(
-        "cbz %[count], 2f\n\t"
+        "cbz %[pairs], 2f\n\t"
         "1:\n\t"
-        "vldmia %[x]!, {s14}\n\t"
-        "vldr s15, [%[h]]\n\t"
-        "add %[h], %[h], %[stride]\n\t"
-        "vsub.f32 s14, s14, s15\n\t"
-        "vmov %[bits], s14\n\t"
-        "vldmia %[fallback]!, {s15}\n\t"
-        "and %[bits], %[bits], #0x7f800000\n\t"
-        "cmp %[bits], #0x7f800000\n\t"
+        "vldmia %[x]!, {s12-s13}\n\t"
+        "vldr s14, [%[even_h]]\n\t"
+        "vldr s15, [%[odd_h]]\n\t"
+        "add %[even_h], %[even_h], %[step]\n\t"
+        "add %[odd_h], %[odd_h], %[step]\n\t"
+        "vsub.f32 s12, s12, s14\n\t"
+        "vsub.f32 s13, s13, s15\n\t"
+        "vldmia %[fallback]!, {s14-s15}\n\t"
+        "vmov %[even_bits], %[odd_bits], s12, s13\n\t"
+        "and %[even_bits], %[even_bits], #0x7f800000\n\t"
+        "and %[odd_bits], %[odd_bits], #0x7f800000\n\t"
+        "cmp %[even_bits], #0x7f800000\n\t"
         "itt eq\n\t"
-        "vmoveq.f32 s14, s15\n\t"
+        "vmoveq.f32 s12, s14\n\t"
         "addeq %[bad], %[bad], #1\n\t"
-        "vstmia %[out]!, {s14}\n\t"
-        "subs %[count], %[count], #1\n\t"
+        "cmp %[odd_bits], #0x7f800000\n\t"
+        "itt eq\n\t"
+        "vmoveq.f32 s13, s15\n\t"
+        "addeq %[bad], %[bad], #1\n\t"
+        "vstmia %[out]!, {s12-s13}\n\t"
+        "subs %[pairs], %[pairs], #1\n\t"
         "bne 1b\n\t"
         "2:"
-        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [h] "+r"(h), [count] "+l"(count),
-          [bad] "+r"(bad_count), [bits] "=&r"(bits)
-        : [stride] "r"(stride_bytes)
-        : "cc", "memory", "s14", "s15");
+        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [even_h] "+r"(even_h), [odd_h] "+r"(odd_h),
+          [pairs] "+l"(pairs), [bad] "+r"(bad_count), [even_bits] "=&r"(even_bits), [odd_bits] "=&r"(odd_bits)
+        : [step] "r"(step_bytes)
+        : "cc", "memory", "s12", "s13", "s14", "s15");
     return bad_count;
 }
 #endif
@@ -107,39 +131,42 @@ inline std::uint32_t jump_corrected_run<float>(const float* samples, const float
 /// when it is not finite, when its mean would overflow, or, with kCheckRange, when it is
 /// outside [lo, hi]. out may be fallback. Lags j*stride < slots for j < n.
 ///
-/// The sensors are read in two runs, [0, first) and [first, n), each with a pointer that
-/// advances by stride: the wrap of the ring falls between them when it falls among the
-/// sensors, and first is then the count before it; otherwise first = n - 1. Both runs are
-/// the same loop (the outer loop over them is not unrolled) and neither is empty (n >= 2),
-/// so the step's instruction count does not move with the head.
+/// The sensors go in pairs (2i, 2i + 1), the even ones' half jumps read through one pointer and
+/// the odd ones' through another, each advancing by 2 stride; a pointer is moved back by the
+/// ring's length at the pair where its sensors pass the wrap. The odd pointer passes it first,
+/// at pair floor(w/2), the even one at ceil(w/2) (w: sensors before the wrap), so the pairs go in
+/// three runs, the middle one of 0 or 1 pairs; with n odd the last sensor follows on its own.
+/// Every run is the same loop (the loop over them is not unrolled) and the runs' lengths add up
+/// to n/2, so the step's instruction count does not move with the head.
 template <bool kCheckRange, class Scalar>
 inline std::uint32_t copy_jump_corrected(const Scalar* __restrict samples, const Scalar* fallback, Scalar* out,
                                          std::size_t n, const Scalar* jumps, std::size_t head, std::size_t slots,
                                          std::size_t stride, Scalar lo, Scalar hi) noexcept {
+    if (n == 0) return 0;
+    const std::size_t pairs = n / 2;
     const std::size_t before_wrap = (slots - head + stride - 1) / stride;
-    const std::size_t last_split = n < 2 ? n : n - 1;
-    const std::size_t first = before_wrap < last_split ? before_wrap : last_split;
-    const std::size_t second = head + first * stride;
-    const Scalar* const run_jumps[2] = {jumps + head, jumps + (second - slots * (second >= slots))};
-    const std::size_t run_end[2] = {first, n};
+    const std::size_t odd_wrap = before_wrap / 2 < pairs ? before_wrap / 2 : pairs;
+    const std::size_t even_wrap = (before_wrap + 1) / 2 < pairs ? (before_wrap + 1) / 2 : pairs;
+    const std::size_t last = n - 1;
+    const auto jump_at = [&](std::size_t sensor) {
+        const std::size_t j = sensor < last ? sensor : last;
+        const std::size_t unwrapped = head + j * stride;
+        return jumps + (unwrapped - slots * static_cast<std::size_t>(unwrapped >= slots));
+    };
+    const std::size_t run_start[3] = {0, odd_wrap, even_wrap};
+    const std::size_t run_end[3] = {odd_wrap, even_wrap, pairs};
+    const Scalar* x = samples;
+    const Scalar* kept = fallback;
+    Scalar* row = out;
     std::uint32_t bad_count = 0;
-    std::size_t j = 0;
-    const std::size_t runs = opaque(std::size_t{2});  // a loop of two trips, not two copies
+    const std::size_t runs = opaque(std::size_t{3});  // a loop of three trips, not three copies
     for (std::size_t run = 0; run < runs; ++run) {
-        const Scalar* h = run_jumps[run];
-        if constexpr (!kCheckRange) {
-            bad_count += detail::jump_corrected_run(samples + j, fallback + j, out + j, h, stride, run_end[run] - j);
-            j = run_end[run];
-        } else {
-            for (; j < run_end[run]; ++j, h += stride) {
-                const Scalar x = samples[j];
-                const Scalar z = x - *h;  // not finite when x is not (h is finite) or when it overflows
-                const std::uint32_t bad = not_finite(z) | out_of_range(x, lo, hi);
-                out[j] = select_fallback(bad, z, fallback[j]);
-                bad_count += bad;
-            }
-        }
+        const std::size_t first_pair = run_start[run];
+        bad_count += detail::jump_corrected_pairs<kCheckRange>(x, kept, row, jump_at(2 * first_pair),
+                                                               jump_at(2 * first_pair + 1), stride,
+                                                               run_end[run] - first_pair, lo, hi);
     }
+    if (n % 2 != 0) bad_count += detail::jump_corrected_one<kCheckRange>(*x, *kept, *jump_at(last), *row, lo, hi);
     return bad_count;
 }
 
