@@ -250,54 +250,51 @@ struct SegmentStep {
     std::uint32_t previous;  ///< slot of the previous block
     std::uint32_t term;      ///< slot Horner reads (any slot when horner is 0)
     std::uint32_t slots;     ///< n + 1
+    std::uint32_t flags;     ///< start, rebuild, horner in bits 31, 30, 29 (the APSR's N, Z, C)
 };
 
 /// The next step's position and flags from the schedule words of a segment (kSegmentPhaseWords).
 inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
 #if PIDE_THUMB2_SELECTS
     // Thumb-2: the selects as conditional instructions in IT blocks (the same instructions at
-    // every position); the portable integer masks below give the same values.
+    // every position), the flags set as bits of one word; the portable integer masks below give
+    // the same values.
     std::uint32_t p = phase[0], slot = phase[1];
     const std::uint32_t b = phase[2], rebuild_position = phase[3], horner_from = phase[4], slots = phase[5];
-    SegmentStep s{};
+    std::uint32_t flags, previous, term;
     __asm__(
         "adds %[p], %[p], #1\n\t"
-        "movs %[start], #0\n\t"
+        "movs %[flags], #0\n\t"
         "cmp %[p], %[b]\n\t"
         "ittt eq\n\t"
         "moveq %[p], #0\n\t"
         "addeq %[slot], %[slot], #1\n\t"
-        "moveq %[start], #1\n\t"
+        "moveq %[flags], #0x80000000\n\t"
         "cmp %[slot], %[slots]\n\t"
         "it eq\n\t"
         "moveq %[slot], #0\n\t"
-        "movs %[rebuild], #0\n\t"
         "cmp %[p], %[rebuild_position]\n\t"
         "it eq\n\t"
-        "moveq %[rebuild], #1\n\t"
+        "orreq %[flags], %[flags], #0x40000000\n\t"
         "subs %[previous], %[slot], #1\n\t"
         "it mi\n\t"
         "addmi %[previous], %[previous], %[slots]\n\t"
         "mov %[term], %[slot]\n\t"
-        "movs %[horner], #0\n\t"
         "cmp %[p], %[horner_from]\n\t"
         "itttt hs\n\t"
-        "movhs %[horner], #1\n\t"
+        "orrhs %[flags], %[flags], #0x20000000\n\t"
         "addhs %[term], %[term], #2\n\t"
         "addhs %[term], %[term], %[p]\n\t"
         "subhs %[term], %[term], %[horner_from]\n\t"
         "cmp %[term], %[slots]\n\t"
         "it hs\n\t"
         "subhs %[term], %[term], %[slots]"
-        : [p] "+r"(p), [slot] "+r"(slot), [start] "=&r"(s.start), [rebuild] "=&r"(s.rebuild), [horner] "=&r"(s.horner),
-          [previous] "=&r"(s.previous), [term] "=&r"(s.term)
+        : [p] "+r"(p), [slot] "+r"(slot), [flags] "=&r"(flags), [previous] "=&r"(previous), [term] "=&r"(term)
         : [b] "r"(b), [rebuild_position] "r"(rebuild_position), [horner_from] "r"(horner_from), [slots] "r"(slots)
         : "cc");
     phase[0] = p;
     phase[1] = slot;
-    s.slot = slot;
-    s.slots = slots;
-    return s;
+    return SegmentStep{flags >> 31, (flags >> 30) & 1u, (flags >> 29) & 1u, slot, previous, term, slots, flags};
 #else
     const std::uint32_t b = phase[2];
     const std::uint32_t rebuild_position = phase[3];
@@ -320,6 +317,7 @@ inline SegmentStep advance_segment(std::uint32_t* phase) noexcept {
     std::uint32_t term = select_u32(s.horner, slot, slot + 2 + p - horner_from);
     s.term = select_u32(below_bit(term, slots) ^ 1u, term, term - slots);
     s.slots = slots;
+    s.flags = (s.start << 31) | (s.rebuild << 30) | (s.horner << 29);
     return s;
 #endif
 }
@@ -613,22 +611,13 @@ template <bool kKernels, class Scalar>
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
     if constexpr (kKernels && std::is_same_v<Scalar, float>) {
         constexpr std::uint32_t kWord = sizeof(float);
-        const auto real_offset = [](std::uint32_t slot) {
-            return kWord * (static_cast<std::uint32_t>(kRealHeadWords) + slot);
-        };
-        const auto pair_offset = [](std::uint32_t slot) {
-            return 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + slot);
-        };
-        const std::uint32_t flags = kernel_flags(s.start, s.rebuild, s.horner);
-        const ModeKernelStep real_step{flags, real_offset(s.slot), real_offset(s.term), real_offset(s.previous)};
-        const ModeKernelStep pair_step{flags, pair_offset(s.slot), pair_offset(s.term), pair_offset(s.previous)};
+        const ModeKernelStep step{s.flags, s.slot, s.term, s.previous};
         const std::uint32_t real_count = g.real_mode_count, pair_count = g.pair_mode_count;
         const float* constants = &real->z;
-        real_modes_kernel(constants, st, real_count, static_cast<std::uint32_t>(kWord * words), real_step, y, y_old,
-                          total);
+        real_modes_kernel(constants, st, real_count, static_cast<std::uint32_t>(kWord * words), step, y, y_old, total);
         constants = &pair->z.re;
         pair_modes_kernel(constants, st, pair_count, 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + s.slots),
-                          pair_step, y, y_old, total);
+                          step, y, y_old, total);
         real += real_count;
         pair += pair_count;
         return total;

@@ -24,11 +24,14 @@
 // z^B low, z^e, z^(e+B), then z^W, 2a), its state words (layout of
 // exponential_history.hpp), ModeKernelStep, the samples y and y_old, and the
 // running total H. Registers s3-s31 are clobbered (the compiler saves s16-s31
-// once per call of the enclosing function).
+// once per call of the enclosing function); s7 holds the +0 the selects move in.
+// A Q slot's address is the state's plus the slot index scaled, the head words
+// skipped by an immediate.
 #pragma once
 
 #include <cstdint>
 
+#include "pide/exponential_segment.hpp"
 #include "pide/finite.hpp"
 
 #if PIDE_THUMB2_SELECTS && defined(__ARM_FEATURE_FMA) && !defined(PIDE_PORTABLE_EXPONENTIAL)
@@ -40,75 +43,73 @@
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
 namespace pide::detail {
 
+// The Q slots sit past the head words: 4 kRealHeadWords = 32 and 8 kPairHeadWords = 56 bytes,
+// the immediates of the kernels' slot addresses.
+static_assert(kRealHeadWords == 8 && kPairHeadWords == 7, "the kernels' slot offsets #32 and #56");
+
 /// A segment's step as the kernels read it: the flags as an APSR word (N: block start,
-/// Z: rebuild, C: Horner term), and the byte offsets from a mode's state of the Q slots
-/// written (current block), read by Horner and read by the rebuild.
+/// Z: rebuild, C: Horner term; msr APSR_nzcvq also clears the sticky Q flag, which nothing
+/// here reads), and the Q slots written (current block), read by Horner and read by the rebuild.
 struct ModeKernelStep {
     std::uint32_t flags;
-    std::uint32_t slot_offset, term_offset, previous_offset;
+    std::uint32_t slot, term, previous;
 };
-
-/// The flags word of ModeKernelStep from the flags, each 0 or 1 (SegmentStep's).
-/// (msr APSR_nzcvq also clears the sticky Q flag, which nothing here reads.)
-constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild, std::uint32_t horner) noexcept {
-    return (start << 31) | (rebuild << 30) | (horner << 29);
-}
 
 /// A real mode's step: constants at %[m] (7 words: z zB zW ze zeB a zBlow), state at %[st]
 /// (Sr P R Rl Z D Zl P_low, then the Q slots); adds Re(a S) to %[total].
-#define PIDE_REAL_MODE_BODY                                          \
-    "vldmia %[m], {s16-s22}\n\t" /* z zB zW ze zeB a zBlow */        \
-    "vldmia %[st], {s8-s15}\n\t" /* Sr P R Rl Z D Zl P_low */        \
-    "add %[address], %[st], %[term_offset]\n\t"                      \
-    "vldr s24, [%[address]]\n\t"                                     \
-    "add %[address], %[st], %[previous_offset]\n\t"                  \
-    "vldr s23, [%[address]]\n\t"                                     \
-    "msr APSR_nzcvq, %[flags]\n\t"                                   \
-    "it cc\n\t"                                                      \
-    "vmovcc s24, %[zero]\n\t" /* term: 0 off the Horner positions */ \
-    "vmov.f32 s25, s24\n\t"                                          \
-    "vfma.f32 s25, s22, s10\n\t"                                     \
-    "vfma.f32 s25, s17, s10\n\t" /* zB R + (zBlow R + term) */       \
-    "itttt mi\n\t"                                                   \
-    "vmovmi s9, %[zero]\n\t"  /* P kept: 0 at a block start */       \
-    "vmovmi s15, %[zero]\n\t" /* and P_low */                        \
-    "vmovmi.f32 s11, s10\n\t" /* R latched */                        \
-    "vmovmi.f32 s25, s24\n\t" /* R restarts with the term */         \
-    "vmov.f32 s10, s25\n\t"                                          \
-    "vmul.f32 s26, s16, s9\n\t" /* product */                        \
-    "vmov.f32 s27, s26\n\t"                                          \
-    "vfnms.f32 s27, s16, s9\n\t" /* its rounding */                  \
-    "vadd.f32 s9, s26, %[y]\n\t" /* P = product + y */               \
-    "vsub.f32 s28, s9, s26\n\t"  /* y virtual */                     \
-    "vsub.f32 s29, s9, s28\n\t"                                      \
-    "vsub.f32 s29, s26, s29\n\t"                                     \
-    "vsub.f32 s28, %[y], s28\n\t"                                    \
-    "vadd.f32 s29, s29, s28\n\t" /* the sum's rounding */            \
-    "vadd.f32 s31, s27, s29\n\t"                                     \
-    "vfma.f32 s31, s16, s15\n\t" /* P_low */                         \
-    "vadd.f32 s27, s9, s31\n\t"  /* P + P_low, the block sum */      \
-    "add %[address], %[st], %[slot_offset]\n\t"                      \
-    "vstr s27, [%[address]]\n\t"                                     \
-    "vfma.f32 s27, s19, s23\n\t"                                     \
-    "vfma.f32 s27, s20, s11\n\t" /* rebuilt S_r */                   \
-    "vmul.f32 s28, s16, s12\n\t" /* next = z Z */                    \
-    "vmov.f32 s30, s28\n\t"                                          \
-    "vfnms.f32 s30, s16, s12\n\t"                                    \
-    "vfma.f32 s30, s16, s14\n\t" /* Z_low */                         \
-    "vmov.f32 s29, %[y]\n\t"                                         \
-    "vfms.f32 s29, s18, %[y_old]\n\t"                                \
-    "vfma.f32 s29, s16, s13\n\t" /* D */                             \
-    "itttt eq\n\t"                                                   \
-    "vmoveq.f32 s8, s27\n\t"                                         \
-    "vmoveq.f32 s28, #1.0\n\t"                                       \
-    "vmoveq s29, %[zero]\n\t"                                        \
-    "vmoveq s30, %[zero]\n\t"                                        \
-    "vmov.f32 s26, s29\n\t"                                          \
-    "vfma.f32 s26, s30, s8\n\t"                                      \
-    "vfma.f32 s26, s28, s8\n\t"                                      \
-    "vfma.f32 %[total], s21, s26\n\t"                                \
-    "vstmia %[st], {s8-s11}\n\t"                                     \
-    "add %[address], %[st], #16\n\t"                                 \
+#define PIDE_REAL_MODE_BODY                                         \
+    "vldmia %[m], {s16-s22}\n\t" /* z zB zW ze zeB a zBlow */       \
+    "vldmia %[st], {s8-s15}\n\t" /* Sr P R Rl Z D Zl P_low */       \
+    "add %[address], %[st], %[term], lsl #2\n\t"                    \
+    "vldr s24, [%[address], #32]\n\t"                               \
+    "add %[address], %[st], %[previous], lsl #2\n\t"                \
+    "vldr s23, [%[address], #32]\n\t"                               \
+    "msr APSR_nzcvq, %[flags]\n\t"                                  \
+    "it cc\n\t"                                                     \
+    "vmovcc.f32 s24, s7\n\t" /* term: 0 off the Horner positions */ \
+    "vmov.f32 s25, s24\n\t"                                         \
+    "vfma.f32 s25, s22, s10\n\t"                                    \
+    "vfma.f32 s25, s17, s10\n\t" /* zB R + (zBlow R + term) */      \
+    "itttt mi\n\t"                                                  \
+    "vmovmi.f32 s9, s7\n\t"   /* P kept: 0 at a block start */      \
+    "vmovmi.f32 s15, s7\n\t"  /* and P_low */                       \
+    "vmovmi.f32 s11, s10\n\t" /* R latched */                       \
+    "vmovmi.f32 s25, s24\n\t" /* R restarts with the term */        \
+    "vmov.f32 s10, s25\n\t"                                         \
+    "vmul.f32 s26, s16, s9\n\t" /* product */                       \
+    "vmov.f32 s27, s26\n\t"                                         \
+    "vfnms.f32 s27, s16, s9\n\t" /* its rounding */                 \
+    "vadd.f32 s9, s26, %[y]\n\t" /* P = product + y */              \
+    "vsub.f32 s28, s9, s26\n\t"  /* y virtual */                    \
+    "vsub.f32 s29, s9, s28\n\t"                                     \
+    "vsub.f32 s29, s26, s29\n\t"                                    \
+    "vsub.f32 s28, %[y], s28\n\t"                                   \
+    "vadd.f32 s29, s29, s28\n\t" /* the sum's rounding */           \
+    "vadd.f32 s31, s27, s29\n\t"                                    \
+    "vfma.f32 s31, s16, s15\n\t" /* P_low */                        \
+    "vadd.f32 s27, s9, s31\n\t"  /* P + P_low, the block sum */     \
+    "add %[address], %[st], %[slot], lsl #2\n\t"                    \
+    "vstr s27, [%[address], #32]\n\t"                               \
+    "vfma.f32 s27, s19, s23\n\t"                                    \
+    "vfma.f32 s27, s20, s11\n\t" /* rebuilt S_r */                  \
+    "vmul.f32 s28, s16, s12\n\t" /* next = z Z */                   \
+    "vmov.f32 s30, s28\n\t"                                         \
+    "vfnms.f32 s30, s16, s12\n\t"                                   \
+    "vfma.f32 s30, s16, s14\n\t" /* Z_low */                        \
+    "vmov.f32 s29, %[y]\n\t"                                        \
+    "vfms.f32 s29, s18, %[y_old]\n\t"                               \
+    "vfma.f32 s29, s16, s13\n\t" /* D */                            \
+    "itttt eq\n\t"                                                  \
+    "vmoveq.f32 s8, s27\n\t"                                        \
+    "vmoveq.f32 s28, #1.0\n\t"                                      \
+    "vmoveq.f32 s29, s7\n\t"                                        \
+    "vmoveq.f32 s30, s7\n\t"                                        \
+    "vmov.f32 s26, s29\n\t"                                         \
+    "vfma.f32 s26, s30, s8\n\t"                                     \
+    "vfma.f32 s26, s28, s8\n\t"                                     \
+    "vfma.f32 %[total], s21, s26\n\t"                               \
+    "vstmia %[st], {s8-s11}\n\t"                                    \
+    "add %[address], %[st], #16\n\t"                                \
     "vstmia %[address], {s28-s31}\n\t"
 
 /// Phase A of a complex pair: Horner, the block start, P, the Q slot and the rebuild of S_r.
@@ -117,14 +118,16 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
 #define PIDE_PAIR_PHASE_A                                                                   \
     "vldmia %[m], {s16-s25}\n\t" /* z s16,17 zB s18,19 zBlow s20,21 ze s22,23 zeB s24,25 */ \
     "vldmia %[st], {s8-s15}\n\t" /* Sr s8,9 P s10,11 R s12,13 Rl s14,15 */                  \
-    "add %[address], %[st], %[term_offset]\n\t"                                             \
+    "add %[address], %[st], %[term], lsl #3\n\t"                                            \
+    "add %[address], %[address], #56\n\t"                                                   \
     "vldmia %[address], {s26-s27}\n\t"                                                      \
-    "add %[address], %[st], %[previous_offset]\n\t"                                         \
+    "add %[address], %[st], %[previous], lsl #3\n\t"                                        \
+    "add %[address], %[address], #56\n\t"                                                   \
     "vldmia %[address], {s28-s29}\n\t"                                                      \
     "msr APSR_nzcvq, %[flags]\n\t"                                                          \
     "itt cc\n\t"                                                                            \
-    "vmovcc s26, %[zero]\n\t"                                                               \
-    "vmovcc s27, %[zero]\n\t" /* term */                                                    \
+    "vmovcc.f32 s26, s7\n\t"                                                                \
+    "vmovcc.f32 s27, s7\n\t" /* term */                                                     \
     "vmov.f32 s30, s26\n\t"                                                                 \
     "vfms.f32 s30, s21, s13\n\t"                                                            \
     "vfma.f32 s30, s20, s12\n\t"                                                            \
@@ -136,8 +139,8 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
     "vfma.f32 s31, s19, s12\n\t"                                                            \
     "vfma.f32 s31, s18, s13\n\t" /* zB R + (zBlow R + term) */                              \
     "itttt mi\n\t"                                                                          \
-    "vmovmi s10, %[zero]\n\t"                                                               \
-    "vmovmi s11, %[zero]\n\t" /* P kept: 0 at a block start */                              \
+    "vmovmi.f32 s10, s7\n\t"                                                                \
+    "vmovmi.f32 s11, s7\n\t" /* P kept: 0 at a block start */                               \
     "vmovmi.f32 s14, s12\n\t"                                                               \
     "vmovmi.f32 s15, s13\n\t" /* R latched */                                               \
     "itt mi\n\t"                                                                            \
@@ -152,7 +155,8 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
     "vfma.f32 s4, s16, s11\n\t"                                                             \
     "vmov.f32 s10, s3\n\t"                                                                  \
     "vmov.f32 s11, s4\n\t" /* P = z P + y */                                                \
-    "add %[address], %[st], %[slot_offset]\n\t"                                             \
+    "add %[address], %[st], %[slot], lsl #3\n\t"                                            \
+    "add %[address], %[address], #56\n\t"                                                   \
     "vstmia %[address], {s10-s11}\n\t"                                                      \
     "vmov.f32 s3, s10\n\t"                                                                  \
     "vfms.f32 s3, s23, s29\n\t"                                                             \
@@ -207,12 +211,12 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
     "vfma.f32 s13, s16, s25\n\t" /* D */                                 \
     "itttt eq\n\t"                                                       \
     "vmoveq.f32 s10, #1.0\n\t"                                           \
-    "vmoveq s11, %[zero]\n\t"                                            \
-    "vmoveq s12, %[zero]\n\t"                                            \
-    "vmoveq s13, %[zero]\n\t"                                            \
+    "vmoveq.f32 s11, s7\n\t"                                             \
+    "vmoveq.f32 s12, s7\n\t"                                             \
+    "vmoveq.f32 s13, s7\n\t"                                             \
     "itt eq\n\t"                                                         \
-    "vmoveq s14, %[zero]\n\t"                                            \
-    "vmoveq s15, %[zero]\n\t"                                            \
+    "vmoveq.f32 s14, s7\n\t"                                             \
+    "vmoveq.f32 s15, s7\n\t"                                             \
     "vstmia %[address], {s10-s15}\n\t"                                   \
     "vmov.f32 s3, s12\n\t"                                               \
     "vfms.f32 s3, s15, s9\n\t"                                           \
@@ -229,16 +233,18 @@ constexpr std::uint32_t kernel_flags(std::uint32_t start, std::uint32_t rebuild,
 
 // The operands of both loops: a segment's modes of one kind, count of them from m on (stride:
 // the bytes of one mode's state), every one with the step s.
-#define PIDE_MODE_LOOP_OPERANDS                                                                                     \
+#define PIDE_MODE_LOOP_OPERANDS                                                                                  \
     : [total] "+t"(total), [address] "=&r"(address), [m] "+r"(m), [st] "+r"(st), [count] "+r"(count)             \
-    : [term_offset] "r"(s.term_offset), [previous_offset] "r"(s.previous_offset), [slot_offset] "r"(s.slot_offset), \
-      [flags] "r"(s.flags), [zero] "r"(0u), [stride] "r"(stride), [y] "t"(y), [y_old] "t"(y_old)                  \
+    : [term] "r"(s.term), [previous] "r"(s.previous), [slot] "r"(s.slot), [flags] "r"(s.flags),         \
+      [stride] "r"(stride), [y] "t"(y), [y_old] "t"(y_old)                                             \
     : "cc", "memory", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16",     \
       "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
 
 // One loop over count modes: the body, then m past the mode's constants (constant_bytes) and st
 // past its state (the stride operand).
 #define PIDE_MODE_LOOP(body, constant_bytes)         \
+    "vmov.f32 s7, #1.0\n\t"                          \
+    "vsub.f32 s7, s7, s7\n\t" /* s7 = +0 */          \
     "cmp %[count], #0\n\tbeq 2f\n\t"                 \
     "1:\n\t" body "add %[m], %[m], #" constant_bytes \
     "\n\t"                                           \
