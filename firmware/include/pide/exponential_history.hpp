@@ -65,12 +65,14 @@
 // Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
 // powers z, z^B, z^W, z^e, z^(e+B), the residue and z^B's low word, rounded
 // from double); per block of direct taps its first lag and 8 coefficients.
-// RAM, per real mode (one word each) and per pair (one complex word each:
-// re, im):
+// RAM, per segment (r real modes, c pairs; a real word each, a complex word
+// re, im each for a pair):
 //
-//     real: [ S_r | P | R | R_latched | Z | D | Z_low | P_low | Q slot 0 .. Q slot n ]
-//     pair: [ S_r | P | R | R_latched | Z | D | Z_low | Q slot 0 .. Q slot n ]
-//     modes in segment order, real modes first;
+//     real heads [r][8]: S_r | P | R | R_latched | Z | D | Z_low | P_low
+//     pair heads [c][7]: S_r | P | R | R_latched | Z | D | Z_low
+//     real Q [n + 1][r], then pair Q [n + 1][c]: slot-major, so that the modes of a
+//                        segment read and write consecutive entries of a slot
+//     segments in order;
 //     phases[6 s ..]: block position p (0..B-1), slot of the current block, B, e - 1,
 //                     B - (n - 1), n + 1 (kSegmentPhaseWords; the constants set by reset)
 //
@@ -392,20 +394,20 @@ inline Scalar real_mode_output(const RealMode<Scalar>& m, const Scalar* st, Scal
                               total);
 }
 
-/// One real mode's step; returns total + Re(a S).
+/// One real mode's step (head words st, Q slot i at q[i q_stride]); returns total + Re(a S).
 template <class Scalar>
-[[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, const SegmentStep& s,
-                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
-    Scalar* q = st + kRealHeadWords;
+[[gnu::always_inline]] inline Scalar real_mode_step(const RealMode<Scalar>& m, Scalar* st, Scalar* q,
+                                                    std::size_t q_stride, const SegmentStep& s, Scalar y, Scalar y_old,
+                                                    Scalar total) noexcept {
     const Scalar partial = compensated_partial_sum(m.z, select_fallback(s.start, st[1], Scalar(0)),
                                                    select_fallback(s.start, st[7], Scalar(0)), y, st[1], st[7]);
-    q[s.slot] = partial;
+    q[s.slot * q_stride] = partial;
     st[3] = select_fallback(s.start, st[3], st[2]);
-    const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term]);
+    const Scalar term = select_fallback(s.horner, Scalar(0), q[s.term * q_stride]);
     const Scalar horner = fused_multiply_add(m.z_block, st[2], fused_multiply_add(m.z_block_low, st[2], term));
     st[2] = select_fallback(s.start, horner, term);
     const Scalar rebuilt =
-        fused_multiply_add(m.z_lead_block, st[3], fused_multiply_add(m.z_lead, q[s.previous], partial));
+        fused_multiply_add(m.z_lead_block, st[3], fused_multiply_add(m.z_lead, q[s.previous * q_stride], partial));
     st[0] = select_fallback(s.rebuild, st[0], rebuilt);
     const CompensatedPower<Scalar> power = compensated_power(m.z, st[4], st[6]);
     st[4] = select_fallback(s.rebuild, power.high, Scalar(1));
@@ -451,25 +453,26 @@ inline Scalar pair_mode_output(const PairMode<Scalar>& m, const Scalar* st, Scal
     return fused_multiply_add(m.residue.re, sum.re, fused_multiply_add(-m.residue.im, sum.im, total));
 }
 
-/// One complex pair's step (state words interleaved re, im); returns total + 2 Re(a S).
+/// One complex pair's step (words interleaved re, im; head words st, Q slot i the complex word
+/// i q_stride of q); returns total + 2 Re(a S).
 template <class Scalar>
-[[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, const SegmentStep& s,
-                                                    Scalar y, Scalar y_old, Scalar total) noexcept {
-    Scalar* q = st + 2 * kPairHeadWords;
+[[gnu::always_inline]] inline Scalar pair_mode_step(const PairMode<Scalar>& m, Scalar* st, Scalar* q,
+                                                    std::size_t q_stride, const SegmentStep& s, Scalar y, Scalar y_old,
+                                                    Scalar total) noexcept {
     const ComplexValue<Scalar> zero{};
     const ComplexValue<Scalar> kept = complex_select(s.start, complex_at(st, 1), zero);
     const ComplexValue<Scalar> partial{fused_multiply_add(m.z.re, kept.re, fused_multiply_add(-m.z.im, kept.im, y)),
                                        fused_multiply_add(m.z.re, kept.im, m.z.im * kept.re)};
-    set_complex_at(q, s.slot, partial);
+    set_complex_at(q, s.slot * q_stride, partial);
     set_complex_at(st, 1, partial);
     const ComplexValue<Scalar> latched = complex_select(s.start, complex_at(st, 3), complex_at(st, 2));
     set_complex_at(st, 3, latched);
-    const ComplexValue<Scalar> term = complex_select(s.horner, zero, complex_at(q, s.term));
+    const ComplexValue<Scalar> term = complex_select(s.horner, zero, complex_at(q, s.term * q_stride));
     const ComplexValue<Scalar> horner =
         complex_fma(m.z_block, complex_at(st, 2), complex_fma(m.z_block_low, complex_at(st, 2), term));
     set_complex_at(st, 2, complex_select(s.start, horner, term));
     const ComplexValue<Scalar> rebuilt =
-        complex_fma(m.z_lead_block, latched, complex_fma(m.z_lead, complex_at(q, s.previous), partial));
+        complex_fma(m.z_lead_block, latched, complex_fma(m.z_lead, complex_at(q, s.previous * q_stride), partial));
     const ComplexValue<Scalar> rebuilt_sum = complex_select(s.rebuild, complex_at(st, 0), rebuilt);
     set_complex_at(st, 0, rebuilt_sum);
     const CompensatedPower<ComplexValue<Scalar>> next = compensated_power(m.z, complex_at(st, 4), complex_at(st, 6));
@@ -550,32 +553,41 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         };
         // Mode state from its pole: S, P, R (R_latched stays 0) and the n finished blocks;
         // block q-j (j = 1..n) sits at slot (1 - j) mod (n + 1) and covers entries lo + (j-1)B...
-        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block,
-                              std::size_t head_words, auto&& store) {
-            store(0, window(z, g.first_lag, g.tap_count));
+        // store_head(i, v) sets head word i, store_slot(i, v) the mode's entry of Q slot i.
+        auto prime_mode = [&](const ComplexValue<Scalar>& z, const ComplexValue<Scalar>& z_block, auto&& store_head,
+                              auto&& store_slot) {
+            store_head(0, window(z, g.first_lag, g.tap_count));
             ComplexValue<Scalar> r{};
             for (std::size_t j = blocks; j >= 1; --j) {
                 const ComplexValue<Scalar> block = window(z, g.first_lag + (j - 1) * g.block_length, g.block_length);
-                store(head_words + (slots + 1 - j) % slots, block);
-                if (j == 1) store(1, block);
+                store_slot((slots + 1 - j) % slots, block);
+                if (j == 1) store_head(1, block);
                 // R of the block just finished: Horner over blocks q-n .. q-2, oldest first.
                 if (j >= 2) r = detail::complex_add(detail::complex_mul(z_block, r), block);
             }
-            store(2, r);
-            store(4, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
+            store_head(2, r);
+            store_head(4, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
         };
-        for (std::size_t k = 0; k < g.real_mode_count; ++k, ++real_index, st += g.real_mode_words()) {
+        const std::size_t reals = g.real_mode_count, pairs = g.pair_mode_count;
+        for (std::size_t k = 0; k < reals; ++k, ++real_index) {
             const RealMode<Scalar>& m = t.real_modes[real_index];
-            Scalar* words = st;
-            prime_mode(ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)}, kRealHeadWords,
-                       [words](std::size_t i, const ComplexValue<Scalar>& v) { words[i] = v.re; });
+            Scalar* heads = st + kRealHeadWords * k;
+            Scalar* q = st + g.real_slots_offset() + k;
+            prime_mode(
+                ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)},
+                [heads](std::size_t i, const ComplexValue<Scalar>& v) { heads[i] = v.re; },
+                [q, reals](std::size_t i, const ComplexValue<Scalar>& v) { q[i * reals] = v.re; });
         }
-        for (std::size_t k = 0; k < g.pair_mode_count; ++k, ++pair_index, st += g.pair_mode_words()) {
+        for (std::size_t k = 0; k < pairs; ++k, ++pair_index) {
             const PairMode<Scalar>& m = t.pair_modes[pair_index];
-            Scalar* words = st;
-            prime_mode(m.z, m.z_block, kPairHeadWords,
-                       [words](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(words, i, v); });
+            Scalar* heads = st + g.pair_heads_offset() + 2 * kPairHeadWords * k;
+            Scalar* q = st + g.pair_slots_offset() + 2 * k;
+            prime_mode(
+                m.z, m.z_block,
+                [heads](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(heads, i, v); },
+                [q, pairs](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(q, i * pairs, v); });
         }
+        st += g.state_words();
     }
 }
 
@@ -590,44 +602,51 @@ inline Scalar exponential_sum(const ExponentialTables<Scalar>& t, const Exponent
     const PairMode<Scalar>* pair = t.pair_modes;
     for (std::size_t si = 0; si < t.segment_count; ++si) {
         const ExponentialSegment& g = t.segments[si];
-        const std::size_t words = g.real_mode_words();
-        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-            total = detail::real_mode_output(*real, st, total);
-        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += g.pair_mode_words())
-            total = detail::pair_mode_output(*pair, st, total);
+        const Scalar* heads = st;
+        for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, heads += kRealHeadWords)
+            total = detail::real_mode_output(*real, heads, total);
+        for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, heads += 2 * kPairHeadWords)
+            total = detail::pair_mode_output(*pair, heads, total);
+        st += g.state_words();
     }
     return total;
 }
 
 namespace detail {
 
-/// The modes of one segment: the portable steps, or the assembly kernels
-/// (exponential_mode_kernels.hpp) with kKernels on a target that has them.
+/// The modes of one segment (its state words from st on; st ends past them): the portable
+/// steps, or the assembly kernels (exponential_mode_kernels.hpp) with kKernels on a target that
+/// has them.
 template <bool kKernels, class Scalar>
 [[gnu::always_inline]] inline Scalar segment_modes_step(const ExponentialSegment& g, const SegmentStep& s,
                                                         const RealMode<Scalar>*& real, const PairMode<Scalar>*& pair,
                                                         Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
-    const std::size_t words = kRealHeadWords + s.slots;
+    // The offsets of ExponentialSegment, from the slot count the schedule keeps (no division).
+    const std::uint32_t reals = g.real_mode_count, pairs = g.pair_mode_count;
+    Scalar* const real_q = st + kRealHeadWords * reals + 2 * kPairHeadWords * pairs;
+    Scalar* const pair_q = real_q + s.slots * reals;
+    Scalar* const end = pair_q + 2 * s.slots * pairs;
 #if PIDE_EXPONENTIAL_MODES_IN_ASM
     if constexpr (kKernels && std::is_same_v<Scalar, float>) {
-        constexpr std::uint32_t kWord = sizeof(float);
-        const ModeKernelStep step{s.flags, s.slot, s.term, s.previous};
-        const std::uint32_t real_count = g.real_mode_count, pair_count = g.pair_mode_count;
+        const ModeKernelSlots<float> real_slots{s.flags, real_q + s.slot * reals, real_q + s.term * reals,
+                                                real_q + s.previous * reals};
+        const ModeKernelSlots<float> pair_slots{s.flags, pair_q + 2 * s.slot * pairs, pair_q + 2 * s.term * pairs,
+                                                pair_q + 2 * s.previous * pairs};
         const float* constants = &real->z;
-        real_modes_kernel(constants, st, real_count, static_cast<std::uint32_t>(kWord * words), step, y, y_old, total);
+        real_modes_kernel(constants, st, reals, real_slots, y, y_old, total);
         constants = &pair->z.re;
-        pair_modes_kernel(constants, st, pair_count, 2 * kWord * (static_cast<std::uint32_t>(kPairHeadWords) + s.slots),
-                          step, y, y_old, total);
-        real += real_count;
-        pair += pair_count;
+        pair_modes_kernel(constants, st, pairs, pair_slots, y, y_old, total);
+        real += reals;
+        pair += pairs;
+        st = end;
         return total;
     }
 #endif
-    const std::size_t pair_words = 2 * (kPairHeadWords + s.slots);
-    for (std::uint32_t k = 0; k < g.real_mode_count; ++k, ++real, st += words)
-        total = real_mode_step(*real, st, s, y, y_old, total);
-    for (std::uint32_t k = 0; k < g.pair_mode_count; ++k, ++pair, st += pair_words)
-        total = pair_mode_step(*pair, st, s, y, y_old, total);
+    for (std::uint32_t k = 0; k < reals; ++k, ++real, st += kRealHeadWords)
+        total = real_mode_step(*real, st, real_q + k, reals, s, y, y_old, total);
+    for (std::uint32_t k = 0; k < pairs; ++k, ++pair, st += 2 * kPairHeadWords)
+        total = pair_mode_step(*pair, st, pair_q + 2 * k, pairs, s, y, y_old, total);
+    st = end;
     return total;
 }
 

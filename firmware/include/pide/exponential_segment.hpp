@@ -30,13 +30,22 @@ struct ExponentialSegment {
     constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }            ///< n
     constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
     constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
-    /// Words of RAM per real mode and per complex pair.
+    /// Words of RAM per real mode and per complex pair (head words and Q slots).
     constexpr std::size_t real_mode_words() const { return kRealHeadWords + static_cast<std::size_t>(block_slots()); }
     constexpr std::size_t pair_mode_words() const {
         return 2 * (kPairHeadWords + static_cast<std::size_t>(block_slots()));
     }
     constexpr std::size_t state_words() const {
         return real_mode_words() * real_mode_count + pair_mode_words() * pair_mode_count;
+    }
+    /// Offsets in the segment's state words (layout of exponential_history.hpp): the pairs' head
+    /// words after the real modes', then the real modes' Q slots, then the pairs'.
+    constexpr std::size_t pair_heads_offset() const { return kRealHeadWords * real_mode_count; }
+    constexpr std::size_t real_slots_offset() const {
+        return pair_heads_offset() + 2 * kPairHeadWords * static_cast<std::size_t>(pair_mode_count);
+    }
+    constexpr std::size_t pair_slots_offset() const {
+        return real_slots_offset() + static_cast<std::size_t>(block_slots()) * real_mode_count;
     }
     /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
     constexpr bool valid() const {
