@@ -11,8 +11,9 @@
 // pairs up to |z| = 1.02 per step; the ring gets a random walk with level
 // steps, spikes of 1e30 and spikes of the largest float, whose overflow (inf,
 // then NaN in the products) the selects must drop the same way (a NaN matches
-// any NaN). Prints PASS, or FAIL and the first difference
-// (exit 3).
+// any NaN). The direct taps' blocks (lags 0, 2 and 396, whose block reads the
+// ring's mirror) are checked against their plain sum. Prints PASS, or FAIL and
+// the first difference (exit 3).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -86,6 +87,21 @@ int main() {
         // Spikes of 1e30 and of the largest float (whose sums overflow to inf, then NaN).
         g_ring[head] = k % 1999 == 11 ? 1e30f : k % 2333 == 1500 ? 3.4028235e38f : walk + level;
         pide::ring_refresh_mirror(g_ring, kSlots);
+        // The direct taps' blocks (their own assembly loop) against the plain sum, in double.
+        double direct = 0.0, magnitude = 0.0;
+        for (std::size_t d = 0; d < std::size(kDirectLags); ++d) {
+            const double term =
+                static_cast<double>(kDirect[d]) * static_cast<double>(g_ring[(head + kDirectLags[d]) % kSlots]);
+            direct += term;
+            magnitude += term < 0.0 ? -term : term;
+        }
+        const double direct_error =
+            static_cast<double>(pide::detail::direct_sum(kTables, g_ring, kSlots, head)) - direct;
+        if (!(direct_error <= 1e-6 * magnitude && -direct_error <= 1e-6 * magnitude) && magnitude < 1e30) {
+            std::printf("FAIL: step %u: direct taps %.9g, plain sum %.9g\n", static_cast<unsigned>(k),
+                        static_cast<double>(direct + direct_error), direct);
+            return 3;
+        }
         const float a = pide::exponential_step<float, true>(kTables, kernel, g_ring, kSlots, head);
         const float b = pide::exponential_step<float, false>(kTables, portable, g_ring, kSlots, head);
         if (!same(a, b)) {

@@ -243,6 +243,48 @@ inline Scalar direct_sum(const ExponentialTables<Scalar>& t, const Scalar* ring,
     return lanes_total(lanes);
 }
 
+#if PIDE_DOT_BLOCKS_IN_ASM
+/// The same on the Cortex-M4F (float, hard-float ABI): one loop of assembly over the blocks,
+/// each its lag, the wrap as a conditional subtraction, two vldmia and 8 vfma into the dot
+/// kernel's lanes 0-3 (dot_product.hpp), 18 instructions per block of 8 taps.
+inline float direct_sum(const ExponentialTables<float>& t, const float* ring, std::size_t n,
+                        std::size_t head) noexcept {
+    DotLanes<float> acc;
+    const float* coefficients = t.direct_block_coefficients;
+    const std::uint32_t* lags = t.direct_block_lags;
+    std::size_t blocks = t.direct_block_count;
+    const float* entry;
+    __asm__ volatile(
+        "cbz %[blocks], 2f\n\t"
+        "1:\n\t"
+        "ldr %[entry], [%[lags]], #4\n\t"
+        "add %[entry], %[entry], %[head]\n\t"
+        "cmp %[entry], %[n]\n\t"
+        "it hs\n\t"
+        "subhs %[entry], %[entry], %[n]\n\t"
+        "add %[entry], %[ring], %[entry], lsl #2\n\t"
+        "vldmia %[c]!, {s8-s15}\n\t"
+        "vldmia %[entry], {s16-s23}\n\t"
+        "vfma.f32 %[s0], s8, s16\n\t"
+        "vfma.f32 %[s1], s9, s17\n\t"
+        "vfma.f32 %[s2], s10, s18\n\t"
+        "vfma.f32 %[s3], s11, s19\n\t"
+        "vfma.f32 %[s0], s12, s20\n\t"
+        "vfma.f32 %[s1], s13, s21\n\t"
+        "vfma.f32 %[s2], s14, s22\n\t"
+        "vfma.f32 %[s3], s15, s23\n\t"
+        "subs %[blocks], %[blocks], #1\n\t"
+        "bne 1b\n\t"
+        "2:"
+        : [c] "+r"(coefficients), [lags] "+r"(lags), [blocks] "+l"(blocks), [entry] "=&r"(entry),
+          [s0] "+t"(acc.lane[0]), [s1] "+t"(acc.lane[1]), [s2] "+t"(acc.lane[2]), [s3] "+t"(acc.lane[3])
+        : [ring] "r"(ring), [n] "r"(n), [head] "r"(head)
+        : "cc", "memory", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20",
+          "s21", "s22", "s23");
+    return lanes_total(acc);
+}
+#endif
+
 /// What a segment does at this step (same for all its modes).
 struct SegmentStep {
     std::uint32_t start;     ///< 1 at block position 0
