@@ -1,4 +1,6 @@
-// copy_jump_corrected (jump_history.hpp) against a modulo-indexed reference:
+// copy_jump_corrected (jump_history.hpp), both its shapes (the sensors one by
+// one in two runs, as on the host, and in pairs in three runs, as on Thumb-2,
+// here with the portable pairs), against a modulo-indexed reference:
 // for ring lengths, strides and sensor counts that put the ring's wrap before,
 // among and after the sensors, at every head, out[j] = sample - h at lag
 // j*stride (slot (head + j*stride) mod slots), the fallback where the sample is
@@ -22,8 +24,10 @@ double sample_value(std::size_t j, std::size_t head) {
     return std::cos(0.31 * static_cast<double>(j) + 0.07 * static_cast<double>(head));
 }
 
+enum class Shape { runs, pairs };
+
 template <bool kCheckRange>
-void check_every_head(std::size_t slots, std::size_t stride, std::size_t n, bool in_place) {
+void check_every_head(Shape shape, std::size_t slots, std::size_t stride, std::size_t n, bool in_place) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::size_t guard = 16;
     std::vector<double> words(pide::ring_storage_words(slots) + 2 * guard, nan);
@@ -42,8 +46,11 @@ void check_every_head(std::size_t slots, std::size_t stride, std::size_t n, bool
         }
         double* target = in_place ? fallback.data() : out.data();
         const std::vector<double> fallback_before = fallback;
-        const std::uint32_t bad = pide::copy_jump_corrected<kCheckRange>(samples.data(), fallback.data(), target, n,
-                                                                         jumps, head, slots, stride, lo, hi);
+        const std::uint32_t bad =
+            shape == Shape::runs ? pide::detail::copy_jump_corrected_in_runs<kCheckRange>(
+                                       samples.data(), fallback.data(), target, n, jumps, head, slots, stride, lo, hi)
+                                 : pide::detail::copy_jump_corrected_in_pairs<kCheckRange>(
+                                       samples.data(), fallback.data(), target, n, jumps, head, slots, stride, lo, hi);
         for (std::size_t j = 0; j < n; ++j) {
             CAPTURE(j);
             const double x = samples[j];
@@ -59,18 +66,21 @@ void check_every_head(std::size_t slots, std::size_t stride, std::size_t n, bool
 }  // namespace
 
 TEST_CASE("copy_jump_corrected: every head, the wrap before, among and after the sensors") {
-    struct Shape {
+    struct Ring {
         std::size_t slots, stride, n;
     };
     // (n - 1) * stride < slots; n = 1 and n = 2, the last sensor at the last slot, strides 1..10.
-    for (const Shape s : {Shape{1, 1, 1}, Shape{2, 1, 2}, Shape{5, 1, 1}, Shape{5, 1, 5}, Shape{7, 2, 4},
-                          Shape{9, 3, 3}, Shape{10, 3, 4}, Shape{31, 1, 10}, Shape{31, 10, 4}, Shape{301, 1, 100},
-                          Shape{301, 3, 100}, Shape{91, 10, 10}}) {
+    for (const Ring s : {Ring{1, 1, 1}, Ring{2, 1, 2}, Ring{5, 1, 1}, Ring{5, 1, 5}, Ring{7, 2, 4}, Ring{9, 3, 3},
+                         Ring{10, 3, 4}, Ring{31, 1, 10}, Ring{31, 10, 4}, Ring{31, 3, 11}, Ring{301, 1, 100},
+                         Ring{301, 3, 100}, Ring{301, 3, 101}, Ring{91, 10, 10}}) {
         CAPTURE(s.slots);
         CAPTURE(s.stride);
         CAPTURE(s.n);
-        check_every_head<false>(s.slots, s.stride, s.n, false);
-        check_every_head<false>(s.slots, s.stride, s.n, true);
-        check_every_head<true>(s.slots, s.stride, s.n, false);
+        for (const Shape shape : {Shape::runs, Shape::pairs}) {
+            CAPTURE(shape == Shape::pairs);
+            check_every_head<false>(shape, s.slots, s.stride, s.n, false);
+            check_every_head<false>(shape, s.slots, s.stride, s.n, true);
+            check_every_head<true>(shape, s.slots, s.stride, s.n, false);
+        }
     }
 }
