@@ -46,38 +46,38 @@ pide::gains::Generated paper_case_i(double period_s, pide::gains::HistorySumsSet
 }  // namespace
 
 TEST_CASE("history cost: a segment stays exponential only where its model count is below its dot product's") {
-    // 3 real poles and a pair: 155 + 3 * 57 + 111 = 437 instructions, the break-even at 437 / 1.5 = 291.3 taps.
-    CHECK(pide::gains::exponential_instructions(segment(0, 10, 3, 1)) == doctest::Approx(437.0));
-    CHECK(pide::gains::direct_instructions(292) == doctest::Approx(438.0));
+    // 3 real poles and a pair: 119 + 3 * 51 + 104 = 376 instructions, the break-even at 376 / 1.5 = 250.7 taps.
+    CHECK(pide::gains::exponential_instructions(segment(0, 10, 3, 1)) == doctest::Approx(376.0));
+    CHECK(pide::gains::direct_instructions(251) == doctest::Approx(376.5));
     ExponentialFit fit;
-    fit.direct_lags = {0, 292, 584};
-    // A run the fit left direct before (lags 1585..1648), after the segments.
-    for (std::size_t l = 1585; l < 1649; ++l) fit.direct_lags.push_back(l);
-    fit.fallbacks = {{1585, 64, "no fit up to the largest order"}};
-    // Lags 1..291 and 293..583 (291 taps each: 436.5 instructions as a dot product), then 585..1584.
-    fit.segments = {segment(1, 291, 3, 1), segment(293, 291, 3, 1), segment(585, 1000, 3, 1)};
+    fit.direct_lags = {0, 251, 502};
+    // A run the fit left direct before (lags 1503..1566), after the segments.
+    for (std::size_t l = 1503; l < 1567; ++l) fit.direct_lags.push_back(l);
+    fit.fallbacks = {{1503, 64, "no fit up to the largest order"}};
+    // Lags 1..250 and 252..501 (250 taps each: 375.0 instructions as a dot product), then 503..1502.
+    fit.segments = {segment(1, 250, 3, 1), segment(252, 250, 3, 1), segment(503, 1000, 3, 1)};
     fit.segments[1].max_error = 5e-8;
     fit.segments[2].max_error = 2e-8;
     fit.max_error = 5e-8;
     pide::gains::keep_cheaper_segments(fit);
     REQUIRE(fit.segments.size() == 1);
-    CHECK(fit.segments[0].first_lag == 585);
+    CHECK(fit.segments[0].first_lag == 503);
     CHECK(fit.max_error == 2e-8);  // over the kept segment only
-    // Lags 0..584 are now all direct, then the earlier run, in increasing order, each once.
-    REQUIRE(fit.direct_lags.size() == 585 + 64);
-    for (std::size_t l = 0; l < 585; ++l) CHECK(fit.direct_lags[l] == l);
-    for (std::size_t l = 0; l < 64; ++l) CHECK(fit.direct_lags[585 + l] == 1585 + l);
+    // Lags 0..502 are now all direct, then the earlier run, in increasing order, each once.
+    REQUIRE(fit.direct_lags.size() == 503 + 64);
+    for (std::size_t l = 0; l < 503; ++l) CHECK(fit.direct_lags[l] == l);
+    for (std::size_t l = 0; l < 64; ++l) CHECK(fit.direct_lags[503 + l] == 1503 + l);
     REQUIRE(fit.fallbacks.size() == 3);
     CHECK(fit.fallbacks[0].first_lag == 1);
-    CHECK(fit.fallbacks[1].first_lag == 293);
-    CHECK(fit.fallbacks[2].first_lag == 1585);
+    CHECK(fit.fallbacks[1].first_lag == 252);
+    CHECK(fit.fallbacks[2].first_lag == 1503);
     CHECK_FALSE(reason_names_cost(fit.fallbacks[2].reason));
     for (std::size_t i = 0; i < 2; ++i) {
         const auto& f = fit.fallbacks[i];
         CAPTURE(f.reason);
-        CHECK(f.taps == 291);
+        CHECK(f.taps == 250);
         CHECK(f.reason ==
-              "cheaper as a dot product: 436.5 instructions per step on the Cortex-M4F against 437.0 for its 5 "
+              "cheaper as a dot product: 375.0 instructions per step on the Cortex-M4F against 376.0 for its 5 "
               "poles (history_sums = auto)");
     }
 }

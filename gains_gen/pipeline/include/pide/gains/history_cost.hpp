@@ -7,9 +7,9 @@
 //
 // for a segment of W taps with r real poles and p complex pairs. The
 // constants are the assembly kernels' counts (bench_instructions of the
-// cortex-m4f build, docs/results.md section 10): a real pole 57 instructions,
-// a pair 111, a segment's schedule, samples and loop set-up about 155, the
-// dot product 12 instructions per block of 8 taps plus the ring's runs. A
+// cortex-m4f build, docs/results.md section 10): a real pole 51 instructions,
+// a pair 104, a segment's schedule, samples and loop set-up 119, the dot
+// product 12 instructions per block of 8 taps plus the ring's runs. A
 // segment stays exponential only where its count is the smaller one: at
 // coarse sampling (windows of a few hundred taps) the dot product wins. The
 // constants are the float kernels' on the Cortex-M4F, used as the model for
@@ -24,9 +24,9 @@
 
 namespace pide::gains {
 
-inline constexpr double kSegmentInstructions = 155.0;
-inline constexpr double kRealPoleInstructions = 57.0;
-inline constexpr double kPairInstructions = 111.0;
+inline constexpr double kSegmentInstructions = 119.0;
+inline constexpr double kRealPoleInstructions = 51.0;
+inline constexpr double kPairInstructions = 104.0;
 inline constexpr double kDirectInstructionsPerTap = 1.5;
 
 /// The model's instructions per step of a fitted segment.
