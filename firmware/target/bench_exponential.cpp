@@ -50,24 +50,15 @@ constexpr float kInputDirect[] = {0.3e-3f, 0.6e-3f, 0.2e-3f, 0.1e-3f};
 constexpr auto kOutletBlocks = direct_blocks<direct_block_count(kOutletDirectLags)>(kOutletDirectLags, kOutletDirect);
 constexpr auto kInputBlocks = direct_blocks<direct_block_count(kInputDirectLags)>(kInputDirectLags, kInputDirect);
 
-constexpr pide::ExponentialTables<float> kOutletTables{kOutletSegments,
-                                                       2,
-                                                       kOutletReal,
-                                                       kOutletPairs,
-                                                       kOutletBlocks.lags,
-                                                       kOutletBlocks.coefficients,
-                                                       std::size(kOutletBlocks.lags)};
-constexpr pide::ExponentialTables<float> kInputTables{kInputSegments,
-                                                      1,
-                                                      kInputReal,
-                                                      kInputPairs,
-                                                      kInputBlocks.lags,
-                                                      kInputBlocks.coefficients,
-                                                      std::size(kInputBlocks.lags)};
+constexpr pide::ExponentialTables<float> kOutletTables =
+    exponential_tables(kOutletSegments, kOutletReal, kOutletPairs, kOutletBlocks);
+constexpr pide::ExponentialTables<float> kInputTables =
+    exponential_tables(kInputSegments, kInputReal, kInputPairs, kInputBlocks);
 
-float g_outlet_state[pide::exponential_state_words(kOutletSegments, 2)];
-float g_input_state[pide::exponential_state_words(kInputSegments, 1)];
-std::uint32_t g_outlet_phases[2 * pide::kSegmentPhaseWords], g_input_phases[pide::kSegmentPhaseWords];
+float g_outlet_state[pide::exponential_state_words(kOutletSegments, std::size(kOutletSegments))];
+float g_input_state[pide::exponential_state_words(kInputSegments, std::size(kInputSegments))];
+std::uint32_t g_outlet_phases[std::size(kOutletSegments) * pide::kSegmentPhaseWords];
+std::uint32_t g_input_phases[std::size(kInputSegments) * pide::kSegmentPhaseWords];
 float g_outlet_ring[pide::ring_storage_words(kOutletSlots)];
 float g_input_ring[pide::ring_storage_words(kInputSlots)];
 

@@ -52,8 +52,7 @@ constexpr pide::PairMode<float> kPairs[] = {
 constexpr std::uint32_t kDirectLags[] = {0, 2, 396};
 constexpr float kDirect[] = {0.4e-3f, -1.1e-3f, 0.2e-3f};
 constexpr auto kBlocks = direct_blocks<direct_block_count(kDirectLags)>(kDirectLags, kDirect);
-constexpr pide::ExponentialTables<float> kTables{
-    kSegments, std::size(kSegments), kReal, kPairs, kBlocks.lags, kBlocks.coefficients, std::size(kBlocks.lags)};
+constexpr pide::ExponentialTables<float> kTables = exponential_tables(kSegments, kReal, kPairs, kBlocks);
 constexpr std::size_t kStateWords = pide::exponential_state_words(kSegments, std::size(kSegments));
 
 float g_kernel_state[kStateWords], g_portable_state[kStateWords];

@@ -53,12 +53,12 @@ bool same_sums(const pide::ExponentialTables<Scalar>* a, const pide::Exponential
         real += a->segments[s].real_mode_count;
         pairs += a->segments[s].pair_mode_count;
     }
-    return a->segment_count == b->segment_count && a->direct_block_count == b->direct_block_count &&
+    return a->segment_count == b->segment_count && a->direct_blocks == b->direct_blocks &&
            same_run(a->segments, b->segments, a->segment_count) && same_run(a->real_modes, b->real_modes, real) &&
            same_run(a->pair_modes, b->pair_modes, pairs) &&
-           same_run(a->direct_block_lags, b->direct_block_lags, a->direct_block_count) &&
+           same_run(a->direct_block_lags, b->direct_block_lags, a->direct_blocks) &&
            same_run(a->direct_block_coefficients, b->direct_block_coefficients,
-                    pide::kDirectBlockLags * a->direct_block_count);
+                    pide::kDirectBlockLags * a->direct_blocks);
 }
 
 /// The tables the steps read alike (with exponential sums a ring's dot-product coefficients are

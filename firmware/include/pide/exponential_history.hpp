@@ -122,7 +122,7 @@ struct ExponentialTables {
     /// an entry is no direct tap).
     const std::uint32_t* direct_block_lags = nullptr;
     const Scalar* direct_block_coefficients = nullptr;
-    std::size_t direct_block_count = 0;
+    std::size_t direct_blocks = 0;
 };
 
 /// The blocks of direct taps at increasing lags lag_at(d) with coefficients coefficient_at(d),
@@ -237,7 +237,7 @@ template <class Scalar>
 inline Scalar direct_sum(const ExponentialTables<Scalar>& t, const Scalar* ring, std::size_t n,
                          std::size_t head) noexcept {
     DotLanes<Scalar> lanes;
-    for (std::size_t b = 0; b < t.direct_block_count; ++b)
+    for (std::size_t b = 0; b < t.direct_blocks; ++b)
         accumulate_blocks(lanes, t.direct_block_coefficients + kDirectBlockLags * b,
                           &ring_entry(ring, n, head, t.direct_block_lags[b]), 1);
     return lanes_total(lanes);
@@ -252,7 +252,7 @@ inline float direct_sum(const ExponentialTables<float>& t, const float* ring, st
     DotLanes<float> acc;
     const float* coefficients = t.direct_block_coefficients;
     const std::uint32_t* lags = t.direct_block_lags;
-    std::size_t blocks = t.direct_block_count;
+    std::size_t blocks = t.direct_blocks;
     const float* entry;
     __asm__ volatile(
         "cbz %[blocks], 2f\n\t"
