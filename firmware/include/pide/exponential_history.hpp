@@ -57,10 +57,11 @@
 // direct sums are the choice (history_sums = direct).
 //
 // The direct taps are summed in blocks of kDirectBlockLags = 8 consecutive
-// ring entries by the dot kernel (dot_product.hpp): one wrap per block, the
-// ring's mirror words holding the entries past its end, zero coefficients
-// where an entry of a block is no direct tap (the rings hold finite values
-// only: the controller stores no inf or NaN).
+// ring entries into the dot kernel's lanes (dot_product.hpp; on the Cortex-M4F
+// all blocks in one loop of assembly): one wrap per block, the ring's mirror
+// words holding the entries past its end, zero coefficients where an entry of
+// a block is no direct tap (the rings hold finite values only: the controller
+// stores no inf or NaN).
 //
 // Flash (per segment): ExponentialSegment, RealMode/PairMode constants (the
 // powers z, z^B, z^W, z^e, z^(e+B), the residue and z^B's low word, rounded

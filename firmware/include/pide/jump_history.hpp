@@ -17,10 +17,10 @@
 //
 //     jump_history [J + 7]     ring of history_ring.hpp: lag l holds h_{k-l}
 //
-// The sensors read the ring in runs split where they pass its wrap
-// (copy_jump_corrected);
-// the single slots the step reads (the outlet sample's, the windows' ends) are
-// selects on the index, not branches.
+// The sensors read the ring in runs split where they pass its wrap, one by one
+// in two runs or, on Thumb-2 with a single-precision FPU, in pairs in three
+// runs (copy_jump_corrected); the single slots the step reads (the outlet
+// sample's, the windows' ends) are selects on the index, not branches.
 #pragma once
 
 #include <cstddef>
@@ -101,6 +101,9 @@ inline std::uint32_t copy_jump_corrected_in_runs(const Scalar* __restrict sample
     return bad_count;
 }
 
+/// Runs of copy_jump_corrected_in_pairs.
+inline constexpr std::size_t kJumpPairRuns = 3;
+
 /// A run of copy_jump_corrected_in_pairs: its pairs, and the half jumps of its first pair's
 /// even and odd sensor.
 template <class Scalar>
@@ -113,7 +116,6 @@ struct JumpPairRun {
 /// The pairs of sensors 2i, 2i + 1 of kJumpPairRuns runs, one after the other, the half jumps'
 /// pointers of a run advancing by 2 stride; samples, fallback and out advance past them.
 /// Returns the bad samples.
-inline constexpr std::size_t kJumpPairRuns = 3;
 template <bool kCheckRange, class Scalar>
 inline std::uint32_t jump_corrected_pair_runs(const Scalar*& samples, const Scalar*& fallback, Scalar*& out,
                                               const JumpPairRun<Scalar>* runs, std::size_t stride, Scalar lo,
