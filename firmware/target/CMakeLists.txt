@@ -17,6 +17,8 @@
 #   bench_exponential       the same for the exponential-sum history sums against the direct FIR
 #   exponential_kernels_check  the assembly mode kernels against the portable mode steps, bit for bit
 #   jump_copy_check         the sensor row's jump-corrected copy (its assembly pairs) at every ring head
+#   *_unoptimized           jump_copy_check, exponential_kernels_check and size_probe at -O0: the
+#                           inline assembly's operands fit the registers of an unoptimised build too
 #   size_probe, size_probe_direct  the controller alone (no stdio), for the size report
 #   uses_new                must not link (global operator new is wrapped away)
 #   pide_pil_case_i_pil, pide_pil_case_i_outlet_pil   processor-in-the-loop images (pil_main.cpp,
@@ -220,6 +222,11 @@ pide_add_firmware_example(exponential_kernels_check exponential_kernels_check.cp
 # Without contraction the portable mode steps round as on the host (the kernels' reference).
 target_compile_options(exponential_kernels_check PRIVATE -ffp-contract=off)
 pide_add_firmware_example(jump_copy_check jump_copy_check.cpp)
+foreach(program jump_copy_check exponential_kernels_check size_probe)
+  pide_add_firmware_example(${program}_unoptimized ${program}.cpp)
+  target_compile_options(${program}_unoptimized PRIVATE -O0)
+endforeach()
+target_compile_options(exponential_kernels_check_unoptimized PRIVATE -ffp-contract=off)
 pide_add_firmware_example(size_probe size_probe.cpp)
 pide_add_firmware_example(size_probe_direct size_probe.cpp
                           GAINS pide::pide_example_case_i_direct pide::pide_example_outlet_case_i_direct)
@@ -343,12 +350,12 @@ endforeach()
 add_test(NAME firmware_target_bench_exponential COMMAND ${qemu_icount} $<TARGET_FILE:bench_exponential>)
 set_tests_properties(firmware_target_bench_exponential PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
-add_test(NAME firmware_target_exponential_kernels COMMAND exponential_kernels_check)
-set_tests_properties(firmware_target_exponential_kernels PROPERTIES TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
-add_test(NAME firmware_target_jump_copy COMMAND jump_copy_check)
-set_tests_properties(firmware_target_jump_copy PROPERTIES TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+foreach(suffix "" _unoptimized)
+  add_test(NAME firmware_target_jump_copy${suffix} COMMAND jump_copy_check${suffix})
+  add_test(NAME firmware_target_exponential_kernels${suffix} COMMAND exponential_kernels_check${suffix})
+  set_tests_properties(firmware_target_jump_copy${suffix} firmware_target_exponential_kernels${suffix}
+    PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
 add_custom_target(bench_firmware_target
   COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions>
   COMMAND ${qemu_exact_counts} $<TARGET_FILE:bench_instructions_direct>

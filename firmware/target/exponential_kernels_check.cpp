@@ -5,15 +5,17 @@
 // and bit-identical state words at the end. This file is compiled without
 // floating-point contraction, so the portable steps round as the host's do.
 //
-// Segments: block lengths 20, 40, 30, 20 and 4 with 11, 2, 12, 1 and 5 whole
-// blocks (every block position, Horner term and rebuild is visited; e = 1,
-// n = 1 and a Horner term at the block start among them), real poles and
-// pairs up to |z| = 1.02 per step; the ring gets a random walk with level
+// Segments: block lengths 20, 40, 30, 20, 4, 10 and 10 with 11, 2, 12, 1, 5,
+// 2 and 2 whole blocks (every block position, Horner term and rebuild is
+// visited; e = 1, n = 1 and a Horner term at the block start among them), real
+// poles and pairs up to |z| = 1.02 per step, one segment of a pair alone and
+// one of a real pole alone (a kernel with no mode to run); the ring gets a random walk with level
 // steps, spikes of 1e30 and spikes of the largest float, whose overflow (inf,
 // then NaN in the products) the selects must drop the same way (a NaN matches
 // any NaN). The direct taps' blocks (lags 0, 2 and 396, whose block reads the
-// ring's mirror) are checked against their plain sum. Prints PASS, or FAIL and
-// the first difference (exit 3).
+// ring's mirror; their own assembly loop) are checked bit for bit against the
+// dot kernel's block by block, and against their plain sum. Prints PASS, or
+// FAIL and the first difference (exit 3).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -33,13 +35,14 @@ namespace {
 constexpr std::size_t kSlots = 400;
 // n = 11, 2, 12 whole blocks; e = 1 (the rebuild at the block start); n = 1 (no Horner term); n - 1 = B
 // (a Horner term at every position, the block start included).
-constexpr pide::ExponentialSegment kSegments[] = {
-    {1, 233, 20, 2, 2}, {3, 97, 40, 1, 1}, {0, 361, 30, 2, 3}, {5, 35, 20, 1, 1}, {7, 22, 4, 1, 1}};
+constexpr pide::ExponentialSegment kSegments[] = {{1, 233, 20, 2, 2}, {3, 97, 40, 1, 1}, {0, 361, 30, 2, 3},
+                                                  {5, 35, 20, 1, 1},  {7, 22, 4, 1, 1},  {9, 30, 10, 0, 1},
+                                                  {11, 30, 10, 1, 0}};
 constexpr pide::RealMode<float> kReal[] = {
     pide::make_real_mode<float>(1.013, 0.7e-3, kSegments[0]), pide::make_real_mode<float>(0.985, -0.2e-3, kSegments[0]),
     pide::make_real_mode<float>(1.0, 1.1e-3, kSegments[1]),   pide::make_real_mode<float>(1.02, 3e-6, kSegments[2]),
     pide::make_real_mode<float>(0.9, 0.5e-3, kSegments[2]),   pide::make_real_mode<float>(1.01, 2e-4, kSegments[3]),
-    pide::make_real_mode<float>(0.97, -3e-4, kSegments[4])};
+    pide::make_real_mode<float>(0.97, -3e-4, kSegments[4]),   pide::make_real_mode<float>(1.005, 2e-4, kSegments[6])};
 constexpr pide::PairMode<float> kPairs[] = {
     pide::make_pair_mode<float>({1.0159, 0.0041}, {1e-5, -2e-5}, kSegments[0]),
     pide::make_pair_mode<float>({0.9949, 0.0519}, {0.2e-3, 0.1e-3}, kSegments[0]),
@@ -48,7 +51,8 @@ constexpr pide::PairMode<float> kPairs[] = {
     pide::make_pair_mode<float>({1.0099, 0.0050}, {1e-6, 1e-6}, kSegments[2]),
     pide::make_pair_mode<float>({0.9900, 0.1300}, {0.05e-3, 0.02e-3}, kSegments[2]),
     pide::make_pair_mode<float>({1.0120, 0.0300}, {1e-4, -2e-4}, kSegments[3]),
-    pide::make_pair_mode<float>({0.9500, 0.2000}, {2e-4, 1e-4}, kSegments[4])};
+    pide::make_pair_mode<float>({0.9500, 0.2000}, {2e-4, 1e-4}, kSegments[4]),
+    pide::make_pair_mode<float>({1.0050, 0.0400}, {1e-4, 1e-4}, kSegments[5])};
 constexpr std::uint32_t kDirectLags[] = {0, 2, 396};
 constexpr float kDirect[] = {0.4e-3f, -1.1e-3f, 0.2e-3f};
 constexpr auto kBlocks = direct_blocks<direct_block_count(kDirectLags)>(kDirectLags, kDirect);
@@ -94,8 +98,14 @@ int main() {
             direct += term;
             magnitude += term < 0.0 ? -term : term;
         }
-        const double direct_error =
-            static_cast<double>(pide::detail::direct_sum(kTables, g_ring, kSlots, head)) - direct;
+        const float direct_kernel = pide::detail::direct_sum(kTables, g_ring, kSlots, head);
+        const float direct_blocks = pide::detail::direct_sum<float>(kTables, g_ring, kSlots, head);
+        if (!same(direct_kernel, direct_blocks)) {
+            std::printf("FAIL: step %u: direct taps %.9g, block by block %.9g\n", static_cast<unsigned>(k),
+                        static_cast<double>(direct_kernel), static_cast<double>(direct_blocks));
+            return 3;
+        }
+        const double direct_error = static_cast<double>(direct_kernel) - direct;
         if (!(direct_error <= 1e-6 * magnitude && -direct_error <= 1e-6 * magnitude) && magnitude < 1e30) {
             std::printf("FAIL: step %u: direct taps %.9g, plain sum %.9g\n", static_cast<unsigned>(k),
                         static_cast<double>(direct + direct_error), direct);

@@ -3,10 +3,12 @@
 // the target: for ring lengths, strides and sensor counts that put the ring's
 // wrap before, among and after the sensors (odd and even counts), at every
 // head, out[j] = sample - h at slot (head + j stride) mod slots, the fallback
-// where the sample is NaN, infinite or its difference overflows, and the count
-// of bad samples; in place (out = fallback) and not. The ring sits between NaN
-// guards and its mirror words are NaN, so a read of anything but its slots
-// poisons a result. Prints PASS, or FAIL and the first difference (exit 3).
+// where the sample is NaN, infinite or its difference overflows (the largest
+// float less a half jump of -3e38), and the count of bad samples; in place
+// (out = fallback) and not. The ring sits between NaN guards and its mirror
+// words are NaN, so a read of anything but its slots poisons a result; the two
+// words past the sensors' outputs must keep their NaN. Prints PASS, or FAIL
+// and the first difference (exit 3).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -21,15 +23,19 @@ namespace {
 constexpr std::size_t kMaxSlots = 301;
 constexpr std::size_t kMaxSensors = 101;
 constexpr std::size_t kGuard = 16;
+constexpr std::size_t kPastEnd = 2;  // output words past the sensors, never written
 
 float g_ring_words[pide::ring_storage_words(kMaxSlots) + 2 * kGuard];
-float g_samples[kMaxSensors], g_fallback[kMaxSensors], g_out[kMaxSensors];
+float g_samples[kMaxSensors], g_fallback[kMaxSensors + kPastEnd], g_out[kMaxSensors + kPastEnd];
+std::size_t g_overflows = 0;  // finite samples whose difference overflowed
 
 struct Shape {
     std::size_t slots, stride, n;
 };
 
-float jump_value(std::size_t slot) { return 0.25f * static_cast<float>((slot * 37u) % 101u) / 101.0f - 0.1f; }
+float jump_value(std::size_t slot) {
+    return slot % 17 == 5 ? -3e38f : 0.25f * static_cast<float>((slot * 37u) % 101u) / 101.0f - 0.1f;
+}
 
 std::uint32_t bits(float x) {
     std::uint32_t b;
@@ -42,7 +48,7 @@ float sample_value(std::size_t j, std::size_t head) {
     const std::size_t k = j + head;
     if (k % 5 == 2) return std::numeric_limits<float>::quiet_NaN();
     if (k % 7 == 3) return -std::numeric_limits<float>::infinity();
-    if (k % 11 == 4) return std::numeric_limits<float>::max();  // minus a negative half jump: inf
+    if (k % 11 == 4) return std::numeric_limits<float>::max();  // minus a half jump of -3e38: inf
     return static_cast<float>(static_cast<int>(k % 13u) - 6) * 0.125f + 0.01f * static_cast<float>(j);
 }
 
@@ -55,8 +61,9 @@ bool check_every_head(const Shape& s, bool in_place) {
         for (std::size_t j = 0; j < s.n; ++j) {
             g_samples[j] = sample_value(j, head);
             g_fallback[j] = 10.0f + static_cast<float>(j);
-            g_out[j] = nan;
         }
+        for (std::size_t j = 0; j < s.n + kPastEnd; ++j) g_out[j] = nan;
+        for (std::size_t j = s.n; j < s.n + kPastEnd; ++j) g_fallback[j] = nan;
         float* target = in_place ? g_fallback : g_out;
         const std::uint32_t bad = pide::copy_jump_corrected<false>(g_samples, g_fallback, target, s.n, jumps, head,
                                                                    s.slots, s.stride, 0.0f, 0.0f);
@@ -65,6 +72,7 @@ bool check_every_head(const Shape& s, bool in_place) {
             const float z = g_samples[j] - jump_value((head + j * s.stride) % s.slots);
             const bool good = (bits(z) & 0x7f800000u) != 0x7f800000u;
             expected_bad += good ? 0u : 1u;
+            if (!good && (bits(g_samples[j]) & 0x7f800000u) != 0x7f800000u) ++g_overflows;
             const float expected = good ? z : 10.0f + static_cast<float>(j);
             if (bits(target[j]) != bits(expected)) {
                 std::printf("FAIL: slots %u stride %u n %u head %u sensor %u: %.9g, expected %.9g\n",
@@ -74,6 +82,13 @@ bool check_every_head(const Shape& s, bool in_place) {
                 return false;
             }
         }
+        for (std::size_t j = s.n; j < s.n + kPastEnd; ++j)
+            if (bits(target[j]) != bits(nan)) {
+                std::printf("FAIL: slots %u stride %u n %u head %u: output word %u past the sensors written\n",
+                            static_cast<unsigned>(s.slots), static_cast<unsigned>(s.stride), static_cast<unsigned>(s.n),
+                            static_cast<unsigned>(head), static_cast<unsigned>(j));
+                return false;
+            }
         if (bad != expected_bad) {
             std::printf("FAIL: slots %u stride %u n %u head %u: %u bad samples, expected %u\n",
                         static_cast<unsigned>(s.slots), static_cast<unsigned>(s.stride), static_cast<unsigned>(s.n),
@@ -96,7 +111,12 @@ int main() {
         if (!check_every_head(s, false) || !check_every_head(s, true)) return 3;
         heads += 2 * s.slots;
     }
+    if (g_overflows == 0) {
+        std::printf("FAIL: no finite sample's difference overflowed\n");
+        return 3;
+    }
     std::printf("jump_copy_check_heads = %u\n", static_cast<unsigned>(heads));
+    std::printf("jump_copy_check_overflows = %u\n", static_cast<unsigned>(g_overflows));
     std::printf("PASS\n");
     return 0;
 }

@@ -151,7 +151,7 @@ constexpr void fill_direct_blocks(std::size_t count, const LagAt& lag_at, const 
 template <class Scalar>
 struct ExponentialBuffers {
     Scalar* modes = nullptr;          ///< exponential_state_words(segments) words
-    std::uint32_t* phases = nullptr;  ///< 2 * segment_count words
+    std::uint32_t* phases = nullptr;  ///< kSegmentPhaseWords * segment_count words
 };
 
 constexpr std::size_t exponential_state_words(const ExponentialSegment* segments, std::size_t count) {
@@ -675,9 +675,13 @@ template <bool kKernels, class Scalar>
                                                 real_q + s.previous * reals};
         const ModeKernelSlots<float> pair_slots{s.flags, pair_q + 2 * s.slot * pairs, pair_q + 2 * s.term * pairs,
                                                 pair_q + 2 * s.previous * pairs};
-        const float* constants = &real->z;
+        // The constants as the flat float words the kernels read (no element is named, so a
+        // table without real modes or pairs passes its pointer as it is).
+        static_assert(sizeof(RealMode<float>) == 7 * sizeof(float) && sizeof(PairMode<float>) == 14 * sizeof(float),
+                      "the kernels' constant strides");
+        const float* constants = reinterpret_cast<const float*>(real);
         real_modes_kernel(constants, st, reals, real_slots, y, y_old, total);
-        constants = &pair->z.re;
+        constants = reinterpret_cast<const float*>(pair);
         pair_modes_kernel(constants, st, pairs, pair_slots, y, y_old, total);
         real += reals;
         pair += pairs;

@@ -25,7 +25,8 @@
 // exponential_history.hpp: the head words of consecutive modes consecutive, the
 // Q slots apart, consecutive modes' entries of a slot consecutive), ModeKernelSlots,
 // the samples y and y_old, and the running total H. Registers s3-s31 are clobbered (the compiler saves s16-s31
-// once per call of the enclosing function); s7 holds the +0 the selects move in.
+// once per call of the enclosing function); s7 holds the +0 the selects move in
+// (the bits of a core register's 0).
 // Every load and store moves its pointer on (vldmia/vstmia with writeback), so
 // a mode costs no address arithmetic.
 #pragma once
@@ -229,14 +230,13 @@ struct ModeKernelSlots {
 #define PIDE_MODE_LOOP_OPERANDS                                                                                   \
     : [total] "+t"(total), [m] "+r"(m), [st] "+r"(st), [count] "+r"(count), [slot] "+r"(slot), [term] "+r"(term), \
       [previous] "+r"(previous)                                                                                   \
-    : [flags] "r"(s.flags), [y] "t"(y), [y_old] "t"(y_old)                                                        \
+    : [flags] "r"(s.flags), [zero] "r"(0u), [y] "t"(y), [y_old] "t"(y_old)                                                        \
     : "cc", "memory", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16",      \
       "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31"
 
 // One loop over count modes (the body moves every pointer past its mode).
 #define PIDE_MODE_LOOP(body)                    \
-    "vmov.f32 s7, #1.0\n\t"                     \
-    "vsub.f32 s7, s7, s7\n\t" /* s7 = +0 */     \
+    "vmov s7, %[zero]\n\t" /* s7 = +0 */        \
     "cmp %[count], #0\n\tbeq 2f\n\t"            \
     "1:\n\t" body                               \
     "subs %[count], %[count], #1\n\tbne 1b\n\t" \

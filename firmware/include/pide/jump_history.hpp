@@ -138,14 +138,18 @@ inline std::uint32_t jump_corrected_pair_runs(const Scalar*& samples, const Scal
 /// Thumb-2 with a single-precision FPU, no range check: one loop of assembly over the runs and
 /// their pairs; the two samples, fallbacks and outputs each moved by one vldmia/vstmia, both
 /// exponents moved by one vmov, the replacements as conditional moves; 22 instructions per pair
-/// and 6 per run at any data.
+/// and 7 per run at any data. (An empty run's taken cbz makes the cycles, not the instructions,
+/// differ by a few between heads.)
 template <>
 inline std::uint32_t jump_corrected_pair_runs<false, float>(const float*& samples, const float*& fallback, float*& out,
                                                             const JumpPairRun<float>* runs, std::size_t stride, float,
                                                             float) noexcept {
     static_assert(sizeof(JumpPairRun<float>) == 12, "three words per run");
-    std::uint32_t bad_count = 0;
-    std::uint32_t even_bits, odd_bits, pairs, runs_left = kJumpPairRuns;
+    // The runs still to go count down in the top bits of the bad samples' count (fewer than
+    // 2^28 sensors), which frees a register: the asm compiles at -O0 as well.
+    static_assert(kJumpPairRuns < 16, "the runs' count in the top 4 bits");
+    std::uint32_t bad_and_runs = static_cast<std::uint32_t>(kJumpPairRuns) << 28;
+    std::uint32_t even_bits, odd_bits, pairs;
     const float* even_h;
     const float* odd_h;
     const std::size_t step_bytes = 2 * stride * sizeof(float);
@@ -179,14 +183,15 @@ inline std::uint32_t jump_corrected_pair_runs<false, float>(const float*& sample
         "subs %[pairs], %[pairs], #1\n\t"
         "bne 1b\n\t"
         "2:\n\t"
-        "subs %[runs_left], %[runs_left], #1\n\t"
-        "bne 0b"
-        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [runs] "+r"(runs), [runs_left] "+r"(runs_left),
-          [pairs] "=&l"(pairs), [even_h] "=&r"(even_h), [odd_h] "=&r"(odd_h), [bad] "+r"(bad_count),
-          [even_bits] "=&r"(even_bits), [odd_bits] "=&r"(odd_bits)
+        "sub %[bad], %[bad], #0x10000000\n\t"
+        "cmp %[bad], #0x10000000\n\t"
+        "bhs 0b"
+        : [x] "+r"(samples), [fallback] "+r"(fallback), [out] "+r"(out), [runs] "+r"(runs), [pairs] "=&l"(pairs),
+          [even_h] "=&r"(even_h), [odd_h] "=&r"(odd_h), [bad] "+r"(bad_and_runs), [even_bits] "=&r"(even_bits),
+          [odd_bits] "=&r"(odd_bits)
         : [step] "r"(step_bytes)
         : "cc", "memory", "s12", "s13", "s14", "s15");
-    return bad_count;
+    return bad_and_runs;  // the runs' count is down to 0
 }
 #endif
 
