@@ -612,10 +612,11 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
             store_head(4, ComplexValue<Scalar>{Scalar(1), Scalar(0)});
         };
         const std::size_t reals = g.real_mode_count, pairs = g.pair_mode_count;
+        const SegmentStateLayout layout = g.state_layout();
         for (std::size_t k = 0; k < reals; ++k, ++real_index) {
             const RealMode<Scalar>& m = t.real_modes[real_index];
             Scalar* heads = st + kRealHeadWords * k;
-            Scalar* q = st + g.real_slots_offset() + k;
+            Scalar* q = st + layout.real_slots + k;
             prime_mode(
                 ComplexValue<Scalar>{m.z, Scalar(0)}, ComplexValue<Scalar>{m.z_block, Scalar(0)},
                 [heads](std::size_t i, const ComplexValue<Scalar>& v) { heads[i] = v.re; },
@@ -623,14 +624,14 @@ inline void exponential_prime(const ExponentialTables<Scalar>& t, const Exponent
         }
         for (std::size_t k = 0; k < pairs; ++k, ++pair_index) {
             const PairMode<Scalar>& m = t.pair_modes[pair_index];
-            Scalar* heads = st + g.pair_heads_offset() + 2 * kPairHeadWords * k;
-            Scalar* q = st + g.pair_slots_offset() + 2 * k;
+            Scalar* heads = st + layout.pair_heads + 2 * kPairHeadWords * k;
+            Scalar* q = st + layout.pair_slots + 2 * k;
             prime_mode(
                 m.z, m.z_block,
                 [heads](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(heads, i, v); },
                 [q, pairs](std::size_t i, const ComplexValue<Scalar>& v) { detail::set_complex_at(q, i * pairs, v); });
         }
-        st += g.state_words();
+        st += layout.words;
     }
 }
 
@@ -664,7 +665,8 @@ template <bool kKernels, class Scalar>
 [[gnu::always_inline]] inline Scalar segment_modes_step(const ExponentialSegment& g, const SegmentStep& s,
                                                         const RealMode<Scalar>*& real, const PairMode<Scalar>*& pair,
                                                         Scalar*& st, Scalar y, Scalar y_old, Scalar total) noexcept {
-    // The offsets of ExponentialSegment, from the slot count the schedule keeps (no division).
+    // segment_state_layout() from the slot count the schedule keeps (no division), written as one
+    // chain of offsets: the form the compiler keeps in the fewest registers here.
     const std::uint32_t reals = g.real_mode_count, pairs = g.pair_mode_count;
     Scalar* const real_q = st + kRealHeadWords * reals + 2 * kPairHeadWords * pairs;
     Scalar* const pair_q = real_q + s.slots * reals;

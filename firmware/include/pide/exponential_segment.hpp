@@ -20,6 +20,21 @@ inline constexpr std::size_t kPairHeadWords = 7;
 /// position), B - (n - 1) (the first Horner position) and n + 1 (the slots), set by reset.
 inline constexpr std::size_t kSegmentPhaseWords = 6;
 
+/// Where a segment's parts sit in its state words (layout of exponential_history.hpp): the real
+/// modes' head words from 0 on, the pairs' from pair_heads, the real modes' Q slots from
+/// real_slots, the pairs' from pair_slots; words in all.
+struct SegmentStateLayout {
+    std::size_t pair_heads, real_slots, pair_slots, words;
+};
+
+/// The layout of a segment of reals real modes and pairs complex pairs with slots = n + 1 Q slots.
+constexpr SegmentStateLayout segment_state_layout(std::size_t reals, std::size_t pairs, std::size_t slots) {
+    const std::size_t pair_heads = kRealHeadWords * reals;
+    const std::size_t real_slots = pair_heads + 2 * kPairHeadWords * pairs;
+    const std::size_t pair_slots = real_slots + slots * reals;
+    return SegmentStateLayout{pair_heads, real_slots, pair_slots, pair_slots + 2 * slots * pairs};
+}
+
 struct ExponentialSegment {
     std::uint32_t first_lag = 0;     ///< lo: ring entry of the newest sample of the window
     std::uint32_t tap_count = 0;     ///< W = n B + e
@@ -30,23 +45,11 @@ struct ExponentialSegment {
     constexpr std::uint32_t whole_blocks() const { return (tap_count - 1) / block_length; }            ///< n
     constexpr std::uint32_t lead_length() const { return tap_count - whole_blocks() * block_length; }  ///< e
     constexpr std::uint32_t block_slots() const { return whole_blocks() + 1; }
-    /// Words of RAM per real mode and per complex pair (head words and Q slots).
-    constexpr std::size_t real_mode_words() const { return kRealHeadWords + static_cast<std::size_t>(block_slots()); }
-    constexpr std::size_t pair_mode_words() const {
-        return 2 * (kPairHeadWords + static_cast<std::size_t>(block_slots()));
+    /// Where its parts sit in its state words.
+    constexpr SegmentStateLayout state_layout() const {
+        return segment_state_layout(real_mode_count, pair_mode_count, block_slots());
     }
-    constexpr std::size_t state_words() const {
-        return real_mode_words() * real_mode_count + pair_mode_words() * pair_mode_count;
-    }
-    /// Offsets in the segment's state words (layout of exponential_history.hpp): the pairs' head
-    /// words after the real modes', then the real modes' Q slots, then the pairs'.
-    constexpr std::size_t pair_heads_offset() const { return kRealHeadWords * real_mode_count; }
-    constexpr std::size_t real_slots_offset() const {
-        return pair_heads_offset() + 2 * kPairHeadWords * static_cast<std::size_t>(pair_mode_count);
-    }
-    constexpr std::size_t pair_slots_offset() const {
-        return real_slots_offset() + static_cast<std::size_t>(block_slots()) * real_mode_count;
-    }
+    constexpr std::size_t state_words() const { return state_layout().words; }
     /// The rules the recursion needs (W > B, so n >= 1; n - 1 <= B; at least one mode).
     constexpr bool valid() const {
         return block_length >= 1 && tap_count > block_length && whole_blocks() <= block_length + 1 &&
